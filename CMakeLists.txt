@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.22)
+project(corridor_push VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the control loop, the simulator and the evaluation are
+# measured, and an unoptimised build would make every number meaningless.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(CP_WERROR "Treat warnings as errors (on in CI)" OFF)
+option(CP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CP_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+# Warnings for our own targets only; third-party headers are SYSTEM includes.
+add_library(cp_warnings INTERFACE)
+target_compile_options(cp_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(CP_WERROR)
+  target_compile_options(cp_warnings INTERFACE -Werror)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio highgui calib3d objdetect aruco)
+find_package(apriltag REQUIRED)
+find_package(ompl REQUIRED)
+find_package(box2d REQUIRED)
+
+# OMPL 1.5 on Debian exports variables, not a target: wrap them once here.
+add_library(cp_ompl INTERFACE)
+target_include_directories(cp_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(cp_ompl INTERFACE ${OMPL_LIBRARIES})
+
+# cpp-httplib is header-only on Debian (httplib.h); it needs threads and, for
+# https URLs, OpenSSL (not used: the Robotino speaks plain HTTP).
+add_library(cp_httplib INTERFACE)
+target_link_libraries(cp_httplib INTERFACE Threads::Threads)
+
+# Modules of DESIGN.md, in dependency order. A module joins the build when its
+# folder has a CMakeLists.txt.
+foreach(module core control planning perception robot_io sim calib)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
+
+add_subdirectory(apps)
+
+if(CP_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(CP_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,28 @@
+#pragma once
+// Options every subcommand shares (INTERFACES.md): --config, --out,
+// --log-level, --headless.
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <string>
+
+namespace cp::app {
+
+struct CommonOptions {
+  std::string config;
+  std::string out;
+  std::string log_level = "info";
+  bool headless = false;
+};
+
+/// Adds the shared options to a subcommand.
+void addCommonOptions(CLI::App& cmd, CommonOptions& opts);
+
+/// Applies --log-level and returns the output directory (created): --out, or
+/// out/<subcommand>-<YYYYmmdd-HHMMSS>.
+std::filesystem::path prepareOutput(const CommonOptions& opts, const std::string& subcommand);
+
+/// The embedded data folder (data/ of the source tree, or next to the binary).
+std::filesystem::path dataDir();
+
+}  // namespace cp::app

@@ -1,0 +1,73 @@
+#pragma once
+// Reading YAML with errors that name the file and the key. Every loader in the
+// project goes through YamlReader so a bad scene says exactly what is wrong.
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/errors.hpp"
+
+namespace cp {
+
+/// Parses a YAML file; throws InputError naming the file on a missing file or
+/// a syntax error. OpenCV's "%YAML:1.0" header line is accepted.
+YAML::Node loadYamlFile(const std::filesystem::path& file);
+
+/// A view of one YAML mapping that knows where it came from ("scene.yaml",
+/// "tags.robot") so that every error names the file and the full key.
+class YamlReader {
+ public:
+  YamlReader(YAML::Node node, std::string file, std::string prefix = "");
+  static YamlReader fromFile(const std::filesystem::path& file);
+
+  bool has(const std::string& key) const;
+  const YAML::Node& node() const { return node_; }
+  const std::string& file() const { return file_; }
+  /// "file: key.sub" — for messages.
+  std::string where(const std::string& key) const;
+
+  /// Required value; throws InputError "file: key: missing" or "... not a <type>".
+  template <typename T>
+  T get(const std::string& key) const {
+    if (!has(key)) fail(key, "missing");
+    return convert<T>(key);
+  }
+  /// Optional value with a default; a present but malformed value still throws.
+  template <typename T>
+  T get(const std::string& key, const T& fallback) const {
+    return has(key) ? convert<T>(key) : fallback;
+  }
+  /// Required sub-mapping.
+  YamlReader child(const std::string& key) const;
+  /// Optional sub-mapping (an empty mapping when absent).
+  YamlReader childOrEmpty(const std::string& key) const;
+  /// Elements of a required sequence, each as a reader ("key[3]").
+  std::vector<YamlReader> sequence(const std::string& key) const;
+
+  /// A path value resolved against the directory of the file it came from.
+  std::filesystem::path getPath(const std::string& key) const;
+
+  /// Throws InputError for `key` with the given reason.
+  [[noreturn]] void fail(const std::string& key, const std::string& reason) const;
+
+ private:
+  template <typename T>
+  T convert(const std::string& key) const {
+    try {
+      return node_[key].as<T>();
+    } catch (const YAML::Exception&) {
+      fail(key, "has a value of the wrong type (" + YAML::Dump(node_[key]) + ")");
+    }
+  }
+  YAML::Node node_;
+  std::string file_;
+  std::string prefix_;
+};
+
+/// Throws InputError "<where>: <what> must be > 0 (got v)" unless v > 0 and finite.
+double requirePositive(double v, const std::string& where);
+
+}  // namespace cp

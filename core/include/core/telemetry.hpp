@@ -1,0 +1,38 @@
+#pragma once
+// One control tick as recorded in telemetry.csv (INTERFACES.md). Unknown
+// values are NaN and are written as empty cells.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+
+namespace cp {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct TelemetryRow {
+  double t = kNaN;
+  double robot_x = kNaN, robot_y = kNaN, robot_yaw = kNaN;
+  double object_x = kNaN, object_y = kNaN, object_r = kNaN;
+  double target_x = kNaN, target_y = kNaN;
+  double alpha = kNaN, gamma = kNaN;
+  double mu_alpha = kNaN, sigma_alpha = kNaN, mu_gamma = kNaN, psi_push = kNaN;
+  double cmd_vx = kNaN, cmd_vy = kNaN, cmd_wz = kNaN;
+  std::string state;  ///< approach | push | relocate | done | failed | stopped
+};
+
+/// The header line of telemetry.csv, without newline.
+const char* telemetryHeader();
+
+/// Streams rows to telemetry.csv; flushes every row so a crash loses nothing.
+class TelemetryWriter {
+ public:
+  explicit TelemetryWriter(const std::filesystem::path& file);
+  void write(const TelemetryRow& row);
+
+ private:
+  std::ofstream out_;
+};
+
+}  // namespace cp

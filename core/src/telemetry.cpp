@@ -1,0 +1,36 @@
+#include "core/telemetry.hpp"
+
+#include <cstdio>
+
+#include "core/errors.hpp"
+
+namespace cp {
+
+const char* telemetryHeader() {
+  return "t,robot_x,robot_y,robot_yaw,object_x,object_y,object_r,target_x,target_y,alpha,gamma,"
+         "mu_alpha,sigma_alpha,mu_gamma,psi_push,cmd_vx,cmd_vy,cmd_wz,state";
+}
+
+TelemetryWriter::TelemetryWriter(const std::filesystem::path& file) : out_(file) {
+  if (!out_) throw InputError(file.string() + ": cannot write telemetry");
+  out_ << telemetryHeader() << '\n';
+}
+
+void TelemetryWriter::write(const TelemetryRow& r) {
+  char buf[64];
+  auto cell = [&](double v) {
+    if (std::isfinite(v)) {
+      std::snprintf(buf, sizeof buf, "%.9g", v);
+      out_ << buf;
+    }
+    out_ << ',';
+  };
+  for (double v : {r.t, r.robot_x, r.robot_y, r.robot_yaw, r.object_x, r.object_y, r.object_r, r.target_x,
+                   r.target_y, r.alpha, r.gamma, r.mu_alpha, r.sigma_alpha, r.mu_gamma, r.psi_push, r.cmd_vx,
+                   r.cmd_vy, r.cmd_wz})
+    cell(v);
+  out_ << r.state << '\n';
+  out_.flush();
+}
+
+}  // namespace cp

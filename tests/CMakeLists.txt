@@ -1,0 +1,18 @@
+# cp_add_test(<name> SOURCES <files...> LIBS <targets...>)
+# One GoogleTest executable per module folder; every TEST is its own ctest
+# entry (gtest_discover_tests), so a failure names the behaviour that broke.
+function(cp_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main cp_warnings)
+  target_compile_definitions(${name} PRIVATE
+    CP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    CP_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+foreach(module core control planning perception robot_io sim calib apps)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
