@@ -56,6 +56,10 @@ foreach(module core control planning perception robot_io sim calib)
     add_subdirectory(${module})
   endif()
 endforeach()
+# eval (the batch harness) joins once both modules it brings together exist.
+if(TARGET control AND TARGET sim AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/eval/CMakeLists.txt)
+  add_subdirectory(eval)
+endif()
 
 add_subdirectory(apps)
 

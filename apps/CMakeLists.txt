@@ -5,7 +5,7 @@ file(GLOB CP_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
 add_executable(corridor_push ${CP_APP_SOURCES})
 target_include_directories(corridor_push PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(corridor_push PRIVATE CLI11::CLI11 cp_warnings)
-foreach(module core control planning perception robot_io sim calib)
+foreach(module core control planning perception robot_io sim calib eval)
   if(TARGET ${module})
     target_link_libraries(corridor_push PRIVATE ${module})
     string(TOUPPER ${module} MODULE_UPPER)

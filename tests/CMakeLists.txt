@@ -11,7 +11,7 @@ function(cp_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(module core control planning perception robot_io sim calib apps)
+foreach(module core control planning perception robot_io sim calib eval apps)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
