@@ -1,0 +1,69 @@
+// Task-level check of the pushing skill (not a micro-benchmark): runs the
+// paper's Table I protocol in control's small Box2D world (tests/control/support)
+// for the named controllers and prints success rates per path and width.
+//   control_table [controllers=paper,ours] [trials=5] [widths=1.8,1.6,1.4,1.0] [verbose=0] [object|all] [path]
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "box2d_push_world.hpp"
+#include "control/controller_factory.hpp"
+
+using namespace cp::control;
+
+namespace {
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, ',');) out.push_back(item);
+  return out;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auto names = split(argc > 1 ? argv[1] : "paper,ours");
+  const int trials = argc > 2 ? std::stoi(argv[2]) : 5;
+  std::vector<double> widths;
+  for (const auto& w : split(argc > 3 ? argv[3] : "1.8,1.6,1.4,1.0")) widths.push_back(std::stod(w));
+  const bool verbose = argc > 4 && std::string(argv[4]) != "0";
+  const std::string only_object = argc > 5 ? argv[5] : "";
+  const std::string only_path = argc > 6 ? argv[6] : "";
+  std::vector<testing::ObjectSpec> objects;
+  for (const auto& o : testing::standardObjects())
+    if (only_object.empty() || only_object == "all" || o.name == only_object) objects.push_back(o);
+  for (const auto& name : names) {
+    auto ctrl = makeController(name, SkillParams{});
+    std::printf("controller %s: success (delivered)  [%d trials x %zu objects per cell]\n", name.c_str(), trials,
+                objects.size());
+    for (const char* path_name : {"straight", "sine"}) {
+      if (!only_path.empty() && only_path != path_name) continue;
+      std::printf("  %-9s", path_name);
+      for (double w : widths) {
+        int ok = 0, delivered = 0, n = 0;
+        double time = 0.0;
+        for (const auto& obj : objects) {
+          for (int k = 0; k < trials; ++k) {
+            testing::TrialSpec spec;
+            spec.path = std::string(path_name) == "straight" ? testing::straightPath() : testing::sinePath();
+            spec.width = w;
+            spec.object = obj;
+            spec.seed = 1000u + static_cast<unsigned>(k);
+            const auto r = testing::runTrial(*ctrl, spec);
+            ++n;
+            delivered += r.delivered;
+            ok += r.delivered && !r.violated;
+            time += r.time;
+            if (verbose && !(r.delivered && !r.violated))
+              std::printf("\n    fail %s w=%.1f %s seed=%u: %s (%s) viol=%.3f err=%.2f t=%.0f", path_name, w,
+                          obj.name.c_str(), spec.seed, r.end_state.c_str(), r.reason.c_str(), r.max_violation,
+                          r.final_error, r.time);
+          }
+        }
+        std::printf("  w=%.1f: %3.0f%% (%3.0f%%) %4.0fs", w, 100.0 * ok / n, 100.0 * delivered / n, time / n);
+      }
+      std::printf("\n");
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,12 @@
+# The pushing skill: target point (Sec. IV), reactive controller with online
+# adaptation (Sec. V), push state machine, baselines. Depends on core only.
+add_library(control
+  src/params.cpp
+  src/target_point.cpp
+  src/adaptation.cpp
+  src/motion_law.cpp
+  src/push_controller.cpp
+  src/reactive_controller.cpp
+  src/controller_factory.cpp)
+target_include_directories(control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(control PUBLIC core PRIVATE cp_warnings)

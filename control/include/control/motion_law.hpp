@@ -1,0 +1,41 @@
+#pragma once
+// The paper's motion law (Sec. V) as pure functions. Directions are in the
+// object frame o: origin at the object O, x axis from O towards the target T.
+#include "core/geometry.hpp"
+
+namespace cp::control {
+
+/// alpha = angle TOR at O, signed (CCW from O->T to O->R), in (-pi, pi].
+/// pi: the robot is behind the object; 0: between object and target.
+double robotAngle(const Vec2& robot, const Vec2& object, const Vec2& target);
+
+/// Eq. 3: sgn(cos a) [cos a, sin a] — towards the object's centre when the
+/// robot is behind it, away from it when in front.
+Vec2 pushDirection(double alpha);
+
+/// Eq. 4: sgn(sin a) [-sin a, cos a] — tangential around the object, turning
+/// the robot towards alpha = pi. (sgn(0) is taken as +1 so the direction is
+/// defined at alpha = 0 and pi; there psi_push decides anyway.)
+Vec2 relocateDirection(double alpha);
+
+/// Eq. 6: [-sin g, -cos g] (mu_gamma - gamma).
+Vec2 compensateDirection(double gamma, double mu_gamma);
+
+/// Eq. 7: V_max / (1 + |mu_gamma|).
+double modulatedSpeed(double v_max, double mu_gamma);
+
+/// Eq. 5, signed: the angle from the push line O_prev->T_prev to the object's
+/// displacement O_prev->O_now, CCW positive (the object drifted to the left of
+/// the push line). This sign makes Eq. 6 move the robot to the side that
+/// turns the push back onto the line.
+double motionError(const Vec2& object_prev, const Vec2& target_prev, const Vec2& object_now);
+
+/// Igarashi et al.'s dipole field (paper ref. [13]): at polar angle a about
+/// the object (object frame), move along the dipole field line, direction 2a;
+/// the field lines all reach the object from behind, heading at the target.
+Vec2 dipoleDirection(double alpha);
+
+/// Object frame -> world for an object at O pushing towards T.
+Vec2 objectToWorld(const Vec2& v_object_frame, const Vec2& object, const Vec2& target);
+
+}  // namespace cp::control

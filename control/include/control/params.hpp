@@ -1,0 +1,83 @@
+#pragma once
+// Every constant of the pushing skill, with the paper's value (or DESIGN.md's
+// choice) as default. The scene's `controller:` mapping sets any of them by
+// its member name; see loadSkillParams().
+//
+// Parameters marked [paper] are the paper's (Krivic, Ugur, Piater, Sec. IV-V).
+// Parameters marked [design] are choices DESIGN.md makes where the paper is
+// silent. Parameters marked [ours] are improvements beyond the paper; their
+// defaults leave the paper's method unchanged (the `paper` controller), and
+// the `ours` controller switches them on (controller_factory.hpp).
+#include <string>
+
+#include "core/angles.hpp"
+#include "core/config.hpp"
+
+namespace cp::control {
+
+struct SkillParams {
+  // --- Which controller the scene asks for (read by the app, passed to makeController).
+  std::string type = "paper";  ///< paper | dipole | lookahead | no_compensation | no_adaptation | zeta1 | ours
+
+  // --- Speed (Eq. 7)
+  double v_max = 0.15;   ///< [paper] V_max, m/s: the robot never pushes faster.
+  double v_min = 0.03;   ///< [design] m/s: lower bound on V so the robot never stalls (0 disables).
+  bool speed_modulation = true;  ///< [paper] V = V_max / (1 + |mu_gamma|); false: V = V_max.
+
+  // --- Push activation psi_push, a Gaussian over alpha (Sec. V-A)
+  double mu_alpha0 = kPi;            ///< [paper] initial mean of alpha (robot behind the object).
+  double sigma_alpha0 = kPi / 3.0;   ///< [paper] initial standard deviation of alpha.
+  bool adaptation = true;            ///< [paper] learn mu_alpha, sigma_alpha, mu_gamma online.
+  double prior_weight = 5.0;         ///< [design] the initial Gaussian counts as this many observations.
+  double gamma_prior_weight = 5.0;   ///< [design] mu_gamma starts at 0 worth this many observations.
+  double adapt_memory = 50.0;        ///< [design] effective number of recent observations kept
+                                     ///< (exponential forgetting 1 - 1/memory); lets sigma shrink and grow again (Fig. 7).
+  double sigma_alpha_min = kPi / 12.0;  ///< [design] lower bound on sigma_alpha (rad).
+  double sigma_alpha_max = kPi / 2.0;   ///< [design] upper bound on sigma_alpha (rad).
+  double adapt_min_displacement = 0.04; ///< [design] m: the object must move this far before gamma is
+                                        ///< measured and anything is learned (above perception noise).
+  double gamma_outlier = kPi / 2.0;     ///< [design] |gamma| above this is an outlier (object pushed
+                                        ///< backwards or a perception jump): not learned from.
+
+  // --- Compensation (Eq. 6)
+  bool compensation = true;  ///< [paper] add v_compensate to the push direction.
+
+  // --- Heading (not in the paper: DESIGN.md) and limits
+  double heading_gain = 1.5;    ///< [design] 1/s: P-gain turning the robot to face the object.
+  double max_yaw_rate = 1.0;    ///< [design] rad/s: bound on the heading command.
+
+  // --- Target point (Eq. 1-2)
+  double zeta_override = 0.0;   ///< [design] > 0: use this zeta instead of the corridor's (zeta1 sets 1).
+  double max_lookahead = 5.0;   ///< [design] m of arc length searched ahead of the object: bounds the
+                                ///< per-tick cost; longer than any feasible target in the paper's corridors.
+  double lookahead_distance = 1.0;  ///< [design] m: the fixed target distance of the `lookahead` baseline.
+  double target_margin = 0.0;   ///< [ours] m: extra clearance subtracted from w/2 in Eq. 2.
+
+  // --- State machine
+  double goal_tolerance = 0.1;      ///< [design] m: done when the object's centre is this close to the goal.
+  double approach_distance = 0.05;  ///< [design] m: gap between robot and object discs under which the
+                                    ///< approach is over and pushing/relocating starts.
+  double timeout = 300.0;           ///< [design] s: a push taking longer fails ("timeout").
+  double no_progress_window = 40.0; ///< [design] s: fail ("no progress") when the object got no closer
+                                    ///< to the goal along the path by no_progress_min within this window.
+  double no_progress_min = 0.05;    ///< [design] m of progress that resets the no-progress clock.
+  double object_lost_timeout = 2.0; ///< [design] s: fail ("object lost") when unseen this long.
+
+  // --- Improvements beyond the paper ([ours], all off in `paper`)
+  bool approach_behind = false;  ///< [ours] during the approach, drive to the pushing pose behind
+                                 ///< the object around it instead of letting the blend orbit.
+  double relocate_clearance = 0.0; ///< [ours] m: while relocating, keep this gap to the object disc
+                                   ///< (radial correction) so the robot does not drag it sideways.
+  double goal_slowdown_distance = 0.0; ///< [ours] m: scale V down linearly inside this distance to the goal.
+  double dipole_gain = 1.0;       ///< dipole baseline: speed = dipole_gain * V (Igarashi et al.).
+};
+
+/// Reads the scene's `controller:` mapping. Every key is optional (default
+/// above); an unknown key, a value of the wrong type or a value out of range
+/// throws cp::InputError naming the file and the key.
+SkillParams loadSkillParams(const cp::YamlReader& controller_node);
+
+/// Throws cp::InputError (naming `where` and the field) when a value is out of range.
+void validate(const SkillParams& p, const std::string& where = "controller");
+
+}  // namespace cp::control

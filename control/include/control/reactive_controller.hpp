@@ -1,0 +1,65 @@
+#pragma once
+// The paper's pushing skill (Sec. IV-V) with its push state machine, and the
+// variants the evaluation compares (one class, configured by the factory):
+// the motion law (paper blend | dipole field) and the target (Eq. 1-2 | fixed lookahead).
+#include <string>
+
+#include "control/adaptation.hpp"
+#include "control/params.hpp"
+#include "control/push_controller.hpp"
+#include "control/target_point.hpp"
+
+namespace cp::control {
+
+enum class MotionLaw { PaperBlend, Dipole };
+enum class TargetMode { CostFunction, FixedLookahead };
+
+class ReactivePushController : public PushController {
+ public:
+  ReactivePushController(std::string name, const SkillParams& p, MotionLaw law = MotionLaw::PaperBlend,
+                         TargetMode target = TargetMode::CostFunction);
+
+  void reset(const Corridor& corridor, const Vec2& goal) override;
+  SkillOutput step(const SkillInput& in) override;
+  std::string name() const override { return name_; }
+
+  const SkillParams& params() const { return p_; }
+  PushState state() const { return state_; }
+
+ private:
+  SkillOutput stopped(SkillOutput out, const std::string& reason) const;
+  SkillOutput finish(SkillOutput out, PushState s, const std::string& reason);
+  void learn(const Vec2& object, const Vec2& target, double alpha);
+  void fillAdaptation(SkillOutput& out) const;
+
+  std::string name_;
+  SkillParams p_;
+  MotionLaw law_;
+  TargetMode target_mode_;
+
+  bool ready_ = false;
+  Corridor corridor_;
+  Vec2 goal_ = Vec2::Zero();
+  TargetPointSelector selector_;
+  AlphaGaussian alpha_stats_;
+  GammaMean gamma_stats_;
+
+  PushState state_ = PushState::Approach;
+  std::string reason_;
+  bool started_ = false;
+  double t_start_ = 0.0, t_last_seen_ = 0.0;
+  double best_remaining_ = 0.0, t_progress_ = 0.0;
+
+  // Motion error measurement: from a reference object position (and the
+  // target of that moment) to the first position at least
+  // adapt_min_displacement away; alphas in between are averaged.
+  bool ref_valid_ = false;
+  Vec2 ref_object_ = Vec2::Zero(), ref_target_ = Vec2::Zero();
+  double alpha_dev_sum_ = 0.0;
+  int alpha_count_ = 0;
+  double gamma_ = 0.0;
+  bool have_gamma_ = false;
+  double prev_abs_gamma_ = 0.0;
+};
+
+}  // namespace cp::control

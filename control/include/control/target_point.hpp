@@ -1,0 +1,83 @@
+#pragma once
+// Target point selection of the paper (Sec. IV, Eq. 1-2):
+//
+//   T = argmin_Q  1 / d(O, Q) + zeta * d_max
+//   s.t.  w/2 - zeta (d_max + 2 r_R) >= 0,   w/2 - zeta (d_min + r_R) >= 0
+//
+// Candidates Q are the waypoints ahead of the object's projection on the path
+// (never behind), within max_lookahead of arc length.
+//  - d_max: the largest distance from a waypoint between the projection and Q
+//    to the push-line segment O-Q.
+//  - d_min: the distance from the ideal robot point P (on the push line, r_R + r_O
+//    behind O) to the path near the object: the segments with arc length from
+//    s_O - (r_R + r_O) to min(s_Q, s_O + 2 (r_R + r_O)). DESIGN.md names only the waypoints
+//    ahead of the projection; P lies behind O, so the path behind it is included:
+//    the constraint is about the robot at P staying inside the corridor.
+//  - w: the corridor width (with a width profile: the narrowest between the
+//    projection and Q); zeta from that width (or zeta_override).
+// When no candidate satisfies Eq. 2, the nearest waypoint ahead is taken.
+// The object past the last waypoint: the last waypoint (the goal).
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include "core/corridor.hpp"
+
+namespace cp::control {
+
+struct TargetPointConfig {
+  double zeta_override = 0.0;   ///< > 0: use instead of the corridor's zeta
+  double max_lookahead = 5.0;   ///< m of arc length searched ahead of the projection
+  double margin = 0.0;          ///< m subtracted from w/2 in both constraints (0 = the paper)
+};
+
+struct TargetPoint {
+  Vec2 point = Vec2::Zero();
+  std::size_t index = 0;       ///< waypoint index of T
+  double s_object = 0.0;       ///< arc length of the object's projection
+  double lookahead = 0.0;      ///< arc length from the projection to T
+  bool feasible = false;       ///< T satisfies Eq. 2 (false: fallback)
+  double d_max = 0.0, d_min = 0.0, cost = std::numeric_limits<double>::infinity();
+};
+
+/// Stateful selector: remembers the object's last projection, so each tick
+/// projects within a window around it and searches at most max_lookahead ahead.
+/// Cost per tick is O(window), independent of the path length; the candidate
+/// search goes from far to near and prunes with the bound J >= 1/d(O, Q)
+/// (exact: the same argmin as the full search). No allocation per tick.
+class TargetPointSelector {
+ public:
+  TargetPointSelector() = default;
+  TargetPointSelector(const Corridor& corridor, TargetPointConfig config);
+  void reset(const Corridor& corridor, TargetPointConfig config);
+
+  /// Requires a finite object position (callers check).
+  TargetPoint select(const Vec2& object);
+
+  const Corridor& corridor() const { return corridor_; }
+  /// Arc length of the object's last projection.
+  double lastProjection() const { return s_last_; }
+
+ private:
+  Corridor corridor_;
+  TargetPointConfig config_;
+  double s_last_ = 0.0;
+  bool tracking_ = false;
+  std::vector<double> width_min_;  // narrowest width between the projection and each candidate
+};
+
+/// The obvious implementation, for tests and the benchmark: projects over the
+/// whole path and evaluates every candidate ahead (within config.max_lookahead,
+/// which may be infinite) with full d_max / d_min scans. O(N^2) per call.
+TargetPoint selectTargetNaive(const Corridor& corridor, const Vec2& object, const TargetPointConfig& config);
+
+/// Eq. 2 for a given target, evaluated from scratch (tests use it to check the
+/// selector's choices): d_max, d_min as defined above.
+struct Eq2Check {
+  double d_max = 0.0, d_min = 0.0, zeta = 1.0, width = 0.0;
+  bool satisfied = false;
+};
+Eq2Check checkEq2(const Corridor& corridor, const Vec2& object, double s_object, std::size_t target_index,
+                  const TargetPointConfig& config);
+
+}  // namespace cp::control

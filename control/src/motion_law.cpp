@@ -1,0 +1,44 @@
+#include "control/motion_law.hpp"
+
+#include <cmath>
+
+#include "core/angles.hpp"
+
+namespace cp::control {
+
+namespace {
+double sgn(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
+double heading(const Vec2& from, const Vec2& to) {
+  const Vec2 d = to - from;
+  return std::atan2(d.y(), d.x());
+}
+}  // namespace
+
+double robotAngle(const Vec2& robot, const Vec2& object, const Vec2& target) {
+  return angleDiff(heading(object, robot), heading(object, target));
+}
+
+Vec2 pushDirection(double a) { return sgn(std::cos(a)) * Vec2(std::cos(a), std::sin(a)); }
+
+Vec2 relocateDirection(double a) {
+  const double s = std::sin(a) < 0.0 ? -1.0 : 1.0;
+  return s * Vec2(-std::sin(a), std::cos(a));
+}
+
+Vec2 compensateDirection(double g, double mu_g) { return Vec2(-std::sin(g), -std::cos(g)) * (mu_g - g); }
+
+double modulatedSpeed(double v_max, double mu_gamma) { return v_max / (1.0 + std::abs(mu_gamma)); }
+
+double motionError(const Vec2& o_prev, const Vec2& t_prev, const Vec2& o_now) {
+  return angleDiff(heading(o_prev, o_now), heading(o_prev, t_prev));
+}
+
+Vec2 dipoleDirection(double a) { return {std::cos(2.0 * a), std::sin(2.0 * a)}; }
+
+Vec2 objectToWorld(const Vec2& v, const Vec2& o, const Vec2& t) {
+  const double th = heading(o, t);
+  const double c = std::cos(th), s = std::sin(th);
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
+
+}  // namespace cp::control

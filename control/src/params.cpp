@@ -1,0 +1,129 @@
+#include "control/params.hpp"
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "core/errors.hpp"
+
+namespace cp::control {
+
+namespace {
+
+// Visits every member with its YAML key, so reading, validation and the list
+// of known keys cannot drift apart.
+template <typename F>
+void forEachField(SkillParams& p, F&& f) {
+  f("type", p.type);
+  f("v_max", p.v_max);
+  f("v_min", p.v_min);
+  f("speed_modulation", p.speed_modulation);
+  f("mu_alpha0", p.mu_alpha0);
+  f("sigma_alpha0", p.sigma_alpha0);
+  f("adaptation", p.adaptation);
+  f("prior_weight", p.prior_weight);
+  f("gamma_prior_weight", p.gamma_prior_weight);
+  f("adapt_memory", p.adapt_memory);
+  f("sigma_alpha_min", p.sigma_alpha_min);
+  f("sigma_alpha_max", p.sigma_alpha_max);
+  f("adapt_min_displacement", p.adapt_min_displacement);
+  f("gamma_outlier", p.gamma_outlier);
+  f("compensation", p.compensation);
+  f("heading_gain", p.heading_gain);
+  f("max_yaw_rate", p.max_yaw_rate);
+  f("zeta_override", p.zeta_override);
+  f("max_lookahead", p.max_lookahead);
+  f("lookahead_distance", p.lookahead_distance);
+  f("target_margin", p.target_margin);
+  f("goal_tolerance", p.goal_tolerance);
+  f("approach_distance", p.approach_distance);
+  f("timeout", p.timeout);
+  f("no_progress_window", p.no_progress_window);
+  f("no_progress_min", p.no_progress_min);
+  f("object_lost_timeout", p.object_lost_timeout);
+  f("approach_behind", p.approach_behind);
+  f("relocate_clearance", p.relocate_clearance);
+  f("goal_slowdown_distance", p.goal_slowdown_distance);
+  f("dipole_gain", p.dipole_gain);
+}
+
+std::string knownKeys() {
+  SkillParams p;
+  std::string out;
+  forEachField(p, [&](const char* key, auto&) { out += (out.empty() ? "" : ", ") + std::string(key); });
+  return out;
+}
+
+void fail(const std::string& where, const std::string& key, const std::string& why, double v) {
+  std::ostringstream os;
+  // where is "file: controller" (append ".key") or "file: " (append "key").
+  const bool open = where.size() >= 2 && where.compare(where.size() - 2, 2, ": ") == 0;
+  os << where << (open ? "" : ".") << key << ": " << why << " (got " << v << ")";
+  throw InputError(os.str());
+}
+
+}  // namespace
+
+void validate(const SkillParams& p, const std::string& where) {
+  auto positive = [&](const char* key, double v) {
+    if (!(v > 0.0) || !std::isfinite(v)) fail(where, key, "must be > 0", v);
+  };
+  auto nonNegative = [&](const char* key, double v) {
+    if (!(v >= 0.0) || !std::isfinite(v)) fail(where, key, "must be >= 0", v);
+  };
+  positive("v_max", p.v_max);
+  nonNegative("v_min", p.v_min);
+  if (p.v_min > p.v_max) fail(where, "v_min", "must not exceed v_max", p.v_min);
+  if (!std::isfinite(p.mu_alpha0)) fail(where, "mu_alpha0", "must be finite", p.mu_alpha0);
+  positive("sigma_alpha0", p.sigma_alpha0);
+  nonNegative("prior_weight", p.prior_weight);
+  nonNegative("gamma_prior_weight", p.gamma_prior_weight);
+  if (!(p.adapt_memory >= 1.0) || !std::isfinite(p.adapt_memory))
+    fail(where, "adapt_memory", "must be >= 1", p.adapt_memory);
+  positive("sigma_alpha_min", p.sigma_alpha_min);
+  positive("sigma_alpha_max", p.sigma_alpha_max);
+  if (p.sigma_alpha_min > p.sigma_alpha_max)
+    fail(where, "sigma_alpha_min", "must not exceed sigma_alpha_max", p.sigma_alpha_min);
+  positive("adapt_min_displacement", p.adapt_min_displacement);
+  positive("gamma_outlier", p.gamma_outlier);
+  nonNegative("heading_gain", p.heading_gain);
+  nonNegative("max_yaw_rate", p.max_yaw_rate);
+  nonNegative("zeta_override", p.zeta_override);
+  if (p.zeta_override > 1.0) fail(where, "zeta_override", "must be <= 1 (0 = from the corridor)", p.zeta_override);
+  positive("max_lookahead", p.max_lookahead);
+  positive("lookahead_distance", p.lookahead_distance);
+  nonNegative("target_margin", p.target_margin);
+  positive("goal_tolerance", p.goal_tolerance);
+  nonNegative("approach_distance", p.approach_distance);
+  positive("timeout", p.timeout);
+  positive("no_progress_window", p.no_progress_window);
+  nonNegative("no_progress_min", p.no_progress_min);
+  positive("object_lost_timeout", p.object_lost_timeout);
+  nonNegative("relocate_clearance", p.relocate_clearance);
+  nonNegative("goal_slowdown_distance", p.goal_slowdown_distance);
+  positive("dipole_gain", p.dipole_gain);
+}
+
+SkillParams loadSkillParams(const cp::YamlReader& node) {
+  SkillParams p;
+  const YAML::Node& n = node.node();
+  if (n && n.IsMap()) {
+    std::set<std::string> known;
+    forEachField(p, [&](const char* key, auto&) { known.insert(key); });
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const std::string key = it->first.as<std::string>();
+      if (!known.count(key)) node.fail(key, "unknown controller parameter (known: " + knownKeys() + ")");
+    }
+  }
+  forEachField(p, [&](const char* key, auto& member) {
+    using T = std::decay_t<decltype(member)>;
+    member = node.get<T>(key, member);
+  });
+  // Name the file in range errors too: "scene.yaml: controller.v_max: ...".
+  std::string where = node.where("");
+  if (!where.empty() && where.back() == '.') where.pop_back();
+  validate(p, where);
+  return p;
+}
+
+}  // namespace cp::control

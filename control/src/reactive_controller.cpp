@@ -1,0 +1,223 @@
+#include "control/reactive_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "control/motion_law.hpp"
+#include "core/angles.hpp"
+#include "core/errors.hpp"
+
+namespace cp::control {
+
+namespace {
+TargetPointConfig targetConfig(const SkillParams& p) {
+  TargetPointConfig c;
+  c.zeta_override = p.zeta_override;
+  c.max_lookahead = p.max_lookahead;
+  c.margin = p.target_margin;
+  return c;
+}
+}  // namespace
+
+ReactivePushController::ReactivePushController(std::string name, const SkillParams& p, MotionLaw law,
+                                               TargetMode target)
+    : name_(std::move(name)), p_(p), law_(law), target_mode_(target) {
+  validate(p_);
+}
+
+void ReactivePushController::reset(const Corridor& corridor, const Vec2& goal) {
+  if (corridor.path().empty()) throw InputError("controller: the corridor has no waypoints");
+  if (!isFinite(goal)) throw InputError("controller: the goal is not finite");
+  corridor_ = corridor;
+  goal_ = goal;
+  selector_.reset(corridor_, targetConfig(p_));
+  alpha_stats_.reset(p_);
+  gamma_stats_.reset(p_);
+  state_ = PushState::Approach;
+  reason_ = "approaching the object";
+  started_ = false;
+  ref_valid_ = false;
+  alpha_dev_sum_ = 0.0;
+  alpha_count_ = 0;
+  gamma_ = 0.0;
+  have_gamma_ = false;
+  prev_abs_gamma_ = 0.0;
+  ready_ = true;
+}
+
+SkillOutput ReactivePushController::stopped(SkillOutput out, const std::string& reason) const {
+  out.cmd = Twist2{};
+  out.state = state_;
+  out.reason = reason;
+  fillAdaptation(out);
+  return out;
+}
+
+SkillOutput ReactivePushController::finish(SkillOutput out, PushState s, const std::string& reason) {
+  state_ = s;
+  reason_ = reason;
+  return stopped(std::move(out), reason);
+}
+
+void ReactivePushController::fillAdaptation(SkillOutput& out) const {
+  out.mu_alpha = alpha_stats_.mu();
+  out.sigma_alpha = alpha_stats_.sigma();
+  out.mu_gamma = gamma_stats_.mu();
+  if (have_gamma_) out.gamma = gamma_;
+}
+
+void ReactivePushController::learn(const Vec2& object, const Vec2& target, double alpha) {
+  if (!ref_valid_) {
+    ref_object_ = object;
+    ref_target_ = target;
+    alpha_dev_sum_ = 0.0;
+    alpha_count_ = 0;
+    ref_valid_ = true;
+  }
+  alpha_dev_sum_ += angleDiff(alpha, kPi);
+  ++alpha_count_;
+  if ((object - ref_object_).norm() < p_.adapt_min_displacement) return;
+
+  const double g = motionError(ref_object_, ref_target_, object);
+  const double alpha_mean = wrapAngle(kPi + alpha_dev_sum_ / alpha_count_);
+  ref_valid_ = false;  // the next measurement starts here
+  if (!std::isfinite(g) || std::abs(g) > p_.gamma_outlier) return;
+  // Sec. V-A: the alphas that made the motion error shrink are the samples of
+  // p(alpha | d|gamma|/dt < 0), the push activation.
+  if (p_.adaptation) {
+    if (have_gamma_ && std::abs(g) < prev_abs_gamma_) alpha_stats_.observe(alpha_mean);
+    gamma_stats_.observe(g);
+  }
+  gamma_ = g;
+  prev_abs_gamma_ = std::abs(g);
+  have_gamma_ = true;
+  ref_object_ = object;
+  ref_target_ = target;
+  alpha_dev_sum_ = 0.0;
+  alpha_count_ = 0;
+  ref_valid_ = true;
+}
+
+SkillOutput ReactivePushController::step(const SkillInput& in) {
+  SkillOutput out;
+  out.state = state_;
+  if (!ready_) {
+    out.reason = "not reset";
+    return out;
+  }
+  if (!std::isfinite(in.t)) return stopped(out, "invalid input: time is not finite");
+  if (state_ == PushState::Done || state_ == PushState::Failed) return stopped(out, reason_);
+  if (!started_) {
+    started_ = true;
+    t_start_ = t_last_seen_ = t_progress_ = in.t;
+    best_remaining_ = std::numeric_limits<double>::infinity();
+  }
+  if (in.t - t_start_ > p_.timeout) return finish(out, PushState::Failed, "timeout");
+
+  if (!in.object_visible || !isFinite(in.object)) {
+    if (in.t - t_last_seen_ > p_.object_lost_timeout) return finish(out, PushState::Failed, "object lost");
+    return stopped(out, in.object_visible ? "invalid input: object position is not finite" : "object not visible");
+  }
+  t_last_seen_ = in.t;
+  const Vec2 o = in.object;
+  if ((o - goal_).norm() <= p_.goal_tolerance) return finish(out, PushState::Done, "delivered");
+
+  const TargetPoint tp = selector_.select(o);
+  Vec2 t = tp.point;
+  if (target_mode_ == TargetMode::FixedLookahead)
+    t = corridor_.path().pointAt(tp.s_object + p_.lookahead_distance);
+  if (!((t - o).norm() > 1e-9)) t = goal_;  // the object sits on its target: push to the goal
+  out.target = t;
+
+  // No progress: the object's remaining arc length has not dropped by
+  // no_progress_min within no_progress_window.
+  const double remaining = corridor_.path().length() - tp.s_object;
+  if (remaining < best_remaining_ - p_.no_progress_min) {
+    best_remaining_ = remaining;
+    t_progress_ = in.t;
+  } else if (in.t - t_progress_ > p_.no_progress_window) {
+    return finish(out, PushState::Failed, "no progress");
+  }
+
+  if (!isFinite(in.robot)) return stopped(out, "invalid input: robot pose is not finite");
+  const Vec2 r = in.robot.position();
+  const double r_obj =
+      std::isfinite(in.object_radius) && in.object_radius > 0.0 ? in.object_radius : corridor_.objectRadius();
+  const double contact = corridor_.robotRadius() + r_obj;
+  const double dist = (r - o).norm();
+  const double gap = dist - contact;
+
+  if (state_ == PushState::Approach && gap <= p_.approach_distance) state_ = PushState::Push;
+  const double alpha = dist > 1e-9 ? robotAngle(r, o, t) : kPi;
+  out.alpha = alpha;
+  if (state_ != PushState::Approach) learn(o, t, alpha);
+  fillAdaptation(out);
+
+  const double gamma = have_gamma_ ? gamma_ : 0.0;
+  double speed = p_.speed_modulation ? modulatedSpeed(p_.v_max, gamma_stats_.mu()) : p_.v_max;
+  if (p_.goal_slowdown_distance > 0.0)
+    speed *= std::clamp((o - goal_).norm() / p_.goal_slowdown_distance, 0.0, 1.0);
+
+  Vec2 v_o = Vec2::Zero();
+  double psi = 0.0;
+  const Vec2 v_push = pushDirection(alpha);
+  const Vec2 v_rel = relocateDirection(alpha);
+  const Vec2 v_comp = p_.compensation ? compensateDirection(gamma, gamma_stats_.mu()) : Vec2(Vec2::Zero());
+  if (law_ == MotionLaw::Dipole) {
+    v_o = dipoleDirection(alpha);
+    psi = pushActivation(alpha, p_.mu_alpha0, p_.sigma_alpha0);  // only to label push / relocate
+    speed = p_.dipole_gain * p_.v_max;
+  } else {
+    psi = alpha_stats_.activation(alpha);
+    v_o = psi * (v_push + v_comp) + (1.0 - psi) * v_rel;
+    if (p_.relocate_clearance > 0.0 && dist > 1e-9) {
+      // [ours] relocating along the tangent drags the object along; steer the
+      // orbit out to relocate_clearance from the object's disc (object frame radial).
+      const Vec2 radial(std::cos(alpha), std::sin(alpha));
+      const double err = std::clamp((p_.relocate_clearance - gap) / p_.relocate_clearance, -1.0, 1.0);
+      v_o += (1.0 - psi) * err * radial;
+    }
+    if (p_.approach_behind && state_ == PushState::Approach) {
+      // [ours] go straight to the pushing pose behind the object, orbiting
+      // only where the straight line would hit the object.
+      const Vec2 behind = objectToWorld(Vec2(-(contact + 0.5 * p_.approach_distance), 0.0), o, t);
+      Vec2 to = o + behind - r;
+      const Vec2 to_o = objectToWorld(Vec2::UnitX(), o, t);  // unused axis, see below
+      (void)to_o;
+      const double blocked = std::cos(alpha) > -0.5 && dist < contact + 0.6 ? 1.0 : 0.0;
+      Vec2 v_w = to.normalized();
+      if (blocked > 0.0) v_w = objectToWorld(v_rel, o, t) + 0.3 * (r - o).normalized();
+      v_o = Vec2::Zero();
+      // express v_w in the object frame so the common code below rotates it back
+      const Vec2 ex = objectToWorld(Vec2::UnitX(), o, t), ey = objectToWorld(Vec2::UnitY(), o, t);
+      v_o = Vec2(v_w.dot(ex), v_w.dot(ey));
+      const double remaining_to_pose = to.norm();
+      speed = std::min(speed, std::max(p_.v_min, remaining_to_pose));
+    }
+  }
+  speed = std::max(speed, p_.v_min);
+  out.psi_push = psi;
+  out.v_push = objectToWorld(v_push, o, t);
+  out.v_relocate = objectToWorld(v_rel, o, t);
+  out.v_compensate = objectToWorld(v_comp, o, t);
+
+  const double n = v_o.norm();
+  Vec2 v_world = Vec2::Zero();
+  if (n > 1e-9 && std::isfinite(n)) v_world = objectToWorld(v_o / n, o, t) * speed;
+  out.speed = n > 1e-9 ? speed : 0.0;
+  const Vec2 v_robot = in.robot.rotateToLocal(v_world);
+
+  const double face = dist > 1e-9 ? std::atan2(o.y() - r.y(), o.x() - r.x()) : in.robot.yaw;
+  const double wz =
+      std::clamp(p_.heading_gain * angleDiff(face, in.robot.yaw), -p_.max_yaw_rate, p_.max_yaw_rate);
+  out.cmd = Twist2{v_robot.x(), v_robot.y(), wz};
+  if (!isFinite(out.cmd)) out.cmd = Twist2{};
+
+  if (state_ != PushState::Approach) state_ = psi >= 0.5 ? PushState::Push : PushState::Relocate;
+  out.state = state_;
+  out.reason = toString(state_);
+  reason_ = out.reason;
+  return out;
+}
+
+}  // namespace cp::control

@@ -1,0 +1,226 @@
+#include "control/target_point.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cp::control {
+
+namespace {
+
+constexpr double kAheadEps = 1e-9;
+
+/// First waypoint strictly ahead of arc length s, or path.size() when none.
+std::size_t firstAhead(const Path& path, double s) {
+  const std::size_t i = path.indexAtOrAfter(s + kAheadEps);
+  return path.arcLength(i) > s + kAheadEps ? i : path.size();
+}
+
+/// Last waypoint with arc length <= s_end (at least `from`).
+std::size_t lastWithin(const Path& path, std::size_t from, double s_end) {
+  if (!std::isfinite(s_end)) return path.size() - 1;
+  std::size_t i = path.indexAtOrAfter(s_end);
+  if (path.arcLength(i) > s_end && i > 0) --i;
+  return std::max(i, from);
+}
+
+/// The corridor's width and zeta for a candidate, from the narrowest width `w`.
+struct Bounds {
+  double zeta = 1.0;
+  double max_d_max = 0.0;  // Eq. 2, first line, solved for d_max
+  double max_d_min = 0.0;  // Eq. 2, second line, solved for d_min
+};
+
+Bounds eq2Bounds(const Corridor& c, double w, const TargetPointConfig& cfg) {
+  Bounds b;
+  b.zeta = cfg.zeta_override > 0.0 ? cfg.zeta_override : inflexibility(w, c.robotRadius(), c.objectRadius());
+  const double half = 0.5 * w - cfg.margin;
+  b.max_d_max = half / b.zeta - 2.0 * c.robotRadius();
+  b.max_d_min = half / b.zeta - c.robotRadius();
+  return b;
+}
+
+/// d_min: distance from P to the path segments near the object (see header).
+double dMin(const Path& path, const Vec2& p_ideal, double s_object, double reach, std::size_t target_index) {
+  if (path.size() < 2) return (p_ideal - path.front()).norm();
+  std::size_t lo = path.indexAtOrAfter(std::max(0.0, s_object - reach));
+  if (lo > 0) --lo;
+  std::size_t hi = std::min(target_index, path.indexAtOrAfter(s_object + 2.0 * reach));
+  hi = std::clamp<std::size_t>(hi, lo + 1, path.size() - 1);
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = lo; i < hi; ++i) best = std::min(best, distanceToSegment(p_ideal, path[i], path[i + 1]));
+  return best;
+}
+
+/// d_max: largest distance from waypoints first..target to the segment O-T.
+/// Returns early (with a value > stop_above) as soon as it exceeds stop_above.
+double dMax(const Path& path, const Vec2& o, const Vec2& t, std::size_t first, std::size_t target_index,
+            double stop_above) {
+  const Vec2 ot = t - o;
+  const double len2 = ot.squaredNorm();
+  const double stop2 = stop_above >= 0.0 ? stop_above * stop_above : -1.0;
+  double worst2 = 0.0;
+  for (std::size_t k = first; k <= target_index; ++k) {
+    const Vec2 ok = path[k] - o;
+    const double f = len2 > 0.0 ? std::clamp(ok.dot(ot) / len2, 0.0, 1.0) : 0.0;
+    const double d2 = (ok - f * ot).squaredNorm();
+    if (d2 > worst2) {
+      worst2 = d2;
+      if (worst2 > stop2) return std::sqrt(worst2);
+    }
+  }
+  return std::sqrt(worst2);
+}
+
+Vec2 idealRobotPoint(const Corridor& c, const Vec2& o, const Vec2& t) {
+  const Vec2 d = t - o;
+  const double n = d.norm();
+  const Vec2 u = n > 0.0 ? Vec2(d / n) : Vec2(Vec2::UnitX());
+  return o - (c.robotRadius() + c.objectRadius()) * u;
+}
+
+TargetPoint atEnd(const Path& path, double s_object) {
+  TargetPoint tp;
+  tp.index = path.size() - 1;
+  tp.point = path.back();
+  tp.s_object = s_object;
+  tp.lookahead = std::max(0.0, path.length() - s_object);
+  tp.feasible = true;
+  tp.cost = 0.0;
+  return tp;
+}
+
+TargetPoint fallback(const Corridor& c, const Vec2& o, double s_object, std::size_t i0, const TargetPointConfig& cfg) {
+  TargetPoint tp;
+  tp.index = i0;
+  tp.point = c.path()[i0];
+  tp.s_object = s_object;
+  tp.lookahead = c.path().arcLength(i0) - s_object;
+  tp.feasible = false;
+  const Eq2Check e = checkEq2(c, o, s_object, i0, cfg);
+  tp.d_max = e.d_max;
+  tp.d_min = e.d_min;
+  return tp;
+}
+
+}  // namespace
+
+Eq2Check checkEq2(const Corridor& c, const Vec2& o, double s_object, std::size_t target_index,
+                  const TargetPointConfig& cfg) {
+  const Path& path = c.path();
+  Eq2Check e;
+  const std::size_t i0 = std::min(firstAhead(path, s_object), target_index);
+  e.width = c.widthAt(i0);
+  for (std::size_t k = i0; k <= target_index; ++k) e.width = std::min(e.width, c.widthAt(k));
+  const Bounds b = eq2Bounds(c, e.width, cfg);
+  e.zeta = b.zeta;
+  const Vec2 t = path[target_index];
+  e.d_max = dMax(path, o, t, i0, target_index, std::numeric_limits<double>::infinity());
+  e.d_min = dMin(path, idealRobotPoint(c, o, t), s_object, c.robotRadius() + c.objectRadius(), target_index);
+  e.satisfied = e.d_max <= b.max_d_max && e.d_min <= b.max_d_min;
+  return e;
+}
+
+TargetPointSelector::TargetPointSelector(const Corridor& corridor, TargetPointConfig config) {
+  reset(corridor, config);
+}
+
+void TargetPointSelector::reset(const Corridor& corridor, TargetPointConfig config) {
+  corridor_ = corridor;
+  config_ = config;
+  s_last_ = 0.0;
+  tracking_ = false;
+  width_min_.assign(corridor_.path().size(), corridor_.width());
+}
+
+TargetPoint TargetPointSelector::select(const Vec2& o) {
+  const Path& path = corridor_.path();
+  const double reach = corridor_.robotRadius() + corridor_.objectRadius();
+
+  // Projection: a window around the last one; the whole path only when the
+  // object is not near the window (first tick, or a jump in perception).
+  PathProjection pr;
+  if (tracking_) pr = path.projectWindow(o, s_last_ - 1.0, s_last_ + 2.0);
+  if (!tracking_ || pr.distance > 0.5 * corridor_.width()) {
+    const PathProjection global = path.project(o);
+    if (!tracking_ || global.distance < pr.distance) pr = global;
+  }
+  tracking_ = true;
+  s_last_ = pr.s;
+
+  const std::size_t i0 = firstAhead(path, pr.s);
+  if (i0 >= path.size()) return atEnd(path, pr.s);
+  const std::size_t i_end = lastWithin(path, i0, pr.s + config_.max_lookahead);
+
+  // Narrowest width between the projection and each candidate (a running min).
+  if (corridor_.hasWidthProfile()) {
+    double w = corridor_.widthAt(i0);
+    for (std::size_t k = i0; k <= i_end; ++k) width_min_[k] = w = std::min(w, corridor_.widthAt(k));
+  }
+
+  // Far to near: J >= 1/d(O,Q) lets nearer candidates be skipped in O(1) once
+  // a far one is feasible, and bounds each d_max scan.
+  TargetPoint best;
+  for (std::size_t j = i_end + 1; j-- > i0;) {
+    const Vec2 t = path[j];
+    const double d = (t - o).norm();
+    if (!(d > 0.0)) continue;
+    const double lower = 1.0 / d;
+    if (lower >= best.cost) continue;
+    const Bounds b = eq2Bounds(corridor_, width_min_[j], config_);
+    if (b.max_d_max < 0.0 || b.max_d_min < 0.0) continue;
+    const double d_min = dMin(path, idealRobotPoint(corridor_, o, t), pr.s, reach, j);
+    if (d_min > b.max_d_min) continue;
+    const double stop = std::min(b.max_d_max, (best.cost - lower) / b.zeta);
+    const double d_max = dMax(path, o, t, i0, j, stop);
+    if (d_max > stop) continue;
+    const double cost = lower + b.zeta * d_max;
+    if (cost < best.cost) {
+      best.cost = cost;
+      best.index = j;
+      best.d_max = d_max;
+      best.d_min = d_min;
+      best.feasible = true;
+    }
+  }
+  if (!best.feasible) return fallback(corridor_, o, pr.s, i0, config_);
+  best.point = path[best.index];
+  best.s_object = pr.s;
+  best.lookahead = path.arcLength(best.index) - pr.s;
+  return best;
+}
+
+TargetPoint selectTargetNaive(const Corridor& c, const Vec2& o, const TargetPointConfig& cfg) {
+  const Path& path = c.path();
+  const PathProjection pr = path.project(o);
+  const std::size_t i0 = firstAhead(path, pr.s);
+  if (i0 >= path.size()) return atEnd(path, pr.s);
+  const std::size_t i_end = lastWithin(path, i0, pr.s + cfg.max_lookahead);
+  const double reach = c.robotRadius() + c.objectRadius();
+  TargetPoint best;
+  for (std::size_t j = i0; j <= i_end; ++j) {
+    const Vec2 t = path[j];
+    const double d = (t - o).norm();
+    if (!(d > 0.0)) continue;
+    double w = c.widthAt(i0);
+    for (std::size_t k = i0; k <= j; ++k) w = std::min(w, c.widthAt(k));
+    const Bounds b = eq2Bounds(c, w, cfg);
+    const double d_max = dMax(path, o, t, i0, j, std::numeric_limits<double>::infinity());
+    const double d_min = dMin(path, idealRobotPoint(c, o, t), pr.s, reach, j);
+    if (d_max > b.max_d_max || d_min > b.max_d_min) continue;
+    const double cost = 1.0 / d + b.zeta * d_max;
+    if (cost <= best.cost) {  // ties: the farther candidate, as the selector
+      best.cost = cost;
+      best.index = j;
+      best.d_max = d_max;
+      best.d_min = d_min;
+      best.feasible = true;
+    }
+  }
+  if (!best.feasible) return fallback(c, o, pr.s, i0, cfg);
+  best.point = path[best.index];
+  best.s_object = pr.s;
+  best.lookahead = path.arcLength(best.index) - pr.s;
+  return best;
+}
+
+}  // namespace cp::control
