@@ -1,0 +1,123 @@
+#pragma once
+// A simulated Festo Robotino behind its REST API (INTERFACES.md): the same
+// paths the real robot serves, plus the overhead camera as /overhead.jpg and
+// /overhead.mjpg. Like the real robot it stops by itself when no velocity
+// command arrived for command_timeout. It records what it received (for the
+// driver tests: payloads, sid, command rate) and can inject faults (stop
+// answering, HTTP 500, malformed JSON, slow answers).
+//
+// Paths: POST /data/omnidrive [vx,vy,omega]; GET /data/odometry
+// [x,y,phi,vx,vy,omega,seq]; GET /data/bumper {"value": bool};
+// GET /data/distancesensorarray [9 numbers]; GET /data/powermanagement
+// {"voltage","current","batteryLow"}; GET /cam0 JPEG; GET /overhead.jpg JPEG;
+// GET /overhead.mjpg multipart/x-mixed-replace stream.
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/geometry.hpp"
+
+namespace cp::sim {
+
+/// What the server serves. Every method may be called from several server
+/// threads at once: implementations must be thread-safe.
+class RobotBackend {
+ public:
+  virtual ~RobotBackend() = default;
+  /// Called by POST /data/omnidrive (and with zeros by the command watchdog).
+  virtual void setVelocity(const cp::Twist2& robot_frame) = 0;
+  /// [x, y, phi, vx, vy, omega, seq] like the Robotino.
+  virtual std::array<double, 7> odometry() = 0;
+  virtual bool bumper() = 0;
+  /// The 9 infrared distance sensors, metres.
+  virtual std::vector<double> distances() = 0;
+  /// A JPEG from the onboard camera; empty when there is none (404).
+  virtual std::vector<unsigned char> cameraJpeg() = 0;
+  /// A JPEG of the overhead camera; empty when there is none (404).
+  virtual std::vector<unsigned char> overheadJpeg() = 0;
+};
+
+/// Faults the server can inject, for tests of the driver.
+enum class ServerFault {
+  None,
+  NoAnswer,       ///< accept requests, never answer (held until the fault ends); commands not applied
+  Http500,        ///< answer 500 to everything; commands not applied
+  MalformedJson,  ///< GET data paths answer truncated JSON; commands are still applied
+  Slow,           ///< answer every request after slow_delay; commands applied late
+};
+const char* toString(ServerFault f);
+
+struct RobotinoServerParams {
+  /// Address to bind. Loopback by default: the simulated robot is not for the network.
+  std::string host = "127.0.0.1";
+  /// TCP port; 0 picks a free one (see port()).
+  int port = 0;
+  /// s. The real robot's habit: zero velocity when no command arrived for this long.
+  double command_timeout = 0.3;
+  /// s. How often the command watchdog looks.
+  double watchdog_period = 0.01;
+  /// Hz. Frame rate of /overhead.mjpg.
+  double mjpeg_fps = 10.0;
+  /// s. Delay of every answer under ServerFault::Slow.
+  double slow_delay = 0.5;
+  /// s. Longest time a request is held under ServerFault::NoAnswer.
+  double no_answer_hold = 5.0;
+  /// Request worker threads (held requests under NoAnswer each take one).
+  int worker_threads = 16;
+  /// Most command receipt times kept for rate measurement (oldest dropped).
+  std::size_t max_recorded_commands = 100000;
+  /// Battery voltage reported by /data/powermanagement, V.
+  double battery_voltage = 24.0;
+};
+
+/// One applied velocity command, as received.
+struct ReceivedCommand {
+  cp::Twist2 twist;
+  double stamp = 0.0;       ///< monotonic seconds at receipt
+  std::string sid;          ///< the ?sid= query parameter ("" when absent)
+  std::string body;         ///< the raw request body
+  std::string content_type; ///< the request's Content-Type header
+};
+
+class RobotinoServer {
+ public:
+  /// `backend` must outlive the server. Throws cp::InputError on bad params.
+  explicit RobotinoServer(RobotBackend& backend, RobotinoServerParams params = {});
+  /// Stops serving (zeros the backend first).
+  ~RobotinoServer();
+  RobotinoServer(const RobotinoServer&) = delete;
+  RobotinoServer& operator=(const RobotinoServer&) = delete;
+
+  /// Binds host:port and serves on a background thread. Throws
+  /// cp::RuntimeFault when the address cannot be bound. After stop(), start()
+  /// binds the same port again (a robot coming back).
+  void start();
+  /// Stops serving and closes the port; zeros the backend (no commands arrive).
+  void stop();
+  bool running() const;
+  int port() const;         ///< the bound port (valid after start())
+  std::string url() const;  ///< "http://host:port"
+
+  void setFault(ServerFault fault);
+  ServerFault fault() const;
+
+  // --- what was received ---
+  std::optional<ReceivedCommand> lastCommand() const;
+  /// Receipt times of every applied command, oldest first.
+  std::vector<double> commandTimes() const;
+  std::size_t commandCount() const;      ///< applied commands
+  std::size_t rejectedCount() const;     ///< POSTs with a bad body (answered 400)
+  std::size_t requestCount() const;      ///< every request, faults included
+  long watchdogStops() const;            ///< times the command watchdog zeroed the robot
+  /// Forgets the recorded commands and counters (not the fault).
+  void clearRecord();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace cp::sim

@@ -1,0 +1,389 @@
+#include "sim/robotino_server.hpp"
+
+// Debian's libcpp-httplib.so is built with these; httplib.h must see the same
+// macros in every file, or the classes have another layout than the library.
+#ifndef CPPHTTPLIB_OPENSSL_SUPPORT
+#define CPPHTTPLIB_OPENSSL_SUPPORT
+#endif
+#ifndef CPPHTTPLIB_ZLIB_SUPPORT
+#define CPPHTTPLIB_ZLIB_SUPPORT
+#endif
+#ifndef CPPHTTPLIB_BROTLI_SUPPORT
+#define CPPHTTPLIB_BROTLI_SUPPORT
+#endif
+#include <httplib.h>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "core/clock.hpp"
+#include "core/errors.hpp"
+
+namespace cp::sim {
+
+const char* toString(ServerFault f) {
+  switch (f) {
+    case ServerFault::None: return "none";
+    case ServerFault::NoAnswer: return "no-answer";
+    case ServerFault::Http500: return "http-500";
+    case ServerFault::MalformedJson: return "malformed-json";
+    case ServerFault::Slow: return "slow";
+  }
+  return "unknown";
+}
+
+namespace {
+
+constexpr const char* kJson = "application/json";
+constexpr const char* kMalformed = "[0.0, 1.0, ";  // truncated on purpose
+constexpr const char* kBoundary = "robotinoframe";
+
+/// Parses "[vx, vy, omega]": exactly three finite numbers.
+std::optional<cp::Twist2> parseOmnidrive(const std::string& body) {
+  const auto j = nlohmann::json::parse(body, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded() || !j.is_array() || j.size() != 3) return std::nullopt;
+  double v[3];
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!j[i].is_number()) return std::nullopt;
+    v[i] = j[i].get<double>();
+    if (!std::isfinite(v[i])) return std::nullopt;
+  }
+  return cp::Twist2{v[0], v[1], v[2]};
+}
+
+std::string jpegBody(const std::vector<unsigned char>& jpeg) {
+  return std::string(reinterpret_cast<const char*>(jpeg.data()), jpeg.size());
+}
+
+}  // namespace
+
+struct RobotinoServer::Impl {
+  RobotBackend& backend;
+  RobotinoServerParams params;
+
+  std::unique_ptr<httplib::Server> http;
+  std::thread listener;
+  std::thread watchdog;
+  int bound_port = 0;
+  std::atomic<bool> serving{false};
+
+  mutable std::mutex mutex;  // record, fault, watchdog state
+  std::condition_variable fault_changed;
+  std::condition_variable watchdog_wake;
+  ServerFault fault = ServerFault::None;
+  bool stopping = false;
+  std::optional<ReceivedCommand> last;
+  std::deque<double> times;
+  std::size_t applied = 0, rejected = 0, requests = 0;
+  long watchdog_stops = 0;
+  double last_command_time = -1.0;
+  bool moving = false;  // a non-zero command is in force
+
+  Impl(RobotBackend& b, RobotinoServerParams p) : backend(b), params(std::move(p)) {
+    auto positive = [](double v, const char* name) {
+      if (!(v > 0.0) || !std::isfinite(v))
+        throw InputError(std::string("sim-server: ") + name + " must be > 0 (got " +
+                         std::to_string(v) + ")");
+    };
+    positive(params.command_timeout, "command_timeout");
+    positive(params.watchdog_period, "watchdog_period");
+    positive(params.mjpeg_fps, "mjpeg_fps");
+    positive(params.slow_delay, "slow_delay");
+    positive(params.no_answer_hold, "no_answer_hold");
+    if (params.worker_threads < 2) throw InputError("sim-server: worker_threads must be >= 2");
+    if (params.port < 0 || params.port > 65535)
+      throw InputError("sim-server: port " + std::to_string(params.port) + " outside 0..65535");
+    if (params.host.empty()) throw InputError("sim-server: host must not be empty");
+  }
+
+  /// Applies the fault to one request. Returns true when the request was
+  /// answered here (and must not be processed).
+  bool injectFault(httplib::Response& res, bool& malformed) {
+    std::unique_lock lock(mutex);
+    ++requests;
+    malformed = false;
+    switch (fault) {
+      case ServerFault::None: return false;
+      case ServerFault::NoAnswer: {
+        // Hold the request: the client sees no answer and times out.
+        fault_changed.wait_for(lock, std::chrono::duration<double>(params.no_answer_hold),
+                               [&] { return stopping || fault != ServerFault::NoAnswer; });
+        res.status = 503;
+        return true;
+      }
+      case ServerFault::Http500:
+        res.status = 500;
+        res.set_content("{\"error\": \"injected fault\"}", kJson);
+        return true;
+      case ServerFault::MalformedJson: malformed = true; return false;
+      case ServerFault::Slow: {
+        fault_changed.wait_for(lock, std::chrono::duration<double>(params.slow_delay),
+                               [&] { return stopping; });
+        return false;
+      }
+    }
+    return false;
+  }
+
+  void onOmnidrive(const httplib::Request& req, httplib::Response& res) {
+    bool malformed = false;
+    if (injectFault(res, malformed)) return;
+    const auto twist = parseOmnidrive(req.body);
+    const double now = monotonicNow();
+    std::lock_guard lock(mutex);
+    if (!twist) {
+      ++rejected;
+      res.status = 400;
+      res.set_content("{\"error\": \"expected [vx, vy, omega]\"}", kJson);
+      return;
+    }
+    // Under the lock, so the backend sees commands in the recorded order.
+    backend.setVelocity(*twist);
+    ReceivedCommand rc;
+    rc.twist = *twist;
+    rc.stamp = now;
+    rc.sid = req.has_param("sid") ? req.get_param_value("sid") : "";
+    rc.body = req.body;
+    rc.content_type = req.get_header_value("Content-Type");
+    last = std::move(rc);
+    times.push_back(now);
+    while (times.size() > params.max_recorded_commands) times.pop_front();
+    ++applied;
+    last_command_time = now;
+    moving = !twist->isZero();
+    res.set_content(malformed ? kMalformed : "{}", kJson);
+  }
+
+  void serveJson(httplib::Response& res, const nlohmann::json& j, bool malformed) {
+    res.set_content(malformed ? std::string(kMalformed) : j.dump(), kJson);
+  }
+
+  void onOdometry(const httplib::Request&, httplib::Response& res) {
+    bool malformed = false;
+    if (injectFault(res, malformed)) return;
+    const auto o = backend.odometry();
+    serveJson(res, nlohmann::json(std::vector<double>(o.begin(), o.end())), malformed);
+  }
+
+  void onBumper(const httplib::Request&, httplib::Response& res) {
+    bool malformed = false;
+    if (injectFault(res, malformed)) return;
+    serveJson(res, nlohmann::json{{"value", backend.bumper()}}, malformed);
+  }
+
+  void onDistances(const httplib::Request&, httplib::Response& res) {
+    bool malformed = false;
+    if (injectFault(res, malformed)) return;
+    serveJson(res, nlohmann::json(backend.distances()), malformed);
+  }
+
+  void onPower(const httplib::Request&, httplib::Response& res) {
+    bool malformed = false;
+    if (injectFault(res, malformed)) return;
+    serveJson(res,
+              nlohmann::json{{"voltage", params.battery_voltage},
+                             {"current", 1.0},
+                             {"batteryLow", false},
+                             {"ext_power", false}},
+              malformed);
+  }
+
+  void onJpeg(httplib::Response& res, const std::vector<unsigned char>& jpeg) {
+    if (jpeg.empty()) {
+      res.status = 404;
+      res.set_content("no camera", "text/plain");
+      return;
+    }
+    res.set_content(jpegBody(jpeg), "image/jpeg");
+  }
+
+  void onMjpeg(const httplib::Request&, httplib::Response& res) {
+    bool malformed = false;
+    if (injectFault(res, malformed)) return;
+    const double period = 1.0 / params.mjpeg_fps;
+    res.set_content_provider(
+        std::string("multipart/x-mixed-replace; boundary=") + kBoundary,
+        [this, period](size_t, httplib::DataSink& sink) {
+          {
+            std::unique_lock lock(mutex);
+            if (stopping) return false;
+          }
+          const auto jpeg = backend.overheadJpeg();
+          if (!jpeg.empty()) {
+            std::string part = std::string("--") + kBoundary +
+                               "\r\nContent-Type: image/jpeg\r\nContent-Length: " +
+                               std::to_string(jpeg.size()) + "\r\n\r\n";
+            part.append(reinterpret_cast<const char*>(jpeg.data()), jpeg.size());
+            part += "\r\n";
+            if (!sink.is_writable() || !sink.write(part.data(), part.size())) return false;
+          }
+          std::unique_lock lock(mutex);
+          fault_changed.wait_for(lock, std::chrono::duration<double>(period),
+                                 [&] { return stopping; });
+          return !stopping;
+        });
+  }
+
+  void watchdogLoop() {
+    std::unique_lock lock(mutex);
+    while (!stopping) {
+      watchdog_wake.wait_for(lock, std::chrono::duration<double>(params.watchdog_period),
+                             [&] { return stopping; });
+      if (stopping) break;
+      const double now = monotonicNow();
+      if (moving && now - last_command_time > params.command_timeout) {
+        backend.setVelocity(cp::Twist2{});
+        moving = false;
+        ++watchdog_stops;
+      }
+    }
+  }
+
+  std::unique_ptr<httplib::Server> build() {
+    auto s = std::make_unique<httplib::Server>();
+    const int workers = params.worker_threads;
+    s->new_task_queue = [workers] { return new httplib::ThreadPool(static_cast<size_t>(workers)); };
+    // Keep-alive like the robot's web server: the driver reuses one connection.
+    s->set_keep_alive_max_count(1000000);
+    s->set_keep_alive_timeout(1);  // also bounds how long stop() waits for idle connections
+    s->set_tcp_nodelay(true);
+    s->set_read_timeout(1, 0);
+    s->set_write_timeout(1, 0);
+    s->Post("/data/omnidrive",
+            [this](const httplib::Request& q, httplib::Response& r) { onOmnidrive(q, r); });
+    s->Get("/data/odometry",
+           [this](const httplib::Request& q, httplib::Response& r) { onOdometry(q, r); });
+    s->Get("/data/bumper",
+           [this](const httplib::Request& q, httplib::Response& r) { onBumper(q, r); });
+    s->Get("/data/distancesensorarray",
+           [this](const httplib::Request& q, httplib::Response& r) { onDistances(q, r); });
+    s->Get("/data/powermanagement",
+           [this](const httplib::Request& q, httplib::Response& r) { onPower(q, r); });
+    s->Get("/cam0", [this](const httplib::Request&, httplib::Response& r) {
+      bool malformed = false;
+      if (!injectFault(r, malformed)) onJpeg(r, backend.cameraJpeg());
+    });
+    s->Get("/overhead.jpg", [this](const httplib::Request&, httplib::Response& r) {
+      bool malformed = false;
+      if (!injectFault(r, malformed)) onJpeg(r, backend.overheadJpeg());
+    });
+    s->Get("/overhead.mjpg",
+           [this](const httplib::Request& q, httplib::Response& r) { onMjpeg(q, r); });
+    return s;
+  }
+};
+
+RobotinoServer::RobotinoServer(RobotBackend& backend, RobotinoServerParams params)
+    : impl_(std::make_unique<Impl>(backend, std::move(params))) {}
+
+RobotinoServer::~RobotinoServer() { stop(); }
+
+void RobotinoServer::start() {
+  if (impl_->serving) return;
+  {
+    std::lock_guard lock(impl_->mutex);
+    impl_->stopping = false;
+  }
+  impl_->http = impl_->build();
+  const int want = impl_->bound_port > 0 ? impl_->bound_port : impl_->params.port;
+  int port = want;
+  if (want == 0) {
+    port = impl_->http->bind_to_any_port(impl_->params.host);
+    if (port <= 0)
+      throw RuntimeFault("sim-server: cannot bind " + impl_->params.host + " (any port)");
+  } else if (!impl_->http->bind_to_port(impl_->params.host, want)) {
+    throw RuntimeFault("sim-server: cannot bind " + impl_->params.host + ":" +
+                       std::to_string(want) + " (in use, or not an address of this machine)");
+  }
+  impl_->bound_port = port;
+  impl_->serving = true;
+  impl_->listener = std::thread([this] { impl_->http->listen_after_bind(); });
+  impl_->watchdog = std::thread([this] { impl_->watchdogLoop(); });
+  spdlog::info("sim-server: serving the simulated Robotino at {}", url());
+}
+
+void RobotinoServer::stop() {
+  if (!impl_->serving) return;
+  {
+    std::lock_guard lock(impl_->mutex);
+    impl_->stopping = true;
+    // No more commands can arrive: like the robot, stop.
+    impl_->backend.setVelocity(cp::Twist2{});
+    impl_->moving = false;
+  }
+  impl_->fault_changed.notify_all();
+  impl_->watchdog_wake.notify_all();
+  impl_->http->stop();
+  if (impl_->listener.joinable()) impl_->listener.join();
+  if (impl_->watchdog.joinable()) impl_->watchdog.join();
+  impl_->http.reset();
+  impl_->serving = false;
+}
+
+bool RobotinoServer::running() const { return impl_->serving; }
+
+int RobotinoServer::port() const { return impl_->bound_port; }
+
+std::string RobotinoServer::url() const {
+  return "http://" + impl_->params.host + ":" + std::to_string(impl_->bound_port);
+}
+
+void RobotinoServer::setFault(ServerFault f) {
+  {
+    std::lock_guard lock(impl_->mutex);
+    impl_->fault = f;
+  }
+  impl_->fault_changed.notify_all();
+}
+
+ServerFault RobotinoServer::fault() const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->fault;
+}
+
+std::optional<ReceivedCommand> RobotinoServer::lastCommand() const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->last;
+}
+
+std::vector<double> RobotinoServer::commandTimes() const {
+  std::lock_guard lock(impl_->mutex);
+  return {impl_->times.begin(), impl_->times.end()};
+}
+
+std::size_t RobotinoServer::commandCount() const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->applied;
+}
+
+std::size_t RobotinoServer::rejectedCount() const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->rejected;
+}
+
+std::size_t RobotinoServer::requestCount() const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->requests;
+}
+
+long RobotinoServer::watchdogStops() const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->watchdog_stops;
+}
+
+void RobotinoServer::clearRecord() {
+  std::lock_guard lock(impl_->mutex);
+  impl_->last.reset();
+  impl_->times.clear();
+  impl_->applied = impl_->rejected = impl_->requests = 0;
+  impl_->watchdog_stops = 0;
+}
+
+}  // namespace cp::sim

@@ -1,0 +1,123 @@
+#include "sim/sensing.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "core/angles.hpp"
+#include "core/errors.hpp"
+#include "sim/random.hpp"
+
+namespace cp::sim {
+
+namespace {
+
+Observation trueState(const World& world) {
+  Observation o;
+  o.t = world.time();
+  o.robot = world.robotPose();
+  o.object = world.objectCentre();
+  o.object_radius = world.objectRadius();
+  return o;
+}
+
+class PerfectSensing final : public SensingModel {
+ public:
+  Observation sense(const World& world) override { return trueState(world); }
+};
+
+// Keeps the true states of the last `latency` seconds and reports the one
+// captured `latency` ago (linearly interpolated between ticks), with noise.
+class NoisySensing final : public SensingModel {
+ public:
+  NoisySensing(const NoiseParams& p, std::uint64_t seed) : p_(p), rng_(seed) {
+    radius_bias_ = rng_.normal(p_.radius_sigma);
+  }
+
+  Observation sense(const World& world) override {
+    history_.push_back(trueState(world));
+    const double capture = history_.back().t - p_.latency;
+    while (history_.size() > 2 && history_[1].t <= capture) history_.pop_front();
+    Observation o = interpolate(capture);
+    o.robot.x += rng_.normal(p_.position_sigma);
+    o.robot.y += rng_.normal(p_.position_sigma);
+    o.robot.yaw = wrapAngle(o.robot.yaw + rng_.normal(p_.yaw_sigma));
+    o.object.x() += rng_.normal(p_.position_sigma);
+    o.object.y() += rng_.normal(p_.position_sigma);
+    o.object_radius = std::max(0.0, o.object_radius + radius_bias_);
+    robot_lost_ = dropout(robot_lost_);
+    object_lost_ = dropout(object_lost_);
+    if (robot_lost_) {
+      o.robot = last_.robot;
+      o.robot_seen = false;
+    }
+    if (object_lost_) {
+      o.object = last_.object;
+      o.object_seen = false;
+    }
+    if (!has_last_) {  // nothing to hold yet: the first observation is always seen
+      o.robot_seen = o.object_seen = true;
+      robot_lost_ = object_lost_ = false;
+      has_last_ = true;
+    }
+    last_ = o;
+    return o;
+  }
+
+ private:
+  bool dropout(bool was_lost) {
+    const double p = was_lost ? p_.dropout_persistence : p_.dropout_prob;
+    return rng_.bernoulli(p);
+  }
+
+  Observation interpolate(double capture) const {
+    const Observation& a = history_.front();
+    if (history_.size() == 1 || capture <= a.t) {
+      Observation o = a;
+      return o;
+    }
+    const Observation& b = history_[1];
+    const double s = b.t > a.t ? std::clamp((capture - a.t) / (b.t - a.t), 0.0, 1.0) : 1.0;
+    Observation o = a;
+    o.t = a.t + s * (b.t - a.t);
+    o.robot.x = a.robot.x + s * (b.robot.x - a.robot.x);
+    o.robot.y = a.robot.y + s * (b.robot.y - a.robot.y);
+    o.robot.yaw = wrapAngle(a.robot.yaw + s * angleDiff(b.robot.yaw, a.robot.yaw));
+    o.object = a.object + s * (b.object - a.object);
+    return o;
+  }
+
+  NoiseParams p_;
+  Rng rng_;
+  double radius_bias_ = 0.0;
+  std::deque<Observation> history_;
+  Observation last_;
+  bool has_last_ = false;
+  bool robot_lost_ = false;
+  bool object_lost_ = false;
+};
+
+void requireNonNegative(double v, const char* name) {
+  if (!(v >= 0.0) || !std::isfinite(v))
+    throw InputError(std::string("noise parameter ") + name + " must be >= 0 (got " + std::to_string(v) + ")");
+}
+
+}  // namespace
+
+void validate(const NoiseParams& p) {
+  requireNonNegative(p.position_sigma, "position_sigma");
+  requireNonNegative(p.yaw_sigma, "yaw_sigma");
+  requireNonNegative(p.radius_sigma, "radius_sigma");
+  requireNonNegative(p.latency, "latency");
+  if (!(p.dropout_prob >= 0.0 && p.dropout_prob < 1.0)) throw InputError("noise parameter dropout_prob must be in [0, 1)");
+  if (!(p.dropout_persistence >= 0.0 && p.dropout_persistence < 1.0))
+    throw InputError("noise parameter dropout_persistence must be in [0, 1)");
+}
+
+std::unique_ptr<SensingModel> makePerfectSensing() { return std::make_unique<PerfectSensing>(); }
+
+std::unique_ptr<SensingModel> makeNoisySensing(const NoiseParams& params, std::uint64_t seed) {
+  validate(params);
+  return std::make_unique<NoisySensing>(params, seed);
+}
+
+}  // namespace cp::sim
