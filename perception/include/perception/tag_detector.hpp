@@ -1,0 +1,86 @@
+#pragma once
+// AprilTag detection with libapriltag. One TagDetector owns one libapriltag
+// detector and family; detect() is not re-entrant (libapriltag keeps scratch
+// state and a worker pool), so use one TagDetector per thread.
+#include <opencv2/core.hpp>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/geometry.hpp"
+
+namespace cp::perception {
+
+/// libapriltag's pixel coordinates put the centre of pixel (0,0) at
+/// (0.5, 0.5); OpenCV (projectPoints, undistortPoints, remap) puts it at
+/// (0, 0). TagDetection keeps libapriltag's numbers (INTERFACES.md); geometry
+/// converts with openCvPixel() before using them with a camera model.
+constexpr double kApriltagPixelOffset = 0.5;
+
+/// One detected tag, in pixels, exactly as libapriltag reports it. Corner
+/// order is libapriltag's: counter-clockwise in tag coordinates starting at
+/// the tag's bottom-left, i.e. for an upright tag in the image:
+/// corners[0] bottom-left, [1] bottom-right, [2] top-right, [3] top-left.
+struct TagDetection {
+  int id = -1;
+  std::string family;
+  int hamming = 0;
+  double decision_margin = 0.0;
+  cp::Vec2 center = cp::Vec2::Zero();
+  std::array<cp::Vec2, 4> corners{};
+};
+
+/// A libapriltag pixel in OpenCV's pixel convention.
+inline cv::Point2d openCvPixel(const cp::Vec2& apriltag_px) {
+  return {apriltag_px.x() - kApriltagPixelOffset, apriltag_px.y() - kApriltagPixelOffset};
+}
+
+/// Detector settings (libapriltag's own knobs).
+struct DetectorParams {
+  /// Tag family: tag36h11 (default), tag36h10, tag25h9, tag16h5,
+  /// tagCircle21h7, tagCircle49h12, tagStandard41h12, tagStandard52h13,
+  /// tagCustom48h12.
+  std::string family = "tag36h11";
+  /// Quad detection on an image decimated by this factor (faster; corners
+  /// are still refined at full resolution when refine_edges is on). 1 = off.
+  float decimate = 2.0f;
+  /// Gaussian blur sigma (pixels) applied before quad detection; 0 = none.
+  /// Helps on noisy images; a negative value sharpens.
+  float blur = 0.0f;
+  /// Snap quad edges to strong gradients at full resolution (sub-pixel
+  /// corners; strongly recommended with decimation).
+  bool refine_edges = true;
+  /// Worker threads inside libapriltag.
+  int threads = 1;
+  /// Bit errors corrected when decoding. 2 is libapriltag's default; more
+  /// raises false positives and, for large families, memory use.
+  int max_bits_corrected = 2;
+};
+
+/// The names DetectorParams::family accepts.
+const std::vector<std::string>& supportedTagFamilies();
+
+class TagDetector {
+ public:
+  /// Throws cp::InputError naming the family when it is unknown, or when a
+  /// parameter is out of range.
+  explicit TagDetector(const DetectorParams& params);
+  ~TagDetector();
+  TagDetector(const TagDetector&) = delete;
+  TagDetector& operator=(const TagDetector&) = delete;
+
+  /// Detects tags in a gray (CV_8UC1) or BGR/BGRA (CV_8UC3/4) 8-bit image.
+  /// An empty image yields no detections; any other type throws InputError.
+  std::vector<TagDetection> detect(const cv::Mat& image) const;
+
+  const DetectorParams& params() const { return params_; }
+
+ private:
+  struct Impl;
+  DetectorParams params_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace cp::perception

@@ -1,0 +1,78 @@
+#include "perception/tag_layout.hpp"
+
+#include <cmath>
+#include <set>
+
+#include "perception/tag_family.hpp"
+
+namespace cp::perception {
+namespace {
+
+int readId(const YamlReader& r) {
+  const int id = r.get<int>("id");
+  if (id < 0) r.fail("id", "must be >= 0 (got " + std::to_string(id) + ")");
+  return id;
+}
+
+double readPositive(const YamlReader& r, const std::string& key) {
+  const double v = r.get<double>(key);
+  if (!(v > 0.0) || !std::isfinite(v)) r.fail(key, "must be > 0 (got " + std::to_string(v) + ")");
+  return v;
+}
+
+double readFinite(const YamlReader& r, const std::string& key, double fallback) {
+  const double v = r.get<double>(key, fallback);
+  if (!std::isfinite(v)) r.fail(key, "must be a finite number");
+  return v;
+}
+
+TagMount readMount(const YamlReader& r) {
+  TagMount m;
+  m.id = readId(r);
+  m.size = readPositive(r, "size");
+  m.height = r.get<double>("height", 0.0);
+  if (!(m.height >= 0.0) || !std::isfinite(m.height)) r.fail("height", "must be >= 0");
+  m.yaw_offset = readFinite(r, "yaw_offset", 0.0);
+  if (r.has("offset")) {
+    const auto v = r.get<std::vector<double>>("offset");
+    if (v.size() != 2 || !std::isfinite(v[0]) || !std::isfinite(v[1])) r.fail("offset", "expected [x, y]");
+    m.offset = {v[0], v[1]};
+  }
+  return m;
+}
+
+}  // namespace
+
+const AnchorTag* TagLayout::findAnchor(int id) const {
+  for (const auto& a : anchors)
+    if (a.id == id) return &a;
+  return nullptr;
+}
+
+TagLayout loadTagLayout(const YamlReader& tags) {
+  TagLayout layout;
+  layout.family = tags.get<std::string>("family", "tag36h11");
+  bool known = false;
+  for (const auto& f : tagFamilyNames()) known = known || f == layout.family;
+  if (!known) tags.fail("family", "unknown tag family '" + layout.family + "'");
+  layout.robot = readMount(tags.child("robot"));
+  layout.object = readMount(tags.child("object"));
+  std::set<int> ids{layout.robot.id};
+  if (!ids.insert(layout.object.id).second) tags.fail("object.id", "same id as the robot's tag");
+  if (tags.has("anchors")) {
+    for (const YamlReader& a : tags.sequence("anchors")) {
+      AnchorTag t;
+      t.id = readId(a);
+      t.size = readPositive(a, "size");
+      t.x = a.get<double>("x");
+      t.y = a.get<double>("y");
+      t.yaw = a.get<double>("yaw", 0.0);
+      if (!std::isfinite(t.x) || !std::isfinite(t.y) || !std::isfinite(t.yaw)) a.fail("x", "pose must be finite");
+      if (!ids.insert(t.id).second) a.fail("id", "tag id " + std::to_string(t.id) + " is used twice");
+      layout.anchors.push_back(t);
+    }
+  }
+  return layout;
+}
+
+}  // namespace cp::perception

@@ -1,0 +1,3 @@
+cp_add_test(perception_tests
+  SOURCES synthetic_scene.cpp test_detector.cpp test_floor.cpp
+  LIBS perception apriltag::apriltag)
