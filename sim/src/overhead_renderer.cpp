@@ -1,0 +1,502 @@
+#include "sim/overhead_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <opencv2/imgproc.hpp>
+
+#include "camera_rays.hpp"
+#include "core/angles.hpp"
+#include "core/errors.hpp"
+#include "sim/world.hpp"
+#include "tag_bitmap.hpp"
+
+namespace cp::sim {
+
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using Colour = std::array<float, 3>;  // BGR
+
+// One ray sample: its colour and which surface it came from (pixels whose
+// corner samples agree on both are uniform and not supersampled).
+struct Sample {
+  Colour bgr{0, 0, 0};
+  int key = -1;  // -1: nothing of the dynamic scene was hit (background shows)
+  bool sameAs(const Sample& o) const { return key == o.key && bgr == o.bgr; }
+};
+
+Colour toColour(const std::array<double, 3>& c) {
+  return {static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])};
+}
+
+Colour scaled(const Colour& c, double f) {
+  return {static_cast<float>(c[0] * f), static_cast<float>(c[1] * f), static_cast<float>(c[2] * f)};
+}
+
+// A tag lying flat at a pose: which grey its bitmap shows at a world point.
+struct PlacedTag {
+  const TagBitmap* bitmap = nullptr;
+  Pose2 pose;         // centre and top direction (+x of the pose)
+  double cell = 0.0;  // m per bitmap cell
+  // Returns true and the bitmap value (0 / 255) if p lies on the tag image.
+  bool lookup(const Vec2& p, std::uint8_t& value) const {
+    const Vec2 l = pose.transformToLocal(p);
+    const double half = 0.5 * bitmap->total_width;
+    // Row 0 is the top edge (towards +x), column 0 the left edge (towards +y).
+    const double col = half - l.y() / cell;
+    const double row = half - l.x() / cell;
+    if (!(col >= 0.0 && row >= 0.0 && col < bitmap->total_width && row < bitmap->total_width)) return false;
+    value = bitmap->at(static_cast<int>(row), static_cast<int>(col));
+    return true;
+  }
+  // The tag image's corners (white border included), world frame.
+  std::array<Vec2, 4> extent() const {
+    const double h = 0.5 * bitmap->total_width * cell;
+    return {pose.transformToWorld({h, h}), pose.transformToWorld({h, -h}), pose.transformToWorld({-h, -h}),
+            pose.transformToWorld({-h, h})};
+  }
+};
+
+// A convex vertical prism (polygon footprint, 0 <= z <= height) in the world.
+struct Prism {
+  std::vector<Vec2> vertices;  // CCW, world
+  double height = 0.0;
+};
+
+struct Cylinder {
+  Vec2 centre = Vec2::Zero();
+  double radius = 0.0;
+  double height = 0.0;
+};
+
+enum class Face { None, Top, Side };
+
+struct RayHit {
+  double s = std::numeric_limits<double>::infinity();
+  Face face = Face::None;
+  Vec3 point = Vec3::Zero();
+  Vec2 normal = Vec2::Zero();  // side faces
+};
+
+// Cyrus-Beck clipping of the ray against the prism's half-spaces.
+RayHit intersect(const Prism& p, const Vec3& o, const Vec3& d) {
+  double s_in = 0.0, s_out = std::numeric_limits<double>::infinity();
+  Face face = Face::None;
+  Vec2 normal = Vec2::Zero();
+  auto clip = [&](const Vec3& n, double k, Face f, const Vec2& n2) {
+    const double den = n.dot(d), num = k - n.dot(o);
+    if (den == 0.0) return num >= 0.0;
+    const double t = num / den;
+    if (den < 0.0) {
+      if (t > s_in) {
+        s_in = t;
+        face = f;
+        normal = n2;
+      }
+    } else {
+      s_out = std::min(s_out, t);
+    }
+    return s_in <= s_out;
+  };
+  RayHit hit;
+  if (!clip(Vec3(0, 0, 1), p.height, Face::Top, Vec2::Zero())) return hit;
+  if (!clip(Vec3(0, 0, -1), 0.0, Face::Side, Vec2::Zero())) return hit;
+  const std::size_t n = p.vertices.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& a = p.vertices[i];
+    const Vec2 e = p.vertices[(i + 1) % n] - a;
+    const Vec2 out = Vec2(e.y(), -e.x()).normalized();  // outward for CCW
+    if (!clip(Vec3(out.x(), out.y(), 0.0), out.dot(a), Face::Side, out)) return hit;
+  }
+  if (face == Face::None) return hit;  // ray starts inside
+  hit.s = s_in;
+  hit.face = face;
+  hit.point = o + s_in * d;
+  hit.normal = normal;
+  return hit;
+}
+
+RayHit intersect(const Cylinder& c, const Vec3& o, const Vec3& d) {
+  RayHit hit;
+  if (o.z() > c.height && d.z() < 0.0) {
+    const double s = (c.height - o.z()) / d.z();
+    const Vec3 p = o + s * d;
+    if ((p.head<2>() - c.centre).squaredNorm() <= c.radius * c.radius) {
+      hit.s = s;
+      hit.face = Face::Top;
+      hit.point = p;
+      return hit;
+    }
+  }
+  const Vec2 oo = o.head<2>() - c.centre;
+  const Vec2 dd = d.head<2>();
+  const double a = dd.squaredNorm();
+  if (a < 1e-18) return hit;
+  const double b = 2.0 * oo.dot(dd), cc = oo.squaredNorm() - c.radius * c.radius;
+  const double disc = b * b - 4.0 * a * cc;
+  if (disc < 0.0) return hit;
+  const double s = (-b - std::sqrt(disc)) / (2.0 * a);
+  if (s <= 0.0) return hit;
+  const Vec3 p = o + s * d;
+  if (p.z() < 0.0 || p.z() > c.height) return hit;
+  hit.s = s;
+  hit.face = Face::Side;
+  hit.point = p;
+  hit.normal = (p.head<2>() - c.centre) / c.radius;
+  return hit;
+}
+
+// Simple fixed light for the sides of robot and object.
+double sideShade(const Vec2& normal) {
+  const Vec2 light = Vec2(0.6, 0.8);
+  return 0.55 + 0.3 * std::max(0.0, normal.dot(light));
+}
+
+}  // namespace
+
+struct OverheadRenderer::Impl {
+  CameraIntrinsics cam;
+  CameraRays rays;
+  Eigen::Matrix3d R;  // camera -> world rotation
+  Vec3 C;             // camera centre, world
+  RenderScene scene;
+  RenderParams params;
+  TagBitmap robot_bitmap, object_bitmap;
+  std::vector<PlacedTag> anchors;  // bitmaps point into anchor_bitmaps
+  std::vector<TagBitmap> anchor_bitmaps;
+  const OccupancyGrid* map = nullptr;
+  bool background_valid = false;
+  const OccupancyGrid* background_map = nullptr;
+  cv::Mat background;  // clean (no blur, no noise)
+  std::uint64_t frame = 0;
+  std::vector<std::int16_t> noise_pool;
+
+  // Per render() call: the dynamic scene.
+  Cylinder robot;
+  PlacedTag robot_tag, object_tag;
+  std::vector<Prism> object_prisms;
+  std::vector<Cylinder> object_cylinders;
+  Colour object_colour{0, 0, 0};
+
+  Impl(const CameraIntrinsics& c, const Eigen::Isometry3d& T) : cam(c), rays(c), R(T.rotation()), C(T.translation()) {}
+
+  Vec3 ray(double u, double v) const {
+    const Eigen::Vector2d n = rays.pixelToNormalised(u, v);
+    return R * Vec3(n.x(), n.y(), 1.0);
+  }
+
+  Colour floorColour(const Vec2& p) const {
+    for (const PlacedTag& t : anchors) {
+      std::uint8_t value;
+      if (t.lookup(p, value)) {
+        const float g = static_cast<float>(value ? params.tag_white : params.tag_black);
+        return {g, g, g};
+      }
+    }
+    if (map != nullptr) {
+      int cx, cy;
+      map->worldToCell(p, cx, cy);
+      if (map->inBounds(cx, cy) && map->at(cx, cy) != 0) return toColour(params.obstacle_bgr);
+    }
+    Colour c = toColour(params.floor_bgr);
+    if (params.floor_tile > 0.0) {
+      const long k = static_cast<long>(std::floor(p.x() / params.floor_tile)) +
+                     static_cast<long>(std::floor(p.y() / params.floor_tile));
+      const float delta = (k & 1) ? 6.0f : -6.0f;
+      for (float& v : c) v += delta;
+    }
+    return c;
+  }
+
+  Sample floorSample(double u, double v) const {
+    const Vec3 d = ray(u, v);
+    Sample s;
+    s.key = 0;
+    if (d.z() >= 0.0) return s;  // above the horizon: black
+    const Vec3 p = C + (-C.z() / d.z()) * d;
+    s.bgr = floorColour(p.head<2>());
+    return s;
+  }
+
+  Sample dynamicSample(double u, double v) const {
+    const Vec3 d = ray(u, v);
+    Sample s;
+    RayHit best = intersect(robot, C, d);
+    int which = best.face == Face::None ? -1 : 1;
+    for (const Prism& p : object_prisms) {
+      const RayHit h = intersect(p, C, d);
+      if (h.s < best.s) {
+        best = h;
+        which = 2;
+      }
+    }
+    for (const Cylinder& c : object_cylinders) {
+      const RayHit h = intersect(c, C, d);
+      if (h.s < best.s) {
+        best = h;
+        which = 2;
+      }
+    }
+    if (which < 0) return s;
+    const Colour base = which == 1 ? toColour(params.robot_bgr) : object_colour;
+    if (best.face == Face::Side) {
+      s.key = which * 10 + 1;
+      s.bgr = scaled(base, sideShade(best.normal));
+      return s;
+    }
+    std::uint8_t value;
+    if ((which == 1 ? robot_tag : object_tag).lookup(best.point.head<2>(), value)) {
+      const float g = static_cast<float>(value ? params.tag_white : params.tag_black);
+      s.key = which * 10 + 2;
+      s.bgr = {g, g, g};
+      return s;
+    }
+    s.key = which * 10;
+    s.bgr = base;
+    return s;
+  }
+
+  // Renders `roi` of `img` (8UC3) with `sample`; a pixel whose four corner
+  // samples agree takes their colour, others are supersampled. Samples that
+  // miss (key -1) show the pixel's current colour.
+  template <typename SampleFn>
+  void renderRegion(cv::Mat& img, const cv::Rect& roi, const SampleFn& sample) const {
+    if (roi.width <= 0 || roi.height <= 0) return;
+    const int S = std::clamp(params.supersampling, 1, 8);
+    std::vector<Sample> corners(static_cast<std::size_t>(roi.width + 1) * (roi.height + 1));
+    for (int j = 0; j <= roi.height; ++j)
+      for (int i = 0; i <= roi.width; ++i)
+        corners[static_cast<std::size_t>(j) * (roi.width + 1) + i] =
+            sample(roi.x + i - 0.5, roi.y + j - 0.5);
+    for (int j = 0; j < roi.height; ++j) {
+      cv::Vec3b* row = img.ptr<cv::Vec3b>(roi.y + j);
+      for (int i = 0; i < roi.width; ++i) {
+        const std::size_t k = static_cast<std::size_t>(j) * (roi.width + 1) + i;
+        const Sample& a = corners[k];
+        const bool uniform = a.sameAs(corners[k + 1]) && a.sameAs(corners[k + roi.width + 1]) &&
+                             a.sameAs(corners[k + roi.width + 2]);
+        cv::Vec3b& px = row[roi.x + i];
+        if (uniform) {
+          if (a.key == -1) continue;  // the background stays
+          px = cv::Vec3b(cv::saturate_cast<uchar>(a.bgr[0]), cv::saturate_cast<uchar>(a.bgr[1]),
+                         cv::saturate_cast<uchar>(a.bgr[2]));
+          continue;
+        }
+        double acc[3] = {0, 0, 0};
+        for (int sj = 0; sj < S; ++sj)
+          for (int si = 0; si < S; ++si) {
+            const Sample s = sample(roi.x + i - 0.5 + (si + 0.5) / S, roi.y + j - 0.5 + (sj + 0.5) / S);
+            for (int c = 0; c < 3; ++c) acc[c] += s.key == -1 ? px[c] : s.bgr[c];
+          }
+        for (int c = 0; c < 3; ++c) px[c] = cv::saturate_cast<uchar>(acc[c] / (S * S));
+      }
+    }
+  }
+
+  bool project(const Vec3& p, cv::Point2d& px) const {
+    const Vec3 c = R.transpose() * (p - C);
+    if (c.z() <= 1e-9) return false;
+    const Eigen::Vector2d uv = rays.normalisedToPixel({c.x() / c.z(), c.y() / c.z()});
+    px = {uv.x(), uv.y()};
+    return true;
+  }
+
+  // Pixel box around world points (with a margin); the whole image if any is
+  // behind the camera.
+  cv::Rect boxAround(const std::vector<Vec3>& pts, int margin) const {
+    double u0 = 1e18, v0 = 1e18, u1 = -1e18, v1 = -1e18;
+    for (const Vec3& p : pts) {
+      cv::Point2d px;
+      if (!project(p, px)) return {0, 0, cam.width, cam.height};
+      u0 = std::min(u0, px.x);
+      v0 = std::min(v0, px.y);
+      u1 = std::max(u1, px.x);
+      v1 = std::max(v1, px.y);
+    }
+    const cv::Rect r(static_cast<int>(std::floor(u0)) - margin, static_cast<int>(std::floor(v0)) - margin,
+                     static_cast<int>(std::ceil(u1 - u0)) + 2 * margin + 1,
+                     static_cast<int>(std::ceil(v1 - v0)) + 2 * margin + 1);
+    return r & cv::Rect(0, 0, cam.width, cam.height);
+  }
+
+  std::vector<Vec3> circlePoints(const Vec2& c, double r, double h) const {
+    std::vector<Vec3> pts;
+    for (int k = 0; k < 32; ++k) {
+      const double a = 2.0 * kPi * k / 32;
+      const double rr = r / std::cos(kPi / 32);  // polygon around the circle
+      for (double z : {0.0, h}) pts.emplace_back(c.x() + rr * std::cos(a), c.y() + rr * std::sin(a), z);
+    }
+    return pts;
+  }
+
+  void ensureBackground() {
+    if (background_valid && background_map == map) return;
+    background.create(cam.height, cam.width, CV_8UC3);
+    background.setTo(cv::Scalar(0, 0, 0));
+    auto floor = [this](double u, double v) { return floorSample(u, v); };
+    // Everywhere one sample per pixel corner; edges (obstacles, tiles) and
+    // anchors supersampled where the corners disagree.
+    renderRegion(background, cv::Rect(0, 0, cam.width, cam.height), floor);
+    background_valid = true;
+    background_map = map;
+  }
+
+  // Pixel noise: drawing 3 normals per pixel per frame costs more than the
+  // whole rendering, so one pool of two frames' worth is drawn once (seeded)
+  // and each frame adds a window of it at a seeded random offset. Every
+  // frame's noise is white and Gaussian; frames differ.
+  void addNoise(cv::Mat& img) {
+    const std::size_t n = img.total() * 3;
+    if (noise_pool.size() != 2 * n) {
+      cv::Mat pool(1, static_cast<int>(2 * n), CV_16SC1);
+      cv::RNG rng(params.seed * 0x9E3779B97F4A7C15ULL + 1);
+      rng.fill(pool, cv::RNG::NORMAL, 0.0, params.noise_sigma);
+      noise_pool.assign(pool.ptr<std::int16_t>(), pool.ptr<std::int16_t>() + 2 * n);
+    }
+    cv::RNG pick(params.seed * 0xD1B54A32D192ED03ULL + frame);
+    const std::size_t offset = static_cast<std::size_t>(pick.uniform(0, static_cast<int>(n)));
+    const std::int16_t* noise = noise_pool.data() + offset;
+    for (int y = 0; y < img.rows; ++y) {
+      std::uint8_t* row = img.ptr<std::uint8_t>(y);
+      const std::size_t base = static_cast<std::size_t>(y) * img.cols * 3;
+      for (int x = 0; x < img.cols * 3; ++x) {
+        const int v = row[x] + noise[base + x];
+        row[x] = static_cast<std::uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v));
+      }
+    }
+  }
+
+  cv::Mat finish(const cv::Mat& clean) {
+    cv::Mat out;
+    if (params.blur_sigma > 0.0)
+      cv::GaussianBlur(clean, out, cv::Size(0, 0), params.blur_sigma, params.blur_sigma, cv::BORDER_REPLICATE);
+    else
+      out = clean.clone();
+    ++frame;
+    if (params.noise_sigma > 0.0) addNoise(out);
+    return out;
+  }
+};
+
+OverheadRenderer::OverheadRenderer(const CameraIntrinsics& intrinsics, const Eigen::Isometry3d& T_world_camera,
+                                   const RenderScene& scene, const RenderParams& params) {
+  if (intrinsics.width <= 0 || intrinsics.height <= 0 || intrinsics.width > 16384 || intrinsics.height > 16384)
+    throw InputError("renderer: image size " + std::to_string(intrinsics.width) + "x" +
+                     std::to_string(intrinsics.height) + " is not valid");
+  if (!(intrinsics.fx() > 0.0) || !(intrinsics.fy() > 0.0)) throw InputError("renderer: focal lengths must be > 0");
+  if (!T_world_camera.matrix().allFinite()) throw InputError("renderer: T_world_camera is not finite");
+  if (!(T_world_camera.translation().z() > 0.0)) throw InputError("renderer: the camera must be above the floor (z > 0)");
+  if (!(params.noise_sigma >= 0.0) || !(params.blur_sigma >= 0.0))
+    throw InputError("renderer: noise_sigma and blur_sigma must be >= 0");
+  if (params.supersampling < 1 || params.supersampling > 8) throw InputError("renderer: supersampling must be in 1..8");
+  for (const RenderTag* t : {&scene.robot_tag, &scene.object_tag})
+    if (!(t->size > 0.0)) throw InputError("renderer: tag " + std::to_string(t->id) + " size must be > 0");
+  if (!(scene.robot_tag.height > 0.0)) throw InputError("renderer: robot tag height must be > 0");
+  if (!(scene.robot_tag.height < T_world_camera.translation().z()))
+    throw InputError("renderer: the camera must be above the robot's tag");
+
+  impl_ = std::make_unique<Impl>(intrinsics, T_world_camera);
+  Impl& r = *impl_;
+  r.scene = scene;
+  r.params = params;
+  std::vector<int> ids{scene.robot_tag.id, scene.object_tag.id};
+  for (const RenderAnchor& a : scene.anchors) {
+    if (!(a.size > 0.0)) throw InputError("renderer: anchor " + std::to_string(a.id) + " size must be > 0");
+    ids.push_back(a.id);
+  }
+  std::vector<TagBitmap> bitmaps = loadTagBitmaps(scene.family, ids);
+  r.robot_bitmap = bitmaps[0];
+  r.object_bitmap = bitmaps[1];
+  r.anchor_bitmaps.assign(bitmaps.begin() + 2, bitmaps.end());
+  for (std::size_t i = 0; i < scene.anchors.size(); ++i) {
+    const RenderAnchor& a = scene.anchors[i];
+    PlacedTag t;
+    t.bitmap = &r.anchor_bitmaps[i];
+    t.pose = Pose2{a.x, a.y, a.yaw};
+    t.cell = a.size / t.bitmap->width_at_border;
+    r.anchors.push_back(t);
+  }
+}
+
+OverheadRenderer::~OverheadRenderer() = default;
+OverheadRenderer::OverheadRenderer(OverheadRenderer&&) noexcept = default;
+OverheadRenderer& OverheadRenderer::operator=(OverheadRenderer&&) noexcept = default;
+
+void OverheadRenderer::setMap(const OccupancyGrid* map) { impl_->map = map; }
+
+cv::Mat OverheadRenderer::renderBackground() {
+  impl_->ensureBackground();
+  return impl_->finish(impl_->background);
+}
+
+cv::Mat OverheadRenderer::render(const World& world) {
+  Impl& r = *impl_;
+  r.map = world.map();
+  r.ensureBackground();
+  cv::Mat clean = r.background.clone();
+
+  // The dynamic scene at this instant.
+  const Pose2 robot = world.robotPose();
+  r.robot = Cylinder{robot.position(), world.params().robot_radius, r.scene.robot_tag.height};
+  const RenderTag& rt = r.scene.robot_tag;
+  r.robot_tag = PlacedTag{&r.robot_bitmap,
+                          Pose2{robot.transformToWorld(rt.offset).x(), robot.transformToWorld(rt.offset).y(),
+                                robot.yaw + rt.yaw_offset},
+                          rt.size / r.robot_bitmap.width_at_border};
+  const ObjectSpec& spec = world.object();
+  const Pose2 obj = world.objectPose();
+  const RenderTag& ot = r.scene.object_tag;
+  const double object_height = ot.height > 0.0 ? ot.height : spec.height;
+  if (object_height >= r.C.z()) throw InputError("renderer: the camera must be above the object's top");
+  const Vec2 ot_centre = obj.transformToWorld(ot.offset);
+  r.object_tag = PlacedTag{&r.object_bitmap, Pose2{ot_centre.x(), ot_centre.y(), obj.yaw + ot.yaw_offset},
+                           ot.size / r.object_bitmap.width_at_border};
+  r.object_prisms.clear();
+  r.object_cylinders.clear();
+  for (const ObjectPart& part : spec.parts) {
+    if (part.kind == ObjectPart::Kind::Circle) {
+      r.object_cylinders.push_back(Cylinder{obj.transformToWorld(part.centre), part.radius, object_height});
+    } else {
+      Prism p;
+      p.height = object_height;
+      for (const Vec2& v : part.vertices) p.vertices.push_back(obj.transformToWorld(v));
+      r.object_prisms.push_back(std::move(p));
+    }
+  }
+  const auto& rgb = spec.colour_rgb;
+  r.object_colour = {static_cast<float>(rgb[2]), static_cast<float>(rgb[1]), static_cast<float>(rgb[0])};
+
+  std::vector<Vec3> pts = r.circlePoints(robot.position(), world.params().robot_radius, rt.height);
+  const std::vector<Vec3> more = r.circlePoints(world.objectCentre(), world.objectRadius(), object_height);
+  const cv::Rect box_robot = r.boxAround(pts, 3);
+  const cv::Rect box_object = r.boxAround(more, 3);
+  auto dyn = [&r](double u, double v) { return r.dynamicSample(u, v); };
+  // Overlapping boxes are rendered once: the union when they overlap.
+  if ((box_robot & box_object).area() > 0) {
+    r.renderRegion(clean, box_robot | box_object, dyn);
+  } else {
+    r.renderRegion(clean, box_robot, dyn);
+    r.renderRegion(clean, box_object, dyn);
+  }
+  return r.finish(clean);
+}
+
+bool OverheadRenderer::project(const Eigen::Vector3d& p_world, cv::Point2d& pixel) const {
+  return impl_->project(p_world, pixel);
+}
+
+Eigen::Isometry3d OverheadRenderer::lookDownFrom(double x, double y, double height, double yaw) {
+  Eigen::Matrix3d R;
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  // Columns: camera x (image right), y (image down), z (optical axis) in the world.
+  R.col(0) = Vec3(c, s, 0.0);
+  R.col(1) = Vec3(s, -c, 0.0);
+  R.col(2) = Vec3(0.0, 0.0, -1.0);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = R;
+  T.translation() = Vec3(x, y, height);
+  return T;
+}
+
+}  // namespace cp::sim
