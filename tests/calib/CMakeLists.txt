@@ -1,0 +1,3 @@
+cp_add_test(calib_tests
+  SOURCES synthetic_camera.cpp board_scenes.cpp test_intrinsics.cpp
+  LIBS calib)
