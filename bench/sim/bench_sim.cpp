@@ -1,0 +1,136 @@
+// sim benchmarks. Run: build-sim/bench/sim/sim_bench --benchmark_repetitions=5
+//   --benchmark_report_aggregates_only=true
+// "realtime_x" is simulated seconds per wall second (the issue asks >= 300x
+// for the physics loop on one core); each world benchmark is paired with the
+// idle world of the same run as its baseline.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "core/angles.hpp"
+#include "sim/overhead_renderer.hpp"
+#include "sim/world.hpp"
+
+using namespace cp;
+using namespace cp::sim;
+
+namespace {
+
+const std::vector<ObjectSpec>& objects() {
+  static const std::vector<ObjectSpec> set = loadObjectSet(defaultObjectSetPath(CP_SOURCE_DIR));
+  return set;
+}
+
+// A 40 x 40 m map at 5 cm: outer walls, a grid of 1 x 0.6 m furniture blocks
+// and scattered single-cell clutter (the worst case for rectangle merging).
+const OccupancyGrid& bigMap() {
+  static const OccupancyGrid map = [] {
+    OccupancyGrid g;
+    g.width = g.height = 800;
+    g.resolution = 0.05;
+    g.origin = Pose2{-20.0, -20.0, 0.0};
+    g.cells.assign(800 * 800, 0);
+    auto fill = [&](int x0, int y0, int x1, int y1) {
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) g.cells[static_cast<std::size_t>(y) * 800 + x] = 1;
+    };
+    fill(0, 0, 800, 4);
+    fill(0, 796, 800, 800);
+    fill(0, 0, 4, 800);
+    fill(796, 0, 800, 800);
+    for (int bx = 40; bx < 760; bx += 80)
+      for (int by = 40; by < 760; by += 80)
+        if ((bx / 80 + by / 80) % 3 != 0) fill(bx, by, bx + 20, by + 12);
+    for (int k = 0; k < 400; ++k) {
+      const int x = (k * 7919) % 780 + 10, y = (k * 104729) % 780 + 10;
+      g.cells[static_cast<std::size_t>(y) * 800 + x] = 1;
+    }
+    // Keep the benchmark's pushing lane (around the origin) free.
+    for (int y = 380; y < 420; ++y)
+      for (int x = 360; x < 500; ++x) g.cells[static_cast<std::size_t>(y) * 800 + x] = 0;
+    return g;
+  }();
+  return map;
+}
+
+// One control tick of 50 ms (10 physics substeps) per iteration.
+void runWorld(benchmark::State& state, const char* object_name, bool with_map, bool pushing) {
+  const ObjectSpec& o = findObject(objects(), object_name);
+  const double gap = pushing ? o.bounding_radius + 0.23 + 0.01 : 5.0;
+  World w(WorldParams{}, o, with_map ? &bigMap() : nullptr, Pose2{-gap, 0.0, 0.0}, Pose2{0.0, 0.0, 0.0}, 1);
+  int tick = 0;
+  for (auto _ : state) {
+    // A gently weaving push, like the controller's corrections.
+    w.setCommand({pushing ? 0.15 : 0.0, pushing ? 0.02 * std::sin(0.1 * tick) : 0.0, 0.0});
+    w.step(0.05);
+    if (++tick == 400) {  // keep the object in the free lane
+      state.PauseTiming();
+      w = World(WorldParams{}, o, with_map ? &bigMap() : nullptr, Pose2{-gap, 0.0, 0.0}, Pose2{0.0, 0.0, 0.0}, 1);
+      tick = 0;
+      state.ResumeTiming();
+    }
+  }
+  state.counters["substeps_per_s"] = benchmark::Counter(10.0 * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["realtime_x"] = benchmark::Counter(0.05 * state.iterations(), benchmark::Counter::kIsRate);
+}
+
+void BM_WorldIdle(benchmark::State& s) { runWorld(s, "large_box", false, false); }
+void BM_WorldPushBox(benchmark::State& s) { runWorld(s, "large_box", false, true); }
+void BM_WorldPushBoxBigMap(benchmark::State& s) { runWorld(s, "large_box", true, true); }
+void BM_WorldPushWheeledToyBigMap(benchmark::State& s) { runWorld(s, "wheeled_toy", true, true); }
+void BM_WorldPushLShapeBigMap(benchmark::State& s) { runWorld(s, "l_shape", true, true); }
+
+void BM_WorldConstructBigMap(benchmark::State& state) {
+  const ObjectSpec& o = findObject(objects(), "large_box");
+  int fixtures = 0;
+  for (auto _ : state) {
+    World w(WorldParams{}, o, &bigMap(), Pose2{-1.0, 0.0, 0.0}, Pose2{0.0, 0.0, 0.0}, 1);
+    fixtures = w.obstacleFixtureCount();
+    benchmark::DoNotOptimize(fixtures);
+  }
+  state.counters["fixtures"] = fixtures;
+}
+
+struct RenderSetup {
+  World world{WorldParams{}, findObject(objects(), "large_box"), &bigMap(), Pose2{-0.5, 0.3, 0.4},
+              Pose2{0.3, -0.2, -0.3}, 1};
+  OverheadRenderer renderer;
+  RenderSetup()
+      : renderer(
+            [] {
+              CameraIntrinsics c = CameraIntrinsics::fromFov(1280, 720, 80.0 * kPi / 180.0);
+              c.D = {-0.25, 0.07, 0.0, 0.0, 0.0};
+              return c;
+            }(),
+            OverheadRenderer::lookDownFrom(0.0, 0.0, 3.0),
+            [] {
+              RenderScene s;
+              s.anchors = {{10, 0.16, -1.5, 0.8, 0.0}, {11, 0.16, 1.5, -0.8, 0.0}};
+              return s;
+            }(),
+            RenderParams{}) {}
+};
+
+void BM_RenderBackground1280x720(benchmark::State& state) {
+  RenderSetup s;
+  s.renderer.render(s.world);  // builds the cached floor
+  for (auto _ : state) benchmark::DoNotOptimize(s.renderer.renderBackground().data);
+}
+
+void BM_Render1280x720(benchmark::State& state) {
+  RenderSetup s;
+  s.renderer.render(s.world);
+  for (auto _ : state) benchmark::DoNotOptimize(s.renderer.render(s.world).data);
+}
+
+}  // namespace
+
+BENCHMARK(BM_WorldIdle)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WorldPushBox)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WorldPushBoxBigMap)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WorldPushWheeledToyBigMap)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WorldPushLShapeBigMap)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WorldConstructBigMap)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderBackground1280x720)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Render1280x720)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();
