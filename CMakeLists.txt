@@ -44,10 +44,15 @@ add_library(cp_ompl INTERFACE)
 target_include_directories(cp_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(cp_ompl INTERFACE ${OMPL_LIBRARIES})
 
-# cpp-httplib is header-only on Debian (httplib.h); it needs threads and, for
-# https URLs, OpenSSL (not used: the Robotino speaks plain HTTP).
+# Debian's cpp-httplib is a compiled library (libcpp-httplib.so) built with
+# OpenSSL, zlib and Brotli support; every file including httplib.h must see
+# the same CPPHTTPLIB_* macros (they change class layouts), so the target
+# carries them.
+find_library(CP_HTTPLIB_SO NAMES cpp-httplib REQUIRED)
 add_library(cp_httplib INTERFACE)
-target_link_libraries(cp_httplib INTERFACE Threads::Threads)
+target_compile_definitions(cp_httplib INTERFACE
+  CPPHTTPLIB_OPENSSL_SUPPORT CPPHTTPLIB_ZLIB_SUPPORT CPPHTTPLIB_BROTLI_SUPPORT)
+target_link_libraries(cp_httplib INTERFACE ${CP_HTTPLIB_SO} Threads::Threads)
 
 # Modules of DESIGN.md, in dependency order. A module joins the build when its
 # folder has a CMakeLists.txt.
