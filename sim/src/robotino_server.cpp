@@ -138,6 +138,11 @@ struct RobotinoServer::Impl {
     const auto twist = parseOmnidrive(req.body);
     const double now = monotonicNow();
     std::lock_guard lock(mutex);
+    if (stopping) {
+      // Shutting down: a connection kept alive must not move the robot.
+      res.status = 503;
+      return;
+    }
     if (!twist) {
       ++rejected;
       res.status = 400;
@@ -254,6 +259,12 @@ struct RobotinoServer::Impl {
     s->set_keep_alive_max_count(1000000);
     s->set_keep_alive_timeout(1);  // also bounds how long stop() waits for idle connections
     s->set_tcp_nodelay(true);
+    // SO_REUSEADDR only (httplib's default adds SO_REUSEPORT, which would let
+    // a second server silently share a port that is in use).
+    s->set_socket_options([](socket_t sock) {
+      int yes = 1;
+      setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<const void*>(&yes), sizeof yes);
+    });
     s->set_read_timeout(1, 0);
     s->set_write_timeout(1, 0);
     s->Post("/data/omnidrive",
@@ -324,6 +335,7 @@ void RobotinoServer::stop() {
   if (impl_->listener.joinable()) impl_->listener.join();
   if (impl_->watchdog.joinable()) impl_->watchdog.join();
   impl_->http.reset();
+  impl_->backend.setVelocity(cp::Twist2{});  // after the last worker is gone
   impl_->serving = false;
 }
 

@@ -1,0 +1,50 @@
+// The sim's parameters from YAML: keys override defaults; unknown keys and
+// bad values name the file and key.
+#include <gtest/gtest.h>
+
+#include "core/errors.hpp"
+#include "sim/sim_config.hpp"
+
+using namespace cp;
+using namespace cp::sim;
+
+namespace {
+YamlReader reader(const std::string& text) { return YamlReader(YAML::Load(text), "scene.yaml", "sim"); }
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(SimConfig, KeysOverrideDefaults) {
+  const WorldParams p = readWorldParams(reader("{floor_friction_scale: 1.3, robot_radius: 0.2, map_border_walls: false}"));
+  EXPECT_EQ(p.floor_friction_scale, 1.3);
+  EXPECT_EQ(p.robot_radius, 0.2);
+  EXPECT_FALSE(p.map_border_walls);
+  EXPECT_EQ(p.robot_mass, WorldParams{}.robot_mass);
+  const NoiseParams n = readNoiseParams(reader("{latency: 0.1}"));
+  EXPECT_EQ(n.latency, 0.1);
+  EXPECT_EQ(n.dropout_prob, NoiseParams{}.dropout_prob);
+  const RenderParams r = readRenderParams(reader("{seed: 9, floor_bgr: [10, 20, 30]}"));
+  EXPECT_EQ(r.seed, 9u);
+  EXPECT_EQ(r.floor_bgr[2], 30.0);
+}
+
+TEST(SimConfig, UnknownKeyIsNamedWithTheValidOnes) {
+  const std::string msg = errorOf([] { readWorldParams(reader("{floor_friction: 2}")); });
+  EXPECT_NE(msg.find("scene.yaml: sim.floor_friction"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("floor_friction_scale"), std::string::npos) << msg;
+}
+
+TEST(SimConfig, BadValuesAreNamed) {
+  EXPECT_NE(errorOf([] { readWorldParams(reader("{robot_radius: -1}")); }).find("robot_radius"), std::string::npos);
+  EXPECT_NE(errorOf([] { readWorldParams(reader("{robot_radius: big}")); }).find("sim.robot_radius"),
+            std::string::npos);
+  EXPECT_NE(errorOf([] { readNoiseParams(reader("{dropout_prob: 2}")); }).find("dropout_prob"), std::string::npos);
+  EXPECT_NE(errorOf([] { readRenderParams(reader("{supersampling: 0}")); }).find("sim.supersampling"),
+            std::string::npos);
+}
