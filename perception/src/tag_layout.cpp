@@ -3,6 +3,7 @@
 #include <cmath>
 #include <set>
 
+#include "core/angles.hpp"
 #include "perception/tag_family.hpp"
 
 namespace cp::perception {
@@ -42,6 +43,15 @@ TagMount readMount(const YamlReader& r) {
 }
 
 }  // namespace
+
+cp::Pose2 TagMount::bodyPoseFromTag(const cp::Vec2& tag_centre, double tag_top_yaw) const {
+  cp::Pose2 body;
+  body.yaw = wrapAngle(tag_top_yaw - yaw_offset);
+  const cp::Vec2 centre = tag_centre - body.rotateToWorld(offset);
+  body.x = centre.x();
+  body.y = centre.y();
+  return body;
+}
 
 const AnchorTag* TagLayout::findAnchor(int id) const {
   for (const auto& a : anchors)

@@ -142,20 +142,31 @@ cv::Mat renderScene(const SynthScene& scene, const TagFamilyHandle& family) {
   cv::resize(big, ideal, cv::Size(in.width, in.height), 0, 0, cv::INTER_AREA);
   cv::Mat out = ideal;
   if (in.hasDistortion()) {
-    // Each distorted output pixel samples the ideal image at its undistorted position.
-    const CameraModel model(in);
-    std::vector<cv::Point2d> px;
-    px.reserve(static_cast<std::size_t>(in.width * in.height));
-    for (int v = 0; v < in.height; ++v)
-      for (int u = 0; u < in.width; ++u) px.emplace_back(u, v);
-    const auto und = model.undistortPixels(px);
-    cv::Mat mapx(in.height, in.width, CV_32F), mapy(in.height, in.width, CV_32F);
-    for (int v = 0; v < in.height; ++v)
-      for (int u = 0; u < in.width; ++u) {
-        const auto& p = und[static_cast<std::size_t>(v * in.width + u)];
-        mapx.at<float>(v, u) = static_cast<float>(p.x);
-        mapy.at<float>(v, u) = static_cast<float>(p.y);
-      }
+    // Each distorted output pixel samples the ideal image at its undistorted
+    // position. The maps depend on the intrinsics only: cache the last one.
+    static std::vector<double> cached_key;
+    static cv::Mat mapx, mapy;
+    std::vector<double> key(in.K.begin(), in.K.end());
+    key.insert(key.end(), in.D.begin(), in.D.end());
+    key.push_back(in.width);
+    key.push_back(in.height);
+    if (key != cached_key) {
+      const CameraModel model(in);
+      std::vector<cv::Point2d> px;
+      px.reserve(static_cast<std::size_t>(in.width * in.height));
+      for (int v = 0; v < in.height; ++v)
+        for (int u = 0; u < in.width; ++u) px.emplace_back(u, v);
+      const auto und = model.undistortPixels(px);
+      mapx.create(in.height, in.width, CV_32F);
+      mapy.create(in.height, in.width, CV_32F);
+      for (int v = 0; v < in.height; ++v)
+        for (int u = 0; u < in.width; ++u) {
+          const auto& p = und[static_cast<std::size_t>(v * in.width + u)];
+          mapx.at<float>(v, u) = static_cast<float>(p.x);
+          mapy.at<float>(v, u) = static_cast<float>(p.y);
+        }
+      cached_key = key;
+    }
     cv::remap(ideal, out, mapx, mapy, cv::INTER_LINEAR, cv::BORDER_CONSTANT, scene.floor);
   }
   if (scene.noise_sigma > 0) {

@@ -12,17 +12,20 @@
 
 namespace cp::perception {
 
-/// A tag mounted face up on a body (the robot or the object).
+/// A tag mounted face up on a body (the robot or the object). (offset,
+/// yaw_offset) is the tag's pose in the body frame, as the simulator's
+/// renderer mounts it: tag centre = body centre + R(body_yaw) * offset, tag top
+/// direction = body_yaw + yaw_offset. So the body's yaw is the tag's top
+/// direction corrected by the offset: body_yaw = tag_top_yaw - yaw_offset.
 struct TagMount {
   int id = -1;
-  double size = 0;    ///< black border edge, metres
-  double height = 0;  ///< height of the tag plane above the floor, metres
-  /// Body heading relative to the tag's top direction:
-  /// body_yaw = tag_top_yaw + yaw_offset (radians). 0 = top towards the front.
-  double yaw_offset = 0;
-  /// The tag's centre in the body frame (metres): body centre =
-  /// tag centre - R(body_yaw) * offset. Zero = centred over the body.
-  cp::Vec2 offset = cp::Vec2::Zero();
+  double size = 0;        ///< black border edge, metres
+  double height = 0;      ///< height of the tag plane above the floor, metres
+  double yaw_offset = 0;  ///< radians; 0 = the tag's top towards the body's front (+x)
+  cp::Vec2 offset = cp::Vec2::Zero();  ///< metres, the tag centre in the body frame; 0 = centred
+
+  /// The body's planar pose from the tag's centre and top direction (world).
+  cp::Pose2 bodyPoseFromTag(const cp::Vec2& tag_centre, double tag_top_yaw) const;
 };
 
 /// A tag lying on the floor at a known world pose.
