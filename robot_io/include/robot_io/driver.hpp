@@ -1,0 +1,59 @@
+#pragma once
+// One interface for every robot the app can drive: the Robotino over REST and
+// the in-process simulated robot. The controller never talks to a driver
+// directly; it goes through robot_io::SafetyLayer.
+#include <optional>
+#include <string>
+
+#include "core/geometry.hpp"
+
+namespace cp::robot_io {
+
+/// Health of the link to the robot, as the operator should read it.
+enum class ConnectionState {
+  Disconnected,  ///< nothing attempted yet, or the driver was shut down
+  Connecting,    ///< requests sent, none answered yet
+  Connected,     ///< the last requests were answered correctly
+  Degraded,      ///< recent requests failed (timeout, HTTP error, bad JSON); still retrying
+  Failed,        ///< many consecutive failures; still retrying with backoff, recovers on success
+};
+
+/// "disconnected", "connecting", "connected", "degraded", "failed".
+const char* toString(ConnectionState s);
+
+/// The robot's own odometry (Robotino: GET /data/odometry).
+struct Odometry {
+  double x = 0.0, y = 0.0, phi = 0.0;       ///< odometry frame, m and rad
+  double vx = 0.0, vy = 0.0, omega = 0.0;   ///< robot frame, m/s and rad/s
+  long seq = 0;                             ///< robot's sequence number
+  double stamp = -1.0;                      ///< monotonic seconds when received (cp::monotonicNow)
+};
+
+class Driver {
+ public:
+  virtual ~Driver() = default;
+  /// Sets the command (robot frame). Never blocks the control loop: the
+  /// transmission happens elsewhere (a sender thread for REST). A driver does
+  /// not latch stops: a later non-zero command moves the robot again.
+  virtual void sendVelocity(const cp::Twist2& robot_frame) = 0;
+  /// Zeros now, and keeps sending zeros briefly so that a lost packet cannot
+  /// leave the robot moving. Never blocks.
+  virtual void stop() = 0;
+  /// Like stop(), then waits up to timeout_s until a zero command was
+  /// delivered (acknowledged by the robot). For exit paths, not for the
+  /// control loop. Returns true when a zero was delivered.
+  virtual bool stopAndWait(double timeout_s) {
+    (void)timeout_s;
+    stop();
+    return true;
+  }
+  /// The latest odometry received, if any (check `stamp` for its age).
+  virtual std::optional<Odometry> odometry() = 0;
+  /// The latest bumper reading (false until one was received).
+  virtual bool bumper() = 0;
+  virtual ConnectionState state() const = 0;
+  /// The most recent error, empty when none occurred since the last success.
+  virtual std::string lastError() const = 0;
+};
+
+}  // namespace cp::robot_io

@@ -1,0 +1,38 @@
+#pragma once
+// The Robotino REST payloads (INTERFACES.md), as pure functions so that the
+// exact wire format is tested without a network.
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/geometry.hpp"
+#include "robot_io/driver.hpp"
+
+namespace cp::robot_io {
+
+/// Battery / power state (GET /data/powermanagement), when the robot offers it.
+struct PowerState {
+  double voltage = 0.0;  ///< V
+  double current = 0.0;  ///< A
+  bool battery_low = false;
+};
+
+/// Body of POST /data/omnidrive: "[vx,vy,omega]" (m/s, m/s, rad/s, robot frame).
+/// Non-finite components are sent as 0 (a NaN must never reach the robot).
+std::string formatOmnidrive(const cp::Twist2& robot_frame);
+
+/// Parses "[x, y, phi, vx, vy, omega, seq]". Returns nullopt and sets `error`
+/// on malformed JSON, a wrong length or a non-finite number. `stamp` is left -1.
+std::optional<Odometry> parseOdometry(std::string_view body, std::string& error);
+
+/// Parses {"value": bool}.
+std::optional<bool> parseBumper(std::string_view body, std::string& error);
+
+/// Parses the distance sensor array: a JSON array of finite numbers (metres).
+std::optional<std::vector<double>> parseDistances(std::string_view body, std::string& error);
+
+/// Parses {"voltage": V, "current": A, "batteryLow": bool} (missing keys: 0 / false).
+std::optional<PowerState> parsePower(std::string_view body, std::string& error);
+
+}  // namespace cp::robot_io

@@ -1,0 +1,90 @@
+#pragma once
+// The Robotino REST driver (INTERFACES.md, "Robotino REST API"). A sender
+// thread owns one keep-alive connection and re-sends the current command at
+// resend_hz while moving (the Robotino stops by itself when commands stop
+// arriving); a poller thread owns a second connection and reads odometry and
+// the bumper. The control loop only touches a mutex-protected slot, so it is
+// never blocked by the network. Failures back off exponentially and show in
+// state() and lastError(); the driver recovers by itself.
+#include <memory>
+#include <string>
+
+#include "robot_io/driver.hpp"
+
+namespace cp::robot_io {
+
+struct RestParams {
+  /// Robot base URL, "http://host[:port]" (e.g. http://192.168.0.1). Only this
+  /// host is ever contacted; redirects are not followed.
+  std::string url;
+  /// Robotino client id sent as ?sid= on every request; [A-Za-z0-9_-]+.
+  std::string sid = "corridor_push";
+  /// Hz. Re-send rate of the current command while moving; the Robotino
+  /// needs >= 10 Hz to keep moving. Also the rate of zeros after a stop.
+  double resend_hz = 20;
+  /// s. TCP connect limit per attempt; keeps a dead host from stalling.
+  double connect_timeout = 0.2;
+  /// s. Limit on waiting for an answer; a slow robot counts as a failure.
+  double read_timeout = 0.2;
+  /// Hz. Odometry (and bumper) polling rate; 0 disables polling.
+  double odometry_hz = 20;
+  /// Poll GET /data/bumper together with the odometry.
+  bool poll_bumper = true;
+  /// s. After a stop (or a zero command, or at start-up) zeros keep being
+  /// sent this long, so one lost packet cannot leave the robot moving.
+  double stop_zero_duration = 0.5;
+  /// s. A non-zero command that sendVelocity() did not renew for this long
+  /// is replaced by zeros: the control loop has hung, the robot must stop.
+  double command_ttl = 0.5;
+  /// s. First retry delay after a failed request; doubles per failure.
+  double backoff_initial = 0.05;
+  /// s. Upper bound of the retry delay (also bounds the resume delay after recovery).
+  double backoff_max = 0.5;
+  /// Consecutive failures on a channel that make the state Degraded.
+  int failures_degraded = 1;
+  /// Consecutive failures on a channel that make the state Failed.
+  int failures_failed = 5;
+};
+
+/// Counters for tests, benchmarks and `robot status`.
+struct RestStats {
+  long commands_ok = 0;      ///< POST /data/omnidrive answered 2xx
+  long commands_failed = 0;
+  long zeros_ok = 0;         ///< of commands_ok, how many were zeros
+  long polls_ok = 0;         ///< odometry reads parsed
+  long polls_failed = 0;
+};
+
+class RobotinoRestDriver : public Driver {
+ public:
+  /// Throws cp::InputError on an invalid URL or parameter (naming it).
+  explicit RobotinoRestDriver(const RestParams& params);
+  /// Sends zeros (waits up to connect_timeout + read_timeout for delivery),
+  /// then stops both threads.
+  ~RobotinoRestDriver() override;
+
+  void sendVelocity(const cp::Twist2& robot_frame) override;
+  void stop() override;
+  bool stopAndWait(double timeout_s) override;
+  std::optional<Odometry> odometry() override;
+  bool bumper() override;
+  ConnectionState state() const override;
+  std::string lastError() const override;
+
+  RestStats stats() const;
+  /// Blocks up to timeout_s until the state is Connected (true) or Failed (false).
+  bool waitConnected(double timeout_s);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The driver behind the common interface. Throws cp::InputError on an invalid URL.
+std::unique_ptr<Driver> makeRobotinoRest(const RestParams& params);
+
+/// Throws cp::InputError naming the parameter unless every value is sane
+/// (positive rates and timeouts, resend_hz >= 1, thresholds >= 1, a valid URL).
+void validate(const RestParams& params);
+
+}  // namespace cp::robot_io

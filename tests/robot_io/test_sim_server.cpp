@@ -1,0 +1,161 @@
+// The simulated Robotino server on its own: paths, watchdog, cameras, faults.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "core/errors.hpp"
+#include "httplib_for_tests.hpp"
+#include "kinematic_backend.hpp"
+
+using cp::sim::RobotinoServer;
+using cp::sim::RobotinoServerParams;
+using cp::test::eventually;
+
+namespace {
+
+std::vector<unsigned char> fakeJpeg() {
+  return {0xFF, 0xD8, 0xFF, 0xE0, 'f', 'a', 'k', 'e', 0xFF, 0xD9};
+}
+
+}  // namespace
+
+TEST(RobotinoServer, BindsLoopbackOnAFreePortAndServesEveryPath) {
+  cp::test::KinematicBackend backend;
+  backend.setJpeg(fakeJpeg());
+  RobotinoServer server(backend);
+  server.start();
+  ASSERT_GT(server.port(), 0);
+  EXPECT_EQ(server.url().rfind("http://127.0.0.1:", 0), 0u);
+  httplib::Client c("127.0.0.1", server.port());
+  auto r = c.Post("/data/omnidrive?sid=x", "[0.1, 0, 0.5]", "application/json");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+  EXPECT_DOUBLE_EQ(backend.command().wz, 0.5);
+  r = c.Get("/data/odometry");
+  ASSERT_TRUE(r);
+  auto j = nlohmann::json::parse(r->body);
+  ASSERT_EQ(j.size(), 7u);
+  EXPECT_DOUBLE_EQ(j[5].get<double>(), 0.5);
+  r = c.Get("/data/bumper");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(nlohmann::json::parse(r->body)["value"], false);
+  r = c.Get("/data/distancesensorarray");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(nlohmann::json::parse(r->body).size(), 9u);
+  r = c.Get("/data/powermanagement");
+  ASSERT_TRUE(r);
+  EXPECT_GT(nlohmann::json::parse(r->body)["voltage"].get<double>(), 0.0);
+  for (const char* path : {"/cam0", "/overhead.jpg"}) {
+    r = c.Get(path);
+    ASSERT_TRUE(r) << path;
+    EXPECT_EQ(r->status, 200);
+    EXPECT_EQ(r->get_header_value("Content-Type"), "image/jpeg");
+    EXPECT_EQ(r->body.size(), fakeJpeg().size());
+  }
+  EXPECT_EQ(c.Get("/nope")->status, 404);
+}
+
+TEST(RobotinoServer, RejectsBadCommandBodiesWithoutApplyingThem) {
+  cp::test::KinematicBackend backend;
+  RobotinoServer server(backend);
+  server.start();
+  httplib::Client c("127.0.0.1", server.port());
+  for (const char* bad : {"", "[1,2]", "[1,2,3,4]", "{\"vx\":1}", "[1,\"a\",3]", "[1,2,"}) {
+    auto r = c.Post("/data/omnidrive", bad, "application/json");
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->status, 400) << bad;
+  }
+  EXPECT_EQ(server.rejectedCount(), 6u);
+  EXPECT_EQ(server.commandCount(), 0u);
+  EXPECT_TRUE(backend.command().isZero());
+}
+
+TEST(RobotinoServer, StopsTheRobotWhenCommandsStopArriving) {
+  cp::test::KinematicBackend backend;
+  RobotinoServerParams p;
+  p.command_timeout = 0.2;
+  RobotinoServer server(backend, p);
+  server.start();
+  httplib::Client c("127.0.0.1", server.port());
+  ASSERT_TRUE(c.Post("/data/omnidrive", "[0.2, 0, 0]", "application/json"));
+  EXPECT_FALSE(backend.command().isZero());
+  const double t0 = cp::monotonicNow();
+  ASSERT_TRUE(eventually([&] { return backend.command().isZero(); }, 2.0));
+  const double stopped_after = cp::monotonicNow() - t0;
+  std::printf("stopped %.0f ms after the last command (timeout 200 ms)\n", stopped_after * 1e3);
+  EXPECT_GE(stopped_after, 0.15);
+  EXPECT_EQ(server.watchdogStops(), 1);
+}
+
+TEST(RobotinoServer, InjectsFaults) {
+  cp::test::KinematicBackend backend;
+  RobotinoServer server(backend);
+  server.start();
+  httplib::Client c("127.0.0.1", server.port());
+  c.set_read_timeout(0, 300000);
+  server.setFault(cp::sim::ServerFault::Http500);
+  EXPECT_EQ(c.Get("/data/odometry")->status, 500);
+  EXPECT_EQ(c.Post("/data/omnidrive", "[0.1,0,0]", "application/json")->status, 500);
+  EXPECT_TRUE(backend.command().isZero());
+  server.setFault(cp::sim::ServerFault::MalformedJson);
+  auto r = c.Get("/data/odometry");
+  ASSERT_TRUE(r);
+  EXPECT_TRUE(nlohmann::json::parse(r->body, nullptr, false).is_discarded());
+  server.setFault(cp::sim::ServerFault::NoAnswer);
+  r = c.Get("/data/odometry");
+  EXPECT_FALSE(r);
+  EXPECT_EQ(r.error(), httplib::Error::Read);
+  server.setFault(cp::sim::ServerFault::None);
+  r = c.Get("/data/odometry");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+}
+
+TEST(RobotinoServer, StreamsTheOverheadCameraAsMjpeg) {
+  cp::test::KinematicBackend backend;
+  backend.setJpeg(fakeJpeg());
+  RobotinoServerParams p;
+  p.mjpeg_fps = 50;
+  RobotinoServer server(backend, p);
+  server.start();
+  httplib::Client c("127.0.0.1", server.port());
+  std::string received, content_type;
+  int parts = 0;
+  auto r = c.Get(
+      "/overhead.mjpg",
+      [&](const httplib::Response& res) {
+        content_type = res.get_header_value("Content-Type");
+        return true;
+      },
+      [&](const char* data, size_t n) {
+        received.append(data, n);
+        parts = 0;
+        for (auto pos = received.find("Content-Type: image/jpeg"); pos != std::string::npos;
+             pos = received.find("Content-Type: image/jpeg", pos + 1))
+          ++parts;
+        return parts < 3;  // enough: cancel the stream
+      });
+  EXPECT_EQ(content_type.rfind("multipart/x-mixed-replace; boundary=", 0), 0u) << content_type;
+  EXPECT_GE(parts, 3);
+  EXPECT_NE(received.find("\xFF\xD8"), std::string::npos);
+}
+
+TEST(RobotinoServer, RejectsBadParameters) {
+  cp::test::KinematicBackend backend;
+  RobotinoServerParams p;
+  p.command_timeout = 0.0;
+  EXPECT_THROW(RobotinoServer(backend, p), cp::InputError);
+  p = RobotinoServerParams{};
+  p.port = 70000;
+  EXPECT_THROW(RobotinoServer(backend, p), cp::InputError);
+}
+
+TEST(RobotinoServer, ReportsAPortInUse) {
+  cp::test::KinematicBackend backend;
+  RobotinoServer first(backend);
+  first.start();
+  RobotinoServerParams p;
+  p.port = first.port();
+  RobotinoServer second(backend, p);
+  EXPECT_THROW(second.start(), cp::RuntimeFault);
+}
