@@ -29,12 +29,25 @@ int main(int argc, char** argv) {
   const bool verbose = argc > 4 && std::string(argv[4]) != "0";
   const std::string only_object = argc > 5 ? argv[5] : "";
   const std::string only_path = argc > 6 ? argv[6] : "";
-  std::vector<testing::ObjectSpec> objects;
-  for (const auto& o : testing::standardObjects())
+  std::vector<pushworld::ObjectSpec> objects;
+  for (const auto& o : pushworld::standardObjects())
     if (only_object.empty() || only_object == "all" || o.name == only_object) objects.push_back(o);
-  for (const auto& name : names) {
-    auto ctrl = makeController(name, SkillParams{});
-    std::printf("controller %s: success (delivered)  [%d trials x %zu objects per cell]\n", name.c_str(), trials,
+  for (const auto& spec_name : names) {
+    // "name@key=value@key=value": parameter overrides, read like the scene's controller: mapping.
+    const auto at = spec_name.find('@');
+    const std::string name = spec_name.substr(0, at);
+    std::string yaml = "{type: " + name;
+    if (at != std::string::npos) {
+      std::stringstream ss(spec_name.substr(at + 1));
+      for (std::string kv; std::getline(ss, kv, '@');) {
+        const auto eq = kv.find('=');
+        yaml += ", " + kv.substr(0, eq) + ": " + kv.substr(eq + 1);
+      }
+    }
+    yaml += "}";
+    const SkillParams params = loadSkillParams(cp::YamlReader(YAML::Load(yaml), "argv", "controller"));
+    auto ctrl = makeController(name, params);
+    std::printf("controller %s: success (delivered)  [%d trials x %zu objects per cell]\n", spec_name.c_str(), trials,
                 objects.size());
     for (const char* path_name : {"straight", "sine"}) {
       if (!only_path.empty() && only_path != path_name) continue;
@@ -44,20 +57,20 @@ int main(int argc, char** argv) {
         double time = 0.0;
         for (const auto& obj : objects) {
           for (int k = 0; k < trials; ++k) {
-            testing::TrialSpec spec;
-            spec.path = std::string(path_name) == "straight" ? testing::straightPath() : testing::sinePath();
+            pushworld::TrialSpec spec;
+            spec.path = std::string(path_name) == "straight" ? pushworld::straightPath() : pushworld::sinePath();
             spec.width = w;
             spec.object = obj;
             spec.seed = 1000u + static_cast<unsigned>(k);
-            const auto r = testing::runTrial(*ctrl, spec);
+            const auto r = pushworld::runTrial(*ctrl, spec);
             ++n;
             delivered += r.delivered;
             ok += r.delivered && !r.violated;
             time += r.time;
             if (verbose && !(r.delivered && !r.violated))
-              std::printf("\n    fail %s w=%.1f %s seed=%u: %s (%s) viol=%.3f err=%.2f t=%.0f", path_name, w,
-                          obj.name.c_str(), spec.seed, r.end_state.c_str(), r.reason.c_str(), r.max_violation,
-                          r.final_error, r.time);
+              std::printf("\n    fail %s w=%.1f %s seed=%u: %s (%s) viol robot=%.3f object=%.3f at t=%.0f err=%.2f t=%.0f",
+                          path_name, w, obj.name.c_str(), spec.seed, r.end_state.c_str(), r.reason.c_str(),
+                          r.max_robot_violation, r.max_object_violation, r.violation_time, r.final_error, r.time);
           }
         }
         std::printf("  w=%.1f: %3.0f%% (%3.0f%%) %4.0fs", w, 100.0 * ok / n, 100.0 * delivered / n, time / n);

@@ -14,6 +14,7 @@ void AlphaGaussian::reset(const SkillParams& p) {
   prior_mu_dev_ = angleDiff(p.mu_alpha0, kPi);
   prior_var_ = p.sigma_alpha0 * p.sigma_alpha0;
   prior_w_ = p.prior_weight;
+  forget_prior_ = p.forget_prior;
   forget_ = 1.0 - 1.0 / p.adapt_memory;
   sigma_min_ = p.sigma_alpha_min;
   sigma_max_ = p.sigma_alpha_max;
@@ -24,6 +25,7 @@ void AlphaGaussian::reset(const SkillParams& p) {
 void AlphaGaussian::observe(double alpha) {
   if (!std::isfinite(alpha)) return;
   const double dev = angleDiff(alpha, kPi);
+  if (forget_prior_) prior_w_ *= forget_;
   w_ = forget_ * w_ + 1.0;
   s1_ = forget_ * s1_ + dev;
   s2_ = forget_ * s2_ + dev * dev;
@@ -48,12 +50,14 @@ void AlphaGaussian::recompute() {
 
 void GammaMean::reset(const SkillParams& p) {
   prior_w_ = p.gamma_prior_weight;
+  forget_prior_ = p.forget_prior;
   forget_ = 1.0 - 1.0 / p.adapt_memory;
   w_ = s1_ = mu_ = 0.0;
 }
 
 void GammaMean::observe(double gamma) {
   if (!std::isfinite(gamma)) return;
+  if (forget_prior_) prior_w_ *= forget_;
   w_ = forget_ * w_ + 1.0;
   s1_ = forget_ * s1_ + gamma;
   const double w = prior_w_ + w_;

@@ -10,9 +10,11 @@ std::vector<std::string> controllerNames() {
 }
 
 SkillParams withImprovements(SkillParams p) {
+  p.type = "ours";
   p.approach_behind = true;        // reach the pushing pose without dragging the object
   p.relocate_clearance = 0.05;     // orbit clear of the object while relocating
   p.goal_slowdown_distance = 0.3;  // do not overshoot the goal tolerance
+  p.corridor_guard = 0.12;         // the robot's disc stays inside the corridor while relocating
   return p;
 }
 
@@ -35,7 +37,9 @@ std::unique_ptr<PushController> makeController(const std::string& name, const Sk
     p.zeta_override = 1.0;
     return std::make_unique<ReactivePushController>(name, p);
   }
-  if (name == "ours") return std::make_unique<ReactivePushController>(name, withImprovements(p));
+  // Parameters loaded with `type: ours` already hold the improved defaults
+  // (and the scene's overrides of them); anything else gets them here.
+  if (name == "ours") return std::make_unique<ReactivePushController>(name, p.type == "ours" ? p : withImprovements(p));
   std::string valid;
   for (const auto& n : controllerNames()) valid += (valid.empty() ? "" : ", ") + n;
   throw InputError("unknown controller '" + name + "' (valid: " + valid + ")");

@@ -1,9 +1,11 @@
 #include "control/params.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
 
+#include "control/controller_factory.hpp"
 #include "core/errors.hpp"
 
 namespace cp::control {
@@ -23,6 +25,7 @@ void forEachField(SkillParams& p, F&& f) {
   f("adaptation", p.adaptation);
   f("prior_weight", p.prior_weight);
   f("gamma_prior_weight", p.gamma_prior_weight);
+  f("forget_prior", p.forget_prior);
   f("adapt_memory", p.adapt_memory);
   f("sigma_alpha_min", p.sigma_alpha_min);
   f("sigma_alpha_max", p.sigma_alpha_max);
@@ -35,6 +38,8 @@ void forEachField(SkillParams& p, F&& f) {
   f("max_lookahead", p.max_lookahead);
   f("lookahead_distance", p.lookahead_distance);
   f("target_margin", p.target_margin);
+  f("least_violation_fallback", p.least_violation_fallback);
+  f("fallback_max_excess", p.fallback_max_excess);
   f("goal_tolerance", p.goal_tolerance);
   f("approach_distance", p.approach_distance);
   f("timeout", p.timeout);
@@ -43,6 +48,8 @@ void forEachField(SkillParams& p, F&& f) {
   f("object_lost_timeout", p.object_lost_timeout);
   f("approach_behind", p.approach_behind);
   f("relocate_clearance", p.relocate_clearance);
+  f("corridor_guard", p.corridor_guard);
+  f("orbit_flip", p.orbit_flip);
   f("goal_slowdown_distance", p.goal_slowdown_distance);
   f("dipole_gain", p.dipole_gain);
 }
@@ -71,6 +78,15 @@ void validate(const SkillParams& p, const std::string& where) {
   auto nonNegative = [&](const char* key, double v) {
     if (!(v >= 0.0) || !std::isfinite(v)) fail(where, key, "must be >= 0", v);
   };
+  {
+    const auto names = controllerNames();
+    if (std::find(names.begin(), names.end(), p.type) == names.end()) {
+      std::string valid;
+      for (const auto& n : names) valid += (valid.empty() ? "" : ", ") + n;
+      const bool open = where.size() >= 2 && where.compare(where.size() - 2, 2, ": ") == 0;
+      throw InputError(where + (open ? "" : ".") + "type: unknown controller '" + p.type + "' (valid: " + valid + ")");
+    }
+  }
   positive("v_max", p.v_max);
   nonNegative("v_min", p.v_min);
   if (p.v_min > p.v_max) fail(where, "v_min", "must not exceed v_max", p.v_min);
@@ -100,12 +116,16 @@ void validate(const SkillParams& p, const std::string& where) {
   nonNegative("no_progress_min", p.no_progress_min);
   positive("object_lost_timeout", p.object_lost_timeout);
   nonNegative("relocate_clearance", p.relocate_clearance);
+  nonNegative("corridor_guard", p.corridor_guard);
+  nonNegative("fallback_max_excess", p.fallback_max_excess);
   nonNegative("goal_slowdown_distance", p.goal_slowdown_distance);
   positive("dipole_gain", p.dipole_gain);
 }
 
 SkillParams loadSkillParams(const cp::YamlReader& node) {
+  // `type: ours` starts from the improved defaults, so its keys override them.
   SkillParams p;
+  if (node.get<std::string>("type", "paper") == "ours") p = withImprovements(p);
   const YAML::Node& n = node.node();
   if (n && n.IsMap()) {
     std::set<std::string> known;

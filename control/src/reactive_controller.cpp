@@ -15,6 +15,8 @@ TargetPointConfig targetConfig(const SkillParams& p) {
   c.zeta_override = p.zeta_override;
   c.max_lookahead = p.max_lookahead;
   c.margin = p.target_margin;
+  c.least_violation_fallback = p.least_violation_fallback;
+  c.fallback_max_excess = p.fallback_max_excess;
   return c;
 }
 }  // namespace
@@ -42,6 +44,7 @@ void ReactivePushController::reset(const Corridor& corridor, const Vec2& goal) {
   gamma_ = 0.0;
   have_gamma_ = false;
   prev_abs_gamma_ = 0.0;
+  orbit_flip_side_ = 0.0;
   ready_ = true;
 }
 
@@ -96,6 +99,33 @@ void ReactivePushController::learn(const Vec2& object, const Vec2& target, doubl
   alpha_dev_sum_ = 0.0;
   alpha_count_ = 0;
   ref_valid_ = true;
+}
+
+ReactivePushController::RobotMargin ReactivePushController::robotMargin(const Vec2& robot,
+                                                                        double s_object) const {
+  // The robot's projection is searched near the object's: O(window).
+  const Path& path = corridor_.path();
+  const PathProjection pr = path.projectWindow(robot, s_object - 2.0, s_object + 2.0);
+  RobotMargin m;
+  if (!(pr.distance > 1e-6)) return m;
+  m.n_out = (robot - pr.point) / pr.distance;
+  // Where the robot cannot fit beside the object (2 r_R + r_O > w/2, the
+  // paper's zeta < 1 case), relocating needs that much room past the edge.
+  const double half = 0.5 * corridor_.widthAtArc(pr.s);
+  const double room = std::max(0.0, 2.0 * corridor_.robotRadius() + corridor_.objectRadius() - half);
+  m.margin = half + room - corridor_.robotRadius() - pr.distance;
+  m.valid = true;
+  return m;
+}
+
+Vec2 ReactivePushController::guardCorridor(Vec2 v, const RobotMargin& m, double speed) const {
+  const double guard = p_.corridor_guard;
+  if (m.margin >= guard) return v;
+  const double k = std::clamp((guard - m.margin) / guard, 0.0, 1.0);
+  const double outward = v.dot(m.n_out);
+  if (outward > 0.0) v -= k * outward * m.n_out;
+  if (m.margin < 0.0) v -= speed * std::min(1.0, -m.margin / guard) * m.n_out;
+  return v;
 }
 
 SkillOutput ReactivePushController::step(const SkillInput& in) {
@@ -158,11 +188,21 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
   if (p_.goal_slowdown_distance > 0.0)
     speed *= std::clamp((o - goal_).norm() / p_.goal_slowdown_distance, 0.0, 1.0);
 
+  // The robot's place in the corridor, for the [ours] corridor guard.
+  const RobotMargin margin = p_.corridor_guard > 0.0 ? robotMargin(r, tp.s_object) : RobotMargin{};
+
   Vec2 v_o = Vec2::Zero();
   double psi = 0.0;
   const Vec2 v_push = pushDirection(alpha);
-  const Vec2 v_rel = relocateDirection(alpha);
+  Vec2 v_rel = relocateDirection(alpha);
+  const double side = std::sin(alpha) < 0.0 ? -1.0 : 1.0;
+  if (orbit_flip_side_ != 0.0 && side != orbit_flip_side_) orbit_flip_side_ = 0.0;  // came round
+  if (p_.orbit_flip && margin.valid && orbit_flip_side_ == 0.0 && margin.margin < 0.5 * p_.corridor_guard &&
+      objectToWorld(v_rel, o, t).dot(margin.n_out) > 0.0)
+    orbit_flip_side_ = side;  // [ours] the short way round leaves the corridor: go the other way
+  if (orbit_flip_side_ != 0.0) v_rel = -v_rel;
   const Vec2 v_comp = p_.compensation ? compensateDirection(gamma, gamma_stats_.mu()) : Vec2(Vec2::Zero());
+
   if (law_ == MotionLaw::Dipole) {
     v_o = dipoleDirection(alpha);
     psi = pushActivation(alpha, p_.mu_alpha0, p_.sigma_alpha0);  // only to label push / relocate
@@ -171,30 +211,25 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
     psi = alpha_stats_.activation(alpha);
     v_o = psi * (v_push + v_comp) + (1.0 - psi) * v_rel;
     if (p_.relocate_clearance > 0.0 && dist > 1e-9) {
-      // [ours] relocating along the tangent drags the object along; steer the
-      // orbit out to relocate_clearance from the object's disc (object frame radial).
+      // [ours] relocating along the tangent while touching drags the object
+      // along: steer the orbit out to relocate_clearance from its disc.
       const Vec2 radial(std::cos(alpha), std::sin(alpha));
       const double err = std::clamp((p_.relocate_clearance - gap) / p_.relocate_clearance, -1.0, 1.0);
       v_o += (1.0 - psi) * err * radial;
     }
-    if (p_.approach_behind && state_ == PushState::Approach) {
-      // [ours] go straight to the pushing pose behind the object, orbiting
-      // only where the straight line would hit the object.
-      const Vec2 behind = objectToWorld(Vec2(-(contact + 0.5 * p_.approach_distance), 0.0), o, t);
-      Vec2 to = o + behind - r;
-      const Vec2 to_o = objectToWorld(Vec2::UnitX(), o, t);  // unused axis, see below
-      (void)to_o;
-      const double blocked = std::cos(alpha) > -0.5 && dist < contact + 0.6 ? 1.0 : 0.0;
-      Vec2 v_w = to.normalized();
-      if (blocked > 0.0) v_w = objectToWorld(v_rel, o, t) + 0.3 * (r - o).normalized();
-      v_o = Vec2::Zero();
-      // express v_w in the object frame so the common code below rotates it back
+    if (p_.approach_behind && state_ == PushState::Approach && dist > 1e-9) {
+      // [ours] drive straight to the pushing pose behind the object; orbit
+      // (outwards) first while the straight line would run into the object.
+      const Vec2 pose = o + objectToWorld(Vec2(-(contact + 0.5 * p_.approach_distance), 0.0), o, t);
+      Vec2 v_w = pose - r;
+      if (std::cos(alpha) > -0.5 && dist < contact + 0.6)
+        v_w = objectToWorld(v_rel, o, t) + 0.3 * (r - o) / dist;
       const Vec2 ex = objectToWorld(Vec2::UnitX(), o, t), ey = objectToWorld(Vec2::UnitY(), o, t);
       v_o = Vec2(v_w.dot(ex), v_w.dot(ey));
-      const double remaining_to_pose = to.norm();
-      speed = std::min(speed, std::max(p_.v_min, remaining_to_pose));
+      speed = std::min(speed, (pose - r).norm());
     }
   }
+  if (orbit_flip_side_ != 0.0 && psi >= 0.5) orbit_flip_side_ = 0.0;
   speed = std::max(speed, p_.v_min);
   out.psi_push = psi;
   out.v_push = objectToWorld(v_push, o, t);
@@ -204,7 +239,11 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
   const double n = v_o.norm();
   Vec2 v_world = Vec2::Zero();
   if (n > 1e-9 && std::isfinite(n)) v_world = objectToWorld(v_o / n, o, t) * speed;
-  out.speed = n > 1e-9 ? speed : 0.0;
+  if (margin.valid) {
+    v_world = guardCorridor(v_world, margin, speed);
+    if (v_world.norm() > speed) v_world *= speed / v_world.norm();  // never faster than V
+  }
+  out.speed = n > 1e-9 ? v_world.norm() : 0.0;
   const Vec2 v_robot = in.robot.rotateToLocal(v_world);
 
   const double face = dist > 1e-9 ? std::atan2(o.y() - r.y(), o.x() - r.x()) : in.robot.yaw;

@@ -89,14 +89,38 @@ TargetPoint atEnd(const Path& path, double s_object) {
   return tp;
 }
 
-TargetPoint fallback(const Corridor& c, const Vec2& o, double s_object, std::size_t i0, const TargetPointConfig& cfg) {
+/// The candidate whose worst constraint excess (metres, Eq. 2 solved for
+/// d_max / d_min) is smallest; scans stop early once they cannot beat the best.
+std::size_t leastViolating(const Corridor& c, const Vec2& o, double s_object, std::size_t i0, std::size_t i_end,
+                           const std::vector<double>& width_min, const TargetPointConfig& cfg) {
+  const Path& path = c.path();
+  const double reach = c.robotRadius() + c.objectRadius();
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t best_j = i0;
+  for (std::size_t j = i_end + 1; j-- > i0;) {
+    const Vec2 t = path[j];
+    if (!((t - o).norm() > 0.0)) continue;
+    const Bounds b = eq2Bounds(c, width_min[j], cfg);
+    const double ex_min = dMin(path, idealRobotPoint(c, o, t), s_object, reach, j) - b.max_d_min;
+    if (ex_min >= best) continue;
+    const double d_max = dMax(path, o, t, i0, j, b.max_d_max + best);
+    const double excess = std::max(ex_min, d_max - b.max_d_max);
+    if (excess < best) {
+      best = excess;
+      best_j = j;
+    }
+  }
+  return best <= cfg.fallback_max_excess ? best_j : i0;
+}
+
+TargetPoint fallback(const Corridor& c, const Vec2& o, double s_object, std::size_t j, const TargetPointConfig& cfg) {
   TargetPoint tp;
-  tp.index = i0;
-  tp.point = c.path()[i0];
+  tp.index = j;
+  tp.point = c.path()[j];
   tp.s_object = s_object;
-  tp.lookahead = c.path().arcLength(i0) - s_object;
+  tp.lookahead = c.path().arcLength(j) - s_object;
   tp.feasible = false;
-  const Eq2Check e = checkEq2(c, o, s_object, i0, cfg);
+  const Eq2Check e = checkEq2(c, o, s_object, j, cfg);
   tp.d_max = e.d_max;
   tp.d_min = e.d_min;
   return tp;
@@ -182,7 +206,12 @@ TargetPoint TargetPointSelector::select(const Vec2& o) {
       best.feasible = true;
     }
   }
-  if (!best.feasible) return fallback(corridor_, o, pr.s, i0, config_);
+  if (!best.feasible) {
+    const std::size_t j = config_.least_violation_fallback
+                              ? leastViolating(corridor_, o, pr.s, i0, i_end, width_min_, config_)
+                              : i0;
+    return fallback(corridor_, o, pr.s, j, config_);
+  }
   best.point = path[best.index];
   best.s_object = pr.s;
   best.lookahead = path.arcLength(best.index) - pr.s;
@@ -216,7 +245,16 @@ TargetPoint selectTargetNaive(const Corridor& c, const Vec2& o, const TargetPoin
       best.feasible = true;
     }
   }
-  if (!best.feasible) return fallback(c, o, pr.s, i0, cfg);
+  if (!best.feasible) {
+    std::size_t j = i0;
+    if (cfg.least_violation_fallback) {
+      std::vector<double> width_min(path.size(), c.width());
+      double w = c.widthAt(i0);
+      for (std::size_t k = i0; k <= i_end; ++k) width_min[k] = w = std::min(w, c.widthAt(k));
+      j = leastViolating(c, o, pr.s, i0, i_end, width_min, cfg);
+    }
+    return fallback(c, o, pr.s, j, cfg);
+  }
   best.point = path[best.index];
   best.s_object = pr.s;
   best.lookahead = path.arcLength(best.index) - pr.s;

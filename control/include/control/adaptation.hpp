@@ -29,6 +29,7 @@ class AlphaGaussian {
  private:
   void recompute();
   double prior_mu_dev_ = 0.0, prior_var_ = 1.0, prior_w_ = 0.0;
+  bool forget_prior_ = false;
   double forget_ = 1.0, sigma_min_ = 0.0, sigma_max_ = 1e9;
   double w_ = 0.0, s1_ = 0.0, s2_ = 0.0;  // forgotten sums of weights, deviations, squares
   double mu_ = kPi, sigma_ = kPi / 3.0;
@@ -44,6 +45,7 @@ class GammaMean {
 
  private:
   double prior_w_ = 0.0, forget_ = 1.0, w_ = 0.0, s1_ = 0.0, mu_ = 0.0;
+  bool forget_prior_ = false;
 };
 
 }  // namespace cp::control

@@ -30,6 +30,8 @@ struct SkillParams {
   bool adaptation = true;            ///< [paper] learn mu_alpha, sigma_alpha, mu_gamma online.
   double prior_weight = 5.0;         ///< [design] the initial Gaussian counts as this many observations.
   double gamma_prior_weight = 5.0;   ///< [design] mu_gamma starts at 0 worth this many observations.
+  bool forget_prior = true;          ///< [design] true: the prior is forgotten like old data, so sigma can
+                                     ///< reach sigma_alpha_min once enough observations agree.
   double adapt_memory = 50.0;        ///< [design] effective number of recent observations kept
                                      ///< (exponential forgetting 1 - 1/memory); lets sigma shrink and grow again (Fig. 7).
   double sigma_alpha_min = kPi / 12.0;  ///< [design] lower bound on sigma_alpha (rad).
@@ -52,6 +54,10 @@ struct SkillParams {
                                 ///< per-tick cost; longer than any feasible target in the paper's corridors.
   double lookahead_distance = 1.0;  ///< [design] m: the fixed target distance of the `lookahead` baseline.
   double target_margin = 0.0;   ///< [ours] m: extra clearance subtracted from w/2 in Eq. 2.
+  bool least_violation_fallback = false;  ///< [ours] no target satisfies Eq. 2: take the least violating
+                                          ///< candidate instead of the nearest waypoint ahead (DESIGN.md)
+                                          ///< when it violates by at most fallback_max_excess.
+  double fallback_max_excess = 0.05;      ///< [ours] m, see least_violation_fallback.
 
   // --- State machine
   double goal_tolerance = 0.1;      ///< [design] m: done when the object's centre is this close to the goal.
@@ -68,12 +74,17 @@ struct SkillParams {
                                  ///< the object around it instead of letting the blend orbit.
   double relocate_clearance = 0.0; ///< [ours] m: while relocating, keep this gap to the object disc
                                    ///< (radial correction) so the robot does not drag it sideways.
+  double corridor_guard = 0.0;  ///< [ours] m: when the robot's disc comes this close to the corridor
+                                ///< edge, the outward part of its velocity is removed (fully at the
+                                ///< edge) and past the edge it is steered back in.
+  bool orbit_flip = false;      ///< [ours] with corridor_guard: relocate the long way round when the
+                                ///< short way would leave the corridor.
   double goal_slowdown_distance = 0.0; ///< [ours] m: scale V down linearly inside this distance to the goal.
   double dipole_gain = 1.0;       ///< dipole baseline: speed = dipole_gain * V (Igarashi et al.).
 };
 
 /// Reads the scene's `controller:` mapping. Every key is optional (default
-/// above); an unknown key, a value of the wrong type or a value out of range
+/// above; with `type: ours` the defaults are withImprovements()); an unknown key, a value of the wrong type or a value out of range
 /// throws cp::InputError naming the file and the key.
 SkillParams loadSkillParams(const cp::YamlReader& controller_node);
 

@@ -31,6 +31,14 @@ class ReactivePushController : public PushController {
   SkillOutput finish(SkillOutput out, PushState s, const std::string& reason);
   void learn(const Vec2& object, const Vec2& target, double alpha);
   void fillAdaptation(SkillOutput& out) const;
+  /// [ours] How far the robot's disc is from the (guarded) corridor edge, and the outward normal.
+  struct RobotMargin {
+    bool valid = false;
+    double margin = 0.0;
+    Vec2 n_out = Vec2::Zero();
+  };
+  RobotMargin robotMargin(const Vec2& robot, double s_object) const;
+  Vec2 guardCorridor(Vec2 v_world, const RobotMargin& m, double speed) const;
 
   std::string name_;
   SkillParams p_;
@@ -60,6 +68,7 @@ class ReactivePushController : public PushController {
   double gamma_ = 0.0;
   bool have_gamma_ = false;
   double prev_abs_gamma_ = 0.0;
+  double orbit_flip_side_ = 0.0;  // [ours] != 0: relocating the long way round, from this side
 };
 
 }  // namespace cp::control

@@ -15,7 +15,8 @@
 //    the constraint is about the robot at P staying inside the corridor.
 //  - w: the corridor width (with a width profile: the narrowest between the
 //    projection and Q); zeta from that width (or zeta_override).
-// When no candidate satisfies Eq. 2, the nearest waypoint ahead is taken.
+// When no candidate satisfies Eq. 2, the nearest waypoint ahead is taken (or,
+// as an option, the least violating candidate).
 // The object past the last waypoint: the last waypoint (the goal).
 #include <cstddef>
 #include <limits>
@@ -29,6 +30,12 @@ struct TargetPointConfig {
   double zeta_override = 0.0;   ///< > 0: use instead of the corridor's zeta
   double max_lookahead = 5.0;   ///< m of arc length searched ahead of the projection
   double margin = 0.0;          ///< m subtracted from w/2 in both constraints (0 = the paper)
+  /// [ours] When no candidate satisfies Eq. 2: false (DESIGN.md) takes the
+  /// nearest waypoint ahead; true takes the candidate that violates Eq. 2 the
+  /// least (the larger of the two constraint excesses, in metres), so noise
+  /// that makes a good target flicker infeasible does not make T jump back.
+  bool least_violation_fallback = false;
+  double fallback_max_excess = 0.05;  ///< m: a larger least excess falls back to the nearest waypoint ahead
 };
 
 struct TargetPoint {

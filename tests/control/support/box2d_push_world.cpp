@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-namespace cp::control::testing {
+namespace cp::control::pushworld {
 
 std::vector<ObjectSpec> standardObjects() {
   std::vector<ObjectSpec> v;
@@ -122,8 +122,13 @@ TrialResult runTrial(PushController& controller, const TrialSpec& spec) {
     const b2Vec2 rp = robot->GetPosition();
     const b2Vec2 op = obj->GetPosition();
     const Vec2 robot_pos(rp.x, rp.y), obj_pos(op.x, op.y);
-    res.max_violation = std::max({res.max_violation, judge.violation(robot_pos, spec.robot_radius),
-                                  judge.violation(obj_pos, r_obj)});
+    const double vr = judge.violation(robot_pos, spec.robot_radius), vo = judge.violation(obj_pos, r_obj);
+    res.max_robot_violation = std::max(res.max_robot_violation, vr);
+    res.max_object_violation = std::max(res.max_object_violation, vo);
+    if (std::max(vr, vo) > res.max_violation) {
+      res.max_violation = std::max(vr, vo);
+      res.violation_time = t;
+    }
     SkillInput in;
     in.t = t;
     in.robot = Pose2{robot_pos.x() + noise(rng), robot_pos.y() + noise(rng), robot->GetAngle() + noise(rng)};
@@ -167,4 +172,4 @@ TrialResult runTrial(PushController& controller, const TrialSpec& spec) {
   return res;
 }
 
-}  // namespace cp::control::testing
+}  // namespace cp::control::pushworld

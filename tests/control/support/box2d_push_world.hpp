@@ -13,7 +13,7 @@
 #include "control/push_controller.hpp"
 #include "core/corridor.hpp"
 
-namespace cp::control::testing {
+namespace cp::control::pushworld {
 
 struct ObjectSpec {
   std::string name;
@@ -48,6 +48,8 @@ struct TrialResult {
   double time = 0.0;
   double final_error = 0.0;
   double max_violation = -1.0;  ///< largest excursion past the corridor edge (m)
+  double max_robot_violation = -1.0, max_object_violation = -1.0;
+  double violation_time = 0.0;  ///< when the largest excursion happened
   std::string end_state, reason;
   double mean_abs_gamma = 0.0;
   double final_mu_gamma = 0.0;
@@ -59,4 +61,4 @@ TrialResult runTrial(PushController& controller, const TrialSpec& spec);
 std::vector<Vec2> straightPath(double length = 3.14);
 std::vector<Vec2> sinePath(double x_end = 2.0 * 3.14159265358979);
 
-}  // namespace cp::control::testing
+}  // namespace cp::control::pushworld

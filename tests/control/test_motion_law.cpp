@@ -1,0 +1,97 @@
+// The motion law of Sec. V (Eq. 3-7) and Fig. 5's directions.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "control/adaptation.hpp"
+#include "control/motion_law.hpp"
+#include "core/angles.hpp"
+
+using namespace cp;
+using namespace cp::control;
+
+TEST(MotionLaw, AlphaIsAngleTORAtTheObject) {
+  const Vec2 o(0, 0), t(1, 0);
+  EXPECT_NEAR(std::abs(robotAngle(Vec2(-1, 0), o, t)), kPi, 1e-12);  // behind
+  EXPECT_NEAR(robotAngle(Vec2(0.5, 0), o, t), 0.0, 1e-12);            // between O and T
+  EXPECT_NEAR(robotAngle(Vec2(0, 1), o, t), kPi / 2, 1e-12);          // left: CCW positive
+  EXPECT_NEAR(robotAngle(Vec2(0, -1), o, t), -kPi / 2, 1e-12);
+  // Rotation invariant: the object frame's x axis is O->T.
+  EXPECT_NEAR(robotAngle(Vec2(0, -1), o, Vec2(0, 1)), kPi, 1e-12);
+}
+
+TEST(MotionLaw, PushDirectionFig5) {
+  // Behind the object: straight at the target.
+  EXPECT_TRUE(pushDirection(kPi).isApprox(Vec2(1, 0), 1e-12));
+  // Behind and to the left: towards the object's centre (along R->O).
+  for (double a : {2.5, 2.8, -2.5, -2.9}) {
+    const Vec2 r(std::cos(a), std::sin(a));  // robot position in the object frame
+    const Vec2 v = pushDirection(a);
+    EXPECT_NEAR(v.norm(), 1.0, 1e-12);
+    EXPECT_GT(v.dot(-r), 0.999) << a;  // points at O
+  }
+  // In front: away from the object.
+  for (double a : {0.3, -0.6, 1.2}) EXPECT_GT(pushDirection(a).dot(Vec2(std::cos(a), std::sin(a))), 0.999);
+}
+
+TEST(MotionLaw, RelocationGoesAroundTheObjectNeverThroughIt) {
+  for (double a = -kPi + 0.01; a < kPi; a += 0.01) {
+    const Vec2 r(std::cos(a), std::sin(a));  // unit offset from O to R
+    const Vec2 v = relocateDirection(a);
+    EXPECT_NEAR(v.norm(), 1.0, 1e-12);
+    EXPECT_LE(v.dot(-r), 1e-12) << "alpha=" << a;  // never towards the centre
+    // A small step along it turns the robot towards alpha = pi (behind).
+    const double to_back = std::abs(angleDiff(kPi, a));
+    const Vec2 moved = r + std::min(0.01, 0.5 * to_back) * v;
+    const double after = std::atan2(moved.y(), moved.x());
+    EXPECT_LT(std::abs(angleDiff(kPi, after)), to_back) << "alpha=" << a;
+    // ... and keeps it outside the object: the distance to O does not shrink.
+    EXPECT_GE(moved.norm(), 1.0);
+  }
+}
+
+TEST(MotionLaw, BlendAtAlphaPiIsPurePushing) {
+  const double psi = pushActivation(kPi, kPi, kPi / 3);
+  EXPECT_DOUBLE_EQ(psi, 1.0);
+  const Vec2 v = psi * pushDirection(kPi) + (1 - psi) * relocateDirection(kPi);
+  EXPECT_TRUE(v.normalized().isApprox(Vec2(1, 0), 1e-12));
+  // Symmetric and wrapped: -pi + d is as close to pi as pi - d.
+  EXPECT_NEAR(pushActivation(-kPi + 0.3, kPi, 1.0), pushActivation(kPi - 0.3, kPi, 1.0), 1e-12);
+  EXPECT_LT(pushActivation(kPi / 2, kPi, kPi / 3), 0.4);
+}
+
+TEST(MotionLaw, MotionErrorIsSignedCCW) {
+  const Vec2 o(0, 0), t(2, 0);
+  EXPECT_NEAR(motionError(o, t, Vec2(1, 0.1)), std::atan2(0.1, 1), 1e-12);  // drifted left: +
+  EXPECT_NEAR(motionError(o, t, Vec2(1, -0.1)), -std::atan2(0.1, 1), 1e-12);
+  EXPECT_NEAR(motionError(o, t, Vec2(0.5, 0)), 0.0, 1e-12);
+}
+
+TEST(MotionLaw, CompensationMovesTheRobotToTheSideThatCorrectsTheDrift) {
+  // The object drifts left (gamma > 0) more than expected: the robot must
+  // move left (+y in the object frame) so it pushes more to the right.
+  const Vec2 v = compensateDirection(0.3, 0.0);
+  EXPECT_GT(v.y(), 0.0);
+  EXPECT_NEAR(v.norm(), 0.3, 1e-12);
+  EXPECT_TRUE(compensateDirection(0.2, 0.2).isZero(1e-15));  // as expected: nothing to correct
+  EXPECT_LT(compensateDirection(-0.3, 0.0).y(), 0.0);
+}
+
+TEST(MotionLaw, Eq7SlowsDownForDeviatingObjects) {
+  EXPECT_DOUBLE_EQ(modulatedSpeed(0.15, 0.0), 0.15);
+  EXPECT_DOUBLE_EQ(modulatedSpeed(0.15, -1.0), 0.075);
+  EXPECT_LT(modulatedSpeed(0.15, 0.5), modulatedSpeed(0.15, 0.2));
+}
+
+TEST(MotionLaw, DipoleFieldLeadsBehindTheObject) {
+  EXPECT_TRUE(dipoleDirection(kPi).isApprox(Vec2(1, 0), 1e-12));
+  // Beside the object the field points backwards (orbiting to the back).
+  EXPECT_LT(dipoleDirection(kPi / 2).x(), -0.99);
+  // In front it leads away, never into the object.
+  EXPECT_GT(dipoleDirection(0.1).dot(Vec2(std::cos(0.1), std::sin(0.1))), 0.0);
+}
+
+TEST(MotionLaw, ObjectFrameToWorld) {
+  EXPECT_TRUE(objectToWorld(Vec2(1, 0), Vec2(1, 1), Vec2(1, 3)).isApprox(Vec2(0, 1), 1e-12));
+  EXPECT_TRUE(objectToWorld(Vec2(0, 1), Vec2(1, 1), Vec2(1, 3)).isApprox(Vec2(-1, 0), 1e-12));
+}

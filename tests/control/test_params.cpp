@@ -1,0 +1,69 @@
+#include <gtest/gtest.h>
+
+#include "control/controller_factory.hpp"
+#include "control/params.hpp"
+#include "core/errors.hpp"
+
+using namespace cp::control;
+
+namespace {
+cp::YamlReader reader(const std::string& yaml) {
+  return cp::YamlReader(YAML::Load(yaml), "scene.yaml", "controller");
+}
+std::string errorOf(const std::string& yaml) {
+  try {
+    loadSkillParams(reader(yaml));
+  } catch (const cp::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(SkillParams, DefaultsAreThePapersValues) {
+  const SkillParams p;
+  EXPECT_DOUBLE_EQ(p.v_max, 0.15);
+  EXPECT_DOUBLE_EQ(p.mu_alpha0, cp::kPi);
+  EXPECT_DOUBLE_EQ(p.sigma_alpha0, cp::kPi / 3.0);
+  EXPECT_DOUBLE_EQ(p.goal_tolerance, 0.1);
+  EXPECT_TRUE(p.compensation && p.adaptation && p.speed_modulation);
+  EXPECT_FALSE(p.approach_behind || p.orbit_flip || p.least_violation_fallback);
+  EXPECT_EQ(p.corridor_guard, 0.0);
+  EXPECT_EQ(p.zeta_override, 0.0);
+}
+
+TEST(SkillParams, EmptyMappingGivesDefaults) {
+  const SkillParams p = loadSkillParams(reader("{}"));
+  EXPECT_DOUBLE_EQ(p.v_max, 0.15);
+  EXPECT_EQ(p.type, "paper");
+}
+
+TEST(SkillParams, ReadsKeys) {
+  const SkillParams p = loadSkillParams(reader("{v_max: 0.2, sigma_alpha0: 0.5, compensation: false, timeout: 60}"));
+  EXPECT_DOUBLE_EQ(p.v_max, 0.2);
+  EXPECT_DOUBLE_EQ(p.sigma_alpha0, 0.5);
+  EXPECT_FALSE(p.compensation);
+  EXPECT_DOUBLE_EQ(p.timeout, 60.0);
+}
+
+TEST(SkillParams, UnknownKeyIsAnInputErrorNamingIt) {
+  const std::string e = errorOf("{v_maxx: 0.2}");
+  EXPECT_NE(e.find("scene.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("controller.v_maxx"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown"), std::string::npos) << e;
+}
+
+TEST(SkillParams, WrongTypeAndOutOfRangeNameTheKey) {
+  EXPECT_NE(errorOf("{v_max: fast}").find("controller.v_max"), std::string::npos);
+  const std::string e = errorOf("{v_max: -1}");
+  EXPECT_NE(e.find("scene.yaml: controller.v_max"), std::string::npos) << e;
+  EXPECT_NE(errorOf("{sigma_alpha_min: 2, sigma_alpha_max: 1}").find("sigma_alpha_min"), std::string::npos);
+  EXPECT_NE(errorOf("{type: magic}").find("controller.type"), std::string::npos);
+}
+
+TEST(SkillParams, OursTypeStartsFromTheImprovementsAndKeysOverrideThem) {
+  const SkillParams p = loadSkillParams(reader("{type: ours, corridor_guard: 0.2}"));
+  EXPECT_TRUE(p.approach_behind);
+  EXPECT_DOUBLE_EQ(p.corridor_guard, 0.2);
+  EXPECT_GT(withImprovements(SkillParams{}).corridor_guard, 0.0);
+}

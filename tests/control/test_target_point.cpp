@@ -1,0 +1,203 @@
+// Target point selection (Eq. 1-2) on the paper's Fig. 2 setting and on
+// degenerate paths, checked against an independent evaluation of Eq. 2 and
+// against the naive full search.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "control/target_point.hpp"
+#include "core/angles.hpp"
+#include "core/errors.hpp"
+
+using namespace cp;
+using namespace cp::control;
+
+namespace {
+constexpr double kRR = 0.23, kRO = 0.10;
+
+Path sinePath() {
+  std::vector<Vec2> pts;
+  for (int i = 0; i <= 200; ++i) {
+    const double x = 2.0 * kPi * i / 200.0;
+    pts.emplace_back(x, std::sin(x));
+  }
+  return Path(pts).resampled(0.05);
+}
+
+/// Objects on the path (and slightly off it) at every 0.25 m of arc length.
+std::vector<Vec2> objectsAlong(const Path& path, double offset) {
+  std::vector<Vec2> out;
+  for (double s = 0.0; s < path.length() - 0.3; s += 0.25) {
+    const Vec2 t = path.tangentAt(s);
+    out.push_back(path.pointAt(s) + offset * Vec2(-t.y(), t.x()));
+  }
+  return out;
+}
+}  // namespace
+
+TEST(TargetPoint, Fig2ChosenTargetsSatisfyEq2AndLieAhead) {
+  const Path path = sinePath();
+  for (double w : {1.0, 1.4, 1.6, 1.8}) {
+    const Corridor c(path, w, kRR, kRO);
+    TargetPointSelector sel(c, {});
+    int feasible = 0, n = 0;
+    for (const Vec2& o : objectsAlong(path, 0.0)) {
+      const TargetPoint tp = sel.select(o);
+      ++n;
+      EXPECT_GT(tp.lookahead, 0.0) << "w=" << w;
+      EXPECT_GT(path.arcLength(tp.index), tp.s_object);
+      if (!tp.feasible) continue;
+      ++feasible;
+      // Independent check of Eq. 2 with the definitions of the header.
+      const Eq2Check e = checkEq2(c, o, tp.s_object, tp.index, {});
+      EXPECT_TRUE(e.satisfied) << "w=" << w << " s=" << tp.s_object;
+      EXPECT_GE(w / 2 - e.zeta * (e.d_max + 2 * kRR), -1e-12);
+      EXPECT_GE(w / 2 - e.zeta * (e.d_min + kRR), -1e-12);
+    }
+    std::printf("w=%.1f: %d of %d targets satisfy Eq. 2\n", w, feasible, n);
+    EXPECT_GT(feasible, n / 2) << "w=" << w;
+  }
+}
+
+TEST(TargetPoint, LookaheadGrowsWithWidth) {
+  // For zeta = 1 (w >= 4 (r_R + r_O) = 1.32). Below that, Eq. 2's bounds are
+  // w / (2 zeta) = 2 (r_R + r_O) whatever w is: the lookahead no longer depends
+  // on w except through zeta in J (smaller zeta, longer lookahead).
+  const Path path = sinePath();
+  double previous = 0.0;
+  for (double w : {1.4, 1.6, 1.8, 2.0, 2.4}) {
+    TargetPointSelector sel(Corridor(path, w, kRR, kRO), {});
+    double sum = 0.0;
+    int n = 0;
+    for (const Vec2& o : objectsAlong(path, 0.0)) {
+      sum += sel.select(o).lookahead;
+      ++n;
+    }
+    const double mean = sum / n;
+    std::printf("w=%.1f: mean lookahead %.3f m\n", w, mean);
+    EXPECT_GT(mean, previous) << "w=" << w;
+    previous = mean;
+  }
+}
+
+TEST(TargetPoint, ZetaBelowOneAllowsAMildShortcut) {
+  // w = 1.0 < 4 (r_R + r_O) = 1.32: zeta = 0.76 relaxes Eq. 2.
+  const Path path = sinePath();
+  const Corridor c(path, 1.0, kRR, kRO);
+  ASSERT_LT(c.zeta(), 1.0);
+  TargetPointConfig forced;
+  forced.zeta_override = 1.0;
+  TargetPointSelector with_zeta(c, {}), zeta_one(c, forced);
+  double sum_zeta = 0.0, sum_one = 0.0;
+  int feasible_zeta = 0, feasible_one = 0;
+  for (const Vec2& o : objectsAlong(path, 0.0)) {
+    const TargetPoint a = with_zeta.select(o), b = zeta_one.select(o);
+    sum_zeta += a.lookahead;
+    sum_one += b.lookahead;
+    feasible_zeta += a.feasible;
+    feasible_one += b.feasible;
+    if (a.feasible) {
+      EXPECT_GE(a.d_max, 0.0);
+    }
+  }
+  std::printf("w=1.0: summed lookahead %.3f m with zeta=%.3f, %.3f m with zeta=1; feasible %d vs %d\n", sum_zeta,
+              c.zeta(), sum_one, feasible_zeta, feasible_one);
+  EXPECT_GT(sum_zeta, sum_one);
+  EXPECT_GE(feasible_zeta, feasible_one);
+}
+
+TEST(TargetPoint, StraightPathTargetsTheFarthestWaypointInReach) {
+  const Path path = Path({Vec2(0, 0), Vec2(3.0, 0)}).resampled(0.05);
+  TargetPointSelector sel(Corridor(path, 1.4, kRR, kRO), {});
+  const TargetPoint tp = sel.select(Vec2(0.5, 0.0));
+  EXPECT_TRUE(tp.feasible);
+  EXPECT_EQ(tp.index, path.size() - 1);
+  EXPECT_NEAR(tp.d_max, 0.0, 1e-12);
+}
+
+TEST(TargetPoint, MatchesTheNaiveFullSearch) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> off(0.0, 0.15);
+  const Path path = sinePath();
+  for (double w : {1.0, 1.4, 1.8}) {
+    const Corridor c(path, w, kRR, kRO);
+    TargetPointConfig cfg;
+    TargetPointSelector sel(c, cfg);
+    int compared = 0;
+    for (double s = 0.0; s < path.length(); s += 0.07) {
+      const Vec2 o = path.pointAt(s) + Vec2(off(rng), off(rng));
+      const TargetPoint a = sel.select(o);
+      const TargetPoint b = selectTargetNaive(c, o, cfg);
+      ASSERT_EQ(a.feasible, b.feasible) << "w=" << w << " s=" << s;
+      EXPECT_EQ(a.index, b.index) << "w=" << w << " s=" << s;
+      if (a.feasible) {
+        EXPECT_NEAR(a.cost, b.cost, 1e-12);
+      }
+      ++compared;
+    }
+    EXPECT_GT(compared, 50);
+  }
+}
+
+TEST(TargetPoint, NarrowingWidthProfileShortensTheLookahead) {
+  const Path path = Path({Vec2(0, 0), Vec2(1.5, 0), Vec2(3.0, 1.5)}).resampled(0.05);
+  std::vector<double> widths(path.size(), 1.8);
+  const Corridor wide(path, widths, kRR, kRO);
+  for (std::size_t i = path.size() / 3; i < path.size(); ++i) widths[i] = 1.4;
+  const Corridor narrow(path, widths, kRR, kRO);
+  TargetPointSelector a(wide, {}), b(narrow, {});
+  const Vec2 o(0.4, 0.0);
+  const TargetPoint ta = a.select(o), tb = b.select(o);
+  std::printf("lookahead %.2f m in 1.8 m, %.2f m where it narrows to 1.4 m\n", ta.lookahead, tb.lookahead);
+  EXPECT_GT(ta.lookahead, tb.lookahead);
+  EXPECT_TRUE(checkEq2(narrow, o, tb.s_object, tb.index, {}).satisfied);
+  EXPECT_FALSE(checkEq2(narrow, o, ta.s_object, ta.index, {}).satisfied);
+}
+
+TEST(TargetPoint, FallsBackToTheNearestWaypointAheadWhenNothingSatisfiesEq2) {
+  // The object 0.5 m off the path of a 1.0 m corridor: every push line is far from the path.
+  const Path path = Path({Vec2(0, 0), Vec2(3.0, 0)}).resampled(0.05);
+  const Corridor c(path, 1.0, kRR, kRO);
+  TargetPointSelector sel(c, {});
+  const TargetPoint tp = sel.select(Vec2(1.0, 0.6));
+  EXPECT_FALSE(tp.feasible);
+  EXPECT_GT(path.arcLength(tp.index), tp.s_object);
+  EXPECT_LT(tp.lookahead, 0.06);  // the first waypoint past the projection
+}
+
+TEST(TargetPoint, DegeneratePaths) {
+  // One waypoint: the target is that waypoint.
+  {
+    const Corridor c(Path({Vec2(1, 1)}), 1.4, kRR, kRO);
+    TargetPointSelector sel(c, {});
+    const TargetPoint tp = sel.select(Vec2(0, 0));
+    EXPECT_EQ(tp.index, 0u);
+    EXPECT_TRUE(tp.point.isApprox(Vec2(1, 1)));
+  }
+  // Two waypoints, and duplicates (dropped by Path).
+  {
+    const Corridor c(Path({Vec2(0, 0), Vec2(0, 0), Vec2(2, 0), Vec2(2, 0)}), 1.4, kRR, kRO);
+    TargetPointSelector sel(c, {});
+    const TargetPoint tp = sel.select(Vec2(0.3, 0.1));
+    EXPECT_EQ(tp.index, 1u);
+    EXPECT_TRUE(std::isfinite(tp.point.x()) && std::isfinite(tp.point.y()));
+  }
+  // Object past the last waypoint: the last waypoint (the goal).
+  {
+    const Path path = Path({Vec2(0, 0), Vec2(2, 0)}).resampled(0.1);
+    TargetPointSelector sel(Corridor(path, 1.4, kRR, kRO), {});
+    const TargetPoint tp = sel.select(Vec2(2.5, 0.2));
+    EXPECT_EQ(tp.index, path.size() - 1);
+    EXPECT_TRUE(tp.feasible);
+  }
+}
+
+TEST(TargetPoint, TracksTheProjectionAfterAJump) {
+  const Path path = sinePath();
+  const Corridor c(path, 1.4, kRR, kRO);
+  TargetPointSelector sel(c, {});
+  sel.select(path.pointAt(0.5));
+  const TargetPoint far = sel.select(path.pointAt(5.0));  // outside the tracking window
+  EXPECT_NEAR(far.s_object, 5.0, 0.05);
+}
