@@ -52,17 +52,29 @@ double dMin(const Path& path, const Vec2& p_ideal, double s_object, double reach
 }
 
 /// d_max: largest distance from waypoints first..target to the segment O-T.
-/// Returns early (with a value > stop_above) as soon as it exceeds stop_above.
+/// Returns early (with a value > stop_above) as soon as it exceeds stop_above;
+/// a coarse pass over every 8th waypoint finds most violations first.
 double dMax(const Path& path, const Vec2& o, const Vec2& t, std::size_t first, std::size_t target_index,
             double stop_above) {
   const Vec2 ot = t - o;
   const double len2 = ot.squaredNorm();
+  const double inv_len2 = len2 > 0.0 ? 1.0 / len2 : 0.0;
   const double stop2 = stop_above >= 0.0 ? stop_above * stop_above : -1.0;
+  auto dist2 = [&](std::size_t k) {
+    const Vec2 ok = path[k] - o;
+    const double f = std::clamp(ok.dot(ot) * inv_len2, 0.0, 1.0);
+    return (ok - f * ot).squaredNorm();
+  };
+  constexpr std::size_t kStride = 8;
+  if (std::isfinite(stop_above) && target_index - first > 2 * kStride) {
+    for (std::size_t k = first + kStride / 2; k <= target_index; k += kStride) {
+      const double d2 = dist2(k);
+      if (d2 > stop2) return std::sqrt(d2);
+    }
+  }
   double worst2 = 0.0;
   for (std::size_t k = first; k <= target_index; ++k) {
-    const Vec2 ok = path[k] - o;
-    const double f = len2 > 0.0 ? std::clamp(ok.dot(ot) / len2, 0.0, 1.0) : 0.0;
-    const double d2 = (ok - f * ot).squaredNorm();
+    const double d2 = dist2(k);
     if (d2 > worst2) {
       worst2 = d2;
       if (worst2 > stop2) return std::sqrt(worst2);
@@ -181,6 +193,11 @@ TargetPoint TargetPointSelector::select(const Vec2& o) {
     for (std::size_t k = i0; k <= i_end; ++k) width_min_[k] = w = std::min(w, corridor_.widthAt(k));
   }
 
+  // d_min <= the distance from P to any path point; two near the object
+  // (its projection, and r_R + r_O behind it) settle the d_min constraint for
+  // most candidates without a scan (only feasibility matters for the choice).
+  const Vec2 near_a = pr.point, near_b = path.pointAt(pr.s - reach);
+
   // Far to near: J >= 1/d(O,Q) lets nearer candidates be skipped in O(1) once
   // a far one is feasible, and bounds each d_max scan.
   TargetPoint best;
@@ -192,8 +209,9 @@ TargetPoint TargetPointSelector::select(const Vec2& o) {
     if (lower >= best.cost) continue;
     const Bounds b = eq2Bounds(corridor_, width_min_[j], config_);
     if (b.max_d_max < 0.0 || b.max_d_min < 0.0) continue;
-    const double d_min = dMin(path, idealRobotPoint(corridor_, o, t), pr.s, reach, j);
-    if (d_min > b.max_d_min) continue;
+    const Vec2 p_ideal = o - (reach / d) * (t - o);
+    const double quick = std::min((p_ideal - near_a).norm(), (p_ideal - near_b).norm());
+    if (quick > b.max_d_min && dMin(path, p_ideal, pr.s, reach, j) > b.max_d_min) continue;
     const double stop = std::min(b.max_d_max, (best.cost - lower) / b.zeta);
     const double d_max = dMax(path, o, t, i0, j, stop);
     if (d_max > stop) continue;
@@ -202,10 +220,11 @@ TargetPoint TargetPointSelector::select(const Vec2& o) {
       best.cost = cost;
       best.index = j;
       best.d_max = d_max;
-      best.d_min = d_min;
       best.feasible = true;
     }
   }
+  if (best.feasible)
+    best.d_min = dMin(path, idealRobotPoint(corridor_, o, path[best.index]), pr.s, reach, best.index);
   if (!best.feasible) {
     const std::size_t j = config_.least_violation_fallback
                               ? leastViolating(corridor_, o, pr.s, i0, i_end, width_min_, config_)
