@@ -1,0 +1,112 @@
+// corridor_push plan: a path and its corridor on a map (INTERFACES.md).
+// Writes path.csv, corridor.json and plan.png; exit 1 when the goal cannot be
+// reached, 2 on bad input.
+#include <spdlog/spdlog.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "command_registry.hpp"
+#include "common_options.hpp"
+#include "core/config.hpp"
+#include "core/errors.hpp"
+#include "planning/corridor_builder.hpp"
+#include "planning/map_io.hpp"
+#include "planning/plan_io.hpp"
+#include "planning/plan_render.hpp"
+#include "planning/planner.hpp"
+#include "planning/planner_config.hpp"
+
+namespace {
+
+struct PlanOptions {
+  cp::app::CommonOptions common;
+  std::string map;
+  std::vector<double> start, goal;
+  double object_radius = 0.0;
+  double robot_radius = 0.0;
+  std::string algorithm;
+  double time_limit = 0.0;
+  long long seed = -1;
+  std::string width_mode;
+  double max_width = -1.0;
+};
+
+
+int runPlan(const PlanOptions& o) {
+  const std::filesystem::path out = cp::app::prepareOutput(o.common, "plan");
+  cp::planning::PlannerParams params;
+  cp::planning::CorridorOptions corridor_options;
+  std::filesystem::path map_file = o.map;
+  std::vector<double> goal = o.goal;
+  double object_radius = 0.12, robot_radius = 0.23;
+  if (!o.common.config.empty()) {
+    const cp::YamlReader scene = cp::YamlReader::fromFile(o.common.config);
+    if (map_file.empty() && scene.has("map")) map_file = scene.getPath("map");
+    if (goal.empty() && scene.has("goal")) {
+      goal = scene.get<std::vector<double>>("goal");
+      if (goal.size() != 2) scene.fail("goal", "must be [x, y]");
+    }
+    const cp::YamlReader robot = scene.childOrEmpty("robot");
+    robot_radius = robot.get<double>("radius", robot_radius);
+    const cp::YamlReader object = scene.childOrEmpty("object");
+    if (object.has("radius") && object.get<std::string>("radius") != "auto")
+      object_radius = object.get<double>("radius");
+    params = cp::planning::plannerParamsFromYaml(scene.childOrEmpty("planner"));
+    corridor_options = cp::planning::corridorOptionsFromYaml(scene.childOrEmpty("corridor"));
+  }
+  if (map_file.empty()) throw cp::InputError("--map: required (or `map:` in --config)");
+  if (o.start.empty()) throw cp::InputError("--start: required");
+  if (goal.empty()) throw cp::InputError("--goal: required (or `goal:` in --config)");
+  if (o.object_radius > 0.0) object_radius = o.object_radius;
+  if (o.robot_radius > 0.0) robot_radius = o.robot_radius;
+  if (!o.algorithm.empty()) params.algorithm = o.algorithm;
+  if (o.time_limit > 0.0) params.time_limit = o.time_limit;
+  if (o.seed >= 0) params.seed = static_cast<std::uint64_t>(o.seed);
+  if (!o.width_mode.empty()) corridor_options.mode = cp::planning::parseWidthMode(o.width_mode, "--width-mode");
+  if (o.max_width >= 0.0) corridor_options.max_width = params.max_width = o.max_width;
+  if (corridor_options.max_width > 0.0 && params.max_width == 0.0) params.max_width = corridor_options.max_width;
+  params.validate();
+
+  const cp::OccupancyGrid grid = cp::planning::loadMap(map_file);
+  cp::planning::Planner planner(grid, params);
+  const cp::Vec2 start(o.start[0], o.start[1]), goal_xy(goal[0], goal[1]);
+  cp::planning::PlanResult plan;
+  try {
+    plan = planner.plan(start, goal_xy, object_radius);
+  } catch (const cp::planning::Unreachable& e) {
+    spdlog::error("plan: {}", e.what());
+    return cp::kExitTaskFailed;
+  }
+  const cp::Corridor corridor = cp::planning::buildCorridor(plan, robot_radius, object_radius, corridor_options);
+  cp::planning::writePathCsv(out / "path.csv", plan);
+  cp::planning::writeCorridorJson(out / "corridor.json", corridor, plan);
+  cp::planning::RenderOptions render;
+  render.start = start;
+  render.goal = goal_xy;
+  const cv::Mat img = cp::planning::renderPlan(grid, corridor, render);
+  if (!cv::imwrite((out / "plan.png").string(), img))
+    throw cp::InputError("--out: cannot write " + (out / "plan.png").string());
+  spdlog::info("plan: {} m path, corridor width {:.3f} m (zeta {:.3f}), {} in {:.1f} ms -> {}",
+               corridor.path().length(), corridor.width(), corridor.zeta(), plan.algorithm,
+               1e3 * plan.planning_time_s, out.string());
+  return cp::kExitOk;
+}
+
+cp::app::Registration registration{"plan", [](CLI::App& parent) -> cp::app::Runner {
+  auto opts = std::make_shared<PlanOptions>();
+  CLI::App* cmd = parent.add_subcommand("plan", "plan a path and its pushing corridor on a map");
+  cp::app::addCommonOptions(*cmd, opts->common);
+  cmd->add_option("--map", opts->map, "ROS map_server YAML (default: `map:` of --config)");
+  cmd->add_option("--start", opts->start, "object start X Y, metres (world frame)")->expected(2);
+  cmd->add_option("--goal", opts->goal, "goal X Y, metres (default: `goal:` of --config)")->expected(2);
+  cmd->add_option("--object-radius", opts->object_radius, "object radius, metres (default 0.12)");
+  cmd->add_option("--robot-radius", opts->robot_radius, "robot radius, metres (default 0.23)");
+  cmd->add_option("--algorithm", opts->algorithm, "rrtconnect|rrtstar|informedrrtstar|prmstar|bitstar");
+  cmd->add_option("--time-limit", opts->time_limit, "OMPL time limit, seconds (default 1)");
+  cmd->add_option("--seed", opts->seed, "random seed (default 1)");
+  cmd->add_option("--width-mode", opts->width_mode, "fixed (the paper) | per_waypoint");
+  cmd->add_option("--max-width", opts->max_width, "cap on the corridor width, metres (0 = uncapped)");
+  return [opts]() { return runPlan(*opts); };
+}};
+
+}  // namespace

@@ -1,0 +1,35 @@
+#pragma once
+// The OMPL half of the planner (private to planning/): validity, motion
+// checking and objective on the clearance field, the planner zoo, and
+// OMPL's simplification.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planning/clearance_field.hpp"
+
+namespace cp::planning::detail {
+
+struct OmplQuery {
+  cp::Vec2 start = cp::Vec2::Zero();
+  cp::Vec2 goal = cp::Vec2::Zero();
+  double min_clearance = 0.0;  ///< validity: field clearance >= this
+  std::string algorithm;
+  double time_limit = 1.0;
+  double simplify_time = 0.05;
+  std::uint64_t seed = 1;
+  double clearance_weight = 1.0;
+  double clearance_falloff = 0.5;
+};
+
+/// True for the names makePlanner() knows.
+bool knownAlgorithm(const std::string& name);
+/// "rrtconnect, rrtstar, ..." for messages.
+std::string knownAlgorithms();
+
+/// Solves and simplifies; the waypoints (start and goal exact) or nullopt
+/// when OMPL found no exact solution within the time limit.
+std::optional<std::vector<cp::Vec2>> solveWithOmpl(const ClearanceField& field, const OmplQuery& query);
+
+}  // namespace cp::planning::detail

@@ -1,0 +1,213 @@
+#include "planning/planner.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "ompl_setup.hpp"
+#include "planning/grid_search.hpp"
+#include "planning/path_postprocess.hpp"
+
+namespace cp::planning {
+
+namespace {
+
+std::string fmtPoint(const cp::Vec2& p) {
+  std::ostringstream s;
+  s.precision(3);
+  s << std::fixed << "(" << p.x() << ", " << p.y() << ")";
+  return s.str();
+}
+
+void requireIn(const std::string& name, double v, double lo, bool lo_open) {
+  if (!std::isfinite(v) || (lo_open ? !(v > lo) : !(v >= lo)))
+    throw InputError("planner." + name + " must be " + (lo_open ? "> " : ">= ") + std::to_string(lo) +
+                     " (got " + std::to_string(v) + ")");
+}
+
+/// The start or goal must lie in the map with the object disc clear.
+void requireFree(const ClearanceField& field, const std::string& what, const cp::Vec2& p, double radius,
+                 double min_clearance) {
+  if (!isFinite(p)) throw InputError(what + " is not finite");
+  int cx = 0, cy = 0;
+  field.grid().worldToCell(p, cx, cy);
+  if (!field.grid().inBounds(cx, cy)) throw InputError(what + " " + fmtPoint(p) + " is outside the map");
+  const double c = field.clearance(p);
+  if (c < min_clearance) {
+    std::ostringstream s;
+    s.precision(3);
+    s << what << " " << fmtPoint(p) << " is "
+      << (c <= 0 ? "inside an obstacle" : "too close to an obstacle") << ": clearance " << c
+      << " m, the object (radius " << radius << " m) needs " << min_clearance << " m";
+    throw InputError(s.str());
+  }
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+void PlannerParams::validate() const {
+  if (!detail::knownAlgorithm(algorithm))
+    throw InputError("planner.algorithm: unknown '" + algorithm + "' (one of " + detail::knownAlgorithms() + ")");
+  requireIn("time_limit", time_limit, 0.0, true);
+  requireIn("clearance_weight", clearance_weight, 0.0, false);
+  requireIn("clearance_falloff", clearance_falloff, 0.0, true);
+  requireIn("resample_spacing", resample_spacing, 0.0, true);
+  requireIn("max_width", max_width, 0.0, false);
+  requireIn("length_slack", length_slack, 0.0, false);
+  requireIn("collision_margin", collision_margin, 0.0, false);
+  requireIn("simplify_time", simplify_time, 0.0, false);
+  requireIn("replan_time_limit", replan_time_limit, 0.0, true);
+  requireIn("max_escape_distance", max_escape_distance, 0.0, false);
+  requireIn("clearance_tolerance", clearance_tolerance, 0.0, true);
+  requireIn("tighten_spacing", tighten_spacing, 0.0, true);
+  if (tighten_passes < 0)
+    throw InputError("planner.tighten_passes must be >= 0 (got " + std::to_string(tighten_passes) + ")");
+  if (grid_search_cells < 1)
+    throw InputError("planner.grid_search_cells must be >= 1 (got " + std::to_string(grid_search_cells) + ")");
+}
+
+Planner::Planner(const cp::OccupancyGrid& grid, const PlannerParams& params) : params_(params) {
+  params_.validate();
+  field_ = ClearanceField(grid);
+}
+
+void Planner::setMap(const cp::OccupancyGrid& grid) { field_ = ClearanceField(grid); }
+
+PlanResult Planner::plan(const cp::Vec2& start, const cp::Vec2& goal, double object_radius) {
+  requireIn("object_radius", object_radius, 0.0, true);
+  const double need = object_radius + params_.collision_margin;
+  requireFree(field_, "start", start, object_radius, need);
+  requireFree(field_, "goal", goal, object_radius, need);
+  PlanResult r = solve(start, goal, object_radius, params_.time_limit, {});
+  has_goal_ = true;
+  last_goal_ = goal;
+  last_radius_ = object_radius;
+  return r;
+}
+
+PlanResult Planner::replan(const cp::Vec2& from) {
+  if (!has_goal_) throw InputError("replan: nothing was planned before (call plan() first)");
+  return replan(from, last_goal_, last_radius_);
+}
+
+PlanResult Planner::replan(const cp::Vec2& from, const cp::Vec2& goal, double object_radius) {
+  requireIn("object_radius", object_radius, 0.0, true);
+  const double need = object_radius + params_.collision_margin;
+  requireFree(field_, "goal", goal, object_radius, need);
+  if (!isFinite(from)) throw InputError("replan: start is not finite");
+  bool escaped = true;
+  std::vector<cp::Vec2> prefix = escapeAlongGradient(field_, from, need, params_.max_escape_distance, escaped);
+  if (!escaped) requireFree(field_, "replan start", from, object_radius, need);  // throws with the reason
+  const cp::Vec2 start = prefix.empty() ? from : prefix.back();
+  if (!prefix.empty()) {
+    prefix.pop_back();
+    prefix.insert(prefix.begin(), from);
+  }
+  requireFree(field_, "replan start", start, object_radius, need);
+  PlanResult r = solve(start, goal, object_radius, params_.replan_time_limit, prefix);
+  has_goal_ = true;
+  last_goal_ = goal;
+  last_radius_ = object_radius;
+  return r;
+}
+
+PlanResult Planner::solve(const cp::Vec2& start, const cp::Vec2& goal, double object_radius, double time_limit,
+                          const std::vector<cp::Vec2>& prefix) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double c_floor = object_radius + params_.collision_margin;
+  const double res = field_.grid().resolution;
+  const std::string query = "from " + fmtPoint(start) + " to goal " + fmtPoint(goal) + " for an object of radius " +
+                            std::to_string(object_radius) + " m";
+
+  // Stage 1: reachability and the clearance to ask for.
+  const std::size_t cells = field_.grid().cells.size();
+  const int stride = std::max(1, static_cast<int>(std::ceil(std::sqrt(
+                                     static_cast<double>(cells) / std::max(1, params_.grid_search_cells)))));
+  const GridSearch lattice(field_, stride);
+  const std::optional<GridPath> reference = lattice.shortest(start, goal, c_floor);
+  if (!reference) {
+    // The lattice can miss a gap a continuous path fits through by under a
+    // block: only a miss at a relaxed threshold is a proof.
+    if (!lattice.shortest(start, goal, c_floor - (0.5 * stride + 0.25) * res)) throw Unreachable("no path " + query);
+  }
+  double c_plan = c_floor;
+  if (reference) {
+    double hi = std::min(field_.clearance(start), field_.clearance(goal));
+    if (params_.max_width > 0.0) hi = std::min(hi, 0.5 * params_.max_width);
+    const double budget = (1.0 + params_.length_slack) * reference->length;
+    const auto acceptable = [&](double c) {
+      const std::optional<GridPath> p = lattice.shortest(start, goal, c);
+      return p && p->length <= budget;
+    };
+    if (hi > c_floor) {
+      if (acceptable(hi)) {
+        c_plan = hi;
+      } else {
+        double lo = c_floor;
+        while (hi - lo > params_.clearance_tolerance) {
+          const double mid = 0.5 * (lo + hi);
+          (acceptable(mid) ? lo : hi) = mid;
+        }
+        c_plan = lo;
+      }
+    }
+  }
+  spdlog::debug("planner: stage 1 (lattice stride {}) {:.1f} ms, c_plan {:.3f} m", stride, 1e3 * secondsSince(t0),
+                c_plan);
+
+  // Stage 2: OMPL at c_plan; should that fail, a little lower (the coarse
+  // lattice's error), then at the bare minimum.
+  std::vector<double> ladder{c_plan};
+  if (stride > 1 && c_plan - 0.5 * stride * res > c_floor) ladder.push_back(c_plan - 0.5 * stride * res);
+  if (c_plan > c_floor) ladder.push_back(c_floor);
+  detail::OmplQuery q;
+  q.start = start;
+  q.goal = goal;
+  q.algorithm = params_.algorithm;
+  q.seed = params_.seed;
+  q.simplify_time = params_.simplify_time;
+  q.clearance_weight = params_.clearance_weight;
+  q.clearance_falloff = params_.clearance_falloff;
+  std::optional<std::vector<cp::Vec2>> points;
+  for (std::size_t i = 0; i < ladder.size() && !points; ++i) {
+    const bool last = i + 1 == ladder.size();
+    const double left = time_limit - secondsSince(t0);
+    q.min_clearance = c_plan = ladder[i];
+    // Each lower rung keeps a quarter of the limit in reserve: an optimising
+    // planner uses all the time it gets, and a sampling planner that has not
+    // connected by then is unlikely to.
+    const double reserve = 0.25 * time_limit * static_cast<double>(ladder.size() - 1 - i);
+    q.time_limit = std::max(0.05 * time_limit, last ? left : left - reserve);
+    points = detail::solveWithOmpl(field_, q);
+    if (!points && !last) spdlog::debug("planner: no path at clearance {:.3f} m, trying lower", ladder[i]);
+  }
+  if (!points) throw Unreachable("no path found within " + std::to_string(time_limit) + " s " + query);
+
+  if (params_.tighten_passes > 0)
+    *points = tightenPath(field_, *points, c_plan, params_.tighten_spacing, params_.tighten_passes);
+  std::vector<cp::Vec2> all = prefix;
+  all.insert(all.end(), points->begin(), points->end());
+  PlanResult r;
+  r.path = resamplePath(all, params_.resample_spacing);
+  r.clearance = clearanceProfile(field_, r.path);
+  r.min_clearance = r.clearance.empty() ? 0.0 : *std::min_element(r.clearance.begin(), r.clearance.end());
+  r.planned_clearance = c_plan;
+  r.reference_length = reference ? reference->length : 0.0;
+  r.object_radius = object_radius;
+  r.algorithm = params_.algorithm;
+  r.planning_time_s = secondsSince(t0);
+  spdlog::debug("planner: {} path {:.2f} m (grid reference {:.2f} m), clearance {:.3f} m (asked {:.3f}), {:.1f} ms",
+                r.algorithm, r.path.length(), r.reference_length, r.min_clearance, c_plan,
+                1e3 * r.planning_time_s);
+  return r;
+}
+
+}  // namespace cp::planning
