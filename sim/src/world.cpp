@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/angles.hpp"
@@ -57,6 +58,28 @@ Vec2 clampNorm(const Vec2& v, double max) {
 }
 
 double clampAbs(double v, double max) { return std::clamp(v, -max, max); }
+
+// Distance from body-frame point p to the footprint (0 inside).
+double footprintDistance(const ObjectSpec& spec, const Vec2& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const ObjectPart& part : spec.parts) {
+    if (part.kind == ObjectPart::Kind::Circle) {
+      best = std::min(best, std::max(0.0, (p - part.centre).norm() - part.radius));
+      continue;
+    }
+    bool inside = true;
+    double d = std::numeric_limits<double>::infinity();
+    const std::size_t n = part.vertices.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2& a = part.vertices[i];
+      const Vec2& b = part.vertices[(i + 1) % n];
+      if (cross2(b - a, p - a) < 0.0) inside = false;
+      d = std::min(d, distanceToSegment(p, a, b));
+    }
+    best = std::min(best, inside ? 0.0 : d);
+  }
+  return best;
+}
 
 }  // namespace
 
@@ -333,6 +356,12 @@ World::World(const WorldParams& params, const ObjectSpec& object, const Occupanc
   if (!isFinite(object_start)) throw InputError("world: object start pose is not finite");
   ObjectSpec spec = object;
   finalizeObjectSpec(spec, "object '" + object.name + "'");
+  // Overlapping starts would make Box2D push the bodies apart violently.
+  const double clearance = footprintDistance(spec, object_start.transformToLocal(robot_start.position()));
+  if (clearance < params.robot_radius - 1e-3)
+    throw InputError("world: the robot's start overlaps the object '" + spec.name + "' (robot centre " +
+                     std::to_string(clearance) + " m from its footprint, radius " +
+                     std::to_string(params.robot_radius) + " m)");
   Impl& w = *impl_;
   w.params = params;
   w.spec = std::move(spec);

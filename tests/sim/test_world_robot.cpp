@@ -149,6 +149,13 @@ TEST(WorldRobot, BadParametersAreInputErrors) {
   p.physics_dt = 0.0;
   EXPECT_THROW(World(p, cylinder(), nullptr, Pose2{}, Pose2{1, 1, 0}, 1), InputError);
   EXPECT_THROW(World(WorldParams{}, cylinder(), nullptr, Pose2{std::nan(""), 0, 0}, Pose2{1, 1, 0}, 1), InputError);
+  try {
+    World(WorldParams{}, cylinder(), nullptr, Pose2{0.2, 0, 0}, Pose2{0, 0, 0}, 1);
+    ADD_FAILURE() << "overlapping start accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("overlaps"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(World(WorldParams{}, cylinder(), nullptr, Pose2{0.29, 0, 0}, Pose2{0, 0, 0}, 1));  // touching
   OccupancyGrid broken;
   broken.width = 10;
   broken.height = 10;
