@@ -1,0 +1,68 @@
+#pragma once
+// What the controller and the safety layer read: the robot's fused pose, the
+// object's position (bounding-circle centre) and radius, each with its age, so
+// that a consumer can refuse stale input. Feed it camera observations and
+// odometry as they arrive, each with its own stamp; ask for the state at the
+// control tick's time.
+#include <string>
+
+#include "perception/object_footprint.hpp"
+#include "perception/object_tracker.hpp"
+#include "perception/pose_estimator.hpp"
+#include "perception/robot_pose_filter.hpp"
+
+namespace cp::perception {
+
+struct StateEstimatorParams {
+  RobotFilterParams robot;
+  ObjectTrackerParams object;
+  /// The object's radius until (or unless) the image gives a trustworthy one
+  /// (scene `object.radius` when it is a number).
+  double configured_object_radius = 0.15;
+};
+
+struct PerceptionState {
+  double now = 0;
+  RobotEstimate robot;
+  ObjectEstimate object;
+  double object_radius = 0;
+  bool radius_from_image = false;
+  std::string radius_note;  ///< where the radius came from, or why the image's was not used
+  /// True when either estimate is missing or older than `max_age` seconds.
+  bool stale(double max_age) const {
+    return !robot.valid || !object.valid || robot.age() > max_age || object.age > max_age;
+  }
+};
+
+class StateEstimator {
+ public:
+  explicit StateEstimator(const StateEstimatorParams& params = {});
+
+  void addOdometry(double stamp, const cp::Pose2& odom) { robot_.addOdometry(stamp, odom); }
+  FixResult addRobotFix(double stamp, const cp::Pose2& pose) { return robot_.addFix(stamp, pose); }
+  FixResult addObjectFix(double stamp, const cp::Vec2& centre) { return object_.addFix(stamp, centre); }
+  /// An overhead frame's observation: the robot fix, and the object's centre
+  /// from its tag carried by the footprint's tag offset (the tag itself when
+  /// no trustworthy footprint was set).
+  void addObservation(const OverheadObservation& obs);
+  /// Adopts a footprint estimate: a trustworthy one sets the radius and the
+  /// tag-to-centre offset; an untrustworthy one keeps the configured radius
+  /// and records why.
+  void setFootprint(const ObjectFootprint& footprint);
+
+  PerceptionState state(double now) const;
+
+  const RobotPoseFilter& robotFilter() const { return robot_; }
+  const ObjectTracker& objectTracker() const { return object_; }
+
+ private:
+  StateEstimatorParams p_;
+  RobotPoseFilter robot_;
+  ObjectTracker object_;
+  bool have_footprint_ = false;
+  ObjectFootprint footprint_;
+  double radius_;
+  std::string radius_note_;
+};
+
+}  // namespace cp::perception

@@ -1,0 +1,231 @@
+// State estimation: the robot's Kalman filter with odometry, latency and
+// dropouts; the object's constant-velocity tracker with outlier gating; ages.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/angles.hpp"
+#include "perception/state_estimator.hpp"
+
+namespace cp::perception {
+namespace {
+
+// The true robot path: an arc at 0.15 m/s turning at 0.3 rad/s.
+cp::Pose2 truePose(double t) {
+  const double v = 0.15, w = 0.3;
+  return {1.0 + v / w * std::sin(w * t), 2.0 + v / w * (1 - std::cos(w * t)), wrapAngle(w * t)};
+}
+
+struct RunResult {
+  double max_error_in_dropout = 0;
+  double max_error_outside = 0;
+  double max_fix_age = 0;
+  double sum_sq_outside = 0;
+  int n_outside = 0;
+  double rmsOutside() const { return n_outside ? std::sqrt(sum_sq_outside / n_outside) : 0.0; }
+};
+
+// Odometry at 50 Hz with a 3 % scale error and a 0.02 rad/s heading bias
+// (wheel slip); camera fixes at 30 Hz with 3 mm / 0.01 rad noise, delivered
+// `latency` s after capture; frames [drop_from, drop_from + drop_count) lost.
+RunResult runRobotScenario(bool use_odometry, double latency, int drop_from, int drop_count, unsigned seed) {
+  RobotPoseFilter filter;
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n_pos(0, 0.003), n_yaw(0, 0.01), n_odo(0, 0.0005);
+  const double t_end = 6.0, odo_dt = 0.02, cam_dt = 1.0 / 30;
+  struct Pending {
+    double deliver, stamp;
+    cp::Pose2 z;
+  };
+  std::vector<Pending> fixes;
+  for (int k = 0; k * cam_dt < t_end; ++k) {
+    if (k >= drop_from && k < drop_from + drop_count) continue;
+    const double t = k * cam_dt;
+    const cp::Pose2 p = truePose(t);
+    fixes.push_back({t + latency, t, {p.x + n_pos(rng), p.y + n_pos(rng), wrapAngle(p.yaw + n_yaw(rng))}});
+  }
+  const double drop_start = drop_from * cam_dt, drop_end = (drop_from + drop_count) * cam_dt + latency;
+  cp::Pose2 odom{0, 0, 0};
+  cp::Pose2 prev_true = truePose(0);
+  std::size_t next_fix = 0;
+  RunResult r;
+  for (double t = 0; t <= t_end; t += odo_dt) {
+    const cp::Pose2 now_true = truePose(t);
+    // Odometry integrates the true robot-frame increment with scale error and bias.
+    const cp::Vec2 d = prev_true.rotateToLocal(now_true.position() - prev_true.position()) * 1.03;
+    const double dyaw = angleDiff(now_true.yaw, prev_true.yaw) + 0.02 * odo_dt;
+    odom = {odom.x + std::cos(odom.yaw) * d.x() - std::sin(odom.yaw) * d.y() + n_odo(rng),
+            odom.y + std::sin(odom.yaw) * d.x() + std::cos(odom.yaw) * d.y() + n_odo(rng), wrapAngle(odom.yaw + dyaw)};
+    prev_true = now_true;
+    if (use_odometry) filter.addOdometry(t, odom);
+    while (next_fix < fixes.size() && fixes[next_fix].deliver <= t + 1e-9) {
+      filter.addFix(fixes[next_fix].stamp, fixes[next_fix].z);
+      ++next_fix;
+    }
+    const RobotEstimate e = filter.estimate(t);
+    if (!e.valid || t < 0.5) continue;
+    const double err = (e.pose.position() - now_true.position()).norm();
+    const bool in_dropout = t >= drop_start && t <= drop_end;
+    (in_dropout ? r.max_error_in_dropout : r.max_error_outside) =
+        std::max(in_dropout ? r.max_error_in_dropout : r.max_error_outside, err);
+    if (in_dropout) r.max_fix_age = std::max(r.max_fix_age, e.fix_age);
+    if (!in_dropout) {
+      r.sum_sq_outside += err * err;
+      ++r.n_outside;
+    }
+    EXPECT_TRUE(std::isfinite(e.pose.x) && std::isfinite(e.pose.yaw));
+  }
+  return r;
+}
+
+TEST(RobotPoseFilter, TenFrameDropoutStaysWithinTwoCentimetresWithOdometry) {
+  const RunResult with = runRobotScenario(true, 0.06, 90, 10, 1);
+  const RunResult without = runRobotScenario(false, 0.06, 90, 10, 1);
+  std::printf("dropout of 10 frames, 60 ms latency: max error with odometry %.4f m (outside the dropout %.4f m), "
+              "without odometry %.4f m; fix age reached %.3f s\n",
+              with.max_error_in_dropout, with.max_error_outside, without.max_error_in_dropout, with.max_fix_age);
+  EXPECT_LT(with.max_error_in_dropout, 0.02);
+  EXPECT_LT(with.rmsOutside(), 0.005);
+  EXPECT_GT(with.max_fix_age, 0.3);
+  // Odometry is what bridges the gap.
+  EXPECT_GT(without.max_error_in_dropout, with.max_error_in_dropout);
+}
+
+TEST(RobotPoseFilter, LateFixesAreAppliedAtTheirOwnStamp) {
+  const RunResult late = runRobotScenario(true, 0.15, 1000, 0, 2);
+  const RunResult none = runRobotScenario(true, 0.0, 1000, 0, 2);
+  std::printf("no dropout: 150 ms latency rms %.4f m (max %.4f m); no latency rms %.4f m (max %.4f m)\n",
+              late.rmsOutside(), late.max_error_outside, none.rmsOutside(), none.max_error_outside);
+  // With fixes of 3 mm noise, the fused error stays at the fixes' noise level
+  // whether they arrive at once or 150 ms late.
+  EXPECT_LT(late.rmsOutside(), 0.005);
+  EXPECT_LT(late.max_error_outside, 0.015);
+  EXPECT_LT(late.rmsOutside(), none.rmsOutside() * 1.5 + 0.001);
+}
+
+TEST(RobotPoseFilter, RejectsAHalfMetreJumpAndRestartsWhenItPersists) {
+  RobotFilterParams p;
+  RobotPoseFilter f(p);
+  double t = 0;
+  for (; t < 1.0; t += 0.02) {
+    f.addOdometry(t, {0, 0, 0});
+    f.addFix(t, {1.0, 1.0, 0.2});
+  }
+  EXPECT_EQ(f.addFix(t, {1.5, 1.0, 0.2}), FixResult::RejectedOutlier);
+  EXPECT_LT((f.estimate(t).pose.position() - cp::Vec2(1.0, 1.0)).norm(), 0.005);
+  int restarted_after = -1;
+  for (int i = 0; i < p.max_consecutive_rejections + 2 && restarted_after < 0; ++i) {
+    t += 0.02;
+    f.addOdometry(t, {0, 0, 0});
+    if (f.addFix(t, {1.5, 1.0, 0.2}) == FixResult::Reinitialised) restarted_after = i + 2;
+  }
+  EXPECT_EQ(restarted_after, p.max_consecutive_rejections + 1);
+  EXPECT_LT((f.estimate(t).pose.position() - cp::Vec2(1.5, 1.0)).norm(), 0.01);
+}
+
+TEST(RobotPoseFilter, BadAndOldFixesNeverPoisonTheEstimate) {
+  RobotPoseFilter f;
+  EXPECT_FALSE(f.estimate(0).valid);
+  EXPECT_EQ(f.addFix(0.0, {NAN, 0, 0}), FixResult::RejectedInvalid);
+  EXPECT_FALSE(f.estimate(0).valid);
+  for (double t = 0; t < 3.0; t += 0.02) f.addOdometry(t, {0, 0, 0});
+  EXPECT_EQ(f.addFix(2.9, {1, 2, 0}), FixResult::Initialised);
+  EXPECT_EQ(f.addFix(0.1, {1, 2, 0}), FixResult::RejectedTooOld);
+  f.addOdometry(3.0, {NAN, 0, 0});
+  const RobotEstimate e = f.estimate(3.0);
+  ASSERT_TRUE(e.valid);
+  EXPECT_TRUE(isFinite(e.pose));
+  EXPECT_NEAR(e.pose.x, 1.0, 1e-9);
+}
+
+TEST(RobotPoseFilter, StalenessRisesWhileNothingIsSeen) {
+  RobotPoseFilter f;
+  f.addFix(1.0, {0, 0, 0});
+  const RobotEstimate a = f.estimate(1.1), b = f.estimate(2.0);
+  EXPECT_NEAR(a.fix_age, 0.1, 1e-9);
+  EXPECT_NEAR(b.fix_age, 1.0, 1e-9);
+  EXPECT_GT(b.covariance(0, 0), a.covariance(0, 0));
+  EXPECT_GT(b.age(), a.age());
+}
+
+TEST(ObjectTracker, RejectsAHalfMetreOutlierAndFollowsAPush) {
+  ObjectTracker tr;
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n(0, 0.003);
+  double t = 0;
+  int rejected = 0;
+  double worst = 0;
+  for (int k = 0; k < 120; ++k, t += 1.0 / 30) {
+    const cp::Vec2 truth(2.0 + 0.1 * t, 1.0);  // pushed at 0.1 m/s
+    cp::Vec2 z = truth + cp::Vec2(n(rng), n(rng));
+    if (k == 60) z += cp::Vec2(0.5, 0.0);  // one wild fix
+    const FixResult r = tr.addFix(t, z);
+    if (k == 60) {
+      EXPECT_EQ(r, FixResult::RejectedOutlier);
+    }
+    if (r == FixResult::RejectedOutlier) ++rejected;
+    if (k > 10) worst = std::max(worst, (tr.estimate(t).position - truth).norm());
+  }
+  std::printf("object: %d fixes rejected, worst error %.4f m, velocity %.3f m/s\n", rejected, worst,
+              tr.estimate(t).velocity.x());
+  EXPECT_EQ(rejected, 1);
+  EXPECT_LT(worst, 0.01);
+  EXPECT_NEAR(tr.estimate(t).velocity.x(), 0.1, 0.03);
+}
+
+TEST(ObjectTracker, AgeRisesAndExtrapolationStops) {
+  ObjectTracker tr;
+  for (int k = 0; k <= 30; ++k) tr.addFix(k / 30.0, {0.2 * k / 30.0, 0.0});  // 0.2 m/s
+  const ObjectEstimate e1 = tr.estimate(1.1), e2 = tr.estimate(3.0), e3 = tr.estimate(10.0);
+  EXPECT_NEAR(e1.age, 0.1, 1e-9);
+  EXPECT_NEAR(e2.age, 2.0, 1e-9);
+  EXPECT_GT(e2.position_covariance(0, 0), e1.position_covariance(0, 0));
+  // Beyond the extrapolation horizon the object stays where it was heading.
+  EXPECT_NEAR(e2.position.x(), e3.position.x(), 1e-9);
+  EXPECT_LT(e3.position.x(), 0.2 + 0.2 * 0.5 + 0.02);
+  EXPECT_EQ(e3.velocity, cp::Vec2::Zero());
+}
+
+TEST(StateEstimator, StaleWhenNothingIsSeenAndRadiusSaysWhereItCameFrom) {
+  StateEstimatorParams p;
+  p.configured_object_radius = 0.17;
+  StateEstimator est(p);
+  EXPECT_TRUE(est.state(0).stale(0.5));
+  OverheadObservation obs;
+  obs.stamp = 1.0;
+  obs.robot_seen = true;
+  obs.robot = {1, 1, 0};
+  obs.object_seen = true;
+  obs.object_tag.tag_centre = {2, 1};
+  obs.object_tag.tag_yaw = kPi / 2;
+  est.addObservation(obs);
+  EXPECT_FALSE(est.state(1.2).stale(0.5));
+  EXPECT_TRUE(est.state(1.6).stale(0.5));
+  EXPECT_DOUBLE_EQ(est.state(1.2).object_radius, 0.17);
+  EXPECT_FALSE(est.state(1.2).radius_from_image);
+
+  ObjectFootprint bad;
+  bad.reason = "object touches the robot";
+  est.setFootprint(bad);
+  EXPECT_DOUBLE_EQ(est.state(1.2).object_radius, 0.17);
+  EXPECT_NE(est.state(1.2).radius_note.find("touches"), std::string::npos);
+
+  ObjectFootprint good;
+  good.trustworthy = true;
+  good.reason = "segmented footprint";
+  good.radius = 0.21;
+  good.offset_tag = {0.1, 0.0};  // the circle's centre lies 0.1 m along the tag's top
+  est.setFootprint(good);
+  obs.stamp = 1.5;
+  est.addObservation(obs);
+  const PerceptionState s = est.state(1.5);
+  EXPECT_DOUBLE_EQ(s.object_radius, 0.21);
+  EXPECT_TRUE(s.radius_from_image);
+  // Tag yaw pi/2: the offset points to world +y. The tracker moves towards
+  // the new centre (a 0.1 m step passes the gate), not onto the tag.
+  EXPECT_GT(s.object.position.y(), 1.0);
+}
+
+}  // namespace
+}  // namespace cp::perception
