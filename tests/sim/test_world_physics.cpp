@@ -173,3 +173,31 @@ TEST(WorldPhysics, TooHeavyForTheMotorsStopsTheRobot) {
   EXPECT_LT(w.objectPose().x, 0.01);
   EXPECT_LT(std::abs(w.robotVelocity().vx), 0.01);
 }
+
+TEST(WorldPhysics, SliderPushedThenReleasedStopsWhereFrictionPredicts) {
+  // The robot pushes the slippery box, then brakes harder (1 m/s^2) than
+  // floor friction brakes the box (mu g = 0.78 m/s^2): the box leaves the
+  // bumper and slides v^2 / (2 mu g) further.
+  const ObjectSpec& o = findObject(objects(), "low_friction_slider");
+  const double start = -(o.bounding_radius + 0.23 + 0.01);
+  World w(WorldParams{}, o, nullptr, Pose2{start, 0.0, 0.0}, Pose2{0.0, 0.0, 0.0}, 1);
+  w.setCommand({0.3, 0.0, 0.0});
+  w.step(2.0);
+  ASSERT_TRUE(w.robotObjectContact());
+  w.setCommand({});
+  double release_x = 0.0, release_v = 0.0;
+  for (int k = 0; k < 200 && release_v == 0.0; ++k) {
+    w.step(0.005);
+    if (!w.robotObjectContact()) {
+      release_x = w.objectPose().x;
+      release_v = w.objectVelocityWorld().vx;
+    }
+  }
+  ASSERT_GT(release_v, 0.2) << "the box separated from the braking robot";
+  w.step(3.0);
+  const double slid = w.objectPose().x - release_x;
+  const double predicted = release_v * release_v / (2.0 * o.friction.coefficient * 9.81);
+  std::cout << "released at " << release_v << " m/s, slid " << slid << " m, predicted " << predicted << " m\n";
+  EXPECT_NEAR(slid, predicted, 0.05 * predicted);
+  EXPECT_GT(w.objectPose().x - w.robotPose().x, 0.23 + 0.09 + 0.005) << "a gap opened (box half-length 0.09)";
+}
