@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
 
 #include "core/angles.hpp"
 #include "core/errors.hpp"
@@ -128,6 +129,33 @@ TEST(WorldRobot, SameSeedSameCommandsIsBitIdentical) {
   EXPECT_NE(a[6], c[6]);  // odometry drift depends on the seed
   EXPECT_EQ(a[3], c[3]);  // the physics does not
   EXPECT_GT(a[3], 1.0);   // the object was pushed
+}
+
+TEST(WorldRobot, WorldsInParallelThreadsMatchTheSerialRun) {
+  // eval runs trials on several threads: worlds share no state.
+  const std::vector<ObjectSpec> set = loadObjectSet(defaultObjectSetPath(CP_SOURCE_DIR));
+  auto run = [&](const std::string& name, double* out) {
+    const ObjectSpec& o = findObject(set, name);
+    World w(WorldParams{}, o, nullptr, Pose2{-0.5, 0.0, 0.0}, Pose2{0.0, 0.02, 0.1}, 3);
+    for (int k = 0; k < 300; ++k) {
+      w.setCommand({0.15, 0.02 * std::sin(0.1 * k), 0.1 * std::cos(0.05 * k)});
+      w.step(0.05);
+    }
+    out[0] = w.objectPose().x;
+    out[1] = w.objectPose().y;
+    out[2] = w.objectPose().yaw;
+  };
+  double serial_a[3], serial_b[3], par_a[3], par_b[3];
+  run("triangle", serial_a);
+  run("wheeled_toy", serial_b);
+  std::thread ta(run, "triangle", par_a), tb(run, "wheeled_toy", par_b);
+  ta.join();
+  tb.join();
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(serial_a[i], par_a[i]);
+    EXPECT_EQ(serial_b[i], par_b[i]);
+  }
+  EXPECT_GT(serial_a[0], 0.5);
 }
 
 TEST(WorldRobot, ManySmallStepsEqualOneBigStep) {
