@@ -75,9 +75,9 @@ void watcherLoop() {
     if (g_stop_requested.load()) continue;
     const int signo = byte;
     spdlog::warn("signal {}: stopping the robot", signo);
+    g_stop_requested = true;  // first, so control loops stop commanding at once
     StopGuard::stopAll();
     g_zeros_done = true;
-    g_stop_requested = true;
     auto& r = registry();
     std::unique_lock lock(r.mutex);
     const bool exited = r.all_gone.wait_for(

@@ -16,3 +16,9 @@ cp_add_test(test_robot_io
   SOURCES test_protocol.cpp test_safety_layer.cpp test_sim_driver.cpp test_stop_guard.cpp
           test_rest_driver.cpp test_rest_faults.cpp test_sim_server.cpp
   LIBS robot_io ${ROBOT_IO_TEST_SERVER} ${CP_TEST_HTTPLIB_LIBRARY} nlohmann_json::nlohmann_json)
+
+# The robot subcommands as processes (needs the corridor_push executable).
+cp_add_test(test_robot_io_cli
+  SOURCES test_robot_cli.cpp
+  LIBS robot_io ${ROBOT_IO_TEST_SERVER} ${CP_TEST_HTTPLIB_LIBRARY} nlohmann_json::nlohmann_json)
+add_dependencies(test_robot_io_cli corridor_push)

@@ -47,8 +47,8 @@ TEST(StopGuard, SigtermStopsTheDriversAndRequestsExit) {
     ASSERT_EQ(kill(getpid(), SIGTERM), 0);
     ASSERT_TRUE(cp::test::eventually([] { return StopGuard::stopRequested(); }, 5.0));
     EXPECT_EQ(StopGuard::signalNumber(), SIGTERM);
+    ASSERT_TRUE(cp::test::eventually([&] { return a.waitedStops() >= 1; }, 5.0));
     EXPECT_TRUE(a.last().isZero());
-    EXPECT_GE(a.waitedStops(), 1);
   }
   // The previous (default) handler is back: no guard is left.
   struct sigaction now {};

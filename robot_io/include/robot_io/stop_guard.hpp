@@ -46,7 +46,8 @@ class StopGuard {
   void add(Driver& driver);
   void remove(Driver& driver);
 
-  /// True once SIGINT or SIGTERM arrived (and the drivers were stopped).
+  /// True once SIGINT or SIGTERM arrived (set before the drivers are stopped,
+  /// so a control loop stops commanding at once).
   static bool stopRequested();
   /// The signal that asked for the stop, 0 if none.
   static int signalNumber();

@@ -1,0 +1,187 @@
+// `corridor_push robot status` / `robot jog` (INTERFACES.md): check a robot
+// before a run, and drive it briefly. Only wiring: the driver, the safety
+// layer and the stop guard live in robot_io.
+#ifdef CP_HAVE_ROBOT_IO
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "command_registry.hpp"
+#include "common_options.hpp"
+#include "core/clock.hpp"
+#include "core/config.hpp"
+#include "core/errors.hpp"
+#include "core/logging.hpp"
+#include "robot_io/robot_config.hpp"
+#include "robot_io/robotino_client.hpp"
+#include "robot_io/robotino_rest.hpp"
+#include "robot_io/safety_layer.hpp"
+#include "robot_io/stop_guard.hpp"
+
+namespace cp::app {
+namespace {
+
+struct RobotOptions {
+  CommonOptions common;
+  std::string url;
+  bool json = false;
+  double vx = 0.0, vy = 0.0, wz = 0.0;
+  double duration = 1.0;
+  double rate = 50.0;
+  double connect_wait = 1.0;
+};
+
+/// Scene robot section (if --config) with --url on top.
+robot_io::RobotConfig robotConfig(const RobotOptions& o) {
+  robot_io::RobotConfig c;
+  if (!o.common.config.empty())
+    c = robot_io::loadRobotConfig(YamlReader::fromFile(o.common.config).childOrEmpty("robot"));
+  if (!o.url.empty()) c.rest.url = o.url;
+  if (c.rest.url.empty())
+    throw InputError("--url: no robot URL (pass --url http://HOST[:PORT] or set robot.url in --config)");
+  robot_io::parseRobotinoUrl(c.rest.url);  // InputError naming the value
+  return c;
+}
+
+int runStatus(const RobotOptions& o) {
+  setupLogging(o.common.log_level);
+  const robot_io::RobotConfig c = robotConfig(o);
+  robot_io::ClientParams cp;
+  cp.connect_timeout = c.rest.connect_timeout;
+  cp.read_timeout = c.rest.read_timeout;
+  cp.sid = c.rest.sid;
+  robot_io::RobotinoClient client(robot_io::parseRobotinoUrl(c.rest.url), cp);
+  std::string err;
+  const auto odom = client.getOdometry(err);
+  if (!odom) throw RuntimeFault("robot " + c.rest.url + " unreachable: " + err);
+  std::string bump_err, dist_err, power_err;
+  const auto bumper = client.getBumper(bump_err);
+  const auto distances = client.getDistances(dist_err);
+  const auto power = client.getPower(power_err);
+  if (o.json) {
+    nlohmann::json j;
+    j["url"] = c.rest.url;
+    j["odometry"] = {odom->x, odom->y, odom->phi, odom->vx, odom->vy, odom->omega, odom->seq};
+    j["bumper"] = bumper ? nlohmann::json(*bumper) : nlohmann::json(nullptr);
+    j["distances"] = distances ? nlohmann::json(*distances) : nlohmann::json(nullptr);
+    if (power)
+      j["battery"] = {{"voltage", power->voltage}, {"current", power->current},
+                      {"battery_low", power->battery_low}};
+    else
+      j["battery"] = nullptr;
+    std::printf("%s\n", j.dump().c_str());
+  } else {
+    std::printf("robot     %s: reachable\n", c.rest.url.c_str());
+    std::printf("odometry  x %.3f m  y %.3f m  phi %.3f rad  v (%.3f, %.3f) m/s  omega %.3f rad/s  seq %ld\n",
+                odom->x, odom->y, odom->phi, odom->vx, odom->vy, odom->omega, odom->seq);
+    if (bumper)
+      std::printf("bumper    %s\n", *bumper ? "PRESSED" : "released");
+    else
+      std::printf("bumper    unavailable (%s)\n", bump_err.c_str());
+    if (distances) {
+      std::printf("distances");
+      for (double d : *distances) std::printf(" %.2f", d);
+      std::printf(" m\n");
+    } else {
+      std::printf("distances unavailable (%s)\n", dist_err.c_str());
+    }
+    if (power)
+      std::printf("battery   %.1f V  %.2f A%s\n", power->voltage, power->current,
+                  power->battery_low ? "  LOW" : "");
+    else
+      std::printf("battery   unavailable (%s)\n", power_err.c_str());
+  }
+  return kExitOk;
+}
+
+int runJog(const RobotOptions& o) {
+  setupLogging(o.common.log_level);
+  for (const auto& [name, v] : {std::pair{"--vx", o.vx}, {"--vy", o.vy}, {"--wz", o.wz}})
+    if (!std::isfinite(v)) throw InputError(std::string(name) + ": not a finite number");
+  if (!(o.duration >= 0.0) || o.duration > 60.0)
+    throw InputError("--for: must be within 0..60 s (got " + std::to_string(o.duration) + ")");
+  if (!(o.rate >= 10.0) || o.rate > 200.0)
+    throw InputError("--rate: must be within 10..200 Hz (got " + std::to_string(o.rate) + ")");
+  const robot_io::RobotConfig c = robotConfig(o);
+
+  robot_io::RobotinoRestDriver driver(c.rest);
+  robot_io::StopGuard guard({&driver});
+  if (!driver.waitConnected(o.connect_wait)) {
+    const bool stopped = driver.stopAndWait(c.rest.connect_timeout + c.rest.read_timeout);
+    throw RuntimeFault("robot " + c.rest.url + " unreachable (" + driver.lastError() + ")" +
+                       (stopped ? "" : "; the stop could not be delivered"));
+  }
+  robot_io::SafetyLayer safety(driver, c.safety);
+  const auto start = driver.odometry();
+  const Twist2 cmd{o.vx, o.vy, o.wz};
+  spdlog::info("jog: ({:.3f}, {:.3f}) m/s, {:.3f} rad/s for {:.2f} s (limits {:.2f} m/s, {:.2f} rad/s)",
+               o.vx, o.vy, o.wz, o.duration, c.safety.max_speed, c.safety.max_angular_speed);
+
+  const double period = 1.0 / o.rate;
+  const double t0 = monotonicNow();
+  bool fault = false;
+  auto next = std::chrono::steady_clock::now();
+  while (monotonicNow() - t0 < o.duration && !robot_io::StopGuard::stopRequested()) {
+    const double now = monotonicNow();
+    const auto odom = driver.odometry();
+    safety.apply(cmd, now, odom ? now - odom->stamp : -1.0);
+    if (driver.state() == robot_io::ConnectionState::Failed) {
+      fault = true;
+      break;
+    }
+    next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(period));
+    std::this_thread::sleep_until(next);
+  }
+  safety.stop(fault ? "connection failed" : "jog finished");
+  const bool zero_delivered = driver.stopAndWait(c.rest.connect_timeout + c.rest.read_timeout);
+  if (robot_io::StopGuard::stopRequested()) {
+    spdlog::warn("jog: interrupted by signal {}; robot stopped", robot_io::StopGuard::signalNumber());
+    return kExitTaskFailed;
+  }
+  if (fault || !zero_delivered)
+    throw RuntimeFault("robot " + c.rest.url + ": connection lost during jog (" + driver.lastError() + ")");
+  std::this_thread::sleep_for(std::chrono::duration<double>(2.0 / c.rest.odometry_hz));
+  const auto end = driver.odometry();
+  if (start && end)
+    std::printf("jog done: odometry moved (%.3f, %.3f) m, %.3f rad\n", end->x - start->x,
+                end->y - start->y, end->phi - start->phi);
+  else
+    std::printf("jog done (no odometry)\n");
+  return kExitOk;
+}
+
+Registration reg{"robot", [](CLI::App& parent) {
+                   auto o = std::make_shared<RobotOptions>();
+                   auto* robot = parent.add_subcommand("robot", "check or jog the robot (Robotino REST)");
+                   robot->require_subcommand(1);
+                   auto* status = robot->add_subcommand("status", "odometry, bumper, distances, battery");
+                   auto* jog = robot->add_subcommand(
+                       "jog", "drive briefly (robot frame, through the safety limits), then stop; "
+                              "exit 1 when interrupted by SIGINT/SIGTERM, 3 when the robot is unreachable");
+                   for (auto* c : {status, jog}) {
+                     addCommonOptions(*c, o->common);
+                     c->add_option("--url", o->url, "robot base URL (overrides the scene's robot.url)");
+                   }
+                   status->add_flag("--json", o->json, "one JSON object instead of text");
+                   jog->add_option("--vx", o->vx, "m/s, forward");
+                   jog->add_option("--vy", o->vy, "m/s, left");
+                   jog->add_option("--wz", o->wz, "rad/s, counter-clockwise");
+                   jog->add_option("--for", o->duration, "seconds to drive (default 1, at most 60)");
+                   jog->add_option("--rate", o->rate, "Hz, command rate through the safety layer (default 50)");
+                   jog->add_option("--connect-wait", o->connect_wait,
+                                   "seconds to wait for the robot to answer before giving up (default 1)");
+                   return [o, status, jog]() -> int {
+                     if (status->parsed()) return runStatus(*o);
+                     if (jog->parsed()) return runJog(*o);
+                     return kExitBadInput;
+                   };
+                 }};
+
+}  // namespace
+}  // namespace cp::app
+#endif  // CP_HAVE_ROBOT_IO

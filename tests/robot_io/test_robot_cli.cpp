@@ -1,0 +1,157 @@
+// `corridor_push robot status|jog` as a user runs it: a real process talking
+// to the simulated Robotino over loopback.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "kinematic_backend.hpp"
+
+extern char** environ;
+
+using cp::test::eventually;
+
+namespace {
+
+const std::string kExe = std::string(CP_BINARY_DIR) + "/apps/corridor_push";
+
+/// Starts corridor_push with `args`; stdout goes to `out_file`.
+pid_t spawnApp(const std::vector<std::string>& args, const std::string& out_file) {
+  std::vector<std::string> all{kExe};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, kExe.c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  return rc == 0 ? pid : -1;
+}
+
+int waitExit(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+int runApp(const std::vector<std::string>& args, std::string* out = nullptr) {
+  const std::string file = ::testing::TempDir() + "robot_cli_out.txt";
+  const pid_t pid = spawnApp(args, file);
+  if (pid < 0) return -1;
+  const int code = waitExit(pid);
+  if (out) {
+    std::ifstream in(file);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    *out = ss.str();
+  }
+  return code;
+}
+
+int closedPort() {
+  const int s = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  socklen_t len = sizeof a;
+  getsockname(s, reinterpret_cast<sockaddr*>(&a), &len);
+  close(s);
+  return ntohs(a.sin_port);
+}
+
+class RobotCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_EQ(access(kExe.c_str(), X_OK), 0) << kExe;
+    server_ = std::make_unique<cp::sim::RobotinoServer>(backend_);
+    server_->start();
+  }
+  cp::test::KinematicBackend backend_;
+  std::unique_ptr<cp::sim::RobotinoServer> server_;
+};
+
+}  // namespace
+
+TEST_F(RobotCli, StatusReportsOdometryBumperDistancesBattery) {
+  std::string out;
+  ASSERT_EQ(runApp({"robot", "status", "--url", server_->url(), "--json"}, &out), 0) << out;
+  const auto j = nlohmann::json::parse(out);
+  EXPECT_EQ(j["odometry"].size(), 7u);
+  EXPECT_EQ(j["bumper"], false);
+  EXPECT_EQ(j["distances"].size(), 9u);
+  EXPECT_GT(j["battery"]["voltage"].get<double>(), 0.0);
+}
+
+TEST_F(RobotCli, JogDrivesWithinTheLimitsThenStops) {
+  std::string out;
+  ASSERT_EQ(runApp({"robot", "jog", "--url", server_->url(), "--vx", "0.1", "--for", "0.6"}, &out), 0)
+      << out;
+  const auto pose = backend_.pose();
+  std::printf("jog 0.1 m/s for 0.6 s moved %.3f m; %s", pose[0], out.c_str());
+  EXPECT_GT(pose[0], 0.03);
+  EXPECT_LT(pose[0], 0.07);
+  EXPECT_TRUE(server_->lastCommand()->twist.isZero());
+  EXPECT_TRUE(backend_.command().isZero());
+  EXPECT_EQ(server_->lastCommand()->sid, "corridor_push");
+}
+
+TEST_F(RobotCli, SigintLeavesZerosAsTheLastCommandWithin100ms) {
+  const pid_t pid = spawnApp({"robot", "jog", "--url", server_->url(), "--vx", "0.1", "--for", "20"},
+                             ::testing::TempDir() + "jog_sigint.txt");
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(eventually(
+      [&] {
+        auto c = server_->lastCommand();
+        return c && c->twist.vx > 0.05;
+      },
+      10.0));
+  const double t_signal = cp::monotonicNow();
+  ASSERT_EQ(kill(pid, SIGINT), 0);
+  double first_zero = -1.0;
+  ASSERT_TRUE(eventually(
+      [&] {
+        auto c = server_->lastCommand();
+        if (c && c->twist.isZero() && c->stamp >= t_signal) first_zero = c->stamp;
+        return first_zero > 0.0;
+      },
+      2.0));
+  const int code = waitExit(pid);
+  const double latency = first_zero - t_signal;
+  std::printf("SIGINT -> first zero at the server after %.1f ms; exit %d\n", latency * 1e3, code);
+  EXPECT_LT(latency, 0.1);
+  EXPECT_EQ(code, 1);  // interrupted: the jog did not complete
+  EXPECT_TRUE(server_->lastCommand()->twist.isZero());
+  EXPECT_TRUE(backend_.command().isZero());
+}
+
+TEST_F(RobotCli, InvalidUrlIsBadInput) {
+  EXPECT_EQ(runApp({"robot", "jog", "--url", "htp:/robot", "--vx", "0.1"}), 2);
+  EXPECT_EQ(runApp({"robot", "status", "--url", "http://robot:99999"}), 2);
+  EXPECT_EQ(runApp({"robot", "jog", "--vx", "0.1"}), 2);  // no URL at all
+  EXPECT_EQ(server_->requestCount(), 0u);
+}
+
+TEST_F(RobotCli, UnreachableRobotIsARuntimeFault) {
+  const std::string url = "http://127.0.0.1:" + std::to_string(closedPort());
+  EXPECT_EQ(runApp({"robot", "jog", "--url", url, "--vx", "0.1", "--for", "5"}), 3);
+  EXPECT_EQ(runApp({"robot", "status", "--url", url}), 3);
+}
+
+TEST_F(RobotCli, FailingRobotIsARuntimeFaultAfterTryingToStop) {
+  server_->setFault(cp::sim::ServerFault::Http500);
+  EXPECT_EQ(runApp({"robot", "jog", "--url", server_->url(), "--vx", "0.1", "--for", "5"}), 3);
+  EXPECT_GT(server_->requestCount(), 0u);  // it tried (zeros first, then the stop)
+  EXPECT_TRUE(backend_.command().isZero());
+}
