@@ -199,6 +199,24 @@ void drawWorldLine(cv::Mat& img, const perception::CameraModel& cam, const Eigen
 }
 }  // namespace
 
+cv::Mat FloorCalibrator::drawLive(const cv::Mat& frame) const {
+  cv::Mat img;
+  if (frame.channels() == 1) cv::cvtColor(frame, img, cv::COLOR_GRAY2BGR);
+  else img = frame.clone();
+  for (const auto& d : last_) {
+    for (std::size_t k = 0; k < 4; ++k)
+      cv::line(img, perception::openCvPixel(d.corners[k]), perception::openCvPixel(d.corners[(k + 1) % 4]),
+               {0, 255, 0}, 2, cv::LINE_AA);
+    cv::putText(img, "anchor " + std::to_string(d.id), perception::openCvPixel(d.center) + cv::Point2d(10, -10),
+                cv::FONT_HERSHEY_SIMPLEX, 0.6, {0, 255, 255}, 2, cv::LINE_AA);
+  }
+  char text[96];
+  std::snprintf(text, sizeof text, "%zu anchors in view, %zu/%d frames", last_.size(), acc_->frame_positions.size(),
+                params_.max_frames);
+  cv::putText(img, text, {10, 30}, cv::FONT_HERSHEY_SIMPLEX, 0.8, {255, 255, 255}, 2, cv::LINE_AA);
+  return img;
+}
+
 cv::Mat FloorCalibrator::drawResult(const cv::Mat& frame, const FloorResult& r) const {
   cv::Mat img;
   if (frame.channels() == 1) cv::cvtColor(frame, img, cv::COLOR_GRAY2BGR);

@@ -2,3 +2,11 @@ cp_add_test(calib_tests
   SOURCES synthetic_camera.cpp board_scenes.cpp floor_scene.cpp
           test_intrinsics.cpp test_tag_sheet.cpp test_floor.cpp
   LIBS calib perception)
+
+# The commands end to end through the corridor_push binary (exit codes, files
+# written or not): a separate executable so the library tests never wait for
+# the whole application to build.
+cp_add_test(calib_cli_tests
+  SOURCES synthetic_camera.cpp board_scenes.cpp floor_scene.cpp test_cli.cpp
+  LIBS calib perception)
+add_dependencies(calib_cli_tests corridor_push)

@@ -87,6 +87,10 @@ class FloorCalibrator {
   /// the result, and the world axes (1 m; x red, y green, z blue) drawn on it.
   cv::Mat drawResult(const cv::Mat& frame, const FloorResult& result) const;
 
+  /// `frame` (BGR) with the last frame's anchor detections outlined and
+  /// labelled, and the frame count so far: the live display.
+  cv::Mat drawLive(const cv::Mat& frame) const;
+
   /// Anchor detections of the last frame (for a live display).
   const std::vector<perception::TagDetection>& lastDetections() const { return last_; }
 

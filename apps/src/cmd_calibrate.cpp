@@ -1,0 +1,285 @@
+// `corridor_push calibrate intrinsics|floor` (INTERFACES.md): wires frame
+// sources, the live display and the output files to calib/. The calibration
+// logic itself lives in the calib library.
+#include <glob.h>
+#include <spdlog/spdlog.h>
+
+#include <opencv2/highgui.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <memory>
+
+#include "calib/atomic_file.hpp"
+#include "calib/floor_calibration.hpp"
+#include "calib/intrinsics.hpp"
+#include "calib/view_collector.hpp"
+#include "command_registry.hpp"
+#include "common_options.hpp"
+#include "core/camera_info.hpp"
+#include "core/config.hpp"
+#include "core/errors.hpp"
+#include "perception/floor_pose.hpp"
+#include "perception/tag_layout.hpp"
+
+namespace {
+
+using cp::InputError;
+
+/// Where frames come from: image files, a video file / URL, or a camera.
+struct SourceOptions {
+  std::vector<std::string> images;  // files or glob patterns
+  std::string video;
+  int camera = -1;
+  int every = 1;          // video: use every Nth frame
+  int max_frames = 3000;  // video / camera: stop after this many frames
+};
+
+std::vector<std::string> expandGlobs(const std::vector<std::string>& patterns) {
+  std::vector<std::string> files;
+  for (const auto& pattern : patterns) {
+    glob_t g{};
+    const int rc = ::glob(pattern.c_str(), 0, nullptr, &g);
+    if (rc == 0)
+      for (std::size_t i = 0; i < g.gl_pathc; ++i) files.emplace_back(g.gl_pathv[i]);
+    globfree(&g);
+    if (rc != 0) throw InputError("--images: no file matches '" + pattern + "'");
+  }
+  std::sort(files.begin(), files.end());
+  files.erase(std::unique(files.begin(), files.end()), files.end());
+  return files;
+}
+
+cv::VideoCapture openCapture(const SourceOptions& s) {
+  cv::VideoCapture cap;
+  if (s.camera >= 0) {
+    cap.open(s.camera);
+    if (!cap.isOpened()) throw InputError("--camera " + std::to_string(s.camera) + ": cannot open the camera");
+  } else {
+    cap.open(s.video);
+    if (!cap.isOpened()) throw InputError("--video: cannot open '" + s.video + "'");
+  }
+  return cap;
+}
+
+std::string describeSource(const SourceOptions& s) {
+  if (!s.images.empty()) return "--images";
+  if (s.camera >= 0) return "camera " + std::to_string(s.camera);
+  return "'" + s.video + "'";
+}
+
+void requireOneSource(const SourceOptions& s, const std::string& images_option) {
+  const int n = (s.images.empty() ? 0 : 1) + (s.video.empty() ? 0 : 1) + (s.camera >= 0 ? 1 : 0);
+  if (n != 1) throw InputError("give exactly one frame source: " + images_option + ", --video or --camera");
+  if (s.every < 1) throw InputError("--every: must be >= 1");
+}
+
+/// Feeds every frame of the source to `take`; `take` returns false to stop.
+/// A live window shows `draw(frame)` unless headless; q or Esc stops.
+template <typename Take, typename Draw>
+void forEachFrame(const SourceOptions& s, bool headless, const std::string& window, Take take, Draw draw) {
+  if (!s.images.empty()) {
+    for (const auto& f : expandGlobs(s.images)) {
+      const cv::Mat img = cv::imread(f, cv::IMREAD_COLOR);
+      if (img.empty()) {
+        spdlog::warn("{}: not a readable image, skipped", f);
+        continue;
+      }
+      if (!take(img, f)) break;
+    }
+    return;
+  }
+  cv::VideoCapture cap = openCapture(s);
+  const bool live = s.camera >= 0;
+  const bool show = live && !headless;
+  cv::Mat frame;
+  for (int i = 0; i < s.max_frames; ++i) {
+    if (!cap.read(frame) || frame.empty()) {
+      if (live) throw cp::RuntimeFault("camera " + std::to_string(s.camera) + " stopped delivering frames");
+      break;
+    }
+    if (!live && i % s.every != 0) continue;
+    const bool more = take(frame, (live ? "camera frame " : "frame ") + std::to_string(i));
+    if (show) {
+      cv::imshow(window, draw(frame));
+      const int key = cv::waitKey(1);
+      if (key == 'q' || key == 27) break;
+    }
+    if (!more) break;
+  }
+  if (show) cv::destroyWindow(window);
+}
+
+// ---------------------------------------------------------------- intrinsics
+
+struct IntrinsicsOptions {
+  cp::app::CommonOptions common;
+  SourceOptions source;
+  std::string board = "9x6";
+  std::string board_type = "chessboard";
+  double square = 0.025;
+  double marker = 0.0;
+  std::string dictionary = "DICT_5X5_100";
+  std::string name = "camera";
+  int views = 25;  // video / camera: stop once this many informative views are taken
+  cp::calib::IntrinsicsParams params;
+};
+
+int runIntrinsics(const IntrinsicsOptions& o) {
+  requireOneSource(o.source, "--images");
+  cp::calib::BoardSpec spec;
+  spec.type = cp::calib::parseBoardType(o.board_type);
+  cp::calib::parseBoardSize(o.board, spec);
+  spec.square = cp::requirePositive(o.square, "--square");
+  spec.marker = o.marker;
+  spec.dictionary = o.dictionary;
+  const auto out = cp::app::prepareOutput(o.common, "calibrate-intrinsics");
+  const cp::calib::BoardDetector detector(spec);
+  cp::calib::ViewCollectorParams cp_params;
+  cp_params.select_informative = o.source.images.empty();  // the operator chose each image
+  cp_params.coverage = o.params.coverage;
+  cp::calib::ViewCollector collector(detector, cp_params);
+  cp::calib::ViewCollector::Feed last;
+  spdlog::info("looking for a {}", spec.describe());
+  forEachFrame(
+      o.source, o.common.headless, "calibrate intrinsics",
+      [&](const cv::Mat& frame, const std::string& src) {
+        last = collector.feed(frame, src);
+        if (!o.source.images.empty())
+          spdlog::info("{}: {}", src, last.view ? std::to_string(last.view->image_points.size()) + " corners"
+                                                : std::string("no board"));
+        else if (last.accepted)
+          spdlog::info("{}: view {} taken, coverage {:.0f}%", src, collector.views().size(),
+                       100.0 * collector.coverage());
+        return o.source.images.empty() ? static_cast<int>(collector.views().size()) < o.views : true;
+      },
+      [&](const cv::Mat& frame) {
+        cv::Mat shown = frame.clone();
+        collector.drawOverlay(shown, last);
+        return shown;
+      });
+  collector.requireBoardSeen(describeSource(o.source));
+  const auto result = cp::calib::calibrateIntrinsics(collector.views(), collector.imageSize(), o.params, o.name);
+  for (const auto& v : result.views)
+    spdlog::info("  {:<40} {}", v.source, v.rejected ? "rejected" : fmt::format("{:.3f} px", v.rms_px));
+  spdlog::info("RMS {:.3f} px over {} views (of {}), coverage {:.0f}%", result.rms_px, result.used_views,
+               result.views.size(), 100.0 * result.coverage);
+  spdlog::info("fx {:.2f} fy {:.2f} cx {:.2f} cy {:.2f} k1 {:.4f} k2 {:.4f} p1 {:.5f} p2 {:.5f} k3 {:.4f}",
+               result.camera.fx(), result.camera.fy(), result.camera.cx(), result.camera.cy(), result.camera.D[0],
+               result.camera.D[1], result.camera.D[2], result.camera.D[3], result.camera.D[4]);
+  for (const auto& w : result.warnings) spdlog::warn("{}", w);
+  if (!result.acceptable()) throw InputError("calibration refused, nothing written: " + result.refusal);
+  const auto file = out / "camera.yaml";
+  cp::saveCameraIntrinsics(result.camera, file);
+  spdlog::info("wrote {}", file.string());
+  return cp::kExitOk;
+}
+
+// --------------------------------------------------------------------- floor
+
+struct FloorOptions {
+  cp::app::CommonOptions common;
+  SourceOptions source;
+  std::string intrinsics;
+  cp::calib::FloorCalibParams params;
+};
+
+int runFloor(FloorOptions o) {
+  if (o.common.config.empty()) throw InputError("--config: the scene file (with its tags.anchors) is required");
+  const auto scene = cp::YamlReader::fromFile(o.common.config);
+  const auto layout = cp::perception::loadTagLayout(scene.child("tags"));
+  std::filesystem::path intrinsics_file = o.intrinsics;
+  if (intrinsics_file.empty()) intrinsics_file = scene.child("camera").getPath("intrinsics");
+  const auto intrinsics = cp::loadCameraIntrinsics(intrinsics_file);
+  if (o.source.images.empty() && o.source.video.empty() && o.source.camera < 0) {
+    // The scene's own camera: a device index, or a video file / URL.
+    const std::string src = scene.child("camera").get<std::string>("source");
+    if (src == "sim") throw InputError(scene.where("camera.source") + ": 'sim' has no frames to calibrate from; "
+                                       "pass --image, --video or --camera");
+    if (!src.empty() && std::all_of(src.begin(), src.end(), [](unsigned char c) { return std::isdigit(c); }))
+      o.source.camera = std::stoi(src);
+    else
+      o.source.video = src;
+  }
+  requireOneSource(o.source, "--image");
+  cp::calib::FloorCalibrator calibrator(layout, intrinsics, o.params);
+  const auto out = cp::app::prepareOutput(o.common, "calibrate-floor");
+  cv::Mat last_frame;
+  forEachFrame(
+      o.source, o.common.headless, "calibrate floor",
+      [&](const cv::Mat& frame, const std::string& src) {
+        const int n = calibrator.addFrame(frame, src);
+        if (n > 0) last_frame = frame.clone();
+        spdlog::debug("{}: {} anchors", src, n);
+        return !calibrator.enoughFrames();
+      },
+      [&](const cv::Mat& frame) { return calibrator.drawLive(frame); });
+  const auto result = calibrator.estimate();  // InputError when no anchor was seen
+  for (const auto& a : result.anchors)
+    spdlog::info("  anchor {:>4}: {} frames, {:.2f} px{}", a.id, a.frames, a.rms_px,
+                 a.leave_one_out_px > 0 ? fmt::format(" ({:.2f} px from the others)", a.leave_one_out_px) : "");
+  const Eigen::Vector3d p = result.calibration.T_world_camera.translation();
+  spdlog::info("camera at ({:.3f}, {:.3f}, {:.3f}) m, reprojection {:.2f} px over {} frames", p.x(), p.y(), p.z(),
+               result.calibration.reprojection_error_px, result.frames_used);
+  for (const auto& w : result.warnings) spdlog::warn("{}", w);
+  // The check image is written either way: it shows which anchor is off.
+  const auto check = out / "floor_check.png";
+  cp::calib::writeImageAtomically(check, calibrator.drawResult(last_frame, result));
+  spdlog::info("wrote {}", check.string());
+  if (!result.acceptable()) throw InputError("floor calibration refused, floor.yaml not written: " + result.refusal);
+  const auto file = out / "floor.yaml";
+  cp::perception::saveFloorCalibration(result.calibration, file);
+  spdlog::info("wrote {}", file.string());
+  return cp::kExitOk;
+}
+
+void addSourceOptions(CLI::App& cmd, SourceOptions& s, bool many_images) {
+  if (many_images)
+    cmd.add_option("--images", s.images, "image files or glob patterns (quote them), e.g. 'shots/*.png'");
+  else
+    cmd.add_option("--image", s.images, "image file(s) or glob pattern(s), averaged");
+  cmd.add_option("--video", s.video, "video file or stream URL");
+  cmd.add_option("--camera", s.camera, "live camera device index");
+  cmd.add_option("--every", s.every, "video: use every Nth frame (default 1)");
+  cmd.add_option("--max-frames", s.max_frames, "video / camera: read at most this many frames (default 3000)");
+}
+
+cp::app::Registration reg{"calibrate", [](CLI::App& parent) -> cp::app::Runner {
+  auto* cal = parent.add_subcommand("calibrate", "camera intrinsics, or the camera's pose over the floor");
+  cal->require_subcommand(1);
+
+  auto io = std::make_shared<IntrinsicsOptions>();
+  auto* in = cal->add_subcommand("intrinsics", "camera intrinsics from chessboard or ChArUco views; writes camera.yaml");
+  cp::app::addCommonOptions(*in, io->common);
+  addSourceOptions(*in, io->source, true);
+  in->add_option("--board", io->board, "inner corners COLSxROWS (squares minus one), default 9x6");
+  in->add_option("--board-type", io->board_type, "chessboard (default) | charuco");
+  in->add_option("--square", io->square, "square edge, metres (default 0.025)");
+  in->add_option("--marker", io->marker, "ChArUco marker edge, metres (default 0.75 x square)");
+  in->add_option("--dictionary", io->dictionary, "ChArUco ArUco dictionary (default DICT_5X5_100)");
+  in->add_option("--name", io->name, "camera_name written to camera.yaml");
+  in->add_option("--views", io->views, "video / camera: stop after this many informative views (default 25)");
+  in->add_option("--min-views", io->params.min_views, "refuse with fewer usable views (default 6)");
+  in->add_option("--max-rms", io->params.max_rms_px, "refuse above this RMS reprojection error, px (default 1.0)");
+  in->add_flag("--k3", io->params.estimate_k3, "also estimate k3 (wide-angle lenses)");
+
+  auto fo = std::make_shared<FloorOptions>();
+  auto* fl = cal->add_subcommand("floor", "the camera's pose over the floor from the scene's anchor tags; writes floor.yaml");
+  cp::app::addCommonOptions(*fl, fo->common);
+  addSourceOptions(*fl, fo->source, false);
+  fl->add_option("--intrinsics", fo->intrinsics, "camera_info YAML (default: the scene's camera.intrinsics)");
+  fl->add_option("--frames", fo->params.max_frames, "frames with anchors to average (default 30)");
+  fl->add_option("--max-error", fo->params.max_reprojection_px, "refuse above this RMS reprojection error, px (default 1.5)");
+  fl->add_option("--max-anchor-error", fo->params.max_anchor_error_px,
+                 "refuse when one anchor reprojects worse than this, px (default 3.0)");
+
+  return [in, fl, io, fo]() -> int {
+    if (in->parsed()) return runIntrinsics(*io);
+    if (fl->parsed()) return runFloor(*fo);
+    return cp::kExitBadInput;
+  };
+}};
+
+}  // namespace

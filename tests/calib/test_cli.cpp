@@ -1,0 +1,172 @@
+// The calibration commands end to end, through the corridor_push binary:
+// good input writes the file, bad input exits 2 with nothing written.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <cstdio>
+#include <fstream>
+
+#include "board_scenes.hpp"
+#include "core/camera_info.hpp"
+#include "floor_scene.hpp"
+#include "perception/floor_pose.hpp"
+
+using namespace cp;
+using namespace cp::calib;
+using namespace cp::calib::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kBinary = std::string(CP_BINARY_DIR) + "/apps/corridor_push";
+
+int run(const std::string& args) {
+  const std::string cmd = kBinary + " " + args + " --log-level warn";
+  std::printf("$ %s\n", cmd.c_str());
+  std::fflush(stdout);
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+fs::path freshDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("cp_calib_cli_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+/// Every file below `dir`, for "nothing written" checks (no .tmp left either).
+std::vector<fs::path> filesIn(const fs::path& dir) {
+  std::vector<fs::path> out;
+  if (fs::exists(dir))
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+      if (e.is_regular_file()) out.push_back(e.path());
+  return out;
+}
+
+/// Rendered 9x6 chessboard views (every pose), written once.
+const fs::path& boardImages() {
+  static const fs::path dir = [] {
+    const fs::path d = freshDir("boards");
+    BoardSpec spec;
+    unsigned seed = 1;
+    for (const auto& T : boardPoses(spec)) {
+      char name[32];
+      std::snprintf(name, sizeof name, "view%02u.png", seed);
+      cv::imwrite((d / name).string(), renderBoard(spec, T, seed));
+      ++seed;
+    }
+    return d;
+  }();
+  return dir;
+}
+
+/// A scene file with the floor layout (or none of its anchors), its intrinsics
+/// and one rendered floor frame.
+fs::path writeFloorScene(const fs::path& dir, bool with_anchors) {
+  saveCameraIntrinsics(floorCamera(), dir / "camera.yaml");
+  std::ofstream s(dir / "scene.yaml");
+  s << "camera:\n  source: sim\n  intrinsics: camera.yaml\n"
+    << "tags:\n  family: tag36h11\n  robot: {id: 0, size: 0.16, height: 0.3}\n"
+    << "  object: {id: 1, size: 0.10, height: 0.2}\n";
+  if (with_anchors) {
+    s << "  anchors:\n";
+    for (const auto& a : floorLayout().anchors)
+      s << "    - {id: " << a.id << ", size: " << a.size << ", x: " << a.x << ", y: " << a.y << ", yaw: " << a.yaw
+        << "}\n";
+  }
+  s.close();
+  cv::imwrite((dir / "floor.png").string(), renderFloor(floorTags(), trueWorldCamera(), 1));
+  return dir / "scene.yaml";
+}
+
+}  // namespace
+
+TEST(CalibrateIntrinsicsCli, WritesCameraInfoCloseToTheTruth) {
+  const fs::path out = freshDir("intr_ok");
+  EXPECT_EQ(run("calibrate intrinsics --images '" + (boardImages() / "*.png").string() +
+                "' --board 9x6 --square 0.025 --headless --out " + out.string()),
+            0);
+  const CameraIntrinsics c = loadCameraIntrinsics(out / "camera.yaml");
+  std::printf("cli: fx %.2f fy %.2f cx %.2f cy %.2f\n", c.fx(), c.fy(), c.cx(), c.cy());
+  EXPECT_NEAR(c.fx(), trueCamera().fx(), 0.01 * trueCamera().fx());
+  EXPECT_NEAR(c.cy(), trueCamera().cy(), 0.01 * trueCamera().cy());
+  EXPECT_EQ(c.width, 640);
+}
+
+TEST(CalibrateIntrinsicsCli, AWrongBoardSizeExits2AndWritesNothing) {
+  const fs::path out = freshDir("intr_wrong");
+  EXPECT_EQ(run("calibrate intrinsics --images '" + (boardImages() / "view0[1-3].png").string() +
+                "' --board 7x5 --headless --out " + out.string()),
+            2);
+  EXPECT_TRUE(filesIn(out).empty());
+}
+
+TEST(CalibrateIntrinsicsCli, TooFewViewsExits2AndWritesNothing) {
+  const fs::path out = freshDir("intr_few");
+  EXPECT_EQ(run("calibrate intrinsics --images '" + (boardImages() / "view0[1-3].png").string() +
+                "' --board 9x6 --headless --out " + out.string()),
+            2);
+  EXPECT_TRUE(filesIn(out).empty());
+}
+
+TEST(CalibrateIntrinsicsCli, NoBoardInAnyImageExits2) {
+  const fs::path dir = freshDir("intr_blank_in");
+  for (int i = 0; i < 3; ++i)
+    cv::imwrite((dir / ("blank" + std::to_string(i) + ".png")).string(), cv::Mat(480, 640, CV_8UC1, cv::Scalar(128)));
+  const fs::path out = freshDir("intr_blank");
+  EXPECT_EQ(run("calibrate intrinsics --images '" + (dir / "*.png").string() + "' --headless --out " + out.string()), 2);
+  EXPECT_TRUE(filesIn(out).empty());
+  EXPECT_EQ(run("calibrate intrinsics --images '" + (dir / "nothing*.jpg").string() + "' --out " + out.string()), 2);
+  EXPECT_EQ(run("calibrate intrinsics --images x.png --board 9by6 --out " + out.string()), 2);
+}
+
+TEST(CalibrateFloorCli, WritesFloorYamlThatPlacesTheCamera) {
+  const fs::path dir = freshDir("floor_ok");
+  const fs::path scene = writeFloorScene(dir, true);
+  const fs::path out = dir / "out";
+  EXPECT_EQ(run("calibrate floor --config " + scene.string() + " --image " + (dir / "floor.png").string() +
+                " --headless --out " + out.string()),
+            0);
+  const auto floor = perception::loadFloorCalibration(out / "floor.yaml");
+  const double err = (floor.T_world_camera.translation() - trueWorldCamera().translation()).norm();
+  std::printf("cli: camera position error %.2f mm\n", 1000.0 * err);
+  EXPECT_LT(err, 0.01);
+  EXPECT_EQ(floor.anchor_ids.size(), 5u);
+  EXPECT_FALSE(cv::imread((out / "floor_check.png").string()).empty());
+}
+
+TEST(CalibrateFloorCli, ASceneWithoutAnchorsExits2AndWritesNothing) {
+  const fs::path dir = freshDir("floor_none");
+  const fs::path scene = writeFloorScene(dir, false);
+  const fs::path out = dir / "out";
+  EXPECT_EQ(run("calibrate floor --config " + scene.string() + " --image " + (dir / "floor.png").string() +
+                " --headless --out " + out.string()),
+            2);
+  EXPECT_TRUE(filesIn(out).empty());
+}
+
+TEST(CalibrateFloorCli, AnchorsNotInViewExits2AndWritesNothing) {
+  const fs::path dir = freshDir("floor_blank");
+  const fs::path scene = writeFloorScene(dir, true);
+  cv::imwrite((dir / "blank.png").string(), cv::Mat(720, 960, CV_8UC1, cv::Scalar(140)));
+  const fs::path out = dir / "out";
+  EXPECT_EQ(run("calibrate floor --config " + scene.string() + " --image " + (dir / "blank.png").string() +
+                " --headless --out " + out.string()),
+            2);
+  EXPECT_TRUE(filesIn(out).empty());
+  // 'sim' as the scene's source has no frames to calibrate from.
+  EXPECT_EQ(run("calibrate floor --config " + scene.string() + " --headless --out " + out.string()), 2);
+}
+
+TEST(TagsCli, WritesTheScenesTags) {
+  const fs::path dir = freshDir("tags");
+  const fs::path scene = writeFloorScene(dir, true);
+  const fs::path out = dir / "out";
+  EXPECT_EQ(run("tags --config " + scene.string() + " --dpi 72 --out " + out.string()), 0);
+  EXPECT_EQ(filesIn(out).size(), 7u);  // robot, object, five anchors
+  EXPECT_TRUE(fs::exists(out / "tag36h11_12_200mm.png"));
+  EXPECT_EQ(run("tags --ids 3 --out " + (dir / "out2").string()), 2);  // no size for an id outside the scene
+}
