@@ -449,6 +449,12 @@ bool World::robotObjectContact() const {
   return false;
 }
 
+bool World::objectObstacleContact() const {
+  for (const b2ContactEdge* e = impl_->object->GetContactList(); e != nullptr; e = e->next)
+    if (e->contact->IsTouching() && e->other == impl_->obstacles) return true;
+  return false;
+}
+
 const ObjectSpec& World::object() const { return impl_->spec; }
 const WorldParams& World::params() const { return impl_->params; }
 const OccupancyGrid* World::map() const { return impl_->map; }

@@ -82,6 +82,17 @@ TEST(WorldRobot, WallStopsTheRobotAndPressesTheBumper) {
   EXPECT_LT(w.obstacleFixtureCount(), 10);
 }
 
+TEST(WorldRobot, ObjectPushedIntoTheWallTouchesIt) {
+  const OccupancyGrid map = roomWithWall();  // wall face at world x = 4.0
+  World w(WorldParams{}, cylinder(), &map, Pose2{3.0, 0.0, 0.0}, Pose2{3.5, 0.0, 0.0}, 1);
+  EXPECT_FALSE(w.objectObstacleContact());
+  w.setCommand({0.2, 0.0, 0.0});
+  w.step(6.0);
+  EXPECT_TRUE(w.objectObstacleContact());
+  EXPECT_NEAR(w.objectCentre().x(), 4.0 - 0.06, 0.01);
+  EXPECT_FALSE(w.bumper()) << "the robot is held off the wall by the object";
+}
+
 TEST(WorldRobot, MapBorderIsAWall) {
   const OccupancyGrid map = roomWithWall();  // map's left edge at x = -1.0
   World w(WorldParams{}, cylinder(), &map, Pose2{0.0, 0.0, 0.0}, Pose2{0.0, 1.0, 0.0}, 1);

@@ -106,6 +106,7 @@ class World {
   std::array<double, 7> odometry() const;
   bool bumper() const;               ///< robot touching an obstacle (map wall)
   bool robotObjectContact() const;   ///< robot touching the object
+  bool objectObstacleContact() const;  ///< object touching an obstacle (map wall)
 
   const ObjectSpec& object() const;
   const WorldParams& params() const;

@@ -1,0 +1,66 @@
+#pragma once
+// sim::World in real time as the backend of the simulated Robotino server: a
+// thread steps the world at the wall-clock rate; the server's threads set the
+// command and read odometry, bumper, distance sensors and the overhead camera
+// under the same mutex. Overhead frames are rendered on demand (at most
+// overhead_fps) through an OverheadRenderer when one is given.
+#include <functional>
+#include <memory>
+
+#include "sim/overhead_renderer.hpp"
+#include "sim/robotino_server.hpp"
+#include "sim/world.hpp"
+
+namespace cp::sim {
+
+struct WorldBackendParams {
+  /// s, wall-clock period of the stepping thread (each step advances the
+  /// world by the wall time elapsed, times real_time_factor).
+  double step_period = 0.005;
+  /// Simulated seconds per wall-clock second (1 = real time).
+  double real_time_factor = 1.0;
+  /// s of simulated time, most one step may advance; a longer stall (e.g. a
+  /// slow render) is dropped rather than replayed in one big jump.
+  double max_step = 0.1;
+  /// Hz, most overhead frames rendered per second; requests in between get
+  /// the cached JPEG.
+  double overhead_fps = 10.0;
+  /// 0..100, JPEG quality of the camera frames.
+  int jpeg_quality = 85;
+  /// m, range of the 9 infrared distance sensors (Robotino: about 0.3 m);
+  /// a sensor that sees nothing reports this.
+  double distance_range = 0.3;
+};
+
+class RobotinoWorldBackend : public RobotBackend {
+ public:
+  /// `world` (and `renderer`, when not null) must outlive the backend.
+  /// Throws cp::InputError naming the parameter on bad params.
+  RobotinoWorldBackend(World& world, const WorldBackendParams& params,
+                       OverheadRenderer* renderer = nullptr);
+  ~RobotinoWorldBackend() override;  ///< stops the stepping thread
+  RobotinoWorldBackend(const RobotinoWorldBackend&) = delete;
+  RobotinoWorldBackend& operator=(const RobotinoWorldBackend&) = delete;
+
+  void start();  ///< starts stepping (idempotent)
+  void stop();   ///< stops stepping; the world keeps its state
+
+  void setVelocity(const cp::Twist2& robot_frame) override;
+  std::array<double, 7> odometry() override;
+  bool bumper() override;
+  /// 9 sensors at 40 degree steps from the robot's front, counter-clockwise:
+  /// distance from the robot's rim to the nearest obstacle cell or the
+  /// object's bounding circle, capped at distance_range.
+  std::vector<double> distances() override;
+  std::vector<unsigned char> cameraJpeg() override;  ///< empty: no onboard camera
+  std::vector<unsigned char> overheadJpeg() override;
+
+  /// Runs `f` with the world locked (tests, telemetry).
+  void withWorld(const std::function<void(const World&)>& f);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace cp::sim

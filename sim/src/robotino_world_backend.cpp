@@ -1,0 +1,158 @@
+#include "sim/robotino_world_backend.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <opencv2/imgcodecs.hpp>
+#include <thread>
+
+#include "core/angles.hpp"
+#include "core/clock.hpp"
+#include "core/errors.hpp"
+
+namespace cp::sim {
+
+struct RobotinoWorldBackend::Impl {
+  World& world;
+  WorldBackendParams params;
+  OverheadRenderer* renderer;
+  std::mutex mutex;  // the world and the frame cache
+  std::thread stepper;
+  std::atomic<bool> running{false};
+  std::vector<unsigned char> overhead;
+  double overhead_time = -1e9;
+
+  Impl(World& w, const WorldBackendParams& p, OverheadRenderer* r)
+      : world(w), params(p), renderer(r) {
+    auto positive = [](double v, const char* name) {
+      if (!(v > 0.0) || !std::isfinite(v))
+        throw InputError(std::string("world backend: ") + name + " must be > 0 (got " +
+                         std::to_string(v) + ")");
+    };
+    positive(p.step_period, "step_period");
+    positive(p.real_time_factor, "real_time_factor");
+    positive(p.max_step, "max_step");
+    positive(p.overhead_fps, "overhead_fps");
+    positive(p.distance_range, "distance_range");
+    if (p.jpeg_quality < 1 || p.jpeg_quality > 100)
+      throw InputError("world backend: jpeg_quality must be within 1..100");
+  }
+
+  void stepLoop() {
+    double last = monotonicNow();
+    auto next = std::chrono::steady_clock::now();
+    const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(params.step_period));
+    while (running) {
+      next += period;
+      std::this_thread::sleep_until(next);
+      const double now = monotonicNow();
+      double dt = (now - last) * params.real_time_factor;
+      last = now;
+      if (dt > params.max_step) dt = params.max_step;  // a stall is dropped, not replayed
+      std::lock_guard lock(mutex);
+      world.step(dt);
+      if (std::chrono::steady_clock::now() > next + 10 * period)
+        next = std::chrono::steady_clock::now();  // fell behind: do not burst
+    }
+  }
+
+  /// Distance along `dir` (world) from the robot rim to an obstacle or the object.
+  double castRay(const Pose2& robot, const Vec2& dir) const {
+    const double r0 = world.params().robot_radius;
+    double best = params.distance_range;
+    // The object's bounding circle.
+    const Vec2 oc = world.objectCentre() - robot.position();
+    const double b = oc.dot(dir);
+    const double disc = b * b - (oc.squaredNorm() - std::pow(world.objectRadius(), 2));
+    if (disc >= 0.0) {
+      const double t = b - std::sqrt(disc);
+      if (t >= r0) best = std::min(best, t - r0);
+    }
+    // Obstacle cells, marched at half a cell.
+    if (const OccupancyGrid* map = world.map()) {
+      const double step = map->resolution * 0.5;
+      for (double s = 0.0; s < best; s += step) {
+        const Vec2 p = robot.position() + dir * (r0 + s);
+        int cx, cy;
+        map->worldToCell(p, cx, cy);
+        if (map->inBounds(cx, cy) && map->blocked(cx, cy)) {
+          best = s;
+          break;
+        }
+      }
+    }
+    return std::max(0.0, best);
+  }
+};
+
+RobotinoWorldBackend::RobotinoWorldBackend(World& world, const WorldBackendParams& params,
+                                           OverheadRenderer* renderer)
+    : impl_(std::make_unique<Impl>(world, params, renderer)) {}
+
+RobotinoWorldBackend::~RobotinoWorldBackend() { stop(); }
+
+void RobotinoWorldBackend::start() {
+  if (impl_->running.exchange(true)) return;
+  impl_->stepper = std::thread([this] { impl_->stepLoop(); });
+}
+
+void RobotinoWorldBackend::stop() {
+  impl_->running = false;
+  if (impl_->stepper.joinable()) impl_->stepper.join();
+}
+
+void RobotinoWorldBackend::setVelocity(const cp::Twist2& v) {
+  std::lock_guard lock(impl_->mutex);
+  impl_->world.setCommand(v);
+}
+
+std::array<double, 7> RobotinoWorldBackend::odometry() {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->world.odometry();
+}
+
+bool RobotinoWorldBackend::bumper() {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->world.bumper();
+}
+
+std::vector<double> RobotinoWorldBackend::distances() {
+  std::lock_guard lock(impl_->mutex);
+  const Pose2 robot = impl_->world.robotPose();
+  std::vector<double> out(9);
+  for (int i = 0; i < 9; ++i) {
+    const double a = robot.yaw + i * (2.0 * kPi / 9.0);
+    out[i] = impl_->castRay(robot, Vec2(std::cos(a), std::sin(a)));
+  }
+  return out;
+}
+
+std::vector<unsigned char> RobotinoWorldBackend::cameraJpeg() { return {}; }
+
+std::vector<unsigned char> RobotinoWorldBackend::overheadJpeg() {
+  if (!impl_->renderer) return {};
+  std::lock_guard lock(impl_->mutex);
+  const double now = monotonicNow();
+  if (now - impl_->overhead_time >= 1.0 / impl_->params.overhead_fps) {
+    // Rendered under the lock: the frame shows one consistent world state.
+    const cv::Mat frame = impl_->renderer->render(impl_->world);
+    std::vector<unsigned char> jpeg;
+    if (!cv::imencode(".jpg", frame, jpeg, {cv::IMWRITE_JPEG_QUALITY, impl_->params.jpeg_quality}))
+      spdlog::warn("world backend: JPEG encoding failed");
+    else
+      impl_->overhead = std::move(jpeg);
+    impl_->overhead_time = now;
+  }
+  return impl_->overhead;
+}
+
+void RobotinoWorldBackend::withWorld(const std::function<void(const World&)>& f) {
+  std::lock_guard lock(impl_->mutex);
+  f(impl_->world);
+}
+
+}  // namespace cp::sim
