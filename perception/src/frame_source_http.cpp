@@ -1,0 +1,162 @@
+// An MJPEG-over-HTTP (or JPEG-per-request) frame source on a reader thread.
+#include <httplib.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+#include "core/clock.hpp"
+#include "core/errors.hpp"
+#include "perception/frame_source.hpp"
+
+namespace cp::perception {
+namespace {
+
+// Splits "http://host:port/path?q" into "http://host:port" and "/path?q".
+void splitUrl(const std::string& url, std::string& base, std::string& path) {
+  const auto scheme_end = url.find("://");
+  const auto slash = url.find('/', scheme_end == std::string::npos ? 0 : scheme_end + 3);
+  base = slash == std::string::npos ? url : url.substr(0, slash);
+  path = slash == std::string::npos ? "/" : url.substr(slash);
+  if (base.size() <= scheme_end + 3) throw InputError("camera URL '" + url + "' has no host");
+}
+
+class HttpStreamSource final : public FrameSource {
+ public:
+  HttpStreamSource(const std::string& url, const FrameSourceOptions& o) : url_(url), opts_(o) {
+    if (url.rfind("https://", 0) == 0)
+      throw InputError("camera URL '" + url + "': https is not supported (plain http only)");
+    splitUrl(url, base_, path_);
+    client_ = std::make_unique<httplib::Client>(base_);
+    client_->set_connection_timeout(std::chrono::milliseconds(static_cast<int>(o.timeout * 1000)));
+    client_->set_read_timeout(std::chrono::milliseconds(static_cast<int>(o.timeout * 1000)));
+    thread_ = std::thread([this] { run(); });
+  }
+  ~HttpStreamSource() override {
+    running_ = false;
+    client_->stop();
+    cv_.notify_all();
+    if (thread_.joinable()) thread_.join();
+  }
+
+  bool read(Frame& f) override {
+    std::unique_lock<std::mutex> lock(mutex_);
+    const bool got = cv_.wait_for(lock, std::chrono::duration<double>(opts_.timeout),
+                                  [&] { return latest_seq_ > returned_seq_ || !running_; });
+    if (!got || latest_seq_ <= returned_seq_) {
+      error_ = "no frame from " + url_ + " within " + std::to_string(opts_.timeout) + " s" +
+               (server_error_.empty() ? "" : " (" + server_error_ + ")");
+      return false;
+    }
+    f.image = latest_;  // the reader thread never writes into a handed-out Mat: it decodes into new ones
+    f.stamp = latest_stamp_;
+    f.index = next_index_++;
+    returned_seq_ = latest_seq_;
+    error_.clear();
+    return true;
+  }
+  std::string describe() const override { return "http stream " + url_; }
+  std::string lastError() const override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return error_;
+  }
+
+ private:
+  void publish(const char* data, std::size_t len) {
+    cv::Mat img = cv::imdecode(cv::Mat(1, static_cast<int>(len), CV_8U, const_cast<char*>(data)), cv::IMREAD_COLOR);
+    if (img.empty()) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    latest_ = img;
+    latest_stamp_ = monotonicNow();
+    ++latest_seq_;
+    server_error_.clear();
+    cv_.notify_all();
+  }
+
+  // Extracts every complete JPEG (SOI ... EOI) from the buffer.
+  void scan() {
+    for (;;) {
+      const auto soi = buffer_.find("\xFF\xD8");
+      if (soi == std::string::npos) {
+        if (buffer_.size() > 1) buffer_.erase(0, buffer_.size() - 1);
+        return;
+      }
+      const auto eoi = buffer_.find("\xFF\xD9", soi + 2);
+      if (eoi == std::string::npos) {
+        buffer_.erase(0, soi);
+        return;
+      }
+      publish(buffer_.data() + soi, eoi + 2 - soi);
+      buffer_.erase(0, eoi + 2);
+    }
+  }
+
+  void setServerError(const std::string& e) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    server_error_ = e;
+  }
+
+  void sleepFor(double seconds) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    cv_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return !running_.load(); });
+  }
+
+  void run() {
+    while (running_) {
+      buffer_.clear();
+      bool single_image = false;
+      auto res = client_->Get(
+          path_,
+          [&](const httplib::Response& r) {
+            if (r.status != 200) {
+              setServerError("HTTP " + std::to_string(r.status));
+              return false;
+            }
+            single_image = r.get_header_value("Content-Type").rfind("image/", 0) == 0;
+            return running_.load();
+          },
+          [&](const char* data, std::size_t len) {
+            buffer_.append(data, len);
+            if (buffer_.size() > kMaxBuffer) buffer_.clear();  // garbage without JPEG markers
+            scan();
+            return running_.load();
+          });
+      if (!running_) break;
+      if (!res) {
+        setServerError(httplib::to_string(res.error()));
+        sleepFor(opts_.reconnect_interval);
+      } else if (single_image && res->status == 200) {
+        sleepFor(opts_.poll_interval);  // a snapshot URL: ask again
+      } else {
+        sleepFor(opts_.reconnect_interval);  // stream ended or HTTP error: reconnect
+      }
+    }
+  }
+
+  static constexpr std::size_t kMaxBuffer = 32u << 20;
+  std::string url_, base_, path_;
+  FrameSourceOptions opts_;
+  std::unique_ptr<httplib::Client> client_;
+  std::thread thread_;
+  std::atomic<bool> running_{true};
+  mutable std::mutex mutex_;
+  std::condition_variable cv_;
+  std::string buffer_;  // reader thread only
+  cv::Mat latest_;
+  double latest_stamp_ = -1;
+  long latest_seq_ = 0, returned_seq_ = 0;
+  int next_index_ = 0;
+  std::string error_, server_error_;
+};
+
+}  // namespace
+
+std::unique_ptr<FrameSource> openHttpStream(const std::string& url, const FrameSourceOptions& o) {
+  return std::make_unique<HttpStreamSource>(url, o);
+}
+
+}  // namespace cp::perception
