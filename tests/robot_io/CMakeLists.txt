@@ -22,3 +22,10 @@ cp_add_test(test_robot_io_cli
   SOURCES test_robot_cli.cpp
   LIBS robot_io ${ROBOT_IO_TEST_SERVER} ${CP_TEST_HTTPLIB_LIBRARY} nlohmann_json::nlohmann_json)
 add_dependencies(test_robot_io_cli corridor_push)
+
+# The physics world behind the server (only once sim is in the build).
+if(TARGET sim)
+  cp_add_test(test_robot_io_world
+    SOURCES test_world_backend.cpp
+    LIBS robot_io sim ${CP_TEST_HTTPLIB_LIBRARY})
+endif()

@@ -39,6 +39,8 @@ class RestFixture : public ::testing::Test {
     return p;
   }
 
+
+ public:
   /// Calls sendVelocity at `hz` for `seconds`, like a control loop; returns
   /// the longest time one call took (the loop must never be blocked).
   static double controlLoop(cp::robot_io::Driver& d, const cp::Twist2& cmd, double seconds,
@@ -54,6 +56,7 @@ class RestFixture : public ::testing::Test {
     return worst;
   }
 
+ protected:
   KinematicBackend backend_;
   std::unique_ptr<cp::sim::RobotinoServer> server_;
 };

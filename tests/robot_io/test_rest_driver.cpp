@@ -35,7 +35,9 @@ TEST_F(RestDriver, SendsPayloadsExactlyAsTheRobotinoExpects) {
   EXPECT_DOUBLE_EQ(j[1].get<double>(), -0.05);
   EXPECT_DOUBLE_EQ(j[2].get<double>(), 0.25);
   EXPECT_EQ(server_->rejectedCount(), 0u);
-  EXPECT_EQ(d.state(), ConnectionState::Connected) << d.lastError();
+  // The server records before it answers: the driver sees the answer after.
+  EXPECT_TRUE(eventually([&] { return d.state() == ConnectionState::Connected; }, 1.0))
+      << toString(d.state()) << " " << d.lastError();
 }
 
 TEST_F(RestDriver, ResendsTheCommandAtTheConfiguredRateWhileMoving) {

@@ -1,0 +1,109 @@
+// The physics world (sim::World) in real time behind the REST server, driven
+// through the REST driver: the simulated robot moves as commanded.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rest_fixture.hpp"
+#include "sim/object_set.hpp"
+#include "sim/robotino_world_backend.hpp"
+#include "sim/world.hpp"
+
+using namespace cp::robot_io;
+using cp::test::eventually;
+
+namespace {
+
+cp::sim::ObjectSpec farBox() {
+  cp::sim::ObjectSpec spec;
+  spec.name = "test_box";
+  spec.parts = {cp::sim::makeBoxPart(0.3, 0.3)};
+  spec.mass = 2.0;
+  cp::sim::finalizeObjectSpec(spec, "test");
+  return spec;
+}
+
+}  // namespace
+
+TEST(WorldBackend, TheSimulatedRobotMovesAsCommandedThroughTheRestDriver) {
+  cp::sim::WorldParams wp;
+  wp.odometry_scale_sigma = 0.0;
+  wp.odometry_yaw_bias_sigma = 0.0;
+  cp::sim::World world(wp, farBox(), nullptr, {0.0, 0.0, 0.0}, {3.0, 3.0, 0.0}, 7);
+  cp::sim::RobotinoWorldBackend backend(world, {});
+  backend.start();
+  cp::sim::RobotinoServer server(backend);
+  server.start();
+
+  RestParams rp;
+  rp.url = server.url();
+  RobotinoRestDriver d(rp);
+  ASSERT_TRUE(d.waitConnected(2.0)) << d.lastError();
+  const cp::Twist2 cmd{0.2, 0.0, 0.5};
+  const double t0 = cp::monotonicNow();
+  cp::test::RestFixture::controlLoop(d, cmd, 1.0);
+  ASSERT_TRUE(d.stopAndWait(1.0));
+  const double wall = cp::monotonicNow() - t0;
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));  // let it come to rest
+
+  cp::Pose2 pose;
+  cp::Twist2 vel;
+  backend.withWorld([&](const cp::sim::World& w) {
+    pose = w.robotPose();
+    vel = w.robotVelocity();
+  });
+  const double travelled = std::hypot(pose.x, pose.y);
+  std::printf("world robot after %.2f s of (0.2 m/s, 0.5 rad/s): (%.3f, %.3f, %.3f rad), %.3f m\n",
+              wall, pose.x, pose.y, pose.yaw, travelled);
+  // ~1 s at 0.2 m/s and 0.5 rad/s, minus the acceleration ramps.
+  EXPECT_GT(travelled, 0.14);
+  EXPECT_LT(travelled, 0.26);
+  EXPECT_GT(pose.yaw, 0.35);
+  EXPECT_LT(pose.yaw, 0.6);
+  EXPECT_GT(pose.y, 0.0);  // turning left while driving forward
+  EXPECT_NEAR(vel.vx, 0.0, 1e-3);
+  EXPECT_NEAR(vel.wz, 0.0, 1e-3);
+
+  // The odometry the driver read matches the world (no odometry error here).
+  ASSERT_TRUE(eventually([&] { auto o = d.odometry();
+    return o && std::abs(o->vx) < 1e-3 && cp::monotonicNow() - o->stamp < 0.2;
+  }, 1.0));
+  const auto o = *d.odometry();
+  EXPECT_NEAR(o.x, pose.x, 0.01);
+  EXPECT_NEAR(o.y, pose.y, 0.01);
+  EXPECT_NEAR(o.phi, pose.yaw, 0.01);
+
+  const auto dist = backend.distances();
+  ASSERT_EQ(dist.size(), 9u);
+  for (double v : dist) EXPECT_DOUBLE_EQ(v, 0.3);  // nothing within range
+}
+
+TEST(WorldBackend, TheSimulatedRobotStopsWhenCommandsStopArriving) {
+  cp::sim::World world({}, farBox(), nullptr, {0.0, 0.0, 0.0}, {3.0, 3.0, 0.0}, 7);
+  cp::sim::RobotinoWorldBackend backend(world, {});
+  backend.start();
+  cp::sim::RobotinoServer server(backend);
+  server.start();
+  RestParams rp;
+  rp.url = server.url();
+  rp.command_ttl = 5.0;  // the driver itself would keep it going
+  RobotinoRestDriver d(rp);
+  cp::test::RestFixture::controlLoop(d, {0.2, 0.0, 0.0}, 0.5);
+  server.setFault(cp::sim::ServerFault::NoAnswer);
+  std::this_thread::sleep_for(std::chrono::milliseconds(900));
+  cp::Twist2 vel;
+  backend.withWorld([&](const cp::sim::World& w) { vel = w.robotVelocity(); });
+  std::printf("velocity 0.9 s into the fault: %.4f m/s\n", vel.vx);
+  EXPECT_NEAR(vel.vx, 0.0, 1e-3);
+  server.setFault(cp::sim::ServerFault::None);
+}
+
+TEST(WorldBackend, DistanceSensorsSeeTheObject) {
+  cp::sim::World world({}, farBox(), nullptr, {0.0, 0.0, 0.0}, {0.6, 0.0, 0.0}, 7);
+  cp::sim::RobotinoWorldBackend backend(world, {});
+  const auto d = backend.distances();
+  // Front sensor: object bounding circle (r = 0.212) at 0.6 m, robot rim at 0.23 m.
+  const double expected = 0.6 - std::hypot(0.15, 0.15) - 0.23;
+  EXPECT_NEAR(d[0], expected, 1e-6);
+  EXPECT_DOUBLE_EQ(d[4], 0.3);  // behind: nothing
+}
