@@ -1,7 +1,7 @@
 // Task-level check of the pushing skill (not a micro-benchmark): runs the
 // paper's Table I protocol in control's small Box2D world (tests/control/support)
 // for the named controllers and prints success rates per path and width.
-//   control_table [controllers=paper,ours] [trials=5] [widths=1.8,1.6,1.4,1.0] [verbose=0] [object|all] [path]
+//   control_table [controllers=paper,ours] [trials=5] [widths=1.8,1.6,1.4,1.0] [verbose=0] [object|all] [path] [first seed=1000]
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   const bool verbose = argc > 4 && std::string(argv[4]) != "0";
   const std::string only_object = argc > 5 ? argv[5] : "";
   const std::string only_path = argc > 6 ? argv[6] : "";
+  const unsigned seed0 = argc > 7 ? static_cast<unsigned>(std::stoul(argv[7])) : 1000u;
   std::vector<pushworld::ObjectSpec> objects;
   for (const auto& o : pushworld::standardObjects())
     if (only_object.empty() || only_object == "all" || o.name == only_object) objects.push_back(o);
@@ -61,7 +62,7 @@ int main(int argc, char** argv) {
             spec.path = std::string(path_name) == "straight" ? pushworld::straightPath() : pushworld::sinePath();
             spec.width = w;
             spec.object = obj;
-            spec.seed = 1000u + static_cast<unsigned>(k);
+            spec.seed = seed0 + static_cast<unsigned>(k);
             const auto r = pushworld::runTrial(*ctrl, spec);
             ++n;
             delivered += r.delivered;

@@ -11,9 +11,12 @@ std::vector<std::string> controllerNames() {
 
 SkillParams withImprovements(SkillParams p) {
   p.type = "ours";
+  p.forget_prior = false;          // keep the prior: sigma_alpha stays wide enough to push through curves
   p.approach_behind = true;        // reach the pushing pose without dragging the object
   p.relocate_clearance = 0.05;     // orbit clear of the object while relocating
   p.goal_slowdown_distance = 0.3;  // do not overshoot the goal tolerance
+  p.target_margin = 0.15;          // Eq. 2 keeps 15 cm of the corridor in reserve: shorter shortcuts,
+                                   // the object stays nearer the path
   p.corridor_guard = 0.12;         // the robot's disc stays inside the corridor while relocating
   return p;
 }

@@ -40,6 +40,8 @@ void forEachField(SkillParams& p, F&& f) {
   f("target_margin", p.target_margin);
   f("least_violation_fallback", p.least_violation_fallback);
   f("fallback_max_excess", p.fallback_max_excess);
+  f("target_hold_excess", p.target_hold_excess);
+  f("fallback_lookahead", p.fallback_lookahead);
   f("goal_tolerance", p.goal_tolerance);
   f("approach_distance", p.approach_distance);
   f("timeout", p.timeout);
@@ -118,6 +120,8 @@ void validate(const SkillParams& p, const std::string& where) {
   nonNegative("relocate_clearance", p.relocate_clearance);
   nonNegative("corridor_guard", p.corridor_guard);
   nonNegative("fallback_max_excess", p.fallback_max_excess);
+  nonNegative("target_hold_excess", p.target_hold_excess);
+  nonNegative("fallback_lookahead", p.fallback_lookahead);
   nonNegative("goal_slowdown_distance", p.goal_slowdown_distance);
   positive("dipole_gain", p.dipole_gain);
 }

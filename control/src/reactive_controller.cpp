@@ -17,6 +17,8 @@ TargetPointConfig targetConfig(const SkillParams& p) {
   c.margin = p.target_margin;
   c.least_violation_fallback = p.least_violation_fallback;
   c.fallback_max_excess = p.fallback_max_excess;
+  c.hold_excess = p.target_hold_excess;
+  c.fallback_lookahead = p.fallback_lookahead;
   return c;
 }
 }  // namespace
@@ -113,7 +115,10 @@ ReactivePushController::RobotMargin ReactivePushController::robotMargin(const Ve
   // paper's zeta < 1 case), relocating needs that much room past the edge.
   const double half = 0.5 * corridor_.widthAtArc(pr.s);
   const double room = std::max(0.0, 2.0 * corridor_.robotRadius() + corridor_.objectRadius() - half);
-  m.margin = half + room - corridor_.robotRadius() - pr.distance;
+  // A few centimetres of the guard are kept in reserve: perception noise and
+  // the base's acceleration limit carry the robot a little past where it is stopped.
+  constexpr double kReserve = 0.02;
+  m.margin = half + room - corridor_.robotRadius() - pr.distance - kReserve;
   m.valid = true;
   return m;
 }

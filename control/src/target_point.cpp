@@ -165,6 +165,8 @@ void TargetPointSelector::reset(const Corridor& corridor, TargetPointConfig conf
   config_ = config;
   s_last_ = 0.0;
   tracking_ = false;
+  have_prev_ = false;
+  prev_index_ = 0;
   width_min_.assign(corridor_.path().size(), corridor_.width());
 }
 
@@ -223,12 +225,23 @@ TargetPoint TargetPointSelector::select(const Vec2& o) {
       best.feasible = true;
     }
   }
-  if (best.feasible)
+  if (best.feasible) {
     best.d_min = dMin(path, idealRobotPoint(corridor_, o, path[best.index]), pr.s, reach, best.index);
-  if (!best.feasible) {
-    const std::size_t j = config_.least_violation_fallback
-                              ? leastViolating(corridor_, o, pr.s, i0, i_end, width_min_, config_)
-                              : i0;
+    have_prev_ = true;
+    prev_index_ = best.index;
+  } else {
+    if (config_.hold_excess > 0.0 && have_prev_ && prev_index_ >= i0 && prev_index_ <= i_end) {
+      const Eq2Check e = checkEq2(corridor_, o, pr.s, prev_index_, config_);
+      const Bounds b = eq2Bounds(corridor_, e.width, config_);
+      if (std::max(e.d_max - b.max_d_max, e.d_min - b.max_d_min) <= config_.hold_excess)
+        return fallback(corridor_, o, pr.s, prev_index_, config_);
+    }
+    have_prev_ = false;
+    std::size_t j = i0;
+    if (config_.least_violation_fallback)
+      j = leastViolating(corridor_, o, pr.s, i0, i_end, width_min_, config_);
+    else if (config_.fallback_lookahead > 0.0)
+      j = lastWithin(path, i0, pr.s + config_.fallback_lookahead);
     return fallback(corridor_, o, pr.s, j, config_);
   }
   best.point = path[best.index];

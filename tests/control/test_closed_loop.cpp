@@ -37,7 +37,7 @@ TEST(ClosedLoop, OursDeliversAlongTheStraightPath) {
 
 TEST(ClosedLoop, OursDeliversAlongTheSinePath) {
   int ok = 0;
-  const int delivered = deliveries("ours", pushworld::sinePath(), 1.6, &ok);
+  const int delivered = deliveries("ours", pushworld::sinePath(), 1.4, &ok);
   EXPECT_GE(delivered, 4);
   EXPECT_GE(ok, 4);
 }

@@ -58,6 +58,10 @@ struct SkillParams {
                                           ///< candidate instead of the nearest waypoint ahead (DESIGN.md)
                                           ///< when it violates by at most fallback_max_excess.
   double fallback_max_excess = 0.05;      ///< [ours] m, see least_violation_fallback.
+  double target_hold_excess = 0.0;        ///< [ours] m, > 0: nothing satisfies Eq. 2: keep the last feasible
+                                          ///< target while it violates Eq. 2 by at most this (no flicker).
+  double fallback_lookahead = 0.0;        ///< [ours] m, > 0: the fallback target is this far ahead along the
+                                          ///< path instead of the nearest waypoint (pushes along, not across).
 
   // --- State machine
   double goal_tolerance = 0.1;      ///< [design] m: done when the object's centre is this close to the goal.

@@ -36,6 +36,14 @@ struct TargetPointConfig {
   /// that makes a good target flicker infeasible does not make T jump back.
   bool least_violation_fallback = false;
   double fallback_max_excess = 0.05;  ///< m: a larger least excess falls back to the nearest waypoint ahead
+  /// [ours] m, > 0: when nothing satisfies Eq. 2, keep the last feasible
+  /// target while it violates Eq. 2 by at most this (noise makes a good target
+  /// flicker infeasible; T jumping back and forth stalls the push).
+  double hold_excess = 0.0;
+  /// [ours] m, > 0: the fallback is the last waypoint within this arc length
+  /// ahead instead of the nearest one (a push across the path needs the robot
+  /// outside the corridor; a push along it does not).
+  double fallback_lookahead = 0.0;
 };
 
 struct TargetPoint {
@@ -71,10 +79,13 @@ class TargetPointSelector {
   double s_last_ = 0.0;
   bool tracking_ = false;
   std::vector<double> width_min_;  // narrowest width between the projection and each candidate
+  bool have_prev_ = false;         // the last target satisfied Eq. 2 (for hold_excess)
+  std::size_t prev_index_ = 0;
 };
 
-/// The obvious implementation, for tests and the benchmark: projects over the
-/// whole path and evaluates every candidate ahead (within config.max_lookahead,
+/// The obvious implementation, for tests and the benchmark: the paper's
+/// selection (hold_excess and fallback_lookahead are not applied), projecting over the
+/// whole path and evaluating every candidate ahead (within config.max_lookahead,
 /// which may be infinite) with full d_max / d_min scans. O(N^2) per call.
 TargetPoint selectTargetNaive(const Corridor& corridor, const Vec2& object, const TargetPointConfig& config);
 
