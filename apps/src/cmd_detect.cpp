@@ -1,0 +1,117 @@
+// corridor_push detect: AprilTags in images, a video, a camera or a stream,
+// printed per frame, human-readable or as JSON lines (INTERFACES.md).
+#include <nlohmann/json.hpp>
+#include <spdlog/sinks/stderr_color_sink.h>
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+
+#include "command_registry.hpp"
+#include "common_options.hpp"
+#include "core/config.hpp"
+#include "core/errors.hpp"
+#include "core/logging.hpp"
+#include "perception/frame_source.hpp"
+#include "perception/tag_detector.hpp"
+
+namespace {
+
+struct DetectOptions {
+  cp::app::CommonOptions common;
+  std::vector<std::string> inputs;
+  std::string family;
+  float decimate = 2.0f;
+  float blur = 0.0f;
+  bool no_refine = false;
+  int threads = 1;
+  bool json = false;
+  int max_frames = 0;
+  double timeout = 2.0;
+};
+
+nlohmann::ordered_json toJson(const std::string& source, int frame, const std::vector<cp::perception::TagDetection>& dets) {
+  nlohmann::ordered_json j{{"source", source}, {"frame", frame}, {"detections", nlohmann::ordered_json::array()}};
+  for (const auto& d : dets) {
+    nlohmann::ordered_json corners = nlohmann::ordered_json::array();
+    for (const auto& c : d.corners) corners.push_back({c.x(), c.y()});
+    j["detections"].push_back({{"id", d.id},
+                               {"family", d.family},
+                               {"hamming", d.hamming},
+                               {"decision_margin", d.decision_margin},
+                               {"center", {d.center.x(), d.center.y()}},
+                               {"corners", corners}});
+  }
+  return j;
+}
+
+void printHuman(const std::string& source, int frame, const std::vector<cp::perception::TagDetection>& dets) {
+  std::cout << source << " frame " << frame << ": " << dets.size() << (dets.size() == 1 ? " tag" : " tags") << "\n";
+  for (const auto& d : dets) {
+    std::cout << "  id " << d.id << " (" << d.family << ") centre (" << d.center.x() << ", " << d.center.y()
+              << ") margin " << d.decision_margin << " hamming " << d.hamming << "\n";
+  }
+}
+
+int runDetect(const DetectOptions& o) {
+  // Detections go to stdout (JSON lines must stay parseable): logs to stderr.
+  spdlog::set_default_logger(spdlog::stderr_color_mt("detect"));
+  cp::setupLogging(o.common.log_level);
+  cp::perception::DetectorParams params;
+  if (!o.common.config.empty()) {
+    const cp::YamlReader scene = cp::YamlReader::fromFile(o.common.config);
+    params.family = scene.childOrEmpty("tags").get<std::string>("family", params.family);
+  }
+  if (!o.family.empty()) params.family = o.family;
+  params.decimate = o.decimate;
+  params.blur = o.blur;
+  params.refine_edges = !o.no_refine;
+  params.threads = o.threads;
+  const cp::perception::TagDetector detector(params);  // InputError on an unknown family
+
+  cp::perception::FrameSourceOptions fo;
+  fo.timeout = o.timeout;
+  // Open everything first: a bad input fails before any output.
+  std::vector<std::pair<std::string, std::unique_ptr<cp::perception::FrameSource>>> sources;
+  for (const auto& in : o.inputs) sources.emplace_back(in, cp::perception::openFrameSource(in, fo));
+
+  std::size_t total = 0;
+  for (auto& [name, src] : sources) {
+    // Live sources run until --max-frames (default 30 for them).
+    const int limit = o.max_frames > 0 ? o.max_frames : (src->isFinite() ? 0 : 30);
+    cp::perception::Frame frame;
+    int n = 0;
+    while ((limit == 0 || n < limit) && src->read(frame)) {
+      const auto dets = detector.detect(frame.image);
+      total += dets.size();
+      if (o.json)
+        std::cout << toJson(name, frame.index, dets).dump() << "\n";
+      else
+        printHuman(name, frame.index, dets);
+      ++n;
+    }
+    if (!src->isFinite() && n < limit)
+      throw cp::RuntimeFault(src->describe() + ": " + (src->lastError().empty() ? "stopped" : src->lastError()));
+    if (n == 0) spdlog::warn("{}: no frames", src->describe());
+  }
+  std::cout.flush();
+  spdlog::info("{} detections in {} input(s)", total, sources.size());
+  return cp::kExitOk;
+}
+
+cp::app::Registration reg{"detect", [](CLI::App& parent) -> cp::app::Runner {
+  auto opts = std::make_shared<DetectOptions>();
+  CLI::App* cmd = parent.add_subcommand("detect", "detect AprilTags in images or a video and print them");
+  cp::app::addCommonOptions(*cmd, opts->common);
+  cmd->add_option("inputs", opts->inputs, "image files, video files, a camera index or an http(s) URL")->required();
+  cmd->add_option("--family", opts->family, "tag family (default: the scene's tags.family, else tag36h11)");
+  cmd->add_option("--decimate", opts->decimate, "quad decimation factor (>= 1)");
+  cmd->add_option("--blur", opts->blur, "Gaussian blur sigma before quad detection (px)");
+  cmd->add_flag("--no-refine-edges", opts->no_refine, "do not refine quad edges at full resolution");
+  cmd->add_option("--threads", opts->threads, "detector threads");
+  cmd->add_flag("--json", opts->json, "one JSON object per frame (JSON lines)");
+  cmd->add_option("--max-frames", opts->max_frames, "frames per input (0 = all; live inputs default to 30)");
+  cmd->add_option("--timeout", opts->timeout, "seconds to wait for a frame from a live input");
+  return [opts]() { return runDetect(*opts); };
+}};
+
+}  // namespace
