@@ -1,7 +1,7 @@
 // corridor_push detect: AprilTags in images, a video, a camera or a stream,
 // printed per frame, human-readable or as JSON lines (INTERFACES.md).
 #include <nlohmann/json.hpp>
-#include <spdlog/sinks/stderr_color_sink.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <iostream>
