@@ -52,8 +52,13 @@ cp::Twist2 SafetyLayer::sendZero(double now, SafetyVerdict why) {
   return last_sent_;
 }
 
-void SafetyLayer::latch(const std::string& reason) {
-  if (!stopped_) spdlog::warn("safety stop: {}", reason);
+void SafetyLayer::latch(const std::string& reason, bool expected) {
+  if (!stopped_) {
+    if (expected)
+      spdlog::info("safety stop: {}", reason);
+    else
+      spdlog::warn("safety stop: {}", reason);
+  }
   stopped_ = true;
   if (reason_.empty()) reason_ = reason;  // the first reason is the cause
 }
@@ -72,7 +77,7 @@ cp::Twist2 SafetyLayer::apply(const cp::Twist2& cmd, double cmd_stamp, double no
   if (!(state_age >= 0.0 && state_age <= params_.state_timeout))
     return sendZero(now, SafetyVerdict::StaleState);
   if (params_.stop_on_bumper && driver_.bumper()) {
-    if (params_.bumper_latches) latch("bumper");
+    if (params_.bumper_latches) latch("bumper", false);
     return sendZero(now, SafetyVerdict::Bumper);
   }
 
@@ -136,7 +141,7 @@ bool SafetyLayer::watchdog(double now) {
 
 void SafetyLayer::operatorStop(const std::string& why) {
   std::lock_guard lock(mutex_);
-  latch("operator: " + why);
+  latch("operator: " + why, false);
   last_sent_ = cp::Twist2{};
   verdict_ = SafetyVerdict::Stopped;
   driver_.stop();
@@ -144,7 +149,7 @@ void SafetyLayer::operatorStop(const std::string& why) {
 
 void SafetyLayer::stop(const std::string& why) {
   std::lock_guard lock(mutex_);
-  latch(why);
+  latch(why, true);
   last_sent_ = cp::Twist2{};
   verdict_ = SafetyVerdict::Stopped;
   driver_.stop();

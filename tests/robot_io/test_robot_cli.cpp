@@ -155,3 +155,36 @@ TEST_F(RobotCli, FailingRobotIsARuntimeFaultAfterTryingToStop) {
   EXPECT_GT(server_->requestCount(), 0u);  // it tried (zeros first, then the stop)
   EXPECT_TRUE(backend_.command().isZero());
 }
+
+TEST(SimServerCli, JogDrivesTheSimulatedWorldServedBySimServer) {
+  const std::string server_out = ::testing::TempDir() + "sim_server_out.txt";
+  const pid_t server =
+      spawnApp({"sim-server", "--port", "0", "--empty", "--no-camera", "--for", "30"}, server_out);
+  ASSERT_GT(server, 0);
+  std::string url;
+  ASSERT_TRUE(eventually(
+      [&] {
+        std::ifstream in(server_out);
+        for (std::string line; std::getline(in, line);)
+          if (line.rfind("sim-server: http://", 0) == 0) url = line.substr(12);
+        return !url.empty();
+      },
+      10.0));
+  std::string out;
+  EXPECT_EQ(runApp({"robot", "jog", "--url", url, "--vx", "0.1", "--wz", "0.3", "--for", "1"}, &out),
+            0)
+      << out;
+  double dx = 0, dy = 0, dphi = 0;
+  const auto pos = out.find("odometry moved (");
+  ASSERT_NE(pos, std::string::npos) << out;
+  ASSERT_EQ(std::sscanf(out.c_str() + pos, "odometry moved (%lf, %lf) m, %lf rad", &dx, &dy, &dphi), 3)
+      << out;
+  std::printf("sim-server world, jog (0.1 m/s, 0.3 rad/s) for 1 s: moved (%.3f, %.3f) m, %.3f rad\n",
+              dx, dy, dphi);
+  EXPECT_GT(dx, 0.06);
+  EXPECT_LT(dx, 0.12);
+  EXPECT_GT(dphi, 0.2);
+  EXPECT_LT(dphi, 0.36);
+  ASSERT_EQ(kill(server, SIGTERM), 0);
+  EXPECT_EQ(waitExit(server), 0);
+}

@@ -83,7 +83,8 @@ class SafetyLayer {
 
  private:
   cp::Twist2 sendZero(double now, SafetyVerdict why);
-  void latch(const std::string& reason);
+  /// `expected`: a planned stop (end of task) logs at info, others warn.
+  void latch(const std::string& reason, bool expected);
 
   Driver& driver_;
   SafetyParams params_;

@@ -1,0 +1,187 @@
+// `corridor_push sim-server`: the simulated world in real time behind the
+// Robotino REST paths (INTERFACES.md), bound to loopback by default, with the
+// overhead camera as /overhead.jpg and /overhead.mjpg. Only wiring: the
+// server and the real-time backend live in sim.
+#include "integration_ready.hpp"
+
+#ifdef CP_HAVE_SIM
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <thread>
+
+#include "command_registry.hpp"
+#include "common_options.hpp"
+#include "core/clock.hpp"
+#include "core/errors.hpp"
+#include "core/logging.hpp"
+#include "sim/object_set.hpp"
+#include "sim/overhead_renderer.hpp"
+#include "sim/robotino_server.hpp"
+#include "sim/robotino_world_backend.hpp"
+#include "sim/world.hpp"
+#ifdef CP_HAVE_ROBOT_IO
+#include "robot_io/stop_guard.hpp"
+#endif
+#if CP_INTEGRATION_READY
+#include "planning/map_io.hpp"
+#include "scene.hpp"
+#endif
+
+namespace cp::app {
+namespace {
+
+struct SimServerOptions {
+  CommonOptions common;
+  std::string host = "127.0.0.1";
+  int port = 8080;
+  double command_timeout = 0.3;
+  double duration = 0.0;
+  double fps = 10.0;
+  bool no_camera = false;
+  bool empty = false;
+};
+
+/// Everything the backend serves, kept alive for the server's lifetime.
+struct SimulatedRoom {
+  OccupancyGrid map;
+  bool has_map = false;
+  std::unique_ptr<sim::World> world;
+  std::unique_ptr<sim::OverheadRenderer> renderer;
+};
+
+/// No scene: an empty floor, the robot at the origin, a box 0.8 m ahead.
+void emptyFloor(SimulatedRoom& room) {
+  sim::ObjectSpec box;
+  box.name = "default_box";
+  box.description = "0.4 m box, 3 kg (sim-server default)";
+  box.parts = {sim::makeBoxPart(0.4, 0.4)};
+  box.mass = 3.0;
+  sim::finalizeObjectSpec(box, "sim-server default object");
+  room.world = std::make_unique<sim::World>(sim::WorldParams{}, box, nullptr, Pose2{0, 0, 0},
+                                            Pose2{0.8, 0, 0}, 1);
+  spdlog::info("sim-server: no scene, an empty floor with a 0.4 m box at (0.8, 0)");
+}
+
+#if CP_INTEGRATION_READY
+void fromScene(SimulatedRoom& room, const std::filesystem::path& file, bool camera) {
+  const Scene scene = loadScene(file);
+  room.map = planning::loadMap(scene.map);
+  room.has_map = true;
+  const auto objects = sim::loadObjectSet(scene.sim.objects);
+  const sim::ObjectSpec& spec = sim::findObject(objects, scene.sim.object);
+  sim::WorldParams wp;
+  wp.robot_radius = scene.robot_radius;
+  // The scene gives the object's bounding-circle centre; the world its body origin.
+  const Pose2& c = scene.sim.object_start;
+  const Vec2 origin = c.position() - Pose2{0, 0, c.yaw}.rotateToWorld(spec.bounding_centre);
+  room.world = std::make_unique<sim::World>(wp, spec, &room.map, scene.sim.robot_start,
+                                            Pose2{origin.x(), origin.y(), c.yaw}, scene.sim.seed);
+  if (camera) {
+    sim::RenderScene rs;
+    rs.family = scene.tags.family;
+    rs.robot_tag = {scene.tags.robot.id, scene.tags.robot.size, scene.tags.robot.height,
+                    scene.tags.robot.yaw_offset, scene.tags.robot.offset};
+    rs.object_tag = {scene.tags.object.id, scene.tags.object.size, scene.tags.object.height,
+                     scene.tags.object.yaw_offset, scene.tags.object.offset};
+    for (const auto& a : scene.tags.anchors) rs.anchors.push_back({a.id, a.size, a.x, a.y, a.yaw});
+    sim::RenderParams rp;
+    rp.seed = scene.sim.seed;
+    room.renderer = std::make_unique<sim::OverheadRenderer>(
+        loadCameraIntrinsics(scene.camera.intrinsics),
+        sim::OverheadRenderer::lookDownFrom(scene.sim.camera_x, scene.sim.camera_y,
+                                            scene.sim.camera_height, scene.sim.camera_yaw),
+        rs, rp);
+    room.renderer->setMap(&room.map);
+  }
+  spdlog::info("sim-server: scene {} (object {})", file.string(), spec.name);
+}
+#endif
+
+void buildRoom(SimulatedRoom& room, const SimServerOptions& o) {
+  if (o.empty) {
+    if (!o.common.config.empty()) throw InputError("--empty and --config exclude each other");
+    return emptyFloor(room);
+  }
+#if CP_INTEGRATION_READY
+  std::filesystem::path file = o.common.config;
+  if (file.empty() && std::filesystem::exists(defaultScenePath())) file = defaultScenePath();
+  if (!file.empty()) return fromScene(room, file, !o.no_camera);
+#else
+  if (!o.common.config.empty())
+    throw InputError("--config: this build cannot read scenes (planning/perception/control missing)");
+#endif
+  emptyFloor(room);
+}
+
+bool stopRequested() {
+#ifdef CP_HAVE_ROBOT_IO
+  return robot_io::StopGuard::stopRequested();
+#else
+  return false;
+#endif
+}
+
+int runSimServer(const SimServerOptions& o) {
+  setupLogging(o.common.log_level);
+  if (o.port < 0 || o.port > 65535)
+    throw InputError("--port: must be within 0..65535 (got " + std::to_string(o.port) + ")");
+  if (!(o.duration >= 0.0)) throw InputError("--for: must be >= 0 (0 = until SIGINT/SIGTERM)");
+  if (o.host != "127.0.0.1" && o.host != "localhost" && o.host != "::1")
+    spdlog::warn("sim-server: binding {} exposes the simulated robot beyond this machine", o.host);
+
+  SimulatedRoom room;
+  buildRoom(room, o);
+  sim::WorldBackendParams bp;
+  bp.overhead_fps = o.fps;
+  sim::RobotinoWorldBackend backend(*room.world, bp, room.renderer.get());
+  sim::RobotinoServerParams sp;
+  sp.host = o.host;
+  sp.port = o.port;
+  sp.command_timeout = o.command_timeout;
+  sp.mjpeg_fps = o.fps;
+  sim::RobotinoServer server(backend, sp);
+#ifdef CP_HAVE_ROBOT_IO
+  robot_io::StopGuard guard;  // SIGINT/SIGTERM end the loop below
+#endif
+  backend.start();
+  server.start();
+  std::printf("sim-server: %s\n", server.url().c_str());
+  std::fflush(stdout);
+
+  const double t0 = monotonicNow();
+  while (!stopRequested() && (o.duration <= 0.0 || monotonicNow() - t0 < o.duration))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  server.stop();
+  backend.stop();
+  Pose2 pose;
+  backend.withWorld([&](const sim::World& w) { pose = w.robotPose(); });
+  spdlog::info("sim-server: stopped; {} commands received; robot at ({:.3f}, {:.3f}, {:.3f})",
+               server.commandCount(), pose.x, pose.y, pose.yaw);
+  return kExitOk;
+}
+
+Registration reg{"sim-server", [](CLI::App& parent) {
+                   auto o = std::make_shared<SimServerOptions>();
+                   auto* cmd = parent.add_subcommand(
+                       "sim-server", "serve a simulated Robotino REST API and its overhead camera on loopback");
+                   addCommonOptions(*cmd, o->common);
+                   cmd->add_option("--host", o->host, "address to bind (default 127.0.0.1)");
+                   cmd->add_option("--port", o->port, "TCP port (default 8080; 0 = any free port, printed)");
+                   cmd->add_option("--command-timeout", o->command_timeout,
+                                   "s without a command after which the robot stops (default 0.3)");
+                   cmd->add_option("--for", o->duration, "seconds to serve (default 0 = until SIGINT/SIGTERM)");
+                   cmd->add_option("--fps", o->fps, "overhead camera frames per second (default 10)");
+                   cmd->add_flag("--no-camera", o->no_camera, "do not render the overhead camera");
+                   cmd->add_flag("--empty", o->empty,
+                                 "an empty floor with a 0.4 m box 0.8 m ahead, instead of the scene "
+                                 "(default scene: --config, else the embedded data/scene.yaml)");
+                   return [o]() -> int { return runSimServer(*o); };
+                 }};
+
+}  // namespace
+}  // namespace cp::app
+#endif  // CP_HAVE_SIM
