@@ -8,6 +8,37 @@
 
 namespace cp::planning {
 
+namespace {
+
+/// For every pixel, the padded index of the nearest zero pixel of `mask`.
+std::vector<std::int32_t> nearestZero(const cv::Mat& mask) {
+  cv::Mat dist, labels;
+  cv::distanceTransform(mask, dist, labels, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
+  // Each zero pixel has its own label; map labels back to their pixels.
+  std::vector<std::int32_t> pixel_of_label(static_cast<std::size_t>(mask.total()) + 1, -1);
+  for (int r = 0; r < mask.rows; ++r)
+    for (int c = 0; c < mask.cols; ++c)
+      if (mask.at<std::uint8_t>(r, c) == 0) pixel_of_label[labels.at<int>(r, c)] = r * mask.cols + c;
+  std::vector<std::int32_t> out(mask.total(), -1);
+  for (int r = 0; r < mask.rows; ++r)
+    for (int c = 0; c < mask.cols; ++c) out[static_cast<std::size_t>(r) * mask.cols + c] = pixel_of_label[labels.at<int>(r, c)];
+  return out;
+}
+
+/// Distance from p to the unit square of cell (ix, iy) (corners at integer
+/// padded-cell coordinates: the square spans [ix - 0.5, ix + 0.5] around its
+/// centre ix), in cells; `away` gets the unit vector from the square to p.
+double distanceToCell(double px, double py, int ix, int iy, cp::Vec2& away) {
+  const double qx = std::clamp(px, ix - 0.5, ix + 0.5), qy = std::clamp(py, iy - 0.5, iy + 0.5);
+  const double dx = px - qx, dy = py - qy;
+  const double d = std::hypot(dx, dy);
+  if (d > 0) away = cp::Vec2(dx, dy) / d;
+  else away = cp::Vec2(px - ix, py - iy).normalized();
+  return d;
+}
+
+}  // namespace
+
 ClearanceField::ClearanceField(const cp::OccupancyGrid& grid) : grid_(grid) {
   if (grid.width <= 0 || grid.height <= 0 ||
       grid.cells.size() != static_cast<std::size_t>(grid.width) * grid.height)
@@ -20,84 +51,71 @@ ClearanceField::ClearanceField(const cp::OccupancyGrid& grid) : grid_(grid) {
   for (int cy = 0; cy < grid.height; ++cy)
     for (int cx = 0; cx < grid.width; ++cx)
       free_mask.at<std::uint8_t>(cy + 1, cx + 1) = grid.at(cx, cy) == 0 ? 255 : 0;
-  cv::Mat blocked_mask = 255 - free_mask;
+  const cv::Mat blocked_mask = 255 - free_mask;
 
-  // Distance (in cells, centre to centre) to the nearest zero pixel: for free
-  // cells the nearest obstacle, for obstacle cells the nearest free cell.
-  cv::Mat to_obstacle, to_free;
-  cv::distanceTransform(free_mask, to_obstacle, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-  cv::distanceTransform(blocked_mask, to_free, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-
-  const float res = static_cast<float>(grid.resolution);
-  field_.resize(static_cast<std::size_t>(rows_) * stride_);
+  const std::vector<std::int32_t> to_obstacle = nearestZero(free_mask);
+  std::vector<std::int32_t> to_free;
+  const bool any_free = cv::countNonZero(free_mask) > 0;
+  if (any_free) to_free = nearestZero(blocked_mask);
+  free_.resize(free_mask.total());
+  nearest_.resize(free_mask.total());
+  for (std::size_t i = 0; i < free_.size(); ++i) {
+    free_[i] = free_mask.data[i] != 0;
+    nearest_[i] = free_[i] ? to_obstacle[i] : (any_free ? to_free[i] : -1);
+  }
+  field_.resize(free_.size());
   float best = 0.0f;
-  for (int r = 0; r < rows_; ++r)
-    for (int c = 0; c < stride_; ++c) {
-      const bool is_free = free_mask.at<std::uint8_t>(r, c) != 0;
-      const float v = is_free ? (to_obstacle.at<float>(r, c) - 0.5f) * res
-                              : -(to_free.at<float>(r, c) - 0.5f) * res;
-      field_[static_cast<std::size_t>(r) * stride_ + c] = v;
+  for (int iy = 0; iy < rows_; ++iy)
+    for (int ix = 0; ix < stride_; ++ix) {
+      const cp::Vec2 local((ix - 0.5) * grid.resolution, (iy - 0.5) * grid.resolution);
+      const float v = static_cast<float>(evaluate(local, nullptr));
+      field_[static_cast<std::size_t>(iy) * stride_ + ix] = v;
       best = std::max(best, v);
     }
   max_clearance_ = best;
 }
 
-void ClearanceField::toField(const cp::Vec2& world, double& fx, double& fy) const {
-  const Vec2 local = grid_.origin.transformToLocal(world) / grid_.resolution;
-  // Cell (cx, cy) has its centre at local (cx + 0.5, cy + 0.5) and sits at
-  // field index (cx + 1, cy + 1).
-  fx = local.x() + 0.5;
-  fy = local.y() + 0.5;
-}
-
-double ClearanceField::sample(int ix, int iy) const {
-  ix = std::clamp(ix, 0, stride_ - 1);
-  iy = std::clamp(iy, 0, rows_ - 1);
-  return field_[static_cast<std::size_t>(iy) * stride_ + ix];
+double ClearanceField::evaluate(const cp::Vec2& local, cp::Vec2* direction) const {
+  // Padded-cell coordinates: cell (cx, cy) has its centre at (cx + 1, cy + 1).
+  const double px = local.x() / grid_.resolution + 0.5, py = local.y() / grid_.resolution + 0.5;
+  const double cpx = std::clamp(px, 0.0, stride_ - 1.0), cpy = std::clamp(py, 0.0, rows_ - 1.0);
+  const int own_x = std::clamp(static_cast<int>(std::lround(cpx)), 0, stride_ - 1);
+  const int own_y = std::clamp(static_cast<int>(std::lround(cpy)), 0, rows_ - 1);
+  const bool inside_free = free_[static_cast<std::size_t>(own_y) * stride_ + own_x] != 0 && cpx == px && cpy == py;
+  // The four cells whose centres surround the point, and the point's own cell:
+  // their nearest cells of the other kind are the candidates.
+  const int bx = std::min(static_cast<int>(std::floor(cpx)), stride_ - 2);
+  const int by = std::min(static_cast<int>(std::floor(cpy)), rows_ - 2);
+  double best = 1e300;
+  cp::Vec2 best_dir = cp::Vec2::UnitX();
+  for (int k = 0; k < 4; ++k) {
+    const int ix = bx + (k & 1), iy = by + (k >> 1);
+    const std::size_t idx = static_cast<std::size_t>(iy) * stride_ + ix;
+    // A candidate of the other kind: a neighbour of the other kind is one itself.
+    std::int32_t target = -1;
+    if ((free_[idx] != 0) != inside_free) target = static_cast<std::int32_t>(idx);
+    else target = nearest_[idx];
+    if (target < 0) continue;
+    cp::Vec2 away;
+    const double d = distanceToCell(px, py, target % stride_, target / stride_, away);
+    if (d < best) best = d, best_dir = away;
+  }
+  if (best == 1e300) best = 0.0;  // a map without any free cell
+  if (direction) *direction = inside_free ? best_dir : -best_dir;
+  return (inside_free ? best : -best) * grid_.resolution;
 }
 
 double ClearanceField::clearance(const cp::Vec2& world) const {
   if (field_.empty() || !isFinite(world)) return -1.0;
-  double fx = 0, fy = 0;
-  toField(world, fx, fy);
-  // Beyond the padded field: the border value minus the distance outside.
-  const double cfx = std::clamp(fx, 0.0, stride_ - 1.0), cfy = std::clamp(fy, 0.0, rows_ - 1.0);
-  const double outside = std::hypot(fx - cfx, fy - cfy) * grid_.resolution;
-  const int ix = std::min(static_cast<int>(cfx), stride_ - 2);
-  const int iy = std::min(static_cast<int>(cfy), rows_ - 2);
-  const double tx = cfx - ix, ty = cfy - iy;
-  const double v00 = sample(ix, iy), v10 = sample(ix + 1, iy);
-  const double v01 = sample(ix, iy + 1), v11 = sample(ix + 1, iy + 1);
-  const double v = (1 - ty) * ((1 - tx) * v00 + tx * v10) + ty * ((1 - tx) * v01 + tx * v11);
-  return v - outside;
+  return evaluate(grid_.origin.transformToLocal(world), nullptr);
 }
 
 cp::Vec2 ClearanceField::gradient(const cp::Vec2& world) const {
   if (field_.empty() || !isFinite(world)) return Vec2::Zero();
-  double fx = 0, fy = 0;
-  toField(world, fx, fy);
-  const double cfx = std::clamp(fx, 0.0, stride_ - 1.0), cfy = std::clamp(fy, 0.0, rows_ - 1.0);
-  Vec2 local_grad;
-  if (cfx != fx || cfy != fy) {
-    // Outside the map: back towards it.
-    local_grad = Vec2(cfx - fx, cfy - fy).normalized();
-  } else {
-    const int ix = std::min(static_cast<int>(cfx), stride_ - 2);
-    const int iy = std::min(static_cast<int>(cfy), rows_ - 2);
-    const double tx = cfx - ix, ty = cfy - iy;
-    const double v00 = sample(ix, iy), v10 = sample(ix + 1, iy);
-    const double v01 = sample(ix, iy + 1), v11 = sample(ix + 1, iy + 1);
-    // Derivatives of the bilinear patch, per cell, then per metre.
-    const double dx = (1 - ty) * (v10 - v00) + ty * (v11 - v01);
-    const double dy = (1 - tx) * (v01 - v00) + tx * (v11 - v10);
-    local_grad = Vec2(dx, dy) / grid_.resolution;
-  }
-  return grid_.origin.rotateToWorld(local_grad);
+  cp::Vec2 dir;
+  evaluate(grid_.origin.transformToLocal(world), &dir);
+  return grid_.origin.rotateToWorld(dir);
 }
-
-}  // namespace cp::planning
-
-namespace cp::planning {
 
 bool ClearanceField::segmentClear(const cp::Vec2& a, const cp::Vec2& b, double min_clearance) const {
   const double length = (b - a).norm();

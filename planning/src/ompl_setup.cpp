@@ -117,6 +117,15 @@ class ClearanceCostObjective : public ob::StateCostIntegralObjective {
   double min_clearance_, weight_, falloff_;
 };
 
+/// Uniform sampling from an RNG seeded by the query, so the seed decides the
+/// samples even though OMPL's global seed can only be set once per process.
+class SeededSampler : public ob::RealVectorStateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, std::uint_fast32_t seed) : ob::RealVectorStateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
 constexpr std::array<const char*, 5> kAlgorithms = {"rrtconnect", "rrtstar", "informedrrtstar", "prmstar",
                                                     "bitstar"};
 
@@ -125,10 +134,42 @@ ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPt
   if (name == "rrtstar") return std::make_shared<og::RRTstar>(si);
   if (name == "informedrrtstar") return std::make_shared<og::InformedRRTstar>(si);
   if (name == "prmstar") return std::make_shared<og::PRMstar>(si);
-  return std::make_shared<og::BITstar>(si);
+  // OMPL's default BIT* uses k-nearest neighbours, which it insists on naming kBITstar.
+  return std::make_shared<og::BITstar>(si, "kBITstar");
 }
 
 std::once_flag quiet_ompl;
+
+ob::SpaceInformationPtr makeSpaceInformation(const ClearanceField& field, double min_clearance, std::uint64_t seed) {
+  const cp::OccupancyGrid& grid = field.grid();
+  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+  ob::RealVectorBounds bounds(2);
+  double lo_x = 1e300, lo_y = 1e300, hi_x = -1e300, hi_y = -1e300;
+  for (const cp::Vec2& corner : {cp::Vec2(0, 0), cp::Vec2(grid.widthMetres(), 0),
+                                cp::Vec2(0, grid.heightMetres()),
+                                cp::Vec2(grid.widthMetres(), grid.heightMetres())}) {
+    const cp::Vec2 w = grid.origin.transformToWorld(corner);
+    lo_x = std::min(lo_x, w.x()), hi_x = std::max(hi_x, w.x());
+    lo_y = std::min(lo_y, w.y()), hi_y = std::max(hi_y, w.y());
+  }
+  bounds.setLow(0, lo_x), bounds.setHigh(0, hi_x);
+  bounds.setLow(1, lo_y), bounds.setHigh(1, hi_y);
+  space->setBounds(bounds);
+  // Each sampler a planner allocates gets the next seed of a sequence that
+  // starts at the query's seed.
+  auto next_seed = std::make_shared<std::uint_fast32_t>(static_cast<std::uint_fast32_t>(seed * 7919u + 17u));
+  space->setStateSamplerAllocator([next_seed](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+    return std::make_shared<SeededSampler>(s, (*next_seed)++);
+  });
+
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker(std::make_shared<ClearanceValidity>(si, field, min_clearance));
+  si->setMotionValidator(std::make_shared<ClearanceMotion>(si, field, min_clearance));
+  si->setup();
+
+  return si;
+}
+
 
 }  // namespace
 
@@ -145,32 +186,25 @@ std::string knownAlgorithms() {
 std::optional<std::vector<cp::Vec2>> solveWithOmpl(const ClearanceField& field, const OmplQuery& q) {
   // OMPL's informational chatter (planner set-up, tree sizes) is not ours to
   // print; its warnings and errors still show.
+  // OMPL's global seed feeds the RNGs inside planners and the simplifier.
+  // Setting it again restarts its sequence of seeds (OMPL complains that this
+  // is not deterministic, meaning: not the seed given, but the first one), so
+  // every solve starts from the same state; the samplers below carry the
+  // query's own seed.
   std::call_once(quiet_ompl, [] { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); });
-  // One seed for every RNG OMPL creates from here on: the same query with the
-  // same seed samples the same states.
-  ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(q.seed == 0 ? 1 : q.seed));
+  {
+    static std::mutex seed_mutex;
+    std::lock_guard<std::mutex> lock(seed_mutex);
+    const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl::RNG::setSeed(1);
+    ompl::msg::setLogLevel(level);
+  }
 
   const cp::OccupancyGrid& grid = field.grid();
-  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
-  ob::RealVectorBounds bounds(2);
-  double lo_x = 1e300, lo_y = 1e300, hi_x = -1e300, hi_y = -1e300;
-  for (const cp::Vec2& corner : {cp::Vec2(0, 0), cp::Vec2(grid.widthMetres(), 0),
-                                cp::Vec2(0, grid.heightMetres()),
-                                cp::Vec2(grid.widthMetres(), grid.heightMetres())}) {
-    const cp::Vec2 w = grid.origin.transformToWorld(corner);
-    lo_x = std::min(lo_x, w.x()), hi_x = std::max(hi_x, w.x());
-    lo_y = std::min(lo_y, w.y()), hi_y = std::max(hi_y, w.y());
-  }
-  bounds.setLow(0, lo_x), bounds.setHigh(0, hi_x);
-  bounds.setLow(1, lo_y), bounds.setHigh(1, hi_y);
-  space->setBounds(bounds);
-
-  auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker(std::make_shared<ClearanceValidity>(si, field, q.min_clearance));
-  si->setMotionValidator(std::make_shared<ClearanceMotion>(si, field, q.min_clearance));
-  si->setup();
-
-  ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
+  const ob::SpaceInformationPtr si = makeSpaceInformation(field, q.min_clearance, q.seed);
+  const ob::StateSpacePtr& space = si->getStateSpace();
+  ob::ScopedState<> start(space), goal(space);
   start[0] = q.start.x(), start[1] = q.start.y();
   goal[0] = q.goal.x(), goal[1] = q.goal.y();
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
@@ -182,14 +216,26 @@ std::optional<std::vector<cp::Vec2>> solveWithOmpl(const ClearanceField& field, 
   ob::PlannerPtr planner = makePlanner(q.algorithm, si);
   planner->setProblemDefinition(pdef);
   planner->setup();
-  const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(q.time_limit));
+  ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(q.time_limit);
+  if (q.max_iterations > 0) {
+    // Planners check the condition once per iteration: counting the checks
+    // makes an optimising planner's work, and so its result, independent of
+    // the machine's speed.
+    auto checks = std::make_shared<std::uint64_t>(0);
+    const std::uint64_t limit = q.max_iterations;
+    ptc = ob::plannerOrTerminationCondition(ptc, ob::PlannerTerminationCondition([checks, limit] {
+                                              return ++*checks > limit;
+                                            }));
+  }
+  const ob::PlannerStatus status = planner->solve(ptc);
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) return std::nullopt;
 
   og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
   // Shortcutting and smoothing check every change with the same validity, so
   // they never bring the path closer to an obstacle than min_clearance.
   og::PathSimplifier simplifier(si, pdef->getGoal());
-  simplifier.simplify(path, q.simplify_time);
+  simplifier.reduceVertices(path);
+  simplifier.shortcutPath(path);
 
   std::vector<cp::Vec2> points;
   points.reserve(path.getStateCount() + 2);
@@ -201,6 +247,24 @@ std::optional<std::vector<cp::Vec2>> solveWithOmpl(const ClearanceField& field, 
     else points.push_back(q.goal);
   }
   return points;
+}
+
+std::vector<cp::Vec2> smoothWithOmpl(const ClearanceField& field, const std::vector<cp::Vec2>& points,
+                                     double min_clearance, unsigned steps) {
+  if (points.size() < 3 || steps == 0) return points;
+  const ob::SpaceInformationPtr si = makeSpaceInformation(field, min_clearance, 1);
+  og::PathGeometric path(si);
+  for (const cp::Vec2& p : points) {
+    ob::ScopedState<> s(si->getStateSpace());
+    s[0] = p.x(), s[1] = p.y();
+    path.append(s.get());
+  }
+  og::PathSimplifier(si).smoothBSpline(path, steps);
+  std::vector<cp::Vec2> out;
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) out.push_back(toVec(path.getState(i)));
+  out.front() = points.front();
+  out.back() = points.back();
+  return out;
 }
 
 }  // namespace cp::planning::detail

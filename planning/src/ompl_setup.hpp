@@ -17,7 +17,7 @@ struct OmplQuery {
   double min_clearance = 0.0;  ///< validity: field clearance >= this
   std::string algorithm;
   double time_limit = 1.0;
-  double simplify_time = 0.05;
+  std::uint64_t max_iterations = 0;  ///< 0 = until time_limit or, for RRTConnect, the first solution
   std::uint64_t seed = 1;
   double clearance_weight = 1.0;
   double clearance_falloff = 0.5;
@@ -28,8 +28,15 @@ bool knownAlgorithm(const std::string& name);
 /// "rrtconnect, rrtstar, ..." for messages.
 std::string knownAlgorithms();
 
-/// Solves and simplifies; the waypoints (start and goal exact) or nullopt
-/// when OMPL found no exact solution within the time limit.
+/// Solves, then removes redundant vertices and shortcuts (OMPL's
+/// PathSimplifier, fixed step counts: deterministic for a seed); the
+/// waypoints (start and goal exact) or nullopt when OMPL found no exact
+/// solution within the time limit.
 std::optional<std::vector<cp::Vec2>> solveWithOmpl(const ClearanceField& field, const OmplQuery& query);
+
+/// OMPL's B-spline smoothing of a polyline, `steps` rounds, each change kept
+/// only where the path keeps `min_clearance` (deterministic).
+std::vector<cp::Vec2> smoothWithOmpl(const ClearanceField& field, const std::vector<cp::Vec2>& points,
+                                     double min_clearance, unsigned steps);
 
 }  // namespace cp::planning::detail

@@ -63,7 +63,6 @@ void PlannerParams::validate() const {
   requireIn("max_width", max_width, 0.0, false);
   requireIn("length_slack", length_slack, 0.0, false);
   requireIn("collision_margin", collision_margin, 0.0, false);
-  requireIn("simplify_time", simplify_time, 0.0, false);
   requireIn("replan_time_limit", replan_time_limit, 0.0, true);
   requireIn("max_escape_distance", max_escape_distance, 0.0, false);
   requireIn("clearance_tolerance", clearance_tolerance, 0.0, true);
@@ -138,14 +137,26 @@ PlanResult Planner::solve(const cp::Vec2& start, const cp::Vec2& goal, double ob
     // block: only a miss at a relaxed threshold is a proof.
     if (!lattice.shortest(start, goal, c_floor - (0.5 * stride + 0.25) * res)) throw Unreachable("no path " + query);
   }
+  // A lattice path counts only when every segment of it keeps the clearance
+  // in the continuous field: then a valid path is known to exist, OMPL will
+  // find one fast, and the lattice path itself is the fallback.
+  const auto validAt = [&](const GridPath& p, double c) {
+    for (std::size_t i = 1; i < p.points.size(); ++i)
+      if (!field_.segmentClear(p.points[i - 1], p.points[i], c)) return false;
+    return true;
+  };
   double c_plan = c_floor;
+  std::optional<GridPath> fallback;
+  if (reference && validAt(*reference, c_floor)) fallback = reference;
   if (reference) {
     double hi = std::min(field_.clearance(start), field_.clearance(goal));
     if (params_.max_width > 0.0) hi = std::min(hi, 0.5 * params_.max_width);
     const double budget = (1.0 + params_.length_slack) * reference->length;
     const auto acceptable = [&](double c) {
-      const std::optional<GridPath> p = lattice.shortest(start, goal, c);
-      return p && p->length <= budget;
+      std::optional<GridPath> p = lattice.shortest(start, goal, c);
+      if (!p || p->length > budget || !validAt(*p, c)) return false;
+      fallback = std::move(p);
+      return true;
     };
     if (hi > c_floor) {
       if (acceptable(hi)) {
@@ -157,42 +168,44 @@ PlanResult Planner::solve(const cp::Vec2& start, const cp::Vec2& goal, double ob
           (acceptable(mid) ? lo : hi) = mid;
         }
         c_plan = lo;
+        // The last successful probe was at lo, unless none succeeded.
+        if (c_plan == c_floor && !(reference && validAt(*reference, c_floor))) fallback.reset();
       }
     }
   }
   spdlog::debug("planner: stage 1 (lattice stride {}) {:.1f} ms, c_plan {:.3f} m", stride, 1e3 * secondsSince(t0),
                 c_plan);
 
-  // Stage 2: OMPL at c_plan; should that fail, a little lower (the coarse
-  // lattice's error), then at the bare minimum.
-  std::vector<double> ladder{c_plan};
-  if (stride > 1 && c_plan - 0.5 * stride * res > c_floor) ladder.push_back(c_plan - 0.5 * stride * res);
-  if (c_plan > c_floor) ladder.push_back(c_floor);
+  // Stage 2: OMPL at c_plan, with all the time; the better (shorter, both
+  // keep c_plan) of its path and the lattice path, each pulled taut.
   detail::OmplQuery q;
   q.start = start;
   q.goal = goal;
   q.algorithm = params_.algorithm;
   q.seed = params_.seed;
-  q.simplify_time = params_.simplify_time;
+  q.max_iterations = params_.max_iterations;
   q.clearance_weight = params_.clearance_weight;
   q.clearance_falloff = params_.clearance_falloff;
-  std::optional<std::vector<cp::Vec2>> points;
-  for (std::size_t i = 0; i < ladder.size() && !points; ++i) {
-    const bool last = i + 1 == ladder.size();
-    const double left = time_limit - secondsSince(t0);
-    q.min_clearance = c_plan = ladder[i];
-    // Each lower rung keeps a quarter of the limit in reserve: an optimising
-    // planner uses all the time it gets, and a sampling planner that has not
-    // connected by then is unlikely to.
-    const double reserve = 0.25 * time_limit * static_cast<double>(ladder.size() - 1 - i);
-    q.time_limit = std::max(0.05 * time_limit, last ? left : left - reserve);
-    points = detail::solveWithOmpl(field_, q);
-    if (!points && !last) spdlog::debug("planner: no path at clearance {:.3f} m, trying lower", ladder[i]);
+  q.min_clearance = c_plan;
+  q.time_limit = std::max(0.05 * time_limit, time_limit - secondsSince(t0));
+  std::optional<std::vector<cp::Vec2>> points = detail::solveWithOmpl(field_, q);
+  const auto tighten = [&](std::vector<cp::Vec2> p) {
+    return params_.tighten_passes > 0 ? tightenPath(field_, p, c_plan, params_.tighten_spacing, params_.tighten_passes)
+                                      : p;
+  };
+  std::string source = "ompl";
+  if (points) *points = tighten(*points);
+  if (fallback && params_.lattice_fallback) {
+    std::vector<cp::Vec2> lattice_points = tighten(fallback->points);
+    if (!points || polylineLength(lattice_points) < polylineLength(*points)) {
+      spdlog::debug("planner: {} the lattice path", points ? "the OMPL path is longer than" : "OMPL failed, using");
+      points = std::move(lattice_points);
+      source = "lattice";
+    }
   }
   if (!points) throw Unreachable("no path found within " + std::to_string(time_limit) + " s " + query);
 
-  if (params_.tighten_passes > 0)
-    *points = tightenPath(field_, *points, c_plan, params_.tighten_spacing, params_.tighten_passes);
+  if (params_.smoothing_steps > 0) *points = detail::smoothWithOmpl(field_, *points, c_plan, params_.smoothing_steps);
   std::vector<cp::Vec2> all = prefix;
   all.insert(all.end(), points->begin(), points->end());
   PlanResult r;
@@ -203,6 +216,7 @@ PlanResult Planner::solve(const cp::Vec2& start, const cp::Vec2& goal, double ob
   r.reference_length = reference ? reference->length : 0.0;
   r.object_radius = object_radius;
   r.algorithm = params_.algorithm;
+  r.source = source;
   r.planning_time_s = secondsSince(t0);
   spdlog::debug("planner: {} path {:.2f} m (grid reference {:.2f} m), clearance {:.3f} m (asked {:.3f}), {:.1f} ms",
                 r.algorithm, r.path.length(), r.reference_length, r.min_clearance, c_plan,

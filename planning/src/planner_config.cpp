@@ -25,7 +25,7 @@ void read(const cp::YamlReader& yaml, const std::string& key, T& field) {
 
 PlannerParams plannerParamsFromYaml(const cp::YamlReader& y) {
   rejectUnknownKeys(y, {"algorithm", "time_limit", "seed", "clearance_weight", "clearance_falloff",
-                        "resample_spacing", "max_width", "length_slack", "collision_margin", "simplify_time",
+                        "resample_spacing", "max_width", "length_slack", "collision_margin", "max_iterations", "smoothing_steps", "lattice_fallback",
                         "replan_time_limit", "max_escape_distance", "clearance_tolerance", "grid_search_cells", "tighten_spacing", "tighten_passes"});
   PlannerParams p;
   read(y, "algorithm", p.algorithm);
@@ -37,7 +37,9 @@ PlannerParams plannerParamsFromYaml(const cp::YamlReader& y) {
   read(y, "max_width", p.max_width);
   read(y, "length_slack", p.length_slack);
   read(y, "collision_margin", p.collision_margin);
-  read(y, "simplify_time", p.simplify_time);
+  read(y, "max_iterations", p.max_iterations);
+  read(y, "smoothing_steps", p.smoothing_steps);
+  read(y, "lattice_fallback", p.lattice_fallback);
   read(y, "replan_time_limit", p.replan_time_limit);
   read(y, "max_escape_distance", p.max_escape_distance);
   read(y, "clearance_tolerance", p.clearance_tolerance);

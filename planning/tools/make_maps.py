@@ -74,7 +74,7 @@ def room():
     c.rect(3.00, 0.10, 3.40, 2.00)   # bookshelf from the bottom wall
     c.rect(3.00, 3.60, 3.60, 4.90)   # cabinet from the top wall
     c.rect(4.40, 1.00, 5.30, 1.60)   # coffee table
-    c.rect(1.50, 3.00, 2.10, 3.50)   # low box
+    c.rect(0.10, 1.90, 0.50, 2.40)   # low box against the wall
     c.disc(2.20, 0.60, 0.12)         # toys on the floor
     c.disc(1.00, 3.70, 0.10)
     c.disc(4.60, 4.50, 0.08)

@@ -5,11 +5,17 @@
 // always points out of them). Unknown cells and everything outside the map
 // count as obstacles.
 //
-// Accuracy: the transform measures cell centre to obstacle cell centre; the
-// field subtracts half a cell so it measures to the obstacle's *edge* (exact
-// against straight walls, within 0.21 cell near corners), and queries
-// interpolate bilinearly between cell centres, so a point between cells gets
-// a sub-cell value rather than its cell's.
+// Accuracy: a labelled distance transform gives every cell its nearest
+// obstacle cell (and every obstacle cell its nearest free cell); a query takes
+// the candidates of the four cells around the point and returns the exact
+// distance from the point to the nearest candidate cell's *square*. So a
+// point on the ridge between two walls gets the true half-gap (bilinear
+// interpolation of cell values would lose half a cell exactly there, where
+// the corridor width is decided), and the gradient is the exact unit vector
+// away from the nearest obstacle. The transform itself uses OpenCV's 5x5
+// approximate metric to pick candidates, so the chosen obstacle can be a
+// near-tie rather than the true nearest: an error far below a cell.
+#include <cstdint>
 #include <vector>
 
 #include "core/geometry.hpp"
@@ -23,11 +29,11 @@ class ClearanceField {
   /// Builds the field (O(cells)); the grid is copied, not referenced.
   explicit ClearanceField(const cp::OccupancyGrid& grid);
 
-  /// Metres from `world` to the nearest obstacle edge, bilinear between cell
-  /// centres; negative inside obstacles and outside the map.
+  /// Metres from `world` to the nearest obstacle cell's edge; negative (minus
+  /// the distance to free space) inside obstacles and outside the map.
   double clearance(const cp::Vec2& world) const;
-  /// World-frame gradient of clearance() (unit length where the field is a
-  /// true distance; zero on ridges and plateaus): the direction of escape.
+  /// World-frame unit gradient of clearance(): the direction away from the
+  /// nearest obstacle (towards free space inside an obstacle).
   cp::Vec2 gradient(const cp::Vec2& world) const;
 
   /// True when every point of the segment a-b has clearance >= min_clearance.
@@ -49,12 +55,16 @@ class ClearanceField {
   bool empty() const { return field_.empty(); }
 
  private:
-  /// Continuous coordinates in the padded field (cell centres at integers).
-  void toField(const cp::Vec2& world, double& fx, double& fy) const;
-  double sample(int ix, int iy) const;
+  /// Signed distance and the local-frame unit direction of increase, in
+  /// metres, for a point in map-local metres.
+  double evaluate(const cp::Vec2& local, cp::Vec2* direction) const;
 
   cp::OccupancyGrid grid_;
-  std::vector<float> field_;  ///< (width + 2) x (height + 2), row 0 at the bottom, 1-cell border
+  /// Padded index (cell (cx, cy) at (cx + 1, cy + 1), 1-cell obstacle border)
+  /// -> padded index of its nearest cell of the other kind.
+  std::vector<std::int32_t> nearest_;
+  std::vector<std::uint8_t> free_;  ///< padded: 1 free, 0 obstacle
+  std::vector<float> field_;        ///< clearance at each padded cell centre
   int stride_ = 0;
   int rows_ = 0;
   double max_clearance_ = 0.0;

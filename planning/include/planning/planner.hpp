@@ -9,13 +9,14 @@
 //     the cap) whose shortest path is at most (1 + length_slack) times the
 //     shortest path the object fits through at all. This also refuses an
 //     unreachable goal at once instead of sampling until the time limit.
+//     A lattice path counts only when all its segments keep that clearance in
+//     the continuous field, so a path at c_plan is known to exist.
 //  2. OMPL plans with validity "clearance >= c_plan" (object disc plus that
 //     much room), with an objective of length plus a clearance cost, then the
-//     path is shortcut and smoothed with the same validity (so post-processing
-//     never narrows the corridor below c_plan) and resampled.
-// If OMPL fails at c_plan within part of the time limit (stage 1 may promise a
-// little too much on a coarse lattice), it retries lower, down to the bare
-// minimum clearance, with what is left of the time.
+//     path is shortcut, B-spline smoothed and pulled taut with the same
+//     validity (so post-processing never narrows the corridor below c_plan).
+//     The lattice path, pulled taut the same way, is the fallback and the
+//     yardstick: the shorter of the two is kept, then resampled.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -34,11 +35,11 @@ struct PlannerParams {
   /// (optimising: they use the whole time_limit). Default from
   /// bench/planning (see the README there).
   std::string algorithm = "rrtconnect";
-  /// Wall-clock limit of one OMPL solve, seconds (> 0). plan() never takes
-  /// much longer than time_limit + simplify_time + the grid stage.
+  /// Wall-clock budget of plan(), seconds (> 0): OMPL gets what stage 1
+  /// leaves of it (at least 5 %); post-processing is deterministic and quick.
   double time_limit = 1.0;
   /// Seed of OMPL's random numbers: the same seed, map and query give the
-  /// same path.
+  /// same path (see max_iterations for the optimising planners).
   std::uint64_t seed = 1;
   /// Weight of the clearance cost against length in the optimising planners'
   /// objective: cost per metre = 1 + clearance_weight * max(0, 1 - (c -
@@ -58,8 +59,17 @@ struct PlannerParams {
   double length_slack = 0.08;
   /// Extra distance kept between the object disc and obstacles, metres (>= 0).
   double collision_margin = 0.01;
-  /// Seconds allowed for OMPL's shortcutting and B-spline smoothing.
-  double simplify_time = 0.05;
+  /// Iteration cap of the OMPL solve (0 = none). RRTConnect stops at its
+  /// first solution, so it is deterministic for a seed anyway; the optimising
+  /// planners are deterministic for a seed only when this cap, not the time
+  /// limit, ends their search.
+  std::uint64_t max_iterations = 0;
+  /// Keep stage 1's lattice path (pulled taut) when it is shorter than OMPL's
+  /// or OMPL finds none. false = always OMPL's path (to compare planners).
+  bool lattice_fallback = true;
+  /// Rounds of OMPL's B-spline smoothing after shortcutting (0 = none); each
+  /// change is kept only where the path keeps its clearance.
+  unsigned smoothing_steps = 3;
   /// After OMPL's simplification the path is pulled taut (tightenPath) with
   /// points every tighten_spacing metres, tighten_passes times (0 = off).
   double tighten_spacing = 0.1;
@@ -84,7 +94,10 @@ struct PlanResult {
   cp::Path path;                  ///< resampled at resample_spacing, start and goal exact
   std::vector<double> clearance;  ///< per waypoint: metres from the path to the nearest obstacle
   double planning_time_s = 0.0;   ///< wall clock of the whole plan() / replan()
-  std::string algorithm;          ///< the OMPL planner that produced the path
+  std::string algorithm;          ///< the OMPL planner asked
+  /// "ompl", or "lattice" when stage 1's lattice path (pulled taut) was
+  /// shorter than OMPL's or OMPL found none: both keep planned_clearance.
+  std::string source;
   double min_clearance = 0.0;     ///< smallest value of `clearance` (half the paper's w)
   double planned_clearance = 0.0; ///< c_plan: the clearance stage 1 asked OMPL for
   double reference_length = 0.0;  ///< the shortest grid path the object fits through, metres

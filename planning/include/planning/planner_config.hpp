@@ -3,7 +3,7 @@
 // `planner:` and `corridor:` mappings (every key optional):
 //   planner: {algorithm, time_limit, seed, clearance_weight, clearance_falloff,
 //             resample_spacing, max_width, length_slack, collision_margin,
-//             simplify_time, replan_time_limit, max_escape_distance,
+//             max_iterations, smoothing_steps, lattice_fallback, replan_time_limit, max_escape_distance,
 //             clearance_tolerance, grid_search_cells,
 //             tighten_spacing, tighten_passes}
 //   corridor: {mode: fixed | per_waypoint, max_width}
