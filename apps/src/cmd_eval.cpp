@@ -1,0 +1,171 @@
+// corridor_push eval: the paper's protocol in simulation, for every
+// controller, with trials.csv, summary.md and figures (INTERFACES.md).
+#if defined(CP_HAVE_EVAL)
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <thread>
+
+#include "command_registry.hpp"
+#include "common_options.hpp"
+#include "control/controller_factory.hpp"
+#include "control/params.hpp"
+#include "core/config.hpp"
+#include "eval/batch.hpp"
+#include "eval/canvas.hpp"
+#include "eval/figures.hpp"
+#include "eval/report.hpp"
+#include "sim/object_set.hpp"
+
+namespace cp::app {
+namespace {
+
+struct EvalOptions {
+  CommonOptions common;
+  std::vector<std::string> controllers{"paper", "dipole", "lookahead"};
+  std::vector<std::string> paths{"straight", "sine"};
+  std::vector<double> widths{1.8, 1.6, 1.4, 1.0};
+  std::string objects = "all";
+  std::string objects_file;
+  int trials = 5;
+  std::uint64_t seed = 1;
+  int jobs = 0;
+  std::string shard = "1/1";
+  std::string sensing = "noisy";
+  double time_limit = 0;      // 0 = from config / default
+  double goal_tolerance = 0;  // 0 = from config / default
+  bool figures = true;
+};
+
+std::vector<std::string> splitNames(const std::string& s) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s) {
+    if (c == ',') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (!cur.empty()) out.push_back(cur);
+  return out;
+}
+
+/// Re-runs one trial with its trace, for the figures.
+eval::TrialResult traced(eval::TrialSpec spec, const std::string& controller, const sim::ObjectSpec& obj,
+                         eval::TrialConfig cfg) {
+  spec.controller = controller;
+  cfg.record_trace = true;
+  return eval::runTrial(spec, obj, cfg);
+}
+
+void writeFigures(const std::vector<eval::TrialSpec>& specs, const std::vector<sim::ObjectSpec>& objects,
+                  const eval::TrialConfig& cfg, const std::filesystem::path& out) {
+  if (specs.empty()) return;
+  const std::string first_controller = specs.front().controller;
+  // Fig. 6 / 8: one example per width and path (first object, first trial).
+  std::map<std::string, std::vector<cv::Mat>> per_path;
+  for (const auto& s : specs) {
+    if (s.controller != first_controller || s.trial != 0 || s.object != specs.front().object) continue;
+    const auto& obj = sim::findObject(objects, s.object);
+    const eval::TrialResult r = traced(s, s.controller, obj, cfg);
+    const Corridor corridor(eval::protocolPath(s.path), s.width, cfg.world.robot_radius, obj.bounding_radius);
+    char title[128];
+    std::snprintf(title, sizeof title, "%s, %s, w = %.1f m: %s", s.controller.c_str(), s.object.c_str(), s.width,
+                  r.success() ? "success" : (r.delivered ? "delivered, corridor violated" : "not delivered"));
+    per_path[s.path].push_back(eval::trajectoryFigure(corridor, r.trace, title));
+    if (s.path == "sine" && std::abs(s.width - 1.6) < 1e-6) {
+      eval::writePng(eval::activationFigure(r.trace), (out / "activation.png").string());
+      // Fig. 9: the same trial with and without the compensation term.
+      const eval::TrialResult nc = traced(s, "no_compensation", obj, cfg);
+      const cv::Mat top = eval::sideBySide(
+          {eval::trajectoryFigure(corridor, r.trace, "with compensation"),
+           eval::trajectoryFigure(corridor, nc.trace, "without compensation")});
+      eval::writePng(eval::stacked({top, eval::signalsFigure(r.trace, "with compensation")}),
+                     (out / "compensation.png").string());
+    }
+  }
+  for (const auto& [path, figs] : per_path)
+    eval::writePng(eval::stacked(figs), (out / ("trajectories_" + path + ".png")).string());
+}
+
+Registration reg{"eval", [](CLI::App& parent) -> Runner {
+  auto o = std::make_shared<EvalOptions>();
+  auto* cmd = parent.add_subcommand("eval", "batch evaluation in simulation (the paper's Table I protocol)");
+  addCommonOptions(*cmd, o->common);
+  cmd->add_option("--controllers", o->controllers, "controllers to compare")->delimiter(',');
+  cmd->add_option("--paths", o->paths, "straight,sine")->delimiter(',');
+  cmd->add_option("--widths", o->widths, "corridor widths in metres")->delimiter(',');
+  cmd->add_option("--objects", o->objects, "all | name,name,...");
+  cmd->add_option("--objects-file", o->objects_file, "object set YAML (default data/objects.yaml)");
+  cmd->add_option("--trials", o->trials, "trials per (path, width, object)");
+  cmd->add_option("--seed", o->seed, "base seed");
+  cmd->add_option("--jobs", o->jobs, "parallel trials (default: all cores)");
+  cmd->add_option("--shard", o->shard, "run only shard K of N (K/N)");
+  cmd->add_option("--sensing", o->sensing, "perfect | noisy")->check(CLI::IsMember({"perfect", "noisy"}));
+  cmd->add_option("--time-limit", o->time_limit, "seconds per trial");
+  cmd->add_option("--goal-tolerance", o->goal_tolerance, "metres");
+  cmd->add_flag("!--no-figures", o->figures, "skip the figures");
+  return [o]() -> int {
+    const auto out = prepareOutput(o->common, "eval");
+    eval::ProtocolOptions proto;
+    proto.controllers = o->controllers;
+    proto.paths = o->paths;
+    proto.widths = o->widths;
+    if (o->objects != "all") proto.objects = splitNames(o->objects);
+    proto.trials = o->trials;
+    proto.seed = o->seed;
+    eval::parseShard(o->shard, proto.shard_index, proto.shard_count);
+    for (const auto& c : proto.controllers) control::makeController(c, control::SkillParams{});  // validates names
+
+    eval::TrialConfig cfg;
+    if (!o->common.config.empty()) {
+      const YamlReader scene = YamlReader::fromFile(o->common.config);
+      cfg.skill = control::loadSkillParams(scene.childOrEmpty("controller"));
+      const YamlReader ev = scene.childOrEmpty("eval");
+      cfg.time_limit = ev.get<double>("time_limit", cfg.time_limit);
+      cfg.goal_tolerance = ev.get<double>("goal_tolerance", cfg.goal_tolerance);
+      cfg.sensing = ev.get<std::string>("sensing", cfg.sensing);
+      cfg.control_dt = ev.get<double>("control_dt", cfg.control_dt);
+    }
+    cfg.sensing = o->sensing;
+    if (o->time_limit > 0) cfg.time_limit = o->time_limit;
+    if (o->goal_tolerance > 0) cfg.goal_tolerance = o->goal_tolerance;
+    cfg.skill.goal_tolerance = std::min(cfg.skill.goal_tolerance, 0.6 * cfg.goal_tolerance);
+    requirePositive(cfg.time_limit, "time_limit");
+    requirePositive(cfg.goal_tolerance, "goal_tolerance");
+    requirePositive(cfg.control_dt, "control_dt");
+
+    const auto objects_file = o->objects_file.empty() ? dataDir() / "objects.yaml" : std::filesystem::path(o->objects_file);
+    const std::vector<sim::ObjectSpec> objects = sim::loadObjectSet(objects_file);
+    std::vector<std::string> names;
+    for (const auto& ob : objects) names.push_back(ob.name);
+    for (const auto& n : proto.objects) sim::findObject(objects, n);
+    const auto specs = eval::expandTrials(proto, names);
+
+    const int jobs = o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    spdlog::info("eval: {} trials ({} controllers), {} jobs, sensing {}, shard {}", specs.size(),
+                 proto.controllers.size(), jobs, cfg.sensing, o->shard);
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto results = eval::runBatch(specs, objects, cfg, jobs, eval::stderrProgressBar());
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    double sim_time = 0;
+    for (const auto& r : results) sim_time += r.time_s;
+    spdlog::info("eval: {:.1f} s wall for {:.0f} s simulated ({:.0f}x real time over {} jobs)", wall, sim_time,
+                 wall > 0 ? sim_time / wall : 0.0, jobs);
+    eval::writeTrialsCsv(results, out / "trials.csv");
+    eval::writeSummary(results, out / "summary.md");
+    if (o->figures) writeFigures(specs, objects, cfg, out);
+    std::printf("%s", eval::summaryMarkdown(results).c_str());
+    spdlog::info("eval: wrote {}", out.string());
+    return kExitOk;
+  };
+}};
+
+}  // namespace
+}  // namespace cp::app
+#endif  // CP_HAVE_EVAL

@@ -1,0 +1,53 @@
+#include "integration_ready.hpp"
+#if CP_INTEGRATION_READY
+// corridor_push sim / demo: the operator's loop on the simulated world.
+#include "command_registry.hpp"
+#include "common_options.hpp"
+#include "sim_push.hpp"
+
+namespace cp::app {
+namespace {
+
+struct SimCliOptions {
+  CommonOptions common;
+  SimRunOptions run;
+  std::vector<double> goal;
+  bool no_video = false;
+};
+
+int runSim(const SimCliOptions& o, const std::string& name, const std::filesystem::path& default_scene) {
+  const auto out = prepareOutput(o.common, name);
+  Scene scene = loadScene(o.common.config.empty() ? default_scene : std::filesystem::path(o.common.config));
+  if (!o.goal.empty()) scene.goal = Vec2(o.goal[0], o.goal[1]);
+  SimRunOptions run = o.run;
+  run.headless = o.common.headless || name == "demo";
+  run.record_video = !o.no_video;
+  return runSimulatedPush(scene, run, out);
+}
+
+void addSimOptions(CLI::App* cmd, SimCliOptions& o) {
+  addCommonOptions(*cmd, o.common);
+  cmd->add_option("--goal", o.goal, "goal X Y (world, metres)")->expected(2);
+  cmd->add_option("--controller", o.run.controller, "paper | ours | dipole | lookahead | ...");
+  cmd->add_option("--sensing", o.run.sensing, "vision | noisy | perfect (default: the scene's)");
+  cmd->add_flag("--no-video", o.no_video, "do not write overlay.mp4");
+}
+
+Registration sim_reg{"sim", [](CLI::App& parent) -> Runner {
+  auto o = std::make_shared<SimCliOptions>();
+  auto* cmd = parent.add_subcommand("sim", "the push loop with the simulated world in place of robot and camera");
+  addSimOptions(cmd, *o);
+  return [o]() { return runSim(*o, "sim", defaultScenePath()); };
+}};
+
+Registration demo_reg{"demo", [](CLI::App& parent) -> Runner {
+  auto o = std::make_shared<SimCliOptions>();
+  auto* cmd = parent.add_subcommand(
+      "demo", "the embedded scene: plan, push with the rendered camera in the loop, write all outputs");
+  addSimOptions(cmd, *o);
+  return [o]() { return runSim(*o, "demo", defaultScenePath()); };
+}};
+
+}  // namespace
+}  // namespace cp::app
+#endif  // CP_INTEGRATION_READY

@@ -1,0 +1,141 @@
+#include "integration_ready.hpp"
+#if CP_INTEGRATION_READY
+#include "vision_tracker.hpp"
+
+#include <opencv2/imgproc.hpp>
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/angles.hpp"
+
+namespace cp::app {
+
+VisionTracker::VisionTracker(const CameraIntrinsics& intrinsics, const perception::TagLayout& layout,
+                             std::optional<perception::FloorCalibration> floor, const VisionParams& params)
+    : camera_(intrinsics), layout_(layout), floor_(std::move(floor)), detector_(params.detector), params_(params) {
+  if (floor_) estimator_ = std::make_unique<perception::OverheadPoseEstimator>(camera_, layout_, *floor_);
+}
+
+void VisionTracker::update(const cv::Mat& frame, double t, TickState& out) {
+  ++frames_;
+  const auto detections = detector_.detect(frame);
+  if (!floor_) {
+    try {
+      floor_ = perception::estimateFloorFromAnchors(detections, layout_, camera_);
+      estimator_ = std::make_unique<perception::OverheadPoseEstimator>(camera_, layout_, *floor_);
+      spdlog::info("camera pose over the floor from {} anchors, reprojection {:.2f} px", floor_->anchor_ids.size(),
+                   floor_->reprojection_error_px);
+    } catch (const std::exception& e) {
+      spdlog::debug("no floor yet: {}", e.what());
+    }
+  }
+  if (estimator_) {
+    const perception::OverheadObservation obs = estimator_->estimate(detections, t);
+    if (obs.robot_seen) {
+      out.robot = obs.robot;
+      last_robot_t_ = t;
+    }
+    if (obs.object_seen) {
+      // The footprint is measured once, against the background, on the first
+      // clear view; later frames place the bounding centre from the tag.
+      if (!footprint_ && background_.ready()) {
+        perception::RobotSilhouette robot;
+        robot.known = obs.robot_seen;
+        robot.centre = obs.robot.position();
+        robot.radius = params_.robot_radius;
+        robot.height = layout_.robot.height;
+        footprint_ = perception::estimateObjectFootprint(
+            frame, background_, camera_, floor_->T_world_camera, obs.object_tag.tag_centre, obs.object_tag.tag_yaw,
+            layout_.object.height, robot, params_.configured_object_radius.value_or(params_.fallback_object_radius));
+        if (footprint_->trustworthy) {
+          spdlog::info("object bounding radius {:.3f} m from the image (fill {:.2f})", footprint_->radius,
+                       footprint_->fill);
+        } else {
+          spdlog::warn("object footprint not trustworthy ({}); using radius {:.3f} m", footprint_->reason,
+                       footprint_->radius);
+        }
+      }
+      out.object = footprint_ ? footprint_->centreFromTag(obs.object_tag.tag_centre, obs.object_tag.tag_yaw)
+                              : obs.object_tag.tag_centre;
+      out.object_radius = params_.configured_object_radius.value_or(
+          footprint_ ? footprint_->radius : params_.fallback_object_radius);
+      last_object_t_ = t;
+    }
+  }
+  out.robot_ok = last_robot_t_ >= 0.0;
+  out.object_ok = last_object_t_ >= 0.0;
+  out.robot_age = out.robot_ok ? t - last_robot_t_ : 1e9;
+  out.object_age = out.object_ok ? t - last_object_t_ : 1e9;
+}
+
+bool VisionTracker::project(const Vec2& p, double height, cv::Point& px) const {
+  if (!floor_ || !isFinite(p)) return false;
+  const Eigen::Vector3d pc = floor_->T_world_camera.inverse() * Eigen::Vector3d(p.x(), p.y(), height);
+  if (pc.z() <= 0.05) return false;
+  const auto pts = camera_.project({cv::Point3d(pc.x(), pc.y(), pc.z())});
+  px = cv::Point(static_cast<int>(std::lround(pts[0].x)), static_cast<int>(std::lround(pts[0].y)));
+  return true;
+}
+
+void VisionTracker::drawOverlay(cv::Mat& frame, const Corridor* corridor, const TickState& st,
+                                const control::SkillOutput* out) const {
+  auto polyline = [&](const std::vector<Vec2>& pts, double h, const cv::Scalar& colour, int thick) {
+    std::vector<cv::Point> px;
+    for (const Vec2& p : pts) {
+      cv::Point q;
+      if (project(p, h, q)) px.push_back(q);
+    }
+    if (px.size() >= 2) cv::polylines(frame, px, false, colour, thick, cv::LINE_AA);
+  };
+  auto circle = [&](const Vec2& c, double r, double h, const cv::Scalar& colour) {
+    std::vector<Vec2> ring;
+    for (int k = 0; k <= 36; ++k) ring.push_back(c + r * Vec2(std::cos(k * kPi / 18), std::sin(k * kPi / 18)));
+    polyline(ring, h, colour, 2);
+  };
+  if (corridor) {
+    const Path& path = corridor->path();
+    std::vector<Vec2> left, right;
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      const Vec2 tan = path.tangentAt(path.arcLength(i));
+      const Vec2 n(-tan.y(), tan.x());
+      left.push_back(path[i] + 0.5 * corridor->widthAt(i) * n);
+      right.push_back(path[i] - 0.5 * corridor->widthAt(i) * n);
+    }
+    polyline(left, 0.0, cv::Scalar(0, 215, 255), 2);
+    polyline(right, 0.0, cv::Scalar(0, 215, 255), 2);
+    polyline(path.points(), 0.0, cv::Scalar(40, 40, 230), 2);
+  }
+  if (st.robot_ok) circle(st.robot.position(), params_.robot_radius, layout_.robot.height, cv::Scalar(255, 140, 40));
+  if (st.object_ok) circle(st.object, st.object_radius, layout_.object.height, cv::Scalar(40, 40, 230));
+  if (out && isFinite(out->target)) {
+    cv::Point q;
+    if (project(out->target, 0.0, q)) cv::circle(frame, q, 7, cv::Scalar(60, 200, 60), cv::FILLED, cv::LINE_AA);
+    auto arrow = [&](const Vec2& v, const cv::Scalar& colour) {
+      if (!isFinite(v) || !st.robot_ok) return;
+      cv::Point a, b;
+      if (project(st.robot.position(), layout_.robot.height, a) &&
+          project(st.robot.position() + 0.4 * v, layout_.robot.height, b))
+        cv::arrowedLine(frame, a, b, colour, 2, cv::LINE_AA, 0, 0.25);
+    };
+    arrow(out->v_push, cv::Scalar(60, 200, 60));
+    arrow(out->v_relocate, cv::Scalar(200, 60, 200));
+  }
+  char text[200];
+  if (out) {
+    std::snprintf(text, sizeof text, "t %.1f s  %s  psi_push %.2f  V %.3f m/s  mu_gamma %.2f", st.t,
+                  control::toString(out->state), out->psi_push, out->speed, out->mu_gamma);
+  } else {
+    std::snprintf(text, sizeof text, "t %.1f s  waiting for robot and object", st.t);
+  }
+  cv::rectangle(frame, {0, 0}, {frame.cols, 30}, cv::Scalar(0, 0, 0), cv::FILLED);
+  cv::putText(frame, text, {10, 21}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  if (out && !out->reason.empty()) {
+    cv::putText(frame, out->reason, {10, frame.rows - 12}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 255), 2,
+                cv::LINE_AA);
+  }
+}
+
+}  // namespace cp::app
+#endif  // CP_INTEGRATION_READY

@@ -1,0 +1,46 @@
+#pragma once
+// The paper's experimental protocol (Sec. VI, Table I): synthetic paths
+// (straight, sine), corridor widths, every object, N seeded trials each, for
+// every controller. A trial is fully determined by its TrialSpec.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/path.hpp"
+
+namespace cp::eval {
+
+struct TrialSpec {
+  std::string controller;  ///< control::makeController name
+  std::string path;        ///< straight | sine
+  double width = 1.6;      ///< corridor width w, metres
+  std::string object;      ///< sim object name (data/objects.yaml)
+  int trial = 0;           ///< index within (controller, path, width, object)
+  std::uint64_t seed = 0;  ///< derived from the base seed and the trial's identity
+};
+
+struct ProtocolOptions {
+  std::vector<std::string> controllers{"paper"};
+  std::vector<std::string> paths{"straight", "sine"};
+  std::vector<double> widths{1.8, 1.6, 1.4, 1.0};
+  std::vector<std::string> objects;  ///< empty = all
+  int trials = 5;
+  std::uint64_t seed = 1;
+  int shard_index = 1;  ///< K of --shard K/N, 1-based
+  int shard_count = 1;  ///< N of --shard K/N
+};
+
+/// The synthetic paths of the paper: "straight" from (0,0) to (pi,0);
+/// "sine" y = sin(x), x in [0, 2 pi]. Resampled to `spacing`. InputError for
+/// another name.
+cp::Path protocolPath(const std::string& name, double spacing = 0.05);
+
+/// Every trial of the protocol, in a stable order, restricted to this shard.
+/// The seed of a trial depends on (path, width, object, trial) and the base
+/// seed only, so every controller meets exactly the same variations.
+std::vector<TrialSpec> expandTrials(const ProtocolOptions& opts, const std::vector<std::string>& all_objects);
+
+/// Parses "K/N" (1 <= K <= N); InputError naming the value otherwise.
+void parseShard(const std::string& text, int& k, int& n);
+
+}  // namespace cp::eval

@@ -1,0 +1,126 @@
+#include "eval/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <set>
+#include <tuple>
+#include <sstream>
+
+#include "core/errors.hpp"
+
+namespace cp::eval {
+
+void writeTrialsCsv(const std::vector<TrialResult>& results, const std::filesystem::path& file) {
+  std::ofstream out(file);
+  if (!out) throw InputError(file.string() + ": cannot write");
+  out << "controller,path,width,object,trial,seed,delivered,corridor_violated,success,time_s,robot_path_m,"
+         "object_path_m,final_error_m\n";
+  char buf[256];
+  for (const auto& r : results) {
+    std::snprintf(buf, sizeof buf, "%s,%s,%.2f,%s,%d,%llu,%d,%d,%d,%.3f,%.3f,%.3f,%.4f\n", r.spec.controller.c_str(),
+                  r.spec.path.c_str(), r.spec.width, r.spec.object.c_str(), r.spec.trial,
+                  static_cast<unsigned long long>(r.spec.seed), r.delivered ? 1 : 0, r.corridor_violated ? 1 : 0,
+                  r.success() ? 1 : 0, r.time_s, r.robot_path_m, r.object_path_m, r.final_error_m);
+    out << buf;
+  }
+}
+
+namespace {
+// Table I of the paper (real robot), success rates in percent.
+double paperTableI(const std::string& path, double width) {
+  const bool straight = path == "straight";
+  if (std::abs(width - 1.8) < 1e-6) return straight ? 100 : 96;
+  if (std::abs(width - 1.6) < 1e-6) return straight ? 92 : 84;
+  if (std::abs(width - 1.4) < 1e-6) return straight ? 88 : 76;
+  return -1;
+}
+
+std::string percent(int num, int den) {
+  if (den == 0) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0f%%", 100.0 * num / den);
+  return buf;
+}
+}  // namespace
+
+std::string summaryMarkdown(const std::vector<TrialResult>& results) {
+  std::vector<std::string> controllers, paths;
+  std::set<double> widths_set;
+  std::map<std::tuple<std::string, std::string, double>, CellRates> cells;
+  for (const auto& r : results) {
+    if (std::find(controllers.begin(), controllers.end(), r.spec.controller) == controllers.end())
+      controllers.push_back(r.spec.controller);
+    if (std::find(paths.begin(), paths.end(), r.spec.path) == paths.end()) paths.push_back(r.spec.path);
+    widths_set.insert(r.spec.width);
+    CellRates& c = cells[{r.spec.controller, r.spec.path, r.spec.width}];
+    ++c.trials;
+    c.success += r.success() ? 1 : 0;
+    c.delivered += r.delivered ? 1 : 0;
+  }
+  const std::vector<double> widths(widths_set.rbegin(), widths_set.rend());  // wide to narrow, as in Table I
+  std::ostringstream md;
+  auto header = [&] {
+    md << "| path |";
+    for (double w : widths) md << " w = " << w << " m |";
+    md << "\n|---|";
+    for (std::size_t i = 0; i < widths.size(); ++i) md << "---|";
+    md << "\n";
+  };
+  auto table = [&](const std::string& ctrl, bool delivery_only) {
+    header();
+    for (const auto& p : paths) {
+      md << "| " << p << " |";
+      for (double w : widths) {
+        auto it = cells.find({ctrl, p, w});
+        if (it == cells.end()) {
+          md << " - |";
+          continue;
+        }
+        const CellRates& c = it->second;
+        md << " " << percent(delivery_only ? c.delivered : c.success, c.trials) << " (" << c.trials << ") |";
+      }
+      md << "\n";
+    }
+    md << "\n";
+  };
+  md << "# Evaluation summary\n\n";
+  md << "Success = delivered within the goal tolerance and no corridor violation (paper, Table I). "
+        "Each cell: rate (trials).\n\n";
+  for (const auto& ctrl : controllers) {
+    int n = 0, s = 0, d = 0;
+    for (const auto& [key, c] : cells)
+      if (std::get<0>(key) == ctrl) n += c.trials, s += c.success, d += c.delivered;
+    md << "## " << ctrl << "\n\n";
+    md << "Overall: success " << percent(s, n) << ", delivered " << percent(d, n) << " of " << n << " trials.\n\n";
+    md << "Success rate:\n\n";
+    table(ctrl, false);
+    md << "Delivery rate (corridor violations allowed):\n\n";
+    table(ctrl, true);
+  }
+  md << "## Paper, Table I (real Robotino, success rate)\n\n";
+  header();
+  for (const auto& p : paths) {
+    md << "| " << p << " |";
+    for (double w : widths) {
+      const double v = paperTableI(p, w);
+      if (v < 0) {
+        md << (std::abs(w - 1.0) < 1e-6 ? " 68% delivered |" : " - |");
+      } else {
+        md << " " << v << "% |";
+      }
+    }
+    md << "\n";
+  }
+  return md.str();
+}
+
+void writeSummary(const std::vector<TrialResult>& results, const std::filesystem::path& file) {
+  std::ofstream out(file);
+  if (!out) throw InputError(file.string() + ": cannot write");
+  out << summaryMarkdown(results);
+}
+
+}  // namespace cp::eval

@@ -1,0 +1,5 @@
+if(TARGET eval)
+  cp_add_test(eval_tests
+    SOURCES test_protocol.cpp test_report.cpp test_closed_loop.cpp
+    LIBS eval)
+endif()
