@@ -1,0 +1,168 @@
+// Command round trip on loopback, so the driver never limits the control
+// rate (goal: p99 under 5 ms). Baseline in the same run: a bare cpp-httplib
+// POST to a handler that does nothing, i.e. the cost of HTTP on loopback.
+//
+//   build-*/bench/robot_io/bench_robot_io --benchmark_min_time=2
+//
+// Counters: p50_us / p99_us per round trip (from per-iteration samples),
+// items_per_second = sustained commands per second on one connection.
+#include <Eigen/Core>  // before httplib.h (<resolv.h> defines _res, which breaks Eigen)
+#ifndef CPPHTTPLIB_OPENSSL_SUPPORT
+#define CPPHTTPLIB_OPENSSL_SUPPORT
+#endif
+#ifndef CPPHTTPLIB_ZLIB_SUPPORT
+#define CPPHTTPLIB_ZLIB_SUPPORT
+#endif
+#ifndef CPPHTTPLIB_BROTLI_SUPPORT
+#define CPPHTTPLIB_BROTLI_SUPPORT
+#endif
+#include <benchmark/benchmark.h>
+#include <httplib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "core/clock.hpp"
+#include "robot_io/robotino_client.hpp"
+#include "robot_io/robotino_rest.hpp"
+#include "sim/robotino_server.hpp"
+
+namespace {
+
+/// Remembers the last command and wakes a waiter on every new one.
+class SignallingBackend : public cp::sim::RobotBackend {
+ public:
+  void setVelocity(const cp::Twist2& v) override {
+    {
+      std::lock_guard lock(m_);
+      last_ = v;
+      ++count_;
+    }
+    cv_.notify_all();
+  }
+  std::array<double, 7> odometry() override { return {0, 0, 0, 0, 0, 0, 1}; }
+  bool bumper() override { return false; }
+  std::vector<double> distances() override { return std::vector<double>(9, 0.3); }
+  std::vector<unsigned char> cameraJpeg() override { return {}; }
+  std::vector<unsigned char> overheadJpeg() override { return {}; }
+  /// Waits until a command with this vx arrived (the wire carries 6
+  /// significant digits); false after a second without it.
+  bool waitFor(double vx) {
+    std::unique_lock lock(m_);
+    return cv_.wait_for(lock, std::chrono::seconds(1),
+                        [&] { return std::abs(last_.vx - vx) < 1e-9; });
+  }
+
+ private:
+  std::mutex m_;
+  std::condition_variable cv_;
+  cp::Twist2 last_;
+  long count_ = 0;
+};
+
+void reportPercentiles(benchmark::State& state, std::vector<double>& samples) {
+  if (samples.empty()) return;
+  std::sort(samples.begin(), samples.end());
+  state.counters["p50_us"] = samples[samples.size() / 2] * 1e6;
+  state.counters["p99_us"] = samples[std::min(samples.size() - 1, samples.size() * 99 / 100)] * 1e6;
+  state.SetItemsProcessed(static_cast<int64_t>(samples.size()));
+}
+
+/// Baseline: bare cpp-httplib POST round trip, same socket options.
+void BM_BareHttplibPost(benchmark::State& state) {
+  httplib::Server server;
+  server.set_keep_alive_max_count(1000000);
+  server.set_tcp_nodelay(true);
+  server.Post("/data/omnidrive",
+              [](const httplib::Request&, httplib::Response& r) { r.set_content("{}", "application/json"); });
+  const int port = server.bind_to_any_port("127.0.0.1");
+  std::thread t([&] { server.listen_after_bind(); });
+  httplib::Client client("127.0.0.1", port);
+  client.set_keep_alive(true);
+  client.set_tcp_nodelay(true);
+  std::vector<double> samples;
+  for (auto _ : state) {
+    const double t0 = cp::monotonicNow();
+    auto r = client.Post("/data/omnidrive?sid=bench", "[0.1,0,0]", "application/json");
+    samples.push_back(cp::monotonicNow() - t0);
+    benchmark::DoNotOptimize(r);
+  }
+  reportPercentiles(state, samples);
+  server.stop();
+  t.join();
+}
+BENCHMARK(BM_BareHttplibPost)->UseRealTime();
+
+/// RobotinoClient::postOmnidrive against the simulated Robotino server.
+void BM_RobotinoClientPost(benchmark::State& state) {
+  SignallingBackend backend;
+  cp::sim::RobotinoServer server(backend);
+  server.start();
+  cp::robot_io::RobotinoClient client(cp::robot_io::parseRobotinoUrl(server.url()), {});
+  std::vector<double> samples;
+  std::string error;
+  double vx = 0.0;
+  for (auto _ : state) {
+    vx += 1e-6;
+    const double t0 = cp::monotonicNow();
+    const bool ok = client.postOmnidrive({vx, 0.0, 0.0}, error);
+    samples.push_back(cp::monotonicNow() - t0);
+    if (!ok) state.SkipWithError(error.c_str());
+  }
+  reportPercentiles(state, samples);
+}
+BENCHMARK(BM_RobotinoClientPost)->UseRealTime();
+
+/// Driver end to end: sendVelocity() of a new command until the server
+/// applied it (through the sender thread and HTTP).
+void BM_DriverCommandLatency(benchmark::State& state) {
+  SignallingBackend backend;
+  cp::sim::RobotinoServer server(backend);
+  server.start();
+  cp::robot_io::RestParams p;
+  p.url = server.url();
+  p.odometry_hz = 0;  // commands only
+  p.command_ttl = 10.0;
+  cp::robot_io::RobotinoRestDriver driver(p);
+  driver.waitConnected(1.0);
+  std::vector<double> samples;
+  long k = 0;
+  for (auto _ : state) {
+    const double vx = static_cast<double>(++k % 1000 + 1) * 1e-4;  // distinct, exact in 6 digits
+    const double t0 = cp::monotonicNow();
+    driver.sendVelocity({vx, 0.0, 0.0});
+    if (!backend.waitFor(vx)) state.SkipWithError("command not applied within 1 s");
+    samples.push_back(cp::monotonicNow() - t0);
+  }
+  reportPercentiles(state, samples);
+  driver.stop();
+}
+BENCHMARK(BM_DriverCommandLatency)->UseRealTime();
+
+/// What the control loop pays per tick: sendVelocity() itself.
+void BM_SendVelocityCall(benchmark::State& state) {
+  SignallingBackend backend;
+  cp::sim::RobotinoServer server(backend);
+  server.start();
+  cp::robot_io::RestParams p;
+  p.url = server.url();
+  p.command_ttl = 10.0;
+  cp::robot_io::RobotinoRestDriver driver(p);
+  double vx = 0.0;
+  for (auto _ : state) {
+    vx += 1e-9;
+    driver.sendVelocity({vx, 0.0, 0.0});
+  }
+  driver.stop();
+}
+BENCHMARK(BM_SendVelocityCall);
+
+}  // namespace
+
+BENCHMARK_MAIN();
