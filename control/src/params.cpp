@@ -52,6 +52,7 @@ void forEachField(SkillParams& p, F&& f) {
   f("relocate_clearance", p.relocate_clearance);
   f("corridor_guard", p.corridor_guard);
   f("orbit_flip", p.orbit_flip);
+  f("done_margin", p.done_margin);
   f("goal_slowdown_distance", p.goal_slowdown_distance);
   f("dipole_gain", p.dipole_gain);
 }
@@ -123,6 +124,8 @@ void validate(const SkillParams& p, const std::string& where) {
   nonNegative("target_hold_excess", p.target_hold_excess);
   nonNegative("fallback_lookahead", p.fallback_lookahead);
   nonNegative("goal_slowdown_distance", p.goal_slowdown_distance);
+  nonNegative("done_margin", p.done_margin);
+  if (p.done_margin >= p.goal_tolerance) fail(where, "done_margin", "must be < goal_tolerance", p.done_margin);
   positive("dipole_gain", p.dipole_gain);
 }
 

@@ -155,7 +155,7 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
   }
   t_last_seen_ = in.t;
   const Vec2 o = in.object;
-  if ((o - goal_).norm() <= p_.goal_tolerance) return finish(out, PushState::Done, "delivered");
+  if ((o - goal_).norm() <= p_.goal_tolerance - p_.done_margin) return finish(out, PushState::Done, "delivered");
 
   const TargetPoint tp = selector_.select(o);
   Vec2 t = tp.point;
@@ -164,9 +164,10 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
   if (!((t - o).norm() > 1e-9)) t = goal_;  // the object sits on its target: push to the goal
   out.target = t;
 
-  // No progress: the object's remaining arc length has not dropped by
-  // no_progress_min within no_progress_window.
-  const double remaining = corridor_.path().length() - tp.s_object;
+  // No progress: the object's remaining way has not dropped by
+  // no_progress_min within no_progress_window. Remaining way = the arc length
+  // left, or near the end (the object beside the goal) the distance to the goal.
+  const double remaining = std::max(corridor_.path().length() - tp.s_object, (o - goal_).norm());
   if (remaining < best_remaining_ - p_.no_progress_min) {
     best_remaining_ = remaining;
     t_progress_ = in.t;

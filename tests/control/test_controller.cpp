@@ -68,7 +68,10 @@ TEST(Controller, FacesTheObject) {
 TEST(Controller, DoneWithinGoalTolerance) {
   auto c = makeController("paper", SkillParams{});
   c->reset(straightCorridor(), Vec2(3, 0));
-  SkillOutput out = c->step(at(0.0, Pose2{2.5, 0.0, 0.0}, Vec2(2.92, 0.02)));
+  // Inside the tolerance but not by done_margin: keep pushing.
+  SkillOutput out = c->step(at(0.0, Pose2{2.5, 0.0, 0.0}, Vec2(2.91, 0.02)));
+  EXPECT_NE(out.state, PushState::Done);
+  out = c->step(at(0.0, Pose2{2.5, 0.0, 0.0}, Vec2(2.94, 0.02)));
   EXPECT_EQ(out.state, PushState::Done);
   EXPECT_EQ(out.reason, "delivered");
   EXPECT_TRUE(out.cmd.isZero());

@@ -64,7 +64,9 @@ struct SkillParams {
                                           ///< path instead of the nearest waypoint (pushes along, not across).
 
   // --- State machine
-  double goal_tolerance = 0.1;      ///< [design] m: done when the object's centre is this close to the goal.
+  double goal_tolerance = 0.1;      ///< [design] m: success = the object's centre this close to the goal.
+  double done_margin = 0.03;        ///< [design] m: the skill stops (done) within goal_tolerance - done_margin,
+                                    ///< so perception noise cannot end a push just outside the tolerance.
   double approach_distance = 0.05;  ///< [design] m: gap between robot and object discs under which the
                                     ///< approach is over and pushing/relocating starts.
   double timeout = 300.0;           ///< [design] s: a push taking longer fails ("timeout").

@@ -165,7 +165,8 @@ TrialResult runTrial(PushController& controller, const TrialSpec& spec) {
   if (trace) std::fclose(trace);
   const b2Vec2 op = obj->GetPosition();
   res.final_error = (Vec2(op.x, op.y) - goal).norm();
-  res.delivered = res.end_state == "done";
+  // Judged on the true position, not the controller's noisy view of it.
+  res.delivered = res.end_state == "done" && res.final_error <= spec.goal_tolerance;
   res.violated = res.max_violation > 0.0;
   res.mean_abs_gamma = n_gamma > 0 ? sum_abs_gamma / n_gamma : 0.0;
   if (res.end_state.empty()) res.end_state = "running";

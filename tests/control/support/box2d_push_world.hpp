@@ -40,6 +40,7 @@ struct TrialSpec {
   double dt = 0.05;            ///< control period
   double max_time = 300.0;
   double max_accel = 1.0;      ///< m/s^2 of the robot base
+  double goal_tolerance = 0.1; ///< m: delivered = the controller says done and the true error is within this
 };
 
 struct TrialResult {
