@@ -3,6 +3,7 @@
 // for the named controllers and prints success rates per path and width.
 //   control_table [controllers=paper,ours] [trials=5] [widths=1.8,1.6,1.4,1.0] [verbose=0] [object|all] [path] [first seed=1000]
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -63,6 +64,10 @@ int main(int argc, char** argv) {
             spec.width = w;
             spec.object = obj;
             spec.seed = seed0 + static_cast<unsigned>(k);
+            // CP_NOISE (m), CP_DT (s), CP_ACCEL (m/s^2): vary the world to check robustness.
+            if (const char* v = std::getenv("CP_NOISE")) spec.noise = std::stod(v);
+            if (const char* v = std::getenv("CP_DT")) spec.dt = std::stod(v);
+            if (const char* v = std::getenv("CP_ACCEL")) spec.max_accel = std::stod(v);
             const auto r = pushworld::runTrial(*ctrl, spec);
             ++n;
             delivered += r.delivered;
