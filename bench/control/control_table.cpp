@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
     // "name@key=value@key=value": parameter overrides, read like the scene's controller: mapping.
     const auto at = spec_name.find('@');
     const std::string name = spec_name.substr(0, at);
-    std::string yaml = "{type: " + name;
+    std::string yaml = "{type: " + name;  // ours keeps the overridden keys (explicit_keys)
     if (at != std::string::npos) {
       std::stringstream ss(spec_name.substr(at + 1));
       for (std::string kv; std::getline(ss, kv, '@');) {

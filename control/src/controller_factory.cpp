@@ -1,5 +1,7 @@
 #include "control/controller_factory.hpp"
 
+#include <algorithm>
+
 #include "control/reactive_controller.hpp"
 #include "core/errors.hpp"
 
@@ -10,14 +12,17 @@ std::vector<std::string> controllerNames() {
 }
 
 SkillParams withImprovements(SkillParams p) {
-  p.type = "ours";
-  p.forget_prior = false;          // keep the prior: sigma_alpha stays wide enough to push through curves
-  p.approach_behind = true;        // reach the pushing pose without dragging the object
-  p.relocate_clearance = 0.05;     // orbit clear of the object while relocating
-  p.goal_slowdown_distance = 0.3;  // do not overshoot the goal tolerance
-  p.target_margin = 0.15;          // Eq. 2 keeps 15 cm of the corridor in reserve: shorter shortcuts,
-                                   // the object stays nearer the path
-  p.corridor_guard = 0.12;         // the robot's disc stays inside the corridor while relocating
+  // Keys the scene set explicitly keep the scene's value.
+  auto set = [&](const char* key, auto& member, auto value) {
+    if (std::find(p.explicit_keys.begin(), p.explicit_keys.end(), key) == p.explicit_keys.end()) member = value;
+  };
+  set("target_margin", p.target_margin, 0.15);        // Eq. 2 keeps 15 cm in reserve: shorter shortcuts,
+                                                     // the object stays nearer the path
+  set("corridor_guard", p.corridor_guard, 0.12);      // the robot's disc stays inside the corridor
+  set("relocate_clearance", p.relocate_clearance, 0.05);  // orbit clear of the object while relocating
+  set("forget_prior", p.forget_prior, false);         // keep the prior: sigma_alpha stays wide enough for curves
+  set("approach_behind", p.approach_behind, true);    // reach the pushing pose without dragging the object
+  set("goal_slowdown_distance", p.goal_slowdown_distance, 0.3);  // do not overshoot the goal
   return p;
 }
 
@@ -40,9 +45,7 @@ std::unique_ptr<PushController> makeController(const std::string& name, const Sk
     p.zeta_override = 1.0;
     return std::make_unique<ReactivePushController>(name, p);
   }
-  // Parameters loaded with `type: ours` already hold the improved defaults
-  // (and the scene's overrides of them); anything else gets them here.
-  if (name == "ours") return std::make_unique<ReactivePushController>(name, p.type == "ours" ? p : withImprovements(p));
+  if (name == "ours") return std::make_unique<ReactivePushController>(name, withImprovements(p));
   std::string valid;
   for (const auto& n : controllerNames()) valid += (valid.empty() ? "" : ", ") + n;
   throw InputError("unknown controller '" + name + "' (valid: " + valid + ")");

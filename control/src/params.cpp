@@ -130,9 +130,7 @@ void validate(const SkillParams& p, const std::string& where) {
 }
 
 SkillParams loadSkillParams(const cp::YamlReader& node) {
-  // `type: ours` starts from the improved defaults, so its keys override them.
   SkillParams p;
-  if (node.get<std::string>("type", "paper") == "ours") p = withImprovements(p);
   const YAML::Node& n = node.node();
   if (n && n.IsMap()) {
     std::set<std::string> known;
@@ -144,7 +142,9 @@ SkillParams loadSkillParams(const cp::YamlReader& node) {
   }
   forEachField(p, [&](const char* key, auto& member) {
     using T = std::decay_t<decltype(member)>;
+    if (!node.has(key)) return;
     member = node.get<T>(key, member);
+    p.explicit_keys.push_back(key);
   });
   // Name the file in range errors too: "scene.yaml: controller.v_max: ...".
   std::string where = node.where("");

@@ -61,9 +61,15 @@ TEST(SkillParams, WrongTypeAndOutOfRangeNameTheKey) {
   EXPECT_NE(errorOf("{type: magic}").find("controller.type"), std::string::npos);
 }
 
-TEST(SkillParams, OursTypeStartsFromTheImprovementsAndKeysOverrideThem) {
-  const SkillParams p = loadSkillParams(reader("{type: ours, corridor_guard: 0.2}"));
-  EXPECT_TRUE(p.approach_behind);
-  EXPECT_DOUBLE_EQ(p.corridor_guard, 0.2);
-  EXPECT_GT(withImprovements(SkillParams{}).corridor_guard, 0.0);
+TEST(SkillParams, OursKeepsTheScenesKeysAndImprovesTheRest) {
+  const SkillParams p = loadSkillParams(reader("{corridor_guard: 0.2, forget_prior: true}"));
+  EXPECT_EQ(p.explicit_keys.size(), 2u);
+  const SkillParams ours = withImprovements(p);
+  EXPECT_DOUBLE_EQ(ours.corridor_guard, 0.2);
+  EXPECT_TRUE(ours.forget_prior);
+  EXPECT_TRUE(ours.approach_behind);
+  EXPECT_GT(ours.target_margin, 0.0);
+  // The other controllers run the scene's values as they are.
+  EXPECT_FALSE(p.approach_behind);
+  EXPECT_EQ(p.target_margin, 0.0);
 }

@@ -9,6 +9,7 @@
 // defaults leave the paper's method unchanged (the `paper` controller), and
 // the `ours` controller switches them on (controller_factory.hpp).
 #include <string>
+#include <vector>
 
 #include "core/angles.hpp"
 #include "core/config.hpp"
@@ -87,11 +88,16 @@ struct SkillParams {
                                 ///< short way would leave the corridor.
   double goal_slowdown_distance = 0.0; ///< [ours] m: scale V down linearly inside this distance to the goal.
   double dipole_gain = 1.0;       ///< dipole baseline: speed = dipole_gain * V (Igarashi et al.).
+
+  /// Not a parameter: the keys loadSkillParams found in the scene. The `ours`
+  /// controller applies its improvements to every other key (withImprovements).
+  std::vector<std::string> explicit_keys;
 };
 
 /// Reads the scene's `controller:` mapping. Every key is optional (default
-/// above; with `type: ours` the defaults are withImprovements()); an unknown key, a value of the wrong type or a value out of range
-/// throws cp::InputError naming the file and the key.
+/// above); the keys present are listed in explicit_keys. An unknown key, a
+/// value of the wrong type or out of range throws cp::InputError naming the
+/// file and the key.
 SkillParams loadSkillParams(const cp::YamlReader& controller_node);
 
 /// Throws cp::InputError (naming `where` and the field) when a value is out of range.
