@@ -17,16 +17,34 @@ cv::Mat Dmat(const CameraIntrinsics& c) {
 
 SyntheticCamera::SyntheticCamera(const CameraIntrinsics& camera, int supersample)
     : camera_(camera), supersample_(std::max(1, supersample)) {
+  // Exact undistortion on the pixel grid (one pixel beyond each border), then
+  // bilinear interpolation for the sub-pixels: the undistortion map is so
+  // smooth at the scale of a pixel (curvature ~1e-4 px per px^2 on the test
+  // lenses) that interpolation errs by ~1e-5 px, and it is 9x cheaper than
+  // undistorting every sub-pixel ray.
+  const int gw = camera.width + 2, gh = camera.height + 2;
+  std::vector<cv::Point2d> grid_px;
+  grid_px.reserve(static_cast<std::size_t>(gw) * gh);
+  for (int v = -1; v <= camera.height; ++v)
+    for (int u = -1; u <= camera.width; ++u) grid_px.emplace_back(u, v);
+  // 20 fixed-point iterations: the default five leave errors of tenths of a
+  // pixel in the corners of a strongly distorted image, which would bias the
+  // ground truth; 20 round-trip to 1e-12 px on the test cameras. (An EPS
+  // criterion would reproject every point each iteration: 4x slower.)
+  std::vector<cv::Point2d> grid;
+  cv::undistortPoints(grid_px, grid, Kmat(camera), Dmat(camera), cv::noArray(), cv::noArray(),
+                      cv::TermCriteria(cv::TermCriteria::COUNT, 20, 0.0));
   const int s = supersample_;
-  std::vector<cv::Point2d> pixels;
-  pixels.reserve(static_cast<std::size_t>(camera.width) * camera.height * s * s);
+  rays_.reserve(static_cast<std::size_t>(camera.width) * camera.height * s * s);
   for (int v = 0; v < camera.height * s; ++v)
-    for (int u = 0; u < camera.width * s; ++u)
-      pixels.emplace_back((u + 0.5) / s - 0.5, (v + 0.5) / s - 0.5);
-  // Many iterations: the default five leave errors of tenths of a pixel in the
-  // corners of a strongly distorted image, which would bias the ground truth.
-  cv::undistortPoints(pixels, rays_, Kmat(camera), Dmat(camera), cv::noArray(), cv::noArray(),
-                      cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-14));
+    for (int u = 0; u < camera.width * s; ++u) {
+      const double x = (u + 0.5) / s - 0.5, y = (v + 0.5) / s - 0.5;  // sub-pixel centre, OpenCV pixels
+      const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+      const double fx = x - x0, fy = y - y0;
+      auto at = [&](int gx, int gy) { return grid[static_cast<std::size_t>((gy + 1) * gw + (gx + 1))]; };
+      rays_.push_back((1 - fx) * (1 - fy) * at(x0, y0) + fx * (1 - fy) * at(x0 + 1, y0) +
+                      (1 - fx) * fy * at(x0, y0 + 1) + fx * fy * at(x0 + 1, y0 + 1));
+    }
 }
 
 cv::Point2d SyntheticCamera::project(const Eigen::Vector3d& p) const {

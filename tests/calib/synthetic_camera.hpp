@@ -1,8 +1,9 @@
 #pragma once
 // Test-only renderer: a textured plane seen through a pinhole camera with
 // plumb_bob distortion, exact up to supersampling. Each output pixel is the
-// mean albedo of s x s sub-pixel rays; a ray is the exact undistortion of its
-// sub-pixel, intersected with the plane. Ground truth for calibration tests.
+// mean albedo of s x s sub-pixel rays; a ray is the undistortion of its
+// sub-pixel (to ~1e-5 px), intersected with the plane. Ground truth for the
+// calibration tests.
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 

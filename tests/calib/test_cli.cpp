@@ -2,11 +2,16 @@
 // good input writes the file, bad input exits 2 with nothing written.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 
 #include <cstdio>
+#include <algorithm>
 #include <fstream>
+#include <string>
 
 #include "board_scenes.hpp"
 #include "core/camera_info.hpp"
@@ -22,16 +27,29 @@ namespace {
 
 const std::string kBinary = std::string(CP_BINARY_DIR) + "/apps/corridor_push";
 
-int run(const std::string& args) {
-  const std::string cmd = kBinary + " " + args + " --log-level warn";
+/// Runs corridor_push; with `log`, at info level with its output captured there.
+int run(const std::string& args, const fs::path& log = {}) {
+  const std::string cmd = kBinary + " " + args +
+                          (log.empty() ? " --log-level warn" : " --log-level info > '" + log.string() + "' 2>&1");
   std::printf("$ %s\n", cmd.c_str());
   std::fflush(stdout);
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+/// Removes this process's directories at exit.
+struct TempCleanup {
+  ~TempCleanup() {
+    std::error_code ec;
+    const std::string prefix = "cp_calib_cli_" + std::to_string(::getpid()) + "_";
+    for (const auto& e : fs::directory_iterator(fs::temp_directory_path(), ec))
+      if (e.path().filename().string().rfind(prefix, 0) == 0) fs::remove_all(e.path(), ec);
+  }
+} temp_cleanup;
+
+/// An empty directory of this process (ctest runs tests in parallel processes).
 fs::path freshDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("cp_calib_cli_" + name);
+  const fs::path d = fs::temp_directory_path() / ("cp_calib_cli_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -121,6 +139,65 @@ TEST(CalibrateIntrinsicsCli, NoBoardInAnyImageExits2) {
   EXPECT_TRUE(filesIn(out).empty());
   EXPECT_EQ(run("calibrate intrinsics --images '" + (dir / "nothing*.jpg").string() + "' --out " + out.string()), 2);
   EXPECT_EQ(run("calibrate intrinsics --images x.png --board 9by6 --out " + out.string()), 2);
+}
+
+namespace {
+/// Writes gray frames as an MJPEG AVI (OpenCV's built-in writer).
+void writeVideo(const fs::path& file, const std::vector<cv::Mat>& frames) {
+  cv::VideoWriter w(file.string(), cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0,
+                    frames.front().size(), true);
+  ASSERT_TRUE(w.isOpened()) << file;
+  for (const auto& f : frames) {
+    cv::Mat bgr;
+    cv::cvtColor(f, bgr, cv::COLOR_GRAY2BGR);
+    w.write(bgr);
+  }
+}
+}  // namespace
+
+TEST(CalibrateIntrinsicsCli, FromAVideoTakesEachPoseOnce) {
+  // Nine poses, each held for two frames as a hand-held board pauses: the
+  // repeated frames add nothing and must not be taken again.
+  const fs::path dir = freshDir("intr_video");
+  std::vector<cv::Mat> frames;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(boardImages())) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  files.resize(9);
+  for (const auto& f : files) {
+    const cv::Mat img = cv::imread(f.string(), cv::IMREAD_GRAYSCALE);
+    for (int k = 0; k < 2; ++k) frames.push_back(img);
+  }
+  writeVideo(dir / "boards.avi", frames);
+  const fs::path out = dir / "out";
+  EXPECT_EQ(run("calibrate intrinsics --video " + (dir / "boards.avi").string() + " --headless --out " + out.string(),
+                dir / "log.txt"),
+            0);
+  int taken = 0;
+  std::ifstream log(dir / "log.txt");
+  for (std::string line; std::getline(log, line);) taken += line.find("taken") != std::string::npos ? 1 : 0;
+  std::printf("views taken from %zu frames: %d\n", frames.size(), taken);
+  EXPECT_GE(taken, 7);
+  EXPECT_LE(taken, static_cast<int>(files.size()));
+  const CameraIntrinsics c = loadCameraIntrinsics(out / "camera.yaml");
+  EXPECT_NEAR(c.fx(), trueCamera().fx(), 0.01 * trueCamera().fx());
+}
+
+TEST(CalibrateFloorCli, FromAVideoAveragesTheFrames) {
+  const fs::path dir = freshDir("floor_video");
+  const fs::path scene = writeFloorScene(dir, true);
+  std::vector<cv::Mat> frames;
+  for (unsigned seed = 1; seed <= 4; ++seed) frames.push_back(renderFloor(floorTags(), trueWorldCamera(), seed));
+  writeVideo(dir / "floor.avi", frames);
+  const fs::path out = dir / "out";
+  EXPECT_EQ(run("calibrate floor --config " + scene.string() + " --video " + (dir / "floor.avi").string() +
+                " --headless --out " + out.string()),
+            0);
+  const auto floor = perception::loadFloorCalibration(out / "floor.yaml");
+  const double err = (floor.T_world_camera.translation() - trueWorldCamera().translation()).norm();
+  std::printf("cli video: camera position error %.2f mm, reprojection %.3f px\n", 1000.0 * err,
+              floor.reprojection_error_px);
+  EXPECT_LT(err, 0.01);
 }
 
 TEST(CalibrateFloorCli, WritesFloorYamlThatPlacesTheCamera) {

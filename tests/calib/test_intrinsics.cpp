@@ -43,7 +43,12 @@ std::vector<BoardView> detectAll(const BoardSpec& spec, bool spread = true) {
   static std::map<std::string, std::vector<BoardView>> cache;
   const std::string key = spec.describe() + (spread ? "/spread" : "/centred");
   if (const auto it = cache.find(key); it != cache.end()) return it->second;
-  BoardDetector detector(spec);
+  // The classic chessboard detector: ten times faster than the sector-based
+  // default when the board is there, and as accurate after cornerSubPix
+  // (FindsCornersToSubPixelAccuracy measures both); the suite stays quick.
+  BoardDetectorParams dp;
+  dp.chessboard_sector_based = false;
+  BoardDetector detector(spec, dp);
   ViewCollectorParams p;
   p.select_informative = false;
   ViewCollector collector(detector, p);

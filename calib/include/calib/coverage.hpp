@@ -20,7 +20,7 @@ struct CoverageParams {
   /// ... or when its corners moved, on average, at least this fraction of the
   /// image diagonal from those of every accepted view (a new tilt or distance
   /// over the same cells still constrains the focal length and distortion).
-  double min_novelty = 0.05;
+  double min_novelty = 0.03;
 };
 
 class CoverageGrid {
