@@ -45,7 +45,11 @@ TEST_P(OverheadAccuracy, RobotAndObjectWithinACentimetreAndADegree) {
   const CameraModel cam(intr);
   const Eigen::Isometry3d T_wc = defaultCameraPose(0.03);
   const TagFamilyHandle fam(layout.family);
-  TagDetector detector(DetectorParams{});
+  // Tags in the corners of the strongly distorting lens are ~20 px wide:
+  // quad detection needs the full resolution there.
+  DetectorParams dp;
+  dp.decimate = strong ? 1.0f : 2.0f;
+  TagDetector detector(dp);
   const std::vector<ScenePlacement> placements = {
       {{1.5, 2.0, 0.3}, true, {2.4, 2.2, -0.4}, box(0.3, 0.2), true},
       {{4.6, 1.2, 2.5}, true, {3.8, 3.6, 1.2}, box(0.3, 0.2), true},

@@ -46,9 +46,14 @@ struct DetectorParams {
   /// Quad detection on an image decimated by this factor (faster; corners
   /// are still refined at full resolution when refine_edges is on). 1 = off.
   float decimate = 2.0f;
-  /// Gaussian blur sigma (pixels) applied before quad detection; 0 = none.
-  /// Helps on noisy images; a negative value sharpens.
-  float blur = 0.0f;
+  /// Gaussian blur sigma (pixels) applied to the image libapriltag searches
+  /// for quads in (corners are still refined on the unblurred image); a
+  /// negative value sharpens, 0 = none. 0.8 by default, not libapriltag's 0:
+  /// on a noisy sensor (or the simulator's renderer, noise sigma 2) the
+  /// unblurred quad search chases noise and costs ~32 ms per 1280x720 frame
+  /// instead of ~2.4 ms, with the same detections and accuracy
+  /// (bench/perception, tests/perception).
+  float blur = 0.8f;
   /// Snap quad edges to strong gradients at full resolution (sub-pixel
   /// corners; strongly recommended with decimation).
   bool refine_edges = true;
