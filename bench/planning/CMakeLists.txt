@@ -1,0 +1,1 @@
+cp_add_bench(planning_bench SOURCES bench_planners.cpp LIBS planning)
