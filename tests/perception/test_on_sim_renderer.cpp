@@ -52,7 +52,7 @@ TEST(OnSimRenderer, RobotObjectAndRadiusOfEveryObject) {
     const double r_true = world.objectRadius();
     if (!obs.object_seen) {
       // The renderer draws the tag only on the object's top: on a top narrower
-      // than the tag and its white ring (0.2 m) the tag has no quiet zone and
+      // than the tag with its white ring, the tag has no quiet zone and
       // cannot be detected. Such objects need a smaller tag in their scene.
       if (std::getenv("CP_DUMP")) cv::imwrite("/tmp/sim_" + spec.name + ".png", img);
       std::printf("%-20s object tag not seen (bounding radius %.3f m, %.2f m tag)\n",
