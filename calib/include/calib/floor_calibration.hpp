@@ -29,7 +29,7 @@ struct FloorCalibParams {
   double max_position_spread_m = 0.01;
   /// Detections below this decision margin are ignored (libapriltag's
   /// confidence; weak ones have poorly located corners).
-  double min_decision_margin = 30.0;
+  double min_decision_margin = 20.0;
   /// Detections with more corrected bits than this are ignored.
   int max_hamming = 1;
   /// Detector settings. Full resolution (decimate 1): calibration is not time
