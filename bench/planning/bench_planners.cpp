@@ -12,12 +12,14 @@
 // shortest), width_ratio (worst of width / widest-within-10 %), ok (fraction
 // of seeds meeting both goals: len_ratio <= 1.10 and width_ratio >= 0.95),
 // ompl_share (fraction of seeds whose final path came from OMPL rather than
-// the lattice fallback).
+// the lattice fallback), failed (seeds where OMPL found no path in time:
+// possible only in the plan_ompl_only runs, which turn the fallback off).
 #include <benchmark/benchmark.h>
 
 #include <time.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <numeric>
@@ -95,7 +97,7 @@ const Reference& reference(const Query& q) {
 void planOnMap(benchmark::State& state, const Query& q, const std::string& algorithm, bool lattice_fallback) {
   const Reference& ref = reference(q);
   std::vector<double> ms, cpu_ms, len_ratio, width_ratio;
-  int ok = 0, from_ompl = 0;
+  int ok = 0, from_ompl = 0, failed = 0;
   std::uint64_t seed = 1;
   for (auto _ : state) {
     PlannerParams p;
@@ -105,7 +107,17 @@ void planOnMap(benchmark::State& state, const Query& q, const std::string& algor
     p.lattice_fallback = lattice_fallback;
     Planner planner(ref.grid, p);  // outside the timed plan(): the field is built once per map in use
     const double cpu0 = threadCpuSeconds();
-    const PlanResult r = planner.plan(q.start, q.goal, kObjectRadius);
+    const auto t0 = std::chrono::steady_clock::now();
+    PlanResult r;
+    try {
+      r = planner.plan(q.start, q.goal, kObjectRadius);
+    } catch (const Unreachable&) {
+      // Only possible without the lattice fallback: OMPL found nothing in time.
+      ++failed;
+      ms.push_back(1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      cpu_ms.push_back(1e3 * (threadCpuSeconds() - cpu0));
+      continue;
+    }
     cpu_ms.push_back(1e3 * (threadCpuSeconds() - cpu0));
     const cp::Corridor c = buildCorridor(r, kRobotRadius, kObjectRadius);
     ms.push_back(1e3 * r.planning_time_s);
@@ -116,8 +128,11 @@ void planOnMap(benchmark::State& state, const Query& q, const std::string& algor
   }
   state.counters["median_ms"] = median(ms);
   state.counters["median_cpu_ms"] = median(cpu_ms);
-  state.counters["len_ratio"] = std::accumulate(len_ratio.begin(), len_ratio.end(), 0.0) / len_ratio.size();
-  state.counters["width_ratio"] = *std::min_element(width_ratio.begin(), width_ratio.end());
+  state.counters["failed"] = failed;
+  if (!len_ratio.empty()) {
+    state.counters["len_ratio"] = std::accumulate(len_ratio.begin(), len_ratio.end(), 0.0) / len_ratio.size();
+    state.counters["width_ratio"] = *std::min_element(width_ratio.begin(), width_ratio.end());
+  }
   state.counters["ok"] = static_cast<double>(ok) / ms.size();
   state.counters["ompl_share"] = static_cast<double>(from_ompl) / ms.size();
   state.counters["widest_w"] = ref.widest_width;

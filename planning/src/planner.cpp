@@ -137,9 +137,11 @@ PlanResult Planner::solve(const cp::Vec2& start, const cp::Vec2& goal, double ob
     // block: only a miss at a relaxed threshold is a proof.
     if (!lattice.shortest(start, goal, c_floor - (0.5 * stride + 0.25) * res)) throw Unreachable("no path " + query);
   }
-  // A lattice path counts only when every segment of it keeps the clearance
-  // in the continuous field: then a valid path is known to exist, OMPL will
-  // find one fast, and the lattice path itself is the fallback.
+  // A lattice path counts when every segment of it keeps the clearance in the
+  // continuous field, to within half a block (the zigzag between block
+  // centres cuts corners by about that much): then a path at c_plan is known
+  // to exist up to that tolerance, and the lattice path itself is the fallback.
+  const double tolerance = stride > 1 ? 0.5 * stride * res : 0.0;
   const auto validAt = [&](const GridPath& p, double c) {
     for (std::size_t i = 1; i < p.points.size(); ++i)
       if (!field_.segmentClear(p.points[i - 1], p.points[i], c)) return false;
@@ -154,7 +156,7 @@ PlanResult Planner::solve(const cp::Vec2& start, const cp::Vec2& goal, double ob
     const double budget = (1.0 + params_.length_slack) * reference->length;
     const auto acceptable = [&](double c) {
       std::optional<GridPath> p = lattice.shortest(start, goal, c);
-      if (!p || p->length > budget || !validAt(*p, c)) return false;
+      if (!p || p->length > budget || !validAt(*p, std::max(c_floor, c - tolerance))) return false;
       fallback = std::move(p);
       return true;
     };
@@ -168,10 +170,17 @@ PlanResult Planner::solve(const cp::Vec2& start, const cp::Vec2& goal, double ob
           (acceptable(mid) ? lo : hi) = mid;
         }
         c_plan = lo;
-        // The last successful probe was at lo, unless none succeeded.
-        if (c_plan == c_floor && !(reference && validAt(*reference, c_floor))) fallback.reset();
       }
     }
+  }
+  // What the fallback really keeps (it may be up to `tolerance` below c_plan).
+  double fallback_clearance = c_floor;
+  if (fallback) {
+    fallback_clearance = 1e300;
+    for (std::size_t i = 1; i < fallback->points.size(); ++i)
+      fallback_clearance =
+          std::min(fallback_clearance, field_.minClearanceOnSegment(fallback->points[i - 1], fallback->points[i]));
+    fallback_clearance = std::max(c_floor, std::min(fallback_clearance, c_plan));
   }
   spdlog::debug("planner: stage 1 (lattice stride {}) {:.1f} ms, c_plan {:.3f} m", stride, 1e3 * secondsSince(t0),
                 c_plan);
@@ -189,15 +198,17 @@ PlanResult Planner::solve(const cp::Vec2& start, const cp::Vec2& goal, double ob
   q.min_clearance = c_plan;
   q.time_limit = std::max(0.05 * time_limit, time_limit - secondsSince(t0));
   std::optional<std::vector<cp::Vec2>> points = detail::solveWithOmpl(field_, q);
-  const auto tighten = [&](std::vector<cp::Vec2> p) {
-    return params_.tighten_passes > 0 ? tightenPath(field_, p, c_plan, params_.tighten_spacing, params_.tighten_passes)
-                                      : p;
+  const auto tighten = [&](std::vector<cp::Vec2> p, double c) {
+    return params_.tighten_passes > 0 ? tightenPath(field_, p, c, params_.tighten_spacing, params_.tighten_passes) : p;
   };
   std::string source = "ompl";
-  if (points) *points = tighten(*points);
+  if (points) *points = tighten(*points, c_plan);
   if (fallback && params_.lattice_fallback) {
-    std::vector<cp::Vec2> lattice_points = tighten(fallback->points);
+    std::vector<cp::Vec2> lattice_points = tighten(fallback->points, fallback_clearance);
+    // The lattice path wins when OMPL found nothing, or when it is shorter
+    // without giving up more than a tolerance of clearance.
     if (!points || polylineLength(lattice_points) < polylineLength(*points)) {
+      c_plan = fallback_clearance;
       spdlog::debug("planner: {} the lattice path", points ? "the OMPL path is longer than" : "OMPL failed, using");
       points = std::move(lattice_points);
       source = "lattice";

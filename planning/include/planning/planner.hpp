@@ -10,7 +10,8 @@
 //     shortest path the object fits through at all. This also refuses an
 //     unreachable goal at once instead of sampling until the time limit.
 //     A lattice path counts only when all its segments keep that clearance in
-//     the continuous field, so a path at c_plan is known to exist.
+//     the continuous field (to half a lattice block), so a path at c_plan is
+//     known to exist.
 //  2. OMPL plans with validity "clearance >= c_plan" (object disc plus that
 //     much room), with an objective of length plus a clearance cost, then the
 //     path is shortcut, B-spline smoothed and pulled taut with the same
@@ -54,9 +55,9 @@ struct PlannerParams {
   /// among those that have it.
   double max_width = 0.0;
   /// How much longer than the shortest feasible path a path may be to gain
-  /// clearance (0.08 = 8 %). Stage 1's reference is a grid path, and OMPL's
-  /// path comes out a little longer, so this stays below the 10 % target.
-  double length_slack = 0.08;
+  /// clearance (0.09 = 9 %). Stage 1 measures it on its lattice, so this
+  /// stays a little below the 10 % the benchmark allows.
+  double length_slack = 0.09;
   /// Extra distance kept between the object disc and obstacles, metres (>= 0).
   double collision_margin = 0.01;
   /// Iteration cap of the OMPL solve (0 = none). RRTConnect stops at its
