@@ -21,6 +21,16 @@ void StateEstimator::addObservation(const OverheadObservation& obs) {
   }
 }
 
+void StateEstimator::addObservation(const OnboardObservation& obs) {
+  if (obs.robot_in_world_seen) robot_.addFix(obs.stamp, obs.robot_in_world);
+  if (!obs.object_seen) return;
+  const RobotEstimate r = robot_.estimate(obs.stamp);
+  if (!r.valid) return;
+  const double tag_yaw_world = r.pose.yaw + obs.object_tag.tag_yaw;
+  const cp::Vec2 tag_world = r.pose.transformToWorld(obs.object_tag.tag_centre);
+  object_.addFix(obs.stamp, have_footprint_ ? footprint_.centreFromTag(tag_world, tag_yaw_world) : tag_world);
+}
+
 void StateEstimator::setFootprint(const ObjectFootprint& f) {
   std::ostringstream os;
   if (f.trustworthy) {

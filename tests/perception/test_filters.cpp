@@ -227,5 +227,22 @@ TEST(StateEstimator, StaleWhenNothingIsSeenAndRadiusSaysWhereItCameFrom) {
   EXPECT_GT(s.object.position.y(), 1.0);
 }
 
+TEST(StateEstimator, OnboardObjectIsPlacedThroughTheRobotEstimate) {
+  StateEstimator est;
+  OnboardObservation obs;
+  obs.stamp = 1.0;
+  obs.object_seen = true;
+  obs.object_tag.tag_centre = {0.8, 0.1};  // robot frame
+  est.addObservation(obs);
+  EXPECT_FALSE(est.state(1.0).object.valid);  // no robot pose yet: cannot place it
+  obs.robot_in_world_seen = true;
+  obs.robot_in_world = {2.0, 1.0, kPi / 2};
+  est.addObservation(obs);
+  const PerceptionState s = est.state(1.0);
+  ASSERT_TRUE(s.object.valid);
+  EXPECT_NEAR(s.object.position.x(), 2.0 - 0.1, 1e-6);
+  EXPECT_NEAR(s.object.position.y(), 1.0 + 0.8, 1e-6);
+}
+
 }  // namespace
 }  // namespace cp::perception

@@ -45,6 +45,11 @@ class StateEstimator {
   /// from its tag carried by the footprint's tag offset (the tag itself when
   /// no trustworthy footprint was set).
   void addObservation(const OverheadObservation& obs);
+  /// An onboard frame's observation: the robot's world pose from anchors (when
+  /// seen) as a fix, and the object (robot frame) placed in the world through
+  /// the robot's current estimate. Without a robot estimate the object is
+  /// skipped (its world position is unknown).
+  void addObservation(const OnboardObservation& obs);
   /// Adopts a footprint estimate: a trustworthy one sets the radius and the
   /// tag-to-centre offset; an untrustworthy one keeps the configured radius
   /// and records why.
