@@ -19,7 +19,11 @@ SkillParams withImprovements(SkillParams p) {
   set("target_margin", p.target_margin, 0.15);        // Eq. 2 keeps 15 cm in reserve: shorter shortcuts,
                                                      // the object stays nearer the path
   set("corridor_guard", p.corridor_guard, 0.12);      // the robot's disc stays inside the corridor
-  set("relocate_clearance", p.relocate_clearance, 0.05);  // orbit clear of the object while relocating
+  set("relocate_clearance", p.relocate_clearance, 0.10);  // orbit clear of the object while relocating
+  // Eq. 6 and Eq. 7 off: measured in both Box2D worlds (control's check world
+  // and sim/ through `corridor_push eval`), they cost deliveries and time.
+  set("compensation", p.compensation, false);
+  set("speed_modulation", p.speed_modulation, false);
   set("forget_prior", p.forget_prior, false);         // keep the prior: sigma_alpha stays wide enough for curves
   set("approach_behind", p.approach_behind, true);    // reach the pushing pose without dragging the object
   set("goal_slowdown_distance", p.goal_slowdown_distance, 0.3);  // do not overshoot the goal
