@@ -19,7 +19,8 @@ struct FloorCalibrator::Accumulator {
     int frames = 0;
   };
   std::map<int, Sum> anchors;                 // by id
-  std::vector<Eigen::Vector3d> frame_positions;  // camera position per frame
+  std::vector<Eigen::Vector3d> frame_positions;  // camera position per frame (where its own estimate worked)
+  int frames_used = 0;                           // frames with at least one anchor
   int frames_seen = 0;
 };
 
@@ -36,7 +37,7 @@ FloorCalibrator::FloorCalibrator(perception::TagLayout layout, const CameraIntri
 FloorCalibrator::~FloorCalibrator() = default;
 
 bool FloorCalibrator::enoughFrames() const {
-  return static_cast<int>(acc_->frame_positions.size()) >= params_.max_frames;
+  return acc_->frames_used >= params_.max_frames;
 }
 
 int FloorCalibrator::addFrame(const cv::Mat& frame, const std::string& source) {
@@ -53,14 +54,21 @@ int FloorCalibrator::addFrame(const cv::Mat& frame, const std::string& source) {
     last_.push_back(d);
   }
   if (last_.empty()) return 0;
+  ++acc_->frames_used;
   for (const auto& d : last_) {
     auto& s = acc_->anchors[d.id];
     for (std::size_t k = 0; k < 4; ++k) s.corners[k] += d.corners[k];
     s.center += d.center;
     ++s.frames;
   }
-  const auto single = perception::estimateFloorFromAnchors(last_, layout_, camera_);
-  acc_->frame_positions.push_back(single.T_world_camera.translation());
+  // The per-frame pose only measures the spread (did the camera move?); a
+  // frame whose own estimate fails still contributes its corners.
+  try {
+    const auto single = perception::estimateFloorFromAnchors(last_, layout_, camera_);
+    acc_->frame_positions.push_back(single.T_world_camera.translation());
+  } catch (const cv::Exception&) {
+  } catch (const InputError&) {
+  }
   return static_cast<int>(last_.size());
 }
 
@@ -105,7 +113,7 @@ FloorResult FloorCalibrator::estimate() const {
   }
   FloorResult r;
   r.calibration = perception::estimateFloorFromAnchors(mean, layout_, camera_);
-  r.frames_used = static_cast<int>(acc_->frame_positions.size());
+  r.frames_used = acc_->frames_used;
   r.frames_seen = acc_->frames_seen;
 
   for (std::size_t i = 0; i < mean.size(); ++i) {
@@ -123,10 +131,13 @@ FloorResult FloorCalibrator::estimate() const {
   for (const auto& a : layout_.anchors)
     if (!acc_->anchors.count(a.id)) r.missing_anchor_ids.push_back(a.id);
 
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  for (const auto& p : acc_->frame_positions) centre += p;
-  centre /= static_cast<double>(acc_->frame_positions.size());
-  for (const auto& p : acc_->frame_positions) r.position_spread_m = std::max(r.position_spread_m, (p - centre).norm());
+  if (!acc_->frame_positions.empty()) {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const auto& p : acc_->frame_positions) centre += p;
+    centre /= static_cast<double>(acc_->frame_positions.size());
+    for (const auto& p : acc_->frame_positions)
+      r.position_spread_m = std::max(r.position_spread_m, (p - centre).norm());
+  }
 
   char buf[256];
   if (r.anchors.size() < 3) {
@@ -211,7 +222,7 @@ cv::Mat FloorCalibrator::drawLive(const cv::Mat& frame) const {
                 cv::FONT_HERSHEY_SIMPLEX, 0.6, {0, 255, 255}, 2, cv::LINE_AA);
   }
   char text[96];
-  std::snprintf(text, sizeof text, "%zu anchors in view, %zu/%d frames", last_.size(), acc_->frame_positions.size(),
+  std::snprintf(text, sizeof text, "%zu anchors in view, %d/%d frames", last_.size(), acc_->frames_used,
                 params_.max_frames);
   cv::putText(img, text, {10, 30}, cv::FONT_HERSHEY_SIMPLEX, 0.8, {255, 255, 255}, 2, cv::LINE_AA);
   return img;

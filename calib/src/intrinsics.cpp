@@ -43,8 +43,14 @@ Fit fit(const std::vector<const BoardView*>& used, cv::Size size, const Intrinsi
   std::vector<cv::Mat> rvecs, tvecs;
   int flags = 0;
   if (!params.estimate_k3) flags |= cv::CALIB_FIX_K3;
-  f.rms = cv::calibrateCamera(object, image, size, f.K, f.D, rvecs, tvecs, flags,
-                              cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-12));
+  try {
+    f.rms = cv::calibrateCamera(object, image, size, f.K, f.D, rvecs, tvecs, flags,
+                                cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-12));
+  } catch (const cv::Exception& e) {
+    // OpenCV refuses degenerate input (e.g. every view fronto-parallel and collinear).
+    throw InputError(std::string("calibration failed on these views: ") + e.err +
+                     " (views need the board at several tilts)");
+  }
   for (std::size_t i = 0; i < used.size(); ++i) f.errors.push_back(viewRmsError(*used[i], f.K, f.D, rvecs[i], tvecs[i]));
   return f;
 }

@@ -8,7 +8,8 @@
 #include "calib/floor_calibration.hpp"
 #include "core/errors.hpp"
 #include "floor_scene.hpp"
-#include "perception/tag_pose.hpp"
+#include "core/angles.hpp"
+#include "perception/pose_estimator.hpp"
 
 using namespace cp;
 using namespace cp::calib;
@@ -50,24 +51,24 @@ TEST(FloorCalibration, RecoversTheCameraPoseFromRenderedAnchors) {
   EXPECT_EQ(r.frames_used, 3);
   EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
 
-  // The tracker's way of placing a floor tag, through the written floor.yaml.
+  // The tracker places a tag lying on the floor (tag 5, as a robot tag of
+  // height 0) through the floor.yaml just written.
   const auto file = std::filesystem::temp_directory_path() / "cp_calib_floor.yaml";
   perception::saveFloorCalibration(r.calibration, file);
   const perception::FloorCalibration loaded = perception::loadFloorCalibration(file);
-  perception::DetectorParams dp;
-  perception::TagDetector detector(dp);
+  perception::TagLayout tracked = floorLayout();
+  tracked.robot = {5, 0.16, 0.0, 0.0, Vec2::Zero()};
   const perception::CameraModel camera(floorCamera());
-  bool found = false;
-  for (const auto& d : detector.detect(floorFrames()[0])) {
-    if (d.id != 5) continue;
-    found = true;
-    const auto tag = perception::locateTagOnPlane(d, camera, loaded.T_world_camera, 0.0, 0.16);
-    ASSERT_TRUE(tag.valid);
-    const double err = (tag.center - Vec2(1.3, 0.9)).norm();
-    std::printf("tag 5 placed %.2f mm from its true position\n", 1000.0 * err);
-    EXPECT_LT(err, 0.01);
-  }
-  EXPECT_TRUE(found);
+  const perception::OverheadPoseEstimator tracker(camera, tracked, loaded);
+  perception::TagDetector detector(perception::DetectorParams{});
+  const auto obs = tracker.estimate(detector.detect(floorFrames()[0]), 0.0);
+  ASSERT_TRUE(obs.robot_seen);
+  const double err = (obs.robot.position() - Vec2(1.3, 0.9)).norm();
+  const double yaw_err = std::abs(angleDiff(obs.robot.yaw, 0.7));
+  std::printf("tracker: tag 5 placed %.2f mm from its true position, yaw off %.3f deg\n", 1000.0 * err,
+              yaw_err * 180.0 / M_PI);
+  EXPECT_LT(err, 0.01);
+  EXPECT_LT(yaw_err, 0.5 * M_PI / 180.0);
 
   const cv::Mat overlay = calib.drawResult(floorFrames()[0], r);
   EXPECT_EQ(overlay.size(), floorFrames()[0].size());
