@@ -104,7 +104,9 @@ TEST(Planner, SameSeedSamePath) {
   cp::OccupancyGrid g = test_maps::emptyMap(8.0, 6.0);
   test_maps::fillBox(g, 3.0, 0.0, 3.4, 4.0);
   test_maps::fillBox(g, 5.0, 2.0, 5.4, 6.0);
-  for (const char* algorithm : {"rrtconnect", "rrtstar", "prmstar", "bitstar"}) {
+  // Not PRM*: OMPL grows its roadmap in a second thread, so how far it got when
+  // the condition fires depends on scheduling.
+  for (const char* algorithm : {"rrtconnect", "rrtstar", "informedrrtstar", "bitstar"}) {
     const auto run = [&](std::uint64_t seed) {
       PlannerParams p = fastParams();
       p.seed = seed;

@@ -61,9 +61,11 @@ struct PlannerParams {
   /// Extra distance kept between the object disc and obstacles, metres (>= 0).
   double collision_margin = 0.01;
   /// Iteration cap of the OMPL solve (0 = none). RRTConnect stops at its
-  /// first solution, so it is deterministic for a seed anyway; the optimising
-  /// planners are deterministic for a seed only when this cap, not the time
-  /// limit, ends their search.
+  /// first solution, so it is deterministic for a seed anyway; RRT*,
+  /// Informed RRT* and BIT* are deterministic only when this cap, not the
+  /// time limit, ends their search (BIT* draws from OMPL's global generator,
+  /// which is reset per solve, so it ignores `seed`); PRM* never is (OMPL
+  /// grows its roadmap in a second thread).
   std::uint64_t max_iterations = 0;
   /// Keep stage 1's lattice path (pulled taut) when it is shorter than OMPL's
   /// or OMPL finds none. false = always OMPL's path (to compare planners).
