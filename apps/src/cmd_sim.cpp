@@ -3,6 +3,7 @@
 // corridor_push sim / demo: the operator's loop on the simulated world.
 #include "command_registry.hpp"
 #include "common_options.hpp"
+#include "live_push.hpp"
 #include "sim_push.hpp"
 
 namespace cp::app {
@@ -13,12 +14,23 @@ struct SimCliOptions {
   SimRunOptions run;
   std::vector<double> goal;
   bool no_video = false;
+  std::string robot_url;
 };
 
 int runSim(const SimCliOptions& o, const std::string& name, const std::filesystem::path& default_scene) {
   const auto out = prepareOutput(o.common, name);
   Scene scene = loadScene(o.common.config.empty() ? default_scene : std::filesystem::path(o.common.config));
   if (!o.goal.empty()) scene.goal = Vec2(o.goal[0], o.goal[1]);
+  if (!o.robot_url.empty()) {
+    // Against `corridor_push sim-server`: the REST driver, the camera from its MJPEG stream.
+    scene.robot.driver = "robotino_rest";
+    scene.robot.rest.url = o.robot_url;
+    scene.camera.source = o.robot_url + "/overhead.mjpg";
+    LiveRunOptions live;
+    live.controller = o.run.controller;
+    live.headless = o.common.headless;
+    return runLivePush(scene, live, out);
+  }
   SimRunOptions run = o.run;
   run.headless = o.common.headless || name == "demo";
   run.record_video = !o.no_video;
@@ -31,6 +43,7 @@ void addSimOptions(CLI::App* cmd, SimCliOptions& o) {
   cmd->add_option("--controller", o.run.controller, "paper | ours | dipole | lookahead | ...");
   cmd->add_option("--sensing", o.run.sensing, "vision | noisy | perfect (default: the scene's)");
   cmd->add_flag("--no-video", o.no_video, "do not write overlay.mp4");
+  cmd->add_option("--robot-url", o.robot_url, "drive a running sim-server over HTTP instead of the in-process world");
 }
 
 Registration sim_reg{"sim", [](CLI::App& parent) -> Runner {

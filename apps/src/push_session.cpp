@@ -106,6 +106,14 @@ SessionResult PushSession::run(StateSource& source) {
       return res;
     }
     if (st.robot_ok && st.object_ok) break;
+    if (fault_check_) {
+      if (const auto fault = fault_check_()) {
+        res.runtime_fault = true;
+        finish("failed", *fault);
+        writeSummaryJson(res, out_ / "summary.json");
+        return res;
+      }
+    }
     if (st.t - t_first > params_.wait_timeout) {
       res.runtime_fault = true;
       finish("failed", std::string(st.robot_ok ? "" : "robot ") + (st.object_ok ? "" : "object ") +
@@ -175,6 +183,13 @@ SessionResult PushSession::run(StateSource& source) {
       finish("stopped", "operator stop");
       break;
     }
+    if (fault_check_) {
+      if (const auto fault = fault_check_()) {
+        res.runtime_fault = true;
+        finish("failed", *fault);
+        break;
+      }
+    }
     if (out.state == control::PushState::Done) {
       finish("done", out.reason);
       break;
@@ -188,8 +203,8 @@ SessionResult PushSession::run(StateSource& source) {
       break;
     }
     if (!source.next(st)) {
-      res.runtime_fault = true;
-      finish("failed", source.endReason());
+      res.runtime_fault = !input_end_normal_;
+      finish(input_end_normal_ ? "stopped" : "failed", source.endReason());
       break;
     }
   }

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "control/push_controller.hpp"
@@ -53,6 +54,11 @@ class PushSession {
   void setOverlay(OverlayFn fn) { overlay_ = std::move(fn); }
   /// Polled every tick; true stops the robot at once (Ctrl-C, q/ESC in the window).
   void setStopRequest(std::function<bool()> fn) { stop_request_ = std::move(fn); }
+  /// Polled every tick; a message means a runtime fault (robot unreachable):
+  /// the robot is stopped and the session ends with exit code 3.
+  void setFaultCheck(std::function<std::optional<std::string>()> fn) { fault_check_ = std::move(fn); }
+  /// End of input is the normal end (replay), not a fault.
+  void setInputEndIsNormal(bool v) { input_end_normal_ = v; }
   /// Shows the overlay frame (live window); returns false to stop.
   void setViewer(std::function<bool(const cv::Mat&)> fn) { viewer_ = std::move(fn); }
 
@@ -70,6 +76,8 @@ class PushSession {
   OverlayFn overlay_;
   std::function<bool()> stop_request_;
   std::function<bool(const cv::Mat&)> viewer_;
+  std::function<std::optional<std::string>()> fault_check_;
+  bool input_end_normal_ = false;
 };
 
 /// Writes summary.json (INTERFACES.md).

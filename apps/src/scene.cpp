@@ -51,8 +51,11 @@ Scene loadScene(const std::filesystem::path& file) {
     if (v != "auto") s.object_radius = requirePositive(object.get<double>("radius"), object.where("radius"));
   }
 
-  s.skill = control::loadSkillParams(r.childOrEmpty("controller"));
-  s.skill.v_max = s.max_speed;
+  s.goal_tolerance = requirePositive(r.get<double>("goal_tolerance", s.goal_tolerance), r.where("goal_tolerance"));
+  const YamlReader controller = r.childOrEmpty("controller");
+  s.skill = control::loadSkillParams(controller);
+  if (!controller.has("goal_tolerance")) s.skill.goal_tolerance = 0.6 * s.goal_tolerance;
+  if (!controller.has("v_max")) s.skill.v_max = s.max_speed;
 
   const YamlReader sim = r.childOrEmpty("sim");
   s.sim.object = sim.get<std::string>("object", s.sim.object);

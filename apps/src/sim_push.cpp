@@ -75,6 +75,7 @@ int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::f
   std::unique_ptr<SimStateSource> source;
   std::unique_ptr<sim::OverheadRenderer> renderer;
   std::unique_ptr<VisionTracker> tracker;
+  std::unique_ptr<Recorder> recorder;
   const CameraIntrinsics intrinsics = loadCameraIntrinsics(scene.camera.intrinsics);
   if (sensing == "vision") {
     sim::RenderParams rp;
@@ -92,11 +93,14 @@ int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::f
     if (scene.camera.floor) floor = perception::loadFloorCalibration(*scene.camera.floor);
     tracker = std::make_unique<VisionTracker>(intrinsics, scene.tags, floor, vp);
     tracker->setBackground(renderer->renderBackground());
+    recorder = std::make_unique<Recorder>(out_dir, scene.sim.control_rate);
     source = std::make_unique<SimStateSource>(
         world, dt, *renderer,
-        [&tracker](const cv::Mat& frame, double t, const std::array<double, 7>&, TickState& out) {
-          tracker->update(frame, t, out);
+        [&tracker](const cv::Mat& frame, double t, const std::array<double, 7>& odometry, TickState& out) {
+          tracker->addOdometry(t, odometry);
+          tracker->update(frame, t, t, out);
         });
+    if (opts.record_video) source->setRecorder(recorder.get());
   } else {
     std::unique_ptr<sim::SensingModel> model = sensing == "perfect"
                                                    ? sim::makePerfectSensing()
@@ -109,6 +113,7 @@ int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::f
   sp.robot_radius = scene.robot_radius;
   sp.object_radius = scene.object_radius;
   sp.time_limit = scene.sim.time_limit;
+  sp.goal_tolerance = scene.goal_tolerance;
   sp.record_video = opts.record_video;
   sp.stale_timeout = scene.robot.safety.state_timeout;
   PushSession session(sp, map, planner, *controller, safety, out_dir);

@@ -30,7 +30,12 @@ bool SimStateSource::next(TickState& out) {
     return true;
   }
   out.frame = renderer_->render(world_);
-  tracker_(out.frame, now, world_.odometry(), out);
+  const auto odometry = world_.odometry();
+  if (recorder_) {
+    recorder_->recordFrame(out.frame, now);
+    recorder_->recordOdometry(now, odometry);
+  }
+  tracker_(out.frame, now, odometry, out);
   return true;
 }
 

@@ -9,6 +9,7 @@
 #include "sim/overhead_renderer.hpp"
 #include "sim/sensing.hpp"
 #include "sim/world.hpp"
+#include "recorder.hpp"
 #include "tick_state.hpp"
 
 namespace cp::app {
@@ -26,6 +27,8 @@ class SimStateSource : public StateSource {
   SimStateSource(sim::World& world, double dt, sim::OverheadRenderer& renderer, FrameTracker tracker);
 
   bool next(TickState& out) override;
+  /// Records every rendered frame and the odometry (vision mode).
+  void setRecorder(Recorder* recorder) { recorder_ = recorder; }
 
  private:
   sim::World& world_;
@@ -34,6 +37,7 @@ class SimStateSource : public StateSource {
   std::unique_ptr<sim::SensingModel> sensing_;
   sim::OverheadRenderer* renderer_ = nullptr;
   FrameTracker tracker_;
+  Recorder* recorder_ = nullptr;
 };
 
 }  // namespace cp::app

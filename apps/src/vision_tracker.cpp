@@ -12,13 +12,26 @@
 
 namespace cp::app {
 
+namespace {
+perception::StateEstimatorParams estimatorParams(const VisionParams& p) {
+  perception::StateEstimatorParams e;
+  e.configured_object_radius = p.configured_object_radius.value_or(p.fallback_object_radius);
+  return e;
+}
+}  // namespace
+
 VisionTracker::VisionTracker(const CameraIntrinsics& intrinsics, const perception::TagLayout& layout,
                              std::optional<perception::FloorCalibration> floor, const VisionParams& params)
-    : camera_(intrinsics), layout_(layout), floor_(std::move(floor)), detector_(params.detector), params_(params) {
+    : camera_(intrinsics), layout_(layout), floor_(std::move(floor)), detector_(params.detector), params_(params),
+      state_(estimatorParams(params)) {
   if (floor_) estimator_ = std::make_unique<perception::OverheadPoseEstimator>(camera_, layout_, *floor_);
 }
 
-void VisionTracker::update(const cv::Mat& frame, double t, TickState& out) {
+void VisionTracker::addOdometry(double stamp, const std::array<double, 7>& o) {
+  state_.addOdometry(stamp, Pose2{o[0], o[1], o[2]});
+}
+
+void VisionTracker::update(const cv::Mat& frame, double stamp, double now, TickState& out) {
   ++frames_;
   const auto detections = detector_.detect(frame);
   if (!floor_) {
@@ -32,42 +45,40 @@ void VisionTracker::update(const cv::Mat& frame, double t, TickState& out) {
     }
   }
   if (estimator_) {
-    const perception::OverheadObservation obs = estimator_->estimate(detections, t);
-    if (obs.robot_seen) {
-      out.robot = obs.robot;
-      last_robot_t_ = t;
-    }
-    if (obs.object_seen) {
-      // The footprint is measured once, against the background, on the first
-      // clear view; later frames place the bounding centre from the tag.
-      if (!footprint_ && background_.ready()) {
-        perception::RobotSilhouette robot;
-        robot.known = obs.robot_seen;
-        robot.centre = obs.robot.position();
-        robot.radius = params_.robot_radius;
-        robot.height = layout_.robot.height;
-        footprint_ = perception::estimateObjectFootprint(
-            frame, background_, camera_, floor_->T_world_camera, obs.object_tag.tag_centre, obs.object_tag.tag_yaw,
-            layout_.object.height, robot, params_.configured_object_radius.value_or(params_.fallback_object_radius));
-        if (footprint_->trustworthy) {
-          spdlog::info("object bounding radius {:.3f} m from the image (fill {:.2f})", footprint_->radius,
-                       footprint_->fill);
-        } else {
-          spdlog::warn("object footprint not trustworthy ({}); using radius {:.3f} m", footprint_->reason,
-                       footprint_->radius);
-        }
+    const perception::OverheadObservation obs = estimator_->estimate(detections, stamp);
+    // The footprint is measured once, against the background, on the first
+    // clear view of the object; later frames carry its centre from the tag.
+    if (obs.object_seen && !footprint_done_ && background_.ready()) {
+      perception::RobotSilhouette robot;
+      robot.known = obs.robot_seen;
+      robot.centre = obs.robot.position();
+      robot.radius = params_.robot_radius;
+      robot.height = layout_.robot.height;
+      const perception::ObjectFootprint fp = perception::estimateObjectFootprint(
+          frame, background_, camera_, floor_->T_world_camera, obs.object_tag.tag_centre, obs.object_tag.tag_yaw,
+          layout_.object.height, robot, params_.configured_object_radius.value_or(params_.fallback_object_radius));
+      if (fp.trustworthy) {
+        spdlog::info("object bounding radius {:.3f} m from the image (fill {:.2f})", fp.radius, fp.fill);
+      } else {
+        spdlog::warn("object footprint not trustworthy ({}); using radius {:.3f} m", fp.reason, fp.radius);
       }
-      out.object = footprint_ ? footprint_->centreFromTag(obs.object_tag.tag_centre, obs.object_tag.tag_yaw)
-                              : obs.object_tag.tag_centre;
-      out.object_radius = params_.configured_object_radius.value_or(
-          footprint_ ? footprint_->radius : params_.fallback_object_radius);
-      last_object_t_ = t;
+      if (!params_.configured_object_radius) state_.setFootprint(fp);
+      footprint_done_ = true;
     }
+    state_.addObservation(obs);
   }
-  out.robot_ok = last_robot_t_ >= 0.0;
-  out.object_ok = last_object_t_ >= 0.0;
-  out.robot_age = out.robot_ok ? t - last_robot_t_ : 1e9;
-  out.object_age = out.object_ok ? t - last_object_t_ : 1e9;
+  refresh(now, out);
+}
+
+void VisionTracker::refresh(double now, TickState& out) const {
+  const perception::PerceptionState ps = state_.state(now);
+  out.robot_ok = ps.robot.valid;
+  out.robot = ps.robot.pose;
+  out.robot_age = ps.robot.valid ? ps.robot.age() : 1e9;
+  out.object_ok = ps.object.valid;
+  out.object = ps.object.position;
+  out.object_age = ps.object.valid ? ps.object.age : 1e9;
+  out.object_radius = params_.configured_object_radius.value_or(ps.object_radius);
 }
 
 bool VisionTracker::project(const Vec2& p, double height, cv::Point& px) const {

@@ -1,7 +1,8 @@
 #pragma once
 // The overhead camera in the loop: tag detection -> floor-plane poses ->
 // object footprint (radius and the tag-to-centre offset, once, against the
-// background) -> the tick's estimates with their ages. Also draws the
+// background) -> perception's StateEstimator (fused with odometry) -> the
+// tick's estimates with their ages. Also draws the
 // operator's overlay, since it owns the camera geometry.
 #include <memory>
 #include <optional>
@@ -13,6 +14,7 @@
 #include "perception/floor_pose.hpp"
 #include "perception/object_footprint.hpp"
 #include "perception/pose_estimator.hpp"
+#include "perception/state_estimator.hpp"
 #include "perception/tag_detector.hpp"
 #include "perception/tag_layout.hpp"
 #include "tick_state.hpp"
@@ -35,8 +37,13 @@ class VisionTracker {
   /// The scene without robot and object, for the footprint segmentation.
   void setBackground(const cv::Mat& frame) { background_.setBackground(frame); }
 
-  /// Updates `out` (robot / object estimates and ages) from one frame at time t.
-  void update(const cv::Mat& frame, double t, TickState& out);
+  /// Wheel odometry [x, y, phi, ...] (Robotino /data/odometry) measured at `stamp`.
+  void addOdometry(double stamp, const std::array<double, 7>& odometry);
+  /// Feeds one frame taken at `stamp` and fills `out` with the fused
+  /// estimates (and their ages) at time `now`.
+  void update(const cv::Mat& frame, double stamp, double now, TickState& out);
+  /// No new frame: the estimates at `now` (their ages keep growing).
+  void refresh(double now, TickState& out) const;
 
   /// Corridor, path, target, robot and object discs, push/relocate vectors
   /// and the skill's numbers, drawn onto the camera image.
@@ -57,8 +64,8 @@ class VisionTracker {
   perception::TagDetector detector_;
   perception::BackgroundModel background_;
   VisionParams params_;
-  std::optional<perception::ObjectFootprint> footprint_;
-  double last_robot_t_ = -1.0, last_object_t_ = -1.0;
+  perception::StateEstimator state_;
+  bool footprint_done_ = false;
   int frames_ = 0;
 };
 

@@ -1,0 +1,69 @@
+#include "integration_ready.hpp"
+#if CP_INTEGRATION_READY
+// corridor_push run / replay: the live loop and its offline twin.
+#include "command_registry.hpp"
+#include "common_options.hpp"
+#include "core/errors.hpp"
+#include "live_push.hpp"
+
+namespace cp::app {
+namespace {
+
+struct RunCli {
+  CommonOptions common;
+  LiveRunOptions run;
+  std::vector<double> goal;
+  std::string robot_url, camera;
+};
+
+Registration run_reg{"run", [](CLI::App& parent) -> Runner {
+  auto o = std::make_shared<RunCli>();
+  auto* cmd = parent.add_subcommand("run", "live camera + real robot + map + goal: plan, push, stop");
+  addCommonOptions(*cmd, o->common);
+  cmd->add_option("--goal", o->goal, "goal X Y (world, metres); default the scene's")->expected(2);
+  cmd->add_option("--controller", o->run.controller, "paper | ours | dipole | lookahead | ...");
+  cmd->add_option("--robot-url", o->robot_url, "override robot.url");
+  cmd->add_option("--camera", o->camera, "override camera.source");
+  cmd->add_option("--wait", o->run.wait_timeout, "seconds to see robot and object before giving up");
+  return [o]() -> int {
+    if (o->common.config.empty()) throw InputError("run: --config scene.yaml is required");
+    const auto out = prepareOutput(o->common, "run");
+    Scene scene = loadScene(o->common.config);
+    if (!o->goal.empty()) scene.goal = Vec2(o->goal[0], o->goal[1]);
+    if (!o->robot_url.empty()) scene.robot.rest.url = o->robot_url;
+    if (!o->camera.empty()) scene.camera.source = o->camera;
+    LiveRunOptions run = o->run;
+    run.headless = o->common.headless;
+    return runLivePush(scene, run, out);
+  };
+}};
+
+struct ReplayCli {
+  CommonOptions common;
+  ReplayOptions replay;
+  std::vector<double> goal;
+};
+
+Registration replay_reg{"replay", [](CLI::App& parent) -> Runner {
+  auto o = std::make_shared<ReplayCli>();
+  auto* cmd = parent.add_subcommand("replay", "perception and the controller (open loop) on recorded footage");
+  addCommonOptions(*cmd, o->common);
+  cmd->add_option("--video", o->replay.video, "recorded video (camera.mkv of a run, or any video)")->required();
+  cmd->add_option("--odometry", o->replay.odometry, "odometry.csv (default: beside the video)");
+  cmd->add_option("--background", o->replay.background, "image of the empty scene, for the object's radius");
+  cmd->add_option("--goal", o->goal, "goal X Y; default the scene's")->expected(2);
+  cmd->add_option("--controller", o->replay.controller, "controller to run open loop");
+  return [o]() -> int {
+    if (o->common.config.empty()) throw InputError("replay: --config scene.yaml is required");
+    if (!std::filesystem::exists(o->replay.video))
+      throw InputError("--video: " + o->replay.video.string() + ": no such file");
+    const auto out = prepareOutput(o->common, "replay");
+    Scene scene = loadScene(o->common.config);
+    if (!o->goal.empty()) scene.goal = Vec2(o->goal[0], o->goal[1]);
+    return runReplay(scene, o->replay, out);
+  };
+}};
+
+}  // namespace
+}  // namespace cp::app
+#endif  // CP_INTEGRATION_READY
