@@ -8,8 +8,9 @@
 using namespace cp::control;
 
 namespace {
-int deliveries(const std::string& controller, const std::vector<cp::Vec2>& path, double width, int* successes) {
-  auto ctrl = makeController(controller, SkillParams{});
+int deliveries(const std::string& controller, const std::vector<cp::Vec2>& path, double width, int* successes,
+               const SkillParams& params = SkillParams{}) {
+  auto ctrl = makeController(controller, params);
   int delivered = 0;
   *successes = 0;
   for (const auto& obj : pushworld::standardObjects()) {
@@ -43,7 +44,11 @@ TEST(ClosedLoop, OursDeliversAlongTheSinePath) {
 }
 
 TEST(ClosedLoop, PaperDeliversAlongTheStraightWideCorridor) {
+  // Delivery is judged on the true position: the paper's skill stops 3 cm
+  // inside the tolerance here so that 5 mm noise does not decide the outcome.
+  SkillParams p;
+  p.done_margin = 0.03;
   int ok = 0;
-  const int delivered = deliveries("paper", pushworld::straightPath(), 1.8, &ok);
+  const int delivered = deliveries("paper", pushworld::straightPath(), 1.8, &ok, p);
   EXPECT_GE(delivered, 2);
 }

@@ -66,7 +66,9 @@ TEST(Controller, FacesTheObject) {
 }
 
 TEST(Controller, DoneWithinGoalTolerance) {
-  auto c = makeController("paper", SkillParams{});
+  SkillParams p;
+  p.done_margin = 0.03;
+  auto c = makeController("paper", p);
   c->reset(straightCorridor(), Vec2(3, 0));
   // Inside the tolerance but not by done_margin: keep pushing.
   SkillOutput out = c->step(at(0.0, Pose2{2.5, 0.0, 0.0}, Vec2(2.91, 0.02)));

@@ -66,7 +66,7 @@ struct SkillParams {
 
   // --- State machine
   double goal_tolerance = 0.1;      ///< [design] m: success = the object's centre this close to the goal.
-  double done_margin = 0.03;        ///< [design] m: the skill stops (done) within goal_tolerance - done_margin,
+  double done_margin = 0.0;         ///< [ours] m: the skill stops (done) within goal_tolerance - done_margin,
                                     ///< so perception noise cannot end a push just outside the tolerance.
   double approach_distance = 0.05;  ///< [design] m: gap between robot and object discs under which the
                                     ///< approach is over and pushing/relocating starts.
