@@ -83,6 +83,7 @@ void BM_BareHttplibPost(benchmark::State& state) {
               [](const httplib::Request&, httplib::Response& r) { r.set_content("{}", "application/json"); });
   const int port = server.bind_to_any_port("127.0.0.1");
   std::thread t([&] { server.listen_after_bind(); });
+  while (!server.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));  // stop() is a no-op before
   httplib::Client client("127.0.0.1", port);
   client.set_keep_alive(true);
   client.set_tcp_nodelay(true);

@@ -316,6 +316,11 @@ void RobotinoServer::start() {
   impl_->bound_port = port;
   impl_->serving = true;
   impl_->listener = std::thread([this] { impl_->http->listen_after_bind(); });
+  // httplib's stop() does nothing until the listener runs: wait for it, so a
+  // stop() right after start() cannot leave the thread blocked in accept().
+  const double deadline = monotonicNow() + 5.0;
+  while (!impl_->http->is_running() && monotonicNow() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   impl_->watchdog = std::thread([this] { impl_->watchdogLoop(); });
   spdlog::info("sim-server: serving the simulated Robotino at {}", url());
 }

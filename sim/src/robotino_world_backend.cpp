@@ -19,7 +19,19 @@ struct RobotinoWorldBackend::Impl {
   World& world;
   WorldBackendParams params;
   OverheadRenderer* renderer;
-  std::mutex mutex;  // the world and the frame cache
+  std::mutex mutex;  // the world and the frame cache (held while rendering)
+  // What the server's threads read and write, so that a slow render (which
+  // holds `mutex`) never delays a command or an odometry read.
+  std::mutex state_mutex;
+  cp::Twist2 pending;
+  bool pending_dirty = false;
+  std::array<double, 7> odom{};
+  bool bump = false;
+  Pose2 robot_pose;
+  Vec2 object_centre = Vec2::Zero();
+  double object_radius = 0.0;
+  double robot_radius = 0.0;
+  const OccupancyGrid* map = nullptr;
   std::thread stepper;
   std::atomic<bool> running{false};
   std::vector<unsigned char> overhead;
@@ -39,6 +51,31 @@ struct RobotinoWorldBackend::Impl {
     positive(p.distance_range, "distance_range");
     if (p.jpeg_quality < 1 || p.jpeg_quality > 100)
       throw InputError("world backend: jpeg_quality must be within 1..100");
+    robot_radius = world.params().robot_radius;
+    map = world.map();
+    publish();
+  }
+
+  /// Applies a pending command to the world (world `mutex` held).
+  void applyPending() {
+    std::lock_guard lock(state_mutex);
+    if (pending_dirty) world.setCommand(pending);
+    pending_dirty = false;
+  }
+
+  /// Copies what the server reads out of the world (world `mutex` held).
+  void publish() {
+    const auto o = world.odometry();
+    const bool b = world.bumper();
+    const Pose2 pose = world.robotPose();
+    const Vec2 oc = world.objectCentre();
+    const double orad = world.objectRadius();
+    std::lock_guard lock(state_mutex);
+    odom = o;
+    bump = b;
+    robot_pose = pose;
+    object_centre = oc;
+    object_radius = orad;
   }
 
   void stepLoop() {
@@ -54,26 +91,29 @@ struct RobotinoWorldBackend::Impl {
       last = now;
       if (dt > params.max_step) dt = params.max_step;  // a stall is dropped, not replayed
       std::lock_guard lock(mutex);
+      applyPending();
       world.step(dt);
+      publish();
       if (std::chrono::steady_clock::now() > next + 10 * period)
         next = std::chrono::steady_clock::now();  // fell behind: do not burst
     }
   }
 
   /// Distance along `dir` (world) from the robot rim to an obstacle or the object.
+  /// Uses the published state (`state_mutex` held).
   double castRay(const Pose2& robot, const Vec2& dir) const {
-    const double r0 = world.params().robot_radius;
+    const double r0 = robot_radius;
     double best = params.distance_range;
     // The object's bounding circle.
-    const Vec2 oc = world.objectCentre() - robot.position();
+    const Vec2 oc = object_centre - robot.position();
     const double b = oc.dot(dir);
-    const double disc = b * b - (oc.squaredNorm() - std::pow(world.objectRadius(), 2));
+    const double disc = b * b - (oc.squaredNorm() - object_radius * object_radius);
     if (disc >= 0.0) {
       const double t = b - std::sqrt(disc);
       if (t >= r0) best = std::min(best, t - r0);
     }
     // Obstacle cells, marched at half a cell.
-    if (const OccupancyGrid* map = world.map()) {
+    if (map) {
       const double step = map->resolution * 0.5;
       for (double s = 0.0; s < best; s += step) {
         const Vec2 p = robot.position() + dir * (r0 + s);
@@ -106,23 +146,30 @@ void RobotinoWorldBackend::stop() {
 }
 
 void RobotinoWorldBackend::setVelocity(const cp::Twist2& v) {
-  std::lock_guard lock(impl_->mutex);
-  impl_->world.setCommand(v);
+  {
+    std::lock_guard lock(impl_->state_mutex);
+    impl_->pending = v;
+    impl_->pending_dirty = true;
+  }
+  // Apply at once when the world is free; otherwise the stepper applies it
+  // before its next step (a render is holding the world).
+  std::unique_lock world_lock(impl_->mutex, std::try_to_lock);
+  if (world_lock.owns_lock()) impl_->applyPending();
 }
 
 std::array<double, 7> RobotinoWorldBackend::odometry() {
-  std::lock_guard lock(impl_->mutex);
-  return impl_->world.odometry();
+  std::lock_guard lock(impl_->state_mutex);
+  return impl_->odom;
 }
 
 bool RobotinoWorldBackend::bumper() {
-  std::lock_guard lock(impl_->mutex);
-  return impl_->world.bumper();
+  std::lock_guard lock(impl_->state_mutex);
+  return impl_->bump;
 }
 
 std::vector<double> RobotinoWorldBackend::distances() {
-  std::lock_guard lock(impl_->mutex);
-  const Pose2 robot = impl_->world.robotPose();
+  std::lock_guard lock(impl_->state_mutex);
+  const Pose2 robot = impl_->robot_pose;
   std::vector<double> out(9);
   for (int i = 0; i < 9; ++i) {
     const double a = robot.yaw + i * (2.0 * kPi / 9.0);
@@ -152,6 +199,7 @@ std::vector<unsigned char> RobotinoWorldBackend::overheadJpeg() {
 
 void RobotinoWorldBackend::withWorld(const std::function<void(const World&)>& f) {
   std::lock_guard lock(impl_->mutex);
+  impl_->applyPending();
   f(impl_->world);
 }
 

@@ -158,6 +158,7 @@ TEST_F(RestDriver, DoesNotFollowRedirects) {
   const int port = redirector.bind_to_any_port("127.0.0.1");
   ASSERT_GT(port, 0);
   std::thread serve([&] { redirector.listen_after_bind(); });
+  while (!redirector.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));  // stop() is a no-op before
   {
     RestParams p = restParams();
     p.url = "http://127.0.0.1:" + std::to_string(port);

@@ -1,9 +1,11 @@
 #pragma once
 // sim::World in real time as the backend of the simulated Robotino server: a
-// thread steps the world at the wall-clock rate; the server's threads set the
-// command and read odometry, bumper, distance sensors and the overhead camera
-// under the same mutex. Overhead frames are rendered on demand (at most
-// overhead_fps) through an OverheadRenderer when one is given.
+// thread steps the world at the wall-clock rate. The server's threads never
+// wait for the world: commands go through a small slot the stepper applies
+// (at once when the world is free), odometry / bumper / distances come from
+// a copy published after every step. Overhead frames are rendered on demand
+// (at most overhead_fps) through an OverheadRenderer when one is given; a
+// render holds the world (the stepper waits), never a command.
 #include <functional>
 #include <memory>
 
@@ -55,7 +57,7 @@ class RobotinoWorldBackend : public RobotBackend {
   std::vector<unsigned char> cameraJpeg() override;  ///< empty: no onboard camera
   std::vector<unsigned char> overheadJpeg() override;
 
-  /// Runs `f` with the world locked (tests, telemetry).
+  /// Runs `f` with the world locked, after applying a pending command (tests, telemetry).
   void withWorld(const std::function<void(const World&)>& f);
 
  private:
