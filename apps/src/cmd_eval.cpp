@@ -25,7 +25,7 @@ namespace {
 
 struct EvalOptions {
   CommonOptions common;
-  std::vector<std::string> controllers{"paper", "dipole", "lookahead"};
+  std::vector<std::string> controllers{"ours", "paper", "dipole", "lookahead"};
   std::vector<std::string> paths{"straight", "sine"};
   std::vector<double> widths{1.8, 1.6, 1.4, 1.0};
   std::string objects = "all";

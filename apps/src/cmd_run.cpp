@@ -21,7 +21,7 @@ Registration run_reg{"run", [](CLI::App& parent) -> Runner {
   auto* cmd = parent.add_subcommand("run", "live camera + real robot + map + goal: plan, push, stop");
   addCommonOptions(*cmd, o->common);
   cmd->add_option("--goal", o->goal, "goal X Y (world, metres); default the scene's")->expected(2);
-  cmd->add_option("--controller", o->run.controller, "paper | ours | dipole | lookahead | ...");
+  cmd->add_option("--controller", o->run.controller, "ours (default) | paper | dipole | lookahead | no_compensation | no_adaptation | zeta1");
   cmd->add_option("--robot-url", o->robot_url, "override robot.url");
   cmd->add_option("--camera", o->camera, "override camera.source");
   cmd->add_option("--wait", o->run.wait_timeout, "seconds to see robot and object before giving up");
@@ -30,7 +30,7 @@ Registration run_reg{"run", [](CLI::App& parent) -> Runner {
     const auto out = prepareOutput(o->common, "run");
     Scene scene = loadScene(o->common.config);
     if (!o->goal.empty()) scene.goal = Vec2(o->goal[0], o->goal[1]);
-    if (!o->robot_url.empty()) scene.robot.rest.url = o->robot_url;
+    if (!o->robot_url.empty()) scene.robot.driver = "robotino_rest", scene.robot.rest.url = o->robot_url;
     if (!o->camera.empty()) scene.camera.source = o->camera;
     LiveRunOptions run = o->run;
     run.headless = o->common.headless;

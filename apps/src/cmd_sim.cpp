@@ -40,7 +40,7 @@ int runSim(const SimCliOptions& o, const std::string& name, const std::filesyste
 void addSimOptions(CLI::App* cmd, SimCliOptions& o) {
   addCommonOptions(*cmd, o.common);
   cmd->add_option("--goal", o.goal, "goal X Y (world, metres)")->expected(2);
-  cmd->add_option("--controller", o.run.controller, "paper | ours | dipole | lookahead | ...");
+  cmd->add_option("--controller", o.run.controller, "ours (default) | paper | dipole | lookahead | no_compensation | no_adaptation | zeta1");
   cmd->add_option("--sensing", o.run.sensing, "vision | noisy | perfect (default: the scene's)");
   cmd->add_flag("--no-video", o.no_video, "do not write overlay.mp4");
   cmd->add_option("--robot-url", o.robot_url, "drive a running sim-server over HTTP instead of the in-process world");

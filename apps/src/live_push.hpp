@@ -9,7 +9,7 @@
 namespace cp::app {
 
 struct LiveRunOptions {
-  std::string controller = "paper";
+  std::string controller = "ours";  // the paper's skill with our documented improvements (control/README.md)
   bool headless = false;
   double wait_timeout = 10.0;   ///< s to see robot and object
 };
@@ -21,7 +21,7 @@ struct ReplayOptions {
   std::filesystem::path video;
   std::filesystem::path odometry;   ///< empty: <video dir>/odometry.csv when it exists
   std::filesystem::path background; ///< empty: none (configured radius)
-  std::string controller = "paper";
+  std::string controller = "ours";  // the paper's skill with our documented improvements (control/README.md)
 };
 
 /// Perception on the footage and the controller open loop; writes every

@@ -9,6 +9,7 @@
 
 #include "control/controller_factory.hpp"
 #include "core/errors.hpp"
+#include "eval/canvas.hpp"
 #include "perception/floor_pose.hpp"
 #include "planning/map_io.hpp"
 #include "planning/planner.hpp"
@@ -92,7 +93,9 @@ int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::f
     std::optional<perception::FloorCalibration> floor;
     if (scene.camera.floor) floor = perception::loadFloorCalibration(*scene.camera.floor);
     tracker = std::make_unique<VisionTracker>(intrinsics, scene.tags, floor, vp);
-    tracker->setBackground(renderer->renderBackground());
+    const cv::Mat background = renderer->renderBackground();
+    tracker->setBackground(background);
+    eval::writePng(background, (out_dir / "background.png").string());  // for replaying the recording
     recorder = std::make_unique<Recorder>(out_dir, scene.sim.control_rate);
     source = std::make_unique<SimStateSource>(
         world, dt, *renderer,

@@ -10,7 +10,7 @@
 namespace cp::app {
 
 struct SimRunOptions {
-  std::string controller = "paper";
+  std::string controller = "ours";  // the paper's skill with our documented improvements (control/README.md)
   std::string sensing;       ///< empty: the scene's sim.sensing
   bool headless = true;
   bool record_video = true;

@@ -18,7 +18,7 @@ const std::vector<sim::ObjectSpec>& objects() {
 
 TrialResult run(const std::string& path, double width, const std::string& object, std::uint64_t seed) {
   TrialConfig cfg;
-  const TrialSpec spec{"paper", path, width, object, 0, seed};
+  const TrialSpec spec{"ours", path, width, object, 0, seed};
   const TrialResult r = runTrial(spec, sim::findObject(objects(), object), cfg);
   std::printf("[measured] %s w=%.1f %s seed=%llu: delivered=%d violated=%d time=%.1fs error=%.3fm (%s)\n",
               path.c_str(), width, object.c_str(), static_cast<unsigned long long>(seed), r.delivered,

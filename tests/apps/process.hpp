@@ -1,0 +1,76 @@
+#pragma once
+// Runs corridor_push as a child process: to completion (exit code and
+// output), or in the background (a server) with its first output line.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace cp::test {
+
+struct RunResult {
+  int code = -1;
+  std::string output;  ///< stdout and stderr together
+};
+
+inline std::vector<char*> argvOf(std::vector<std::string>& args) {
+  std::vector<char*> v;
+  for (auto& a : args) v.push_back(a.data());
+  v.push_back(nullptr);
+  return v;
+}
+
+inline pid_t spawn(std::vector<std::string> args, const std::string& log_file) {
+  args.insert(args.begin(), CP_APP);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = open(log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    auto argv = argvOf(args);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+inline int waitFor(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+inline std::string readFile(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+inline RunResult run(const std::vector<std::string>& args, const std::string& log_file) {
+  RunResult r;
+  r.code = waitFor(spawn(args, log_file));
+  r.output = readFile(log_file);
+  return r;
+}
+
+inline nlohmann::json readJson(const std::string& file) { return nlohmann::json::parse(readFile(file)); }
+
+inline std::string tempDir(const std::string& name) {
+  const std::string dir = std::string(CP_BINARY_DIR) + "/test_out/" + name;
+  std::system(("rm -rf '" + dir + "' && mkdir -p '" + dir + "'").c_str());
+  return dir;
+}
+
+inline std::string scene(const std::string& name) { return std::string(CP_SOURCE_DIR) + "/tests/apps/data/" + name; }
+
+}  // namespace cp::test
