@@ -39,17 +39,6 @@ cv::Point WorldCanvas::toPixel(const Vec2& p) const {
 
 int WorldCanvas::pixels(double metres) const { return std::max(1, static_cast<int>(std::lround(metres * scale_))); }
 
-void WorldCanvas::drawMap(const OccupancyGrid& map) {
-  const cv::Scalar occupied(90, 90, 90);
-  for (int cy = 0; cy < map.height; ++cy)
-    for (int cx = 0; cx < map.width; ++cx) {
-      if (map.at(cx, cy) == 0) continue;
-      const Vec2 a = map.origin.transformToWorld(Vec2(cx * map.resolution, cy * map.resolution));
-      const Vec2 b = map.origin.transformToWorld(Vec2((cx + 1) * map.resolution, (cy + 1) * map.resolution));
-      cv::rectangle(image_, toPixel(a), toPixel(b), occupied, cv::FILLED);
-    }
-}
-
 void WorldCanvas::drawCorridor(const Corridor& c) {
   const Path& path = c.path();
   cv::Mat band = image_.clone();

@@ -17,8 +17,7 @@ Vec2 robotOf(const TelemetryRow& r) { return {r.robot_x, r.robot_y}; }
 Vec2 objectOf(const TelemetryRow& r) { return {r.object_x, r.object_y}; }
 }  // namespace
 
-cv::Mat trajectoryFigure(const Corridor& corridor, const std::vector<TelemetryRow>& trace, const std::string& title,
-                         const OccupancyGrid* map) {
+cv::Mat trajectoryFigure(const Corridor& corridor, const std::vector<TelemetryRow>& trace, const std::string& title) {
   std::vector<Vec2> robot, object, extra;
   for (const auto& r : trace) {
     robot.push_back(robotOf(r));
@@ -28,7 +27,6 @@ cv::Mat trajectoryFigure(const Corridor& corridor, const std::vector<TelemetryRo
   extra.insert(extra.end(), object.begin(), object.end());
   WorldCanvas canvas = WorldCanvas::around(corridor, extra);
   canvas.drawAxes();
-  if (map) canvas.drawMap(*map);
   canvas.drawCorridor(corridor);
   // Target points, thinned so the dots stay readable.
   const std::size_t every = std::max<std::size_t>(1, trace.size() / 60);

@@ -1,13 +1,13 @@
 #pragma once
-// A top-down drawing of the world (metres -> pixels, y up), for
-// trajectory.png and the evaluation figures (like the paper's Fig. 6 and 8).
+// A top-down drawing of a map-less world (metres -> pixels, y up), for the
+// evaluation figures (like the paper's Fig. 6 and 8); on a map,
+// planning::renderPlan draws trajectory.png.
 #include <opencv2/core.hpp>
 
 #include <string>
 #include <vector>
 
 #include "core/corridor.hpp"
-#include "core/occupancy_grid.hpp"
 
 namespace cp::eval {
 
@@ -21,7 +21,6 @@ class WorldCanvas {
   cv::Point toPixel(const Vec2& p) const;
   int pixels(double metres) const;
 
-  void drawMap(const OccupancyGrid& map);
   void drawCorridor(const Corridor& corridor);  ///< band of the corridor in yellow, path in red
   void drawPolyline(const std::vector<Vec2>& pts, const cv::Scalar& colour, int thickness = 2);
   void drawDisc(const Vec2& centre, double radius, const cv::Scalar& colour, int thickness = 1);

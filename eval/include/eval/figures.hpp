@@ -6,15 +6,13 @@
 #include <vector>
 
 #include "core/corridor.hpp"
-#include "core/occupancy_grid.hpp"
 #include "core/telemetry.hpp"
 
 namespace cp::eval {
 
-/// Map (optional), corridor, path, robot (blue) and object (red) trajectories,
-/// target points (green), start and end discs — like Fig. 6.
-cv::Mat trajectoryFigure(const Corridor& corridor, const std::vector<TelemetryRow>& trace, const std::string& title,
-                         const OccupancyGrid* map = nullptr);
+/// Corridor, path, robot (blue) and object (red) trajectories, target
+/// points (green), start and end discs — like Fig. 6.
+cv::Mat trajectoryFigure(const Corridor& corridor, const std::vector<TelemetryRow>& trace, const std::string& title);
 
 /// psi_push(alpha) at four moments of a push, from the adapted mu_alpha and
 /// sigma_alpha — like Fig. 7 (right). alpha on [0, 2 pi) so the prior at pi is whole.
