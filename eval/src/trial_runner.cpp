@@ -71,6 +71,7 @@ TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const
                  object.bounding_radius);
   const double physics_per_tick = cfg.control_dt;
   control::SkillOutput out;
+  double last_seen = -1e9;
   while (world.time() < cfg.time_limit) {
     const sim::Observation obs = sensing->sense(world);
     control::SkillInput in;
@@ -78,7 +79,8 @@ TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const
     in.robot = obs.robot;
     in.object = obs.object;
     in.object_radius = obs.object_radius;
-    in.object_visible = obs.object_seen && obs.robot_seen;
+    if (obs.object_seen && obs.robot_seen) last_seen = obs.t;
+    in.object_visible = world.time() - last_seen < cfg.stale_timeout;
     out = controller->step(in);
     world.setCommand(out.cmd);
     if (cfg.record_trace) {

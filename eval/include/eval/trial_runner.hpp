@@ -24,6 +24,10 @@ struct TrialConfig {
   std::string sensing = "noisy";    ///< perfect | noisy
   sim::NoiseParams noise;           ///< for sensing = noisy
   double control_dt = 1.0 / 30.0;   ///< controller period (a 30 Hz camera), seconds
+  /// s: a target unseen for longer counts as not visible to the skill; a
+  /// shorter dropout keeps the last estimate, as the live loop's estimator
+  /// does (the live loop's safety layer stops the robot at the same age).
+  double stale_timeout = 0.3;
   double time_limit = 240.0;        ///< seconds of simulated time before a trial fails
   double start_gap = 0.08;          ///< free space between robot and object discs at the start, metres
   double start_jitter = 0.05;       ///< uniform +- jitter of the object's start across the path, metres
