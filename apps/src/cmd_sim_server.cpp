@@ -43,6 +43,8 @@ struct SimServerOptions {
   double fps = 10.0;
   bool no_camera = false;
   bool empty = false;
+  double stall_camera_at = -1.0;   // fault injection: s after start
+  double stall_camera_for = 0.0;   // s
 };
 
 /// Everything the backend serves, kept alive for the server's lifetime.
@@ -153,8 +155,17 @@ int runSimServer(const SimServerOptions& o) {
   std::fflush(stdout);
 
   const double t0 = monotonicNow();
-  while (!stopRequested() && (o.duration <= 0.0 || monotonicNow() - t0 < o.duration))
+  bool stalled = false;
+  while (!stopRequested() && (o.duration <= 0.0 || monotonicNow() - t0 < o.duration)) {
+    const double t = monotonicNow() - t0;
+    const bool stall = o.stall_camera_at >= 0.0 && t >= o.stall_camera_at && t < o.stall_camera_at + o.stall_camera_for;
+    if (stall != stalled) {
+      server.setCameraStalled(stall);
+      spdlog::info("sim-server: camera stream {}", stall ? "stalled" : "resumed");
+      stalled = stall;
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
   server.stop();
   backend.stop();
   Pose2 pose;
@@ -176,6 +187,10 @@ Registration reg{"sim-server", [](CLI::App& parent) {
                    cmd->add_option("--for", o->duration, "seconds to serve (default 0 = until SIGINT/SIGTERM)");
                    cmd->add_option("--fps", o->fps, "overhead camera frames per second (default 10)");
                    cmd->add_flag("--no-camera", o->no_camera, "do not render the overhead camera");
+                   cmd->add_option("--stall-camera-at", o->stall_camera_at,
+                                   "fault injection: stall the camera stream this many seconds after start");
+                   cmd->add_option("--stall-camera-for", o->stall_camera_for,
+                                   "fault injection: for this many seconds");
                    cmd->add_flag("--empty", o->empty,
                                  "an empty floor with a 0.4 m box 0.8 m ahead, instead of the scene "
                                  "(default scene: --config, else the embedded data/scene.yaml)");

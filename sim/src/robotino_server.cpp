@@ -79,6 +79,7 @@ struct RobotinoServer::Impl {
   std::condition_variable watchdog_wake;
   ServerFault fault = ServerFault::None;
   bool stopping = false;
+  bool camera_stalled = false;
   std::optional<ReceivedCommand> last;
   std::deque<double> times;
   std::size_t applied = 0, rejected = 0, requests = 0;
@@ -220,7 +221,12 @@ struct RobotinoServer::Impl {
             std::unique_lock lock(mutex);
             if (stopping) return false;
           }
-          const auto jpeg = backend.overheadJpeg();
+          bool stalled = false;
+          {
+            std::unique_lock lock(mutex);
+            stalled = camera_stalled;
+          }
+          const auto jpeg = stalled ? std::vector<unsigned char>{} : backend.overheadJpeg();
           if (!jpeg.empty()) {
             std::string part = std::string("--") + kBoundary +
                                "\r\nContent-Type: image/jpeg\r\nContent-Length: " +
@@ -283,7 +289,18 @@ struct RobotinoServer::Impl {
     });
     s->Get("/overhead.jpg", [this](const httplib::Request&, httplib::Response& r) {
       bool malformed = false;
-      if (!injectFault(r, malformed)) onJpeg(r, backend.overheadJpeg());
+      if (injectFault(r, malformed)) return;
+      bool stalled = false;
+      {
+        std::unique_lock lock(mutex);
+        stalled = camera_stalled;
+      }
+      if (stalled) {
+        r.status = 503;
+        r.set_content("camera stalled", "text/plain");
+        return;
+      }
+      onJpeg(r, backend.overheadJpeg());
     });
     s->Get("/overhead.mjpg",
            [this](const httplib::Request& q, httplib::Response& r) { onMjpeg(q, r); });
@@ -323,6 +340,11 @@ void RobotinoServer::start() {
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   impl_->watchdog = std::thread([this] { impl_->watchdogLoop(); });
   spdlog::info("sim-server: serving the simulated Robotino at {}", url());
+}
+
+void RobotinoServer::setCameraStalled(bool stalled) {
+  std::lock_guard lock(impl_->mutex);
+  impl_->camera_stalled = stalled;
 }
 
 void RobotinoServer::stop() {

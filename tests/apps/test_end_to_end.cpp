@@ -2,7 +2,9 @@
 // `corridor_push run` against it (REST driver, MJPEG camera, vision).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <regex>
+#include <sstream>
 
 #include "process.hpp"
 
@@ -10,9 +12,11 @@ using namespace cp::test;
 
 namespace {
 /// Starts sim-server on a free port; returns its pid and URL.
-pid_t startServer(const std::string& dir, std::string& url) {
+pid_t startServer(const std::string& dir, std::string& url, std::vector<std::string> extra = {}) {
   const std::string log = dir + "/server.log";
-  const pid_t pid = spawn({"sim-server", "--config", scene("short_scene.yaml"), "--port", "0", "--fps", "15"}, log);
+  std::vector<std::string> args{"sim-server", "--config", scene("short_scene.yaml"), "--port", "0", "--fps", "15"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const pid_t pid = spawn(args, log);
   const std::regex re("sim-server: (http://127\\.0\\.0\\.1:[0-9]+)");
   for (int i = 0; i < 300; ++i) {
     std::smatch m;
@@ -73,4 +77,54 @@ TEST(EndToEnd, RobotServerDyingMidPushStopsTheRunWithExit3) {
   EXPECT_EQ(code, 3) << readFile(dir + "/run.log");
   const auto summary = readJson(dir + "/run/summary.json");
   EXPECT_TRUE(summary["runtime_fault"].get<bool>());
+}
+
+TEST(EndToEnd, CameraStallStopsTheRobotAndThePushResumes) {
+  const std::string dir = tempDir("e2e_stall");
+  std::string url;
+  // The push starts about 2 s after the server; the camera stream hangs for 1 s mid-push.
+  const pid_t server = startServer(dir, url, {"--stall-camera-at", "7", "--stall-camera-for", "1"});
+  ASSERT_GT(server, 0) << readFile(dir + "/server.log");
+  const auto r = run({"run", "--config", scene("short_scene.yaml"), "--robot-url", url, "--camera",
+                      url + "/overhead.mjpg", "--headless", "--out", dir + "/run"},
+                     dir + "/run.log");
+  kill(server, SIGINT);
+  waitFor(server);
+  EXPECT_NE(readFile(dir + "/server.log").find("camera stream stalled"), std::string::npos);
+  // telemetry.csv: while the state is stale the loop marks the tick "stopped"
+  // and sends zeros; afterwards the push goes on.
+  std::istringstream in(readFile(dir + "/run/telemetry.csv"));
+  std::string line;
+  std::getline(in, line);
+  int stopped = 0, moving_while_stopped = 0, pushing_after = 0;
+  double run_start = -1, longest = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> c;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) c.push_back(cell);
+    if (c.size() < 19) continue;
+    const double t = std::stod(c[0]);
+    if (c[18] == "stopped") {
+      ++stopped;
+      if (run_start < 0) run_start = t;
+      longest = std::max(longest, t - run_start);
+      if (std::stod(c[15]) != 0.0 || std::stod(c[16]) != 0.0 || std::stod(c[17]) != 0.0) ++moving_while_stopped;
+    } else {
+      run_start = -1;
+      if (stopped > 0 && (c[18] == "push" || c[18] == "relocate")) ++pushing_after;
+    }
+  }
+  const auto summary = readJson(dir + "/run/summary.json");
+  std::printf("[measured] stall: %d stopped ticks, longest stop %.2f s, %d non-zero among them, %d pushing ticks "
+              "after; delivered %d, exit %d\n",
+              stopped, longest, moving_while_stopped, pushing_after, summary["delivered"].get<bool>(), r.code);
+  // A 1 s stall minus the 0.3 s staleness timeout: the robot stands still
+  // for most of it (and no longer than the stall plus a few frames).
+  EXPECT_GT(longest, 0.5);
+  EXPECT_LT(longest, 1.5);
+  EXPECT_EQ(moving_while_stopped, 0);
+  EXPECT_GT(pushing_after, 10);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(summary["delivered"].get<bool>());
 }

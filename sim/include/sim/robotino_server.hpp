@@ -102,6 +102,10 @@ class RobotinoServer {
   std::string url() const;  ///< "http://host:port"
 
   void setFault(ServerFault fault);
+  /// Camera-only fault: while stalled, /overhead.mjpg keeps its connection
+  /// but sends no frames (and /overhead.jpg answers 503), as a camera whose
+  /// stream hangs; robot commands and odometry are unaffected.
+  void setCameraStalled(bool stalled);
   ServerFault fault() const;
 
   // --- what was received ---
