@@ -63,6 +63,9 @@ SessionParams sessionParams(const Scene& scene, double wait_timeout) {
 
 int runLivePush(const Scene& scene, const LiveRunOptions& opts, const std::filesystem::path& out_dir) {
   const SessionParams sp = sessionParams(scene, opts.wait_timeout);
+  if (scene.camera.mount != "overhead")
+    throw InputError(scene.file.string() + ": camera.mount: 'onboard' is not wired into run yet (perception has the "
+                     "geometry, the scene has no key for the camera's pose on the robot); use an overhead camera");
   if (scene.camera.source == "sim")
     throw InputError(scene.file.string() + ": camera.source: 'sim' has no live camera (use corridor_push sim)");
   const OccupancyGrid map = planning::loadMap(scene.map);

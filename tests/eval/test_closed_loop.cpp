@@ -1,5 +1,6 @@
-// Closed-loop trials of the skill in the simulated world: the paper's
-// protocol at a few settings, fixed seeds, and bit-for-bit reproducibility.
+// Closed-loop trials of the skill (`ours`, the product's default) in the
+// simulated world: the paper's protocol at a few settings, fixed seeds, and
+// bit-for-bit reproducibility.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -39,7 +40,7 @@ TEST_P(ClosedLoop, SkillDeliversWithoutViolation) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    PaperProtocol, ClosedLoop,
+    TableIProtocol, ClosedLoop,
     ::testing::Values(std::make_tuple("straight", 1.6, "small_cylinder"), std::make_tuple("straight", 1.6, "large_box"),
                       std::make_tuple("straight", 1.6, "long_box_offset_com"), std::make_tuple("sine", 1.8, "small_cylinder"),
                       std::make_tuple("sine", 1.8, "large_box"), std::make_tuple("sine", 1.8, "long_box_offset_com")));
