@@ -54,17 +54,11 @@ target_compile_definitions(cp_httplib INTERFACE
   CPPHTTPLIB_OPENSSL_SUPPORT CPPHTTPLIB_ZLIB_SUPPORT CPPHTTPLIB_BROTLI_SUPPORT)
 target_link_libraries(cp_httplib INTERFACE ${CP_HTTPLIB_SO} Threads::Threads)
 
-# Modules of DESIGN.md, in dependency order. A module joins the build when its
-# folder has a CMakeLists.txt.
-foreach(module core control planning perception robot_io sim calib)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
+# Modules of DESIGN.md, in dependency order, then eval (the batch harness,
+# where control and sim meet) and the executable.
+foreach(module core control planning perception robot_io sim calib eval)
+  add_subdirectory(${module})
 endforeach()
-# eval (the batch harness) joins once both modules it brings together exist.
-if(TARGET control AND TARGET sim AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/eval/CMakeLists.txt)
-  add_subdirectory(eval)
-endif()
 
 add_subdirectory(apps)
 

@@ -8,7 +8,5 @@ function(cp_add_bench name)
 endfunction()
 
 foreach(module control planning perception robot_io sim apps)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
+  add_subdirectory(${module})
 endforeach()

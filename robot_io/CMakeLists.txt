@@ -14,12 +14,6 @@ add_library(robot_io
   src/robot_config.cpp)
 target_include_directories(robot_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
-# Debian's cpp-httplib is not header-only: httplib.h declares, the shared
-# library libcpp-httplib.so implements, built with OpenSSL, zlib and Brotli
-# support. Every file including httplib.h must see the same CPPHTTPLIB_*
-# macros (they change class layouts); ours set them before the include (see
-# src/robotino_client.cpp), and the library is linked here.
-find_library(CP_HTTPLIB_LIBRARY NAMES cpp-httplib REQUIRED)
 target_link_libraries(robot_io
   PUBLIC core
-  PRIVATE cp_httplib ${CP_HTTPLIB_LIBRARY} nlohmann_json::nlohmann_json cp_warnings)
+  PRIVATE cp_httplib nlohmann_json::nlohmann_json cp_warnings)

@@ -12,7 +12,5 @@ function(cp_add_test name)
 endfunction()
 
 foreach(module core control planning perception robot_io sim calib eval apps)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
+  add_subdirectory(${module})
 endforeach()

@@ -1,6 +1,5 @@
 // corridor_push eval: the paper's protocol in simulation, for every
 // controller, with trials.csv, summary.md and figures (INTERFACES.md).
-#if defined(CP_HAVE_EVAL)
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -135,7 +134,7 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
     cfg.sensing = o->sensing;
     if (o->time_limit > 0) cfg.time_limit = o->time_limit;
     if (o->goal_tolerance > 0) cfg.goal_tolerance = o->goal_tolerance;
-    cfg.skill.goal_tolerance = std::min(cfg.skill.goal_tolerance, 0.6 * cfg.goal_tolerance);
+    cfg.skill.goal_tolerance = std::min(cfg.skill.goal_tolerance, eval::kSkillStopFraction * cfg.goal_tolerance);
     requirePositive(cfg.time_limit, "time_limit");
     requirePositive(cfg.goal_tolerance, "goal_tolerance");
     requirePositive(cfg.control_dt, "control_dt");
@@ -168,4 +167,3 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
 
 }  // namespace
 }  // namespace cp::app
-#endif  // CP_HAVE_EVAL

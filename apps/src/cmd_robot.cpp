@@ -1,7 +1,6 @@
 // `corridor_push robot status` / `robot jog` (INTERFACES.md): check a robot
 // before a run, and drive it briefly. Only wiring: the driver, the safety
 // layer and the stop guard live in robot_io.
-#ifdef CP_HAVE_ROBOT_IO
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -184,4 +183,3 @@ Registration reg{"robot", [](CLI::App& parent) {
 
 }  // namespace
 }  // namespace cp::app
-#endif  // CP_HAVE_ROBOT_IO

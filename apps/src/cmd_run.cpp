@@ -1,5 +1,3 @@
-#include "integration_ready.hpp"
-#if CP_INTEGRATION_READY
 // corridor_push run / replay: the live loop and its offline twin.
 #include "command_registry.hpp"
 #include "common_options.hpp"
@@ -66,4 +64,3 @@ Registration replay_reg{"replay", [](CLI::App& parent) -> Runner {
 
 }  // namespace
 }  // namespace cp::app
-#endif  // CP_INTEGRATION_READY

@@ -1,5 +1,3 @@
-#include "integration_ready.hpp"
-#if CP_INTEGRATION_READY
 // corridor_push sim / demo: the operator's loop on the simulated world.
 #include "command_registry.hpp"
 #include "common_options.hpp"
@@ -63,4 +61,3 @@ Registration demo_reg{"demo", [](CLI::App& parent) -> Runner {
 
 }  // namespace
 }  // namespace cp::app
-#endif  // CP_INTEGRATION_READY

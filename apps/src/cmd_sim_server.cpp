@@ -2,9 +2,7 @@
 // Robotino REST paths (INTERFACES.md), bound to loopback by default, with the
 // overhead camera as /overhead.jpg and /overhead.mjpg. Only wiring: the
 // server and the real-time backend live in sim.
-#include "integration_ready.hpp"
 
-#ifdef CP_HAVE_SIM
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -23,13 +21,9 @@
 #include "sim/robotino_server.hpp"
 #include "sim/robotino_world_backend.hpp"
 #include "sim/world.hpp"
-#ifdef CP_HAVE_ROBOT_IO
 #include "robot_io/stop_guard.hpp"
-#endif
-#if CP_INTEGRATION_READY
 #include "planning/map_io.hpp"
 #include "scene.hpp"
-#endif
 
 namespace cp::app {
 namespace {
@@ -68,7 +62,6 @@ void emptyFloor(SimulatedRoom& room) {
   spdlog::info("sim-server: no scene, an empty floor with a 0.4 m box at (0.8, 0)");
 }
 
-#if CP_INTEGRATION_READY
 void fromScene(SimulatedRoom& room, const std::filesystem::path& file, bool camera) {
   const Scene scene = loadScene(file);
   room.map = planning::loadMap(scene.map);
@@ -101,30 +94,20 @@ void fromScene(SimulatedRoom& room, const std::filesystem::path& file, bool came
   }
   spdlog::info("sim-server: scene {} (object {})", file.string(), spec.name);
 }
-#endif
 
 void buildRoom(SimulatedRoom& room, const SimServerOptions& o) {
   if (o.empty) {
     if (!o.common.config.empty()) throw InputError("--empty and --config exclude each other");
     return emptyFloor(room);
   }
-#if CP_INTEGRATION_READY
   std::filesystem::path file = o.common.config;
   if (file.empty() && std::filesystem::exists(defaultScenePath())) file = defaultScenePath();
   if (!file.empty()) return fromScene(room, file, !o.no_camera);
-#else
-  if (!o.common.config.empty())
-    throw InputError("--config: this build cannot read scenes (planning/perception/control missing)");
-#endif
   emptyFloor(room);
 }
 
 bool stopRequested() {
-#ifdef CP_HAVE_ROBOT_IO
   return robot_io::StopGuard::stopRequested();
-#else
-  return false;
-#endif
 }
 
 int runSimServer(const SimServerOptions& o) {
@@ -146,9 +129,7 @@ int runSimServer(const SimServerOptions& o) {
   sp.command_timeout = o.command_timeout;
   sp.mjpeg_fps = o.fps;
   sim::RobotinoServer server(backend, sp);
-#ifdef CP_HAVE_ROBOT_IO
   robot_io::StopGuard guard;  // SIGINT/SIGTERM end the loop below
-#endif
   backend.start();
   server.start();
   std::printf("sim-server: %s\n", server.url().c_str());
@@ -199,4 +180,3 @@ Registration reg{"sim-server", [](CLI::App& parent) {
 
 }  // namespace
 }  // namespace cp::app
-#endif  // CP_HAVE_SIM

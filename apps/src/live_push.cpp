@@ -1,5 +1,3 @@
-#include "integration_ready.hpp"
-#if CP_INTEGRATION_READY
 #include "live_push.hpp"
 
 #include <opencv2/highgui.hpp>
@@ -90,7 +88,7 @@ int runLivePush(const Scene& scene, const LiveRunOptions& opts, const std::files
     throw;
   }
   auto tracker = makeTracker(scene);
-  Recorder recorder(out_dir);
+  Recorder recorder(out_dir, 30.0, WhenBehind::Drop);
   LiveStateSource source(*frames, *tracker, driver.get(), &recorder, LiveSourceParams{});
 
   PushSession session(sp, map, planner, *controller, safety, out_dir);
@@ -125,6 +123,7 @@ int runLivePush(const Scene& scene, const LiveRunOptions& opts, const std::files
 int runReplay(const Scene& scene, const ReplayOptions& opts, const std::filesystem::path& out_dir) {
   SessionParams sp = sessionParams(scene, 1e9);
   sp.time_limit = 1e9;
+  sp.realtime = false;  // no clock to keep: the videos keep every frame
   const OccupancyGrid map = planning::loadMap(scene.map);
   planning::Planner planner(map, planning::PlannerParams{});
   auto controller = control::makeController(opts.controller, scene.skill);
@@ -159,4 +158,3 @@ int runReplay(const Scene& scene, const ReplayOptions& opts, const std::filesyst
 }
 
 }  // namespace cp::app
-#endif  // CP_INTEGRATION_READY

@@ -1,5 +1,3 @@
-#include "integration_ready.hpp"
-#if CP_INTEGRATION_READY
 #include "live_state_source.hpp"
 
 #include "core/clock.hpp"
@@ -54,4 +52,3 @@ bool LiveStateSource::next(TickState& out) {
 }
 
 }  // namespace cp::app
-#endif  // CP_INTEGRATION_READY

@@ -1,5 +1,3 @@
-#include "integration_ready.hpp"
-#if CP_INTEGRATION_READY
 #include "push_session.hpp"
 
 #include <nlohmann/json.hpp>
@@ -16,37 +14,11 @@
 #include "planning/corridor_builder.hpp"
 #include "planning/plan_io.hpp"
 #include "planning/plan_render.hpp"
+#include "video_file.hpp"
 
 namespace cp::app {
 
 namespace {
-
-/// overlay.mp4 (mp4v), or overlay.avi (MJPG) where no MP4 encoder exists.
-class OverlayVideo {
- public:
-  OverlayVideo(std::filesystem::path dir, double fps) : dir_(std::move(dir)), fps_(fps) {}
-  void write(const cv::Mat& frame) {
-    if (frame.empty() || failed_) return;
-    if (!writer_.isOpened()) {
-      const cv::Size size(frame.cols, frame.rows);
-      writer_.open((dir_ / "overlay.mp4").string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps_, size);
-      if (!writer_.isOpened())
-        writer_.open((dir_ / "overlay.avi").string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps_, size);
-      if (!writer_.isOpened()) {
-        spdlog::warn("overlay video: no encoder available, not recording");
-        failed_ = true;
-        return;
-      }
-    }
-    writer_.write(frame);
-  }
-
- private:
-  std::filesystem::path dir_;
-  double fps_;
-  cv::VideoWriter writer_;
-  bool failed_ = false;
-};
 
 TelemetryRow rowOf(const TickState& st) {
   TelemetryRow row;
@@ -68,7 +40,10 @@ SessionResult PushSession::run(StateSource& source) {
   SessionResult res;
   TelemetryWriter telemetry(out_ / "telemetry.csv");
   std::vector<TelemetryRow> trace;
-  OverlayVideo video(out_, 30.0);
+  // overlay.mp4, or overlay.avi (MJPG) where no MP4 encoder exists.
+  VideoFile video(out_, {{"overlay.mp4", cv::VideoWriter::fourcc('m', 'p', '4', 'v')},
+                         {"overlay.avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G')}},
+                  30.0, /*with_stamps=*/false, params_.realtime ? WhenBehind::Drop : WhenBehind::Wait);
   TickState st;
   auto stopRequested = [&] { return stop_request_ && stop_request_(); };
   auto show = [&](const Corridor* corridor, const control::SkillOutput* out) {
@@ -251,4 +226,3 @@ void writeSummaryJson(const SessionResult& r, const std::filesystem::path& file)
 }
 
 }  // namespace cp::app
-#endif  // CP_INTEGRATION_READY

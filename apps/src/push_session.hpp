@@ -29,6 +29,9 @@ struct SessionParams {
   std::string width_mode = "fixed";     ///< fixed | per_waypoint
   double max_width = 0.0;               ///< cap on the corridor width (0 = none)
   bool record_video = true;
+  /// true: a live loop (video encoding may drop frames, never delay a tick);
+  /// false: lockstep simulation (the overlay video keeps every frame).
+  bool realtime = true;
 };
 
 struct SessionResult {

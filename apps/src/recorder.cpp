@@ -1,8 +1,6 @@
-#include "integration_ready.hpp"
-#if CP_INTEGRATION_READY
 #include "recorder.hpp"
 
-#include <spdlog/spdlog.h>
+#include <opencv2/videoio.hpp>
 
 #include <cctype>
 #include <cstdio>
@@ -12,36 +10,16 @@
 
 namespace cp::app {
 
-Recorder::Recorder(std::filesystem::path dir, double fps) : dir_(std::move(dir)), fps_(fps) {
-  odometry_.open(dir_ / "odometry.csv");
-  if (!odometry_) throw InputError((dir_ / "odometry.csv").string() + ": cannot write");
+Recorder::Recorder(std::filesystem::path dir, double fps, WhenBehind when_behind)
+    : odometry_(dir / "odometry.csv"),
+      video_(dir, {{"camera.mkv", cv::VideoWriter::fourcc('F', 'F', 'V', '1')},
+                   {"camera.avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G')}},
+             fps, /*with_stamps=*/true, when_behind) {
+  if (!odometry_) throw InputError((dir / "odometry.csv").string() + ": cannot write");
   odometry_ << "t,x,y,phi,vx,vy,omega,seq\n";
 }
 
-void Recorder::recordFrame(const cv::Mat& frame, double stamp) {
-  if (frame.empty() || video_failed_) return;
-  if (!video_.isOpened()) {
-    const cv::Size size(frame.cols, frame.rows);
-    video_path_ = dir_ / "camera.mkv";
-    video_.open(video_path_.string(), cv::VideoWriter::fourcc('F', 'F', 'V', '1'), fps_, size);
-    if (!video_.isOpened()) {
-      video_path_ = dir_ / "camera.avi";
-      video_.open(video_path_.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps_, size);
-    }
-    if (!video_.isOpened()) {
-      spdlog::warn("recorder: no video encoder, camera frames are not recorded");
-      video_failed_ = true;
-      return;
-    }
-    stamps_.open(video_path_.string() + ".timestamps");
-    stamps_ << "frame,t\n";
-  }
-  video_.write(frame);
-  char line[64];
-  std::snprintf(line, sizeof line, "%lld,%.6f\n", static_cast<long long>(frame_count_++), stamp);
-  stamps_ << line;
-  stamps_.flush();
-}
+void Recorder::recordFrame(const cv::Mat& frame, double stamp) { video_.write(frame, stamp); }
 
 void Recorder::recordOdometry(double stamp, const std::array<double, 7>& o) {
   char line[256];
@@ -77,4 +55,3 @@ std::vector<std::pair<double, std::array<double, 7>>> loadOdometryCsv(const std:
 }
 
 }  // namespace cp::app
-#endif  // CP_INTEGRATION_READY

@@ -2,7 +2,7 @@
 // Records what a push saw, so any run can be replayed and inspected later:
 // the raw camera frames (lossless FFV1 video, MJPG where FFV1 is missing)
 // with one timestamp per frame in a sidecar, and the wheel odometry.
-#include <opencv2/videoio.hpp>
+#include <opencv2/core.hpp>
 
 #include <array>
 #include <filesystem>
@@ -11,23 +11,22 @@
 #include <utility>
 #include <vector>
 
+#include "video_file.hpp"
+
 namespace cp::app {
 
 class Recorder {
  public:
   /// Writes <dir>/camera.mkv (+ camera.mkv.timestamps) and <dir>/odometry.csv.
-  explicit Recorder(std::filesystem::path dir, double fps = 30.0);
+  /// `when_behind`: Drop for a live loop (never lose time), Wait for a
+  /// lockstep simulation (never lose a frame).
+  Recorder(std::filesystem::path dir, double fps, WhenBehind when_behind);
   void recordFrame(const cv::Mat& frame, double stamp);
   void recordOdometry(double stamp, const std::array<double, 7>& odometry);
-  std::filesystem::path videoPath() const { return video_path_; }
 
  private:
-  std::filesystem::path dir_, video_path_;
-  double fps_;
-  cv::VideoWriter video_;
-  std::ofstream stamps_, odometry_;
-  bool video_failed_ = false;
-  long long frame_count_ = 0;
+  std::ofstream odometry_;
+  VideoFile video_;  ///< encodes on its own thread
 };
 
 /// Reads odometry.csv as written by Recorder: (stamp, [x, y, phi, vx, vy, omega, seq]).

@@ -1,9 +1,8 @@
-#include "integration_ready.hpp"
-#if CP_INTEGRATION_READY
 #include "scene.hpp"
 
 #include "common_options.hpp"
 #include "core/errors.hpp"
+#include "eval/trial_runner.hpp"
 
 namespace cp::app {
 
@@ -54,7 +53,7 @@ Scene loadScene(const std::filesystem::path& file) {
   s.goal_tolerance = requirePositive(r.get<double>("goal_tolerance", s.goal_tolerance), r.where("goal_tolerance"));
   const YamlReader controller = r.childOrEmpty("controller");
   s.skill = control::loadSkillParams(controller);
-  if (!controller.has("goal_tolerance")) s.skill.goal_tolerance = 0.6 * s.goal_tolerance;
+  if (!controller.has("goal_tolerance")) s.skill.goal_tolerance = eval::kSkillStopFraction * s.goal_tolerance;
   if (!controller.has("v_max")) s.skill.v_max = s.max_speed;
 
   const YamlReader sim = r.childOrEmpty("sim");
@@ -79,4 +78,3 @@ Scene loadScene(const std::filesystem::path& file) {
 std::filesystem::path defaultScenePath() { return dataDir() / "scene.yaml"; }
 
 }  // namespace cp::app
-#endif  // CP_INTEGRATION_READY

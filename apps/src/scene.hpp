@@ -42,7 +42,8 @@ struct Scene {
   std::filesystem::path map;          ///< ROS map_server YAML
   std::optional<Vec2> goal;
   /// m: delivered when the object's centre ends this close to the goal. The
-  /// skill stops at its own controller.goal_tolerance, by default 0.6 of this,
+  /// skill stops at its own controller.goal_tolerance, by default
+  /// eval::kSkillStopFraction of this,
   /// so that noise and latency do not turn its "done" into a near miss.
   double goal_tolerance = 0.1;
   CameraSection camera;

@@ -1,5 +1,3 @@
-#include "integration_ready.hpp"
-#if CP_INTEGRATION_READY
 #include "sim_push.hpp"
 
 #include <opencv2/highgui.hpp>
@@ -96,7 +94,7 @@ int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::f
     const cv::Mat background = renderer->renderBackground();
     tracker->setBackground(background);
     eval::writePng(background, (out_dir / "background.png").string());  // for replaying the recording
-    recorder = std::make_unique<Recorder>(out_dir, scene.sim.control_rate);
+    recorder = std::make_unique<Recorder>(out_dir, scene.sim.control_rate, WhenBehind::Wait);
     source = std::make_unique<SimStateSource>(
         world, dt, *renderer,
         [&tracker](const cv::Mat& frame, double t, const std::array<double, 7>& odometry, TickState& out) {
@@ -118,6 +116,7 @@ int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::f
   sp.time_limit = scene.sim.time_limit;
   sp.goal_tolerance = scene.goal_tolerance;
   sp.record_video = opts.record_video;
+  sp.realtime = false;  // no clock to keep: the videos keep every frame
   sp.stale_timeout = scene.robot.safety.state_timeout;
   PushSession session(sp, map, planner, *controller, safety, out_dir);
   session.setStopRequest([] { return robot_io::StopGuard::stopRequested(); });
@@ -145,4 +144,3 @@ int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::f
 }
 
 }  // namespace cp::app
-#endif  // CP_INTEGRATION_READY

@@ -1,5 +1,3 @@
-#include "integration_ready.hpp"
-#if CP_INTEGRATION_READY
 #include "sim_state_source.hpp"
 
 namespace cp::app {
@@ -40,4 +38,3 @@ bool SimStateSource::next(TickState& out) {
 }
 
 }  // namespace cp::app
-#endif  // CP_INTEGRATION_READY

@@ -1,5 +1,3 @@
-#include "integration_ready.hpp"
-#if CP_INTEGRATION_READY
 #include "vision_tracker.hpp"
 
 #include <opencv2/imgproc.hpp>
@@ -22,9 +20,15 @@ perception::StateEstimatorParams estimatorParams(const VisionParams& p) {
 
 VisionTracker::VisionTracker(const CameraIntrinsics& intrinsics, const perception::TagLayout& layout,
                              std::optional<perception::FloorCalibration> floor, const VisionParams& params)
-    : camera_(intrinsics), layout_(layout), floor_(std::move(floor)), detector_(params.detector), params_(params),
+    : camera_(intrinsics), layout_(layout), detector_(params.detector), params_(params),
       state_(estimatorParams(params)) {
-  if (floor_) estimator_ = std::make_unique<perception::OverheadPoseEstimator>(camera_, layout_, *floor_);
+  if (floor) adoptFloor(*floor);
+}
+
+void VisionTracker::adoptFloor(const perception::FloorCalibration& floor) {
+  floor_ = floor;
+  T_camera_world_ = floor.T_world_camera.inverse();
+  estimator_ = std::make_unique<perception::OverheadPoseEstimator>(camera_, layout_, floor);
 }
 
 void VisionTracker::addOdometry(double stamp, const std::array<double, 7>& o) {
@@ -36,8 +40,7 @@ void VisionTracker::update(const cv::Mat& frame, double stamp, double now, TickS
   const auto detections = detector_.detect(frame);
   if (!floor_) {
     try {
-      floor_ = perception::estimateFloorFromAnchors(detections, layout_, camera_);
-      estimator_ = std::make_unique<perception::OverheadPoseEstimator>(camera_, layout_, *floor_);
+      adoptFloor(perception::estimateFloorFromAnchors(detections, layout_, camera_));
       spdlog::info("camera pose over the floor from {} anchors, reprojection {:.2f} px", floor_->anchor_ids.size(),
                    floor_->reprojection_error_px);
     } catch (const std::exception& e) {
@@ -83,7 +86,7 @@ void VisionTracker::refresh(double now, TickState& out) const {
 
 bool VisionTracker::project(const Vec2& p, double height, cv::Point& px) const {
   if (!floor_ || !isFinite(p)) return false;
-  const Eigen::Vector3d pc = floor_->T_world_camera.inverse() * Eigen::Vector3d(p.x(), p.y(), height);
+  const Eigen::Vector3d pc = T_camera_world_ * Eigen::Vector3d(p.x(), p.y(), height);
   if (pc.z() <= 0.05) return false;
   const auto pts = camera_.project({cv::Point3d(pc.x(), pc.y(), pc.z())});
   px = cv::Point(static_cast<int>(std::lround(pts[0].x)), static_cast<int>(std::lround(pts[0].y)));
@@ -149,4 +152,3 @@ void VisionTracker::drawOverlay(cv::Mat& frame, const Corridor* corridor, const 
 }
 
 }  // namespace cp::app
-#endif  // CP_INTEGRATION_READY

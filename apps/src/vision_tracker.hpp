@@ -56,10 +56,12 @@ class VisionTracker {
 
  private:
   bool project(const Vec2& world, double height, cv::Point& px) const;
+  void adoptFloor(const perception::FloorCalibration& floor);
 
   perception::CameraModel camera_;
   perception::TagLayout layout_;
   std::optional<perception::FloorCalibration> floor_;
+  Eigen::Isometry3d T_camera_world_ = Eigen::Isometry3d::Identity();  ///< floor_'s inverse, for the overlay
   std::unique_ptr<perception::OverheadPoseEstimator> estimator_;
   perception::TagDetector detector_;
   perception::BackgroundModel background_;

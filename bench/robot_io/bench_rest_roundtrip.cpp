@@ -7,15 +7,6 @@
 // Counters: p50_us / p99_us per round trip (from per-iteration samples),
 // items_per_second = sustained commands per second on one connection.
 #include <Eigen/Core>  // before httplib.h (<resolv.h> defines _res, which breaks Eigen)
-#ifndef CPPHTTPLIB_OPENSSL_SUPPORT
-#define CPPHTTPLIB_OPENSSL_SUPPORT
-#endif
-#ifndef CPPHTTPLIB_ZLIB_SUPPORT
-#define CPPHTTPLIB_ZLIB_SUPPORT
-#endif
-#ifndef CPPHTTPLIB_BROTLI_SUPPORT
-#define CPPHTTPLIB_BROTLI_SUPPORT
-#endif
 #include <benchmark/benchmark.h>
 #include <httplib.h>
 

@@ -10,7 +10,7 @@
 
 namespace cp::eval {
 
-TrialConfig::TrialConfig() { skill.goal_tolerance = 0.6 * goal_tolerance; }
+TrialConfig::TrialConfig() { skill.goal_tolerance = kSkillStopFraction * goal_tolerance; }
 
 namespace {
 

@@ -1,16 +1,7 @@
 #include "sim/robotino_server.hpp"
 
-// Debian's libcpp-httplib.so is built with these; httplib.h must see the same
-// macros in every file, or the classes have another layout than the library.
-#ifndef CPPHTTPLIB_OPENSSL_SUPPORT
-#define CPPHTTPLIB_OPENSSL_SUPPORT
-#endif
-#ifndef CPPHTTPLIB_ZLIB_SUPPORT
-#define CPPHTTPLIB_ZLIB_SUPPORT
-#endif
-#ifndef CPPHTTPLIB_BROTLI_SUPPORT
-#define CPPHTTPLIB_BROTLI_SUPPORT
-#endif
+// httplib.h: the cp_httplib target carries the CPPHTTPLIB_* macros Debian's
+// libcpp-httplib.so was built with (top-level CMakeLists.txt).
 #include <httplib.h>
 #include <spdlog/spdlog.h>
 

@@ -1,5 +1,3 @@
-if(TARGET eval)
-  cp_add_test(eval_tests
-    SOURCES test_protocol.cpp test_report.cpp test_closed_loop.cpp
-    LIBS eval)
-endif()
+cp_add_test(eval_tests
+  SOURCES test_protocol.cpp test_report.cpp test_closed_loop.cpp
+  LIBS eval)

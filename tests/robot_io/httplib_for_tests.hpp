@@ -3,15 +3,6 @@
 // Eigen headers included after it.
 #include <Eigen/Core>
 
-// httplib.h with the macros Debian's libcpp-httplib.so was built with (see
-// robot_io/CMakeLists.txt): every file including it must agree.
-#ifndef CPPHTTPLIB_OPENSSL_SUPPORT
-#define CPPHTTPLIB_OPENSSL_SUPPORT
-#endif
-#ifndef CPPHTTPLIB_ZLIB_SUPPORT
-#define CPPHTTPLIB_ZLIB_SUPPORT
-#endif
-#ifndef CPPHTTPLIB_BROTLI_SUPPORT
-#define CPPHTTPLIB_BROTLI_SUPPORT
-#endif
+// httplib.h: the cp_httplib target carries the CPPHTTPLIB_* macros Debian's
+// libcpp-httplib.so was built with (top-level CMakeLists.txt).
 #include <httplib.h>

@@ -13,6 +13,11 @@
 
 namespace cp::eval {
 
+/// The skill stops at this fraction of the judge's goal tolerance, so that
+/// sensing noise and latency do not turn its "done" into a near miss. Used
+/// by the evaluation and by the live loop's scene defaults alike.
+constexpr double kSkillStopFraction = 0.6;
+
 struct TrialConfig {
   TrialConfig();
   control::SkillParams skill;       ///< controller parameters (V_max, its own stop tolerance, timeouts)
