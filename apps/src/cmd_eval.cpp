@@ -105,7 +105,8 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
   cmd->add_option("--seed", o->seed, "base seed");
   cmd->add_option("--jobs", o->jobs, "parallel trials (default: all cores)");
   cmd->add_option("--shard", o->shard, "run only shard K of N (K/N)");
-  cmd->add_option("--sensing", o->sensing, "perfect | noisy")->check(CLI::IsMember({"perfect", "noisy"}));
+  cmd->add_option("--sensing", o->sensing, "perfect | noisy | vision (the rendered camera and the real perception)")
+      ->check(CLI::IsMember({"perfect", "noisy", "vision"}));
   cmd->add_option("--time-limit", o->time_limit, "seconds per trial");
   cmd->add_option("--goal-tolerance", o->goal_tolerance, "metres");
   cmd->add_flag("!--no-figures", o->figures, "skip the figures");
@@ -132,6 +133,13 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
       cfg.control_dt = ev.get<double>("control_dt", cfg.control_dt);
     }
     cfg.sensing = o->sensing;
+    if (cfg.sensing == "vision") {
+      // The embedded scene's tags and perception settings on every trial's camera.
+      const pipeline::Scene scene = pipeline::loadScene(defaultScenePath());
+      cfg.vision.tags = scene.tags;
+      cfg.vision.perception = scene.perception;
+      cfg.vision.intrinsics = scene.camera.intrinsics;
+    }
     if (o->time_limit > 0) cfg.time_limit = o->time_limit;
     if (o->goal_tolerance > 0) cfg.goal_tolerance = o->goal_tolerance;
     cfg.skill.goal_tolerance = std::min(cfg.skill.goal_tolerance, eval::kSkillStopFraction * cfg.goal_tolerance);

@@ -2,16 +2,17 @@
 #include "command_registry.hpp"
 #include "common_options.hpp"
 #include "core/errors.hpp"
-#include "live_push.hpp"
+#include "pipeline/live_push.hpp"
 
 namespace cp::app {
 namespace {
 
 struct RunCli {
   CommonOptions common;
-  LiveRunOptions run;
+  pipeline::LiveRunOptions run;
   std::vector<double> goal;
   std::string robot_url, camera;
+  bool no_record = false;
 };
 
 Registration run_reg{"run", [](CLI::App& parent) -> Runner {
@@ -19,26 +20,29 @@ Registration run_reg{"run", [](CLI::App& parent) -> Runner {
   auto* cmd = parent.add_subcommand("run", "live camera + real robot + map + goal: plan, push, stop");
   addCommonOptions(*cmd, o->common);
   cmd->add_option("--goal", o->goal, "goal X Y (world, metres); default the scene's")->expected(2);
-  cmd->add_option("--controller", o->run.controller, "ours (default) | paper | dipole | lookahead | no_compensation | no_adaptation | zeta1");
+  cmd->add_option("--controller", o->run.run.controller, "default: the scene's controller.type (ours)");
   cmd->add_option("--robot-url", o->robot_url, "override robot.url");
   cmd->add_option("--camera", o->camera, "override camera.source");
-  cmd->add_option("--wait", o->run.wait_timeout, "seconds to see robot and object before giving up");
+  cmd->add_option("--wait", o->run.wait_timeout, "seconds to see robot and object before giving up")
+      ->check(CLI::Range(0.1, 3600.0));
+  cmd->add_flag("--no-record", o->no_record, "do not record camera.mkv and odometry.csv");
   return [o]() -> int {
     if (o->common.config.empty()) throw InputError("run: --config scene.yaml is required");
     const auto out = prepareOutput(o->common, "run");
-    Scene scene = loadScene(o->common.config);
+    pipeline::Scene scene = pipeline::loadScene(o->common.config);
     if (!o->goal.empty()) scene.goal = Vec2(o->goal[0], o->goal[1]);
     if (!o->robot_url.empty()) scene.robot.driver = "robotino_rest", scene.robot.rest.url = o->robot_url;
     if (!o->camera.empty()) scene.camera.source = o->camera;
-    LiveRunOptions run = o->run;
-    run.headless = o->common.headless;
-    return runLivePush(scene, run, out);
+    pipeline::LiveRunOptions run = o->run;
+    run.run.headless = o->common.headless;
+    run.record = !o->no_record;
+    return pipeline::runLivePush(scene, run, out);
   };
 }};
 
 struct ReplayCli {
   CommonOptions common;
-  ReplayOptions replay;
+  pipeline::ReplayOptions replay;
   std::vector<double> goal;
 };
 
@@ -48,17 +52,20 @@ Registration replay_reg{"replay", [](CLI::App& parent) -> Runner {
   addCommonOptions(*cmd, o->common);
   cmd->add_option("--video", o->replay.video, "recorded video (camera.mkv of a run, or any video)")->required();
   cmd->add_option("--odometry", o->replay.odometry, "odometry.csv (default: beside the video)");
-  cmd->add_option("--background", o->replay.background, "image of the empty scene, for the object's radius");
+  cmd->add_option("--background", o->replay.background,
+                  "image of the empty scene, for the object's radius (default: background.png beside the video)");
   cmd->add_option("--goal", o->goal, "goal X Y; default the scene's")->expected(2);
-  cmd->add_option("--controller", o->replay.controller, "controller to run open loop");
+  cmd->add_option("--controller", o->replay.run.controller, "controller to run open loop");
   return [o]() -> int {
     if (o->common.config.empty()) throw InputError("replay: --config scene.yaml is required");
     if (!std::filesystem::exists(o->replay.video))
       throw InputError("--video: " + o->replay.video.string() + ": no such file");
     const auto out = prepareOutput(o->common, "replay");
-    Scene scene = loadScene(o->common.config);
+    pipeline::Scene scene = pipeline::loadScene(o->common.config);
     if (!o->goal.empty()) scene.goal = Vec2(o->goal[0], o->goal[1]);
-    return runReplay(scene, o->replay, out);
+    pipeline::ReplayOptions replay = o->replay;
+    replay.run.headless = o->common.headless;
+    return pipeline::runReplay(scene, replay, out);
   };
 }};
 

@@ -1,45 +1,51 @@
 // corridor_push sim / demo: the operator's loop on the simulated world.
 #include "command_registry.hpp"
 #include "common_options.hpp"
-#include "live_push.hpp"
-#include "sim_push.hpp"
+#include "pipeline/live_push.hpp"
+#include "pipeline/sim_push.hpp"
 
 namespace cp::app {
 namespace {
 
 struct SimCliOptions {
   CommonOptions common;
-  SimRunOptions run;
+  pipeline::SimRunOptions run;
   std::vector<double> goal;
   bool no_video = false;
   std::string robot_url;
 };
 
-int runSim(const SimCliOptions& o, const std::string& name, const std::filesystem::path& default_scene) {
+int runSim(const SimCliOptions& o, const std::string& name) {
   const auto out = prepareOutput(o.common, name);
-  Scene scene = loadScene(o.common.config.empty() ? default_scene : std::filesystem::path(o.common.config));
+  pipeline::Scene scene =
+      pipeline::loadScene(o.common.config.empty() ? defaultScenePath() : std::filesystem::path(o.common.config));
   if (!o.goal.empty()) scene.goal = Vec2(o.goal[0], o.goal[1]);
+  pipeline::RunOptions run = o.run.run;
+  run.headless = o.common.headless || name == "demo";
+  run.overlay_video = !o.no_video;
   if (!o.robot_url.empty()) {
     // Against `corridor_push sim-server`: the REST driver, the camera from its MJPEG stream.
     scene.robot.driver = "robotino_rest";
     scene.robot.rest.url = o.robot_url;
     scene.camera.source = o.robot_url + "/overhead.mjpg";
-    LiveRunOptions live;
-    live.controller = o.run.controller;
-    live.headless = o.common.headless;
-    return runLivePush(scene, live, out);
+    pipeline::LiveRunOptions live;
+    live.run = run;
+    live.record = o.run.record;
+    return pipeline::runLivePush(scene, live, out);
   }
-  SimRunOptions run = o.run;
-  run.headless = o.common.headless || name == "demo";
-  run.record_video = !o.no_video;
-  return runSimulatedPush(scene, run, out);
+  pipeline::SimRunOptions sim = o.run;
+  sim.run = run;
+  return pipeline::runSimulatedPush(scene, sim, out);
 }
 
 void addSimOptions(CLI::App* cmd, SimCliOptions& o) {
   addCommonOptions(*cmd, o.common);
   cmd->add_option("--goal", o.goal, "goal X Y (world, metres)")->expected(2);
-  cmd->add_option("--controller", o.run.controller, "ours (default) | paper | dipole | lookahead | no_compensation | no_adaptation | zeta1");
+  cmd->add_option("--controller", o.run.run.controller,
+                  "default: the scene's controller.type (ours) | paper | authors | dipole | lookahead | "
+                  "no_compensation | no_adaptation | zeta1");
   cmd->add_option("--sensing", o.run.sensing, "vision | noisy | perfect (default: the scene's)");
+  cmd->add_flag("--record", o.run.record, "record the camera (camera.mkv) and odometry for replay");
   cmd->add_flag("--no-video", o.no_video, "do not write overlay.mp4");
   cmd->add_option("--robot-url", o.robot_url, "drive a running sim-server over HTTP instead of the in-process world");
 }
@@ -48,7 +54,7 @@ Registration sim_reg{"sim", [](CLI::App& parent) -> Runner {
   auto o = std::make_shared<SimCliOptions>();
   auto* cmd = parent.add_subcommand("sim", "the push loop with the simulated world in place of robot and camera");
   addSimOptions(cmd, *o);
-  return [o]() { return runSim(*o, "sim", defaultScenePath()); };
+  return [o]() { return runSim(*o, "sim"); };
 }};
 
 Registration demo_reg{"demo", [](CLI::App& parent) -> Runner {
@@ -56,7 +62,7 @@ Registration demo_reg{"demo", [](CLI::App& parent) -> Runner {
   auto* cmd = parent.add_subcommand(
       "demo", "the embedded scene: plan, push with the rendered camera in the loop, write all outputs");
   addSimOptions(cmd, *o);
-  return [o]() { return runSim(*o, "demo", defaultScenePath()); };
+  return [o]() { return runSim(*o, "demo"); };
 }};
 
 }  // namespace

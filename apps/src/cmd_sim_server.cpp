@@ -23,7 +23,8 @@
 #include "sim/world.hpp"
 #include "robot_io/stop_guard.hpp"
 #include "planning/map_io.hpp"
-#include "scene.hpp"
+#include "pipeline/scene.hpp"
+#include "pipeline/sim_scene.hpp"
 
 namespace cp::app {
 namespace {
@@ -63,36 +64,19 @@ void emptyFloor(SimulatedRoom& room) {
 }
 
 void fromScene(SimulatedRoom& room, const std::filesystem::path& file, bool camera) {
-  const Scene scene = loadScene(file);
-  room.map = planning::loadMap(scene.map);
+  // The same room as `sim` and `demo` (pipeline::makeSimulatedRoom).
+  const pipeline::Scene scene = pipeline::loadScene(file);
+  auto sim_room = pipeline::makeSimulatedRoom(scene, camera);
+  room.map = std::move(sim_room->map);
   room.has_map = true;
-  const auto objects = sim::loadObjectSet(scene.sim.objects);
-  const sim::ObjectSpec& spec = sim::findObject(objects, scene.sim.object);
-  sim::WorldParams wp;
-  wp.robot_radius = scene.robot_radius;
-  // The scene gives the object's bounding-circle centre; the world its body origin.
-  const Pose2& c = scene.sim.object_start;
-  const Vec2 origin = c.position() - Pose2{0, 0, c.yaw}.rotateToWorld(spec.bounding_centre);
-  room.world = std::make_unique<sim::World>(wp, spec, &room.map, scene.sim.robot_start,
-                                            Pose2{origin.x(), origin.y(), c.yaw}, scene.sim.seed);
-  if (camera) {
-    sim::RenderScene rs;
-    rs.family = scene.tags.family;
-    rs.robot_tag = {scene.tags.robot.id, scene.tags.robot.size, scene.tags.robot.height,
-                    scene.tags.robot.yaw_offset, scene.tags.robot.offset};
-    rs.object_tag = {scene.tags.object.id, scene.tags.object.size, scene.tags.object.height,
-                     scene.tags.object.yaw_offset, scene.tags.object.offset};
-    for (const auto& a : scene.tags.anchors) rs.anchors.push_back({a.id, a.size, a.x, a.y, a.yaw});
-    sim::RenderParams rp;
-    rp.seed = scene.sim.seed;
-    room.renderer = std::make_unique<sim::OverheadRenderer>(
-        loadCameraIntrinsics(scene.camera.intrinsics),
-        sim::OverheadRenderer::lookDownFrom(scene.sim.camera_x, scene.sim.camera_y,
-                                            scene.sim.camera_height, scene.sim.camera_yaw),
-        rs, rp);
+  room.world = std::make_unique<sim::World>(scene.sim.world, *sim_room->object, &room.map, scene.sim.robot_start,
+                                            pipeline::bodyOriginFor(*sim_room->object, scene.sim.object_start),
+                                            scene.sim.seed);
+  if (sim_room->renderer) {
+    room.renderer = std::move(sim_room->renderer);
     room.renderer->setMap(&room.map);
   }
-  spdlog::info("sim-server: scene {} (object {})", file.string(), spec.name);
+  spdlog::info("sim-server: scene {} (object {})", file.string(), sim_room->object->name);
 }
 
 void buildRoom(SimulatedRoom& room, const SimServerOptions& o) {

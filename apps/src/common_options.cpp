@@ -30,9 +30,4 @@ std::filesystem::path prepareOutput(const CommonOptions& o, const std::string& s
   return dir;
 }
 
-std::filesystem::path dataDir() {
-  if (std::filesystem::exists(CP_DATA_DIR)) return CP_DATA_DIR;
-  return std::filesystem::path("data");
-}
-
 }  // namespace cp::app

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <string>
 
+#include "pipeline/scene.hpp"
+
 namespace cp::app {
 
 struct CommonOptions {
@@ -22,7 +24,7 @@ void addCommonOptions(CLI::App& cmd, CommonOptions& opts);
 /// out/<subcommand>-<YYYYmmdd-HHMMSS>.
 std::filesystem::path prepareOutput(const CommonOptions& opts, const std::string& subcommand);
 
-/// The embedded data folder (data/ of the source tree, or next to the binary).
-std::filesystem::path dataDir();
+using pipeline::dataDir;
+using pipeline::defaultScenePath;
 
 }  // namespace cp::app

@@ -5,12 +5,22 @@
 
 #include "control/controller_factory.hpp"
 #include "core/angles.hpp"
+#include "core/camera_info.hpp"
 #include "core/corridor.hpp"
-#include "eval/push_metrics.hpp"
+#include "pipeline/map_plan.hpp"
+#include "pipeline/push_outputs.hpp"
+#include "pipeline/push_session.hpp"
+#include "pipeline/sim_scene.hpp"
+#include "pipeline/sim_state_source.hpp"
+#include "pipeline/vision_tracker.hpp"
+#include "sim/overhead_renderer.hpp"
 
 namespace cp::eval {
 
-TrialConfig::TrialConfig() { skill.goal_tolerance = kSkillStopFraction * goal_tolerance; }
+TrialConfig::TrialConfig() {
+  skill.type = "ours";
+  skill.goal_tolerance = kSkillStopFraction * goal_tolerance;
+}
 
 namespace {
 
@@ -30,10 +40,7 @@ StartPoses startPoses(const Path& path, const sim::ObjectSpec& object, const Tri
   StartPoses s;
   const Vec2 obj_centre = path.front() + cfg.start_jitter * unit(rng) * normal;
   const double obj_yaw = kPi * unit(rng);
-  // The world places the body origin; shift it so the bounding centre lands on obj_centre.
-  const Pose2 yaw_only{0, 0, obj_yaw};
-  const Vec2 origin = obj_centre - yaw_only.rotateToWorld(object.bounding_centre);
-  s.object = {origin.x(), origin.y(), obj_yaw};
+  s.object = pipeline::bodyOriginFor(object, {obj_centre.x(), obj_centre.y(), obj_yaw});
   const double reach = cfg.world.robot_radius + object.bounding_radius + cfg.start_gap;
   const bool beside = prob(rng) < cfg.beside_fraction;
   Vec2 dir = -tangent;  // behind
@@ -49,6 +56,35 @@ StartPoses startPoses(const Path& path, const sim::ObjectSpec& object, const Tri
   return s;
 }
 
+/// The rendered camera of a vision trial, looking down on the path's middle.
+struct VisionRig {
+  std::unique_ptr<sim::OverheadRenderer> renderer;
+  std::unique_ptr<pipeline::VisionTracker> tracker;
+};
+
+VisionRig makeVisionRig(const Path& path, const TrialConfig& cfg, std::uint64_t seed) {
+  const VisionTrialSetup& v = cfg.vision;
+  const std::filesystem::path file =
+      v.intrinsics.empty() ? pipeline::dataDir() / "camera_overhead.yaml" : v.intrinsics;
+  const CameraIntrinsics intrinsics = loadCameraIntrinsics(file);
+  Vec2 lo = path.front(), hi = path.front();
+  for (const Vec2& p : path.points()) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const Vec2 mid = 0.5 * (lo + hi);
+  const Eigen::Isometry3d pose = sim::OverheadRenderer::lookDownFrom(mid.x(), mid.y(), v.camera_height);
+  sim::RenderParams rp;
+  rp.seed = seed;
+  VisionRig rig;
+  rig.renderer = std::make_unique<sim::OverheadRenderer>(intrinsics, pose, pipeline::renderSceneOf(v.tags), rp);
+  perception::FloorCalibration floor;
+  floor.T_world_camera = pose;  // the camera's pose is known here: no anchors needed
+  pipeline::VisionParams vp;
+  vp.perception = v.perception;
+  vp.robot_radius = cfg.world.robot_radius;
+  rig.tracker = std::make_unique<pipeline::VisionTracker>(intrinsics, v.tags, floor, vp);
+  rig.tracker->setBackground(rig.renderer->renderBackground());
+  return rig;
+}
+
 }  // namespace
 
 TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const TrialConfig& cfg) {
@@ -57,59 +93,51 @@ TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const
   std::mt19937_64 rng(spec.seed);
   const Path path = protocolPath(spec.path);
   const Corridor corridor(path, spec.width, cfg.world.robot_radius, object.bounding_radius);
-  const Vec2 goal = path.back();
   const StartPoses start = startPoses(path, object, cfg, rng);
 
   sim::World world(cfg.world, object, nullptr, start.robot, start.object, spec.seed);
-  std::unique_ptr<sim::SensingModel> sensing =
-      cfg.sensing == "perfect" ? sim::makePerfectSensing() : sim::makeNoisySensing(cfg.noise, spec.seed ^ 0x5eedULL);
-  std::unique_ptr<control::PushController> controller = control::makeController(spec.controller, cfg.skill);
-  controller->reset(corridor, goal);
+  auto driver = pipeline::worldDriver(world);
+  robot_io::SafetyParams safety_params = cfg.safety;
+  safety_params.max_speed = std::max(safety_params.max_speed, cfg.skill.v_max);
+  safety_params.state_timeout = cfg.stale_timeout;
+  robot_io::SafetyLayer safety(*driver, safety_params);
 
-  PushMetrics metrics;
-  metrics.update(corridor, world.robotPose().position(), cfg.world.robot_radius, world.objectCentre(),
-                 object.bounding_radius);
-  const double physics_per_tick = cfg.control_dt;
-  control::SkillOutput out;
-  double last_seen = -1e9;
-  while (world.time() < cfg.time_limit) {
-    const sim::Observation obs = sensing->sense(world);
-    control::SkillInput in;
-    in.t = world.time();
-    in.robot = obs.robot;
-    in.object = obs.object;
-    in.object_radius = obs.object_radius;
-    if (obs.object_seen && obs.robot_seen) last_seen = obs.t;
-    in.object_visible = world.time() - last_seen < cfg.stale_timeout;
-    out = controller->step(in);
-    world.setCommand(out.cmd);
-    if (cfg.record_trace) {
-      TelemetryRow row;
-      control::fillTelemetry(out, row);
-      row.t = world.time();
-      const Pose2 rp = world.robotPose();
-      row.robot_x = rp.x, row.robot_y = rp.y, row.robot_yaw = rp.yaw;
-      row.object_x = world.objectCentre().x(), row.object_y = world.objectCentre().y();
-      row.object_r = object.bounding_radius;
-      res.trace.push_back(row);
-    }
-    if (out.state == control::PushState::Done || out.state == control::PushState::Failed) break;
-    world.step(physics_per_tick);
-
-    metrics.update(corridor, world.robotPose().position(), cfg.world.robot_radius, world.objectCentre(),
-                   object.bounding_radius);
+  std::unique_ptr<pipeline::SimStateSource> source;
+  VisionRig rig;
+  if (cfg.sensing == "vision") {
+    rig = makeVisionRig(path, cfg, spec.seed);
+    source = std::make_unique<pipeline::SimStateSource>(world, cfg.control_dt, *rig.renderer, *rig.tracker);
+  } else {
+    source = std::make_unique<pipeline::SimStateSource>(
+        world, cfg.control_dt,
+        cfg.sensing == "perfect" ? sim::makePerfectSensing() : sim::makeNoisySensing(cfg.noise, spec.seed ^ 0x5eedULL));
   }
-  res.time_s = world.time();
-  res.final_error_m = (world.objectCentre() - goal).norm();
-  res.delivered = res.final_error_m <= cfg.goal_tolerance;
-  res.robot_path_m = metrics.robotPath();
-  res.object_path_m = metrics.objectPath();
-  res.corridor_violated = metrics.violated();
-  res.max_violation_m = metrics.worstViolation();
-  res.end_state = out.state == control::PushState::Done ? "done" : "failed";
-  res.reason = out.state == control::PushState::Done || out.state == control::PushState::Failed
-                   ? out.reason
-                   : "time limit";
+  std::unique_ptr<control::PushController> controller = control::makeController(spec.controller, cfg.skill);
+
+  pipeline::SessionParams sp;
+  sp.goal = path.back();
+  sp.robot_radius = cfg.world.robot_radius;
+  sp.object_radius = object.bounding_radius;  // the protocol's corridor is built for the true radius
+  sp.wait_timeout = 5.0;
+  sp.stale_timeout = cfg.stale_timeout;
+  sp.time_limit = cfg.time_limit;
+  sp.goal_tolerance = cfg.goal_tolerance;
+  sp.settle_time = cfg.settle_time;
+  pipeline::PushSession session(sp, pipeline::fixedCorridor(corridor, cfg.world.robot_radius), *controller, safety);
+  pipeline::TraceCollector trace;
+  if (cfg.record_trace) session.addObserver(&trace);
+  const pipeline::SessionResult r = session.run(*source);
+
+  res.time_s = r.time_s;
+  res.final_error_m = r.final_error_m;
+  res.delivered = r.delivered;
+  res.robot_path_m = r.robot_path_m;
+  res.object_path_m = r.object_path_m;
+  res.corridor_violated = r.corridor_violated;
+  res.max_violation_m = r.max_violation_m;
+  res.end_state = r.end_state;
+  res.reason = r.reason;
+  if (cfg.record_trace) res.trace = std::move(trace.rows);
   return res;
 }
 

@@ -4,7 +4,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
+#include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -40,6 +42,11 @@ class YamlReader {
   T get(const std::string& key, const T& fallback) const {
     return has(key) ? convert<T>(key) : fallback;
   }
+  /// Optional number that must lie in [lo, hi] (and be finite): the range
+  /// is declared where the key is read, so no value outside what the code
+  /// was built for gets in ("scene.yaml: sim.control_rate: must be in [1, 200] (got 1e-09)").
+  double number(const std::string& key, double fallback, double lo, double hi) const;
+
   /// Required sub-mapping.
   YamlReader child(const std::string& key) const;
   /// Optional sub-mapping (an empty mapping when absent).
@@ -53,9 +60,19 @@ class YamlReader {
   /// Throws InputError for `key` with the given reason.
   [[noreturn]] void fail(const std::string& key, const std::string& reason) const;
 
+  /// Every key of the document that no loader looked at (has/get/child) is a
+  /// typo or a key this version does not know: throws InputError naming the
+  /// file and the full key ("scene.yaml: planer: unknown key (did you mean
+  /// 'planner'?)"). Call once, on the root reader, after every section loaded.
+  void rejectUnreadKeys() const;
+
  private:
+  /// Marks `key` of this mapping as read (shared by every reader of one document).
+  void markRead(const std::string& key) const;
+  std::string full(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
   template <typename T>
   T convert(const std::string& key) const {
+    markRead(key);
     try {
       return node_[key].as<T>();
     } catch (const YAML::Exception&) {
@@ -65,6 +82,7 @@ class YamlReader {
   YAML::Node node_;
   std::string file_;
   std::string prefix_;
+  std::shared_ptr<std::set<std::string>> read_ = std::make_shared<std::set<std::string>>();
 };
 
 /// Throws InputError "<where>: <what> must be > 0 (got v)" unless v > 0 and finite.

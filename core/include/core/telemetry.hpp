@@ -20,18 +20,23 @@ struct TelemetryRow {
   double mu_alpha = kNaN, sigma_alpha = kNaN, mu_gamma = kNaN, psi_push = kNaN;
   double cmd_vx = kNaN, cmd_vy = kNaN, cmd_wz = kNaN;
   std::string state;  ///< approach | push | relocate | done | failed | stopped
+  /// Milliseconds per stage of the tick (after `state`, so older readers
+  /// that stop at `state` keep working).
+  double t_detect_ms = kNaN, t_estimate_ms = kNaN, t_skill_ms = kNaN, t_send_ms = kNaN;
 };
 
 /// The header line of telemetry.csv, without newline.
 const char* telemetryHeader();
 
 /// Streams rows to telemetry.csv; flushes every row so a crash loses nothing.
+/// A write that fails (disk full) throws cp::RuntimeFault naming the file.
 class TelemetryWriter {
  public:
   explicit TelemetryWriter(const std::filesystem::path& file);
   void write(const TelemetryRow& row);
 
  private:
+  std::filesystem::path file_;
   std::ofstream out_;
 };
 

@@ -1,39 +1,54 @@
 #pragma once
-// One trial in lockstep: the simulated world, a sensing model, one
-// controller, a corridor around a protocol path, as fast as the CPU allows.
+// One trial of the protocol: the simulated world, a sensing model (or the
+// rendered camera and the real perception), one controller, a corridor
+// around a protocol path — run through the pipeline's session, tick and
+// safety layer, exactly as the robot runs, only in lockstep and as fast as
+// the CPU allows.
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "control/params.hpp"
 #include "core/telemetry.hpp"
 #include "eval/protocol.hpp"
+#include "perception/perception_config.hpp"
+#include "perception/tag_layout.hpp"
+#include "pipeline/scene.hpp"
+#include "robot_io/safety_layer.hpp"
 #include "sim/object_set.hpp"
 #include "sim/sensing.hpp"
 #include "sim/world.hpp"
 
 namespace cp::eval {
 
-/// The skill stops at this fraction of the judge's goal tolerance, so that
-/// sensing noise and latency do not turn its "done" into a near miss. Used
-/// by the evaluation and by the live loop's scene defaults alike.
-constexpr double kSkillStopFraction = 0.6;
+using pipeline::kSkillStopFraction;
+
+/// The camera of `sensing: vision` trials: straight down over the middle of
+/// the protocol path, the embedded scene's tags and intrinsics.
+struct VisionTrialSetup {
+  std::filesystem::path intrinsics;      ///< camera_info YAML; empty: data/camera_overhead.yaml
+  perception::TagLayout tags;            ///< robot and object tags (anchors unused: the floor pose is known)
+  perception::PerceptionConfig perception;
+  double camera_height = 5.0;            ///< m above the floor
+};
 
 struct TrialConfig {
   TrialConfig();
   control::SkillParams skill;       ///< controller parameters (V_max, its own stop tolerance, timeouts)
   /// m, the judge's tolerance: delivered when the true object centre ends
-  /// this close to the goal (the skill stops at its own, smaller tolerance,
-  /// so that sensing noise and latency do not turn a delivery into a miss).
+  /// this close to the goal (the skill stops at its own, smaller tolerance).
   double goal_tolerance = 0.1;
   sim::WorldParams world;           ///< robot disc, base limits, physics step
-  std::string sensing = "noisy";    ///< perfect | noisy
+  robot_io::SafetyParams safety;    ///< the live loop's safety layer (max_speed follows skill.v_max)
+  std::string sensing = "noisy";    ///< perfect | noisy | vision
   sim::NoiseParams noise;           ///< for sensing = noisy
+  VisionTrialSetup vision;          ///< for sensing = vision
   double control_dt = 1.0 / 30.0;   ///< controller period (a 30 Hz camera), seconds
-  /// s: a target unseen for longer counts as not visible to the skill; a
-  /// shorter dropout keeps the last estimate, as the live loop's estimator
-  /// does (the live loop's safety layer stops the robot at the same age).
+  /// s: an object fix older than this is not visible to the skill and the
+  /// safety layer zeros the command, as in the live loop.
   double stale_timeout = 0.3;
   double time_limit = 240.0;        ///< seconds of simulated time before a trial fails
+  double settle_time = 2.0;         ///< s the world runs stopped before the final error is taken
   double start_gap = 0.08;          ///< free space between robot and object discs at the start, metres
   double start_jitter = 0.05;       ///< uniform +- jitter of the object's start across the path, metres
   double beside_fraction = 0.4;     ///< share of trials that start with the robot beside the object
@@ -53,7 +68,7 @@ struct TrialResult {
   double max_violation_m = 0.0;    ///< deepest excursion past the corridor edge (0 if none)
   std::string end_state;           ///< done | failed
   std::string reason;              ///< why the controller stopped
-  std::vector<cp::TelemetryRow> trace;  ///< when record_trace (true poses, controller internals)
+  std::vector<cp::TelemetryRow> trace;  ///< when record_trace (estimates, controller internals)
 };
 
 /// Runs one trial. Deterministic for a given spec (seed) and config.

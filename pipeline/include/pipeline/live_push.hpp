@@ -1,0 +1,32 @@
+#pragma once
+// `run` (live camera + real robot), `sim --robot-url` (the same against
+// sim-server) and `replay` (recorded footage, controller open loop).
+#include <filesystem>
+#include <string>
+
+#include "pipeline/push_run.hpp"
+#include "pipeline/scene.hpp"
+
+namespace cp::pipeline {
+
+struct LiveRunOptions {
+  RunOptions run;
+  double wait_timeout = 10.0;   ///< s to see robot and object
+  bool record = true;           ///< camera.mkv + odometry.csv for replay
+};
+
+/// Returns the exit code: 0 delivered, 1 not delivered, 3 runtime fault.
+int runLivePush(const Scene& scene, const LiveRunOptions& opts, const std::filesystem::path& out_dir);
+
+struct ReplayOptions {
+  RunOptions run;
+  std::filesystem::path video;
+  std::filesystem::path odometry;   ///< empty: <video dir>/odometry.csv when it exists
+  std::filesystem::path background; ///< empty: <video dir>/background.png when it exists, else none
+};
+
+/// Perception on the footage and the controller open loop; writes every
+/// output of a push. Returns 0 when the footage was processed.
+int runReplay(const Scene& scene, const ReplayOptions& opts, const std::filesystem::path& out_dir);
+
+}  // namespace cp::pipeline

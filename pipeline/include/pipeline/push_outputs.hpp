@@ -1,0 +1,44 @@
+#pragma once
+// The files a push leaves in its output folder (docs/formats.md): every
+// tick to telemetry.csv as it happens, the plan to path.csv and
+// corridor.json once known, and at the end summary.json (with the stage
+// timings) and the figures. An observer of the session.
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "core/telemetry.hpp"
+#include "pipeline/session_observer.hpp"
+
+namespace cp::pipeline {
+
+class PushOutputs : public SessionObserver {
+ public:
+  explicit PushOutputs(std::filesystem::path dir);
+  void onPlan(const PlanInfo& plan) override;
+  void onTick(const TickRecord& tick) override;
+  void onEnd(const SessionResult& result) override;
+
+  const std::vector<TelemetryRow>& trace() const { return trace_; }
+
+ private:
+  std::filesystem::path dir_;
+  TelemetryWriter telemetry_;
+  std::vector<TelemetryRow> trace_;
+  std::optional<PlanInfo> plan_;
+};
+
+/// Writes summary.json atomically (a temporary file renamed over the old one).
+void writeSummaryJson(const SessionResult& r, const std::filesystem::path& file);
+
+/// Collects the telemetry rows of the push ticks in memory (eval's figures, tests).
+class TraceCollector : public SessionObserver {
+ public:
+  void onTick(const TickRecord& tick) override {
+    if (tick.out) rows.push_back(tick.row);
+  }
+  std::vector<TelemetryRow> rows;
+};
+
+}  // namespace cp::pipeline

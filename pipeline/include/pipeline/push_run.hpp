@@ -1,0 +1,54 @@
+#pragma once
+// What every mode of a push shares around the session: the controller the
+// scene (or --controller) names, the observers every push has (outputs,
+// overlay video, live window) plus those the caller adds (the web console),
+// the operator's stop, and the exit code.
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pipeline/overlay_video.hpp"
+#include "pipeline/push_outputs.hpp"
+#include "pipeline/push_session.hpp"
+#include "pipeline/scene.hpp"
+
+namespace cp::pipeline {
+
+struct RunOptions {
+  std::string controller;   ///< empty: the scene's controller.type (ours unless the scene says otherwise)
+  bool headless = true;     ///< no live window
+  bool overlay_video = true;  ///< write overlay.mp4
+  /// More observers (the web console); they must outlive the run.
+  std::vector<SessionObserver*> observers;
+  /// Lets the caller add to the session's control (hold, goal, stop) after
+  /// the mode has set its own; the mode's stop and fault checks stay.
+  std::function<void(SessionControl&)> customise;
+};
+
+/// The observers and stop checks every push has, wired to one session.
+class PushRun {
+ public:
+  PushRun(const RunOptions& opts, const std::filesystem::path& out_dir, double fps, WhenBehind when_behind);
+  /// Adds the observers and the control to `session` (`fault` may be empty).
+  void attach(PushSession& session, std::function<std::optional<std::string>()> fault);
+  const PushOutputs& outputs() const { return outputs_; }
+
+ private:
+  RunOptions opts_;
+  PushOutputs outputs_;
+  std::unique_ptr<OverlayVideo> video_;
+  std::unique_ptr<LiveWindow> window_;
+};
+
+/// The controller of this run: --controller, else the scene's.
+std::string controllerName(const Scene& scene, const RunOptions& opts);
+
+/// The session's parameters from the scene (goal, radii, tolerances, timeouts).
+SessionParams sessionParams(const Scene& scene);
+
+/// 0 delivered, 1 not delivered, 3 runtime fault (docs/cli.md).
+int exitCodeOf(const SessionResult& r);
+
+}  // namespace cp::pipeline

@@ -1,0 +1,35 @@
+#pragma once
+// Records what a push saw, so any run can be replayed and inspected later:
+// the raw camera frames (lossless FFV1 video, MJPG where FFV1 is missing)
+// with one timestamp per frame in a sidecar, and the wheel odometry.
+#include <opencv2/core.hpp>
+
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "pipeline/video_file.hpp"
+
+namespace cp::pipeline {
+
+class Recorder {
+ public:
+  /// Writes <dir>/camera.mkv (+ camera.mkv.timestamps) and <dir>/odometry.csv.
+  /// `when_behind`: Drop for a live loop (never lose time), Wait for a
+  /// lockstep simulation (never lose a frame).
+  Recorder(std::filesystem::path dir, double fps, WhenBehind when_behind);
+  void recordFrame(const cv::Mat& frame, double stamp);
+  void recordOdometry(double stamp, const std::array<double, 7>& odometry);
+
+ private:
+  std::ofstream odometry_;
+  VideoFile video_;  ///< encodes on its own thread
+};
+
+/// Reads odometry.csv as written by Recorder: (stamp, [x, y, phi, vx, vy, omega, seq]).
+std::vector<std::pair<double, std::array<double, 7>>> loadOdometryCsv(const std::filesystem::path& file);
+
+}  // namespace cp::pipeline

@@ -1,0 +1,87 @@
+#pragma once
+// The scene file (docs/formats.md, scene.yaml) read once into the parameters
+// of every module. Each module loads and validates its own section
+// (control: controller, planning: planner and corridor, perception:
+// perception and tags, robot_io: robot, sim: sim); this file only routes the
+// sections and, at the end, refuses any key that no loader asked for, so a
+// typo ("planer:") is an error naming the file and the key instead of a
+// silently ignored setting.
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "control/params.hpp"
+#include "core/camera_info.hpp"
+#include "core/config.hpp"
+#include "core/geometry.hpp"
+#include "perception/perception_config.hpp"
+#include "perception/tag_layout.hpp"
+#include "planning/corridor_builder.hpp"
+#include "planning/planner.hpp"
+#include "robot_io/robot_config.hpp"
+#include "sim/overhead_renderer.hpp"
+#include "sim/sensing.hpp"
+#include "sim/world.hpp"
+
+namespace cp::pipeline {
+
+/// The skill stops at this fraction of the judge's goal tolerance, so that
+/// sensing noise and latency do not turn its "done" into a near miss. Used
+/// by the scene defaults and by the evaluation alike.
+constexpr double kSkillStopFraction = 0.6;
+
+struct CameraSection {
+  std::string source = "sim";                 ///< device index | video file | MJPEG/HTTP URL | "sim"
+  std::string mount = "overhead";             ///< overhead (onboard: not wired yet)
+  std::filesystem::path intrinsics;           ///< camera_info YAML
+  std::optional<std::filesystem::path> floor; ///< floor.yaml; absent: from anchors
+};
+
+/// What the simulated world holds (our extension of scene.yaml).
+struct SimSection {
+  std::string object = "large_box";           ///< name in the object set
+  std::filesystem::path objects;              ///< object set YAML (default data/objects.yaml)
+  Pose2 robot_start{0.4, 1.0, 0.0};
+  Pose2 object_start{0.8, 1.0, 0.0};          ///< the object's bounding-circle centre and yaw
+  /// Where the simulated overhead camera hangs: straight down from
+  /// (x, y, height) with its image x axis turned by yaw.
+  double camera_x = 3.0, camera_y = 2.5, camera_height = 3.0, camera_yaw = 0.0;
+  std::string sensing = "vision";             ///< vision | noisy | perfect
+  double time_limit = 300.0;                  ///< s of simulated time
+  double control_rate = 30.0;                 ///< Hz (one camera frame per tick)
+  std::uint64_t seed = 1;
+  sim::WorldParams world;                     ///< sim.world: physics (robot radius from robot.radius)
+  sim::NoiseParams noise;                     ///< sim.noise: the noisy sensing model
+  sim::RenderParams render;                   ///< sim.render: the rendered camera
+};
+
+struct Scene {
+  std::filesystem::path file;
+  std::filesystem::path map;          ///< ROS map_server YAML
+  std::optional<Vec2> goal;
+  /// m: delivered when the object's centre ends this close to the goal. The
+  /// skill stops at its own controller.goal_tolerance, by default
+  /// kSkillStopFraction of this.
+  double goal_tolerance = 0.1;
+  CameraSection camera;
+  perception::TagLayout tags;
+  perception::PerceptionConfig perception;
+  double robot_radius = 0.23;
+  robot_io::RobotConfig robot;
+  double max_speed = 0.15;            ///< V_max
+  std::optional<double> object_radius;  ///< nullopt = auto (estimated from the image)
+  control::SkillParams skill;
+  planning::PlannerParams planner;
+  planning::CorridorOptions corridor;
+  SimSection sim;
+};
+
+/// Reads and validates a scene; InputError naming the file and key.
+Scene loadScene(const std::filesystem::path& file);
+
+/// The embedded data folder (data/ of the source tree, or ./data).
+std::filesystem::path dataDir();
+/// The embedded demo scene (data/scene.yaml).
+std::filesystem::path defaultScenePath();
+
+}  // namespace cp::pipeline

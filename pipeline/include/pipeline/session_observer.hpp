@@ -1,0 +1,69 @@
+#pragma once
+// What a push tells the world while it runs. The session calls its
+// observers in order on the control thread; an observer that does real work
+// (encoding video, serving a web page) hands it to its own thread, so that
+// no observer ever delays a tick. The recorder, the overlay video, the
+// outputs (telemetry.csv, summary.json, figures) and the web console are
+// observers; so is a test that wants to see every tick.
+#include <opencv2/core.hpp>
+
+#include <optional>
+#include <string>
+
+#include "control/push_controller.hpp"
+#include "core/corridor.hpp"
+#include "core/occupancy_grid.hpp"
+#include "core/telemetry.hpp"
+#include "pipeline/tick_state.hpp"
+#include "planning/planner.hpp"
+
+namespace cp::pipeline {
+
+/// The plan the push follows, known once robot and object were seen.
+struct PlanInfo {
+  const OccupancyGrid* map = nullptr;         ///< null for a protocol corridor (eval)
+  std::optional<planning::PlanResult> plan;   ///< null for a protocol corridor
+  Corridor corridor;
+  Vec2 goal = Vec2::Zero();
+  double robot_radius = 0.0;
+  double object_radius = 0.0;
+};
+
+/// One tick as it happened.
+struct TickRecord {
+  const TickState& state;
+  /// The skill's output; null while the session waits for robot and object.
+  const control::SkillOutput* out = nullptr;
+  Twist2 sent;             ///< what the driver got (after the safety layer)
+  TelemetryRow row;        ///< the telemetry.csv row of this tick
+};
+
+struct SessionResult {
+  bool delivered = false;
+  bool corridor_violated = false;
+  bool stopped_by_operator = false;
+  bool runtime_fault = false;
+  std::string end_state;  ///< done | failed | stopped
+  std::string reason;
+  double time_s = 0.0, robot_path_m = 0.0, object_path_m = 0.0, final_error_m = 0.0;
+  double max_violation_m = 0.0;
+  double corridor_width_m = 0.0;
+  long ticks = 0;
+  /// Median and 99th percentile of each stage over the push, ms.
+  StageTimes timing_median, timing_p99;
+};
+
+class SessionObserver {
+ public:
+  virtual ~SessionObserver() = default;
+  virtual void onPlan(const PlanInfo& plan) { (void)plan; }
+  virtual void onTick(const TickRecord& tick) { (void)tick; }
+  /// The tick's camera frame with the overlay drawn (only ticks with a frame).
+  virtual void onFrame(const cv::Mat& overlay, const TickRecord& tick) {
+    (void)overlay;
+    (void)tick;
+  }
+  virtual void onEnd(const SessionResult& result) { (void)result; }
+};
+
+}  // namespace cp::pipeline

@@ -1,0 +1,23 @@
+#pragma once
+// `sim` and `demo`: the push on the in-process simulated world, in
+// lockstep, with the camera rendered and the real perception in the loop
+// (sensing: vision), or with the noisy / perfect sensing models.
+#include <filesystem>
+#include <string>
+
+#include "pipeline/push_run.hpp"
+#include "pipeline/scene.hpp"
+
+namespace cp::pipeline {
+
+struct SimRunOptions {
+  RunOptions run;
+  std::string sensing;   ///< empty: the scene's sim.sensing
+  bool record = false;   ///< record the camera (camera.mkv) and odometry for replay
+};
+
+/// Runs one simulated push; returns the process exit code (0 delivered,
+/// 1 not delivered, 3 runtime fault).
+int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::filesystem::path& out_dir);
+
+}  // namespace cp::pipeline

@@ -1,0 +1,61 @@
+#pragma once
+// What the push loop knows at one tick, from whichever source: the fused
+// estimates with their ages, the camera frame if there is one, the time the
+// perception stages took, and the ground truth when the world is simulated.
+#include <opencv2/core.hpp>
+
+#include <optional>
+#include <string>
+
+#include "core/geometry.hpp"
+#include "core/telemetry.hpp"
+
+namespace cp::pipeline {
+
+/// Milliseconds per stage of one tick (NaN when the stage did not run), the
+/// columns t_detect_ms .. t_send_ms of telemetry.csv.
+struct StageTimes {
+  double detect_ms = kNaN;    ///< tag detection on the frame
+  double estimate_ms = kNaN;  ///< poses, footprint, state estimator
+  double skill_ms = kNaN;     ///< target point + controller
+  double send_ms = kNaN;      ///< safety layer + driver hand-off
+};
+
+struct TickState {
+  double t = 0.0;                 ///< s, the loop's clock (simulated or monotonic)
+  bool robot_ok = false;
+  Pose2 robot;
+  double robot_age = 1e9;         ///< s since the robot was last measured
+  bool object_ok = false;
+  Vec2 object = Vec2::Zero();     ///< bounding-circle centre
+  double object_radius = 0.0;     ///< estimated (or configured) bounding radius
+  double object_age = 1e9;
+  cv::Mat frame;                  ///< camera image of this tick (may be empty)
+  StageTimes times;
+  std::optional<Pose2> true_robot;   ///< simulation only
+  std::optional<Vec2> true_object;   ///< simulation only
+};
+
+/// Where the loop's state comes from. next() advances one tick: the
+/// simulator steps its world (applying the last command), a live source
+/// waits for the next frame, a replay reads the next recorded frame.
+class StateSource {
+ public:
+  virtual ~StateSource() = default;
+  /// False when the input has ended (end of a video) or failed for good.
+  virtual bool next(TickState& out) = 0;
+  /// Why next() returned false.
+  virtual std::string endReason() const { return "input ended"; }
+  /// True when next() returning false is the normal end (a replay's last frame).
+  virtual bool endIsNormal() const { return false; }
+  /// The judge's last look: a simulated world runs `seconds` more with the
+  /// robot stopped (an object still sliding counts where it comes to rest),
+  /// then `out` holds the ground truth. False where there is no world to run.
+  virtual bool settle(double seconds, TickState& out) {
+    (void)seconds;
+    (void)out;
+    return false;
+  }
+};
+
+}  // namespace cp::pipeline

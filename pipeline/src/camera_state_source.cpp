@@ -1,0 +1,54 @@
+#include "pipeline/camera_state_source.hpp"
+
+#include "core/clock.hpp"
+
+namespace cp::pipeline {
+
+CameraStateSource::CameraStateSource(perception::FrameSource& frames, VisionTracker& tracker, robot_io::Driver* driver,
+                                 Recorder* recorder, const CameraSourceParams& params)
+    : frames_(frames), tracker_(tracker), driver_(driver), recorder_(recorder), params_(params) {}
+
+CameraStateSource::CameraStateSource(perception::FrameSource& frames, VisionTracker& tracker,
+                                 std::vector<std::pair<double, std::array<double, 7>>> odometry)
+    : frames_(frames), tracker_(tracker), replay_(true), odometry_(std::move(odometry)) {}
+
+bool CameraStateSource::next(TickState& out) {
+  perception::Frame frame;
+  const bool got = frames_.read(frame);
+  const double now = replay_ ? (got ? frame.stamp : last_t_) : monotonicNow();
+  out.t = now;
+  out.frame.release();
+  if (!got) {
+    if (frames_.isFinite()) {
+      reason_ = "end of " + frames_.describe();
+      return false;
+    }
+    if (stall_start_ < 0) stall_start_ = now;
+    if (now - stall_start_ > params_.camera_lost_timeout) {
+      reason_ = "camera lost (" + frames_.describe() + "): " + frames_.lastError();
+      return false;
+    }
+    tracker_.refresh(now, out);  // a stale tick: the ages grow, the safety layer stops the robot
+    return true;
+  }
+  stall_start_ = -1.0;
+  last_t_ = now;
+  if (replay_) {
+    while (next_odometry_ < odometry_.size() && odometry_[next_odometry_].first <= frame.stamp) {
+      tracker_.addOdometry(odometry_[next_odometry_].first, odometry_[next_odometry_].second);
+      ++next_odometry_;
+    }
+  } else if (driver_) {
+    if (const auto o = driver_->odometry()) {
+      const std::array<double, 7> odo{o->x, o->y, o->phi, o->vx, o->vy, o->omega, static_cast<double>(o->seq)};
+      tracker_.addOdometry(o->stamp, odo);
+      if (recorder_) recorder_->recordOdometry(o->stamp, odo);
+    }
+  }
+  if (recorder_) recorder_->recordFrame(frame.image, frame.stamp);
+  out.frame = frame.image;
+  tracker_.update(frame.image, frame.stamp, now, out);
+  return true;
+}
+
+}  // namespace cp::pipeline

@@ -1,0 +1,126 @@
+#include "pipeline/live_push.hpp"
+
+#include <opencv2/imgcodecs.hpp>
+#include <spdlog/spdlog.h>
+
+#include "control/controller_factory.hpp"
+#include "core/errors.hpp"
+#include "pipeline/camera_state_source.hpp"
+#include "pipeline/map_plan.hpp"
+#include "planning/map_io.hpp"
+#include "robot_io/robotino_rest.hpp"
+#include "robot_io/safety_layer.hpp"
+#include "robot_io/sim_driver.hpp"
+#include "robot_io/stop_guard.hpp"
+
+namespace cp::pipeline {
+
+namespace {
+
+/// A driver that moves nothing: replay (open loop) and `robot.driver: none`.
+std::unique_ptr<robot_io::Driver> makeNullDriver() {
+  return robot_io::makeCallbackDriver([](const Twist2&) {}, [] { return std::optional<robot_io::Odometry>{}; },
+                                      [] { return false; });
+}
+
+void setBackgroundImage(VisionTracker& tracker, const std::filesystem::path& file) {
+  if (file.empty()) return;
+  const cv::Mat bg = cv::imread(file.string(), cv::IMREAD_COLOR);
+  if (bg.empty()) throw InputError(file.string() + ": cannot read background image");
+  tracker.setBackground(bg);
+}
+
+}  // namespace
+
+int runLivePush(const Scene& scene, const LiveRunOptions& opts, const std::filesystem::path& out_dir) {
+  SessionParams sp = sessionParams(scene);
+  sp.wait_timeout = opts.wait_timeout;
+  sp.settle_time = 0.0;  // no world to run: the judge takes the last estimate
+  if (scene.camera.mount != "overhead")
+    throw InputError(scene.file.string() + ": camera.mount: 'onboard' is not wired into run yet; use an overhead camera");
+  if (scene.camera.source == "sim")
+    throw InputError(scene.file.string() + ": camera.source: 'sim' has no live camera (use corridor_push sim)");
+  const OccupancyGrid map = planning::loadMap(scene.map);
+  planning::Planner planner(map, scene.planner);
+  const std::string controller_name = controllerName(scene, opts.run);
+  auto controller = control::makeController(controller_name, scene.skill);
+
+  std::unique_ptr<robot_io::Driver> driver;
+  if (scene.robot.driver == "robotino_rest") driver = robot_io::makeRobotinoRest(scene.robot.rest);
+  else if (scene.robot.driver == "none") driver = makeNullDriver();
+  else throw InputError(scene.file.string() + ": robot.driver: '" + scene.robot.driver +
+                        "' cannot be driven live (robotino_rest | none; use corridor_push sim for the simulator)");
+  robot_io::StopGuard guard({driver.get()});
+  robot_io::SafetyLayer safety(*driver, scene.robot.safety);
+
+  perception::FrameSourceOptions fo;
+  fo.timeout = 0.1;  // short, so a stalled camera gives stale ticks and the loop keeps stopping the robot
+  std::unique_ptr<perception::FrameSource> frames;
+  try {
+    frames = perception::openFrameSource(scene.camera.source, fo);
+  } catch (...) {
+    driver->stop();
+    throw;
+  }
+  auto tracker = makeVisionTracker(scene);
+  std::unique_ptr<Recorder> recorder;
+  if (opts.record) recorder = std::make_unique<Recorder>(out_dir, 30.0, WhenBehind::Drop);
+  CameraStateSource source(*frames, *tracker, driver.get(), recorder.get(), CameraSourceParams{});
+
+  PushSession session(sp, planOnMap(map, planner, scene.robot_radius, scene.corridor), *controller, safety);
+  PushRun run(opts.run, out_dir, 30.0, WhenBehind::Drop);  // live: never lose time for a video
+  robot_io::Driver* d = driver.get();
+  run.attach(session, [d]() -> std::optional<std::string> {
+    if (d->state() == robot_io::ConnectionState::Failed) return "robot unreachable: " + d->lastError();
+    return std::nullopt;
+  });
+  session.setOverlay([&tracker](cv::Mat& f, const Corridor* c, const TickState& st, const control::SkillOutput* o) {
+    tracker->drawOverlay(f, c, st, o);
+  });
+  spdlog::info("run: camera {}, robot {} {}, controller {}", frames->describe(), scene.robot.driver,
+               scene.robot.rest.url, controller_name);
+  const SessionResult r = session.run(source);
+  driver->stopAndWait(0.5);
+  spdlog::info("run: {} ({}), final error {:.3f} m, outputs in {}", r.delivered ? "delivered" : "not delivered",
+               r.reason, r.final_error_m, out_dir.string());
+  return exitCodeOf(r);
+}
+
+int runReplay(const Scene& scene, const ReplayOptions& opts, const std::filesystem::path& out_dir) {
+  SessionParams sp = sessionParams(scene);
+  sp.wait_timeout = 1e9;
+  sp.time_limit = 1e9;
+  sp.settle_time = 0.0;
+  const OccupancyGrid map = planning::loadMap(scene.map);
+  planning::Planner planner(map, scene.planner);
+  auto controller = control::makeController(controllerName(scene, opts.run), scene.skill);
+  auto driver = makeNullDriver();
+  robot_io::SafetyLayer safety(*driver, scene.robot.safety);
+
+  auto frames = perception::openVideoFile(opts.video);
+  const std::filesystem::path dir = opts.video.parent_path();
+  std::filesystem::path odom_file = opts.odometry;
+  if (odom_file.empty() && std::filesystem::exists(dir / "odometry.csv")) odom_file = dir / "odometry.csv";
+  std::vector<std::pair<double, std::array<double, 7>>> odometry;
+  if (!odom_file.empty()) odometry = loadOdometryCsv(odom_file);
+  auto tracker = makeVisionTracker(scene);
+  std::filesystem::path background = opts.background;
+  if (background.empty() && std::filesystem::exists(dir / "background.png")) background = dir / "background.png";
+  setBackgroundImage(*tracker, background);
+  CameraStateSource source(*frames, *tracker, std::move(odometry));
+
+  PushSession session(sp, planOnMap(map, planner, scene.robot_radius, scene.corridor), *controller, safety);
+  PushRun run(opts.run, out_dir, 30.0, WhenBehind::Wait);  // no clock to keep: the videos keep every frame
+  run.attach(session, nullptr);
+  session.setOverlay([&tracker](cv::Mat& f, const Corridor* c, const TickState& st, const control::SkillOutput* o) {
+    tracker->drawOverlay(f, c, st, o);
+  });
+  spdlog::info("replay: {} (odometry: {}, background: {})", frames->describe(),
+               odom_file.empty() ? "none" : odom_file.string(), background.empty() ? "none" : background.string());
+  const SessionResult r = session.run(source);
+  spdlog::info("replay: {} frames, push would have ended {} ({}); outputs in {}", tracker->framesProcessed(),
+               r.end_state, r.reason, out_dir.string());
+  return r.runtime_fault && tracker->framesProcessed() == 0 ? kExitBadInput : kExitOk;
+}
+
+}  // namespace cp::pipeline

@@ -1,0 +1,49 @@
+#include "pipeline/push_run.hpp"
+
+#include "core/errors.hpp"
+#include "robot_io/stop_guard.hpp"
+
+namespace cp::pipeline {
+
+PushRun::PushRun(const RunOptions& opts, const std::filesystem::path& out_dir, double fps, WhenBehind when_behind)
+    : opts_(opts), outputs_(out_dir) {
+  if (opts.overlay_video) video_ = std::make_unique<OverlayVideo>(out_dir, fps, when_behind);
+  if (LiveWindow::available(opts.headless)) window_ = std::make_unique<LiveWindow>();
+}
+
+void PushRun::attach(PushSession& session, std::function<std::optional<std::string>()> fault) {
+  session.addObserver(&outputs_);
+  if (video_) session.addObserver(video_.get());
+  if (window_) session.addObserver(window_.get());
+  for (SessionObserver* o : opts_.observers) session.addObserver(o);
+  SessionControl control;
+  LiveWindow* window = window_.get();
+  control.stop_requested = [window] {
+    return robot_io::StopGuard::stopRequested() || (window && window->stopRequested());
+  };
+  control.fault = std::move(fault);
+  if (opts_.customise) opts_.customise(control);
+  session.setControl(std::move(control));
+}
+
+std::string controllerName(const Scene& scene, const RunOptions& opts) {
+  return opts.controller.empty() ? scene.skill.type : opts.controller;
+}
+
+SessionParams sessionParams(const Scene& scene) {
+  if (!scene.goal) throw InputError(scene.file.string() + ": goal: missing (or pass --goal X Y)");
+  SessionParams sp;
+  sp.goal = *scene.goal;
+  sp.robot_radius = scene.robot_radius;
+  sp.object_radius = scene.object_radius;
+  sp.goal_tolerance = scene.goal_tolerance;
+  sp.stale_timeout = scene.robot.safety.state_timeout;
+  return sp;
+}
+
+int exitCodeOf(const SessionResult& r) {
+  if (r.runtime_fault) return kExitRuntimeFault;
+  return r.delivered ? kExitOk : kExitTaskFailed;
+}
+
+}  // namespace cp::pipeline

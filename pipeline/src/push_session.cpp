@@ -1,0 +1,181 @@
+#include "pipeline/push_session.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace cp::pipeline {
+
+namespace {
+
+double percentile(std::vector<double> v, double q) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  if (v.empty()) return kNaN;
+  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(std::floor(q * (v.size() - 1) + 0.5)));
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
+  return v[k];
+}
+
+}  // namespace
+
+void summariseTimes(const std::vector<StageTimes>& times, StageTimes& median, StageTimes& p99) {
+  auto column = [&](double StageTimes::*m) {
+    std::vector<double> v;
+    v.reserve(times.size());
+    for (const auto& t : times) v.push_back(t.*m);
+    median.*m = percentile(v, 0.5);
+    p99.*m = percentile(v, 0.99);
+  };
+  column(&StageTimes::detect_ms);
+  column(&StageTimes::estimate_ms);
+  column(&StageTimes::skill_ms);
+  column(&StageTimes::send_ms);
+}
+
+PushSession::PushSession(const SessionParams& params, PlanFn plan, control::PushController& controller,
+                         robot_io::SafetyLayer& safety)
+    : params_(params), plan_(std::move(plan)), controller_(controller), safety_(safety),
+      tick_(controller, safety, params.stale_timeout) {}
+
+void PushSession::notifyTick(const TickState& st, const control::SkillOutput* out, const Twist2& sent,
+                             const Corridor* corridor, TelemetryRow& row) {
+  times_.push_back(st.times);
+  const TickRecord rec{st, out, sent, row};
+  for (SessionObserver* o : observers_) o->onTick(rec);
+  if (st.frame.empty() || observers_.empty()) return;
+  cv::Mat overlay = st.frame.clone();  // the source's frame stays as it was seen (the recorder has it)
+  if (overlay_) overlay_(overlay, corridor, st, out);
+  for (SessionObserver* o : observers_) o->onFrame(overlay, rec);
+}
+
+SessionResult PushSession::run(StateSource& source) {
+  SessionResult res;
+  times_.clear();
+  TickState st;
+  auto finish = [&](const std::string& end_state, const std::string& reason) {
+    safety_.stop(reason);
+    res.end_state = end_state;
+    res.reason = reason;
+    spdlog::info("push {}: {}", end_state, reason);
+  };
+  auto end = [&]() {
+    summariseTimes(times_, res.timing_median, res.timing_p99);
+    for (SessionObserver* o : observers_) o->onEnd(res);
+    return res;
+  };
+
+  try {
+    // 1. Until robot and object are both seen (and the operator lets go),
+    //    hold the robot still.
+    double t_first = -1.0;
+    for (;;) {
+      if (!source.next(st)) {
+        res.runtime_fault = true;
+        finish("failed", "input ended before robot and object were seen: " + source.endReason());
+        return end();
+      }
+      if (t_first < 0) t_first = st.t;
+      const Twist2 sent = tick_.hold(st);
+      TelemetryRow row = telemetryRow(st, nullptr, sent);
+      notifyTick(st, nullptr, sent, nullptr, row);
+      ++res.ticks;
+      if (stopRequested()) {
+        res.stopped_by_operator = true;
+        finish("stopped", "operator stop");
+        return end();
+      }
+      if (const auto f = fault()) {
+        res.runtime_fault = true;
+        finish("failed", *f);
+        return end();
+      }
+      const bool holding = control_.holding && control_.holding();
+      if (st.robot_ok && st.object_ok && !holding) break;
+      if (!holding && st.t - t_first > params_.wait_timeout) {
+        res.runtime_fault = true;
+        finish("failed", std::string(st.robot_ok ? "" : "robot ") + (st.object_ok ? "" : "object ") +
+                             "not seen within " + std::to_string(params_.wait_timeout) + " s");
+        return end();
+      }
+    }
+
+    // 2. Plan from where the object is.
+    const Vec2 goal = control_.goal ? control_.goal().value_or(params_.goal) : params_.goal;
+    const double object_radius = params_.object_radius.value_or(st.object_radius);
+    spdlog::info("object seen at ({:.2f}, {:.2f}), bounding radius {:.3f} m{}; robot at ({:.2f}, {:.2f})",
+                 st.object.x(), st.object.y(), object_radius, params_.object_radius ? " (configured)" : "",
+                 st.robot.x, st.robot.y);
+    const PlanInfo plan = plan_(st.object, goal, object_radius);
+    const Corridor& corridor = plan.corridor;
+    res.corridor_width_m = corridor.width();
+    for (SessionObserver* o : observers_) o->onPlan(plan);
+    controller_.reset(corridor, goal);
+
+    // 3. Push.
+    PushJudge judge(corridor, params_.robot_radius, object_radius);
+    const double t0 = st.t;
+    std::string last_state;
+    auto judgeTick = [&](const TickState& s) {
+      const Vec2 robot_pos = s.true_robot ? s.true_robot->position() : s.robot.position();
+      const Vec2 object_pos = s.true_object ? *s.true_object : s.object;
+      judge.update(robot_pos, object_pos);
+      res.final_error_m = (object_pos - goal).norm();
+    };
+    for (;;) {
+      const TickOutcome o = tick_.step(st, object_radius);
+      TelemetryRow row = telemetryRow(st, &o.out, o.sent);
+      if (o.stale) row.state = "stopped";
+      notifyTick(st, &o.out, o.sent, &corridor, row);
+      ++res.ticks;
+      if (row.state != last_state) {
+        spdlog::info("t={:.1f}s state {}{}{}", st.t - t0, row.state, o.out.reason.empty() ? "" : ": ",
+                     o.out.reason);
+        last_state = row.state;
+      }
+      judgeTick(st);
+      res.time_s = st.t - t0;
+
+      if (stopRequested()) {
+        res.stopped_by_operator = true;
+        finish("stopped", "operator stop");
+        break;
+      }
+      if (const auto f = fault()) {
+        res.runtime_fault = true;
+        finish("failed", *f);
+        break;
+      }
+      if (o.out.state == control::PushState::Done) {
+        finish("done", o.out.reason);
+        break;
+      }
+      if (o.out.state == control::PushState::Failed) {
+        finish("failed", o.out.reason);
+        break;
+      }
+      if (st.t - t0 > params_.time_limit) {
+        finish("failed", "time limit of " + std::to_string(params_.time_limit) + " s");
+        break;
+      }
+      if (!source.next(st)) {
+        res.runtime_fault = !source.endIsNormal();
+        finish(source.endIsNormal() ? "stopped" : "failed", source.endReason());
+        break;
+      }
+    }
+    // The judge's last look, once the world has come to rest (simulation).
+    if (params_.settle_time > 0.0 && source.settle(params_.settle_time, st)) judgeTick(st);
+    res.robot_path_m = judge.robotPath();
+    res.object_path_m = judge.objectPath();
+    res.corridor_violated = judge.violated();
+    res.max_violation_m = judge.worstViolation();
+    res.delivered = res.final_error_m <= params_.goal_tolerance;
+  } catch (...) {
+    safety_.stop("session aborted");  // the robot stops before any error is reported
+    throw;
+  }
+  return end();
+}
+
+}  // namespace cp::pipeline

@@ -1,0 +1,119 @@
+#include "pipeline/scene.hpp"
+
+#include <cmath>
+
+#include "core/errors.hpp"
+#include "planning/planner_config.hpp"
+#include "sim/sim_config.hpp"
+
+namespace cp::pipeline {
+
+namespace {
+
+Pose2 readPose(const YamlReader& r, const std::string& key, const Pose2& fallback) {
+  if (!r.has(key)) return fallback;
+  const auto v = r.get<std::vector<double>>(key);
+  if (v.size() != 2 && v.size() != 3) r.fail(key, "expected [x, y] or [x, y, yaw]");
+  for (double x : v)
+    if (!std::isfinite(x) || std::abs(x) > 1e4) r.fail(key, "must hold finite numbers within +-1e4");
+  return {v[0], v[1], v.size() == 3 ? v[2] : 0.0};
+}
+
+// The Robotino's own limits: no scene may ask for more, whatever a typo says.
+constexpr double kRobotinoMaxSpeed = 1.0;  // m/s
+
+void loadCamera(const YamlReader& cam, CameraSection& c) {
+  c.source = cam.get<std::string>("source", c.source);
+  c.mount = cam.get<std::string>("mount", c.mount);
+  if (c.mount != "overhead" && c.mount != "onboard")
+    cam.fail("mount", "must be overhead or onboard (got '" + c.mount + "')");
+  c.intrinsics = cam.getPath("intrinsics");
+  if (!std::filesystem::exists(c.intrinsics)) cam.fail("intrinsics", "file not found: " + c.intrinsics.string());
+  if (cam.has("floor")) {
+    c.floor = cam.getPath("floor");
+    if (!std::filesystem::exists(*c.floor)) cam.fail("floor", "file not found: " + c.floor->string());
+  }
+}
+
+void loadSim(const YamlReader& sim, SimSection& s, double robot_radius) {
+  s.object = sim.get<std::string>("object", s.object);
+  s.objects = sim.has("objects") ? sim.getPath("objects") : dataDir() / "objects.yaml";
+  s.robot_start = readPose(sim, "robot_start", s.robot_start);
+  s.object_start = readPose(sim, "object_start", s.object_start);
+  const YamlReader cam = sim.childOrEmpty("camera");
+  s.camera_x = cam.number("x", s.camera_x, -1e3, 1e3);
+  s.camera_y = cam.number("y", s.camera_y, -1e3, 1e3);
+  s.camera_height = cam.number("height", s.camera_height, 0.3, 30.0);
+  s.camera_yaw = cam.number("yaw", s.camera_yaw, -10.0, 10.0);
+  s.sensing = sim.get<std::string>("sensing", s.sensing);
+  if (s.sensing != "vision" && s.sensing != "noisy" && s.sensing != "perfect")
+    sim.fail("sensing", "must be vision, noisy or perfect (got '" + s.sensing + "')");
+  s.time_limit = sim.number("time_limit", s.time_limit, 1.0, 86400.0);
+  // One physics step per control tick is what the lockstep loop does: below
+  // 1 Hz a step is longer than the physics can integrate, above 200 Hz the
+  // camera renders faster than any real one.
+  s.control_rate = sim.number("control_rate", s.control_rate, 1.0, 200.0);
+  s.seed = sim.get<std::uint64_t>("seed", s.seed);
+  sim::WorldParams world;
+  world.robot_radius = robot_radius;
+  s.world = sim::readWorldParams(sim.childOrEmpty("world"), world);
+  s.noise = sim::readNoiseParams(sim.childOrEmpty("noise"), s.noise);
+  s.render = sim::readRenderParams(sim.childOrEmpty("render"), s.render);
+  if (!sim.childOrEmpty("render").has("seed")) s.render.seed = s.seed;
+}
+
+}  // namespace
+
+Scene loadScene(const std::filesystem::path& file) {
+  const YamlReader r = YamlReader::fromFile(file);
+  Scene s;
+  s.file = file;
+  s.map = r.getPath("map");
+  if (!std::filesystem::exists(s.map)) r.fail("map", "file not found: " + s.map.string());
+  if (r.has("goal")) {
+    const Pose2 g = readPose(r, "goal", {});
+    s.goal = Vec2(g.x, g.y);
+  }
+  s.goal_tolerance = r.number("goal_tolerance", s.goal_tolerance, 0.005, 2.0);
+
+  loadCamera(r.child("camera"), s.camera);
+  s.tags = perception::loadTagLayout(r.child("tags"));
+  s.perception = perception::loadPerceptionConfig(r.childOrEmpty("perception"));
+
+  const YamlReader robot = r.childOrEmpty("robot");
+  s.robot_radius = robot.number("radius", s.robot_radius, 0.05, 1.0);
+  s.robot = robot_io::loadRobotConfig(robot);
+  s.max_speed = robot.number("max_speed", s.max_speed, 0.01, kRobotinoMaxSpeed);
+
+  const YamlReader object = r.childOrEmpty("object");
+  if (object.has("radius")) {
+    const std::string v = object.get<std::string>("radius");
+    if (v != "auto") s.object_radius = object.number("radius", 0.0, 0.01, 2.0);
+  }
+
+  const YamlReader controller = r.childOrEmpty("controller");
+  s.skill = control::loadSkillParams(controller);
+  // The product's controller is `ours` (control/README.md) unless the scene names another.
+  if (!controller.has("type")) s.skill.type = "ours";
+  if (!controller.has("goal_tolerance")) s.skill.goal_tolerance = kSkillStopFraction * s.goal_tolerance;
+  if (!controller.has("v_max")) s.skill.v_max = s.max_speed;
+  if (s.skill.v_max > s.max_speed)
+    controller.fail("v_max", "must not exceed robot.max_speed (" + std::to_string(s.max_speed) + ")");
+
+  s.planner = planning::plannerParamsFromYaml(r.childOrEmpty("planner"));
+  s.corridor = planning::corridorOptionsFromYaml(r.childOrEmpty("corridor"));
+  loadSim(r.childOrEmpty("sim"), s.sim, s.robot_radius);
+  if (!r.childOrEmpty("planner").has("seed")) s.planner.seed = s.sim.seed;
+
+  r.rejectUnreadKeys();
+  return s;
+}
+
+std::filesystem::path dataDir() {
+  if (std::filesystem::exists(CP_DATA_DIR)) return CP_DATA_DIR;
+  return std::filesystem::path("data");
+}
+
+std::filesystem::path defaultScenePath() { return dataDir() / "scene.yaml"; }
+
+}  // namespace cp::pipeline

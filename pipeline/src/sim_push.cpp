@@ -1,0 +1,74 @@
+#include "pipeline/sim_push.hpp"
+
+#include <opencv2/imgcodecs.hpp>
+#include <spdlog/spdlog.h>
+
+#include "control/controller_factory.hpp"
+#include "core/errors.hpp"
+#include "perception/floor_pose.hpp"
+#include "pipeline/map_plan.hpp"
+#include "pipeline/sim_scene.hpp"
+#include "pipeline/sim_state_source.hpp"
+#include "robot_io/safety_layer.hpp"
+#include "robot_io/sim_driver.hpp"
+#include "robot_io/stop_guard.hpp"
+
+namespace cp::pipeline {
+
+int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::filesystem::path& out_dir) {
+  const std::string sensing = opts.sensing.empty() ? scene.sim.sensing : opts.sensing;
+  if (sensing != "vision" && sensing != "noisy" && sensing != "perfect")
+    throw InputError("--sensing: must be vision, noisy or perfect (got '" + sensing + "')");
+  SessionParams sp = sessionParams(scene);
+  sp.time_limit = scene.sim.time_limit;
+
+  const bool vision = sensing == "vision";
+  auto room = makeSimulatedRoom(scene, vision);
+  sim::World& world = *room->world;
+  planning::Planner planner(room->map, scene.planner);
+  const std::string controller_name = controllerName(scene, opts.run);
+  auto controller = control::makeController(controller_name, scene.skill);
+
+  auto driver = worldDriver(world);
+  robot_io::StopGuard guard({driver.get()});
+  robot_io::SafetyLayer safety(*driver, scene.robot.safety);
+
+  const double dt = 1.0 / scene.sim.control_rate;
+  std::unique_ptr<SimStateSource> source;
+  std::unique_ptr<VisionTracker> tracker;
+  std::unique_ptr<Recorder> recorder;
+  if (vision) {
+    tracker = makeVisionTracker(scene);
+    const cv::Mat background = room->renderer->renderBackground();
+    tracker->setBackground(background);
+    source = std::make_unique<SimStateSource>(world, dt, *room->renderer, *tracker);
+    if (opts.record) {
+      cv::imwrite((out_dir / "background.png").string(), background);  // for replaying the recording
+      recorder = std::make_unique<Recorder>(out_dir, scene.sim.control_rate, WhenBehind::Wait);
+      source->setRecorder(recorder.get());
+    }
+  } else {
+    std::unique_ptr<sim::SensingModel> model = sensing == "perfect"
+                                                   ? sim::makePerfectSensing()
+                                                   : sim::makeNoisySensing(scene.sim.noise, scene.sim.seed);
+    source = std::make_unique<SimStateSource>(world, dt, std::move(model));
+  }
+
+  PushSession session(sp, planOnMap(room->map, planner, scene.robot_radius, scene.corridor), *controller, safety);
+  // Lockstep: no clock to keep, so the videos keep every frame.
+  PushRun run(opts.run, out_dir, scene.sim.control_rate, WhenBehind::Wait);
+  run.attach(session, nullptr);
+  if (tracker) {
+    session.setOverlay([&tracker](cv::Mat& frame, const Corridor* c, const TickState& st,
+                                  const control::SkillOutput* out) { tracker->drawOverlay(frame, c, st, out); });
+  }
+  spdlog::info("sim: scene {}, object {}, controller {}, sensing {}", scene.file.string(), room->object->name,
+               controller_name, sensing);
+  const SessionResult r = session.run(*source);
+  spdlog::info("sim: {} after {:.1f} s, final error {:.3f} m, corridor {} (outputs in {})",
+               r.delivered ? "delivered" : "not delivered", r.time_s, r.final_error_m,
+               r.corridor_violated ? "violated" : "kept", out_dir.string());
+  return exitCodeOf(r);
+}
+
+}  // namespace cp::pipeline

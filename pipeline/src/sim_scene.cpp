@@ -1,0 +1,50 @@
+#include "pipeline/sim_scene.hpp"
+
+#include "planning/map_io.hpp"
+#include "robot_io/sim_driver.hpp"
+
+namespace cp::pipeline {
+
+sim::RenderScene renderSceneOf(const perception::TagLayout& tags) {
+  sim::RenderScene rs;
+  rs.family = tags.family;
+  rs.robot_tag = {tags.robot.id, tags.robot.size, tags.robot.height, tags.robot.yaw_offset, tags.robot.offset};
+  rs.object_tag = {tags.object.id, tags.object.size, tags.object.height, tags.object.yaw_offset, tags.object.offset};
+  for (const auto& a : tags.anchors) rs.anchors.push_back({a.id, a.size, a.x, a.y, a.yaw});
+  return rs;
+}
+
+Pose2 bodyOriginFor(const sim::ObjectSpec& spec, const Pose2& centre_pose) {
+  const Vec2 origin = centre_pose.position() - Pose2{0, 0, centre_pose.yaw}.rotateToWorld(spec.bounding_centre);
+  return {origin.x(), origin.y(), centre_pose.yaw};
+}
+
+std::unique_ptr<SimulatedRoom> makeSimulatedRoom(const Scene& scene, bool with_camera) {
+  auto room = std::make_unique<SimulatedRoom>();
+  room->map = planning::loadMap(scene.map);
+  room->objects = sim::loadObjectSet(scene.sim.objects);
+  room->object = &sim::findObject(room->objects, scene.sim.object);
+  room->world = std::make_unique<sim::World>(scene.sim.world, *room->object, &room->map, scene.sim.robot_start,
+                                             bodyOriginFor(*room->object, scene.sim.object_start), scene.sim.seed);
+  if (with_camera) {
+    room->renderer = std::make_unique<sim::OverheadRenderer>(
+        loadCameraIntrinsics(scene.camera.intrinsics),
+        sim::OverheadRenderer::lookDownFrom(scene.sim.camera_x, scene.sim.camera_y, scene.sim.camera_height,
+                                            scene.sim.camera_yaw),
+        renderSceneOf(scene.tags), scene.sim.render);
+    room->renderer->setMap(&room->map);
+  }
+  return room;
+}
+
+std::unique_ptr<robot_io::Driver> worldDriver(sim::World& world) {
+  return robot_io::makeCallbackDriver(
+      [&world](const Twist2& cmd) { world.setCommand(cmd); },
+      [&world]() -> std::optional<robot_io::Odometry> {
+        const auto o = world.odometry();
+        return robot_io::Odometry{o[0], o[1], o[2], o[3], o[4], o[5], static_cast<long>(o[6]), world.time()};
+      },
+      [&world] { return world.bumper(); });
+}
+
+}  // namespace cp::pipeline

@@ -1,0 +1,60 @@
+#include "pipeline/sim_state_source.hpp"
+
+#include "core/clock.hpp"
+
+namespace cp::pipeline {
+
+SimStateSource::SimStateSource(sim::World& world, double dt, std::unique_ptr<sim::SensingModel> sensing)
+    : world_(world), dt_(dt), sensing_(std::move(sensing)) {}
+
+SimStateSource::SimStateSource(sim::World& world, double dt, sim::OverheadRenderer& renderer,
+                               VisionTracker& tracker)
+    : world_(world), dt_(dt), renderer_(&renderer), tracker_(&tracker) {}
+
+void SimStateSource::truth(TickState& out) const {
+  out.t = world_.time();
+  out.true_robot = world_.robotPose();
+  out.true_object = world_.objectCentre();
+}
+
+bool SimStateSource::next(TickState& out) {
+  if (!first_) world_.step(dt_);
+  first_ = false;
+  const double now = world_.time();
+  truth(out);
+  out.times = StageTimes{};
+  if (sensing_) {
+    const double t0 = monotonicNow();
+    const sim::Observation obs = sensing_->sense(world_);
+    out.frame.release();
+    // The sensing model holds the last value through a dropout; its age grows.
+    if (obs.robot_seen) out.robot = obs.robot, out.robot_age = now - obs.t;
+    else out.robot_age += dt_;
+    if (obs.object_seen) out.object = obs.object, out.object_radius = obs.object_radius, out.object_age = now - obs.t;
+    else out.object_age += dt_;
+    out.robot_ok = out.robot_age < 1e8;
+    out.object_ok = out.object_age < 1e8;
+    out.times.estimate_ms = 1e3 * (monotonicNow() - t0);
+    return true;
+  }
+  out.frame = renderer_->render(world_);
+  const auto odometry = world_.odometry();
+  if (recorder_) {
+    recorder_->recordFrame(out.frame, now);
+    recorder_->recordOdometry(now, odometry);
+  }
+  tracker_->addOdometry(now, odometry);
+  tracker_->update(out.frame, now, now, out);
+  return true;
+}
+
+bool SimStateSource::settle(double seconds, TickState& out) {
+  // The safety layer has zeroed the command; the world runs on so that an
+  // object still sliding is judged where it comes to rest.
+  world_.setCommand(Twist2{});
+  for (double t = 0.0; t < seconds; t += dt_) world_.step(dt_);
+  truth(out);
+  return true;
+}
+
+}  // namespace cp::pipeline

@@ -1,0 +1,179 @@
+#include "pipeline/vision_tracker.hpp"
+
+#include <opencv2/imgproc.hpp>
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/angles.hpp"
+#include "core/clock.hpp"
+#include "perception/floor_pose.hpp"
+
+namespace cp::pipeline {
+
+namespace {
+perception::StateEstimatorParams estimatorParams(const VisionParams& p) {
+  perception::StateEstimatorParams e;
+  e.robot = p.perception.robot_filter;
+  e.object = p.perception.object_tracker;
+  e.configured_object_radius = p.configured_object_radius.value_or(p.fallback_object_radius);
+  return e;
+}
+perception::DetectorParams detectorParams(const VisionParams& p, const perception::TagLayout& layout) {
+  perception::DetectorParams d = p.perception.detector;
+  d.family = layout.family;
+  return d;
+}
+}  // namespace
+
+VisionTracker::VisionTracker(const CameraIntrinsics& intrinsics, const perception::TagLayout& layout,
+                             std::optional<perception::FloorCalibration> floor, const VisionParams& params)
+    : camera_(intrinsics), layout_(layout), detector_(detectorParams(params, layout)),
+      background_(params.perception.background), params_(params),
+      state_(estimatorParams(params)) {
+  if (floor) adoptFloor(*floor);
+}
+
+void VisionTracker::adoptFloor(const perception::FloorCalibration& floor) {
+  floor_ = floor;
+  T_camera_world_ = floor.T_world_camera.inverse();
+  estimator_ = std::make_unique<perception::OverheadPoseEstimator>(camera_, layout_, floor, params_.perception.pose);
+}
+
+void VisionTracker::addOdometry(double stamp, const std::array<double, 7>& o) {
+  state_.addOdometry(stamp, Pose2{o[0], o[1], o[2]});
+}
+
+void VisionTracker::update(const cv::Mat& frame, double stamp, double now, TickState& out) {
+  ++frames_;
+  const double t0 = monotonicNow();
+  const auto detections = detector_.detect(frame);
+  const double t1 = monotonicNow();
+  if (!floor_) {
+    try {
+      adoptFloor(perception::estimateFloorFromAnchors(detections, layout_, camera_));
+      spdlog::info("camera pose over the floor from {} anchors, reprojection {:.2f} px", floor_->anchor_ids.size(),
+                   floor_->reprojection_error_px);
+    } catch (const std::exception& e) {
+      spdlog::debug("no floor yet: {}", e.what());
+    }
+  }
+  if (estimator_) {
+    const perception::OverheadObservation obs = estimator_->estimate(detections, stamp);
+    // The footprint is measured once, against the background, on the first
+    // clear view of the object; later frames carry its centre from the tag.
+    if (obs.object_seen && !footprint_done_ && background_.ready()) {
+      perception::RobotSilhouette robot;
+      robot.known = obs.robot_seen;
+      robot.centre = obs.robot.position();
+      robot.radius = params_.robot_radius;
+      robot.height = layout_.robot.height;
+      const perception::ObjectFootprint fp = perception::estimateObjectFootprint(
+          frame, background_, camera_, floor_->T_world_camera, obs.object_tag.tag_centre, obs.object_tag.tag_yaw,
+          layout_.object.height, robot, params_.configured_object_radius.value_or(params_.fallback_object_radius),
+          params_.perception.footprint);
+      if (fp.trustworthy) {
+        spdlog::info("object bounding radius {:.3f} m from the image (fill {:.2f})", fp.radius, fp.fill);
+      } else {
+        spdlog::warn("object footprint not trustworthy ({}); using radius {:.3f} m", fp.reason, fp.radius);
+      }
+      if (!params_.configured_object_radius) state_.setFootprint(fp);
+      footprint_done_ = true;
+    }
+    state_.addObservation(obs);
+  }
+  refresh(now, out);
+  out.times.detect_ms = 1e3 * (t1 - t0);
+  out.times.estimate_ms = 1e3 * (monotonicNow() - t1);
+}
+
+void VisionTracker::refresh(double now, TickState& out) const {
+  const perception::PerceptionState ps = state_.state(now);
+  out.robot_ok = ps.robot.valid;
+  out.robot = ps.robot.pose;
+  out.robot_age = ps.robot.valid ? ps.robot.age() : 1e9;
+  out.object_ok = ps.object.valid;
+  out.object = ps.object.position;
+  out.object_age = ps.object.valid ? ps.object.age : 1e9;
+  out.object_radius = params_.configured_object_radius.value_or(ps.object_radius);
+}
+
+bool VisionTracker::project(const Vec2& p, double height, cv::Point& px) const {
+  if (!floor_ || !isFinite(p)) return false;
+  const Eigen::Vector3d pc = T_camera_world_ * Eigen::Vector3d(p.x(), p.y(), height);
+  if (pc.z() <= 0.05) return false;
+  const auto pts = camera_.project({cv::Point3d(pc.x(), pc.y(), pc.z())});
+  px = cv::Point(static_cast<int>(std::lround(pts[0].x)), static_cast<int>(std::lround(pts[0].y)));
+  return true;
+}
+
+void VisionTracker::drawOverlay(cv::Mat& frame, const Corridor* corridor, const TickState& st,
+                                const control::SkillOutput* out) const {
+  auto polyline = [&](const std::vector<Vec2>& pts, double h, const cv::Scalar& colour, int thick) {
+    std::vector<cv::Point> px;
+    for (const Vec2& p : pts) {
+      cv::Point q;
+      if (project(p, h, q)) px.push_back(q);
+    }
+    if (px.size() >= 2) cv::polylines(frame, px, false, colour, thick, cv::LINE_AA);
+  };
+  auto circle = [&](const Vec2& c, double r, double h, const cv::Scalar& colour) {
+    std::vector<Vec2> ring;
+    for (int k = 0; k <= 36; ++k) ring.push_back(c + r * Vec2(std::cos(k * kPi / 18), std::sin(k * kPi / 18)));
+    polyline(ring, h, colour, 2);
+  };
+  if (corridor) {
+    const Path& path = corridor->path();
+    std::vector<Vec2> left, right;
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      const Vec2 tan = path.tangentAt(path.arcLength(i));
+      const Vec2 n(-tan.y(), tan.x());
+      left.push_back(path[i] + 0.5 * corridor->widthAt(i) * n);
+      right.push_back(path[i] - 0.5 * corridor->widthAt(i) * n);
+    }
+    polyline(left, 0.0, cv::Scalar(0, 215, 255), 2);
+    polyline(right, 0.0, cv::Scalar(0, 215, 255), 2);
+    polyline(path.points(), 0.0, cv::Scalar(40, 40, 230), 2);
+  }
+  if (st.robot_ok) circle(st.robot.position(), params_.robot_radius, layout_.robot.height, cv::Scalar(255, 140, 40));
+  if (st.object_ok) circle(st.object, st.object_radius, layout_.object.height, cv::Scalar(40, 40, 230));
+  if (out && isFinite(out->target)) {
+    cv::Point q;
+    if (project(out->target, 0.0, q)) cv::circle(frame, q, 7, cv::Scalar(60, 200, 60), cv::FILLED, cv::LINE_AA);
+    auto arrow = [&](const Vec2& v, const cv::Scalar& colour) {
+      if (!isFinite(v) || !st.robot_ok) return;
+      cv::Point a, b;
+      if (project(st.robot.position(), layout_.robot.height, a) &&
+          project(st.robot.position() + 0.4 * v, layout_.robot.height, b))
+        cv::arrowedLine(frame, a, b, colour, 2, cv::LINE_AA, 0, 0.25);
+    };
+    arrow(out->v_push, cv::Scalar(60, 200, 60));
+    arrow(out->v_relocate, cv::Scalar(200, 60, 200));
+  }
+  char text[200];
+  if (out) {
+    std::snprintf(text, sizeof text, "t %.1f s  %s  psi_push %.2f  V %.3f m/s  mu_gamma %.2f", st.t,
+                  control::toString(out->state), out->psi_push, out->speed, out->mu_gamma);
+  } else {
+    std::snprintf(text, sizeof text, "t %.1f s  waiting for robot and object", st.t);
+  }
+  cv::rectangle(frame, {0, 0}, {frame.cols, 30}, cv::Scalar(0, 0, 0), cv::FILLED);
+  cv::putText(frame, text, {10, 21}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  if (out && !out->reason.empty()) {
+    cv::putText(frame, out->reason, {10, frame.rows - 12}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 255), 2,
+                cv::LINE_AA);
+  }
+}
+
+std::unique_ptr<VisionTracker> makeVisionTracker(const Scene& scene) {
+  std::optional<perception::FloorCalibration> floor;
+  if (scene.camera.floor) floor = perception::loadFloorCalibration(*scene.camera.floor);
+  VisionParams vp;
+  vp.perception = scene.perception;
+  vp.robot_radius = scene.robot_radius;
+  vp.configured_object_radius = scene.object_radius;
+  return std::make_unique<VisionTracker>(loadCameraIntrinsics(scene.camera.intrinsics), scene.tags, floor, vp);
+}
+
+}  // namespace cp::pipeline
