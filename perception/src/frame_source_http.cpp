@@ -32,8 +32,8 @@ class HttpStreamSource final : public FrameSource {
       throw InputError("camera URL '" + url + "': https is not supported (plain http only)");
     splitUrl(url, base_, path_);
     client_ = std::make_unique<httplib::Client>(base_);
-    client_->set_connection_timeout(std::chrono::milliseconds(static_cast<int>(o.timeout * 1000)));
-    client_->set_read_timeout(std::chrono::milliseconds(static_cast<int>(o.timeout * 1000)));
+    client_->set_connection_timeout(std::chrono::milliseconds(static_cast<int>(o.stream_timeout * 1000)));
+    client_->set_read_timeout(std::chrono::milliseconds(static_cast<int>(o.stream_timeout * 1000)));
     thread_ = std::thread([this] { run(); });
   }
   ~HttpStreamSource() override {

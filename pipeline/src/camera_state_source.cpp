@@ -18,6 +18,7 @@ bool CameraStateSource::next(TickState& out) {
   const double now = replay_ ? (got ? frame.stamp : last_t_) : monotonicNow();
   out.t = now;
   out.frame.release();
+  out.times = StageTimes{};
   if (!got) {
     if (frames_.isFinite()) {
       reason_ = "end of " + frames_.describe();

@@ -40,6 +40,12 @@ struct FrameSourceOptions {
   std::filesystem::path timestamps;
   /// Live sources: how long read() waits for a frame (s).
   double timeout = 2.0;
+  /// HTTP: how long the reader thread waits on the socket for the next
+  /// bytes before it counts the stream as dead and reconnects (s). Separate
+  /// from `timeout`: a control loop polls read() every 0.1 s, but a camera
+  /// streaming at 7 fps is silent for 140 ms between frames, and a socket
+  /// timeout of 0.1 s would drop and re-open the stream after every frame.
+  double stream_timeout = 2.0;
   /// HTTP: delay between attempts when the server is unreachable, and between
   /// requests when the URL serves single JPEGs instead of a stream (s).
   double reconnect_interval = 0.5;
