@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <regex>
 #include <sstream>
 
@@ -11,10 +12,17 @@
 using namespace cp::test;
 
 namespace {
-/// Starts sim-server on a free port; returns its pid and URL.
-pid_t startServer(const std::string& dir, std::string& url, std::vector<std::string> extra = {}) {
+std::string embeddedScene() { return std::string(CP_SOURCE_DIR) + "/data/scene.yaml"; }
+
+/// Starts sim-server on a free port; returns its pid and URL. `scene_file`
+/// empty: the short test scene at 15 fps; otherwise that scene with the
+/// server's default options.
+pid_t startServer(const std::string& dir, std::string& url, std::vector<std::string> extra = {},
+                  const std::string& scene_file = "") {
   const std::string log = dir + "/server.log";
-  std::vector<std::string> args{"sim-server", "--config", scene("short_scene.yaml"), "--port", "0", "--fps", "15"};
+  std::vector<std::string> args{"sim-server", "--config", scene_file.empty() ? scene("short_scene.yaml") : scene_file,
+                                "--port", "0"};
+  if (scene_file.empty()) args.insert(args.end(), {"--fps", "15"});
   args.insert(args.end(), extra.begin(), extra.end());
   const pid_t pid = spawn(args, log);
   const std::regex re("sim-server: (http://127\\.0\\.0\\.1:[0-9]+)");
@@ -31,7 +39,53 @@ pid_t startServer(const std::string& dir, std::string& url, std::vector<std::str
   waitFor(pid);
   return -1;
 }
+
+/// The robot's velocity at the server, from `robot status --json`.
+std::array<double, 3> robotVelocity(const std::string& url, const std::string& dir) {
+  const auto status = run({"robot", "status", "--url", url, "--json"}, dir + "/status.log");
+  EXPECT_EQ(status.code, 0) << status.output;
+  const auto j = nlohmann::json::parse(status.output.substr(status.output.find('{')));
+  const auto odo = j["odometry"];
+  return {odo[3].get<double>(), odo[4].get<double>(), odo[5].get<double>()};
+}
+
+/// The operator's path, exactly as a lab runs it: sim-server with the
+/// embedded scene and its default options, and `run` (or `sim --robot-url`)
+/// with the same scene over REST and the MJPEG stream.
+void embeddedSceneOverRest(const std::string& name, const std::vector<std::string>& command) {
+  const std::string dir = tempDir(name);
+  std::string url;
+  const pid_t server = startServer(dir, url, {}, embeddedScene());
+  ASSERT_GT(server, 0) << readFile(dir + "/server.log");
+  std::vector<std::string> args = command;
+  args.insert(args.end(), {"--config", embeddedScene(), "--robot-url", url, "--headless", "--out", dir + "/run"});
+  if (command[0] == "run") args.insert(args.end(), {"--camera", url + "/overhead.mjpg"});
+  const auto r = run(args, dir + "/run.log");
+  const auto v = robotVelocity(url, dir);
+  kill(server, SIGINT);
+  waitFor(server);
+  const auto summary = readJson(dir + "/run/summary.json");
+  const auto timestamps = readFile(dir + "/run/camera.mkv.timestamps");
+  const long frames = std::count(timestamps.begin(), timestamps.end(), '\n') - 1;
+  std::printf("[measured] %s on the embedded scene: exit %d, delivered %d, push %.1f s, %ld ticks, %ld frames "
+              "recorded, final error %.3f m, detect p50 %.1f ms p99 %.1f ms; robot velocity after %.4f %.4f %.4f\n",
+              command[0].c_str(), r.code, summary["delivered"].get<bool>(), summary["time_s"].get<double>(),
+              summary["ticks"].get<long>(), frames, summary["final_error_m"].get<double>(),
+              summary["timing_median"]["detect_ms"].get<double>(), summary["timing_p99"]["detect_ms"].get<double>(),
+              v[0], v[1], v[2]);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(summary["delivered"].get<bool>());
+  EXPECT_LT(std::abs(v[0]) + std::abs(v[1]), 0.01);
+  EXPECT_LT(std::abs(v[2]), 0.02);
+}
+
 }  // namespace
+
+TEST(EndToEnd, RunOnTheEmbeddedSceneOverRestDelivers) { embeddedSceneOverRest("e2e_embedded_run", {"run"}); }
+
+TEST(EndToEnd, SimWithRobotUrlOnTheEmbeddedSceneDelivers) {
+  embeddedSceneOverRest("e2e_embedded_sim", {"sim", "--record"});
+}
 
 TEST(EndToEnd, RunAgainstSimServerDeliversAndLeavesTheRobotStopped) {
   const std::string dir = tempDir("e2e_run");
@@ -96,7 +150,7 @@ TEST(EndToEnd, CameraStallStopsTheRobotAndThePushResumes) {
   std::istringstream in(readFile(dir + "/run/telemetry.csv"));
   std::string line;
   std::getline(in, line);
-  int stopped = 0, moving_while_stopped = 0, pushing_after = 0;
+  int stopped = 0, moving_while_stopped = 0, pushing_after = 0, fresh_but_stopped = 0;
   double run_start = -1, longest = 0;
   while (std::getline(in, line)) {
     std::vector<std::string> c;
@@ -110,19 +164,25 @@ TEST(EndToEnd, CameraStallStopsTheRobotAndThePushResumes) {
       if (run_start < 0) run_start = t;
       longest = std::max(longest, t - run_start);
       if (std::stod(c[15]) != 0.0 || std::stod(c[16]) != 0.0 || std::stod(c[17]) != 0.0) ++moving_while_stopped;
+      // A tick with a new camera frame (its detect time is recorded) that
+      // saw both tags is never stale: the robot stops only while frames are missing.
+      if (c.size() > 19 && !c[19].empty() && !c[1].empty() && !c[4].empty()) ++fresh_but_stopped;
     } else {
       run_start = -1;
       if (stopped > 0 && (c[18] == "push" || c[18] == "relocate")) ++pushing_after;
     }
   }
   const auto summary = readJson(dir + "/run/summary.json");
-  std::printf("[measured] stall: %d stopped ticks, longest stop %.2f s, %d non-zero among them, %d pushing ticks "
-              "after; delivered %d, exit %d\n",
-              stopped, longest, moving_while_stopped, pushing_after, summary["delivered"].get<bool>(), r.code);
+  std::printf("[measured] stall: %d stopped ticks, longest stop %.2f s, %d non-zero among them, %d with a fresh "
+              "frame, %d pushing ticks after; delivered %d, exit %d\n",
+              stopped, longest, moving_while_stopped, fresh_but_stopped, pushing_after,
+              summary["delivered"].get<bool>(), r.code);
   // A 1 s stall minus the 0.3 s staleness timeout: the robot stands still
-  // for most of it (and no longer than the stall plus a few frames).
+  // for most of it. How long it stands after the stream returns depends on
+  // how busy the machine is, so that is checked tick by tick, not in
+  // seconds: no tick that had a fresh frame with both tags was stopped.
   EXPECT_GT(longest, 0.5);
-  EXPECT_LT(longest, 1.5);
+  EXPECT_LE(fresh_but_stopped, 1) << "at most the tick on which the stream came back";
   EXPECT_EQ(moving_while_stopped, 0);
   EXPECT_GT(pushing_after, 10);
   EXPECT_EQ(r.code, 0) << r.output;

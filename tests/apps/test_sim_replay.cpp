@@ -34,7 +34,7 @@ std::map<long long, Est> estimates(const std::string& telemetry) {
 
 TEST(SimAndReplay, VisionPushDeliversAndItsRecordingReplaysToTheSameEstimates) {
   const std::string dir = tempDir("sim_replay");
-  const auto sim = run({"sim", "--config", scene("short_scene.yaml"), "--out", dir + "/sim", "--headless"},
+  const auto sim = run({"sim", "--config", scene("short_scene.yaml"), "--record", "--out", dir + "/sim", "--headless"},
                        dir + "/sim.log");
   const auto summary = readJson(dir + "/sim/summary.json");
   std::printf("[measured] sim: exit %d, delivered %d, time %.1f s, final error %.3f m, corridor %.2f m\n", sim.code,
