@@ -13,6 +13,7 @@ struct RunCli {
   std::vector<double> goal;
   std::string robot_url, camera;
   bool no_record = false;
+  std::string record = "compressed";
 };
 
 Registration run_reg{"run", [](CLI::App& parent) -> Runner {
@@ -25,6 +26,7 @@ Registration run_reg{"run", [](CLI::App& parent) -> Runner {
   cmd->add_option("--camera", o->camera, "override camera.source");
   cmd->add_option("--wait", o->run.wait_timeout, "seconds to see robot and object before giving up")
       ->check(CLI::Range(0.1, 3600.0));
+  cmd->add_option("--record", o->record, "camera.mkv codec: compressed (H.264, default) | lossless (FFV1)");
   cmd->add_flag("--no-record", o->no_record, "do not record camera.mkv and odometry.csv");
   return [o]() -> int {
     if (o->common.config.empty()) throw InputError("run: --config scene.yaml is required");
@@ -35,7 +37,8 @@ Registration run_reg{"run", [](CLI::App& parent) -> Runner {
     if (!o->camera.empty()) scene.camera.source = o->camera;
     pipeline::LiveRunOptions run = o->run;
     run.run.headless = o->common.headless;
-    run.record = !o->no_record;
+    if (o->no_record) run.record.reset();
+    else run.record = pipeline::parseRecordCodec(o->record, "--record");
     return pipeline::runLivePush(scene, run, out);
   };
 }};

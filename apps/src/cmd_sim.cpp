@@ -13,7 +13,13 @@ struct SimCliOptions {
   std::vector<double> goal;
   bool no_video = false;
   std::string robot_url;
+  std::string record;  ///< "" (not asked), compressed or lossless
 };
+
+std::optional<pipeline::RecordCodec> recordCodec(const SimCliOptions& o) {
+  if (o.record.empty()) return std::nullopt;
+  return pipeline::parseRecordCodec(o.record, "--record");
+}
 
 int runSim(const SimCliOptions& o, const std::string& name) {
   const auto out = prepareOutput(o.common, name);
@@ -30,11 +36,12 @@ int runSim(const SimCliOptions& o, const std::string& name) {
     scene.camera.source = o.robot_url + "/overhead.mjpg";
     pipeline::LiveRunOptions live;
     live.run = run;
-    live.record = o.run.record;
+    live.record = recordCodec(o);
     return pipeline::runLivePush(scene, live, out);
   }
   pipeline::SimRunOptions sim = o.run;
   sim.run = run;
+  sim.record = recordCodec(o);
   return pipeline::runSimulatedPush(scene, sim, out);
 }
 
@@ -45,7 +52,11 @@ void addSimOptions(CLI::App* cmd, SimCliOptions& o) {
                   "default: the scene's controller.type (ours) | paper | authors | dipole | lookahead | "
                   "no_compensation | no_adaptation | zeta1");
   cmd->add_option("--sensing", o.run.sensing, "vision | noisy | perfect (default: the scene's)");
-  cmd->add_flag("--record", o.run.record, "record the camera (camera.mkv) and odometry for replay");
+  cmd->add_option("--record", o.record,
+                  "record the camera (camera.mkv) and odometry for replay: compressed (H.264, the default when "
+                  "given without a value) or lossless (FFV1)")
+      ->expected(0, 1)
+      ->default_str("compressed");
   cmd->add_flag("--no-video", o.no_video, "do not write overlay.mp4");
   cmd->add_option("--robot-url", o.robot_url, "drive a running sim-server over HTTP instead of the in-process world");
 }

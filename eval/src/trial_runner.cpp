@@ -62,15 +62,25 @@ struct VisionRig {
   std::unique_ptr<pipeline::VisionTracker> tracker;
 };
 
-VisionRig makeVisionRig(const Path& path, const TrialConfig& cfg, std::uint64_t seed) {
-  const VisionTrialSetup& v = cfg.vision;
+VisionRig makeVisionRig(const Path& path, const sim::ObjectSpec& object, const TrialConfig& cfg, std::uint64_t seed) {
+  VisionTrialSetup v = cfg.vision;
+  // The object's tag lies on its top face and must fit on it (a tin of
+  // r = 6 cm carries a smaller tag than a box).
+  v.tags.object.height = object.height;
+  v.tags.object.size = std::min(v.tags.object.size, 1.2 * object.bounding_radius);
   const std::filesystem::path file =
       v.intrinsics.empty() ? pipeline::dataDir() / "camera_overhead.yaml" : v.intrinsics;
   const CameraIntrinsics intrinsics = loadCameraIntrinsics(file);
   Vec2 lo = path.front(), hi = path.front();
   for (const Vec2& p : path.points()) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   const Vec2 mid = 0.5 * (lo + hi);
-  const Eigen::Isometry3d pose = sim::OverheadRenderer::lookDownFrom(mid.x(), mid.y(), v.camera_height);
+  // As low as the path with the start poses (a metre around it) allows: the
+  // tags are then as large in the image as this camera can make them.
+  const Vec2 extent = (hi - lo) + Vec2(2.0, 2.0);
+  const double fit = std::max(extent.x() * intrinsics.fx() / intrinsics.width,
+                              extent.y() * intrinsics.fy() / intrinsics.height);
+  const double height = v.camera_height > 0.0 ? v.camera_height : std::max(2.0, fit);
+  const Eigen::Isometry3d pose = sim::OverheadRenderer::lookDownFrom(mid.x(), mid.y(), height);
   sim::RenderParams rp;
   rp.seed = seed;
   VisionRig rig;
@@ -105,7 +115,7 @@ TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const
   std::unique_ptr<pipeline::SimStateSource> source;
   VisionRig rig;
   if (cfg.sensing == "vision") {
-    rig = makeVisionRig(path, cfg, spec.seed);
+    rig = makeVisionRig(path, object, cfg, spec.seed);
     source = std::make_unique<pipeline::SimStateSource>(world, cfg.control_dt, *rig.renderer, *rig.tracker);
   } else {
     source = std::make_unique<pipeline::SimStateSource>(

@@ -64,7 +64,10 @@ int runLivePush(const Scene& scene, const LiveRunOptions& opts, const std::files
   }
   auto tracker = makeVisionTracker(scene);
   std::unique_ptr<Recorder> recorder;
-  if (opts.record) recorder = std::make_unique<Recorder>(out_dir, 30.0, WhenBehind::Drop);
+  if (opts.record) {
+    checkRecordingSpace(out_dir, *opts.record, 30.0);
+    recorder = std::make_unique<Recorder>(out_dir, 30.0, WhenBehind::Drop, *opts.record);
+  }
   CameraStateSource source(*frames, *tracker, driver.get(), recorder.get(), CameraSourceParams{});
 
   PushSession session(sp, planOnMap(map, planner, scene.robot_radius, scene.corridor), *controller, safety);

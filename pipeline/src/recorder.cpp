@@ -10,11 +10,48 @@
 
 namespace cp::pipeline {
 
-Recorder::Recorder(std::filesystem::path dir, double fps, WhenBehind when_behind)
-    : odometry_(dir / "odometry.csv"),
-      video_(dir, {{"camera.mkv", cv::VideoWriter::fourcc('F', 'F', 'V', '1')},
-                   {"camera.avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G')}},
-             fps, /*with_stamps=*/true, when_behind) {
+namespace {
+
+std::vector<VideoCodec> codecsFor(RecordCodec codec) {
+  if (codec == RecordCodec::Lossless)
+    return {{"camera.mkv", cv::VideoWriter::fourcc('F', 'F', 'V', '1')},
+            {"camera.avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G')}};
+  // CRF 16 is below x264's "visually lossless" 18; veryfast keeps a 720p stream
+  // well inside one core. Replayed estimates: median 0.7 mm, p99 2.6 mm from the live ones (tests/apps).
+  return {{"camera.mkv", cv::VideoWriter::fourcc('H', '2', '6', '4'), "-c:v libx264 -preset veryfast -crf 16 -pix_fmt yuv420p"},
+          {"camera.avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G')}};
+}
+
+/// Bytes per second at 720p and 30 fps, measured (README, tests/apps).
+double bytesPerSecond(RecordCodec codec, double fps) {
+  return (codec == RecordCodec::Lossless ? 36e6 : 1.5e6) * fps / 30.0;
+}
+
+}  // namespace
+
+RecordCodec parseRecordCodec(const std::string& text, const std::string& option) {
+  if (text == "compressed" || text.empty()) return RecordCodec::Compressed;
+  if (text == "lossless") return RecordCodec::Lossless;
+  throw InputError(option + ": must be compressed or lossless (got '" + text + "')");
+}
+
+void checkRecordingSpace(const std::filesystem::path& dir, RecordCodec codec, double fps) {
+  std::error_code ec;
+  const auto space = std::filesystem::space(dir, ec);
+  if (ec) return;  // unknown: record, and stop when the disk fills
+  const double hour = 3600.0 * bytesPerSecond(codec, fps);
+  if (static_cast<double>(space.available) < hour) {
+    char msg[256];
+    std::snprintf(msg, sizeof msg, "%s: %.1f GB free, an hour of %s recording needs %.1f GB (use --out elsewhere%s)",
+                  dir.string().c_str(), space.available / 1e9,
+                  codec == RecordCodec::Lossless ? "lossless" : "compressed", hour / 1e9,
+                  codec == RecordCodec::Lossless ? ", or --record compressed" : "");
+    throw InputError(msg);
+  }
+}
+
+Recorder::Recorder(std::filesystem::path dir, double fps, WhenBehind when_behind, RecordCodec codec)
+    : odometry_(dir / "odometry.csv"), video_(dir, codecsFor(codec), fps, /*with_stamps=*/true, when_behind) {
   if (!odometry_) throw InputError((dir / "odometry.csv").string() + ": cannot write");
   odometry_ << "t,x,y,phi,vx,vy,omega,seq\n";
 }

@@ -43,8 +43,9 @@ int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::f
     tracker->setBackground(background);
     source = std::make_unique<SimStateSource>(world, dt, *room->renderer, *tracker);
     if (opts.record) {
+      checkRecordingSpace(out_dir, *opts.record, scene.sim.control_rate);
       cv::imwrite((out_dir / "background.png").string(), background);  // for replaying the recording
-      recorder = std::make_unique<Recorder>(out_dir, scene.sim.control_rate, WhenBehind::Wait);
+      recorder = std::make_unique<Recorder>(out_dir, scene.sim.control_rate, WhenBehind::Wait, *opts.record);
       source->setRecorder(recorder.get());
     }
   } else {

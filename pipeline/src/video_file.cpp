@@ -2,7 +2,9 @@
 
 #include <spdlog/spdlog.h>
 
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 
 namespace cp::pipeline {
 
@@ -19,6 +21,7 @@ VideoFile::~VideoFile() {
   }
   wake_.notify_all();
   thread_.join();
+  if (pipe_ && pclose(pipe_) != 0) spdlog::error("video {}: the encoder failed", codecs_.front().file);
   if (dropped_ > 0) spdlog::warn("video {}: {} frames dropped (encoder too slow)", codecs_.front().file, dropped_);
 }
 
@@ -41,10 +44,35 @@ std::size_t VideoFile::dropped() const {
   return dropped_;
 }
 
+namespace {
+
+/// Starts `ffmpeg` reading raw BGR frames of `size` from a pipe; null when
+/// the program is missing or does not start.
+FILE* openFfmpeg(const std::filesystem::path& file, const cv::Size& size, double fps, const std::string& args) {
+  if (std::system("command -v ffmpeg > /dev/null 2>&1") != 0) return nullptr;
+  // An encoder that dies must not take the push with it: a write to its
+  // closed pipe fails instead of raising SIGPIPE.
+  std::signal(SIGPIPE, SIG_IGN);
+  char cmd[1024];
+  std::snprintf(cmd, sizeof cmd,
+                "ffmpeg -hide_banner -loglevel error -y -f rawvideo -pix_fmt bgr24 -s %dx%d -r %.6f -i - %s '%s'",
+                size.width, size.height, fps, args.c_str(), file.string().c_str());
+  return popen(cmd, "w");
+}
+
+}  // namespace
+
 void VideoFile::open(const cv::Size& size) {
   for (const auto& c : codecs_) {
     const auto path = dir_ / c.file;
-    if (writer_.open(path.string(), c.fourcc, fps_, size)) {
+    bool opened = false;
+    if (!c.ffmpeg_args.empty()) {
+      pipe_ = openFfmpeg(path, size, fps_, c.ffmpeg_args);
+      opened = pipe_ != nullptr;
+    } else {
+      opened = writer_.open(path.string(), c.fourcc, fps_, size);
+    }
+    if (opened) {
       if (with_stamps_) {
         stamps_.open(path.string() + ".timestamps");
         stamps_ << "frame,t\n";
@@ -68,9 +96,28 @@ void VideoFile::run() {
     }
     room_.notify_one();
     if (failed_) continue;
-    if (!writer_.isOpened()) open(item.first.size());
+    if (!writer_.isOpened() && !pipe_) open(item.first.size());
     if (failed_) continue;
-    writer_.write(item.first);
+    if (written_ % 30 == 0) {
+      std::error_code ec;
+      const auto space = std::filesystem::space(dir_, ec);
+      if (!ec && space.available < kMinFreeBytes) {
+        if (!disk_full_) spdlog::error("video {}: disk almost full, recording stops (the push goes on)", codecs_.front().file);
+        disk_full_ = true;
+      }
+    }
+    if (disk_full_) continue;
+    if (pipe_) {
+      const cv::Mat bgr = item.first.isContinuous() ? item.first : item.first.clone();
+      const std::size_t bytes = bgr.total() * bgr.elemSize();
+      if (bgr.type() != CV_8UC3 || std::fwrite(bgr.data, 1, bytes, pipe_) != bytes) {
+        spdlog::error("video {}: the encoder stopped taking frames", codecs_.front().file);
+        failed_ = true;
+        continue;
+      }
+    } else {
+      writer_.write(item.first);
+    }
     if (with_stamps_) {
       char line[64];
       std::snprintf(line, sizeof line, "%lld,%.6f\n", written_, item.second);

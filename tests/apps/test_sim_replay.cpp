@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
+#include <filesystem>
 #include <map>
 #include <sstream>
 
@@ -53,16 +55,23 @@ TEST(SimAndReplay, VisionPushDeliversAndItsRecordingReplaysToTheSameEstimates) {
   const auto a = estimates(dir + "/sim/telemetry.csv");
   const auto b = estimates(dir + "/replay/telemetry.csv");
   int matched = 0;
-  double worst = 0.0;
+  std::vector<double> diff;
   for (const auto& [t, e] : b) {
     const auto it = a.find(t);
     if (it == a.end()) continue;
     ++matched;
-    worst = std::max({worst, std::hypot(e.rx - it->second.rx, e.ry - it->second.ry),
-                      std::hypot(e.ox - it->second.ox, e.oy - it->second.oy)});
+    diff.push_back(std::hypot(e.rx - it->second.rx, e.ry - it->second.ry));
+    diff.push_back(std::hypot(e.ox - it->second.ox, e.oy - it->second.oy));
   }
-  std::printf("[measured] replay: %d ticks matched of %zu recorded, worst estimate difference %.4f m\n", matched,
-              a.size(), worst);
+  ASSERT_FALSE(diff.empty());
+  std::sort(diff.begin(), diff.end());
+  const double median = diff[diff.size() / 2], p99 = diff[diff.size() * 99 / 100], worst = diff.back();
+  const double seconds = summary["time_s"].get<double>();
+  const double bytes = static_cast<double>(std::filesystem::file_size(dir + "/sim/camera.mkv"));
+  std::printf("[measured] replay of the compressed recording (%.0f KB, %.1f KB/s at 1280x720): %d ticks matched of "
+              "%zu, estimate difference median %.4f m, p99 %.4f m, worst %.4f m\n",
+              bytes / 1e3, bytes / 1e3 / std::max(1.0, seconds), matched, a.size(), median, p99, worst);
   EXPECT_GT(matched, static_cast<int>(a.size() * 9 / 10));
-  EXPECT_LT(worst, 0.01);
+  EXPECT_LT(median, 0.002);
+  EXPECT_LT(p99, 0.005);
 }

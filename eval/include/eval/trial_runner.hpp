@@ -29,7 +29,7 @@ struct VisionTrialSetup {
   std::filesystem::path intrinsics;      ///< camera_info YAML; empty: data/camera_overhead.yaml
   perception::TagLayout tags;            ///< robot and object tags (anchors unused: the floor pose is known)
   perception::PerceptionConfig perception;
-  double camera_height = 5.0;            ///< m above the floor
+  double camera_height = 0.0;            ///< m above the floor; 0: as low as the path's view allows
 };
 
 struct TrialConfig {

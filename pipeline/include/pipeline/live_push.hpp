@@ -2,7 +2,10 @@
 // `run` (live camera + real robot), `sim --robot-url` (the same against
 // sim-server) and `replay` (recorded footage, controller open loop).
 #include <filesystem>
+#include <optional>
 #include <string>
+
+#include "pipeline/recorder.hpp"
 
 #include "pipeline/push_run.hpp"
 #include "pipeline/scene.hpp"
@@ -12,7 +15,8 @@ namespace cp::pipeline {
 struct LiveRunOptions {
   RunOptions run;
   double wait_timeout = 10.0;   ///< s to see robot and object
-  bool record = true;           ///< camera.mkv + odometry.csv for replay
+  /// camera.mkv + odometry.csv for replay (nullopt: not recorded).
+  std::optional<RecordCodec> record = RecordCodec::Compressed;
 };
 
 /// Returns the exit code: 0 delivered, 1 not delivered, 3 runtime fault.

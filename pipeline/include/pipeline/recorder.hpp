@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -15,12 +16,25 @@
 
 namespace cp::pipeline {
 
+/// compressed: H.264 (x264, CRF 16) in camera.mkv, about 0.8 MB/s at 720p and 15 fps,
+/// replayed estimates within about a millimetre of the live ones
+/// (tests/apps); MJPEG in camera.avi where no H.264 encoder exists.
+/// lossless: FFV1 in camera.mkv, about 36 MB/s at 720p.
+enum class RecordCodec { Compressed, Lossless };
+
+/// "compressed" | "lossless"; InputError naming `option` otherwise.
+RecordCodec parseRecordCodec(const std::string& text, const std::string& option);
+
+/// Refuses (InputError) to record into `dir` when an hour of recording at
+/// `fps` with `codec` would not fit on its disk.
+void checkRecordingSpace(const std::filesystem::path& dir, RecordCodec codec, double fps);
+
 class Recorder {
  public:
   /// Writes <dir>/camera.mkv (+ camera.mkv.timestamps) and <dir>/odometry.csv.
   /// `when_behind`: Drop for a live loop (never lose time), Wait for a
   /// lockstep simulation (never lose a frame).
-  Recorder(std::filesystem::path dir, double fps, WhenBehind when_behind);
+  Recorder(std::filesystem::path dir, double fps, WhenBehind when_behind, RecordCodec codec = RecordCodec::Compressed);
   void recordFrame(const cv::Mat& frame, double stamp);
   void recordOdometry(double stamp, const std::array<double, 7>& odometry);
 

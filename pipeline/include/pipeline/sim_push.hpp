@@ -3,7 +3,10 @@
 // lockstep, with the camera rendered and the real perception in the loop
 // (sensing: vision), or with the noisy / perfect sensing models.
 #include <filesystem>
+#include <optional>
 #include <string>
+
+#include "pipeline/recorder.hpp"
 
 #include "pipeline/push_run.hpp"
 #include "pipeline/scene.hpp"
@@ -13,7 +16,9 @@ namespace cp::pipeline {
 struct SimRunOptions {
   RunOptions run;
   std::string sensing;   ///< empty: the scene's sim.sensing
-  bool record = false;   ///< record the camera (camera.mkv) and odometry for replay
+  /// Record the camera (camera.mkv) and odometry for replay; off by default:
+  /// the simulated world can be rendered again from its seed.
+  std::optional<RecordCodec> record;
 };
 
 /// Runs one simulated push; returns the process exit code (0 delivered,

@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <cstdint>
+#include <cstdio>
 #include <string>
 #include <thread>
 #include <vector>
@@ -24,6 +26,10 @@ enum class WhenBehind { Drop, Wait };
 struct VideoCodec {
   std::string file;  ///< file name; its extension must suit the codec
   int fourcc;
+  /// Non-empty: encode with the `ffmpeg` program instead of cv::VideoWriter,
+  /// raw BGR frames on its standard input, these output options ("-c:v
+  /// libx264 -crf 10"): OpenCV 4.6 offers no way to set an encoder's quality.
+  std::string ffmpeg_args = {};
 };
 
 class VideoFile {
@@ -39,6 +45,8 @@ class VideoFile {
   /// Queues a copy of the frame (the caller may draw on its own afterwards).
   void write(const cv::Mat& frame, double stamp = 0.0);
   std::size_t dropped() const;
+  /// Below this much free space the video stops growing (the push goes on).
+  static constexpr std::uintmax_t kMinFreeBytes = 200u << 20;
 
  private:
   void run();
@@ -57,8 +65,10 @@ class VideoFile {
   std::size_t dropped_ = 0;
   // Writer thread only:
   cv::VideoWriter writer_;
+  FILE* pipe_ = nullptr;  ///< the ffmpeg process, when the codec asks for it
   std::ofstream stamps_;
   bool failed_ = false;
+  bool disk_full_ = false;
   long long written_ = 0;
   std::thread thread_;
 };
