@@ -56,7 +56,7 @@ target_link_libraries(cp_httplib INTERFACE ${CP_HTTPLIB_SO} Threads::Threads)
 
 # Modules of DESIGN.md, in dependency order, then eval (the batch harness,
 # where control and sim meet) and the executable.
-foreach(module core control planning perception robot_io sim calib eval)
+foreach(module core control planning perception robot_io sim ui calib eval)
   add_subdirectory(${module})
 endforeach()
 

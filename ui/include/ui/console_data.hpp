@@ -1,0 +1,64 @@
+#pragma once
+// What the operator's console shows, as plain values the control loop hands
+// over (ConsoleServer::setScene / publishTick). Unknown numbers are NaN and
+// reach the page as JSON null.
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "core/geometry.hpp"
+
+namespace cp::ui {
+
+inline constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
+
+/// The plan: drawn once per (re)plan, under the live layer.
+struct SceneInfo {
+  /// The occupancy map as an image (CV_8UC1 or CV_8UC3, row 0 at the top, as
+  /// a ROS map_server PGM): it is shown as is, dark = occupied.
+  cv::Mat map;
+  Vec2 map_origin{0.0, 0.0};  ///< world position of the image's lower-left corner
+  double map_resolution = 0.05;  ///< metres per pixel
+  std::vector<Vec2> path;        ///< planned path, world frame
+  /// Corridor width per path point, or one value for the whole corridor;
+  /// empty: no corridor drawn.
+  std::vector<double> corridor_widths;
+  std::optional<Vec2> goal;
+  double robot_radius = 0.23;
+  double object_radius = kUnknown;  ///< until estimated
+};
+
+/// Per-stage latency of one tick, milliseconds.
+struct StageTimings {
+  double detect = kUnknown;
+  double estimate = kUnknown;
+  double skill = kUnknown;
+  double send = kUnknown;
+};
+
+/// One control tick, as the page plots and draws it.
+struct TickInfo {
+  double t = 0.0;       ///< seconds since the session started
+  std::string state;    ///< approach, push, relocate, done, failed, stopped, waiting, ...
+  std::string reason;   ///< why the state is what it is (free text for the operator)
+  Pose2 robot;
+  bool robot_ok = false;
+  Vec2 object{kUnknown, kUnknown};
+  double object_radius = kUnknown;
+  bool object_ok = false;
+  std::optional<Vec2> target;  ///< the skill's target point
+  Twist2 command;              ///< what was sent, robot frame
+  double speed = kUnknown;     ///< |v| of the command, m/s
+  double gamma = kUnknown;
+  double mu_gamma = kUnknown;
+  double psi_push = kUnknown;
+  double alpha = kUnknown;
+  double mu_alpha = kUnknown;
+  double sigma_alpha = kUnknown;
+  StageTimings timings;
+};
+
+}  // namespace cp::ui

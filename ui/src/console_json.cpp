@@ -1,0 +1,85 @@
+#include "console_json.hpp"
+
+namespace cp::ui {
+
+using nlohmann::json;
+
+json vecJson(const Vec2& v) { return {{"x", v.x()}, {"y", v.y()}}; }
+
+static json optionalVec(const std::optional<Vec2>& v) { return v ? vecJson(*v) : json(nullptr); }
+
+json tickJson(const TickInfo& k) {
+  return {
+      {"t", k.t},
+      {"state", k.state},
+      {"reason", k.reason},
+      {"robot", {{"x", k.robot.x}, {"y", k.robot.y}, {"yaw", k.robot.yaw}, {"ok", k.robot_ok}}},
+      {"object",
+       {{"x", k.object.x()}, {"y", k.object.y()}, {"radius", k.object_radius}, {"ok", k.object_ok}}},
+      {"target", optionalVec(k.target)},
+      {"command", {{"vx", k.command.vx}, {"vy", k.command.vy}, {"wz", k.command.wz}}},
+      {"speed", k.speed},
+      {"gamma", k.gamma},
+      {"mu_gamma", k.mu_gamma},
+      {"psi_push", k.psi_push},
+      {"alpha", k.alpha},
+      {"mu_alpha", k.mu_alpha},
+      {"sigma_alpha", k.sigma_alpha},
+      {"timings",
+       {{"detect_ms", k.timings.detect},
+        {"estimate_ms", k.timings.estimate},
+        {"skill_ms", k.timings.skill},
+        {"send_ms", k.timings.send}}},
+  };
+}
+
+CorridorEdges corridorEdges(const std::vector<Vec2>& path, const std::vector<double>& widths) {
+  CorridorEdges edges;
+  if (path.size() < 2 || widths.empty()) return edges;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    // Tangent from the neighbours (central difference inside, one-sided at the ends).
+    const Vec2 a = path[i == 0 ? 0 : i - 1];
+    const Vec2 b = path[i + 1 < path.size() ? i + 1 : i];
+    Vec2 tangent = b - a;
+    const double n = tangent.norm();
+    if (n <= 0.0) tangent = Vec2(1.0, 0.0);
+    else tangent /= n;
+    const Vec2 normal(-tangent.y(), tangent.x());
+    const double w = widths.size() == path.size() ? widths[i] : widths.front();
+    edges.left.push_back(path[i] + 0.5 * w * normal);
+    edges.right.push_back(path[i] - 0.5 * w * normal);
+  }
+  return edges;
+}
+
+static json points(const std::vector<Vec2>& pts) {
+  json out = json::array();
+  for (const Vec2& p : pts) out.push_back({p.x(), p.y()});
+  return out;
+}
+
+json sceneJson(const SceneInfo& s) {
+  json map = nullptr;
+  if (!s.map.empty()) {
+    map = {{"url", "/api/map.png"},
+           {"width", s.map.cols},
+           {"height", s.map.rows},
+           {"resolution", s.map_resolution},
+           {"origin", {s.map_origin.x(), s.map_origin.y()}}};
+  }
+  const CorridorEdges edges = corridorEdges(s.path, s.corridor_widths);
+  json corridor = nullptr;
+  if (!edges.left.empty()) {
+    corridor = {{"left", points(edges.left)},
+                {"right", points(edges.right)},
+                {"widths", s.corridor_widths}};
+  }
+  return {{"map", map},
+          {"path", points(s.path)},
+          {"corridor", corridor},
+          {"goal", optionalVec(s.goal)},
+          {"robot_radius", s.robot_radius},
+          {"object_radius", s.object_radius}};
+}
+
+}  // namespace cp::ui

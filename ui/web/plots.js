@@ -1,0 +1,102 @@
+// Live plots with uPlot (vendor/uPlot.iife.min.js, the global `uPlot`):
+// speed, gamma with mu_gamma, and psi_push over time (stacked, one shared
+// cursor, like the paper's Fig. 9), and psi_push over alpha (Fig. 7).
+
+const AXIS = { stroke: '#8b949e', grid: { stroke: 'rgba(255,255,255,0.06)' }, ticks: { stroke: 'rgba(255,255,255,0.1)' }, font: '11px system-ui, sans-serif' };
+const SYNC = uPlot.sync('cp-signals');
+const WINDOW_S = 60;  // the time plots follow the last minute; zoom by dragging
+
+function timeChart(el, label, series, yRange) {
+  const opts = {
+    width: el.clientWidth || 600,
+    height: 110,
+    legend: { live: true },
+    cursor: { sync: { key: SYNC.key }, drag: { x: true, y: false } },
+    scales: { x: { time: false }, y: yRange ? { range: yRange } : { auto: true } },
+    axes: [
+      { ...AXIS, size: 28, values: (u, v) => v.map(s => s + ' s') },
+      { ...AXIS, size: 52, label, labelSize: 14, labelFont: '11px system-ui, sans-serif' },
+    ],
+    series: [{ label: 't' }, ...series.map(s => ({ width: 1.6, points: { show: false }, spanGaps: false, ...s }))],
+  };
+  const chart = new uPlot(opts, [[], ...series.map(() => [])], el);
+  new ResizeObserver(() => chart.setSize({ width: el.clientWidth, height: 110 })).observe(el);
+  return chart;
+}
+
+export class Plots {
+  constructor() {
+    this.speed = timeChart(document.getElementById('plot-speed'), 'm/s',
+      [{ label: 'speed', stroke: '#ffa657', value: (u, v) => v == null ? '–' : v.toFixed(3) }], null);
+    this.gamma = timeChart(document.getElementById('plot-gamma'), 'rad',
+      [{ label: 'γ', stroke: '#58a6ff', value: (u, v) => v == null ? '–' : v.toFixed(3) },
+       { label: 'μγ', stroke: '#3fb950', dash: [5, 4], value: (u, v) => v == null ? '–' : v.toFixed(3) }], null);
+    this.psi = timeChart(document.getElementById('plot-psi'), 'ψ push',
+      [{ label: 'ψ push', stroke: '#bc8cff', fill: 'rgba(188,140,255,0.12)', value: (u, v) => v == null ? '–' : v.toFixed(2) }],
+      [0, 1.05]);
+    this.follow = true;
+    const el = document.getElementById('plot-activation');
+    this.activation = new uPlot({
+      width: el.clientWidth || 400,
+      height: 330,
+      legend: { live: false },
+      cursor: { drag: { x: false, y: false } },
+      scales: { x: { time: false, range: [0, 2 * Math.PI] }, y: { range: [0, 1.05] } },
+      axes: [
+        { ...AXIS, size: 30, label: 'α (rad, 0..2π)', labelSize: 14, labelFont: '11px system-ui, sans-serif',
+          splits: () => [0, Math.PI / 2, Math.PI, 1.5 * Math.PI, 2 * Math.PI],
+          values: (u, v) => v.map(x => ['0', 'π/2', 'π', '3π/2', '2π'][Math.round(x / (Math.PI / 2))] ?? '') },
+        { ...AXIS, size: 40, label: 'ψ push', labelSize: 14, labelFont: '11px system-ui, sans-serif' },
+      ],
+      series: [
+        { label: 'α' },
+        { label: 'samples', stroke: '#bc8cff', width: 0, paths: () => null, points: { show: true, size: 4, fill: 'rgba(188,140,255,0.55)', stroke: 'rgba(188,140,255,0.55)' } },
+        { label: 'N(μα, σα) now', stroke: '#3fb950', width: 2, spanGaps: true, points: { show: false } },
+      ],
+    }, [[], [], []], el);
+    new ResizeObserver(() => this.activation.setSize({ width: el.clientWidth, height: Math.max(200, el.clientHeight - 4) })).observe(el);
+  }
+
+  // cols: the client's history columns (arrays of equal length).
+  update(cols) {
+    const t = cols.t;
+    if (!t.length) return;
+    const nil = v => (v == null || !Number.isFinite(v) ? null : v);
+    this.speed.setData([t, cols.speed.map(nil)], false);
+    this.gamma.setData([t, cols.gamma.map(nil), cols.mu_gamma.map(nil)], false);
+    this.psi.setData([t, cols.psi_push.map(nil)], false);
+    const t1 = t[t.length - 1];
+    const t0 = Math.max(t[0], t1 - WINDOW_S);
+    for (const c of [this.speed, this.gamma, this.psi]) c.setScale('x', { min: t0, max: Math.max(t1, t0 + 1) });
+    this.updateActivation(cols);
+  }
+
+  updateActivation(cols) {
+    // The last 1500 samples where the skill computed alpha, alpha wrapped to
+    // [0, 2pi) so that the push direction (alpha near pi) sits in the middle.
+    const wrap = a => ((a % (2 * Math.PI)) + 2 * Math.PI) % (2 * Math.PI);
+    const samples = [];
+    const n = cols.t.length;
+    for (let i = Math.max(0, n - 1500); i < n; ++i) {
+      const a = cols.alpha[i], p = cols.psi_push[i];
+      if (Number.isFinite(a) && Number.isFinite(p)) samples.push([wrap(a), p]);
+    }
+    let mu = null, sigma = null;
+    for (let i = n - 1; i >= 0; --i) {
+      if (Number.isFinite(cols.mu_alpha[i]) && Number.isFinite(cols.sigma_alpha[i])) { mu = cols.mu_alpha[i]; sigma = cols.sigma_alpha[i]; break; }
+    }
+    const curve = [];
+    if (mu !== null && sigma > 0) {
+      for (let k = 0; k <= 240; ++k) {
+        const a = (2 * Math.PI * k) / 240;
+        let d = a - wrap(mu);
+        d = Math.atan2(Math.sin(d), Math.cos(d));
+        curve.push([a, Math.exp(-(d * d) / (2 * sigma * sigma))]);
+      }
+    }
+    // One x axis for both series: merge, sorted, null where a series has no point.
+    const rows = samples.map(s => [s[0], s[1], null]).concat(curve.map(c => [c[0], null, c[1]]));
+    rows.sort((a, b) => a[0] - b[0]);
+    this.activation.setData([rows.map(r => r[0]), rows.map(r => r[1]), rows.map(r => r[2])]);
+  }
+}
