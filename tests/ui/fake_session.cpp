@@ -34,15 +34,16 @@ cv::Mat makeMap() {
   return map;
 }
 
-// A smooth path from a to b that bends around the obstacle's lower side.
+// A smooth path from a to b that passes below the obstacle: a quadratic
+// Bezier curve whose control point lies under the obstacle's lower edge.
 std::vector<Vec2> planPath(const Vec2& a, const Vec2& b) {
+  const Vec2 c(0.5 * (FakeSession::kObstacleX0 + FakeSession::kObstacleX1),
+               std::min(a.y(), b.y()) - 0.5);
   std::vector<Vec2> path;
   const int n = 80;
   for (int i = 0; i <= n; ++i) {
     const double u = static_cast<double>(i) / n;
-    Vec2 p = a + u * (b - a);
-    p.y() -= 0.6 * std::sin(u * M_PI) * (p.x() > 3.0 && p.x() < 7.0 ? 1.0 : 0.6);
-    path.push_back(p);
+    path.push_back((1 - u) * (1 - u) * a + 2 * (1 - u) * u * c + u * u * b);
   }
   return path;
 }
@@ -77,7 +78,10 @@ FakeSession::FakeSession(ConsoleServer& server, double wall_step_s)
     started_ = true;
   });
   server_.onStop([this] {
-    ++stops_;
+    if (stops_++ == 0)
+      first_stop_ms_ = std::chrono::duration_cast<std::chrono::milliseconds>(
+                           std::chrono::system_clock::now().time_since_epoch())
+                           .count();
     stopped_ = true;  // the app would zero the robot here
   });
   replan(Vec2(8.5, 2.0));

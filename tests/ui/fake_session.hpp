@@ -28,6 +28,8 @@ class FakeSession {
 
   int starts() const { return starts_; }
   int stops() const { return stops_; }
+  /// Wall clock (ms since the epoch) of the first Stop, 0 before it.
+  long long firstStopEpochMs() const { return first_stop_ms_; }
   std::optional<Vec2> acceptedGoal() const;
   double simTime() const;
 
@@ -42,6 +44,7 @@ class FakeSession {
   ConsoleServer& server_;
   double wall_step_s_;
   std::atomic<int> starts_{0}, stops_{0};
+  std::atomic<long long> first_stop_ms_{0};
   std::atomic<bool> started_{false}, stopped_{false}, quit_{false};
   mutable std::mutex mutex_;
   std::vector<Vec2> path_;

@@ -288,6 +288,11 @@ TEST(ConsoleServer, ServesItsPageFromTheBinary) {
     EXPECT_EQ(r->status, 200) << path;
     EXPECT_GT(r->body.size(), 100u) << path;
   }
+  // Module scripts are refused by browsers unless served as JavaScript.
+  EXPECT_NE(c.Get("/app.js")->get_header_value("Content-Type").find("text/javascript"),
+            std::string::npos);
+  EXPECT_NE(c.Get("/style.css")->get_header_value("Content-Type").find("text/css"),
+            std::string::npos);
   auto missing = c.Get("/nope.js");
   ASSERT_TRUE(missing);
   EXPECT_EQ(missing->status, 404);

@@ -44,7 +44,7 @@ int run(const std::string& command, std::string& output) {
 
 }  // namespace
 
-TEST(ConsoleBrowser, PageShowsTheSessionTakesAGoalStartsAndStops) {
+TEST(ConsoleBrowser, PageShowsTheSessionTakesAGoalStartsAndStopsWithFiveViewers) {
   if (!fs::exists(chromium()))
     GTEST_SKIP() << "no Chromium at " << chromium() << " (scripts/setup.sh installs chromium)";
   if (!haveNode()) GTEST_SKIP() << "no node on PATH (scripts/setup.sh installs nodejs)";
@@ -67,7 +67,7 @@ TEST(ConsoleBrowser, PageShowsTheSessionTakesAGoalStartsAndStops) {
   const std::string command = "node " + kScript.string() + " --url " + server.url() +
                               " --token " + options.token + " --goal 7.5,4.5" +
                               " --refused-goal 5.0,3.1 --chromium " + chromium() +
-                              " --screenshot " + shot.string() + " --timeout 60";
+                              " --screenshot " + shot.string() + " --timeout 60 --viewers 5";
   std::string output;
   const int code = run(command, output);
   session.join();
@@ -81,4 +81,14 @@ TEST(ConsoleBrowser, PageShowsTheSessionTakesAGoalStartsAndStops) {
   EXPECT_NEAR(session.acceptedGoal()->y(), 4.5, 0.05);
   EXPECT_GT(session.simTime(), 0.0) << "the session never ran after Start";
   EXPECT_TRUE(fs::exists(shot)) << "no screenshot at " << shot;
+
+  // Reported, not asserted (no wall-clock assertions in tests): how long
+  // from the Stop click in the browser to the app's stop callback.
+  const std::string key = "\"stop_click_ms\":";
+  const auto at = output.find(key);
+  if (at != std::string::npos && session.firstStopEpochMs() > 0) {
+    const long long click = std::stoll(output.substr(at + key.size()));
+    std::cout << "stop click -> onStop: " << session.firstStopEpochMs() - click << " ms\n";
+    RecordProperty("stop_click_to_callback_ms", std::to_string(session.firstStopEpochMs() - click));
+  }
 }

@@ -7,23 +7,20 @@ string(REPLACE "|" ";" FILES "${FILES}")
 function(mime_of path out)
   get_filename_component(ext "${path}" LAST_EXT)
   string(TOLOWER "${ext}" ext)
-  set(types
-    ".html" "text/html; charset=utf-8"
-    ".js" "text/javascript; charset=utf-8"
-    ".css" "text/css; charset=utf-8"
-    ".svg" "image/svg+xml"
-    ".png" "image/png"
-    ".ico" "image/x-icon")
-  set(mime "application/octet-stream")
-  list(LENGTH types n)
-  math(EXPR last "${n} - 1")
-  foreach(i RANGE 0 ${last} 2)
-    list(GET types ${i} e)
-    if(e STREQUAL ext)
-      math(EXPR j "${i} + 1")
-      list(GET types ${j} mime)
-    endif()
-  endforeach()
+  # An if-chain, not a list: the charset's ";" would split list elements.
+  if(ext STREQUAL ".html")
+    set(mime "text/html; charset=utf-8")
+  elseif(ext STREQUAL ".js" OR ext STREQUAL ".mjs")
+    set(mime "text/javascript; charset=utf-8")
+  elseif(ext STREQUAL ".css")
+    set(mime "text/css; charset=utf-8")
+  elseif(ext STREQUAL ".svg")
+    set(mime "image/svg+xml")
+  elseif(ext STREQUAL ".png")
+    set(mime "image/png")
+  else()
+    set(mime "application/octet-stream")
+  endif()
   set(${out} "${mime}" PARENT_SCOPE)
 endfunction()
 

@@ -163,15 +163,23 @@ struct ConsoleServer::Impl {
     }
     auto slot = std::make_shared<StreamSlot>(streams);
     auto last = std::make_shared<std::uint64_t>(0);
+    auto next_due = std::make_shared<std::chrono::steady_clock::time_point>();
+    const auto min_period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(options.max_video_fps > 0 ? 1.0 / options.max_video_fps : 0.0));
     res.set_header("Cache-Control", "no-cache, no-store");
     res.set_content_provider(
         std::string("multipart/x-mixed-replace; boundary=") + kBoundary,
-        [this, slot, last](std::size_t, httplib::DataSink& sink) {
-          // Short waits, so that stop() ends the stream promptly.
+        [this, slot, last, next_due, min_period](std::size_t, httplib::DataSink& sink) {
+          // Pace the stream (this is the viewer's own worker thread), in
+          // short sleeps so that stop() ends it promptly.
+          while (std::chrono::steady_clock::now() < *next_due && !stopping)
+            std::this_thread::sleep_for(std::min<std::chrono::steady_clock::duration>(
+                *next_due - std::chrono::steady_clock::now(), std::chrono::milliseconds(50)));
           const EncodedFrame frame = encoder.waitNewer(*last, 0.25);
           if (stopping || encoder.isShutdown()) return false;
           if (frame.seq == *last || !frame.jpeg) return sink.is_writable();
           *last = frame.seq;
+          *next_due = std::chrono::steady_clock::now() + min_period;
           std::string part = std::string("--") + kBoundary +
                              "\r\nContent-Type: image/jpeg\r\nContent-Length: " +
                              std::to_string(frame.jpeg->size()) + "\r\n\r\n";

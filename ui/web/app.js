@@ -76,9 +76,14 @@ function showTimings(t) {
     const max = vals.length ? Math.max(...vals) : NaN;
     return { name, now: t[key], mean, max };
   });
+  // The whole tick: the sum of the stages (unknown stages count as 0).
+  const sum = w => stages.reduce((a, [, k]) => a + (Number.isFinite(w[k]) ? w[k] : 0), 0);
+  const totals = timingWindow.map(sum);
+  rows.push({ name: 'tick', now: sum(t), mean: totals.reduce((a, b) => a + b, 0) / totals.length,
+    max: Math.max(...totals), total: true });
   const scale = Math.max(1, ...rows.map(r => (Number.isFinite(r.max) ? r.max : 0)));
   $('timings').innerHTML = rows.map(r => `
-    <div class="timing-row"><span class="name">${r.name}</span>
+    <div class="timing-row${r.total ? ' total' : ''}"><span class="name">${r.name}</span>
       <span class="bar"><i style="width:${Number.isFinite(r.now) ? Math.min(100, (100 * r.now) / scale) : 0}%"></i></span>
       <span class="num">${fmt(r.now)}</span><span class="num dim">${fmt(r.mean)}</span><span class="num dim">${fmt(r.max)}</span></div>`).join('');
 }

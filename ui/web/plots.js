@@ -6,39 +6,46 @@ const AXIS = { stroke: '#8b949e', grid: { stroke: 'rgba(255,255,255,0.06)' }, ti
 const SYNC = uPlot.sync('cp-signals');
 const WINDOW_S = 60;  // the time plots follow the last minute; zoom by dragging
 
-function timeChart(el, label, series, yRange) {
+const CHART_H = 88;
+
+function timeChart(el, label, series, yRange, owner) {
   const opts = {
     width: el.clientWidth || 600,
-    height: 110,
+    height: CHART_H,
+    // A drag zooms (and stops following the newest data); a double-click follows again.
+    hooks: { setSelect: [u => { if (u.select.width > 0) owner.follow = false; }] },
     legend: { live: true },
     cursor: { sync: { key: SYNC.key }, drag: { x: true, y: false } },
     scales: { x: { time: false }, y: yRange ? { range: yRange } : { auto: true } },
     axes: [
       { ...AXIS, size: 28, values: (u, v) => v.map(s => s + ' s') },
-      { ...AXIS, size: 52, label, labelSize: 14, labelFont: '11px system-ui, sans-serif' },
+      { ...AXIS, size: 52, space: 16, label, labelSize: 14, labelFont: '11px system-ui, sans-serif' },
     ],
-    series: [{ label: 't' }, ...series.map(s => ({ width: 1.6, points: { show: false }, spanGaps: false, ...s }))],
+    series: [{ label: 't', value: (u, v) => v == null ? '–' : v.toFixed(2) + ' s' }, ...series.map(s => ({ width: 1.6, points: { show: false }, spanGaps: false, ...s }))],
   };
   const chart = new uPlot(opts, [[], ...series.map(() => [])], el);
-  new ResizeObserver(() => chart.setSize({ width: el.clientWidth, height: 110 })).observe(el);
+  new ResizeObserver(() => chart.setSize({ width: el.clientWidth, height: CHART_H })).observe(el);
+  el.addEventListener('dblclick', () => { owner.follow = true; owner.refollow(); });
   return chart;
 }
 
 export class Plots {
   constructor() {
+    this.follow = true;
+    this.cols = null;
     this.speed = timeChart(document.getElementById('plot-speed'), 'm/s',
-      [{ label: 'speed', stroke: '#ffa657', value: (u, v) => v == null ? '–' : v.toFixed(3) }], null);
+      [{ label: 'speed', stroke: '#ffa657', value: (u, v) => v == null ? '–' : v.toFixed(3) }],
+      (u, min, max) => [0, Math.max(0.05, (max || 0) * 1.15)], this);
     this.gamma = timeChart(document.getElementById('plot-gamma'), 'rad',
       [{ label: 'γ', stroke: '#58a6ff', value: (u, v) => v == null ? '–' : v.toFixed(3) },
-       { label: 'μγ', stroke: '#3fb950', dash: [5, 4], value: (u, v) => v == null ? '–' : v.toFixed(3) }], null);
+       { label: 'μγ', stroke: '#3fb950', dash: [5, 4], value: (u, v) => v == null ? '–' : v.toFixed(3) }], null, this);
     this.psi = timeChart(document.getElementById('plot-psi'), 'ψ push',
       [{ label: 'ψ push', stroke: '#bc8cff', fill: 'rgba(188,140,255,0.12)', value: (u, v) => v == null ? '–' : v.toFixed(2) }],
-      [0, 1.05]);
-    this.follow = true;
+      [0, 1.05], this);
     const el = document.getElementById('plot-activation');
     this.activation = new uPlot({
       width: el.clientWidth || 400,
-      height: 330,
+      height: Math.max(160, el.clientHeight - 30),
       legend: { live: false },
       cursor: { drag: { x: false, y: false } },
       scales: { x: { time: false, range: [0, 2 * Math.PI] }, y: { range: [0, 1.05] } },
@@ -50,11 +57,11 @@ export class Plots {
       ],
       series: [
         { label: 'α' },
-        { label: 'samples', stroke: '#bc8cff', width: 0, paths: () => null, points: { show: true, size: 4, fill: 'rgba(188,140,255,0.55)', stroke: 'rgba(188,140,255,0.55)' } },
+        { label: 'samples', stroke: '#bc8cff', width: 0, paths: () => null, points: { show: true, size: 5, width: 1, fill: 'rgba(188,140,255,0.8)', stroke: '#bc8cff' } },
         { label: 'N(μα, σα) now', stroke: '#3fb950', width: 2, spanGaps: true, points: { show: false } },
       ],
     }, [[], [], []], el);
-    new ResizeObserver(() => this.activation.setSize({ width: el.clientWidth, height: Math.max(200, el.clientHeight - 4) })).observe(el);
+    new ResizeObserver(() => this.activation.setSize({ width: el.clientWidth, height: Math.max(160, el.clientHeight - 30) })).observe(el);
   }
 
   // cols: the client's history columns (arrays of equal length).
@@ -65,10 +72,18 @@ export class Plots {
     this.speed.setData([t, cols.speed.map(nil)], false);
     this.gamma.setData([t, cols.gamma.map(nil), cols.mu_gamma.map(nil)], false);
     this.psi.setData([t, cols.psi_push.map(nil)], false);
+    this.cols = cols;
+    if (this.follow) this.refollow();
+    this.updateActivation(cols);
+  }
+
+  // The time plots show the last WINDOW_S seconds.
+  refollow() {
+    const t = this.cols && this.cols.t;
+    if (!t || !t.length) return;
     const t1 = t[t.length - 1];
     const t0 = Math.max(t[0], t1 - WINDOW_S);
     for (const c of [this.speed, this.gamma, this.psi]) c.setScale('x', { min: t0, max: Math.max(t1, t0 + 1) });
-    this.updateActivation(cols);
   }
 
   updateActivation(cols) {

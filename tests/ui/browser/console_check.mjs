@@ -17,18 +17,18 @@
 //        [--timeout SECONDS]     per waiting step (default 60)
 //        [--chromium PATH]       default /usr/bin/chromium
 //        [--size WxH]            viewport (default 1600x1000)
+//        [--viewers N]           N browsers in all (separate browser contexts,
+//                                so separate connection pools): the other
+//                                N-1 must stay live, with video, meanwhile
 //
 // Prints one line per step ("ok" / "FAIL"), then a JSON line starting with
 // "console_check:" holding timestamps (epoch ms) of the clicks, and exits
 // 0 when every step passed, 1 otherwise, 2 on bad arguments.
 import { chromium } from 'playwright-core';
-import { mkdtempSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
 
 function parseArgs(argv) {
   const a = { token: '', goal: null, refusedGoal: null, clickGoal: true, move: true, objectMove: true,
-    stop: true, screenshot: null, timeout: 60, chromium: '/usr/bin/chromium', width: 1600, height: 1000 };
+    stop: true, viewers: 1, screenshot: null, timeout: 60, chromium: '/usr/bin/chromium', width: 1600, height: 1000 };
   const xy = (name, v) => {
     const m = /^(-?[\d.]+),(-?[\d.]+)$/.exec(v || '');
     if (!m) usage(`${name} wants X,Y in metres, got '${v}'`);
@@ -48,6 +48,7 @@ function parseArgs(argv) {
       case '--screenshot': a.screenshot = v; ++i; break;
       case '--timeout': a.timeout = Number(v); ++i; if (!(a.timeout > 0)) usage(`--timeout wants seconds, got '${v}'`); break;
       case '--chromium': a.chromium = v; ++i; break;
+      case '--viewers': a.viewers = Number(v); ++i; if (!(a.viewers >= 1 && a.viewers <= 20)) usage(`--viewers wants 1..20, got '${v}'`); break;
       case '--size': {
         const m = /^(\d+)x(\d+)$/.exec(v || '');
         if (!m) usage(`--size wants WxH, got '${v}'`);
@@ -62,7 +63,7 @@ function parseArgs(argv) {
 }
 
 function usage(message) {
-  console.error(`console_check: ${message}\nusage: node console_check.mjs --url URL [--token T] [--goal X,Y] [--refused-goal X,Y] [--no-goal] [--no-move] [--no-object-move] [--no-stop] [--screenshot FILE] [--timeout S] [--chromium PATH] [--size WxH]`);
+  console.error(`console_check: ${message}\nusage: node console_check.mjs --url URL [--token T] [--goal X,Y] [--refused-goal X,Y] [--no-goal] [--no-move] [--no-object-move] [--no-stop] [--screenshot FILE] [--timeout S] [--chromium PATH] [--size WxH] [--viewers N]`);
   process.exit(2);
 }
 
@@ -93,22 +94,22 @@ async function until(what, predicate, timeoutS = args.timeout) {
 
 const near = (p, q, tol) => p && q && Math.hypot(p.x - q.x, p.y - q.y) <= tol;
 
-const userDataDir = mkdtempSync(join(tmpdir(), 'console-check-'));
-let context;
+let browser, context, page;
 const consoleErrors = [];
 let expectingRefusal = false;
 let exitCode = 1;
 try {
-  context = await chromium.launchPersistentContext(userDataDir, {
+  // Playwright gives the browser a fresh, empty profile (--user-data-dir) of its own.
+  browser = await chromium.launch({
     executablePath: args.chromium,
     headless: true,
-    viewport: { width: args.width, height: args.height },
     // This machine's flags: no sandbox as root, no GPU, and no background
     // connections (the network is closed; they would only produce errors).
     args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
       '--disable-background-networking', '--disable-component-update', '--disable-sync'],
   });
-  const page = context.pages()[0] || await context.newPage();
+  context = await browser.newContext({ viewport: { width: args.width, height: args.height } });
+  page = await context.newPage();
   page.on('console', msg => {
     if (msg.type() !== 'error') return;
     const where = (msg.location() && msg.location().url) || '';
@@ -125,6 +126,29 @@ try {
   if (!response || response.status() !== 200) throw new Error(`page answered ${response && response.status()}`);
   await page.waitForFunction(() => window.cpConsole && window.cpConsole.state(), null, { timeout: args.timeout * 1000 });
   pass('page loads and reads /api/state');
+
+  // The other viewers: each its own browser context (own connections), as
+  // if on another laptop; their errors count too.
+  const others = [];
+  for (let i = 1; i < args.viewers; ++i) {
+    const ctx = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+    const p = await ctx.newPage();
+    p.on('console', msg => { if (msg.type() === 'error') consoleErrors.push(`viewer ${i}: ${msg.text()}`); });
+    p.on('pageerror', e => consoleErrors.push(`viewer ${i}: page error: ${e.message}`));
+    await p.goto(pageUrl.href, { waitUntil: 'load' });
+    others.push(p);
+  }
+  const viewerSnapshot = () => Promise.all(others.map(p => p.evaluate(() => {
+    const s = window.cpConsole && window.cpConsole.state();
+    const img = document.getElementById('video');
+    return { live: document.getElementById('conn').classList.contains('conn-ok'), t: s ? s.t : null,
+      history: window.cpConsole ? window.cpConsole.historyLength() : 0, video: img.naturalWidth > 0 };
+  })));
+  if (others.length) {
+    await until(`${others.length} more viewers to be live with video`, async () =>
+      (await viewerSnapshot()).every(v => v.live && v.video));
+    pass('more viewers', `${others.length} more browsers live, each with the video`);
+  }
 
   // 2. The map is drawn: the canvas has content beside its background.
   const scene = (await api('/api/scene')).body;
@@ -203,6 +227,15 @@ try {
       pass('object moves on the page', `${objectMove.toFixed(0)} px`);
     }
   }
+  // The other viewers kept up meanwhile: live, and their clock moved on.
+  if (others.length) {
+    const a = await viewerSnapshot();
+    const b = await until('the other viewers to follow the run', async () => {
+      const now = await viewerSnapshot();
+      return now.every((v, i) => v.live && v.video && v.t > a[i].t) && now;
+    });
+    pass('all viewers follow the run', b.map(v => `t ${v.t.toFixed(1)} s`).join(', '));
+  }
   // Let the plots fill in a little before the picture.
   await page.waitForTimeout(1500);
   if (args.screenshot) {
@@ -225,10 +258,14 @@ try {
 } catch (e) {
   fail('console check', e.message);
   if (consoleErrors.length) console.log(`console errors: ${consoleErrors.join(' | ')}`);
+  if (page && args.screenshot) {
+    // The picture of the failure is worth more than the one of success.
+    await page.screenshot({ path: args.screenshot }).catch(() => {});
+    console.log(`screenshot of the failure: ${args.screenshot}`);
+  }
   exitCode = 1;
 } finally {
-  if (context) await context.close().catch(() => {});
-  rmSync(userDataDir, { recursive: true, force: true });
+  if (browser) await browser.close().catch(() => {});
 }
 console.log(`console_check: ${JSON.stringify({ passed: exitCode === 0, steps_ok: results.filter(Boolean).length, steps_failed: results.filter(r => !r).length, ...times })}`);
 process.exit(exitCode);

@@ -26,6 +26,9 @@ struct ConsoleOptions {
   int max_streams = 8;      ///< concurrent /video.mjpg viewers; more get 503
   std::size_t history_capacity = 6000;  ///< ticks kept for /api/history
   int jpeg_quality = 80;
+  /// Frames per second per viewer at most: a console needs no more, and
+  /// every viewer decodes each frame (5 laptops at camera rate add up).
+  double max_video_fps = 15.0;
 };
 
 /// A goal request's answer: nullopt accepts it, a message refuses it (400).
