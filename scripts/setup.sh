@@ -13,7 +13,24 @@ PACKAGES=(
   libbox2d-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   ffmpeg
+  chromium chromium-driver nodejs
 )
+
+# ---- begin: ui browser test (issue 16) --------------------------------------
+# tests/ui drives the console page in the system Chromium (above) with
+# playwright-core from npm, pinned by tests/ui/browser/package-lock.json.
+# Playwright's own browser download is never used. The image's Node.js comes
+# with npm; without npm the browser test skips with a message.
+UI_BROWSER_DIR="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/tests/ui/browser"
+if [ ! -d "$UI_BROWSER_DIR/node_modules/playwright-core" ]; then
+  if command -v npm > /dev/null 2>&1; then
+    echo "setup: npm ci in tests/ui/browser (playwright-core)"
+    PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --prefix "$UI_BROWSER_DIR" --no-audit --no-fund --loglevel=error
+  else
+    echo "setup: no npm: the browser test (test_ui_browser) will be skipped"
+  fi
+fi
+# ---- end: ui browser test ---------------------------------------------------
 
 missing=()
 for p in "${PACKAGES[@]}"; do
