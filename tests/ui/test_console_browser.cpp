@@ -82,13 +82,14 @@ TEST(ConsoleBrowser, PageShowsTheSessionTakesAGoalStartsAndStopsWithFiveViewers)
   EXPECT_GT(session.simTime(), 0.0) << "the session never ran after Start";
   EXPECT_TRUE(fs::exists(shot)) << "no screenshot at " << shot;
 
-  // Reported, not asserted (no wall-clock assertions in tests): how long
-  // from the Stop click in the browser to the app's stop callback.
-  const std::string key = "\"stop_click_ms\":";
+  // Reported, not asserted (no wall-clock assertions in tests): from the
+  // page's Stop handler sending the request to the app's stop callback.
+  const std::string key = "\"stop_sent_ms\":";
   const auto at = output.find(key);
   if (at != std::string::npos && session.firstStopEpochMs() > 0) {
-    const long long click = std::stoll(output.substr(at + key.size()));
-    std::cout << "stop click -> onStop: " << session.firstStopEpochMs() - click << " ms\n";
-    RecordProperty("stop_click_to_callback_ms", std::to_string(session.firstStopEpochMs() - click));
+    const long long sent = std::stoll(output.substr(at + key.size()));
+    std::cout << "stop sent by the page -> onStop: " << session.firstStopEpochMs() - sent
+              << " ms\n";
+    RecordProperty("stop_sent_to_callback_ms", std::to_string(session.firstStopEpochMs() - sent));
   }
 }

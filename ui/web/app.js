@@ -5,6 +5,9 @@ import { MapView } from './map_view.js';
 import { Plots } from './plots.js';
 
 const TOKEN = new URLSearchParams(location.search).get('token') || '';
+// Keep the token out of the address bar (and of screenshots of it); a reload
+// still works with the cookie the server set when the page was opened.
+if (TOKEN) window.history.replaceState(null, '', location.pathname);
 const STATE_PERIOD_MS = 100;
 const HISTORY_PERIOD_MS = 250;
 const MAX_HISTORY = 20000;  // client-side columns kept for the plots and trails
@@ -42,23 +45,23 @@ function goalMessage(message, kind) {
 // ---- history (plots and trails) ----
 const COLUMNS = ['t', 'robot_x', 'robot_y', 'robot_yaw', 'object_x', 'object_y', 'target_x', 'target_y',
   'speed', 'gamma', 'mu_gamma', 'psi_push', 'alpha', 'mu_alpha', 'sigma_alpha', 'state'];
-const history = { next: 0, cols: Object.fromEntries(COLUMNS.map(c => [c, []])) };
+const ticks = { next: 0, cols: Object.fromEntries(COLUMNS.map(c => [c, []])) };
 
 function appendHistory(h) {
-  if (h.first > history.next || h.next < history.next) {
+  if (h.first > ticks.next || h.next < ticks.next) {
     // A gap (we fell behind the ring) or a restarted server: start over.
-    for (const c of COLUMNS) history.cols[c] = [];
+    for (const c of COLUMNS) ticks.cols[c] = [];
   }
   for (const c of COLUMNS) {
-    const col = history.cols[c];
+    const col = ticks.cols[c];
     for (const v of h.columns[c]) col.push(v == null ? NaN : v);
     if (col.length > MAX_HISTORY) col.splice(0, col.length - MAX_HISTORY);
   }
-  history.next = h.next;
+  ticks.next = h.next;
 }
 
 function trails() {
-  const c = history.cols;
+  const c = ticks.cols;
   const zip = (xs, ys) => xs.map((x, i) => [x, ys[i]]);
   return { robot: zip(c.robot_x, c.robot_y), object: zip(c.object_x, c.object_y), target: zip(c.target_x, c.target_y) };
 }
@@ -158,8 +161,15 @@ async function post(path, what) {
 }
 
 $('start-btn').addEventListener('click', () => post('/api/start', 'start'));
-$('stop-btn').addEventListener('click', () => post('/api/stop', 'stop'));
-window.addEventListener('keydown', e => { if (e.key === 'Escape') post('/api/stop', 'stop'); });
+// When the last Stop left the page (epoch ms): latency checks compare it
+// with the moment the robot got zeros.
+let stopSentAt = null;
+function sendStop() {
+  stopSentAt = Date.now();
+  post('/api/stop', 'stop');
+}
+$('stop-btn').addEventListener('click', sendStop);
+window.addEventListener('keydown', e => { if (e.key === 'Escape') sendStop(); });
 
 let sceneVersion = -1;
 async function loadScene() {
@@ -208,13 +218,13 @@ async function pollState() {
 
 async function pollHistory() {
   try {
-    if (!historyBusy && lastState && lastState.history_next !== history.next) {
+    if (!historyBusy && lastState && lastState.history_next !== ticks.next) {
       historyBusy = true;
-      const r = await api(`/api/history?since=${history.next}`);
+      const r = await api(`/api/history?since=${ticks.next}`);
       if (r.ok) {
         appendHistory(r.body);
         mapView.setTrails(trails());
-        plots.update(history.cols);
+        plots.update(ticks.cols);
       }
     }
   } catch (e) {
@@ -230,7 +240,8 @@ window.cpConsole = {
   worldToClient: (x, y) => mapView.worldToClient(x, y),
   drawn: () => mapView.drawn,
   state: () => lastState,
-  historyLength: () => history.cols.t.length,
+  historyLength: () => ticks.cols.t.length,
+  stopSentAt: () => stopSentAt,
 };
 
 pollState();

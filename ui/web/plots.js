@@ -38,7 +38,9 @@ export class Plots {
       (u, min, max) => [0, Math.max(0.05, (max || 0) * 1.15)], this);
     this.gamma = timeChart(document.getElementById('plot-gamma'), 'rad',
       [{ label: 'γ', stroke: '#58a6ff', value: (u, v) => v == null ? '–' : v.toFixed(3) },
-       { label: 'μγ', stroke: '#3fb950', dash: [5, 4], value: (u, v) => v == null ? '–' : v.toFixed(3) }], null, this);
+       { label: 'μγ', stroke: '#3fb950', dash: [5, 4], value: (u, v) => v == null ? '–' : v.toFixed(3) }],
+      // Symmetric about 0: the sign of gamma is the side the object drifts to.
+      (u, min, max) => { const m = 1.15 * Math.max(0.1, Math.abs(min || 0), Math.abs(max || 0)); return [-m, m]; }, this);
     this.psi = timeChart(document.getElementById('plot-psi'), 'ψ push',
       [{ label: 'ψ push', stroke: '#bc8cff', fill: 'rgba(188,140,255,0.12)', value: (u, v) => v == null ? '–' : v.toFixed(2) }],
       [0, 1.05], this);

@@ -22,7 +22,8 @@
 //                                N-1 must stay live, with video, meanwhile
 //
 // Prints one line per step ("ok" / "FAIL"), then a JSON line starting with
-// "console_check:" holding timestamps (epoch ms) of the clicks, and exits
+// "console_check:" holding timestamps (epoch ms) of the clicks (and
+// stop_sent_ms: when the page's click handler sent POST /api/stop), and exits
 // 0 when every step passed, 1 otherwise, 2 on bad arguments.
 import { chromium } from 'playwright-core';
 
@@ -249,6 +250,7 @@ try {
     await page.click('#stop-btn');
     await until('the API to report stopped', async () => (await api('/api/state')).body.stopped, 15);
     times.stop_reported_ms = Date.now();
+    times.stop_sent_ms = await page.evaluate(() => window.cpConsole.stopSentAt());
     pass('Stop', `the API reports stopped ${times.stop_reported_ms - times.stop_click_ms} ms after the click`);
   }
 
