@@ -8,7 +8,7 @@ const WINDOW_S = 60;  // the time plots follow the last minute; zoom by dragging
 
 const CHART_H = 88;
 
-function timeChart(el, label, series, yRange, owner) {
+function timeChart(el, label, series, yRange, owner, ySplits) {
   const opts = {
     width: el.clientWidth || 600,
     height: CHART_H,
@@ -19,7 +19,8 @@ function timeChart(el, label, series, yRange, owner) {
     scales: { x: { time: false }, y: yRange ? { range: yRange } : { auto: true } },
     axes: [
       { ...AXIS, size: 28, values: (u, v) => v.map(s => s + ' s') },
-      { ...AXIS, size: 52, space: 16, label, labelSize: 14, labelFont: '11px system-ui, sans-serif' },
+      { ...AXIS, size: 52, space: 16, label, labelSize: 14, labelFont: '11px system-ui, sans-serif',
+        ...(ySplits ? { splits: ySplits, values: (u, v) => v.map(x => +x.toFixed(2)) } : {}) },
     ],
     series: [{ label: 't', value: (u, v) => v == null ? '–' : v.toFixed(2) + ' s' }, ...series.map(s => ({ width: 1.6, points: { show: false }, spanGaps: false, ...s }))],
   };
@@ -40,7 +41,8 @@ export class Plots {
       [{ label: 'γ', stroke: '#58a6ff', value: (u, v) => v == null ? '–' : v.toFixed(3) },
        { label: 'μγ', stroke: '#3fb950', dash: [5, 4], value: (u, v) => v == null ? '–' : v.toFixed(3) }],
       // Symmetric about 0: the sign of gamma is the side the object drifts to.
-      (u, min, max) => { const m = 1.15 * Math.max(0.1, Math.abs(min || 0), Math.abs(max || 0)); return [-m, m]; }, this);
+      (u, min, max) => { const m = 1.15 * Math.max(0.1, Math.abs(min || 0), Math.abs(max || 0)); return [-m, m]; }, this,
+      (u, axis, min, max) => [min / 1.15, 0, max / 1.15]);
     this.psi = timeChart(document.getElementById('plot-psi'), 'ψ push',
       [{ label: 'ψ push', stroke: '#bc8cff', fill: 'rgba(188,140,255,0.12)', value: (u, v) => v == null ? '–' : v.toFixed(2) }],
       [0, 1.05], this);
