@@ -7,6 +7,9 @@ add_library(control
   src/motion_law.cpp
   src/push_controller.cpp
   src/reactive_controller.cpp
+  src/authors_law.cpp
+  src/authors_target.cpp
+  src/authors_controller.cpp
   src/controller_factory.cpp)
 target_include_directories(control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(control PUBLIC core PRIVATE cp_warnings)

@@ -29,6 +29,7 @@ struct EvalOptions {
   std::vector<double> widths{1.8, 1.6, 1.4, 1.0};
   std::string objects = "all";
   std::string objects_file;
+  std::string protocol = "ours";
   int trials = 5;
   std::uint64_t seed = 1;
   int jobs = 0;
@@ -101,7 +102,10 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
   cmd->add_option("--widths", o->widths, "corridor widths in metres")->delimiter(',');
   cmd->add_option("--objects", o->objects, "all | name,name,...");
   cmd->add_option("--objects-file", o->objects_file, "object set YAML (default data/objects.yaml)");
-  cmd->add_option("--trials", o->trials, "trials per (path, width, object)");
+  cmd->add_option("--protocol", o->protocol, "ours (side starts, objects.yaml) | paper (behind starts, 5 trials, objects_paper.yaml)")
+      ->check(CLI::IsMember({"ours", "paper"}));
+  CLI::Option* trials_opt =
+      cmd->add_option("--trials", o->trials, "trials per (path, width, object) (default: the protocol's, 5)");
   cmd->add_option("--seed", o->seed, "base seed");
   cmd->add_option("--jobs", o->jobs, "parallel trials (default: all cores)");
   cmd->add_option("--shard", o->shard, "run only shard K of N (K/N)");
@@ -109,14 +113,15 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
   cmd->add_option("--time-limit", o->time_limit, "seconds per trial");
   cmd->add_option("--goal-tolerance", o->goal_tolerance, "metres");
   cmd->add_flag("!--no-figures", o->figures, "skip the figures");
-  return [o]() -> int {
+  return [o, trials_opt]() -> int {
     const auto out = prepareOutput(o->common, "eval");
     eval::ProtocolOptions proto;
     proto.controllers = o->controllers;
     proto.paths = o->paths;
     proto.widths = o->widths;
     if (o->objects != "all") proto.objects = splitNames(o->objects);
-    proto.trials = o->trials;
+    const eval::ProtocolPreset preset = eval::protocolPreset(o->protocol);
+    proto.trials = trials_opt->count() > 0 ? o->trials : preset.trials;
     proto.seed = o->seed;
     eval::parseShard(o->shard, proto.shard_index, proto.shard_count);
     for (const auto& c : proto.controllers) control::makeController(c, control::SkillParams{});  // validates names
@@ -132,6 +137,7 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
       cfg.control_dt = ev.get<double>("control_dt", cfg.control_dt);
     }
     cfg.sensing = o->sensing;
+    cfg.beside_fraction = preset.beside_fraction;
     if (o->time_limit > 0) cfg.time_limit = o->time_limit;
     if (o->goal_tolerance > 0) cfg.goal_tolerance = o->goal_tolerance;
     cfg.skill.goal_tolerance = std::min(cfg.skill.goal_tolerance, eval::kSkillStopFraction * cfg.goal_tolerance);
@@ -139,7 +145,7 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
     requirePositive(cfg.goal_tolerance, "goal_tolerance");
     requirePositive(cfg.control_dt, "control_dt");
 
-    const auto objects_file = o->objects_file.empty() ? dataDir() / "objects.yaml" : std::filesystem::path(o->objects_file);
+    const auto objects_file = o->objects_file.empty() ? dataDir() / preset.objects_file : std::filesystem::path(o->objects_file);
     const std::vector<sim::ObjectSpec> objects = sim::loadObjectSet(objects_file);
     std::vector<std::string> names;
     for (const auto& ob : objects) names.push_back(ob.name);
@@ -147,8 +153,8 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
     const auto specs = eval::expandTrials(proto, names);
 
     const int jobs = o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    spdlog::info("eval: {} trials ({} controllers), {} jobs, sensing {}, shard {}", specs.size(),
-                 proto.controllers.size(), jobs, cfg.sensing, o->shard);
+    spdlog::info("eval: {} trials ({} controllers), protocol {}, {} jobs, sensing {}, shard {}", specs.size(),
+                 proto.controllers.size(), preset.name, jobs, cfg.sensing, o->shard);
     const auto t0 = std::chrono::steady_clock::now();
     const auto results = eval::runBatch(specs, objects, cfg, jobs, eval::stderrProgressBar());
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -157,9 +163,10 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
     spdlog::info("eval: {:.1f} s wall for {:.0f} s simulated ({:.0f}x real time over {} jobs)", wall, sim_time,
                  wall > 0 ? sim_time / wall : 0.0, jobs);
     eval::writeTrialsCsv(results, out / "trials.csv");
-    eval::writeSummary(results, out / "summary.md");
+    const eval::SummaryOptions summary{preset.name, cfg.skill.v_max};
+    eval::writeSummary(results, out / "summary.md", summary);
     if (o->figures) writeFigures(specs, objects, cfg, out);
-    std::printf("%s", eval::summaryMarkdown(results).c_str());
+    std::printf("%s", eval::summaryMarkdown(results, summary).c_str());
     spdlog::info("eval: wrote {}", out.string());
     return kExitOk;
   };

@@ -2,13 +2,14 @@
 
 #include <algorithm>
 
+#include "control/authors_controller.hpp"
 #include "control/reactive_controller.hpp"
 #include "core/errors.hpp"
 
 namespace cp::control {
 
 std::vector<std::string> controllerNames() {
-  return {"paper", "dipole", "lookahead", "no_compensation", "no_adaptation", "zeta1", "ours"};
+  return {"paper", "authors", "dipole", "lookahead", "no_compensation", "no_adaptation", "zeta1", "ours"};
 }
 
 SkillParams withImprovements(SkillParams p) {
@@ -34,6 +35,7 @@ SkillParams withImprovements(SkillParams p) {
 std::unique_ptr<PushController> makeController(const std::string& name, const SkillParams& params) {
   SkillParams p = params;
   if (name == "paper") return std::make_unique<ReactivePushController>(name, p);
+  if (name == "authors") return std::make_unique<AuthorsPushController>(p, name);
   if (name == "dipole") return std::make_unique<ReactivePushController>(name, p, MotionLaw::Dipole);
   if (name == "lookahead")
     return std::make_unique<ReactivePushController>(name, p, MotionLaw::PaperBlend, TargetMode::FixedLookahead);

@@ -55,6 +55,21 @@ void forEachField(SkillParams& p, F&& f) {
   f("done_margin", p.done_margin);
   f("goal_slowdown_distance", p.goal_slowdown_distance);
   f("dipole_gain", p.dipole_gain);
+  f("authors_prior_count", p.authors_prior_count);
+  f("authors_sigma_is_variance", p.authors_sigma_is_variance);
+  f("authors_sigma_reset", p.authors_sigma_reset);
+  f("authors_alpha_gate", p.authors_alpha_gate);
+  f("authors_approach_only", p.authors_approach_only);
+  f("authors_compensation_cap", p.authors_compensation_cap);
+  f("authors_v_floor", p.authors_v_floor);
+  f("authors_target_hold", p.authors_target_hold);
+  f("authors_start_lookahead", p.authors_start_lookahead);
+  f("authors_gamma_min_step", p.authors_gamma_min_step);
+  f("authors_gamma_abs", p.authors_gamma_abs);
+  f("authors_heading_kp", p.authors_heading_kp);
+  f("authors_heading_kd", p.authors_heading_kd);
+  f("authors_max_yaw_rate", p.authors_max_yaw_rate);
+  f("authors_heading_pause", p.authors_heading_pause);
 }
 
 std::string knownKeys() {
@@ -127,6 +142,19 @@ void validate(const SkillParams& p, const std::string& where) {
   nonNegative("done_margin", p.done_margin);
   if (p.done_margin >= p.goal_tolerance) fail(where, "done_margin", "must be < goal_tolerance", p.done_margin);
   positive("dipole_gain", p.dipole_gain);
+  if (!(p.authors_prior_count >= 1.0 && p.authors_prior_count <= 1e4))
+    fail(where, "authors_prior_count", "must be in [1, 10000]", p.authors_prior_count);
+  if (!(p.authors_alpha_gate >= 0.0 && p.authors_alpha_gate <= kPi))
+    fail(where, "authors_alpha_gate", "must be in [0, pi]", p.authors_alpha_gate);
+  nonNegative("authors_approach_only", p.authors_approach_only);
+  nonNegative("authors_compensation_cap", p.authors_compensation_cap);
+  nonNegative("authors_v_floor", p.authors_v_floor);
+  positive("authors_start_lookahead", p.authors_start_lookahead);
+  nonNegative("authors_gamma_min_step", p.authors_gamma_min_step);
+  nonNegative("authors_heading_kp", p.authors_heading_kp);
+  nonNegative("authors_heading_kd", p.authors_heading_kd);
+  positive("authors_max_yaw_rate", p.authors_max_yaw_rate);
+  positive("authors_heading_pause", p.authors_heading_pause);
 }
 
 SkillParams loadSkillParams(const cp::YamlReader& node) {

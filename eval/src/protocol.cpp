@@ -8,6 +8,19 @@
 
 namespace cp::eval {
 
+ProtocolPreset protocolPreset(const std::string& name) {
+  ProtocolPreset p;
+  p.name = name;
+  if (name == "ours") return p;
+  if (name == "paper") {
+    p.trials = 5;
+    p.beside_fraction = 0.0;
+    p.objects_file = "objects_paper.yaml";
+    return p;
+  }
+  throw InputError("--protocol: unknown protocol '" + name + "' (ours, paper)");
+}
+
 cp::Path protocolPath(const std::string& name, double spacing) {
   std::vector<Vec2> pts;
   if (name == "straight") {

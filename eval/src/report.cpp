@@ -38,6 +38,15 @@ double paperTableI(const std::string& path, double width) {
   return -1;
 }
 
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  const std::size_t m = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m), v.end());
+  const double hi = v[m];
+  if (v.size() % 2 == 1) return hi;
+  return 0.5 * (hi + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m)));
+}
+
 std::string percent(int num, int den) {
   if (den == 0) return "-";
   char buf[32];
@@ -46,15 +55,31 @@ std::string percent(int num, int den) {
 }
 }  // namespace
 
-std::string summaryMarkdown(const std::vector<TrialResult>& results) {
+CellEfficiency cellEfficiency(const std::vector<const TrialResult*>& cell, double path_length, double v_max) {
+  std::vector<double> times, paths;
+  for (const TrialResult* r : cell) {
+    if (!r->delivered) continue;
+    times.push_back(r->time_s / (path_length / v_max));
+    if (r->object_path_m > 1e-9) paths.push_back(r->robot_path_m / r->object_path_m);
+  }
+  CellEfficiency e;
+  e.delivered = static_cast<int>(times.size());
+  e.time_ratio = median(times);
+  e.path_ratio = median(paths);
+  return e;
+}
+
+std::string summaryMarkdown(const std::vector<TrialResult>& results, const SummaryOptions& opts) {
   std::vector<std::string> controllers, paths;
   std::set<double> widths_set;
   std::map<std::tuple<std::string, std::string, double>, CellRates> cells;
+  std::map<std::tuple<std::string, std::string, double>, std::vector<const TrialResult*>> members;
   for (const auto& r : results) {
     if (std::find(controllers.begin(), controllers.end(), r.spec.controller) == controllers.end())
       controllers.push_back(r.spec.controller);
     if (std::find(paths.begin(), paths.end(), r.spec.path) == paths.end()) paths.push_back(r.spec.path);
     widths_set.insert(r.spec.width);
+    members[{r.spec.controller, r.spec.path, r.spec.width}].push_back(&r);
     CellRates& c = cells[{r.spec.controller, r.spec.path, r.spec.width}];
     ++c.trials;
     c.success += r.success() ? 1 : 0;
@@ -86,7 +111,31 @@ std::string summaryMarkdown(const std::vector<TrialResult>& results) {
     }
     md << "\n";
   };
-  md << "# Evaluation summary\n\n";
+  std::map<std::string, double> path_length;
+  for (const auto& p : paths) path_length[p] = protocolPath(p).length();
+  auto efficiency = [&](const std::string& ctrl) {
+    header();
+    for (const auto& p : paths) {
+      md << "| " << p << " |";
+      for (double w : widths) {
+        auto it = members.find({ctrl, p, w});
+        if (it == members.end()) {
+          md << " - |";
+          continue;
+        }
+        const CellEfficiency e = cellEfficiency(it->second, path_length[p], opts.v_max);
+        char buf[64];
+        if (e.delivered == 0)
+          std::snprintf(buf, sizeof buf, " - |");
+        else
+          std::snprintf(buf, sizeof buf, " %.2f / %.2f |", e.time_ratio, e.path_ratio);
+        md << buf;
+      }
+      md << "\n";
+    }
+    md << "\n";
+  };
+  md << "# Evaluation summary (protocol: " << opts.protocol << ")\n\n";
   md << "Success = delivered within the goal tolerance and no corridor violation (paper, Table I). "
         "Each cell: rate (trials).\n\n";
   for (const auto& ctrl : controllers) {
@@ -99,6 +148,9 @@ std::string summaryMarkdown(const std::vector<TrialResult>& results) {
     table(ctrl, false);
     md << "Delivery rate (corridor violations allowed):\n\n";
     table(ctrl, true);
+    md << "Efficiency of the delivered trials, median time / (path length / V_max) and median "
+          "robot path / object path (1 / 1 = straight at V_max with the robot never leaving the object):\n\n";
+    efficiency(ctrl);
   }
   md << "## Paper, Table I (real Robotino, success rate)\n\n";
   header();
@@ -117,10 +169,11 @@ std::string summaryMarkdown(const std::vector<TrialResult>& results) {
   return md.str();
 }
 
-void writeSummary(const std::vector<TrialResult>& results, const std::filesystem::path& file) {
+void writeSummary(const std::vector<TrialResult>& results, const std::filesystem::path& file,
+                  const SummaryOptions& opts) {
   std::ofstream out(file);
   if (!out) throw InputError(file.string() + ": cannot write");
-  out << summaryMarkdown(results);
+  out << summaryMarkdown(results, opts);
 }
 
 }  // namespace cp::eval

@@ -11,6 +11,7 @@
 namespace cp::control {
 
 /// paper           the paper's skill, Eq. 1-7, as written.
+/// authors         the authors' published implementation (squirrel_manipulation), authors_* params.
 /// dipole          Igarashi et al.'s dipole field towards the same target point.
 /// lookahead       the paper's controller with a fixed-lookahead target (pure-pursuit style).
 /// no_compensation the paper without Eq. 6 and without the Eq. 7 speed modulation.

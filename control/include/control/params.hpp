@@ -18,7 +18,7 @@ namespace cp::control {
 
 struct SkillParams {
   // --- Which controller the scene asks for (read by the app, passed to makeController).
-  std::string type = "paper";  ///< paper | dipole | lookahead | no_compensation | no_adaptation | zeta1 | ours
+  std::string type = "paper";  ///< paper | authors | dipole | lookahead | no_compensation | no_adaptation | zeta1 | ours
 
   // --- Speed (Eq. 7)
   double v_max = 0.15;   ///< [paper] V_max, m/s: the robot never pushes faster.
@@ -88,6 +88,36 @@ struct SkillParams {
                                 ///< short way would leave the corridor.
   double goal_slowdown_distance = 0.0; ///< [ours] m: scale V down linearly inside this distance to the goal.
   double dipole_gain = 1.0;       ///< dipole baseline: speed = dipole_gain * V (Igarashi et al.).
+
+  // --- The authors' published implementation ([authors], read by the `authors` controller only).
+  // Departures of squirrel_manipulation's DynamicPush.cpp / PushPlanner.cpp from the paper's text;
+  // file and commit of each in control/README.md. Defaults: Senka2112/squirrel_manipulation
+  // 1d4b543 (DynamicPush.cpp, the paper's naming alpha / gamma) and 0389e04 (PushPlanner.cpp).
+  double authors_prior_count = 100.0;   ///< [authors] 1..1e4: the initial (pi, pi/3) counts as this many samples.
+  bool authors_sigma_is_variance = true; ///< [authors] sigma_alpha is a running variance, used as the
+                                         ///< Gaussian's width (false: its square root, a standard deviation).
+  bool authors_sigma_reset = false;     ///< [authors] sigma_alpha < pi/6 resets it to pi/3 and a mean outside
+                                        ///< (pi/2, 3pi/2) resets it to pi (on in squirrel-project d37a47d).
+  double authors_alpha_gate = 0.6;      ///< [authors] rad, 0..pi: psi_push = 0 beyond |alpha - pi| > gate
+                                        ///< (0.4 in d37a47d).
+  double authors_approach_only = 0.46;  ///< [authors] m, >= 0: robot-object centre distance beyond which only
+                                        ///< the approach acts (psi_push = 1, no relocation, no Eq. 6); 0 = off.
+  double authors_compensation_cap = 0.6; ///< [authors] >= 0: Eq. 6 (weighted by psi_push) is dropped when its
+                                         ///< norm exceeds this; 0 = Eq. 6 off.
+  double authors_v_floor = 0.08;        ///< [authors] m/s, >= 0: V of Eq. 7 never below this (0.05 in d37a47d).
+  bool authors_target_hold = true;      ///< [authors] the previous target is kept when the best candidate is the
+                                        ///< waypoint right after the nearest one.
+  double authors_start_lookahead = 0.3; ///< [authors] m, > 0: near the path's start (first 3 waypoints) the target
+                                        ///< is this far ahead; within it of the goal, the goal.
+  double authors_gamma_min_step = 0.0;  ///< [authors] m, >= 0: gamma is sampled every tick the object moved more
+                                        ///< than this (0: every tick it moved at all).
+  bool authors_gamma_abs = true;        ///< [authors] gamma = |expected - executed direction| (false: signed, and
+                                        ///< improvement = a drop by more than 0.01 rad, d37a47d).
+  double authors_heading_kp = 0.6;      ///< [authors] 1/s, >= 0: heading PID proportional gain (1.6 in d37a47d).
+  double authors_heading_kd = 0.4;      ///< [authors] s, >= 0: heading PID derivative gain.
+  double authors_max_yaw_rate = 0.6;    ///< [authors] rad/s, > 0: heading command bound.
+  double authors_heading_pause = 0.3;   ///< [authors] rad, > 0: translation paused while the heading error
+                                        ///< (object bearing - yaw, signed) exceeds this.
 
   /// Not a parameter: the keys loadSkillParams found in the scene. The `ours`
   /// controller applies its improvements to every other key (withImprovements).

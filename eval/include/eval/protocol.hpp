@@ -30,6 +30,21 @@ struct ProtocolOptions {
   int shard_count = 1;  ///< N of --shard K/N
 };
 
+/// Which protocol a sweep follows. `ours` (the default) is the harder one:
+/// 40 % of the trials start with the robot beside the object, the larger
+/// objects of data/objects.yaml. `paper` is like Sec. VI: 5 trials per object
+/// and path (and width), the robot always starting behind the object, the
+/// five objects of the paper's sizes (data/objects_paper.yaml, radii 0.06-0.12 m).
+struct ProtocolPreset {
+  std::string name = "ours";
+  int trials = 5;                   ///< per (path, width, object) unless --trials says otherwise
+  double beside_fraction = 0.4;     ///< share of trials starting with the robot beside the object
+  std::string objects_file = "objects.yaml";  ///< in the data directory, unless --objects-file
+};
+
+/// "ours" | "paper"; InputError naming --protocol otherwise.
+ProtocolPreset protocolPreset(const std::string& name);
+
 /// The synthetic paths of the paper: "straight" from (0,0) to (pi,0);
 /// "sine" y = sin(x), x in [0, 2 pi]. Resampled to `spacing`. InputError for
 /// another name.

@@ -2,6 +2,7 @@
 // The tables of an evaluation: trials.csv (one row per trial) and
 // summary.md (the paper's Table I per controller, plus delivery-only rates).
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "eval/trial_runner.hpp"
@@ -17,9 +18,24 @@ struct CellRates {
   int delivered = 0;
 };
 
+struct SummaryOptions {
+  std::string protocol = "ours";  ///< named in the title (ours | paper)
+  double v_max = 0.15;            ///< m/s, for the time ratio's ideal time path length / V_max
+};
+
+/// Efficiency of one cell, over its delivered trials (NaN when none):
+/// the median of time / (path length / V_max) and of robot path / object path.
+struct CellEfficiency {
+  int delivered = 0;
+  double time_ratio = 0.0;
+  double path_ratio = 0.0;
+};
+CellEfficiency cellEfficiency(const std::vector<const TrialResult*>& cell, double path_length, double v_max);
+
 /// Markdown summary: per controller, success rates (rows: paths, columns:
-/// widths), then delivery-only rates, then the paper's Table I for reference.
-std::string summaryMarkdown(const std::vector<TrialResult>& results);
-void writeSummary(const std::vector<TrialResult>& results, const std::filesystem::path& file);
+/// widths), delivery-only rates and efficiency, then the paper's Table I for reference.
+std::string summaryMarkdown(const std::vector<TrialResult>& results, const SummaryOptions& opts = {});
+void writeSummary(const std::vector<TrialResult>& results, const std::filesystem::path& file,
+                  const SummaryOptions& opts = {});
 
 }  // namespace cp::eval
