@@ -52,6 +52,7 @@ void forEachField(SkillParams& p, F&& f) {
   f("relocate_clearance", p.relocate_clearance);
   f("corridor_guard", p.corridor_guard);
   f("orbit_flip", p.orbit_flip);
+  f("stall_flip_time", p.stall_flip_time);
   f("done_margin", p.done_margin);
   f("goal_slowdown_distance", p.goal_slowdown_distance);
   f("dipole_gain", p.dipole_gain);
@@ -135,6 +136,7 @@ void validate(const SkillParams& p, const std::string& where) {
   positive("object_lost_timeout", p.object_lost_timeout);
   nonNegative("relocate_clearance", p.relocate_clearance);
   nonNegative("corridor_guard", p.corridor_guard);
+  nonNegative("stall_flip_time", p.stall_flip_time);
   nonNegative("fallback_max_excess", p.fallback_max_excess);
   nonNegative("target_hold_excess", p.target_hold_excess);
   nonNegative("fallback_lookahead", p.fallback_lookahead);

@@ -47,6 +47,7 @@ void ReactivePushController::reset(const Corridor& corridor, const Vec2& goal) {
   have_gamma_ = false;
   prev_abs_gamma_ = 0.0;
   orbit_flip_side_ = 0.0;
+  t_stall_ = 0.0;
   ready_ = true;
 }
 
@@ -250,6 +251,19 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
     if (v_world.norm() > speed) v_world *= speed / v_world.norm();  // never faster than V
   }
   out.speed = n > 1e-9 ? v_world.norm() : 0.0;
+  if (p_.stall_flip_time > 0.0 && state_ != PushState::Approach && orbit_flip_side_ == 0.0) {
+    // [ours] the corridor guard can cancel the whole relocation (the short
+    // way round leads out of the corridor): a robot held below a quarter of V
+    // this long relocates the other way round.
+    if (out.speed >= 0.25 * speed || psi >= 0.5) {
+      t_stall_ = in.t;
+    } else if (in.t - t_stall_ > p_.stall_flip_time) {
+      orbit_flip_side_ = side;
+      t_stall_ = in.t;
+    }
+  } else {
+    t_stall_ = in.t;
+  }
   const Vec2 v_robot = in.robot.rotateToLocal(v_world);
 
   const double face = dist > 1e-9 ? std::atan2(o.y() - r.y(), o.x() - r.x()) : in.robot.yaw;

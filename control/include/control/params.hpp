@@ -86,6 +86,8 @@ struct SkillParams {
                                 ///< edge) and past the edge it is steered back in.
   bool orbit_flip = false;      ///< [ours] with corridor_guard: relocate the long way round when the
                                 ///< short way would leave the corridor.
+  double stall_flip_time = 0.0; ///< [ours] s, >= 0 (0 = off): while relocating, a robot held below V/4 this long
+                                ///< (the corridor guard cancels the short way round) relocates the long way round.
   double goal_slowdown_distance = 0.0; ///< [ours] m: scale V down linearly inside this distance to the goal.
   double dipole_gain = 1.0;       ///< dipole baseline: speed = dipole_gain * V (Igarashi et al.).
 

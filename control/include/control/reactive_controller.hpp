@@ -69,6 +69,7 @@ class ReactivePushController : public PushController {
   bool have_gamma_ = false;
   double prev_abs_gamma_ = 0.0;
   double orbit_flip_side_ = 0.0;  // [ours] != 0: relocating the long way round, from this side
+  double t_stall_ = 0.0;          // [ours] last time the robot moved at >= V/4 (stall_flip_time)
 };
 
 }  // namespace cp::control
