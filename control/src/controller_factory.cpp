@@ -21,7 +21,6 @@ SkillParams withImprovements(SkillParams p) {
                                                      // the object stays nearer the path
   set("corridor_guard", p.corridor_guard, 0.12);      // the robot's disc stays inside the corridor
   set("relocate_clearance", p.relocate_clearance, 0.10);  // orbit clear of the object while relocating
-  set("stall_flip_time", p.stall_flip_time, 0.5);     // the guard blocks the short way round: take the long one
   // Eq. 6 and Eq. 7 off: measured in both Box2D worlds (control's check world
   // and sim/ through `corridor_push eval`), they cost deliveries and time.
   set("compensation", p.compensation, false);
