@@ -80,12 +80,14 @@ void writeFigures(const std::vector<eval::TrialSpec>& specs, const std::vector<s
     per_path[s.path].push_back(eval::trajectoryFigure(corridor, r.trace, title));
     if (s.path == "sine" && std::abs(s.width - 1.6) < 1e-6) {
       eval::writePng(eval::activationFigure(r.trace), (out / "activation.png").string());
-      // Fig. 9: the same trial with and without the compensation term.
+      // Fig. 9: the paper's controller on the same trial with and without
+      // its compensation term (Eq. 6); no_compensation is `paper` less Eq. 6.
+      const eval::TrialResult wc = traced(s, "paper", obj, cfg);
       const eval::TrialResult nc = traced(s, "no_compensation", obj, cfg);
       const cv::Mat top = eval::sideBySide(
-          {eval::trajectoryFigure(corridor, r.trace, "with compensation"),
-           eval::trajectoryFigure(corridor, nc.trace, "without compensation")});
-      eval::writePng(eval::stacked({top, eval::signalsFigure(r.trace, "with compensation")}),
+          {eval::trajectoryFigure(corridor, wc.trace, "paper, with compensation (Eq. 6)"),
+           eval::trajectoryFigure(corridor, nc.trace, "paper, without compensation")});
+      eval::writePng(eval::stacked({top, eval::signalsFigure(wc.trace, "paper, with compensation")}),
                      (out / "compensation.png").string());
     }
   }

@@ -1,0 +1,68 @@
+#pragma once
+// The operator's web console (ui::ConsoleServer) as an observer of the
+// push: it shows the plan, every tick and the camera overlay, and takes the
+// operator's Stop (the robot zeroed in the request, as Ctrl-C does), and
+// with --hold a goal clicked on the map (refused when it lies in an
+// obstacle or cannot be reached) and Start. Publishing copies under a short
+// lock; serialising and JPEG encoding happen on the server's threads, so
+// the console never delays a tick.
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "core/occupancy_grid.hpp"
+#include "pipeline/push_session.hpp"
+#include "pipeline/scene.hpp"
+#include "robot_io/safety_layer.hpp"
+#include "ui/console_server.hpp"
+
+namespace cp::pipeline {
+
+struct ConsoleSetup {
+  std::string address;  ///< "[HOST:]PORT"; empty: no console
+  std::string token;    ///< required when HOST is not a loopback address
+  bool hold = false;    ///< wait for Start (and take a goal) before planning
+};
+
+/// Parses "[HOST:]PORT" into the server's options; InputError naming --ui.
+ui::ConsoleOptions consoleOptions(const ConsoleSetup& setup);
+
+class Console : public SessionObserver {
+ public:
+  /// Starts the server (prints "ui: URL"); `map` is shown and used to check
+  /// goals, `planner_params` to check that a goal can be reached.
+  Console(const ConsoleSetup& setup, const Scene& scene);
+  ~Console() override;
+
+  /// Takes the stop, hold and goal of the operator into `control`; the stop
+  /// latches `safety` (zeros at once) before the session's next tick.
+  void bind(SessionControl& control, robot_io::SafetyLayer& safety);
+
+  void onPlan(const PlanInfo& plan) override;
+  void onTick(const TickRecord& tick) override;
+  void onFrame(const cv::Mat& overlay, const TickRecord& tick) override;
+  void onEnd(const SessionResult& result) override;
+
+  std::string url() const { return server_->url(); }
+
+ private:
+  std::optional<std::string> checkGoal(double x, double y);
+
+  ConsoleSetup setup_;
+  OccupancyGrid map_;
+  planning::PlannerParams planner_params_;
+  double robot_radius_;
+  double object_radius_guess_;
+  std::unique_ptr<ui::ConsoleServer> server_;
+  std::atomic<bool> stop_{false}, started_{false};
+  robot_io::SafetyLayer* safety_ = nullptr;
+  mutable std::mutex mutex_;  // goal_, last object position
+  std::optional<Vec2> goal_;
+  std::optional<Vec2> object_;
+  double object_radius_ = 0.0;
+  double t0_ = -1.0;
+};
+
+}  // namespace cp::pipeline

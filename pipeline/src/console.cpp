@@ -1,0 +1,172 @@
+#include "pipeline/console.hpp"
+
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+
+#include "core/errors.hpp"
+#include "planning/map_io.hpp"
+#include "planning/planner.hpp"
+
+namespace cp::pipeline {
+
+ui::ConsoleOptions consoleOptions(const ConsoleSetup& setup) {
+  ui::ConsoleOptions o;
+  const std::string& a = setup.address;
+  const auto colon = a.rfind(':');
+  const std::string port = colon == std::string::npos ? a : a.substr(colon + 1);
+  if (colon != std::string::npos) o.host = a.substr(0, colon);
+  try {
+    std::size_t used = 0;
+    o.port = std::stoi(port, &used);
+    if (used != port.size() || o.port < 0 || o.port > 65535) throw std::invalid_argument(port);
+  } catch (const std::exception&) {
+    throw InputError("--ui: expected [HOST:]PORT with PORT in 0..65535 (got '" + a + "')");
+  }
+  if (o.host.empty()) throw InputError("--ui: empty HOST in '" + a + "'");
+  o.token = setup.token;
+  return o;
+}
+
+namespace {
+
+ui::SceneInfo sceneInfo(const OccupancyGrid& map, const Scene& scene) {
+  ui::SceneInfo s;
+  // The grid's row 0 is the bottom (y = origin); the page wants an image with row 0 on top.
+  cv::Mat img(map.height, map.width, CV_8UC1);
+  for (int y = 0; y < map.height; ++y)
+    for (int x = 0; x < map.width; ++x) img.at<std::uint8_t>(map.height - 1 - y, x) = map.blocked(x, y) ? 0 : 254;
+  s.map = img;
+  s.map_origin = map.origin;
+  s.map_resolution = map.resolution;
+  s.goal = scene.goal;
+  s.robot_radius = scene.robot_radius;
+  if (scene.object_radius) s.object_radius = *scene.object_radius;
+  return s;
+}
+
+double orNaN(double v) { return std::isfinite(v) ? v : ui::kUnknown; }
+
+}  // namespace
+
+Console::Console(const ConsoleSetup& setup, const Scene& scene)
+    : setup_(setup), map_(planning::loadMap(scene.map)), planner_params_(scene.planner),
+      robot_radius_(scene.robot_radius), object_radius_guess_(scene.object_radius.value_or(0.2)) {
+  server_ = std::make_unique<ui::ConsoleServer>(consoleOptions(setup));
+  goal_ = scene.goal;
+  server_->onStop([this] {
+    stop_ = true;
+    if (safety_) safety_->operatorStop("console Stop");  // zeros now, before the next tick
+  });
+  if (setup.hold) {
+    server_->onGoal([this](double x, double y) { return checkGoal(x, y); });
+    server_->onStart([this] { started_ = true; });
+  }
+  server_->setScene(sceneInfo(map_, scene));
+  server_->start();
+  if (!setup.hold) server_->markStarted();
+  std::printf("ui: %s\n", server_->url().c_str());
+  std::fflush(stdout);
+}
+
+Console::~Console() { server_->stop(); }
+
+void Console::bind(SessionControl& control, robot_io::SafetyLayer& safety) {
+  safety_ = &safety;
+  auto previous_stop = control.stop_requested;
+  control.stop_requested = [this, previous_stop] { return stop_.load() || (previous_stop && previous_stop()); };
+  if (setup_.hold) {
+    control.holding = [this] { return !started_.load(); };
+    control.goal = [this] {
+      std::lock_guard lock(mutex_);
+      return goal_;
+    };
+  }
+}
+
+std::optional<std::string> Console::checkGoal(double x, double y) {
+  const Vec2 g(x, y);
+  int cx, cy;
+  map_.worldToCell(g, cx, cy);
+  if (!map_.inBounds(cx, cy)) return "goal (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the map";
+  if (map_.blocked(cx, cy)) return "goal (" + std::to_string(x) + ", " + std::to_string(y) + ") lies in an obstacle";
+  std::optional<Vec2> object;
+  double radius = object_radius_guess_;
+  {
+    std::lock_guard lock(mutex_);
+    object = object_;
+    if (object_radius_ > 0.0) radius = object_radius_;
+  }
+  if (object) {
+    // Can the object get there? The same planner the push will use.
+    try {
+      planning::Planner planner(map_, planner_params_);
+      planner.plan(*object, g, radius);
+    } catch (const std::exception& e) {
+      return std::string("goal cannot be reached: ") + e.what();
+    }
+  }
+  std::lock_guard lock(mutex_);
+  goal_ = g;
+  return std::nullopt;
+}
+
+void Console::onPlan(const PlanInfo& plan) {
+  ui::SceneInfo s = sceneInfo(map_, Scene{});
+  for (const Vec2& p : plan.corridor.path().points()) s.path.push_back(p);
+  for (std::size_t i = 0; i < plan.corridor.path().size(); ++i) s.corridor_widths.push_back(plan.corridor.widthAt(i));
+  s.goal = plan.goal;
+  s.robot_radius = plan.robot_radius;
+  s.object_radius = plan.object_radius;
+  server_->setScene(s);
+  server_->markStarted();
+}
+
+void Console::onTick(const TickRecord& tick) {
+  const TickState& st = tick.state;
+  if (t0_ < 0) t0_ = st.t;
+  if (st.object_ok) {
+    std::lock_guard lock(mutex_);
+    object_ = st.object;
+    object_radius_ = st.object_radius;
+  }
+  ui::TickInfo t;
+  t.t = st.t - t0_;
+  t.state = tick.row.state.empty() ? "waiting" : tick.row.state;
+  if (!tick.out) t.state = setup_.hold && !started_ ? "holding" : "waiting";
+  t.robot = st.robot;
+  t.robot_ok = st.robot_ok;
+  if (st.object_ok) t.object = st.object, t.object_radius = st.object_radius;
+  t.object_ok = st.object_ok;
+  t.command = tick.sent;
+  t.speed = std::hypot(tick.sent.vx, tick.sent.vy);
+  if (tick.out) {
+    const control::SkillOutput& o = *tick.out;
+    t.reason = o.reason;
+    if (isFinite(o.target)) t.target = o.target;
+    t.gamma = orNaN(o.gamma);
+    t.mu_gamma = orNaN(o.mu_gamma);
+    t.psi_push = orNaN(o.psi_push);
+    t.alpha = orNaN(o.alpha);
+    t.mu_alpha = orNaN(o.mu_alpha);
+    t.sigma_alpha = orNaN(o.sigma_alpha);
+  }
+  t.timings = {orNaN(st.times.detect_ms), orNaN(st.times.estimate_ms), orNaN(st.times.skill_ms),
+               orNaN(st.times.send_ms)};
+  server_->publishTick(t);
+}
+
+void Console::onFrame(const cv::Mat& overlay, const TickRecord&) { server_->publishFrame(overlay); }
+
+void Console::onEnd(const SessionResult& r) {
+  server_->publishEnd({{"delivered", r.delivered},
+                       {"end_state", r.end_state},
+                       {"reason", r.reason},
+                       {"stopped_by_operator", r.stopped_by_operator},
+                       {"runtime_fault", r.runtime_fault},
+                       {"final_error_m", r.final_error_m},
+                       {"time_s", r.time_s}});
+}
+
+}  // namespace cp::pipeline
