@@ -54,9 +54,10 @@ target_compile_definitions(cp_httplib INTERFACE
   CPPHTTPLIB_OPENSSL_SUPPORT CPPHTTPLIB_ZLIB_SUPPORT CPPHTTPLIB_BROTLI_SUPPORT)
 target_link_libraries(cp_httplib INTERFACE ${CP_HTTPLIB_SO} Threads::Threads)
 
-# Modules of DESIGN.md, in dependency order, then eval (the batch harness,
-# where control and sim meet) and the executable.
-foreach(module core control planning perception robot_io sim calib eval)
+# Modules of DESIGN.md, in dependency order, then plots (every figure, drawn
+# from plain data), eval (the batch harness, where control and sim meet) and
+# the executable.
+foreach(module core control planning perception robot_io sim calib plots eval)
   add_subdirectory(${module})
 endforeach()
 

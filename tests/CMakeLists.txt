@@ -11,6 +11,6 @@ function(cp_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(module core control planning perception robot_io sim calib eval apps)
+foreach(module core control planning perception robot_io sim calib plots eval apps)
   add_subdirectory(${module})
 endforeach()

@@ -1,0 +1,104 @@
+#include "figure_stream.hpp"
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <mutex>
+
+#include "core/errors.hpp"
+
+namespace cp::plots {
+
+FigureFiles figureFiles(const std::filesystem::path& stem) {
+  std::filesystem::path base = stem;
+  if (base.extension() == ".png" || base.extension() == ".svg") base.replace_extension();
+  FigureFiles f;
+  f.png = base;
+  f.png += ".png";
+  f.svg = base;
+  f.svg += ".svg";
+  return f;
+}
+
+namespace detail {
+namespace {
+
+struct Rgb {
+  PLINT r, g, b;
+};
+
+// Colour-blind-safe hues (Tableau 10) for data, greys and yellow for the scene.
+constexpr std::array<Rgb, kInkCount> kPalette{{
+    {255, 255, 255},  // background
+    {0, 0, 0},        // black
+    {31, 119, 180},   // blue
+    {255, 127, 14},   // orange
+    {44, 160, 44},    // green
+    {214, 39, 40},    // red
+    {148, 103, 189},  // purple
+    {140, 86, 75},    // brown
+    {227, 119, 194},  // pink
+    {23, 190, 207},   // cyan
+    {225, 225, 225},  // grid grey
+    {190, 190, 190},  // unknown grey
+    {70, 70, 70},     // obstacle
+    {255, 238, 150},  // corridor fill
+    {220, 165, 0},    // corridor edge
+    {140, 0, 0},      // dark red
+}};
+
+std::mutex& plplotMutex() {
+  static std::mutex m;
+  return m;
+}
+
+// PLplot ends the process on an internal error; say why, and exit as a
+// runtime fault (figures are written after the robot has stopped).
+int onPlplotExit(const char* message) {
+  std::fprintf(stderr, "plots: PLplot failed: %s\n", message);
+  return kExitRuntimeFault;
+}
+
+void requireWritable(const std::filesystem::path& file) {
+  std::ofstream probe(file, std::ios::binary | std::ios::trunc);
+  if (!probe) throw InputError("figure: cannot write " + file.string());
+}
+
+void drawOn(const char* device, const std::filesystem::path& file, PageSize page, const Drawing& draw) {
+  requireWritable(file);
+  plstream pls;
+  pls.sexit(&onPlplotExit);
+  pls.sdev(device);
+  pls.sfnam(file.string().c_str());
+  pls.spage(0, 0, page.width_px, page.height_px, 0, 0);
+  std::array<PLINT, kInkCount> r{}, g{}, b{};
+  for (std::size_t i = 0; i < kPalette.size(); ++i) {
+    r[i] = kPalette[i].r;
+    g[i] = kPalette[i].g;
+    b[i] = kPalette[i].b;
+  }
+  pls.scmap0(r.data(), g.data(), b.data(), kInkCount);
+  pls.init();
+  pls.sfont(PL_FCI_SANS, PL_FCI_UPRIGHT, PL_FCI_MEDIUM);
+  pls.adv(0);
+  draw(pls);
+  // plstream's destructor ends the stream and writes the file.
+}
+
+}  // namespace
+
+Ink seriesInk(std::size_t i) {
+  constexpr std::array<Ink, 8> kCycle{kBlue, kOrange, kGreen, kRed, kPurple, kBrown, kPink, kCyan};
+  return kCycle[i % kCycle.size()];
+}
+
+FigureFiles writeFigure(const std::filesystem::path& stem, PageSize page, const Drawing& draw) {
+  const FigureFiles files = figureFiles(stem);
+  std::lock_guard<std::mutex> lock(plplotMutex());
+  drawOn("pngcairo", files.png, page, draw);
+  drawOn("svg", files.svg, page, draw);
+  return files;
+}
+
+}  // namespace detail
+}  // namespace cp::plots

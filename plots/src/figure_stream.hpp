@@ -1,0 +1,50 @@
+#pragma once
+// One drawing, two files: opens a PLplot stream per device (pngcairo, svg),
+// sets the page, the palette and the fonts, and runs the drawing on each.
+// PLplot keeps global state (the current stream), so figures are drawn one
+// at a time, whatever thread asks.
+#include <plplot/plstream.h>
+
+#include <filesystem>
+#include <functional>
+
+#include "plots/figure_files.hpp"
+
+namespace cp::plots::detail {
+
+/// Indices into the palette (PLplot's cmap0) that every figure uses.
+enum Ink : PLINT {
+  kBackground = 0,
+  kBlack,
+  kBlue,       // robot
+  kOrange,     // object
+  kGreen,      // target points
+  kRed,        // path
+  kPurple,
+  kBrown,
+  kPink,
+  kCyan,
+  kGridGrey,   // grid lines
+  kUnknownGrey,
+  kObstacle,
+  kCorridorFill,
+  kCorridorEdge,
+  kDarkRed,    // goal
+  kInkCount
+};
+
+/// Colours of successive series in a panel (time series, activation curves).
+Ink seriesInk(std::size_t i);
+
+struct PageSize {
+  int width_px = 1000;
+  int height_px = 600;
+};
+
+using Drawing = std::function<void(plstream&)>;
+
+/// Draws `draw` into <stem>.png and <stem>.svg. InputError naming the file
+/// when it cannot be written (checked before PLplot, which would exit).
+FigureFiles writeFigure(const std::filesystem::path& stem, PageSize page, const Drawing& draw);
+
+}  // namespace cp::plots::detail

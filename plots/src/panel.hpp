@@ -1,0 +1,67 @@
+#pragma once
+// Placing a panel on the page and drawing its frame: ranges from the finite
+// data, viewports whose margins are given in character heights (so tick
+// labels and axis titles always fit inside the page), grid, ticks (PLplot's
+// own 1-2-5 steps), axis titles with units and the panel title.
+#include <plplot/plstream.h>
+
+#include <span>
+#include <string>
+#include <vector>
+
+namespace cp::plots::detail {
+
+struct Range {
+  double lo = 0.0, hi = 1.0;
+};
+
+/// Collects finite values; NaN and infinities are ignored.
+class RangeBuilder {
+ public:
+  void add(double v);
+  void add(std::span<const double> values);
+  bool empty() const { return !(lo_ <= hi_); }
+  /// The values' range widened by `pad` of its span on each side; `fallback`
+  /// when there were none, a unit-wide range around a single value.
+  Range padded(double pad, Range fallback = {0.0, 1.0}) const;
+
+ private:
+  double lo_ = 1.0, hi_ = 0.0;
+};
+
+/// A rectangle of the page in normalised coordinates (0..1, y up).
+struct Cell {
+  double x0 = 0.0, x1 = 1.0, y0 = 0.0, y1 = 1.0;
+};
+
+/// `rows` x `cols` equal cells, row-major, top row first.
+std::vector<Cell> gridCells(int rows, int cols, const Cell& area = {});
+
+/// Space around the axes, in character heights.
+struct Margins {
+  double left = 5.5, right = 1.5, bottom = 3.8, top = 2.5;
+};
+
+/// Sets the viewport inside `cell` and the world window. With `equal_aspect`
+/// one metre has the same length on both axes (the viewport shrinks).
+void placePanel(plstream& pls, const Cell& cell, const Margins& margins, Range x, Range y, bool equal_aspect = false);
+
+struct AxisText {
+  std::string title, x, y;  ///< PLplot text: #ga for alpha, #d..#u for subscripts
+};
+
+struct FrameStyle {
+  bool grid = true;             ///< light grid lines at the major ticks
+  bool custom_x_labels = false; ///< x labels from the function set with slabelfunc
+  double x_tick = 0.0;          ///< major tick step on x; 0 = PLplot's 1-2-5 choice
+  int x_subticks = 0;           ///< minor ticks per major one; 0 = PLplot's choice
+};
+
+/// Box with ticks and numeric labels, axis titles and the title (and the
+/// grid, drawn first).
+void drawFrame(plstream& pls, const AxisText& text, const FrameStyle& style = {});
+
+/// A note in the middle of the viewport ("no samples"), for empty input.
+void noteInPanel(plstream& pls, const std::string& text);
+
+}  // namespace cp::plots::detail

@@ -1,0 +1,60 @@
+#include "series.hpp"
+
+#include <cmath>
+
+#include "figure_stream.hpp"
+#include "legend.hpp"
+
+namespace cp::plots::detail {
+
+void drawBrokenLine(plstream& pls, std::span<const double> x, std::span<const double> y) {
+  const std::size_t n = std::min(x.size(), y.size());
+  std::vector<PLFLT> xs, ys;
+  const auto flush = [&] {
+    if (xs.size() >= 2) pls.line(static_cast<PLINT>(xs.size()), xs.data(), ys.data());
+    xs.clear();
+    ys.clear();
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (std::isfinite(x[i]) && std::isfinite(y[i])) {
+      xs.push_back(x[i]);
+      ys.push_back(y[i]);
+    } else {
+      flush();
+    }
+  }
+  flush();
+}
+
+void drawSeriesPanel(plstream& pls, const Cell& cell, const Margins& margins, const SeriesPanel& panel) {
+  RangeBuilder xr, yr;
+  bool any = false;
+  for (const Series& s : panel.series) {
+    const std::size_t n = std::min(s.x.size(), s.y.size());
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
+        xr.add(s.x[i]);
+        yr.add(s.y[i]);
+        any = true;
+      }
+  }
+  if (panel.include_zero && any) yr.add(0.0);
+  const Range x = panel.x_range ? *panel.x_range : xr.padded(0.0, {0.0, 1.0});
+  const Range y = panel.y_range ? *panel.y_range : yr.padded(0.08, {-1.0, 1.0});
+  placePanel(pls, cell, margins, x, y);
+  drawFrame(pls, panel.text, panel.frame);
+  std::vector<LegendEntry> legend;
+  for (const Series& s : panel.series) {
+    pls.col0(s.ink);
+    pls.lsty(s.line_style);
+    pls.width(s.line_width);
+    drawBrokenLine(pls, s.x, s.y);
+    legend.push_back({s.label, LegendEntry::Kind::Line, s.ink, s.line_style, s.line_width, {}});
+  }
+  pls.lsty(1);
+  pls.width(1.0);
+  if (!any) noteInPanel(pls, "no samples");
+  drawLegend(pls, legend);
+}
+
+}  // namespace cp::plots::detail

@@ -1,0 +1,39 @@
+#pragma once
+// Lines of data: polylines that break where a sample is not finite, and a
+// panel of time series (shared by signals.png and Fig. 9).
+#include <plplot/plstream.h>
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "panel.hpp"
+
+namespace cp::plots::detail {
+
+/// A polyline through (x[i], y[i]); a NaN or infinite sample breaks it.
+void drawBrokenLine(plstream& pls, std::span<const double> x, std::span<const double> y);
+
+struct Series {
+  std::string label;
+  std::vector<double> x, y;
+  PLINT ink = 2;
+  PLINT line_style = 1;
+  double line_width = 2.0;
+};
+
+struct SeriesPanel {
+  AxisText text;
+  std::vector<Series> series;
+  std::optional<Range> y_range;  ///< from the data when empty
+  std::optional<Range> x_range;
+  FrameStyle frame;
+  bool include_zero = false;  ///< y from the data and 0 (speeds)
+};
+
+/// Frame, lines and a legend (right of the axes) in `cell`; a "no samples"
+/// note when no series has a finite point.
+void drawSeriesPanel(plstream& pls, const Cell& cell, const Margins& margins, const SeriesPanel& panel);
+
+}  // namespace cp::plots::detail

@@ -1,0 +1,123 @@
+#include "plots/success_rate_chart.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/errors.hpp"
+#include "figure_stream.hpp"
+#include "legend.hpp"
+#include "panel.hpp"
+
+namespace cp::plots {
+
+namespace {
+using namespace detail;
+
+constexpr double kGroupWidth = 0.75;  // of the unit spacing between widths
+
+struct Layout {
+  std::vector<std::string> paths;  ///< bars, in order of first appearance
+  std::vector<double> widths;      ///< groups, wide to narrow as in Table I
+  std::size_t pathIndex(const std::string& p) const {
+    return static_cast<std::size_t>(std::find(paths.begin(), paths.end(), p) - paths.begin());
+  }
+  std::size_t widthIndex(double w) const {
+    for (std::size_t i = 0; i < widths.size(); ++i)
+      if (std::abs(widths[i] - w) < 1e-6) return i;
+    return widths.size();
+  }
+};
+
+Layout layoutOf(const SuccessTable& table) {
+  Layout l;
+  for (const SuccessCell& c : table.cells) {
+    if (c.trials < 0 || c.successes < 0 || c.successes > c.trials || !std::isfinite(c.width))
+      throw InputError("success rate chart (" + table.controller + "): cell " + c.path + ", w = " +
+                       std::to_string(c.width) + ": " + std::to_string(c.successes) + " successes of " +
+                       std::to_string(c.trials) + " trials");
+    if (l.pathIndex(c.path) == l.paths.size()) l.paths.push_back(c.path);
+    if (l.widthIndex(c.width) == l.widths.size()) l.widths.push_back(c.width);
+  }
+  std::sort(l.widths.rbegin(), l.widths.rend());
+  return l;
+}
+
+// Group k (0-based) sits at x = k + 1; the label there is its width.
+void widthLabels(PLINT /*axis*/, PLFLT value, char* label, PLINT length, PLPointer data) {
+  const auto* widths = static_cast<const std::vector<double>*>(data);
+  const long k = std::lround(value) - 1;
+  if (k >= 0 && k < static_cast<long>(widths->size()) && std::abs(value - std::lround(value)) < 1e-6)
+    std::snprintf(label, static_cast<std::size_t>(length), "%.2g", (*widths)[static_cast<std::size_t>(k)]);
+  else
+    std::snprintf(label, static_cast<std::size_t>(length), "%s", "");
+}
+
+void fillRect(plstream& pls, double x0, double x1, double y0, double y1) {
+  const PLFLT x[4] = {x0, x1, x1, x0}, y[4] = {y0, y0, y1, y1};
+  pls.fill(4, x, y);
+  pls.col0(kBlack);
+  pls.width(0.8);
+  const PLFLT xo[5] = {x0, x1, x1, x0, x0}, yo[5] = {y0, y0, y1, y1, y0};
+  pls.line(5, xo, yo);
+}
+}  // namespace
+
+FigureFiles writeSuccessRateChart(const std::filesystem::path& stem, const SuccessTable& table) {
+  const Layout l = layoutOf(table);
+  int min_trials = -1, max_trials = 0;
+  for (const SuccessCell& c : table.cells) {
+    min_trials = min_trials < 0 ? c.trials : std::min(min_trials, c.trials);
+    max_trials = std::max(max_trials, c.trials);
+  }
+  char title[200];
+  if (min_trials == max_trials)
+    std::snprintf(title, sizeof title, "%s: success rate, %d trials per cell (Table I protocol)",
+                  table.controller.c_str(), max_trials);
+  else
+    std::snprintf(title, sizeof title, "%s: success rate, %d to %d trials per cell (Table I protocol)",
+                  table.controller.c_str(), std::max(0, min_trials), max_trials);
+  const int groups = std::max<int>(1, static_cast<int>(l.widths.size()));
+  const PageSize page{std::max(700, 260 + 170 * groups), 520};
+
+  return writeFigure(stem, page, [&](plstream& pls) {
+    pls.slabelfunc(&widthLabels, const_cast<std::vector<double>*>(&l.widths));
+    placePanel(pls, gridCells(1, 1)[0], {5.0, 12.5, 3.6, 2.4}, {0.5, groups + 0.5}, {0.0, 112.0});
+    drawFrame(pls, {title, "corridor width w [m]", "success rate [%]"},
+              {.grid = true, .custom_x_labels = true, .x_tick = 1.0, .x_subticks = 1});
+    pls.slabelfunc(nullptr, nullptr);
+
+    const double bar = kGroupWidth / std::max<std::size_t>(1, l.paths.size());
+    bool any_reference = false;
+    for (const SuccessCell& c : table.cells) {
+      const double centre = 1.0 + static_cast<double>(l.widthIndex(c.width));
+      const double x0 = centre - 0.5 * kGroupWidth + bar * static_cast<double>(l.pathIndex(c.path));
+      char text[32];
+      if (c.trials > 0) {
+        const double percent = 100.0 * c.successes / c.trials;
+        pls.col0(seriesInk(l.pathIndex(c.path)));
+        fillRect(pls, x0 + 0.05 * bar, x0 + 0.95 * bar, 0.0, percent);
+        std::snprintf(text, sizeof text, "%.0f%%", percent);
+        pls.col0(kBlack);
+        pls.schr(0.0, 0.8);
+        pls.ptex(x0 + 0.5 * bar, percent + 2.0, 1.0, 0.0, 0.5, text);
+        pls.schr(0.0, 1.0);
+      }
+      if (std::isfinite(c.reference_percent)) {
+        const PLFLT rx = x0 + 0.5 * bar, ry = c.reference_percent;
+        pls.col0(kBlack);
+        pls.string(1, &rx, &ry, "#[0x25c6]");
+        any_reference = true;
+      }
+    }
+    std::vector<LegendEntry> legend;
+    for (std::size_t i = 0; i < l.paths.size(); ++i)
+      legend.push_back({l.paths[i] + " path", LegendEntry::Kind::Box, seriesInk(i)});
+    if (any_reference)
+      legend.push_back({table.reference_label, LegendEntry::Kind::Symbol, kBlack, 1, 1.0, "#[0x25c6]"});
+    if (table.cells.empty()) noteInPanel(pls, "no trials");
+    drawLegend(pls, legend);
+  });
+}
+
+}  // namespace cp::plots

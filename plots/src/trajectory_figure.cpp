@@ -1,0 +1,67 @@
+#include "plots/trajectory_figure.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "figure_stream.hpp"
+#include "trajectory_panel.hpp"
+
+namespace cp::plots {
+
+namespace {
+using namespace detail;
+// Pixels of one panel's plot area along x; its height follows the world's aspect.
+constexpr double kPlotWidthPx = 620.0;
+// About one character height in pixels at PLplot's default size (for the page size only).
+constexpr double kCharPx = 18.0;
+}  // namespace
+
+FigureFiles writeTrajectoryPanels(const std::filesystem::path& stem, const std::vector<TrajectoryPanel>& panels,
+                                  int columns) {
+  const int n = std::max<int>(1, static_cast<int>(panels.size()));
+  const int cols = columns > 0 ? std::min(columns, n) : n;
+  const int rows = (n + cols - 1) / cols;
+  double aspect = 0.25;
+  for (const auto& p : panels) aspect = std::max(aspect, trajectoryAspect(p));
+  const double cell_w = kPlotWidthPx + (kWorldMargins.left + kWorldMargins.right) * kCharPx;
+  const double cell_h = kPlotWidthPx * aspect + (kWorldMargins.bottom + kWorldMargins.top) * kCharPx;
+  const PageSize page{static_cast<int>(cols * cell_w), static_cast<int>(rows * cell_h)};
+  return writeFigure(stem, page, [&](plstream& pls) {
+    const auto cells = gridCells(rows, cols);
+    for (std::size_t i = 0; i < panels.size(); ++i) drawTrajectoryPanel(pls, cells[i], panels[i]);
+    if (panels.empty()) {
+      placePanel(pls, cells[0], kWorldMargins, {0, 1}, {0, 1});
+      drawFrame(pls, {"", "x [m]", "y [m]"});
+      noteInPanel(pls, "no samples");
+    }
+  });
+}
+
+FigureFiles writeTrajectoryFigure(const std::filesystem::path& stem, const OccupancyGrid& map, const Corridor& corridor,
+                                  std::span<const TelemetryRow> trace, std::optional<Vec2> goal,
+                                  const std::string& title) {
+  TrajectoryPanel p;
+  p.title = title;
+  p.map = &map;
+  p.corridor = corridor;
+  p.trace = trace;
+  p.goal = goal;
+  return writeTrajectoryPanels(stem, {p});
+}
+
+FigureFiles writePlanFigure(const std::filesystem::path& stem, const OccupancyGrid& map, const Corridor& corridor,
+                            const Vec2& start, const Vec2& goal) {
+  TrajectoryPanel p;
+  char title[96];
+  std::snprintf(title, sizeof title, "plan: %.2f m path, corridor w = %.2f m", corridor.path().length(),
+                corridor.width());
+  p.title = title;
+  p.map = &map;
+  p.corridor = corridor;
+  p.goal = goal;
+  p.start = start;
+  return writeTrajectoryPanels(stem, {p});
+}
+
+}  // namespace cp::plots

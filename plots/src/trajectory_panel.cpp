@@ -1,0 +1,124 @@
+#include "trajectory_panel.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "figure_stream.hpp"
+#include "legend.hpp"
+#include "series.hpp"
+#include "world_layers.hpp"
+
+namespace cp::plots::detail {
+
+namespace {
+
+struct Tracks {
+  std::vector<double> rx, ry, ox, oy, tx, ty;
+};
+
+Tracks tracksOf(std::span<const TelemetryRow> trace) {
+  Tracks t;
+  Vec2 last_target(kNaN, kNaN);
+  for (const TelemetryRow& r : trace) {
+    t.rx.push_back(r.robot_x);
+    t.ry.push_back(r.robot_y);
+    t.ox.push_back(r.object_x);
+    t.oy.push_back(r.object_y);
+    // The target point moves in steps along the path; one dot per 10 cm of
+    // its travel keeps them readable however long the push.
+    const Vec2 target(r.target_x, r.target_y);
+    if (isFinite(target) && !(isFinite(last_target) && (target - last_target).norm() < 0.1)) {
+      t.tx.push_back(target.x());
+      t.ty.push_back(target.y());
+      last_target = target;
+    }
+  }
+  return t;
+}
+
+std::pair<Range, Range> viewOf(const TrajectoryPanel& p, const Tracks& t) {
+  RangeBuilder x, y;
+  if (p.map) {
+    addMapExtent(x, y, *p.map);
+    return {x.padded(0.0), y.padded(0.0)};
+  }
+  addCorridorExtent(x, y, p.corridor);
+  x.add(t.rx), x.add(t.ox), y.add(t.ry), y.add(t.oy);
+  for (const auto& v : {p.goal, p.start})
+    if (v) x.add(v->x()), y.add(v->y());
+  const double margin = 0.3;  // metres: room for the robot disc at the edge
+  Range rx = x.padded(0.0, {-1.0, 1.0}), ry = y.padded(0.0, {-1.0, 1.0});
+  return {{rx.lo - margin, rx.hi + margin}, {ry.lo - margin, ry.hi + margin}};
+}
+
+// First and last sample where both coordinates are known.
+std::optional<Vec2> firstFinite(std::span<const double> x, std::span<const double> y, bool from_end) {
+  const std::size_t n = std::min(x.size(), y.size());
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = from_end ? n - 1 - k : k;
+    if (std::isfinite(x[i]) && std::isfinite(y[i])) return Vec2(x[i], y[i]);
+  }
+  return std::nullopt;
+}
+
+double objectRadiusOf(const TrajectoryPanel& p) {
+  for (auto it = p.trace.rbegin(); it != p.trace.rend(); ++it)
+    if (std::isfinite(it->object_r) && it->object_r > 0.0) return it->object_r;
+  return p.corridor.objectRadius();
+}
+
+}  // namespace
+
+void drawTrajectoryPanel(plstream& pls, const Cell& cell, const TrajectoryPanel& p) {
+  const Tracks t = tracksOf(p.trace);
+  const auto [xr, yr] = viewOf(p, t);
+  placePanel(pls, cell, kWorldMargins, xr, yr, /*equal_aspect=*/true);
+  if (p.map) drawOccupancy(pls, *p.map);
+  drawCorridor(pls, p.corridor);
+
+  std::vector<LegendEntry> legend{{"corridor", LegendEntry::Kind::Box, kCorridorFill},
+                                  {"path", LegendEntry::Kind::Line, kRed}};
+  if (!t.tx.empty()) {
+    drawSymbols(pls, t.tx, t.ty, kGreen, 0.6, "#[0x25cf]");
+    legend.push_back({"target points", LegendEntry::Kind::Symbol, kGreen});
+  }
+  const double r_robot = p.corridor.robotRadius(), r_object = objectRadiusOf(p);
+  const auto robot0 = firstFinite(t.rx, t.ry, false), robot1 = firstFinite(t.rx, t.ry, true);
+  const auto object0 = firstFinite(t.ox, t.oy, false), object1 = firstFinite(t.ox, t.oy, true);
+  if (robot0) {
+    pls.col0(kBlue);
+    pls.width(2.0);
+    drawBrokenLine(pls, t.rx, t.ry);
+    drawDisc(pls, *robot0, r_robot, kBlue, 1.0);
+    drawDisc(pls, *robot1, r_robot, kBlue, 2.5);
+    legend.push_back({"robot", LegendEntry::Kind::Line, kBlue});
+  }
+  if (object0) {
+    pls.col0(kOrange);
+    pls.width(2.0);
+    drawBrokenLine(pls, t.ox, t.oy);
+    drawDisc(pls, *object0, r_object, kOrange, 1.0);
+    drawDisc(pls, *object1, r_object, kOrange, 2.5);
+    legend.push_back({"object", LegendEntry::Kind::Line, kOrange});
+  }
+  if (p.start) {
+    drawDisc(pls, *p.start, r_object, kOrange, 2.0);
+    legend.push_back({"object start", LegendEntry::Kind::Symbol, kOrange, 1, 2.0, "#[0x25cb]"});
+  }
+  if (p.goal) {
+    const std::vector<double> gx{p.goal->x()}, gy{p.goal->y()};
+    drawSymbols(pls, gx, gy, kDarkRed, 1.6, "#[0x2715]");  // a cross
+    legend.push_back({"goal", LegendEntry::Kind::Symbol, kDarkRed, 1, 2.0, "#[0x2715]"});
+  }
+  pls.width(1.0);
+  drawFrame(pls, {p.title, "x [m]", "y [m]"}, {.grid = false});
+  if (p.trace.empty() && !p.start) noteInPanel(pls, "no samples");
+  drawLegend(pls, legend);
+}
+
+double trajectoryAspect(const TrajectoryPanel& p) {
+  const auto [xr, yr] = viewOf(p, tracksOf(p.trace));
+  return std::clamp((yr.hi - yr.lo) / std::max(1e-9, xr.hi - xr.lo), 0.25, 1.6);
+}
+
+}  // namespace cp::plots::detail
