@@ -73,7 +73,7 @@ FigureFiles writeActivationFigure(const std::filesystem::path& stem, std::span<c
   }
   return writeFigure(stem, {1100, 560}, [&](plstream& pls) {
     pls.slabelfunc(&piLabels, nullptr);
-    drawSeriesPanel(pls, gridCells(1, 1)[0], {5.0, 21.0, 3.6, 2.4}, panel);
+    drawSeriesPanel(pls, gridCells(1, 1)[0], {6.5, 21.0, 4.4, 2.4}, panel);
     pls.slabelfunc(nullptr, nullptr);
   });
 }

@@ -11,8 +11,8 @@ namespace cp::plots {
 
 namespace {
 using namespace detail;
-constexpr int kPageWidthPx = 1800;
-constexpr int kSignalsHeightPx = 380;
+constexpr int kPageWidthPx = 1600;
+constexpr int kSignalsHeightPx = 340;
 }  // namespace
 
 FigureFiles writeCompensationFigure(const std::filesystem::path& stem, const Corridor& corridor,
@@ -41,7 +41,8 @@ FigureFiles writeCompensationFigure(const std::filesystem::path& stem, const Cor
     speed.series.push_back({"V with (Eq. 7)", t_with, modulatedSpeeds(with_compensation, v_max), kRed, 2, 1.5});
 
   const double aspect = std::max(trajectoryAspect(with), trajectoryAspect(without));
-  const double top_px = (kPageWidthPx / 2.0 - 15.0 * 18.0) * aspect + 6.0 * 18.0;
+  const double top_px = (kPageWidthPx / 2.0 - (kWorldMargins.left + kWorldMargins.right) * kCharPx) * aspect +
+                        (kWorldMargins.top + kWorldMargins.bottom) * kCharPx;
   const int height = static_cast<int>(top_px) + kSignalsHeightPx;
   const double split = kSignalsHeightPx / static_cast<double>(height);
   return writeFigure(stem, {kPageWidthPx, height}, [&](plstream& pls) {
@@ -49,7 +50,7 @@ FigureFiles writeCompensationFigure(const std::filesystem::path& stem, const Cor
     drawTrajectoryPanel(pls, top[0], with);
     drawTrajectoryPanel(pls, top[1], without);
     const auto bottom = gridCells(1, 2, {0.0, 1.0, 0.0, split});
-    const Margins m{5.0, 10.5, 3.6, 2.4};
+    const Margins m{6.5, 11.0, 4.4, 2.4};
     drawSeriesPanel(pls, bottom[0], m, gamma);
     drawSeriesPanel(pls, bottom[1], m, speed);
   });

@@ -1,5 +1,6 @@
 #include "figure_stream.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <fstream>
@@ -22,6 +23,12 @@ FigureFiles figureFiles(const std::filesystem::path& stem) {
 
 namespace detail {
 namespace {
+
+// PLplot scales its default text with the page (by its mean side), so that
+// a wide figure would get large letters; this factor brings the character
+// height back to kCharPx on every page. Set per stream, under the mutex.
+double g_text_scale = 1.0;
+
 
 struct Rgb {
   PLINT r, g, b;
@@ -80,12 +87,22 @@ void drawOn(const char* device, const std::filesystem::path& file, PageSize page
   pls.scmap0(r.data(), g.data(), b.data(), kInkCount);
   pls.init();
   pls.sfont(PL_FCI_SANS, PL_FCI_UPRIGHT, PL_FCI_MEDIUM);
-  pls.adv(0);
+  pls.adv(0);  // the page exists from here on: its size and the text height can be read
+  PLFLT default_mm = 0, height_mm = 0, x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+  pls.gchr(default_mm, height_mm);
+  pls.gspa(x0, x1, y0, y1);
+  const double char_px = height_mm * page.width_px / std::max(1e-9, x1 - x0);
+  g_text_scale = char_px > 0 ? kCharPx / char_px : 1.0;
+  setTextSize(pls, 1.0);
   draw(pls);
   // plstream's destructor ends the stream and writes the file.
 }
 
 }  // namespace
+
+double textScale(double relative) { return g_text_scale * relative; }
+
+void setTextSize(plstream& pls, double relative) { pls.schr(0.0, textScale(relative)); }
 
 Ink seriesInk(std::size_t i) {
   constexpr std::array<Ink, 8> kCycle{kBlue, kOrange, kGreen, kRed, kPurple, kBrown, kPink, kCyan};

@@ -36,6 +36,16 @@ enum Ink : PLINT {
 /// Colours of successive series in a panel (time series, activation curves).
 Ink seriesInk(std::size_t i);
 
+/// The character height of every figure, in pixels, whatever its page size
+/// (the margins are given in character heights, so pages are sized with it).
+inline constexpr double kCharPx = 11.0;
+
+/// The factor on PLplot's default text height that gives `relative` times
+/// the figures' normal size (for calls that take a scale, like pllegend).
+double textScale(double relative);
+/// Text (and symbol strings) at `relative` times the figures' normal size.
+void setTextSize(plstream& pls, double relative);
+
 struct PageSize {
   int width_px = 1000;
   int height_px = 600;

@@ -19,10 +19,17 @@ struct LegendEntry {
 };
 
 enum class LegendPlace {
-  OutsideRight,  ///< right of the viewport, top-aligned (reserve Margins::right)
+  OutsideRight,  ///< right of the viewport, centred on it (reserve Margins::right)
   InsideTopRight,
 };
 
 void drawLegend(plstream& pls, const std::vector<LegendEntry>& entries, LegendPlace place = LegendPlace::OutsideRight);
+
+/// Width of that legend in character heights, for the margin right of the
+/// axes (PLplot measures a legend only while drawing it).
+double legendWidthChars(const std::vector<LegendEntry>& entries);
+
+/// Characters of PLplot text as printed: "#gm#d#gg#u" (mu_gamma) is 2.
+std::size_t visibleLength(const std::string& plplot_text);
 
 }  // namespace cp::plots::detail

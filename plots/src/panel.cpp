@@ -63,9 +63,10 @@ void drawFrame(plstream& pls, const AxisText& text, const FrameStyle& style) {
     pls.box("g", style.x_tick, style.x_subticks, "g", 0.0, 0);
   }
   pls.col0(kBlack);
-  pls.box(style.custom_x_labels ? "bcnsto" : "bcnst", style.x_tick, style.x_subticks, "bcnst", 0.0, 0);
-  pls.mtex("b", 2.6, 0.5, 0.5, text.x.c_str());
-  pls.mtex("l", 3.0, 0.5, 0.5, text.y.c_str());
+  // y tick labels upright ("v"), so they never run into each other.
+  pls.box(style.custom_x_labels ? "bcnsto" : "bcnst", style.x_tick, style.x_subticks, "bcnstv", 0.0, 0);
+  pls.mtex("b", 3.0, 0.5, 0.5, text.x.c_str());
+  pls.mtex("l", style.y_title_offset, 0.5, 0.5, text.y.c_str());
   if (!text.title.empty()) pls.mtex("t", 1.0, 0.5, 0.5, text.title.c_str());
 }
 

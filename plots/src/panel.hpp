@@ -39,7 +39,7 @@ std::vector<Cell> gridCells(int rows, int cols, const Cell& area = {});
 
 /// Space around the axes, in character heights.
 struct Margins {
-  double left = 5.5, right = 1.5, bottom = 3.8, top = 2.5;
+  double left = 6.5, right = 1.5, bottom = 4.4, top = 2.4;
 };
 
 /// Sets the viewport inside `cell` and the world window. With `equal_aspect`
@@ -55,6 +55,7 @@ struct FrameStyle {
   bool custom_x_labels = false; ///< x labels from the function set with slabelfunc
   double x_tick = 0.0;          ///< major tick step on x; 0 = PLplot's 1-2-5 choice
   int x_subticks = 0;           ///< minor ticks per major one; 0 = PLplot's choice
+  double y_title_offset = 4.6;  ///< character heights left of the axis: past labels like "-0.05"
 };
 
 /// Box with ticks and numeric labels, axis titles and the title (and the

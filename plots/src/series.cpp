@@ -1,5 +1,6 @@
 #include "series.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "figure_stream.hpp"
@@ -41,15 +42,18 @@ void drawSeriesPanel(plstream& pls, const Cell& cell, const Margins& margins, co
   if (panel.include_zero && any) yr.add(0.0);
   const Range x = panel.x_range ? *panel.x_range : xr.padded(0.0, {0.0, 1.0});
   const Range y = panel.y_range ? *panel.y_range : yr.padded(0.08, {-1.0, 1.0});
-  placePanel(pls, cell, margins, x, y);
-  drawFrame(pls, panel.text, panel.frame);
   std::vector<LegendEntry> legend;
+  for (const Series& s : panel.series)
+    legend.push_back({s.label, LegendEntry::Kind::Line, s.ink, s.line_style, s.line_width, {}});
+  Margins m = margins;
+  m.right = std::max(m.right, legendWidthChars(legend) + 0.5);
+  placePanel(pls, cell, m, x, y);
+  drawFrame(pls, panel.text, panel.frame);
   for (const Series& s : panel.series) {
     pls.col0(s.ink);
     pls.lsty(s.line_style);
     pls.width(s.line_width);
     drawBrokenLine(pls, s.x, s.y);
-    legend.push_back({s.label, LegendEntry::Kind::Line, s.ink, s.line_style, s.line_width, {}});
   }
   pls.lsty(1);
   pls.width(1.0);

@@ -10,7 +10,7 @@ namespace cp::plots {
 
 namespace {
 using namespace detail;
-const Margins kMargins{5.0, 13.0, 3.6, 2.4};
+const Margins kMargins{6.5, 12.0, 4.4, 2.4};
 }  // namespace
 
 FigureFiles writeSignalsFigure(const std::filesystem::path& stem, std::span<const TelemetryRow> trace,

@@ -78,43 +78,50 @@ FigureFiles writeSuccessRateChart(const std::filesystem::path& stem, const Succe
     std::snprintf(title, sizeof title, "%s: success rate, %d to %d trials per cell (Table I protocol)",
                   table.controller.c_str(), std::max(0, min_trials), max_trials);
   const int groups = std::max<int>(1, static_cast<int>(l.widths.size()));
-  const PageSize page{std::max(700, 260 + 170 * groups), 520};
+  std::vector<LegendEntry> legend;
+  for (std::size_t i = 0; i < l.paths.size(); ++i)
+    legend.push_back({l.paths[i] + " path", LegendEntry::Kind::Box, seriesInk(i)});
+  for (const SuccessCell& c : table.cells)
+    if (std::isfinite(c.reference_percent)) {
+      legend.push_back({table.reference_label, LegendEntry::Kind::Line, kBlack, 1, 3.0, {}});
+      break;
+    }
+  const Margins margins{6.5, std::max(4.0, legendWidthChars(legend) + 0.5), 4.4, 2.4};
+  const PageSize page{static_cast<int>(170 * groups + (margins.left + margins.right) * kCharPx), 520};
 
   return writeFigure(stem, page, [&](plstream& pls) {
     pls.slabelfunc(&widthLabels, const_cast<std::vector<double>*>(&l.widths));
-    placePanel(pls, gridCells(1, 1)[0], {5.0, 12.5, 3.6, 2.4}, {0.5, groups + 0.5}, {0.0, 112.0});
+    placePanel(pls, gridCells(1, 1)[0], margins, {0.5, groups + 0.5}, {0.0, 112.0});
     drawFrame(pls, {title, "corridor width w [m]", "success rate [%]"},
               {.grid = true, .custom_x_labels = true, .x_tick = 1.0, .x_subticks = 1});
     pls.slabelfunc(nullptr, nullptr);
 
     const double bar = kGroupWidth / std::max<std::size_t>(1, l.paths.size());
-    bool any_reference = false;
     for (const SuccessCell& c : table.cells) {
       const double centre = 1.0 + static_cast<double>(l.widthIndex(c.width));
       const double x0 = centre - 0.5 * kGroupWidth + bar * static_cast<double>(l.pathIndex(c.path));
-      char text[32];
+      const double left = x0 + 0.05 * bar, right = x0 + 0.95 * bar;
       if (c.trials > 0) {
         const double percent = 100.0 * c.successes / c.trials;
         pls.col0(seriesInk(l.pathIndex(c.path)));
-        fillRect(pls, x0 + 0.05 * bar, x0 + 0.95 * bar, 0.0, percent);
+        fillRect(pls, left, right, 0.0, percent);
+        // The rate inside the top of its bar (white), above a short one.
+        char text[32];
         std::snprintf(text, sizeof text, "%.0f%%", percent);
-        pls.col0(kBlack);
-        pls.schr(0.0, 0.8);
-        pls.ptex(x0 + 0.5 * bar, percent + 2.0, 1.0, 0.0, 0.5, text);
-        pls.schr(0.0, 1.0);
+        const bool inside = percent >= 12.0;
+        pls.col0(inside ? kBackground : kBlack);
+        setTextSize(pls, 0.85);
+        pls.ptex(0.5 * (left + right), inside ? percent - 5.0 : percent + 2.0, 1.0, 0.0, 0.5, text);
+        setTextSize(pls, 1.0);
       }
       if (std::isfinite(c.reference_percent)) {
-        const PLFLT rx = x0 + 0.5 * bar, ry = c.reference_percent;
+        const PLFLT rx[2] = {left, right}, ry[2] = {c.reference_percent, c.reference_percent};
         pls.col0(kBlack);
-        pls.string(1, &rx, &ry, "#[0x25c6]");
-        any_reference = true;
+        pls.width(3.0);
+        pls.line(2, rx, ry);
+        pls.width(1.0);
       }
     }
-    std::vector<LegendEntry> legend;
-    for (std::size_t i = 0; i < l.paths.size(); ++i)
-      legend.push_back({l.paths[i] + " path", LegendEntry::Kind::Box, seriesInk(i)});
-    if (any_reference)
-      legend.push_back({table.reference_label, LegendEntry::Kind::Symbol, kBlack, 1, 1.0, "#[0x25c6]"});
     if (table.cells.empty()) noteInPanel(pls, "no trials");
     drawLegend(pls, legend);
   });

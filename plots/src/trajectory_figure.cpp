@@ -13,8 +13,6 @@ namespace {
 using namespace detail;
 // Pixels of one panel's plot area along x; its height follows the world's aspect.
 constexpr double kPlotWidthPx = 620.0;
-// About one character height in pixels at PLplot's default size (for the page size only).
-constexpr double kCharPx = 18.0;
 }  // namespace
 
 FigureFiles writeTrajectoryPanels(const std::filesystem::path& stem, const std::vector<TrajectoryPanel>& panels,
@@ -22,9 +20,12 @@ FigureFiles writeTrajectoryPanels(const std::filesystem::path& stem, const std::
   const int n = std::max<int>(1, static_cast<int>(panels.size()));
   const int cols = columns > 0 ? std::min(columns, n) : n;
   const int rows = (n + cols - 1) / cols;
-  double aspect = 0.25;
-  for (const auto& p : panels) aspect = std::max(aspect, trajectoryAspect(p));
-  const double cell_w = kPlotWidthPx + (kWorldMargins.left + kWorldMargins.right) * kCharPx;
+  double aspect = 0.25, right = kWorldMargins.right;
+  for (const auto& p : panels) {
+    aspect = std::max(aspect, trajectoryAspect(p));
+    right = std::max(right, trajectoryMargins(p).right);
+  }
+  const double cell_w = kPlotWidthPx + (kWorldMargins.left + right) * kCharPx;
   const double cell_h = kPlotWidthPx * aspect + (kWorldMargins.bottom + kWorldMargins.top) * kCharPx;
   const PageSize page{static_cast<int>(cols * cell_w), static_cast<int>(rows * cell_h)};
   return writeFigure(stem, page, [&](plstream& pls) {

@@ -12,6 +12,11 @@ namespace cp::plots::detail {
 
 namespace {
 
+// Symbols as PLplot unicode escapes.
+const char* const kDot = "#[0x25cf]";
+const char* const kCircle = "#[0x25cb]";
+const char* const kCross = "#[0x2715]";
+
 struct Tracks {
   std::vector<double> rx, ry, ox, oy, tx, ty;
 };
@@ -67,54 +72,56 @@ double objectRadiusOf(const TrajectoryPanel& p) {
   return p.corridor.objectRadius();
 }
 
+std::vector<LegendEntry> legendOf(const TrajectoryPanel& p, const Tracks& t) {
+  std::vector<LegendEntry> legend{{"corridor", LegendEntry::Kind::Box, kCorridorFill},
+                                  {"path", LegendEntry::Kind::Line, kRed}};
+  if (!t.tx.empty()) legend.push_back({"target points", LegendEntry::Kind::Symbol, kGreen});
+  if (firstFinite(t.rx, t.ry, false)) legend.push_back({"robot", LegendEntry::Kind::Line, kBlue});
+  if (firstFinite(t.ox, t.oy, false)) legend.push_back({"object", LegendEntry::Kind::Line, kOrange});
+  if (p.start) legend.push_back({"object start", LegendEntry::Kind::Symbol, kOrange, 1, 2.0, kCircle});
+  if (p.goal) legend.push_back({"goal", LegendEntry::Kind::Symbol, kDarkRed, 1, 2.0, kCross});
+  return legend;
+}
+
+void drawTrack(plstream& pls, std::span<const double> x, std::span<const double> y, double radius, PLINT ink) {
+  const auto first = firstFinite(x, y, false), last = firstFinite(x, y, true);
+  if (!first) return;
+  pls.col0(ink);
+  pls.width(2.0);
+  drawBrokenLine(pls, x, y);
+  drawDisc(pls, *first, radius, ink, 1.0);  // start: thin
+  drawDisc(pls, *last, radius, ink, 2.5);   // end: bold
+}
+
 }  // namespace
+
+Margins trajectoryMargins(const TrajectoryPanel& p) {
+  Margins m = kWorldMargins;
+  m.right = std::max(m.right, legendWidthChars(legendOf(p, tracksOf(p.trace))) + 0.5);
+  return m;
+}
 
 void drawTrajectoryPanel(plstream& pls, const Cell& cell, const TrajectoryPanel& p) {
   const Tracks t = tracksOf(p.trace);
   const auto [xr, yr] = viewOf(p, t);
-  placePanel(pls, cell, kWorldMargins, xr, yr, /*equal_aspect=*/true);
+  placePanel(pls, cell, trajectoryMargins(p), xr, yr, /*equal_aspect=*/true);
   if (p.map) drawOccupancy(pls, *p.map);
   drawCorridor(pls, p.corridor);
-
-  std::vector<LegendEntry> legend{{"corridor", LegendEntry::Kind::Box, kCorridorFill},
-                                  {"path", LegendEntry::Kind::Line, kRed}};
-  if (!t.tx.empty()) {
-    drawSymbols(pls, t.tx, t.ty, kGreen, 0.6, "#[0x25cf]");
-    legend.push_back({"target points", LegendEntry::Kind::Symbol, kGreen});
-  }
-  const double r_robot = p.corridor.robotRadius(), r_object = objectRadiusOf(p);
-  const auto robot0 = firstFinite(t.rx, t.ry, false), robot1 = firstFinite(t.rx, t.ry, true);
-  const auto object0 = firstFinite(t.ox, t.oy, false), object1 = firstFinite(t.ox, t.oy, true);
-  if (robot0) {
-    pls.col0(kBlue);
-    pls.width(2.0);
-    drawBrokenLine(pls, t.rx, t.ry);
-    drawDisc(pls, *robot0, r_robot, kBlue, 1.0);
-    drawDisc(pls, *robot1, r_robot, kBlue, 2.5);
-    legend.push_back({"robot", LegendEntry::Kind::Line, kBlue});
-  }
-  if (object0) {
-    pls.col0(kOrange);
-    pls.width(2.0);
-    drawBrokenLine(pls, t.ox, t.oy);
-    drawDisc(pls, *object0, r_object, kOrange, 1.0);
-    drawDisc(pls, *object1, r_object, kOrange, 2.5);
-    legend.push_back({"object", LegendEntry::Kind::Line, kOrange});
-  }
-  if (p.start) {
-    drawDisc(pls, *p.start, r_object, kOrange, 2.0);
-    legend.push_back({"object start", LegendEntry::Kind::Symbol, kOrange, 1, 2.0, "#[0x25cb]"});
-  }
+  drawSymbols(pls, t.tx, t.ty, kGreen, 0.6, kDot);
+  const double r_object = objectRadiusOf(p);
+  drawTrack(pls, t.rx, t.ry, p.corridor.robotRadius(), kBlue);
+  drawTrack(pls, t.ox, t.oy, r_object, kOrange);
+  if (p.start) drawDisc(pls, *p.start, r_object, kOrange, 2.0);
   if (p.goal) {
     const std::vector<double> gx{p.goal->x()}, gy{p.goal->y()};
-    drawSymbols(pls, gx, gy, kDarkRed, 1.6, "#[0x2715]");  // a cross
-    legend.push_back({"goal", LegendEntry::Kind::Symbol, kDarkRed, 1, 2.0, "#[0x2715]"});
+    drawSymbols(pls, gx, gy, kDarkRed, 1.6, kCross);
   }
   pls.width(1.0);
   drawFrame(pls, {p.title, "x [m]", "y [m]"}, {.grid = false});
   if (p.trace.empty() && !p.start) noteInPanel(pls, "no samples");
-  drawLegend(pls, legend);
+  drawLegend(pls, legendOf(p, t));
 }
+
 
 double trajectoryAspect(const TrajectoryPanel& p) {
   const auto [xr, yr] = viewOf(p, tracksOf(p.trace));

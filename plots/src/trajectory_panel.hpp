@@ -8,7 +8,10 @@
 namespace cp::plots::detail {
 
 /// Margins of a top view: the legend goes right of the axes.
-inline const Margins kWorldMargins{4.5, 10.5, 3.6, 2.4};
+inline const Margins kWorldMargins{6.5, 12.0, 4.4, 2.4};
+
+/// kWorldMargins, widened on the right for the panel's legend.
+Margins trajectoryMargins(const TrajectoryPanel& panel);
 
 void drawTrajectoryPanel(plstream& pls, const Cell& cell, const TrajectoryPanel& panel);
 

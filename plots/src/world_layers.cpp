@@ -134,9 +134,9 @@ void drawSymbols(plstream& pls, std::span<const double> x, std::span<const doubl
     }
   if (xs.empty()) return;
   pls.col0(ink);
-  pls.schr(0.0, scale);
+  setTextSize(pls, scale);
   pls.string(static_cast<PLINT>(xs.size()), xs.data(), ys.data(), symbol);
-  pls.schr(0.0, 1.0);
+  setTextSize(pls, 1.0);
 }
 
 }  // namespace cp::plots::detail
