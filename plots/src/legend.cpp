@@ -10,8 +10,8 @@ namespace {
 constexpr double kTextSize = 0.85;     // of the figures' text
 constexpr double kSampleChars = 2.5;   // the line or symbol sample
 constexpr double kTextOffsetChars = 0.8;
-// DejaVu Sans averages about 0.7 of the character height per letter.
-constexpr double kLetterWidth = 0.72;
+// DejaVu Sans letters average about 0.78 of PLplot's character height.
+constexpr double kLetterWidth = 0.78;
 }  // namespace
 
 std::size_t visibleLength(const std::string& t) {
@@ -42,7 +42,10 @@ std::size_t visibleLength(const std::string& t) {
 double legendWidthChars(const std::vector<LegendEntry>& entries) {
   std::size_t longest = 0;
   for (const auto& e : entries) longest = std::max(longest, visibleLength(e.text));
-  return 1.5 + kSampleChars + kTextOffsetChars + kTextSize * kLetterWidth * static_cast<double>(longest) + 1.5;
+  // Measured on our figures: the sample, its padding and the text offset
+  // take about 7.5 character heights before the text starts.
+  constexpr double kBeforeText = 7.5, kAfterText = 1.5;
+  return kBeforeText + kTextSize * kLetterWidth * static_cast<double>(longest) + kAfterText;
 }
 
 void drawLegend(plstream& pls, const std::vector<LegendEntry>& entries, LegendPlace place) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "core/angles.hpp"
 #include "figure_stream.hpp"
@@ -94,22 +95,38 @@ void drawCorridor(plstream& pls, const Corridor& corridor) {
       fillPolygon(pls, {path[i] + h * n, path[i + 1] + h1 * n, path[i + 1] - h1 * n, path[i] - h * n});
     }
   }
-  // The edges as the paper draws them: the path offset by +-w/2.
-  std::vector<double> lx, ly, rx, ry, px, py;
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    const Vec2 n = normalAt(path, i);
+  // The edge: the path offset by +-w/2 and the round caps at its ends, as
+  // one closed loop; where the band folds over itself (a bend tighter than
+  // w/2) a point of the loop lies inside the band and is left out.
+  std::vector<Vec2> loop;
+  const auto cap = [&](std::size_t i, double from_angle) {
     const double h = 0.5 * corridor.widthAt(i);
-    lx.push_back(path[i].x() + h * n.x());
-    ly.push_back(path[i].y() + h * n.y());
-    rx.push_back(path[i].x() - h * n.x());
-    ry.push_back(path[i].y() - h * n.y());
-    px.push_back(path[i].x());
-    py.push_back(path[i].y());
+    for (int k = 1; k < kDiscSides / 2; ++k) {
+      const double a = from_angle - kPi * k / (kDiscSides / 2);  // clockwise: around the end
+      loop.push_back(path[i] + h * Vec2(std::cos(a), std::sin(a)));
+    }
+  };
+  const auto angleOf = [](const Vec2& v) { return std::atan2(v.y(), v.x()); };
+  for (std::size_t i = 0; i < path.size(); ++i) loop.push_back(path[i] + 0.5 * corridor.widthAt(i) * normalAt(path, i));
+  cap(path.size() - 1, angleOf(normalAt(path, path.size() - 1)));
+  for (std::size_t i = path.size(); i-- > 0;) loop.push_back(path[i] - 0.5 * corridor.widthAt(i) * normalAt(path, i));
+  cap(0, angleOf(-normalAt(path, 0)));
+  loop.push_back(loop.front());
+  constexpr double kGap = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> ex, ey, px, py;
+  for (const Vec2& q : loop) {
+    const PathProjection pr = path.project(q);
+    const bool inside = pr.distance < 0.98 * 0.5 * corridor.widthAtArc(pr.s);
+    ex.push_back(inside ? kGap : q.x());
+    ey.push_back(inside ? kGap : q.y());
+  }
+  for (const Vec2& q : path.points()) {
+    px.push_back(q.x());
+    py.push_back(q.y());
   }
   pls.col0(kCorridorEdge);
   pls.width(1.5);
-  drawBrokenLine(pls, lx, ly);
-  drawBrokenLine(pls, rx, ry);
+  drawBrokenLine(pls, ex, ey);
   pls.col0(kRed);
   pls.width(2.0);
   drawBrokenLine(pls, px, py);
