@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Installs every Debian package corridor_push builds, tests or runs with.
 # Idempotent: packages already present are skipped, so a second run is quick.
+# Quiet: one line per step (what it installs, how long it took); apt's own
+# output goes to a log in /tmp and is printed only when a step fails.
+# Runs as root (apt-get) or as a user with sudo.
 set -euo pipefail
 
 PACKAGES=(
@@ -11,6 +14,7 @@ PACKAGES=(
   libapriltag-dev
   libompl-dev libboost-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libboost-program-options-dev
   libbox2d-dev
+  libplplot-dev plplot-driver-cairo fonts-dejavu-core
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   ffmpeg
 )
@@ -25,9 +29,32 @@ if [ ${#missing[@]} -eq 0 ]; then
   exit 0
 fi
 
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-echo "setup: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+SUDO=()
+if [ "$(id -u)" -ne 0 ]; then
+  if ! command -v sudo >/dev/null 2>&1; then
+    echo "setup: missing ${missing[*]}; run as root or install sudo" >&2
+    exit 1
+  fi
+  SUDO=(sudo)
+fi
+
+LOG=$(mktemp /tmp/corridor_push_setup.XXXXXX.log)
+
+# step WHAT COMMAND...: runs COMMAND with its output in $LOG and prints one
+# line; on failure prints the log and exits with the command's status.
+step() {
+  local what=$1 start=$SECONDS rc=0
+  shift
+  "$@" >>"$LOG" 2>&1 || rc=$?
+  if [ $rc -ne 0 ]; then
+    echo "setup: $what FAILED after $((SECONDS - start)) s (exit $rc); its output ($LOG):" >&2
+    cat "$LOG" >&2
+    exit $rc
+  fi
+  echo "setup: $what ($((SECONDS - start)) s)"
+}
+
+apt=("${SUDO[@]}" env DEBIAN_FRONTEND=noninteractive apt-get -y -q)
+step "update the package lists" "${apt[@]}" update
+step "install ${#missing[@]} packages: ${missing[*]}" "${apt[@]}" install --no-install-recommends "${missing[@]}"
+rm -f "$LOG"
