@@ -5,5 +5,5 @@ file(GLOB CP_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
 add_executable(corridor_push ${CP_APP_SOURCES})
 target_include_directories(corridor_push PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(corridor_push PRIVATE CLI11::CLI11 cp_warnings)
-target_link_libraries(corridor_push PRIVATE core control planning perception robot_io sim calib eval)
+target_link_libraries(corridor_push PRIVATE core control planning perception robot_io sim calib plots eval)
 target_compile_definitions(corridor_push PRIVATE CP_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -7,6 +7,6 @@ function(cp_add_bench name)
   target_compile_definitions(${name} PRIVATE CP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
-foreach(module control planning perception robot_io sim apps)
+foreach(module control planning perception robot_io sim plots apps)
   add_subdirectory(${module})
 endforeach()

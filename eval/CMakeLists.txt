@@ -1,14 +1,13 @@
 # eval: the batch evaluation harness (paper's Table I protocol) — runs the
 # skill and its baselines in the simulated world, in lockstep, many trials in
 # parallel. It is the one place where control and sim meet outside apps/.
+# Its figures are drawn by plots.
 add_library(eval
   src/protocol.cpp
   src/trial_runner.cpp
   src/push_metrics.cpp
   src/batch.cpp
   src/report.cpp
-  src/canvas.cpp
-  src/line_plot.cpp
   src/figures.cpp)
 target_include_directories(eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(eval PUBLIC core control sim ${OpenCV_LIBS} PRIVATE Threads::Threads cp_warnings)
+target_link_libraries(eval PUBLIC core control sim plots ${OpenCV_LIBS} PRIVATE Threads::Threads cp_warnings)

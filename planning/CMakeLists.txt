@@ -1,5 +1,6 @@
 # planning: occupancy maps, clearance field, OMPL planner, path
-# post-processing, pushing corridor, plan rendering (DESIGN.md).
+# post-processing, pushing corridor, plan files (DESIGN.md); plan.png is
+# drawn by plots.
 add_library(planning
   src/map_io.cpp
   src/clearance_field.cpp
@@ -9,8 +10,7 @@ add_library(planning
   src/planner.cpp
   src/planner_config.cpp
   src/corridor_builder.cpp
-  src/plan_io.cpp
-  src/plan_render.cpp)
+  src/plan_io.cpp)
 target_include_directories(planning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(planning
   PUBLIC core ${OpenCV_LIBS}

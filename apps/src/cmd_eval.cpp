@@ -4,7 +4,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <map>
 #include <memory>
 #include <thread>
 
@@ -14,7 +13,6 @@
 #include "control/params.hpp"
 #include "core/config.hpp"
 #include "eval/batch.hpp"
-#include "eval/canvas.hpp"
 #include "eval/figures.hpp"
 #include "eval/report.hpp"
 #include "sim/object_set.hpp"
@@ -52,44 +50,6 @@ std::vector<std::string> splitNames(const std::string& s) {
   }
   if (!cur.empty()) out.push_back(cur);
   return out;
-}
-
-/// Re-runs one trial with its trace, for the figures.
-eval::TrialResult traced(eval::TrialSpec spec, const std::string& controller, const sim::ObjectSpec& obj,
-                         eval::TrialConfig cfg) {
-  spec.controller = controller;
-  cfg.record_trace = true;
-  return eval::runTrial(spec, obj, cfg);
-}
-
-void writeFigures(const std::vector<eval::TrialSpec>& specs, const std::vector<sim::ObjectSpec>& objects,
-                  const eval::TrialConfig& cfg, const std::filesystem::path& out) {
-  if (specs.empty()) return;
-  const std::string first_controller = specs.front().controller;
-  // Fig. 6 / 8: one example per width and path (first object, first trial).
-  std::map<std::string, std::vector<cv::Mat>> per_path;
-  for (const auto& s : specs) {
-    if (s.controller != first_controller || s.trial != 0 || s.object != specs.front().object) continue;
-    const auto& obj = sim::findObject(objects, s.object);
-    const eval::TrialResult r = traced(s, s.controller, obj, cfg);
-    const Corridor corridor(eval::protocolPath(s.path), s.width, cfg.world.robot_radius, obj.bounding_radius);
-    char title[128];
-    std::snprintf(title, sizeof title, "%s, %s, w = %.1f m: %s", s.controller.c_str(), s.object.c_str(), s.width,
-                  r.success() ? "success" : (r.delivered ? "delivered, corridor violated" : "not delivered"));
-    per_path[s.path].push_back(eval::trajectoryFigure(corridor, r.trace, title));
-    if (s.path == "sine" && std::abs(s.width - 1.6) < 1e-6) {
-      eval::writePng(eval::activationFigure(r.trace), (out / "activation.png").string());
-      // Fig. 9: the same trial with and without the compensation term.
-      const eval::TrialResult nc = traced(s, "no_compensation", obj, cfg);
-      const cv::Mat top = eval::sideBySide(
-          {eval::trajectoryFigure(corridor, r.trace, "with compensation"),
-           eval::trajectoryFigure(corridor, nc.trace, "without compensation")});
-      eval::writePng(eval::stacked({top, eval::signalsFigure(r.trace, "with compensation")}),
-                     (out / "compensation.png").string());
-    }
-  }
-  for (const auto& [path, figs] : per_path)
-    eval::writePng(eval::stacked(figs), (out / ("trajectories_" + path + ".png")).string());
 }
 
 Registration reg{"eval", [](CLI::App& parent) -> Runner {
@@ -158,7 +118,7 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
                  wall > 0 ? sim_time / wall : 0.0, jobs);
     eval::writeTrialsCsv(results, out / "trials.csv");
     eval::writeSummary(results, out / "summary.md");
-    if (o->figures) writeFigures(specs, objects, cfg, out);
+    if (o->figures) eval::writeEvalFigures(specs, results, objects, cfg, out);
     std::printf("%s", eval::summaryMarkdown(results).c_str());
     spdlog::info("eval: wrote {}", out.string());
     return kExitOk;

@@ -1,9 +1,7 @@
 // corridor_push plan: a path and its corridor on a map (INTERFACES.md).
-// Writes path.csv, corridor.json and plan.png; exit 1 when the goal cannot be
-// reached, 2 on bad input.
+// Writes path.csv, corridor.json, plan.png and plan.svg; exit 1 when the goal
+// cannot be reached, 2 on bad input.
 #include <spdlog/spdlog.h>
-
-#include <opencv2/imgcodecs.hpp>
 
 #include "command_registry.hpp"
 #include "common_options.hpp"
@@ -12,9 +10,9 @@
 #include "planning/corridor_builder.hpp"
 #include "planning/map_io.hpp"
 #include "planning/plan_io.hpp"
-#include "planning/plan_render.hpp"
 #include "planning/planner.hpp"
 #include "planning/planner_config.hpp"
+#include "plots/trajectory_figure.hpp"
 
 namespace {
 
@@ -80,12 +78,7 @@ int runPlan(const PlanOptions& o) {
   const cp::Corridor corridor = cp::planning::buildCorridor(plan, robot_radius, object_radius, corridor_options);
   cp::planning::writePathCsv(out / "path.csv", plan);
   cp::planning::writeCorridorJson(out / "corridor.json", corridor, plan);
-  cp::planning::RenderOptions render;
-  render.start = start;
-  render.goal = goal_xy;
-  const cv::Mat img = cp::planning::renderPlan(grid, corridor, render);
-  if (!cv::imwrite((out / "plan.png").string(), img))
-    throw cp::InputError("--out: cannot write " + (out / "plan.png").string());
+  cp::plots::writePlanFigure(out / "plan", grid, corridor, start, goal_xy);
   spdlog::info("plan: {} m path, corridor width {:.3f} m (zeta {:.3f}), {} in {:.1f} ms -> {}",
                corridor.path().length(), corridor.width(), corridor.zeta(), plan.algorithm,
                1e3 * plan.planning_time_s, out.string());

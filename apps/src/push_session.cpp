@@ -8,12 +8,12 @@
 
 #include "core/errors.hpp"
 #include "core/telemetry.hpp"
-#include "eval/canvas.hpp"
-#include "eval/figures.hpp"
 #include "eval/push_metrics.hpp"
 #include "planning/corridor_builder.hpp"
 #include "planning/plan_io.hpp"
-#include "planning/plan_render.hpp"
+#include "plots/activation_figure.hpp"
+#include "plots/signals_figure.hpp"
+#include "plots/trajectory_figure.hpp"
 #include "video_file.hpp"
 
 namespace cp::app {
@@ -190,17 +190,9 @@ SessionResult PushSession::run(StateSource& source) {
   res.delivered = res.final_error_m <= params_.goal_tolerance;
 
   writeSummaryJson(res, out_ / "summary.json");
-  planning::RenderOptions ro;
-  for (const auto& r : trace) {
-    ro.robot_trajectory.emplace_back(r.robot_x, r.robot_y);
-    ro.object_trajectory.emplace_back(r.object_x, r.object_y);
-    if (std::isfinite(r.target_x)) ro.target_points.emplace_back(r.target_x, r.target_y);
-  }
-  ro.goal = params_.goal;
-  ro.draw_robot_radius = true;
-  eval::writePng(planning::renderPlan(map_, corridor, ro), (out_ / "trajectory.png").string());
-  eval::writePng(eval::signalsFigure(trace, "push"), (out_ / "signals.png").string());
-  eval::writePng(eval::activationFigure(trace), (out_ / "activation.png").string());
+  plots::writeTrajectoryFigure(out_ / "trajectory", map_, corridor, trace, params_.goal);
+  plots::writeSignalsFigure(out_ / "signals", trace);
+  plots::writeActivationFigure(out_ / "activation", trace);
   return res;
 }
 

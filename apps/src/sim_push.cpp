@@ -1,13 +1,13 @@
 #include "sim_push.hpp"
 
 #include <opencv2/highgui.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <spdlog/spdlog.h>
 
 #include <cstdlib>
 
 #include "control/controller_factory.hpp"
 #include "core/errors.hpp"
-#include "eval/canvas.hpp"
 #include "perception/floor_pose.hpp"
 #include "planning/map_io.hpp"
 #include "planning/planner.hpp"
@@ -93,7 +93,8 @@ int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::f
     tracker = std::make_unique<VisionTracker>(intrinsics, scene.tags, floor, vp);
     const cv::Mat background = renderer->renderBackground();
     tracker->setBackground(background);
-    eval::writePng(background, (out_dir / "background.png").string());  // for replaying the recording
+    if (!cv::imwrite((out_dir / "background.png").string(), background))  // for replaying the recording
+      throw InputError("--out: cannot write " + (out_dir / "background.png").string());
     recorder = std::make_unique<Recorder>(out_dir, scene.sim.control_rate, WhenBehind::Wait);
     source = std::make_unique<SimStateSource>(
         world, dt, *renderer,

@@ -1,126 +1,128 @@
 #include "eval/figures.hpp"
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
-#include "core/angles.hpp"
-#include "eval/canvas.hpp"
-#include "eval/line_plot.hpp"
+#include "core/corridor.hpp"
+#include "eval/protocol.hpp"
+#include "eval/report.hpp"
+#include "plots/activation_figure.hpp"
+#include "plots/compensation_figure.hpp"
+#include "plots/signals_figure.hpp"
+#include "plots/trajectory_figure.hpp"
 
 namespace cp::eval {
 
 namespace {
-Vec2 robotOf(const TelemetryRow& r) { return {r.robot_x, r.robot_y}; }
-Vec2 objectOf(const TelemetryRow& r) { return {r.object_x, r.object_y}; }
+
+bool sameWidth(double a, double b) { return std::abs(a - b) < 1e-6; }
+
+/// Re-runs one trial with its trace, for the figures.
+TrialResult traced(TrialSpec spec, const std::string& controller, const sim::ObjectSpec& object, TrialConfig cfg) {
+  spec.controller = controller;
+  cfg.record_trace = true;
+  return runTrial(spec, object, cfg);
+}
+
+std::string outcome(const TrialResult& r) {
+  return r.success() ? "success" : (r.delivered ? "delivered, corridor violated" : "not delivered");
+}
+
+struct Example {
+  TrialSpec spec;
+  TrialResult result;
+  Corridor corridor;
+};
+
+plots::TrajectoryPanel panelOf(const Example& e) {
+  char title[160];
+  // zeta as the paper gives it for narrow corridors (Fig. 8).
+  std::snprintf(title, sizeof title, "%s, %s, w = %.1f m, #gz = %.2f: %s", e.spec.controller.c_str(),
+                e.spec.object.c_str(), e.spec.width, e.corridor.zeta(), outcome(e.result).c_str());
+  plots::TrajectoryPanel p;
+  p.title = title;
+  p.corridor = e.corridor;
+  p.trace = e.result.trace;
+  p.goal = e.corridor.path().back();
+  return p;
+}
+
 }  // namespace
 
-cv::Mat trajectoryFigure(const Corridor& corridor, const std::vector<TelemetryRow>& trace, const std::string& title) {
-  std::vector<Vec2> robot, object, extra;
-  for (const auto& r : trace) {
-    robot.push_back(robotOf(r));
-    object.push_back(objectOf(r));
-  }
-  extra = robot;
-  extra.insert(extra.end(), object.begin(), object.end());
-  WorldCanvas canvas = WorldCanvas::around(corridor, extra);
-  canvas.drawAxes();
-  canvas.drawCorridor(corridor);
-  // Target points, thinned so the dots stay readable.
-  const std::size_t every = std::max<std::size_t>(1, trace.size() / 60);
-  for (std::size_t i = 0; i < trace.size(); i += every)
-    canvas.drawDot({trace[i].target_x, trace[i].target_y}, cv::Scalar(60, 170, 60), 3);
-  canvas.drawPolyline(robot, cv::Scalar(200, 110, 30), 2);
-  canvas.drawPolyline(object, cv::Scalar(40, 40, 200), 2);
-  if (!trace.empty()) {
-    const auto& a = trace.front();
-    const auto& b = trace.back();
-    canvas.drawDisc(robotOf(a), corridor.robotRadius(), cv::Scalar(200, 110, 30), 1);
-    canvas.drawDisc(objectOf(a), std::isfinite(a.object_r) ? a.object_r : corridor.objectRadius(),
-                    cv::Scalar(40, 40, 200), 1);
-    canvas.drawDisc(robotOf(b), corridor.robotRadius(), cv::Scalar(200, 110, 30), 2);
-    canvas.drawDisc(objectOf(b), std::isfinite(b.object_r) ? b.object_r : corridor.objectRadius(),
-                    cv::Scalar(40, 40, 200), 2);
-  }
-  canvas.drawText(title, {10, 20}, {0, 0, 0}, 0.55);
-  canvas.drawText("robot", {10, 40}, cv::Scalar(200, 110, 30));
-  canvas.drawText("object", {70, 40}, cv::Scalar(40, 40, 200));
-  canvas.drawText("target", {140, 40}, cv::Scalar(60, 170, 60));
-  return canvas.image();
-}
-
-cv::Mat activationFigure(const std::vector<TelemetryRow>& trace) {
-  std::vector<Series> series;
-  std::vector<std::size_t> picks;
-  std::vector<std::size_t> valid;
-  for (std::size_t i = 0; i < trace.size(); ++i)
-    if (std::isfinite(trace[i].mu_alpha) && std::isfinite(trace[i].sigma_alpha)) valid.push_back(i);
-  if (!valid.empty())
-    for (int k = 0; k < 4; ++k) picks.push_back(valid[(valid.size() - 1) * k / 3]);
-  for (std::size_t k = 0; k < picks.size(); ++k) {
-    const TelemetryRow& r = trace[picks[k]];
-    Series s;
-    char label[48];
-    std::snprintf(label, sizeof label, "t%zu = %.0f s", k + 1, r.t - trace.front().t);
-    s.label = label;
-    s.colour = seriesColour(k);
-    for (int j = 0; j <= 360; ++j) {
-      const double alpha = 2.0 * kPi * j / 360.0;
-      const double d = wrapAngle(alpha - r.mu_alpha);
-      s.x.push_back(alpha);
-      s.y.push_back(std::exp(-d * d / (2.0 * r.sigma_alpha * r.sigma_alpha)));
+plots::SuccessTable successTable(const std::vector<TrialResult>& results, const std::string& controller) {
+  plots::SuccessTable table;
+  table.controller = controller;
+  for (const TrialResult& r : results) {
+    if (r.spec.controller != controller) continue;
+    auto it = std::find_if(table.cells.begin(), table.cells.end(), [&](const plots::SuccessCell& c) {
+      return c.path == r.spec.path && sameWidth(c.width, r.spec.width);
+    });
+    if (it == table.cells.end()) {
+      plots::SuccessCell c;
+      c.path = r.spec.path;
+      c.width = r.spec.width;
+      const double paper = paperTableI(r.spec.path, r.spec.width);
+      c.reference_percent = paper >= 0 ? paper : kNaN;
+      table.cells.push_back(c);
+      it = table.cells.end() - 1;
     }
-    series.push_back(std::move(s));
+    ++it->trials;
+    it->successes += r.success() ? 1 : 0;
   }
-  return linePlot(series, {"push activation psi_push(alpha) over time", "alpha [rad]", "psi_push"});
+  return table;
 }
 
-cv::Mat signalsFigure(const std::vector<TelemetryRow>& trace, const std::string& title) {
-  Series speed{"speed [m/s]", {}, {}, seriesColour(0)};
-  Series gamma{"gamma [rad]", {}, {}, seriesColour(1)};
-  Series mu_gamma{"mu_gamma [rad]", {}, {}, seriesColour(3)};
-  Series psi{"psi_push", {}, {}, seriesColour(2)};
-  const double t0 = trace.empty() ? 0.0 : trace.front().t;
-  for (const auto& r : trace) {
-    const double t = r.t - t0;
-    speed.x.push_back(t), speed.y.push_back(std::hypot(r.cmd_vx, r.cmd_vy));
-    gamma.x.push_back(t), gamma.y.push_back(r.gamma);
-    mu_gamma.x.push_back(t), mu_gamma.y.push_back(r.mu_gamma);
-    psi.x.push_back(t), psi.y.push_back(r.psi_push);
-  }
-  return stacked({linePlot({speed}, {title + ": commanded speed", "t [s]", "m/s"}),
-                  linePlot({gamma, mu_gamma}, {"object movement error", "t [s]", "rad"}),
-                  linePlot({psi}, {"push activation", "t [s]", ""})});
-}
+void writeEvalFigures(const std::vector<TrialSpec>& specs, const std::vector<TrialResult>& results,
+                      const std::vector<sim::ObjectSpec>& objects, const TrialConfig& cfg,
+                      const std::filesystem::path& out) {
+  std::vector<std::string> controllers;
+  for (const TrialResult& r : results)
+    if (std::find(controllers.begin(), controllers.end(), r.spec.controller) == controllers.end())
+      controllers.push_back(r.spec.controller);
+  for (const std::string& c : controllers) plots::writeSuccessRateChart(out / ("table1_" + c), successTable(results, c));
+  if (specs.empty()) return;
 
-cv::Mat sideBySide(const std::vector<cv::Mat>& images) {
-  int h = 0;
-  for (const auto& m : images) h = std::max(h, m.rows);
-  std::vector<cv::Mat> scaled;
-  for (const auto& m : images) {
-    cv::Mat s;
-    cv::resize(m, s, {std::max(1, m.cols * h / std::max(1, m.rows)), h});
-    scaled.push_back(s);
+  // One example per (path, width): the first controller's trial 0 of the first object.
+  const TrialSpec& first = specs.front();
+  std::map<std::string, std::vector<Example>> per_path;
+  for (const TrialSpec& s : specs) {
+    if (s.controller != first.controller || s.trial != 0 || s.object != first.object) continue;
+    const sim::ObjectSpec& object = sim::findObject(objects, s.object);
+    Example e{s, traced(s, s.controller, object, cfg),
+              Corridor(protocolPath(s.path), s.width, cfg.world.robot_radius, object.bounding_radius)};
+    per_path[s.path].push_back(std::move(e));
   }
-  cv::Mat out;
-  if (!scaled.empty()) cv::hconcat(scaled, out);
-  return out;
-}
+  for (auto& [path, examples] : per_path) {
+    std::sort(examples.begin(), examples.end(),
+              [](const Example& a, const Example& b) { return a.spec.width > b.spec.width; });
+    std::vector<plots::TrajectoryPanel> panels;
+    for (const Example& e : examples) panels.push_back(panelOf(e));
+    plots::writeTrajectoryPanels(out / ("trajectories_" + path), panels, 2);
+  }
 
-cv::Mat stacked(const std::vector<cv::Mat>& images) {
-  int w = 0;
-  for (const auto& m : images) w = std::max(w, m.cols);
-  std::vector<cv::Mat> scaled;
-  for (const auto& m : images) {
-    cv::Mat s;
-    cv::resize(m, s, {w, std::max(1, m.rows * w / std::max(1, m.cols))});
-    scaled.push_back(s);
-  }
-  cv::Mat out;
-  if (!scaled.empty()) cv::vconcat(scaled, out);
-  return out;
+  const auto sine = per_path.find("sine");
+  if (sine == per_path.end() || sine->second.empty()) return;
+  const std::vector<Example>& examples = sine->second;  // wide to narrow
+  // Fig. 6: the paper's sine trial had w = 1.6 m.
+  const Example& fig6 = *std::min_element(examples.begin(), examples.end(), [](const Example& a, const Example& b) {
+    return std::abs(a.spec.width - 1.6) < std::abs(b.spec.width - 1.6);
+  });
+  plots::writeTrajectoryPanels(out / "fig6_sine", {panelOf(fig6)});
+  if (examples.size() >= 2)
+    plots::writeTrajectoryPanels(out / "fig8_corridor_widths", {panelOf(examples.front()), panelOf(examples.back())});
+  plots::writeActivationFigure(out / "activation", fig6.result.trace);
+  plots::SignalsOptions signals;
+  char title[96];
+  std::snprintf(title, sizeof title, "%s, sine, w = %.1f m", fig6.spec.controller.c_str(), fig6.spec.width);
+  signals.title = title;
+  signals.v_max = cfg.skill.v_max;
+  plots::writeSignalsFigure(out / "signals", fig6.result.trace, signals);
+  // Fig. 9: the same trial without the compensation term (Eq. 6).
+  const TrialResult without = traced(fig6.spec, "no_compensation", sim::findObject(objects, fig6.spec.object), cfg);
+  plots::writeCompensationFigure(out / "compensation", fig6.corridor, fig6.result.trace, without.trace,
+                                 cfg.skill.v_max);
 }
 
 }  // namespace cp::eval

@@ -28,8 +28,6 @@ void writeTrialsCsv(const std::vector<TrialResult>& results, const std::filesyst
   }
 }
 
-namespace {
-// Table I of the paper (real robot), success rates in percent.
 double paperTableI(const std::string& path, double width) {
   const bool straight = path == "straight";
   if (std::abs(width - 1.8) < 1e-6) return straight ? 100 : 96;
@@ -38,6 +36,7 @@ double paperTableI(const std::string& path, double width) {
   return -1;
 }
 
+namespace {
 std::string percent(int num, int den) {
   if (den == 0) return "-";
   char buf[32];

@@ -42,27 +42,15 @@ FigureFiles writeTrajectoryPanels(const std::filesystem::path& stem, const std::
 FigureFiles writeTrajectoryFigure(const std::filesystem::path& stem, const OccupancyGrid& map, const Corridor& corridor,
                                   std::span<const TelemetryRow> trace, std::optional<Vec2> goal,
                                   const std::string& title) {
-  TrajectoryPanel p;
-  p.title = title;
-  p.map = &map;
-  p.corridor = corridor;
-  p.trace = trace;
-  p.goal = goal;
-  return writeTrajectoryPanels(stem, {p});
+  return writeTrajectoryPanels(stem, {TrajectoryPanel{title, &map, corridor, trace, goal, std::nullopt}});
 }
 
 FigureFiles writePlanFigure(const std::filesystem::path& stem, const OccupancyGrid& map, const Corridor& corridor,
                             const Vec2& start, const Vec2& goal) {
-  TrajectoryPanel p;
   char title[96];
   std::snprintf(title, sizeof title, "plan: %.2f m path, corridor w = %.2f m", corridor.path().length(),
                 corridor.width());
-  p.title = title;
-  p.map = &map;
-  p.corridor = corridor;
-  p.goal = goal;
-  p.start = start;
-  return writeTrajectoryPanels(stem, {p});
+  return writeTrajectoryPanels(stem, {TrajectoryPanel{title, &map, corridor, {}, goal, start}});
 }
 
 }  // namespace cp::plots

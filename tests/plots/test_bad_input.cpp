@@ -11,26 +11,20 @@
 #include "plots/signals_figure.hpp"
 #include "plots/trajectory_figure.hpp"
 #include "svg_text.hpp"
+#include "test_dirs.hpp"
 #include "synthetic_trace.hpp"
 
 namespace fs = std::filesystem;
 using namespace cp::plots;
 
 namespace {
-fs::path outDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("cp_plots_bad_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 bool nonEmpty(const FigureFiles& f) {
   return fs::exists(f.png) && fs::exists(f.svg) && fs::file_size(f.png) > 0 && fs::file_size(f.svg) > 0;
 }
 }  // namespace
 
 TEST(PlotsBadInput, EmptyTraceGivesFiguresThatSaySo) {
-  const fs::path dir = outDir("empty");
+  const fs::path dir = plots_test::freshDir("bad_empty");
   const std::vector<cp::TelemetryRow> none;
   const cp::OccupancyGrid map{40, 20, 0.05, {}, std::vector<std::uint8_t>(800, 0)};
   const FigureFiles s = writeSignalsFigure(dir / "signals", none, {"push", 0.15});
@@ -45,7 +39,7 @@ TEST(PlotsBadInput, EmptyTraceGivesFiguresThatSaySo) {
 }
 
 TEST(PlotsBadInput, NanAndInfiniteSamplesBreakTheLinesWithoutCrashing) {
-  const fs::path dir = outDir("nan");
+  const fs::path dir = plots_test::freshDir("bad_nan");
   auto trace = plots_test::sineTrace(200);
   const double inf = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < trace.size(); i += 3) {
@@ -70,7 +64,7 @@ TEST(PlotsBadInput, NanAndInfiniteSamplesBreakTheLinesWithoutCrashing) {
 
 TEST(PlotsBadInput, AllNanTraceGivesAFigure) {
   std::vector<cp::TelemetryRow> trace(50);  // every value NaN
-  const fs::path dir = outDir("all_nan");
+  const fs::path dir = plots_test::freshDir("bad_all_nan");
   EXPECT_TRUE(nonEmpty(writeSignalsFigure(dir / "signals", trace)));
   EXPECT_TRUE(nonEmpty(writeActivationFigure(dir / "activation", trace)));
   EXPECT_TRUE(activationSnapshots(trace).empty());
@@ -80,11 +74,11 @@ TEST(PlotsBadInput, MapWhoseCellsDoNotMatchItsSizeIsLeftOut) {
   const cp::OccupancyGrid broken{100, 100, 0.05, {}, std::vector<std::uint8_t>(10, 1)};
   const auto trace = plots_test::sineTrace(50);
   EXPECT_TRUE(nonEmpty(
-      writeTrajectoryFigure(outDir("map") / "trajectory", broken, plots_test::sineCorridor(), trace, std::nullopt)));
+      writeTrajectoryFigure(plots_test::freshDir("bad_map") / "trajectory", broken, plots_test::sineCorridor(), trace, std::nullopt)));
 }
 
 TEST(PlotsBadInput, UnwritableFolderIsAnInputErrorNamingTheFile) {
-  const fs::path missing = outDir("unwritable") / "no_such_folder" / "signals";
+  const fs::path missing = plots_test::freshDir("bad_unwritable") / "no_such_folder" / "signals";
   try {
     writeSignalsFigure(missing, plots_test::sineTrace(10));
     FAIL() << "expected InputError";

@@ -11,6 +11,7 @@
 #include "plots/signals_figure.hpp"
 #include "plots/trajectory_figure.hpp"
 #include "svg_text.hpp"
+#include "test_dirs.hpp"
 #include "synthetic_trace.hpp"
 
 namespace fs = std::filesystem;
@@ -20,13 +21,6 @@ using plots_test::svgTexts;
 using plots_test::tickProblems;
 
 namespace {
-
-fs::path outDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("cp_plots_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 // A PNG starts with its signature; an SVG with XML and an <svg> element.
 void expectBothFiles(const FigureFiles& f) {
@@ -70,7 +64,7 @@ cp::OccupancyGrid roomMap() {
 
 TEST(SignalsFigure, WritesSpeedGammaAndActivationWithUnitsAndLegend) {
   const auto trace = plots_test::sineTrace();
-  const FigureFiles f = writeSignalsFigure(outDir("signals") / "signals", trace, {"push", 0.15});
+  const FigureFiles f = writeSignalsFigure(plots_test::freshDir("test_signals") / "signals", trace, {"push", 0.15});
   expectBothFiles(f);
   expectContains(svgAllText(f.svg.string()),
                  {"t [s]", "speed [m/s]", "angle [rad]", "ψpush [-]", "|u| commanded", "V (Eq. 7)", "γ", "μγ",
@@ -80,7 +74,7 @@ TEST(SignalsFigure, WritesSpeedGammaAndActivationWithUnitsAndLegend) {
 
 TEST(SignalsFigure, LeavesOutTheSpeedOfEq7WithoutVmax) {
   const auto trace = plots_test::sineTrace(100);
-  const FigureFiles f = writeSignalsFigure(outDir("signals_novmax") / "signals", trace);
+  const FigureFiles f = writeSignalsFigure(plots_test::freshDir("test_signals_novmax") / "signals", trace);
   EXPECT_EQ(svgAllText(f.svg.string()).find("Eq. 7"), std::string::npos);
 }
 
@@ -92,7 +86,7 @@ TEST(ActivationFigure, FourCurvesAtIncreasingTimesOverAlphaInMultiplesOfPi) {
   EXPECT_EQ(picks.back(), trace.size() - 1);
   for (std::size_t k = 1; k < picks.size(); ++k) EXPECT_LT(trace[picks[k - 1]].t, trace[picks[k]].t);
 
-  const FigureFiles f = writeActivationFigure(outDir("activation") / "activation", trace);
+  const FigureFiles f = writeActivationFigure(plots_test::freshDir("test_activation") / "activation", trace);
   expectBothFiles(f);
   const std::string text = svgAllText(f.svg.string());
   expectContains(text, {"α [rad]", "ψpush(α) [-]", "t1 = 0.0 s", "t2 =", "t3 =", "t4 = 20.0 s", "μα", "σα",
@@ -113,7 +107,7 @@ TEST(ActivationFigure, SnapshotsSkipRowsWithoutAdaptationState) {
 TEST(TrajectoryFigure, MapCorridorTrajectoriesTargetsAndGoalWithMetreAxes) {
   const auto trace = plots_test::sineTrace();
   const cp::OccupancyGrid map = roomMap();
-  const FigureFiles f = writeTrajectoryFigure(outDir("trajectory") / "trajectory", map, plots_test::sineCorridor(),
+  const FigureFiles f = writeTrajectoryFigure(plots_test::freshDir("test_trajectory") / "trajectory", map, plots_test::sineCorridor(),
                                               trace, cp::Vec2(2 * M_PI, 0.0), "sine, w = 1.6 m");
   expectBothFiles(f);
   expectContains(svgAllText(f.svg.string()),
@@ -131,14 +125,14 @@ TEST(TrajectoryFigure, WideAndNarrowCorridorSideBySideWithoutAMap) {
   narrow.title = "w = 1.0 m, #gz = 0.862";
   narrow.corridor = plots_test::sineCorridor(1.0);
   narrow.trace = trace;
-  const FigureFiles f = writeTrajectoryPanels(outDir("fig8") / "fig8", {wide, narrow});
+  const FigureFiles f = writeTrajectoryPanels(plots_test::freshDir("test_fig8") / "fig8", {wide, narrow});
   expectBothFiles(f);
   expectContains(svgAllText(f.svg.string()), {"w = 3.4 m", "w = 1.0 m, ζ = 0.862", "x [m]", "y [m]"});
   EXPECT_EQ(tickProblems(svgTexts(f.svg.string())), "");
 }
 
 TEST(PlanFigure, MapCorridorStartAndGoal) {
-  const FigureFiles f = writePlanFigure(outDir("plan") / "plan.png", roomMap(), plots_test::sineCorridor(),
+  const FigureFiles f = writePlanFigure(plots_test::freshDir("test_plan") / "plan.png", roomMap(), plots_test::sineCorridor(),
                                         cp::Vec2(0, 0), cp::Vec2(2 * M_PI, 0));
   EXPECT_EQ(f.png.filename(), "plan.png");  // a stem given with .png keeps one extension
   EXPECT_EQ(f.svg.filename(), "plan.svg");
@@ -151,7 +145,7 @@ TEST(CompensationFigure, BothTrajectoriesGammaAndSpeedOfEq7) {
   auto without = plots_test::sineTrace(500);
   for (auto& r : without) r.gamma *= 3.0;
   const FigureFiles f =
-      writeCompensationFigure(outDir("fig9") / "compensation", plots_test::sineCorridor(), with, without, 0.15);
+      writeCompensationFigure(plots_test::freshDir("test_fig9") / "compensation", plots_test::sineCorridor(), with, without, 0.15);
   expectBothFiles(f);
   expectContains(svgAllText(f.svg.string()),
                  {"with compensation (Eq. 6)", "without compensation", "γ [rad]", "speed [m/s]", "t [s]",

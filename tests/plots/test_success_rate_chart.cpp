@@ -7,18 +7,12 @@
 #include "core/errors.hpp"
 #include "plots/success_rate_chart.hpp"
 #include "svg_text.hpp"
+#include "test_dirs.hpp"
 
 namespace fs = std::filesystem;
 using namespace cp::plots;
 
 namespace {
-fs::path outDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("cp_plots_chart_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 SuccessTable table() {
   SuccessTable t;
   t.controller = "ours";
@@ -37,7 +31,7 @@ SuccessTable table() {
 }  // namespace
 
 TEST(SuccessRateChart, BarsPerPathAndWidthWithRatesReferenceAndUnits) {
-  const FigureFiles f = writeSuccessRateChart(outDir("ok") / "table1_ours", table());
+  const FigureFiles f = writeSuccessRateChart(plots_test::freshDir("chart_ok") / "table1_ours", table());
   ASSERT_TRUE(fs::exists(f.png));
   EXPECT_GT(fs::file_size(f.png), 2000u);
   const std::string text = plots_test::svgAllText(f.svg.string());
@@ -58,13 +52,13 @@ TEST(SuccessRateChart, BarsPerPathAndWidthWithRatesReferenceAndUnits) {
 TEST(SuccessRateChart, MoreSuccessesThanTrialsIsAnInputError) {
   SuccessTable t = table();
   t.cells[2].successes = 6;
-  EXPECT_THROW(writeSuccessRateChart(outDir("bad") / "table1", t), cp::InputError);
+  EXPECT_THROW(writeSuccessRateChart(plots_test::freshDir("chart_bad") / "table1", t), cp::InputError);
 }
 
 TEST(SuccessRateChart, EmptyTableStillGivesAFigure) {
   SuccessTable t;
   t.controller = "paper";
-  const FigureFiles f = writeSuccessRateChart(outDir("empty") / "table1_paper", t);
+  const FigureFiles f = writeSuccessRateChart(plots_test::freshDir("chart_empty") / "table1_paper", t);
   EXPECT_TRUE(fs::exists(f.svg));
   EXPECT_NE(plots_test::svgAllText(f.svg.string()).find("no trials"), std::string::npos);
 }

@@ -1,29 +1,32 @@
 #pragma once
-// The figures of a push and of an evaluation, after the paper's Fig. 6-9.
-#include <opencv2/core.hpp>
-
+// The figures of an evaluation, from its runs (drawn by plots): the paper's
+// Fig. 6 (a sine trial), Fig. 7 right (activation over time), Fig. 8 (wide
+// and narrow corridor), Fig. 9 (with and without compensation), one example
+// trajectory per width and path, and a Table I bar chart per controller.
+#include <filesystem>
 #include <string>
 #include <vector>
 
-#include "core/corridor.hpp"
-#include "core/telemetry.hpp"
+#include "eval/trial_runner.hpp"
+#include "plots/success_rate_chart.hpp"
+#include "sim/object_set.hpp"
 
 namespace cp::eval {
 
-/// Corridor, path, robot (blue) and object (red) trajectories, target
-/// points (green), start and end discs — like Fig. 6.
-cv::Mat trajectoryFigure(const Corridor& corridor, const std::vector<TelemetryRow>& trace, const std::string& title);
+/// The Table I cells of one controller (every path and width it ran), with
+/// the paper's rates where it gives them.
+plots::SuccessTable successTable(const std::vector<TrialResult>& results, const std::string& controller);
 
-/// psi_push(alpha) at four moments of a push, from the adapted mu_alpha and
-/// sigma_alpha — like Fig. 7 (right). alpha on [0, 2 pi) so the prior at pi is whole.
-cv::Mat activationFigure(const std::vector<TelemetryRow>& trace);
-
-/// Speed |u|, gamma and psi_push over time — like Fig. 9 (bottom).
-cv::Mat signalsFigure(const std::vector<TelemetryRow>& trace, const std::string& title);
-
-/// Side by side at a common height (figures of different sizes).
-cv::Mat sideBySide(const std::vector<cv::Mat>& images);
-/// One above the other at a common width.
-cv::Mat stacked(const std::vector<cv::Mat>& images);
+/// Writes into `out` (each as .png and .svg):
+///  - table1_<controller>: success rate per path and width, per controller;
+///  - trajectories_<path>: the first controller's trial 0 of the first object, one panel per width;
+///  - fig6_sine: that sine trial at w = 1.6 m (or the width nearest to it);
+///  - fig8_corridor_widths: the same on the widest and the narrowest sine corridor;
+///  - activation (Fig. 7, right) and compensation (Fig. 9, the trial re-run
+///    with no_compensation) of the Fig. 6 trial.
+/// The example trials are re-run with their trace (deterministic per spec).
+void writeEvalFigures(const std::vector<TrialSpec>& specs, const std::vector<TrialResult>& results,
+                      const std::vector<sim::ObjectSpec>& objects, const TrialConfig& cfg,
+                      const std::filesystem::path& out);
 
 }  // namespace cp::eval

@@ -2,11 +2,16 @@
 // The tables of an evaluation: trials.csv (one row per trial) and
 // summary.md (the paper's Table I per controller, plus delivery-only rates).
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "eval/trial_runner.hpp"
 
 namespace cp::eval {
+
+/// Table I of the paper (real robot): success rate in percent for a path
+/// (straight, sine) and width (1.8, 1.6, 1.4 m); -1 where it gives none.
+double paperTableI(const std::string& path, double width);
 
 void writeTrialsCsv(const std::vector<TrialResult>& results, const std::filesystem::path& file);
 
