@@ -36,6 +36,13 @@ std::vector<std::size_t> activationSnapshots(std::span<const TelemetryRow> trace
         trace[i].sigma_alpha > 0.0)
       valid.push_back(i);
   if (valid.empty() || count == 0) return {};
+  // Once the skill stops adapting (the push ended) the state stays frozen;
+  // the last moment is the last change, not the end of the recording.
+  std::size_t last = valid.size() - 1;
+  while (last > 0 && trace[valid[last]].mu_alpha == trace[valid[last - 1]].mu_alpha &&
+         trace[valid[last]].sigma_alpha == trace[valid[last - 1]].sigma_alpha)
+    --last;
+  if (last > 0) valid.resize(last + 1);
   if (valid.size() <= count) return valid;
   std::vector<std::size_t> picks;
   for (std::size_t k = 0; k < count; ++k)

@@ -27,6 +27,20 @@ void drawBrokenLine(plstream& pls, std::span<const double> x, std::span<const do
   flush();
 }
 
+namespace {
+std::vector<LegendEntry> legendOf(const SeriesPanel& panel) {
+  std::vector<LegendEntry> legend;
+  for (const Series& s : panel.series)
+    legend.push_back({s.label, LegendEntry::Kind::Line, s.ink, s.line_style, s.line_width, {}});
+  return legend;
+}
+}  // namespace
+
+Margins withLegendRoom(Margins margins, std::initializer_list<const SeriesPanel*> panels) {
+  for (const SeriesPanel* p : panels) margins.right = std::max(margins.right, legendWidthChars(legendOf(*p)) + 0.5);
+  return margins;
+}
+
 void drawSeriesPanel(plstream& pls, const Cell& cell, const Margins& margins, const SeriesPanel& panel) {
   RangeBuilder xr, yr;
   bool any = false;
@@ -42,12 +56,8 @@ void drawSeriesPanel(plstream& pls, const Cell& cell, const Margins& margins, co
   if (panel.include_zero && any) yr.add(0.0);
   const Range x = panel.x_range ? *panel.x_range : xr.padded(0.0, {0.0, 1.0});
   const Range y = panel.y_range ? *panel.y_range : yr.padded(0.08, {-1.0, 1.0});
-  std::vector<LegendEntry> legend;
-  for (const Series& s : panel.series)
-    legend.push_back({s.label, LegendEntry::Kind::Line, s.ink, s.line_style, s.line_width, {}});
-  Margins m = margins;
-  m.right = std::max(m.right, legendWidthChars(legend) + 0.5);
-  placePanel(pls, cell, m, x, y);
+  const std::vector<LegendEntry> legend = legendOf(panel);
+  placePanel(pls, cell, withLegendRoom(margins, {&panel}), x, y);
   drawFrame(pls, panel.text, panel.frame);
   for (const Series& s : panel.series) {
     pls.col0(s.ink);

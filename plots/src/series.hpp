@@ -3,6 +3,7 @@
 // panel of time series (shared by signals.png and Fig. 9).
 #include <plplot/plstream.h>
 
+#include <initializer_list>
 #include <optional>
 #include <span>
 #include <string>
@@ -32,8 +33,13 @@ struct SeriesPanel {
   bool include_zero = false;  ///< y from the data and 0 (speeds)
 };
 
+/// `margins` with the right side wide enough for every panel's legend, so
+/// that panels stacked in one figure keep their axes aligned.
+Margins withLegendRoom(Margins margins, std::initializer_list<const SeriesPanel*> panels);
+
 /// Frame, lines and a legend (right of the axes) in `cell`; a "no samples"
-/// note when no series has a finite point.
+/// note when no series has a finite point. The right margin grows when the
+/// legend needs it.
 void drawSeriesPanel(plstream& pls, const Cell& cell, const Margins& margins, const SeriesPanel& panel);
 
 }  // namespace cp::plots::detail

@@ -34,9 +34,10 @@ FigureFiles writeSignalsFigure(const std::filesystem::path& stem, std::span<cons
 
   return writeFigure(stem, {1000, 900}, [&](plstream& pls) {
     const auto cells = gridCells(3, 1);
-    drawSeriesPanel(pls, cells[0], kMargins, speed);
-    drawSeriesPanel(pls, cells[1], kMargins, angles);
-    drawSeriesPanel(pls, cells[2], kMargins, activation);
+    const Margins m = withLegendRoom(kMargins, {&speed, &angles, &activation});
+    drawSeriesPanel(pls, cells[0], m, speed);
+    drawSeriesPanel(pls, cells[1], m, angles);
+    drawSeriesPanel(pls, cells[2], m, activation);
   });
 }
 

@@ -43,15 +43,13 @@ Tracks tracksOf(std::span<const TelemetryRow> trace) {
 
 std::pair<Range, Range> viewOf(const TrajectoryPanel& p, const Tracks& t) {
   RangeBuilder x, y;
-  if (p.map) {
-    addMapExtent(x, y, *p.map);
-    return {x.padded(0.0), y.padded(0.0)};
-  }
+  if (p.map) addMapExtent(x, y, *p.map);
   addCorridorExtent(x, y, p.corridor);
   x.add(t.rx), x.add(t.ox), y.add(t.ry), y.add(t.oy);
   for (const auto& v : {p.goal, p.start})
     if (v) x.add(v->x()), y.add(v->y());
-  const double margin = 0.3;  // metres: room for the robot disc at the edge
+  // Without a map, room for the robot disc at the edge; a map's edge is a wall.
+  const double margin = p.map ? 0.0 : 0.3;
   Range rx = x.padded(0.0, {-1.0, 1.0}), ry = y.padded(0.0, {-1.0, 1.0});
   return {{rx.lo - margin, rx.hi + margin}, {ry.lo - margin, ry.hi + margin}};
 }

@@ -104,6 +104,18 @@ TEST(ActivationFigure, SnapshotsSkipRowsWithoutAdaptationState) {
   EXPECT_EQ(activationSnapshots(trace, 2), (std::vector<std::size_t>{6, 9}));
 }
 
+TEST(ActivationFigure, SnapshotsEndAtTheLastChangeOfTheAdaptation) {
+  auto trace = plots_test::sineTrace(100);
+  for (std::size_t i = 60; i < trace.size(); ++i) {  // the push ended: mu and sigma frozen
+    trace[i].mu_alpha = trace[59].mu_alpha;
+    trace[i].sigma_alpha = trace[59].sigma_alpha;
+  }
+  const auto picks = activationSnapshots(trace);
+  ASSERT_EQ(picks.size(), 4u);
+  EXPECT_EQ(picks.front(), 0u);
+  EXPECT_EQ(picks.back(), 59u);
+}
+
 TEST(TrajectoryFigure, MapCorridorTrajectoriesTargetsAndGoalWithMetreAxes) {
   const auto trace = plots_test::sineTrace();
   const cp::OccupancyGrid map = roomMap();

@@ -12,7 +12,8 @@
 namespace cp::plots {
 
 /// Indices of `count` rows spread evenly (first to last) over the rows whose
-/// mu_alpha and sigma_alpha are known, in time order; fewer when fewer qualify.
+/// mu_alpha and sigma_alpha are known, up to their last change (a frozen tail
+/// after the push adds nothing); in time order, fewer when fewer qualify.
 std::vector<std::size_t> activationSnapshots(std::span<const TelemetryRow> trace, std::size_t count = 4);
 
 FigureFiles writeActivationFigure(const std::filesystem::path& stem, std::span<const TelemetryRow> trace);
