@@ -48,7 +48,12 @@ void widthLabels(PLINT /*axis*/, PLFLT value, char* label, PLINT length, PLPoint
   const auto* widths = static_cast<const std::vector<double>*>(data);
   const long k = std::lround(value) - 1;
   if (k >= 0 && k < static_cast<long>(widths->size()) && std::abs(value - std::lround(value)) < 1e-6)
-    std::snprintf(label, static_cast<std::size_t>(length), "%.2g", (*widths)[static_cast<std::size_t>(k)]);
+  {
+    const double w = (*widths)[static_cast<std::size_t>(k)];
+    // 1.0 rather than 1, as Table I writes widths; 1.25 stays 1.25.
+    std::snprintf(label, static_cast<std::size_t>(length), std::abs(w * 10 - std::round(w * 10)) < 1e-9 ? "%.1f" : "%g",
+                  w);
+  }
   else
     std::snprintf(label, static_cast<std::size_t>(length), "%s", "");
 }

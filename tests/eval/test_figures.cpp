@@ -6,25 +6,19 @@
 
 #include "eval/figures.hpp"
 #include "eval/protocol.hpp"
+#include "fake_results.hpp"
 
 using namespace cp;
 using namespace cp::eval;
 namespace fs = std::filesystem;
 
-namespace {
-TrialResult result(const std::string& ctrl, const std::string& path, double w, bool delivered, bool violated) {
-  TrialResult r;
-  r.spec = {ctrl, path, w, "box", 0, 1};
-  r.delivered = delivered;
-  r.corridor_violated = violated;
-  return r;
-}
-}  // namespace
+using eval_test::fakeResult;
 
 TEST(EvalFigures, SuccessTableCountsOneControllersCellsWithThePapersRates) {
-  const std::vector<TrialResult> rs = {result("ours", "sine", 1.6, true, false), result("ours", "sine", 1.6, true, true),
-                                       result("ours", "sine", 1.6, false, false), result("ours", "straight", 1.0, true, false),
-                                       result("dipole", "sine", 1.6, true, false)};
+  const std::vector<TrialResult> rs = {
+      fakeResult("ours", "sine", 1.6, true, false), fakeResult("ours", "sine", 1.6, true, true),
+      fakeResult("ours", "sine", 1.6, false, false), fakeResult("ours", "straight", 1.0, true, false),
+      fakeResult("dipole", "sine", 1.6, true, false)};
   const plots::SuccessTable t = successTable(rs, "ours");
   EXPECT_EQ(t.controller, "ours");
   ASSERT_EQ(t.cells.size(), 2u);
