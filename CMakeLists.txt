@@ -54,9 +54,10 @@ target_compile_definitions(cp_httplib INTERFACE
   CPPHTTPLIB_OPENSSL_SUPPORT CPPHTTPLIB_ZLIB_SUPPORT CPPHTTPLIB_BROTLI_SUPPORT)
 target_link_libraries(cp_httplib INTERFACE ${CP_HTTPLIB_SO} Threads::Threads)
 
-# Modules of DESIGN.md, in dependency order, then eval (the batch harness,
-# where control and sim meet) and the executable.
-foreach(module core control planning perception robot_io sim ui calib pipeline eval)
+# Modules of DESIGN.md, in dependency order: plots (every figure, drawn from
+# plain data), pipeline (the push, for every mode), eval (the batch harness),
+# then the executable.
+foreach(module core control planning perception robot_io sim ui calib plots pipeline eval)
   add_subdirectory(${module})
 endforeach()
 

@@ -28,6 +28,7 @@ Registration run_reg{"run", [](CLI::App& parent) -> Runner {
       ->check(CLI::Range(0.1, 3600.0));
   cmd->add_option("--record", o->record, "camera.mkv codec: compressed (H.264, default) | lossless (FFV1)");
   cmd->add_flag("--no-record", o->no_record, "do not record camera.mkv and odometry.csv");
+  addConsoleOptions(*cmd, o->run.run.console);
   return [o]() -> int {
     if (o->common.config.empty()) throw InputError("run: --config scene.yaml is required");
     const auto out = prepareOutput(o->common, "run");
@@ -59,6 +60,7 @@ Registration replay_reg{"replay", [](CLI::App& parent) -> Runner {
                   "image of the empty scene, for the object's radius (default: background.png beside the video)");
   cmd->add_option("--goal", o->goal, "goal X Y; default the scene's")->expected(2);
   cmd->add_option("--controller", o->replay.run.controller, "controller to run open loop");
+  addConsoleOptions(*cmd, o->replay.run.console);
   return [o]() -> int {
     if (o->common.config.empty()) throw InputError("replay: --config scene.yaml is required");
     if (!std::filesystem::exists(o->replay.video))

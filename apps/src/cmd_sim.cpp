@@ -1,6 +1,7 @@
 // corridor_push sim / demo: the operator's loop on the simulated world.
 #include "command_registry.hpp"
 #include "common_options.hpp"
+#include "core/errors.hpp"
 #include "pipeline/live_push.hpp"
 #include "pipeline/sim_push.hpp"
 
@@ -26,6 +27,7 @@ int runSim(const SimCliOptions& o, const std::string& name) {
   pipeline::Scene scene =
       pipeline::loadScene(o.common.config.empty() ? defaultScenePath() : std::filesystem::path(o.common.config));
   if (!o.goal.empty()) scene.goal = Vec2(o.goal[0], o.goal[1]);
+  if (o.run.run.console.hold && o.run.run.console.address.empty()) throw InputError("--hold: needs --ui");
   pipeline::RunOptions run = o.run.run;
   run.headless = o.common.headless || name == "demo";
   run.overlay_video = !o.no_video;
@@ -59,6 +61,7 @@ void addSimOptions(CLI::App* cmd, SimCliOptions& o) {
       ->default_str("compressed");
   cmd->add_flag("--no-video", o.no_video, "do not write overlay.mp4");
   cmd->add_option("--robot-url", o.robot_url, "drive a running sim-server over HTTP instead of the in-process world");
+  addConsoleOptions(*cmd, o.run.run.console);
 }
 
 Registration sim_reg{"sim", [](CLI::App& parent) -> Runner {

@@ -15,6 +15,13 @@ void addCommonOptions(CLI::App& cmd, CommonOptions& o) {
   cmd.add_flag("--headless", o.headless, "no window even where a display exists");
 }
 
+void addConsoleOptions(CLI::App& cmd, pipeline::ConsoleSetup& c) {
+  cmd.add_option("--ui", c.address,
+                 "serve the operator's console at [HOST:]PORT (HOST 127.0.0.1 unless given; 0 = any free port)");
+  cmd.add_option("--ui-token", c.token, "token every console request must carry (required for a non-loopback HOST)");
+  cmd.add_flag("--hold", c.hold, "with --ui: wait for Start on the console (a goal may be clicked first)");
+}
+
 std::filesystem::path prepareOutput(const CommonOptions& o, const std::string& subcommand) {
   setupLogging(o.log_level);
   std::filesystem::path dir = o.out;

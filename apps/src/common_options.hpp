@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "pipeline/console.hpp"
 #include "pipeline/scene.hpp"
 
 namespace cp::app {
@@ -19,6 +20,9 @@ struct CommonOptions {
 
 /// Adds the shared options to a subcommand.
 void addCommonOptions(CLI::App& cmd, CommonOptions& opts);
+
+/// --ui [HOST:]PORT, --ui-token, --hold: the operator's web console.
+void addConsoleOptions(CLI::App& cmd, pipeline::ConsoleSetup& console);
 
 /// Applies --log-level and returns the output directory (created): --out, or
 /// out/<subcommand>-<YYYYmmdd-HHMMSS>.

@@ -28,8 +28,6 @@ void writeTrialsCsv(const std::vector<TrialResult>& results, const std::filesyst
   }
 }
 
-namespace {
-// Table I of the paper (real robot), success rates in percent.
 double paperTableI(const std::string& path, double width) {
   const bool straight = path == "straight";
   if (std::abs(width - 1.8) < 1e-6) return straight ? 100 : 96;
@@ -47,6 +45,7 @@ double median(std::vector<double> v) {
   return 0.5 * (hi + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m)));
 }
 
+namespace {
 std::string percent(int num, int den) {
   if (den == 0) return "-";
   char buf[32];

@@ -38,7 +38,7 @@ ui::SceneInfo sceneInfo(const OccupancyGrid& map, const Scene& scene) {
   for (int y = 0; y < map.height; ++y)
     for (int x = 0; x < map.width; ++x) img.at<std::uint8_t>(map.height - 1 - y, x) = map.blocked(x, y) ? 0 : 254;
   s.map = img;
-  s.map_origin = map.origin;
+  s.map_origin = map.origin.position();
   s.map_resolution = map.resolution;
   s.goal = scene.goal;
   s.robot_radius = scene.robot_radius;

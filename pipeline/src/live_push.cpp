@@ -36,6 +36,7 @@ int runLivePush(const Scene& scene, const LiveRunOptions& opts, const std::files
   SessionParams sp = sessionParams(scene);
   sp.wait_timeout = opts.wait_timeout;
   sp.settle_time = 0.0;  // no world to run: the judge takes the last estimate
+  clearPushOutputs(out_dir);
   if (scene.camera.mount != "overhead")
     throw InputError(scene.file.string() + ": camera.mount: 'onboard' is not wired into run yet; use an overhead camera");
   if (scene.camera.source == "sim")
@@ -71,9 +72,9 @@ int runLivePush(const Scene& scene, const LiveRunOptions& opts, const std::files
   CameraStateSource source(*frames, *tracker, driver.get(), recorder.get(), CameraSourceParams{});
 
   PushSession session(sp, planOnMap(map, planner, scene.robot_radius, scene.corridor), *controller, safety);
-  PushRun run(opts.run, out_dir, 30.0, WhenBehind::Drop);  // live: never lose time for a video
+  PushRun run(opts.run, scene, out_dir, 30.0, WhenBehind::Drop);  // live: never lose time for a video
   robot_io::Driver* d = driver.get();
-  run.attach(session, [d]() -> std::optional<std::string> {
+  run.attach(session, safety, [d]() -> std::optional<std::string> {
     if (d->state() == robot_io::ConnectionState::Failed) return "robot unreachable: " + d->lastError();
     return std::nullopt;
   });
@@ -94,6 +95,7 @@ int runReplay(const Scene& scene, const ReplayOptions& opts, const std::filesyst
   sp.wait_timeout = 1e9;
   sp.time_limit = 1e9;
   sp.settle_time = 0.0;
+  clearPushOutputs(out_dir);
   const OccupancyGrid map = planning::loadMap(scene.map);
   planning::Planner planner(map, scene.planner);
   auto controller = control::makeController(controllerName(scene, opts.run), scene.skill);
@@ -113,8 +115,8 @@ int runReplay(const Scene& scene, const ReplayOptions& opts, const std::filesyst
   CameraStateSource source(*frames, *tracker, std::move(odometry));
 
   PushSession session(sp, planOnMap(map, planner, scene.robot_radius, scene.corridor), *controller, safety);
-  PushRun run(opts.run, out_dir, 30.0, WhenBehind::Wait);  // no clock to keep: the videos keep every frame
-  run.attach(session, nullptr);
+  PushRun run(opts.run, scene, out_dir, 30.0, WhenBehind::Wait);  // no clock to keep: the videos keep every frame
+  run.attach(session, safety, nullptr);
   session.setOverlay([&tracker](cv::Mat& f, const Corridor* c, const TickState& st, const control::SkillOutput* o) {
     tracker->drawOverlay(f, c, st, o);
   });

@@ -6,10 +6,10 @@
 #include <fstream>
 
 #include "core/errors.hpp"
-#include "eval/canvas.hpp"
-#include "eval/figures.hpp"
 #include "planning/plan_io.hpp"
-#include "planning/plan_render.hpp"
+#include "plots/activation_figure.hpp"
+#include "plots/signals_figure.hpp"
+#include "plots/trajectory_figure.hpp"
 
 namespace cp::pipeline {
 
@@ -23,7 +23,21 @@ nlohmann::json timesJson(const StageTimes& t) {
 
 }  // namespace
 
-PushOutputs::PushOutputs(std::filesystem::path dir) : dir_(std::move(dir)), telemetry_(dir_ / "telemetry.csv") {}
+PushOutputs::PushOutputs(std::filesystem::path dir, double v_max)
+    : dir_(std::move(dir)), v_max_(v_max), telemetry_(dir_ / "telemetry.csv") {}
+
+void clearPushOutputs(const std::filesystem::path& dir) {
+  // A run into a reused --out must not leave the last run's files claiming
+  // what this one did not do (a stale summary.json saying "delivered").
+  static const char* const kOutputs[] = {
+      "telemetry.csv", "summary.json", "summary.json.tmp", "path.csv", "corridor.json", "overlay.mp4", "overlay.avi",
+      "camera.mkv", "camera.mkv.timestamps", "camera.avi", "camera.avi.timestamps", "odometry.csv", "background.png",
+      "trajectory.png", "trajectory.svg", "signals.png", "signals.svg", "activation.png", "activation.svg"};
+  for (const char* f : kOutputs) {
+    std::error_code ec;
+    std::filesystem::remove(dir / f, ec);
+  }
+}
 
 void PushOutputs::onPlan(const PlanInfo& plan) {
   plan_ = plan;
@@ -41,17 +55,12 @@ void PushOutputs::onTick(const TickRecord& tick) {
 void PushOutputs::onEnd(const SessionResult& result) {
   writeSummaryJson(result, dir_ / "summary.json");
   if (!plan_) return;
-  planning::RenderOptions ro;
-  for (const auto& r : trace_) {
-    ro.robot_trajectory.emplace_back(r.robot_x, r.robot_y);
-    ro.object_trajectory.emplace_back(r.object_x, r.object_y);
-    if (std::isfinite(r.target_x)) ro.target_points.emplace_back(r.target_x, r.target_y);
-  }
-  ro.goal = plan_->goal;
-  ro.draw_robot_radius = true;
-  if (plan_->map) eval::writePng(planning::renderPlan(*plan_->map, plan_->corridor, ro), (dir_ / "trajectory.png").string());
-  eval::writePng(eval::signalsFigure(trace_, "push"), (dir_ / "signals.png").string());
-  eval::writePng(eval::activationFigure(trace_), (dir_ / "activation.png").string());
+  if (plan_->map) plots::writeTrajectoryFigure(dir_ / "trajectory", *plan_->map, plan_->corridor, trace_, plan_->goal);
+  plots::SignalsOptions signals;
+  signals.title = result.end_state + ": " + result.reason;
+  signals.v_max = v_max_;
+  plots::writeSignalsFigure(dir_ / "signals", trace_, signals);
+  plots::writeActivationFigure(dir_ / "activation", trace_);
 }
 
 void writeSummaryJson(const SessionResult& r, const std::filesystem::path& file) {

@@ -21,6 +21,7 @@ int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::f
     throw InputError("--sensing: must be vision, noisy or perfect (got '" + sensing + "')");
   SessionParams sp = sessionParams(scene);
   sp.time_limit = scene.sim.time_limit;
+  clearPushOutputs(out_dir);
 
   const bool vision = sensing == "vision";
   auto room = makeSimulatedRoom(scene, vision);
@@ -44,7 +45,8 @@ int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::f
     source = std::make_unique<SimStateSource>(world, dt, *room->renderer, *tracker);
     if (opts.record) {
       checkRecordingSpace(out_dir, *opts.record, scene.sim.control_rate);
-      cv::imwrite((out_dir / "background.png").string(), background);  // for replaying the recording
+      if (!cv::imwrite((out_dir / "background.png").string(), background))  // for replaying the recording
+        throw InputError((out_dir / "background.png").string() + ": cannot write");
       recorder = std::make_unique<Recorder>(out_dir, scene.sim.control_rate, WhenBehind::Wait, *opts.record);
       source->setRecorder(recorder.get());
     }
@@ -57,8 +59,8 @@ int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::f
 
   PushSession session(sp, planOnMap(room->map, planner, scene.robot_radius, scene.corridor), *controller, safety);
   // Lockstep: no clock to keep, so the videos keep every frame.
-  PushRun run(opts.run, out_dir, scene.sim.control_rate, WhenBehind::Wait);
-  run.attach(session, nullptr);
+  PushRun run(opts.run, scene, out_dir, scene.sim.control_rate, WhenBehind::Wait);
+  run.attach(session, safety, nullptr);
   if (tracker) {
     session.setOverlay([&tracker](cv::Mat& frame, const Corridor* c, const TickState& st,
                                   const control::SkillOutput* out) { tracker->drawOverlay(frame, c, st, out); });

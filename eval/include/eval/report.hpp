@@ -9,6 +9,10 @@
 
 namespace cp::eval {
 
+/// Table I of the paper (real robot): success rate in percent for a path
+/// (straight, sine) and width (1.8, 1.6, 1.4 m); -1 where it gives none.
+double paperTableI(const std::string& path, double width);
+
 void writeTrialsCsv(const std::vector<TrialResult>& results, const std::filesystem::path& file);
 
 /// Rate of a predicate over the results of one (controller, path, width) cell; NaN when empty.

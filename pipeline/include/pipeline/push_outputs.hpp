@@ -13,9 +13,13 @@
 
 namespace cp::pipeline {
 
+/// Removes the files a push writes from `dir` (a reused --out).
+void clearPushOutputs(const std::filesystem::path& dir);
+
 class PushOutputs : public SessionObserver {
  public:
-  explicit PushOutputs(std::filesystem::path dir);
+  /// `v_max` draws Eq. 7's speed limit in signals.png.
+  PushOutputs(std::filesystem::path dir, double v_max);
   void onPlan(const PlanInfo& plan) override;
   void onTick(const TickRecord& tick) override;
   void onEnd(const SessionResult& result) override;
@@ -24,6 +28,7 @@ class PushOutputs : public SessionObserver {
 
  private:
   std::filesystem::path dir_;
+  double v_max_;
   TelemetryWriter telemetry_;
   std::vector<TelemetryRow> trace_;
   std::optional<PlanInfo> plan_;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/console.hpp"
 #include "pipeline/overlay_video.hpp"
 #include "pipeline/push_outputs.hpp"
 #include "pipeline/push_session.hpp"
@@ -20,7 +21,8 @@ struct RunOptions {
   std::string controller;   ///< empty: the scene's controller.type (ours unless the scene says otherwise)
   bool headless = true;     ///< no live window
   bool overlay_video = true;  ///< write overlay.mp4
-  /// More observers (the web console); they must outlive the run.
+  ConsoleSetup console;     ///< the web console (--ui, --ui-token, --hold)
+  /// More observers; they must outlive the run.
   std::vector<SessionObserver*> observers;
   /// Lets the caller add to the session's control (hold, goal, stop) after
   /// the mode has set its own; the mode's stop and fault checks stay.
@@ -30,9 +32,12 @@ struct RunOptions {
 /// The observers and stop checks every push has, wired to one session.
 class PushRun {
  public:
-  PushRun(const RunOptions& opts, const std::filesystem::path& out_dir, double fps, WhenBehind when_behind);
+  /// Clear the output folder with clearPushOutputs() before anything is
+  /// recorded into it; this only adds the observers.
+  PushRun(const RunOptions& opts, const Scene& scene, const std::filesystem::path& out_dir, double fps,
+          WhenBehind when_behind);
   /// Adds the observers and the control to `session` (`fault` may be empty).
-  void attach(PushSession& session, std::function<std::optional<std::string>()> fault);
+  void attach(PushSession& session, robot_io::SafetyLayer& safety, std::function<std::optional<std::string>()> fault);
   const PushOutputs& outputs() const { return outputs_; }
 
  private:
@@ -40,6 +45,7 @@ class PushRun {
   PushOutputs outputs_;
   std::unique_ptr<OverlayVideo> video_;
   std::unique_ptr<LiveWindow> window_;
+  std::unique_ptr<Console> console_;
 };
 
 /// The controller of this run: --controller, else the scene's.
