@@ -6,16 +6,20 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 
 #include "core/clock.hpp"
 #include "core/errors.hpp"
+#include "request_deadline.hpp"
 
 namespace cp::robot_io {
 
 struct RobotinoClient::Impl {
   httplib::Client http;
   std::string body;  // reused for POST bodies
-  Impl(const std::string& host, int port) : http(host, port) {}
+  // Declared after `http`, destroyed before it: the watchdog thread calls http.stop().
+  RequestDeadline deadline;
+  Impl(const std::string& host, int port) : http(host, port), deadline([this] { http.stop(); }) {}
 };
 
 namespace {
@@ -42,9 +46,12 @@ RobotinoClient::RobotinoClient(RobotinoUrl url, ClientParams params)
   checkPositive(params_.connect_timeout, "connect_timeout");
   checkPositive(params_.read_timeout, "read_timeout");
   checkPositive(params_.write_timeout, "write_timeout");
+  checkPositive(params_.request_timeout, "request_timeout");
+  if (params_.max_reply_bytes == 0 || params_.max_image_bytes == 0)
+    throw InputError("robot client: max_reply_bytes and max_image_bytes must be > 0");
   impl_ = std::make_unique<Impl>(url_.host, url_.port);
   auto& h = impl_->http;
-  h.set_keep_alive(true);
+  h.set_keep_alive(params_.keep_alive);
   h.set_follow_location(false);  // only the configured host is ever contacted
   h.set_tcp_nodelay(true);       // small command packets must not wait for Nagle
   setTimeout(params_.connect_timeout, [&](time_t s, time_t us) { h.set_connection_timeout(s, us); });
@@ -72,34 +79,66 @@ std::string transportError(httplib::Error e) {
   }
 }
 
-std::string describe(const std::string& what, const httplib::Result& r) {
-  if (!r) return what + ": " + transportError(r.error());
-  std::string msg = what + ": HTTP " + std::to_string(r->status);
-  if (r->status >= 300 && r->status < 400) msg += " (redirects are not followed)";
-  return msg;
-}
-
 }  // namespace
 
-bool RobotinoClient::postOmnidrive(const cp::Twist2& v, std::string& error) {
-  impl_->body = formatOmnidrive(v);
-  const std::string path = target("/data/omnidrive");
-  auto r = impl_->http.Post(path.c_str(), impl_->body, "application/json");
-  if (r && r->status >= 200 && r->status < 300) return true;
-  error = describe("POST " + url_.str() + "/data/omnidrive", r);
-  return false;
-}
-
-std::optional<std::string> RobotinoClient::get(const char* path, std::string& error) {
-  const std::string t = target(path);
-  auto r = impl_->http.Get(t.c_str());
-  if (r && r->status >= 200 && r->status < 300) return std::move(r->body);
-  error = describe("GET " + url_.str() + path, r);
+std::optional<std::string> RobotinoClient::request(const char* method, const char* path,
+                                                   const std::string* body, std::size_t max_bytes,
+                                                   std::string& error) {
+  httplib::Request req;
+  req.method = method;
+  req.path = target(path);
+  if (body) {
+    req.body = *body;
+    req.set_header("Content-Type", "application/json");
+  }
+  std::string reply;
+  bool too_large = false;
+  // The reply is collected here rather than by httplib, which would append
+  // an endless body until memory runs out.
+  req.content_receiver = [&](const char* data, size_t n, uint64_t, uint64_t) {
+    if (reply.size() + n > max_bytes) {
+      too_large = true;
+      return false;
+    }
+    reply.append(data, n);
+    return true;
+  };
+  httplib::Response res;
+  httplib::Error err = httplib::Error::Success;
+  impl_->deadline.arm(monotonicNow() + params_.request_timeout);
+  const bool sent = impl_->http.send(req, res, err);
+  const bool expired = impl_->deadline.disarm();
+  const std::string what = std::string(method) + " " + url_.str() + path;
+  if (sent && !expired && res.status >= 200 && res.status < 300) return reply;
+  char limit[64];
+  if (too_large) {
+    std::snprintf(limit, sizeof limit, "%zu", max_bytes);
+    error = what + ": reply larger than " + limit + " bytes (cut)";
+  } else if (expired) {
+    std::snprintf(limit, sizeof limit, "%.3f", params_.request_timeout);
+    error = what + ": no complete answer within request_timeout " + limit + " s";
+  } else if (!sent) {
+    error = what + ": " + transportError(err);
+  } else {
+    error = what + ": HTTP " + std::to_string(res.status);
+    if (res.status >= 300 && res.status < 400) error += " (redirects are not followed)";
+  }
   return std::nullopt;
 }
 
+bool RobotinoClient::postOmnidrive(const cp::Twist2& v, std::string& error) {
+  impl_->body = formatOmnidrive(v);
+  return request("POST", "/data/omnidrive", &impl_->body, params_.max_reply_bytes, error)
+      .has_value();
+}
+
+std::optional<std::string> RobotinoClient::get(const char* path, std::size_t max_bytes,
+                                               std::string& error) {
+  return request("GET", path, nullptr, max_bytes, error);
+}
+
 std::optional<Odometry> RobotinoClient::getOdometry(std::string& error) {
-  auto body = get("/data/odometry", error);
+  auto body = get("/data/odometry", params_.max_reply_bytes, error);
   if (!body) return std::nullopt;
   auto o = parseOdometry(*body, error);
   if (!o) {
@@ -111,7 +150,7 @@ std::optional<Odometry> RobotinoClient::getOdometry(std::string& error) {
 }
 
 std::optional<bool> RobotinoClient::getBumper(std::string& error) {
-  auto body = get("/data/bumper", error);
+  auto body = get("/data/bumper", params_.max_reply_bytes, error);
   if (!body) return std::nullopt;
   auto b = parseBumper(*body, error);
   if (!b) error = "GET " + url_.str() + "/data/bumper: " + error;
@@ -119,7 +158,7 @@ std::optional<bool> RobotinoClient::getBumper(std::string& error) {
 }
 
 std::optional<std::vector<double>> RobotinoClient::getDistances(std::string& error) {
-  auto body = get("/data/distancesensorarray", error);
+  auto body = get("/data/distancesensorarray", params_.max_reply_bytes, error);
   if (!body) return std::nullopt;
   auto d = parseDistances(*body, error);
   if (!d) error = "GET " + url_.str() + "/data/distancesensorarray: " + error;
@@ -127,7 +166,7 @@ std::optional<std::vector<double>> RobotinoClient::getDistances(std::string& err
 }
 
 std::optional<PowerState> RobotinoClient::getPower(std::string& error) {
-  auto body = get("/data/powermanagement", error);
+  auto body = get("/data/powermanagement", params_.max_reply_bytes, error);
   if (!body) return std::nullopt;
   auto p = parsePower(*body, error);
   if (!p) error = "GET " + url_.str() + "/data/powermanagement: " + error;
@@ -135,7 +174,7 @@ std::optional<PowerState> RobotinoClient::getPower(std::string& error) {
 }
 
 std::optional<std::string> RobotinoClient::getJpeg(const std::string& path, std::string& error) {
-  auto body = get(path.c_str(), error);
+  auto body = get(path.c_str(), params_.max_image_bytes, error);
   if (!body) return std::nullopt;
   if (body->size() < 4 || static_cast<unsigned char>((*body)[0]) != 0xFF ||
       static_cast<unsigned char>((*body)[1]) != 0xD8) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/errors.hpp"
 
@@ -24,22 +25,31 @@ const char* toString(SafetyVerdict v) {
 
 namespace {
 
-void requireLimit(double v, const char* name) {
-  if (!(v > 0.0) || !std::isfinite(v))
-    throw InputError(std::string("safety: ") + name + " must be > 0 (got " + std::to_string(v) +
-                     ")");
+void requireLimit(double v, const char* name, double cap, const char* unit) {
+  if (!(v > 0.0 && v <= cap)) {
+    char msg[200];
+    std::snprintf(msg, sizeof msg, "safety: %s must be > 0 and at most %g %s (got %g)", name, cap,
+                  unit, v);
+    throw InputError(msg);
+  }
 }
 
 }  // namespace
 
+void validate(const SafetyParams& p) {
+  using B = SafetyBounds;
+  requireLimit(p.max_speed, "max_speed", B::kMaxSpeed, "m/s (the Robotino's top speed)");
+  requireLimit(p.max_angular_speed, "max_angular_speed", B::kMaxAngularSpeed,
+               "rad/s (the Robotino's top yaw rate)");
+  requireLimit(p.max_linear_accel, "max_linear_accel", B::kMaxLinearAccel, "m/s^2");
+  requireLimit(p.max_angular_accel, "max_angular_accel", B::kMaxAngularAccel, "rad/s^2");
+  requireLimit(p.command_timeout, "command_timeout", B::kMaxTimeout, "s");
+  requireLimit(p.state_timeout, "state_timeout", B::kMaxTimeout, "s");
+}
+
 SafetyLayer::SafetyLayer(Driver& driver, const SafetyParams& params)
     : driver_(driver), params_(params) {
-  requireLimit(params.max_speed, "max_speed");
-  requireLimit(params.max_angular_speed, "max_angular_speed");
-  requireLimit(params.max_linear_accel, "max_linear_accel");
-  requireLimit(params.max_angular_accel, "max_angular_accel");
-  requireLimit(params.command_timeout, "command_timeout");
-  requireLimit(params.state_timeout, "state_timeout");
+  validate(params);
 }
 
 SafetyLayer::~SafetyLayer() { driver_.stop(); }

@@ -2,7 +2,10 @@
 // A blocking Robotino REST client: one keep-alive HTTP connection to the one
 // configured host, short timeouts, no redirects. Not thread-safe: each thread
 // owns its own client (the REST driver has one for commands, one for
-// polling). Every call returns within about connect_timeout + read_timeout.
+// polling, one for stops). Every call returns within request_timeout
+// (connect + request + the whole reply, however slowly the server trickles
+// it), and no reply larger than max_reply_bytes is kept in memory.
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <string>
@@ -19,13 +22,24 @@ struct ClientParams {
   double connect_timeout = 0.2;  ///< s, TCP connect limit per attempt
   double read_timeout = 0.2;     ///< s, limit on waiting for an answer
   double write_timeout = 0.2;    ///< s, limit on sending a request
+  /// s, overall limit per request: connect, send and the whole reply. A
+  /// server that trickles its answer cannot hold a request beyond it.
+  double request_timeout = 0.4;
+  /// Largest reply body kept (data paths); a longer (or endless) reply is
+  /// cut and the request fails.
+  std::size_t max_reply_bytes = 64 * 1024;
+  /// Largest JPEG accepted by getJpeg().
+  std::size_t max_image_bytes = 8 * 1024 * 1024;
+  /// false: a new TCP connection per request (the stop channel: a stuck
+  /// connection never delays a stop).
+  bool keep_alive = true;
   std::string sid = "corridor_push";  ///< Robotino client id, sent as ?sid=; [A-Za-z0-9_-]+
 };
 
 class RobotinoClient {
  public:
-  /// Throws cp::InputError when `sid` has characters that need URL escaping
-  /// or a timeout is not positive.
+  /// Throws cp::InputError when `sid` has characters that need URL escaping,
+  /// a timeout is not positive or a size limit is 0.
   RobotinoClient(RobotinoUrl url, ClientParams params);
   ~RobotinoClient();
   RobotinoClient(const RobotinoClient&) = delete;
@@ -44,7 +58,11 @@ class RobotinoClient {
 
  private:
   /// GET base_path + path + ?sid=; the body on 2xx, else nullopt + error.
-  std::optional<std::string> get(const char* path, std::string& error);
+  std::optional<std::string> get(const char* path, std::size_t max_bytes, std::string& error);
+  /// One request within request_timeout and max_bytes; the body on 2xx.
+  std::optional<std::string> request(const char* method, const char* path,
+                                     const std::string* body, std::size_t max_bytes,
+                                     std::string& error);
   std::string target(const char* path) const;
 
   RobotinoUrl url_;

@@ -3,9 +3,12 @@
 // thread owns one keep-alive connection and re-sends the current command at
 // resend_hz while moving (the Robotino stops by itself when commands stop
 // arriving); a poller thread owns a second connection and reads odometry and
-// the bumper. The control loop only touches a mutex-protected slot, so it is
-// never blocked by the network. Failures back off exponentially and show in
-// state() and lastError(); the driver recovers by itself.
+// the bumper; a stopper thread sends stops on a fresh connection of its own
+// when the sender is stuck in a request. The control loop only touches a
+// mutex-protected slot, so it is never blocked by the network. Every request
+// ends within request_timeout. Failures back off exponentially and show in
+// state() and lastError(); the driver recovers by itself, but no successful
+// command for link_timeout makes the state Failed (the caller stops).
 #include <memory>
 #include <string>
 
@@ -26,6 +29,13 @@ struct RestParams {
   double connect_timeout = 0.2;
   /// s. Limit on waiting for an answer; a slow robot counts as a failure.
   double read_timeout = 0.2;
+  /// s. Overall limit per request (connect + the whole reply), however
+  /// slowly the robot trickles its answer.
+  double request_timeout = 0.4;
+  /// s. No successful command for this long while commands are being sent
+  /// makes the state Failed: the command channel is dead (a session stops,
+  /// exit 3). A shorter outage shows as Degraded and recovers.
+  double link_timeout = 0.5;
   /// Hz. Odometry (and bumper) polling rate; 0 disables polling.
   double odometry_hz = 20;
   /// Poll GET /data/bumper together with the odometry.
@@ -53,14 +63,16 @@ struct RestStats {
   long zeros_ok = 0;         ///< of commands_ok, how many were zeros
   long polls_ok = 0;         ///< odometry reads parsed
   long polls_failed = 0;
+  long fresh_stops_ok = 0;      ///< zeros delivered on the stop channel (sender stuck)
+  long fresh_stops_failed = 0;
 };
 
 class RobotinoRestDriver : public Driver {
  public:
   /// Throws cp::InputError on an invalid URL or parameter (naming it).
   explicit RobotinoRestDriver(const RestParams& params);
-  /// Sends zeros (waits up to connect_timeout + read_timeout for delivery),
-  /// then stops both threads.
+  /// Sends zeros (waits up to request_timeout for delivery), then stops the
+  /// threads (each ends within request_timeout).
   ~RobotinoRestDriver() override;
 
   void sendVelocity(const cp::Twist2& robot_frame) override;
@@ -83,8 +95,16 @@ class RobotinoRestDriver : public Driver {
 /// The driver behind the common interface. Throws cp::InputError on an invalid URL.
 std::unique_ptr<Driver> makeRobotinoRest(const RestParams& params);
 
-/// Throws cp::InputError naming the parameter unless every value is sane
-/// (positive rates and timeouts, resend_hz >= 1, thresholds >= 1, a valid URL).
+/// Throws cp::InputError naming the parameter unless every value is within
+/// its bounds (see RestBounds; thresholds 1..1000; a valid URL).
 void validate(const RestParams& params);
+
+/// The accepted range of each RestParams number (inclusive; timeouts > 0).
+struct RestBounds {
+  static constexpr double kMaxRateHz = 200.0;     ///< resend_hz, odometry_hz
+  static constexpr double kMinResendHz = 1.0;
+  static constexpr double kMaxTimeout = 5.0;      ///< s, every timeout and duration
+  static constexpr int kMaxFailures = 1000;
+};
 
 }  // namespace cp::robot_io

@@ -33,6 +33,22 @@ struct SafetyParams {
   bool bumper_latches = true;
 };
 
+/// Hard caps on SafetyParams: the Festo Robotino's physical limits (about
+/// 1 m/s and 3 rad/s; its drive accelerates well below 5 m/s^2) and sane
+/// watchdog times. A value beyond is refused (a typo such as max_speed 1e6
+/// must not remove the speed limit).
+struct SafetyBounds {
+  static constexpr double kMaxSpeed = 1.0;          ///< m/s
+  static constexpr double kMaxAngularSpeed = 3.0;   ///< rad/s
+  static constexpr double kMaxLinearAccel = 5.0;    ///< m/s^2
+  static constexpr double kMaxAngularAccel = 15.0;  ///< rad/s^2
+  static constexpr double kMaxTimeout = 2.0;        ///< s, command_timeout and state_timeout
+};
+
+/// Throws cp::InputError naming the parameter unless every value is > 0 and
+/// within SafetyBounds.
+void validate(const SafetyParams& params);
+
 /// Why the last apply() sent what it sent.
 enum class SafetyVerdict {
   Passed,        ///< the command went out unchanged
@@ -47,7 +63,7 @@ const char* toString(SafetyVerdict v);
 
 class SafetyLayer {
  public:
-  /// Throws cp::InputError naming the parameter unless every limit is > 0.
+  /// Throws cp::InputError naming the parameter (validate()).
   SafetyLayer(Driver& driver, const SafetyParams& params);
   /// Zeros the driver: the robot is never left moving on a normal exit.
   ~SafetyLayer();

@@ -1,0 +1,14 @@
+#pragma once
+// The few bytes between DeadManSwitch and its supervisor process
+// (tools/deadman_main.cpp), over a socket pair: the supervisor says "ready"
+// once it watches; the parent says "disarm" before a clean exit. Anything
+// else, in particular the socket closing without "disarm", means the parent
+// is gone and the robot must get zeros. Private to robot_io.
+namespace cp::robot_io::deadman {
+
+/// The supervisor's end of the socket pair, as passed with --fd.
+constexpr int kChildFd = 3;
+constexpr const char* kReady = "ready\n";
+constexpr const char* kDisarm = "disarm\n";
+
+}  // namespace cp::robot_io::deadman

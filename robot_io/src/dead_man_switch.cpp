@@ -1,0 +1,208 @@
+#include "robot_io/dead_man_switch.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <spawn.h>
+#include <spdlog/spdlog.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <thread>
+#include <vector>
+
+#include "core/clock.hpp"
+#include "core/errors.hpp"
+#include "dead_man_protocol.hpp"
+#include "robot_io/robotino_url.hpp"
+
+extern char** environ;
+
+namespace cp::robot_io {
+
+namespace {
+
+void requireWithin(double v, const char* name, double lo, double hi) {
+  if (!(v > lo && v <= hi))
+    throw InputError(std::string("dead-man switch: ") + name + " must be within (" +
+                     std::to_string(lo) + ", " + std::to_string(hi) + "] (got " +
+                     std::to_string(v) + ")");
+}
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+/// Waits up to timeout_s for `fd` to be readable (or closed). False on timeout.
+bool waitReadable(int fd, double timeout_s) {
+  const double deadline = monotonicNow() + timeout_s;
+  for (;;) {
+    const double left = deadline - monotonicNow();
+    if (left <= 0.0) return false;
+    pollfd p{fd, POLLIN, 0};
+    const int r = ::poll(&p, 1, static_cast<int>(std::ceil(left * 1e3)));
+    if (r > 0) return true;
+    if (r < 0 && errno != EINTR) return true;  // let the read report it
+  }
+}
+
+}  // namespace
+
+std::filesystem::path DeadManSwitch::defaultSupervisorPath() {
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec)
+    throw RuntimeFault("dead-man switch: cannot find this executable (/proc/self/exe: " +
+                       ec.message() + ")");
+  return exe.parent_path() / kSupervisorName;
+}
+
+DeadManSwitch::DeadManSwitch(const DeadManParams& params) : params_(params) {
+  const RobotinoUrl url = parseRobotinoUrl(params_.url);  // InputError naming the value
+  if (params_.sid.empty() ||
+      params_.sid.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                    "0123456789_-") != std::string::npos)
+    throw InputError("dead-man switch: sid '" + params_.sid + "' may only use [A-Za-z0-9_-]");
+  requireWithin(params_.zero_duration, "zero_duration", 0.0, 10.0);
+  requireWithin(params_.zero_hz, "zero_hz", 0.0, 200.0);
+  requireWithin(params_.request_timeout, "request_timeout", 0.0, 5.0);
+  requireWithin(params_.ready_timeout, "ready_timeout", 0.0, 60.0);
+  if (params_.supervisor.empty()) params_.supervisor = defaultSupervisorPath();
+  const std::string exe = params_.supervisor.string();
+  if (::access(exe.c_str(), X_OK) != 0)
+    throw RuntimeFault("dead-man switch: supervisor " + exe +
+                       " is missing or not executable (build the target " + kSupervisorName +
+                       "; it must sit next to the program that drives the robot)");
+
+  // Close-on-exec on both ends: no other child of this (threaded) process may
+  // inherit them, or our death would not close the supervisor's end.
+  int sv[2];
+  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0)
+    throw RuntimeFault(std::string("dead-man switch: socketpair: ") + std::strerror(errno));
+  // The child's end must not already be fd 3: dup2(3, 3) would keep close-on-exec.
+  const int child_end = ::fcntl(sv[1], F_DUPFD_CLOEXEC, 10);
+  ::close(sv[1]);
+  if (child_end < 0) {
+    ::close(sv[0]);
+    throw RuntimeFault(std::string("dead-man switch: fcntl: ") + std::strerror(errno));
+  }
+
+  std::vector<std::string> args{exe,
+                                "--fd", std::to_string(deadman::kChildFd),
+                                "--url", url.str(),
+                                "--sid", params_.sid,
+                                "--duration", number(params_.zero_duration),
+                                "--hz", number(params_.zero_hz),
+                                "--request-timeout", number(params_.request_timeout)};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_adddup2(&fa, child_end, deadman::kChildFd);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  // Own process group: a Ctrl-C at the terminal (SIGINT to the foreground
+  // group) must not take the supervisor down with us. Default signal
+  // handling and an empty mask, whatever this process had set.
+  sigset_t all, none;
+  sigfillset(&all);
+  sigemptyset(&none);
+  posix_spawnattr_setsigdefault(&attr, &all);
+  posix_spawnattr_setsigmask(&attr, &none);
+  posix_spawnattr_setpgroup(&attr, 0);
+  posix_spawnattr_setflags(&attr,
+                           POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
+  pid_t pid = -1;
+  const int rc = ::posix_spawn(&pid, exe.c_str(), &fa, &attr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  posix_spawnattr_destroy(&attr);
+  ::close(child_end);
+  if (rc != 0) {
+    ::close(sv[0]);
+    throw RuntimeFault("dead-man switch: cannot start " + exe + ": " + std::strerror(rc));
+  }
+  fd_ = sv[0];
+  pid_ = pid;
+
+  // Armed only once the supervisor says so (it has parsed the URL and is
+  // watching the socket).
+  std::string got;
+  const double deadline = monotonicNow() + params_.ready_timeout;
+  while (got.find(deadman::kReady) == std::string::npos) {
+    if (!waitReadable(fd_, deadline - monotonicNow())) break;
+    char buf[64];
+    const ssize_t n = ::read(fd_, buf, sizeof buf);
+    if (n <= 0 && !(n < 0 && errno == EINTR)) break;
+    if (n > 0) got.append(buf, static_cast<std::size_t>(n));
+  }
+  if (got.find(deadman::kReady) == std::string::npos) {
+    ::close(fd_);
+    fd_ = -1;
+    reap(0.5);
+    throw RuntimeFault("dead-man switch: supervisor " + exe + " did not report ready within " +
+                       number(params_.ready_timeout) + " s");
+  }
+  spdlog::debug("dead-man switch armed: supervisor pid {} watches {}", pid_, url.str());
+}
+
+DeadManSwitch::~DeadManSwitch() {
+  if (armed()) {
+    spdlog::warn("dead-man switch: released without disarm; the supervisor sends zeros");
+    trip();
+  }
+  if (pid_ > 0) reap(params_.zero_duration + 1.0);
+}
+
+void DeadManSwitch::disarm() {
+  if (!armed()) return;
+  const std::string msg = std::string(deadman::kDisarm);
+  // MSG_NOSIGNAL: a supervisor that died already must not SIGPIPE us.
+  const ssize_t n = ::send(fd_, msg.data(), msg.size(), MSG_NOSIGNAL);
+  if (n != static_cast<ssize_t>(msg.size()))
+    spdlog::warn("dead-man switch: could not disarm the supervisor ({})", std::strerror(errno));
+  ::close(fd_);
+  fd_ = -1;
+  reap(1.0);
+}
+
+void DeadManSwitch::trip() {
+  if (!armed()) return;
+  ::close(fd_);
+  fd_ = -1;
+}
+
+void DeadManSwitch::reap(double timeout_s) {
+  if (pid_ <= 0) return;
+  const double deadline = monotonicNow() + timeout_s;
+  for (;;) {
+    int status = 0;
+    const pid_t r = ::waitpid(pid_, &status, WNOHANG);
+    if (r == pid_ || (r < 0 && errno == ECHILD)) break;
+    if (monotonicNow() >= deadline) {
+      spdlog::warn("dead-man switch: supervisor pid {} did not exit; killing it", pid_);
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, &status, 0);
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  pid_ = -1;
+}
+
+std::unique_ptr<DeadManSwitch> armDeadManSwitch(const RestParams& rest) {
+  DeadManParams p;
+  p.url = rest.url;
+  p.sid = rest.sid;
+  return std::make_unique<DeadManSwitch>(p);
+}
+
+}  // namespace cp::robot_io
