@@ -15,6 +15,7 @@
 #include "core/config.hpp"
 #include "core/errors.hpp"
 #include "core/logging.hpp"
+#include "robot_io/dead_man_switch.hpp"
 #include "robot_io/robot_config.hpp"
 #include "robot_io/robotino_client.hpp"
 #include "robot_io/robotino_rest.hpp"
@@ -52,6 +53,7 @@ int runStatus(const RobotOptions& o) {
   robot_io::ClientParams cp;
   cp.connect_timeout = c.rest.connect_timeout;
   cp.read_timeout = c.rest.read_timeout;
+  cp.request_timeout = c.rest.request_timeout;  // a trickling robot cannot hold us
   cp.sid = c.rest.sid;
   robot_io::RobotinoClient client(robot_io::parseRobotinoUrl(c.rest.url), cp);
   std::string err;
@@ -106,11 +108,17 @@ int runJog(const RobotOptions& o) {
   if (!(o.rate >= 10.0) || o.rate > 200.0)
     throw InputError("--rate: must be within 10..200 Hz (got " + std::to_string(o.rate) + ")");
   const robot_io::RobotConfig c = robotConfig(o);
+  // How long a stop may take to be confirmed: one bounded request, plus slack.
+  const double stop_wait = c.rest.request_timeout + 0.1;
 
+  // Armed before anything moves; if this process dies (SIGSEGV, SIGKILL,
+  // OOM), the supervisor sends the zeros. Disarmed only after a confirmed stop.
+  const auto deadman = robot_io::armDeadManSwitch(c.rest);
   robot_io::RobotinoRestDriver driver(c.rest);
   robot_io::StopGuard guard({&driver});
   if (!driver.waitConnected(o.connect_wait)) {
-    const bool stopped = driver.stopAndWait(c.rest.connect_timeout + c.rest.read_timeout);
+    const bool stopped = driver.stopAndWait(stop_wait);
+    if (stopped) deadman->disarm();
     throw RuntimeFault("robot " + c.rest.url + " unreachable (" + driver.lastError() + ")" +
                        (stopped ? "" : "; the stop could not be delivered"));
   }
@@ -137,7 +145,10 @@ int runJog(const RobotOptions& o) {
     std::this_thread::sleep_until(next);
   }
   safety.stop(fault ? "connection failed" : "jog finished");
-  const bool zero_delivered = driver.stopAndWait(c.rest.connect_timeout + c.rest.read_timeout);
+  const bool zero_delivered = driver.stopAndWait(stop_wait);
+  // A confirmed stop ends the dead-man switch cleanly; otherwise it trips when
+  // it goes out of scope and its supervisor sends zeros as well.
+  if (zero_delivered) deadman->disarm();
   if (robot_io::StopGuard::stopRequested()) {
     spdlog::warn("jog: interrupted by signal {}; robot stopped", robot_io::StopGuard::signalNumber());
     return kExitTaskFailed;

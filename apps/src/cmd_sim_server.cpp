@@ -5,11 +5,14 @@
 
 #include <spdlog/spdlog.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <thread>
+#include <vector>
 
 #include "command_registry.hpp"
 #include "common_options.hpp"
@@ -106,6 +109,27 @@ void buildRoom(SimulatedRoom& room, const SimServerOptions& o) {
   emptyFloor(room);
 }
 
+/// The world backend plus its simulated clock for GET /sim/time (process
+/// tests measure simulated time through it). Forwards everything else.
+class ClockedBackend : public sim::RobotBackend {
+ public:
+  explicit ClockedBackend(sim::RobotinoWorldBackend& b) : b_(b) {}
+  void setVelocity(const Twist2& v) override { b_.setVelocity(v); }
+  std::array<double, 7> odometry() override { return b_.odometry(); }
+  bool bumper() override { return b_.bumper(); }
+  std::vector<double> distances() override { return b_.distances(); }
+  std::vector<unsigned char> cameraJpeg() override { return b_.cameraJpeg(); }
+  std::vector<unsigned char> overheadJpeg() override { return b_.overheadJpeg(); }
+  std::optional<double> simTime() override {
+    double t = 0.0;
+    b_.withWorld([&](const sim::World& w) { t = w.time(); });
+    return t;
+  }
+
+ private:
+  sim::RobotinoWorldBackend& b_;
+};
+
 bool stopRequested() {
   return robot_io::StopGuard::stopRequested();
 }
@@ -128,7 +152,8 @@ int runSimServer(const SimServerOptions& o) {
   sp.port = o.port;
   sp.command_timeout = o.command_timeout;
   sp.mjpeg_fps = o.fps;
-  sim::RobotinoServer server(backend, sp);
+  ClockedBackend clocked(backend);
+  sim::RobotinoServer server(clocked, sp);
   robot_io::StopGuard guard;  // SIGINT/SIGTERM end the loop below
   backend.start();
   server.start();

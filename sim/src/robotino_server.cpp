@@ -10,6 +10,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <deque>
+#include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -53,6 +54,76 @@ std::string jpegBody(const std::vector<unsigned char>& jpeg) {
   return std::string(reinterpret_cast<const char*>(jpeg.data()), jpeg.size());
 }
 
+/// httplib hands every accepted connection to a TaskQueue. Its ThreadPool
+/// serves a connection on one worker for the connection's whole life, so 16
+/// camera viewers (or 16 idle keep-alive clients) starve every later
+/// connection, a stop command included. This queue gives each connection a
+/// thread of its own, up to `max_threads`; beyond, connections wait for one.
+class ThreadPerConnection : public httplib::TaskQueue {
+ public:
+  explicit ThreadPerConnection(std::size_t max_threads) : max_(max_threads) {}
+  ~ThreadPerConnection() override { shutdown(); }
+
+  void enqueue(std::function<void()> fn) override {
+    std::lock_guard lock(mutex_);
+    joinFinished();
+    if (running_ >= max_) {
+      pending_.push_back(std::move(fn));
+      return;
+    }
+    ++running_;
+    std::thread t([this, fn = std::move(fn)]() mutable { work(std::move(fn)); });
+    const auto id = t.get_id();
+    threads_.emplace(id, std::move(t));
+  }
+
+  /// Called by httplib after the listener stopped: every connection (the
+  /// waiting ones too, so their sockets get closed) runs to its end.
+  void shutdown() override {
+    std::unique_lock lock(mutex_);
+    idle_.wait(lock, [&] { return running_ == 0; });
+    for (auto& [id, t] : threads_)
+      if (t.joinable()) t.join();
+    threads_.clear();
+    finished_.clear();
+  }
+
+ private:
+  void work(std::function<void()> fn) {
+    for (;;) {
+      fn();
+      std::lock_guard lock(mutex_);
+      if (pending_.empty()) {
+        finished_.push_back(std::this_thread::get_id());
+        --running_;
+        idle_.notify_all();
+        return;
+      }
+      fn = std::move(pending_.front());
+      pending_.pop_front();
+    }
+  }
+
+  /// Under the lock: joins threads that have ended (each is about to return).
+  void joinFinished() {
+    for (const auto id : finished_) {
+      auto it = threads_.find(id);
+      if (it == threads_.end()) continue;
+      it->second.join();
+      threads_.erase(it);
+    }
+    finished_.clear();
+  }
+
+  const std::size_t max_;
+  std::mutex mutex_;
+  std::condition_variable idle_;
+  std::size_t running_ = 0;
+  std::deque<std::function<void()>> pending_;
+  std::map<std::thread::id, std::thread> threads_;
+  std::vector<std::thread::id> finished_;
+};
+
 }  // namespace
 
 struct RobotinoServer::Impl {
@@ -89,7 +160,12 @@ struct RobotinoServer::Impl {
     positive(params.mjpeg_fps, "mjpeg_fps");
     positive(params.slow_delay, "slow_delay");
     positive(params.no_answer_hold, "no_answer_hold");
-    if (params.worker_threads < 2) throw InputError("sim-server: worker_threads must be >= 2");
+    if (params.max_connections < 2 || params.max_connections > 10000)
+      throw InputError("sim-server: max_connections must be within 2..10000 (got " +
+                       std::to_string(params.max_connections) + ")");
+    if (params.keep_alive_timeout < 1 || params.keep_alive_timeout > 60)
+      throw InputError("sim-server: keep_alive_timeout must be within 1..60 s (got " +
+                       std::to_string(params.keep_alive_timeout) + ")");
     if (params.port < 0 || params.port > 65535)
       throw InputError("sim-server: port " + std::to_string(params.port) + " outside 0..65535");
     if (params.host.empty()) throw InputError("sim-server: host must not be empty");
@@ -250,11 +326,12 @@ struct RobotinoServer::Impl {
 
   std::unique_ptr<httplib::Server> build() {
     auto s = std::make_unique<httplib::Server>();
-    const int workers = params.worker_threads;
-    s->new_task_queue = [workers] { return new httplib::ThreadPool(static_cast<size_t>(workers)); };
+    const auto max_connections = static_cast<std::size_t>(params.max_connections);
+    s->new_task_queue = [max_connections] { return new ThreadPerConnection(max_connections); };
     // Keep-alive like the robot's web server: the driver reuses one connection.
     s->set_keep_alive_max_count(1000000);
-    s->set_keep_alive_timeout(1);  // also bounds how long stop() waits for idle connections
+    // Idle connections are closed after this (also bounds how long stop() waits for them).
+    s->set_keep_alive_timeout(params.keep_alive_timeout);
     s->set_tcp_nodelay(true);
     // SO_REUSEADDR only (httplib's default adds SO_REUSEPORT, which would let
     // a second server silently share a port that is in use).
@@ -295,6 +372,17 @@ struct RobotinoServer::Impl {
     });
     s->Get("/overhead.mjpg",
            [this](const httplib::Request& q, httplib::Response& r) { onMjpeg(q, r); });
+    s->Get("/sim/time", [this](const httplib::Request&, httplib::Response& r) {
+      bool malformed = false;
+      if (injectFault(r, malformed)) return;
+      const auto t = backend.simTime();
+      if (!t) {
+        r.status = 404;
+        r.set_content("{\"error\": \"no simulated clock\"}", kJson);
+        return;
+      }
+      serveJson(r, nlohmann::json{{"time", *t}}, malformed);
+    });
     return s;
   }
 };

@@ -5,14 +5,20 @@
 #include <netinet/in.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <algorithm>
+#include <cstring>
+#include <thread>
 
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "hostile_server.hpp"
 #include "kinematic_backend.hpp"
 
 extern char** environ;
@@ -42,6 +48,21 @@ pid_t spawnApp(const std::vector<std::string>& args, const std::string& out_file
 int waitExit(pid_t pid) {
   int status = 0;
   waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+/// Like waitExit, but kills the process after `timeout_s` (the test then fails on the code).
+int waitExitWithin(pid_t pid, double timeout_s) {
+  const double deadline = cp::monotonicNow() + timeout_s;
+  int status = 0;
+  while (waitpid(pid, &status, WNOHANG) == 0) {
+    if (cp::monotonicNow() > deadline) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      return -1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
@@ -188,3 +209,102 @@ TEST(SimServerCli, JogDrivesTheSimulatedWorldServedBySimServer) {
   ASSERT_EQ(kill(server, SIGTERM), 0);
   EXPECT_EQ(waitExit(server), 0);
 }
+
+TEST(RobotCliHostile, JogAgainstATricklingRobotStopsAndExitsWithARuntimeFault) {
+  cp::test::HostileServer server;
+  const pid_t pid = spawnApp({"robot", "jog", "--url", server.url(), "--vx", "0.05", "--for", "5"},
+                             ::testing::TempDir() + "jog_trickle.txt");
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(eventually(
+      [&] {
+        auto c = server.lastCommand();
+        return c && c->twist.vx > 0.01;
+      },
+      10.0));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const double t_switch = cp::monotonicNow();
+  server.setMode(cp::test::HostileServer::Mode::TrickleAll);
+  const int code = waitExitWithin(pid, 30.0);
+  const double exited_after = cp::monotonicNow() - t_switch;
+  const auto last = server.lastCommand();
+  double first_zero = -1.0;
+  for (const auto& c : server.commands())
+    if (c.stamp >= t_switch && c.twist.isZero()) {
+      first_zero = c.stamp - t_switch;
+      break;
+    }
+  std::printf("jog vs trickling robot: first zero %.3f s, exit %d %.3f s after the trickle began\n",
+              first_zero, code, exited_after);
+  EXPECT_EQ(code, 3);
+  ASSERT_TRUE(last);
+  EXPECT_TRUE(last->twist.isZero());
+  EXPECT_GE(first_zero, 0.0);
+  // --for 5 would have driven on for 4.5 s more; the old client then hung for 40 s.
+  EXPECT_LT(exited_after, 4.0);
+}
+
+TEST(RobotCliHostile, StatusAgainstAnEndlessBodyIsARuntimeFault) {
+  cp::test::HostileServer server;
+  server.setMode(cp::test::HostileServer::Mode::EndlessBody);
+  const pid_t pid = spawnApp({"robot", "status", "--url", server.url()},
+                             ::testing::TempDir() + "status_endless.txt");
+  ASSERT_GT(pid, 0);
+  EXPECT_EQ(waitExitWithin(pid, 30.0), 3);
+}
+
+TEST_F(RobotCli, ABadSpeedLimitInTheSceneIsBadInput) {
+  const std::string scene = ::testing::TempDir() + "robot_cli_bad_speed.yaml";
+  std::ofstream(scene) << "robot:\n  url: " << server_->url() << "\n  max_speed: 1e6\n";
+  EXPECT_EQ(runApp({"robot", "jog", "--config", scene, "--vx", "0.1", "--for", "0.2"}), 2);
+  EXPECT_EQ(server_->commandCount(), 0u);
+}
+
+/// SIGKILL or SIGSEGV of `robot jog` mid-motion: no stop path of the process
+/// runs, yet zeros reach the robot (the dead-man switch's supervisor).
+class RobotCliCrash : public RobotCli, public ::testing::WithParamInterface<int> {};
+
+TEST_P(RobotCliCrash, ZerosReachTheRobotAfterTheJogProcessDies) {
+  const int sig = GetParam();
+  const rlimit no_core{0, 0};
+  setrlimit(RLIMIT_CORE, &no_core);  // a SIGSEGV must not spend time writing a core
+  std::vector<double> latencies;
+  for (int run = 0; run < 3; ++run) {
+    const pid_t pid = spawnApp({"robot", "jog", "--url", server_->url(), "--vx", "0.1", "--for", "20"},
+                               ::testing::TempDir() + "jog_crash.txt");
+    ASSERT_GT(pid, 0);
+    ASSERT_TRUE(eventually(
+        [&] {
+          auto c = server_->lastCommand();
+          return c && c->twist.vx > 0.05;
+        },
+        10.0));
+    const double t_kill = cp::monotonicNow();
+    ASSERT_EQ(kill(pid, sig), 0);
+    double first_zero = -1.0;
+    ASSERT_TRUE(eventually(
+        [&] {
+          auto c = server_->lastCommand();
+          if (c && c->twist.isZero() && c->stamp >= t_kill) first_zero = c->stamp;
+          return first_zero > 0.0;
+        },
+        5.0))
+        << "no zero after " << strsignal(sig);
+    EXPECT_EQ(waitExitWithin(pid, 10.0), 128 + sig);
+    latencies.push_back(first_zero - t_kill);
+    // Settle: the supervisor's zeros end, the next run starts from rest.
+    std::this_thread::sleep_for(std::chrono::milliseconds(600));
+    EXPECT_TRUE(server_->lastCommand()->twist.isZero());
+    EXPECT_TRUE(backend_.command().isZero());
+  }
+  std::sort(latencies.begin(), latencies.end());
+  std::printf("%s of jog -> first zero at the server: %.1f / %.1f / %.1f ms\n", strsignal(sig),
+              latencies[0] * 1e3, latencies[1] * 1e3, latencies[2] * 1e3);
+  // The design bound is 200 ms (measured: a few ms); the assertion is generous
+  // so that a loaded machine cannot fail it. Without the switch no zero comes.
+  EXPECT_LT(latencies.back(), 1.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Signals, RobotCliCrash, ::testing::Values(SIGKILL, SIGSEGV),
+                         [](const auto& info) {
+                           return std::string(info.param == SIGKILL ? "SIGKILL" : "SIGSEGV");
+                         });

@@ -1,7 +1,14 @@
 // The simulated Robotino server on its own: paths, watchdog, cameras, faults.
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "core/errors.hpp"
 #include "httplib_for_tests.hpp"
@@ -158,4 +165,145 @@ TEST(RobotinoServer, ReportsAPortInUse) {
   p.port = first.port();
   RobotinoServer second(backend, p);
   EXPECT_THROW(second.start(), cp::RuntimeFault);
+}
+
+namespace {
+
+/// Opens a TCP connection to 127.0.0.1:port and leaves it idle; -1 on failure.
+int idleConnection(int port) {
+  const int s = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
+    close(s);
+    return -1;
+  }
+  return s;
+}
+
+/// One command POST on a fresh client; its round trip in seconds, < 0 when unanswered.
+double commandRoundTrip(int port) {
+  httplib::Client c("127.0.0.1", port);
+  c.set_read_timeout(10, 0);
+  const double t0 = cp::monotonicNow();
+  auto r = c.Post("/data/omnidrive?sid=x", "[0, 0, 0]", "application/json");
+  if (!r || r->status != 200) return -1.0;
+  return cp::monotonicNow() - t0;
+}
+
+}  // namespace
+
+TEST(RobotinoServer, SixteenCameraViewersDoNotHoldUpACommand) {
+  cp::test::KinematicBackend backend;
+  backend.setJpeg(fakeJpeg());
+  RobotinoServerParams p;
+  p.mjpeg_fps = 30;
+  RobotinoServer server(backend, p);
+  server.start();
+  constexpr int kViewers = 16;
+  std::atomic<bool> quit{false};
+  std::atomic<int> streaming{0};
+  std::vector<std::thread> viewers;
+  for (int i = 0; i < kViewers; ++i)
+    viewers.emplace_back([&] {
+      httplib::Client c("127.0.0.1", server.port());
+      bool counted = false;
+      c.Get("/overhead.mjpg", [&](const char*, size_t) {
+        if (!counted) {
+          counted = true;
+          ++streaming;
+        }
+        return !quit.load();
+      });
+    });
+  ASSERT_TRUE(eventually([&] { return streaming.load() == kViewers; }, 10.0)) << streaming.load();
+  std::vector<double> rtt;
+  for (int i = 0; i < 10; ++i) rtt.push_back(commandRoundTrip(server.port()));
+  quit = true;
+  for (auto& v : viewers) v.join();
+  std::sort(rtt.begin(), rtt.end());
+  std::printf("command POST while %d viewers stream: min %.2f ms, median %.2f ms, max %.2f ms\n",
+              kViewers, rtt.front() * 1e3, rtt[rtt.size() / 2] * 1e3, rtt.back() * 1e3);
+  // Answered at all (the old 16-thread pool held it > 4 s, until a viewer left).
+  EXPECT_GT(rtt.front(), 0.0);
+  EXPECT_LT(rtt.back(), 3.0);
+}
+
+TEST(RobotinoServer, TwoHundredIdleConnectionsDoNotDelayAStopAndTimeOut) {
+  cp::test::KinematicBackend backend;
+  RobotinoServer server(backend);
+  server.start();
+  std::vector<int> idle;
+  for (int i = 0; i < 200; ++i) {
+    const int s = idleConnection(server.port());
+    ASSERT_GE(s, 0);
+    idle.push_back(s);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));  // all accepted
+  const double rtt = commandRoundTrip(server.port());
+  std::printf("stop POST next to 200 idle connections: %.2f ms\n", rtt * 1e3);
+  EXPECT_GT(rtt, 0.0);
+  EXPECT_LT(rtt, 3.0);  // the 16-thread pool took 6.6 s
+  // The server closes idle connections (read and keep-alive timeouts of 1 s).
+  int closed = 0;
+  const double deadline = cp::monotonicNow() + 10.0;
+  for (int s : idle) {
+    timeval tv{};
+    tv.tv_sec = 1;
+    setsockopt(s, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+    char b;
+    while (cp::monotonicNow() < deadline) {
+      const ssize_t n = recv(s, &b, 1, 0);
+      if (n == 0) {
+        ++closed;
+        break;
+      }
+      if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) {
+        ++closed;  // reset
+        break;
+      }
+    }
+    close(s);
+  }
+  EXPECT_EQ(closed, 200);
+}
+
+namespace {
+
+class ClockedBackend : public cp::test::KinematicBackend {
+ public:
+  std::optional<double> simTime() override { return 12.5; }
+};
+
+}  // namespace
+
+TEST(RobotinoServer, ServesTheSimulatedTimeWhenTheBackendHasAClock) {
+  cp::test::KinematicBackend plain;
+  RobotinoServer a(plain);
+  a.start();
+  httplib::Client ca("127.0.0.1", a.port());
+  auto r = ca.Get("/sim/time");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 404);
+
+  ClockedBackend clocked;
+  RobotinoServer b(clocked);
+  b.start();
+  httplib::Client cb("127.0.0.1", b.port());
+  r = cb.Get("/sim/time");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200);
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(r->body)["time"].get<double>(), 12.5);
+}
+
+TEST(RobotinoServer, RejectsBadConnectionLimits) {
+  cp::test::KinematicBackend backend;
+  RobotinoServerParams p;
+  p.max_connections = 1;
+  EXPECT_THROW(RobotinoServer(backend, p), cp::InputError);
+  p = RobotinoServerParams{};
+  p.keep_alive_timeout = 0;
+  EXPECT_THROW(RobotinoServer(backend, p), cp::InputError);
 }

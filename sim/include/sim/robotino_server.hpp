@@ -10,7 +10,13 @@
 // [x,y,phi,vx,vy,omega,seq]; GET /data/bumper {"value": bool};
 // GET /data/distancesensorarray [9 numbers]; GET /data/powermanagement
 // {"voltage","current","batteryLow"}; GET /cam0 JPEG; GET /overhead.jpg JPEG;
-// GET /overhead.mjpg multipart/x-mixed-replace stream.
+// GET /overhead.mjpg multipart/x-mixed-replace stream; GET /sim/time
+// {"time": s} the simulated world time (404 when the backend has no clock).
+//
+// Every connection is served by a thread of its own (up to max_connections;
+// more wait for one to end), so long-lived camera streams and idle
+// keep-alive connections never take the thread a command needs. Idle
+// keep-alive connections are closed after keep_alive_timeout.
 #include <array>
 #include <cstddef>
 #include <memory>
@@ -38,6 +44,9 @@ class RobotBackend {
   virtual std::vector<unsigned char> cameraJpeg() = 0;
   /// A JPEG of the overhead camera; empty when there is none (404).
   virtual std::vector<unsigned char> overheadJpeg() = 0;
+  /// The simulated world time in seconds, for process tests that measure
+  /// simulated rather than wall time (GET /sim/time); nullopt: no clock (404).
+  virtual std::optional<double> simTime() { return std::nullopt; }
 };
 
 /// Faults the server can inject, for tests of the driver.
@@ -65,8 +74,12 @@ struct RobotinoServerParams {
   double slow_delay = 0.5;
   /// s. Longest time a request is held under ServerFault::NoAnswer.
   double no_answer_hold = 5.0;
-  /// Request worker threads (held requests under NoAnswer each take one).
-  int worker_threads = 16;
+  /// Most connections served at once, each by its own thread (camera
+  /// streams, held requests under NoAnswer and idle keep-alive connections
+  /// each take one); further connections wait until one ends.
+  int max_connections = 512;
+  /// s. An idle keep-alive connection is closed after this long.
+  int keep_alive_timeout = 1;
   /// Most command receipt times kept for rate measurement (oldest dropped).
   std::size_t max_recorded_commands = 100000;
   /// Battery voltage reported by /data/powermanagement, V.
