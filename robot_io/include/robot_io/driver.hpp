@@ -15,7 +15,9 @@ enum class ConnectionState {
   Connecting,    ///< requests sent, none answered yet
   Connected,     ///< the last requests were answered correctly
   Degraded,      ///< recent requests failed (timeout, HTTP error, bad JSON); still retrying
-  Failed,        ///< many consecutive failures; still retrying with backoff, recovers on success
+  Failed,        ///< many consecutive failures, or (REST) no command delivered for
+                 ///< link_timeout; still retrying with backoff, recovers on success.
+                 ///< A session stops on it (exit 3).
 };
 
 /// "disconnected", "connecting", "connected", "degraded", "failed".

@@ -1,0 +1,137 @@
+// The robot link's safety nets, timed on loopback:
+//  - dead-man switch: trip() (what a crash does) until the first zero arrives
+//    at the server, and the cost of arming (spawning the supervisor);
+//  - a command POST round trip while N camera viewers stream /overhead.mjpg
+//    from the same simulated server (each connection has its own thread).
+//
+//   build/bench/robot_io/bench_robot_io_reliability
+//
+// Counters: p50_ms / p99_ms / max_ms over the iterations.
+#include <Eigen/Core>  // before httplib.h (<resolv.h> defines _res, which breaks Eigen)
+#include <benchmark/benchmark.h>
+#include <httplib.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "core/clock.hpp"
+#include "robot_io/dead_man_switch.hpp"
+#include "robot_io/robotino_client.hpp"
+#include "sim/robotino_server.hpp"
+
+namespace {
+
+/// Counts commands and wakes a waiter on each.
+class CountingBackend : public cp::sim::RobotBackend {
+ public:
+  void setVelocity(const cp::Twist2& v) override {
+    {
+      std::lock_guard lock(m_);
+      last_ = v;
+      ++count_;
+    }
+    cv_.notify_all();
+  }
+  std::array<double, 7> odometry() override { return {0, 0, 0, 0, 0, 0, 1}; }
+  bool bumper() override { return false; }
+  std::vector<double> distances() override { return std::vector<double>(9, 0.3); }
+  std::vector<unsigned char> cameraJpeg() override { return {}; }
+  std::vector<unsigned char> overheadJpeg() override {
+    return std::vector<unsigned char>{0xFF, 0xD8, 0xFF, 0xE0, 0, 0, 0, 0, 0xFF, 0xD9};
+  }
+  long count() {
+    std::lock_guard lock(m_);
+    return count_;
+  }
+  /// Waits until a zero command arrives after the `after`-th command.
+  bool waitZeroAfter(long after, double timeout_s) {
+    std::unique_lock lock(m_);
+    return cv_.wait_for(lock, std::chrono::duration<double>(timeout_s),
+                        [&] { return count_ > after && last_.isZero(); });
+  }
+
+ private:
+  std::mutex m_;
+  std::condition_variable cv_;
+  cp::Twist2 last_;
+  long count_ = 0;
+};
+
+void report(benchmark::State& state, std::vector<double>& s) {
+  if (s.empty()) return;
+  std::sort(s.begin(), s.end());
+  state.counters["p50_ms"] = s[s.size() / 2] * 1e3;
+  state.counters["p99_ms"] = s[std::min(s.size() - 1, s.size() * 99 / 100)] * 1e3;
+  state.counters["max_ms"] = s.back() * 1e3;
+}
+
+void BM_DeadManTripToFirstZero(benchmark::State& state) {
+  CountingBackend backend;
+  cp::sim::RobotinoServer server(backend);
+  server.start();
+  cp::robot_io::DeadManParams p;
+  p.url = server.url();
+  p.supervisor = CP_DEADMAN_EXE;
+  std::vector<double> trip, arm;
+  for (auto _ : state) {
+    const double t_arm = cp::monotonicNow();
+    cp::robot_io::DeadManSwitch sw(p);
+    arm.push_back(cp::monotonicNow() - t_arm);
+    const long before = backend.count();
+    const double t0 = cp::monotonicNow();
+    sw.trip();
+    if (!backend.waitZeroAfter(before, 2.0)) state.SkipWithError("no zero within 2 s");
+    const double dt = cp::monotonicNow() - t0;
+    trip.push_back(dt);
+    state.SetIterationTime(dt);
+  }  // each destructor waits for the supervisor's 0.5 s of zeros
+  report(state, trip);
+  std::sort(arm.begin(), arm.end());
+  state.counters["arm_p50_ms"] = arm[arm.size() / 2] * 1e3;
+}
+BENCHMARK(BM_DeadManTripToFirstZero)->UseManualTime()->Iterations(20)->Unit(benchmark::kMillisecond);
+
+void BM_CommandWhileViewersStream(benchmark::State& state) {
+  const int viewers = static_cast<int>(state.range(0));
+  CountingBackend backend;
+  cp::sim::RobotinoServerParams sp;
+  sp.mjpeg_fps = 30;
+  cp::sim::RobotinoServer server(backend, sp);
+  server.start();
+  std::atomic<bool> quit{false};
+  std::atomic<int> streaming{0};
+  std::vector<std::thread> threads;
+  for (int i = 0; i < viewers; ++i)
+    threads.emplace_back([&] {
+      httplib::Client c("127.0.0.1", server.port());
+      bool counted = false;
+      c.Get("/overhead.mjpg", [&](const char*, size_t) {
+        if (!counted) ++streaming, counted = true;
+        return !quit.load();
+      });
+    });
+  const double wait_until = cp::monotonicNow() + 10.0;
+  while (streaming.load() < viewers && cp::monotonicNow() < wait_until)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  cp::robot_io::RobotinoClient client(cp::robot_io::parseRobotinoUrl(server.url()), {});
+  std::vector<double> rtt;
+  std::string error;
+  for (auto _ : state) {
+    const double t0 = cp::monotonicNow();
+    if (!client.postOmnidrive({0, 0, 0}, error)) state.SkipWithError(error.c_str());
+    rtt.push_back(cp::monotonicNow() - t0);
+  }
+  quit = true;
+  for (auto& t : threads) t.join();
+  report(state, rtt);
+}
+BENCHMARK(BM_CommandWhileViewersStream)->Arg(0)->Arg(16)->Arg(64)->Iterations(200)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
