@@ -34,9 +34,9 @@ class DeadMan : public ::testing::Test {
   }
   /// A motion command, as the crashed process would have left it.
   void move() {
-    ClientParams cp;
-    cp.sid = "deadman-test";
-    RobotinoClient client(parseRobotinoUrl(server_->url()), cp);
+    ClientParams client_params;
+    client_params.sid = "deadman-test";
+    RobotinoClient client(parseRobotinoUrl(server_->url()), client_params);
     std::string error;
     ASSERT_TRUE(client.postOmnidrive({0.2, 0, 0}, error)) << error;
     ASSERT_FALSE(backend_.command().isZero());

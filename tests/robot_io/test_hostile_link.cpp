@@ -11,6 +11,7 @@
 #include "hostile_server.hpp"
 #include "kinematic_backend.hpp"
 #include "rest_fixture.hpp"
+#include "core/errors.hpp"
 #include "robot_io/robotino_client.hpp"
 #include "robot_io/robotino_rest.hpp"
 
@@ -234,7 +235,7 @@ TEST(LinkBounds, RestParamsOutOfBoundsAreRefusedNamingTheParameter) {
   p = {};
   p.url = "http://127.0.0.1:9";
   EXPECT_NO_THROW(validate(p));
-  ClientParams cp;
-  cp.request_timeout = 0.0;
-  EXPECT_THROW(RobotinoClient(parseRobotinoUrl("http://127.0.0.1:9"), cp), cp::InputError);
+  ClientParams no_deadline;
+  no_deadline.request_timeout = 0.0;
+  EXPECT_THROW(RobotinoClient(parseRobotinoUrl("http://127.0.0.1:9"), no_deadline), cp::InputError);
 }
