@@ -122,6 +122,13 @@ int runJog(const RobotOptions& o) {
     throw RuntimeFault("robot " + c.rest.url + " unreachable (" + driver.lastError() + ")" +
                        (stopped ? "" : "; the stop could not be delivered"));
   }
+  // The first odometry can trail the first answered command; the safety
+  // layer (state age) and the travelled distance both need it.
+  if (c.rest.odometry_hz > 0.0) {
+    const double until = monotonicNow() + o.connect_wait;
+    while (!driver.odometry() && monotonicNow() < until)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
   robot_io::SafetyLayer safety(driver, c.safety);
   const auto start = driver.odometry();
   const Twist2 cmd{o.vx, o.vy, o.wz};
@@ -155,7 +162,8 @@ int runJog(const RobotOptions& o) {
   }
   if (fault || !zero_delivered)
     throw RuntimeFault("robot " + c.rest.url + ": connection lost during jog (" + driver.lastError() + ")");
-  std::this_thread::sleep_for(std::chrono::duration<double>(2.0 / c.rest.odometry_hz));
+  if (c.rest.odometry_hz > 0.0)  // let the final odometry arrive
+    std::this_thread::sleep_for(std::chrono::duration<double>(2.0 / c.rest.odometry_hz));
   const auto end = driver.odometry();
   if (start && end)
     std::printf("jog done: odometry moved (%.3f, %.3f) m, %.3f rad\n", end->x - start->x,

@@ -37,7 +37,9 @@ void closeInherited(int keep) {
 
 /// Blocks until the parent disarms (true) or goes away (false).
 bool waitForDisarmOrEof(int fd) {
-  ::write(fd, deadman::kReady, std::char_traits<char>::length(deadman::kReady));
+  // A failed write means the parent is gone already: the read below sees it.
+  const ssize_t told = ::write(fd, deadman::kReady, std::char_traits<char>::length(deadman::kReady));
+  (void)told;
   std::string got;
   for (;;) {
     char buf[64];

@@ -13,8 +13,8 @@
 // pipe and a watcher thread stops the drivers (and waits for the zeros to be
 // delivered), then sets stopRequested() so the program can leave its loop.
 // If it has not finished within exit_grace, the watcher ends the process
-// with 128 + signal. Crashes (SIGSEGV, ...) cannot send anything; the
-// Robotino then stops by itself when commands stop arriving.
+// with 128 + signal. A crash (SIGSEGV, SIGKILL, ...) runs nothing of this;
+// robot_io::DeadManSwitch covers it from a supervisor process.
 #include <initializer_list>
 #include <vector>
 
