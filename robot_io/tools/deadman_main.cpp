@@ -31,7 +31,10 @@ using namespace cp::robot_io;
 /// Closes every inherited descriptor but stdin/out/err and the watch fd, so
 /// that no socket or file of the parent is kept open by us.
 void closeInherited(int keep) {
-  for (int fd = 3; fd < 1024; ++fd)
+  const unsigned k = static_cast<unsigned>(keep);
+  const bool done = (k <= 3 || ::close_range(3, k - 1, 0) == 0) && ::close_range(k + 1, ~0U, 0) == 0;
+  if (done) return;
+  for (int fd = 3; fd < 4096; ++fd)  // close_range unavailable (kernel < 5.9)
     if (fd != keep) ::close(fd);
 }
 
