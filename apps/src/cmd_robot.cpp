@@ -15,6 +15,7 @@
 #include "core/config.hpp"
 #include "core/errors.hpp"
 #include "core/logging.hpp"
+#include "robot_io/dead_man_switch.hpp"
 #include "robot_io/robot_config.hpp"
 #include "robot_io/robotino_client.hpp"
 #include "robot_io/robotino_rest.hpp"
@@ -52,6 +53,7 @@ int runStatus(const RobotOptions& o) {
   robot_io::ClientParams cp;
   cp.connect_timeout = c.rest.connect_timeout;
   cp.read_timeout = c.rest.read_timeout;
+  cp.request_timeout = c.rest.request_timeout;  // a trickling robot cannot hold us
   cp.sid = c.rest.sid;
   robot_io::RobotinoClient client(robot_io::parseRobotinoUrl(c.rest.url), cp);
   std::string err;
@@ -106,13 +108,26 @@ int runJog(const RobotOptions& o) {
   if (!(o.rate >= 10.0) || o.rate > 200.0)
     throw InputError("--rate: must be within 10..200 Hz (got " + std::to_string(o.rate) + ")");
   const robot_io::RobotConfig c = robotConfig(o);
+  // How long a stop may take to be confirmed: one bounded request, plus slack.
+  const double stop_wait = c.rest.request_timeout + 0.1;
 
+  // Armed before anything moves; if this process dies (SIGSEGV, SIGKILL,
+  // OOM), the supervisor sends the zeros. Disarmed only after a confirmed stop.
+  const auto deadman = robot_io::armDeadManSwitch(c.rest);
   robot_io::RobotinoRestDriver driver(c.rest);
   robot_io::StopGuard guard({&driver});
   if (!driver.waitConnected(o.connect_wait)) {
-    const bool stopped = driver.stopAndWait(c.rest.connect_timeout + c.rest.read_timeout);
+    const bool stopped = driver.stopAndWait(stop_wait);
+    if (stopped) deadman->disarm();
     throw RuntimeFault("robot " + c.rest.url + " unreachable (" + driver.lastError() + ")" +
                        (stopped ? "" : "; the stop could not be delivered"));
+  }
+  // The first odometry can trail the first answered command; the safety
+  // layer (state age) and the travelled distance both need it.
+  if (c.rest.odometry_hz > 0.0) {
+    const double until = monotonicNow() + o.connect_wait;
+    while (!driver.odometry() && monotonicNow() < until)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   robot_io::SafetyLayer safety(driver, c.safety);
   const auto start = driver.odometry();
@@ -137,14 +152,18 @@ int runJog(const RobotOptions& o) {
     std::this_thread::sleep_until(next);
   }
   safety.stop(fault ? "connection failed" : "jog finished");
-  const bool zero_delivered = driver.stopAndWait(c.rest.connect_timeout + c.rest.read_timeout);
+  const bool zero_delivered = driver.stopAndWait(stop_wait);
+  // A confirmed stop ends the dead-man switch cleanly; otherwise it trips when
+  // it goes out of scope and its supervisor sends zeros as well.
+  if (zero_delivered) deadman->disarm();
   if (robot_io::StopGuard::stopRequested()) {
     spdlog::warn("jog: interrupted by signal {}; robot stopped", robot_io::StopGuard::signalNumber());
     return kExitTaskFailed;
   }
   if (fault || !zero_delivered)
     throw RuntimeFault("robot " + c.rest.url + ": connection lost during jog (" + driver.lastError() + ")");
-  std::this_thread::sleep_for(std::chrono::duration<double>(2.0 / c.rest.odometry_hz));
+  if (c.rest.odometry_hz > 0.0)  // let the final odometry arrive
+    std::this_thread::sleep_for(std::chrono::duration<double>(2.0 / c.rest.odometry_hz));
   const auto end = driver.odometry();
   if (start && end)
     std::printf("jog done: odometry moved (%.3f, %.3f) m, %.3f rad\n", end->x - start->x,
