@@ -8,6 +8,7 @@
 #include "pipeline/camera_state_source.hpp"
 #include "pipeline/map_plan.hpp"
 #include "planning/map_io.hpp"
+#include "robot_io/dead_man_switch.hpp"
 #include "robot_io/robotino_rest.hpp"
 #include "robot_io/safety_layer.hpp"
 #include "robot_io/sim_driver.hpp"
@@ -46,8 +47,14 @@ int runLivePush(const Scene& scene, const LiveRunOptions& opts, const std::files
   const std::string controller_name = controllerName(scene, opts.run);
   auto controller = control::makeController(controller_name, scene.skill);
 
+  // The dead-man switch outlives the driver: should this process die
+  // (SIGSEGV, abort, OOM kill), its supervisor still sends the robot zeros.
+  std::unique_ptr<robot_io::DeadManSwitch> deadman;
   std::unique_ptr<robot_io::Driver> driver;
-  if (scene.robot.driver == "robotino_rest") driver = robot_io::makeRobotinoRest(scene.robot.rest);
+  if (scene.robot.driver == "robotino_rest") {
+    deadman = robot_io::armDeadManSwitch(scene.robot.rest);
+    driver = robot_io::makeRobotinoRest(scene.robot.rest);
+  }
   else if (scene.robot.driver == "none") driver = makeNullDriver();
   else throw InputError(scene.file.string() + ": robot.driver: '" + scene.robot.driver +
                         "' cannot be driven live (robotino_rest | none; use corridor_push sim for the simulator)");
@@ -84,7 +91,7 @@ int runLivePush(const Scene& scene, const LiveRunOptions& opts, const std::files
   spdlog::info("run: camera {}, robot {} {}, controller {}", frames->describe(), scene.robot.driver,
                scene.robot.rest.url, controller_name);
   const SessionResult r = session.run(source);
-  driver->stopAndWait(0.5);
+  if (driver->stopAndWait(scene.robot.rest.request_timeout + 0.1) && deadman) deadman->disarm();
   spdlog::info("run: {} ({}), final error {:.3f} m, outputs in {}", r.delivered ? "delivered" : "not delivered",
                r.reason, r.final_error_m, out_dir.string());
   return exitCodeOf(r);
