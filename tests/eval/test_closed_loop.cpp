@@ -55,3 +55,20 @@ TEST(ClosedLoopDeterminism, SameSeedSameTrialBitForBit) {
   const TrialResult c = run("sine", 1.6, "large_box", 8);
   EXPECT_NE(a.robot_path_m, c.robot_path_m);  // the seed does change the trial
 }
+
+// `eval --sensing vision`: the trial renders its overhead camera every tick
+// and runs the real perception (detector, floor poses, state estimator)
+// through the same session as `run`; the embedded scene's tags.
+TEST(ClosedLoopVision, ATrialWithTheRenderedCameraDelivers) {
+  TrialConfig cfg;
+  cfg.sensing = "vision";
+  const pipeline::Scene scene = pipeline::loadScene(pipeline::defaultScenePath());
+  cfg.vision.tags = scene.tags;
+  cfg.vision.perception = scene.perception;
+  const TrialSpec spec{"ours", "straight", 1.6, "large_box", 0, 21};
+  const TrialResult r = runTrial(spec, sim::findObject(objects(), "large_box"), cfg);
+  std::printf("[measured] vision trial: delivered=%d violated=%d time=%.1fs error=%.3fm (%s)\n", r.delivered,
+              r.corridor_violated, r.time_s, r.final_error_m, r.reason.c_str());
+  EXPECT_TRUE(r.delivered) << r.reason;
+  EXPECT_GT(r.time_s, 5.0) << "the push ran (the camera saw robot and object)";
+}
