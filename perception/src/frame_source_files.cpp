@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <exception>
 #include <fstream>
 #include <sstream>
 
@@ -51,7 +53,7 @@ namespace {
 
 class VideoFileSource final : public FrameSource {
  public:
-  VideoFileSource(const fs::path& file, const FrameSourceOptions& o) : file_(file) {
+  VideoFileSource(const fs::path& file, const FrameSourceOptions& o) : file_(file), limits_(o.limits) {
     if (!fs::exists(file)) throw InputError("video '" + file.string() + "' does not exist");
     // FFmpeg only: the other backends (GStreamer, image sequences) guess at
     // names and spam the log for a file that is not a video.
@@ -63,21 +65,40 @@ class VideoFileSource final : public FrameSource {
     if (!sidecar.empty()) stamps_ = loadFrameTimestamps(sidecar);
   }
   bool read(Frame& f) override {
-    if (!cap_.read(f.image) || f.image.empty()) return false;
-    f.index = next_++;
-    const auto i = static_cast<std::size_t>(f.index);
-    // Past the sidecar's end (a truncated recording): continue at the frame rate.
-    f.stamp = i < stamps_.size()     ? stamps_[i]
-              : stamps_.empty()      ? f.index / fps_
-                                     : stamps_.back() + (static_cast<double>(i) - (stamps_.size() - 1)) / fps_;
-    return true;
+    // A bad frame is dropped and the next one read: a video cannot change
+    // size mid-file in practice, so a run of bad frames ends with the file.
+    for (;;) {
+      cv::Mat image;
+      try {
+        if (!cap_.read(image) || image.empty()) return false;
+      } catch (const std::exception& e) {
+        error_ = "video " + file_.string() + ": " + e.what();
+        return false;
+      }
+      const int index = next_++;
+      if (const auto bad = checkFrame(image, limits_)) {
+        countDrop("video " + file_.string() + " frame " + std::to_string(index) + ": " + *bad);
+        continue;
+      }
+      f.image = image;
+      f.index = index;
+      const auto i = static_cast<std::size_t>(f.index);
+      // Past the sidecar's end (a truncated recording): continue at the frame rate.
+      f.stamp = i < stamps_.size()     ? stamps_[i]
+                : stamps_.empty()      ? f.index / fps_
+                                       : stamps_.back() + (static_cast<double>(i) - (stamps_.size() - 1)) / fps_;
+      return true;
+    }
   }
+  std::string lastError() const override { return error_; }
   std::string describe() const override { return "video " + file_.string(); }
   bool isFinite() const override { return true; }
 
  private:
   fs::path file_;
+  FrameLimits limits_;
   cv::VideoCapture cap_;
+  std::string error_;
   double fps_ = 30;
   std::vector<double> stamps_;
   int next_ = 0;
@@ -86,19 +107,27 @@ class VideoFileSource final : public FrameSource {
 class ImageFilesSource final : public FrameSource {
  public:
   ImageFilesSource(const std::vector<fs::path>& files, const FrameSourceOptions& o)
-      : files_(files), fps_(o.fallback_fps > 0 ? o.fallback_fps : 30.0) {
+      : files_(files), fps_(o.fallback_fps > 0 ? o.fallback_fps : 30.0), limits_(o.limits) {
     for (const auto& f : files_)
       if (!fs::exists(f)) throw InputError("image '" + f.string() + "' does not exist");
   }
+  /// The next image that passes the frame check; a refused one is counted and skipped.
   bool read(Frame& f) override {
-    if (next_ >= static_cast<int>(files_.size())) return false;
-    const fs::path& file = files_[static_cast<std::size_t>(next_)];
-    f.image = cv::imread(file.string(), cv::IMREAD_COLOR);
-    if (f.image.empty()) throw InputError("image '" + file.string() + "' cannot be read (not an image?)");
-    f.index = next_;
-    f.stamp = next_ / fps_;
-    ++next_;
-    return true;
+    while (next_ < static_cast<int>(files_.size())) {
+      const int index = next_++;
+      const fs::path& file = files_[static_cast<std::size_t>(index)];
+      std::string reason;
+      cv::Mat image = readChecked(file, reason);
+      if (image.empty()) {
+        countDrop("image '" + file.string() + "': " + reason);
+        continue;
+      }
+      f.image = image;
+      f.index = index;
+      f.stamp = index / fps_;
+      return true;
+    }
+    return false;
   }
   std::string describe() const override {
     return files_.size() == 1 ? "image " + files_[0].string() : std::to_string(files_.size()) + " images";
@@ -106,33 +135,92 @@ class ImageFilesSource final : public FrameSource {
   bool isFinite() const override { return true; }
 
  private:
+  /// Checks the header's claimed size before decoding (a PNG or JPEG may
+  /// claim 60000x60000 in a few bytes), then the decoded frame. Returns an
+  /// empty Mat with `reason` for a refused frame; throws InputError for a
+  /// file that is not an image at all.
+  cv::Mat readChecked(const fs::path& file, std::string& reason) const {
+    std::error_code ec;
+    const auto bytes_on_disk = fs::file_size(file, ec);
+    if (ec) throw InputError("image '" + file.string() + "' cannot be read: " + ec.message());
+    if (bytes_on_disk > kMaxFileBytes) {
+      reason = "file of " + std::to_string(bytes_on_disk) + " bytes is larger than " + std::to_string(kMaxFileBytes);
+      return {};
+    }
+    std::ifstream in(file, std::ios::binary);
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(bytes_on_disk));
+    if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size())))
+      throw InputError("image '" + file.string() + "' cannot be read");
+    std::string header_error;
+    if (const auto header = readImageHeader(bytes.data(), bytes.size(), header_error)) {
+      if (const auto bad = checkFrameSize(header->width, header->height, limits_)) {
+        reason = header->format + " header: " + *bad;
+        return {};
+      }
+    }
+    cv::Mat image;
+    try {
+      image = cv::imdecode(bytes, cv::IMREAD_COLOR);
+    } catch (const std::exception& e) {  // OpenCV refuses > 2^30 pixels in formats we do not pre-check
+      reason = std::string("decoder: ") + e.what();
+      return {};
+    }
+    if (image.empty()) throw InputError("image '" + file.string() + "' cannot be read (not an image?)");
+    if (const auto bad = checkFrame(image, limits_)) {
+      reason = *bad;
+      return {};
+    }
+    return image;
+  }
+
+  static constexpr std::uintmax_t kMaxFileBytes = 512u << 20;
   std::vector<fs::path> files_;
   double fps_;
+  FrameLimits limits_;
   int next_ = 0;
 };
 
 class CameraDeviceSource final : public FrameSource {
  public:
-  CameraDeviceSource(int index, const FrameSourceOptions& o) : index_(index) {
+  CameraDeviceSource(int index, const FrameSourceOptions& o) : index_(index), limits_(o.limits) {
     if (!cap_.open(index)) throw InputError("camera device " + std::to_string(index) + " cannot be opened");
     if (o.width > 0) cap_.set(cv::CAP_PROP_FRAME_WIDTH, o.width);
     if (o.height > 0) cap_.set(cv::CAP_PROP_FRAME_HEIGHT, o.height);
   }
   bool read(Frame& f) override {
-    if (!cap_.read(f.image) || f.image.empty()) {
-      error_ = "camera device " + std::to_string(index_) + " delivered no frame";
-      return false;
+    // A few bad frames in a row are dropped; a camera delivering only bad
+    // frames is reported like a camera delivering none.
+    for (int attempt = 0; attempt < kMaxBadFramesPerRead; ++attempt) {
+      cv::Mat image;
+      try {
+        if (!cap_.read(image) || image.empty()) {
+          error_ = "camera device " + std::to_string(index_) + " delivered no frame";
+          return false;
+        }
+      } catch (const std::exception& e) {
+        error_ = "camera device " + std::to_string(index_) + ": " + e.what();
+        return false;
+      }
+      if (const auto bad = checkFrame(image, limits_)) {
+        countDrop("camera device " + std::to_string(index_) + ": " + *bad);
+        continue;
+      }
+      error_.clear();
+      f.image = image;
+      f.stamp = monotonicNow();
+      f.index = next_++;
+      return true;
     }
-    error_.clear();
-    f.stamp = monotonicNow();
-    f.index = next_++;
-    return true;
+    error_ = "camera device " + std::to_string(index_) + " delivered only bad frames (" + lastDropReason() + ")";
+    return false;
   }
   std::string describe() const override { return "camera device " + std::to_string(index_); }
   std::string lastError() const override { return error_; }
 
  private:
+  static constexpr int kMaxBadFramesPerRead = 10;
   int index_;
+  FrameLimits limits_;
   cv::VideoCapture cap_;
   int next_ = 0;
   std::string error_;

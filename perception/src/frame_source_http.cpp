@@ -6,12 +6,16 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
+#include <exception>
 #include <mutex>
 #include <thread>
 
 #include "core/clock.hpp"
 #include "core/errors.hpp"
+#include "perception/frame_check.hpp"
 #include "perception/frame_source.hpp"
+#include "perception/mjpeg_parser.hpp"
 
 namespace cp::perception {
 namespace {
@@ -31,6 +35,8 @@ class HttpStreamSource final : public FrameSource {
     if (url.rfind("https://", 0) == 0)
       throw InputError("camera URL '" + url + "': https is not supported (plain http only)");
     splitUrl(url, base_, path_);
+    if (!(o.timeout > 0.0 && o.timeout <= 3600.0))  // also refuses NaN (the cast below would be undefined)
+      throw InputError("camera URL '" + url + "': timeout must lie in (0, 3600] s (got " + std::to_string(o.timeout) + ")");
     client_ = std::make_unique<httplib::Client>(base_);
     client_->set_connection_timeout(std::chrono::milliseconds(static_cast<int>(o.timeout * 1000)));
     client_->set_read_timeout(std::chrono::milliseconds(static_cast<int>(o.timeout * 1000)));
@@ -66,33 +72,26 @@ class HttpStreamSource final : public FrameSource {
   }
 
  private:
-  void publish(const char* data, std::size_t len) {
-    cv::Mat img = cv::imdecode(cv::Mat(1, static_cast<int>(len), CV_8U, const_cast<char*>(data)), cv::IMREAD_COLOR);
-    if (img.empty()) return;
+  /// Decodes one complete JPEG from the stream after checking its header:
+  /// a refused or undecodable frame is counted, never handed out.
+  void publish(const std::string& jpeg) {
+    std::string reason;
+    cv::Mat img;
+    try {
+      img = decodeCheckedImage(reinterpret_cast<const std::uint8_t*>(jpeg.data()), jpeg.size(), opts_.limits, reason);
+    } catch (const std::exception& e) {  // bad_alloc: decodeCheckedImage catches the decoder's own
+      reason = e.what();
+    }
+    if (img.empty()) {
+      countDrop(url_ + ": " + reason);
+      return;
+    }
     std::lock_guard<std::mutex> lock(mutex_);
     latest_ = img;
     latest_stamp_ = monotonicNow();
     ++latest_seq_;
     server_error_.clear();
     cv_.notify_all();
-  }
-
-  // Extracts every complete JPEG (SOI ... EOI) from the buffer.
-  void scan() {
-    for (;;) {
-      const auto soi = buffer_.find("\xFF\xD8");
-      if (soi == std::string::npos) {
-        if (buffer_.size() > 1) buffer_.erase(0, buffer_.size() - 1);
-        return;
-      }
-      const auto eoi = buffer_.find("\xFF\xD9", soi + 2);
-      if (eoi == std::string::npos) {
-        buffer_.erase(0, soi);
-        return;
-      }
-      publish(buffer_.data() + soi, eoi + 2 - soi);
-      buffer_.erase(0, eoi + 2);
-    }
   }
 
   void setServerError(const std::string& e) {
@@ -105,39 +104,52 @@ class HttpStreamSource final : public FrameSource {
     cv_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return !running_.load(); });
   }
 
+  /// The reader thread: nothing may escape it (an exception leaving a
+  /// std::thread terminates the process), so every attempt is guarded and a
+  /// failure becomes the server error read() reports, then a reconnect.
   void run() {
     while (running_) {
-      buffer_.clear();
-      bool single_image = false;
-      auto res = client_->Get(
-          path_,
-          [&](const httplib::Response& r) {
-            if (r.status != 200) {
-              setServerError("HTTP " + std::to_string(r.status));
-              return false;
-            }
-            single_image = r.get_header_value("Content-Type").rfind("image/", 0) == 0;
-            return running_.load();
-          },
-          [&](const char* data, std::size_t len) {
-            buffer_.append(data, len);
-            if (buffer_.size() > kMaxBuffer) buffer_.clear();  // garbage without JPEG markers
-            scan();
-            return running_.load();
-          });
-      if (!running_) break;
-      if (!res) {
-        setServerError(httplib::to_string(res.error()));
+      try {
+        attempt();
+      } catch (const std::exception& e) {
+        setServerError(std::string("reader: ") + e.what());
         sleepFor(opts_.reconnect_interval);
-      } else if (single_image && res->status == 200) {
-        sleepFor(opts_.poll_interval);  // a snapshot URL: ask again
-      } else {
-        sleepFor(opts_.reconnect_interval);  // stream ended or HTTP error: reconnect
+      } catch (...) {
+        setServerError("reader: unknown exception");
+        sleepFor(opts_.reconnect_interval);
       }
     }
   }
 
-  static constexpr std::size_t kMaxBuffer = 32u << 20;
+  /// One request: a stream read until it ends, or one snapshot.
+  void attempt() {
+    parser_.reset();
+    bool single_image = false;
+    auto res = client_->Get(
+        path_,
+        [&](const httplib::Response& r) {
+          if (r.status != 200) {
+            setServerError("HTTP " + std::to_string(r.status));
+            return false;
+          }
+          single_image = r.get_header_value("Content-Type").rfind("image/", 0) == 0;
+          return running_.load();
+        },
+        [&](const char* data, std::size_t len) {
+          for (const std::string& jpeg : parser_.feed(std::string_view(data, len))) publish(jpeg);
+          return running_.load();
+        });
+    if (!running_) return;
+    if (!res) {
+      setServerError(httplib::to_string(res.error()));
+      sleepFor(opts_.reconnect_interval);
+    } else if (single_image && res->status == 200) {
+      sleepFor(opts_.poll_interval);  // a snapshot URL: ask again
+    } else {
+      sleepFor(opts_.reconnect_interval);  // stream ended or HTTP error: reconnect
+    }
+  }
+
   std::string url_, base_, path_;
   FrameSourceOptions opts_;
   std::unique_ptr<httplib::Client> client_;
@@ -145,7 +157,7 @@ class HttpStreamSource final : public FrameSource {
   std::atomic<bool> running_{true};
   mutable std::mutex mutex_;
   std::condition_variable cv_;
-  std::string buffer_;  // reader thread only
+  MjpegParser parser_;  // reader thread only
   cv::Mat latest_;
   double latest_stamp_ = -1;
   long latest_seq_ = 0, returned_seq_ = 0;

@@ -6,9 +6,13 @@
 #include <opencv2/core.hpp>
 
 #include <filesystem>
+#include <atomic>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
+
+#include "perception/frame_check.hpp"
 
 namespace cp::perception {
 
@@ -31,6 +35,29 @@ class FrameSource {
   virtual std::string lastError() const { return ""; }
   /// True when read() returning false means the end (files), not a stall.
   virtual bool isFinite() const { return false; }
+
+  /// Frames the source read but did not hand out: refused by checkFrame (or
+  /// by the header check before decoding), undecodable, or lost to an
+  /// exception on a reader thread. read() goes on with the next frame.
+  long droppedFrames() const { return dropped_.load(); }
+  /// Why the last frame was dropped ("" when none was).
+  std::string lastDropReason() const {
+    std::lock_guard<std::mutex> lock(drop_mutex_);
+    return drop_reason_;
+  }
+
+ protected:
+  /// Counts a dropped frame; safe from any thread.
+  void countDrop(const std::string& reason) {
+    std::lock_guard<std::mutex> lock(drop_mutex_);
+    drop_reason_ = reason;
+    ++dropped_;
+  }
+
+ private:
+  std::atomic<long> dropped_{0};
+  mutable std::mutex drop_mutex_;
+  std::string drop_reason_;
 };
 
 struct FrameSourceOptions {
@@ -46,6 +73,10 @@ struct FrameSourceOptions {
   double poll_interval = 0.03;
   /// Device: requested capture size (0 = the driver's default).
   int width = 0, height = 0;
+  /// What every frame must satisfy before read() hands it out (checkFrame);
+  /// set expected_width/height (FrameLimits::withCamera) to enforce the
+  /// calibrated size, and the minimum for the detector's decimation.
+  FrameLimits limits;
 };
 
 /// Opens `spec`: a device index ("0"), an http(s):// URL, an image file
