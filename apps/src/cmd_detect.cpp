@@ -4,13 +4,16 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <iostream>
+#include <sstream>
 
 #include "command_registry.hpp"
 #include "common_options.hpp"
 #include "core/config.hpp"
 #include "core/errors.hpp"
 #include "core/logging.hpp"
+#include "perception/frame_check.hpp"
 #include "perception/frame_source.hpp"
 #include "perception/tag_detector.hpp"
 
@@ -52,10 +55,29 @@ void printHuman(const std::string& source, int frame, const std::vector<cp::perc
   }
 }
 
+/// Refuses an option outside [lo, hi] (or NaN) with a message naming it: the
+/// detector's knobs go straight into libapriltag, which crashes on --blur
+/// 1000 or --decimate 1000 and silently finds nothing with --threads 100000.
+void requireInRange(double v, double lo, double hi, const std::string& option) {
+  if (v >= lo && v <= hi) return;
+  std::ostringstream msg;
+  msg << option << ": must lie in [" << lo << ", " << hi << "] (got " << v << ")";
+  throw cp::InputError(msg.str());
+}
+
+void checkDetectOptions(const DetectOptions& o) {
+  requireInRange(o.decimate, 1.0, 8.0, "--decimate");
+  requireInRange(o.blur, -10.0, 10.0, "--blur");
+  requireInRange(o.threads, 1.0, 64.0, "--threads");
+  requireInRange(o.max_frames, 0.0, 1e9, "--max-frames");
+  requireInRange(o.timeout, 0.001, 3600.0, "--timeout");
+}
+
 int runDetect(const DetectOptions& o) {
   // Detections go to stdout (JSON lines must stay parseable): logs to stderr.
   spdlog::set_default_logger(spdlog::stderr_color_mt("detect"));
   cp::setupLogging(o.common.log_level);
+  checkDetectOptions(o);
   cp::perception::DetectorParams params;
   if (!o.common.config.empty()) {
     const cp::YamlReader scene = cp::YamlReader::fromFile(o.common.config);
@@ -70,17 +92,35 @@ int runDetect(const DetectOptions& o) {
 
   cp::perception::FrameSourceOptions fo;
   fo.timeout = o.timeout;
+  // Frames too small for this decimation (libapriltag segfaults on them) or
+  // absurdly large are dropped by the sources and counted.
+  fo.limits = cp::perception::FrameLimits::forDecimation(params.decimate);
   // Open everything first: a bad input fails before any output.
   std::vector<std::pair<std::string, std::unique_ptr<cp::perception::FrameSource>>> sources;
   for (const auto& in : o.inputs) sources.emplace_back(in, cp::perception::openFrameSource(in, fo));
 
   std::size_t total = 0;
+  std::vector<std::string> refused;
   for (auto& [name, src] : sources) {
     // Live sources run until --max-frames (default 30 for them).
     const int limit = o.max_frames > 0 ? o.max_frames : (src->isFinite() ? 0 : 30);
     cp::perception::Frame frame;
     int n = 0;
+    long dropped = 0;
+    const auto reportDrops = [&] {
+      if (src->droppedFrames() == dropped) return;
+      spdlog::warn("{}: {} frame(s) dropped ({})", src->describe(), src->droppedFrames() - dropped, src->lastDropReason());
+      dropped = src->droppedFrames();
+    };
     while ((limit == 0 || n < limit) && src->read(frame)) {
+      reportDrops();
+      // The sources check every frame already; checked again here because
+      // no frame may reach libapriltag unchecked, whoever produced it.
+      if (const auto bad = cp::perception::checkFrame(frame.image, fo.limits)) {
+        spdlog::warn("{}: frame {} skipped: {}", src->describe(), frame.index, *bad);
+        ++n;
+        continue;
+      }
       const auto dets = detector.detect(frame.image);
       total += dets.size();
       if (o.json)
@@ -89,10 +129,16 @@ int runDetect(const DetectOptions& o) {
         printHuman(name, frame.index, dets);
       ++n;
     }
+    reportDrops();
     if (!src->isFinite() && n < limit)
       throw cp::RuntimeFault(src->describe() + ": " + (src->lastError().empty() ? "stopped" : src->lastError()));
     if (n == 0) spdlog::warn("{}: no frames", src->describe());
+    if (src->isFinite() && dropped > 0) refused.push_back(src->lastDropReason());
   }
+  // A file with a frame we refused is bad input (exit 2), reported after the
+  // frames that were fine so that one bad image does not hide the others.
+  if (!refused.empty())
+    throw cp::InputError(std::to_string(refused.size()) + " input(s) with refused frames, last: " + refused.back());
   std::cout.flush();
   spdlog::info("{} detections in {} input(s)", total, sources.size());
   return cp::kExitOk;
@@ -104,13 +150,13 @@ cp::app::Registration reg{"detect", [](CLI::App& parent) -> cp::app::Runner {
   cp::app::addCommonOptions(*cmd, opts->common);
   cmd->add_option("inputs", opts->inputs, "image files, video files, a camera index or an http(s) URL")->required();
   cmd->add_option("--family", opts->family, "tag family (default: the scene's tags.family, else tag36h11)");
-  cmd->add_option("--decimate", opts->decimate, "quad decimation factor (>= 1)");
-  cmd->add_option("--blur", opts->blur, "Gaussian blur sigma before quad detection (px)");
+  cmd->add_option("--decimate", opts->decimate, "quad decimation factor, 1..8");
+  cmd->add_option("--blur", opts->blur, "Gaussian blur sigma before quad detection (px), -10..10 (negative sharpens)");
   cmd->add_flag("--no-refine-edges", opts->no_refine, "do not refine quad edges at full resolution");
-  cmd->add_option("--threads", opts->threads, "detector threads");
+  cmd->add_option("--threads", opts->threads, "detector threads, 1..64");
   cmd->add_flag("--json", opts->json, "one JSON object per frame (JSON lines)");
   cmd->add_option("--max-frames", opts->max_frames, "frames per input (0 = all; live inputs default to 30)");
-  cmd->add_option("--timeout", opts->timeout, "seconds to wait for a frame from a live input");
+  cmd->add_option("--timeout", opts->timeout, "seconds to wait for a frame from a live input (<= 3600)");
   return [opts]() { return runDetect(*opts); };
 }};
 

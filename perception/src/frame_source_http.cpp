@@ -94,6 +94,14 @@ class HttpStreamSource final : public FrameSource {
     cv_.notify_all();
   }
 
+  /// Images the parser threw away (broken structure, oversized) are dropped frames too.
+  void countParserDrops() {
+    for (; parser_malformed_ < parser_.malformedImages(); ++parser_malformed_)
+      countDrop(url_ + ": malformed JPEG in the stream");
+    for (; parser_oversized_ < parser_.oversizedImages(); ++parser_oversized_)
+      countDrop(url_ + ": JPEG larger than " + std::to_string(MjpegParser::kDefaultMaxImageBytes) + " bytes in the stream");
+  }
+
   void setServerError(const std::string& e) {
     std::lock_guard<std::mutex> lock(mutex_);
     server_error_ = e;
@@ -137,6 +145,7 @@ class HttpStreamSource final : public FrameSource {
         },
         [&](const char* data, std::size_t len) {
           for (const std::string& jpeg : parser_.feed(std::string_view(data, len))) publish(jpeg);
+          countParserDrops();
           return running_.load();
         });
     if (!running_) return;
@@ -157,7 +166,8 @@ class HttpStreamSource final : public FrameSource {
   std::atomic<bool> running_{true};
   mutable std::mutex mutex_;
   std::condition_variable cv_;
-  MjpegParser parser_;  // reader thread only
+  MjpegParser parser_;  // reader thread only, as are the two counts below
+  long parser_malformed_ = 0, parser_oversized_ = 0;
   cv::Mat latest_;
   double latest_stamp_ = -1;
   long latest_seq_ = 0, returned_seq_ = 0;

@@ -7,11 +7,13 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <thread>
 
 #include "core/errors.hpp"
+#include "perception/frame_check.hpp"
 #include "perception/frame_source.hpp"
 
 namespace cp::perception {
@@ -161,6 +163,124 @@ TEST(FrameSource, MjpegStreamAndSnapshotUrlDeliverDecodedFrames) {
       EXPECT_GT(f.stamp, 0);
     }
   }
+}
+
+// --- Bad frames: dropped and counted, never handed out, never a crash. ---
+
+/// A real JPEG whose SOF0 is rewritten to claim w x h (a few bytes that
+/// would make imdecode allocate gigabytes, or throw on the reader thread).
+std::string jpegClaiming(int w, int h) {
+  std::vector<uchar> jpg;
+  cv::imencode(".jpg", numberedFrame(0), jpg);
+  for (std::size_t i = 2; i + 8 < jpg.size(); ++i)
+    if (jpg[i] == 0xFF && jpg[i + 1] == 0xC0) {
+      jpg[i + 5] = static_cast<uchar>(h >> 8);
+      jpg[i + 6] = static_cast<uchar>(h & 255);
+      jpg[i + 7] = static_cast<uchar>(w >> 8);
+      jpg[i + 8] = static_cast<uchar>(w & 255);
+      break;
+    }
+  return {jpg.begin(), jpg.end()};
+}
+
+std::string encoded(const cv::Mat& img, const std::string& ext = ".jpg") {
+  std::vector<uchar> bytes;
+  cv::imencode(ext, img, bytes);
+  return {bytes.begin(), bytes.end()};
+}
+
+/// The number numberedFrame(k) was made with, from its blue channel.
+int frameNumber(const cv::Mat& img) { return static_cast<int>(std::lround(img.at<cv::Vec3b>(5, 5)[0] / 20.0)); }
+
+TEST(FrameSource, TinyAndHugeClaimedImagesAreDroppedAndCounted) {
+  const fs::path d = tempDir();
+  const fs::path tiny = d / "tiny.png", huge = d / "huge.jpg", good = d / "good.png";
+  ASSERT_TRUE(cv::imwrite(tiny.string(), cv::Mat(3, 640, CV_8UC3, cv::Scalar(1, 2, 3))));
+  std::ofstream(huge, std::ios::binary) << jpegClaiming(60000, 60000);
+  ASSERT_TRUE(cv::imwrite(good.string(), numberedFrame(1)));
+  auto src = openImageFiles({tiny, good, huge, good});
+  Frame f;
+  std::vector<int> indices;
+  while (src->read(f)) {
+    EXPECT_FALSE(checkFrame(f.image)) << "a refused frame was handed out";
+    indices.push_back(f.index);
+  }
+  EXPECT_EQ(indices, (std::vector<int>{1, 3}));  // the good ones, with their positions
+  EXPECT_EQ(src->droppedFrames(), 2);
+  EXPECT_NE(src->lastDropReason().find("huge.jpg"), std::string::npos) << src->lastDropReason();
+  EXPECT_NE(src->lastDropReason().find("60000x60000"), std::string::npos) << src->lastDropReason();
+}
+
+TEST(FrameSource, LimitsOfTheOptionsApplyToFilesAndVideos) {
+  const fs::path video = writeVideo("small.avi", 3, 25.0);  // 160x120 frames
+  FrameSourceOptions o;
+  o.limits = FrameLimits{}.withCamera(cp::CameraIntrinsics::fromFov(640, 480, 1.0));
+  auto src = openFrameSource(video.string(), o);
+  Frame f;
+  EXPECT_FALSE(src->read(f));  // every frame has the wrong size for the calibration
+  EXPECT_EQ(src->droppedFrames(), 3);
+  EXPECT_NE(src->lastDropReason().find("640x480"), std::string::npos) << src->lastDropReason();
+}
+
+/// Serves /stream.mjpg: good frames 0..2, a 640x3 JPEG, a JPEG claiming
+/// 60000x60000, a part with garbage, then good frames 3..5, once per connection.
+class BadFrameCamera {
+ public:
+  BadFrameCamera() {
+    for (int k = 0; k < 3; ++k) parts_.push_back(encoded(numberedFrame(k)));
+    parts_.push_back(encoded(cv::Mat(3, 640, CV_8UC3, cv::Scalar(200, 200, 200))));
+    parts_.push_back(jpegClaiming(60000, 60000));
+    parts_.push_back(std::string("\xFF\xD8\xFF\xC0\x00\x11garbage", 13));
+    for (int k = 3; k < 6; ++k) parts_.push_back(encoded(numberedFrame(k)));
+    server_.Get("/stream.mjpg", [this](const httplib::Request&, httplib::Response& res) {
+      res.set_content_provider("multipart/x-mixed-replace; boundary=frame", [this](std::size_t, httplib::DataSink& sink) {
+        for (const std::string& jpg : parts_) {
+          if (stop_) return false;
+          const std::string part = "--frame\r\nContent-Type: image/jpeg\r\nContent-Length: " +
+                                   std::to_string(jpg.size()) + "\r\n\r\n" + jpg + "\r\n";
+          if (!sink.write(part.data(), part.size())) return false;
+          std::this_thread::sleep_for(std::chrono::milliseconds(30));
+        }
+        sink.done();
+        return true;
+      });
+    });
+    port_ = server_.bind_to_any_port("127.0.0.1");
+    thread_ = std::thread([this] { server_.listen_after_bind(); });
+    while (!server_.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ~BadFrameCamera() {
+    stop_ = true;
+    server_.stop();
+    thread_.join();
+  }
+  std::string url() const { return "http://127.0.0.1:" + std::to_string(port_) + "/stream.mjpg"; }
+
+ private:
+  std::vector<std::string> parts_;
+  httplib::Server server_;
+  int port_ = 0;
+  std::thread thread_;
+  std::atomic<bool> stop_{false};
+};
+
+TEST(FrameSource, BadFramesInAnMjpegStreamAreDroppedAndTheStreamGoesOn) {
+  BadFrameCamera cam;
+  FrameSourceOptions o;
+  o.timeout = 2.0;
+  o.reconnect_interval = 0.05;
+  auto src = openFrameSource(cam.url(), o);
+  Frame f;
+  int last_number = -1;
+  // Bounded: the stream repeats on reconnect; stop once a frame from after the bad ones arrived.
+  for (int reads = 0; reads < 40 && last_number < 3; ++reads) {
+    ASSERT_TRUE(src->read(f)) << src->lastError();
+    EXPECT_FALSE(checkFrame(f.image)) << "a refused frame was handed out";
+    EXPECT_EQ(f.image.cols, 160);
+    last_number = frameNumber(f.image);
+  }
+  EXPECT_GE(last_number, 3) << "no good frame after the bad ones";
+  EXPECT_GE(src->droppedFrames(), 3);  // tiny, huge claim, garbage (more after a reconnect)
 }
 
 TEST(FrameSource, UnreachableUrlTimesOutWithAReasonInsteadOfCrashing) {

@@ -135,3 +135,64 @@ TEST(MapIo, SaveThenLoadRoundTrips) {
   EXPECT_EQ(a.cells, b.cells);
   EXPECT_DOUBLE_EQ(a.origin.x, b.origin.x);
 }
+
+// --- Header bounds: a lying or nonsense header is bad input (exit 2) naming
+// the file and the key, never an allocation of gigabytes or an "unexpected error".
+
+namespace {
+
+std::string mapWith(const std::string& resolution, const std::string& origin, const std::string& image = "m.pgm") {
+  return "image: " + image + "\nresolution: " + resolution + "\norigin: " + origin +
+         "\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+}
+
+void expectNamed(const std::string& e, const std::string& file, const std::string& key) {
+  EXPECT_NE(e.find(file), std::string::npos) << e;
+  EXPECT_NE(e.find(key), std::string::npos) << e;
+}
+
+}  // namespace
+
+TEST(MapIo, NonsenseResolutionIsRefusedNamingTheKey) {
+  for (const std::string& r : {"0", ".nan", "1e9", "1e-9", "-.inf", "0.00001"}) {
+    const std::string e = errorOf(writeYaml("res.yaml", mapWith(r, "[0, 0, 0]")));
+    SCOPED_TRACE(r);
+    expectNamed(e, "res.yaml", "resolution");
+  }
+  EXPECT_NO_THROW(loadMap(writeYaml("res_ok.yaml", mapWith("0.0001", "[0, 0, 0]"))));
+}
+
+TEST(MapIo, NonsenseOriginIsRefusedNamingTheKey) {
+  for (const std::string& o : {"[.nan, 0, 0]", "[0, .inf, 0]", "[0, 0, .nan]", "[1e300, 0, 0]"}) {
+    const std::string e = errorOf(writeYaml("orig.yaml", mapWith("0.05", o)));
+    SCOPED_TRACE(o);
+    expectNamed(e, "orig.yaml", "origin");
+  }
+}
+
+TEST(MapIo, AnImageHeaderClaimingAHugeMapIsRefusedBeforeDecoding) {
+  const fs::path d = tempDir();
+  // PGM headers claiming 100000 x 100000 (and one just over the cell cap),
+  // with almost no pixel data behind them.
+  for (const std::string& dims : {"100000 100000", "16385 10", "9000 9000"}) {
+    std::ofstream(d / "huge.pgm", std::ios::binary) << "P5\n# a comment\n" << dims << "\n255\n" << std::string(16, '\0');
+    const std::string e = errorOf(writeYaml("huge.yaml", mapWith("0.05", "[0, 0, 0]", "huge.pgm")));
+    SCOPED_TRACE(dims);
+    expectNamed(e, "huge.yaml", "image");
+    EXPECT_NE(e.find("pixels"), std::string::npos) << e;
+  }
+  // A PNG whose IHDR claims 60000 x 60000.
+  std::string png("\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR\0\0\xea\x60\0\0\xea\x60\x08\x00\0\0\0\0\0\0\0\0", 37);
+  std::ofstream(d / "huge.png", std::ios::binary) << png;
+  const std::string e = errorOf(writeYaml("hugepng.yaml", mapWith("0.05", "[0, 0, 0]", "huge.png")));
+  expectNamed(e, "hugepng.yaml", "image");
+  EXPECT_NE(e.find("60000x60000"), std::string::npos) << e;
+}
+
+TEST(MapIo, ADirectoryOrATruncatedImageIsRefusedNamingTheKey) {
+  const fs::path d = tempDir();
+  fs::create_directories(d / "adir.pgm");
+  expectNamed(errorOf(writeYaml("dir.yaml", mapWith("0.05", "[0, 0, 0]", "adir.pgm"))), "dir.yaml", "image");
+  std::ofstream(d / "short.pgm", std::ios::binary) << "P5\n400 300\n255\n" << std::string(10, '\x7f');
+  expectNamed(errorOf(writeYaml("short.yaml", mapWith("0.05", "[0, 0, 0]", "short.pgm"))), "short.yaml", "image");
+}

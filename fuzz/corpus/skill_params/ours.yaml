@@ -1,0 +1,10 @@
+target_margin: 0.15
+corridor_guard: 0.12
+relocate_clearance: 0.10
+compensation: false
+speed_modulation: false
+forget_prior: false
+approach_behind: true
+goal_slowdown_distance: 0.3
+done_margin: 0.03
+goal_tolerance: 0.06
