@@ -13,6 +13,7 @@ PACKAGES=(
   libbox2d-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   ffmpeg
+  clang libclang-rt-14-dev libfuzzer-14-dev
 )
 
 missing=()

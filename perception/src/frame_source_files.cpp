@@ -143,6 +143,7 @@ class ImageFilesSource final : public FrameSource {
     std::error_code ec;
     const auto bytes_on_disk = fs::file_size(file, ec);
     if (ec) throw InputError("image '" + file.string() + "' cannot be read: " + ec.message());
+    if (bytes_on_disk == 0) throw InputError("image '" + file.string() + "' is empty");
     if (bytes_on_disk > kMaxFileBytes) {
       reason = "file of " + std::to_string(bytes_on_disk) + " bytes is larger than " + std::to_string(kMaxFileBytes);
       return {};

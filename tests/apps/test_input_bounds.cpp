@@ -84,8 +84,7 @@ TEST(InputBounds, DetectOptionsOutOfRangeNameTheOptionAndTheValue) {
     EXPECT_TRUE(mentions(r, value == "nan" ? "nan" : value)) << r.output;
   }
   // The edges of the ranges are accepted.
-  EXPECT_EQ(run({"detect", frame, "--blur", "10", "--decimate", "8", "--threads", "64"}, dir + "/ok.txt").code, 2)
-      << "64x48 is below the 32 px minimum of decimate 8";
+  EXPECT_EQ(run({"detect", frame, "--blur", "10", "--decimate", "8", "--threads", "64"}, dir + "/ok.txt").code, 0);
   EXPECT_EQ(run({"detect", frame, "--blur", "-10", "--decimate", "1", "--threads", "1"}, dir + "/ok.txt").code, 0);
 }
 

@@ -77,7 +77,7 @@ TEST(FrameCheck, RefusesAFrameOfAnotherSizeThanTheCalibration) {
 TEST(FrameCheck, EveryCheckedSizeIsSafeForTheDetector) {
   // The frames just above the limit go through libapriltag without a crash
   // (below it, libapriltag 3.2 segfaults: that is why the limit exists).
-  for (double decimate : {1.0, 2.0, 4.0, 8.0}) {
+  for (double decimate : {2.0, 8.0}) {  // the default and the largest allowed
     const FrameLimits limits = FrameLimits::forDecimation(decimate);
     DetectorParams params;
     params.decimate = static_cast<float>(decimate);

@@ -117,7 +117,11 @@ TEST(MjpegParser, AnImageStartingInsideAnotherResynchronises) {
 
 TEST(MjpegParser, MemoryIsBounded) {
   MjpegParser parser(4096);
-  const std::string big = jpeg(4, 640, 480);
+  cv::Mat noise(240, 320, CV_8UC3);
+  cv::randu(noise, 0, 255);  // noise does not compress: tens of kilobytes
+  std::vector<uchar> bytes;
+  cv::imencode(".jpg", noise, bytes);
+  const std::string big(bytes.begin(), bytes.end());
   ASSERT_GT(big.size(), 4096u * 2);
   const std::string small = jpeg(5, 32, 24);
   ASSERT_LT(small.size(), 4096u);

@@ -154,7 +154,7 @@ void expectNamed(const std::string& e, const std::string& file, const std::strin
 }  // namespace
 
 TEST(MapIo, NonsenseResolutionIsRefusedNamingTheKey) {
-  for (const std::string& r : {"0", ".nan", "1e9", "1e-9", "-.inf", "0.00001"}) {
+  for (const char* r : {"0", ".nan", "1e9", "1e-9", "-.inf", "0.00001"}) {
     const std::string e = errorOf(writeYaml("res.yaml", mapWith(r, "[0, 0, 0]")));
     SCOPED_TRACE(r);
     expectNamed(e, "res.yaml", "resolution");
@@ -163,7 +163,7 @@ TEST(MapIo, NonsenseResolutionIsRefusedNamingTheKey) {
 }
 
 TEST(MapIo, NonsenseOriginIsRefusedNamingTheKey) {
-  for (const std::string& o : {"[.nan, 0, 0]", "[0, .inf, 0]", "[0, 0, .nan]", "[1e300, 0, 0]"}) {
+  for (const char* o : {"[.nan, 0, 0]", "[0, .inf, 0]", "[0, 0, .nan]", "[1e300, 0, 0]"}) {
     const std::string e = errorOf(writeYaml("orig.yaml", mapWith("0.05", o)));
     SCOPED_TRACE(o);
     expectNamed(e, "orig.yaml", "origin");
@@ -174,7 +174,7 @@ TEST(MapIo, AnImageHeaderClaimingAHugeMapIsRefusedBeforeDecoding) {
   const fs::path d = tempDir();
   // PGM headers claiming 100000 x 100000 (and one just over the cell cap),
   // with almost no pixel data behind them.
-  for (const std::string& dims : {"100000 100000", "16385 10", "9000 9000"}) {
+  for (const char* dims : {"100000 100000", "16385 10", "9000 9000"}) {
     std::ofstream(d / "huge.pgm", std::ios::binary) << "P5\n# a comment\n" << dims << "\n255\n" << std::string(16, '\0');
     const std::string e = errorOf(writeYaml("huge.yaml", mapWith("0.05", "[0, 0, 0]", "huge.pgm")));
     SCOPED_TRACE(dims);
