@@ -13,7 +13,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const YAML::Exception&) {
     return 0;  // not YAML: loadYamlFile turns this into an InputError (fuzz_yaml_reader covers it)
   }
-  const cp::YamlReader reader(node, "scene.yaml", "robot");
-  cp::fuzz::expectOnlyInputErrors("robot_io::loadRobotConfig", [&] { (void)cp::robot_io::loadRobotConfig(reader); });
+  // The reader itself refuses a document that is not a mapping (InputError, as in the app).
+  cp::fuzz::expectOnlyInputErrors("robot_io::loadRobotConfig", [&] {
+    const cp::YamlReader reader(node, "scene.yaml", "robot");
+    (void)cp::robot_io::loadRobotConfig(reader);
+  });
   return 0;
 }

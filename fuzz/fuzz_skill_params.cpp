@@ -13,7 +13,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const YAML::Exception&) {
     return 0;  // not YAML: loadYamlFile turns this into an InputError (fuzz_yaml_reader covers it)
   }
-  const cp::YamlReader reader(node, "scene.yaml", "controller");
-  cp::fuzz::expectOnlyInputErrors("control::loadSkillParams", [&] { (void)cp::control::loadSkillParams(reader); });
+  // The reader itself refuses a document that is not a mapping (InputError, as in the app).
+  cp::fuzz::expectOnlyInputErrors("control::loadSkillParams", [&] {
+    const cp::YamlReader reader(node, "scene.yaml", "controller");
+    (void)cp::control::loadSkillParams(reader);
+  });
   return 0;
 }

@@ -13,7 +13,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const YAML::Exception&) {
     return 0;  // not YAML: loadYamlFile turns this into an InputError (fuzz_yaml_reader covers it)
   }
-  const cp::YamlReader reader(node, "scene.yaml", "tags");
-  cp::fuzz::expectOnlyInputErrors("perception::loadTagLayout", [&] { (void)cp::perception::loadTagLayout(reader); });
+  // The reader itself refuses a document that is not a mapping (InputError, as in the app).
+  cp::fuzz::expectOnlyInputErrors("perception::loadTagLayout", [&] {
+    const cp::YamlReader reader(node, "scene.yaml", "tags");
+    (void)cp::perception::loadTagLayout(reader);
+  });
   return 0;
 }
