@@ -18,8 +18,16 @@ PACKAGES=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   ffmpeg
   chromium chromium-driver nodejs
+  clang libclang-rt-14-dev libfuzzer-14-dev
 )
 
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+install_npm_packages() {
 # ---- begin: ui browser test (issue 16) --------------------------------------
 # tests/ui drives the console page in the system Chromium (above) with
 # playwright-core from npm, pinned by tests/ui/browser/package-lock.json.
@@ -35,14 +43,11 @@ if [ ! -d "$UI_BROWSER_DIR/node_modules/playwright-core" ]; then
   fi
 fi
 # ---- end: ui browser test ---------------------------------------------------
-
-missing=()
-for p in "${PACKAGES[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
+}
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#PACKAGES[@]} packages present"
+  install_npm_packages
   exit 0
 fi
 
@@ -75,3 +80,4 @@ apt=("${SUDO[@]}" env DEBIAN_FRONTEND=noninteractive apt-get -y -q)
 step "update the package lists" "${apt[@]}" update
 step "install ${#missing[@]} packages: ${missing[*]}" "${apt[@]}" install --no-install-recommends "${missing[@]}"
 rm -f "$LOG"
+install_npm_packages
