@@ -166,6 +166,8 @@ SkillParams loadSkillParams(const cp::YamlReader& node) {
     std::set<std::string> known;
     forEachField(p, [&](const char* key, auto&) { known.insert(key); });
     for (auto it = n.begin(); it != n.end(); ++it) {
+      // A mapping or list used as a key (found by fuzz/skill_params) is bad input, not a crash.
+      if (!it->first.IsScalar()) node.fail("", "keys must be plain names");
       const std::string key = it->first.as<std::string>();
       if (!known.count(key)) node.fail(key, "unknown controller parameter (known: " + knownKeys() + ")");
     }

@@ -75,6 +75,7 @@ void YamlReader::rejectUnreadKeys() const {
     }
     if (!n.IsMap()) return;
     for (const auto& kv : n) {
+      if (!kv.first.IsScalar()) throw InputError(file_ + ": " + (base.empty() ? "document" : base) + ": keys must be plain names");
       const std::string key = kv.first.as<std::string>();
       const std::string name = base.empty() ? key : base + "." + key;
       if (!read_->count(name)) {

@@ -63,6 +63,8 @@ int runLivePush(const Scene& scene, const LiveRunOptions& opts, const std::files
 
   perception::FrameSourceOptions fo;
   fo.timeout = 0.1;  // short, so a stalled camera gives stale ticks and the loop keeps stopping the robot
+  fo.limits = perception::FrameLimits::forDecimation(scene.perception.detector.decimate)
+                  .withCamera(loadCameraIntrinsics(scene.camera.intrinsics));
   std::unique_ptr<perception::FrameSource> frames;
   try {
     frames = perception::openFrameSource(scene.camera.source, fo);
@@ -92,8 +94,9 @@ int runLivePush(const Scene& scene, const LiveRunOptions& opts, const std::files
                scene.robot.rest.url, controller_name);
   const SessionResult r = session.run(source);
   if (driver->stopAndWait(scene.robot.rest.request_timeout + 0.1) && deadman) deadman->disarm();
-  spdlog::info("run: {} ({}), final error {:.3f} m, outputs in {}", r.delivered ? "delivered" : "not delivered",
-               r.reason, r.final_error_m, out_dir.string());
+  spdlog::info("run: {} ({}), final error {:.3f} m, {} camera frames refused, outputs in {}",
+               r.delivered ? "delivered" : "not delivered", r.reason, r.final_error_m, frames->droppedFrames(),
+               out_dir.string());
   return exitCodeOf(r);
 }
 

@@ -32,6 +32,7 @@ VisionTracker::VisionTracker(const CameraIntrinsics& intrinsics, const perceptio
     : camera_(intrinsics), layout_(layout), detector_(detectorParams(params, layout)),
       background_(params.perception.background), params_(params),
       state_(estimatorParams(params)) {
+  limits_ = perception::FrameLimits::forDecimation(params.perception.detector.decimate).withCamera(intrinsics);
   if (floor) adoptFloor(*floor);
 }
 
@@ -46,6 +47,13 @@ void VisionTracker::addOdometry(double stamp, const std::array<double, 7>& o) {
 }
 
 void VisionTracker::update(const cv::Mat& frame, double stamp, double now, TickState& out) {
+  // libapriltag must never see a frame it cannot take (a few rows high
+  // crashes it): such a frame is counted and the estimates just age.
+  if (const auto why = perception::checkFrame(frame, limits_)) {
+    if (refused_++ % 100 == 0) spdlog::warn("frame refused ({}): {} so far", *why, refused_);
+    refresh(now, out);
+    return;
+  }
   ++frames_;
   const double t0 = monotonicNow();
   const auto detections = detector_.detect(frame);

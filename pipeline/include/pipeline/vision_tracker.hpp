@@ -12,6 +12,7 @@
 #include "perception/background_model.hpp"
 #include "perception/camera_model.hpp"
 #include "perception/floor_pose.hpp"
+#include "perception/frame_check.hpp"
 #include "perception/object_footprint.hpp"
 #include "perception/pose_estimator.hpp"
 #include "perception/state_estimator.hpp"
@@ -56,6 +57,8 @@ class VisionTracker {
   bool floorKnown() const { return floor_.has_value(); }
   const perception::FloorCalibration& floor() const { return *floor_; }
   int framesProcessed() const { return frames_; }
+  /// Frames refused by the frame check (too small, too large, wrong size for the camera).
+  int framesRefused() const { return refused_; }
 
  private:
   bool project(const Vec2& world, double height, cv::Point& px) const;
@@ -71,7 +74,8 @@ class VisionTracker {
   VisionParams params_;
   perception::StateEstimator state_;
   bool footprint_done_ = false;
-  int frames_ = 0;
+  perception::FrameLimits limits_;
+  int frames_ = 0, refused_ = 0;
 };
 
 /// The scene's camera (intrinsics, floor.yaml or anchors), tags and perception settings.
