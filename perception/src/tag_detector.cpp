@@ -18,6 +18,23 @@ struct TagDetector::Impl {
   mutable cv::Mat gray;
 };
 
+DetectorParams DetectorParams::stillImage() {
+  DetectorParams p;
+  p.decimate = 1.0f;
+  p.blur = 0.0f;
+  p.refine_edges = true;
+  return p;
+}
+
+DetectorParams DetectorParams::live() {
+  DetectorParams p;
+  p.decimate = 1.0f;
+  p.blur = 0.8f;
+  return p;
+}
+
+DetectorParams DetectorParams::liveFullFrame() { return DetectorParams{}; }
+
 const std::vector<std::string>& supportedTagFamilies() { return tagFamilyNames(); }
 
 TagDetector::TagDetector(const DetectorParams& params) : params_(params), impl_(std::make_unique<Impl>()) {

@@ -171,9 +171,11 @@ struct OverheadRenderer::Impl {
   cv::Mat background;  // clean (no blur, no noise)
   std::uint64_t frame = 0;
   std::vector<std::int16_t> noise_pool;
+  ShotNoise shot_noise;
 
-  // Per render() call: the dynamic scene.
-  Cylinder robot;
+  // Per render() call (per sub-frame): the dynamic scene.
+  Cylinder robot_cyl;
+  cv::Rect box_robot, box_object;
   PlacedTag robot_tag, object_tag;
   std::vector<Prism> object_prisms;
   std::vector<Cylinder> object_cylinders;
@@ -222,7 +224,7 @@ struct OverheadRenderer::Impl {
   Sample dynamicSample(double u, double v) const {
     const Vec3 d = ray(u, v);
     Sample s;
-    RayHit best = intersect(robot, C, d);
+    RayHit best = intersect(robot_cyl, C, d);
     int which = best.face == Face::None ? -1 : 1;
     for (const Prism& p : object_prisms) {
       const RayHit h = intersect(p, C, d);
@@ -264,6 +266,7 @@ struct OverheadRenderer::Impl {
   void renderRegion(cv::Mat& img, const cv::Rect& roi, const SampleFn& sample) const {
     if (roi.width <= 0 || roi.height <= 0) return;
     const int S = std::clamp(params.supersampling, 1, 8);
+    const bool lit = params.effects.lit();
     std::vector<Sample> corners(static_cast<std::size_t>(roi.width + 1) * (roi.height + 1));
     for (int j = 0; j <= roi.height; ++j)
       for (int i = 0; i <= roi.width; ++i)
@@ -277,17 +280,21 @@ struct OverheadRenderer::Impl {
         const bool uniform = a.sameAs(corners[k + 1]) && a.sameAs(corners[k + roi.width + 1]) &&
                              a.sameAs(corners[k + roi.width + 2]);
         cv::Vec3b& px = row[roi.x + i];
+        // The light falls on the scene (samples); pixels kept from the
+        // background are lit already.
+        const float g = lit ? static_cast<float>(lightGain(params.effects, cam.width, cam.height, roi.x + i, roi.y + j))
+                            : 1.0f;
         if (uniform) {
           if (a.key == -1) continue;  // the background stays
-          px = cv::Vec3b(cv::saturate_cast<uchar>(a.bgr[0]), cv::saturate_cast<uchar>(a.bgr[1]),
-                         cv::saturate_cast<uchar>(a.bgr[2]));
+          px = cv::Vec3b(cv::saturate_cast<uchar>(a.bgr[0] * g), cv::saturate_cast<uchar>(a.bgr[1] * g),
+                         cv::saturate_cast<uchar>(a.bgr[2] * g));
           continue;
         }
         double acc[3] = {0, 0, 0};
         for (int sj = 0; sj < S; ++sj)
           for (int si = 0; si < S; ++si) {
             const Sample s = sample(roi.x + i - 0.5 + (si + 0.5) / S, roi.y + j - 0.5 + (sj + 0.5) / S);
-            for (int c = 0; c < 3; ++c) acc[c] += s.key == -1 ? px[c] : s.bgr[c];
+            for (int c = 0; c < 3; ++c) acc[c] += s.key == -1 ? px[c] : s.bgr[c] * g;
           }
         for (int c = 0; c < 3; ++c) px[c] = cv::saturate_cast<uchar>(acc[c] / (S * S));
       }
@@ -367,6 +374,72 @@ struct OverheadRenderer::Impl {
     }
   }
 
+  // Sets the dynamic scene (robot, object, their tags) at the given poses;
+  // returns the pixel box that shows it.
+  cv::Rect placeDynamic(const World& world, const Pose2& robot, const Pose2& obj) {
+    robot_cyl = Cylinder{robot.position(), world.params().robot_radius, scene.robot_tag.height};
+    const RenderTag& rt = scene.robot_tag;
+    const Vec2 rt_centre = robot.transformToWorld(rt.offset);
+    robot_tag = PlacedTag{&robot_bitmap, Pose2{rt_centre.x(), rt_centre.y(), robot.yaw + rt.yaw_offset},
+                          rt.size / robot_bitmap.width_at_border};
+    const ObjectSpec& spec = world.object();
+    const RenderTag& ot = scene.object_tag;
+    const double object_height = ot.height > 0.0 ? ot.height : spec.height;
+    if (object_height >= C.z()) throw InputError("renderer: the camera must be above the object's top");
+    const Vec2 ot_centre = obj.transformToWorld(ot.offset);
+    object_tag = PlacedTag{&object_bitmap, Pose2{ot_centre.x(), ot_centre.y(), obj.yaw + ot.yaw_offset},
+                           ot.size / object_bitmap.width_at_border};
+    object_prisms.clear();
+    object_cylinders.clear();
+    for (const ObjectPart& part : spec.parts) {
+      if (part.kind == ObjectPart::Kind::Circle) {
+        object_cylinders.push_back(Cylinder{obj.transformToWorld(part.centre), part.radius, object_height});
+      } else {
+        Prism p;
+        p.height = object_height;
+        for (const Vec2& v : part.vertices) p.vertices.push_back(obj.transformToWorld(v));
+        object_prisms.push_back(std::move(p));
+      }
+    }
+    const auto& rgb = spec.colour_rgb;
+    object_colour = {static_cast<float>(rgb[2]), static_cast<float>(rgb[1]), static_cast<float>(rgb[0])};
+    // The bounding circle turns with the body about its origin.
+    const Vec2 obj_centre = obj.transformToWorld(spec.bounding_centre);
+    box_robot = boxAround(circlePoints(robot.position(), world.params().robot_radius, rt.height), 3);
+    box_object = boxAround(circlePoints(obj_centre, world.objectRadius(), object_height), 3);
+    return box_robot | box_object;
+  }
+
+  // Renders the dynamic scene at the given poses into `img`.
+  void renderDynamic(cv::Mat& img, const World& world, const Pose2& robot, const Pose2& obj) {
+    placeDynamic(world, robot, obj);
+    auto dyn = [this](double u, double v) { return dynamicSample(u, v); };
+    // Overlapping boxes are rendered once: the union when they overlap.
+    if ((box_robot & box_object).area() > 0) {
+      renderRegion(img, box_robot | box_object, dyn);
+    } else {
+      renderRegion(img, box_robot, dyn);
+      renderRegion(img, box_object, dyn);
+    }
+  }
+
+  // Sub-frames for the motion blur: enough that a body's fastest point
+  // moves about half a pixel between two (1 = no blur).
+  int subframesFor(const World& world) const {
+    const double T = params.effects.exposure_time;
+    if (!(T > 0.0) || params.effects.max_subframes <= 1) return 1;
+    const Twist2 vr = world.robotVelocity();
+    const Twist2 vo = world.objectVelocityWorld();
+    const double r_obj = world.objectRadius() + (world.objectCentre() - world.objectPose().position()).norm();
+    const double speed = std::max(std::hypot(vr.vx, vr.vy) + std::abs(vr.wz) * world.params().robot_radius,
+                                  std::hypot(vo.vx, vo.vy) + std::abs(vo.wz) * r_obj);  // m/s
+    const double top = std::max(scene.robot_tag.height, world.object().height);
+    const double px_per_m = std::max(cam.fx(), cam.fy()) / std::max(0.1, C.z() - top);
+    const double motion_px = speed * T * px_per_m;
+    if (motion_px < 0.25) return 1;
+    return std::clamp(static_cast<int>(std::ceil(motion_px / 0.5)) + 1, 2, params.effects.max_subframes);
+  }
+
   cv::Mat finish(const cv::Mat& clean) {
     cv::Mat out;
     if (params.blur_sigma > 0.0)
@@ -374,7 +447,9 @@ struct OverheadRenderer::Impl {
     else
       out = clean.clone();
     ++frame;
+    if (params.effects.shot_noise > 0.0) shot_noise.apply(out, params.effects.shot_noise, params.seed, frame);
     if (params.noise_sigma > 0.0) addNoise(out);
+    if (params.effects.jpeg_quality > 0) out = jpegRoundTrip(out, params.effects.jpeg_quality);
     return out;
   }
 };
@@ -390,6 +465,7 @@ OverheadRenderer::OverheadRenderer(const CameraIntrinsics& intrinsics, const Eig
   if (!(params.noise_sigma >= 0.0) || !(params.blur_sigma >= 0.0))
     throw InputError("renderer: noise_sigma and blur_sigma must be >= 0");
   if (params.supersampling < 1 || params.supersampling > 8) throw InputError("renderer: supersampling must be in 1..8");
+  validate(params.effects);
   for (const RenderTag* t : {&scene.robot_tag, &scene.object_tag})
     if (!(t->size > 0.0)) throw InputError("renderer: tag " + std::to_string(t->id) + " size must be > 0");
   if (!(scene.robot_tag.height > 0.0)) throw InputError("renderer: robot tag height must be > 0");
@@ -435,52 +511,53 @@ cv::Mat OverheadRenderer::render(const World& world) {
   r.map = world.map();
   r.ensureBackground();
   cv::Mat clean = r.background.clone();
-
-  // The dynamic scene at this instant.
   const Pose2 robot = world.robotPose();
-  r.robot = Cylinder{robot.position(), world.params().robot_radius, r.scene.robot_tag.height};
-  const RenderTag& rt = r.scene.robot_tag;
-  r.robot_tag = PlacedTag{&r.robot_bitmap,
-                          Pose2{robot.transformToWorld(rt.offset).x(), robot.transformToWorld(rt.offset).y(),
-                                robot.yaw + rt.yaw_offset},
-                          rt.size / r.robot_bitmap.width_at_border};
-  const ObjectSpec& spec = world.object();
   const Pose2 obj = world.objectPose();
-  const RenderTag& ot = r.scene.object_tag;
-  const double object_height = ot.height > 0.0 ? ot.height : spec.height;
-  if (object_height >= r.C.z()) throw InputError("renderer: the camera must be above the object's top");
-  const Vec2 ot_centre = obj.transformToWorld(ot.offset);
-  r.object_tag = PlacedTag{&r.object_bitmap, Pose2{ot_centre.x(), ot_centre.y(), obj.yaw + ot.yaw_offset},
-                           ot.size / r.object_bitmap.width_at_border};
-  r.object_prisms.clear();
-  r.object_cylinders.clear();
-  for (const ObjectPart& part : spec.parts) {
-    if (part.kind == ObjectPart::Kind::Circle) {
-      r.object_cylinders.push_back(Cylinder{obj.transformToWorld(part.centre), part.radius, object_height});
-    } else {
-      Prism p;
-      p.height = object_height;
-      for (const Vec2& v : part.vertices) p.vertices.push_back(obj.transformToWorld(v));
-      r.object_prisms.push_back(std::move(p));
-    }
+  const int subframes = r.subframesFor(world);
+  if (subframes <= 1) {
+    r.renderDynamic(clean, world, robot, obj);
+    return r.finish(clean);
   }
-  const auto& rgb = spec.colour_rgb;
-  r.object_colour = {static_cast<float>(rgb[2]), static_cast<float>(rgb[1]), static_cast<float>(rgb[0])};
-
-  std::vector<Vec3> pts = r.circlePoints(robot.position(), world.params().robot_radius, rt.height);
-  const std::vector<Vec3> more = r.circlePoints(world.objectCentre(), world.objectRadius(), object_height);
-  const cv::Rect box_robot = r.boxAround(pts, 3);
-  const cv::Rect box_object = r.boxAround(more, 3);
-  auto dyn = [&r](double u, double v) { return r.dynamicSample(u, v); };
-  // Overlapping boxes are rendered once: the union when they overlap.
-  if ((box_robot & box_object).area() > 0) {
-    r.renderRegion(clean, box_robot | box_object, dyn);
-  } else {
-    r.renderRegion(clean, box_robot, dyn);
-    r.renderRegion(clean, box_object, dyn);
+  // Motion blur: the bodies at poses spread over the exposure (centred on
+  // now, moving at their current velocity), rendered over the background and
+  // averaged. Only the box swept by the bodies is rendered K times.
+  const Twist2 vr = world.robotVelocity();
+  const Vec2 vr_world = robot.rotateToWorld(Vec2(vr.vx, vr.vy));
+  const Twist2 vo = world.objectVelocityWorld();
+  auto at = [](const Pose2& p, const Vec2& v, double w, double dt) {
+    return Pose2{p.x + v.x() * dt, p.y + v.y() * dt, p.yaw + w * dt};
+  };
+  const double T = r.params.effects.exposure_time;
+  cv::Rect swept;
+  for (double f : {-0.5, 0.5}) {
+    const cv::Rect b = r.placeDynamic(world, at(robot, vr_world, vr.wz, f * T), at(obj, Vec2(vo.vx, vo.vy), vo.wz, f * T));
+    swept = swept.area() > 0 ? (swept | b) : b;
   }
+  // A little room for the arc the bodies' bounding circles follow when turning.
+  swept = cv::Rect(swept.x - 2, swept.y - 2, swept.width + 4, swept.height + 4) & cv::Rect(0, 0, clean.cols, clean.rows);
+  if (swept.area() <= 0) return r.finish(clean);
+  cv::Mat acc = cv::Mat::zeros(swept.size(), CV_32FC3);
+  cv::Mat sub;
+  for (int k = 0; k < subframes; ++k) {
+    const double dt = (static_cast<double>(k) / (subframes - 1) - 0.5) * T;
+    r.background.copyTo(sub);
+    r.renderDynamic(sub, world, at(robot, vr_world, vr.wz, dt), at(obj, Vec2(vo.vx, vo.vy), vo.wz, dt));
+    cv::accumulate(sub(swept), acc);
+  }
+  acc.convertTo(clean(swept), CV_8UC3, 1.0 / subframes);
   return r.finish(clean);
 }
+
+void OverheadRenderer::setEffects(const CameraEffects& effects) {
+  validate(effects);
+  const bool relight = effects.light_gradient != impl_->params.effects.light_gradient ||
+                       effects.light_direction != impl_->params.effects.light_direction ||
+                       effects.vignetting != impl_->params.effects.vignetting;
+  impl_->params.effects = effects;
+  if (relight) impl_->background_valid = false;  // the cached background is lit
+}
+
+const CameraEffects& OverheadRenderer::effects() const { return impl_->params.effects; }
 
 bool OverheadRenderer::project(const Eigen::Vector3d& p_world, cv::Point2d& pixel) const {
   return impl_->project(p_world, pixel);

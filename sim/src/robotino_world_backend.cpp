@@ -51,6 +51,11 @@ struct RobotinoWorldBackend::Impl {
     positive(p.distance_range, "distance_range");
     if (p.jpeg_quality < 1 || p.jpeg_quality > 100)
       throw InputError("world backend: jpeg_quality must be within 1..100");
+    if (renderer && p.camera_effects) {
+      CameraEffects e = *p.camera_effects;
+      e.jpeg_quality = 0;  // the stream's own encoding is the JPEG step
+      renderer->setEffects(e);  // InputError naming the field when out of range
+    }
     robot_radius = world.params().robot_radius;
     map = world.map();
     publish();

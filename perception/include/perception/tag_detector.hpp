@@ -37,7 +37,9 @@ inline cv::Point2d openCvPixel(const cp::Vec2& apriltag_px) {
   return {apriltag_px.x() - kApriltagPixelOffset, apriltag_px.y() - kApriltagPixelOffset};
 }
 
-/// Detector settings (libapriltag's own knobs).
+/// Detector settings (libapriltag's own knobs). The member defaults are the
+/// live pipeline's whole-frame search (liveFullFrame()); the named presets
+/// below are the one set of defaults perception/README.md documents.
 struct DetectorParams {
   /// Tag family: tag36h11 (default), tag36h10, tag25h9, tag16h5,
   /// tagCircle21h7, tagCircle49h12, tagStandard41h12, tagStandard52h13,
@@ -62,6 +64,19 @@ struct DetectorParams {
   /// Bit errors corrected when decoding. 2 is libapriltag's default; more
   /// raises false positives and, for large families, memory use.
   int max_bits_corrected = 2;
+
+  /// Still images, `detect` on files and calibration: the complete search.
+  /// Decimate 1 (decimation loses tags under ~2x the decimation in cells),
+  /// no blur (a blur merges the cells of small tags), refined edges.
+  static DetectorParams stillImage();
+  /// The live pipeline's regions of interest (TagTracker): full resolution,
+  /// with the 0.8 px quad-search blur that keeps sensor noise and JPEG
+  /// blocks from fragmenting the quads (the crop is small, so decimate 1 is
+  /// cheap).
+  static DetectorParams live();
+  /// The live pipeline's whole-frame search (TagTracker, at a low rate or
+  /// when a tag is missing): decimate 2, blur 0.8.
+  static DetectorParams liveFullFrame();
 };
 
 /// The names DetectorParams::family accepts.

@@ -7,7 +7,9 @@
 // prism, each with its tag on top. Pixels that show a tag or an edge of the
 // robot or object are supersampled, so tag corners are sub-pixel exact (the
 // bitmap is sampled through the exact plane-to-image mapping, never resampled
-// from a raster). Then blur and seeded noise.
+// from a raster). Then blur and seeded noise, and the camera effects of
+// camera_effects.hpp (uneven light, motion blur, photon noise, JPEG) when
+// RenderParams::effects turns them on.
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
@@ -19,6 +21,7 @@
 #include "core/camera_info.hpp"
 #include "core/geometry.hpp"
 #include "core/occupancy_grid.hpp"
+#include "sim/camera_effects.hpp"
 
 namespace cp::sim {
 
@@ -65,6 +68,8 @@ struct RenderParams {
   double tag_black = 25.0;   ///< grey level of the tag's black cells
   double tag_white = 235.0;  ///< grey level of the tag's white cells
   double floor_tile = 1.0;   ///< m, floor tile size (a faint checker); 0 = plain floor
+  /// A real camera's artefacts; all off by default.
+  CameraEffects effects;
 };
 
 class OverheadRenderer {
@@ -85,6 +90,11 @@ class OverheadRenderer {
   cv::Mat renderBackground();
   /// Sets the map drawn by renderBackground() before any render() call.
   void setMap(const OccupancyGrid* map);
+
+  /// Changes the camera effects from the next frame on (sim-server's stream
+  /// sets its own). Throws cp::InputError on an out-of-range value.
+  void setEffects(const CameraEffects& effects);
+  const CameraEffects& effects() const;
 
   /// Pixel of a world point through the full camera model (distortion
   /// included); false when the point is behind the camera.

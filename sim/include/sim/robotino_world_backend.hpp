@@ -8,6 +8,7 @@
 // render holds the world (the stepper waits), never a command.
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include "sim/overhead_renderer.hpp"
 #include "sim/robotino_server.hpp"
@@ -27,8 +28,14 @@ struct WorldBackendParams {
   /// Hz, most overhead frames rendered per second; requests in between get
   /// the cached JPEG.
   double overhead_fps = 10.0;
-  /// 0..100, JPEG quality of the camera frames.
-  int jpeg_quality = 85;
+  /// 1..100, JPEG quality of the camera frames: 70, a cheap IP camera's.
+  int jpeg_quality = 70;
+  /// What the stream's camera does besides JPEG (motion blur over the
+  /// exposure, photon noise, uneven light): set on the renderer when the
+  /// backend is made (its own effects are replaced; the JPEG step is this
+  /// backend's encoding at jpeg_quality, never a second round trip).
+  /// A cheap IP camera by default; nullopt keeps the renderer's effects.
+  std::optional<CameraEffects> camera_effects = CameraEffects::cheapIpCamera();
   /// m, range of the 9 infrared distance sensors (Robotino: about 0.3 m);
   /// a sensor that sees nothing reports this.
   double distance_range = 0.3;
