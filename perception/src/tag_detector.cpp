@@ -26,12 +26,7 @@ DetectorParams DetectorParams::stillImage() {
   return p;
 }
 
-DetectorParams DetectorParams::live() {
-  DetectorParams p;
-  p.decimate = 1.0f;
-  p.blur = 0.8f;
-  return p;
-}
+DetectorParams DetectorParams::live() { return stillImage(); }
 
 DetectorParams DetectorParams::liveFullFrame() { return DetectorParams{}; }
 

@@ -220,7 +220,12 @@ TrackResult TagTracker::track(const cv::Mat& image, const std::vector<TagPredict
     auto& b = best[d.id];
     if (b == nullptr || score(d) < score(*b)) b = &d;
   }
+  const auto& want = params_.expected_ids;
   for (const auto& [id, d] : best) {
+    // With a list of expected ids, only those are tracked (others, e.g.
+    // anchors once the floor is known, are reported by the whole-frame
+    // searches and cost no region every frame).
+    if (!want.empty() && std::find(want.begin(), want.end(), id) == want.end() && !expected_at.count(id)) continue;
     auto it = tracks_.find(id);
     if (it == tracks_.end()) {
       Track t;

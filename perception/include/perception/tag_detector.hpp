@@ -69,10 +69,11 @@ struct DetectorParams {
   /// Decimate 1 (decimation loses tags under ~2x the decimation in cells),
   /// no blur (a blur merges the cells of small tags), refined edges.
   static DetectorParams stillImage();
-  /// The live pipeline's regions of interest (TagTracker): full resolution,
-  /// with the 0.8 px quad-search blur that keeps sensor noise and JPEG
-  /// blocks from fragmenting the quads (the crop is small, so decimate 1 is
-  /// cheap).
+  /// The live pipeline's regions of interest (TagTracker): the complete
+  /// search too, on small crops. No blur: on a 16 px tag (2 px cells) under
+  /// JPEG and motion blur, the 0.8 px quad blur loses the tag in ~1 frame of
+  /// 8 where blur 0 finds every one (bench/perception); the cost of chasing
+  /// noise without blur is small on a crop.
   static DetectorParams live();
   /// The live pipeline's whole-frame search (TagTracker, at a low rate or
   /// when a tag is missing): decimate 2, blur 0.8.

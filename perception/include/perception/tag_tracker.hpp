@@ -58,9 +58,11 @@ struct TrackerParams {
   double lost_margin_px_per_frame = 8.0;
   double max_lost_margin_px = 96.0;
   int max_lost_frames = 60;
-  /// Ids the scene must show (robot, object, anchors): one of them missing
-  /// after the regions of interest triggers the whole-frame search. Empty:
-  /// every id seen is tracked, and a lost one triggers the search.
+  /// Ids the scene must show (robot, object; anchors too when they are
+  /// wanted every frame): only these get regions of interest, and one of them
+  /// missing after the regions triggers the whole-frame search. Others are
+  /// reported when a whole-frame search finds them. Empty: every id seen is
+  /// tracked, and a lost one triggers the search.
   std::vector<int> expected_ids;
 
   /// The live pipeline's defaults (perception/README.md).
