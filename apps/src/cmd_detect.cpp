@@ -20,9 +20,10 @@ struct DetectOptions {
   cp::app::CommonOptions common;
   std::vector<std::string> inputs;
   std::string family;
-  float decimate = 2.0f;
-  float blur = 0.0f;
-  bool no_refine = false;
+  // Files and still images get the complete search (perception/README.md).
+  float decimate = cp::perception::DetectorParams::stillImage().decimate;
+  float blur = cp::perception::DetectorParams::stillImage().blur;
+  bool no_refine = !cp::perception::DetectorParams::stillImage().refine_edges;
   int threads = 1;
   bool json = false;
   int max_frames = 0;

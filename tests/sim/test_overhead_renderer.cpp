@@ -211,3 +211,106 @@ TEST(OverheadRenderer, BadSetupIsAnInputError) {
                                 RenderParams{}),
                InputError);
 }
+
+// --- camera effects (off by default; each one checked on its own) ---
+
+namespace {
+
+// A robot driving at `speed` along world +x, on a plain floor without noise.
+struct MovingRobot {
+  CameraIntrinsics cam = CameraIntrinsics::fromFov(640, 480, 60.0 * kPi / 180.0);
+  World world{WorldParams{}, findObject(objects(), "small_cylinder"), nullptr, Pose2{0.0, 0.0, 0.0},
+              Pose2{1.2, 0.9, 0.0}, 1};
+  explicit MovingRobot(double speed) {
+    world.setCommand({speed, 0.0, 0.0});
+    world.step(1.0);  // up to speed
+  }
+  cv::Mat render(const CameraEffects& e) {
+    RenderParams p;
+    p.noise_sigma = 0.0;
+    p.blur_sigma = 0.0;
+    p.floor_tile = 0.0;
+    p.effects = e;
+    OverheadRenderer r(cam, OverheadRenderer::lookDownFrom(world.robotPose().x, 0.0, 3.0), scene(), p);
+    return r.render(world);
+  }
+};
+
+// Pixels neither floor-grey nor the tag's black or white: the smear.
+int intermediatePixels(const cv::Mat& bgr, const cv::Rect& box) {
+  cv::Mat grey;
+  cv::cvtColor(bgr(box), grey, cv::COLOR_BGR2GRAY);
+  int n = 0;
+  for (int y = 0; y < grey.rows; ++y)
+    for (int x = 0; x < grey.cols; ++x) {
+      const int v = grey.at<uchar>(y, x);
+      n += (v > 40 && v < 220 && std::abs(v - 95) > 8) ? 1 : 0;
+    }
+  return n;
+}
+
+}  // namespace
+
+TEST(OverheadRendererEffects, MotionBlurSmearsAMovingTagAndLeavesAStillSceneAlone) {
+  MovingRobot moving(0.5);
+  CameraEffects blur;
+  blur.exposure_time = 1.0 / 15.0;  // 33 mm of travel, ~8 px
+  const cv::Mat sharp = moving.render(CameraEffects{}), smeared = moving.render(blur);
+  cv::Point2d c;
+  OverheadRenderer probe(moving.cam, OverheadRenderer::lookDownFrom(moving.world.robotPose().x, 0.0, 3.0), scene(),
+                         RenderParams{});
+  ASSERT_TRUE(probe.project({moving.world.robotPose().x, 0.0, 0.30}, c));
+  const cv::Rect box(cvRound(c.x) - 30, cvRound(c.y) - 30, 60, 60);
+  EXPECT_GT(intermediatePixels(smeared, box), intermediatePixels(sharp, box) + 200);
+  // Blur is along the motion (image x): rows through the tag change, the
+  // floor far from the robot does not.
+  EXPECT_EQ(cv::norm(sharp(cv::Rect(0, 0, 100, 100)), smeared(cv::Rect(0, 0, 100, 100)), cv::NORM_INF), 0.0);
+
+  MovingRobot still(0.0);
+  EXPECT_EQ(cv::norm(still.render(CameraEffects{}), still.render(blur), cv::NORM_INF), 0.0);
+}
+
+TEST(OverheadRendererEffects, LightGradientDarkensOneSide) {
+  MovingRobot still(0.0);
+  CameraEffects light;
+  light.light_gradient = 0.4;  // falls towards the right (direction 0)
+  const cv::Mat img = still.render(light);
+  const double left = cv::mean(img(cv::Rect(0, 200, 20, 80)))[0];
+  const double right = cv::mean(img(cv::Rect(620, 200, 20, 80)))[0];
+  EXPECT_NEAR(left, 150.0, 6.0);            // the floor's grey, barely dimmed
+  EXPECT_NEAR(right / left, 0.6, 0.05);     // 40 % less light at the far side
+}
+
+TEST(OverheadRendererEffects, ShotNoiseGrowsWithBrightnessAndJpegStaysClose) {
+  MovingRobot still(0.0);
+  const cv::Mat clean = still.render(CameraEffects{});
+  CameraEffects shot;
+  shot.shot_noise = 0.5;
+  const cv::Mat noisy = still.render(shot);
+  cv::Mat a, b;
+  clean(cv::Rect(0, 0, 100, 100)).convertTo(a, CV_32F);  // plain floor, grey 150
+  noisy(cv::Rect(0, 0, 100, 100)).convertTo(b, CV_32F);
+  cv::Scalar mean, sd;
+  cv::meanStdDev(b - a, mean, sd);
+  EXPECT_NEAR(mean[0], 0.0, 0.3);
+  EXPECT_NEAR(sd[0], std::sqrt(0.5 * 150.0), 1.5);  // variance 0.5 x grey level 150
+  CameraEffects jpeg;
+  jpeg.jpeg_quality = 60;
+  const cv::Mat compressed = still.render(jpeg);
+  EXPECT_GT(cv::norm(clean, compressed, cv::NORM_INF), 0.0);
+  EXPECT_LT(cv::norm(clean, compressed, cv::NORM_L1) / static_cast<double>(clean.total() * 3), 2.0);
+}
+
+TEST(OverheadRendererEffects, OutOfRangeEffectsAreInputErrors) {
+  const CameraIntrinsics cam = CameraIntrinsics::fromFov(640, 480, 1.0);
+  RenderParams p;
+  p.effects.jpeg_quality = 101;
+  EXPECT_THROW(OverheadRenderer(cam, OverheadRenderer::lookDownFrom(0, 0, 3), RenderScene{}, p), InputError);
+  p = RenderParams{};
+  OverheadRenderer r(cam, OverheadRenderer::lookDownFrom(0, 0, 3), RenderScene{}, p);
+  CameraEffects e;
+  e.light_gradient = 1.5;
+  EXPECT_THROW(r.setEffects(e), InputError);
+  EXPECT_FALSE(CameraEffects{}.any());
+  EXPECT_TRUE(CameraEffects::cheapIpCamera().any());
+}
