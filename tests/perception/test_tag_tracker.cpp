@@ -96,7 +96,9 @@ TEST(TagTracker, FollowsExternalPredictions) {
     for (const auto& t : seq.truth[k]) preds.push_back({t.id, t.center, t.size_px});
     const TrackResult r = tracker.track(seq.frames[k], preds);
     EXPECT_FALSE(r.times.full_search) << "frame " << k;
-    EXPECT_EQ(r.times.rois, 2);
+    // Robot and object touch: their regions may be merged into one.
+    EXPECT_GE(r.times.rois, 1);
+    EXPECT_LE(r.times.rois, 2);
     for (const auto& t : seq.truth[k]) EXPECT_TRUE(test::found(r.detections, t)) << "frame " << k << " id " << t.id;
   }
   // predictMountedTag agrees with the renderer's projection.
