@@ -64,7 +64,7 @@ double tagSizePx(const TagDetection& det) {
 }
 
 TagTracker::TagTracker(const TrackerParams& params)
-    : params_(params), roi_detector_(params.roi), full_detector_(params.full) {
+    : params_(params), roi_detector_(params.roi), full_detector_(params.full), fine_detector_(params.fine) {
   auto nonNegative = [](double v, const char* name) {
     if (!(v >= 0.0) || !std::isfinite(v))
       throw InputError(std::string("tracker: ") + name + " must be >= 0 (got " + std::to_string(v) + ")");
@@ -77,7 +77,8 @@ TagTracker::TagTracker(const TrackerParams& params)
   nonNegative(params.roi_margin_px, "roi_margin_px");
   nonNegative(params.lost_margin_px_per_frame, "lost_margin_px_per_frame");
   nonNegative(params.max_lost_margin_px, "max_lost_margin_px");
-  if (params.roi.family != params.full.family) throw InputError("tracker: roi and full detectors must use one family");
+  if (params.roi.family != params.full.family || params.roi.family != params.fine.family)
+    throw InputError("tracker: roi, full and fine detectors must use one family");
 }
 
 TagTracker::~TagTracker() = default;
@@ -198,7 +199,7 @@ TrackResult TagTracker::track(const cv::Mat& image, const std::vector<TagPredict
   const bool fine_due = params_.fine_search_period > 0 && frame_ - last_fine_ >= params_.fine_search_period;
   if (fine_due && (!missing.empty() || (nothing_tracked && found.empty()))) {
     const auto t0 = Clock::now();
-    addNew(roi_detector_.detect(*gray));
+    addNew(fine_detector_.detect(*gray));
     out.times.fine_ms = msSince(t0);
     out.times.fine_search = true;
     last_fine_ = frame_;

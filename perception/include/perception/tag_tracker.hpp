@@ -47,6 +47,11 @@ struct TrackerParams {
   /// search) at most every this many frames (the first time at once), so a
   /// tag too small for the decimated search is still found.
   int fine_search_period = 10;
+  /// Detector for that complete whole-frame search. Its cost is a bare
+  /// decimate-1 frame (bench/perception: ~0.1 s at 720p, far more at 1080p
+  /// on a noisy stream); a blur of 0.8 makes it several times cheaper but
+  /// misses a 16 px tag in some frames.
+  DetectorParams fine = DetectorParams::live();
   /// Region of interest: a square of half side roi_scale * size + roi_margin_px
   /// around the predicted centre (the tag's own half diagonal is 0.71 size).
   double roi_scale = 1.0;
@@ -126,8 +131,7 @@ class TagTracker {
     int lost = 0;  // frames since last seen
   };
   TrackerParams params_;
-  TagDetector roi_detector_;   // also the fine whole-frame search (same settings)
-  TagDetector full_detector_;
+  TagDetector roi_detector_, full_detector_, fine_detector_;
   std::map<int, Track> tracks_;
   cv::Mat gray_;
   long frame_ = 0;
