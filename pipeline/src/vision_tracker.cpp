@@ -20,6 +20,13 @@ perception::StateEstimatorParams estimatorParams(const VisionParams& p) {
   e.configured_object_radius = p.configured_object_radius.value_or(p.fallback_object_radius);
   return e;
 }
+perception::TrackerParams trackerParams(const perception::TagLayout& layout) {
+  perception::TrackerParams t = perception::TrackerParams::live();
+  for (auto* d : {&t.roi, &t.full, &t.fine}) d->family = layout.family;
+  t.expected_ids = {layout.robot.id, layout.object.id};
+  return t;
+}
+
 perception::DetectorParams detectorParams(const VisionParams& p, const perception::TagLayout& layout) {
   perception::DetectorParams d = p.perception.detector;
   d.family = layout.family;
@@ -30,6 +37,7 @@ perception::DetectorParams detectorParams(const VisionParams& p, const perceptio
 VisionTracker::VisionTracker(const CameraIntrinsics& intrinsics, const perception::TagLayout& layout,
                              std::optional<perception::FloorCalibration> floor, const VisionParams& params)
     : camera_(intrinsics), layout_(layout), detector_(detectorParams(params, layout)),
+      tag_tracker_(trackerParams(layout)), screen_(layout, camera_, perception::ScreenParams::from(params.perception.pose)),
       background_(params.perception.background), params_(params),
       state_(estimatorParams(params)) {
   limits_ = perception::FrameLimits::forDecimation(params.perception.detector.decimate).withCamera(intrinsics);
@@ -39,6 +47,7 @@ VisionTracker::VisionTracker(const CameraIntrinsics& intrinsics, const perceptio
 void VisionTracker::adoptFloor(const perception::FloorCalibration& floor) {
   floor_ = floor;
   T_camera_world_ = floor.T_world_camera.inverse();
+  screen_.setCameraPose(floor.T_world_camera);
   estimator_ = std::make_unique<perception::OverheadPoseEstimator>(camera_, layout_, floor, params_.perception.pose);
 }
 
@@ -56,7 +65,21 @@ void VisionTracker::update(const cv::Mat& frame, double stamp, double now, TickS
   }
   ++frames_;
   const double t0 = monotonicNow();
-  const auto detections = detector_.detect(frame);
+  // Until the floor is known the whole frame is searched for the anchors;
+  // then the tracker looks at full resolution where robot and object are
+  // expected (the robot's pose predicted with odometry to this frame's stamp).
+  std::vector<perception::TagDetection> detections;
+  if (!floor_) {
+    detections = detector_.detect(frame);
+  } else {
+    std::vector<perception::TagPrediction> predictions;
+    const perception::PerceptionState ps = state_.state(stamp);
+    if (ps.robot.valid) {
+      if (auto p = perception::predictMountedTag(layout_.robot, ps.robot.pose, camera_, floor_->T_world_camera))
+        predictions.push_back(*p);
+    }
+    detections = tag_tracker_.track(frame, predictions, &screen_).detections;
+  }
   const double t1 = monotonicNow();
   if (!floor_) {
     try {

@@ -16,7 +16,10 @@
 #include "perception/object_footprint.hpp"
 #include "perception/pose_estimator.hpp"
 #include "perception/state_estimator.hpp"
+#include "perception/detection_screen.hpp"
 #include "perception/tag_detector.hpp"
+#include "perception/tag_prediction.hpp"
+#include "perception/tag_tracker.hpp"
 #include "perception/tag_layout.hpp"
 #include "perception/perception_config.hpp"
 #include "pipeline/scene.hpp"
@@ -59,6 +62,8 @@ class VisionTracker {
   int framesProcessed() const { return frames_; }
   /// Frames refused by the frame check (too small, too large, wrong size for the camera).
   int framesRefused() const { return refused_; }
+  /// Detections the screen refused (low margin, unknown id, wrong size or height).
+  const perception::ScreenCounters& refusedDetections() const { return screen_.counters(); }
 
  private:
   bool project(const Vec2& world, double height, cv::Point& px) const;
@@ -69,7 +74,9 @@ class VisionTracker {
   std::optional<perception::FloorCalibration> floor_;
   Eigen::Isometry3d T_camera_world_ = Eigen::Isometry3d::Identity();  ///< floor_'s inverse, for the overlay
   std::unique_ptr<perception::OverheadPoseEstimator> estimator_;
-  perception::TagDetector detector_;
+  perception::TagDetector detector_;    ///< whole-frame search, until the floor is known
+  perception::TagTracker tag_tracker_;  ///< full-resolution regions around the predicted tags, after
+  perception::DetectionScreen screen_;
   perception::BackgroundModel background_;
   VisionParams params_;
   perception::StateEstimator state_;
