@@ -1,0 +1,93 @@
+// The operator's console on the real app: `sim --ui 0 --hold --headless` on
+// the embedded scene, driven in headless Chromium by
+// tests/ui/browser/console_check.mjs (playwright-core on the system
+// Chromium): the page loads without console errors and shows the map, a goal
+// in a wall is refused, a click on the map sets the goal, Start begins the
+// push, robot and object move on the page, Stop ends the run (exit 1,
+// stopped_by_operator), five viewers at once. Skipped with a message where
+// Chromium, node or playwright-core is missing (scripts/setup.sh installs
+// them).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <filesystem>
+#include <iostream>
+#include <regex>
+
+#include "process.hpp"
+
+using namespace cp::test;
+namespace fs = std::filesystem;
+
+namespace {
+const fs::path kScript = fs::path(CP_SOURCE_DIR) / "tests/ui/browser/console_check.mjs";
+const fs::path kPlaywright = fs::path(CP_SOURCE_DIR) / "tests/ui/browser/node_modules/playwright-core";
+
+std::string chromium() {
+  const char* env = std::getenv("CP_CHROMIUM");
+  return env ? env : "/usr/bin/chromium";
+}
+
+int shell(const std::string& command, std::string& output) {
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return -1;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe)) {
+    output += buf.data();
+    std::cout << buf.data() << std::flush;
+  }
+  const int status = pclose(pipe);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+}  // namespace
+
+TEST(ConsoleEndToEnd, SimWithUiHoldIsDrivenFromTheBrowserAndStopsOnStop) {
+  if (!fs::exists(chromium())) GTEST_SKIP() << "no Chromium at " << chromium() << " (scripts/setup.sh installs it)";
+  if (std::system("node --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no node on PATH";
+  if (!fs::exists(kPlaywright)) GTEST_SKIP() << "no " << kPlaywright << " (scripts/setup.sh runs npm ci)";
+
+  const std::string dir = tempDir("e2e_console");
+  const pid_t app = spawn({"sim", "--ui", "0", "--hold", "--headless", "--no-video", "--out", dir + "/sim"},
+                          dir + "/sim.log");
+  const std::regex re("ui: (http://127\\.0\\.0\\.1:[0-9]+/)");
+  std::string url;
+  for (int i = 0; i < 600 && url.empty(); ++i) {
+    std::smatch m;
+    const std::string text = readFile(dir + "/sim.log");
+    if (std::regex_search(text, m, re)) url = m[1];
+    else std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  if (url.empty()) {
+    kill(app, SIGKILL);
+    waitFor(app);
+    FAIL() << "no 'ui: URL' line: " << readFile(dir + "/sim.log");
+  }
+  // (0.02, 2.5) lies in the room's west wall: the app must refuse it.
+  const std::string shot = dir + "/console.png";
+  std::string output;
+  const int script = shell("node " + kScript.string() + " --url " + url + " --refused-goal 0.02,2.5 --chromium " +
+                               chromium() + " --screenshot " + shot + " --timeout 120 --viewers 5",
+                           output);
+  if (script != 0) kill(app, SIGINT);  // the page never pressed Stop: end the run
+  const int code = waitFor(app);
+  EXPECT_EQ(script, 0) << output;
+  EXPECT_EQ(code, 1) << readFile(dir + "/sim.log");
+  const auto summary = readJson(dir + "/sim/summary.json");
+  EXPECT_TRUE(summary["stopped_by_operator"].get<bool>());
+  EXPECT_TRUE(fs::exists(shot)) << shot;
+  // The robot was zeroed by the Stop request itself (the safety layer
+  // latches before the reply), so the last tick sent zeros.
+  std::istringstream in(readFile(dir + "/sim/telemetry.csv"));
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  std::vector<std::string> c;
+  std::stringstream ss(last);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) c.push_back(cell);
+  ASSERT_GT(c.size(), 17u) << last;
+  EXPECT_EQ(std::stod(c[15]), 0.0);
+  EXPECT_EQ(std::stod(c[16]), 0.0);
+  std::printf("[measured] console: script exit %d, app exit %d, push %.1f s simulated, ticks %ld\n", script, code,
+              summary["time_s"].get<double>(), summary["ticks"].get<long>());
+}
