@@ -124,7 +124,11 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
     spdlog::info("eval: {} trials ({} controllers), protocol {}, {} jobs, sensing {}, shard {}", specs.size(),
                  proto.controllers.size(), preset.name, jobs, cfg.sensing, o->shard);
     const auto t0 = std::chrono::steady_clock::now();
+    // Every trial's safety layer says why it stopped: not worth a line each.
+    const auto level = spdlog::get_level();
+    if (level < spdlog::level::warn) spdlog::set_level(spdlog::level::warn);
     const auto results = eval::runBatch(specs, objects, cfg, jobs, eval::stderrProgressBar());
+    spdlog::set_level(level);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     double sim_time = 0;
     for (const auto& r : results) sim_time += r.time_s;

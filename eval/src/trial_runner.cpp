@@ -133,6 +133,7 @@ TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const
   sp.time_limit = cfg.time_limit;
   sp.goal_tolerance = cfg.goal_tolerance;
   sp.settle_time = cfg.settle_time;
+  sp.log_states = false;
   pipeline::PushSession session(sp, pipeline::fixedCorridor(corridor, cfg.world.robot_radius), *controller, safety);
   pipeline::TraceCollector trace;
   if (cfg.record_trace) session.addObserver(&trace);

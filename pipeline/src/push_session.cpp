@@ -57,7 +57,7 @@ SessionResult PushSession::run(StateSource& source) {
     safety_.stop(reason);
     res.end_state = end_state;
     res.reason = reason;
-    spdlog::info("push {}: {}", end_state, reason);
+    if (params_.log_states) spdlog::info("push {}: {}", end_state, reason);
   };
   auto end = [&]() {
     summariseTimes(times_, res.timing_median, res.timing_p99);
@@ -103,7 +103,8 @@ SessionResult PushSession::run(StateSource& source) {
     // 2. Plan from where the object is.
     const Vec2 goal = control_.goal ? control_.goal().value_or(params_.goal) : params_.goal;
     const double object_radius = params_.object_radius.value_or(st.object_radius);
-    spdlog::info("object seen at ({:.2f}, {:.2f}), bounding radius {:.3f} m{}; robot at ({:.2f}, {:.2f})",
+    if (params_.log_states)
+      spdlog::info("object seen at ({:.2f}, {:.2f}), bounding radius {:.3f} m{}; robot at ({:.2f}, {:.2f})",
                  st.object.x(), st.object.y(), object_radius, params_.object_radius ? " (configured)" : "",
                  st.robot.x, st.robot.y);
     const PlanInfo plan = plan_(st.object, goal, object_radius);
@@ -128,7 +129,7 @@ SessionResult PushSession::run(StateSource& source) {
       if (o.stale) row.state = "stopped";
       notifyTick(st, &o.out, o.sent, &corridor, row);
       ++res.ticks;
-      if (row.state != last_state) {
+      if (params_.log_states && row.state != last_state) {
         spdlog::info("t={:.1f}s state {}{}{}", st.t - t0, row.state, o.out.reason.empty() ? "" : ": ",
                      o.out.reason);
         last_state = row.state;

@@ -31,6 +31,8 @@ struct SessionParams {
   /// s the simulated world runs with the robot stopped before the judge
   /// measures the final error (0: measure at once).
   double settle_time = 2.0;
+  /// Log every state change (the operator's log); off for batch trials.
+  bool log_states = true;
 };
 
 /// Plans from the object's first position to the goal: path and corridor.
