@@ -1,6 +1,7 @@
 // Bad input to the executable: a clear message naming the file or key, exit 2.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
 #include "process.hpp"
@@ -72,4 +73,20 @@ TEST(BadInput, MalformedObjectsFileIsNamed) {
   const auto r = run({"eval", "--objects-file", dir + "/objects.yaml", "--out", dir + "/out"}, dir + "/log.txt");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("objects.yaml"), std::string::npos) << r.output;
+}
+
+// A run into a reused --out that fails must not leave the last run's
+// summary.json saying "delivered": the outputs are cleared first.
+TEST(BadInput, AFailedRunIntoAReusedOutLeavesNoStaleSummary) {
+  const std::string dir = tempDir("reused_out");
+  std::filesystem::create_directories(dir + "/out");
+  std::ofstream(dir + "/out/summary.json") << "{\"delivered\": true}\n";
+  std::ofstream(dir + "/out/telemetry.csv") << "old\n";
+  // A goal inside the room's west wall: planning refuses it (bad input).
+  const auto r = run({"sim", "--config", scene("short_scene.yaml"), "--sensing", "perfect", "--goal", "0.02", "2.5",
+                      "--headless", "--out", dir + "/out"},
+                     dir + "/log.txt");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out/summary.json")) << "a stale summary claims success";
+  EXPECT_NE(readFile(dir + "/out/telemetry.csv"), "old\n");
 }
