@@ -167,7 +167,11 @@ SkillParams loadSkillParams(const cp::YamlReader& node) {
     forEachField(p, [&](const char* key, auto&) { known.insert(key); });
     for (auto it = n.begin(); it != n.end(); ++it) {
       // A mapping or list used as a key (found by fuzz/skill_params) is bad input, not a crash.
-      if (!it->first.IsScalar()) node.fail("", "keys must be plain names");
+      if (!it->first.IsScalar()) {
+        std::string where = node.where("");
+        if (!where.empty() && where.back() == '.') where.pop_back();
+        throw InputError(where + ": keys must be plain names");
+      }
       const std::string key = it->first.as<std::string>();
       if (!known.count(key)) node.fail(key, "unknown controller parameter (known: " + knownKeys() + ")");
     }
