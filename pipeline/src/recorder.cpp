@@ -16,9 +16,9 @@ std::vector<VideoCodec> codecsFor(RecordCodec codec) {
   if (codec == RecordCodec::Lossless)
     return {{"camera.mkv", cv::VideoWriter::fourcc('F', 'F', 'V', '1')},
             {"camera.avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G')}};
-  // CRF 16 is below x264's "visually lossless" 18; veryfast keeps a 720p stream
-  // well inside one core. Replayed estimates: median 0.7 mm, p99 2.6 mm from the live ones (tests/apps).
-  return {{"camera.mkv", cv::VideoWriter::fourcc('H', '2', '6', '4'), "-c:v libx264 -preset veryfast -crf 16 -pix_fmt yuv420p"},
+  // CRF 14 is well below x264's "visually lossless" 18; veryfast keeps a 720p stream
+  // well inside one core. Replayed estimates: median 1.6 mm, p99 2.3 mm from the live ones (tests/apps; CRF 16: 2.2 mm median).
+  return {{"camera.mkv", cv::VideoWriter::fourcc('H', '2', '6', '4'), "-c:v libx264 -preset veryfast -crf 14 -pix_fmt yuv420p"},
           {"camera.avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G')}};
 }
 

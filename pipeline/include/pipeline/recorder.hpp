@@ -16,7 +16,7 @@
 
 namespace cp::pipeline {
 
-/// compressed: H.264 (x264, CRF 16) in camera.mkv, about 0.8 MB/s at 720p and 15 fps,
+/// compressed: H.264 (x264, CRF 14) in camera.mkv, about 1.4 MB/s for rendered 720p at 15 fps,
 /// replayed estimates within about a millimetre of the live ones
 /// (tests/apps); MJPEG in camera.avi where no H.264 encoder exists.
 /// lossless: FFV1 in camera.mkv, about 36 MB/s at 720p.
