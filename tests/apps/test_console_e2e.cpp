@@ -14,37 +14,15 @@
 #include <iostream>
 #include <regex>
 
+#include "../ui/browser/browser_check.hpp"
 #include "process.hpp"
 
 using namespace cp::test;
 namespace fs = std::filesystem;
 
-namespace {
-const fs::path kScript = fs::path(CP_SOURCE_DIR) / "tests/ui/browser/console_check.mjs";
-const fs::path kPlaywright = fs::path(CP_SOURCE_DIR) / "tests/ui/browser/node_modules/playwright-core";
-
-std::string chromium() {
-  const char* env = std::getenv("CP_CHROMIUM");
-  return env ? env : "/usr/bin/chromium";
-}
-
-int shell(const std::string& command, std::string& output) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return -1;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe)) {
-    output += buf.data();
-    std::cout << buf.data() << std::flush;
-  }
-  const int status = pclose(pipe);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-}  // namespace
 
 TEST(ConsoleEndToEnd, SimWithUiHoldIsDrivenFromTheBrowserAndStopsOnStop) {
-  if (!fs::exists(chromium())) GTEST_SKIP() << "no Chromium at " << chromium() << " (scripts/setup.sh installs it)";
-  if (std::system("node --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no node on PATH";
-  if (!fs::exists(kPlaywright)) GTEST_SKIP() << "no " << kPlaywright << " (scripts/setup.sh runs npm ci)";
+  if (const auto why = browserMissing()) GTEST_SKIP() << *why;
 
   const std::string dir = tempDir("e2e_console");
   const pid_t app = spawn({"sim", "--ui", "0", "--hold", "--headless", "--no-video", "--out", dir + "/sim"},
@@ -65,8 +43,8 @@ TEST(ConsoleEndToEnd, SimWithUiHoldIsDrivenFromTheBrowserAndStopsOnStop) {
   // (0.02, 2.5) lies in the room's west wall: the app must refuse it.
   const std::string shot = dir + "/console.png";
   std::string output;
-  const int script = shell("node " + kScript.string() + " --url " + url + " --refused-goal 0.02,2.5 --chromium " +
-                               chromium() + " --screenshot " + shot + " --timeout 120 --viewers 5",
+  const int script = runEchoed("node " + consoleCheckScript().string() + " --url " + url + " --refused-goal 0.02,2.5 --chromium " +
+                               chromiumPath() + " --screenshot " + shot + " --timeout 120 --viewers 5",
                            output);
   if (script != 0) kill(app, SIGINT);  // the page never pressed Stop: end the run
   const int code = waitFor(app);

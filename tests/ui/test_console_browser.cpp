@@ -13,43 +13,14 @@
 #include <iostream>
 #include <string>
 
+#include "browser/browser_check.hpp"
 #include "fake_session.hpp"
 
 namespace fs = std::filesystem;
 
-namespace {
-
-const fs::path kScript = fs::path(CP_SOURCE_DIR) / "tests/ui/browser/console_check.mjs";
-const fs::path kPlaywright = fs::path(CP_SOURCE_DIR) / "tests/ui/browser/node_modules/playwright-core";
-
-std::string chromium() {
-  const char* env = std::getenv("CP_CHROMIUM");
-  return env ? env : "/usr/bin/chromium";
-}
-
-bool haveNode() { return std::system("node --version > /dev/null 2>&1") == 0; }
-
-/// Runs a command, echoes its output, returns its exit code.
-int run(const std::string& command, std::string& output) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return -1;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe)) {
-    output += buf.data();
-    std::cout << buf.data() << std::flush;
-  }
-  const int status = pclose(pipe);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-}  // namespace
 
 TEST(ConsoleBrowser, PageShowsTheSessionTakesAGoalStartsAndStopsWithFiveViewers) {
-  if (!fs::exists(chromium()))
-    GTEST_SKIP() << "no Chromium at " << chromium() << " (scripts/setup.sh installs chromium)";
-  if (!haveNode()) GTEST_SKIP() << "no node on PATH (scripts/setup.sh installs nodejs)";
-  if (!fs::exists(kPlaywright))
-    GTEST_SKIP() << "no " << kPlaywright << " (scripts/setup.sh runs npm ci in tests/ui/browser)";
+  if (const auto why = cp::test::browserMissing()) GTEST_SKIP() << *why;
 
   cp::ui::ConsoleOptions options;
   options.token = "browser-test-token";
@@ -64,12 +35,12 @@ TEST(ConsoleBrowser, PageShowsTheSessionTakesAGoalStartsAndStopsWithFiveViewers)
   fs::remove(shot);
   // The goal and the refused goal are in the fake room (10 m x 6 m, one
   // obstacle at x 4.5..5.5, y 2.6..3.6).
-  const std::string command = "node " + kScript.string() + " --url " + server.url() +
+  const std::string command = "node " + cp::test::consoleCheckScript().string() + " --url " + server.url() +
                               " --token " + options.token + " --goal 7.5,4.5" +
-                              " --refused-goal 5.0,3.1 --chromium " + chromium() +
+                              " --refused-goal 5.0,3.1 --chromium " + cp::test::chromiumPath() +
                               " --screenshot " + shot.string() + " --timeout 60 --viewers 5";
   std::string output;
-  const int code = run(command, output);
+  const int code = cp::test::runEchoed(command, output);
   session.join();
   server.stop();
 
