@@ -49,10 +49,20 @@ void PushOutputs::onPlan(const PlanInfo& plan) {
 
 void PushOutputs::onTick(const TickRecord& tick) {
   telemetry_.write(tick.row);
+  last_row_ = tick.row;
   if (tick.out) trace_.push_back(tick.row);
 }
 
 void PushOutputs::onEnd(const SessionResult& result) {
+  if (last_row_) {
+    // The session ends with the robot stopped (SafetyLayer::stop): the last
+    // row says so, at the time of the last tick, with no stage timings.
+    TelemetryRow stop = *last_row_;
+    stop.cmd_vx = stop.cmd_vy = stop.cmd_wz = 0.0;
+    stop.state = result.end_state == "done" ? "done" : result.end_state == "failed" ? "failed" : "stopped";
+    stop.t_detect_ms = stop.t_estimate_ms = stop.t_skill_ms = stop.t_send_ms = kNaN;
+    telemetry_.write(stop);
+  }
   writeSummaryJson(result, dir_ / "summary.json");
   if (!plan_) return;
   if (plan_->map) plots::writeTrajectoryFigure(dir_ / "trajectory", *plan_->map, plan_->corridor, trace_, plan_->goal);

@@ -53,8 +53,9 @@ TEST(ConsoleEndToEnd, SimWithUiHoldIsDrivenFromTheBrowserAndStopsOnStop) {
   const auto summary = readJson(dir + "/sim/summary.json");
   EXPECT_TRUE(summary["stopped_by_operator"].get<bool>());
   EXPECT_TRUE(fs::exists(shot)) << shot;
-  // The robot was zeroed by the Stop request itself (the safety layer
-  // latches before the reply), so the last tick sent zeros.
+  // The last telemetry row is the session's stop: zeros, state "stopped"
+  // (the tick before it may still show motion: a Stop can land between a
+  // tick's send and the next tick).
   std::istringstream in(readFile(dir + "/sim/telemetry.csv"));
   std::string line, last;
   while (std::getline(in, line))
@@ -66,6 +67,8 @@ TEST(ConsoleEndToEnd, SimWithUiHoldIsDrivenFromTheBrowserAndStopsOnStop) {
   ASSERT_GT(c.size(), 17u) << last;
   EXPECT_EQ(std::stod(c[15]), 0.0);
   EXPECT_EQ(std::stod(c[16]), 0.0);
+  EXPECT_EQ(std::stod(c[17]), 0.0);
+  EXPECT_EQ(c[18], "stopped") << last;
   std::printf("[measured] console: script exit %d, app exit %d, push %.1f s simulated, ticks %ld\n", script, code,
               summary["time_s"].get<double>(), summary["ticks"].get<long>());
 }

@@ -1,8 +1,10 @@
 #pragma once
 // The files a push leaves in its output folder (docs/formats.md): every
 // tick to telemetry.csv as it happens, the plan to path.csv and
-// corridor.json once known, and at the end summary.json (with the stage
-// timings) and the figures. An observer of the session.
+// corridor.json once known, and at the end one more telemetry row for the
+// zero command the session's stop sent (a Stop can land between a tick's
+// send and the next tick), summary.json (with the stage timings) and the
+// figures. An observer of the session.
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -31,6 +33,7 @@ class PushOutputs : public SessionObserver {
   double v_max_;
   TelemetryWriter telemetry_;
   std::vector<TelemetryRow> trace_;
+  std::optional<TelemetryRow> last_row_;
   std::optional<PlanInfo> plan_;
 };
 
