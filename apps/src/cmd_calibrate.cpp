@@ -1,4 +1,4 @@
-// `corridor_push calibrate intrinsics|floor` (INTERFACES.md): wires frame
+// `corridor_push calibrate intrinsics|floor|on-robot` (INTERFACES.md): wires frame
 // sources, the live display and the output files to calib/. The calibration
 // logic itself lives in the calib library.
 #include <glob.h>
@@ -10,11 +10,15 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 #include "calib/atomic_file.hpp"
 #include "calib/floor_calibration.hpp"
 #include "calib/intrinsics.hpp"
+#include "calib/on_robot_calibration.hpp"
 #include "calib/view_collector.hpp"
 #include "command_registry.hpp"
 #include "common_options.hpp"
@@ -235,6 +239,110 @@ int runFloor(FloorOptions o) {
   return cp::kExitOk;
 }
 
+// ------------------------------------------------------------------ on-robot
+
+struct OnRobotOptions {
+  cp::app::CommonOptions common;
+  std::string intrinsics;
+  std::vector<std::string> views;  // IMAGE:x,y,yaw
+  cp::calib::OnRobotParams params;
+};
+
+/// One number of a --view pose; an angle may end in "deg".
+double parseViewNumber(const std::string& text, bool angle, const std::string& spec) {
+  std::string t = text;
+  double scale = 1.0;
+  if (angle && t.size() > 3 && t.compare(t.size() - 3, 3, "deg") == 0) {
+    t.resize(t.size() - 3);
+    scale = M_PI / 180.0;
+  }
+  char* end = nullptr;
+  const double v = std::strtod(t.c_str(), &end);
+  if (t.empty() || end != t.c_str() + t.size() || !std::isfinite(v))
+    throw InputError("--view '" + spec + "': '" + text + "' is not a number");
+  return v * scale;
+}
+
+/// IMAGE:x,y,yaw (metres, radians or NNdeg), split at the last ':' so the
+/// image path may hold colons.
+std::pair<std::string, cp::Pose2> parseView(const std::string& spec) {
+  const auto colon = spec.rfind(':');
+  const auto usage = [&]() {
+    return InputError("--view '" + spec + "': expected IMAGE:x,y,yaw, the robot's pose in the world when the image "
+                      "was taken (metres, radians or e.g. 90deg), e.g. shot1.png:1.0,0.5,0.0");
+  };
+  if (colon == std::string::npos || colon == 0) throw usage();
+  std::vector<std::string> parts;
+  std::string rest = spec.substr(colon + 1);
+  for (std::size_t start = 0;;) {
+    const auto comma = rest.find(',', start);
+    parts.push_back(rest.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (parts.size() != 3) throw usage();
+  cp::Pose2 pose{parseViewNumber(parts[0], false, spec), parseViewNumber(parts[1], false, spec),
+                 parseViewNumber(parts[2], true, spec)};
+  return {spec.substr(0, colon), pose};
+}
+
+int runOnRobot(const OnRobotOptions& o) {
+  if (o.common.config.empty()) throw InputError("--config: the scene file (with its tags.anchors) is required");
+  if (o.views.empty())
+    throw InputError("--view IMAGE:x,y,yaw: give at least one image and the robot's pose when it was taken "
+                     "(2 or more poses check each other)");
+  const auto scene = cp::YamlReader::fromFile(o.common.config);
+  const auto layout = cp::perception::loadTagLayout(scene.child("tags"));
+  std::filesystem::path intrinsics_file = o.intrinsics;
+  if (intrinsics_file.empty()) {
+    if (!scene.has("camera") || !scene.child("camera").has("intrinsics"))
+      throw InputError(scene.where("camera.intrinsics") + ": missing; pass --intrinsics camera.yaml");
+    intrinsics_file = scene.child("camera").getPath("intrinsics");
+  }
+  const auto intrinsics = cp::loadCameraIntrinsics(intrinsics_file);
+  std::vector<std::pair<std::string, cp::Pose2>> views;
+  for (const auto& spec : o.views) views.push_back(parseView(spec));  // all parsed before any image is read
+  cp::calib::OnRobotCalibrator calibrator(layout, intrinsics, o.params);
+  const auto out = cp::app::prepareOutput(o.common, "calibrate-on-robot");
+  std::vector<cv::Mat> frames;
+  for (const auto& [image, pose] : views) {
+    frames.push_back(cv::imread(image, cv::IMREAD_COLOR));
+    if (frames.back().empty()) throw InputError("--view " + image + ": not a readable image");
+    const auto& v = calibrator.addView(frames.back(), pose, image);  // InputError when it shows no anchor
+    spdlog::debug("{}: {} anchors", image, v.anchors.size());
+  }
+  const auto result = calibrator.estimate();
+  for (const auto& v : result.views) {
+    std::string ids;
+    for (int id : v.anchor_ids) ids += (ids.empty() ? "" : ",") + std::to_string(id);
+    spdlog::info("  {} (robot at {:.3f}, {:.3f}, {:.4f}): anchors {}, {:.2f} px{}", v.source, v.robot.x, v.robot.y,
+                 v.robot.yaw, ids, v.rms_px,
+                 v.leave_one_out_px > 0 ? fmt::format(" ({:.2f} px from the others)", v.leave_one_out_px) : "");
+  }
+  const auto& p = result.on_robot;
+  const auto& sd = result.standard_deviation;
+  constexpr double deg = 180.0 / M_PI;
+  spdlog::info("camera on the robot: x {:.4f} y {:.4f} z {:.4f} m (1-sigma {:.1f}, {:.1f}, {:.1f} mm), roll {:.2f} "
+               "pitch {:.2f} yaw {:.2f} deg (1-sigma {:.2f}, {:.2f}, {:.2f}); reprojection {:.2f} px over {} corners",
+               p.x, p.y, p.z, 1000 * sd.x, 1000 * sd.y, 1000 * sd.z, deg * p.roll, deg * p.pitch, deg * p.yaw,
+               deg * sd.roll, deg * sd.pitch, deg * sd.yaw, result.reprojection_error_px, result.corners);
+  for (const auto& w : result.warnings) spdlog::warn("{}", w);
+  // The check images are written either way: they show which view is off.
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const auto check = out / ("on_robot_check_" + std::to_string(i) + ".png");
+    cp::calib::writeImageAtomically(check, calibrator.drawResult(frames[i], i, result));
+    spdlog::info("wrote {}", check.string());
+  }
+  if (!result.acceptable())
+    throw InputError("on-robot calibration refused, on_robot.yaml not written: " + result.refusal);
+  const auto file = out / "on_robot.yaml";
+  cp::calib::saveOnRobotCalibration(result, intrinsics_file.string(), file);
+  spdlog::info("wrote {}; paste the line below under the scene's camera:", file.string());
+  std::printf("%s\n", cp::calib::onRobotSceneLine(p).c_str());
+  std::fflush(stdout);
+  return cp::kExitOk;
+}
+
 void addSourceOptions(CLI::App& cmd, SourceOptions& s, bool many_images) {
   if (many_images)
     cmd.add_option("--images", s.images, "image files or glob patterns (quote them), e.g. 'shots/*.png'");
@@ -247,7 +355,7 @@ void addSourceOptions(CLI::App& cmd, SourceOptions& s, bool many_images) {
 }
 
 cp::app::Registration reg{"calibrate", [](CLI::App& parent) -> cp::app::Runner {
-  auto* cal = parent.add_subcommand("calibrate", "camera intrinsics, or the camera's pose over the floor");
+  auto* cal = parent.add_subcommand("calibrate", "camera intrinsics, the camera's pose over the floor or on the robot");
   cal->require_subcommand(1);
 
   auto io = std::make_shared<IntrinsicsOptions>();
@@ -275,9 +383,28 @@ cp::app::Registration reg{"calibrate", [](CLI::App& parent) -> cp::app::Runner {
   fl->add_option("--max-anchor-error", fo->params.max_anchor_error_px,
                  "refuse when one anchor reprojects worse than this, px (default 3.0)");
 
-  return [in, fl, io, fo]() -> int {
+  auto ro = std::make_shared<OnRobotOptions>();
+  auto* rb = cal->add_subcommand("on-robot", "an onboard camera's pose on the robot (camera.on_robot) from anchor "
+                                             "tags seen at known robot poses; writes on_robot.yaml");
+  cp::app::addCommonOptions(*rb, ro->common);
+  rb->add_option("--view", ro->views,
+                 "IMAGE:x,y,yaw, an image and the robot's world pose when it was taken (m, rad or NNdeg); repeat "
+                 "for several poses")
+      ->required();
+  rb->add_option("--intrinsics", ro->intrinsics, "camera_info YAML (default: the scene's camera.intrinsics)");
+  rb->add_option("--max-error", ro->params.max_reprojection_px,
+                 "refuse above this RMS reprojection error, px (default 1.5)");
+  rb->add_option("--max-view-error", ro->params.max_view_error_px,
+                 "refuse when one view reprojects worse than this, px (default 3.0)");
+  rb->add_option("--max-position-sd", ro->params.max_position_sd_m,
+                 "refuse when the position is less certain than this (1 sigma), m (default 0.01)");
+  rb->add_option("--max-angle-sd", ro->params.max_angle_sd_deg,
+                 "refuse when roll, pitch or yaw is less certain than this (1 sigma), deg (default 0.5)");
+
+  return [in, fl, rb, io, fo, ro]() -> int {
     if (in->parsed()) return runIntrinsics(*io);
     if (fl->parsed()) return runFloor(*fo);
+    if (rb->parsed()) return runOnRobot(*ro);
     return cp::kExitBadInput;
   };
 }};

@@ -239,7 +239,7 @@ OnRobotResult solveOnRobot(const std::vector<RobotView>& views, const perception
   const auto reproj = reproject(all.robot, fit, camera);
   std::set<std::tuple<long, long, long>> poses;  // distinct robot poses, to the mm / mrad
   for (std::size_t i = 0; i < views.size(); ++i) {
-    ViewReport v;
+    RobotViewReport v;
     v.source = views[i].source;
     v.robot = views[i].robot;
     for (const auto& a : views[i].anchors) v.anchor_ids.push_back(a.id);

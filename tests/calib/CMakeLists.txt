@@ -7,6 +7,6 @@ cp_add_test(calib_tests
 # written or not): a separate executable so the library tests never wait for
 # the whole application to build.
 cp_add_test(calib_cli_tests
-  SOURCES synthetic_camera.cpp board_scenes.cpp floor_scene.cpp test_cli.cpp
+  SOURCES synthetic_camera.cpp board_scenes.cpp floor_scene.cpp on_robot_scene.cpp test_cli.cpp
   LIBS calib perception)
 add_dependencies(calib_cli_tests corridor_push)

@@ -7,15 +7,19 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include <cstdio>
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "board_scenes.hpp"
 #include "core/camera_info.hpp"
 #include "floor_scene.hpp"
+#include "on_robot_scene.hpp"
 #include "perception/floor_pose.hpp"
 
 using namespace cp;
@@ -246,4 +250,107 @@ TEST(TagsCli, WritesTheScenesTags) {
   EXPECT_EQ(filesIn(out).size(), 7u);  // robot, object, five anchors
   EXPECT_TRUE(fs::exists(out / "tag36h11_12_200mm.png"));
   EXPECT_EQ(run("tags --ids 3 --out " + (dir / "out2").string()), 2);  // no size for an id outside the scene
+}
+
+namespace {
+
+/// The on-robot scene (anchors 10..15, intrinsics floorCamera()) and one
+/// rendered onboard view per robot pose: view0.png ... view2.png.
+fs::path writeOnRobotScene(const fs::path& dir) {
+  saveCameraIntrinsics(floorCamera(), dir / "camera.yaml");
+  std::ofstream s(dir / "scene.yaml");
+  s << "camera:\n  source: sim\n  intrinsics: camera.yaml\n"
+    << "tags:\n  family: tag36h11\n  robot: {id: 0, size: 0.16, height: 0.3}\n"
+    << "  object: {id: 1, size: 0.10, height: 0.2}\n  anchors:\n";
+  for (const auto& a : onRobotLayout().anchors)
+    s << "    - {id: " << a.id << ", size: " << a.size << ", x: " << a.x << ", y: " << a.y << ", yaw: " << a.yaw
+      << "}\n";
+  s.close();
+  const auto poses = robotPoses();
+  for (std::size_t i = 0; i < poses.size(); ++i)
+    cv::imwrite((dir / ("view" + std::to_string(i) + ".png")).string(),
+                renderOnboardView(poses[i], static_cast<unsigned>(i + 1)));
+  return dir / "scene.yaml";
+}
+
+/// --view options for the rendered views, robot poses as given.
+std::string viewArgs(const fs::path& dir, const std::vector<Pose2>& poses) {
+  std::string args;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "%.6f,%.6f,%.6f", poses[i].x, poses[i].y, poses[i].yaw);
+    args += " --view " + (dir / ("view" + std::to_string(i) + ".png")).string() + ":" + buf;
+  }
+  return args;
+}
+
+std::string readAll(const fs::path& f) {
+  std::ifstream in(f);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+TEST(CalibrateOnRobotCli, WritesTheCameraPoseOnTheRobot) {
+  const fs::path dir = freshDir("on_robot_ok");
+  const fs::path scene = writeOnRobotScene(dir);
+  const fs::path out = dir / "out";
+  const fs::path log = dir / "log.txt";
+  EXPECT_EQ(run("calibrate on-robot --config " + scene.string() + viewArgs(dir, robotPoses()) + " --out " +
+                    out.string(),
+                log),
+            0)
+      << readAll(log);
+  std::printf("%s", readAll(log).c_str());
+  const YAML::Node y = YAML::LoadFile((out / "on_robot.yaml").string());
+  const CameraBodyPose t = trueOnRobot();
+  const YAML::Node p = y["on_robot"];
+  const double pos_mm = 1000.0 * std::sqrt(std::pow(p["x"].as<double>() - t.x, 2) +
+                                           std::pow(p["y"].as<double>() - t.y, 2) +
+                                           std::pow(p["z"].as<double>() - t.z, 2));
+  const double ang_deg = 180.0 / M_PI *
+                         std::max({std::abs(p["roll"].as<double>() - t.roll), std::abs(p["pitch"].as<double>() - t.pitch),
+                                   std::abs(p["yaw"].as<double>() - t.yaw)});
+  std::printf("[measured] cli on-robot: position error %.2f mm, angle error %.3f deg, reprojection %.3f px\n", pos_mm,
+              ang_deg, y["reprojection_error_px"].as<double>());
+  EXPECT_LT(pos_mm, 3.0);
+  EXPECT_LT(ang_deg, 0.2);
+  EXPECT_EQ(y["views"].size(), 3u);
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(fs::exists(out / ("on_robot_check_" + std::to_string(i) + ".png")));
+  // The line to paste into the scene is printed.
+  EXPECT_NE(readAll(log).find("on_robot: {x: "), std::string::npos) << readAll(log);
+}
+
+TEST(CalibrateOnRobotCli, AWrongRobotPoseExits2AndWritesNoYaml) {
+  const fs::path dir = freshDir("on_robot_wrong");
+  const fs::path scene = writeOnRobotScene(dir);
+  auto poses = robotPoses();
+  poses[1].y -= 0.08;  // measured 8 cm off
+  const fs::path out = dir / "out";
+  const fs::path log = dir / "log.txt";
+  EXPECT_EQ(run("calibrate on-robot --config " + scene.string() + viewArgs(dir, poses) + " --out " + out.string(), log),
+            2);
+  std::printf("%s", readAll(log).c_str());
+  EXPECT_FALSE(fs::exists(out / "on_robot.yaml"));
+  EXPECT_NE(readAll(log).find("view1.png disagrees most"), std::string::npos) << readAll(log);
+}
+
+TEST(CalibrateOnRobotCli, AViewWithoutAnchorsOrABadPoseExits2) {
+  const fs::path dir = freshDir("on_robot_bad");
+  const fs::path scene = writeOnRobotScene(dir);
+  cv::imwrite((dir / "blank.png").string(), cv::Mat(720, 960, CV_8UC1, cv::Scalar(140)));
+  const fs::path out = dir / "out";
+  const fs::path log = dir / "log.txt";
+  EXPECT_EQ(run("calibrate on-robot --config " + scene.string() + viewArgs(dir, robotPoses()) + " --view " +
+                    (dir / "blank.png").string() + ":0,0,0deg --out " + out.string(),
+                log),
+            2);
+  EXPECT_NE(readAll(log).find("blank.png: no anchor tag"), std::string::npos) << readAll(log);
+  EXPECT_TRUE(filesIn(out).empty());
+  EXPECT_EQ(run("calibrate on-robot --config " + scene.string() + " --view " + (dir / "view0.png").string() +
+                    ":0.1,0 --out " + out.string(),
+                log),
+            2);
+  EXPECT_NE(readAll(log).find("expected IMAGE:x,y,yaw"), std::string::npos) << readAll(log);
+  EXPECT_TRUE(filesIn(out).empty());
 }

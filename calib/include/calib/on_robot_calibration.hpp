@@ -90,7 +90,7 @@ struct OnRobotParams {
   perception::DetectorParams detector = perception::DetectorParams::stillImage();
 };
 
-struct ViewReport {
+struct RobotViewReport {
   std::string source;
   Pose2 robot;
   std::vector<int> anchor_ids;
@@ -109,7 +109,7 @@ struct OnRobotResult {
   /// from the fit's Jacobian at max(corner_noise_px, measured residual).
   CameraBodyPose standard_deviation;
   int corners = 0;
-  std::vector<ViewReport> views;
+  std::vector<RobotViewReport> views;
   std::vector<std::string> warnings;
   std::string refusal;  ///< non-empty: do not use the result, and why
 
