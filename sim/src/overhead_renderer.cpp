@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "camera_rays.hpp"
+#include "ray_render.hpp"
 #include "core/angles.hpp"
 #include "core/errors.hpp"
 #include "sim/world.hpp"
@@ -15,24 +16,15 @@ namespace cp::sim {
 
 namespace {
 
-using Vec3 = Eigen::Vector3d;
-using Colour = std::array<float, 3>;  // BGR
-
-// One ray sample: its colour and which surface it came from (pixels whose
-// corner samples agree on both are uniform and not supersampled).
-struct Sample {
-  Colour bgr{0, 0, 0};
-  int key = -1;  // -1: nothing of the dynamic scene was hit (background shows)
-  bool sameAs(const Sample& o) const { return key == o.key && bgr == o.bgr; }
-};
-
-Colour toColour(const std::array<double, 3>& c) {
-  return {static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])};
-}
-
-Colour scaled(const Colour& c, double f) {
-  return {static_cast<float>(c[0] * f), static_cast<float>(c[1] * f), static_cast<float>(c[2] * f)};
-}
+using render::Colour;
+using render::Cylinder;
+using render::Face;
+using render::Prism;
+using render::RayHit;
+using render::Sample;
+using render::scaled;
+using render::toColour;
+using render::Vec3;
 
 // A tag lying flat at a pose: which grey its bitmap shows at a world point.
 struct PlacedTag {
@@ -58,101 +50,6 @@ struct PlacedTag {
   }
 };
 
-// A convex vertical prism (polygon footprint, 0 <= z <= height) in the world.
-struct Prism {
-  std::vector<Vec2> vertices;  // CCW, world
-  double height = 0.0;
-};
-
-struct Cylinder {
-  Vec2 centre = Vec2::Zero();
-  double radius = 0.0;
-  double height = 0.0;
-};
-
-enum class Face { None, Top, Side };
-
-struct RayHit {
-  double s = std::numeric_limits<double>::infinity();
-  Face face = Face::None;
-  Vec3 point = Vec3::Zero();
-  Vec2 normal = Vec2::Zero();  // side faces
-};
-
-// Cyrus-Beck clipping of the ray against the prism's half-spaces.
-RayHit intersect(const Prism& p, const Vec3& o, const Vec3& d) {
-  double s_in = 0.0, s_out = std::numeric_limits<double>::infinity();
-  Face face = Face::None;
-  Vec2 normal = Vec2::Zero();
-  auto clip = [&](const Vec3& n, double k, Face f, const Vec2& n2) {
-    const double den = n.dot(d), num = k - n.dot(o);
-    if (den == 0.0) return num >= 0.0;
-    const double t = num / den;
-    if (den < 0.0) {
-      if (t > s_in) {
-        s_in = t;
-        face = f;
-        normal = n2;
-      }
-    } else {
-      s_out = std::min(s_out, t);
-    }
-    return s_in <= s_out;
-  };
-  RayHit hit;
-  if (!clip(Vec3(0, 0, 1), p.height, Face::Top, Vec2::Zero())) return hit;
-  if (!clip(Vec3(0, 0, -1), 0.0, Face::Side, Vec2::Zero())) return hit;
-  const std::size_t n = p.vertices.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2& a = p.vertices[i];
-    const Vec2 e = p.vertices[(i + 1) % n] - a;
-    const Vec2 out = Vec2(e.y(), -e.x()).normalized();  // outward for CCW
-    if (!clip(Vec3(out.x(), out.y(), 0.0), out.dot(a), Face::Side, out)) return hit;
-  }
-  if (face == Face::None) return hit;  // ray starts inside
-  hit.s = s_in;
-  hit.face = face;
-  hit.point = o + s_in * d;
-  hit.normal = normal;
-  return hit;
-}
-
-RayHit intersect(const Cylinder& c, const Vec3& o, const Vec3& d) {
-  RayHit hit;
-  if (o.z() > c.height && d.z() < 0.0) {
-    const double s = (c.height - o.z()) / d.z();
-    const Vec3 p = o + s * d;
-    if ((p.head<2>() - c.centre).squaredNorm() <= c.radius * c.radius) {
-      hit.s = s;
-      hit.face = Face::Top;
-      hit.point = p;
-      return hit;
-    }
-  }
-  const Vec2 oo = o.head<2>() - c.centre;
-  const Vec2 dd = d.head<2>();
-  const double a = dd.squaredNorm();
-  if (a < 1e-18) return hit;
-  const double b = 2.0 * oo.dot(dd), cc = oo.squaredNorm() - c.radius * c.radius;
-  const double disc = b * b - 4.0 * a * cc;
-  if (disc < 0.0) return hit;
-  const double s = (-b - std::sqrt(disc)) / (2.0 * a);
-  if (s <= 0.0) return hit;
-  const Vec3 p = o + s * d;
-  if (p.z() < 0.0 || p.z() > c.height) return hit;
-  hit.s = s;
-  hit.face = Face::Side;
-  hit.point = p;
-  hit.normal = (p.head<2>() - c.centre) / c.radius;
-  return hit;
-}
-
-// Simple fixed light for the sides of robot and object.
-double sideShade(const Vec2& normal) {
-  const Vec2 light = Vec2(0.6, 0.8);
-  return 0.55 + 0.3 * std::max(0.0, normal.dot(light));
-}
-
 }  // namespace
 
 struct OverheadRenderer::Impl {
@@ -169,9 +66,7 @@ struct OverheadRenderer::Impl {
   bool background_valid = false;
   const OccupancyGrid* background_map = nullptr;
   cv::Mat background;  // clean (no blur, no noise)
-  std::uint64_t frame = 0;
-  std::vector<std::int16_t> noise_pool;
-  ShotNoise shot_noise;
+  render::FrameFinisher finisher;
 
   // Per render() call (per sub-frame): the dynamic scene.
   Cylinder robot_cyl;
@@ -224,17 +119,17 @@ struct OverheadRenderer::Impl {
   Sample dynamicSample(double u, double v) const {
     const Vec3 d = ray(u, v);
     Sample s;
-    RayHit best = intersect(robot_cyl, C, d);
+    RayHit best = render::intersect(robot_cyl, C, d);
     int which = best.face == Face::None ? -1 : 1;
     for (const Prism& p : object_prisms) {
-      const RayHit h = intersect(p, C, d);
+      const RayHit h = render::intersect(p, C, d);
       if (h.s < best.s) {
         best = h;
         which = 2;
       }
     }
     for (const Cylinder& c : object_cylinders) {
-      const RayHit h = intersect(c, C, d);
+      const RayHit h = render::intersect(c, C, d);
       if (h.s < best.s) {
         best = h;
         which = 2;
@@ -244,7 +139,7 @@ struct OverheadRenderer::Impl {
     const Colour base = which == 1 ? toColour(params.robot_bgr) : object_colour;
     if (best.face == Face::Side) {
       s.key = which * 10 + 1;
-      s.bgr = scaled(base, sideShade(best.normal));
+      s.bgr = scaled(base, render::sideShade(best.normal));
       return s;
     }
     std::uint8_t value;
@@ -259,46 +154,9 @@ struct OverheadRenderer::Impl {
     return s;
   }
 
-  // Renders `roi` of `img` (8UC3) with `sample`; a pixel whose four corner
-  // samples agree takes their colour, others are supersampled. Samples that
-  // miss (key -1) show the pixel's current colour.
   template <typename SampleFn>
   void renderRegion(cv::Mat& img, const cv::Rect& roi, const SampleFn& sample) const {
-    if (roi.width <= 0 || roi.height <= 0) return;
-    const int S = std::clamp(params.supersampling, 1, 8);
-    const bool lit = params.effects.lit();
-    std::vector<Sample> corners(static_cast<std::size_t>(roi.width + 1) * (roi.height + 1));
-    for (int j = 0; j <= roi.height; ++j)
-      for (int i = 0; i <= roi.width; ++i)
-        corners[static_cast<std::size_t>(j) * (roi.width + 1) + i] =
-            sample(roi.x + i - 0.5, roi.y + j - 0.5);
-    for (int j = 0; j < roi.height; ++j) {
-      cv::Vec3b* row = img.ptr<cv::Vec3b>(roi.y + j);
-      for (int i = 0; i < roi.width; ++i) {
-        const std::size_t k = static_cast<std::size_t>(j) * (roi.width + 1) + i;
-        const Sample& a = corners[k];
-        const bool uniform = a.sameAs(corners[k + 1]) && a.sameAs(corners[k + roi.width + 1]) &&
-                             a.sameAs(corners[k + roi.width + 2]);
-        cv::Vec3b& px = row[roi.x + i];
-        // The light falls on the scene (samples); pixels kept from the
-        // background are lit already.
-        const float g = lit ? static_cast<float>(lightGain(params.effects, cam.width, cam.height, roi.x + i, roi.y + j))
-                            : 1.0f;
-        if (uniform) {
-          if (a.key == -1) continue;  // the background stays
-          px = cv::Vec3b(cv::saturate_cast<uchar>(a.bgr[0] * g), cv::saturate_cast<uchar>(a.bgr[1] * g),
-                         cv::saturate_cast<uchar>(a.bgr[2] * g));
-          continue;
-        }
-        double acc[3] = {0, 0, 0};
-        for (int sj = 0; sj < S; ++sj)
-          for (int si = 0; si < S; ++si) {
-            const Sample s = sample(roi.x + i - 0.5 + (si + 0.5) / S, roi.y + j - 0.5 + (sj + 0.5) / S);
-            for (int c = 0; c < 3; ++c) acc[c] += s.key == -1 ? px[c] : s.bgr[c] * g;
-          }
-        for (int c = 0; c < 3; ++c) px[c] = cv::saturate_cast<uchar>(acc[c] / (S * S));
-      }
-    }
+    render::renderRegion(img, roi, sample, params);
   }
 
   bool project(const Vec3& p, cv::Point2d& px) const {
@@ -349,31 +207,6 @@ struct OverheadRenderer::Impl {
     background_map = map;
   }
 
-  // Pixel noise: drawing 3 normals per pixel per frame costs more than the
-  // whole rendering, so one pool of two frames' worth is drawn once (seeded)
-  // and each frame adds a window of it at a seeded random offset. Every
-  // frame's noise is white and Gaussian; frames differ.
-  void addNoise(cv::Mat& img) {
-    const std::size_t n = img.total() * 3;
-    if (noise_pool.size() != 2 * n) {
-      cv::Mat pool(1, static_cast<int>(2 * n), CV_16SC1);
-      cv::RNG rng(params.seed * 0x9E3779B97F4A7C15ULL + 1);
-      rng.fill(pool, cv::RNG::NORMAL, 0.0, params.noise_sigma);
-      noise_pool.assign(pool.ptr<std::int16_t>(), pool.ptr<std::int16_t>() + 2 * n);
-    }
-    cv::RNG pick(params.seed * 0xD1B54A32D192ED03ULL + frame);
-    const std::size_t offset = static_cast<std::size_t>(pick.uniform(0, static_cast<int>(n)));
-    const std::int16_t* noise = noise_pool.data() + offset;
-    for (int y = 0; y < img.rows; ++y) {
-      std::uint8_t* row = img.ptr<std::uint8_t>(y);
-      const std::size_t base = static_cast<std::size_t>(y) * img.cols * 3;
-      for (int x = 0; x < img.cols * 3; ++x) {
-        const int v = row[x] + noise[base + x];
-        row[x] = static_cast<std::uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v));
-      }
-    }
-  }
-
   // Sets the dynamic scene (robot, object, their tags) at the given poses;
   // returns the pixel box that shows it.
   cv::Rect placeDynamic(const World& world, const Pose2& robot, const Pose2& obj) {
@@ -389,18 +222,7 @@ struct OverheadRenderer::Impl {
     const Vec2 ot_centre = obj.transformToWorld(ot.offset);
     object_tag = PlacedTag{&object_bitmap, Pose2{ot_centre.x(), ot_centre.y(), obj.yaw + ot.yaw_offset},
                            ot.size / object_bitmap.width_at_border};
-    object_prisms.clear();
-    object_cylinders.clear();
-    for (const ObjectPart& part : spec.parts) {
-      if (part.kind == ObjectPart::Kind::Circle) {
-        object_cylinders.push_back(Cylinder{obj.transformToWorld(part.centre), part.radius, object_height});
-      } else {
-        Prism p;
-        p.height = object_height;
-        for (const Vec2& v : part.vertices) p.vertices.push_back(obj.transformToWorld(v));
-        object_prisms.push_back(std::move(p));
-      }
-    }
+    render::placeObjectSolids(spec, obj, object_height, object_prisms, object_cylinders);
     const auto& rgb = spec.colour_rgb;
     object_colour = {static_cast<float>(rgb[2]), static_cast<float>(rgb[1]), static_cast<float>(rgb[0])};
     // The bounding circle turns with the body about its origin.
@@ -440,18 +262,7 @@ struct OverheadRenderer::Impl {
     return std::clamp(static_cast<int>(std::ceil(motion_px / 0.5)) + 1, 2, params.effects.max_subframes);
   }
 
-  cv::Mat finish(const cv::Mat& clean) {
-    cv::Mat out;
-    if (params.blur_sigma > 0.0)
-      cv::GaussianBlur(clean, out, cv::Size(0, 0), params.blur_sigma, params.blur_sigma, cv::BORDER_REPLICATE);
-    else
-      out = clean.clone();
-    ++frame;
-    if (params.effects.shot_noise > 0.0) shot_noise.apply(out, params.effects.shot_noise, params.seed, frame);
-    if (params.noise_sigma > 0.0) addNoise(out);
-    if (params.effects.jpeg_quality > 0) out = jpegRoundTrip(out, params.effects.jpeg_quality);
-    return out;
-  }
+  cv::Mat finish(const cv::Mat& clean) { return finisher.finish(clean, params); }
 };
 
 OverheadRenderer::OverheadRenderer(const CameraIntrinsics& intrinsics, const Eigen::Isometry3d& T_world_camera,

@@ -1,0 +1,134 @@
+#pragma once
+// The pieces both ray-tracing renderers (overhead, onboard) share: a ray
+// sample, the object's solids (prisms and cylinders) and their ray
+// intersections, the side shading, the per-pixel loop that supersamples only
+// where a pixel's corner samples disagree, and the frame's finish (blur,
+// seeded read noise, photon noise, JPEG).
+#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "core/geometry.hpp"
+#include "sim/camera_effects.hpp"
+#include "sim/object_set.hpp"
+#include "sim/overhead_renderer.hpp"
+
+namespace cp::sim::render {
+
+using Vec3 = Eigen::Vector3d;
+using Colour = std::array<float, 3>;  // BGR
+
+/// One ray sample: its colour and which surface it came from (pixels whose
+/// corner samples agree on both are uniform and not supersampled).
+struct Sample {
+  Colour bgr{0, 0, 0};
+  int key = -1;  ///< -1: nothing was hit (the pixel's current colour shows)
+  bool sameAs(const Sample& o) const { return key == o.key && bgr == o.bgr; }
+};
+
+inline Colour toColour(const std::array<double, 3>& c) {
+  return {static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])};
+}
+
+inline Colour scaled(const Colour& c, double f) {
+  return {static_cast<float>(c[0] * f), static_cast<float>(c[1] * f), static_cast<float>(c[2] * f)};
+}
+
+/// A convex vertical prism (polygon footprint, 0 <= z <= height) in the world.
+struct Prism {
+  std::vector<Vec2> vertices;  ///< CCW, world
+  double height = 0.0;
+};
+
+/// A vertical cylinder standing on the floor.
+struct Cylinder {
+  Vec2 centre = Vec2::Zero();
+  double radius = 0.0;
+  double height = 0.0;
+};
+
+enum class Face { None, Top, Side };
+
+struct RayHit {
+  double s = std::numeric_limits<double>::infinity();
+  Face face = Face::None;
+  Vec3 point = Vec3::Zero();
+  Vec2 normal = Vec2::Zero();  ///< side faces
+  int index = 0;               ///< side faces of a prism: which edge
+};
+
+/// First hit of the ray o + s d (s > 0) with the prism (Cyrus-Beck); none
+/// when the ray starts inside.
+RayHit intersect(const Prism& p, const Vec3& o, const Vec3& d);
+/// First hit with the cylinder's side or (from above) its top.
+RayHit intersect(const Cylinder& c, const Vec3& o, const Vec3& d);
+
+/// Brightness of a vertical face with this outward normal under the fixed light.
+double sideShade(const Vec2& normal);
+
+/// The object's footprint parts at `pose` as solids of `height`.
+void placeObjectSolids(const ObjectSpec& spec, const Pose2& pose, double height, std::vector<Prism>& prisms,
+                       std::vector<Cylinder>& cylinders);
+
+/// Renders `roi` of `img` (8UC3) with `sample(u, v)`: a pixel whose four
+/// corner samples agree takes their colour, others are supersampled
+/// params.supersampling^2 times. Samples that miss (key -1) show the pixel's
+/// current colour. The light of params.effects falls on the samples.
+template <typename SampleFn>
+void renderRegion(cv::Mat& img, const cv::Rect& roi, const SampleFn& sample, const RenderParams& params) {
+  if (roi.width <= 0 || roi.height <= 0) return;
+  const int S = std::clamp(params.supersampling, 1, 8);
+  const bool lit = params.effects.lit();
+  std::vector<Sample> corners(static_cast<std::size_t>(roi.width + 1) * (roi.height + 1));
+  for (int j = 0; j <= roi.height; ++j)
+    for (int i = 0; i <= roi.width; ++i)
+      corners[static_cast<std::size_t>(j) * (roi.width + 1) + i] = sample(roi.x + i - 0.5, roi.y + j - 0.5);
+  for (int j = 0; j < roi.height; ++j) {
+    cv::Vec3b* row = img.ptr<cv::Vec3b>(roi.y + j);
+    for (int i = 0; i < roi.width; ++i) {
+      const std::size_t k = static_cast<std::size_t>(j) * (roi.width + 1) + i;
+      const Sample& a = corners[k];
+      const bool uniform = a.sameAs(corners[k + 1]) && a.sameAs(corners[k + roi.width + 1]) &&
+                           a.sameAs(corners[k + roi.width + 2]);
+      cv::Vec3b& px = row[roi.x + i];
+      // The light falls on the scene (samples); pixels kept from a
+      // background image are lit already.
+      const float g =
+          lit ? static_cast<float>(lightGain(params.effects, img.cols, img.rows, roi.x + i, roi.y + j)) : 1.0f;
+      if (uniform) {
+        if (a.key == -1) continue;  // the background stays
+        px = cv::Vec3b(cv::saturate_cast<uchar>(a.bgr[0] * g), cv::saturate_cast<uchar>(a.bgr[1] * g),
+                       cv::saturate_cast<uchar>(a.bgr[2] * g));
+        continue;
+      }
+      double acc[3] = {0, 0, 0};
+      for (int sj = 0; sj < S; ++sj)
+        for (int si = 0; si < S; ++si) {
+          const Sample s = sample(roi.x + i - 0.5 + (si + 0.5) / S, roi.y + j - 0.5 + (sj + 0.5) / S);
+          for (int c = 0; c < 3; ++c) acc[c] += s.key == -1 ? px[c] : s.bgr[c] * g;
+        }
+      for (int c = 0; c < 3; ++c) px[c] = cv::saturate_cast<uchar>(acc[c] / (S * S));
+    }
+  }
+}
+
+/// What happens to a clean frame in the camera: Gaussian blur, photon noise,
+/// seeded read noise, JPEG (as RenderParams and its effects say). Frame k of
+/// one finisher uses the seed and k, so a renderer's frames are reproducible
+/// and differ from each other.
+class FrameFinisher {
+ public:
+  cv::Mat finish(const cv::Mat& clean, const RenderParams& params);
+
+ private:
+  void addNoise(cv::Mat& img, const RenderParams& params);
+  std::uint64_t frame_ = 0;
+  std::vector<std::int16_t> noise_pool_;
+  ShotNoise shot_noise_;
+};
+
+}  // namespace cp::sim::render
