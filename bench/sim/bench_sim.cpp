@@ -8,6 +8,8 @@
 #include <cmath>
 
 #include "core/angles.hpp"
+#include "core/tag_mount.hpp"
+#include "sim/onboard_renderer.hpp"
 #include "sim/overhead_renderer.hpp"
 #include "sim/world.hpp"
 
@@ -123,6 +125,55 @@ void BM_Render1280x720(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(s.renderer.render(s.world).data);
 }
 
+// The onboard webcam (640x480, 70 deg, mild barrel) on the robot in the big
+// map's free lane, 0.35 m up, looking along the lane at the large box (a
+// face tag) and the furniture beyond (walls of 0.5 m, a wall anchor):
+// every pixel is traced, the rays near the horizon march far through the grid.
+// A 6 x 5 m room at 5 cm (the demo room's size): walls around, a table and
+// a shelf; origin at its lower-left corner.
+const OccupancyGrid& roomMap() {
+  static const OccupancyGrid map = [] {
+    OccupancyGrid g;
+    g.width = 120;
+    g.height = 100;
+    g.resolution = 0.05;
+    g.origin = Pose2{0.0, 0.0, 0.0};
+    g.cells.assign(120 * 100, 0);
+    auto fill = [&](int x0, int y0, int x1, int y1) {
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) g.cells[static_cast<std::size_t>(y) * 120 + x] = 1;
+    };
+    fill(0, 0, 120, 2);
+    fill(0, 98, 120, 100);
+    fill(0, 0, 2, 100);
+    fill(118, 0, 120, 100);
+    fill(70, 30, 90, 46);   // table
+    fill(100, 70, 118, 78);  // shelf
+    return g;
+  }();
+  return map;
+}
+
+void runOnboard(benchmark::State& state, double pitch_deg, bool room) {
+  World world = room ? World(WorldParams{}, findObject(objects(), "large_box"), &roomMap(), Pose2{1.0, 1.0, 0.35},
+                             Pose2{2.0, 1.4, -0.2}, 1)
+                     : World(WorldParams{}, findObject(objects(), "large_box"), &bigMap(), Pose2{-0.5, 0.0, 0.1},
+                             Pose2{0.4, 0.05, -0.2}, 1);
+  CameraIntrinsics cam = CameraIntrinsics::fromFov(640, 480, 70.0 * kPi / 180.0);
+  cam.D = {-0.04, 0.008, 0.0, 0.0, 0.0};
+  OnboardScene scene;
+  scene.object_tags = {{5, 0.12, uprightTag(-0.15, 0.0, 0.125, kPi)}};
+  scene.world_tags = {{20, 0.16, uprightTag(4.0, 0.5, 0.25, kPi)}, {21, 0.16, faceUpTag(1.0, -0.4, 0.0, 0.0)}};
+  OnboardRenderer renderer(cam, cameraOpticalPose(0.15, 0.0, 0.35, 0.0, pitch_deg * kPi / 180.0, 0.0), scene,
+                           RenderParams{});
+  for (auto _ : state) benchmark::DoNotOptimize(renderer.render(world).data);
+ 
+}
+
+void BM_OnboardRender640x480Room(benchmark::State& s) { runOnboard(s, 10.0, true); }
+void BM_OnboardRender640x480BigMap(benchmark::State& s) { runOnboard(s, 10.0, false); }
+void BM_OnboardRender640x480BigMapLevel(benchmark::State& s) { runOnboard(s, 0.0, false); }
+
 }  // namespace
 
 BENCHMARK(BM_WorldIdle)->Unit(benchmark::kMicrosecond);
@@ -133,4 +184,7 @@ BENCHMARK(BM_WorldPushLShapeBigMap)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WorldConstructBigMap)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderBackground1280x720)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Render1280x720)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OnboardRender640x480Room)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OnboardRender640x480BigMap)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OnboardRender640x480BigMapLevel)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -54,8 +54,10 @@ Eigen::Vector2d CameraRays::undistortPixel(double u, double v) const {
 
 Eigen::Vector2d CameraRays::pixelToNormalised(double u, double v) const {
   // Outside the table (the half pixel beyond the border) extrapolate linearly.
-  const int u0 = std::clamp(static_cast<int>(std::floor(u)), 0, std::max(0, width_ - 2));
-  const int v0 = std::clamp(static_cast<int>(std::floor(v)), 0, std::max(0, height_ - 2));
+  // Truncation is floor here: u, v >= -1 on the image (a negative one is
+  // clamped to 0 either way), and this runs for every ray of every frame.
+  const int u0 = std::clamp(static_cast<int>(u), 0, std::max(0, width_ - 2));
+  const int v0 = std::clamp(static_cast<int>(v), 0, std::max(0, height_ - 2));
   const double a = u - u0, b = v - v0;
   auto at = [&](int uu, int vv) {
     const std::size_t i = (static_cast<std::size_t>(vv) * width_ + uu) * 2;

@@ -33,6 +33,13 @@ constexpr int kKeyWall = 10;    // + 0..3 (side, by orientation), + 4 (top)
 constexpr int kKeyObject = 20;  // + 0 (top), 1 (side)
 constexpr int kKeyTag = 100;    // + decal index
 
+// floor() without the libm call (the march and the checker call it for
+// every ray); |x| < 2^31.
+inline int floorInt(double x) {
+  const int i = static_cast<int>(x);
+  return i - (x < i ? 1 : 0);
+}
+
 // Brightness of a vertical face (wall or object side) with this outward
 // world normal: a light from above and +x+y, so that each of the four
 // orientations of a room's walls has its own shade.
@@ -100,6 +107,13 @@ struct OnboardRenderer::Impl {
   std::size_t n_world = 0;
   render::FrameFinisher finisher;
 
+  // Per map: the Chebyshev distance (in cells) of every cell to the nearest
+  // blocked one, so the march skips open floor in jumps.
+  const OccupancyGrid* field_map = nullptr;
+  bool field_border = true;
+  cv::Mat free_cells;  // CV_32F, map->height rows x map->width columns
+  double map_cos = 1.0, map_sin = 0.0;
+
   // Per (sub-)frame.
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  // optical -> world
   Vec3 C = Vec3::Zero();                            // camera centre, world
@@ -129,6 +143,7 @@ struct OnboardRenderer::Impl {
     C = T_world_optical.translation();
     map = world.map();
     border_walls = world.params().map_border_walls;
+    updateFreeCells();
     const ObjectSpec& spec = world.object();
     object_height = topTagHeight(spec);
     render::placeObjectSolids(spec, body, object_height, prisms, cylinders);
@@ -147,6 +162,25 @@ struct OnboardRenderer::Impl {
     }
   }
 
+  void updateFreeCells() {
+    if (map == field_map && border_walls == field_border) return;
+    field_map = map;
+    field_border = border_walls;
+    free_cells.release();
+    if (map == nullptr || map->width <= 0 || map->height <= 0) return;
+    map_cos = std::cos(map->origin.yaw);
+    map_sin = std::sin(map->origin.yaw);
+    // Free cells non-zero, blocked zero; with border walls a blocked frame
+    // around the map. DIST_C: the chessboard (L-infinity) distance, exact.
+    cv::Mat open(map->height, map->width, CV_8U);
+    for (int y = 0; y < map->height; ++y)
+      for (int x = 0; x < map->width; ++x) open.at<std::uint8_t>(y, x) = map->at(x, y) == 0 ? 1 : 0;
+    cv::Mat padded, dist;
+    cv::copyMakeBorder(open, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(border_walls ? 0 : 1));
+    cv::distanceTransform(padded, dist, cv::DIST_C, 3);
+    free_cells = dist(cv::Rect(1, 1, map->width, map->height)).clone();
+  }
+
   Vec3 ray(double u, double v) const {
     const Eigen::Vector2d n = rays.pixelToNormalised(u, v);
     return (R * Vec3(n.x(), n.y(), 1.0)).normalized();
@@ -157,21 +191,46 @@ struct OnboardRenderer::Impl {
   // a block of obstacle_height; beyond the map's edge everything is blocked
   // when the world has border walls.
   bool marchWalls(const Vec3& o, const Vec3& d, double s_max, WallHit& hit) const {
-    if (map == nullptr || map->width <= 0 || map->height <= 0) return false;
+    if (free_cells.empty()) return false;
     const double h = scene.obstacle_height;
     if (o.z() >= h && d.z() >= 0.0) return false;
     const double limit = std::min(s_max, d.z() > 0.0 ? (h - o.z()) / d.z() : kInf);
-    const double res = map->resolution;
-    const Vec2 lo = map->origin.transformToLocal(o.head<2>()) / res;  // continuous cell coordinates
-    const Vec2 ld = map->origin.rotateToLocal(d.head<2>()) / res;     // per unit of s
-    int cx = static_cast<int>(std::floor(lo.x())), cy = static_cast<int>(std::floor(lo.y()));
+    const double inv_res = 1.0 / map->resolution;
+    // Continuous cell coordinates of the ray: p(s) = lo + s ld.
+    const Vec2 rel = o.head<2>() - map->origin.position();
+    const Vec2 lo(inv_res * (map_cos * rel.x() + map_sin * rel.y()), inv_res * (-map_sin * rel.x() + map_cos * rel.y()));
+    const Vec2 ld(inv_res * (map_cos * d.x() + map_sin * d.y()), inv_res * (-map_sin * d.x() + map_cos * d.y()));
+    if (!(std::abs(lo.x()) < 1e9 && std::abs(lo.y()) < 1e9)) return false;
+    int cx = floorInt(lo.x()), cy = floorInt(lo.y());
     if (!map->inBounds(cx, cy)) return false;  // a camera off the map sees no walls
     const int step_x = ld.x() > 0.0 ? 1 : -1, step_y = ld.y() > 0.0 ? 1 : -1;
     const double delta_x = ld.x() != 0.0 ? 1.0 / std::abs(ld.x()) : kInf;
     const double delta_y = ld.y() != 0.0 ? 1.0 / std::abs(ld.y()) : kInf;
-    double next_x = ld.x() > 0.0 ? (cx + 1 - lo.x()) * delta_x : (ld.x() < 0.0 ? (lo.x() - cx) * delta_x : kInf);
-    double next_y = ld.y() > 0.0 ? (cy + 1 - lo.y()) * delta_y : (ld.y() < 0.0 ? (lo.y() - cy) * delta_y : kInf);
+    const double ld_inf = std::max(std::abs(ld.x()), std::abs(ld.y()));
+    const double inv_ld_inf = ld_inf > 0.0 ? 1.0 / ld_inf : 0.0;
+    double next_x = 0.0, next_y = 0.0;
+    // The cell boundaries ahead of the point at parameter s in cell (cx, cy).
+    auto restart = [&](double s) {
+      const Vec2 p = lo + s * ld;
+      cx = floorInt(p.x());
+      cy = floorInt(p.y());
+      next_x = ld.x() > 0.0 ? s + (cx + 1 - p.x()) * delta_x : (ld.x() < 0.0 ? s + (p.x() - cx) * delta_x : kInf);
+      next_y = ld.y() > 0.0 ? s + (cy + 1 - p.y()) * delta_y : (ld.y() < 0.0 ? s + (p.y() - cy) * delta_y : kInf);
+    };
+    restart(0.0);
+    double s_here = 0.0;  // where the ray is now (inside the free cell cx, cy)
     for (;;) {
+      // Open floor around: every cell within D - 1 (L-infinity) of this one
+      // is free, so the point may move D - 1.5 cells in L-infinity and stay
+      // strictly inside free cells.
+      const float D = map->inBounds(cx, cy) ? free_cells.at<float>(cy, cx) : 0.0f;
+      if (D >= 3.0f && ld_inf > 0.0) {
+        const double s_jump = s_here + (D - 1.5) * inv_ld_inf;
+        if (!(s_jump < limit)) return false;
+        s_here = s_jump;
+        restart(s_here);
+        continue;
+      }
       const double s_enter = std::min(next_x, next_y);
       if (!(s_enter < limit)) return false;
       int axis;
@@ -184,6 +243,7 @@ struct OnboardRenderer::Impl {
         next_y += delta_y;
         axis = 1;
       }
+      s_here = s_enter;
       const bool inside = map->inBounds(cx, cy);
       if (!inside && !border_walls) return false;  // nothing beyond the map
       if (inside && map->at(cx, cy) == 0) continue;
@@ -234,8 +294,9 @@ struct OnboardRenderer::Impl {
   Colour floorColour(const Vec2& p) const {
     Colour c = render::toColour(params.floor_bgr);
     if (params.floor_tile > 0.0) {
-      const long k = static_cast<long>(std::floor(p.x() / params.floor_tile)) +
-                     static_cast<long>(std::floor(p.y() / params.floor_tile));
+      const double tx = p.x() / params.floor_tile, ty = p.y() / params.floor_tile;
+      if (!(std::abs(tx) < 1e9 && std::abs(ty) < 1e9)) return c;  // at the horizon
+      const long k = floorInt(tx) + floorInt(ty);
       const float delta = (k & 1) ? 6.0f : -6.0f;
       for (float& v : c) v += delta;
     }
