@@ -319,7 +319,9 @@ OnRobotResult solveOnRobot(const std::vector<RobotView>& views, const perception
   if (!constrained) {
     addRefusal("the views cannot fix the camera pose (the corners leave a direction of it free): add anchors or "
                "views at other robot poses");
-  } else if (pos_sd > params.max_position_sd_m || ang_sd > params.max_angle_sd_deg) {
+  } else if (r.refusal.empty() && (pos_sd > params.max_position_sd_m || ang_sd > params.max_angle_sd_deg)) {
+    // (Only when the fit itself is good: a large residual inflates the
+    // uncertainty too, and is already the reason to refuse.)
     std::snprintf(buf, sizeof buf,
                   "the views constrain the camera pose too weakly: 1-sigma x %.1f, y %.1f, z %.1f mm, roll %.2f, "
                   "pitch %.2f, yaw %.2f deg (limits %.1f mm, %.2f deg; --max-position-sd, --max-angle-sd): add "

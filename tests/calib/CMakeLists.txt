@@ -10,3 +10,10 @@ cp_add_test(calib_cli_tests
   SOURCES synthetic_camera.cpp board_scenes.cpp floor_scene.cpp on_robot_scene.cpp test_cli.cpp
   LIBS calib perception)
 add_dependencies(calib_cli_tests corridor_push)
+
+# The command on the simulator's onboard view (sim::OnboardRenderer in the
+# embedded room): its own executable, as it links sim and planning.
+cp_add_test(calib_onboard_sim_tests
+  SOURCES test_on_robot_sim.cpp
+  LIBS calib perception sim planning)
+add_dependencies(calib_onboard_sim_tests corridor_push)
