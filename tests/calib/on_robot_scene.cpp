@@ -2,7 +2,6 @@
 
 #include <random>
 
-#include "perception/floor_pose.hpp"
 #include "perception/tag_pose.hpp"
 
 namespace cp::calib::test {
@@ -40,7 +39,8 @@ perception::TagLayout onRobotLayout() {
 std::vector<Pose2> robotPoses() { return {{0.10, 0.00, 0.00}, {0.15, 0.30, -0.35}, {0.00, -0.25, 0.45}}; }
 
 RobotView projectedView(const CameraIntrinsics& intrinsics, const CameraBodyPose& truth, const Pose2& robot,
-                        const Pose2& claimed, double sigma_px, unsigned seed, const std::string& source) {
+                        const Pose2& claimed, double sigma_px, unsigned seed, const std::string& source,
+                        const std::vector<TagMount3d>& anchors) {
   const perception::CameraModel camera(intrinsics);
   const Eigen::Isometry3d T_optical_world = (robotOnFloor(robot) * truth.opticalPose()).inverse();
   std::mt19937 rng(seed);
@@ -48,8 +48,8 @@ RobotView projectedView(const CameraIntrinsics& intrinsics, const CameraBodyPose
   RobotView v;
   v.source = source;
   v.robot = claimed;
-  for (const auto& a : onRobotLayout().anchors) {
-    const Eigen::Isometry3d T_world_tag = perception::anchorPose(a);
+  for (const auto& a : anchors) {
+    const Eigen::Isometry3d& T_world_tag = a.T_parent_tag;
     AnchorSighting s;
     s.id = a.id;
     std::vector<cv::Point3d> pts;

@@ -25,9 +25,11 @@ std::vector<Pose2> robotPoses();
 
 /// The corners of every anchor fully in view (5 px margin) from the camera at
 /// `truth` on the robot at `robot`, with Gaussian noise of `sigma_px` per
-/// coordinate; the view claims the robot pose `claimed`.
+/// coordinate; the view claims the robot pose `claimed`. `anchors` (world
+/// poses) default to onRobotLayout()'s.
 RobotView projectedView(const CameraIntrinsics& camera, const CameraBodyPose& truth, const Pose2& robot,
-                        const Pose2& claimed, double sigma_px, unsigned seed, const std::string& source);
+                        const Pose2& claimed, double sigma_px, unsigned seed, const std::string& source,
+                        const std::vector<TagMount3d>& anchors = worldAnchors(onRobotLayout()));
 
 /// The onboard view from the robot at `robot`, rendered through floorCamera()
 /// (960x720) with the camera at trueOnRobot().

@@ -1,8 +1,9 @@
 // The camera's pose on the robot from anchors seen at known robot poses:
 // corners projected through a known camera pose (+ seeded noise) from one and
 // from three robot poses give the pose back within millimetres and tenths of
-// a degree, with a residual about the noise; a wrong robot pose, a weak view
-// and an image without anchors are refused.
+// a degree, with a residual about the noise, from floor and wall anchors
+// alike; a wrong robot pose, a weak view and an image without anchors are
+// refused.
 #include <gtest/gtest.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
@@ -128,6 +129,43 @@ TEST(OnRobotCalibration, TheReportedUncertaintyCoversTheError) {
               worst_ratio);
   EXPECT_LT(worst_ratio, 4.0);
   EXPECT_GT(mean_ratio, 0.1);
+}
+
+TEST(OnRobotCalibration, WallAnchorsWorkAsTheyAreGivenAsWorldPoses) {
+  // Upright tags on a wall at x = 1.6 (faces towards -x) beside floor tags:
+  // the corners no longer lie on one plane, and the fit takes its SQPnP start.
+  std::vector<TagMount3d> anchors = worldAnchors(onRobotLayout());
+  anchors.push_back({20, 0.16, uprightTag(1.6, 0.25, 0.20, M_PI)});
+  anchors.push_back({21, 0.16, uprightTag(1.6, -0.25, 0.30, M_PI)});
+  std::vector<RobotView> views;
+  const auto poses = robotPoses();
+  std::size_t walls_seen = 0;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    views.push_back(projectedView(onboardCamera(), trueOnRobot(), poses[i], poses[i], kNoisePx,
+                                  static_cast<unsigned>(i + 1), "view" + std::to_string(i) + ".png", anchors));
+    for (const auto& a : views.back().anchors) walls_seen += a.id >= 20 ? 1 : 0;
+  }
+  ASSERT_GE(walls_seen, 3u) << "the fixture should show the wall tags";
+  const OnRobotResult r = solveOnRobot(views, perception::CameraModel(onboardCamera()));
+  const PoseError e = poseError(r.on_robot, trueOnRobot());
+  print("floor + wall anchors", r, e);
+  EXPECT_TRUE(r.acceptable()) << r.refusal;
+  EXPECT_LT(e.position_mm, 3.0);
+  EXPECT_LT(e.angle_deg, 0.2);
+
+  // Wall tags alone, 1.4 m away in one view: a fit, but a weak one, and the
+  // reported uncertainty says so (the error stays within it) and refuses.
+  std::vector<TagMount3d> walls(anchors.end() - 2, anchors.end());
+  const RobotView v = projectedView(onboardCamera(), trueOnRobot(), poses[0], poses[0], kNoisePx, 7, "wall.png", walls);
+  ASSERT_EQ(v.anchors.size(), 2u);
+  const OnRobotResult w = solveOnRobot({v}, perception::CameraModel(onboardCamera()));
+  const PoseError ew = poseError(w.on_robot, trueOnRobot());
+  print("two wall anchors, one view", w, ew);
+  EXPECT_FALSE(w.acceptable());
+  EXPECT_NE(w.refusal.find("too weakly"), std::string::npos) << w.refusal;
+  const auto& sd = w.standard_deviation;
+  EXPECT_LT(ew.position_mm, 3000.0 * std::max({sd.x, sd.y, sd.z}));
+  EXPECT_LT(ew.angle_deg, 3.0 * kDeg * std::max({sd.roll, sd.pitch, sd.yaw}));
 }
 
 TEST(OnRobotCalibration, AWrongRobotPoseIsRefusedAndNamed) {
