@@ -7,14 +7,7 @@
 namespace cp::calib::test {
 
 const CameraIntrinsics& onboardCamera() {
-  static const CameraIntrinsics c = [] {
-    CameraIntrinsics k;
-    k.width = 640;
-    k.height = 480;
-    k.K = {457.0, 0.0, 319.5, 0.0, 457.0, 239.5, 0.0, 0.0, 1.0};
-    k.D = {-0.04, 0.008, 0.0, 0.0, 0.0};
-    return k;
-  }();
+  static const CameraIntrinsics c = loadCameraIntrinsics(std::string(CP_SOURCE_DIR) + "/data/camera_onboard.yaml");
   return c;
 }
 

@@ -11,8 +11,8 @@
 
 namespace cp::calib::test {
 
-/// 640x480, fx = fy = 457, cx 319.5, cy 239.5, k1 -0.04, k2 0.008: the
-/// Robotino-like webcam of data/camera_onboard.yaml.
+/// data/camera_onboard.yaml: the Robotino-like webcam (640x480, fx = fy =
+/// 457, k1 -0.04, k2 0.008).
 const CameraIntrinsics& onboardCamera();
 /// The true body pose on the robot: 12 cm forward, 3 cm right, 38 cm up,
 /// pitched 24 degrees down, slightly rolled and yawed.
