@@ -10,6 +10,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <deque>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -268,32 +269,40 @@ struct RobotinoServer::Impl {
               malformed);
   }
 
-  void onJpeg(httplib::Response& res, const std::vector<unsigned char>& jpeg) {
+  // `what` names the camera in the 404 body ("overhead", "onboard").
+  void onJpeg(httplib::Response& res, const std::vector<unsigned char>& jpeg, const char* what) {
     if (jpeg.empty()) {
-      res.status = 404;
-      res.set_content("no camera", "text/plain");
+      noCamera(res, what);
       return;
     }
     res.set_content(jpegBody(jpeg), "image/jpeg");
   }
 
-  void onMjpeg(const httplib::Request&, httplib::Response& res) {
-    bool malformed = false;
-    if (injectFault(res, malformed)) return;
+  static void noCamera(httplib::Response& res, const char* what) {
+    res.status = 404;
+    res.set_content(std::string("no ") + what + " camera: this simulated robot was started without one" +
+                        (std::string(what) == "onboard" ? " (scene key camera.mount: onboard)" : "") + "\n",
+                    "text/plain");
+  }
+
+  bool cameraStalled() {
+    std::lock_guard lock(mutex);
+    return camera_stalled;
+  }
+
+  // One camera as a multipart/x-mixed-replace stream at mjpeg_fps: every
+  // viewer is a connection with its own thread (ThreadPerConnection), and the
+  // frames come from the backend's cache, so viewers never hold up a command.
+  void onMjpeg(httplib::Response& res, std::function<std::vector<unsigned char>()> frame) {
     const double period = 1.0 / params.mjpeg_fps;
     res.set_content_provider(
         std::string("multipart/x-mixed-replace; boundary=") + kBoundary,
-        [this, period](size_t, httplib::DataSink& sink) {
+        [this, period, frame = std::move(frame)](size_t, httplib::DataSink& sink) {
           {
             std::unique_lock lock(mutex);
             if (stopping) return false;
           }
-          bool stalled = false;
-          {
-            std::unique_lock lock(mutex);
-            stalled = camera_stalled;
-          }
-          const auto jpeg = stalled ? std::vector<unsigned char>{} : backend.overheadJpeg();
+          const auto jpeg = cameraStalled() ? std::vector<unsigned char>{} : frame();
           if (!jpeg.empty()) {
             std::string part = std::string("--") + kBoundary +
                                "\r\nContent-Type: image/jpeg\r\nContent-Length: " +
@@ -307,6 +316,19 @@ struct RobotinoServer::Impl {
                                  [&] { return stopping; });
           return !stopping;
         });
+  }
+
+  // A single frame of a camera (GET /cam0, /overhead.jpg).
+  template <typename FrameFn>
+  void onFrame(httplib::Response& res, const FrameFn& frame, const char* what) {
+    bool malformed = false;
+    if (injectFault(res, malformed)) return;
+    if (cameraStalled()) {
+      res.status = 503;
+      res.set_content("camera stalled", "text/plain");
+      return;
+    }
+    onJpeg(res, frame(), what);
   }
 
   void watchdogLoop() {
@@ -351,27 +373,26 @@ struct RobotinoServer::Impl {
            [this](const httplib::Request& q, httplib::Response& r) { onDistances(q, r); });
     s->Get("/data/powermanagement",
            [this](const httplib::Request& q, httplib::Response& r) { onPower(q, r); });
+    // The onboard camera (the Robotino's own /cam0: one JPEG, image/jpeg) and,
+    // like the overhead camera, a stream of it.
     s->Get("/cam0", [this](const httplib::Request&, httplib::Response& r) {
-      bool malformed = false;
-      if (!injectFault(r, malformed)) onJpeg(r, backend.cameraJpeg());
+      onFrame(r, [this] { return backend.cameraJpeg(); }, "onboard");
     });
-    s->Get("/overhead.jpg", [this](const httplib::Request&, httplib::Response& r) {
+    s->Get("/cam0.mjpg", [this](const httplib::Request&, httplib::Response& r) {
       bool malformed = false;
       if (injectFault(r, malformed)) return;
-      bool stalled = false;
-      {
-        std::unique_lock lock(mutex);
-        stalled = camera_stalled;
-      }
-      if (stalled) {
-        r.status = 503;
-        r.set_content("camera stalled", "text/plain");
-        return;
-      }
-      onJpeg(r, backend.overheadJpeg());
+      // No camera: a clear 404 at once rather than a stream that never sends.
+      if (!cameraStalled() && backend.cameraJpeg().empty()) return noCamera(r, "onboard");
+      onMjpeg(r, [this] { return backend.cameraJpeg(); });
     });
-    s->Get("/overhead.mjpg",
-           [this](const httplib::Request& q, httplib::Response& r) { onMjpeg(q, r); });
+    s->Get("/overhead.jpg", [this](const httplib::Request&, httplib::Response& r) {
+      onFrame(r, [this] { return backend.overheadJpeg(); }, "overhead");
+    });
+    s->Get("/overhead.mjpg", [this](const httplib::Request&, httplib::Response& r) {
+      bool malformed = false;
+      if (injectFault(r, malformed)) return;
+      onMjpeg(r, [this] { return backend.overheadJpeg(); });
+    });
     s->Get("/sim/time", [this](const httplib::Request&, httplib::Response& r) {
       bool malformed = false;
       if (injectFault(r, malformed)) return;

@@ -36,6 +36,9 @@ struct RobotinoWorldBackend::Impl {
   std::atomic<bool> running{false};
   std::vector<unsigned char> overhead;
   double overhead_time = -1e9;
+  OnboardRenderer* onboard = nullptr;  // under `mutex`
+  std::vector<unsigned char> onboard_jpeg;
+  double onboard_time = -1e9;
 
   Impl(World& w, const WorldBackendParams& p, OverheadRenderer* r)
       : world(w), params(p), renderer(r) {
@@ -48,6 +51,8 @@ struct RobotinoWorldBackend::Impl {
     positive(p.real_time_factor, "real_time_factor");
     positive(p.max_step, "max_step");
     positive(p.overhead_fps, "overhead_fps");
+    positive(p.onboard_fps, "onboard_fps");
+    if (p.onboard_effects) validate(*p.onboard_effects);
     positive(p.distance_range, "distance_range");
     if (p.jpeg_quality < 1 || p.jpeg_quality > 100)
       throw InputError("world backend: jpeg_quality must be within 1..100");
@@ -59,6 +64,25 @@ struct RobotinoWorldBackend::Impl {
     robot_radius = world.params().robot_radius;
     map = world.map();
     publish();
+  }
+
+  /// Renders `render()` as a JPEG into `cache` unless the cached frame is
+  /// younger than 1 / fps (world `mutex` held: the frame shows one
+  /// consistent world state).
+  template <typename RenderFn>
+  const std::vector<unsigned char>& cachedFrame(std::vector<unsigned char>& cache, double& stamp, double fps,
+                                                const RenderFn& render) {
+    const double now = monotonicNow();
+    if (now - stamp >= 1.0 / fps) {
+      const cv::Mat frame = render();
+      std::vector<unsigned char> jpeg;
+      if (!cv::imencode(".jpg", frame, jpeg, {cv::IMWRITE_JPEG_QUALITY, params.jpeg_quality}))
+        spdlog::warn("world backend: JPEG encoding failed");
+      else
+        cache = std::move(jpeg);
+      stamp = now;
+    }
+    return cache;
   }
 
   /// Applies a pending command to the world (world `mutex` held).
@@ -183,23 +207,30 @@ std::vector<double> RobotinoWorldBackend::distances() {
   return out;
 }
 
-std::vector<unsigned char> RobotinoWorldBackend::cameraJpeg() { return {}; }
+void RobotinoWorldBackend::setOnboardCamera(OnboardRenderer* renderer) {
+  std::lock_guard lock(impl_->mutex);  // the renderer may be rendering a /cam0 frame
+  if (renderer) {
+    CameraEffects e = impl_->params.onboard_effects ? *impl_->params.onboard_effects : renderer->effects();
+    e.jpeg_quality = 0;  // the backend's own encoding is the JPEG step
+    renderer->setEffects(e);
+  }
+  impl_->onboard = renderer;
+  impl_->onboard_jpeg.clear();
+  impl_->onboard_time = -1e9;
+}
+
+std::vector<unsigned char> RobotinoWorldBackend::cameraJpeg() {
+  std::lock_guard lock(impl_->mutex);
+  if (!impl_->onboard) return {};
+  return impl_->cachedFrame(impl_->onboard_jpeg, impl_->onboard_time, impl_->params.onboard_fps,
+                            [&] { return impl_->onboard->render(impl_->world); });
+}
 
 std::vector<unsigned char> RobotinoWorldBackend::overheadJpeg() {
   if (!impl_->renderer) return {};
   std::lock_guard lock(impl_->mutex);
-  const double now = monotonicNow();
-  if (now - impl_->overhead_time >= 1.0 / impl_->params.overhead_fps) {
-    // Rendered under the lock: the frame shows one consistent world state.
-    const cv::Mat frame = impl_->renderer->render(impl_->world);
-    std::vector<unsigned char> jpeg;
-    if (!cv::imencode(".jpg", frame, jpeg, {cv::IMWRITE_JPEG_QUALITY, impl_->params.jpeg_quality}))
-      spdlog::warn("world backend: JPEG encoding failed");
-    else
-      impl_->overhead = std::move(jpeg);
-    impl_->overhead_time = now;
-  }
-  return impl_->overhead;
+  return impl_->cachedFrame(impl_->overhead, impl_->overhead_time, impl_->params.overhead_fps,
+                            [&] { return impl_->renderer->render(impl_->world); });
 }
 
 void RobotinoWorldBackend::withWorld(const std::function<void(const World&)>& f) {

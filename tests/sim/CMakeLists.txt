@@ -5,5 +5,5 @@ cp_add_test(sim_tests
 # The onboard camera (renderer and sim-server's /cam0), checked with the
 # perception's own detector and PnP: a test binary of its own, as it links perception.
 cp_add_test(sim_onboard_tests
-  SOURCES test_onboard_renderer.cpp
-  LIBS sim perception)
+  SOURCES test_onboard_renderer.cpp test_onboard_camera_server.cpp
+  LIBS sim perception cp_httplib)

@@ -1,6 +1,7 @@
 #pragma once
 // A simulated Festo Robotino behind its REST API (INTERFACES.md): the same
-// paths the real robot serves, plus the overhead camera as /overhead.jpg and
+// paths the real robot serves (its onboard camera as /cam0), plus a stream of
+// that camera as /cam0.mjpg and the overhead camera as /overhead.jpg and
 // /overhead.mjpg. Like the real robot it stops by itself when no velocity
 // command arrived for command_timeout. It records what it received (for the
 // driver tests: payloads, sid, command rate) and can inject faults (stop
@@ -9,8 +10,10 @@
 // Paths: POST /data/omnidrive [vx,vy,omega]; GET /data/odometry
 // [x,y,phi,vx,vy,omega,seq]; GET /data/bumper {"value": bool};
 // GET /data/distancesensorarray [9 numbers]; GET /data/powermanagement
-// {"voltage","current","batteryLow"}; GET /cam0 JPEG; GET /overhead.jpg JPEG;
-// GET /overhead.mjpg multipart/x-mixed-replace stream; GET /sim/time
+// {"voltage","current","batteryLow"}; GET /cam0 JPEG (image/jpeg, as the
+// Robotino); GET /cam0.mjpg multipart/x-mixed-replace stream; GET
+// /overhead.jpg JPEG; GET /overhead.mjpg stream; a camera the backend does
+// not have is a 404 with a text body naming it. GET /sim/time
 // {"time": s} the simulated world time (404 when the backend has no clock).
 //
 // Every connection is served by a thread of its own (up to max_connections;
@@ -68,7 +71,7 @@ struct RobotinoServerParams {
   double command_timeout = 0.3;
   /// s. How often the command watchdog looks.
   double watchdog_period = 0.01;
-  /// Hz. Frame rate of /overhead.mjpg.
+  /// Hz. Frame rate of the streams /overhead.mjpg and /cam0.mjpg.
   double mjpeg_fps = 10.0;
   /// s. Delay of every answer under ServerFault::Slow.
   double slow_delay = 0.5;
@@ -115,9 +118,10 @@ class RobotinoServer {
   std::string url() const;  ///< "http://host:port"
 
   void setFault(ServerFault fault);
-  /// Camera-only fault: while stalled, /overhead.mjpg keeps its connection
-  /// but sends no frames (and /overhead.jpg answers 503), as a camera whose
-  /// stream hangs; robot commands and odometry are unaffected.
+  /// Camera-only fault: while stalled, the streams (/overhead.mjpg,
+  /// /cam0.mjpg) keep their connection but send no frames and the single
+  /// frames (/overhead.jpg, /cam0) answer 503, as a camera whose stream
+  /// hangs; robot commands and odometry are unaffected.
   void setCameraStalled(bool stalled);
   ServerFault fault() const;
 

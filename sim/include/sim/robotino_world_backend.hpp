@@ -4,12 +4,15 @@
 // wait for the world: commands go through a small slot the stepper applies
 // (at once when the world is free), odometry / bumper / distances come from
 // a copy published after every step. Overhead frames are rendered on demand
-// (at most overhead_fps) through an OverheadRenderer when one is given; a
-// render holds the world (the stepper waits), never a command.
+// (at most overhead_fps) through an OverheadRenderer when one is given, and
+// onboard frames (/cam0, at most onboard_fps) through an OnboardRenderer when
+// setOnboardCamera() gave one; a render holds the world (the stepper waits),
+// never a command.
 #include <functional>
 #include <memory>
 #include <optional>
 
+#include "sim/onboard_renderer.hpp"
 #include "sim/overhead_renderer.hpp"
 #include "sim/robotino_server.hpp"
 #include "sim/world.hpp"
@@ -36,6 +39,15 @@ struct WorldBackendParams {
   /// backend's encoding at jpeg_quality, never a second round trip).
   /// A cheap IP camera by default; nullopt keeps the renderer's effects.
   std::optional<CameraEffects> camera_effects = CameraEffects::cheapIpCamera();
+  /// Hz, most onboard (/cam0) frames rendered per second; requests in
+  /// between get the cached JPEG. A 640x480 onboard frame costs ~50-100 ms
+  /// of one core (bench/sim), all of it holding the world.
+  double onboard_fps = 10.0;
+  /// What the onboard camera does besides JPEG, set on its renderer by
+  /// setOnboardCamera() (its JPEG step is this backend's encoding). nullopt
+  /// (the default) keeps the renderer's own effects. Motion blur
+  /// (exposure_time) renders whole frames several times: costly.
+  std::optional<CameraEffects> onboard_effects;
   /// m, range of the 9 infrared distance sensors (Robotino: about 0.3 m);
   /// a sensor that sees nothing reports this.
   double distance_range = 0.3;
@@ -61,7 +73,15 @@ class RobotinoWorldBackend : public RobotBackend {
   /// distance from the robot's rim to the nearest obstacle cell or the
   /// object's bounding circle, capped at distance_range.
   std::vector<double> distances() override;
-  std::vector<unsigned char> cameraJpeg() override;  ///< empty: no onboard camera
+  /// Gives the robot its onboard camera (GET /cam0, /cam0.mjpg): frames of
+  /// `renderer` at the robot's pose, JPEG at jpeg_quality. nullptr removes
+  /// it (/cam0 is a 404 again). `renderer` must outlive the backend (or the
+  /// next call); thread-safe, may be called while serving. Throws
+  /// cp::InputError when onboard_effects is out of range.
+  void setOnboardCamera(OnboardRenderer* renderer);
+  /// The onboard camera's frame (rendered at most onboard_fps, else the
+  /// cached one); empty when there is no onboard camera.
+  std::vector<unsigned char> cameraJpeg() override;
   std::vector<unsigned char> overheadJpeg() override;
 
   /// Runs `f` with the world locked, after applying a pending command (tests, telemetry).
