@@ -111,7 +111,7 @@ struct OnboardRenderer::Impl {
   // blocked one, so the march skips open floor in jumps.
   const OccupancyGrid* field_map = nullptr;
   bool field_border = true;
-  cv::Mat free_cells;  // CV_32F, map->height rows x map->width columns
+  cv::Mat free_cells;  // CV_8U (saturated at 255; 0 = blocked), map->height rows x map->width columns
   double map_cos = 1.0, map_sin = 0.0;
 
   // Per (sub-)frame.
@@ -178,7 +178,8 @@ struct OnboardRenderer::Impl {
     cv::Mat padded, dist;
     cv::copyMakeBorder(open, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(border_walls ? 0 : 1));
     cv::distanceTransform(padded, dist, cv::DIST_C, 3);
-    free_cells = dist(cv::Rect(1, 1, map->width, map->height)).clone();
+    // Bytes: a quarter of the memory the march reads at random.
+    dist(cv::Rect(1, 1, map->width, map->height)).convertTo(free_cells, CV_8U);
   }
 
   Vec3 ray(double u, double v) const {
@@ -223,8 +224,8 @@ struct OnboardRenderer::Impl {
       // Open floor around: every cell within D - 1 (L-infinity) of this one
       // is free, so the point may move D - 1.5 cells in L-infinity and stay
       // strictly inside free cells.
-      const float D = map->inBounds(cx, cy) ? free_cells.at<float>(cy, cx) : 0.0f;
-      if (D >= 3.0f && ld_inf > 0.0) {
+      const int D = map->inBounds(cx, cy) ? free_cells.at<std::uint8_t>(cy, cx) : 0;
+      if (D >= 3 && ld_inf > 0.0) {
         const double s_jump = s_here + (D - 1.5) * inv_ld_inf;
         if (!(s_jump < limit)) return false;
         s_here = s_jump;
@@ -246,7 +247,7 @@ struct OnboardRenderer::Impl {
       s_here = s_enter;
       const bool inside = map->inBounds(cx, cy);
       if (!inside && !border_walls) return false;  // nothing beyond the map
-      if (inside && map->at(cx, cy) == 0) continue;
+      if (inside && free_cells.at<std::uint8_t>(cy, cx) != 0) continue;
       const double z = o.z() + s_enter * d.z();
       if (z <= h) {
         hit.s = s_enter;
@@ -344,8 +345,11 @@ struct OnboardRenderer::Impl {
   }
 
   void renderInto(cv::Mat& img) const {
-    render::renderRegion(img, cv::Rect(0, 0, img.cols, img.rows), [this](double u, double v) { return sample(u, v); },
-                         params);
+    // Tags fully supersampled (sub-pixel corners); other edges (walls, the
+    // object's outline, floor tiles) 2 x 2: half the cost of a frame.
+    render::renderRegion(
+        img, cv::Rect(0, 0, img.cols, img.rows), [this](double u, double v) { return sample(u, v); }, params,
+        [](const Sample& s) { return s.key >= kKeyTag; });
   }
 
   // Sub-frames for the motion blur: enough that the image moves about half

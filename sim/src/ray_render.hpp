@@ -76,12 +76,16 @@ void placeObjectSolids(const ObjectSpec& spec, const Pose2& pose, double height,
 
 /// Renders `roi` of `img` (8UC3) with `sample(u, v)`: a pixel whose four
 /// corner samples agree takes their colour, others are supersampled
-/// params.supersampling^2 times. Samples that miss (key -1) show the pixel's
+/// params.supersampling^2 times, or at most 2 x 2 times when none of its
+/// corners is `fine(sample)` (an edge where sub-pixel accuracy does not
+/// matter, unlike a tag's). Samples that miss (key -1) show the pixel's
 /// current colour. The light of params.effects falls on the samples.
-template <typename SampleFn>
-void renderRegion(cv::Mat& img, const cv::Rect& roi, const SampleFn& sample, const RenderParams& params) {
+template <typename SampleFn, typename FineFn>
+void renderRegion(cv::Mat& img, const cv::Rect& roi, const SampleFn& sample, const RenderParams& params,
+                  const FineFn& fine) {
   if (roi.width <= 0 || roi.height <= 0) return;
-  const int S = std::clamp(params.supersampling, 1, 8);
+  const int S_fine = std::clamp(params.supersampling, 1, 8);
+  const int S_coarse = std::min(S_fine, 2);
   const bool lit = params.effects.lit();
   std::vector<Sample> corners(static_cast<std::size_t>(roi.width + 1) * (roi.height + 1));
   for (int j = 0; j <= roi.height; ++j)
@@ -105,6 +109,10 @@ void renderRegion(cv::Mat& img, const cv::Rect& roi, const SampleFn& sample, con
                        cv::saturate_cast<uchar>(a.bgr[2] * g));
         continue;
       }
+      const Sample& b = corners[k + 1];
+      const Sample& c = corners[k + roi.width + 1];
+      const Sample& d = corners[k + roi.width + 2];
+      const int S = fine(a) || fine(b) || fine(c) || fine(d) ? S_fine : S_coarse;
       double acc[3] = {0, 0, 0};
       for (int sj = 0; sj < S; ++sj)
         for (int si = 0; si < S; ++si) {
@@ -114,6 +122,12 @@ void renderRegion(cv::Mat& img, const cv::Rect& roi, const SampleFn& sample, con
       for (int c = 0; c < 3; ++c) px[c] = cv::saturate_cast<uchar>(acc[c] / (S * S));
     }
   }
+}
+
+/// The same, every pixel that is not uniform supersampled fully.
+template <typename SampleFn>
+void renderRegion(cv::Mat& img, const cv::Rect& roi, const SampleFn& sample, const RenderParams& params) {
+  renderRegion(img, roi, sample, params, [](const Sample&) { return true; });
 }
 
 /// What happens to a clean frame in the camera: Gaussian blur, photon noise,
