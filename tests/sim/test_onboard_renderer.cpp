@@ -296,3 +296,31 @@ TEST(OnboardRenderer, FramesAreSeededAndBadSetupIsAnInputError) {
   e.jpeg_quality = 101;
   EXPECT_THROW(a.setEffects(e), InputError);
 }
+
+TEST(OnboardRenderer, MotionBlurSmearsTheViewOfATurningRobotOnly) {
+  const CameraIntrinsics cam = webcam();
+  const ObjectSpec& box = findObject(objects(), "large_box");
+  World w(WorldParams{}, box, nullptr, Pose2{0.0, 0.0, 0.0}, Pose2{1.2, 0.0, 0.0}, 1);
+  OnboardRenderer sharp(cam, mast(), scene(), clean());
+  RenderParams p = clean();
+  p.effects.exposure_time = 1.0 / 30.0;
+  OnboardRenderer blurred(cam, mast(), scene(), p);
+  // At rest the exposure changes nothing.
+  EXPECT_EQ(cv::norm(sharp.render(w), blurred.render(w), cv::NORM_INF), 0.0);
+  // Turning at 1 rad/s: ~15 px of motion over the exposure.
+  w.setCommand({0.0, 0.0, 1.0});
+  w.step(0.5);
+  const cv::Mat a = sharp.render(w), b = blurred.render(w);
+  cv::Mat ga, gb;
+  cv::cvtColor(a, ga, cv::COLOR_BGR2GRAY);
+  cv::cvtColor(b, gb, cv::COLOR_BGR2GRAY);
+  // Smear shows as lost contrast: fewer strong horizontal gradients.
+  cv::Mat da, db;
+  cv::Sobel(ga, da, CV_32F, 1, 0);
+  cv::Sobel(gb, db, CV_32F, 1, 0);
+  const int strong_a = cv::countNonZero(cv::abs(da) > 200.0), strong_b = cv::countNonZero(cv::abs(db) > 200.0);
+  std::printf("[measured] strong horizontal edges: sharp %d px, 1/30 s exposure while turning at %.2f rad/s %d px\n",
+              strong_a, w.robotVelocity().wz, strong_b);
+  EXPECT_LT(strong_b, strong_a / 2);
+  EXPECT_NEAR(cv::mean(gb)[0], cv::mean(ga)[0], 2.0) << "the same scene, smeared";
+}
