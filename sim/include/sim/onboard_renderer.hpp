@@ -46,6 +46,9 @@ struct OnboardScene {
   /// walls and furniture (cp::uprightTag). Every tag is a decal: drawn where
   /// its pose puts it (on the floor, a wall, the object's face, or in free
   /// space), seen from its front only, hidden by whatever stands between.
+  /// A tag up to 2 mm behind the surface it is on still shows; a wall tag
+  /// must therefore sit on the face of the blocked cells (a cell edge of the
+  /// map), not inside them.
   std::vector<TagMount3d> world_tags;
   /// The overhead tag on the object's top (RenderScene::object_tag, centred
   /// on the object's BODY origin plus offset), drawn too when set.
