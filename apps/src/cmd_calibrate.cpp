@@ -13,7 +13,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <chrono>
 #include <memory>
+#include <optional>
+#include <thread>
 
 #include "calib/atomic_file.hpp"
 #include "calib/floor_calibration.hpp"
@@ -24,9 +27,13 @@
 #include "common_options.hpp"
 #include "core/camera_info.hpp"
 #include "core/config.hpp"
+#include "core/angles.hpp"
+#include "core/clock.hpp"
 #include "core/errors.hpp"
 #include "perception/floor_pose.hpp"
+#include "perception/frame_source.hpp"
 #include "perception/tag_layout.hpp"
+#include "robot_io/robotino_client.hpp"
 
 namespace {
 
@@ -245,6 +252,13 @@ struct OnRobotOptions {
   cp::app::CommonOptions common;
   std::string intrinsics;
   std::vector<std::string> views;  // IMAGE:x,y,yaw
+  // Live: frames from a camera, robot poses from the robot's odometry.
+  std::string camera;
+  std::string robot_url;
+  std::string odometry_origin = "0,0,0";  // x,y,yaw: the world pose of the odometry frame
+  int live_views = 3;
+  double settle = 1.0;    // s the odometry must stand still before a view is taken
+  double timeout = 600.0; // s for all live views
   cp::calib::OnRobotParams params;
 };
 
@@ -263,8 +277,21 @@ double parseViewNumber(const std::string& text, bool angle, const std::string& s
   return v * scale;
 }
 
-/// IMAGE:x,y,yaw (metres, radians or NNdeg), split at the last ':' so the
-/// image path may hold colons.
+/// x,y,yaw (metres, radians or NNdeg); nullopt when not three fields.
+std::optional<cp::Pose2> parsePose(const std::string& text, const std::string& spec) {
+  std::vector<std::string> parts;
+  for (std::size_t start = 0;;) {
+    const auto comma = text.find(',', start);
+    parts.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (parts.size() != 3) return std::nullopt;
+  return cp::Pose2{parseViewNumber(parts[0], false, spec), parseViewNumber(parts[1], false, spec),
+                   parseViewNumber(parts[2], true, spec)};
+}
+
+/// IMAGE:x,y,yaw, split at the last ':' so the image path may hold colons.
 std::pair<std::string, cp::Pose2> parseView(const std::string& spec) {
   const auto colon = spec.rfind(':');
   const auto usage = [&]() {
@@ -272,25 +299,97 @@ std::pair<std::string, cp::Pose2> parseView(const std::string& spec) {
                       "was taken (metres, radians or e.g. 90deg), e.g. shot1.png:1.0,0.5,0.0");
   };
   if (colon == std::string::npos || colon == 0) throw usage();
-  std::vector<std::string> parts;
-  std::string rest = spec.substr(colon + 1);
-  for (std::size_t start = 0;;) {
-    const auto comma = rest.find(',', start);
-    parts.push_back(rest.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
+  const auto pose = parsePose(spec.substr(colon + 1), spec);
+  if (!pose) throw usage();
+  return {spec.substr(0, colon), *pose};
+}
+
+/// Live views: a view is taken once the robot's odometry has stood still for
+/// `settle` seconds at a pose 10 cm or 10 degrees away from every earlier
+/// view, and the camera's newest frame (arrived after the robot stopped)
+/// shows an anchor. The operator drives the robot between poses; this
+/// command never moves it. Each frame is saved as view_N.png in `out`.
+void collectLiveViews(const OnRobotOptions& o, const cp::CameraIntrinsics& intrinsics,
+                      cp::calib::OnRobotCalibrator& calibrator, const std::filesystem::path& out,
+                      std::vector<cv::Mat>& frames) {
+  const auto origin = parsePose(o.odometry_origin, "--odometry-origin");
+  if (!origin) throw InputError("--odometry-origin '" + o.odometry_origin + "': expected x,y,yaw (m, rad or NNdeg)");
+  if (o.live_views < 1) throw InputError("--views: must be >= 1");
+  if (!(o.settle >= 0.1 && o.settle <= 60.0)) throw InputError("--settle: must be in 0.1..60 s");
+  if (!(o.timeout > 0.0)) throw InputError("--timeout: must be > 0 s");
+  cp::perception::FrameSourceOptions fo;
+  fo.limits = cp::perception::FrameLimits{}.withCamera(intrinsics);
+  const auto source = cp::perception::openFrameSource(o.camera, fo);
+  cp::robot_io::RobotinoClient robot(cp::robot_io::parseRobotinoUrl(o.robot_url), cp::robot_io::ClientParams{});
+  const double deadline = cp::monotonicNow() + o.timeout;
+  std::optional<cp::Pose2> still;  // odometry pose while it does not change
+  double still_since = 0.0;
+  std::vector<cp::Pose2> tried;  // world poses already used (or without an anchor)
+  int odometry_failures = 0;
+  spdlog::info("live: drive the robot to {} pose(s) with anchors in the camera's view and stop {:.1f} s at each",
+               o.live_views, o.settle);
+  while (static_cast<int>(calibrator.views().size()) < o.live_views) {
+    if (cp::monotonicNow() > deadline) {
+      if (calibrator.views().empty())
+        throw InputError("--timeout " + fmt::format("{:.0f}", o.timeout) + " s: no view with an anchor was taken");
+      spdlog::warn("--timeout: {} of {} views taken; calibrating with those", calibrator.views().size(), o.live_views);
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::string error;
+    const auto odom = robot.getOdometry(error);
+    if (!odom) {
+      if (++odometry_failures > 40)
+        throw cp::RuntimeFault("--robot-url " + o.robot_url + ": no odometry: " + error);
+      continue;
+    }
+    odometry_failures = 0;
+    const cp::Pose2 pose{odom->x, odom->y, odom->phi};
+    if (!still || std::hypot(pose.x - still->x, pose.y - still->y) > 0.001 ||
+        std::abs(cp::wrapAngle(pose.yaw - still->yaw)) > 0.001) {
+      still = pose;
+      still_since = cp::monotonicNow();
+      continue;
+    }
+    if (cp::monotonicNow() - still_since < o.settle) continue;
+    const cp::Vec2 p = origin->position() + origin->rotateToWorld(pose.position());
+    const cp::Pose2 world{p.x(), p.y(), cp::wrapAngle(origin->yaw + pose.yaw)};
+    if (std::any_of(tried.begin(), tried.end(), [&](const cp::Pose2& t) {
+          return std::hypot(t.x - world.x, t.y - world.y) < 0.10 && std::abs(cp::wrapAngle(t.yaw - world.yaw)) < 0.175;
+        }))
+      continue;
+    tried.push_back(world);
+    cp::perception::Frame frame;
+    bool fresh = false;
+    for (int k = 0; k < 20 && !fresh; ++k) {  // the newest frame, taken after the robot stopped
+      if (!source->read(frame))
+        throw cp::RuntimeFault(source->describe() + ": no frame: " + source->lastError());
+      fresh = frame.stamp >= still_since + o.settle;
+    }
+    const auto file = out / ("view_" + std::to_string(calibrator.views().size()) + ".png");
+    try {
+      calibrator.addView(frame.image, world, file.string());
+    } catch (const InputError& e) {
+      spdlog::warn("robot at ({:.3f}, {:.3f}, {:.3f}): {}; move on to another pose", world.x, world.y, world.yaw,
+                   e.what());
+      continue;
+    }
+    cp::calib::writeImageAtomically(file, frame.image);
+    frames.push_back(frame.image.clone());
+    spdlog::info("view {} taken with the robot at ({:.3f}, {:.3f}, {:.4f}): {} anchor(s); {}", calibrator.views().size(),
+                 world.x, world.y, world.yaw, calibrator.views().back().anchors.size(), file.string());
   }
-  if (parts.size() != 3) throw usage();
-  cp::Pose2 pose{parseViewNumber(parts[0], false, spec), parseViewNumber(parts[1], false, spec),
-                 parseViewNumber(parts[2], true, spec)};
-  return {spec.substr(0, colon), pose};
 }
 
 int runOnRobot(const OnRobotOptions& o) {
   if (o.common.config.empty()) throw InputError("--config: the scene file (with its tags.anchors) is required");
-  if (o.views.empty())
+  const bool live = !o.camera.empty() || !o.robot_url.empty();
+  if (live && (o.camera.empty() || o.robot_url.empty()))
+    throw InputError("--camera and --robot-url go together: frames from the camera, robot poses from its odometry");
+  if (live && !o.views.empty()) throw InputError("give either --view images or --camera with --robot-url, not both");
+  if (!live && o.views.empty())
     throw InputError("--view IMAGE:x,y,yaw: give at least one image and the robot's pose when it was taken "
-                     "(2 or more poses check each other)");
+                     "(2 or more poses check each other), or --camera and --robot-url");
   const auto scene = cp::YamlReader::fromFile(o.common.config);
   const auto layout = cp::perception::loadTagLayout(scene.child("tags"));
   std::filesystem::path intrinsics_file = o.intrinsics;
@@ -305,6 +404,7 @@ int runOnRobot(const OnRobotOptions& o) {
   cp::calib::OnRobotCalibrator calibrator(layout, intrinsics, o.params);
   const auto out = cp::app::prepareOutput(o.common, "calibrate-on-robot");
   std::vector<cv::Mat> frames;
+  if (live) collectLiveViews(o, intrinsics, calibrator, out, frames);
   for (const auto& [image, pose] : views) {
     frames.push_back(cv::imread(image, cv::IMREAD_COLOR));
     if (frames.back().empty()) throw InputError("--view " + image + ": not a readable image");
@@ -389,9 +489,15 @@ cp::app::Registration reg{"calibrate", [](CLI::App& parent) -> cp::app::Runner {
   cp::app::addCommonOptions(*rb, ro->common);
   rb->add_option("--view", ro->views,
                  "IMAGE:x,y,yaw, an image and the robot's world pose when it was taken (m, rad or NNdeg); repeat "
-                 "for several poses")
-      ->required();
+                 "for several poses");
   rb->add_option("--intrinsics", ro->intrinsics, "camera_info YAML (default: the scene's camera.intrinsics)");
+  rb->add_option("--camera", ro->camera, "live: the onboard camera (URL, e.g. http://ROBOT/cam0, or device index)");
+  rb->add_option("--robot-url", ro->robot_url, "live: the Robotino REST server whose odometry gives the robot poses");
+  rb->add_option("--odometry-origin", ro->odometry_origin,
+                 "live: x,y,yaw, the world pose of the odometry frame (where it was reset; default 0,0,0)");
+  rb->add_option("--views", ro->live_views, "live: views to take (default 3)");
+  rb->add_option("--settle", ro->settle, "live: seconds the robot must stand still before a view (default 1)");
+  rb->add_option("--timeout", ro->timeout, "live: seconds for all views (default 600)");
   rb->add_option("--max-error", ro->params.max_reprojection_px,
                  "refuse above this RMS reprojection error, px (default 1.5)");
   rb->add_option("--max-view-error", ro->params.max_view_error_px,

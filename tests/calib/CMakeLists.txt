@@ -12,7 +12,8 @@ cp_add_test(calib_cli_tests
 add_dependencies(calib_cli_tests corridor_push)
 
 # The command on the simulator's onboard view (sim::OnboardRenderer in the
-# embedded room): its own executable, as it links sim and planning.
+# embedded room; live from sim's Robotino server): its own executable, as it
+# links sim and planning.
 cp_add_test(calib_onboard_sim_tests
   SOURCES test_on_robot_sim.cpp
   LIBS calib perception sim planning)

@@ -353,4 +353,12 @@ TEST(CalibrateOnRobotCli, AViewWithoutAnchorsOrABadPoseExits2) {
             2);
   EXPECT_NE(readAll(log).find("expected IMAGE:x,y,yaw"), std::string::npos) << readAll(log);
   EXPECT_TRUE(filesIn(out).empty());
+  // Live options: both or neither, and not with --view.
+  EXPECT_EQ(run("calibrate on-robot --config " + scene.string() + " --camera 0 --out " + out.string(), log), 2);
+  EXPECT_NE(readAll(log).find("--camera and --robot-url go together"), std::string::npos) << readAll(log);
+  EXPECT_EQ(run("calibrate on-robot --config " + scene.string() + viewArgs(dir, robotPoses()) +
+                    " --camera 0 --robot-url http://127.0.0.1:9 --out " + out.string(),
+                log),
+            2);
+  EXPECT_TRUE(filesIn(out).empty());
 }

@@ -4,6 +4,8 @@
 // rendered by sim::OnboardRenderer at three robot poses and written as PNGs;
 // the command, given those poses, finds the camera's pose on the robot within
 // millimetres and tenths of a degree, and refuses when one pose is wrong.
+// Live: the same from the simulated Robotino's /cam0 and odometry, served on
+// 127.0.0.1 by a RobotinoServer this test starts.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -17,6 +19,8 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <thread>
+#include <chrono>
 
 #include "calib/on_robot_calibration.hpp"
 #include "core/camera_info.hpp"
@@ -26,6 +30,8 @@
 #include "planning/map_io.hpp"
 #include "sim/object_set.hpp"
 #include "sim/onboard_renderer.hpp"
+#include "sim/robotino_server.hpp"
+#include "sim/robotino_world_backend.hpp"
 #include "sim/world.hpp"
 
 using namespace cp;
@@ -143,4 +149,99 @@ TEST(CalibrateOnRobotSim, AWrongPoseOfOneViewIsRefused) {
   std::printf("%s", readAll(log).c_str());
   EXPECT_FALSE(fs::exists(out / "on_robot.yaml"));
   EXPECT_NE(readAll(log).find("onboard2.png disagrees most"), std::string::npos);
+}
+
+TEST(CalibrateOnRobotSim, LiveFromTheRobotsCameraAndOdometry) {
+  const fs::path dir = fixture().dir / "live";
+  fs::create_directories(dir);
+  const auto scene = YamlReader::fromFile(kSource + "/data/scene.yaml");
+  const auto layout = perception::loadTagLayout(scene.child("tags"));
+  const OccupancyGrid map = planning::loadMap(kSource + "/data/maps/room.yaml");
+  const auto objects = sim::loadObjectSet(sim::defaultObjectSetPath(kSource));
+  sim::OnboardScene os;
+  for (const auto& a : layout.anchors) os.world_tags.push_back({a.id, a.size, perception::anchorPose(a)});
+  sim::OnboardRenderer renderer(Fixture::camera(), kTruth.opticalPose(), os, sim::RenderParams{});
+  // Exact odometry: this checks the wiring (odometry frame -> world, fresh
+  // frames), not the odometry's drift.
+  sim::WorldParams wp;
+  wp.odometry_scale_sigma = 0.0;
+  wp.odometry_yaw_bias_sigma = 0.0;
+  const Pose2 start = robotPoses()[0];
+  sim::World world(wp, sim::findObject(objects, "large_box"), &map, start, Pose2{3.0, 2.5, 0.0}, 1);
+  sim::RobotinoWorldBackend backend(world, sim::WorldBackendParams{});
+  backend.setOnboardCamera(&renderer);
+  backend.start();
+  sim::RobotinoServer server(backend);
+  server.start();
+  const std::string url = "http://127.0.0.1:" + std::to_string(server.port());
+  char origin[96];
+  std::snprintf(origin, sizeof origin, "%.6f,%.6f,%.6f", start.x, start.y, start.yaw);
+  const fs::path out = dir / "out";
+  const fs::path log = dir / "live.txt";
+  // The "operator": once the first view is saved, turns the robot in place
+  // by about 0.3 rad (anchor 10 stays in view) and stops it there.
+  std::thread operator_thread([&] {
+    for (int i = 0; i < 1200 && !fs::exists(out / "view_0.png"); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    backend.setVelocity({0.0, 0.0, 0.5});
+    for (int i = 0; i < 400 && backend.odometry()[2] < 0.3; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    backend.setVelocity({0.0, 0.0, 0.0});
+  });
+  const int rc = run("calibrate on-robot --config " + kSource + "/data/scene.yaml --intrinsics " + kSource +
+                         "/data/camera_onboard.yaml --camera " + url + "/cam0 --robot-url " + url +
+                         " --odometry-origin " + origin + " --views 2 --settle 0.3 --timeout 60 --out " + out.string(),
+                     log);
+  operator_thread.join();
+  backend.stop();  // the world is read here, no longer stepped there
+  const Pose2 turned = world.robotPose();
+  std::printf("%s", readAll(log).c_str());
+  ASSERT_EQ(rc, 0);
+  const YAML::Node y = YAML::LoadFile((out / "on_robot.yaml").string());
+  const YAML::Node p = y["on_robot"];
+  const double dpos = std::sqrt(std::pow(p["x"].as<double>() - kTruth.x, 2) + std::pow(p["y"].as<double>() - kTruth.y, 2) +
+                                std::pow(p["z"].as<double>() - kTruth.z, 2));
+  const double dang = kDeg * std::max({std::abs(p["roll"].as<double>() - kTruth.roll),
+                                       std::abs(p["pitch"].as<double>() - kTruth.pitch),
+                                       std::abs(p["yaw"].as<double>() - kTruth.yaw)});
+  std::printf("[measured] live /cam0 (JPEG), two views of anchor 10 (turned %.3f rad between): position error %.2f "
+              "mm, angle error %.3f deg\n",
+              turned.yaw - start.yaw, 1000 * dpos, dang);
+  EXPECT_LT(dpos, 0.01);
+  EXPECT_LT(dang, 0.5);
+  ASSERT_EQ(y["views"].size(), 2u);
+  EXPECT_NEAR(y["views"][0]["robot"][0].as<double>(), start.x, 1e-3);
+  EXPECT_NEAR(y["views"][0]["robot"][2].as<double>(), start.yaw, 1e-3);
+  // The second view carries the pose the robot turned to (from its odometry).
+  EXPECT_GT(std::abs(turned.yaw - start.yaw), 0.2);
+  EXPECT_NEAR(y["views"][1]["robot"][2].as<double>(), turned.yaw, 5e-3);
+  EXPECT_TRUE(fs::exists(out / "view_1.png"));
+}
+
+TEST(CalibrateOnRobotSim, LiveWithoutOdometryExits3) {
+  const fs::path dir = fixture().dir / "no_robot";
+  fs::create_directories(dir);
+  const auto objects = sim::loadObjectSet(sim::defaultObjectSetPath(kSource));
+  sim::OnboardRenderer renderer(Fixture::camera(), kTruth.opticalPose(), sim::OnboardScene{}, sim::RenderParams{});
+  sim::World world(sim::WorldParams{}, sim::findObject(objects, "large_box"), nullptr, Pose2{}, Pose2{3.0, 0.0, 0.0}, 1);
+  sim::RobotinoWorldBackend backend(world, sim::WorldBackendParams{});
+  backend.setOnboardCamera(&renderer);
+  sim::RobotinoServer camera_server(backend);
+  camera_server.start();
+  // A port on 127.0.0.1 where nothing listens: the one a second server had.
+  int closed_port = 0;
+  {
+    sim::RobotinoServer gone(backend);
+    gone.start();
+    closed_port = gone.port();
+  }
+  const fs::path log = dir / "log.txt";
+  EXPECT_EQ(run("calibrate on-robot --config " + kSource + "/data/scene.yaml --intrinsics " + kSource +
+                    "/data/camera_onboard.yaml --camera http://127.0.0.1:" + std::to_string(camera_server.port()) +
+                    "/cam0 --robot-url http://127.0.0.1:" + std::to_string(closed_port) + " --timeout 60 --out " +
+                    (dir / "out").string(),
+                log),
+            3);
+  std::printf("%s", readAll(log).c_str());
+  EXPECT_NE(readAll(log).find("no odometry"), std::string::npos);
 }
