@@ -231,6 +231,10 @@ struct RobotinoServer::Impl {
     ++applied;
     last_command_time = now;
     moving = !twist->isZero();
+    // Test hook (sim-server --log-level debug): each applied command with its
+    // arrival on the monotonic clock, which the process tests share (the
+    // dead-man switch's zeros after a crash of `run`, tests/apps).
+    spdlog::debug("sim-server: omnidrive [{}, {}, {}] at {:.6f}", twist->vx, twist->vy, twist->wz, now);
     res.set_content(malformed ? kMalformed : "{}", kJson);
   }
 

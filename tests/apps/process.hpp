@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -72,5 +73,32 @@ inline std::string tempDir(const std::string& name) {
 }
 
 inline std::string scene(const std::string& name) { return std::string(CP_SOURCE_DIR) + "/tests/apps/data/" + name; }
+
+/// Starts `corridor_push sim-server` on a free loopback port, its output to
+/// dir/server.log; returns its pid and URL (-1 when it did not come up within
+/// 30 s). `scene_file` empty: the short test scene at 15 fps; otherwise that
+/// scene with the server's default options.
+inline pid_t startServer(const std::string& dir, std::string& url, std::vector<std::string> extra = {},
+                         const std::string& scene_file = "") {
+  const std::string log = dir + "/server.log";
+  std::vector<std::string> args{"sim-server", "--config", scene_file.empty() ? scene("short_scene.yaml") : scene_file,
+                                "--port", "0"};
+  if (scene_file.empty()) args.insert(args.end(), {"--fps", "15"});
+  args.insert(args.end(), extra.begin(), extra.end());
+  const pid_t pid = spawn(args, log);
+  const std::regex re("sim-server: (http://127\\.0\\.0\\.1:[0-9]+)");
+  for (int i = 0; i < 300; ++i) {
+    std::smatch m;
+    const std::string text = readFile(log);
+    if (std::regex_search(text, m, re)) {
+      url = m[1];
+      return pid;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  kill(pid, SIGKILL);
+  waitFor(pid);
+  return -1;
+}
 
 }  // namespace cp::test

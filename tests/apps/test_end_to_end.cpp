@@ -14,32 +14,6 @@ using namespace cp::test;
 namespace {
 std::string embeddedScene() { return std::string(CP_SOURCE_DIR) + "/data/scene.yaml"; }
 
-/// Starts sim-server on a free port; returns its pid and URL. `scene_file`
-/// empty: the short test scene at 15 fps; otherwise that scene with the
-/// server's default options.
-pid_t startServer(const std::string& dir, std::string& url, std::vector<std::string> extra = {},
-                  const std::string& scene_file = "") {
-  const std::string log = dir + "/server.log";
-  std::vector<std::string> args{"sim-server", "--config", scene_file.empty() ? scene("short_scene.yaml") : scene_file,
-                                "--port", "0"};
-  if (scene_file.empty()) args.insert(args.end(), {"--fps", "15"});
-  args.insert(args.end(), extra.begin(), extra.end());
-  const pid_t pid = spawn(args, log);
-  const std::regex re("sim-server: (http://127\\.0\\.0\\.1:[0-9]+)");
-  for (int i = 0; i < 300; ++i) {
-    std::smatch m;
-    const std::string text = readFile(log);
-    if (std::regex_search(text, m, re)) {
-      url = m[1];
-      return pid;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
-  kill(pid, SIGKILL);
-  waitFor(pid);
-  return -1;
-}
-
 /// The robot's velocity at the server, from `robot status --json`.
 std::array<double, 3> robotVelocity(const std::string& url, const std::string& dir) {
   const auto status = run({"robot", "status", "--url", url, "--json"}, dir + "/status.log");
