@@ -1,8 +1,11 @@
 #include "pipeline/recorder.hpp"
 
 #include <opencv2/videoio.hpp>
+#include <spdlog/spdlog.h>
 
 #include <cctype>
+#include <cerrno>
+#include <cstring>
 #include <cstdio>
 #include <sstream>
 
@@ -51,18 +54,28 @@ void checkRecordingSpace(const std::filesystem::path& dir, RecordCodec codec, do
 }
 
 Recorder::Recorder(std::filesystem::path dir, double fps, WhenBehind when_behind, RecordCodec codec)
-    : odometry_(dir / "odometry.csv"), video_(dir, codecsFor(codec), fps, /*with_stamps=*/true, when_behind) {
-  if (!odometry_) throw InputError((dir / "odometry.csv").string() + ": cannot write");
+    : odometry_file_(dir / "odometry.csv"), odometry_(odometry_file_),
+      video_(dir, codecsFor(codec), fps, /*with_stamps=*/true, when_behind) {
+  if (!odometry_) throw InputError(odometry_file_.string() + ": cannot write");
   odometry_ << "t,x,y,phi,vx,vy,omega,seq\n";
 }
 
-void Recorder::recordFrame(const cv::Mat& frame, double stamp) { video_.write(frame, stamp); }
+void Recorder::recordFrame(const cv::Mat& frame, double stamp) {
+  if (recording_) video_.write(frame, stamp);
+}
 
 void Recorder::recordOdometry(double stamp, const std::array<double, 7>& o) {
+  if (!recording_) return;
   char line[256];
   std::snprintf(line, sizeof line, "%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.0f\n", stamp, o[0], o[1], o[2], o[3], o[4],
                 o[5], o[6]);
   odometry_ << line;
+  if (odometry_) return;
+  // A recording is for replay later; the push it records is what matters now.
+  const int err = errno;
+  spdlog::error("{}: write failed ({}); recording stops (the push goes on)", odometry_file_.string(),
+                std::strerror(err));
+  recording_ = false;
 }
 
 std::vector<std::pair<double, std::array<double, 7>>> loadOdometryCsv(const std::filesystem::path& file) {

@@ -111,7 +111,8 @@ void VideoFile::run() {
       const cv::Mat bgr = item.first.isContinuous() ? item.first : item.first.clone();
       const std::size_t bytes = bgr.total() * bgr.elemSize();
       if (bgr.type() != CV_8UC3 || std::fwrite(bgr.data, 1, bytes, pipe_) != bytes) {
-        spdlog::error("video {}: the encoder stopped taking frames", codecs_.front().file);
+        spdlog::error("video {}: the encoder stopped taking frames (disk full?); recording stops (the push goes on)",
+                      (dir_ / codecs_.front().file).string());
         failed_ = true;
         continue;
       }

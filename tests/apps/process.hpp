@@ -3,6 +3,7 @@
 // output), or in the background (a server) with its first output line.
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -30,13 +31,21 @@ inline std::vector<char*> argvOf(std::vector<std::string>& args) {
   return v;
 }
 
-inline pid_t spawn(std::vector<std::string> args, const std::string& log_file) {
+/// `file_size_limit` > 0: no file the child (or its children) writes may grow
+/// beyond this many bytes (RLIMIT_FSIZE, SIGXFSZ ignored): writes past it fail
+/// with EFBIG, as on a full disk, with no root or tmpfs needed.
+inline pid_t spawn(std::vector<std::string> args, const std::string& log_file, rlim_t file_size_limit = 0) {
   args.insert(args.begin(), CP_APP);
   const pid_t pid = fork();
   if (pid == 0) {
     const int fd = open(log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     dup2(fd, 1);
     dup2(fd, 2);
+    if (file_size_limit > 0) {
+      signal(SIGXFSZ, SIG_IGN);
+      const rlimit lim{file_size_limit, file_size_limit};
+      setrlimit(RLIMIT_FSIZE, &lim);
+    }
     auto argv = argvOf(args);
     execv(argv[0], argv.data());
     _exit(127);
@@ -99,6 +108,32 @@ inline pid_t startServer(const std::string& dir, std::string& url, std::vector<s
   kill(pid, SIGKILL);
   waitFor(pid);
   return -1;
+}
+
+struct ServerCommand {
+  double t = 0.0;  ///< arrival at the server, s on the monotonic clock
+  bool zero = false;
+};
+
+/// The commands a sim-server started with --log-level debug applied, in
+/// order, from its log (one line per command, robotino_server.cpp).
+inline std::vector<ServerCommand> serverCommands(const std::string& log_file) {
+  static const std::regex re(R"(omnidrive \[([-0-9.e+]+), ([-0-9.e+]+), ([-0-9.e+]+)\] at ([0-9.]+))");
+  std::vector<ServerCommand> out;
+  const std::string text = readFile(log_file);
+  for (std::sregex_iterator it(text.begin(), text.end(), re), end; it != end; ++it) {
+    const auto& m = *it;
+    ServerCommand c;
+    c.t = std::stod(m[4]);
+    c.zero = std::stod(m[1]) == 0.0 && std::stod(m[2]) == 0.0 && std::stod(m[3]) == 0.0;
+    out.push_back(c);
+  }
+  return out;
+}
+
+/// The clock sim-server stamps commands with (core/clock.hpp).
+inline double monotonicSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 }  // namespace cp::test

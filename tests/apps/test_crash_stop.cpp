@@ -9,37 +9,12 @@
 
 #include <cstring>
 #include <optional>
-#include <regex>
 
 #include "process.hpp"
 
 using namespace cp::test;
 
 namespace {
-
-struct ServerCommand {
-  double t = 0.0;  ///< arrival at the server, s on the monotonic clock
-  bool zero = false;
-};
-
-/// The commands sim-server applied, in order, from its debug log.
-std::vector<ServerCommand> serverCommands(const std::string& log_file) {
-  static const std::regex re(R"(omnidrive \[([-0-9.e+]+), ([-0-9.e+]+), ([-0-9.e+]+)\] at ([0-9.]+))");
-  std::vector<ServerCommand> out;
-  const std::string text = readFile(log_file);
-  for (std::sregex_iterator it(text.begin(), text.end(), re), end; it != end; ++it) {
-    const auto& m = *it;
-    ServerCommand c;
-    c.t = std::stod(m[4]);
-    c.zero = std::stod(m[1]) == 0.0 && std::stod(m[2]) == 0.0 && std::stod(m[3]) == 0.0;
-    out.push_back(c);
-  }
-  return out;
-}
-
-double monotonicSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 /// Starts sim-server and `run` against it, waits until the server's last
 /// command is motion (mid-push), sends `sig` to `run`, and checks what the

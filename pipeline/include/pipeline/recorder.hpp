@@ -35,11 +35,16 @@ class Recorder {
   /// `when_behind`: Drop for a live loop (never lose time), Wait for a
   /// lockstep simulation (never lose a frame).
   Recorder(std::filesystem::path dir, double fps, WhenBehind when_behind, RecordCodec codec = RecordCodec::Compressed);
+  /// A failed write (a full disk) stops the recording, never the push: the
+  /// error is logged once, naming the file, and later calls do nothing.
   void recordFrame(const cv::Mat& frame, double stamp);
   void recordOdometry(double stamp, const std::array<double, 7>& odometry);
+  bool recording() const { return recording_; }
 
  private:
+  std::filesystem::path odometry_file_;
   std::ofstream odometry_;
+  bool recording_ = true;
   VideoFile video_;  ///< encodes on its own thread
 };
 
