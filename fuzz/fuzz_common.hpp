@@ -34,6 +34,12 @@ inline std::filesystem::path writeScratch(const std::string& name, std::string_v
   return file;
 }
 
+/// A broken invariant: reported, then abort() (libFuzzer keeps the input).
+[[noreturn]] inline void finding(const char* what) {
+  std::fprintf(stderr, "FINDING: %s\n", what);
+  std::abort();
+}
+
 /// Runs `f`; InputError is the expected refusal, anything else aborts (a finding).
 template <typename F>
 void expectOnlyInputErrors(const char* what, F&& f) {

@@ -4,16 +4,10 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "fuzz_common.hpp"
 #include "perception/frame_check.hpp"
 
-namespace {
-
-[[noreturn]] void finding(const char* what) {
-  std::fprintf(stderr, "FINDING: %s\n", what);
-  std::abort();
-}
-
-}  // namespace
+using cp::fuzz::finding;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace cp::perception;

@@ -7,14 +7,12 @@
 #include <string_view>
 #include <vector>
 
+#include "fuzz_common.hpp"
 #include "perception/mjpeg_parser.hpp"
 
 namespace {
 
-[[noreturn]] void finding(const char* what) {
-  std::fprintf(stderr, "FINDING: %s\n", what);
-  std::abort();
-}
+using cp::fuzz::finding;
 
 void checkImages(const std::vector<std::string>& images) {
   for (const auto& img : images)

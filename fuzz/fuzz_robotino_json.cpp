@@ -8,16 +8,10 @@
 #include <string>
 #include <string_view>
 
+#include "fuzz_common.hpp"
 #include "robot_io/robotino_protocol.hpp"
 
-namespace {
-
-[[noreturn]] void finding(const char* what) {
-  std::fprintf(stderr, "FINDING: %s\n", what);
-  std::abort();
-}
-
-}  // namespace
+using cp::fuzz::finding;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view body(reinterpret_cast<const char*>(data), size);

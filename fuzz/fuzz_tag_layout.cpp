@@ -1,22 +1,9 @@
 // the scene's tags: mapping (perception::loadTagLayout), fed from a YAML document
 // as a string: the document is the mapping itself.
-#include <yaml-cpp/yaml.h>
-
-#include "core/config.hpp"
-#include "fuzz_common.hpp"
+#include "fuzz_scene_section.hpp"
 #include "perception/tag_layout.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  YAML::Node node;
-  try {
-    node = YAML::Load(std::string(reinterpret_cast<const char*>(data), size));
-  } catch (const YAML::Exception&) {
-    return 0;  // not YAML: loadYamlFile turns this into an InputError (fuzz_yaml_reader covers it)
-  }
-  // The reader itself refuses a document that is not a mapping (InputError, as in the app).
-  cp::fuzz::expectOnlyInputErrors("perception::loadTagLayout", [&] {
-    const cp::YamlReader reader(node, "scene.yaml", "tags");
-    (void)cp::perception::loadTagLayout(reader);
-  });
-  return 0;
+  return cp::fuzz::fuzzSceneSection(data, size, "tags", "perception::loadTagLayout",
+                                    [](const cp::YamlReader& r) { (void)cp::perception::loadTagLayout(r); });
 }

@@ -14,64 +14,28 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
-#include <mutex>
 #include <thread>
 #include <vector>
 
+#include "bench_backend.hpp"
 #include "core/clock.hpp"
 #include "robot_io/dead_man_switch.hpp"
 #include "robot_io/robotino_client.hpp"
-#include "sim/robotino_server.hpp"
 
 namespace {
 
-/// Counts commands and wakes a waiter on each.
-class CountingBackend : public cp::sim::RobotBackend {
- public:
-  void setVelocity(const cp::Twist2& v) override {
-    {
-      std::lock_guard lock(m_);
-      last_ = v;
-      ++count_;
-    }
-    cv_.notify_all();
-  }
-  std::array<double, 7> odometry() override { return {0, 0, 0, 0, 0, 0, 1}; }
-  bool bumper() override { return false; }
-  std::vector<double> distances() override { return std::vector<double>(9, 0.3); }
-  std::vector<unsigned char> cameraJpeg() override { return {}; }
-  std::vector<unsigned char> overheadJpeg() override {
-    return std::vector<unsigned char>{0xFF, 0xD8, 0xFF, 0xE0, 0, 0, 0, 0, 0xFF, 0xD9};
-  }
-  long count() {
-    std::lock_guard lock(m_);
-    return count_;
-  }
-  /// Waits until a zero command arrives after the `after`-th command.
-  bool waitZeroAfter(long after, double timeout_s) {
-    std::unique_lock lock(m_);
-    return cv_.wait_for(lock, std::chrono::duration<double>(timeout_s),
-                        [&] { return count_ > after && last_.isZero(); });
-  }
-
- private:
-  std::mutex m_;
-  std::condition_variable cv_;
-  cp::Twist2 last_;
-  long count_ = 0;
-};
+using Backend = cp::bench::SignallingBackend;
 
 void report(benchmark::State& state, std::vector<double>& s) {
   if (s.empty()) return;
-  std::sort(s.begin(), s.end());
-  state.counters["p50_ms"] = s[s.size() / 2] * 1e3;
-  state.counters["p99_ms"] = s[std::min(s.size() - 1, s.size() * 99 / 100)] * 1e3;
-  state.counters["max_ms"] = s.back() * 1e3;
+  const auto p = cp::bench::percentiles(s);
+  state.counters["p50_ms"] = p.p50 * 1e3;
+  state.counters["p99_ms"] = p.p99 * 1e3;
+  state.counters["max_ms"] = p.max * 1e3;
 }
 
 void BM_DeadManTripToFirstZero(benchmark::State& state) {
-  CountingBackend backend;
+  Backend backend;
   cp::sim::RobotinoServer server(backend);
   server.start();
   cp::robot_io::DeadManParams p;
@@ -98,7 +62,7 @@ BENCHMARK(BM_DeadManTripToFirstZero)->UseManualTime()->Iterations(20)->Unit(benc
 
 void BM_CommandWhileViewersStream(benchmark::State& state) {
   const int viewers = static_cast<int>(state.range(0));
-  CountingBackend backend;
+  Backend backend;
   cp::sim::RobotinoServerParams sp;
   sp.mjpeg_fps = 30;
   cp::sim::RobotinoServer server(backend, sp);

@@ -11,57 +11,25 @@
 #include <httplib.h>
 
 #include <algorithm>
-#include <cmath>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
-#include <mutex>
 #include <thread>
 #include <vector>
 
+#include "bench_backend.hpp"
 #include "core/clock.hpp"
 #include "robot_io/robotino_client.hpp"
 #include "robot_io/robotino_rest.hpp"
-#include "sim/robotino_server.hpp"
 
 namespace {
 
-/// Remembers the last command and wakes a waiter on every new one.
-class SignallingBackend : public cp::sim::RobotBackend {
- public:
-  void setVelocity(const cp::Twist2& v) override {
-    {
-      std::lock_guard lock(m_);
-      last_ = v;
-      ++count_;
-    }
-    cv_.notify_all();
-  }
-  std::array<double, 7> odometry() override { return {0, 0, 0, 0, 0, 0, 1}; }
-  bool bumper() override { return false; }
-  std::vector<double> distances() override { return std::vector<double>(9, 0.3); }
-  std::vector<unsigned char> cameraJpeg() override { return {}; }
-  std::vector<unsigned char> overheadJpeg() override { return {}; }
-  /// Waits until a command with this vx arrived (the wire carries 6
-  /// significant digits); false after a second without it.
-  bool waitFor(double vx) {
-    std::unique_lock lock(m_);
-    return cv_.wait_for(lock, std::chrono::seconds(1),
-                        [&] { return std::abs(last_.vx - vx) < 1e-9; });
-  }
-
- private:
-  std::mutex m_;
-  std::condition_variable cv_;
-  cp::Twist2 last_;
-  long count_ = 0;
-};
+using cp::bench::SignallingBackend;
 
 void reportPercentiles(benchmark::State& state, std::vector<double>& samples) {
   if (samples.empty()) return;
-  std::sort(samples.begin(), samples.end());
-  state.counters["p50_us"] = samples[samples.size() / 2] * 1e6;
-  state.counters["p99_us"] = samples[std::min(samples.size() - 1, samples.size() * 99 / 100)] * 1e6;
+  const auto p = cp::bench::percentiles(samples);
+  state.counters["p50_us"] = p.p50 * 1e6;
+  state.counters["p99_us"] = p.p99 * 1e6;
   state.SetItemsProcessed(static_cast<int64_t>(samples.size()));
 }
 
