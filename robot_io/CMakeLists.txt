@@ -11,7 +11,8 @@ add_library(robot_io_wire OBJECT
   src/robotino_url.cpp
   src/robotino_protocol.cpp
   src/robotino_client.cpp
-  src/request_deadline.cpp)
+  src/request_deadline.cpp
+  src/socket_bytes.cpp)
 target_include_directories(robot_io_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(robot_io_wire
   PUBLIC core

@@ -1,5 +1,6 @@
 #include "request_deadline.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "core/clock.hpp"
@@ -19,7 +20,8 @@ constexpr double kReabortPeriod = 0.005;
 
 }  // namespace
 
-RequestDeadline::RequestDeadline(std::function<void()> abort) : abort_(std::move(abort)) {
+RequestDeadline::RequestDeadline(std::function<void()> abort, std::function<bool()> overrun, double poll_period)
+    : abort_(std::move(abort)), overrun_(std::move(overrun)), poll_period_(poll_period) {
   thread_ = std::thread([this] { loop(); });
 }
 
@@ -37,6 +39,8 @@ void RequestDeadline::arm(double deadline) {
     std::lock_guard lock(mutex_);
     armed_ = true;
     fired_ = false;
+    overran_ = false;
+    ++seq_;
     deadline_ = deadline;
   }
   wake_.notify_all();
@@ -57,9 +61,21 @@ void RequestDeadline::loop() {
       continue;
     }
     const double now = monotonicNow();
-    if (now < deadline_) {
-      wake_.wait_until(lock, at(deadline_));
-      continue;
+    if (now < deadline_ && !fired_) {
+      if (!overrun_) {
+        wake_.wait_until(lock, at(deadline_));
+        continue;
+      }
+      // Unlocked: overrun() asks the kernel about the socket.
+      const unsigned long asked = seq_;
+      lock.unlock();
+      const bool too_large = overrun_();
+      lock.lock();
+      if (!too_large || !armed_ || seq_ != asked) {
+        if (armed_) wake_.wait_until(lock, at(std::min(deadline_, monotonicNow() + poll_period_)));
+        continue;
+      }
+      overran_ = true;
     }
     fired_ = true;
     aborting_ = true;

@@ -7,6 +7,10 @@
 // (httplib's Client::stop(), which shuts the socket down so the blocked read
 // fails at once), and keeps calling it every few milliseconds until disarmed
 // (stop() finds no socket while a connect is still in progress).
+// Optionally it also aborts a request that grows too large: `overrun` is
+// asked every poll period while armed (the client checks how many bytes its
+// socket has received, which bounds an endless header stream that httplib
+// would collect without limit).
 // Private to robot_io.
 #include <condition_variable>
 #include <functional>
@@ -17,7 +21,10 @@ namespace cp::robot_io {
 
 class RequestDeadline {
  public:
-  explicit RequestDeadline(std::function<void()> abort);
+  /// `overrun` (may be empty): true when the request in progress must be
+  /// aborted for its size; asked every `poll_period` s while armed.
+  explicit RequestDeadline(std::function<void()> abort, std::function<bool()> overrun = {},
+                           double poll_period = 0.002);
   ~RequestDeadline();
   RequestDeadline(const RequestDeadline&) = delete;
   RequestDeadline& operator=(const RequestDeadline&) = delete;
@@ -28,15 +35,21 @@ class RequestDeadline {
   /// aborted). Waits for an abort in progress, so that no abort meant for
   /// this request can hit the next one.
   bool disarm();
+  /// After disarm(): the abort was for the request's size (overrun), not its time.
+  bool overran() const { return overran_; }
 
  private:
   void loop();
 
   std::function<void()> abort_;
+  std::function<bool()> overrun_;
+  double poll_period_;
   std::mutex mutex_;
   std::condition_variable wake_;
   bool armed_ = false;
   bool fired_ = false;
+  bool overran_ = false;
+  unsigned long seq_ = 0;  // arm() count: an overrun answer is for the request it was asked for
   bool quit_ = false;
   bool aborting_ = false;  // abort_ is running (unlocked)
   double deadline_ = 0.0;

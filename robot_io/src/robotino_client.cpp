@@ -4,6 +4,8 @@
 // libcpp-httplib.so was built with (top-level CMakeLists.txt).
 #include <httplib.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -11,15 +13,42 @@
 #include "core/clock.hpp"
 #include "core/errors.hpp"
 #include "request_deadline.hpp"
+#include "socket_bytes.hpp"
 
 namespace cp::robot_io {
 
 struct RobotinoClient::Impl {
   httplib::Client http;
   std::string body;  // reused for POST bodies
+  // The socket httplib uses (told by its socket-options hook, once per new
+  // connection), so the watchdog can bound a reply by what the kernel
+  // received: httplib keeps every header line of an endless header stream.
+  std::atomic<int> sock{-1};
+  std::atomic<unsigned> sock_gen{0};
+  // Of the request in progress (set before arm()).
+  unsigned gen_at_arm = 0;
+  long long bytes_at_arm = 0;
+  long long max_bytes = 0;
   // Declared after `http`, destroyed before it: the watchdog thread calls http.stop().
   RequestDeadline deadline;
-  Impl(const std::string& host, int port) : http(host, port), deadline([this] { http.stop(); }) {}
+  Impl(const std::string& host, int port)
+      : http(host, port), deadline([this] { http.stop(); }, [this] { return overrun(); }) {
+    http.set_socket_options([this](socket_t s) {
+      sock = static_cast<int>(s);
+      ++sock_gen;
+    });
+  }
+  void beginRequest(long long cap) {
+    gen_at_arm = sock_gen;
+    bytes_at_arm = std::max(0LL, socketBytesReceived(sock));
+    max_bytes = cap;
+  }
+  /// The reply so far is larger than the cap (a new connection counts from 0).
+  bool overrun() const {
+    const long long now = socketBytesReceived(sock);
+    if (now < 0) return false;
+    return now - (sock_gen == gen_at_arm ? bytes_at_arm : 0) > max_bytes;
+  }
 };
 
 namespace {
@@ -47,8 +76,8 @@ RobotinoClient::RobotinoClient(RobotinoUrl url, ClientParams params)
   checkPositive(params_.read_timeout, "read_timeout");
   checkPositive(params_.write_timeout, "write_timeout");
   checkPositive(params_.request_timeout, "request_timeout");
-  if (params_.max_reply_bytes == 0 || params_.max_image_bytes == 0)
-    throw InputError("robot client: max_reply_bytes and max_image_bytes must be > 0");
+  if (params_.max_reply_bytes == 0 || params_.max_image_bytes == 0 || params_.max_header_bytes == 0)
+    throw InputError("robot client: max_reply_bytes, max_header_bytes and max_image_bytes must be > 0");
   impl_ = std::make_unique<Impl>(url_.host, url_.port);
   auto& h = impl_->http;
   h.set_keep_alive(params_.keep_alive);
@@ -105,15 +134,20 @@ std::optional<std::string> RobotinoClient::request(const char* method, const cha
   };
   httplib::Response res;
   httplib::Error err = httplib::Error::Success;
+  impl_->beginRequest(static_cast<long long>(max_bytes + params_.max_header_bytes));
   impl_->deadline.arm(monotonicNow() + params_.request_timeout);
   const bool sent = impl_->http.send(req, res, err);
   const bool expired = impl_->deadline.disarm();
+  const bool overran = expired && impl_->deadline.overran();
   const std::string what = std::string(method) + " " + url_.str() + path;
   if (sent && !expired && res.status >= 200 && res.status < 300) return reply;
   char limit[64];
   if (too_large) {
     std::snprintf(limit, sizeof limit, "%zu", max_bytes);
     error = what + ": reply larger than " + limit + " bytes (cut)";
+  } else if (overran) {
+    std::snprintf(limit, sizeof limit, "%zu", params_.max_header_bytes);
+    error = what + ": reply headers larger than " + std::string(limit) + " bytes (cut)";
   } else if (expired) {
     std::snprintf(limit, sizeof limit, "%.3f", params_.request_timeout);
     error = what + ": no complete answer within request_timeout " + limit + " s";

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <thread>
 
+#include "endless_header_server.hpp"
 #include "hostile_server.hpp"
 #include "kinematic_backend.hpp"
 #include "rest_fixture.hpp"
@@ -106,6 +107,40 @@ TEST(HostileLink, EndlessOrHugeBodiesAreCutAndMemoryStaysSmall) {
   std::printf("VmRSS after 120 endless / 1 TB replies: %.1f MB\n", rss / 1e6);
   ASSERT_GT(rss, 0);
   EXPECT_LT(rss, 100L * 1000 * 1000);
+}
+
+TEST(HostileLink, AnEndlessHeaderStreamIsCutBySizeAndATrickledOneByTheDeadline) {
+  {
+    // As fast as loopback goes, and a deadline long enough that only the
+    // header limit can end the request early: the error says which did.
+    cp::test::EndlessHeaderServer server;
+    RobotinoClient client(parseRobotinoUrl(server.url()), clientParams(3.0));
+    for (int i = 0; i < 10; ++i) {
+      std::string error;
+      EXPECT_FALSE(client.getOdometry(error));
+      EXPECT_NE(error.find("reply headers larger than 65536 bytes"), std::string::npos) << error;
+      EXPECT_FALSE(client.postOmnidrive({0, 0, 0}, error));
+      EXPECT_NE(error.find("headers larger than"), std::string::npos) << error;
+    }
+    const long rss = cp::test::residentBytes();
+    std::printf("[measured] endless headers: %.1f MB sent by the server over 20 requests, VmRSS after %.1f MB\n",
+                server.bytesSent() / 1e6, rss / 1e6);
+    ASSERT_GT(rss, 0);
+    EXPECT_LT(rss, 100L * 1000 * 1000);
+  }
+  {
+    // One header line per 20 ms: far under the size limit, each read quick;
+    // the request deadline ends it.
+    cp::test::EndlessHeaderServer server(0.02);
+    RobotinoClient client(parseRobotinoUrl(server.url()), clientParams(0.3));
+    std::string error;
+    const double t0 = cp::monotonicNow();
+    EXPECT_FALSE(client.getOdometry(error));
+    const double took = cp::monotonicNow() - t0;
+    std::printf("[measured] trickled headers: cut after %.3f s (request_timeout 0.3 s): %s\n", took, error.c_str());
+    EXPECT_NE(error.find("request_timeout"), std::string::npos) << error;
+    EXPECT_LT(took, 3.0);  // never ends without the deadline
+  }
 }
 
 TEST(HostileLink, SlowlorisCommandChannelIsFailedWithinLinkTimeoutAndAStopStillArrives) {

@@ -99,6 +99,37 @@ class RobotCli : public ::testing::Test {
     server_ = std::make_unique<cp::sim::RobotinoServer>(backend_);
     server_->start();
   }
+  /// Starts `robot jog --vx 0.1 --for 20` and waits until the robot moves;
+  /// -1 when it did not within 10 s.
+  pid_t startLongJog(const std::string& out_name) {
+    const pid_t pid = spawnApp({"robot", "jog", "--url", server_->url(), "--vx", "0.1", "--for", "20"},
+                               ::testing::TempDir() + out_name);
+    if (pid < 0) return -1;
+    const bool moving = eventually(
+        [&] {
+          auto c = server_->lastCommand();
+          return c && c->twist.vx > 0.05;
+        },
+        10.0);
+    if (moving) return pid;
+    kill(pid, SIGKILL);
+    waitExit(pid);
+    return -1;
+  }
+  /// When the first zero command at or after `t` arrived at the server
+  /// (monotonic clock); -1 when none within `timeout_s`.
+  double firstZeroSince(double t, double timeout_s) {
+    double first_zero = -1.0;
+    eventually(
+        [&] {
+          auto c = server_->lastCommand();
+          if (c && c->twist.isZero() && c->stamp >= t) first_zero = c->stamp;
+          return first_zero > 0.0;
+        },
+        timeout_s);
+    return first_zero;
+  }
+
   cp::test::KinematicBackend backend_;
   std::unique_ptr<cp::sim::RobotinoServer> server_;
 };
@@ -129,25 +160,12 @@ TEST_F(RobotCli, JogDrivesWithinTheLimitsThenStops) {
 }
 
 TEST_F(RobotCli, SigintLeavesZerosAsTheLastCommandWithin100ms) {
-  const pid_t pid = spawnApp({"robot", "jog", "--url", server_->url(), "--vx", "0.1", "--for", "20"},
-                             ::testing::TempDir() + "jog_sigint.txt");
-  ASSERT_GT(pid, 0);
-  ASSERT_TRUE(eventually(
-      [&] {
-        auto c = server_->lastCommand();
-        return c && c->twist.vx > 0.05;
-      },
-      10.0));
+  const pid_t pid = startLongJog("jog_sigint.txt");
+  ASSERT_GT(pid, 0) << "the jog never moved the robot";
   const double t_signal = cp::monotonicNow();
   ASSERT_EQ(kill(pid, SIGINT), 0);
-  double first_zero = -1.0;
-  ASSERT_TRUE(eventually(
-      [&] {
-        auto c = server_->lastCommand();
-        if (c && c->twist.isZero() && c->stamp >= t_signal) first_zero = c->stamp;
-        return first_zero > 0.0;
-      },
-      2.0));
+  const double first_zero = firstZeroSince(t_signal, 2.0);
+  ASSERT_GT(first_zero, 0.0) << "no zero after SIGINT";
   const int code = waitExit(pid);
   const double latency = first_zero - t_signal;
   std::printf("SIGINT -> first zero at the server after %.1f ms; exit %d\n", latency * 1e3, code);
@@ -269,26 +287,12 @@ TEST_P(RobotCliCrash, ZerosReachTheRobotAfterTheJogProcessDies) {
   setrlimit(RLIMIT_CORE, &no_core);  // a SIGSEGV must not spend time writing a core
   std::vector<double> latencies;
   for (int run = 0; run < 3; ++run) {
-    const pid_t pid = spawnApp({"robot", "jog", "--url", server_->url(), "--vx", "0.1", "--for", "20"},
-                               ::testing::TempDir() + "jog_crash.txt");
-    ASSERT_GT(pid, 0);
-    ASSERT_TRUE(eventually(
-        [&] {
-          auto c = server_->lastCommand();
-          return c && c->twist.vx > 0.05;
-        },
-        10.0));
+    const pid_t pid = startLongJog("jog_crash.txt");
+    ASSERT_GT(pid, 0) << "the jog never moved the robot";
     const double t_kill = cp::monotonicNow();
     ASSERT_EQ(kill(pid, sig), 0);
-    double first_zero = -1.0;
-    ASSERT_TRUE(eventually(
-        [&] {
-          auto c = server_->lastCommand();
-          if (c && c->twist.isZero() && c->stamp >= t_kill) first_zero = c->stamp;
-          return first_zero > 0.0;
-        },
-        5.0))
-        << "no zero after " << strsignal(sig);
+    const double first_zero = firstZeroSince(t_kill, 5.0);
+    ASSERT_GT(first_zero, 0.0) << "no zero after " << strsignal(sig);
     EXPECT_EQ(waitExitWithin(pid, 10.0), 128 + sig);
     latencies.push_back(first_zero - t_kill);
     // Settle: the supervisor's zeros end, the next run starts from rest.

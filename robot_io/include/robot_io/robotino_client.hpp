@@ -4,7 +4,8 @@
 // owns its own client (the REST driver has one for commands, one for
 // polling, one for stops). Every call returns within request_timeout
 // (connect + request + the whole reply, however slowly the server trickles
-// it), and no reply larger than max_reply_bytes is kept in memory.
+// it), and no reply larger than max_reply_bytes (plus max_header_bytes of
+// headers) is kept in memory.
 #include <cstddef>
 #include <memory>
 #include <optional>
@@ -28,6 +29,10 @@ struct ClientParams {
   /// Largest reply body kept (data paths); a longer (or endless) reply is
   /// cut and the request fails.
   std::size_t max_reply_bytes = 64 * 1024;
+  /// Most bytes of status line and headers (with chunk framing) a reply may
+  /// add to its body limit; an endless header stream is cut at this size
+  /// (and, trickled, at request_timeout).
+  std::size_t max_header_bytes = 64 * 1024;
   /// Largest JPEG accepted by getJpeg().
   std::size_t max_image_bytes = 8 * 1024 * 1024;
   /// false: a new TCP connection per request (the stop channel: a stuck
