@@ -1,5 +1,7 @@
 #include "pipeline/camera_state_source.hpp"
 
+#include <cstdio>
+
 #include "core/clock.hpp"
 
 namespace cp::pipeline {
@@ -17,6 +19,7 @@ bool CameraStateSource::next(TickState& out) {
   const bool got = frames_.read(frame);
   const double now = replay_ ? (got ? frame.stamp : last_t_) : monotonicNow();
   out.t = now;
+  now_ = now;
   out.frame.release();
   out.times = StageTimes{};
   if (!got) {
@@ -50,6 +53,14 @@ bool CameraStateSource::next(TickState& out) {
   out.frame = frame.image;
   tracker_.update(frame.image, frame.stamp, now, out);
   return true;
+}
+
+std::optional<std::string> CameraStateSource::inputFault() const {
+  if (replay_ || stall_start_ < 0 || now_ - stall_start_ < params_.silence_is_fault) return std::nullopt;
+  char silent[32];
+  std::snprintf(silent, sizeof silent, "%.1f", now_ - stall_start_);
+  const std::string error = frames_.lastError();
+  return "camera lost (" + frames_.describe() + "): no frame for " + silent + " s" + (error.empty() ? "" : ": " + error);
 }
 
 }  // namespace cp::pipeline

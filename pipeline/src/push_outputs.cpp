@@ -21,6 +21,20 @@ nlohmann::json timesJson(const StageTimes& t) {
           {"send_ms", v(t.send_ms)}};
 }
 
+nlohmann::json perceptionJson(const std::optional<PerceptionCounts>& p) {
+  if (!p) return nullptr;  // no camera in the loop
+  return {{"frames", p->frames},
+          {"frames_dropped", p->frames_dropped},
+          {"detections_accepted", p->detections_accepted},
+          {"detections_rejected", p->detectionsRejected()},
+          {"rejected_by",
+           {{"low_margin", p->low_margin},
+            {"hamming", p->hamming},
+            {"unknown_id", p->unknown_id},
+            {"wrong_size", p->wrong_size},
+            {"wrong_height", p->wrong_height}}}};
+}
+
 }  // namespace
 
 PushOutputs::PushOutputs(std::filesystem::path dir, double v_max)
@@ -87,7 +101,8 @@ void writeSummaryJson(const SessionResult& r, const std::filesystem::path& file)
                       {"runtime_fault", r.runtime_fault},
                       {"ticks", r.ticks},
                       {"timing_median", timesJson(r.timing_median)},
-                      {"timing_p99", timesJson(r.timing_p99)}};
+                      {"timing_p99", timesJson(r.timing_p99)},
+                      {"perception", perceptionJson(r.perception)}};
   const std::filesystem::path tmp = file.string() + ".tmp";
   {
     std::ofstream out(tmp);

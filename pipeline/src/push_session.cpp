@@ -61,6 +61,7 @@ SessionResult PushSession::run(StateSource& source) {
   };
   auto end = [&]() {
     summariseTimes(times_, res.timing_median, res.timing_p99);
+    res.perception = source.perceptionCounts();
     for (SessionObserver* o : observers_) o->onEnd(res);
     return res;
   };
@@ -152,7 +153,10 @@ SessionResult PushSession::run(StateSource& source) {
         break;
       }
       if (o.out.state == control::PushState::Failed) {
-        finish("failed", o.out.reason);
+        // A dead camera loses the object too: blame the camera, not the push.
+        const auto input_fault = source.inputFault();
+        if (input_fault) res.runtime_fault = true;
+        finish("failed", input_fault.value_or(o.out.reason));
         break;
       }
       if (st.t - t0 > params_.time_limit) {

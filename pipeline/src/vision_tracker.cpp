@@ -55,6 +55,20 @@ void VisionTracker::addOdometry(double stamp, const std::array<double, 7>& o) {
   state_.addOdometry(stamp, Pose2{o[0], o[1], o[2]});
 }
 
+PerceptionCounts VisionTracker::counts(long source_dropped) const {
+  const perception::ScreenCounters& s = screen_.counters();
+  PerceptionCounts c;
+  c.frames = frames_;
+  c.frames_dropped = source_dropped + refused_;
+  c.detections_accepted = s.accepted;
+  c.low_margin = s.low_margin;
+  c.hamming = s.hamming;
+  c.unknown_id = s.unknown_id;
+  c.wrong_size = s.wrong_size;
+  c.wrong_height = s.wrong_height;
+  return c;
+}
+
 void VisionTracker::update(const cv::Mat& frame, double stamp, double now, TickState& out) {
   // libapriltag must never see a frame it cannot take (a few rows high
   // crashes it): such a frame is counted and the estimates just age.

@@ -20,6 +20,8 @@ namespace {
 /// command is motion (mid-push), sends `sig` to `run`, and checks what the
 /// server received afterwards.
 void crashMidPush(const std::string& name, int sig) {
+  const rlimit no_core{0, 0};
+  setrlimit(RLIMIT_CORE, &no_core);  // a SIGSEGV must not spend time writing a core
   const std::string dir = tempDir(name);
   std::string url;
   const pid_t server = startServer(dir, url, {"--log-level", "debug"});

@@ -19,6 +19,10 @@ namespace cp::pipeline {
 
 struct CameraSourceParams {
   double camera_lost_timeout = 5.0;  ///< s without frames before the camera counts as lost (live only)
+  /// s without frames after which a failing skill (the object lost, 2 s by
+  /// default) is blamed on the camera: a runtime fault (live only). Longer
+  /// than a stall the push rides through, shorter than the skill's timeout.
+  double silence_is_fault = 1.0;
 };
 
 class CameraStateSource : public StateSource {
@@ -33,6 +37,10 @@ class CameraStateSource : public StateSource {
   bool next(TickState& out) override;
   std::string endReason() const override { return reason_; }
   bool endIsNormal() const override { return replay_; }
+  std::optional<std::string> inputFault() const override;
+  std::optional<PerceptionCounts> perceptionCounts() const override {
+    return tracker_.counts(frames_.droppedFrames());
+  }
 
  private:
   perception::FrameSource& frames_;
@@ -45,6 +53,7 @@ class CameraStateSource : public StateSource {
   std::size_t next_odometry_ = 0;
   double stall_start_ = -1.0;
   double last_t_ = 0.0;
+  double now_ = 0.0;  ///< the last tick's time
   std::string reason_ = "input ended";
 };
 

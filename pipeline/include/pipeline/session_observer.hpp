@@ -51,6 +51,8 @@ struct SessionResult {
   long ticks = 0;
   /// Median and 99th percentile of each stage over the push, ms.
   StageTimes timing_median, timing_p99;
+  /// Frames and detections refused; nullopt without a camera (ground truth).
+  std::optional<PerceptionCounts> perception;
 };
 
 class SessionObserver {

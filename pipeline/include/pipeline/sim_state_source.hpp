@@ -25,6 +25,11 @@ class SimStateSource : public StateSource {
 
   bool next(TickState& out) override;
   bool settle(double seconds, TickState& out) override;
+  /// Vision: the tracker's counts (the renderer drops no frame); sensing: none.
+  std::optional<PerceptionCounts> perceptionCounts() const override {
+    if (!tracker_) return std::nullopt;
+    return tracker_->counts(0);
+  }
   /// Records every rendered frame and the odometry (vision mode).
   void setRecorder(Recorder* recorder) { recorder_ = recorder; }
 

@@ -36,6 +36,16 @@ struct TickState {
   std::optional<Vec2> true_object;   ///< simulation only
 };
 
+/// What perception did over a push (summary.json "perception"): the frames
+/// it detected on, the frames the frame check refused (the source's and the
+/// tracker's), and the detections the screen refused, by check
+/// (perception/detection_screen.hpp).
+struct PerceptionCounts {
+  long frames = 0, frames_dropped = 0, detections_accepted = 0;
+  long low_margin = 0, hamming = 0, unknown_id = 0, wrong_size = 0, wrong_height = 0;
+  long detectionsRejected() const { return low_margin + hamming + unknown_id + wrong_size + wrong_height; }
+};
+
 /// Where the loop's state comes from. next() advances one tick: the
 /// simulator steps its world (applying the last command), a live source
 /// waits for the next frame, a replay reads the next recorded frame.
@@ -48,6 +58,13 @@ class StateSource {
   virtual std::string endReason() const { return "input ended"; }
   /// True when next() returning false is the normal end (a replay's last frame).
   virtual bool endIsNormal() const { return false; }
+  /// Asked when the skill fails (the object lost, no progress): the input's
+  /// own fault that explains it, if there is one now (a live camera that has
+  /// sent nothing for a while). The session then ends with that fault (a
+  /// runtime fault, exit 3) instead of the skill's reason.
+  virtual std::optional<std::string> inputFault() const { return std::nullopt; }
+  /// Perception's counts so far; nullopt where no camera is in the loop.
+  virtual std::optional<PerceptionCounts> perceptionCounts() const { return std::nullopt; }
   /// The judge's last look: a simulated world runs `seconds` more with the
   /// robot stopped (an object still sliding counts where it comes to rest),
   /// then `out` holds the ground truth. False where there is no world to run.

@@ -64,6 +64,9 @@ class VisionTracker {
   int framesRefused() const { return refused_; }
   /// Detections the screen refused (low margin, unknown id, wrong size or height).
   const perception::ScreenCounters& refusedDetections() const { return screen_.counters(); }
+  /// The counts above for summary.json, with `source_dropped` frames the
+  /// frame source refused before they reached the tracker.
+  PerceptionCounts counts(long source_dropped) const;
 
  private:
   bool project(const Vec2& world, double height, cv::Point& px) const;
