@@ -1,7 +1,7 @@
 #pragma once
-// What the robot_io benchmarks share: a simulated Robotino's backend that
-// remembers the last command and wakes a waiter on each new one, and the
-// percentiles of per-iteration samples.
+// What the robot_io benchmarks share: a simulated Robotino on loopback
+// whose backend remembers the last command and wakes a waiter on each new
+// one, and the percentiles of per-iteration samples.
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -55,6 +55,13 @@ class SignallingBackend : public cp::sim::RobotBackend {
   std::condition_variable cv_;
   cp::Twist2 last_;
   long count_ = 0;
+};
+
+/// The simulated Robotino server on loopback, started, with that backend.
+struct BenchServer {
+  explicit BenchServer(const cp::sim::RobotinoServerParams& params = {}) : server(backend, params) { server.start(); }
+  SignallingBackend backend;  // before `server`, which holds a reference to it
+  cp::sim::RobotinoServer server;
 };
 
 struct Percentiles {

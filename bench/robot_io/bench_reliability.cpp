@@ -24,8 +24,6 @@
 
 namespace {
 
-using Backend = cp::bench::SignallingBackend;
-
 void report(benchmark::State& state, std::vector<double>& s) {
   if (s.empty()) return;
   const auto p = cp::bench::percentiles(s);
@@ -35,21 +33,19 @@ void report(benchmark::State& state, std::vector<double>& s) {
 }
 
 void BM_DeadManTripToFirstZero(benchmark::State& state) {
-  Backend backend;
-  cp::sim::RobotinoServer server(backend);
-  server.start();
+  cp::bench::BenchServer bench;
   cp::robot_io::DeadManParams p;
-  p.url = server.url();
+  p.url = bench.server.url();
   p.supervisor = CP_DEADMAN_EXE;
   std::vector<double> trip, arm;
   for (auto _ : state) {
     const double t_arm = cp::monotonicNow();
     cp::robot_io::DeadManSwitch sw(p);
     arm.push_back(cp::monotonicNow() - t_arm);
-    const long before = backend.count();
+    const long before = bench.backend.count();
     const double t0 = cp::monotonicNow();
     sw.trip();
-    if (!backend.waitZeroAfter(before, 2.0)) state.SkipWithError("no zero within 2 s");
+    if (!bench.backend.waitZeroAfter(before, 2.0)) state.SkipWithError("no zero within 2 s");
     const double dt = cp::monotonicNow() - t0;
     trip.push_back(dt);
     state.SetIterationTime(dt);
@@ -62,17 +58,15 @@ BENCHMARK(BM_DeadManTripToFirstZero)->UseManualTime()->Iterations(20)->Unit(benc
 
 void BM_CommandWhileViewersStream(benchmark::State& state) {
   const int viewers = static_cast<int>(state.range(0));
-  Backend backend;
   cp::sim::RobotinoServerParams sp;
   sp.mjpeg_fps = 30;
-  cp::sim::RobotinoServer server(backend, sp);
-  server.start();
+  cp::bench::BenchServer bench(sp);
   std::atomic<bool> quit{false};
   std::atomic<int> streaming{0};
   std::vector<std::thread> threads;
   for (int i = 0; i < viewers; ++i)
     threads.emplace_back([&] {
-      httplib::Client c("127.0.0.1", server.port());
+      httplib::Client c("127.0.0.1", bench.server.port());
       bool counted = false;
       c.Get("/overhead.mjpg", [&](const char*, size_t) {
         if (!counted) ++streaming, counted = true;
@@ -82,7 +76,7 @@ void BM_CommandWhileViewersStream(benchmark::State& state) {
   const double wait_until = cp::monotonicNow() + 10.0;
   while (streaming.load() < viewers && cp::monotonicNow() < wait_until)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  cp::robot_io::RobotinoClient client(cp::robot_io::parseRobotinoUrl(server.url()), {});
+  cp::robot_io::RobotinoClient client(cp::robot_io::parseRobotinoUrl(bench.server.url()), {});
   std::vector<double> rtt;
   std::string error;
   for (auto _ : state) {

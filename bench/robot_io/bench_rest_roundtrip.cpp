@@ -23,8 +23,6 @@
 
 namespace {
 
-using cp::bench::SignallingBackend;
-
 void reportPercentiles(benchmark::State& state, std::vector<double>& samples) {
   if (samples.empty()) return;
   const auto p = cp::bench::percentiles(samples);
@@ -61,10 +59,8 @@ BENCHMARK(BM_BareHttplibPost)->UseRealTime();
 
 /// RobotinoClient::postOmnidrive against the simulated Robotino server.
 void BM_RobotinoClientPost(benchmark::State& state) {
-  SignallingBackend backend;
-  cp::sim::RobotinoServer server(backend);
-  server.start();
-  cp::robot_io::RobotinoClient client(cp::robot_io::parseRobotinoUrl(server.url()), {});
+  cp::bench::BenchServer bench;
+  cp::robot_io::RobotinoClient client(cp::robot_io::parseRobotinoUrl(bench.server.url()), {});
   std::vector<double> samples;
   std::string error;
   double vx = 0.0;
@@ -82,11 +78,9 @@ BENCHMARK(BM_RobotinoClientPost)->UseRealTime();
 /// Driver end to end: sendVelocity() of a new command until the server
 /// applied it (through the sender thread and HTTP).
 void BM_DriverCommandLatency(benchmark::State& state) {
-  SignallingBackend backend;
-  cp::sim::RobotinoServer server(backend);
-  server.start();
+  cp::bench::BenchServer bench;
   cp::robot_io::RestParams p;
-  p.url = server.url();
+  p.url = bench.server.url();
   p.odometry_hz = 0;  // commands only
   p.command_ttl = 10.0;
   cp::robot_io::RobotinoRestDriver driver(p);
@@ -97,7 +91,7 @@ void BM_DriverCommandLatency(benchmark::State& state) {
     const double vx = static_cast<double>(++k % 1000 + 1) * 1e-4;  // distinct, exact in 6 digits
     const double t0 = cp::monotonicNow();
     driver.sendVelocity({vx, 0.0, 0.0});
-    if (!backend.waitFor(vx)) state.SkipWithError("command not applied within 1 s");
+    if (!bench.backend.waitFor(vx)) state.SkipWithError("command not applied within 1 s");
     samples.push_back(cp::monotonicNow() - t0);
   }
   reportPercentiles(state, samples);
@@ -107,11 +101,9 @@ BENCHMARK(BM_DriverCommandLatency)->UseRealTime();
 
 /// What the control loop pays per tick: sendVelocity() itself.
 void BM_SendVelocityCall(benchmark::State& state) {
-  SignallingBackend backend;
-  cp::sim::RobotinoServer server(backend);
-  server.start();
+  cp::bench::BenchServer bench;
   cp::robot_io::RestParams p;
-  p.url = server.url();
+  p.url = bench.server.url();
   p.command_ttl = 10.0;
   cp::robot_io::RobotinoRestDriver driver(p);
   double vx = 0.0;

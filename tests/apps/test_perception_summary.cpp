@@ -15,15 +15,20 @@ long rejectedByCheck(const nlohmann::json& p) {
   return sum;
 }
 
+/// `sim` on the short scene with this sensing; its summary.json (dir/run).
+nlohmann::json simSummary(const std::string& dir, const std::string& sensing) {
+  const auto r = run({"sim", "--config", scene("short_scene.yaml"), "--sensing", sensing, "--no-video", "--headless",
+                      "--out", dir + "/run"},
+                     dir + "/run.log");
+  EXPECT_EQ(r.code, 0) << r.output;
+  return readJson(dir + "/run/summary.json");
+}
+
 }  // namespace
 
 TEST(PerceptionSummary, AVisionPushCountsItsFramesAndRefusedDetections) {
   const std::string dir = tempDir("perception_summary_vision");
-  const auto r = run({"sim", "--config", scene("short_scene.yaml"), "--sensing", "vision", "--no-video", "--headless",
-                      "--out", dir + "/run"},
-                     dir + "/run.log");
-  ASSERT_EQ(r.code, 0) << r.output;
-  const auto summary = readJson(dir + "/run/summary.json");
+  const auto summary = simSummary(dir, "vision");
   const auto& p = summary["perception"];
   ASSERT_TRUE(p.is_object()) << summary.dump(2);
   const long ticks = summary["ticks"].get<long>();
@@ -42,12 +47,7 @@ TEST(PerceptionSummary, AVisionPushCountsItsFramesAndRefusedDetections) {
 }
 
 TEST(PerceptionSummary, NoCameraNoCounts) {
-  const std::string dir = tempDir("perception_summary_perfect");
-  const auto r = run({"sim", "--config", scene("short_scene.yaml"), "--sensing", "perfect", "--no-video", "--headless",
-                      "--out", dir + "/run"},
-                     dir + "/run.log");
-  ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_TRUE(readJson(dir + "/run/summary.json")["perception"].is_null());
+  EXPECT_TRUE(simSummary(tempDir("perception_summary_perfect"), "perfect")["perception"].is_null());
 }
 
 TEST(PerceptionSummary, FramesOfTheWrongSizeForTheCameraAreDroppedAndCounted) {
