@@ -122,7 +122,13 @@ void VideoFile::run() {
     if (with_stamps_) {
       char line[64];
       std::snprintf(line, sizeof line, "%lld,%.6f\n", written_, item.second);
-      stamps_ << line;
+      stamps_ << line << std::flush;
+      if (!stamps_) {
+        // The sidecar is what replay reads the video's clock from: without it the video is no recording.
+        spdlog::error("video {}.timestamps: write failed (disk full?); recording stops (the push goes on)",
+                      (dir_ / codecs_.front().file).string());
+        failed_ = true;
+      }
     }
     ++written_;
   }
