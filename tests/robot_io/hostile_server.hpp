@@ -168,6 +168,16 @@ class HostileServer {
   std::atomic<long> hostile_replies_{0};
 };
 
+/// False under AddressSanitizer, which keeps freed memory in quarantine (up
+/// to 256 MB) beside its shadow memory: there the resident size says nothing
+/// about the client's own bounds (measured 148-185 MB where a plain build
+/// has 14 MB), so memory bounds are asserted in the plain build only.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kResidentSizeMeaningful = false;
+#else
+inline constexpr bool kResidentSizeMeaningful = true;
+#endif
+
 /// Resident memory of this process (VmRSS in /proc/self/status), bytes.
 inline long residentBytes() {
   FILE* f = std::fopen("/proc/self/status", "r");

@@ -106,7 +106,9 @@ TEST(HostileLink, EndlessOrHugeBodiesAreCutAndMemoryStaysSmall) {
   const long rss = cp::test::residentBytes();
   std::printf("VmRSS after 120 endless / 1 TB replies: %.1f MB\n", rss / 1e6);
   ASSERT_GT(rss, 0);
-  EXPECT_LT(rss, 100L * 1000 * 1000);
+  if (cp::test::kResidentSizeMeaningful) {
+    EXPECT_LT(rss, 100L * 1000 * 1000);
+  }
 }
 
 TEST(HostileLink, AnEndlessHeaderStreamIsCutBySizeAndATrickledOneByTheDeadline) {
@@ -126,7 +128,9 @@ TEST(HostileLink, AnEndlessHeaderStreamIsCutBySizeAndATrickledOneByTheDeadline) 
     std::printf("[measured] endless headers: %.1f MB sent by the server over 20 requests, VmRSS after %.1f MB\n",
                 server.bytesSent() / 1e6, rss / 1e6);
     ASSERT_GT(rss, 0);
-    EXPECT_LT(rss, 100L * 1000 * 1000);
+    if (cp::test::kResidentSizeMeaningful) {
+      EXPECT_LT(rss, 100L * 1000 * 1000);
+    }
   }
   {
     // One header line per 20 ms: far under the size limit, each read quick;
