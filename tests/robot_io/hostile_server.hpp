@@ -170,7 +170,7 @@ class HostileServer {
 
 /// False under AddressSanitizer, which keeps freed memory in quarantine (up
 /// to 256 MB) beside its shadow memory: there the resident size says nothing
-/// about the client's own bounds (measured 148-185 MB where a plain build
+/// about the client's own bounds (measured 148-209 MB where a plain build
 /// has 14 MB), so memory bounds are asserted in the plain build only.
 #if defined(__SANITIZE_ADDRESS__)
 inline constexpr bool kResidentSizeMeaningful = false;
