@@ -14,78 +14,38 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
-#include <mutex>
 #include <thread>
 #include <vector>
 
+#include "bench_backend.hpp"
 #include "core/clock.hpp"
 #include "robot_io/dead_man_switch.hpp"
 #include "robot_io/robotino_client.hpp"
-#include "sim/robotino_server.hpp"
 
 namespace {
 
-/// Counts commands and wakes a waiter on each.
-class CountingBackend : public cp::sim::RobotBackend {
- public:
-  void setVelocity(const cp::Twist2& v) override {
-    {
-      std::lock_guard lock(m_);
-      last_ = v;
-      ++count_;
-    }
-    cv_.notify_all();
-  }
-  std::array<double, 7> odometry() override { return {0, 0, 0, 0, 0, 0, 1}; }
-  bool bumper() override { return false; }
-  std::vector<double> distances() override { return std::vector<double>(9, 0.3); }
-  std::vector<unsigned char> cameraJpeg() override { return {}; }
-  std::vector<unsigned char> overheadJpeg() override {
-    return std::vector<unsigned char>{0xFF, 0xD8, 0xFF, 0xE0, 0, 0, 0, 0, 0xFF, 0xD9};
-  }
-  long count() {
-    std::lock_guard lock(m_);
-    return count_;
-  }
-  /// Waits until a zero command arrives after the `after`-th command.
-  bool waitZeroAfter(long after, double timeout_s) {
-    std::unique_lock lock(m_);
-    return cv_.wait_for(lock, std::chrono::duration<double>(timeout_s),
-                        [&] { return count_ > after && last_.isZero(); });
-  }
-
- private:
-  std::mutex m_;
-  std::condition_variable cv_;
-  cp::Twist2 last_;
-  long count_ = 0;
-};
-
 void report(benchmark::State& state, std::vector<double>& s) {
   if (s.empty()) return;
-  std::sort(s.begin(), s.end());
-  state.counters["p50_ms"] = s[s.size() / 2] * 1e3;
-  state.counters["p99_ms"] = s[std::min(s.size() - 1, s.size() * 99 / 100)] * 1e3;
-  state.counters["max_ms"] = s.back() * 1e3;
+  const auto p = cp::bench::percentiles(s);
+  state.counters["p50_ms"] = p.p50 * 1e3;
+  state.counters["p99_ms"] = p.p99 * 1e3;
+  state.counters["max_ms"] = p.max * 1e3;
 }
 
 void BM_DeadManTripToFirstZero(benchmark::State& state) {
-  CountingBackend backend;
-  cp::sim::RobotinoServer server(backend);
-  server.start();
+  cp::bench::BenchServer bench;
   cp::robot_io::DeadManParams p;
-  p.url = server.url();
+  p.url = bench.server.url();
   p.supervisor = CP_DEADMAN_EXE;
   std::vector<double> trip, arm;
   for (auto _ : state) {
     const double t_arm = cp::monotonicNow();
     cp::robot_io::DeadManSwitch sw(p);
     arm.push_back(cp::monotonicNow() - t_arm);
-    const long before = backend.count();
+    const long before = bench.backend.count();
     const double t0 = cp::monotonicNow();
     sw.trip();
-    if (!backend.waitZeroAfter(before, 2.0)) state.SkipWithError("no zero within 2 s");
+    if (!bench.backend.waitZeroAfter(before, 2.0)) state.SkipWithError("no zero within 2 s");
     const double dt = cp::monotonicNow() - t0;
     trip.push_back(dt);
     state.SetIterationTime(dt);
@@ -98,17 +58,15 @@ BENCHMARK(BM_DeadManTripToFirstZero)->UseManualTime()->Iterations(20)->Unit(benc
 
 void BM_CommandWhileViewersStream(benchmark::State& state) {
   const int viewers = static_cast<int>(state.range(0));
-  CountingBackend backend;
   cp::sim::RobotinoServerParams sp;
   sp.mjpeg_fps = 30;
-  cp::sim::RobotinoServer server(backend, sp);
-  server.start();
+  cp::bench::BenchServer bench(sp);
   std::atomic<bool> quit{false};
   std::atomic<int> streaming{0};
   std::vector<std::thread> threads;
   for (int i = 0; i < viewers; ++i)
     threads.emplace_back([&] {
-      httplib::Client c("127.0.0.1", server.port());
+      httplib::Client c("127.0.0.1", bench.server.port());
       bool counted = false;
       c.Get("/overhead.mjpg", [&](const char*, size_t) {
         if (!counted) ++streaming, counted = true;
@@ -118,7 +76,7 @@ void BM_CommandWhileViewersStream(benchmark::State& state) {
   const double wait_until = cp::monotonicNow() + 10.0;
   while (streaming.load() < viewers && cp::monotonicNow() < wait_until)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  cp::robot_io::RobotinoClient client(cp::robot_io::parseRobotinoUrl(server.url()), {});
+  cp::robot_io::RobotinoClient client(cp::robot_io::parseRobotinoUrl(bench.server.url()), {});
   std::vector<double> rtt;
   std::string error;
   for (auto _ : state) {

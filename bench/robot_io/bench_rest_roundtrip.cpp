@@ -11,57 +11,23 @@
 #include <httplib.h>
 
 #include <algorithm>
-#include <cmath>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
-#include <mutex>
 #include <thread>
 #include <vector>
 
+#include "bench_backend.hpp"
 #include "core/clock.hpp"
 #include "robot_io/robotino_client.hpp"
 #include "robot_io/robotino_rest.hpp"
-#include "sim/robotino_server.hpp"
 
 namespace {
 
-/// Remembers the last command and wakes a waiter on every new one.
-class SignallingBackend : public cp::sim::RobotBackend {
- public:
-  void setVelocity(const cp::Twist2& v) override {
-    {
-      std::lock_guard lock(m_);
-      last_ = v;
-      ++count_;
-    }
-    cv_.notify_all();
-  }
-  std::array<double, 7> odometry() override { return {0, 0, 0, 0, 0, 0, 1}; }
-  bool bumper() override { return false; }
-  std::vector<double> distances() override { return std::vector<double>(9, 0.3); }
-  std::vector<unsigned char> cameraJpeg() override { return {}; }
-  std::vector<unsigned char> overheadJpeg() override { return {}; }
-  /// Waits until a command with this vx arrived (the wire carries 6
-  /// significant digits); false after a second without it.
-  bool waitFor(double vx) {
-    std::unique_lock lock(m_);
-    return cv_.wait_for(lock, std::chrono::seconds(1),
-                        [&] { return std::abs(last_.vx - vx) < 1e-9; });
-  }
-
- private:
-  std::mutex m_;
-  std::condition_variable cv_;
-  cp::Twist2 last_;
-  long count_ = 0;
-};
-
 void reportPercentiles(benchmark::State& state, std::vector<double>& samples) {
   if (samples.empty()) return;
-  std::sort(samples.begin(), samples.end());
-  state.counters["p50_us"] = samples[samples.size() / 2] * 1e6;
-  state.counters["p99_us"] = samples[std::min(samples.size() - 1, samples.size() * 99 / 100)] * 1e6;
+  const auto p = cp::bench::percentiles(samples);
+  state.counters["p50_us"] = p.p50 * 1e6;
+  state.counters["p99_us"] = p.p99 * 1e6;
   state.SetItemsProcessed(static_cast<int64_t>(samples.size()));
 }
 
@@ -93,10 +59,8 @@ BENCHMARK(BM_BareHttplibPost)->UseRealTime();
 
 /// RobotinoClient::postOmnidrive against the simulated Robotino server.
 void BM_RobotinoClientPost(benchmark::State& state) {
-  SignallingBackend backend;
-  cp::sim::RobotinoServer server(backend);
-  server.start();
-  cp::robot_io::RobotinoClient client(cp::robot_io::parseRobotinoUrl(server.url()), {});
+  cp::bench::BenchServer bench;
+  cp::robot_io::RobotinoClient client(cp::robot_io::parseRobotinoUrl(bench.server.url()), {});
   std::vector<double> samples;
   std::string error;
   double vx = 0.0;
@@ -114,11 +78,9 @@ BENCHMARK(BM_RobotinoClientPost)->UseRealTime();
 /// Driver end to end: sendVelocity() of a new command until the server
 /// applied it (through the sender thread and HTTP).
 void BM_DriverCommandLatency(benchmark::State& state) {
-  SignallingBackend backend;
-  cp::sim::RobotinoServer server(backend);
-  server.start();
+  cp::bench::BenchServer bench;
   cp::robot_io::RestParams p;
-  p.url = server.url();
+  p.url = bench.server.url();
   p.odometry_hz = 0;  // commands only
   p.command_ttl = 10.0;
   cp::robot_io::RobotinoRestDriver driver(p);
@@ -129,7 +91,7 @@ void BM_DriverCommandLatency(benchmark::State& state) {
     const double vx = static_cast<double>(++k % 1000 + 1) * 1e-4;  // distinct, exact in 6 digits
     const double t0 = cp::monotonicNow();
     driver.sendVelocity({vx, 0.0, 0.0});
-    if (!backend.waitFor(vx)) state.SkipWithError("command not applied within 1 s");
+    if (!bench.backend.waitFor(vx)) state.SkipWithError("command not applied within 1 s");
     samples.push_back(cp::monotonicNow() - t0);
   }
   reportPercentiles(state, samples);
@@ -139,11 +101,9 @@ BENCHMARK(BM_DriverCommandLatency)->UseRealTime();
 
 /// What the control loop pays per tick: sendVelocity() itself.
 void BM_SendVelocityCall(benchmark::State& state) {
-  SignallingBackend backend;
-  cp::sim::RobotinoServer server(backend);
-  server.start();
+  cp::bench::BenchServer bench;
   cp::robot_io::RestParams p;
-  p.url = server.url();
+  p.url = bench.server.url();
   p.command_ttl = 10.0;
   cp::robot_io::RobotinoRestDriver driver(p);
   double vx = 0.0;
