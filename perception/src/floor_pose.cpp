@@ -2,6 +2,7 @@
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
+#include <Eigen/Dense>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -13,12 +14,19 @@
 
 namespace cp::perception {
 
-Eigen::Isometry3d anchorPose(const AnchorTag& a) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = faceUpTagRotation(a.yaw);
-  T.translation() = Eigen::Vector3d(a.x, a.y, 0.0);
-  return T;
+Eigen::Isometry3d anchorPose(const AnchorTag& a) { return a.pose(); }
+
+namespace {
+// True when the points lie on one plane (floor anchors only, or a single
+// wall tag): IPPE wants that; anchors on the floor and on walls do not.
+bool coplanar(const std::vector<cv::Point3d>& pts) {
+  Eigen::MatrixXd M(static_cast<Eigen::Index>(pts.size()), 3);
+  for (std::size_t i = 0; i < pts.size(); ++i) M.row(static_cast<Eigen::Index>(i)) << pts[i].x, pts[i].y, pts[i].z;
+  const Eigen::MatrixXd centred = M.rowwise() - M.colwise().mean();
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(centred);
+  return svd.singularValues()(2) < 1e-6 * std::max(1.0, svd.singularValues()(0));
 }
+}  // namespace
 
 FloorCalibration loadFloorCalibration(const std::filesystem::path& file) {
   const YamlReader r = YamlReader::fromFile(file);
@@ -108,9 +116,11 @@ FloorCalibration estimateFloorFromAnchors(const std::vector<TagDetection>& detec
   }
   const std::vector<cv::Point2d> ideal = camera.undistortPixels(pixels);
   cv::Mat rvec, tvec;
-  // All anchors lie on z = 0: the planar IPPE solution is a good start for any
-  // number of anchors, LM then polishes it over every corner.
-  cv::solvePnP(world, ideal, camera.K(), cv::noArray(), rvec, tvec, false, cv::SOLVEPNP_IPPE);
+  // Anchors on one plane (the floor, or one wall tag): the planar IPPE
+  // solution is a good start for any number of them; anchors on several
+  // planes: SQPnP (global, any 3-D layout). LM then polishes over every corner.
+  cv::solvePnP(world, ideal, camera.K(), cv::noArray(), rvec, tvec, false,
+               coplanar(world) ? cv::SOLVEPNP_IPPE : cv::SOLVEPNP_SQPNP);
   cv::solvePnPRefineLM(world, ideal, camera.K(), cv::noArray(), rvec, tvec);
   std::vector<cv::Point2d> reproj;
   cv::projectPoints(world, rvec, tvec, camera.K(), camera.D(), reproj);

@@ -53,6 +53,16 @@ cp::Pose2 TagMount::bodyPoseFromTag(const cp::Vec2& tag_centre, double tag_top_y
   return body;
 }
 
+Eigen::Isometry3d AnchorTag::pose() const {
+  return mount == Mount::Wall ? uprightTag(x, y, z, yaw) : faceUpTag(x, y, 0.0, yaw);
+}
+
+const TagMount3d* TagLayout::findObjectFace(int id) const {
+  for (const auto& f : object_faces)
+    if (f.id == id) return &f;
+  return nullptr;
+}
+
 const AnchorTag* TagLayout::findAnchor(int id) const {
   for (const auto& a : anchors)
     if (a.id == id) return &a;
@@ -78,8 +88,35 @@ TagLayout loadTagLayout(const YamlReader& tags) {
       t.y = a.get<double>("y");
       t.yaw = a.get<double>("yaw", 0.0);
       if (!std::isfinite(t.x) || !std::isfinite(t.y) || !std::isfinite(t.yaw)) a.fail("x", "pose must be finite");
+      const std::string mount = a.get<std::string>("mount", "floor");
+      if (mount == "wall") {
+        t.mount = AnchorTag::Mount::Wall;
+        // Its centre must stand above the floor by at least half its edge.
+        t.z = a.number("z", 0.5 * t.size, 0.5 * t.size, 10.0);
+      } else if (mount == "floor") {
+        if (a.has("z")) a.fail("z", "only for mount: wall (a floor anchor lies at z = 0)");
+      } else {
+        a.fail("mount", "must be floor or wall (got '" + mount + "')");
+      }
       if (!ids.insert(t.id).second) a.fail("id", "tag id " + std::to_string(t.id) + " is used twice");
       layout.anchors.push_back(t);
+    }
+  }
+  if (tags.has("object_faces")) {
+    for (const YamlReader& f : tags.sequence("object_faces")) {
+      TagMount3d m;
+      m.id = readId(f);
+      m.size = readPositive(f, "size");
+      // Object frame: within a few metres of the bounding-circle centre, the
+      // tag's centre above the floor by at least half its edge.
+      const double x = f.number("x", 0.0, -5.0, 5.0);
+      const double y = f.number("y", 0.0, -5.0, 5.0);
+      if (!f.has("z")) f.fail("z", "missing (height of the tag's centre above the floor)");
+      const double z = f.number("z", 0.0, 0.5 * m.size, 5.0);
+      const double yaw = f.number("yaw", 0.0, -10.0, 10.0);
+      m.T_parent_tag = uprightTag(x, y, z, yaw);
+      if (!ids.insert(m.id).second) f.fail("id", "tag id " + std::to_string(m.id) + " is used twice");
+      layout.object_faces.push_back(m);
     }
   }
   return layout;

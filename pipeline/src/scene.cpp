@@ -1,6 +1,10 @@
 #include "pipeline/scene.hpp"
 
 #include <cmath>
+#include <utility>
+
+#include "core/angles.hpp"
+#include "core/tag_mount.hpp"
 
 #include "core/errors.hpp"
 #include "planning/planner_config.hpp"
@@ -29,9 +33,45 @@ void loadCamera(const YamlReader& cam, CameraSection& c) {
     cam.fail("mount", "must be overhead or onboard (got '" + c.mount + "')");
   c.intrinsics = cam.getPath("intrinsics");
   if (!std::filesystem::exists(c.intrinsics)) cam.fail("intrinsics", "file not found: " + c.intrinsics.string());
-  if (cam.has("floor")) {
-    c.floor = cam.getPath("floor");
-    if (!std::filesystem::exists(*c.floor)) cam.fail("floor", "file not found: " + c.floor->string());
+  c.latency = cam.number("latency", c.latency, 0.0, 1.0);
+  if (c.onboard()) {
+    if (cam.has("floor")) cam.fail("floor", "an onboard camera has no fixed pose over the floor (use on_robot)");
+    // The camera sits on the base: within a metre of its centre, below 2 m,
+    // and a pitch beyond straight down or up is a typo.
+    const YamlReader p = cam.child("on_robot");
+    OnRobotPose& o = c.on_robot;
+    o.x = p.number("x", o.x, -1.0, 1.0);
+    o.y = p.number("y", o.y, -1.0, 1.0);
+    o.z = p.number("z", o.z, 0.0, 2.0);
+    o.roll = p.number("roll", o.roll, -kPi, kPi);
+    o.pitch = p.number("pitch", o.pitch, -kPi / 2, kPi / 2);
+    o.yaw = p.number("yaw", o.yaw, -kPi, kPi);
+  } else {
+    if (cam.has("on_robot")) cam.fail("on_robot", "only for mount: onboard");
+    if (cam.has("floor")) {
+      c.floor = cam.getPath("floor");
+      if (!std::filesystem::exists(*c.floor)) cam.fail("floor", "file not found: " + c.floor->string());
+    }
+  }
+}
+
+// `camera:` (one camera, as ever) or `cameras:` (a list of one or two, one
+// per mount: overhead and onboard fused).
+void loadCameras(const YamlReader& r, Scene& s) {
+  if (r.has("camera") && r.has("cameras"))
+    r.fail("cameras", "give either camera: (one camera) or cameras: (a list), not both");
+  if (!r.has("cameras")) {
+    loadCamera(r.child("camera"), s.camera);
+    return;
+  }
+  const std::vector<YamlReader> list = r.sequence("cameras");
+  if (list.empty() || list.size() > 2) r.fail("cameras", "expected one or two cameras (got " + std::to_string(list.size()) + ")");
+  loadCamera(list[0], s.camera);
+  if (list.size() == 2) {
+    s.camera2.emplace();
+    loadCamera(list[1], *s.camera2);
+    if (s.camera2->mount == s.camera.mount)
+      list[1].fail("mount", "two " + s.camera.mount + " cameras: one overhead and one onboard camera at most");
   }
 }
 
@@ -45,6 +85,7 @@ void loadSim(const YamlReader& sim, SimSection& s, double robot_radius) {
   s.camera_y = cam.number("y", s.camera_y, -1e3, 1e3);
   s.camera_height = cam.number("height", s.camera_height, 0.3, 30.0);
   s.camera_yaw = cam.number("yaw", s.camera_yaw, -10.0, 10.0);
+  s.obstacle_height = sim.number("obstacle_height", s.obstacle_height, 0.01, 10.0);
   s.sensing = sim.get<std::string>("sensing", s.sensing);
   if (s.sensing != "vision" && s.sensing != "noisy" && s.sensing != "perfect")
     sim.fail("sensing", "must be vision, noisy or perfect (got '" + s.sensing + "')");
@@ -76,7 +117,7 @@ Scene loadScene(const std::filesystem::path& file) {
   }
   s.goal_tolerance = r.number("goal_tolerance", s.goal_tolerance, 0.005, 2.0);
 
-  loadCamera(r.child("camera"), s.camera);
+  loadCameras(r, s);
   s.tags = perception::loadTagLayout(r.child("tags"));
   s.perception = perception::loadPerceptionConfig(r.childOrEmpty("perception"));
 
@@ -90,6 +131,11 @@ Scene loadScene(const std::filesystem::path& file) {
     const std::string v = object.get<std::string>("radius");
     if (v != "auto") s.object_radius = object.number("radius", 0.0, 0.01, 2.0);
   }
+  // The footprint (the radius under `auto`) is segmented in the overhead
+  // view; the onboard camera sees the object's sides, not its outline.
+  if (!s.object_radius && !s.overheadCamera())
+    object.fail("radius", "'auto' needs an overhead camera (the onboard view does not show the object's "
+                          "footprint): give the bounding radius in metres");
 
   const YamlReader controller = r.childOrEmpty("controller");
   s.skill = control::loadSkillParams(controller);
@@ -108,6 +154,23 @@ Scene loadScene(const std::filesystem::path& file) {
   r.rejectUnreadKeys();
   return s;
 }
+
+Eigen::Isometry3d CameraSection::robotToOptical() const {
+  return cameraOpticalPose(on_robot.x, on_robot.y, on_robot.z, on_robot.roll, on_robot.pitch, on_robot.yaw);
+}
+
+const CameraSection* Scene::overheadCamera() const {
+  if (!camera.onboard()) return &camera;
+  return camera2 && !camera2->onboard() ? &*camera2 : nullptr;
+}
+
+const CameraSection* Scene::onboardCamera() const {
+  if (camera.onboard()) return &camera;
+  return camera2 && camera2->onboard() ? &*camera2 : nullptr;
+}
+
+CameraSection* Scene::overheadCamera() { return const_cast<CameraSection*>(std::as_const(*this).overheadCamera()); }
+CameraSection* Scene::onboardCamera() { return const_cast<CameraSection*>(std::as_const(*this).onboardCamera()); }
 
 std::filesystem::path dataDir() {
   if (std::filesystem::exists(CP_DATA_DIR)) return CP_DATA_DIR;

@@ -10,7 +10,9 @@ sim::RenderScene renderSceneOf(const perception::TagLayout& tags) {
   rs.family = tags.family;
   rs.robot_tag = {tags.robot.id, tags.robot.size, tags.robot.height, tags.robot.yaw_offset, tags.robot.offset};
   rs.object_tag = {tags.object.id, tags.object.size, tags.object.height, tags.object.yaw_offset, tags.object.offset};
-  for (const auto& a : tags.anchors) rs.anchors.push_back({a.id, a.size, a.x, a.y, a.yaw});
+  // The overhead view draws the floor's anchors; wall anchors are for a camera on the robot.
+  for (const auto& a : tags.anchors)
+    if (a.mount == perception::AnchorTag::Mount::Floor) rs.anchors.push_back({a.id, a.size, a.x, a.y, a.yaw});
   return rs;
 }
 

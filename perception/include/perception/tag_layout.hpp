@@ -7,8 +7,11 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "core/config.hpp"
 #include "core/geometry.hpp"
+#include "core/tag_mount.hpp"
 
 namespace cp::perception {
 
@@ -28,24 +31,41 @@ struct TagMount {
   cp::Pose2 bodyPoseFromTag(const cp::Vec2& tag_centre, double tag_top_yaw) const;
 };
 
-/// A tag lying on the floor at a known world pose.
+/// A tag at a known world pose: lying face up on the floor (its top towards
+/// `yaw`), or upright on a wall or furniture with its centre `z` above the
+/// floor, its face looking along `yaw` and its top edge up (core/tag_mount.hpp).
 struct AnchorTag {
+  enum class Mount { Floor, Wall };
   int id = -1;
   double size = 0;
   double x = 0, y = 0, yaw = 0;
+  Mount mount = Mount::Floor;
+  double z = 0;  ///< wall: height of the tag's centre above the floor
+
+  /// T_world_tag.
+  Eigen::Isometry3d pose() const;
 };
 
 struct TagLayout {
   std::string family = "tag36h11";
   TagMount robot, object;
+  /// Upright tags on the object's sides, T_object_tag in the object frame
+  /// (origin at its bounding-circle centre on the floor, x along its yaw),
+  /// for a camera on the robot: `tags.object_faces`.
+  std::vector<TagMount3d> object_faces;
   std::vector<AnchorTag> anchors;
+
+  /// The object face tag with this id, or nullptr.
+  const TagMount3d* findObjectFace(int id) const;
 
   /// The anchor with this id, or nullptr.
   const AnchorTag* findAnchor(int id) const;
 };
 
 /// Reads a `tags:` mapping. Robot and object are required ({id, size,
-/// height}; yaw_offset and offset optional), anchors optional. Throws
+/// height}; yaw_offset and offset optional), anchors ({id, size, x, y, yaw,
+/// mount: floor | wall, z}) and object_faces ({id, size, x, y, z, yaw})
+/// optional. Throws
 /// cp::InputError naming file and key on a missing or bad value, an unknown
 /// family, or an id used twice.
 TagLayout loadTagLayout(const cp::YamlReader& tags);

@@ -30,11 +30,26 @@ namespace cp::pipeline {
 /// by the scene defaults and by the evaluation alike.
 constexpr double kSkillStopFraction = 0.6;
 
+/// camera.on_robot: the camera's body frame (REP-103: x forward, y left, z
+/// up) in the robot frame (origin on the floor under the robot's centre).
+struct OnRobotPose {
+  double x = 0.0, y = 0.0, z = 0.5;
+  double roll = 0.0, pitch = 0.0, yaw = 0.0;  ///< rad; pitch > 0 looks down
+};
+
 struct CameraSection {
   std::string source = "sim";                 ///< device index | video file | MJPEG/HTTP URL | "sim"
-  std::string mount = "overhead";             ///< overhead (onboard: not wired yet)
+  std::string mount = "overhead";             ///< overhead | onboard
   std::filesystem::path intrinsics;           ///< camera_info YAML
-  std::optional<std::filesystem::path> floor; ///< floor.yaml; absent: from anchors
+  std::optional<std::filesystem::path> floor; ///< overhead: floor.yaml; absent: from anchors
+  OnRobotPose on_robot;                       ///< onboard: where the camera sits on the robot
+  /// s from exposure to the frame's arrival: a frame's stamp is its arrival
+  /// time minus this, so each camera's fixes land at their own time.
+  double latency = 0.0;
+
+  bool onboard() const { return mount == "onboard"; }
+  /// onboard: T_robot_optical (core/tag_mount.hpp).
+  Eigen::Isometry3d robotToOptical() const;
 };
 
 /// What the simulated world holds (our extension of scene.yaml).
@@ -46,6 +61,8 @@ struct SimSection {
   /// Where the simulated overhead camera hangs: straight down from
   /// (x, y, height) with its image x axis turned by yaw.
   double camera_x = 3.0, camera_y = 2.5, camera_height = 3.0, camera_yaw = 0.0;
+  /// m: the onboard view draws the map's obstacles as walls this high.
+  double obstacle_height = 0.5;
   std::string sensing = "vision";             ///< vision | noisy | perfect
   double time_limit = 300.0;                  ///< s of simulated time
   double control_rate = 30.0;                 ///< Hz (one camera frame per tick)
@@ -63,7 +80,10 @@ struct Scene {
   /// skill stops at its own controller.goal_tolerance, by default
   /// kSkillStopFraction of this.
   double goal_tolerance = 0.1;
+  /// The first camera: `camera:`, or the first of a `cameras:` list.
   CameraSection camera;
+  /// The second of a `cameras:` list (the other mount), if any.
+  std::optional<CameraSection> camera2;
   perception::TagLayout tags;
   perception::PerceptionConfig perception;
   double robot_radius = 0.23;
@@ -74,6 +94,12 @@ struct Scene {
   planning::PlannerParams planner;
   planning::CorridorOptions corridor;
   SimSection sim;
+
+  /// The overhead / onboard camera, or nullptr when the scene has none.
+  const CameraSection* overheadCamera() const;
+  const CameraSection* onboardCamera() const;
+  CameraSection* overheadCamera();
+  CameraSection* onboardCamera();
 };
 
 /// Reads and validates a scene; InputError naming the file and key.

@@ -1,0 +1,153 @@
+// The camera keys of issue 13: `camera.mount: onboard` with `on_robot`, a
+// `cameras:` list (overhead and onboard), object face tags and wall anchors.
+// Each bad value is refused naming the file and the key.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "core/tag_mount.hpp"
+#include "pipeline/scene.hpp"
+
+using namespace cp;
+using namespace cp::pipeline;
+
+namespace {
+
+std::string readFile(const std::filesystem::path& f) {
+  std::ifstream in(f);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// data/<base> with `from` replaced by `to`, written beside the data.
+std::filesystem::path variant(const std::string& base, const std::string& name, const std::string& from,
+                              const std::string& to) {
+  std::string text = readFile(std::filesystem::path(CP_SOURCE_DIR) / "data" / base);
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  const auto file = std::filesystem::path(CP_SOURCE_DIR) / "data" / ("test_cam_" + name + ".yaml");
+  std::ofstream(file) << text;
+  return file;
+}
+
+std::string loadError(const std::filesystem::path& file) {
+  std::string what;
+  try {
+    loadScene(file);
+  } catch (const InputError& e) {
+    what = e.what();
+  }
+  std::filesystem::remove(file);
+  return what;
+}
+
+const std::string kOverheadCamera =
+    "camera:\n  source: sim\n  mount: overhead\n  intrinsics: camera_overhead.yaml\n"
+    "  # no floor.yaml: the camera pose over the floor comes from the anchor tags\n";
+
+}  // namespace
+
+TEST(SceneCameras, TheOnboardSceneHasOneCameraOnTheRobot) {
+  const Scene s = loadScene(dataDir() / "scene_onboard.yaml");
+  ASSERT_NE(s.onboardCamera(), nullptr);
+  EXPECT_EQ(s.overheadCamera(), nullptr);
+  EXPECT_FALSE(s.camera2.has_value());
+  const OnRobotPose& o = s.camera.on_robot;
+  EXPECT_DOUBLE_EQ(o.x, 0.10);
+  EXPECT_DOUBLE_EQ(o.z, 0.30);
+  EXPECT_DOUBLE_EQ(o.pitch, 0.30);
+  // T_robot_optical is core/tag_mount.hpp's, so the renderer and the
+  // perception agree: the optical axis points forward and down by the pitch.
+  const Eigen::Isometry3d T = s.camera.robotToOptical();
+  EXPECT_TRUE(T.isApprox(cameraOpticalPose(0.10, 0.0, 0.30, 0.0, 0.30, 0.0)));
+  const Eigen::Vector3d axis = T.linear().col(2);
+  EXPECT_NEAR(std::atan2(-axis.z(), axis.x()), 0.30, 1e-9);
+  EXPECT_EQ(s.tags.object_faces.size(), 4u);
+  ASSERT_NE(s.tags.findObjectFace(2), nullptr);
+  EXPECT_TRUE(s.tags.findObjectFace(2)->T_parent_tag.isApprox(uprightTag(-0.152, 0.0, 0.17, 3.14159265)));
+  const perception::AnchorTag* wall = s.tags.findAnchor(22);
+  ASSERT_NE(wall, nullptr);
+  EXPECT_EQ(wall->mount, perception::AnchorTag::Mount::Wall);
+  EXPECT_TRUE(wall->pose().isApprox(uprightTag(5.89, 2.60, 0.38, 3.14159265)));
+  EXPECT_EQ(s.tags.findAnchor(10)->mount, perception::AnchorTag::Mount::Floor);
+  ASSERT_TRUE(s.object_radius.has_value());
+}
+
+TEST(SceneCameras, OneCameraMappingKeepsWorkingAsBefore) {
+  const Scene s = loadScene(dataDir() / "scene.yaml");
+  ASSERT_NE(s.overheadCamera(), nullptr);
+  EXPECT_EQ(s.onboardCamera(), nullptr);
+  EXPECT_EQ(s.overheadCamera(), &s.camera);
+  EXPECT_FALSE(s.camera.floor.has_value());
+}
+
+TEST(SceneCameras, ACamerasListFusesOverheadAndOnboard) {
+  const std::string list =
+      "cameras:\n"
+      "  - {source: sim, mount: overhead, intrinsics: camera_overhead.yaml}\n"
+      "  - {source: sim, mount: onboard, intrinsics: camera_onboard.yaml, latency: 0.05,\n"
+      "     on_robot: {x: 0.1, z: 0.3, pitch: 0.3}}\n";
+  const auto file = variant("scene.yaml", "list", kOverheadCamera, list);
+  const Scene s = loadScene(file);
+  std::filesystem::remove(file);
+  ASSERT_NE(s.overheadCamera(), nullptr);
+  ASSERT_NE(s.onboardCamera(), nullptr);
+  EXPECT_EQ(s.overheadCamera(), &s.camera);
+  EXPECT_DOUBLE_EQ(s.onboardCamera()->latency, 0.05);
+  EXPECT_DOUBLE_EQ(s.onboardCamera()->on_robot.y, 0.0);
+}
+
+TEST(SceneCameras, CameraAndCamerasTogetherAreRefusedNamingTheFile) {
+  const std::string both = kOverheadCamera + "cameras:\n  - {source: sim, mount: overhead, intrinsics: camera_overhead.yaml}\n";
+  const std::string e = loadError(variant("scene.yaml", "both", kOverheadCamera, both));
+  EXPECT_NE(e.find("test_cam_both.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("cameras"), std::string::npos) << e;
+  EXPECT_NE(e.find("not both"), std::string::npos) << e;
+}
+
+TEST(SceneCameras, TwoCamerasOfOneMountAreRefused) {
+  const std::string two =
+      "cameras:\n"
+      "  - {source: sim, mount: overhead, intrinsics: camera_overhead.yaml}\n"
+      "  - {source: sim, mount: overhead, intrinsics: camera_overhead.yaml}\n";
+  const std::string e = loadError(variant("scene.yaml", "two", kOverheadCamera, two));
+  EXPECT_NE(e.find("cameras[1].mount"), std::string::npos) << e;
+}
+
+TEST(SceneCameras, OnRobotValuesAreRangeChecked) {
+  const std::string e = loadError(variant("scene_onboard.yaml", "pitch", "pitch: 0.30", "pitch: 2.5"));
+  EXPECT_NE(e.find("camera.on_robot.pitch"), std::string::npos) << e;
+  const std::string e2 = loadError(variant("scene_onboard.yaml", "z", "z: 0.30, roll", "z: -1, roll"));
+  EXPECT_NE(e2.find("camera.on_robot.z"), std::string::npos) << e2;
+  const std::string e3 = loadError(variant("scene_onboard.yaml", "typo", "roll: 0.0,", "rol: 0.0,"));
+  EXPECT_NE(e3.find("rol"), std::string::npos) << e3;
+}
+
+TEST(SceneCameras, AnOnboardCameraNeedsItsPoseOnTheRobot) {
+  const std::string e = loadError(variant("scene_onboard.yaml", "nopose",
+                                          "  on_robot: {x: 0.10, y: 0.0, z: 0.30, roll: 0.0, pitch: 0.30, yaw: 0.0}\n", ""));
+  EXPECT_NE(e.find("camera.on_robot"), std::string::npos) << e;
+}
+
+TEST(SceneCameras, AutoRadiusWithOnlyAnOnboardCameraIsRefused) {
+  const std::string e = loadError(variant("scene_onboard.yaml", "auto", "radius: 0.20", "radius: auto"));
+  EXPECT_NE(e.find("object.radius"), std::string::npos) << e;
+  EXPECT_NE(e.find("overhead"), std::string::npos) << e;
+}
+
+TEST(SceneCameras, BadAnchorMountsAndFaceTagsAreRefused) {
+  const std::string e = loadError(variant("scene_onboard.yaml", "mount", "mount: wall, x: 2.99, y: 1.50",
+                                          "mount: ceiling, x: 2.99, y: 1.50"));
+  EXPECT_NE(e.find("tags.anchors[4].mount"), std::string::npos) << e;
+  const std::string e2 =
+      loadError(variant("scene_onboard.yaml", "floorz", "{id: 10, size: 0.20, x: 0.45", "{id: 10, size: 0.20, z: 1, x: 0.45"));
+  EXPECT_NE(e2.find("tags.anchors[0].z"), std::string::npos) << e2;
+  const std::string e3 = loadError(variant("scene_onboard.yaml", "dup", "{id: 3, size: 0.12", "{id: 2, size: 0.12"));
+  EXPECT_NE(e3.find("used twice"), std::string::npos) << e3;
+  const std::string e4 = loadError(variant("scene_onboard.yaml", "facez", "y: 0.0,    z: 0.17, yaw: 0.0", "y: 0.0,    z: 0.01, yaw: 0.0"));
+  EXPECT_NE(e4.find("tags.object_faces[1].z"), std::string::npos) << e4;
+}
