@@ -31,9 +31,10 @@ void ObjectTracker::predict(Eigen::Vector4d& x, Eigen::Matrix4d& P, double dt) c
   P = F * P * F.transpose() + Q;
 }
 
-FixResult ObjectTracker::addFix(double stamp, const cp::Vec2& z) {
+FixResult ObjectTracker::addFix(double stamp, const cp::Vec2& z, double sigma) {
   if (!std::isfinite(stamp) || !isFinite(z)) return FixResult::RejectedInvalid;
-  const double r2 = p_.fix_sigma * p_.fix_sigma;
+  const double s = sigma > 0.0 ? sigma : p_.fix_sigma;
+  const double r2 = s * s;
   const auto start = [&](FixResult why) {
     x_ << z.x(), z.y(), 0, 0;
     P_ = Eigen::Matrix4d::Zero();

@@ -74,6 +74,16 @@ PerceptionConfig loadPerceptionConfig(const YamlReader& p) {
     read(r, "max_extrapolation", t.max_extrapolation, 0.0, 60.0);
     read(r, "initial_velocity_sigma", t.initial_velocity_sigma, 1e-6, 100.0);
   }
+  {
+    const YamlReader r = p.childOrEmpty("onboard");
+    auto& o = c.onboard;
+    read(r, "object_sigma", o.object_sigma, 1e-6, 10.0);
+    read(r, "robot_position_sigma", o.robot_position_sigma, 1e-6, 10.0);
+    read(r, "robot_yaw_sigma", o.robot_yaw_sigma, 1e-6, 10.0);
+    // Up to the skill's own object_lost_timeout ceiling: longer, the push
+    // would drive on a guess for a minute.
+    read(r, "max_absence", o.max_absence, 0.0, 60.0);
+  }
   return c;
 }
 

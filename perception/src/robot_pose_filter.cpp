@@ -82,13 +82,12 @@ void RobotPoseFilter::addOdometry(double stamp, const cp::Pose2& odom) {
   prune();
 }
 
-FixResult RobotPoseFilter::addFix(double stamp, const cp::Pose2& z_pose) {
+FixResult RobotPoseFilter::addFix(double stamp, const cp::Pose2& z_pose, double position_sigma, double yaw_sigma) {
   if (!std::isfinite(stamp) || !isFinite(z_pose)) return FixResult::RejectedInvalid;
   const Eigen::Vector3d z(z_pose.x, z_pose.y, wrapAngle(z_pose.yaw));
-  const Eigen::Matrix3d R =
-      Eigen::Vector3d(p_.fix_position_sigma * p_.fix_position_sigma, p_.fix_position_sigma * p_.fix_position_sigma,
-                      p_.fix_yaw_sigma * p_.fix_yaw_sigma)
-          .asDiagonal();
+  const double sp = position_sigma > 0.0 ? position_sigma : p_.fix_position_sigma;
+  const double sy = yaw_sigma > 0.0 ? yaw_sigma : p_.fix_yaw_sigma;
+  const Eigen::Matrix3d R = Eigen::Vector3d(sp * sp, sp * sp, sy * sy).asDiagonal();
 
   // The prior at the fix's stamp.
   Node prior{stamp, {}, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity()};
@@ -169,6 +168,25 @@ RobotEstimate RobotPoseFilter::estimate(double now) const {
   randomWalk(e.covariance, now - n.t);
   e.fix_age = last_fix_stamp_ >= 0 ? now - last_fix_stamp_ : 1e300;
   e.odometry_age = have_odometry_ ? now - last_odom_stamp_ : 1e300;
+  return e;
+}
+
+RobotEstimate RobotPoseFilter::estimateAt(double stamp) const {
+  RobotEstimate e = estimate(stamp);
+  if (!e.valid || history_.size() < 2 || stamp >= history_.back().t) return e;
+  std::size_t i = history_.size() - 1;
+  while (i > 0 && history_[i - 1].t > stamp) --i;
+  const Node& b = history_[i];
+  if (i == 0 || stamp <= history_.front().t) {
+    e.pose = {b.x.x(), b.x.y(), b.x.z()};
+    e.covariance = b.P;
+    return e;
+  }
+  const Node& a = history_[i - 1];
+  const double f = (stamp - a.t) / std::max(1e-12, b.t - a.t);
+  e.pose = {a.x.x() + f * (b.x.x() - a.x.x()), a.x.y() + f * (b.x.y() - a.x.y()),
+            wrapAngle(a.x.z() + f * angleDiff(b.x.z(), a.x.z()))};
+  e.covariance = a.P + f * (b.P - a.P);
   return e;
 }
 

@@ -1,5 +1,6 @@
 #include "perception/state_estimator.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 namespace cp::perception {
@@ -17,18 +18,35 @@ void StateEstimator::addObservation(const OverheadObservation& obs) {
     const cp::Vec2 centre = have_footprint_
                                 ? footprint_.centreFromTag(obs.object_tag.tag_centre, obs.object_tag.tag_yaw)
                                 : obs.object_tag.tag_centre;
-    object_.addFix(obs.stamp, centre);
+    addObjectFix(obs.stamp, centre);
   }
 }
 
+FixResult StateEstimator::addObjectFix(double stamp, const cp::Vec2& centre, double sigma) {
+  const FixResult r = object_.addFix(stamp, centre, sigma);
+  if (r == FixResult::Accepted || r == FixResult::Initialised || r == FixResult::Reinitialised) noteObjectFix(stamp);
+  return r;
+}
+
+void StateEstimator::noteObjectFix(double stamp) {
+  if (p_.contact_prediction_after <= 0.0) return;
+  const RobotEstimate r = robot_.estimateAt(stamp);
+  const ObjectEstimate o = object_.estimate(stamp);
+  if (!r.valid || !o.valid) return;
+  contact_distance_ = std::min((o.position - r.pose.position()).norm(), p_.robot_radius + radius_);
+}
+
 void StateEstimator::addObservation(const OnboardObservation& obs) {
-  if (obs.robot_in_world_seen) robot_.addFix(obs.stamp, obs.robot_in_world);
+  const auto grow = [](double base, double range) { return base * (1.0 + range * range); };
+  if (obs.robot_in_world_seen)
+    robot_.addFix(obs.stamp, obs.robot_in_world, grow(p_.onboard.robot_position_sigma, obs.anchor_range),
+                  grow(p_.onboard.robot_yaw_sigma, obs.anchor_range));
   if (!obs.object_seen) return;
-  const RobotEstimate r = robot_.estimate(obs.stamp);
+  // The robot's pose at the frame's own stamp (odometry between fixes), so
+  // a late frame places the object where the robot was when it was taken.
+  const RobotEstimate r = robot_.estimateAt(obs.stamp);
   if (!r.valid) return;
-  const double tag_yaw_world = r.pose.yaw + obs.object_tag.tag_yaw;
-  const cp::Vec2 tag_world = r.pose.transformToWorld(obs.object_tag.tag_centre);
-  object_.addFix(obs.stamp, have_footprint_ ? footprint_.centreFromTag(tag_world, tag_yaw_world) : tag_world);
+  addObjectFix(obs.stamp, r.pose.transformToWorld(obs.object.position()), grow(p_.onboard.object_sigma, obs.object_range));
 }
 
 void StateEstimator::setFootprint(const ObjectFootprint& f) {
@@ -53,6 +71,13 @@ PerceptionState StateEstimator::state(double now) const {
   s.now = now;
   s.robot = robot_.estimate(now);
   s.object = object_.estimate(now);
+  // Out of view for a while: the object cannot be where the robot now is;
+  // a robot that drove on towards it has pushed it (contact geometry).
+  if (s.object.valid && s.robot.valid && contact_distance_ > 0.0 && s.object.age > p_.contact_prediction_after) {
+    const cp::Vec2 d = s.object.position - s.robot.pose.position();
+    const double n = d.norm();
+    if (n < contact_distance_ && n > 1e-9) s.object.position = s.robot.pose.position() + d * (contact_distance_ / n);
+  }
   s.object_radius = radius_;
   s.radius_from_image = have_footprint_;
   s.radius_note = radius_note_;

@@ -232,7 +232,7 @@ TEST(StateEstimator, OnboardObjectIsPlacedThroughTheRobotEstimate) {
   OnboardObservation obs;
   obs.stamp = 1.0;
   obs.object_seen = true;
-  obs.object_tag.tag_centre = {0.8, 0.1};  // robot frame
+  obs.object = {0.8, 0.1, 0.0};  // robot frame
   est.addObservation(obs);
   EXPECT_FALSE(est.state(1.0).object.valid);  // no robot pose yet: cannot place it
   obs.robot_in_world_seen = true;

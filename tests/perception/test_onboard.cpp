@@ -6,6 +6,8 @@
 
 #include "core/angles.hpp"
 #include "core/errors.hpp"
+#include "core/tag_mount.hpp"
+#include "perception/onboard_pose_estimator.hpp"
 #include "perception/pose_estimator.hpp"
 #include "perception/tag_pose.hpp"
 
@@ -55,7 +57,7 @@ TEST(OnboardGeometry, ObjectRelativeToTheRobotWithinACentimetre) {
   intr.D = {-0.1, 0.01, 0, 0, 0};
   const CameraModel cam(intr);
   // Camera at the robot's front, 0.45 m up, pitched 35 degrees down.
-  const Eigen::Isometry3d T_rc = onboardCameraPose(0.2, 0.0, 0.45, 0.0, deg2rad(35));
+  const Eigen::Isometry3d T_rc = cameraOpticalPose(0.2, 0.0, 0.45, 0.0, deg2rad(35), 0.0);
   const OnboardPoseEstimator est(cam, layout(), T_rc);
   std::mt19937 rng(4);
   double worst = 0;
@@ -64,8 +66,8 @@ TEST(OnboardGeometry, ObjectRelativeToTheRobotWithinACentimetre) {
     const auto det = project(1, 0.16, T_cam_tag, cam, rng, 0.15);
     const OnboardObservation o = est.estimate({det}, 0.0);
     ASSERT_TRUE(o.object_seen);
-    worst = std::max(worst, (o.object_tag.tag_centre - obj).norm());
-    EXPECT_LT(std::abs(angleDiff(o.object_tag.tag_yaw, 0.4)), deg2rad(3));
+    worst = std::max(worst, (o.object.position() - obj).norm());
+    EXPECT_LT(std::abs(angleDiff(o.object.yaw, 0.4)), deg2rad(3));
   }
   std::printf("onboard: worst object error %.4f m\n", worst);
   EXPECT_LT(worst, 0.01);
@@ -73,7 +75,7 @@ TEST(OnboardGeometry, ObjectRelativeToTheRobotWithinACentimetre) {
 
 TEST(OnboardGeometry, RobotInTheWorldFromAnchorsInView) {
   const CameraModel cam(CameraIntrinsics::fromFov(1280, 720, deg2rad(90)));
-  const Eigen::Isometry3d T_rc = onboardCameraPose(0.2, 0.0, 0.45, 0.0, deg2rad(35));
+  const Eigen::Isometry3d T_rc = cameraOpticalPose(0.2, 0.0, 0.45, 0.0, deg2rad(35), 0.0);
   const TagLayout l = layout();
   const OnboardPoseEstimator est(cam, l, T_rc);
   const cp::Pose2 robot{0.8, 0.1, 0.1};

@@ -40,7 +40,8 @@ class ObjectTracker {
   explicit ObjectTracker(const ObjectTrackerParams& params = {});
   /// A fix at `stamp`. A fix older than the last accepted one is dropped
   /// (RejectedTooOld): it carries no news for a constant-velocity model.
-  FixResult addFix(double stamp, const cp::Vec2& position);
+  /// `sigma` > 0: this fix's own noise (m) instead of fix_sigma.
+  FixResult addFix(double stamp, const cp::Vec2& position, double sigma = 0.0);
   ObjectEstimate estimate(double now) const;
   void reset();
 

@@ -9,6 +9,7 @@
 //     footprint:  {search_radius: 0.6, resolution: 0.004, open_radius_cells: 1, robot_margin: 0.02, min_fill: 0.12}
 //     robot_filter: {fix_position_sigma: 0.005, fix_yaw_sigma: 0.01, gate_chi2: 16.3, history_seconds: 1.5, ...}
 //     object_tracker: {accel_sigma: 0.8, fix_sigma: 0.005, gate_chi2: 13.8, max_extrapolation: 0.5, ...}
+//     onboard: {object_sigma: 0.004, robot_position_sigma: 0.01, robot_yaw_sigma: 0.01, max_absence: 4.0}
 //
 // The detector's family comes from `tags.family`, not from here.
 #include "core/config.hpp"
@@ -27,6 +28,7 @@ struct PerceptionConfig {
   FootprintParams footprint;
   RobotFilterParams robot_filter;
   ObjectTrackerParams object_tracker;
+  OnboardNoiseParams onboard;  ///< a camera on the robot
 };
 
 /// Reads the mapping (an empty reader gives the defaults). Throws

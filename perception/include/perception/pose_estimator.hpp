@@ -1,9 +1,8 @@
 #pragma once
 // Tag detections of one frame -> the robot's and the object's planar poses.
 // Overhead mount: the camera's pose over the floor (floor.yaml or anchors)
-// places each tag on its known height plane. Onboard mount: the camera's pose
-// on the robot places the object relative to the robot, and anchors in view
-// place the robot in the world.
+// places each tag on its known height plane. (The onboard mount:
+// onboard_pose_estimator.hpp.)
 #include <Eigen/Geometry>
 
 #include <string>
@@ -35,7 +34,7 @@ struct PoseEstimatorParams {
   /// or a mis-detection shows up here first.
   double max_size_error = 0.15;
   /// Onboard: largest RMS reprojection error (px) of anchors for the robot's
-  /// world pose to be used.
+  /// world pose to be used (onboard_pose_estimator.hpp).
   double max_anchor_reprojection_px = 3.0;
 };
 
@@ -74,36 +73,6 @@ class OverheadPoseEstimator {
   CameraModel camera_;
   TagLayout layout_;
   FloorCalibration floor_;
-  PoseEstimatorParams params_;
-};
-
-/// One onboard frame: the object relative to the robot and, when anchors are
-/// in view, the robot in the world.
-struct OnboardObservation {
-  double stamp = -1;
-  bool object_seen = false;
-  TagFix object_tag;  ///< robot frame (x forward, y left, origin on the floor under the robot's centre)
-  bool robot_in_world_seen = false;
-  cp::Pose2 robot_in_world;
-  double anchor_reprojection_px = 0;
-  std::vector<int> anchors_seen;
-};
-
-/// The pose of a camera on the robot: at (x, y, z) in the robot frame, looking
-/// along the robot's heading turned by `yaw`, pitched down by `pitch_down`
-/// (radians; pi/2 looks straight down). OpenCV camera axes.
-Eigen::Isometry3d onboardCameraPose(double x, double y, double z, double yaw, double pitch_down);
-
-class OnboardPoseEstimator {
- public:
-  OnboardPoseEstimator(const CameraModel& camera, const TagLayout& layout, const Eigen::Isometry3d& T_robot_camera,
-                       const PoseEstimatorParams& params = {});
-  OnboardObservation estimate(const std::vector<TagDetection>& detections, double stamp) const;
-
- private:
-  CameraModel camera_;
-  TagLayout layout_;
-  Eigen::Isometry3d T_robot_camera_;
   PoseEstimatorParams params_;
 };
 

@@ -65,11 +65,18 @@ class RobotPoseFilter {
   /// at `stamp`. Stamps must increase; an older or repeated stamp is ignored.
   void addOdometry(double stamp, const cp::Pose2& odom);
   /// A camera fix of the robot's world pose taken at `stamp` (may be older
-  /// than the latest odometry).
-  FixResult addFix(double stamp, const cp::Pose2& measured);
+  /// than the latest odometry), with its own noise (sigmas <= 0: the
+  /// parameters' fix_position_sigma / fix_yaw_sigma; an onboard fix from
+  /// distant anchors is far less precise than an overhead one).
+  FixResult addFix(double stamp, const cp::Pose2& measured, double position_sigma = 0.0, double yaw_sigma = 0.0);
   /// The estimate at `now` (>= the latest stamp seen; the uncertainty grows
   /// over the gap).
   RobotEstimate estimate(double now) const;
+  /// The pose the filter holds for a past `stamp` (interpolated between the
+  /// odometry nodes around it; the newest pose for a later stamp, the oldest
+  /// kept for an earlier one): where the robot was when a late frame was
+  /// taken. Ages as estimate(stamp).
+  RobotEstimate estimateAt(double stamp) const;
   void reset();
 
  private:

@@ -8,14 +8,35 @@
 
 #include "perception/object_footprint.hpp"
 #include "perception/object_tracker.hpp"
+#include "perception/onboard_pose_estimator.hpp"
 #include "perception/pose_estimator.hpp"
 #include "perception/robot_pose_filter.hpp"
 
 namespace cp::perception {
 
+/// How far an onboard fix is trusted (perception.onboard): its sigma is
+/// base * (1 + range^2), range in metres from the camera to the tag (the
+/// PnP depth error of a tag grows with the square of its distance).
+struct OnboardNoiseParams {
+  double object_sigma = 0.004;          ///< m: object centre from a face tag
+  double robot_position_sigma = 0.01;   ///< m: robot from anchors
+  double robot_yaw_sigma = 0.01;        ///< rad: robot from anchors
+  /// s: how long the object may be out of the onboard view (the robot
+  /// relocating around it) before its predicted estimate counts as stale.
+  double max_absence = 4.0;
+};
+
 struct StateEstimatorParams {
   RobotFilterParams robot;
   ObjectTrackerParams object;
+  OnboardNoiseParams onboard;
+  /// Contact prediction (an onboard camera loses the object while pushing
+  /// or relocating): once the object's fix is older than this (s), its
+  /// estimate is kept no closer to the robot than at its last fix (nor than
+  /// the discs touching), i.e. a robot that drives on pushes it along the
+  /// line of centres. <= 0: off (the overhead camera alone).
+  double contact_prediction_after = 0.0;
+  double robot_radius = 0.23;
   /// The object's radius until (or unless) the image gives a trustworthy one
   /// (scene `object.radius` when it is a number).
   double configured_object_radius = 0.15;
@@ -40,15 +61,16 @@ class StateEstimator {
 
   void addOdometry(double stamp, const cp::Pose2& odom) { robot_.addOdometry(stamp, odom); }
   FixResult addRobotFix(double stamp, const cp::Pose2& pose) { return robot_.addFix(stamp, pose); }
-  FixResult addObjectFix(double stamp, const cp::Vec2& centre) { return object_.addFix(stamp, centre); }
+  FixResult addObjectFix(double stamp, const cp::Vec2& centre, double sigma = 0.0);
   /// An overhead frame's observation: the robot fix, and the object's centre
   /// from its tag carried by the footprint's tag offset (the tag itself when
   /// no trustworthy footprint was set).
   void addObservation(const OverheadObservation& obs);
   /// An onboard frame's observation: the robot's world pose from anchors (when
-  /// seen) as a fix, and the object (robot frame) placed in the world through
-  /// the robot's current estimate. Without a robot estimate the object is
-  /// skipped (its world position is unknown).
+  /// seen) as a fix, and the object's centre (robot frame) placed in the
+  /// world through the robot's estimate at the frame's stamp, each with the
+  /// noise of its range (OnboardNoiseParams). Without a robot estimate the
+  /// object is skipped (its world position is unknown).
   void addObservation(const OnboardObservation& obs);
   /// Adopts a footprint estimate: a trustworthy one sets the radius and the
   /// tag-to-centre offset; an untrustworthy one keeps the configured radius
@@ -61,7 +83,10 @@ class StateEstimator {
   const ObjectTracker& objectTracker() const { return object_; }
 
  private:
+  void noteObjectFix(double stamp);
+
   StateEstimatorParams p_;
+  double contact_distance_ = -1;  ///< robot-object distance at the last object fix (contact prediction)
   RobotPoseFilter robot_;
   ObjectTracker object_;
   bool have_footprint_ = false;
