@@ -19,12 +19,14 @@ TickOutcome PushTick::step(TickState& st, double object_radius) {
   in.object = st.object;
   in.object_radius = object_radius;
   // The estimator predicts through a short dropout; the skill sees the
-  // object as lost only once its fix is older than the staleness timeout.
-  in.object_visible = st.object_ok && st.object_age < stale_timeout_;
+  // object as lost only once its fix is older than the staleness timeout
+  // (or, for a camera on the robot, than the expected absence).
+  const double object_age = st.judgedObjectAge();
+  in.object_visible = st.object_ok && object_age < stale_timeout_;
   const double t0 = monotonicNow();
   o.out = controller_.step(in);
   const double t1 = monotonicNow();
-  o.sent = safety_.apply(o.out.cmd, st.t, std::max(st.robot_age, st.object_age));
+  o.sent = safety_.apply(o.out.cmd, st.t, std::max(st.robot_age, object_age));
   const double t2 = monotonicNow();
   o.stale = safety_.lastVerdict() == robot_io::SafetyVerdict::StaleState;
   st.times.skill_ms = 1e3 * (t1 - t0);

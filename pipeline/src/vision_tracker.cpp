@@ -8,16 +8,22 @@
 
 #include "core/angles.hpp"
 #include "core/clock.hpp"
+#include "core/errors.hpp"
 #include "perception/floor_pose.hpp"
 
 namespace cp::pipeline {
 
 namespace {
-perception::StateEstimatorParams estimatorParams(const VisionParams& p) {
+perception::StateEstimatorParams estimatorParams(const VisionParams& p, bool onboard) {
   perception::StateEstimatorParams e;
   e.robot = p.perception.robot_filter;
   e.object = p.perception.object_tracker;
+  e.onboard = p.perception.onboard;
   e.configured_object_radius = p.configured_object_radius.value_or(p.fallback_object_radius);
+  e.robot_radius = p.robot_radius;
+  // A camera on the robot loses the object whenever the robot turns away
+  // or comes close: past a few frames, the contact geometry predicts it.
+  if (onboard) e.contact_prediction_after = 0.2;
   return e;
 }
 perception::TrackerParams trackerParams(const perception::TagLayout& layout) {
@@ -36,19 +42,29 @@ perception::DetectorParams detectorParams(const VisionParams& p, const perceptio
 
 VisionTracker::VisionTracker(const CameraIntrinsics& intrinsics, const perception::TagLayout& layout,
                              std::optional<perception::FloorCalibration> floor, const VisionParams& params)
-    : camera_(intrinsics), layout_(layout), detector_(detectorParams(params, layout)),
-      tag_tracker_(trackerParams(layout)), screen_(layout, camera_, perception::ScreenParams::from(params.perception.pose)),
-      background_(params.perception.background), params_(params),
-      state_(estimatorParams(params)) {
-  limits_ = perception::FrameLimits::forDecimation(params.perception.detector.decimate).withCamera(intrinsics);
-  if (floor) adoptFloor(*floor);
+    : VisionTracker(layout, params, OverheadCameraSpec{intrinsics, std::move(floor)}, std::nullopt) {}
+
+VisionTracker::VisionTracker(const perception::TagLayout& layout, const VisionParams& params,
+                             std::optional<OverheadCameraSpec> overhead, std::optional<OnboardCameraSpec> onboard)
+    : layout_(layout), background_(params.perception.background), params_(params), state_(estimatorParams(params, onboard.has_value())) {
+  if (!overhead && !onboard) throw InputError("vision: no camera (neither overhead nor onboard)");
+  if (overhead) {
+    camera_.emplace(overhead->intrinsics);
+    detector_ = std::make_unique<perception::TagDetector>(detectorParams(params, layout));
+    tag_tracker_ = std::make_unique<perception::TagTracker>(trackerParams(layout));
+    screen_ = std::make_unique<perception::DetectionScreen>(layout, *camera_,
+                                                            perception::ScreenParams::from(params.perception.pose));
+    limits_ = perception::FrameLimits::forDecimation(params.perception.detector.decimate).withCamera(overhead->intrinsics);
+    if (overhead->floor) adoptFloor(*overhead->floor);
+  }
+  if (onboard) onboard_ = std::make_unique<OnboardView>(*onboard, layout, params.perception);
 }
 
-void VisionTracker::adoptFloor(const perception::FloorCalibration& floor) {
-  floor_ = floor;
-  T_camera_world_ = floor.T_world_camera.inverse();
-  screen_.setCameraPose(floor.T_world_camera);
-  estimator_ = std::make_unique<perception::OverheadPoseEstimator>(camera_, layout_, floor, params_.perception.pose);
+VisionTracker::~VisionTracker() = default;
+
+const perception::ScreenCounters& VisionTracker::refusedDetections() const {
+  static const perception::ScreenCounters none{};
+  return screen_ ? screen_->counters() : none;
 }
 
 void VisionTracker::addOdometry(double stamp, const std::array<double, 7>& o) {
@@ -56,6 +72,23 @@ void VisionTracker::addOdometry(double stamp, const std::array<double, 7>& o) {
 }
 
 void VisionTracker::update(const cv::Mat& frame, double stamp, double now, TickState& out) {
+  if (camera_) updateOverhead(frame, stamp, now, out);
+  else updateOnboard(frame, stamp, now, out);
+}
+
+void VisionTracker::updateOnboard(const cv::Mat& frame, double stamp, double now, TickState& out) {
+  const double t0 = monotonicNow();
+  const std::optional<perception::OnboardObservation> obs = onboard_->observe(frame, stamp);
+  const double t1 = monotonicNow();
+  if (obs) state_.addObservation(*obs);
+  refresh(now, out);
+  // With both cameras the tick's stage times add up.
+  const auto add = [](double& into, double ms) { into = std::isnan(into) ? ms : into + ms; };
+  add(out.times.detect_ms, 1e3 * (t1 - t0));
+  add(out.times.estimate_ms, 1e3 * (monotonicNow() - t1));
+}
+
+void VisionTracker::updateOverhead(const cv::Mat& frame, double stamp, double now, TickState& out) {
   // libapriltag must never see a frame it cannot take (a few rows high
   // crashes it): such a frame is counted and the estimates just age.
   if (const auto why = perception::checkFrame(frame, limits_)) {
@@ -70,20 +103,20 @@ void VisionTracker::update(const cv::Mat& frame, double stamp, double now, TickS
   // expected (the robot's pose predicted with odometry to this frame's stamp).
   std::vector<perception::TagDetection> detections;
   if (!floor_) {
-    detections = detector_.detect(frame);
+    detections = detector_->detect(frame);
   } else {
     std::vector<perception::TagPrediction> predictions;
     const perception::PerceptionState ps = state_.state(stamp);
     if (ps.robot.valid) {
-      if (auto p = perception::predictMountedTag(layout_.robot, ps.robot.pose, camera_, floor_->T_world_camera))
+      if (auto p = perception::predictMountedTag(layout_.robot, ps.robot.pose, *camera_, floor_->T_world_camera))
         predictions.push_back(*p);
     }
-    detections = tag_tracker_.track(frame, predictions, &screen_).detections;
+    detections = tag_tracker_->track(frame, predictions, screen_.get()).detections;
   }
   const double t1 = monotonicNow();
   if (!floor_) {
     try {
-      adoptFloor(perception::estimateFloorFromAnchors(detections, layout_, camera_));
+      adoptFloor(perception::estimateFloorFromAnchors(detections, layout_, *camera_));
       spdlog::info("camera pose over the floor from {} anchors, reprojection {:.2f} px", floor_->anchor_ids.size(),
                    floor_->reprojection_error_px);
     } catch (const std::exception& e) {
@@ -101,7 +134,7 @@ void VisionTracker::update(const cv::Mat& frame, double stamp, double now, TickS
       robot.radius = params_.robot_radius;
       robot.height = layout_.robot.height;
       const perception::ObjectFootprint fp = perception::estimateObjectFootprint(
-          frame, background_, camera_, floor_->T_world_camera, obs.object_tag.tag_centre, obs.object_tag.tag_yaw,
+          frame, background_, *camera_, floor_->T_world_camera, obs.object_tag.tag_centre, obs.object_tag.tag_yaw,
           layout_.object.height, robot, params_.configured_object_radius.value_or(params_.fallback_object_radius),
           params_.perception.footprint);
       if (fp.trustworthy) {
@@ -127,14 +160,20 @@ void VisionTracker::refresh(double now, TickState& out) const {
   out.object_ok = ps.object.valid;
   out.object = ps.object.position;
   out.object_age = ps.object.valid ? ps.object.age : 1e9;
+  // The camera on the robot loses the object while the robot relocates
+  // around it: that absence is expected, and the estimate (predicted from
+  // the last fix and the contact) is trusted for max_absence.
+  out.object_absence_allowance = onboard_ ? params_.perception.onboard.max_absence : 0.0;
   out.object_radius = params_.configured_object_radius.value_or(ps.object_radius);
 }
 
-bool VisionTracker::project(const Vec2& p, double height, cv::Point& px) const {
-  if (!floor_ || !isFinite(p)) return false;
+bool VisionTracker::project(const Vec2& p, double height, const Pose2& robot, cv::Point& px) const {
+  if (!isFinite(p)) return false;
+  if (!camera_) return onboard_->project(Eigen::Vector3d(p.x(), p.y(), height), robot, px);
+  if (!floor_) return false;
   const Eigen::Vector3d pc = T_camera_world_ * Eigen::Vector3d(p.x(), p.y(), height);
   if (pc.z() <= 0.05) return false;
-  const auto pts = camera_.project({cv::Point3d(pc.x(), pc.y(), pc.z())});
+  const auto pts = camera_->project({cv::Point3d(pc.x(), pc.y(), pc.z())});
   px = cv::Point(static_cast<int>(std::lround(pts[0].x)), static_cast<int>(std::lround(pts[0].y)));
   return true;
 }
@@ -145,7 +184,7 @@ void VisionTracker::drawOverlay(cv::Mat& frame, const Corridor* corridor, const 
     std::vector<cv::Point> px;
     for (const Vec2& p : pts) {
       cv::Point q;
-      if (project(p, h, q)) px.push_back(q);
+      if (project(p, h, st.robot, q)) px.push_back(q);
     }
     if (px.size() >= 2) cv::polylines(frame, px, false, colour, thick, cv::LINE_AA);
   };
@@ -171,12 +210,12 @@ void VisionTracker::drawOverlay(cv::Mat& frame, const Corridor* corridor, const 
   if (st.object_ok) circle(st.object, st.object_radius, layout_.object.height, cv::Scalar(40, 40, 230));
   if (out && isFinite(out->target)) {
     cv::Point q;
-    if (project(out->target, 0.0, q)) cv::circle(frame, q, 7, cv::Scalar(60, 200, 60), cv::FILLED, cv::LINE_AA);
+    if (project(out->target, 0.0, st.robot, q)) cv::circle(frame, q, 7, cv::Scalar(60, 200, 60), cv::FILLED, cv::LINE_AA);
     auto arrow = [&](const Vec2& v, const cv::Scalar& colour) {
       if (!isFinite(v) || !st.robot_ok) return;
       cv::Point a, b;
-      if (project(st.robot.position(), layout_.robot.height, a) &&
-          project(st.robot.position() + 0.4 * v, layout_.robot.height, b))
+      if (project(st.robot.position(), layout_.robot.height, st.robot, a) &&
+          project(st.robot.position() + 0.4 * v, layout_.robot.height, st.robot, b))
         cv::arrowedLine(frame, a, b, colour, 2, cv::LINE_AA, 0, 0.25);
     };
     arrow(out->v_push, cv::Scalar(60, 200, 60));
@@ -198,13 +237,20 @@ void VisionTracker::drawOverlay(cv::Mat& frame, const Corridor* corridor, const 
 }
 
 std::unique_ptr<VisionTracker> makeVisionTracker(const Scene& scene) {
-  std::optional<perception::FloorCalibration> floor;
-  if (scene.camera.floor) floor = perception::loadFloorCalibration(*scene.camera.floor);
   VisionParams vp;
   vp.perception = scene.perception;
   vp.robot_radius = scene.robot_radius;
   vp.configured_object_radius = scene.object_radius;
-  return std::make_unique<VisionTracker>(loadCameraIntrinsics(scene.camera.intrinsics), scene.tags, floor, vp);
+  std::optional<OverheadCameraSpec> overhead;
+  if (const CameraSection* c = scene.overheadCamera()) {
+    overhead.emplace();
+    overhead->intrinsics = loadCameraIntrinsics(c->intrinsics);
+    if (c->floor) overhead->floor = perception::loadFloorCalibration(*c->floor);
+  }
+  std::optional<OnboardCameraSpec> onboard;
+  if (const CameraSection* c = scene.onboardCamera())
+    onboard = OnboardCameraSpec{loadCameraIntrinsics(c->intrinsics), c->robotToOptical()};
+  return std::make_unique<VisionTracker>(scene.tags, vp, std::move(overhead), std::move(onboard));
 }
 
 }  // namespace cp::pipeline

@@ -4,6 +4,7 @@
 // perception stages took, and the ground truth when the world is simulated.
 #include <opencv2/core.hpp>
 
+#include <algorithm>
 #include <optional>
 #include <string>
 
@@ -22,6 +23,13 @@ struct StageTimes {
 };
 
 struct TickState {
+  /// The object's age as the skill and the safety layer judge staleness:
+  /// within the absence allowance, as fresh as the robot's pose that
+  /// carries its prediction; beyond it, its fix age.
+  double judgedObjectAge() const {
+    return object_age <= object_absence_allowance ? std::min(object_age, robot_age) : object_age;
+  }
+
   double t = 0.0;                 ///< s, the loop's clock (simulated or monotonic)
   bool robot_ok = false;
   Pose2 robot;
@@ -29,7 +37,11 @@ struct TickState {
   bool object_ok = false;
   Vec2 object = Vec2::Zero();     ///< bounding-circle centre
   double object_radius = 0.0;     ///< estimated (or configured) bounding radius
-  double object_age = 1e9;
+  double object_age = 1e9;        ///< s since the object's last fix
+  /// s: an object fix this old still counts as current (its estimate is
+  /// predicted from the last fix and the contact): a camera on the robot
+  /// loses the object while the robot relocates around it. 0: none.
+  double object_absence_allowance = 0.0;
   cv::Mat frame;                  ///< camera image of this tick (may be empty)
   StageTimes times;
   std::optional<Pose2> true_robot;   ///< simulation only

@@ -1,9 +1,12 @@
 #pragma once
-// The overhead camera in the loop: tag detection -> floor-plane poses ->
-// object footprint (radius and the tag-to-centre offset, once, against the
-// background) -> perception's StateEstimator (fused with odometry) -> the
-// tick's estimates with their ages. Also draws the
-// operator's overlay, since it owns the camera geometry.
+// The cameras in the loop, each optional, one state estimate for both:
+//   overhead: tag detection -> floor-plane poses -> object footprint (radius
+//     and the tag-to-centre offset, once, against the background);
+//   onboard (a camera on the robot, onboard_view.hpp): face / top tag ->
+//     the object relative to the robot; anchors in view -> the robot's pose;
+// -> perception's StateEstimator (fused with odometry, each frame at its own
+// stamp) -> the tick's estimates with their ages. Also draws the operator's
+// overlay, since it owns the camera geometry.
 #include <memory>
 #include <optional>
 
@@ -22,6 +25,7 @@
 #include "perception/tag_tracker.hpp"
 #include "perception/tag_layout.hpp"
 #include "perception/perception_config.hpp"
+#include "pipeline/onboard_view.hpp"
 #include "pipeline/scene.hpp"
 #include "pipeline/tick_state.hpp"
 
@@ -34,21 +38,37 @@ struct VisionParams {
   std::optional<double> configured_object_radius;  ///< scene object.radius (not auto)
 };
 
+/// The overhead camera: its intrinsics and, when known, its pose over the floor.
+struct OverheadCameraSpec {
+  CameraIntrinsics intrinsics;
+  std::optional<perception::FloorCalibration> floor;  ///< absent: from the anchors of the first frame that shows them
+};
+
 class VisionTracker {
  public:
-  /// `floor` absent: estimated from the anchors of the first frame that shows them.
+  /// The overhead camera alone. `floor` absent: estimated from the anchors
+  /// of the first frame that shows them.
   VisionTracker(const CameraIntrinsics& intrinsics, const perception::TagLayout& layout,
                 std::optional<perception::FloorCalibration> floor, const VisionParams& params);
+  /// Either camera or both (at least one).
+  VisionTracker(const perception::TagLayout& layout, const VisionParams& params,
+                std::optional<OverheadCameraSpec> overhead, std::optional<OnboardCameraSpec> onboard);
+  ~VisionTracker();
+
+  bool hasOverhead() const { return camera_.has_value(); }
+  bool hasOnboard() const { return onboard_ != nullptr; }
 
   /// The scene without robot and object, for the footprint segmentation.
   void setBackground(const cv::Mat& frame) { background_.setBackground(frame); }
 
   /// Wheel odometry [x, y, phi, ...] (Robotino /data/odometry) measured at `stamp`.
   void addOdometry(double stamp, const std::array<double, 7>& odometry);
-  /// Feeds one frame taken at `stamp` and fills `out` with the fused
+  /// Feeds one overhead frame taken at `stamp` and fills `out` with the fused
   /// estimates (and their ages) at time `now`, and the detect and estimate
-  /// stage times.
+  /// stage times. Without an overhead camera: the onboard camera's frame.
   void update(const cv::Mat& frame, double stamp, double now, TickState& out);
+  /// Feeds one frame of the camera on the robot (requires hasOnboard()).
+  void updateOnboard(const cv::Mat& frame, double stamp, double now, TickState& out);
   /// No new frame: the estimates at `now` (their ages keep growing).
   void refresh(double now, TickState& out) const;
 
@@ -59,24 +79,30 @@ class VisionTracker {
 
   bool floorKnown() const { return floor_.has_value(); }
   const perception::FloorCalibration& floor() const { return *floor_; }
-  int framesProcessed() const { return frames_; }
+  /// Frames processed, of either camera.
+  int framesProcessed() const { return frames_ + (onboard_ ? onboard_->framesProcessed() : 0); }
   /// Frames refused by the frame check (too small, too large, wrong size for the camera).
   int framesRefused() const { return refused_; }
   /// Detections the screen refused (low margin, unknown id, wrong size or height).
-  const perception::ScreenCounters& refusedDetections() const { return screen_.counters(); }
+  /// (overhead camera; zeros without one).
+  const perception::ScreenCounters& refusedDetections() const;
 
  private:
-  bool project(const Vec2& world, double height, cv::Point& px) const;
+  /// Pixel of a world point in the overlay's camera (overhead, or onboard at
+  /// the robot's estimate `robot`).
+  bool project(const Vec2& world, double height, const Pose2& robot, cv::Point& px) const;
   void adoptFloor(const perception::FloorCalibration& floor);
+  void updateOverhead(const cv::Mat& frame, double stamp, double now, TickState& out);
 
-  perception::CameraModel camera_;
+  std::optional<perception::CameraModel> camera_;  ///< the overhead camera, if any
   perception::TagLayout layout_;
   std::optional<perception::FloorCalibration> floor_;
   Eigen::Isometry3d T_camera_world_ = Eigen::Isometry3d::Identity();  ///< floor_'s inverse, for the overlay
   std::unique_ptr<perception::OverheadPoseEstimator> estimator_;
-  perception::TagDetector detector_;    ///< whole-frame search, until the floor is known
-  perception::TagTracker tag_tracker_;  ///< full-resolution regions around the predicted tags, after
-  perception::DetectionScreen screen_;
+  std::unique_ptr<perception::TagDetector> detector_;    ///< whole-frame search, until the floor is known
+  std::unique_ptr<perception::TagTracker> tag_tracker_;  ///< full-resolution regions around the predicted tags, after
+  std::unique_ptr<perception::DetectionScreen> screen_;
+  std::unique_ptr<OnboardView> onboard_;
   perception::BackgroundModel background_;
   VisionParams params_;
   perception::StateEstimator state_;
@@ -85,7 +111,8 @@ class VisionTracker {
   int frames_ = 0, refused_ = 0;
 };
 
-/// The scene's camera (intrinsics, floor.yaml or anchors), tags and perception settings.
+/// The scene's cameras (overhead: intrinsics, floor.yaml or anchors;
+/// onboard: intrinsics, on_robot), tags and perception settings.
 std::unique_ptr<VisionTracker> makeVisionTracker(const Scene& scene);
 
 }  // namespace cp::pipeline
