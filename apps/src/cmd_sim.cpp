@@ -15,7 +15,17 @@ struct SimCliOptions {
   bool no_video = false;
   std::string robot_url;
   std::string record;  ///< "" (not asked), compressed or lossless
+  std::string camera;  ///< demo: "" | overhead | onboard (which embedded scene)
 };
+
+/// The scene file: --config, else the embedded scene of the demo's --camera.
+std::filesystem::path scenePath(const SimCliOptions& o) {
+  if (o.camera.empty()) return o.common.config.empty() ? defaultScenePath() : std::filesystem::path(o.common.config);
+  if (!o.common.config.empty()) throw InputError("--camera: picks an embedded scene; not with --config");
+  if (o.camera == "overhead") return defaultScenePath();
+  if (o.camera == "onboard") return pipeline::dataDir() / "scene_onboard.yaml";
+  throw InputError("--camera: must be overhead or onboard (got '" + o.camera + "')");
+}
 
 std::optional<pipeline::RecordCodec> recordCodec(const SimCliOptions& o) {
   if (o.record.empty()) return std::nullopt;
@@ -24,8 +34,7 @@ std::optional<pipeline::RecordCodec> recordCodec(const SimCliOptions& o) {
 
 int runSim(const SimCliOptions& o, const std::string& name) {
   const auto out = prepareOutput(o.common, name);
-  pipeline::Scene scene =
-      pipeline::loadScene(o.common.config.empty() ? defaultScenePath() : std::filesystem::path(o.common.config));
+  pipeline::Scene scene = pipeline::loadScene(scenePath(o));
   if (!o.goal.empty()) scene.goal = Vec2(o.goal[0], o.goal[1]);
   if (o.run.run.console.hold && o.run.run.console.address.empty()) throw InputError("--hold: needs --ui");
   pipeline::RunOptions run = o.run.run;
@@ -35,7 +44,8 @@ int runSim(const SimCliOptions& o, const std::string& name) {
     // Against `corridor_push sim-server`: the REST driver, the camera from its MJPEG stream.
     scene.robot.driver = "robotino_rest";
     scene.robot.rest.url = o.robot_url;
-    scene.camera.source = o.robot_url + "/overhead.mjpg";
+    if (pipeline::CameraSection* c = scene.overheadCamera()) c->source = o.robot_url + "/overhead.mjpg";
+    if (pipeline::CameraSection* c = scene.onboardCamera()) c->source = o.robot_url + "/cam0.mjpg";
     pipeline::LiveRunOptions live;
     live.run = run;
     live.record = recordCodec(o);
@@ -76,6 +86,8 @@ Registration demo_reg{"demo", [](CLI::App& parent) -> Runner {
   auto* cmd = parent.add_subcommand(
       "demo", "the embedded scene: plan, push with the rendered camera in the loop, write all outputs");
   addSimOptions(cmd, *o);
+  cmd->add_option("--camera", o->camera,
+                  "overhead (default: data/scene.yaml) | onboard (a camera on the robot: data/scene_onboard.yaml)");
   return [o]() { return runSim(*o, "demo"); };
 }};
 

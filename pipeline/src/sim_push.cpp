@@ -40,12 +40,16 @@ int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::f
   std::unique_ptr<Recorder> recorder;
   if (vision) {
     tracker = makeVisionTracker(scene);
-    const cv::Mat background = room->renderer->renderBackground();
-    tracker->setBackground(background);
-    source = std::make_unique<SimStateSource>(world, dt, *room->renderer, *tracker);
+    cv::Mat background;
+    if (room->renderer) {
+      background = room->renderer->renderBackground();
+      tracker->setBackground(background);
+    }
+    source = std::make_unique<SimStateSource>(world, dt, room->renderer.get(), room->onboard.get(), *tracker);
     if (opts.record) {
       checkRecordingSpace(out_dir, *opts.record, scene.sim.control_rate);
-      if (!cv::imwrite((out_dir / "background.png").string(), background))  // for replaying the recording
+      // The overhead background, for replaying the recording's footprint.
+      if (!background.empty() && !cv::imwrite((out_dir / "background.png").string(), background))
         throw InputError((out_dir / "background.png").string() + ": cannot write");
       recorder = std::make_unique<Recorder>(out_dir, scene.sim.control_rate, WhenBehind::Wait, *opts.record);
       source->setRecorder(recorder.get());

@@ -16,6 +16,16 @@ sim::RenderScene renderSceneOf(const perception::TagLayout& tags) {
   return rs;
 }
 
+sim::OnboardScene onboardSceneOf(const perception::TagLayout& tags, double obstacle_height) {
+  sim::OnboardScene os;
+  os.family = tags.family;
+  os.object_tags = tags.object_faces;
+  for (const auto& a : tags.anchors) os.world_tags.push_back({a.id, a.size, a.pose()});
+  os.object_top_tag = renderSceneOf(tags).object_tag;
+  os.obstacle_height = obstacle_height;
+  return os;
+}
+
 Pose2 bodyOriginFor(const sim::ObjectSpec& spec, const Pose2& centre_pose) {
   const Vec2 origin = centre_pose.position() - Pose2{0, 0, centre_pose.yaw}.rotateToWorld(spec.bounding_centre);
   return {origin.x(), origin.y(), centre_pose.yaw};
@@ -28,9 +38,15 @@ std::unique_ptr<SimulatedRoom> makeSimulatedRoom(const Scene& scene, bool with_c
   room->object = &sim::findObject(room->objects, scene.sim.object);
   room->world = std::make_unique<sim::World>(scene.sim.world, *room->object, &room->map, scene.sim.robot_start,
                                              bodyOriginFor(*room->object, scene.sim.object_start), scene.sim.seed);
-  if (with_camera) {
+  if (with_camera && scene.onboardCamera()) {
+    const CameraSection& c = *scene.onboardCamera();
+    room->onboard = std::make_unique<sim::OnboardRenderer>(loadCameraIntrinsics(c.intrinsics), c.robotToOptical(),
+                                                           onboardSceneOf(scene.tags, scene.sim.obstacle_height),
+                                                           scene.sim.render);
+  }
+  if (with_camera && scene.overheadCamera()) {
     room->renderer = std::make_unique<sim::OverheadRenderer>(
-        loadCameraIntrinsics(scene.camera.intrinsics),
+        loadCameraIntrinsics(scene.overheadCamera()->intrinsics),
         sim::OverheadRenderer::lookDownFrom(scene.sim.camera_x, scene.sim.camera_y, scene.sim.camera_height,
                                             scene.sim.camera_yaw),
         renderSceneOf(scene.tags), scene.sim.render);

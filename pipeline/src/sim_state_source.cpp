@@ -11,6 +11,10 @@ SimStateSource::SimStateSource(sim::World& world, double dt, sim::OverheadRender
                                VisionTracker& tracker)
     : world_(world), dt_(dt), renderer_(&renderer), tracker_(&tracker) {}
 
+SimStateSource::SimStateSource(sim::World& world, double dt, sim::OverheadRenderer* overhead,
+                               sim::OnboardRenderer* onboard, VisionTracker& tracker)
+    : world_(world), dt_(dt), renderer_(overhead), onboard_(onboard), tracker_(&tracker) {}
+
 void SimStateSource::truth(TickState& out) const {
   out.t = world_.time();
   out.true_robot = world_.robotPose();
@@ -37,14 +41,23 @@ bool SimStateSource::next(TickState& out) {
     out.times.estimate_ms = 1e3 * (monotonicNow() - t0);
     return true;
   }
-  out.frame = renderer_->render(world_);
   const auto odometry = world_.odometry();
-  if (recorder_) {
-    recorder_->recordFrame(out.frame, now);
-    recorder_->recordOdometry(now, odometry);
-  }
   tracker_->addOdometry(now, odometry);
-  tracker_->update(out.frame, now, now, out);
+  if (recorder_) recorder_->recordOdometry(now, odometry);
+  out.frame.release();
+  if (renderer_) {
+    out.frame = renderer_->render(world_);
+    if (recorder_) recorder_->recordFrame(out.frame, now);
+    tracker_->update(out.frame, now, now, out);
+  }
+  if (onboard_) {
+    // (The onboard stage times add to the overhead ones.)
+    cv::Mat view = onboard_->render(world_);
+    if (blackout_ && blackout_(now)) view.setTo(cv::Scalar(90, 90, 90));
+    if (recorder_ && !renderer_) recorder_->recordFrame(view, now);
+    tracker_->updateOnboard(view, now, now, out);
+    if (!renderer_) out.frame = view;
+  }
   return true;
 }
 

@@ -67,6 +67,13 @@ const perception::ScreenCounters& VisionTracker::refusedDetections() const {
   return screen_ ? screen_->counters() : none;
 }
 
+void VisionTracker::adoptFloor(const perception::FloorCalibration& floor) {
+  floor_ = floor;
+  T_camera_world_ = floor.T_world_camera.inverse();
+  screen_->setCameraPose(floor.T_world_camera);
+  estimator_ = std::make_unique<perception::OverheadPoseEstimator>(*camera_, layout_, floor, params_.perception.pose);
+}
+
 void VisionTracker::addOdometry(double stamp, const std::array<double, 7>& o) {
   state_.addOdometry(stamp, Pose2{o[0], o[1], o[2]});
 }

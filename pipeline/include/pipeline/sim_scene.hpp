@@ -8,6 +8,7 @@
 #include "pipeline/scene.hpp"
 #include "robot_io/driver.hpp"
 #include "sim/object_set.hpp"
+#include "sim/onboard_renderer.hpp"
 #include "sim/overhead_renderer.hpp"
 #include "sim/world.hpp"
 
@@ -15,6 +16,11 @@ namespace cp::pipeline {
 
 /// The tags the renderer draws, from the scene's tag layout.
 sim::RenderScene renderSceneOf(const perception::TagLayout& tags);
+
+/// What the camera on the robot sees, from the scene's tag layout: the
+/// object's face tags and its top tag, every anchor (floor and wall), the
+/// map's obstacles as walls of sim.obstacle_height.
+sim::OnboardScene onboardSceneOf(const perception::TagLayout& tags, double obstacle_height);
 
 /// The world body origin that puts the object's bounding-circle centre at `centre_pose`.
 Pose2 bodyOriginFor(const sim::ObjectSpec& spec, const Pose2& centre_pose);
@@ -24,11 +30,12 @@ struct SimulatedRoom {
   std::vector<sim::ObjectSpec> objects;
   const sim::ObjectSpec* object = nullptr;
   std::unique_ptr<sim::World> world;
-  std::unique_ptr<sim::OverheadRenderer> renderer;  ///< null unless asked for
+  std::unique_ptr<sim::OverheadRenderer> renderer;  ///< the overhead camera; null unless asked for and in the scene
+  std::unique_ptr<sim::OnboardRenderer> onboard;    ///< the camera on the robot; likewise
 };
 
-/// Loads the scene's map and object set and builds its world (and the
-/// overhead camera when `with_camera`).
+/// Loads the scene's map and object set and builds its world (and, when
+/// `with_camera`, the scene's cameras: overhead, onboard or both).
 std::unique_ptr<SimulatedRoom> makeSimulatedRoom(const Scene& scene, bool with_camera);
 
 /// A driver whose commands move `world`'s robot and whose odometry is the world's.

@@ -2,13 +2,15 @@
 // The simulated world as the push loop's state source, in lockstep: each
 // tick steps the physics by one control period (applying the command the
 // driver set), then senses — perfectly, through the noise model, or through
-// the rendered overhead camera and the real perception ("vision").
+// the rendered cameras (overhead, onboard or both) and the real perception
+// ("vision").
 #include <functional>
 #include <memory>
 
 #include "pipeline/recorder.hpp"
 #include "pipeline/tick_state.hpp"
 #include "pipeline/vision_tracker.hpp"
+#include "sim/onboard_renderer.hpp"
 #include "sim/overhead_renderer.hpp"
 #include "sim/sensing.hpp"
 #include "sim/world.hpp"
@@ -22,10 +24,19 @@ class SimStateSource : public StateSource {
   /// Vision: every tick renders the camera and hands the frame (with the
   /// world's odometry) to the tracker.
   SimStateSource(sim::World& world, double dt, sim::OverheadRenderer& renderer, VisionTracker& tracker);
+  /// Vision with either camera or both (at least one non-null): each tick
+  /// renders each view and hands it to the tracker; the tick's frame is the
+  /// overhead one when there is one.
+  SimStateSource(sim::World& world, double dt, sim::OverheadRenderer* overhead, sim::OnboardRenderer* onboard,
+                 VisionTracker& tracker);
+  /// Test hook: while it returns true for the world's time, the onboard view
+  /// is blanked (the object and every tag out of sight).
+  void setOnboardBlackout(std::function<bool(double)> blackout) { blackout_ = std::move(blackout); }
 
   bool next(TickState& out) override;
   bool settle(double seconds, TickState& out) override;
-  /// Records every rendered frame and the odometry (vision mode).
+  /// Records every rendered frame and the odometry (vision mode): the
+  /// overhead frames when there is an overhead camera, else the onboard ones.
   void setRecorder(Recorder* recorder) { recorder_ = recorder; }
 
  private:
@@ -36,6 +47,8 @@ class SimStateSource : public StateSource {
   bool first_ = true;
   std::unique_ptr<sim::SensingModel> sensing_;
   sim::OverheadRenderer* renderer_ = nullptr;
+  sim::OnboardRenderer* onboard_ = nullptr;
+  std::function<bool(double)> blackout_;
   VisionTracker* tracker_ = nullptr;
   Recorder* recorder_ = nullptr;
 };
