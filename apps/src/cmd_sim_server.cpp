@@ -51,6 +51,8 @@ struct SimulatedRoom {
   bool has_map = false;
   std::unique_ptr<sim::World> world;
   std::unique_ptr<sim::OverheadRenderer> renderer;
+  std::unique_ptr<sim::OnboardRenderer> onboard;  ///< the scene's camera on the robot (/cam0), if any
+  double onboard_fps = 10.0;
 };
 
 /// No scene: an empty floor, the robot at the origin, a box 0.8 m ahead.
@@ -79,6 +81,10 @@ void fromScene(SimulatedRoom& room, const std::filesystem::path& file, bool came
     room.renderer = std::move(sim_room->renderer);
     room.renderer->setMap(&room.map);
   }
+  // A camera on the robot in the scene (camera.mount: onboard, or one of
+  // `cameras:`): served as /cam0 and /cam0.mjpg, as a Robotino serves its own.
+  room.onboard = std::move(sim_room->onboard);
+  room.onboard_fps = scene.sim.onboard_fps;
   spdlog::info("sim-server: scene {} (object {})", file.string(), sim_room->object->name);
 }
 
@@ -130,7 +136,9 @@ int runSimServer(const SimServerOptions& o) {
   buildRoom(room, o);
   sim::WorldBackendParams bp;
   bp.overhead_fps = o.fps;
+  bp.onboard_fps = room.onboard_fps;
   sim::RobotinoWorldBackend backend(*room.world, bp, room.renderer.get());
+  if (room.onboard) backend.setOnboardCamera(room.onboard.get());
   sim::RobotinoServerParams sp;
   sp.host = o.host;
   sp.port = o.port;

@@ -9,8 +9,10 @@ CameraStateSource::CameraStateSource(perception::FrameSource& frames, VisionTrac
     : frames_(frames), tracker_(tracker), driver_(driver), recorder_(recorder), params_(params) {}
 
 CameraStateSource::CameraStateSource(perception::FrameSource& frames, VisionTracker& tracker,
-                                 std::vector<std::pair<double, std::array<double, 7>>> odometry)
-    : frames_(frames), tracker_(tracker), replay_(true), odometry_(std::move(odometry)) {}
+                                 std::vector<std::pair<double, std::array<double, 7>>> odometry, double latency)
+    : frames_(frames), tracker_(tracker), replay_(true), odometry_(std::move(odometry)) {
+  params_.latency = latency;
+}
 
 bool CameraStateSource::next(TickState& out) {
   perception::Frame frame;
@@ -48,7 +50,13 @@ bool CameraStateSource::next(TickState& out) {
   }
   if (recorder_) recorder_->recordFrame(frame.image, frame.stamp);
   out.frame = frame.image;
-  tracker_.update(frame.image, frame.stamp, now, out);
+  // The first camera: the overhead one, or the onboard one when it is the
+  // only camera (VisionTracker::update routes it).
+  tracker_.update(frame.image, frame.stamp - params_.latency, now, out);
+  if (second_) {
+    perception::Frame other;
+    if (second_->read(other)) tracker_.updateOnboard(other.image, other.stamp - second_latency_, now, out);
+  }
   return true;
 }
 

@@ -38,10 +38,9 @@ int runLivePush(const Scene& scene, const LiveRunOptions& opts, const std::files
   sp.wait_timeout = opts.wait_timeout;
   sp.settle_time = 0.0;  // no world to run: the judge takes the last estimate
   clearPushOutputs(out_dir);
-  if (scene.camera.mount != "overhead")
-    throw InputError(scene.file.string() + ": camera.mount: 'onboard' is not wired into run yet; use an overhead camera");
-  if (scene.camera.source == "sim")
-    throw InputError(scene.file.string() + ": camera.source: 'sim' has no live camera (use corridor_push sim)");
+  for (const CameraSection* c : {&scene.camera, scene.camera2 ? &*scene.camera2 : nullptr})
+    if (c && c->source == "sim")
+      throw InputError(scene.file.string() + ": camera.source: 'sim' has no live camera (use corridor_push sim)");
   const OccupancyGrid map = planning::loadMap(scene.map);
   planning::Planner planner(map, scene.planner);
   const std::string controller_name = controllerName(scene, opts.run);
@@ -63,11 +62,23 @@ int runLivePush(const Scene& scene, const LiveRunOptions& opts, const std::files
 
   perception::FrameSourceOptions fo;
   fo.timeout = 0.1;  // short, so a stalled camera gives stale ticks and the loop keeps stopping the robot
-  fo.limits = perception::FrameLimits::forDecimation(scene.perception.detector.decimate)
-                  .withCamera(loadCameraIntrinsics(scene.camera.intrinsics));
-  std::unique_ptr<perception::FrameSource> frames;
+  // With two cameras the overhead one paces the loop (and is recorded), the
+  // onboard one is read beside it.
+  const CameraSection& first = scene.overheadCamera() ? *scene.overheadCamera() : scene.camera;
+  const CameraSection* second = scene.camera2 ? scene.onboardCamera() : nullptr;
+  fo.limits = perception::FrameLimits::forDecimation(first.onboard() ? 1.0 : scene.perception.detector.decimate)
+                  .withCamera(loadCameraIntrinsics(first.intrinsics));
+  std::unique_ptr<perception::FrameSource> frames, frames2;
   try {
-    frames = perception::openFrameSource(scene.camera.source, fo);
+    frames = perception::openFrameSource(first.source, fo);
+    if (second) {
+      // The second camera (the other mount) is read without waiting: the
+      // first one paces the loop.
+      perception::FrameSourceOptions fo2 = fo;
+      fo2.timeout = 0.0;
+      fo2.limits = perception::FrameLimits::forDecimation(1.0).withCamera(loadCameraIntrinsics(second->intrinsics));
+      frames2 = perception::openFrameSource(second->source, fo2);
+    }
   } catch (...) {
     driver->stop();
     throw;
@@ -78,7 +89,10 @@ int runLivePush(const Scene& scene, const LiveRunOptions& opts, const std::files
     checkRecordingSpace(out_dir, *opts.record, 30.0);
     recorder = std::make_unique<Recorder>(out_dir, 30.0, WhenBehind::Drop, *opts.record);
   }
-  CameraStateSource source(*frames, *tracker, driver.get(), recorder.get(), CameraSourceParams{});
+  CameraSourceParams csp;
+  csp.latency = first.latency;
+  CameraStateSource source(*frames, *tracker, driver.get(), recorder.get(), csp);
+  if (frames2) source.setSecondCamera(frames2.get(), second->latency);
 
   PushSession session(sp, planOnMap(map, planner, scene.robot_radius, scene.corridor), *controller, safety);
   PushRun run(opts.run, scene, out_dir, 30.0, WhenBehind::Drop);  // live: never lose time for a video
@@ -122,7 +136,10 @@ int runReplay(const Scene& scene, const ReplayOptions& opts, const std::filesyst
   std::filesystem::path background = opts.background;
   if (background.empty() && std::filesystem::exists(dir / "background.png")) background = dir / "background.png";
   setBackgroundImage(*tracker, background);
-  CameraStateSource source(*frames, *tracker, std::move(odometry));
+  // A recording holds the first camera's frames: the overhead one, or the
+  // camera on the robot when it is the scene's only camera.
+  const CameraSection& recorded = scene.overheadCamera() ? *scene.overheadCamera() : scene.camera;
+  CameraStateSource source(*frames, *tracker, std::move(odometry), recorded.latency);
 
   PushSession session(sp, planOnMap(map, planner, scene.robot_radius, scene.corridor), *controller, safety);
   PushRun run(opts.run, scene, out_dir, 30.0, WhenBehind::Wait);  // no clock to keep: the videos keep every frame

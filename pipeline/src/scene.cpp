@@ -86,6 +86,7 @@ void loadSim(const YamlReader& sim, SimSection& s, double robot_radius) {
   s.camera_height = cam.number("height", s.camera_height, 0.3, 30.0);
   s.camera_yaw = cam.number("yaw", s.camera_yaw, -10.0, 10.0);
   s.obstacle_height = sim.number("obstacle_height", s.obstacle_height, 0.01, 10.0);
+  s.onboard_fps = sim.number("onboard_fps", s.onboard_fps, 0.5, 200.0);
   s.sensing = sim.get<std::string>("sensing", s.sensing);
   if (s.sensing != "vision" && s.sensing != "noisy" && s.sensing != "perfect")
     sim.fail("sensing", "must be vision, noisy or perfect (got '" + s.sensing + "')");

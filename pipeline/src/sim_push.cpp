@@ -46,6 +46,7 @@ int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::f
       tracker->setBackground(background);
     }
     source = std::make_unique<SimStateSource>(world, dt, room->renderer.get(), room->onboard.get(), *tracker);
+    source->setOnboardRate(scene.sim.onboard_fps);
     if (opts.record) {
       checkRecordingSpace(out_dir, *opts.record, scene.sim.control_rate);
       // The overhead background, for replaying the recording's footprint.

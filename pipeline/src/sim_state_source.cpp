@@ -1,5 +1,7 @@
 #include "pipeline/sim_state_source.hpp"
 
+#include <algorithm>
+
 #include "core/clock.hpp"
 
 namespace cp::pipeline {
@@ -50,13 +52,22 @@ bool SimStateSource::next(TickState& out) {
     if (recorder_) recorder_->recordFrame(out.frame, now);
     tracker_->update(out.frame, now, now, out);
   }
-  if (onboard_) {
+  if (onboard_ && now + 0.5 * dt_ < next_onboard_) {
+    tracker_->refresh(now, out);  // between onboard frames: predicted
+    if (!renderer_ && !last_view_.empty()) out.frame = last_view_.clone();  // the video holds the last view
+  } else if (onboard_) {
+    // On the camera's own cadence (not the loop's), without drifting.
+    next_onboard_ = next_onboard_ < -1e200 ? now + onboard_period_ : next_onboard_ + onboard_period_;
+    if (next_onboard_ < now) next_onboard_ = now + onboard_period_;
     // (The onboard stage times add to the overhead ones.)
     cv::Mat view = onboard_->render(world_);
     if (blackout_ && blackout_(now)) view.setTo(cv::Scalar(90, 90, 90));
     if (recorder_ && !renderer_) recorder_->recordFrame(view, now);
     tracker_->updateOnboard(view, now, now, out);
-    if (!renderer_) out.frame = view;
+    if (!renderer_) {
+      last_view_ = view;
+      out.frame = view.clone();
+    }
   }
   return true;
 }

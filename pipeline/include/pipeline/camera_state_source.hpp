@@ -19,6 +19,7 @@ namespace cp::pipeline {
 
 struct CameraSourceParams {
   double camera_lost_timeout = 5.0;  ///< s without frames before the camera counts as lost (live only)
+  double latency = 0.0;              ///< s, the scene's camera.latency: a frame was taken this long before its stamp
 };
 
 class CameraStateSource : public StateSource {
@@ -28,7 +29,14 @@ class CameraStateSource : public StateSource {
                   Recorder* recorder, const CameraSourceParams& params);
   /// Replay: the recording's clock, and its odometry samples (may be empty).
   CameraStateSource(perception::FrameSource& frames, VisionTracker& tracker,
-                  std::vector<std::pair<double, std::array<double, 7>>> odometry);
+                  std::vector<std::pair<double, std::array<double, 7>>> odometry, double latency = 0.0);
+  /// Live with two cameras: `frames` is the overhead camera (it paces the
+  /// loop and is the one recorded); this one, the camera on the robot, is
+  /// read without waiting each tick and fused as well.
+  void setSecondCamera(perception::FrameSource* frames, double latency) {
+    second_ = frames;
+    second_latency_ = latency;
+  }
 
   bool next(TickState& out) override;
   std::string endReason() const override { return reason_; }
@@ -36,6 +44,8 @@ class CameraStateSource : public StateSource {
 
  private:
   perception::FrameSource& frames_;
+  perception::FrameSource* second_ = nullptr;
+  double second_latency_ = 0.0;
   VisionTracker& tracker_;
   robot_io::Driver* driver_ = nullptr;
   Recorder* recorder_ = nullptr;

@@ -63,6 +63,9 @@ struct SimSection {
   double camera_x = 3.0, camera_y = 2.5, camera_height = 3.0, camera_yaw = 0.0;
   /// m: the onboard view draws the map's obstacles as walls this high.
   double obstacle_height = 0.5;
+  /// Hz: frames of the camera on the robot (a Robotino's /cam0 webcam gives
+  /// about 10); the estimates are predicted between them.
+  double onboard_fps = 10.0;
   std::string sensing = "vision";             ///< vision | noisy | perfect
   double time_limit = 300.0;                  ///< s of simulated time
   double control_rate = 30.0;                 ///< Hz (one camera frame per tick)

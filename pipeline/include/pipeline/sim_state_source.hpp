@@ -29,6 +29,10 @@ class SimStateSource : public StateSource {
   /// overhead one when there is one.
   SimStateSource(sim::World& world, double dt, sim::OverheadRenderer* overhead, sim::OnboardRenderer* onboard,
                  VisionTracker& tracker);
+  /// Renders the onboard view at most this often (Hz; a real onboard
+  /// webcam is slower than the control loop); between its frames the
+  /// estimates are predicted. <= 0: every tick.
+  void setOnboardRate(double hz) { onboard_period_ = hz > 0.0 ? 1.0 / hz : 0.0; }
   /// Test hook: while it returns true for the world's time, the onboard view
   /// is blanked (the object and every tag out of sight).
   void setOnboardBlackout(std::function<bool(double)> blackout) { blackout_ = std::move(blackout); }
@@ -49,6 +53,9 @@ class SimStateSource : public StateSource {
   sim::OverheadRenderer* renderer_ = nullptr;
   sim::OnboardRenderer* onboard_ = nullptr;
   std::function<bool(double)> blackout_;
+  double onboard_period_ = 0.0;
+  double next_onboard_ = -1e300;
+  cv::Mat last_view_;
   VisionTracker* tracker_ = nullptr;
   Recorder* recorder_ = nullptr;
 };
