@@ -75,6 +75,7 @@ TEST(SceneCameras, TheOnboardSceneHasOneCameraOnTheRobot) {
   EXPECT_TRUE(wall->pose().isApprox(uprightTag(5.89, 2.60, 0.38, 3.14159265)));
   EXPECT_EQ(s.tags.findAnchor(10)->mount, perception::AnchorTag::Mount::Floor);
   ASSERT_TRUE(s.object_radius.has_value());
+  EXPECT_DOUBLE_EQ(*s.object_radius, 0.19);
 }
 
 TEST(SceneCameras, OneCameraMappingKeepsWorkingAsBefore) {
@@ -134,7 +135,7 @@ TEST(SceneCameras, AnOnboardCameraNeedsItsPoseOnTheRobot) {
 }
 
 TEST(SceneCameras, AutoRadiusWithOnlyAnOnboardCameraIsRefused) {
-  const std::string e = loadError(variant("scene_onboard.yaml", "auto", "radius: 0.20", "radius: auto"));
+  const std::string e = loadError(variant("scene_onboard.yaml", "auto", "radius: 0.19", "radius: auto"));
   EXPECT_NE(e.find("object.radius"), std::string::npos) << e;
   EXPECT_NE(e.find("overhead"), std::string::npos) << e;
 }
