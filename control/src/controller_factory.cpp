@@ -29,6 +29,7 @@ SkillParams withImprovements(SkillParams p) {
   set("approach_behind", p.approach_behind, true);    // reach the pushing pose without dragging the object
   set("goal_slowdown_distance", p.goal_slowdown_distance, 0.3);  // do not overshoot the goal
   set("done_margin", p.done_margin, 0.03);            // stop inside the tolerance, not on its noisy edge
+  set("fit_fallback", p.fit_fallback, true);          // a fallback target the robot can push from inside
   return p;
 }
 

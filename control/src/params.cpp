@@ -42,6 +42,8 @@ void forEachField(SkillParams& p, F&& f) {
   f("fallback_max_excess", p.fallback_max_excess);
   f("target_hold_excess", p.target_hold_excess);
   f("fallback_lookahead", p.fallback_lookahead);
+  f("fit_fallback", p.fit_fallback);
+  f("fit_reserve", p.fit_reserve);
   f("goal_tolerance", p.goal_tolerance);
   f("approach_distance", p.approach_distance);
   f("timeout", p.timeout);
@@ -140,6 +142,7 @@ void validate(const SkillParams& p, const std::string& where) {
   nonNegative("fallback_max_excess", p.fallback_max_excess);
   nonNegative("target_hold_excess", p.target_hold_excess);
   nonNegative("fallback_lookahead", p.fallback_lookahead);
+  if (!(p.fit_reserve >= 0.0 && p.fit_reserve <= 0.3)) fail(where, "fit_reserve", "must be in [0, 0.3]", p.fit_reserve);
   nonNegative("goal_slowdown_distance", p.goal_slowdown_distance);
   nonNegative("done_margin", p.done_margin);
   if (p.done_margin >= p.goal_tolerance) fail(where, "done_margin", "must be < goal_tolerance", p.done_margin);

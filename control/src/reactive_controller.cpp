@@ -19,6 +19,8 @@ TargetPointConfig targetConfig(const SkillParams& p) {
   c.fallback_max_excess = p.fallback_max_excess;
   c.hold_excess = p.target_hold_excess;
   c.fallback_lookahead = p.fallback_lookahead;
+  c.fit_fallback = p.fit_fallback;
+  c.fit_reserve = p.fit_reserve;
   return c;
 }
 }  // namespace

@@ -138,7 +138,47 @@ TargetPoint fallback(const Corridor& c, const Vec2& o, double s_object, std::siz
   return tp;
 }
 
+/// Eq. 1's cost over the candidates whose straight push fits the corridor
+/// (Eq. 2 not required); path.size() when none fits.
+std::size_t bestFitting(const Corridor& c, const Vec2& o, double s_object, std::size_t i0, std::size_t i_end,
+                        const std::vector<double>& width_min, const TargetPointConfig& cfg) {
+  const Path& path = c.path();
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t best_j = path.size();
+  for (std::size_t j = i_end + 1; j-- > i0;) {
+    const Vec2 t = path[j];
+    const double d = (t - o).norm();
+    if (!(d > 0.0) || 1.0 / d >= best) continue;
+    const Bounds b = eq2Bounds(c, width_min[j], cfg);
+    const double cost = 1.0 / d + b.zeta * dMax(path, o, t, i0, j, std::numeric_limits<double>::infinity());
+    if (cost >= best || !straightPushFits(c, o, t, s_object, cfg.fit_reserve)) continue;
+    best = cost;
+    best_j = j;
+  }
+  return best_j;
+}
+
 }  // namespace
+
+bool straightPushFits(const Corridor& c, const Vec2& o, const Vec2& t, double s_object, double reserve) {
+  const Path& path = c.path();
+  const Vec2 ot = t - o;
+  const double len = ot.norm();
+  if (!(len > 0.0)) return false;
+  const double s_lo = s_object - 1.0, s_hi = s_object + len + 1.0;
+  auto excess = [&](const Vec2& p, double radius) {
+    const PathProjection pr = path.projectWindow(p, s_lo, s_hi);
+    return pr.distance + radius - 0.5 * c.widthAtArc(pr.s) + reserve;
+  };
+  const Vec2 u = ot / len;
+  if (excess(o - (c.robotRadius() + c.objectRadius()) * u, c.robotRadius()) > 0.0) return false;
+  const double allowed = std::max(0.0, excess(o, c.objectRadius()));
+  constexpr double kStep = 0.02;
+  const int n = static_cast<int>(std::ceil(len / kStep));
+  for (int k = 1; k <= n; ++k)
+    if (excess(o + (len * k / n) * u, c.objectRadius()) > allowed) return false;
+  return true;
+}
 
 Eq2Check checkEq2(const Corridor& c, const Vec2& o, double s_object, std::size_t target_index,
                   const TargetPointConfig& cfg) {
@@ -238,7 +278,11 @@ TargetPoint TargetPointSelector::select(const Vec2& o) {
     }
     have_prev_ = false;
     std::size_t j = i0;
-    if (config_.least_violation_fallback)
+    const std::size_t fit =
+        config_.fit_fallback ? bestFitting(corridor_, o, pr.s, i0, i_end, width_min_, config_) : path.size();
+    if (fit < path.size())
+      j = fit;
+    else if (config_.least_violation_fallback)
       j = leastViolating(corridor_, o, pr.s, i0, i_end, width_min_, config_);
     else if (config_.fallback_lookahead > 0.0)
       j = lastWithin(path, i0, pr.s + config_.fallback_lookahead);

@@ -63,6 +63,10 @@ struct SkillParams {
                                           ///< target while it violates Eq. 2 by at most this (no flicker).
   double fallback_lookahead = 0.0;        ///< [ours] m, > 0: the fallback target is this far ahead along the
                                           ///< path instead of the nearest waypoint (pushes along, not across).
+  bool fit_fallback = false;              ///< [ours] no target satisfies Eq. 2: the best candidate (Eq. 1) whose
+                                          ///< straight push fits the corridor (the robot's pose behind the object
+                                          ///< and the object's way to it), before the nearest waypoint ahead.
+  double fit_reserve = 0.02;              ///< [ours] m, 0..0.3: what both discs keep inside the edges for fit_fallback.
 
   // --- State machine
   double goal_tolerance = 0.1;      ///< [design] m: success = the object's centre this close to the goal.

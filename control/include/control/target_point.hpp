@@ -44,6 +44,12 @@ struct TargetPointConfig {
   /// ahead instead of the nearest one (a push across the path needs the robot
   /// outside the corridor; a push along it does not).
   double fallback_lookahead = 0.0;
+  /// [ours] When nothing satisfies Eq. 2: the best candidate (Eq. 1's cost) whose
+  /// straight push fits the corridor (straightPushFits), before the nearest waypoint ahead.
+  /// The nearest waypoint beside an object that drifted off the path asks for a
+  /// push across the path, from a pose outside the corridor.
+  bool fit_fallback = false;
+  double fit_reserve = 0.02;  ///< m the discs keep inside the edges in straightPushFits
 };
 
 struct TargetPoint {
@@ -82,6 +88,15 @@ class TargetPointSelector {
   bool have_prev_ = false;         // the last target satisfied Eq. 2 (for hold_excess)
   std::size_t prev_index_ = 0;
 };
+
+/// [ours] A straight push from `object` to `target` fits the corridor: the
+/// robot's disc at the pushing pose P (r_R + r_O behind O on the push line)
+/// and the object's disc along the segment O-T (sampled every 2 cm) stay
+/// `reserve` inside the edges (an object already closer to an edge may keep
+/// its excess, not grow it). Projections are searched from s_object - 1 m to
+/// s_object + |O-T| + 1 m. Pure; O(|O-T| / 2 cm * window).
+bool straightPushFits(const Corridor& corridor, const Vec2& object, const Vec2& target, double s_object,
+                      double reserve);
 
 /// The obvious implementation, for tests and the benchmark: the paper's
 /// selection (hold_excess and fallback_lookahead are not applied), projecting over the
