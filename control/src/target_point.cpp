@@ -138,24 +138,14 @@ TargetPoint fallback(const Corridor& c, const Vec2& o, double s_object, std::siz
   return tp;
 }
 
-/// Eq. 1's cost over the candidates whose straight push fits the corridor
-/// (Eq. 2 not required); path.size() when none fits.
-std::size_t bestFitting(const Corridor& c, const Vec2& o, double s_object, std::size_t i0, std::size_t i_end,
-                        const std::vector<double>& width_min, const TargetPointConfig& cfg) {
-  const Path& path = c.path();
-  double best = std::numeric_limits<double>::infinity();
-  std::size_t best_j = path.size();
-  for (std::size_t j = i_end + 1; j-- > i0;) {
-    const Vec2 t = path[j];
-    const double d = (t - o).norm();
-    if (!(d > 0.0) || 1.0 / d >= best) continue;
-    const Bounds b = eq2Bounds(c, width_min[j], cfg);
-    const double cost = 1.0 / d + b.zeta * dMax(path, o, t, i0, j, std::numeric_limits<double>::infinity());
-    if (cost >= best || !straightPushFits(c, o, t, s_object, cfg.fit_reserve)) continue;
-    best = cost;
-    best_j = j;
-  }
-  return best_j;
+/// The nearest candidate ahead whose straight push fits the corridor (Eq. 2
+/// not required); path.size() when none fits. The nearest, as the paper's
+/// fallback: it steers an object that left the path back to it.
+std::size_t nearestFitting(const Corridor& c, const Vec2& o, double s_object, std::size_t i0, std::size_t i_end,
+                           double reserve) {
+  for (std::size_t j = i0; j <= i_end; ++j)
+    if (straightPushFits(c, o, c.path()[j], s_object, reserve)) return j;
+  return c.path().size();
 }
 
 }  // namespace
@@ -279,7 +269,7 @@ TargetPoint TargetPointSelector::select(const Vec2& o) {
     have_prev_ = false;
     std::size_t j = i0;
     const std::size_t fit =
-        config_.fit_fallback ? bestFitting(corridor_, o, pr.s, i0, i_end, width_min_, config_) : path.size();
+        config_.fit_fallback ? nearestFitting(corridor_, o, pr.s, i0, i_end, config_.fit_reserve) : path.size();
     if (fit < path.size())
       j = fit;
     else if (config_.least_violation_fallback)

@@ -66,7 +66,7 @@ struct SkillParams {
   bool fit_fallback = false;              ///< [ours] no target satisfies Eq. 2: the best candidate (Eq. 1) whose
                                           ///< straight push fits the corridor (the robot's pose behind the object
                                           ///< and the object's way to it), before the nearest waypoint ahead.
-  double fit_reserve = 0.02;              ///< [ours] m, 0..0.3: what both discs keep inside the edges for fit_fallback.
+  double fit_reserve = 0.0;               ///< [ours] m, 0..0.3: what both discs keep inside the edges for fit_fallback.
 
   // --- State machine
   double goal_tolerance = 0.1;      ///< [design] m: success = the object's centre this close to the goal.

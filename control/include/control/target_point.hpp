@@ -49,7 +49,7 @@ struct TargetPointConfig {
   /// The nearest waypoint beside an object that drifted off the path asks for a
   /// push across the path, from a pose outside the corridor.
   bool fit_fallback = false;
-  double fit_reserve = 0.02;  ///< m the discs keep inside the edges in straightPushFits
+  double fit_reserve = 0.0;  ///< m the discs keep inside the edges in straightPushFits
 };
 
 struct TargetPoint {
