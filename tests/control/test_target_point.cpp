@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "control/target_point.hpp"
@@ -200,4 +201,49 @@ TEST(TargetPoint, TracksTheProjectionAfterAJump) {
   sel.select(path.pointAt(0.5));
   const TargetPoint far = sel.select(path.pointAt(5.0));  // outside the tracking window
   EXPECT_NEAR(far.s_object, 5.0, 0.05);
+}
+
+// [ours] fit_fallback's test alone: a straight push fits when the robot's
+// pose behind the object and the object's way stay inside the corridor.
+TEST(StraightPushFits, AlongThePathFitsAcrossItFromOutsideDoesNot) {
+  const Corridor c(Path({{0.0, 0.0}, {4.0, 0.0}}).resampled(0.05), 1.4, kRR, kRO);
+  // On the path, pushing along it: everything inside.
+  EXPECT_TRUE(straightPushFits(c, {1.0, 0.0}, {2.0, 0.0}, 1.0, 0.0));
+  // 0.3 m off the path, pushing straight back to the nearest waypoint ahead:
+  // the pose behind lies 0.63 m out, the robot's disc 0.16 m past the edge.
+  EXPECT_FALSE(straightPushFits(c, {1.0, 0.3}, {1.05, 0.0}, 1.0, 0.0));
+  // The same object pushed at a shallow angle to a far waypoint: fits.
+  EXPECT_TRUE(straightPushFits(c, {1.0, 0.3}, {3.0, 0.0}, 1.0, 0.0));
+  // A push whose way would carry the object's disc out of the corridor.
+  EXPECT_FALSE(straightPushFits(c, {1.0, 0.3}, {3.0, 0.62}, 1.0, 0.0));
+  // The reserve: a pose 1 cm inside the edge fits with 0, not with 2 cm.
+  const double y = 0.7 - kRR - 0.01;  // robot pose's lateral offset
+  EXPECT_TRUE(straightPushFits(c, {1.0 + kRR + kRO, y}, {3.0, y}, 1.0, 0.0));
+  EXPECT_FALSE(straightPushFits(c, {1.0 + kRR + kRO, y}, {3.0, y}, 1.0, 0.02));
+  // A target on the object: no push direction.
+  EXPECT_FALSE(straightPushFits(c, {1.0, 0.0}, {1.0, 0.0}, 1.0, 0.0));
+}
+
+// The selector's fallback with fit_fallback: an object 0.3 m off the path
+// with a margin that makes Eq. 2 infeasible gets a target it can be pushed
+// to from inside the corridor, not the waypoint beside it.
+TEST(StraightPushFits, FallbackSkipsTheWaypointBesideTheObject) {
+  const Corridor c(Path({{0.0, 0.0}, {4.0, 0.0}}).resampled(0.05), 1.4, kRR, kRO);
+  TargetPointConfig cfg;
+  cfg.margin = 0.4;  // nothing satisfies Eq. 2
+  const Vec2 o(1.0, 0.3);
+  TargetPointSelector paper(c, cfg);
+  const TargetPoint a = paper.select(o);
+  ASSERT_FALSE(a.feasible);
+  EXPECT_FALSE(straightPushFits(c, o, a.point, a.s_object, 0.0));
+  cfg.fit_fallback = true;
+  TargetPointSelector ours(c, cfg);
+  const TargetPoint b = ours.select(o);
+  EXPECT_FALSE(b.feasible);
+  EXPECT_TRUE(straightPushFits(c, o, b.point, b.s_object, 0.0));
+  EXPECT_GT(b.lookahead, a.lookahead);
+  // the nearest that fits: one waypoint nearer does not
+  const TargetPoint nearer{c.path()[b.index - 1], b.index - 1};
+  EXPECT_FALSE(straightPushFits(c, o, nearer.point, b.s_object, 0.0));
+  std::printf("[measured] fallback: paper's %.2f m ahead, fit_fallback's %.2f m ahead\n", a.lookahead, b.lookahead);
 }

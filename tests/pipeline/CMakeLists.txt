@@ -1,3 +1,3 @@
 cp_add_test(pipeline_tests
-  SOURCES test_scene.cpp test_judge.cpp test_session.cpp
+  SOURCES test_scene.cpp test_judge.cpp test_session.cpp test_embedded_scene.cpp
   LIBS pipeline)
