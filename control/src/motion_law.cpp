@@ -1,5 +1,6 @@
 #include "control/motion_law.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/angles.hpp"
@@ -28,6 +29,11 @@ Vec2 relocateDirection(double a) {
 Vec2 compensateDirection(double g, double mu_g) { return Vec2(-std::sin(g), -std::cos(g)) * (mu_g - g); }
 
 double modulatedSpeed(double v_max, double mu_gamma) { return v_max / (1.0 + std::abs(mu_gamma)); }
+
+double goalSlowdownSpeed(double v, double d_goal, double slowdown_distance, double v_floor) {
+  if (!(slowdown_distance > 0.0)) return v;
+  return std::max(std::min(v, v_floor), v * std::clamp(d_goal / slowdown_distance, 0.0, 1.0));
+}
 
 double motionError(const Vec2& o_prev, const Vec2& t_prev, const Vec2& o_now) {
   return angleDiff(heading(o_prev, o_now), heading(o_prev, t_prev));

@@ -42,7 +42,7 @@ void forEachField(SkillParams& p, F&& f) {
   f("fallback_max_excess", p.fallback_max_excess);
   f("target_hold_excess", p.target_hold_excess);
   f("fallback_lookahead", p.fallback_lookahead);
-  f("fit_fallback", p.fit_fallback);
+  f("fit_fallback_range", p.fit_fallback_range);
   f("fit_reserve", p.fit_reserve);
   f("goal_tolerance", p.goal_tolerance);
   f("approach_distance", p.approach_distance);
@@ -57,6 +57,7 @@ void forEachField(SkillParams& p, F&& f) {
   f("stall_flip_time", p.stall_flip_time);
   f("done_margin", p.done_margin);
   f("goal_slowdown_distance", p.goal_slowdown_distance);
+  f("goal_slowdown_min_speed", p.goal_slowdown_min_speed);
   f("dipole_gain", p.dipole_gain);
   f("authors_prior_count", p.authors_prior_count);
   f("authors_sigma_is_variance", p.authors_sigma_is_variance);
@@ -142,8 +143,12 @@ void validate(const SkillParams& p, const std::string& where) {
   nonNegative("fallback_max_excess", p.fallback_max_excess);
   nonNegative("target_hold_excess", p.target_hold_excess);
   nonNegative("fallback_lookahead", p.fallback_lookahead);
+  if (!(p.fit_fallback_range >= 0.0 && p.fit_fallback_range <= 1e3))
+    fail(where, "fit_fallback_range", "must be in [0, 1000]", p.fit_fallback_range);
   if (!(p.fit_reserve >= 0.0 && p.fit_reserve <= 0.3)) fail(where, "fit_reserve", "must be in [0, 0.3]", p.fit_reserve);
   nonNegative("goal_slowdown_distance", p.goal_slowdown_distance);
+  if (!(p.goal_slowdown_min_speed >= 0.0 && p.goal_slowdown_min_speed <= p.v_max))
+    fail(where, "goal_slowdown_min_speed", "must be in [0, v_max]", p.goal_slowdown_min_speed);
   nonNegative("done_margin", p.done_margin);
   if (p.done_margin >= p.goal_tolerance) fail(where, "done_margin", "must be < goal_tolerance", p.done_margin);
   positive("dipole_gain", p.dipole_gain);

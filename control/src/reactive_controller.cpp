@@ -19,7 +19,7 @@ TargetPointConfig targetConfig(const SkillParams& p) {
   c.fallback_max_excess = p.fallback_max_excess;
   c.hold_excess = p.target_hold_excess;
   c.fallback_lookahead = p.fallback_lookahead;
-  c.fit_fallback = p.fit_fallback;
+  c.fit_fallback_range = p.fit_fallback_range;
   c.fit_reserve = p.fit_reserve;
   return c;
 }
@@ -194,8 +194,7 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
 
   const double gamma = have_gamma_ ? gamma_ : 0.0;
   double speed = p_.speed_modulation ? modulatedSpeed(p_.v_max, gamma_stats_.mu()) : p_.v_max;
-  if (p_.goal_slowdown_distance > 0.0)
-    speed *= std::clamp((o - goal_).norm() / p_.goal_slowdown_distance, 0.0, 1.0);
+  speed = goalSlowdownSpeed(speed, (o - goal_).norm(), p_.goal_slowdown_distance, p_.goal_slowdown_min_speed);
 
   // The robot's place in the corridor, for the [ours] corridor guard.
   const RobotMargin margin = p_.corridor_guard > 0.0 ? robotMargin(r, tp.s_object) : RobotMargin{};

@@ -139,35 +139,48 @@ TargetPoint fallback(const Corridor& c, const Vec2& o, double s_object, std::siz
 }
 
 /// The nearest candidate ahead whose straight push fits the corridor (Eq. 2
-/// not required); path.size() when none fits. The nearest, as the paper's
-/// fallback: it steers an object that left the path back to it.
+/// not required): the nearest, as the paper's fallback, steers an object that
+/// left the path back to it. When none fits, the one that misses by least
+/// (the robot already stands near that pose; the guard lets it get close).
 std::size_t nearestFitting(const Corridor& c, const Vec2& o, double s_object, std::size_t i0, std::size_t i_end,
                            double reserve) {
-  for (std::size_t j = i0; j <= i_end; ++j)
-    if (straightPushFits(c, o, c.path()[j], s_object, reserve)) return j;
-  return c.path().size();
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t best_j = i0;
+  for (std::size_t j = i0; j <= i_end; ++j) {
+    const double e = straightPushExcess(c, o, c.path()[j], s_object, reserve);
+    if (e <= 0.0) return j;
+    if (e < best) {
+      best = e;
+      best_j = j;
+    }
+  }
+  return best_j;
 }
 
 }  // namespace
 
-bool straightPushFits(const Corridor& c, const Vec2& o, const Vec2& t, double s_object, double reserve) {
+double straightPushExcess(const Corridor& c, const Vec2& o, const Vec2& t, double s_object, double reserve) {
   const Path& path = c.path();
   const Vec2 ot = t - o;
   const double len = ot.norm();
-  if (!(len > 0.0)) return false;
+  if (!(len > 0.0)) return std::numeric_limits<double>::infinity();
   const double s_lo = s_object - 1.0, s_hi = s_object + len + 1.0;
   auto excess = [&](const Vec2& p, double radius) {
     const PathProjection pr = path.projectWindow(p, s_lo, s_hi);
     return pr.distance + radius - 0.5 * c.widthAtArc(pr.s) + reserve;
   };
   const Vec2 u = ot / len;
-  if (excess(o - (c.robotRadius() + c.objectRadius()) * u, c.robotRadius()) > 0.0) return false;
+  double worst = excess(o - (c.robotRadius() + c.objectRadius()) * u, c.robotRadius());
+  // An object already past its bound may keep that excess, not grow it.
   const double allowed = std::max(0.0, excess(o, c.objectRadius()));
   constexpr double kStep = 0.02;
   const int n = static_cast<int>(std::ceil(len / kStep));
-  for (int k = 1; k <= n; ++k)
-    if (excess(o + (len * k / n) * u, c.objectRadius()) > allowed) return false;
-  return true;
+  for (int k = 1; k <= n; ++k) worst = std::max(worst, excess(o + (len * k / n) * u, c.objectRadius()) - allowed);
+  return worst;
+}
+
+bool straightPushFits(const Corridor& c, const Vec2& o, const Vec2& t, double s_object, double reserve) {
+  return straightPushExcess(c, o, t, s_object, reserve) <= 0.0;
 }
 
 Eq2Check checkEq2(const Corridor& c, const Vec2& o, double s_object, std::size_t target_index,
@@ -268,8 +281,9 @@ TargetPoint TargetPointSelector::select(const Vec2& o) {
     }
     have_prev_ = false;
     std::size_t j = i0;
+    const bool near_end = path.length() - pr.s <= config_.fit_fallback_range;
     const std::size_t fit =
-        config_.fit_fallback ? nearestFitting(corridor_, o, pr.s, i0, i_end, config_.fit_reserve) : path.size();
+        near_end ? nearestFitting(corridor_, o, pr.s, i0, i_end, config_.fit_reserve) : path.size();
     if (fit < path.size())
       j = fit;
     else if (config_.least_violation_fallback)

@@ -120,10 +120,15 @@ void writeEvalFigures(const std::vector<TrialSpec>& specs, const std::vector<Tri
   signals.v_max = cfg.skill.v_max;
   plots::writeSignalsFigure(out / "signals", fig6.result.trace, signals);
   // Fig. 9: the paper's controller on the same trial with and without its
-  // compensation term (Eq. 6); no_compensation is `paper` less Eq. 6.
+  // compensation term (Eq. 6) and nothing else changed (Eq. 7 stays on in
+  // both; `no_compensation` would also drop it). Eq. 6 is forced on in the
+  // first run so a scene's `compensation: false` cannot make both lack it.
   const sim::ObjectSpec& obj = sim::findObject(objects, fig6.spec.object);
-  const TrialResult with = traced(fig6.spec, "paper", obj, cfg);
-  const TrialResult without = traced(fig6.spec, "no_compensation", obj, cfg);
+  TrialConfig with_cfg = cfg, without_cfg = cfg;
+  with_cfg.skill.compensation = true;
+  without_cfg.skill.compensation = false;
+  const TrialResult with = traced(fig6.spec, "paper", obj, with_cfg);
+  const TrialResult without = traced(fig6.spec, "paper", obj, without_cfg);
   plots::writeCompensationFigure(out / "compensation", fig6.corridor, with.trace, without.trace, cfg.skill.v_max);
 }
 

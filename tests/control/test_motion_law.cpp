@@ -83,6 +83,15 @@ TEST(MotionLaw, Eq7SlowsDownForDeviatingObjects) {
   EXPECT_LT(modulatedSpeed(0.15, 0.5), modulatedSpeed(0.15, 0.2));
 }
 
+TEST(MotionLaw, GoalSlowdownScalesLinearlyDownToItsFloor) {
+  EXPECT_DOUBLE_EQ(goalSlowdownSpeed(0.15, 1.0, 0.0, 0.06), 0.15);   // off
+  EXPECT_DOUBLE_EQ(goalSlowdownSpeed(0.15, 1.0, 0.3, 0.06), 0.15);   // far from the goal
+  EXPECT_DOUBLE_EQ(goalSlowdownSpeed(0.15, 0.2, 0.3, 0.0), 0.10);    // linear inside
+  EXPECT_DOUBLE_EQ(goalSlowdownSpeed(0.15, 0.05, 0.3, 0.06), 0.06);  // held at the floor
+  EXPECT_DOUBLE_EQ(goalSlowdownSpeed(0.15, 0.0, 0.3, 0.0), 0.0);     // no floor: stops at the goal
+  EXPECT_DOUBLE_EQ(goalSlowdownSpeed(0.04, 0.05, 0.3, 0.06), 0.04);  // the floor never raises a slower V
+}
+
 TEST(MotionLaw, DipoleFieldLeadsBehindTheObject) {
   EXPECT_TRUE(dipoleDirection(kPi).isApprox(Vec2(1, 0), 1e-12));
   // Beside the object the field points backwards (orbiting to the back).

@@ -236,7 +236,7 @@ TEST(StraightPushFits, FallbackSkipsTheWaypointBesideTheObject) {
   const TargetPoint a = paper.select(o);
   ASSERT_FALSE(a.feasible);
   EXPECT_FALSE(straightPushFits(c, o, a.point, a.s_object, 0.0));
-  cfg.fit_fallback = true;
+  cfg.fit_fallback_range = 10.0;
   TargetPointSelector ours(c, cfg);
   const TargetPoint b = ours.select(o);
   EXPECT_FALSE(b.feasible);

@@ -24,6 +24,11 @@ Vec2 compensateDirection(double gamma, double mu_gamma);
 /// Eq. 7: V_max / (1 + |mu_gamma|).
 double modulatedSpeed(double v_max, double mu_gamma);
 
+/// [ours] V near the goal: scaled down linearly inside slowdown_distance of
+/// it (no overshoot), never below v_floor (the last centimetres to the stop
+/// radius otherwise take tens of seconds). slowdown_distance 0: v unchanged.
+double goalSlowdownSpeed(double v, double d_goal, double slowdown_distance, double v_floor);
+
 /// Eq. 5, signed: the angle from the push line O_prev->T_prev to the object's
 /// displacement O_prev->O_now, CCW positive (the object drifted to the left of
 /// the push line). This sign makes Eq. 6 move the robot to the side that

@@ -63,9 +63,10 @@ struct SkillParams {
                                           ///< target while it violates Eq. 2 by at most this (no flicker).
   double fallback_lookahead = 0.0;        ///< [ours] m, > 0: the fallback target is this far ahead along the
                                           ///< path instead of the nearest waypoint (pushes along, not across).
-  bool fit_fallback = false;              ///< [ours] no target satisfies Eq. 2: the best candidate (Eq. 1) whose
-                                          ///< straight push fits the corridor (the robot's pose behind the object
-                                          ///< and the object's way to it), before the nearest waypoint ahead.
+  double fit_fallback_range = 0.0;        ///< [ours] m, 0..1e3 (0 = off): within this arc length of the goal, when no
+                                          ///< target satisfies Eq. 2, the nearest candidate whose straight push fits
+                                          ///< the corridor (the robot's pose behind the object and the object's way
+                                          ///< to it), before the nearest waypoint ahead.
   double fit_reserve = 0.0;               ///< [ours] m, 0..0.3: what both discs keep inside the edges for fit_fallback.
 
   // --- State machine
@@ -93,6 +94,7 @@ struct SkillParams {
   double stall_flip_time = 0.0; ///< [ours] s, >= 0 (0 = off): while relocating, a robot held below V/4 this long
                                 ///< (the corridor guard cancels the short way round) relocates the long way round.
   double goal_slowdown_distance = 0.0; ///< [ours] m: scale V down linearly inside this distance to the goal.
+  double goal_slowdown_min_speed = 0.0; ///< [ours] m/s, 0..v_max: the slowdown never below this.
   double dipole_gain = 1.0;       ///< dipole baseline: speed = dipole_gain * V (Igarashi et al.).
 
   // --- The authors' published implementation ([authors], read by the `authors` controller only).

@@ -44,11 +44,14 @@ struct TargetPointConfig {
   /// ahead instead of the nearest one (a push across the path needs the robot
   /// outside the corridor; a push along it does not).
   double fallback_lookahead = 0.0;
-  /// [ours] When nothing satisfies Eq. 2: the best candidate (Eq. 1's cost) whose
-  /// straight push fits the corridor (straightPushFits), before the nearest waypoint ahead.
-  /// The nearest waypoint beside an object that drifted off the path asks for a
-  /// push across the path, from a pose outside the corridor.
-  bool fit_fallback = false;
+  /// [ours] m, > 0: within this arc length of the path's end, when nothing
+  /// satisfies Eq. 2, the nearest candidate whose straight push fits the
+  /// corridor (straightPushFits), before the nearest waypoint ahead. Near the
+  /// goal the nearest waypoint beside an object that drifted off the path asks
+  /// for a push across the path from a pose outside the corridor. (Everywhere,
+  /// it cost 5-30 points in eval: mid-path, the push across the path from the
+  /// edge is what brings a drifting object back.)
+  double fit_fallback_range = 0.0;
   double fit_reserve = 0.0;  ///< m the discs keep inside the edges in straightPushFits
 };
 
@@ -97,6 +100,10 @@ class TargetPointSelector {
 /// s_object + |O-T| + 1 m. Pure; O(|O-T| / 2 cm * window).
 bool straightPushFits(const Corridor& corridor, const Vec2& object, const Vec2& target, double s_object,
                       double reserve);
+/// How far (m) the worse of the two discs of straightPushFits ends past its
+/// bound (<= 0: fits); infinity for a target on the object.
+double straightPushExcess(const Corridor& corridor, const Vec2& object, const Vec2& target, double s_object,
+                          double reserve);
 
 /// The obvious implementation, for tests and the benchmark: the paper's
 /// selection (hold_excess and fallback_lookahead are not applied), projecting over the
