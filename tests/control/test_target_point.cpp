@@ -212,6 +212,7 @@ TEST(StraightPushFits, AlongThePathFitsAcrossItFromOutsideDoesNot) {
   // 0.3 m off the path, pushing straight back to the nearest waypoint ahead:
   // the pose behind lies 0.63 m out, the robot's disc 0.16 m past the edge.
   EXPECT_FALSE(straightPushFits(c, {1.0, 0.3}, {1.05, 0.0}, 1.0, 0.0));
+  EXPECT_NEAR(straightPushExcess(c, {1.0, 0.3}, {1.05, 0.0}, 1.0, 0.0), 0.155, 0.005);
   // The same object pushed at a shallow angle to a far waypoint: fits.
   EXPECT_TRUE(straightPushFits(c, {1.0, 0.3}, {3.0, 0.0}, 1.0, 0.0));
   // A push whose way would carry the object's disc out of the corridor.
