@@ -170,7 +170,12 @@ double straightPushExcess(const Corridor& c, const Vec2& o, const Vec2& t, doubl
     return pr.distance + radius - 0.5 * c.widthAtArc(pr.s) + reserve;
   };
   const Vec2 u = ot / len;
-  double worst = excess(o - (c.robotRadius() + c.objectRadius()) * u, c.robotRadius());
+  // The robot's bound as the corridor guard's: where it cannot fit beside the
+  // object (2 r_R + r_O > w/2, zeta < 1) relocating may take it that far past the edge.
+  const Vec2 pose = o - (c.robotRadius() + c.objectRadius()) * u;
+  const double half = 0.5 * c.widthAtArc(path.projectWindow(pose, s_lo, s_hi).s);
+  const double room = std::max(0.0, 2.0 * c.robotRadius() + c.objectRadius() - half);
+  double worst = excess(pose, c.robotRadius()) - room;
   // An object already past its bound may keep that excess, not grow it.
   const double allowed = std::max(0.0, excess(o, c.objectRadius()));
   constexpr double kStep = 0.02;

@@ -17,13 +17,14 @@ void writeTrialsCsv(const std::vector<TrialResult>& results, const std::filesyst
   std::ofstream out(file);
   if (!out) throw InputError(file.string() + ": cannot write");
   out << "controller,path,width,object,trial,seed,delivered,corridor_violated,success,time_s,robot_path_m,"
-         "object_path_m,final_error_m\n";
+         "object_path_m,final_error_m,max_violation_m\n";
   char buf[256];
   for (const auto& r : results) {
-    std::snprintf(buf, sizeof buf, "%s,%s,%.2f,%s,%d,%llu,%d,%d,%d,%.3f,%.3f,%.3f,%.4f\n", r.spec.controller.c_str(),
+    std::snprintf(buf, sizeof buf, "%s,%s,%.2f,%s,%d,%llu,%d,%d,%d,%.3f,%.3f,%.3f,%.4f,%.4f\n", r.spec.controller.c_str(),
                   r.spec.path.c_str(), r.spec.width, r.spec.object.c_str(), r.spec.trial,
                   static_cast<unsigned long long>(r.spec.seed), r.delivered ? 1 : 0, r.corridor_violated ? 1 : 0,
-                  r.success() ? 1 : 0, r.time_s, r.robot_path_m, r.object_path_m, r.final_error_m);
+                  r.success() ? 1 : 0, r.time_s, r.robot_path_m, r.object_path_m, r.final_error_m,
+                  r.max_violation_m);
     out << buf;
   }
 }

@@ -95,7 +95,8 @@ class TargetPointSelector {
 /// [ours] A straight push from `object` to `target` fits the corridor: the
 /// robot's disc at the pushing pose P (r_R + r_O behind O on the push line)
 /// and the object's disc along the segment O-T (sampled every 2 cm) stay
-/// `reserve` inside the edges (an object already closer to an edge may keep
+/// `reserve` inside the edges (the robot's edge moved out, as the corridor
+/// guard's, by 2 r_R + r_O - w/2 where that is > 0) (an object already closer to an edge may keep
 /// its excess, not grow it). Projections are searched from s_object - 1 m to
 /// s_object + |O-T| + 1 m. Pure; O(|O-T| / 2 cm * window).
 bool straightPushFits(const Corridor& corridor, const Vec2& object, const Vec2& target, double s_object,
