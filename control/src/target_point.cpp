@@ -154,7 +154,11 @@ std::size_t nearestFitting(const Corridor& c, const Vec2& o, double s_object, st
       best_j = j;
     }
   }
-  return best_j;
+  // Only a near miss: the robot stands at the guard's limit close to that
+  // pose (the embedded scene: 3 cm). A larger miss keeps the paper's nearest
+  // waypoint (a far-missing target made a box orbit the goal, tests/eval).
+  constexpr double kMaxMiss = 0.05;
+  return best <= kMaxMiss ? best_j : i0;
 }
 
 }  // namespace
