@@ -33,12 +33,7 @@ constexpr int kKeyWall = 10;    // + 0..3 (side, by orientation), + 4 (top)
 constexpr int kKeyObject = 20;  // + 0 (top), 1 (side)
 constexpr int kKeyTag = 100;    // + decal index
 
-// floor() without the libm call (the march and the checker call it for
-// every ray); |x| < 2^31.
-inline int floorInt(double x) {
-  const int i = static_cast<int>(x);
-  return i - (x < i ? 1 : 0);
-}
+using render::floorInt;
 
 // Brightness of a vertical face (wall or object side) with this outward
 // world normal: a light from above and +x+y, so that each of the four
@@ -292,17 +287,7 @@ struct OnboardRenderer::Impl {
     return best;
   }
 
-  Colour floorColour(const Vec2& p) const {
-    Colour c = render::toColour(params.floor_bgr);
-    if (params.floor_tile > 0.0) {
-      const double tx = p.x() / params.floor_tile, ty = p.y() / params.floor_tile;
-      if (!(std::abs(tx) < 1e9 && std::abs(ty) < 1e9)) return c;  // at the horizon
-      const long k = floorInt(tx) + floorInt(ty);
-      const float delta = (k & 1) ? 6.0f : -6.0f;
-      for (float& v : c) v += delta;
-    }
-    return c;
-  }
+  Colour floorColour(const Vec2& p) const { return render::tiledFloor(params, p); }
 
   Sample sample(double u, double v) const {
     const Vec3 d = ray(u, v);

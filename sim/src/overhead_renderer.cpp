@@ -96,14 +96,7 @@ struct OverheadRenderer::Impl {
       map->worldToCell(p, cx, cy);
       if (map->inBounds(cx, cy) && map->at(cx, cy) != 0) return toColour(params.obstacle_bgr);
     }
-    Colour c = toColour(params.floor_bgr);
-    if (params.floor_tile > 0.0) {
-      const long k = static_cast<long>(std::floor(p.x() / params.floor_tile)) +
-                     static_cast<long>(std::floor(p.y() / params.floor_tile));
-      const float delta = (k & 1) ? 6.0f : -6.0f;
-      for (float& v : c) v += delta;
-    }
-    return c;
+    return render::tiledFloor(params, p);
   }
 
   Sample floorSample(double u, double v) const {

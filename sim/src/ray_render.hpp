@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <opencv2/core.hpp>
@@ -32,6 +33,25 @@ struct Sample {
 
 inline Colour toColour(const std::array<double, 3>& c) {
   return {static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2])};
+}
+
+/// floor() without the libm call (the march and the checker call it for
+/// every ray); |x| < 2^31.
+inline int floorInt(double x) {
+  const int i = static_cast<int>(x);
+  return i - (x < i ? 1 : 0);
+}
+
+/// The floor's colour at world point p: params.floor_bgr with the faint
+/// checker of params.floor_tile (texture for the eye and the detector).
+inline Colour tiledFloor(const RenderParams& params, const Vec2& p) {
+  Colour c = toColour(params.floor_bgr);
+  if (params.floor_tile <= 0.0) return c;
+  const double tx = p.x() / params.floor_tile, ty = p.y() / params.floor_tile;
+  if (!(std::abs(tx) < 1e9 && std::abs(ty) < 1e9)) return c;  // at the horizon
+  const float delta = ((floorInt(tx) + floorInt(ty)) & 1) ? 6.0f : -6.0f;
+  for (float& v : c) v += delta;
+  return c;
 }
 
 inline Colour scaled(const Colour& c, double f) {

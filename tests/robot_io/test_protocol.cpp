@@ -12,8 +12,9 @@
 using namespace cp::robot_io;
 
 TEST(RobotinoUrl, ParsesHostPortAndPrefix) {
-  auto u = parseRobotinoUrl("http://192.168.0.1");
-  EXPECT_EQ(u.host, "192.168.0.1");
+  // Parsing only, nothing is sent: every address here is loopback or a name.
+  auto u = parseRobotinoUrl("http://127.0.0.1");
+  EXPECT_EQ(u.host, "127.0.0.1");
   EXPECT_EQ(u.port, 80);
   EXPECT_EQ(u.base_path, "");
   u = parseRobotinoUrl("http://127.0.0.1:8080/");
@@ -26,7 +27,7 @@ TEST(RobotinoUrl, ParsesHostPortAndPrefix) {
 }
 
 TEST(RobotinoUrl, RejectsEverythingElseNamingTheValue) {
-  for (const char* bad : {"", "192.168.0.1", "https://192.168.0.1", "ftp://x", "http://",
+  for (const char* bad : {"", "127.0.0.1", "https://127.0.0.1", "ftp://x", "http://",
                           "http://:80", "http://host:0", "http://host:65536", "http://host:8o",
                           "http://user@host", "http://host/?x=1", "http://host/#f",
                           "http://ho st", "http://host:80:81", "http://[::1]:80"}) {

@@ -105,9 +105,12 @@ try {
     executablePath: args.chromium,
     headless: true,
     // This machine's flags: no sandbox as root, no GPU, and no background
-    // connections (the network is closed; they would only produce errors).
+    // connections. The resolver rule makes every host but 127.0.0.1 fail to
+    // resolve, and the proxy bypass keeps loopback direct: the browser can
+    // reach only the app under test, whatever a page or a library asks for.
     args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-      '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+      '--disable-background-networking', '--disable-component-update', '--disable-sync',
+      '--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1', '--no-proxy-server'],
   });
   context = await browser.newContext({ viewport: { width: args.width, height: args.height } });
   page = await context.newPage();
