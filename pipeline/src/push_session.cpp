@@ -43,10 +43,12 @@ void PushSession::notifyTick(const TickState& st, const control::SkillOutput* ou
   times_.push_back(st.times);
   const TickRecord rec{st, out, sent, row};
   for (SessionObserver* o : observers_) o->onTick(rec);
-  if (st.frame.empty() || observers_.empty()) return;
+  const bool wanted = std::any_of(observers_.begin(), observers_.end(), [](const SessionObserver* o) { return o->wantsFrames(); });
+  if (st.frame.empty() || !wanted) return;
   cv::Mat overlay = st.frame.clone();  // the source's frame stays as it was seen (the recorder has it)
   if (overlay_) overlay_(overlay, corridor, st, out);
-  for (SessionObserver* o : observers_) o->onFrame(overlay, rec);
+  for (SessionObserver* o : observers_)
+    if (o->wantsFrames()) o->onFrame(overlay, rec);
 }
 
 SessionResult PushSession::run(StateSource& source) {

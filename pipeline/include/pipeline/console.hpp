@@ -42,6 +42,7 @@ class Console : public SessionObserver {
 
   void onPlan(const PlanInfo& plan) override;
   void onTick(const TickRecord& tick) override;
+  bool wantsFrames() const override { return true; }
   void onFrame(const cv::Mat& overlay, const TickRecord& tick) override;
   void onEnd(const SessionResult& result) override;
 

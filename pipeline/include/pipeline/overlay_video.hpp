@@ -13,6 +13,7 @@ class OverlayVideo : public SessionObserver {
  public:
   /// overlay.mp4 (or overlay.avi where no MP4 encoder exists) in `dir`.
   OverlayVideo(const std::filesystem::path& dir, double fps, WhenBehind when_behind);
+  bool wantsFrames() const override { return true; }
   void onFrame(const cv::Mat& overlay, const TickRecord& tick) override;
 
  private:
@@ -21,6 +22,7 @@ class OverlayVideo : public SessionObserver {
 
 class LiveWindow : public SessionObserver {
  public:
+  bool wantsFrames() const override { return true; }
   void onFrame(const cv::Mat& overlay, const TickRecord& tick) override;
   void onEnd(const SessionResult& result) override;
   bool stopRequested() const { return stop_; }

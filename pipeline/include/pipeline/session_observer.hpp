@@ -60,6 +60,10 @@ class SessionObserver {
   virtual ~SessionObserver() = default;
   virtual void onPlan(const PlanInfo& plan) { (void)plan; }
   virtual void onTick(const TickRecord& tick) { (void)tick; }
+  /// True for observers that use onFrame: the session copies the frame and
+  /// draws the overlay only when one of them does (not every tick for the
+  /// telemetry alone).
+  virtual bool wantsFrames() const { return false; }
   /// The tick's camera frame with the overlay drawn (only ticks with a frame).
   virtual void onFrame(const cv::Mat& overlay, const TickRecord& tick) {
     (void)overlay;
