@@ -450,8 +450,8 @@ void addSourceOptions(CLI::App& cmd, SourceOptions& s, bool many_images) {
     cmd.add_option("--image", s.images, "image file(s) or glob pattern(s), averaged");
   cmd.add_option("--video", s.video, "video file or stream URL");
   cmd.add_option("--camera", s.camera, "live camera device index");
-  cmd.add_option("--every", s.every, "video: use every Nth frame (default 1)");
-  cmd.add_option("--max-frames", s.max_frames, "video / camera: read at most this many frames (default 3000)");
+  cmd.add_option("--every", s.every, "video: use every Nth frame");
+  cmd.add_option("--max-frames", s.max_frames, "video / camera: read at most this many frames");
 }
 
 cp::app::Registration reg{"calibrate", [](CLI::App& parent) -> cp::app::Runner {
@@ -463,14 +463,14 @@ cp::app::Registration reg{"calibrate", [](CLI::App& parent) -> cp::app::Runner {
   cp::app::addCommonOptions(*in, io->common);
   addSourceOptions(*in, io->source, true);
   in->add_option("--board", io->board, "inner corners COLSxROWS (squares minus one), default 9x6");
-  in->add_option("--board-type", io->board_type, "chessboard (default) | charuco");
-  in->add_option("--square", io->square, "square edge, metres (default 0.025)");
+  in->add_option("--board-type", io->board_type, "chessboard | charuco");
+  in->add_option("--square", io->square, "square edge, metres");
   in->add_option("--marker", io->marker, "ChArUco marker edge, metres (default 0.75 x square)");
-  in->add_option("--dictionary", io->dictionary, "ChArUco ArUco dictionary (default DICT_5X5_100)");
+  in->add_option("--dictionary", io->dictionary, "ChArUco ArUco dictionary");
   in->add_option("--name", io->name, "camera_name written to camera.yaml");
-  in->add_option("--views", io->views, "video / camera: stop after this many informative views (default 25)");
-  in->add_option("--min-views", io->params.min_views, "refuse with fewer usable views (default 6)");
-  in->add_option("--max-rms", io->params.max_rms_px, "refuse above this RMS reprojection error, px (default 1.0)");
+  in->add_option("--views", io->views, "video / camera: stop after this many informative views");
+  in->add_option("--min-views", io->params.min_views, "refuse with fewer usable views");
+  in->add_option("--max-rms", io->params.max_rms_px, "refuse above this RMS reprojection error, px");
   in->add_flag("--k3", io->params.estimate_k3, "also estimate k3 (wide-angle lenses)");
 
   auto fo = std::make_shared<FloorOptions>();
@@ -478,10 +478,10 @@ cp::app::Registration reg{"calibrate", [](CLI::App& parent) -> cp::app::Runner {
   cp::app::addCommonOptions(*fl, fo->common);
   addSourceOptions(*fl, fo->source, false);
   fl->add_option("--intrinsics", fo->intrinsics, "camera_info YAML (default: the scene's camera.intrinsics)");
-  fl->add_option("--frames", fo->params.max_frames, "frames with anchors to average (default 30)");
-  fl->add_option("--max-error", fo->params.max_reprojection_px, "refuse above this RMS reprojection error, px (default 1.5)");
+  fl->add_option("--frames", fo->params.max_frames, "frames with anchors to average");
+  fl->add_option("--max-error", fo->params.max_reprojection_px, "refuse above this RMS reprojection error, px");
   fl->add_option("--max-anchor-error", fo->params.max_anchor_error_px,
-                 "refuse when one anchor reprojects worse than this, px (default 3.0)");
+                 "refuse when one anchor reprojects worse than this, px");
 
   auto ro = std::make_shared<OnRobotOptions>();
   auto* rb = cal->add_subcommand("on-robot", "an onboard camera's pose on the robot (camera.on_robot) from anchor "
@@ -495,17 +495,17 @@ cp::app::Registration reg{"calibrate", [](CLI::App& parent) -> cp::app::Runner {
   rb->add_option("--robot-url", ro->robot_url, "live: the Robotino REST server whose odometry gives the robot poses");
   rb->add_option("--odometry-origin", ro->odometry_origin,
                  "live: x,y,yaw, the world pose of the odometry frame (where it was reset; default 0,0,0)");
-  rb->add_option("--views", ro->live_views, "live: views to take (default 3)");
-  rb->add_option("--settle", ro->settle, "live: seconds the robot must stand still before a view (default 1)");
-  rb->add_option("--timeout", ro->timeout, "live: seconds for all views (default 600)");
+  rb->add_option("--views", ro->live_views, "live: views to take");
+  rb->add_option("--settle", ro->settle, "live: seconds the robot must stand still before a view");
+  rb->add_option("--timeout", ro->timeout, "live: seconds for all views");
   rb->add_option("--max-error", ro->params.max_reprojection_px,
-                 "refuse above this RMS reprojection error, px (default 1.5)");
+                 "refuse above this RMS reprojection error, px");
   rb->add_option("--max-view-error", ro->params.max_view_error_px,
-                 "refuse when one view reprojects worse than this, px (default 3.0)");
+                 "refuse when one view reprojects worse than this, px");
   rb->add_option("--max-position-sd", ro->params.max_position_sd_m,
-                 "refuse when the position is less certain than this (1 sigma), m (default 0.01)");
+                 "refuse when the position is less certain than this (1 sigma), m");
   rb->add_option("--max-angle-sd", ro->params.max_angle_sd_deg,
-                 "refuse when roll, pitch or yaw is less certain than this (1 sigma), deg (default 0.5)");
+                 "refuse when roll, pitch or yaw is less certain than this (1 sigma), deg");
 
   return [in, fl, rb, io, fo, ro]() -> int {
     if (in->parsed()) return runIntrinsics(*io);

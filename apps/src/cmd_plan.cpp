@@ -132,6 +132,9 @@ cp::app::Registration registration{"plan", [](CLI::App& parent) -> cp::app::Runn
   auto opts = std::make_shared<PlanOptions>();
   CLI::App* cmd = parent.add_subcommand("plan", "plan a path and its pushing corridor on a map");
   cp::app::addCommonOptions(*cmd, opts->common);
+  // These options override the scene: their variables hold "not given"
+  // sentinels, not defaults, so their help states the defaults in words.
+  cmd->option_defaults()->always_capture_default(false);
   cmd->add_option("--map", opts->map, "ROS map_server YAML (default: `map:` of --config)");
   cmd->add_option("--start", opts->start, "object start X Y, metres (world frame)")->expected(2);
   cmd->add_option("--goal", opts->goal, "goal X Y, metres (default: `goal:` of --config)")->expected(2);

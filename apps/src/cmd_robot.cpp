@@ -189,10 +189,10 @@ Registration reg{"robot", [](CLI::App& parent) {
                    jog->add_option("--vx", o->vx, "m/s, forward");
                    jog->add_option("--vy", o->vy, "m/s, left");
                    jog->add_option("--wz", o->wz, "rad/s, counter-clockwise");
-                   jog->add_option("--for", o->duration, "seconds to drive (default 1, at most 60)");
-                   jog->add_option("--rate", o->rate, "Hz, command rate through the safety layer (default 50)");
+                   jog->add_option("--for", o->duration, "seconds to drive (at most 60)");
+                   jog->add_option("--rate", o->rate, "Hz, command rate through the safety layer");
                    jog->add_option("--connect-wait", o->connect_wait,
-                                   "seconds to wait for the robot to answer before giving up (default 1)");
+                                   "seconds to wait for the robot to answer before giving up");
                    return [o, status, jog]() -> int {
                      if (status->parsed()) return runStatus(*o);
                      if (jog->parsed()) return runJog(*o);

@@ -178,12 +178,12 @@ Registration reg{"sim-server", [](CLI::App& parent) {
                    auto* cmd = parent.add_subcommand(
                        "sim-server", "serve a simulated Robotino REST API and its overhead camera on loopback");
                    addCommonOptions(*cmd, o->common);
-                   cmd->add_option("--host", o->host, "address to bind (default 127.0.0.1)");
-                   cmd->add_option("--port", o->port, "TCP port (default 8080; 0 = any free port, printed)");
+                   cmd->add_option("--host", o->host, "address to bind");
+                   cmd->add_option("--port", o->port, "TCP port (0 = any free port, printed)");
                    cmd->add_option("--command-timeout", o->command_timeout,
-                                   "s without a command after which the robot stops (default 0.3)");
-                   cmd->add_option("--for", o->duration, "seconds to serve (default 0 = until SIGINT/SIGTERM)");
-                   cmd->add_option("--fps", o->fps, "overhead camera frames per second (default 10)");
+                                   "s without a command after which the robot stops");
+                   cmd->add_option("--for", o->duration, "seconds to serve (0 = until SIGINT/SIGTERM)");
+                   cmd->add_option("--fps", o->fps, "overhead camera frames per second");
                    cmd->add_flag("--no-camera", o->no_camera, "do not render the overhead camera");
                    cmd->add_option("--stall-camera-at", o->stall_camera_at,
                                    "fault injection: stall the camera stream this many seconds after start");

@@ -66,7 +66,7 @@ cp::app::Registration reg{"tags", [](CLI::App& parent) -> cp::app::Runner {
   cp::app::addCommonOptions(*cmd, opts->common);
   cmd->add_option("--ids", opts->ids, "tag ids to print (default: every tag of the scene)")->delimiter(',');
   cmd->add_option("--size", opts->size, "black border edge, metres (default: each tag's size in the scene)");
-  cmd->add_option("--dpi", opts->dpi, "printer resolution (default 300)");
+  cmd->add_option("--dpi", opts->dpi, "printer resolution");
   cmd->add_option("--family", opts->family, "tag family (default: the scene's, else tag36h11)");
   return [opts]() { return runTags(*opts); };
 }};

@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
   CLI::App app{"corridor_push: deliver an object by pushing it along a corridor"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "corridor_push 0.1.0");
+  // Every option's help shows the value it defaults to, taken from the
+  // variable it binds, so no help text repeats a default by hand.
+  app.option_defaults()->always_capture_default();
   std::vector<std::pair<CLI::App*, cp::app::Runner>> runners;
   for (auto& entry : cp::app::commandRegistry()) {
     const std::size_t before = app.get_subcommands({}).size();
