@@ -7,6 +7,7 @@ add_library(eval
   src/trial_runner.cpp
   src/batch.cpp
   src/report.cpp
-  src/figures.cpp)
+  src/figures.cpp
+  src/world_config.cpp)
 target_include_directories(eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(eval PUBLIC core control sim pipeline plots ${OpenCV_LIBS} PRIVATE Threads::Threads cp_warnings)

@@ -20,6 +20,8 @@ add_library(plots
   src/signals_figure.cpp
   src/activation_figure.cpp
   src/compensation_figure.cpp
-  src/success_rate_chart.cpp)
+  src/bars.cpp
+  src/success_rate_chart.cpp
+  src/efficiency_chart.cpp)
 target_include_directories(plots PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(plots PUBLIC core PRIVATE control PkgConfig::PLPLOTCXX Threads::Threads cp_warnings)

@@ -15,6 +15,7 @@
 #include "eval/batch.hpp"
 #include "eval/figures.hpp"
 #include "eval/report.hpp"
+#include "eval/world_config.hpp"
 #include "sim/object_set.hpp"
 
 namespace cp::app {
@@ -88,14 +89,13 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
     for (const auto& c : proto.controllers) control::makeController(c, control::SkillParams{});  // validates names
 
     eval::TrialConfig cfg;
+    eval::ObjectOverrides object_overrides;
     if (!o->common.config.empty()) {
       const YamlReader scene = YamlReader::fromFile(o->common.config);
       cfg.skill = control::loadSkillParams(scene.childOrEmpty("controller"));
-      const YamlReader ev = scene.childOrEmpty("eval");
-      cfg.time_limit = ev.get<double>("time_limit", cfg.time_limit);
-      cfg.goal_tolerance = ev.get<double>("goal_tolerance", cfg.goal_tolerance);
-      cfg.sensing = ev.get<std::string>("sensing", cfg.sensing);
-      cfg.control_dt = ev.get<double>("control_dt", cfg.control_dt);
+      // The trial's limits and the world's properties (friction, contact,
+      // acceleration limits, sensing noise and latency), docs/formats.md.
+      eval::readEvalSection(scene.childOrEmpty("eval"), cfg, object_overrides);
     }
     cfg.sensing = o->sensing;
     if (cfg.sensing == "vision") {
@@ -114,7 +114,8 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
     requirePositive(cfg.control_dt, "control_dt");
 
     const auto objects_file = o->objects_file.empty() ? dataDir() / preset.objects_file : std::filesystem::path(o->objects_file);
-    const std::vector<sim::ObjectSpec> objects = sim::loadObjectSet(objects_file);
+    std::vector<sim::ObjectSpec> objects = sim::loadObjectSet(objects_file);
+    eval::applyObjectOverrides(objects, object_overrides);
     std::vector<std::string> names;
     for (const auto& ob : objects) names.push_back(ob.name);
     for (const auto& n : proto.objects) sim::findObject(objects, n);

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <tuple>
 
 #include "core/corridor.hpp"
+#include "core/telemetry.hpp"
 #include "eval/protocol.hpp"
 #include "eval/report.hpp"
 #include "plots/activation_figure.hpp"
@@ -74,6 +76,35 @@ plots::SuccessTable successTable(const std::vector<TrialResult>& results, const 
   return table;
 }
 
+plots::EfficiencyTable efficiencyTable(const std::vector<TrialResult>& results, double v_max) {
+  std::vector<std::tuple<std::string, std::string, double>> order;
+  std::map<std::tuple<std::string, std::string, double>, std::vector<const TrialResult*>> members;
+  for (const TrialResult& r : results) {
+    const auto key = std::make_tuple(r.spec.controller, r.spec.path, std::round(r.spec.width * 1000.0) / 1000.0);
+    if (!members.count(key)) order.push_back(key);
+    members[key].push_back(&r);
+  }
+  plots::EfficiencyTable table;
+  char title[120];
+  std::snprintf(title, sizeof title, "efficiency of the delivered trials (medians, V#dmax#u = %.2f m/s)", v_max);
+  table.title = title;
+  for (const auto& key : order) {
+    const auto& [controller, path, width] = key;
+    const CellEfficiency e = cellEfficiency(members[key], protocolPath(path).length(), v_max);
+    plots::EfficiencyCell c;
+    c.controller = controller;
+    c.path = path;
+    c.width = width;
+    c.delivered = e.delivered;
+    c.time_ratio = e.time_ratio;
+    c.path_ratio = e.path_ratio;
+    // A delivered trial whose object never moved has no path ratio: no bar.
+    if (!std::isfinite(c.path_ratio)) c.delivered = 0;
+    table.cells.push_back(c);
+  }
+  return table;
+}
+
 void writeEvalFigures(const std::vector<TrialSpec>& specs, const std::vector<TrialResult>& results,
                       const std::vector<sim::ObjectSpec>& objects, const TrialConfig& cfg,
                       const std::filesystem::path& out) {
@@ -82,6 +113,7 @@ void writeEvalFigures(const std::vector<TrialSpec>& specs, const std::vector<Tri
     if (std::find(controllers.begin(), controllers.end(), r.spec.controller) == controllers.end())
       controllers.push_back(r.spec.controller);
   for (const std::string& c : controllers) plots::writeSuccessRateChart(out / ("table1_" + c), successTable(results, c));
+  plots::writeEfficiencyChart(out / "efficiency", efficiencyTable(results, cfg.skill.v_max));
   if (specs.empty()) return;
 
   // One example per (path, width): the first controller's trial 0 of the first object.
@@ -92,6 +124,12 @@ void writeEvalFigures(const std::vector<TrialSpec>& specs, const std::vector<Tri
     const sim::ObjectSpec& object = sim::findObject(objects, s.object);
     Example e{s, traced(s, s.controller, object, cfg),
               Corridor(protocolPath(s.path), s.width, cfg.world.robot_radius, object.bounding_radius)};
+    // The example's telemetry beside its figures: alpha, gamma, psi_push,
+    // targets per tick, to trace where a trial leaves the corridor.
+    char name[96];
+    std::snprintf(name, sizeof name, "trace_%s_%s_w%.2f.csv", s.controller.c_str(), s.path.c_str(), s.width);
+    TelemetryWriter csv(out / name);
+    for (const TelemetryRow& row : e.result.trace) csv.write(row);
     per_path[s.path].push_back(std::move(e));
   }
   for (auto& [path, examples] : per_path) {

@@ -17,14 +17,14 @@ void writeTrialsCsv(const std::vector<TrialResult>& results, const std::filesyst
   std::ofstream out(file);
   if (!out) throw InputError(file.string() + ": cannot write");
   out << "controller,path,width,object,trial,seed,delivered,corridor_violated,success,time_s,robot_path_m,"
-         "object_path_m,final_error_m,max_violation_m\n";
+         "object_path_m,final_error_m,max_violation_m,object_violated,success_object_only\n";
   char buf[256];
   for (const auto& r : results) {
-    std::snprintf(buf, sizeof buf, "%s,%s,%.2f,%s,%d,%llu,%d,%d,%d,%.3f,%.3f,%.3f,%.4f,%.4f\n", r.spec.controller.c_str(),
+    std::snprintf(buf, sizeof buf, "%s,%s,%.2f,%s,%d,%llu,%d,%d,%d,%.3f,%.3f,%.3f,%.4f,%.4f,%d,%d\n", r.spec.controller.c_str(),
                   r.spec.path.c_str(), r.spec.width, r.spec.object.c_str(), r.spec.trial,
                   static_cast<unsigned long long>(r.spec.seed), r.delivered ? 1 : 0, r.corridor_violated ? 1 : 0,
                   r.success() ? 1 : 0, r.time_s, r.robot_path_m, r.object_path_m, r.final_error_m,
-                  r.max_violation_m);
+                  r.max_violation_m, r.object_violated ? 1 : 0, r.successObjectOnly() ? 1 : 0);
     out << buf;
   }
 }
@@ -84,6 +84,7 @@ std::string summaryMarkdown(const std::vector<TrialResult>& results, const Summa
     ++c.trials;
     c.success += r.success() ? 1 : 0;
     c.delivered += r.delivered ? 1 : 0;
+    c.success_object_only += r.successObjectOnly() ? 1 : 0;
   }
   const std::vector<double> widths(widths_set.rbegin(), widths_set.rend());  // wide to narrow, as in Table I
   std::ostringstream md;
@@ -94,7 +95,8 @@ std::string summaryMarkdown(const std::vector<TrialResult>& results, const Summa
     for (std::size_t i = 0; i < widths.size(); ++i) md << "---|";
     md << "\n";
   };
-  auto table = [&](const std::string& ctrl, bool delivery_only) {
+  enum class Rate { Success, Delivered, ObjectOnly };
+  auto table = [&](const std::string& ctrl, Rate rate) {
     header();
     for (const auto& p : paths) {
       md << "| " << p << " |";
@@ -105,7 +107,8 @@ std::string summaryMarkdown(const std::vector<TrialResult>& results, const Summa
           continue;
         }
         const CellRates& c = it->second;
-        md << " " << percent(delivery_only ? c.delivered : c.success, c.trials) << " (" << c.trials << ") |";
+        const int num = rate == Rate::Delivered ? c.delivered : rate == Rate::ObjectOnly ? c.success_object_only : c.success;
+        md << " " << percent(num, c.trials) << " (" << c.trials << ") |";
       }
       md << "\n";
     }
@@ -145,9 +148,12 @@ std::string summaryMarkdown(const std::vector<TrialResult>& results, const Summa
     md << "## " << ctrl << "\n\n";
     md << "Overall: success " << percent(s, n) << ", delivered " << percent(d, n) << " of " << n << " trials.\n\n";
     md << "Success rate:\n\n";
-    table(ctrl, false);
+    table(ctrl, Rate::Success);
     md << "Delivery rate (corridor violations allowed):\n\n";
-    table(ctrl, true);
+    table(ctrl, Rate::Delivered);
+    md << "Success judged on the object's disc alone (the robot may leave the corridor; beside the paper's "
+          "criterion, not instead of it):\n\n";
+    table(ctrl, Rate::ObjectOnly);
     md << "Efficiency of the delivered trials, median time / (path length / V_max) and median "
           "robot path / object path (1 / 1 = straight at V_max with the robot never leaving the object):\n\n";
     efficiency(ctrl);

@@ -1,6 +1,7 @@
 #include "eval/trial_runner.hpp"
 
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include "control/controller_factory.hpp"
@@ -8,6 +9,7 @@
 #include "core/camera_info.hpp"
 #include "core/corridor.hpp"
 #include "pipeline/map_plan.hpp"
+#include "pipeline/push_judge.hpp"
 #include "pipeline/push_outputs.hpp"
 #include "pipeline/push_session.hpp"
 #include "pipeline/sim_scene.hpp"
@@ -95,6 +97,28 @@ VisionRig makeVisionRig(const Path& path, const sim::ObjectSpec& object, const T
   return rig;
 }
 
+/// The object's disc alone against the corridor, with the judge's own
+/// monitor (pipeline/push_judge.hpp), on the true position of every push tick.
+class ObjectOnlyJudge : public pipeline::SessionObserver {
+ public:
+  void onPlan(const pipeline::PlanInfo& plan) override {
+    corridor_ = plan.corridor;
+    radius_ = plan.object_radius;
+  }
+  void onTick(const pipeline::TickRecord& tick) override {
+    if (tick.out) look(tick.state.true_object.value_or(tick.state.object));
+  }
+  void look(const Vec2& object) {
+    if (corridor_) monitor_.update(*corridor_, object, radius_);
+  }
+  bool violated() const { return monitor_.violated(); }
+
+ private:
+  std::optional<Corridor> corridor_;
+  double radius_ = 0.0;
+  pipeline::ViolationMonitor monitor_;
+};
+
 }  // namespace
 
 TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const TrialConfig& cfg) {
@@ -137,7 +161,10 @@ TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const
   pipeline::PushSession session(sp, pipeline::fixedCorridor(corridor, cfg.world.robot_radius), *controller, safety);
   pipeline::TraceCollector trace;
   if (cfg.record_trace) session.addObserver(&trace);
+  ObjectOnlyJudge object_judge;
+  session.addObserver(&object_judge);
   const pipeline::SessionResult r = session.run(*source);
+  object_judge.look(world.objectCentre());  // the judge's last look, after the settle
 
   res.time_s = r.time_s;
   res.final_error_m = r.final_error_m;
@@ -146,6 +173,7 @@ TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const
   res.object_path_m = r.object_path_m;
   res.corridor_violated = r.corridor_violated;
   res.max_violation_m = r.max_violation_m;
+  res.object_violated = object_judge.violated();
   res.end_state = r.end_state;
   res.reason = r.reason;
   if (cfg.record_trace) res.trace = std::move(trace.rows);

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/errors.hpp"
+#include "bars.hpp"
 #include "figure_stream.hpp"
 #include "legend.hpp"
 #include "panel.hpp"
@@ -43,29 +44,6 @@ Layout layoutOf(const SuccessTable& table) {
   return l;
 }
 
-// Group k (0-based) sits at x = k + 1; the label there is its width.
-void widthLabels(PLINT /*axis*/, PLFLT value, char* label, PLINT length, PLPointer data) {
-  const auto* widths = static_cast<const std::vector<double>*>(data);
-  const long k = std::lround(value) - 1;
-  if (k >= 0 && k < static_cast<long>(widths->size()) && std::abs(value - std::lround(value)) < 1e-6)
-  {
-    const double w = (*widths)[static_cast<std::size_t>(k)];
-    // 1.0 rather than 1, as Table I writes widths; 1.25 stays 1.25.
-    std::snprintf(label, static_cast<std::size_t>(length), std::abs(w * 10 - std::round(w * 10)) < 1e-9 ? "%.1f" : "%g",
-                  w);
-  }
-  else
-    std::snprintf(label, static_cast<std::size_t>(length), "%s", "");
-}
-
-void fillRect(plstream& pls, double x0, double x1, double y0, double y1) {
-  const PLFLT x[4] = {x0, x1, x1, x0}, y[4] = {y0, y0, y1, y1};
-  pls.fill(4, x, y);
-  pls.col0(kBlack);
-  pls.width(0.8);
-  const PLFLT xo[5] = {x0, x1, x1, x0, x0}, yo[5] = {y0, y0, y1, y1, y0};
-  pls.line(5, xo, yo);
-}
 }  // namespace
 
 FigureFiles writeSuccessRateChart(const std::filesystem::path& stem, const SuccessTable& table) {
@@ -95,7 +73,9 @@ FigureFiles writeSuccessRateChart(const std::filesystem::path& stem, const Succe
   const PageSize page{static_cast<int>(170 * groups + (margins.left + margins.right) * kCharPx), 520};
 
   return writeFigure(stem, page, [&](plstream& pls) {
-    pls.slabelfunc(&widthLabels, const_cast<std::vector<double>*>(&l.widths));
+    std::vector<std::string> labels;
+    for (double w : l.widths) labels.push_back(widthText(w));
+    pls.slabelfunc(&categoryLabels, &labels);
     placePanel(pls, gridCells(1, 1)[0], margins, {0.5, groups + 0.5}, {0.0, 112.0});
     drawFrame(pls, {title, "corridor width w [m]", "success rate [%]"},
               {.grid = true, .custom_x_labels = true, .x_tick = 1.0, .x_subticks = 1});
@@ -109,7 +89,7 @@ FigureFiles writeSuccessRateChart(const std::filesystem::path& stem, const Succe
       if (c.trials > 0) {
         const double percent = 100.0 * c.successes / c.trials;
         pls.col0(seriesInk(l.pathIndex(c.path)));
-        fillRect(pls, left, right, 0.0, percent);
+        fillBar(pls, left, right, 0.0, percent);
         // The rate inside the top of its bar (white), above a short one.
         char text[32];
         std::snprintf(text, sizeof text, "%.0f%%", percent);

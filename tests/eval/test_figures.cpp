@@ -47,11 +47,38 @@ TEST(EvalFigures, WritesEveryFigureOfASmallEvaluation) {
   fs::remove_all(out);
   fs::create_directories(out);
   writeEvalFigures(specs, results, objects, cfg, out);
-  for (const std::string stem : {"table1_ours", "trajectories_sine", "fig6_sine", "fig8_corridor_widths", "activation",
+  for (const std::string stem : {"table1_ours", "efficiency", "trajectories_sine", "fig6_sine", "fig8_corridor_widths", "activation",
                                  "signals", "compensation"})
     for (const std::string ext : {".png", ".svg"}) {
       const fs::path f = out / (stem + ext);
       ASSERT_TRUE(fs::exists(f)) << f;
       EXPECT_GT(fs::file_size(f), 1000u) << f;
     }
+  // The example trials' telemetry, one row per tick.
+  for (const std::string csv : {"trace_ours_sine_w1.80.csv", "trace_ours_sine_w1.00.csv"}) {
+    ASSERT_TRUE(fs::exists(out / csv)) << csv;
+    EXPECT_GT(fs::file_size(out / csv), 10000u) << csv;
+  }
+}
+
+TEST(EvalFigures, EfficiencyTableHasTheMediansOfEachCellsDeliveredTrials) {
+  // sine L = 7.64 m, V_max 0.15: the ideal time is 50.9 s.
+  const double ideal = protocolPath("sine").length() / 0.15;
+  std::vector<TrialResult> rs;
+  for (double factor : {1.2, 1.4, 9.0}) {
+    TrialResult r = fakeResult("ours", "sine", 1.6, factor < 5.0, false);
+    r.time_s = factor * ideal;
+    r.robot_path_m = 2.0 * factor;
+    r.object_path_m = 2.0;
+    rs.push_back(r);
+  }
+  rs.push_back(fakeResult("paper", "sine", 1.6, false, false));
+  const plots::EfficiencyTable t = efficiencyTable(rs, 0.15);
+  ASSERT_EQ(t.cells.size(), 2u);
+  EXPECT_EQ(t.cells[0].controller, "ours");
+  EXPECT_EQ(t.cells[0].delivered, 2);                    // the undelivered 9x trial is left out
+  EXPECT_NEAR(t.cells[0].time_ratio, 1.3, 1e-9);         // median of 1.2 and 1.4
+  EXPECT_NEAR(t.cells[0].path_ratio, 1.3, 1e-9);
+  EXPECT_EQ(t.cells[1].controller, "paper");
+  EXPECT_EQ(t.cells[1].delivered, 0);                     // drawn as "-", no bar
 }

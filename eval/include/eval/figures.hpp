@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "eval/trial_runner.hpp"
+#include "plots/efficiency_chart.hpp"
 #include "plots/success_rate_chart.hpp"
 #include "sim/object_set.hpp"
 
@@ -17,8 +18,15 @@ namespace cp::eval {
 /// the paper's rates where it gives them.
 plots::SuccessTable successTable(const std::vector<TrialResult>& results, const std::string& controller);
 
+/// The efficiency of every (controller, path, width) cell, in the order the
+/// results first name them: cellEfficiency's medians over the delivered trials.
+plots::EfficiencyTable efficiencyTable(const std::vector<TrialResult>& results, double v_max);
+
 /// Writes into `out` (each as .png and .svg):
 ///  - table1_<controller>: success rate per path and width, per controller;
+///  - efficiency: median time / (path length / V_max) and robot path / object
+///    path per cell, one bar per controller;
+///  - trace_<controller>_<path>_w<width>.csv: the telemetry of each example trial below;
 ///  - trajectories_<path>: the first controller's trial 0 of the first object, one panel per width;
 ///  - fig6_sine: that sine trial at w = 1.6 m (or the width nearest to it);
 ///  - fig8_corridor_widths: the same on the widest and the narrowest sine corridor;

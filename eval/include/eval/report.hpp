@@ -20,6 +20,7 @@ struct CellRates {
   int trials = 0;
   int success = 0;
   int delivered = 0;
+  int success_object_only = 0;  ///< delivered and the object's disc never left the corridor
 };
 
 struct SummaryOptions {

@@ -66,6 +66,10 @@ struct TrialResult {
   double object_path_m = 0.0;
   double final_error_m = 0.0;
   double max_violation_m = 0.0;    ///< deepest excursion past the corridor edge (0 if none)
+  /// The judge's variant that looks at the object's disc only, reported
+  /// beside the paper's criterion (robot or object), never instead of it.
+  bool object_violated = false;
+  bool successObjectOnly() const { return delivered && !object_violated; }
   std::string end_state;           ///< done | failed
   std::string reason;              ///< why the controller stopped
   std::vector<cp::TelemetryRow> trace;  ///< when record_trace (estimates, controller internals)

@@ -1,0 +1,22 @@
+#pragma once
+// Pieces of the bar charts (Table I, efficiency): a filled bar with its
+// outline, and category labels on x from a list of strings.
+#include <plplot/plstream.h>
+
+#include <string>
+#include <vector>
+
+namespace cp::plots::detail {
+
+/// Fills [x0, x1] x [y0, y1] in the current colour and outlines it in black.
+void fillBar(plstream& pls, double x0, double x1, double y0, double y1);
+
+/// A PLplot label function (plslabelfunc) for categories at x = 1, 2, ...:
+/// `data` is a `const std::vector<std::string>*`, one label per category;
+/// other tick positions stay blank.
+void categoryLabels(PLINT axis, PLFLT value, char* label, PLINT length, PLPointer data);
+
+/// A width as Table I writes it: 1.0 rather than 1, 1.25 stays 1.25.
+std::string widthText(double w);
+
+}  // namespace cp::plots::detail
