@@ -31,8 +31,17 @@ cp::Path protocolPath(const std::string& name, double spacing) {
       const double x = 2.0 * kPi * i / n;
       pts.emplace_back(x, std::sin(x));
     }
+  } else if (name == "sine_demo") {
+    // The sine the authors' code ships as its demo path (pushing.cpp at
+    // 0389e04, demo_path 3): y = 0.8 sin(2x), x in [0, pi], there turned by
+    // -45 deg, which an obstacle-free floor does not notice.
+    const int n = 400;
+    for (int i = 0; i <= n; ++i) {
+      const double x = kPi * i / n;
+      pts.emplace_back(x, 0.8 * std::sin(2.0 * x));
+    }
   } else {
-    throw InputError("--paths: unknown path '" + name + "' (straight, sine)");
+    throw InputError("--paths: unknown path '" + name + "' (straight, sine, sine_demo)");
   }
   return cp::Path(pts).resampled(spacing);
 }

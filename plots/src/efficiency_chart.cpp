@@ -72,7 +72,7 @@ void drawRatioPanel(plstream& pls, const Cell& cell, const Margins& margins, con
             {.grid = true, .custom_x_labels = true, .x_tick = 1.0, .x_subticks = 1});
   pls.slabelfunc(nullptr, nullptr);
 
-  // The ideal (1) and the target, across the panel.
+  // The ideal (1) and the target, across the panel (drawn after the bars).
   auto across = [&](double y, PLINT style) {
     const PLFLT x[2] = {0.5, groups + 0.5}, yy[2] = {y, y};
     pls.col0(kBlack);
@@ -82,9 +82,6 @@ void drawRatioPanel(plstream& pls, const Cell& cell, const Margins& margins, con
     pls.lsty(1);
     pls.width(1.0);
   };
-  across(1.0, 1);
-  if (time && std::isfinite(table.time_target)) across(table.time_target, 2);
-
   const double bar = kGroupWidth / std::max<std::size_t>(1, l.controllers.size());
   for (const EfficiencyCell& c : table.cells) {
     const double centre = 1.0 + static_cast<double>(l.groupIndex(c.path, c.width));
@@ -93,6 +90,7 @@ void drawRatioPanel(plstream& pls, const Cell& cell, const Margins& margins, con
     setTextSize(pls, 0.7);
     if (c.delivered == 0) {
       pls.col0(kBlack);
+      setTextSize(pls, 1.0);
       pls.ptex(mid, 0.03 * y_hi, 1.0, 0.0, 0.5, "-");  // nothing delivered: no median
     } else {
       const double v = time ? c.time_ratio : c.path_ratio;
@@ -105,6 +103,9 @@ void drawRatioPanel(plstream& pls, const Cell& cell, const Margins& margins, con
     }
     setTextSize(pls, 1.0);
   }
+  // Over the bars, so a bar below the ideal or the target shows it.
+  across(1.0, 1);
+  if (time && std::isfinite(table.time_target)) across(table.time_target, 2);
   if (table.cells.empty()) noteInPanel(pls, "no trials");
   if (time) drawLegend(pls, legend);
 }
