@@ -20,7 +20,7 @@ void AuthorsPushController::reset(const Corridor& corridor, const Vec2& goal) {
   if (!isFinite(goal)) throw InputError("controller: the goal is not finite");
   corridor_ = corridor;
   goal_ = goal;
-  selector_.reset(corridor_, p_.authors_start_lookahead, p_.authors_target_hold);
+  selector_.reset(corridor_, p_.authors_start_lookahead, p_.authors_target_hold, p_.authors_curve_robot_term);
   alpha_stats_.reset(p_.mu_alpha0, p_.sigma_alpha0, p_.authors_prior_count, p_.authors_sigma_is_variance,
                      p_.authors_sigma_reset);
   gamma_mean_.reset();

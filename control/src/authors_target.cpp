@@ -15,8 +15,10 @@ double distanceToLine(const Vec2& p, const Vec2& a, const Vec2& b) {
 }
 }  // namespace
 
-void AuthorsTargetSelector::reset(const Corridor& corridor, double start_lookahead, bool hold) {
+void AuthorsTargetSelector::reset(const Corridor& corridor, double start_lookahead, bool hold,
+                                  double curve_robot_term) {
   corridor_ = corridor;
+  curve_robot_term_ = curve_robot_term;
   start_lookahead_ = start_lookahead;
   hold_ = hold;
   have_current_ = false;
@@ -65,7 +67,8 @@ AuthorsTarget AuthorsTargetSelector::select(const Vec2& o) {
       d_min = std::min(d_min, (path[i] - ideal).norm());  // waypoints 1..i
       double d_max = 0.0;
       for (std::size_t j = nearest; j < i; ++j) d_max = std::max(d_max, distanceToLine(path[j], o, path[i]));
-      const bool ok = half - zeta * (d_max + r_r) > 0.0 && half - zeta * (d_min + r_r) > 0.0;
+      const bool ok =
+          half - zeta * (d_max + curve_robot_term_ * r_r) > 0.0 && half - zeta * (d_min + r_r) > 0.0;
       const double d = (path[i] - o).norm();
       const double cost = ok && d > 0.0 ? 1.0 / d + zeta * d_max : std::numeric_limits<double>::infinity();
       if (cost < best) best = cost, chosen = i, out.feasible = true;

@@ -74,6 +74,7 @@ void forEachField(SkillParams& p, F&& f) {
   f("authors_heading_kd", p.authors_heading_kd);
   f("authors_max_yaw_rate", p.authors_max_yaw_rate);
   f("authors_heading_pause", p.authors_heading_pause);
+  f("authors_curve_robot_term", p.authors_curve_robot_term);
 }
 
 std::string knownKeys() {
@@ -165,6 +166,8 @@ void validate(const SkillParams& p, const std::string& where) {
   nonNegative("authors_heading_kd", p.authors_heading_kd);
   positive("authors_max_yaw_rate", p.authors_max_yaw_rate);
   positive("authors_heading_pause", p.authors_heading_pause);
+  if (!(p.authors_curve_robot_term >= 1.0 && p.authors_curve_robot_term <= 2.0))
+    fail(where, "authors_curve_robot_term", "must be in [1, 2]", p.authors_curve_robot_term);
 }
 
 SkillParams loadSkillParams(const cp::YamlReader& node) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "box2d_push_world.hpp"
 #include "control/authors_controller.hpp"
@@ -11,6 +12,7 @@
 #include "control/authors_target.hpp"
 #include "control/controller_factory.hpp"
 #include "core/angles.hpp"
+#include "core/errors.hpp"
 
 using namespace cp;
 using namespace cp::control;
@@ -171,6 +173,49 @@ TEST(AuthorsTarget, TheCurrentTargetIsKeptWhenTheBestIsTheNextWaypoint) {
   EXPECT_FALSE(n.held);
   EXPECT_TRUE(h.held);
   EXPECT_EQ(h.index, 6u);
+}
+
+TEST(AuthorsTarget, TwiceTheRobotRadiusInTheCurveConditionCutsTheCornerLess) {
+  // A half circle of radius 1 m in 5 cm waypoints, w = 1.4 m, r_O = 0.1
+  // (zeta = 1), the object on the path: the cost 1/d + d_max is lowest for
+  // a chord whose sagitta is ~0.29 m, which the code's k = 1 allows (d_max
+  // <= 0.47 m) and the paper's k = 2 does not (d_max <= 0.24 m). Issue 14:
+  // the deep cut after which the robot relocates outside the corridor.
+  std::vector<Vec2> pts;
+  for (int i = 0; i <= 62; ++i) pts.emplace_back(std::sin(0.05 * i), 1.0 - std::cos(0.05 * i));
+  const Corridor c{Path(pts), 1.4, 0.23, 0.1};
+  const Vec2 o = pts[10];
+  auto cut = [&](const AuthorsTarget& t) {
+    double d = 0.0;
+    const Vec2 u = (t.point - o).normalized();
+    for (std::size_t j = t.nearest; j < t.index; ++j) {
+      const Vec2 q = c.path()[j] - o;
+      d = std::max(d, std::abs(u.x() * q.y() - u.y() * q.x()));
+    }
+    return d;
+  };
+  AuthorsTargetSelector code, paper;
+  code.reset(c, 0.3, false, 1.0);
+  paper.reset(c, 0.3, false, 2.0);
+  code.select(o);
+  paper.select(o);
+  const AuthorsTarget tc = code.select(o), tp = paper.select(o);
+  ASSERT_TRUE(tc.feasible && tp.feasible);
+  EXPECT_GT(tc.index, tp.index);
+  EXPECT_LE(cut(tc), 0.7 - 0.23 + 1e-9);
+  EXPECT_GT(cut(tc), 0.7 - 2 * 0.23);  // the code's choice is one the paper's condition refuses
+  EXPECT_LE(cut(tp), 0.7 - 2 * 0.23 + 1e-9);
+  std::printf("[measured] arc of radius 1 m, w = 1.4: target index %zu (cut %.3f m) with k = 1, %zu (cut %.3f m) with k = 2\n",
+              tc.index, cut(tc), tp.index, cut(tp));
+}
+
+TEST(AuthorsTarget, TheCurveRobotTermIsOneOrTwoRobotRadii) {
+  SkillParams p;
+  EXPECT_DOUBLE_EQ(p.authors_curve_robot_term, 1.0);  // the code's default
+  p.authors_curve_robot_term = 2.5;
+  EXPECT_THROW(makeController("authors", p), cp::InputError);
+  p.authors_curve_robot_term = 2.0;
+  EXPECT_NO_THROW(makeController("authors", p));
 }
 
 TEST(AuthorsController, IsBuiltByTheFactoryAndStopsOnBadInput) {

@@ -29,7 +29,8 @@ struct AuthorsTarget {
 
 class AuthorsTargetSelector {
  public:
-  void reset(const Corridor& corridor, double start_lookahead, bool hold);
+  /// `curve_robot_term`: k of Eq. 2's d_max condition, w/2 - zeta (d_max + k r_R) >= 0.
+  void reset(const Corridor& corridor, double start_lookahead, bool hold, double curve_robot_term = 1.0);
   AuthorsTarget select(const Vec2& object);
 
  private:
@@ -37,6 +38,7 @@ class AuthorsTargetSelector {
   Corridor corridor_;
   double start_lookahead_ = 0.3;
   bool hold_ = true;
+  double curve_robot_term_ = 1.0;
   bool have_current_ = false;
   AuthorsTarget current_;
 };

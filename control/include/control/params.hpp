@@ -126,6 +126,9 @@ struct SkillParams {
   double authors_max_yaw_rate = 0.6;    ///< [authors] rad/s, > 0: heading command bound.
   double authors_heading_pause = 0.3;   ///< [authors] rad, > 0: translation paused while the heading error
                                         ///< (object bearing - yaw, signed) exceeds this.
+  double authors_curve_robot_term = 1.0; ///< [authors] 1..2: Eq. 2's d_max condition is w/2 - zeta (d_max + k r_R)
+                                        ///< >= 0 with this k: 1 in PushPlanner.cpp 0389e04 (`robot_diameter_ / 2`),
+                                        ///< 2 in the paper's text and an earlier PushPlanner.cpp (`robot_diameter_`).
 
   /// Not a parameter: the keys loadSkillParams found in the scene. The `ours`
   /// controller applies its improvements to every other key (withImprovements).
