@@ -26,8 +26,10 @@ Registration run_reg{"run", [](CLI::App& parent) -> Runner {
   cmd->add_option("--camera", o->camera, "override camera.source");
   cmd->add_option("--wait", o->run.wait_timeout, "seconds to see robot and object before giving up")
       ->check(CLI::Range(0.1, 3600.0));
-  cmd->add_option("--record", o->record, "camera.mkv codec: compressed (H.264, default) | lossless (FFV1)");
-  cmd->add_flag("--no-record", o->no_record, "do not record camera.mkv and odometry.csv");
+  cmd->add_option("--record", o->record,
+                  "codec of each camera's video (camera.mkv, camera_onboard.mkv): compressed (H.264, default) | "
+                  "lossless (FFV1)");
+  cmd->add_flag("--no-record", o->no_record, "do not record the cameras and odometry.csv");
   addConsoleOptions(*cmd, o->run.run.console);
   return [o]() -> int {
     if (o->common.config.empty()) throw InputError("run: --config scene.yaml is required");
@@ -54,8 +56,10 @@ Registration replay_reg{"replay", [](CLI::App& parent) -> Runner {
   auto o = std::make_shared<ReplayCli>();
   auto* cmd = parent.add_subcommand("replay", "perception and the controller (open loop) on recorded footage");
   addCommonOptions(*cmd, o->common);
-  cmd->add_option("--video", o->replay.video, "recorded video (camera.mkv of a run, or any video)")->required();
-  cmd->add_option("--odometry", o->replay.odometry, "odometry.csv (default: beside the video)");
+  cmd->add_option("--video", o->replay.video,
+                  "a recording (its directory or its camera.mkv: every camera its recording.yaml lists), or any video")
+      ->required();
+  cmd->add_option("--odometry", o->replay.odometry, "odometry.csv (default: the recording's, beside the video)");
   cmd->add_option("--background", o->replay.background,
                   "image of the empty scene, for the object's radius (default: background.png beside the video)");
   cmd->add_option("--goal", o->goal, "goal X Y; default the scene's")->expected(2);

@@ -10,16 +10,10 @@ CameraStateSource::CameraStateSource(perception::FrameSource& frames, VisionTrac
                                  Recorder* recorder, const CameraSourceParams& params)
     : frames_(frames), tracker_(tracker), driver_(driver), recorder_(recorder), params_(params) {}
 
-CameraStateSource::CameraStateSource(perception::FrameSource& frames, VisionTracker& tracker,
-                                 std::vector<std::pair<double, std::array<double, 7>>> odometry, double latency)
-    : frames_(frames), tracker_(tracker), replay_(true), odometry_(std::move(odometry)) {
-  params_.latency = latency;
-}
-
 bool CameraStateSource::next(TickState& out) {
   perception::Frame frame;
   const bool got = frames_.read(frame);
-  const double now = replay_ ? (got ? frame.stamp : last_t_) : monotonicNow();
+  const double now = monotonicNow();
   out.t = now;
   now_ = now;
   out.frame.release();
@@ -38,33 +32,31 @@ bool CameraStateSource::next(TickState& out) {
     return true;
   }
   stall_start_ = -1.0;
-  last_t_ = now;
-  if (replay_) {
-    while (next_odometry_ < odometry_.size() && odometry_[next_odometry_].first <= frame.stamp) {
-      tracker_.addOdometry(odometry_[next_odometry_].first, odometry_[next_odometry_].second);
-      ++next_odometry_;
-    }
-  } else if (driver_) {
+  if (driver_) {
     if (const auto o = driver_->odometry()) {
       const std::array<double, 7> odo{o->x, o->y, o->phi, o->vx, o->vy, o->omega, static_cast<double>(o->seq)};
       tracker_.addOdometry(o->stamp, odo);
       if (recorder_) recorder_->recordOdometry(o->stamp, odo);
     }
   }
-  if (recorder_) recorder_->recordFrame(frame.image, frame.stamp);
+  if (recorder_) recorder_->recordFrame(0, frame.image, frame.stamp);
   out.frame = frame.image;
   // The first camera: the overhead one, or the onboard one when it is the
   // only camera (VisionTracker::update routes it).
   tracker_.update(frame.image, frame.stamp - params_.latency, now, out);
   if (second_) {
     perception::Frame other;
-    if (second_->read(other)) tracker_.updateOnboard(other.image, other.stamp - second_latency_, now, out);
+    if (second_->read(other)) {
+      if (const int i = recorder_ ? recorder_->cameraIndex("onboard") : -1; i > 0)
+        recorder_->recordFrame(static_cast<std::size_t>(i), other.image, other.stamp);
+      tracker_.updateOnboard(other.image, other.stamp - second_latency_, now, out);
+    }
   }
   return true;
 }
 
 std::optional<std::string> CameraStateSource::inputFault() const {
-  if (replay_ || stall_start_ < 0 || now_ - stall_start_ < params_.silence_is_fault) return std::nullopt;
+  if (stall_start_ < 0 || now_ - stall_start_ < params_.silence_is_fault) return std::nullopt;
   char silent[32];
   std::snprintf(silent, sizeof silent, "%.1f", now_ - stall_start_);
   const std::string error = frames_.lastError();

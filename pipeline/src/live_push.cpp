@@ -7,6 +7,7 @@
 #include "core/errors.hpp"
 #include "pipeline/camera_state_source.hpp"
 #include "pipeline/map_plan.hpp"
+#include "pipeline/replay_state_source.hpp"
 #include "planning/map_io.hpp"
 #include "robot_io/dead_man_switch.hpp"
 #include "robot_io/robotino_rest.hpp"
@@ -62,8 +63,8 @@ int runLivePush(const Scene& scene, const LiveRunOptions& opts, const std::files
 
   perception::FrameSourceOptions fo;
   fo.timeout = 0.1;  // short, so a stalled camera gives stale ticks and the loop keeps stopping the robot
-  // With two cameras the overhead one paces the loop (and is recorded), the
-  // onboard one is read beside it.
+  // With two cameras the overhead one paces the loop, the onboard one is
+  // read beside it; both are recorded.
   const CameraSection& first = scene.overheadCamera() ? *scene.overheadCamera() : scene.camera;
   const CameraSection* second = scene.camera2 ? scene.onboardCamera() : nullptr;
   fo.limits = perception::FrameLimits::forDecimation(first.onboard() ? 1.0 : scene.perception.detector.decimate)
@@ -86,8 +87,11 @@ int runLivePush(const Scene& scene, const LiveRunOptions& opts, const std::files
   auto tracker = makeVisionTracker(scene);
   std::unique_ptr<Recorder> recorder;
   if (opts.record) {
-    checkRecordingSpace(out_dir, *opts.record, 30.0);
-    recorder = std::make_unique<Recorder>(out_dir, 30.0, WhenBehind::Drop, *opts.record);
+    // The first camera's frames pace the loop (and its replay); each camera's
+    // stamps are its arrivals, its latency recorded beside them.
+    const RecordingLayout layout = sceneRecordingLayout(scene, RecordingClock::Camera, /*exposure_stamps=*/false, 30.0, 30.0);
+    checkRecordingSpace(out_dir, *opts.record, layout);
+    recorder = std::make_unique<Recorder>(out_dir, layout, WhenBehind::Drop, *opts.record);
   }
   CameraSourceParams csp;
   csp.latency = first.latency;
@@ -126,20 +130,13 @@ int runReplay(const Scene& scene, const ReplayOptions& opts, const std::filesyst
   auto driver = makeNullDriver();
   robot_io::SafetyLayer safety(*driver, scene.robot.safety);
 
-  auto frames = perception::openVideoFile(opts.video);
-  const std::filesystem::path dir = opts.video.parent_path();
-  std::filesystem::path odom_file = opts.odometry;
-  if (odom_file.empty() && std::filesystem::exists(dir / "odometry.csv")) odom_file = dir / "odometry.csv";
-  std::vector<std::pair<double, std::array<double, 7>>> odometry;
-  if (!odom_file.empty()) odometry = loadOdometryCsv(odom_file);
+  RecordingInput input = openRecording(scene, opts.video, opts.odometry);
   auto tracker = makeVisionTracker(scene);
   std::filesystem::path background = opts.background;
-  if (background.empty() && std::filesystem::exists(dir / "background.png")) background = dir / "background.png";
+  if (background.empty() && std::filesystem::exists(input.dir / "background.png")) background = input.dir / "background.png";
   setBackgroundImage(*tracker, background);
-  // A recording holds the first camera's frames: the overhead one, or the
-  // camera on the robot when it is the scene's only camera.
-  const CameraSection& recorded = scene.overheadCamera() ? *scene.overheadCamera() : scene.camera;
-  CameraStateSource source(*frames, *tracker, std::move(odometry), recorded.latency);
+  const std::string what = input.describe;
+  ReplayStateSource source(std::move(input.cameras), *tracker, std::move(input.odometry), input.clock);
 
   PushSession session(sp, planOnMap(map, planner, scene.robot_radius, scene.corridor), *controller, safety);
   PushRun run(opts.run, scene, out_dir, 30.0, WhenBehind::Wait);  // no clock to keep: the videos keep every frame
@@ -147,8 +144,9 @@ int runReplay(const Scene& scene, const ReplayOptions& opts, const std::filesyst
   session.setOverlay([&tracker](cv::Mat& f, const Corridor* c, const TickState& st, const control::SkillOutput* o) {
     tracker->drawOverlay(f, c, st, o);
   });
-  spdlog::info("replay: {} (odometry: {}, background: {})", frames->describe(),
-               odom_file.empty() ? "none" : odom_file.string(), background.empty() ? "none" : background.string());
+  spdlog::info("replay: {} (odometry: {}, background: {})", what,
+               input.odometry_file.empty() ? "none" : input.odometry_file.string(),
+               background.empty() ? "none" : background.string());
   const SessionResult r = session.run(source);
   spdlog::info("replay: {} frames, push would have ended {} ({}); outputs in {}", tracker->framesProcessed(),
                r.end_state, r.reason, out_dir.string());

@@ -45,7 +45,9 @@ void clearPushOutputs(const std::filesystem::path& dir) {
   // what this one did not do (a stale summary.json saying "delivered").
   static const char* const kOutputs[] = {
       "telemetry.csv", "summary.json", "summary.json.tmp", "path.csv", "corridor.json", "overlay.mp4", "overlay.avi",
-      "camera.mkv", "camera.mkv.timestamps", "camera.avi", "camera.avi.timestamps", "odometry.csv", "background.png",
+      "camera.mkv", "camera.mkv.timestamps", "camera.avi", "camera.avi.timestamps", "camera_onboard.mkv",
+      "camera_onboard.mkv.timestamps", "camera_onboard.avi", "camera_onboard.avi.timestamps", "recording.yaml",
+      "odometry.csv", "background.png",
       "trajectory.png", "trajectory.svg", "signals.png", "signals.svg", "activation.png", "activation.svg"};
   for (const char* f : kOutputs) {
     std::error_code ec;

@@ -15,19 +15,21 @@ namespace cp::pipeline {
 
 namespace {
 
-std::vector<VideoCodec> codecsFor(RecordCodec codec) {
+std::vector<VideoCodec> codecsFor(RecordCodec codec, const std::string& stem) {
   if (codec == RecordCodec::Lossless)
-    return {{"camera.mkv", cv::VideoWriter::fourcc('F', 'F', 'V', '1')},
-            {"camera.avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G')}};
+    return {{stem + ".mkv", cv::VideoWriter::fourcc('F', 'F', 'V', '1')},
+            {stem + ".avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G')}};
   // CRF 14 is well below x264's "visually lossless" 18; veryfast keeps a 720p stream
   // well inside one core. Replayed estimates: median 1.6 mm, p99 2.3 mm from the live ones (tests/apps; CRF 16: 2.2 mm median).
-  return {{"camera.mkv", cv::VideoWriter::fourcc('H', '2', '6', '4'), "-c:v libx264 -preset veryfast -crf 14 -pix_fmt yuv420p"},
-          {"camera.avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G')}};
+  return {{stem + ".mkv", cv::VideoWriter::fourcc('H', '2', '6', '4'), "-c:v libx264 -preset veryfast -crf 14 -pix_fmt yuv420p"},
+          {stem + ".avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G')}};
 }
 
-/// Bytes per second at 720p and 30 fps, measured (README, tests/apps).
-double bytesPerSecond(RecordCodec codec, double fps) {
-  return (codec == RecordCodec::Lossless ? 36e6 : 1.5e6) * fps / 30.0;
+/// Bytes per second of one camera, from those measured at 720p and 30 fps
+/// (README, tests/apps); a camera of unknown size counts as 720p.
+double bytesPerSecond(RecordCodec codec, const RecordedCamera& c) {
+  const double pixels = c.width > 0 && c.height > 0 ? static_cast<double>(c.width) * c.height : 1280.0 * 720.0;
+  return (codec == RecordCodec::Lossless ? 36e6 : 1.5e6) * pixels / (1280.0 * 720.0) * c.fps / 30.0;
 }
 
 }  // namespace
@@ -38,36 +40,76 @@ RecordCodec parseRecordCodec(const std::string& text, const std::string& option)
   throw InputError(option + ": must be compressed or lossless (got '" + text + "')");
 }
 
-void checkRecordingSpace(const std::filesystem::path& dir, RecordCodec codec, double fps) {
+void checkRecordingSpace(const std::filesystem::path& dir, RecordCodec codec, const RecordingLayout& layout,
+                         double seconds) {
   std::error_code ec;
   const auto space = std::filesystem::space(dir, ec);
   if (ec) return;  // unknown: record, and stop when the disk fills
-  const double hour = 3600.0 * bytesPerSecond(codec, fps);
-  if (static_cast<double>(space.available) < hour) {
-    char msg[256];
-    std::snprintf(msg, sizeof msg, "%s: %.1f GB free, an hour of %s recording needs %.1f GB (use --out elsewhere%s)",
-                  dir.string().c_str(), space.available / 1e9,
-                  codec == RecordCodec::Lossless ? "lossless" : "compressed", hour / 1e9,
+  double per_second = 0.0;
+  for (const RecordedCamera& c : layout.cameras) per_second += bytesPerSecond(codec, c);
+  const double needed = seconds * per_second;
+  if (static_cast<double>(space.available) < needed) {
+    char msg[320];
+    std::snprintf(msg, sizeof msg, "%s: %.1f GB free, %.0f s of %s recording needs %.1f GB (use --out elsewhere%s)",
+                  dir.string().c_str(), space.available / 1e9, seconds,
+                  codec == RecordCodec::Lossless ? "lossless" : "compressed", needed / 1e9,
                   codec == RecordCodec::Lossless ? ", or --record compressed" : "");
     throw InputError(msg);
   }
 }
 
-Recorder::Recorder(std::filesystem::path dir, double fps, WhenBehind when_behind, RecordCodec codec)
-    : odometry_file_(dir / "odometry.csv"), odometry_(odometry_file_),
-      video_(dir, codecsFor(codec), fps, /*with_stamps=*/true, when_behind) {
+Recorder::Recorder(std::filesystem::path dir, RecordingLayout layout, WhenBehind when_behind, RecordCodec codec)
+    : dir_(std::move(dir)), layout_(std::move(layout)), odometry_file_(dir_ / layout_.odometry),
+      odometry_(odometry_file_) {
   if (!odometry_) throw InputError(odometry_file_.string() + ": cannot write");
   odometry_ << "t,x,y,phi,vx,vy,omega,seq\n";
+  for (std::size_t i = 0; i < layout_.cameras.size(); ++i) {
+    RecordedCamera& c = layout_.cameras[i];
+    const auto codecs = codecsFor(codec, recordedVideoStem(i, c.mount));
+    c.video = codecs.front().file;  // until the encoder says which it took
+    videos_.push_back(std::make_unique<VideoFile>(dir_, codecs, c.fps, /*with_stamps=*/true, when_behind));
+  }
+  writeRecordingYaml(dir_, layout_);
 }
 
-void Recorder::recordFrame(const cv::Mat& frame, double stamp) {
-  if (recording_) video_.write(frame, stamp);
+Recorder::~Recorder() {
+  RecordingLayout written = layout_;
+  written.cameras.clear();
+  for (std::size_t i = 0; i < videos_.size(); ++i) {
+    const std::filesystem::path file = videos_[i]->openedFile();
+    videos_[i].reset();  // writes what is queued, closes the file
+    if (file.empty()) {
+      spdlog::warn("recording: camera {} ({}) delivered no frame; {} leaves it out", i, layout_.cameras[i].mount,
+                   kRecordingFile);
+      continue;
+    }
+    written.cameras.push_back(layout_.cameras[i]);
+    written.cameras.back().video = file;
+  }
+  try {
+    writeRecordingYaml(dir_, written);
+  } catch (const std::exception& e) {
+    spdlog::error("{} (the recording's videos stay; replay them with --video)", e.what());
+  }
+}
+
+int Recorder::cameraIndex(const std::string& mount) const {
+  for (std::size_t i = 0; i < layout_.cameras.size(); ++i)
+    if (layout_.cameras[i].mount == mount) return static_cast<int>(i);
+  return -1;
+}
+
+void Recorder::recordFrame(std::size_t camera, const cv::Mat& frame, double stamp) {
+  if (recording_ && camera < videos_.size()) videos_[camera]->write(frame, stamp);
 }
 
 void Recorder::recordOdometry(double stamp, const std::array<double, 7>& o) {
   if (!recording_) return;
-  char line[256];
-  std::snprintf(line, sizeof line, "%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.0f\n", stamp, o[0], o[1], o[2], o[3], o[4],
+  // The stamp as the videos' sidecars print theirs (a frame and the sample of
+  // its tick read back equal); the pose to the nanometre: replay feeds these
+  // very numbers to the estimator, and an onboard fix lever-arms the yaw.
+  char line[320];
+  std::snprintf(line, sizeof line, "%.6f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.0f\n", stamp, o[0], o[1], o[2], o[3], o[4],
                 o[5], o[6]);
   odometry_ << line;
   if (odometry_) return;

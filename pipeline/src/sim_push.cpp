@@ -3,6 +3,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+
 #include "control/controller_factory.hpp"
 #include "core/errors.hpp"
 #include "perception/floor_pose.hpp"
@@ -48,11 +50,15 @@ int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::f
     source = std::make_unique<SimStateSource>(world, dt, room->renderer.get(), room->onboard.get(), *tracker);
     source->setOnboardRate(scene.sim.onboard_fps);
     if (opts.record) {
-      checkRecordingSpace(out_dir, *opts.record, scene.sim.control_rate);
+      // Lockstep: one odometry sample per tick paces the replay, and the
+      // stamps are the exposures' own. The push cannot outlast its time limit.
+      const RecordingLayout layout = sceneRecordingLayout(scene, RecordingClock::Odometry, /*exposure_stamps=*/true,
+                                                          scene.sim.control_rate, scene.sim.onboard_fps);
+      checkRecordingSpace(out_dir, *opts.record, layout, std::min(3600.0, scene.sim.time_limit));
       // The overhead background, for replaying the recording's footprint.
       if (!background.empty() && !cv::imwrite((out_dir / "background.png").string(), background))
         throw InputError((out_dir / "background.png").string() + ": cannot write");
-      recorder = std::make_unique<Recorder>(out_dir, scene.sim.control_rate, WhenBehind::Wait, *opts.record);
+      recorder = std::make_unique<Recorder>(out_dir, layout, WhenBehind::Wait, *opts.record);
       source->setRecorder(recorder.get());
     }
   } else {

@@ -23,6 +23,11 @@ void SimStateSource::truth(TickState& out) const {
   out.true_object = world_.objectCentre();
 }
 
+void SimStateSource::record(const std::string& mount, const cv::Mat& frame, double stamp) {
+  if (!recorder_) return;
+  if (const int i = recorder_->cameraIndex(mount); i >= 0) recorder_->recordFrame(static_cast<std::size_t>(i), frame, stamp);
+}
+
 bool SimStateSource::next(TickState& out) {
   if (!first_) world_.step(dt_);
   first_ = false;
@@ -49,7 +54,7 @@ bool SimStateSource::next(TickState& out) {
   out.frame.release();
   if (renderer_) {
     out.frame = renderer_->render(world_);
-    if (recorder_) recorder_->recordFrame(out.frame, now);
+    record("overhead", out.frame, now);
     tracker_->update(out.frame, now, now, out);
   }
   if (onboard_ && now + 0.5 * dt_ < next_onboard_) {
@@ -62,7 +67,7 @@ bool SimStateSource::next(TickState& out) {
     // (The onboard stage times add to the overhead ones.)
     cv::Mat view = onboard_->render(world_);
     if (blackout_ && blackout_(now)) view.setTo(cv::Scalar(90, 90, 90));
-    if (recorder_ && !renderer_) recorder_->recordFrame(view, now);
+    record("onboard", view, now);
     tracker_->updateOnboard(view, now, now, out);
     if (!renderer_) {
       last_view_ = view;

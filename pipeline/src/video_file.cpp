@@ -44,6 +44,11 @@ std::size_t VideoFile::dropped() const {
   return dropped_;
 }
 
+std::filesystem::path VideoFile::openedFile() const {
+  std::lock_guard lock(mutex_);
+  return opened_;
+}
+
 namespace {
 
 /// Starts `ffmpeg` reading raw BGR frames of `size` from a pipe; null when
@@ -73,6 +78,10 @@ void VideoFile::open(const cv::Size& size) {
       opened = writer_.open(path.string(), c.fourcc, fps_, size);
     }
     if (opened) {
+      {
+        std::lock_guard lock(mutex_);
+        opened_ = c.file;
+      }
       if (with_stamps_) {
         stamps_.open(path.string() + ".timestamps");
         stamps_ << "frame,t\n";

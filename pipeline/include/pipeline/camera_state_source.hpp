@@ -1,10 +1,10 @@
 #pragma once
-// A camera (device, MJPEG/HTTP stream, or a recorded video for replay) and
-// the robot's odometry as the push loop's state source. Live: the loop runs
+// A live camera (device, MJPEG/HTTP stream, or a video file played as one)
+// and the robot's odometry as the push loop's state source: the loop runs
 // on the monotonic clock and a stalled camera yields stale ticks (so the
 // safety layer stops the robot, and the push resumes when frames return)
-// until the stall outlasts `camera_lost_timeout`. Replay: the clock is the
-// recording's own timestamps, odometry comes from the recorded file.
+// until the stall outlasts `camera_lost_timeout`. (Replay of a recording:
+// replay_state_source.hpp.)
 #include <optional>
 #include <utility>
 #include <vector>
@@ -28,15 +28,13 @@ struct CameraSourceParams {
 
 class CameraStateSource : public StateSource {
  public:
-  /// Live: odometry from `driver` (may be null), recorded by `recorder` (may be null).
+  /// Odometry from `driver` (may be null); `recorder` (may be null) records
+  /// it and the frames (the first camera's as its camera 0).
   CameraStateSource(perception::FrameSource& frames, VisionTracker& tracker, robot_io::Driver* driver,
                   Recorder* recorder, const CameraSourceParams& params);
-  /// Replay: the recording's clock, and its odometry samples (may be empty).
-  CameraStateSource(perception::FrameSource& frames, VisionTracker& tracker,
-                  std::vector<std::pair<double, std::array<double, 7>>> odometry, double latency = 0.0);
-  /// Live with two cameras: `frames` is the overhead camera (it paces the
-  /// loop and is the one recorded); this one, the camera on the robot, is
-  /// read without waiting each tick and fused as well.
+  /// With two cameras: `frames` is the overhead camera (it paces the loop);
+  /// this one, the camera on the robot, is read without waiting each tick,
+  /// fused as well, and recorded as the recorder's onboard camera.
   void setSecondCamera(perception::FrameSource* frames, double latency) {
     second_ = frames;
     second_latency_ = latency;
@@ -44,7 +42,6 @@ class CameraStateSource : public StateSource {
 
   bool next(TickState& out) override;
   std::string endReason() const override { return reason_; }
-  bool endIsNormal() const override { return replay_; }
   std::optional<std::string> inputFault() const override;
   std::optional<PerceptionCounts> perceptionCounts() const override {
     return tracker_.counts(frames_.droppedFrames());
@@ -58,11 +55,7 @@ class CameraStateSource : public StateSource {
   robot_io::Driver* driver_ = nullptr;
   Recorder* recorder_ = nullptr;
   CameraSourceParams params_;
-  bool replay_ = false;
-  std::vector<std::pair<double, std::array<double, 7>>> odometry_;
-  std::size_t next_odometry_ = 0;
   double stall_start_ = -1.0;
-  double last_t_ = 0.0;
   double now_ = 0.0;  ///< the last tick's time
   std::string reason_ = "input ended";
 };

@@ -15,7 +15,7 @@ namespace cp::pipeline {
 struct LiveRunOptions {
   RunOptions run;
   double wait_timeout = 10.0;   ///< s to see robot and object
-  /// camera.mkv + odometry.csv for replay (nullopt: not recorded).
+  /// Every camera's video, odometry.csv and recording.yaml for replay (nullopt: not recorded).
   std::optional<RecordCodec> record = RecordCodec::Compressed;
 };
 
@@ -24,8 +24,8 @@ int runLivePush(const Scene& scene, const LiveRunOptions& opts, const std::files
 
 struct ReplayOptions {
   RunOptions run;
-  std::filesystem::path video;
-  std::filesystem::path odometry;   ///< empty: <video dir>/odometry.csv when it exists
+  std::filesystem::path video;      ///< a recording (directory or video) or any video: openRecording()
+  std::filesystem::path odometry;   ///< empty: the recording's odometry.csv when it exists
   std::filesystem::path background; ///< empty: <video dir>/background.png when it exists, else none
 };
 

@@ -1,22 +1,25 @@
 #pragma once
 // Records what a push saw, so any run can be replayed and inspected later:
-// the raw camera frames (lossless FFV1 video, MJPG where FFV1 is missing)
-// with one timestamp per frame in a sidecar, and the wheel odometry.
+// the raw frames of each camera (H.264 or lossless FFV1) with one timestamp
+// per frame in a sidecar, the wheel odometry, and recording.yaml saying
+// which file is which camera (the layout: recording.hpp).
 #include <opencv2/core.hpp>
 
 #include <array>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "pipeline/recording.hpp"
 #include "pipeline/video_file.hpp"
 
 namespace cp::pipeline {
 
-/// compressed: H.264 (x264, CRF 14) in camera.mkv, about 1.4 MB/s for rendered 720p at 15 fps,
+/// compressed: H.264 (x264, CRF 14) in camera.mkv (per camera: recording.hpp), about 1.4 MB/s for rendered 720p at 15 fps,
 /// replayed estimates within about a millimetre of the live ones
 /// (tests/apps); MJPEG in camera.avi where no H.264 encoder exists.
 /// lossless: FFV1 in camera.mkv, about 36 MB/s at 720p.
@@ -25,27 +28,42 @@ enum class RecordCodec { Compressed, Lossless };
 /// "compressed" | "lossless"; InputError naming `option` otherwise.
 RecordCodec parseRecordCodec(const std::string& text, const std::string& option);
 
-/// Refuses (InputError) to record into `dir` when an hour of recording at
-/// `fps` with `codec` would not fit on its disk.
-void checkRecordingSpace(const std::filesystem::path& dir, RecordCodec codec, double fps);
+/// Refuses (InputError) to record into `dir` when `seconds` of recording
+/// every camera of `layout` (its size and frame rate) with `codec` would not
+/// fit on its disk.
+void checkRecordingSpace(const std::filesystem::path& dir, RecordCodec codec, const RecordingLayout& layout,
+                         double seconds = 3600.0);
 
 class Recorder {
  public:
-  /// Writes <dir>/camera.mkv (+ camera.mkv.timestamps) and <dir>/odometry.csv.
-  /// `when_behind`: Drop for a live loop (never lose time), Wait for a
-  /// lockstep simulation (never lose a frame).
-  Recorder(std::filesystem::path dir, double fps, WhenBehind when_behind, RecordCodec codec = RecordCodec::Compressed);
+  /// Writes, for each camera of `layout`, <dir>/<recordedVideoStem>.mkv (+ its
+  /// .timestamps sidecar), and <dir>/odometry.csv and <dir>/recording.yaml
+  /// (recording.hpp). `when_behind`: Drop for a live loop (never lose time),
+  /// Wait for a lockstep simulation (never lose a frame).
+  Recorder(std::filesystem::path dir, RecordingLayout layout, WhenBehind when_behind,
+           RecordCodec codec = RecordCodec::Compressed);
+  /// Closes the videos and writes recording.yaml again with the files the
+  /// encoders chose (camera.avi where no .mkv encoder exists); a camera that
+  /// delivered no frame is left out of it.
+  ~Recorder();
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
+
+  /// Index of the camera of this mount in the layout, or -1.
+  int cameraIndex(const std::string& mount) const;
   /// A failed write (a full disk) stops the recording, never the push: the
   /// error is logged once, naming the file, and later calls do nothing.
-  void recordFrame(const cv::Mat& frame, double stamp);
+  void recordFrame(std::size_t camera, const cv::Mat& frame, double stamp);
   void recordOdometry(double stamp, const std::array<double, 7>& odometry);
   bool recording() const { return recording_; }
 
  private:
+  std::filesystem::path dir_;
+  RecordingLayout layout_;
   std::filesystem::path odometry_file_;
   std::ofstream odometry_;
   bool recording_ = true;
-  VideoFile video_;  ///< encodes on its own thread
+  std::vector<std::unique_ptr<VideoFile>> videos_;  ///< one per camera, each encoding on its own thread
 };
 
 /// Reads odometry.csv as written by Recorder: (stamp, [x, y, phi, vx, vy, omega, seq]).

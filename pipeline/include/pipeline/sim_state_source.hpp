@@ -6,6 +6,7 @@
 // ("vision").
 #include <functional>
 #include <memory>
+#include <string>
 
 #include "pipeline/recorder.hpp"
 #include "pipeline/tick_state.hpp"
@@ -44,12 +45,13 @@ class SimStateSource : public StateSource {
     if (!tracker_) return std::nullopt;
     return tracker_->counts(0);
   }
-  /// Records every rendered frame and the odometry (vision mode): the
-  /// overhead frames when there is an overhead camera, else the onboard ones.
+  /// Records every rendered frame of each camera (into the recorder's
+  /// camera of its mount) and the odometry of every tick (vision mode).
   void setRecorder(Recorder* recorder) { recorder_ = recorder; }
 
  private:
   void truth(TickState& out) const;
+  void record(const std::string& mount, const cv::Mat& frame, double stamp);
 
   sim::World& world_;
   double dt_;

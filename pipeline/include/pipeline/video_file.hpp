@@ -45,6 +45,9 @@ class VideoFile {
   /// Queues a copy of the frame (the caller may draw on its own afterwards).
   void write(const cv::Mat& frame, double stamp = 0.0);
   std::size_t dropped() const;
+  /// The file the encoder opened (one of the codecs' names), empty before
+  /// the first frame or when no encoder could open it.
+  std::filesystem::path openedFile() const;
   /// Below this much free space the video stops growing (the push goes on).
   static constexpr std::uintmax_t kMinFreeBytes = 200u << 20;
 
@@ -63,6 +66,7 @@ class VideoFile {
   std::deque<std::pair<cv::Mat, double>> queue_;
   bool closing_ = false;
   std::size_t dropped_ = 0;
+  std::filesystem::path opened_;  ///< guarded by mutex_
   // Writer thread only:
   cv::VideoWriter writer_;
   FILE* pipe_ = nullptr;  ///< the ffmpeg process, when the codec asks for it
