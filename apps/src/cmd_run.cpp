@@ -50,6 +50,7 @@ struct ReplayCli {
   CommonOptions common;
   pipeline::ReplayOptions replay;
   std::vector<double> goal;
+  bool no_video = false;
 };
 
 Registration replay_reg{"replay", [](CLI::App& parent) -> Runner {
@@ -64,6 +65,7 @@ Registration replay_reg{"replay", [](CLI::App& parent) -> Runner {
                   "image of the empty scene, for the object's radius (default: background.png beside the video)");
   cmd->add_option("--goal", o->goal, "goal X Y; default the scene's")->expected(2);
   cmd->add_option("--controller", o->replay.run.controller, "controller to run open loop");
+  cmd->add_flag("--no-video", o->no_video, "do not write overlay.mp4");
   addConsoleOptions(*cmd, o->replay.run.console);
   return [o]() -> int {
     if (o->common.config.empty()) throw InputError("replay: --config scene.yaml is required");
@@ -74,6 +76,7 @@ Registration replay_reg{"replay", [](CLI::App& parent) -> Runner {
     if (!o->goal.empty()) scene.goal = Vec2(o->goal[0], o->goal[1]);
     pipeline::ReplayOptions replay = o->replay;
     replay.run.headless = o->common.headless;
+    replay.run.overlay_video = !o->no_video;
     return pipeline::runReplay(scene, replay, out);
   };
 }};

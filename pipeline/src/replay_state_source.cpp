@@ -33,13 +33,26 @@ RecordingInput openRecording(const Scene& scene, const fs::path& video, const fs
   if (!fs::exists(video)) throw InputError("--video: " + video.string() + ": no such file");
   RecordingInput in;
   const std::optional<RecordingLayout> layout = layoutOf(video, in.dir);
+  if (layout) in.clock = layout->clock;
+  // Every file first: a recording with a hole is refused before any work.
   if (layout) {
-    in.clock = layout->clock;
     for (const RecordedCamera& c : layout->cameras) {
       const fs::path file = in.dir / c.video, stamps = in.dir / c.timestamps();
       const std::string what = "the " + c.mount + " camera's";
       if (!fs::exists(file)) throw InputError(file.string() + ": missing (" + kRecordingFile + " names it as " + what + " video)");
       if (!fs::exists(stamps)) throw InputError(stamps.string() + ": missing (" + what + " frame timestamps)");
+    }
+  }
+  in.odometry_file = odometry;
+  const fs::path own = in.dir / (layout ? layout->odometry : fs::path("odometry.csv"));
+  if (in.odometry_file.empty() && (fs::exists(own) || in.clock == RecordingClock::Odometry)) in.odometry_file = own;
+  if (!in.odometry_file.empty() && !fs::exists(in.odometry_file))
+    throw InputError(in.odometry_file.string() + ": missing (the recording's odometry" +
+                     (in.clock == RecordingClock::Odometry ? ", which paces its replay)" : ")"));
+
+  if (layout) {
+    for (const RecordedCamera& c : layout->cameras) {
+      const fs::path file = in.dir / c.video;
       const bool onboard = c.mount == "onboard";
       if (!(onboard ? scene.onboardCamera() : scene.overheadCamera())) {
         spdlog::warn("replay: {} holds the {} camera, which {} has not: left out", file.string(), c.mount,
@@ -47,7 +60,7 @@ RecordingInput openRecording(const Scene& scene, const fs::path& video, const fs
         continue;
       }
       perception::FrameSourceOptions fo;
-      fo.timestamps = stamps;
+      fo.timestamps = in.dir / c.timestamps();
       in.cameras.push_back({perception::openVideoFile(file, fo), onboard, c.latency});
       in.describe += (in.describe.empty() ? "" : ", ") + file.string() + " (" + c.mount + ")";
     }
@@ -61,18 +74,13 @@ RecordingInput openRecording(const Scene& scene, const fs::path& video, const fs
     in.cameras.push_back({perception::openVideoFile(video), first.onboard(), first.latency});
     in.describe = video.string() + " (" + first.mount + ")";
   }
-  in.odometry_file = odometry;
-  const fs::path own = in.dir / (layout ? layout->odometry : fs::path("odometry.csv"));
-  if (in.odometry_file.empty() && (fs::exists(own) || in.clock == RecordingClock::Odometry)) in.odometry_file = own;
-  if (!in.odometry_file.empty()) {
-    if (!fs::exists(in.odometry_file))
-      throw InputError(in.odometry_file.string() + ": missing (the recording's odometry, which paces its replay)");
-    in.odometry = loadOdometryCsv(in.odometry_file);
-  } else if (scene.onboardCamera()) {
+  if (!in.odometry_file.empty()) in.odometry = loadOdometryCsv(in.odometry_file);
+  if (in.clock == RecordingClock::Odometry && in.odometry.empty())
+    throw InputError(in.odometry_file.string() + ": no sample (the recording's replay is paced by its odometry)");
+  if (in.odometry_file.empty() && scene.onboardCamera())
     spdlog::warn("replay: no odometry beside {}: the camera on the robot places the object from the robot's pose, "
                  "known only where anchors are in view",
                  video.string());
-  }
   return in;
 }
 

@@ -2,37 +2,13 @@
 // recording, and get the same estimates back.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
 #include <filesystem>
-#include <map>
-#include <sstream>
 
 #include "process.hpp"
+#include "replay_compare.hpp"
 
 using namespace cp::test;
-
-namespace {
-struct Est {
-  double rx, ry, ox, oy;
-};
-/// t -> estimates, for the rows where both robot and object are known.
-std::map<long long, Est> estimates(const std::string& telemetry) {
-  std::map<long long, Est> out;
-  std::istringstream in(readFile(telemetry));
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    std::vector<std::string> c;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) c.push_back(cell);
-    if (c.size() < 6 || c[1].empty() || c[4].empty()) continue;
-    out[std::llround(std::stod(c[0]) * 1000)] = {std::stod(c[1]), std::stod(c[2]), std::stod(c[4]), std::stod(c[5])};
-  }
-  return out;
-}
-}  // namespace
 
 TEST(SimAndReplay, VisionPushDeliversAndItsRecordingReplaysToTheSameEstimates) {
   const std::string dir = tempDir("sim_replay");
@@ -45,33 +21,27 @@ TEST(SimAndReplay, VisionPushDeliversAndItsRecordingReplaysToTheSameEstimates) {
   EXPECT_EQ(sim.code, 0) << sim.output;
   EXPECT_TRUE(summary["delivered"].get<bool>());
   for (const char* f : {"telemetry.csv", "trajectory.png", "signals.png", "overlay.mp4", "path.csv", "corridor.json",
-                        "camera.mkv", "camera.mkv.timestamps", "odometry.csv"})
+                        "camera.mkv", "camera.mkv.timestamps", "odometry.csv", "recording.yaml"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/sim/" + f)) << f;
 
+  // A one-camera overhead recording is laid out as ever: camera.mkv alone.
+  EXPECT_FALSE(std::filesystem::exists(dir + "/sim/camera_onboard.mkv"));
   const auto replay = run({"replay", "--config", scene("short_scene.yaml"), "--video", dir + "/sim/camera.mkv",
                            "--background", dir + "/sim/background.png", "--out", dir + "/replay"},
                           dir + "/replay.log");
   ASSERT_EQ(replay.code, 0) << replay.output;
-  const auto a = estimates(dir + "/sim/telemetry.csv");
-  const auto b = estimates(dir + "/replay/telemetry.csv");
-  int matched = 0;
-  std::vector<double> diff;
-  for (const auto& [t, e] : b) {
-    const auto it = a.find(t);
-    if (it == a.end()) continue;
-    ++matched;
-    diff.push_back(std::hypot(e.rx - it->second.rx, e.ry - it->second.ry));
-    diff.push_back(std::hypot(e.ox - it->second.ox, e.oy - it->second.oy));
-  }
-  ASSERT_FALSE(diff.empty());
-  std::sort(diff.begin(), diff.end());
-  const double median = diff[diff.size() / 2], p99 = diff[diff.size() * 99 / 100], worst = diff.back();
+  const auto live = telemetryTicks(dir + "/sim/telemetry.csv");
+  const EstimateComparison cmp = compareEstimates(live, telemetryTicks(dir + "/replay/telemetry.csv"));
+  ASSERT_FALSE(cmp.diffs.empty());
+  const double median = cmp.quantile(0.5), p99 = cmp.quantile(0.99), worst = cmp.worst();
+  const int matched = cmp.matched;
+  const std::size_t live_ticks = live.size();
   const double seconds = summary["time_s"].get<double>();
   const double bytes = static_cast<double>(std::filesystem::file_size(dir + "/sim/camera.mkv"));
   std::printf("[measured] replay of the compressed recording (%.0f KB, %.1f KB/s at 1280x720): %d ticks matched of "
               "%zu, estimate difference median %.4f m, p99 %.4f m, worst %.4f m\n",
-              bytes / 1e3, bytes / 1e3 / std::max(1.0, seconds), matched, a.size(), median, p99, worst);
-  EXPECT_GT(matched, static_cast<int>(a.size() * 9 / 10));
+              bytes / 1e3, bytes / 1e3 / std::max(1.0, seconds), matched, live_ticks, median, p99, worst);
+  EXPECT_GT(matched, static_cast<int>(live_ticks * 9 / 10));
   EXPECT_LT(median, 0.002);
   EXPECT_LT(p99, 0.005);
 }
