@@ -73,10 +73,11 @@ int runLivePush(const Scene& scene, const LiveRunOptions& opts, const std::files
   try {
     frames = perception::openFrameSource(first.source, fo);
     if (second) {
-      // The second camera (the other mount) is read without waiting: the
-      // first one paces the loop.
+      // The second camera (the other mount) is read hardly waiting (a
+      // millisecond: the HTTP source refuses no wait at all): the first one
+      // paces the loop.
       perception::FrameSourceOptions fo2 = fo;
-      fo2.timeout = 0.0;
+      fo2.timeout = 1e-3;
       fo2.limits = perception::FrameLimits::forDecimation(1.0).withCamera(loadCameraIntrinsics(second->intrinsics));
       frames2 = perception::openFrameSource(second->source, fo2);
     }
