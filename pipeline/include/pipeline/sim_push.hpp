@@ -16,7 +16,8 @@ namespace cp::pipeline {
 struct SimRunOptions {
   RunOptions run;
   std::string sensing;   ///< empty: the scene's sim.sensing
-  /// Record the camera (camera.mkv) and odometry for replay; off by default:
+  /// Record every camera (camera.mkv, camera_onboard.mkv), the odometry and
+  /// recording.yaml for replay; off by default:
   /// the simulated world can be rendered again from its seed.
   std::optional<RecordCodec> record;
 };
