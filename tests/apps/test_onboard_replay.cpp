@@ -38,7 +38,9 @@ void writeFile(const std::string& file, const std::string& text) { std::ofstream
 TEST(OnboardReplay, AnOnboardPushReplaysToTheSameEstimatesTickByTick) {
   const std::string dir = tempDir("onboard_replay");
   // 22 s: the approach, the push and the first relocations around the box
-  // (from 19.9 s on), at about a second of CPU per simulated second.
+  // (from 19.9 s on). Cost, measured: about 34 CPU-s in all (the sim 27, of
+  // which the lossless encoder ~5 on its own thread; the replay 6), ~91 MB
+  // of recording in the test's output directory.
   const std::string scene_file = shortOnboardScene(dir, "22");
   ASSERT_FALSE(scene_file.empty()) << "data/scene_onboard.yaml has no 'time_limit: 300' any more";
   const auto sim = run({"sim", "--config", scene_file, "--record", "lossless", "--no-video", "--out", dir + "/sim",
