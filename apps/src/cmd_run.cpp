@@ -26,8 +26,10 @@ Registration run_reg{"run", [](CLI::App& parent) -> Runner {
   cmd->add_option("--camera", o->camera, "override camera.source");
   cmd->add_option("--wait", o->run.wait_timeout, "seconds to see robot and object before giving up")
       ->check(CLI::Range(0.1, 3600.0));
-  cmd->add_option("--record", o->record, "camera.mkv codec: compressed (H.264, default) | lossless (FFV1)");
-  cmd->add_flag("--no-record", o->no_record, "do not record camera.mkv and odometry.csv");
+  cmd->add_option("--record", o->record,
+                  "codec of each camera's video (camera.mkv, camera_onboard.mkv): compressed (H.264, default) | "
+                  "lossless (FFV1)");
+  cmd->add_flag("--no-record", o->no_record, "do not record the cameras and odometry.csv");
   addConsoleOptions(*cmd, o->run.run.console);
   return [o]() -> int {
     if (o->common.config.empty()) throw InputError("run: --config scene.yaml is required");
@@ -48,18 +50,22 @@ struct ReplayCli {
   CommonOptions common;
   pipeline::ReplayOptions replay;
   std::vector<double> goal;
+  bool no_video = false;
 };
 
 Registration replay_reg{"replay", [](CLI::App& parent) -> Runner {
   auto o = std::make_shared<ReplayCli>();
   auto* cmd = parent.add_subcommand("replay", "perception and the controller (open loop) on recorded footage");
   addCommonOptions(*cmd, o->common);
-  cmd->add_option("--video", o->replay.video, "recorded video (camera.mkv of a run, or any video)")->required();
-  cmd->add_option("--odometry", o->replay.odometry, "odometry.csv (default: beside the video)");
+  cmd->add_option("--video", o->replay.video,
+                  "a recording (its directory or its camera.mkv: every camera its recording.yaml lists), or any video")
+      ->required();
+  cmd->add_option("--odometry", o->replay.odometry, "odometry.csv (default: the recording's, beside the video)");
   cmd->add_option("--background", o->replay.background,
                   "image of the empty scene, for the object's radius (default: background.png beside the video)");
   cmd->add_option("--goal", o->goal, "goal X Y; default the scene's")->expected(2);
   cmd->add_option("--controller", o->replay.run.controller, "controller to run open loop");
+  cmd->add_flag("--no-video", o->no_video, "do not write overlay.mp4");
   addConsoleOptions(*cmd, o->replay.run.console);
   return [o]() -> int {
     if (o->common.config.empty()) throw InputError("replay: --config scene.yaml is required");
@@ -70,6 +76,7 @@ Registration replay_reg{"replay", [](CLI::App& parent) -> Runner {
     if (!o->goal.empty()) scene.goal = Vec2(o->goal[0], o->goal[1]);
     pipeline::ReplayOptions replay = o->replay;
     replay.run.headless = o->common.headless;
+    replay.run.overlay_video = !o->no_video;
     return pipeline::runReplay(scene, replay, out);
   };
 }};
