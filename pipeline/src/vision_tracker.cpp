@@ -74,8 +74,15 @@ void VisionTracker::adoptFloor(const perception::FloorCalibration& floor) {
   estimator_ = std::make_unique<perception::OverheadPoseEstimator>(*camera_, layout_, floor, params_.perception.pose);
 }
 
+void VisionTracker::setBackground(const cv::Mat& frame) {
+  background_.setBackground(frame);
+  for (VisionTracker* s : shadows_)
+    if (s->hasOverhead()) s->setBackground(frame);
+}
+
 void VisionTracker::addOdometry(double stamp, const std::array<double, 7>& o) {
   state_.addOdometry(stamp, Pose2{o[0], o[1], o[2]});
+  for (VisionTracker* s : shadows_) s->addOdometry(stamp, o);
 }
 
 PerceptionCounts VisionTracker::counts(long source_dropped) const {
@@ -93,11 +100,20 @@ PerceptionCounts VisionTracker::counts(long source_dropped) const {
 }
 
 void VisionTracker::update(const cv::Mat& frame, double stamp, double now, TickState& out) {
-  if (camera_) updateOverhead(frame, stamp, now, out);
-  else updateOnboard(frame, stamp, now, out);
+  if (!camera_) {
+    updateOnboard(frame, stamp, now, out);
+    return;
+  }
+  updateOverhead(frame, stamp, now, out);
+  TickState scratch;
+  for (VisionTracker* s : shadows_)
+    if (s->hasOverhead()) s->update(frame, stamp, now, scratch);
 }
 
 void VisionTracker::updateOnboard(const cv::Mat& frame, double stamp, double now, TickState& out) {
+  TickState scratch;
+  for (VisionTracker* s : shadows_)
+    if (s->hasOnboard()) s->updateOnboard(frame, stamp, now, scratch);
   const double t0 = monotonicNow();
   const std::optional<perception::OnboardObservation> obs = onboard_->observe(frame, stamp);
   const double t1 = monotonicNow();

@@ -9,6 +9,7 @@
 // overlay, since it owns the camera geometry.
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "control/push_controller.hpp"
 #include "core/corridor.hpp"
@@ -58,8 +59,18 @@ class VisionTracker {
   bool hasOverhead() const { return camera_.has_value(); }
   bool hasOnboard() const { return onboard_ != nullptr; }
 
-  /// The scene without robot and object, for the footprint segmentation.
-  void setBackground(const cv::Mat& frame) { background_.setBackground(frame); }
+  /// The scene without robot and object, for the footprint segmentation
+  /// (handed on to the shadows).
+  void setBackground(const cv::Mat& frame);
+
+  /// Another tracker (typically of one of this tracker's cameras alone) fed
+  /// the very same frames and odometry as this one: each overhead frame goes
+  /// to a shadow with an overhead camera, each onboard frame to one with an
+  /// onboard camera. Its estimates reach no tick; read them with its
+  /// refresh(). So the fused estimate and each camera's own are compared on
+  /// one trajectory (tests/pipeline/test_fused_push.cpp). Not owned; must
+  /// outlive this tracker's updates.
+  void addShadow(VisionTracker& shadow) { shadows_.push_back(&shadow); }
 
   /// Wheel odometry [x, y, phi, ...] (Robotino /data/odometry) measured at `stamp`.
   void addOdometry(double stamp, const std::array<double, 7>& odometry);
@@ -106,6 +117,7 @@ class VisionTracker {
   std::unique_ptr<perception::TagTracker> tag_tracker_;  ///< full-resolution regions around the predicted tags, after
   std::unique_ptr<perception::DetectionScreen> screen_;
   std::unique_ptr<OnboardView> onboard_;
+  std::vector<VisionTracker*> shadows_;
   perception::BackgroundModel background_;
   VisionParams params_;
   perception::StateEstimator state_;

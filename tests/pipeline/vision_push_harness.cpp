@@ -1,0 +1,99 @@
+#include "vision_push_harness.hpp"
+
+#include <cmath>
+
+#include "control/controller_factory.hpp"
+#include "pipeline/map_plan.hpp"
+#include "pipeline/push_run.hpp"
+#include "pipeline/sim_scene.hpp"
+#include "pipeline/sim_state_source.hpp"
+#include "planning/planner.hpp"
+#include "robot_io/safety_layer.hpp"
+
+namespace cp::pipeline::testing {
+
+void ErrorStats::add(double e) {
+  sum += e;
+  sum2 += e * e;
+  max = std::max(max, e);
+  ++n;
+}
+
+double ErrorStats::rms() const { return n ? std::sqrt(sum2 / n) : 1e9; }
+
+void PushProbe::onTick(const TickRecord& t) {
+  const TickState& st = t.state;
+  if (st.object_ok && st.true_object) {
+    const double e = (st.object - *st.true_object).norm();
+    object_error.add(e);
+    // The shadows' estimates at this very instant; counted only when all are valid.
+    shadow_error.resize(shadows.size());
+    std::vector<double> es;
+    for (const VisionTracker* s : shadows) {
+      TickState sst;
+      s->refresh(st.t, sst);
+      if (!sst.object_ok) break;
+      es.push_back((sst.object - *st.true_object).norm());
+    }
+    if (es.size() == shadows.size()) {
+      common.add(e);
+      for (std::size_t i = 0; i < es.size(); ++i) shadow_error[i].add(es[i]);
+    }
+  }
+  if (t.out && first_relocate < 0 && t.out->state == control::PushState::Relocate && st.t > 1.0)
+    first_relocate = st.t;
+  if (blackout_from >= 0 && st.t >= blackout_from && st.t < blackout_from + blackout_for) {
+    ++blackout_ticks;
+    if (std::hypot(t.sent.vx, t.sent.vy) > 1e-3) ++blackout_moving;
+  }
+  if (blackout_from >= 0 && st.true_object) {
+    const double back = blackout_from + blackout_for;
+    if (!object_at_return && st.t >= back) object_at_return = *st.true_object;
+    if (!object_after_return && st.t >= back + 5.0) object_after_return = *st.true_object;
+  }
+}
+
+VisionPushOutcome runVisionPush(const Scene& scene, const VisionPushOptions& options) {
+  auto room = makeSimulatedRoom(scene, true);
+  sim::World& world = *room->world;
+  planning::Planner planner(room->map, scene.planner);
+  auto controller = control::makeController(scene.skill.type, scene.skill);
+  auto driver = worldDriver(world);
+  robot_io::SafetyLayer safety(*driver, scene.robot.safety);
+  auto tracker = makeVisionTracker(scene);
+  for (VisionTracker* s : options.shadows) tracker->addShadow(*s);
+  if (room->renderer) tracker->setBackground(room->renderer->renderBackground());
+  SimStateSource source(world, 1.0 / scene.sim.control_rate, room->renderer.get(), room->onboard.get(), *tracker);
+  source.setOnboardRate(scene.sim.onboard_fps);
+  VisionPushOutcome o;
+  o.probe.shadows.assign(options.shadows.begin(), options.shadows.end());
+  const double blackout_seconds = options.blackout_seconds;
+  if (blackout_seconds > 0) {
+    o.probe.blackout_for = blackout_seconds;
+    // Blank the onboard view for `blackout_seconds` from the first relocation on.
+    source.setOnboardBlackout([&o, blackout_seconds](double t) {
+      if (o.probe.first_relocate < 0) return false;
+      if (o.probe.blackout_from < 0) o.probe.blackout_from = t;
+      return t < o.probe.blackout_from + blackout_seconds;
+    });
+  }
+  SessionParams sp = sessionParams(scene);
+  sp.time_limit = scene.sim.time_limit;
+  sp.log_states = false;
+  PushSession session(sp, planOnMap(room->map, planner, scene.robot_radius, scene.corridor), *controller, safety);
+  session.addObserver(&o.probe);
+  o.result = session.run(source);
+  return o;
+}
+
+Scene withOnlyCamera(const Scene& scene, const std::string& mount, double onboard_radius) {
+  Scene s = scene;
+  const CameraSection* c = mount == "onboard" ? scene.onboardCamera() : scene.overheadCamera();
+  if (!c) throw std::invalid_argument("withOnlyCamera: the scene has no " + mount + " camera");
+  s.camera = *c;
+  s.camera2.reset();
+  if (mount == "onboard" && !s.object_radius) s.object_radius = onboard_radius;
+  return s;
+}
+
+}  // namespace cp::pipeline::testing
