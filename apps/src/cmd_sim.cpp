@@ -15,7 +15,7 @@ struct SimCliOptions {
   bool no_video = false;
   std::string robot_url;
   std::string record;  ///< "" (not asked), compressed or lossless
-  std::string camera;  ///< demo: "" | overhead | onboard (which embedded scene)
+  std::string camera;  ///< demo: "" | overhead | onboard | both (which embedded scene)
 };
 
 /// The scene file: --config, else the embedded scene of the demo's --camera.
@@ -24,7 +24,8 @@ std::filesystem::path scenePath(const SimCliOptions& o) {
   if (!o.common.config.empty()) throw InputError("--camera: picks an embedded scene; not with --config");
   if (o.camera == "overhead") return defaultScenePath();
   if (o.camera == "onboard") return pipeline::dataDir() / "scene_onboard.yaml";
-  throw InputError("--camera: must be overhead or onboard (got '" + o.camera + "')");
+  if (o.camera == "both") return pipeline::dataDir() / "scene_fused.yaml";
+  throw InputError("--camera: must be overhead, onboard or both (got '" + o.camera + "')");
 }
 
 std::optional<pipeline::RecordCodec> recordCodec(const SimCliOptions& o) {
@@ -87,7 +88,8 @@ Registration demo_reg{"demo", [](CLI::App& parent) -> Runner {
       "demo", "the embedded scene: plan, push with the rendered camera in the loop, write all outputs");
   addSimOptions(cmd, *o);
   cmd->add_option("--camera", o->camera,
-                  "overhead (default: data/scene.yaml) | onboard (a camera on the robot: data/scene_onboard.yaml)");
+                  "overhead (default: data/scene.yaml) | onboard (a camera on the robot: data/scene_onboard.yaml) | "
+                  "both (the two fused: data/scene_fused.yaml)");
   return [o]() { return runSim(*o, "demo"); };
 }};
 
