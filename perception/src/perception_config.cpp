@@ -73,6 +73,7 @@ PerceptionConfig loadPerceptionConfig(const YamlReader& p) {
     read(r, "max_consecutive_rejections", t.max_consecutive_rejections, 0, 100000);
     read(r, "max_extrapolation", t.max_extrapolation, 0.0, 60.0);
     read(r, "initial_velocity_sigma", t.initial_velocity_sigma, 1e-6, 100.0);
+    read(r, "history_seconds", t.history_seconds, 0.0, 60.0);
   }
   {
     const YamlReader r = p.childOrEmpty("onboard");

@@ -2,8 +2,11 @@
 // dropouts; the object's constant-velocity tracker with outlier gating; ages.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
+#include <vector>
 
 #include "core/angles.hpp"
 #include "perception/state_estimator.hpp"
@@ -185,6 +188,88 @@ TEST(ObjectTracker, AgeRisesAndExtrapolationStops) {
   EXPECT_NEAR(e2.position.x(), e3.position.x(), 1e-9);
   EXPECT_LT(e3.position.x(), 0.2 + 0.2 * 0.5 + 0.02);
   EXPECT_EQ(e3.velocity, cp::Vec2::Zero());
+}
+
+// Two cameras with their own latencies: the onboard webcam's fixes (stamped
+// 0.15 s before they arrive) come after the overhead camera's newer ones.
+// Filtered in at their stamps they count almost as if they had come in
+// order; dropped as too old (history_seconds 0: what the tracker did
+// before), the estimate is the noisy overhead camera's alone.
+TEST(ObjectTracker, ALateFixFromASlowerCameraIsFilteredInNotDropped) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n(0, 1.0);
+  struct Fix {
+    double arrival, stamp;
+    cp::Vec2 z;
+    double sigma;
+  };
+  std::vector<Fix> fixes;
+  const auto truth = [](double t) { return cp::Vec2(1.0 + 0.1 * t, 2.0); };
+  for (int k = 0; k < 90; ++k) {  // overhead, 30 Hz, no latency, noisy
+    const double t = k / 30.0;
+    fixes.push_back({t, t, truth(t) + 0.02 * cp::Vec2(n(rng), n(rng)), 0.02});
+  }
+  for (int k = 0; k < 30; ++k) {  // onboard, 10 Hz, 0.15 s late, precise
+    const double t = 0.05 + k / 10.0;
+    fixes.push_back({t + 0.15, t, truth(t) + 0.004 * cp::Vec2(n(rng), n(rng)), 0.004});
+  }
+  const auto run = [&](bool by_arrival, double history_seconds) {
+    std::vector<Fix> order = fixes;
+    std::stable_sort(order.begin(), order.end(), [&](const Fix& a, const Fix& b) {
+      return by_arrival ? a.arrival < b.arrival : a.stamp < b.stamp;
+    });
+    ObjectTrackerParams p;
+    p.history_seconds = history_seconds;
+    ObjectTracker tr(p);
+    int late_accepted = 0;
+    double err = 0;
+    int m = 0;
+    double newest = -1;
+    for (const Fix& f : order) {
+      const bool late = f.stamp < newest;
+      const FixResult r = tr.addFix(f.stamp, f.z, f.sigma);
+      if (late && r == FixResult::Accepted) ++late_accepted;
+      newest = std::max(newest, f.stamp);
+      if (f.stamp > 1.0) err += (tr.estimate(newest).position - truth(newest)).norm(), ++m;
+    }
+    return std::make_pair(late_accepted, err / m);
+  };
+  const double keep = ObjectTrackerParams{}.history_seconds;
+  const auto [late_in_order, err_in_order] = run(false, keep);
+  const auto [late_by_arrival, err_by_arrival] = run(true, keep);
+  const auto [late_dropped, err_dropped] = run(true, 0.0);
+  std::printf("[measured] mean object error after 1 s: fixes in stamp order %.4f m; by arrival (onboard 0.15 s "
+              "late): filtered in at their stamps %.4f m (%d late fixes), dropped as too old %.4f m\n",
+              err_in_order, err_by_arrival, late_by_arrival, err_dropped);
+  EXPECT_EQ(late_in_order, 0);
+  EXPECT_EQ(late_dropped, 0);
+  EXPECT_GE(late_by_arrival, 28);  // every onboard fix (the first may come before any overhead one)
+  EXPECT_LT(err_by_arrival, 0.8 * err_dropped);
+  // The same information, so the same estimate once the late fix is in.
+  ObjectTracker a, b;
+  a.addFix(0.0, {0, 0});
+  a.addFix(0.1, {0.01, 0});
+  a.addFix(0.2, {0.02, 0}, 0.002);
+  b.addFix(0.0, {0, 0});
+  b.addFix(0.2, {0.02, 0}, 0.002);
+  EXPECT_EQ(b.addFix(0.1, {0.01, 0}), FixResult::Accepted);
+  EXPECT_LT((a.estimate(0.3).position - b.estimate(0.3).position).norm(), 1e-9);
+  EXPECT_LT((a.estimate(0.3).velocity - b.estimate(0.3).velocity).norm(), 1e-9);
+}
+
+TEST(ObjectTracker, ALateFixIsGatedAtItsStampAndTooOldOnesAreDropped) {
+  ObjectTrackerParams p;
+  p.history_seconds = 0.5;
+  ObjectTracker tr(p);
+  for (int k = 0; k <= 30; ++k) tr.addFix(k / 30.0, {1.0, 1.0});
+  // Late and wild: refused, without disturbing the estimate.
+  EXPECT_EQ(tr.addFix(0.9, {1.5, 1.0}), FixResult::RejectedOutlier);
+  EXPECT_LT((tr.estimate(1.0).position - cp::Vec2(1.0, 1.0)).norm(), 1e-3);
+  // Older than the kept history.
+  EXPECT_EQ(tr.addFix(0.3, {1.0, 1.0}), FixResult::RejectedTooOld);
+  // A late fix never moves the age back: the newest stamp stays the newest.
+  EXPECT_EQ(tr.addFix(0.8, {1.001, 1.0}), FixResult::Accepted);
+  EXPECT_NEAR(tr.estimate(1.2).age, 0.2, 1e-9);
 }
 
 TEST(StateEstimator, StaleWhenNothingIsSeenAndRadiusSaysWhereItCameFrom) {

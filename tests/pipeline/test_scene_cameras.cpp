@@ -152,3 +152,93 @@ TEST(SceneCameras, BadAnchorMountsAndFaceTagsAreRefused) {
   const std::string e4 = loadError(variant("scene_onboard.yaml", "facez", "y: 0.0,    z: 0.17, yaw: 0.0", "y: 0.0,    z: 0.01, yaw: 0.0"));
   EXPECT_NE(e4.find("tags.object_faces[1].z"), std::string::npos) << e4;
 }
+
+namespace {
+
+void expectSameMount(const perception::TagMount& a, const perception::TagMount& b, const std::string& what) {
+  EXPECT_EQ(a.id, b.id) << what;
+  EXPECT_DOUBLE_EQ(a.size, b.size) << what;
+  EXPECT_DOUBLE_EQ(a.height, b.height) << what;
+  EXPECT_DOUBLE_EQ(a.yaw_offset, b.yaw_offset) << what;
+  EXPECT_TRUE(a.offset.isApprox(b.offset)) << what;
+}
+
+void expectSameAnchor(const perception::AnchorTag& a, const perception::AnchorTag& b) {
+  EXPECT_EQ(a.id, b.id);
+  EXPECT_DOUBLE_EQ(a.size, b.size) << "anchor " << a.id;
+  EXPECT_EQ(a.mount, b.mount) << "anchor " << a.id;
+  EXPECT_TRUE(a.pose().isApprox(b.pose())) << "anchor " << a.id;
+}
+
+void expectSameCamera(const CameraSection& a, const CameraSection& b) {
+  EXPECT_EQ(a.source, b.source);
+  EXPECT_EQ(a.mount, b.mount);
+  EXPECT_EQ(a.intrinsics, b.intrinsics);
+  EXPECT_EQ(a.floor, b.floor);
+  EXPECT_DOUBLE_EQ(a.latency, b.latency);
+  EXPECT_TRUE(a.robotToOptical().isApprox(b.robotToOptical())) << a.mount;
+}
+
+// What makes two scenes one room, one robot and one push.
+void expectSamePush(const Scene& a, const Scene& b) {
+  EXPECT_EQ(a.map, b.map);
+  ASSERT_TRUE(a.goal && b.goal);
+  EXPECT_TRUE(a.goal->isApprox(*b.goal));
+  EXPECT_DOUBLE_EQ(a.goal_tolerance, b.goal_tolerance);
+  EXPECT_EQ(a.tags.family, b.tags.family);
+  expectSameMount(a.tags.robot, b.tags.robot, "robot tag");
+  expectSameMount(a.tags.object, b.tags.object, "object tag");
+  EXPECT_DOUBLE_EQ(a.robot_radius, b.robot_radius);
+  EXPECT_DOUBLE_EQ(a.max_speed, b.max_speed);
+  EXPECT_EQ(a.skill.type, b.skill.type);
+  EXPECT_EQ(a.sim.object, b.sim.object);
+  EXPECT_EQ(a.sim.objects, b.sim.objects);
+  EXPECT_TRUE(a.sim.robot_start.position().isApprox(b.sim.robot_start.position()));
+  EXPECT_DOUBLE_EQ(a.sim.robot_start.yaw, b.sim.robot_start.yaw);
+  EXPECT_TRUE(a.sim.object_start.position().isApprox(b.sim.object_start.position()));
+  EXPECT_DOUBLE_EQ(a.sim.object_start.yaw, b.sim.object_start.yaw);
+  EXPECT_EQ(a.sim.sensing, b.sim.sensing);
+  EXPECT_DOUBLE_EQ(a.sim.time_limit, b.sim.time_limit);
+  EXPECT_DOUBLE_EQ(a.sim.control_rate, b.sim.control_rate);
+  EXPECT_EQ(a.sim.seed, b.sim.seed);
+}
+
+}  // namespace
+
+// The scene format has no include, so data/scene_fused.yaml repeats
+// data/scene.yaml (the overhead camera and its placement) and
+// data/scene_onboard.yaml (the camera on the robot, the face tags, the wall
+// anchors, the walls' height): this fails as soon as one of the three drifts.
+TEST(SceneCameras, TheFusedSceneIsTheOtherTwoTogether) {
+  const Scene over = loadScene(dataDir() / "scene.yaml");
+  const Scene on = loadScene(dataDir() / "scene_onboard.yaml");
+  const Scene both = loadScene(dataDir() / "scene_fused.yaml");
+  expectSamePush(both, over);
+  expectSamePush(both, on);
+  ASSERT_NE(both.overheadCamera(), nullptr);
+  ASSERT_NE(both.onboardCamera(), nullptr);
+  expectSameCamera(*both.overheadCamera(), *over.overheadCamera());
+  expectSameCamera(*both.onboardCamera(), *on.onboardCamera());
+  EXPECT_DOUBLE_EQ(both.sim.camera_x, over.sim.camera_x);
+  EXPECT_DOUBLE_EQ(both.sim.camera_y, over.sim.camera_y);
+  EXPECT_DOUBLE_EQ(both.sim.camera_height, over.sim.camera_height);
+  EXPECT_DOUBLE_EQ(both.sim.camera_yaw, over.sim.camera_yaw);
+  EXPECT_DOUBLE_EQ(both.sim.obstacle_height, on.sim.obstacle_height);
+  EXPECT_DOUBLE_EQ(both.sim.onboard_fps, on.sim.onboard_fps);
+  // The radius as in the overhead scene (auto: the overhead footprint).
+  EXPECT_EQ(both.object_radius, over.object_radius);
+  // Every tag of the onboard scene, whose floor anchors are the overhead scene's.
+  ASSERT_EQ(both.tags.object_faces.size(), on.tags.object_faces.size());
+  for (std::size_t i = 0; i < on.tags.object_faces.size(); ++i) {
+    EXPECT_EQ(both.tags.object_faces[i].id, on.tags.object_faces[i].id);
+    EXPECT_DOUBLE_EQ(both.tags.object_faces[i].size, on.tags.object_faces[i].size);
+    EXPECT_TRUE(both.tags.object_faces[i].T_parent_tag.isApprox(on.tags.object_faces[i].T_parent_tag));
+  }
+  ASSERT_EQ(both.tags.anchors.size(), on.tags.anchors.size());
+  for (std::size_t i = 0; i < on.tags.anchors.size(); ++i) expectSameAnchor(both.tags.anchors[i], on.tags.anchors[i]);
+  for (const perception::AnchorTag& a : over.tags.anchors) {
+    const perception::AnchorTag* b = both.tags.findAnchor(a.id);
+    ASSERT_NE(b, nullptr) << "anchor " << a.id;
+    expectSameAnchor(*b, a);
+  }
+}

@@ -82,6 +82,11 @@ VisionPushOutcome runVisionPush(const Scene& scene, const VisionPushOptions& opt
   sp.log_states = false;
   PushSession session(sp, planOnMap(room->map, planner, scene.robot_radius, scene.corridor), *controller, safety);
   session.addObserver(&o.probe);
+  if (options.stop_when) {
+    SessionControl control;
+    control.stop_requested = [&o, &options] { return options.stop_when(o.probe); };
+    session.setControl(std::move(control));
+  }
   o.result = session.run(source);
   return o;
 }

@@ -54,6 +54,9 @@ struct VisionPushOptions {
   /// Trackers fed the same frames and odometry as the loop's (measured by
   /// the probe, never driving the robot).
   std::vector<VisionTracker*> shadows;
+  /// Polled every tick: true ends the push there (as the operator's Stop),
+  /// once the test has measured what it asks.
+  std::function<bool(const PushProbe&)> stop_when;
 };
 
 struct VisionPushOutcome {
