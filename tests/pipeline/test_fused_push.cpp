@@ -6,6 +6,10 @@
 // one of its cameras) run as shadows on the very same frames and odometry,
 // so the three object-estimate errors are measured on one trajectory, on
 // the same ticks, against the ground truth.
+// Cost: ~81 CPU-s on the shared 2-core machine (56.8 s simulated; mostly the
+// two renderers: the onboard view at 10 Hz and the overhead one at 30 Hz;
+// the shadows add only their detection and filtering). One push for the
+// three errors instead of three pushes.
 #include <gtest/gtest.h>
 
 #include <cstdio>
