@@ -5,10 +5,14 @@
 // idle world of the same run as its baseline.
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "core/angles.hpp"
 #include "core/tag_mount.hpp"
+#include "planning/map_io.hpp"
 #include "sim/onboard_renderer.hpp"
 #include "sim/overhead_renderer.hpp"
 #include "sim/world.hpp"
@@ -167,7 +171,48 @@ void runOnboard(benchmark::State& state, double pitch_deg, bool room) {
   OnboardRenderer renderer(cam, cameraOpticalPose(0.15, 0.0, 0.35, 0.0, pitch_deg * kPi / 180.0, 0.0), scene,
                            RenderParams{});
   for (auto _ : state) benchmark::DoNotOptimize(renderer.render(world).data);
- 
+}
+
+// The onboard push's own view (data/scene_onboard.yaml): the demo room's map
+// (data/maps/room.yaml), data/camera_onboard.yaml at the scene's on_robot
+// pose, the large box with its four face tags and top tag, the floor and wall
+// anchors, walls of 0.5 m; the robot and the box at eight poses of a
+// delivered run (corridor_push sim --config data/scene_onboard.yaml), one
+// per iteration in turn.
+void BM_OnboardRenderScenePush(benchmark::State& state) {
+  static const OccupancyGrid room = planning::loadMap(std::string(CP_SOURCE_DIR) + "/data/maps/room.yaml");
+  const CameraIntrinsics cam = loadCameraIntrinsics(std::string(CP_SOURCE_DIR) + "/data/camera_onboard.yaml");
+  OnboardScene scene;
+  for (int k = 0; k < 4; ++k) {
+    const double yaw = std::array<double, 4>{kPi, 0.0, 0.5 * kPi, -0.5 * kPi}[k];
+    const double x = std::array<double, 4>{-0.152, 0.152, 0.0, 0.0}[k];
+    const double y = std::array<double, 4>{0.0, 0.0, 0.127, -0.127}[k];
+    scene.object_tags.push_back({2 + k, 0.12, uprightTag(x, y, 0.17, yaw)});
+  }
+  scene.world_tags = {{10, 0.20, faceUpTag(0.45, 0.45, 0.0, 0.0)},      {11, 0.20, faceUpTag(5.55, 0.45, 0.0, 0.0)},
+                      {12, 0.20, faceUpTag(2.50, 4.50, 0.0, 0.0)},      {13, 0.20, faceUpTag(5.55, 4.55, 0.0, 0.0)},
+                      {20, 0.20, uprightTag(2.99, 1.50, 0.38, kPi)},    {21, 0.20, uprightTag(2.99, 0.40, 0.38, kPi)},
+                      {22, 0.20, uprightTag(5.89, 2.60, 0.38, kPi)},    {23, 0.20, uprightTag(5.89, 3.60, 0.38, kPi)},
+                      {24, 0.20, uprightTag(4.00, 4.89, 0.38, -0.5 * kPi)}, {25, 0.20, uprightTag(5.30, 4.89, 0.38, -0.5 * kPi)},
+                      {26, 0.20, uprightTag(4.39, 1.30, 0.38, kPi)}};
+  scene.object_top_tag = RenderTag{1, 0.16, 0.25, 0.0, Vec2::Zero()};
+  scene.obstacle_height = 0.5;
+  OnboardRenderer renderer(cam, cameraOpticalPose(0.10, 0.0, 0.30, 0.0, 0.30, 0.0), scene, RenderParams{});
+  // robot x, y, yaw; box x, y (the box turned like the robot)
+  const double poses[8][5] = {{0.38, 1.00, 0.00, 1.10, 1.00}, {1.72, 1.79, 0.78, 2.00, 2.05},
+                              {2.43, 2.94, -0.07, 2.82, 2.90}, {4.17, 2.81, 0.44, 4.51, 2.99},
+                              {4.33, 2.63, 1.05, 4.54, 3.00}, {4.42, 2.89, 1.06, 4.60, 3.22},
+                              {4.75, 4.01, -0.05, 5.12, 3.96}, {4.95, 4.25, -0.79, 5.19, 3.95}};
+  std::vector<World> worlds;
+  worlds.reserve(8);
+  for (const auto& p : poses) {
+    // 3 cm further from the box than in the run (no start in contact).
+    const Vec2 away = (Vec2(p[0], p[1]) - Vec2(p[3], p[4])).normalized() * 0.03;
+    worlds.emplace_back(WorldParams{}, findObject(objects(), "large_box"), &room,
+                        Pose2{p[0] + away.x(), p[1] + away.y(), p[2]}, Pose2{p[3], p[4], p[2]}, 1);
+  }
+  std::size_t k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(renderer.render(worlds[k++ % worlds.size()]).data);
 }
 
 void BM_OnboardRender640x480Room(benchmark::State& s) { runOnboard(s, 10.0, true); }
@@ -184,6 +229,7 @@ BENCHMARK(BM_WorldPushLShapeBigMap)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WorldConstructBigMap)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderBackground1280x720)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Render1280x720)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OnboardRenderScenePush)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OnboardRender640x480Room)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OnboardRender640x480BigMap)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OnboardRender640x480BigMapLevel)->Unit(benchmark::kMillisecond);
