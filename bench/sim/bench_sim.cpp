@@ -179,7 +179,7 @@ void runOnboard(benchmark::State& state, double pitch_deg, bool room) {
 // anchors, walls of 0.5 m; the robot and the box at eight poses of a
 // delivered run (corridor_push sim --config data/scene_onboard.yaml), one
 // per iteration in turn.
-void BM_OnboardRenderScenePush(benchmark::State& state) {
+void runScenePush(benchmark::State& state, bool reference) {
   static const OccupancyGrid room = planning::loadMap(std::string(CP_SOURCE_DIR) + "/data/maps/room.yaml");
   const CameraIntrinsics cam = loadCameraIntrinsics(std::string(CP_SOURCE_DIR) + "/data/camera_onboard.yaml");
   OnboardScene scene;
@@ -212,8 +212,16 @@ void BM_OnboardRenderScenePush(benchmark::State& state) {
                         Pose2{p[0] + away.x(), p[1] + away.y(), p[2]}, Pose2{p[3], p[4], p[2]}, 1);
   }
   std::size_t k = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(renderer.render(worlds[k++ % worlds.size()]).data);
+  for (auto _ : state) {
+    const World& w = worlds[k++ % worlds.size()];
+    benchmark::DoNotOptimize((reference ? renderer.renderReference(w) : renderer.render(w)).data);
+  }
 }
+
+void BM_OnboardRenderScenePush(benchmark::State& s) { runScenePush(s, false); }
+// The same frames by the reference path (OnboardRenderer::renderReference):
+// the renderer before the culling, for the ratio in one run.
+void BM_OnboardRenderScenePushReference(benchmark::State& s) { runScenePush(s, true); }
 
 void BM_OnboardRender640x480Room(benchmark::State& s) { runOnboard(s, 10.0, true); }
 void BM_OnboardRender640x480BigMap(benchmark::State& s) { runOnboard(s, 10.0, false); }
@@ -230,6 +238,7 @@ BENCHMARK(BM_WorldConstructBigMap)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderBackground1280x720)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Render1280x720)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OnboardRenderScenePush)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OnboardRenderScenePushReference)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OnboardRender640x480Room)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OnboardRender640x480BigMap)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OnboardRender640x480BigMapLevel)->Unit(benchmark::kMillisecond);

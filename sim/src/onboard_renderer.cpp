@@ -1,15 +1,18 @@
 #include "sim/onboard_renderer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <opencv2/imgproc.hpp>
 
 #include "camera_rays.hpp"
+#include "core/angles.hpp"
 #include "core/errors.hpp"
 #include "ray_render.hpp"
 #include "sim/world.hpp"
 #include "tag_bitmap.hpp"
+#include "wall_faces.hpp"
 
 namespace cp::sim {
 
@@ -63,6 +66,14 @@ struct Decal {
     cell = size / b->width_at_border;
   }
 
+  // The tag image's corners (white border included), world frame.
+  std::array<Vec3, 4> corners() const {
+    const double h = 0.5 * bitmap->total_width * cell;
+    const Eigen::Matrix3d R_world_tag = R_tag_world.transpose();
+    return {origin + R_world_tag * Vec3(h, h, 0), origin + R_world_tag * Vec3(-h, h, 0),
+            origin + R_world_tag * Vec3(-h, -h, 0), origin + R_world_tag * Vec3(h, -h, 0)};
+  }
+
   // Front side only; true with the ray parameter and the bitmap value
   // (0 / 255) when the ray meets the tag image (white border included).
   bool hit(const Vec3& o, const Vec3& d, double& s, std::uint8_t& value) const {
@@ -78,6 +89,32 @@ struct Decal {
     if (!(col >= 0.0 && row >= 0.0 && col < bitmap->total_width && row < bitmap->total_width)) return false;
     value = bitmap->at(static_cast<int>(row), static_cast<int>(col));
     return true;
+  }
+};
+
+// A box in normalised image coordinates (x / z, y / z of the camera frame)
+// that holds the image of a convex solid or a tag: a ray through a point
+// outside it cannot hit the thing. Every ray is ahead of the camera (z > 0),
+// so when the thing's corners all are, its image is the hull of theirs;
+// otherwise the box is everything.
+struct ImageBox {
+  double x0 = -kInf, y0 = -kInf, x1 = kInf, y1 = kInf;
+  bool contains(const Eigen::Vector2d& n) const { return n.x() >= x0 && n.x() <= x1 && n.y() >= y0 && n.y() <= y1; }
+  bool meets(const ImageBox& o) const { return x0 <= o.x1 && o.x0 <= x1 && y0 <= o.y1 && o.y0 <= y1; }
+  // points in the camera frame
+  static ImageBox around(const std::vector<Vec3>& pts) {
+    ImageBox b{kInf, kInf, -kInf, -kInf};
+    for (const Vec3& p : pts) {
+      if (!(p.z() > 1e-9)) return {};
+      const double x = p.x() / p.z(), y = p.y() / p.z();
+      b.x0 = std::min(b.x0, x);
+      b.y0 = std::min(b.y0, y);
+      b.x1 = std::max(b.x1, x);
+      b.y1 = std::max(b.y1, y);
+    }
+    // Rounding margin: a ray through the hull's edge stays inside.
+    const double m = 1e-9 * (1.0 + std::max({std::abs(b.x0), std::abs(b.x1), std::abs(b.y0), std::abs(b.y1)}));
+    return {b.x0 - m, b.y0 - m, b.x1 + m, b.y1 + m};
   }
 };
 
@@ -100,14 +137,29 @@ struct OnboardRenderer::Impl {
   TagBitmap top_bitmap;
   std::vector<Decal> decals;  // world tags, then object tags, then the top tag
   std::size_t n_world = 0;
-  render::FrameFinisher finisher;
+  render::FrameFinisher finisher, reference_finisher;
 
   // Per map: the Chebyshev distance (in cells) of every cell to the nearest
   // blocked one, so the march skips open floor in jumps.
   const OccupancyGrid* field_map = nullptr;
   bool field_border = true;
   cv::Mat free_cells;  // CV_8U (saturated at 255; 0 = blocked), map->height rows x map->width columns
-  double map_cos = 1.0, map_sin = 0.0;
+  double map_cos = 1.0, map_sin = 0.0, inv_res = 20.0;
+  // The faces of the map's blocked cells (the fast path's walls) and their
+  // outward normals in the world by side (WallFace::side()).
+  WallFaces faces;
+  std::array<Vec2, 4> side_normals{};
+
+  // Per camera: the undistorted normalised coordinates of every pixel corner
+  // and its unit ray in the camera frame, (width + 1) x (height + 1), corner
+  // (x, y) at pixel (x - 0.5, y - 0.5); the box of them all.
+  std::vector<Eigen::Vector2d> corner_n;
+  std::vector<Vec3> corner_ray;
+  ImageBox image_box;
+  // The fast path's colours: background, floor (plain, the checker's two),
+  // walls by side (WallFace::side()) and their tops (index 4).
+  Colour background_colour{}, floor_plain{}, floor_even{}, floor_odd{};
+  std::array<Colour, 5> wall_colours{};
 
   // Per (sub-)frame.
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  // optical -> world
@@ -119,8 +171,31 @@ struct OnboardRenderer::Impl {
   Colour object_colour{0, 0, 0};
   Vec2 object_centre = Vec2::Zero();
   double object_radius = 0.0, object_height = 0.0;
+  // The fast path's culling: the walls from `faces` (the camera below the
+  // walls' top in an open cell; otherwise the march), the object only in its
+  // image box, only the tags seen from the front whose box meets the image.
+  bool walls_by_faces = false;
+  ImageBox object_box;
+  std::vector<ImageBox> decal_boxes;
+  std::vector<std::size_t> live_decals;
 
-  Impl(const CameraIntrinsics& c, const Eigen::Isometry3d& T) : cam(c), rays(c), T_robot_optical(T) {}
+  Impl(const CameraIntrinsics& c, const Eigen::Isometry3d& T) : cam(c), rays(c), T_robot_optical(T) {
+    const int W = cam.width + 1, H = cam.height + 1;
+    corner_n.resize(static_cast<std::size_t>(W) * H);
+    corner_ray.resize(corner_n.size());
+    image_box = {kInf, kInf, -kInf, -kInf};
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        const Eigen::Vector2d n = rays.pixelToNormalised(x - 0.5, y - 0.5);
+        corner_n[static_cast<std::size_t>(y) * W + x] = n;
+        corner_ray[static_cast<std::size_t>(y) * W + x] = Vec3(n.x(), n.y(), 1.0).normalized();
+        image_box = {std::min(image_box.x0, n.x()), std::min(image_box.y0, n.y()), std::max(image_box.x1, n.x()),
+                     std::max(image_box.y1, n.y())};
+      }
+    // Sub-samples lie between corners, but the table's bilinear
+    // interpolation may overshoot them by rounding.
+    image_box = {image_box.x0 - 1e-6, image_box.y0 - 1e-6, image_box.x1 + 1e-6, image_box.y1 + 1e-6};
+  }
 
   double topTagHeight(const ObjectSpec& spec) const {
     return scene.object_top_tag && scene.object_top_tag->height > 0.0 ? scene.object_top_tag->height : spec.height;
@@ -155,6 +230,50 @@ struct OnboardRenderer::Impl {
       const Vec2 c = body.transformToWorld(t.offset);
       decals.back().place(&top_bitmap, faceUpTag(c.x(), c.y(), object_height, body.yaw + t.yaw_offset), t.size);
     }
+    cull();
+  }
+
+  Vec3 toCamera(const Vec3& p_world) const { return R.transpose() * (p_world - C); }
+
+  // The fast path's per-frame culling (see the members).
+  void cull() {
+    walls_by_faces = false;
+    if (!free_cells.empty() && C.z() < scene.obstacle_height) {
+      int cx, cy;
+      map->worldToCell(C.head<2>(), cx, cy);
+      if (map->inBounds(cx, cy) && map->at(cx, cy) == 0) {
+        walls_by_faces = true;
+        faces.look(toCells(C.head<2>()));
+      }
+    }
+    // The object's solids (a cylinder inside its circumscribed 16-gon).
+    std::vector<Vec3> pts;
+    for (const render::Prism& p : prisms)
+      for (const Vec2& v : p.vertices)
+        for (double z : {0.0, p.height}) pts.push_back(toCamera(Vec3(v.x(), v.y(), z)));
+    for (const render::Cylinder& c : cylinders)
+      for (int k = 0; k < 16; ++k) {
+        const double a = 2.0 * kPi * k / 16, r = c.radius / std::cos(kPi / 16);
+        for (double z : {0.0, c.height})
+          pts.push_back(toCamera(Vec3(c.centre.x() + r * std::cos(a), c.centre.y() + r * std::sin(a), z)));
+      }
+    object_box = ImageBox::around(pts);
+    decal_boxes.resize(decals.size());
+    live_decals.clear();
+    for (std::size_t i = 0; i < decals.size(); ++i) {
+      const Decal& dc = decals[i];
+      pts.clear();
+      for (const Vec3& p : dc.corners()) pts.push_back(toCamera(p));
+      decal_boxes[i] = ImageBox::around(pts);
+      // Seen from the front only: the camera on the side its normal points to.
+      if (dc.normal.dot(C - dc.origin) > 0.0 && decal_boxes[i].meets(image_box)) live_decals.push_back(i);
+    }
+  }
+
+  // World point -> continuous cell coordinates of the map.
+  Vec2 toCells(const Vec2& p) const {
+    const Vec2 rel = p - map->origin.position();
+    return {inv_res * (map_cos * rel.x() + map_sin * rel.y()), inv_res * (-map_sin * rel.x() + map_cos * rel.y())};
   }
 
   void updateFreeCells() {
@@ -163,6 +282,7 @@ struct OnboardRenderer::Impl {
     field_border = border_walls;
     free_cells.release();
     if (map == nullptr || map->width <= 0 || map->height <= 0) return;
+    inv_res = 1.0 / map->resolution;
     map_cos = std::cos(map->origin.yaw);
     map_sin = std::sin(map->origin.yaw);
     // Free cells non-zero, blocked zero; with border walls a blocked frame
@@ -175,11 +295,13 @@ struct OnboardRenderer::Impl {
     cv::distanceTransform(padded, dist, cv::DIST_C, 3);
     // Bytes: a quarter of the memory the march reads at random.
     dist(cv::Rect(1, 1, map->width, map->height)).convertTo(free_cells, CV_8U);
-  }
-
-  Vec3 ray(double u, double v) const {
-    const Eigen::Vector2d n = rays.pixelToNormalised(u, v);
-    return (R * Vec3(n.x(), n.y(), 1.0)).normalized();
+    faces.build(*map, border_walls);
+    for (int side = 0; side < 4; ++side) {
+      const int axis = side / 2, step = side % 2 == 0 ? 1 : -1;
+      side_normals[side] = map->origin.rotateToWorld(axis == 0 ? Vec2(-step, 0.0) : Vec2(0.0, -step));
+      wall_colours[side] = render::scaled(render::toColour(params.obstacle_bgr), faceShade(side_normals[side]));
+    }
+    wall_colours[4] = render::scaled(render::toColour(params.obstacle_bgr), 1.15);
   }
 
   // The first wall face or top the ray o + s d meets before s_max: a march
@@ -191,7 +313,6 @@ struct OnboardRenderer::Impl {
     const double h = scene.obstacle_height;
     if (o.z() >= h && d.z() >= 0.0) return false;
     const double limit = std::min(s_max, d.z() > 0.0 ? (h - o.z()) / d.z() : kInf);
-    const double inv_res = 1.0 / map->resolution;
     // Continuous cell coordinates of the ray: p(s) = lo + s ld.
     const Vec2 rel = o.head<2>() - map->origin.position();
     const Vec2 lo(inv_res * (map_cos * rel.x() + map_sin * rel.y()), inv_res * (-map_sin * rel.x() + map_cos * rel.y()));
@@ -264,6 +385,21 @@ struct OnboardRenderer::Impl {
     }
   }
 
+  // What marchWalls finds, from the faces that look at the camera: with the
+  // camera below the walls' top a ray either meets the first face it
+  // crosses below the top (a side) or rises over every wall.
+  bool faceWalls(const Vec3& d, double s_max, WallHit& hit) const {
+    const double limit = std::min(s_max, d.z() > 0.0 ? (scene.obstacle_height - C.z()) / d.z() : kInf);
+    const Vec2 ld(inv_res * (map_cos * d.x() + map_sin * d.y()), inv_res * (-map_sin * d.x() + map_cos * d.y()));
+    if (ld.x() == 0.0 && ld.y() == 0.0) return false;
+    const WallFace* f = nullptr;
+    if (!faces.first(ld, limit, hit.s, f)) return false;
+    hit.top = false;
+    hit.side = f->side();
+    hit.normal = side_normals[hit.side];
+    return true;
+  }
+
   // The object's first face along the ray (its bounding cylinder first).
   RayHit objectHit(const Vec3& o, const Vec3& d) const {
     const Vec2 rel = object_centre - o.head<2>();
@@ -289,25 +425,46 @@ struct OnboardRenderer::Impl {
 
   Colour floorColour(const Vec2& p) const { return render::tiledFloor(params, p); }
 
+  // render::tiledFloor with its colours computed once.
+  Colour fastFloor(const Vec2& p) const {
+    if (params.floor_tile <= 0.0) return floor_plain;
+    const double tx = p.x() / params.floor_tile, ty = p.y() / params.floor_tile;
+    if (!(std::abs(tx) < 1e9 && std::abs(ty) < 1e9)) return floor_plain;
+    return ((render::floorInt(tx) + render::floorInt(ty)) & 1) ? floor_odd : floor_even;
+  }
+
+  // The reference path: every ray through the camera model, marched through
+  // the grid, tested against the object and every tag.
   Sample sample(double u, double v) const {
-    const Vec3 d = ray(u, v);
+    const Eigen::Vector2d n = rays.pixelToNormalised(u, v);
+    return trace(n, (R * Vec3(n.x(), n.y(), 1.0)).normalized(), false);
+  }
+
+  // The ray through normalised image point n (world direction d, unit).
+  // `fast`: with the culling of cull() (the same result).
+  Sample trace(const Eigen::Vector2d& n, const Vec3& d, bool fast) const {
     Sample s;
     s.key = kKeyBackground;
-    s.bgr = render::toColour(scene.background_bgr);
+    s.bgr = fast ? background_colour : render::toColour(scene.background_bgr);
     double best = kInf;
     if (d.z() < 0.0) {
       best = -C.z() / d.z();
       s.key = kKeyFloor;
-      s.bgr = floorColour((C + best * d).head<2>());
+      const Vec2 p = (C + best * d).head<2>();
+      s.bgr = fast ? fastFloor(p) : floorColour(p);
     }
     WallHit wall;
-    if (marchWalls(C, d, best, wall) && wall.s < best) {
+    const bool walled = fast && walls_by_faces ? faceWalls(d, best, wall) : marchWalls(C, d, best, wall);
+    if (walled && wall.s < best) {
       best = wall.s;
       const Colour base = render::toColour(params.obstacle_bgr);
       s.key = kKeyWall + (wall.top ? 4 : wall.side);
-      s.bgr = wall.top ? render::scaled(base, 1.15) : render::scaled(base, faceShade(wall.normal));
+      if (fast)
+        s.bgr = wall_colours[wall.top ? 4 : wall.side];
+      else
+        s.bgr = wall.top ? render::scaled(base, 1.15) : render::scaled(base, faceShade(wall.normal));
     }
-    const RayHit obj = objectHit(C, d);
+    const RayHit obj = !fast || object_box.contains(n) ? objectHit(C, d) : RayHit{};
     if (obj.s < best) {
       best = obj.s;
       const bool top = obj.face == Face::Top;
@@ -316,7 +473,7 @@ struct OnboardRenderer::Impl {
     }
     // The nearest tag on (or in front of) that surface.
     double tag_s = best + kDecalTolerance;
-    for (std::size_t i = 0; i < decals.size(); ++i) {
+    auto tag = [&](std::size_t i) {
       double t;
       std::uint8_t value;
       if (decals[i].hit(C, d, t, value) && t <= tag_s) {
@@ -325,20 +482,45 @@ struct OnboardRenderer::Impl {
         s.key = kKeyTag + static_cast<int>(i);
         s.bgr = {g, g, g};
       }
+    };
+    if (fast) {
+      for (std::size_t i : live_decals)
+        if (decal_boxes[i].contains(n)) tag(i);
+    } else {
+      for (std::size_t i = 0; i < decals.size(); ++i) tag(i);
     }
     return s;
   }
 
-  void renderInto(cv::Mat& img) const {
+  // `reference`: every sample by sample(); otherwise the corners' rays
+  // from the table and the culling of cull().
+  void renderInto(cv::Mat& img, bool reference) const {
     // Tags fully supersampled (sub-pixel corners); other edges (walls, the
     // object's outline, floor tiles) 2 x 2: half the cost of a frame.
-    render::renderRegion(
-        img, cv::Rect(0, 0, img.cols, img.rows), [this](double u, double v) { return sample(u, v); }, params,
-        [](const Sample& s) { return s.key >= kKeyTag; });
+    auto fine = [](const Sample& s) { return s.key >= kKeyTag; };
+    const cv::Rect all(0, 0, img.cols, img.rows);
+    if (reference) {
+      render::renderRegion(img, all, [this](double u, double v) { return sample(u, v); }, params, fine);
+      return;
+    }
+    const std::size_t W = static_cast<std::size_t>(cam.width) + 1;
+    render::renderRegionCorners(
+        img, all,
+        [this, W](int x, int y) {
+          const std::size_t k = static_cast<std::size_t>(y) * W + x;
+          return trace(corner_n[k], R * corner_ray[k], true);
+        },
+        [this](double u, double v) {
+          const Eigen::Vector2d n = rays.pixelToNormalised(u, v);
+          return trace(n, (R * Vec3(n.x(), n.y(), 1.0)).normalized(), true);
+        },
+        params, fine);
   }
 
   // Sub-frames for the motion blur: enough that the image moves about half
   // a pixel between two (1 = no blur). The camera turning moves every pixel.
+  cv::Mat render(const World& world, bool reference);
+
   int subframesFor(const World& world) const {
     const double T = params.effects.exposure_time;
     if (!(T > 0.0) || params.effects.max_subframes <= 1) return 1;
@@ -398,6 +580,10 @@ OnboardRenderer::OnboardRenderer(const CameraIntrinsics& intrinsics, const Eigen
   r.object_bitmaps = loadTagBitmaps(scene.family, object_ids);
   r.world_bitmaps = loadTagBitmaps(scene.family, world_ids);
   if (scene.object_top_tag) r.top_bitmap = loadTagBitmaps(scene.family, {scene.object_top_tag->id}).front();
+  r.background_colour = render::toColour(scene.background_bgr);
+  r.floor_plain = render::toColour(params.floor_bgr);
+  r.floor_even = render::tiledFloor(params, Vec2(0.5 * params.floor_tile, 0.5 * params.floor_tile));
+  r.floor_odd = render::tiledFloor(params, Vec2(1.5 * params.floor_tile, 0.5 * params.floor_tile));
   r.n_world = scene.world_tags.size();
   r.decals.resize(r.n_world + scene.object_tags.size() + (scene.object_top_tag ? 1 : 0));
   for (std::size_t i = 0; i < r.n_world; ++i)
@@ -408,16 +594,21 @@ OnboardRenderer::~OnboardRenderer() = default;
 OnboardRenderer::OnboardRenderer(OnboardRenderer&&) noexcept = default;
 OnboardRenderer& OnboardRenderer::operator=(OnboardRenderer&&) noexcept = default;
 
-cv::Mat OnboardRenderer::render(const World& world) {
-  Impl& r = *impl_;
+cv::Mat OnboardRenderer::render(const World& world) { return impl_->render(world, false); }
+
+cv::Mat OnboardRenderer::renderReference(const World& world) { return impl_->render(world, true); }
+
+cv::Mat OnboardRenderer::Impl::render(const World& world, bool reference) {
+  Impl& r = *this;
+  render::FrameFinisher& fin = reference ? reference_finisher : finisher;
   cv::Mat clean(r.cam.height, r.cam.width, CV_8UC3);
   const Pose2 robot = world.robotPose();
   const Pose2 body = world.objectPose();
   const int subframes = r.subframesFor(world);
   if (subframes <= 1) {
     r.place(world, robot, body);
-    r.renderInto(clean);
-    return r.finisher.finish(clean, r.params);
+    r.renderInto(clean, reference);
+    return fin.finish(clean, r.params);
   }
   // Motion blur: whole frames at poses spread over the exposure (centred on
   // now, moving at the current velocities), averaged.
@@ -432,12 +623,12 @@ cv::Mat OnboardRenderer::render(const World& world) {
   for (int k = 0; k < subframes; ++k) {
     const double dt = (static_cast<double>(k) / (subframes - 1) - 0.5) * T;
     r.place(world, at(robot, vr_world, vr.wz, dt), at(body, Vec2(vo.vx, vo.vy), vo.wz, dt));
-    r.renderInto(clean);
+    r.renderInto(clean, reference);
     cv::accumulate(clean, acc);
   }
   acc.convertTo(clean, CV_8UC3, 1.0 / subframes);
   r.place(world, robot, body);
-  return r.finisher.finish(clean, r.params);
+  return fin.finish(clean, r.params);
 }
 
 bool OnboardRenderer::project(const Eigen::Vector3d& p_world, const Pose2& robot, cv::Point2d& pixel) const {

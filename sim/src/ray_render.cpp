@@ -5,13 +5,19 @@
 
 namespace cp::sim::render {
 
+Vec2 edgeNormal(const Vec2& a, const Vec2& b) {
+  const Vec2 e = b - a;
+  return Vec2(e.y(), -e.x()).normalized();  // outward for CCW
+}
+
 RayHit intersect(const Prism& p, const Vec3& o, const Vec3& d) {
   double s_in = 0.0, s_out = std::numeric_limits<double>::infinity();
   Face face = Face::None;
   Vec2 normal = Vec2::Zero();
   int index = 0;
-  auto clip = [&](const Vec3& n, double k, Face f, const Vec2& n2, int i) {
-    const double den = n.dot(d), num = k - n.dot(o);
+  // Clips the ray by the half-space n . x <= k, given den = n . d and
+  // num = k - n . o.
+  auto clip = [&](double den, double num, Face f, const Vec2& n2, int i) {
     if (den == 0.0) return num >= 0.0;
     const double t = num / den;
     if (den < 0.0) {
@@ -27,14 +33,16 @@ RayHit intersect(const Prism& p, const Vec3& o, const Vec3& d) {
     return s_in <= s_out;
   };
   RayHit hit;
-  if (!clip(Vec3(0, 0, 1), p.height, Face::Top, Vec2::Zero(), -1)) return hit;
-  if (!clip(Vec3(0, 0, -1), 0.0, Face::Side, Vec2::Zero(), -1)) return hit;
+  if (!clip(d.z(), p.height - o.z(), Face::Top, Vec2::Zero(), -1)) return hit;  // n = +z, k = height
+  if (!clip(-d.z(), o.z(), Face::Side, Vec2::Zero(), -1)) return hit;           // n = -z, k = 0
   const std::size_t n = p.vertices.size();
+  const bool cached = p.normals.size() == n;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2& a = p.vertices[i];
-    const Vec2 e = p.vertices[(i + 1) % n] - a;
-    const Vec2 out = Vec2(e.y(), -e.x()).normalized();  // outward for CCW
-    if (!clip(Vec3(out.x(), out.y(), 0.0), out.dot(a), Face::Side, out, static_cast<int>(i))) return hit;
+    const Vec2 out = cached ? p.normals[i] : edgeNormal(a, p.vertices[(i + 1) % n]);
+    // Vertical planes: the dot products are 2-D.
+    const double den = out.x() * d.x() + out.y() * d.y(), num = out.dot(a) - (out.x() * o.x() + out.y() * o.y());
+    if (!clip(den, num, Face::Side, out, static_cast<int>(i))) return hit;
   }
   if (face == Face::None) return hit;  // ray starts inside
   hit.s = s_in;
@@ -91,6 +99,8 @@ void placeObjectSolids(const ObjectSpec& spec, const Pose2& pose, double height,
       Prism p;
       p.height = height;
       for (const Vec2& v : part.vertices) p.vertices.push_back(pose.transformToWorld(v));
+      for (std::size_t i = 0; i < p.vertices.size(); ++i)
+        p.normals.push_back(edgeNormal(p.vertices[i], p.vertices[(i + 1) % p.vertices.size()]));
       prisms.push_back(std::move(p));
     }
   }

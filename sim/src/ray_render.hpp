@@ -62,6 +62,9 @@ inline Colour scaled(const Colour& c, double f) {
 struct Prism {
   std::vector<Vec2> vertices;  ///< CCW, world
   double height = 0.0;
+  /// Unit outward normal of edge i (vertices i -> i + 1); filled by
+  /// placeObjectSolids (or computed in intersect when empty).
+  std::vector<Vec2> normals;
 };
 
 /// A vertical cylinder standing on the floor.
@@ -81,6 +84,8 @@ struct RayHit {
   int index = 0;               ///< side faces of a prism: which edge
 };
 
+/// The unit outward normal of the CCW edge a -> b.
+Vec2 edgeNormal(const Vec2& a, const Vec2& b);
 /// First hit of the ray o + s d (s > 0) with the prism (Cyrus-Beck); none
 /// when the ray starts inside.
 RayHit intersect(const Prism& p, const Vec3& o, const Vec3& d);
@@ -94,30 +99,34 @@ double sideShade(const Vec2& normal);
 void placeObjectSolids(const ObjectSpec& spec, const Pose2& pose, double height, std::vector<Prism>& prisms,
                        std::vector<Cylinder>& cylinders);
 
-/// Renders `roi` of `img` (8UC3) with `sample(u, v)`: a pixel whose four
-/// corner samples agree takes their colour, others are supersampled
-/// params.supersampling^2 times, or at most 2 x 2 times when none of its
-/// corners is `fine(sample)` (an edge where sub-pixel accuracy does not
-/// matter, unlike a tag's). Samples that miss (key -1) show the pixel's
-/// current colour. The light of params.effects falls on the samples.
-template <typename SampleFn, typename FineFn>
-void renderRegion(cv::Mat& img, const cv::Rect& roi, const SampleFn& sample, const RenderParams& params,
-                  const FineFn& fine) {
+/// Renders `roi` of `img` (8UC3): `corner(x, y)` is the sample at pixel
+/// corner (x - 0.5, y - 0.5) (a caller may have its rays tabulated there),
+/// `sample(u, v)` one anywhere. A pixel whose four corner samples agree takes
+/// their colour, others are supersampled params.supersampling^2 times, or at
+/// most 2 x 2 times when none of its corners is `fine(sample)` (an edge
+/// where sub-pixel accuracy does not matter, unlike a tag's). Samples that
+/// miss (key -1) show the pixel's current colour. The light of
+/// params.effects falls on the samples. Two rows of corners are kept.
+template <typename CornerFn, typename SampleFn, typename FineFn>
+void renderRegionCorners(cv::Mat& img, const cv::Rect& roi, const CornerFn& corner, const SampleFn& sample,
+                         const RenderParams& params, const FineFn& fine) {
   if (roi.width <= 0 || roi.height <= 0) return;
   const int S_fine = std::clamp(params.supersampling, 1, 8);
   const int S_coarse = std::min(S_fine, 2);
   const bool lit = params.effects.lit();
-  std::vector<Sample> corners(static_cast<std::size_t>(roi.width + 1) * (roi.height + 1));
-  for (int j = 0; j <= roi.height; ++j)
-    for (int i = 0; i <= roi.width; ++i)
-      corners[static_cast<std::size_t>(j) * (roi.width + 1) + i] = sample(roi.x + i - 0.5, roi.y + j - 0.5);
+  const std::size_t n = static_cast<std::size_t>(roi.width) + 1;
+  std::vector<Sample> upper(n), lower(n);
+  for (std::size_t i = 0; i < n; ++i) lower[i] = corner(roi.x + static_cast<int>(i), roi.y);
   for (int j = 0; j < roi.height; ++j) {
+    upper.swap(lower);
+    for (std::size_t i = 0; i < n; ++i) lower[i] = corner(roi.x + static_cast<int>(i), roi.y + j + 1);
     cv::Vec3b* row = img.ptr<cv::Vec3b>(roi.y + j);
     for (int i = 0; i < roi.width; ++i) {
-      const std::size_t k = static_cast<std::size_t>(j) * (roi.width + 1) + i;
-      const Sample& a = corners[k];
-      const bool uniform = a.sameAs(corners[k + 1]) && a.sameAs(corners[k + roi.width + 1]) &&
-                           a.sameAs(corners[k + roi.width + 2]);
+      const Sample& a = upper[i];
+      const Sample& b = upper[i + 1];
+      const Sample& c = lower[i];
+      const Sample& d = lower[i + 1];
+      const bool uniform = a.sameAs(b) && a.sameAs(c) && a.sameAs(d);
       cv::Vec3b& px = row[roi.x + i];
       // The light falls on the scene (samples); pixels kept from a
       // background image are lit already.
@@ -129,19 +138,24 @@ void renderRegion(cv::Mat& img, const cv::Rect& roi, const SampleFn& sample, con
                        cv::saturate_cast<uchar>(a.bgr[2] * g));
         continue;
       }
-      const Sample& b = corners[k + 1];
-      const Sample& c = corners[k + roi.width + 1];
-      const Sample& d = corners[k + roi.width + 2];
       const int S = fine(a) || fine(b) || fine(c) || fine(d) ? S_fine : S_coarse;
       double acc[3] = {0, 0, 0};
       for (int sj = 0; sj < S; ++sj)
         for (int si = 0; si < S; ++si) {
           const Sample s = sample(roi.x + i - 0.5 + (si + 0.5) / S, roi.y + j - 0.5 + (sj + 0.5) / S);
-          for (int c = 0; c < 3; ++c) acc[c] += s.key == -1 ? px[c] : s.bgr[c] * g;
+          for (int ch = 0; ch < 3; ++ch) acc[ch] += s.key == -1 ? px[ch] : s.bgr[ch] * g;
         }
-      for (int c = 0; c < 3; ++c) px[c] = cv::saturate_cast<uchar>(acc[c] / (S * S));
+      for (int ch = 0; ch < 3; ++ch) px[ch] = cv::saturate_cast<uchar>(acc[ch] / (S * S));
     }
   }
+}
+
+/// The same with every sample from `sample(u, v)`.
+template <typename SampleFn, typename FineFn>
+void renderRegion(cv::Mat& img, const cv::Rect& roi, const SampleFn& sample, const RenderParams& params,
+                  const FineFn& fine) {
+  renderRegionCorners(
+      img, roi, [&sample](int x, int y) { return sample(x - 0.5, y - 0.5); }, sample, params, fine);
 }
 
 /// The same, every pixel that is not uniform supersampled fully.

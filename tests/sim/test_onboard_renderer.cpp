@@ -324,3 +324,66 @@ TEST(OnboardRenderer, MotionBlurSmearsTheViewOfATurningRobotOnly) {
   EXPECT_LT(strong_b, strong_a / 2);
   EXPECT_NEAR(cv::mean(gb)[0], cv::mean(ga)[0], 2.0) << "the same scene, smeared";
 }
+
+// render() culls (wall faces indexed by direction instead of the march, image
+// boxes for the object and the tags, tabulated corner rays); it must draw
+// what the reference path (every ray marched, everything tested) draws. A
+// furnished room, turned on the world (the map's yaw), with single-cell
+// clutter; the camera on the robot at poses looking at walls, furniture, the
+// object close up and far, and a mast camera above the walls (the march's
+// case); boxes, an L, a cylinder; with and without border walls.
+TEST(OnboardRenderer, TheFastPathDrawsWhatTheReferencePathDraws) {
+  const CameraIntrinsics cam = webcam();
+  OccupancyGrid map = room();
+  map.origin = Pose2{-1.2, -2.2, 0.1};
+  auto block = [&](int x0, int y0, int x1, int y1) {
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) map.cells[static_cast<std::size_t>(y) * 100 + x] = 1;
+  };
+  block(50, 45, 60, 55);  // a table
+  block(20, 85, 45, 92);  // a shelf
+  block(0, 0, 100, 2);    // the south wall; west and north are the map's edge
+  for (int k = 0; k < 30; ++k) map.cells[static_cast<std::size_t>((k * 37) % 96 + 2) * 100 + (k * 53) % 78 + 1] = 255;
+  OnboardScene s = scene();
+  s.object_top_tag = RenderTag{1, 0.10, 0.0, 0.0, Vec2::Zero()};
+  s.world_tags.push_back({21, 0.20, faceUpTag(0.6, 0.3, 0.0, 0.2)});
+  s.world_tags.push_back({22, 0.16, uprightTag(0.0, 2.1, 0.3, -0.5 * kPi)});  // facing away from most poses
+  struct Case {
+    const char* object;
+    Pose2 robot, body;
+    bool border;
+  };
+  const Case cases[] = {
+      {"large_box", {0.2, -0.1, 0.15}, {1.4, 0.0, 0.05}, true},     // the box ahead, the wall tag beyond
+      {"large_box", {0.9, 0.1, 0.0}, {1.33, 0.12, 0.1}, true},      // pushing: the face tag fills the view
+      {"l_shape", {0.4, -1.6, 1.1}, {0.9, -0.4, 0.7}, true},        // across the table's corner
+      {"round_cushion", {2.2, 1.5, 2.6}, {1.2, 1.9, 0.0}, false},   // towards the open edge: no border walls
+      {"large_box", {-0.3, 1.0, -0.6}, {0.5, 0.2, 0.3}, true},      // along the clutter
+  };
+  const Eigen::Isometry3d cameras[] = {mast(), cameraOpticalPose(0.1, 0.0, 0.7, 0.0, 25.0 * kPi / 180.0, 0.0)};
+  double worst_mean = 0.0;
+  int worst_pixels = 0, worst_max = 0;
+  for (const Eigen::Isometry3d& T : cameras)
+    for (const Case& c : cases) {
+      WorldParams wp;
+      wp.map_border_walls = c.border;
+      World w(wp, findObject(objects(), c.object), &map, c.robot, c.body, 1);
+      OnboardRenderer r(cam, T, s, clean());
+      const cv::Mat fast = r.render(w), ref = r.renderReference(w);
+      cv::Mat diff;
+      cv::absdiff(fast, ref, diff);
+      const double mean = cv::mean(diff).val[0] + cv::mean(diff).val[1] + cv::mean(diff).val[2];
+      double mx = 0;
+      cv::minMaxLoc(diff.reshape(1), nullptr, &mx);
+      cv::Mat grey;
+      cv::cvtColor(diff, grey, cv::COLOR_BGR2GRAY);
+      worst_mean = std::max(worst_mean, mean / 3.0);
+      worst_pixels = std::max(worst_pixels, cv::countNonZero(grey));
+      worst_max = std::max(worst_max, static_cast<int>(mx));
+    }
+  std::printf("[measured] fast vs reference path over 10 views: worst mean abs difference %.5f grey levels, "
+              "worst %d differing pixels of %d, largest difference %d\n",
+              worst_mean, worst_pixels, cam.width * cam.height, worst_max);
+  EXPECT_LT(worst_mean, 0.01);
+  EXPECT_LE(worst_pixels, 20);
+}

@@ -76,6 +76,15 @@ class OnboardRenderer {
   /// frame is the average of whole frames at sub-frame poses (costly).
   cv::Mat render(const World& world);
 
+  /// The same frame by the reference path (the renderer's first, slow one):
+  /// every sample's ray through the camera model, marched through the grid
+  /// cell by cell, tested against the object and every tag. render() culls
+  /// (wall faces indexed by direction from the camera, image boxes of the
+  /// object and the tags) and must give the same image; the tests and the
+  /// bench compare the two. Frames are numbered apart from render()'s, so
+  /// the k-th of each has the same noise.
+  cv::Mat renderReference(const World& world);
+
   /// Pixel of a world point seen by the camera when the robot is at `robot`,
   /// through the full camera model (distortion included); false when the
   /// point is behind the camera. Does not test occlusion.
