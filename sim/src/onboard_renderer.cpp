@@ -93,29 +93,63 @@ struct Decal {
 };
 
 // A box in normalised image coordinates (x / z, y / z of the camera frame)
-// that holds the image of a convex solid or a tag: a ray through a point
-// outside it cannot hit the thing. Every ray is ahead of the camera (z > 0),
-// so when the thing's corners all are, its image is the hull of theirs;
-// otherwise the box is everything.
+// that holds the image of a tag or a solid: a ray through a point outside it
+// cannot hit the thing. Built from the thing's faces (convex polygons)
+// clipped to the frustum of the image's rays, so parts beside or behind the
+// camera do not widen it; the image of a clipped face is the hull of its
+// vertices' images.
 struct ImageBox {
-  double x0 = -kInf, y0 = -kInf, x1 = kInf, y1 = kInf;
+  double x0 = -kInf, y0 = -kInf, x1 = kInf, y1 = kInf;  // default: everything
   bool contains(const Eigen::Vector2d& n) const { return n.x() >= x0 && n.x() <= x1 && n.y() >= y0 && n.y() <= y1; }
-  bool meets(const ImageBox& o) const { return x0 <= o.x1 && o.x0 <= x1 && y0 <= o.y1 && o.y0 <= y1; }
-  // points in the camera frame
-  static ImageBox around(const std::vector<Vec3>& pts) {
-    ImageBox b{kInf, kInf, -kInf, -kInf};
-    for (const Vec3& p : pts) {
-      if (!(p.z() > 1e-9)) return {};
-      const double x = p.x() / p.z(), y = p.y() / p.z();
-      b.x0 = std::min(b.x0, x);
-      b.y0 = std::min(b.y0, y);
-      b.x1 = std::max(b.x1, x);
-      b.y1 = std::max(b.y1, y);
+  static ImageBox none() { return {kInf, kInf, -kInf, -kInf}; }
+};
+
+class ImageBoxBuilder {
+ public:
+  /// `view`: the box of every ray of the image.
+  explicit ImageBoxBuilder(const ImageBox& view) : view_(view) {}
+
+  /// A convex polygon, camera frame.
+  void add(std::vector<Vec3> poly) {
+    // Keep x0 z <= x <= x1 z and y0 z <= y <= y1 z (Sutherland-Hodgman).
+    const std::array<Eigen::Vector3d, 4> planes{Vec3(1, 0, -view_.x0), Vec3(-1, 0, view_.x1), Vec3(0, 1, -view_.y0),
+                                                 Vec3(0, -1, view_.y1)};
+    std::vector<Vec3> out;
+    for (const Vec3& pl : planes) {
+      out.clear();
+      for (std::size_t i = 0; i < poly.size(); ++i) {
+        const Vec3& a = poly[i];
+        const Vec3& b = poly[(i + 1) % poly.size()];
+        const double fa = pl.dot(a), fb = pl.dot(b);
+        if (fa >= 0.0) out.push_back(a);
+        if ((fa >= 0.0) != (fb >= 0.0)) out.push_back(a + (fa / (fa - fb)) * (b - a));
+      }
+      poly.swap(out);
+      if (poly.empty()) return;
     }
-    // Rounding margin: a ray through the hull's edge stays inside.
-    const double m = 1e-9 * (1.0 + std::max({std::abs(b.x0), std::abs(b.x1), std::abs(b.y0), std::abs(b.y1)}));
-    return {b.x0 - m, b.y0 - m, b.x1 + m, b.y1 + m};
+    for (const Vec3& p : poly) {
+      // Inside the frustum z >= 0; z = 0 only at the camera centre.
+      if (!(p.z() > 1e-12)) {
+        unbounded_ = true;
+        return;
+      }
+      const double x = p.x() / p.z(), y = p.y() / p.z();
+      box_ = {std::min(box_.x0, x), std::min(box_.y0, y), std::max(box_.x1, x), std::max(box_.y1, y)};
+    }
   }
+
+  ImageBox box() const {
+    if (unbounded_) return {};
+    if (!(box_.x0 <= box_.x1)) return ImageBox::none();
+    // Rounding margin: a ray through the hull's edge stays inside.
+    const double m = 1e-9 * (1.0 + std::max({std::abs(box_.x0), std::abs(box_.x1), std::abs(box_.y0), std::abs(box_.y1)}));
+    return {box_.x0 - m, box_.y0 - m, box_.x1 + m, box_.y1 + m};
+  }
+
+ private:
+  ImageBox view_;
+  ImageBox box_ = ImageBox::none();
+  bool unbounded_ = false;
 };
 
 struct WallHit {
@@ -246,27 +280,44 @@ struct OnboardRenderer::Impl {
         faces.look(toCells(C.head<2>()));
       }
     }
-    // The object's solids (a cylinder inside its circumscribed 16-gon).
-    std::vector<Vec3> pts;
-    for (const render::Prism& p : prisms)
-      for (const Vec2& v : p.vertices)
-        for (double z : {0.0, p.height}) pts.push_back(toCamera(Vec3(v.x(), v.y(), z)));
-    for (const render::Cylinder& c : cylinders)
+    // The object's solids by their faces (a cylinder inside its
+    // circumscribed 16-gon prism).
+    ImageBoxBuilder object_image(image_box);
+    auto addPrism = [&](const std::vector<Vec2>& footprint, double height) {
+      std::vector<Vec3> bottom, top;
+      for (std::size_t i = 0; i < footprint.size(); ++i) {
+        const Vec2& a = footprint[i];
+        const Vec2& b = footprint[(i + 1) % footprint.size()];
+        object_image.add({toCamera(Vec3(a.x(), a.y(), 0.0)), toCamera(Vec3(b.x(), b.y(), 0.0)),
+                          toCamera(Vec3(b.x(), b.y(), height)), toCamera(Vec3(a.x(), a.y(), height))});
+        bottom.push_back(toCamera(Vec3(a.x(), a.y(), 0.0)));
+        top.push_back(toCamera(Vec3(a.x(), a.y(), height)));
+      }
+      object_image.add(bottom);
+      object_image.add(top);
+    };
+    for (const render::Prism& p : prisms) addPrism(p.vertices, p.height);
+    for (const render::Cylinder& c : cylinders) {
+      std::vector<Vec2> polygon;
       for (int k = 0; k < 16; ++k) {
         const double a = 2.0 * kPi * k / 16, r = c.radius / std::cos(kPi / 16);
-        for (double z : {0.0, c.height})
-          pts.push_back(toCamera(Vec3(c.centre.x() + r * std::cos(a), c.centre.y() + r * std::sin(a), z)));
+        polygon.emplace_back(c.centre.x() + r * std::cos(a), c.centre.y() + r * std::sin(a));
       }
-    object_box = ImageBox::around(pts);
+      addPrism(polygon, c.height);
+    }
+    object_box = object_image.box();
     decal_boxes.resize(decals.size());
     live_decals.clear();
     for (std::size_t i = 0; i < decals.size(); ++i) {
       const Decal& dc = decals[i];
-      pts.clear();
-      for (const Vec3& p : dc.corners()) pts.push_back(toCamera(p));
-      decal_boxes[i] = ImageBox::around(pts);
-      // Seen from the front only: the camera on the side its normal points to.
-      if (dc.normal.dot(C - dc.origin) > 0.0 && decal_boxes[i].meets(image_box)) live_decals.push_back(i);
+      ImageBoxBuilder tag_image(image_box);
+      std::vector<Vec3> corners;
+      for (const Vec3& p : dc.corners()) corners.push_back(toCamera(p));
+      tag_image.add(corners);
+      decal_boxes[i] = tag_image.box();
+      // Seen from the front only (the camera on the side its normal points
+      // to) and somewhere in the image.
+      if (dc.normal.dot(C - dc.origin) > 0.0 && decal_boxes[i].x0 <= decal_boxes[i].x1) live_decals.push_back(i);
     }
   }
 
