@@ -158,7 +158,7 @@ const OccupancyGrid& roomMap() {
   return map;
 }
 
-void runOnboard(benchmark::State& state, double pitch_deg, bool room) {
+void runOnboard(benchmark::State& state, double pitch_deg, bool room, bool reference = false) {
   World world = room ? World(WorldParams{}, findObject(objects(), "large_box"), &roomMap(), Pose2{1.0, 1.0, 0.35},
                              Pose2{2.0, 1.4, -0.2}, 1)
                      : World(WorldParams{}, findObject(objects(), "large_box"), &bigMap(), Pose2{-0.5, 0.0, 0.1},
@@ -170,7 +170,8 @@ void runOnboard(benchmark::State& state, double pitch_deg, bool room) {
   scene.world_tags = {{20, 0.16, uprightTag(4.0, 0.5, 0.25, kPi)}, {21, 0.16, faceUpTag(1.0, -0.4, 0.0, 0.0)}};
   OnboardRenderer renderer(cam, cameraOpticalPose(0.15, 0.0, 0.35, 0.0, pitch_deg * kPi / 180.0, 0.0), scene,
                            RenderParams{});
-  for (auto _ : state) benchmark::DoNotOptimize(renderer.render(world).data);
+  for (auto _ : state)
+    benchmark::DoNotOptimize((reference ? renderer.renderReference(world) : renderer.render(world)).data);
 }
 
 // The onboard push's own view (data/scene_onboard.yaml): the demo room's map
@@ -226,6 +227,10 @@ void BM_OnboardRenderScenePushReference(benchmark::State& s) { runScenePush(s, t
 void BM_OnboardRender640x480Room(benchmark::State& s) { runOnboard(s, 10.0, true); }
 void BM_OnboardRender640x480BigMap(benchmark::State& s) { runOnboard(s, 10.0, false); }
 void BM_OnboardRender640x480BigMapLevel(benchmark::State& s) { runOnboard(s, 0.0, false); }
+// The same by the reference path (OnboardRenderer::renderReference).
+void BM_OnboardRender640x480RoomReference(benchmark::State& s) { runOnboard(s, 10.0, true, true); }
+void BM_OnboardRender640x480BigMapReference(benchmark::State& s) { runOnboard(s, 10.0, false, true); }
+void BM_OnboardRender640x480BigMapLevelReference(benchmark::State& s) { runOnboard(s, 0.0, false, true); }
 
 }  // namespace
 
@@ -242,4 +247,7 @@ BENCHMARK(BM_OnboardRenderScenePushReference)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OnboardRender640x480Room)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OnboardRender640x480BigMap)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OnboardRender640x480BigMapLevel)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OnboardRender640x480RoomReference)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OnboardRender640x480BigMapReference)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OnboardRender640x480BigMapLevelReference)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
