@@ -363,12 +363,12 @@ TEST(OnboardRenderer, TheFastPathDrawsWhatTheReferencePathDraws) {
   const Eigen::Isometry3d cameras[] = {mast(), cameraOpticalPose(0.1, 0.0, 0.7, 0.0, 25.0 * kPi / 180.0, 0.0)};
   double worst_mean = 0.0;
   int worst_pixels = 0, worst_max = 0;
-  for (const Eigen::Isometry3d& T : cameras)
+  for (const Eigen::Isometry3d& T : cameras) {
+    OnboardRenderer r(cam, T, s, clean());
     for (const Case& c : cases) {
       WorldParams wp;
       wp.map_border_walls = c.border;
       World w(wp, findObject(objects(), c.object), &map, c.robot, c.body, 1);
-      OnboardRenderer r(cam, T, s, clean());
       const cv::Mat fast = r.render(w), ref = r.renderReference(w);
       cv::Mat diff;
       cv::absdiff(fast, ref, diff);
@@ -381,6 +381,7 @@ TEST(OnboardRenderer, TheFastPathDrawsWhatTheReferencePathDraws) {
       worst_pixels = std::max(worst_pixels, cv::countNonZero(grey));
       worst_max = std::max(worst_max, static_cast<int>(mx));
     }
+  }
   std::printf("[measured] fast vs reference path over 10 views: worst mean abs difference %.5f grey levels, "
               "worst %d differing pixels of %d, largest difference %d\n",
               worst_mean, worst_pixels, cam.width * cam.height, worst_max);
