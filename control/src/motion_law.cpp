@@ -35,6 +35,17 @@ double goalSlowdownSpeed(double v, double d_goal, double slowdown_distance, doub
   return std::max(std::min(v, v_floor), v * std::clamp(d_goal / slowdown_distance, 0.0, 1.0));
 }
 
+double steerOffset(double offset, double motion_error, double gain, double max_offset) {
+  if (!std::isfinite(motion_error) || !(gain > 0.0)) return offset;
+  return std::clamp(offset - gain * wrapAngle(motion_error), -max_offset, max_offset);
+}
+
+Vec2 rotateAbout(const Vec2& target, const Vec2& object, double offset) {
+  const double c = std::cos(offset), s = std::sin(offset);
+  const Vec2 d = target - object;
+  return object + Vec2(c * d.x() - s * d.y(), s * d.x() + c * d.y());
+}
+
 double motionError(const Vec2& o_prev, const Vec2& t_prev, const Vec2& o_now) {
   return angleDiff(heading(o_prev, o_now), heading(o_prev, t_prev));
 }

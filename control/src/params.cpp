@@ -44,6 +44,7 @@ void forEachField(SkillParams& p, F&& f) {
   f("fallback_lookahead", p.fallback_lookahead);
   f("fit_fallback_range", p.fit_fallback_range);
   f("fit_reserve", p.fit_reserve);
+  f("fit_max_miss", p.fit_max_miss);
   f("goal_tolerance", p.goal_tolerance);
   f("approach_distance", p.approach_distance);
   f("timeout", p.timeout);
@@ -56,6 +57,9 @@ void forEachField(SkillParams& p, F&& f) {
   f("orbit_flip", p.orbit_flip);
   f("stall_flip_time", p.stall_flip_time);
   f("done_margin", p.done_margin);
+  f("push_steer_gain", p.push_steer_gain);
+  f("push_steer_max", p.push_steer_max);
+  f("push_steer_alpha", p.push_steer_alpha);
   f("goal_slowdown_distance", p.goal_slowdown_distance);
   f("goal_slowdown_min_speed", p.goal_slowdown_min_speed);
   f("dipole_gain", p.dipole_gain);
@@ -146,6 +150,13 @@ void validate(const SkillParams& p, const std::string& where) {
   if (!(p.fit_fallback_range >= 0.0 && p.fit_fallback_range <= 1e3))
     fail(where, "fit_fallback_range", "must be in [0, 1000]", p.fit_fallback_range);
   if (!(p.fit_reserve >= 0.0 && p.fit_reserve <= 0.3)) fail(where, "fit_reserve", "must be in [0, 0.3]", p.fit_reserve);
+  if (!(p.fit_max_miss >= 0.0 && p.fit_max_miss <= 0.3)) fail(where, "fit_max_miss", "must be in [0, 0.3]", p.fit_max_miss);
+  if (!(p.push_steer_gain >= 0.0 && p.push_steer_gain <= 2.0))
+    fail(where, "push_steer_gain", "must be in [0, 2]", p.push_steer_gain);
+  if (!(p.push_steer_max >= 0.0 && p.push_steer_max <= kPi / 2.0))
+    fail(where, "push_steer_max", "must be in [0, pi/2]", p.push_steer_max);
+  if (!(p.push_steer_alpha >= 0.0 && p.push_steer_alpha <= kPi))
+    fail(where, "push_steer_alpha", "must be in [0, pi]", p.push_steer_alpha);
   nonNegative("goal_slowdown_distance", p.goal_slowdown_distance);
   if (!(p.goal_slowdown_min_speed >= 0.0 && p.goal_slowdown_min_speed <= p.v_max))
     fail(where, "goal_slowdown_min_speed", "must be in [0, v_max]", p.goal_slowdown_min_speed);

@@ -21,6 +21,7 @@ TargetPointConfig targetConfig(const SkillParams& p) {
   c.fallback_lookahead = p.fallback_lookahead;
   c.fit_fallback_range = p.fit_fallback_range;
   c.fit_reserve = p.fit_reserve;
+  c.fit_max_miss = p.fit_max_miss;
   return c;
 }
 }  // namespace
@@ -50,6 +51,7 @@ void ReactivePushController::reset(const Corridor& corridor, const Vec2& goal) {
   prev_abs_gamma_ = 0.0;
   orbit_flip_side_ = 0.0;
   t_stall_ = 0.0;
+  steer_ = ref_steer_ = 0.0;
   ready_ = true;
 }
 
@@ -78,6 +80,7 @@ void ReactivePushController::learn(const Vec2& object, const Vec2& target, doubl
   if (!ref_valid_) {
     ref_object_ = object;
     ref_target_ = target;
+    ref_steer_ = steer_;
     alpha_dev_sum_ = 0.0;
     alpha_count_ = 0;
     ref_valid_ = true;
@@ -96,11 +99,17 @@ void ReactivePushController::learn(const Vec2& object, const Vec2& target, doubl
     if (have_gamma_ && std::abs(g) < prev_abs_gamma_) alpha_stats_.observe(alpha_mean);
     gamma_stats_.observe(g);
   }
+  // [ours] The push line was steered by ref_steer_ off O->T: the object's
+  // motion error against O->T is g + ref_steer_.
+  // Only from pushes from (nearly) behind: pushed from the side, any object goes off the line.
+  if (state_ == PushState::Push && std::abs(angleDiff(alpha_mean, kPi)) <= p_.push_steer_alpha)
+    steer_ = steerOffset(steer_, g + ref_steer_, p_.push_steer_gain, p_.push_steer_max);
   gamma_ = g;
   prev_abs_gamma_ = std::abs(g);
   have_gamma_ = true;
   ref_object_ = object;
   ref_target_ = target;
+  ref_steer_ = steer_;
   alpha_dev_sum_ = 0.0;
   alpha_count_ = 0;
   ref_valid_ = true;
@@ -166,6 +175,8 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
     t = corridor_.path().pointAt(tp.s_object + p_.lookahead_distance);
   if (!((t - o).norm() > 1e-9)) t = goal_;  // the object sits on its target: push to the goal
   out.target = t;
+  // [ours] push_steer_gain: the push line points at T rotated about O.
+  if (steer_ != 0.0) t = rotateAbout(t, o, steer_);
 
   // No progress: the object's remaining way has not dropped by
   // no_progress_min within no_progress_window. Remaining way = the arc length

@@ -138,29 +138,6 @@ TargetPoint fallback(const Corridor& c, const Vec2& o, double s_object, std::siz
   return tp;
 }
 
-/// The nearest candidate ahead whose straight push fits the corridor (Eq. 2
-/// not required): the nearest, as the paper's fallback, steers an object that
-/// left the path back to it. When none fits, the one that misses by least
-/// (the robot already stands near that pose; the guard lets it get close).
-std::size_t nearestFitting(const Corridor& c, const Vec2& o, double s_object, std::size_t i0, std::size_t i_end,
-                           double reserve) {
-  double best = std::numeric_limits<double>::infinity();
-  std::size_t best_j = i0;
-  for (std::size_t j = i0; j <= i_end; ++j) {
-    const double e = straightPushExcess(c, o, c.path()[j], s_object, reserve);
-    if (e <= 0.0) return j;
-    if (e < best) {
-      best = e;
-      best_j = j;
-    }
-  }
-  // Only a near miss: the robot stands at the guard's limit close to that
-  // pose (the embedded scene: 3 cm). A larger miss keeps the paper's nearest
-  // waypoint (a far-missing target made a box orbit the goal, tests/eval).
-  constexpr double kMaxMiss = 0.05;
-  return best <= kMaxMiss ? best_j : i0;
-}
-
 }  // namespace
 
 double straightPushExcess(const Corridor& c, const Vec2& o, const Vec2& t, double s_object, double reserve) {
@@ -186,6 +163,21 @@ double straightPushExcess(const Corridor& c, const Vec2& o, const Vec2& t, doubl
   const int n = static_cast<int>(std::ceil(len / kStep));
   for (int k = 1; k <= n; ++k) worst = std::max(worst, excess(o + (len * k / n) * u, c.objectRadius()) - allowed);
   return worst;
+}
+
+std::size_t nearestFittingTarget(const Corridor& c, const Vec2& o, double s_object, std::size_t i0,
+                                 std::size_t i_end, double reserve, double max_miss) {
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t best_j = i0;
+  for (std::size_t j = i0; j <= i_end; ++j) {
+    const double e = straightPushExcess(c, o, c.path()[j], s_object, reserve);
+    if (e <= 0.0) return j;
+    if (e < best) {
+      best = e;
+      best_j = j;
+    }
+  }
+  return best <= max_miss ? best_j : i0;
 }
 
 bool straightPushFits(const Corridor& c, const Vec2& o, const Vec2& t, double s_object, double reserve) {
@@ -292,7 +284,8 @@ TargetPoint TargetPointSelector::select(const Vec2& o) {
     std::size_t j = i0;
     const bool near_end = path.length() - pr.s <= config_.fit_fallback_range;
     const std::size_t fit =
-        near_end ? nearestFitting(corridor_, o, pr.s, i0, i_end, config_.fit_reserve) : path.size();
+        near_end ? nearestFittingTarget(corridor_, o, pr.s, i0, i_end, config_.fit_reserve, config_.fit_max_miss)
+                 : path.size();
     if (fit < path.size())
       j = fit;
     else if (config_.least_violation_fallback)

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "control/adaptation.hpp"
 #include "control/motion_law.hpp"
@@ -90,6 +91,45 @@ TEST(MotionLaw, GoalSlowdownScalesLinearlyDownToItsFloor) {
   EXPECT_DOUBLE_EQ(goalSlowdownSpeed(0.15, 0.05, 0.3, 0.06), 0.06);  // held at the floor
   EXPECT_DOUBLE_EQ(goalSlowdownSpeed(0.15, 0.0, 0.3, 0.0), 0.0);     // no floor: stops at the goal
   EXPECT_DOUBLE_EQ(goalSlowdownSpeed(0.04, 0.05, 0.3, 0.06), 0.04);  // the floor never raises a slower V
+}
+
+// [ours] push_steer_gain's law alone, against the two kinds of object it
+// tells apart: one that follows the push, one that keeps its own direction.
+TEST(MotionLaw, SteerOffsetBringsAFollowerBackAndTurnsTheRailAcrossItsAxis) {
+  EXPECT_DOUBLE_EQ(steerOffset(0.2, 0.5, 0.0, 1.0), 0.2);           // gain 0: off
+  EXPECT_DOUBLE_EQ(steerOffset(0.2, std::nan(""), 0.5, 1.0), 0.2);          // no measurement
+  EXPECT_NEAR(steerOffset(0.0, 0.4, 0.5, 1.0), -0.2, 1e-12);        // drifted left: push to the right
+  EXPECT_DOUBLE_EQ(steerOffset(0.0, 3.0, 1.0, 0.35), -0.35);        // bounded
+  EXPECT_NEAR(steerOffset(0.0, 2.0 * kPi + 0.1, 1.0, 1.0), -0.1, 1e-12);  // the error is wrapped
+  // An object that moves along the push line (motion error = offset): the
+  // offset decays geometrically to 0 (factor 1 - gain per measurement).
+  double follower = 0.3;
+  for (int i = 0; i < 20; ++i) follower = steerOffset(follower, follower, 0.3, 0.35);
+  EXPECT_LT(std::abs(follower), 0.3 * std::pow(0.7, 19));
+  // A rail (it moves 0.3 rad to the left whatever the push, until pushed
+  // more than 0.5 rad across its axis, then it follows the push): the offset
+  // grows until the push is 0.5 rad across, then the rail follows and the
+  // offset returns towards O->T.
+  double rail = 0.0, worst = 0.0;
+  bool turned = false;
+  for (int i = 0; i < 40; ++i) {
+    turned = turned || 0.3 - rail > 0.5;
+    const double motion = turned ? rail : 0.3;
+    rail = steerOffset(rail, motion, 0.3, 0.35);
+    worst = std::min(worst, rail);
+  }
+  EXPECT_LT(worst, -0.2);  // it did push across
+  EXPECT_TRUE(turned);
+  EXPECT_LT(std::abs(rail), 0.01);  // and came back onto the line
+  std::printf("[measured] follower offset after 20 steps %.2g rad; rail: most across %.2f rad\n", follower, worst);
+}
+
+TEST(MotionLaw, RotateAboutKeepsTheDistance) {
+  const Vec2 o(1, 1), t(2, 1);
+  EXPECT_TRUE(rotateAbout(t, o, kPi / 2).isApprox(Vec2(1, 2), 1e-12));
+  EXPECT_TRUE(rotateAbout(t, o, 0.0).isApprox(t, 1e-12));
+  EXPECT_NEAR((rotateAbout(t, o, -0.3) - o).norm(), 1.0, 1e-12);
+  EXPECT_NEAR(robotAngle(Vec2(0, 1), o, rotateAbout(t, o, 0.2)), kPi - 0.2, 1e-12);
 }
 
 TEST(MotionLaw, DipoleFieldLeadsBehindTheObject) {

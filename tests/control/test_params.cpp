@@ -59,6 +59,12 @@ TEST(SkillParams, WrongTypeAndOutOfRangeNameTheKey) {
   EXPECT_NE(e.find("scene.yaml: controller.v_max"), std::string::npos) << e;
   EXPECT_NE(errorOf("{sigma_alpha_min: 2, sigma_alpha_max: 1}").find("sigma_alpha_min"), std::string::npos);
   EXPECT_NE(errorOf("{type: magic}").find("controller.type"), std::string::npos);
+  // [ours] declared ranges
+  EXPECT_NE(errorOf("{fit_max_miss: 0.5}").find("controller.fit_max_miss"), std::string::npos);
+  EXPECT_NE(errorOf("{push_steer_gain: 3}").find("controller.push_steer_gain"), std::string::npos);
+  EXPECT_NE(errorOf("{push_steer_max: 2}").find("controller.push_steer_max"), std::string::npos);
+  EXPECT_NE(errorOf("{push_steer_alpha: -0.1}").find("controller.push_steer_alpha"), std::string::npos);
+  EXPECT_EQ(errorOf("{fit_max_miss: 0.1, push_steer_gain: 0.3, push_steer_max: 0.35, push_steer_alpha: 0.4}"), "");
 }
 
 TEST(SkillParams, OursKeepsTheScenesKeysAndImprovesTheRest) {

@@ -225,6 +225,32 @@ TEST(StraightPushFits, AlongThePathFitsAcrossItFromOutsideDoesNot) {
   EXPECT_FALSE(straightPushFits(c, {1.0, 0.0}, {1.0, 0.0}, 1.0, 0.0));
 }
 
+// [ours] fit_max_miss alone: with no fitting candidate, the least-missing one
+// only when it misses by at most max_miss, else the nearest waypoint (i0).
+TEST(StraightPushFits, NearestFittingTargetTakesANearMissOnlyUpToMaxMiss) {
+  const Corridor c(Path({{0.0, 0.0}, {4.0, 0.0}}).resampled(0.05), 1.4, kRR, kRO);
+  const std::size_t i0 = c.path().indexAtOrAfter(1.05), i_end = c.path().indexAtOrAfter(1.3);
+  // 0.3 m off the path: everything within 0.25 m ahead misses (pose outside).
+  const Vec2 o(1.0, 0.3);
+  double least = std::numeric_limits<double>::infinity();
+  std::size_t least_j = i0;
+  for (std::size_t j = i0; j <= i_end; ++j) {
+    const double e = straightPushExcess(c, o, c.path()[j], 1.0, 0.0);
+    ASSERT_GT(e, 0.0) << j;
+    if (e < least) least = e, least_j = j;
+  }
+  ASSERT_NE(least_j, i0);
+  EXPECT_EQ(nearestFittingTarget(c, o, 1.0, i0, i_end, 0.0, least + 1e-6), least_j);
+  EXPECT_EQ(nearestFittingTarget(c, o, 1.0, i0, i_end, 0.0, least - 1e-6), i0);
+  // A range with a fitting candidate: the nearest that fits, whatever max_miss.
+  const std::size_t far_end = c.path().indexAtOrAfter(3.5);
+  const std::size_t fit = nearestFittingTarget(c, o, 1.0, i0, far_end, 0.0, 0.0);
+  EXPECT_TRUE(straightPushFits(c, o, c.path()[fit], 1.0, 0.0));
+  EXPECT_FALSE(straightPushFits(c, o, c.path()[fit - 1], 1.0, 0.0));
+  std::printf("[measured] least miss within 0.25 m ahead: %.3f m; nearest fitting %.2f m ahead\n", least,
+              c.path().arcLength(fit) - 1.0);
+}
+
 // The selector's fallback with fit_fallback: an object 0.3 m off the path
 // with a margin that makes Eq. 2 infeasible gets a target it can be pushed
 // to from inside the corridor, not the waypoint beside it.

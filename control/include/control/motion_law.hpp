@@ -29,6 +29,21 @@ double modulatedSpeed(double v_max, double mu_gamma);
 /// radius otherwise take tens of seconds). slowdown_distance 0: v unchanged.
 double goalSlowdownSpeed(double v, double d_goal, double slowdown_distance, double v_floor);
 
+/// [ours] The push-line steering (push_steer_gain): after a measurement in
+/// which the object moved at `motion_error` (rad, its displacement's angle from
+/// the direction O->T to the target, CCW positive) while pushed along the
+/// line rotated by `offset` from O->T, the new offset: offset - gain *
+/// motion_error, clamped to [-max_offset, max_offset]. An object that follows
+/// the push (motion_error = offset) is brought back onto O->T (gain 1: in one
+/// step); one that keeps its own direction whatever the push (a toy that rolls
+/// only along its axis) gets a push further and further across that axis,
+/// until it turns and follows the push. gain 0: offset unchanged. Pure.
+double steerOffset(double offset, double motion_error, double gain, double max_offset);
+
+/// [ours] T rotated about O by `offset` (rad, CCW): the target the push line
+/// points at when the push is steered off O->T. Same distance from O.
+Vec2 rotateAbout(const Vec2& target, const Vec2& object, double offset);
+
 /// Eq. 5, signed: the angle from the push line O_prev->T_prev to the object's
 /// displacement O_prev->O_now, CCW positive (the object drifted to the left of
 /// the push line). This sign makes Eq. 6 move the robot to the side that

@@ -68,6 +68,8 @@ struct SkillParams {
                                           ///< the corridor (the robot's pose behind the object and the object's way
                                           ///< to it), before the nearest waypoint ahead.
   double fit_reserve = 0.0;               ///< [ours] m, 0..0.3: what both discs keep inside the edges for fit_fallback.
+  double fit_max_miss = 0.05;             ///< [ours] m, 0..0.3: when no candidate fits, fit_fallback takes the one that
+                                          ///< misses by least only if it misses by at most this (else the nearest waypoint).
 
   // --- State machine
   double goal_tolerance = 0.1;      ///< [design] m: success = the object's centre this close to the goal.
@@ -93,6 +95,12 @@ struct SkillParams {
                                 ///< short way would leave the corridor.
   double stall_flip_time = 0.0; ///< [ours] s, >= 0 (0 = off): while relocating, a robot held below V/4 this long
                                 ///< (the corridor guard cancels the short way round) relocates the long way round.
+  double push_steer_gain = 0.0; ///< [ours] 0..2 (0 = off): after each gamma measurement while pushing, the push
+                                ///< line is rotated off O->T by -gain x the object's motion error against O->T
+                                ///< (steerOffset): an object that rolls only along its axis is pushed across it until it turns.
+  double push_steer_max = 0.0;  ///< [ours] rad, 0..pi/2: bound on that rotation.
+  double push_steer_alpha = 0.35; ///< [ours] rad, 0..pi: steer only after measurements whose mean alpha was this
+                                  ///< close to pi (pushed from behind: the motion error is the object's own).
   double goal_slowdown_distance = 0.0; ///< [ours] m: scale V down linearly inside this distance to the goal.
   double goal_slowdown_min_speed = 0.0; ///< [ours] m/s, 0..v_max: the slowdown never below this.
   double dipole_gain = 1.0;       ///< dipole baseline: speed = dipole_gain * V (Igarashi et al.).

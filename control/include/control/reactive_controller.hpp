@@ -70,6 +70,8 @@ class ReactivePushController : public PushController {
   double prev_abs_gamma_ = 0.0;
   double orbit_flip_side_ = 0.0;  // [ours] != 0: relocating the long way round, from this side
   double t_stall_ = 0.0;          // [ours] last time the robot moved at >= V/4 (stall_flip_time)
+  double steer_ = 0.0;            // [ours] rad: the push line's rotation off O->T (push_steer_gain)
+  double ref_steer_ = 0.0;        // [ours] that rotation when the current gamma measurement began
 };
 
 }  // namespace cp::control

@@ -53,6 +53,9 @@ struct TargetPointConfig {
   /// edge is what brings a drifting object back.)
   double fit_fallback_range = 0.0;
   double fit_reserve = 0.0;  ///< m the discs keep inside the edges in straightPushFits
+  /// m: when no candidate fits, the one that misses by least, if it misses by
+  /// at most this; else the paper's nearest waypoint (nearestFittingTarget).
+  double fit_max_miss = 0.05;
 };
 
 struct TargetPoint {
@@ -105,6 +108,15 @@ bool straightPushFits(const Corridor& corridor, const Vec2& object, const Vec2& 
 /// bound (<= 0: fits); infinity for a target on the object.
 double straightPushExcess(const Corridor& corridor, const Vec2& object, const Vec2& target, double s_object,
                           double reserve);
+
+/// [ours] fit_fallback's choice among the candidates i0..i_end (waypoint
+/// indices): the nearest whose straight push fits (straightPushExcess <= 0);
+/// when none fits, the one that misses by least if it misses by at most
+/// max_miss (the robot already stands near that pose: the embedded scene's
+/// goal was 3 cm past the edge); else i0, the paper's nearest waypoint (a
+/// far-missing target made a long box orbit the goal). Pure.
+std::size_t nearestFittingTarget(const Corridor& corridor, const Vec2& object, double s_object, std::size_t i0,
+                                 std::size_t i_end, double reserve, double max_miss);
 
 /// The obvious implementation, for tests and the benchmark: the paper's
 /// selection (hold_excess and fallback_lookahead are not applied), projecting over the
