@@ -40,6 +40,12 @@ double steerOffset(double offset, double motion_error, double gain, double max_o
   return std::clamp(offset - gain * wrapAngle(motion_error), -max_offset, max_offset);
 }
 
+Vec2 alignCorrection(double alpha, double gain) {
+  if (!(gain > 0.0) || !std::isfinite(alpha)) return Vec2::Zero();
+  const double off = std::abs(angleDiff(alpha, kPi));
+  return std::min(1.0, gain * off) * relocateDirection(alpha);
+}
+
 Vec2 rotateAbout(const Vec2& target, const Vec2& object, double offset) {
   const double c = std::cos(offset), s = std::sin(offset);
   const Vec2 d = target - object;

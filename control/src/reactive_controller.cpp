@@ -228,7 +228,7 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
     speed = p_.dipole_gain * p_.v_max;
   } else {
     psi = alpha_stats_.activation(alpha);
-    v_o = psi * (v_push + v_comp) + (1.0 - psi) * v_rel;
+    v_o = psi * (v_push + v_comp + alignCorrection(alpha, p_.push_align_gain)) + (1.0 - psi) * v_rel;
     if (p_.relocate_clearance > 0.0 && dist > 1e-9) {
       // [ours] relocating along the tangent while touching drags the object
       // along: steer the orbit out to relocate_clearance from its disc.

@@ -124,6 +124,24 @@ TEST(MotionLaw, SteerOffsetBringsAFollowerBackAndTurnsTheRailAcrossItsAxis) {
   std::printf("[measured] follower offset after 20 steps %.2g rad; rail: most across %.2f rad\n", follower, worst);
 }
 
+// [ours] push_align_gain's term alone: nothing behind the object, a slide
+// round it towards alpha = pi growing with the angle off the line, at most 1.
+TEST(MotionLaw, AlignCorrectionSlidesTheRobotBackOntoThePushLine) {
+  EXPECT_TRUE(alignCorrection(kPi, 2.0).isZero());
+  EXPECT_TRUE(alignCorrection(kPi - 0.2, 0.0).isZero());
+  EXPECT_TRUE(alignCorrection(std::nan(""), 2.0).isZero());
+  for (double a : {kPi - 0.2, -kPi + 0.2, 2.5, -2.6}) {
+    const Vec2 v = alignCorrection(a, 2.0);
+    EXPECT_NEAR(v.norm(), std::min(1.0, 2.0 * std::abs(angleDiff(a, kPi))), 1e-12) << a;
+    // A small step along it (the robot on the unit circle about O) brings alpha nearer pi.
+    const Vec2 r(std::cos(a), std::sin(a));
+    const Vec2 moved = r + 0.01 * v;
+    const double a2 = std::atan2(moved.y(), moved.x());
+    EXPECT_LT(std::abs(angleDiff(a2, kPi)), std::abs(angleDiff(a, kPi))) << a;
+  }
+  EXPECT_NEAR(alignCorrection(kPi / 2, 2.0).norm(), 1.0, 1e-12);  // bounded
+}
+
 TEST(MotionLaw, RotateAboutKeepsTheDistance) {
   const Vec2 o(1, 1), t(2, 1);
   EXPECT_TRUE(rotateAbout(t, o, kPi / 2).isApprox(Vec2(1, 2), 1e-12));

@@ -61,6 +61,7 @@ TEST(SkillParams, WrongTypeAndOutOfRangeNameTheKey) {
   EXPECT_NE(errorOf("{type: magic}").find("controller.type"), std::string::npos);
   // [ours] declared ranges
   EXPECT_NE(errorOf("{fit_max_miss: 0.5}").find("controller.fit_max_miss"), std::string::npos);
+  EXPECT_NE(errorOf("{push_align_gain: 11}").find("controller.push_align_gain"), std::string::npos);
   EXPECT_NE(errorOf("{push_steer_gain: 3}").find("controller.push_steer_gain"), std::string::npos);
   EXPECT_NE(errorOf("{push_steer_max: 2}").find("controller.push_steer_max"), std::string::npos);
   EXPECT_NE(errorOf("{push_steer_alpha: -0.1}").find("controller.push_steer_alpha"), std::string::npos);

@@ -40,6 +40,15 @@ double goalSlowdownSpeed(double v, double d_goal, double slowdown_distance, doub
 /// until it turns and follows the push. gain 0: offset unchanged. Pure.
 double steerOffset(double offset, double motion_error, double gain, double max_offset);
 
+/// [ours] The line keeping of push_align_gain (object frame): while pushing
+/// from alpha != pi, Eq. 3 pushes along R->O, off the line O->T, and the
+/// blend's relocation weight 1 - psi_push is near 0 there, so the robot stays
+/// off the line and the object drifts. This adds the relocation direction
+/// (Eq. 4, round the object towards alpha = pi) scaled by gain x |alpha - pi|
+/// (at most 1): zero behind the object, growing with the angle off the line.
+/// gain 0: zero. Pure.
+Vec2 alignCorrection(double alpha, double gain);
+
 /// [ours] T rotated about O by `offset` (rad, CCW): the target the push line
 /// points at when the push is steered off O->T. Same distance from O.
 Vec2 rotateAbout(const Vec2& target, const Vec2& object, double offset);

@@ -95,6 +95,8 @@ struct SkillParams {
                                 ///< short way would leave the corridor.
   double stall_flip_time = 0.0; ///< [ours] s, >= 0 (0 = off): while relocating, a robot held below V/4 this long
                                 ///< (the corridor guard cancels the short way round) relocates the long way round.
+  double push_align_gain = 0.0; ///< [ours] 1/rad, 0..10 (0 = off): while pushing, add the relocation direction scaled by
+                                ///< gain x |alpha - pi| (alignCorrection): the robot slides back onto the push line.
   double push_steer_gain = 0.0; ///< [ours] 0..2 (0 = off): after each gamma measurement while pushing, the push
                                 ///< line is rotated off O->T by -gain x the object's motion error against O->T
                                 ///< (steerOffset): an object that rolls only along its axis is pushed across it until it turns.
