@@ -228,7 +228,13 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
     speed = p_.dipole_gain * p_.v_max;
   } else {
     psi = alpha_stats_.activation(alpha);
-    v_o = psi * (v_push + v_comp + alignCorrection(alpha, p_.push_align_gain)) + (1.0 - psi) * v_rel;
+    // [ours] push_align_gain only where the robot fits beside the object
+    // (2 r_R + r_O <= w/2): sliding round it where it does not (zeta < 1)
+    // cost deliveries at w = 1.0.
+    const bool fits_beside =
+        2.0 * corridor_.robotRadius() + r_obj <= 0.5 * corridor_.widthAtArc(tp.s_object);
+    const Vec2 v_align = fits_beside ? alignCorrection(alpha, p_.push_align_gain) : Vec2(Vec2::Zero());
+    v_o = psi * (v_push + v_comp + v_align) + (1.0 - psi) * v_rel;
     if (p_.relocate_clearance > 0.0 && dist > 1e-9) {
       // [ours] relocating along the tangent while touching drags the object
       // along: steer the orbit out to relocate_clearance from its disc.
