@@ -76,6 +76,8 @@ TEST(SkillParams, OursKeepsTheScenesKeysAndImprovesTheRest) {
   EXPECT_TRUE(ours.forget_prior);
   EXPECT_TRUE(ours.approach_behind);
   EXPECT_GT(ours.target_margin, 0.0);
+  EXPECT_GT(ours.push_align_gain, 0.0);
+  EXPECT_GT(ours.push_steer_gain, 0.0);
   // The other controllers run the scene's values as they are.
   EXPECT_FALSE(p.approach_behind);
   EXPECT_EQ(p.target_margin, 0.0);
