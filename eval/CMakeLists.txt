@@ -5,6 +5,7 @@
 add_library(eval
   src/protocol.cpp
   src/trial_runner.cpp
+  src/vision_rig.cpp
   src/batch.cpp
   src/report.cpp
   src/figures.cpp)

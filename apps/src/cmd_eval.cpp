@@ -12,9 +12,11 @@
 #include "control/controller_factory.hpp"
 #include "control/params.hpp"
 #include "core/config.hpp"
+#include "core/errors.hpp"
 #include "eval/batch.hpp"
 #include "eval/figures.hpp"
 #include "eval/report.hpp"
+#include "eval/vision_rig.hpp"
 #include "sim/object_set.hpp"
 
 namespace cp::app {
@@ -33,6 +35,7 @@ struct EvalOptions {
   int jobs = 0;
   std::string shard = "1/1";
   std::string sensing = "noisy";
+  std::string camera = "overhead";  // --sensing vision: overhead | onboard | both
   double time_limit = 0;      // 0 = from config / default
   double goal_tolerance = 0;  // 0 = from config / default
   bool figures = true;
@@ -71,10 +74,13 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
   cmd->add_option("--shard", o->shard, "run only shard K of N (K/N)");
   cmd->add_option("--sensing", o->sensing, "perfect | noisy | vision (the rendered camera and the real perception)")
       ->check(CLI::IsMember({"perfect", "noisy", "vision"}));
+  CLI::Option* camera_opt = cmd->add_option(
+      "--camera", o->camera,
+      "--sensing vision: overhead (default) | onboard (the camera on the robot, data/scene_onboard.yaml's) | both");
   cmd->add_option("--time-limit", o->time_limit, "seconds per trial");
   cmd->add_option("--goal-tolerance", o->goal_tolerance, "metres");
   cmd->add_flag("!--no-figures", o->figures, "skip the figures");
-  return [o, trials_opt]() -> int {
+  return [o, trials_opt, camera_opt]() -> int {
     const auto out = prepareOutput(o->common, "eval");
     eval::ProtocolOptions proto;
     proto.controllers = o->controllers;
@@ -98,13 +104,11 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
       cfg.control_dt = ev.get<double>("control_dt", cfg.control_dt);
     }
     cfg.sensing = o->sensing;
-    if (cfg.sensing == "vision") {
-      // The embedded scene's tags and perception settings on every trial's camera.
-      const pipeline::Scene scene = pipeline::loadScene(defaultScenePath());
-      cfg.vision.tags = scene.tags;
-      cfg.vision.perception = scene.perception;
-      cfg.vision.intrinsics = scene.camera.intrinsics;
-    }
+    if (camera_opt->count() > 0 && cfg.sensing != "vision")
+      throw InputError("--camera: only with --sensing vision (got --sensing " + cfg.sensing + ")");
+    // The embedded scenes' tags, perception settings and cameras on every
+    // trial (a bad --camera is refused here, exit 2).
+    if (cfg.sensing == "vision") cfg.vision = eval::embeddedVisionSetup(o->camera);
     cfg.beside_fraction = preset.beside_fraction;
     if (o->time_limit > 0) cfg.time_limit = o->time_limit;
     if (o->goal_tolerance > 0) cfg.goal_tolerance = o->goal_tolerance;
@@ -121,8 +125,9 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
     const auto specs = eval::expandTrials(proto, names);
 
     const int jobs = o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    spdlog::info("eval: {} trials ({} controllers), protocol {}, {} jobs, sensing {}, shard {}", specs.size(),
-                 proto.controllers.size(), preset.name, jobs, cfg.sensing, o->shard);
+    spdlog::info("eval: {} trials ({} controllers), protocol {}, {} jobs, sensing {}{}, shard {}", specs.size(),
+                 proto.controllers.size(), preset.name, jobs, cfg.sensing,
+                 cfg.sensing == "vision" ? " (camera " + cfg.vision.camera + ")" : std::string(), o->shard);
     const auto t0 = std::chrono::steady_clock::now();
     // Every trial's safety layer says why it stopped: not worth a line each.
     const auto level = spdlog::get_level();

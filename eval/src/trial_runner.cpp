@@ -5,15 +5,12 @@
 
 #include "control/controller_factory.hpp"
 #include "core/angles.hpp"
-#include "core/camera_info.hpp"
 #include "core/corridor.hpp"
 #include "pipeline/map_plan.hpp"
 #include "pipeline/push_outputs.hpp"
 #include "pipeline/push_session.hpp"
 #include "pipeline/sim_scene.hpp"
 #include "pipeline/sim_state_source.hpp"
-#include "pipeline/vision_tracker.hpp"
-#include "sim/overhead_renderer.hpp"
 
 namespace cp::eval {
 
@@ -56,44 +53,16 @@ StartPoses startPoses(const Path& path, const sim::ObjectSpec& object, const Tri
   return s;
 }
 
-/// The rendered camera of a vision trial, looking down on the path's middle.
-struct VisionRig {
-  std::unique_ptr<sim::OverheadRenderer> renderer;
-  std::unique_ptr<pipeline::VisionTracker> tracker;
+/// How far the estimates were from the truth, tick by tick.
+struct EstimateProbe : pipeline::SessionObserver {
+  double robot_sum = 0, object_sum = 0;
+  long robot_n = 0, object_n = 0;
+  void onTick(const pipeline::TickRecord& t) override {
+    const pipeline::TickState& st = t.state;
+    if (st.robot_ok && st.true_robot) robot_sum += (st.robot.position() - st.true_robot->position()).norm(), ++robot_n;
+    if (st.object_ok && st.true_object) object_sum += (st.object - *st.true_object).norm(), ++object_n;
+  }
 };
-
-VisionRig makeVisionRig(const Path& path, const sim::ObjectSpec& object, const TrialConfig& cfg, std::uint64_t seed) {
-  VisionTrialSetup v = cfg.vision;
-  // The object's tag lies on its top face and must fit on it (a tin of
-  // r = 6 cm carries a smaller tag than a box).
-  v.tags.object.height = object.height;
-  v.tags.object.size = std::min(v.tags.object.size, 1.2 * object.bounding_radius);
-  const std::filesystem::path file =
-      v.intrinsics.empty() ? pipeline::dataDir() / "camera_overhead.yaml" : v.intrinsics;
-  const CameraIntrinsics intrinsics = loadCameraIntrinsics(file);
-  Vec2 lo = path.front(), hi = path.front();
-  for (const Vec2& p : path.points()) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  const Vec2 mid = 0.5 * (lo + hi);
-  // As low as the path with the start poses (a metre around it) allows: the
-  // tags are then as large in the image as this camera can make them.
-  const Vec2 extent = (hi - lo) + Vec2(2.0, 2.0);
-  const double fit = std::max(extent.x() * intrinsics.fx() / intrinsics.width,
-                              extent.y() * intrinsics.fy() / intrinsics.height);
-  const double height = v.camera_height > 0.0 ? v.camera_height : std::max(2.0, fit);
-  const Eigen::Isometry3d pose = sim::OverheadRenderer::lookDownFrom(mid.x(), mid.y(), height);
-  sim::RenderParams rp;
-  rp.seed = seed;
-  VisionRig rig;
-  rig.renderer = std::make_unique<sim::OverheadRenderer>(intrinsics, pose, pipeline::renderSceneOf(v.tags), rp);
-  perception::FloorCalibration floor;
-  floor.T_world_camera = pose;  // the camera's pose is known here: no anchors needed
-  pipeline::VisionParams vp;
-  vp.perception = v.perception;
-  vp.robot_radius = cfg.world.robot_radius;
-  rig.tracker = std::make_unique<pipeline::VisionTracker>(intrinsics, v.tags, floor, vp);
-  rig.tracker->setBackground(rig.renderer->renderBackground());
-  return rig;
-}
 
 }  // namespace
 
@@ -115,8 +84,10 @@ TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const
   std::unique_ptr<pipeline::SimStateSource> source;
   VisionRig rig;
   if (cfg.sensing == "vision") {
-    rig = makeVisionRig(path, object, cfg, spec.seed);
-    source = std::make_unique<pipeline::SimStateSource>(world, cfg.control_dt, *rig.renderer, *rig.tracker);
+    rig = makeVisionRig(path, object, cfg.vision, cfg.world.robot_radius, spec.seed);
+    source = std::make_unique<pipeline::SimStateSource>(world, cfg.control_dt, rig.overhead.get(), rig.onboard.get(),
+                                                        *rig.tracker);
+    source->setOnboardRate(cfg.vision.onboard_fps);
   } else {
     source = std::make_unique<pipeline::SimStateSource>(
         world, cfg.control_dt,
@@ -137,6 +108,8 @@ TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const
   pipeline::PushSession session(sp, pipeline::fixedCorridor(corridor, cfg.world.robot_radius), *controller, safety);
   pipeline::TraceCollector trace;
   if (cfg.record_trace) session.addObserver(&trace);
+  EstimateProbe probe;
+  session.addObserver(&probe);
   const pipeline::SessionResult r = session.run(*source);
 
   res.time_s = r.time_s;
@@ -148,6 +121,8 @@ TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const
   res.max_violation_m = r.max_violation_m;
   res.end_state = r.end_state;
   res.reason = r.reason;
+  if (probe.robot_n) res.robot_estimate_error_m = probe.robot_sum / probe.robot_n;
+  if (probe.object_n) res.object_estimate_error_m = probe.object_sum / probe.object_n;
   if (cfg.record_trace) res.trace = std::move(trace.rows);
   return res;
 }

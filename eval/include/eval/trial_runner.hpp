@@ -11,8 +11,7 @@
 #include "control/params.hpp"
 #include "core/telemetry.hpp"
 #include "eval/protocol.hpp"
-#include "perception/perception_config.hpp"
-#include "perception/tag_layout.hpp"
+#include "eval/vision_rig.hpp"
 #include "pipeline/scene.hpp"
 #include "robot_io/safety_layer.hpp"
 #include "sim/object_set.hpp"
@@ -22,15 +21,6 @@
 namespace cp::eval {
 
 using pipeline::kSkillStopFraction;
-
-/// The camera of `sensing: vision` trials: straight down over the middle of
-/// the protocol path, the embedded scene's tags and intrinsics.
-struct VisionTrialSetup {
-  std::filesystem::path intrinsics;      ///< camera_info YAML; empty: data/camera_overhead.yaml
-  perception::TagLayout tags;            ///< robot and object tags (anchors unused: the floor pose is known)
-  perception::PerceptionConfig perception;
-  double camera_height = 0.0;            ///< m above the floor; 0: as low as the path's view allows
-};
 
 struct TrialConfig {
   TrialConfig();
@@ -42,7 +32,7 @@ struct TrialConfig {
   robot_io::SafetyParams safety;    ///< the live loop's safety layer (max_speed follows skill.v_max)
   std::string sensing = "noisy";    ///< perfect | noisy | vision
   sim::NoiseParams noise;           ///< for sensing = noisy
-  VisionTrialSetup vision;          ///< for sensing = vision
+  VisionTrialSetup vision;          ///< for sensing = vision: which cameras (vision_rig.hpp)
   double control_dt = 1.0 / 30.0;   ///< controller period (a 30 Hz camera), seconds
   /// s: an object fix older than this is not visible to the skill and the
   /// safety layer zeros the command, as in the live loop.
@@ -68,6 +58,10 @@ struct TrialResult {
   double max_violation_m = 0.0;    ///< deepest excursion past the corridor edge (0 if none)
   std::string end_state;           ///< done | failed
   std::string reason;              ///< why the controller stopped
+  /// Mean distance of the estimates from the ground truth over the ticks
+  /// that had one (m): how well the sensing saw the trial. NaN: no estimate.
+  double robot_estimate_error_m = kNaN;
+  double object_estimate_error_m = kNaN;
   std::vector<cp::TelemetryRow> trace;  ///< when record_trace (estimates, controller internals)
 };
 
