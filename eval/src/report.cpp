@@ -17,7 +17,14 @@ void writeTrialsCsv(const std::vector<TrialResult>& results, const std::filesyst
   std::ofstream out(file);
   if (!out) throw InputError(file.string() + ": cannot write");
   out << "controller,path,width,object,trial,seed,delivered,corridor_violated,success,time_s,robot_path_m,"
-         "object_path_m,final_error_m,max_violation_m\n";
+         "object_path_m,final_error_m,max_violation_m,robot_estimate_error_m,object_estimate_error_m,end_state,"
+         "reason\n";
+  // NaN (no estimate: perfect sensing never reports one) as an empty cell.
+  const auto cell = [](double v) {
+    char c[32] = "";
+    if (!std::isnan(v)) std::snprintf(c, sizeof c, "%.4f", v);
+    return std::string(c);
+  };
   char buf[256];
   for (const auto& r : results) {
     std::snprintf(buf, sizeof buf, "%s,%s,%.2f,%s,%d,%llu,%d,%d,%d,%.3f,%.3f,%.3f,%.4f,%.4f\n", r.spec.controller.c_str(),
@@ -25,7 +32,12 @@ void writeTrialsCsv(const std::vector<TrialResult>& results, const std::filesyst
                   static_cast<unsigned long long>(r.spec.seed), r.delivered ? 1 : 0, r.corridor_violated ? 1 : 0,
                   r.success() ? 1 : 0, r.time_s, r.robot_path_m, r.object_path_m, r.final_error_m,
                   r.max_violation_m);
-    out << buf;
+    std::string reason = r.reason;  // quoted: a reason may hold commas
+    for (std::size_t i = 0; (i = reason.find('"', i)) != std::string::npos; i += 2) reason.insert(i, 1, '"');
+    std::string line(buf);
+    line.pop_back();  // the newline
+    out << line << ',' << cell(r.robot_estimate_error_m) << ',' << cell(r.object_estimate_error_m) << ','
+        << r.end_state << ",\"" << reason << "\"\n";
   }
 }
 

@@ -68,6 +68,21 @@ std::vector<TagMount3d> objectFaceTags(const sim::ObjectSpec& object, const Obje
   // every part (an L's inner edges are not faces).
   const auto outside = [&](const Vec2& body, const Vec2& normal) { return !object.contains(body + 0.002 * normal); };
   std::vector<TagMount3d> out;
+  // Stretches of the outline that already carry a tag: where two parts share
+  // a side (an L made of two boxes), the side gets its tags once.
+  struct Stretch {
+    Vec2 a, b, normal;
+  };
+  std::vector<Stretch> claimed;
+  const auto isClaimed = [&](const Vec2& q, const Vec2& normal) {
+    for (const Stretch& s : claimed) {
+      if (s.normal.dot(normal) < 0.999) continue;
+      const Vec2 d = s.b - s.a;
+      const double t = std::clamp((q - s.a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+      if ((s.a + t * d - q).norm() < 1e-3) return true;
+    }
+    return false;
+  };
   const auto add = [&](const Vec2& body_centre, const Vec2& normal, double face_width) {
     const double size = std::min({p.max_size, 0.8 * face_width, 0.8 * object.height});
     if (size < p.min_size) return;
@@ -95,7 +110,8 @@ std::vector<TagMount3d> objectFaceTags(const sim::ObjectSpec& object, const Obje
       constexpr int kSamples = 40;
       int best_from = 0, best_len = 0, run_from = 0, run_len = 0;
       for (int k = 0; k <= kSamples; ++k) {
-        if (outside(a + (static_cast<double>(k) / kSamples) * (b - a), normal)) {
+        const Vec2 q = a + (static_cast<double>(k) / kSamples) * (b - a);
+        if (outside(q, normal) && !isClaimed(q, normal)) {
           if (run_len++ == 0) run_from = k;
           if (run_len > best_len) best_len = run_len, best_from = run_from;
         } else {
@@ -105,6 +121,7 @@ std::vector<TagMount3d> objectFaceTags(const sim::ObjectSpec& object, const Obje
       if (best_len < 2) continue;
       const double t0 = static_cast<double>(best_from) / kSamples;
       const double t1 = static_cast<double>(best_from + best_len - 1) / kSamples;
+      claimed.push_back({a + t0 * (b - a), a + t1 * (b - a), normal});
       add(a + 0.5 * (t0 + t1) * (b - a), normal, (t1 - t0) * len);
     }
   }

@@ -34,6 +34,8 @@ void StateEstimator::noteObjectFix(double stamp) {
   const ObjectEstimate o = object_.estimate(stamp);
   if (!r.valid || !o.valid) return;
   contact_distance_ = std::min((o.position - r.pose.position()).norm(), p_.robot_radius + radius_);
+  const cp::Vec2 bearing = r.pose.rotateToLocal(o.position - r.pose.position());
+  if (bearing.norm() > 1e-9) contact_bearing_ = bearing.normalized();
 }
 
 void StateEstimator::addObservation(const OnboardObservation& obs) {
@@ -76,7 +78,12 @@ PerceptionState StateEstimator::state(double now) const {
   if (s.object.valid && s.robot.valid && contact_distance_ > 0.0 && s.object.age > p_.contact_prediction_after) {
     const cp::Vec2 d = s.object.position - s.robot.pose.position();
     const double n = d.norm();
-    if (n < contact_distance_ && n > 1e-9) s.object.position = s.robot.pose.position() + d * (contact_distance_ / n);
+    // A robot that drove past the last fix (a blind push longer than the
+    // gap) pushes the object ahead of it, along the bearing it was last seen
+    // at, not behind it.
+    const cp::Vec2 ahead = s.robot.pose.rotateToWorld(contact_bearing_);
+    const cp::Vec2 u = n > 1e-9 && d.dot(ahead) > 0.0 ? cp::Vec2(d / n) : ahead;
+    if (n < contact_distance_) s.object.position = s.robot.pose.position() + contact_distance_ * u;
   }
   s.object_radius = radius_;
   s.radius_from_image = have_footprint_;

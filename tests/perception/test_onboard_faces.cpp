@@ -182,6 +182,15 @@ TEST(OnboardFaces, OutOfViewTheObjectIsPushedAlongByTheRobotAndCarriesItsFixAge)
   EXPECT_NEAR(s.object.position.x(), 0.68, 0.01);
   std::printf("[measured] blind push 0.30 m: object predicted at x %.3f (true 0.68), fix age %.1f s\n",
               s.object.position.x(), s.object.age);
+  // Blind for longer than the gap (the robot drives 0.6 m, past the last
+  // fix): the object is still ahead of it, in contact, not behind it.
+  StateEstimator se3(p);
+  se3.addOdometry(0.0, {0, 0, 0});
+  se3.addRobotFix(0.0, {0, 0, 0});
+  se3.addObjectFix(0.0, {0.38, 0.0});
+  for (int k = 1; k <= 30; ++k) se3.addOdometry(0.1 * k, {0.02 * k, 0, 0});
+  EXPECT_NEAR(se3.state(3.0).object.position.x(), 0.98, 0.01);
+  EXPECT_NEAR(se3.state(3.0).object.position.y(), 0.0, 0.01);
   // Relocating (the robot moves away and around): the object stays put.
   StateEstimator se2(p);
   se2.addOdometry(0.0, {0, 0, 0});

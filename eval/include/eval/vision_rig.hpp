@@ -31,7 +31,7 @@ namespace cp::eval {
 /// `first_id` on. The posts themselves are not drawn (decals in free space).
 struct ProtocolAnchorParams {
   double margin = 1.5;    ///< m beyond the path's bounding box on each side
-  double spacing = 0.8;   ///< m between neighbouring tags along a side
+  double spacing = 1.0;   ///< m between neighbouring tags along a side (each costs the renderer ~2 ms a frame)
   double size = 0.30;     ///< m, black border (30 px at 4.5 m with the onboard webcam)
   double height = 0.35;   ///< m, tag centre above the floor (the onboard camera sits at 0.30 m)
   int first_id = 100;

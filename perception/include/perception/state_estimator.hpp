@@ -87,6 +87,7 @@ class StateEstimator {
 
   StateEstimatorParams p_;
   double contact_distance_ = -1;  ///< robot-object distance at the last object fix (contact prediction)
+  cp::Vec2 contact_bearing_ = cp::Vec2::UnitX();  ///< robot frame, towards the object at the last fix
   RobotPoseFilter robot_;
   ObjectTracker object_;
   bool have_footprint_ = false;
