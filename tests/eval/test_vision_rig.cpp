@@ -163,17 +163,3 @@ TEST(ClosedLoopVision, AnOnboardTrialDelivers) {
   EXPECT_GT(r.time_s, 5.0) << "the push ran (the camera saw the object and anchors)";
   EXPECT_LT(r.object_estimate_error_m, 0.10);
 }
-#include "pipeline/session_observer.hpp"
-TEST(TmpDiag, Cyl) {
-  TrialConfig cfg;
-  cfg.sensing = "vision";
-  cfg.vision = embeddedVisionSetup("onboard");
-  cfg.record_trace = true;
-  const TrialSpec spec{"ours", "straight", 1.6, "small_cylinder", 0, 21};
-  const TrialResult r = runTrial(spec, sim::findObject(objects(), spec.object), cfg);
-  std::printf("delivered=%d time=%.1f (%s) errs %.3f %.3f\n", r.delivered, r.time_s, r.reason.c_str(), r.robot_estimate_error_m, r.object_estimate_error_m);
-  for (std::size_t i = 0; i < r.trace.size(); i += 5) {
-    const auto& t = r.trace[i];
-    std::printf("t %.2f robot %.3f %.3f %.2f obj %.3f %.3f state %s cmd %.3f %.3f\n", t.t, t.robot_x, t.robot_y, t.robot_yaw, t.object_x, t.object_y, t.state.c_str(), t.cmd_vx, t.cmd_vy);
-  }
-}
