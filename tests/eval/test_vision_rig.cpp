@@ -97,7 +97,7 @@ TEST(ObjectFaceTags, OneTagPerFaceSizedToTheObject) {
 
 // The onboard camera of data/scene_onboard.yaml, pushing along either path
 // (the robot 0.35 m behind the object, facing along the path), sees at
-// least two anchors at every point, each at least 20 px wide and face on
+// least three anchors at every point, each at least 20 px wide and face on
 // enough to be read (geometry only: the closed-loop trial below detects them).
 TEST(ProtocolAnchors, TheOnboardCameraSeesThemAllAlongThePath) {
   const VisionTrialSetup setup = embeddedVisionSetup("onboard");
@@ -132,7 +132,7 @@ TEST(ProtocolAnchors, TheOnboardCameraSeesThemAllAlongThePath) {
     std::printf("[measured] %s: at least %d anchors in the onboard view all along the path (fewest at s = %.1f m), "
                 "%zu anchors\n",
                 name.c_str(), fewest, fewest_at, rig.tags.anchors.size());
-    EXPECT_GE(fewest, 2) << name << " at s = " << fewest_at;
+    EXPECT_GE(fewest, 3) << name << " at s = " << fewest_at;
   }
 }
 
@@ -153,6 +153,11 @@ TEST(ClosedLoopVision, AnOnboardTrialDelivers) {
   TrialConfig cfg;
   cfg.sensing = "vision";
   cfg.vision = embeddedVisionSetup("onboard");
+  // Half the eval's 10 Hz: the rendered view is most of the cost (about
+  // 19 s of CPU instead of 34 s for this trial, as much as the overhead
+  // trial above); the estimates are predicted
+  // between frames.
+  cfg.vision.onboard_fps = 5.0;
   const TrialSpec spec{"ours", "straight", 1.6, "large_box", 0, 21};
   const TrialResult r = runTrial(spec, sim::findObject(objects(), spec.object), cfg);
   std::printf("[measured] onboard vision trial (straight, 1.6 m, large_box): delivered=%d violated=%d "
