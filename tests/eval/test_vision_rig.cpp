@@ -146,7 +146,7 @@ TEST(VisionSetup, ABadCameraIsRefusedNamingTheOption) {
 }
 
 // `eval --sensing vision --camera onboard`: only the camera on the robot is
-// rendered (10 Hz), its view runs the real perception (face tags for the
+// rendered, its view runs the real perception (face tags for the
 // object, the protocol's anchors for the robot's pose, odometry between),
 // through the same session as `run`.
 TEST(ClosedLoopVision, AnOnboardTrialDelivers) {
@@ -155,8 +155,7 @@ TEST(ClosedLoopVision, AnOnboardTrialDelivers) {
   cfg.vision = embeddedVisionSetup("onboard");
   // Half the eval's 10 Hz: the rendered view is most of the cost (about
   // 19 s of CPU instead of 34 s for this trial, as much as the overhead
-  // trial above); the estimates are predicted
-  // between frames.
+  // trial in test_closed_loop.cpp); between frames the estimates are predicted.
   cfg.vision.onboard_fps = 5.0;
   const TrialSpec spec{"ours", "straight", 1.6, "large_box", 0, 21};
   const TrialResult r = runTrial(spec, sim::findObject(objects(), spec.object), cfg);
