@@ -144,6 +144,26 @@ Eigen::Isometry3d overheadPose(const Path& path, const CameraIntrinsics& intrins
   return sim::OverheadRenderer::lookDownFrom(mid.x(), mid.y(), height);
 }
 
+/// The object's top tag, as large as the layout's but no larger than its
+/// whole image (white border included: 10 cells of tag36h11 for 8 of the
+/// black border) fits on the object's top around its centre: the renderers
+/// draw it on the top face only, so an overhanging tag loses its border
+/// (the long box, 0.12 m wide, was never seen with a 0.16 m tag).
+double topTagSize(const sim::ObjectSpec& object, const perception::TagMount& tag) {
+  constexpr double kImagePerBorder = 10.0 / 8.0;
+  const Pose2 at{tag.offset.x(), tag.offset.y(), tag.yaw_offset};
+  const auto fits = [&](double size) {
+    const double h = 0.5 * kImagePerBorder * size;
+    for (int i = -4; i <= 4; ++i)
+      for (int j = -4; j <= 4; ++j)
+        if (!object.contains(at.transformToWorld(Vec2(h * i / 4.0, h * j / 4.0)))) return false;
+    return true;
+  };
+  double size = std::min(tag.size, 1.2 * object.bounding_radius);
+  while (size > 0.02 && !fits(size)) size -= 0.002;
+  return size;
+}
+
 void requireFreeIds(const perception::TagLayout& tags) {
   std::vector<int> ids{tags.robot.id, tags.object.id};
   for (const auto& f : tags.object_faces) ids.push_back(f.id);
@@ -167,7 +187,7 @@ VisionRig makeVisionRig(const Path& path, const sim::ObjectSpec& object, const V
   // The object's top tag lies on its top face and must fit on it (a tin of
   // r = 6 cm carries a smaller tag than a box).
   rig.tags.object.height = object.height;
-  rig.tags.object.size = std::min(rig.tags.object.size, 1.2 * object.bounding_radius);
+  rig.tags.object.size = topTagSize(object, rig.tags.object);
   if (onboard) {
     rig.tags.anchors = protocolAnchors(path, v.anchors);
     rig.tags.object_faces = objectFaceTags(object, v.faces);
