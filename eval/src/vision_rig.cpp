@@ -144,20 +144,23 @@ Eigen::Isometry3d overheadPose(const Path& path, const CameraIntrinsics& intrins
   return sim::OverheadRenderer::lookDownFrom(mid.x(), mid.y(), height);
 }
 
-/// The object's top tag, as large as the layout's but no larger than its
-/// whole image (white border included: 10 cells of tag36h11 for 8 of the
-/// black border) fits on the object's top around its centre: the renderers
-/// draw it on the top face only, so an overhanging tag loses its border
-/// (the long box, 0.12 m wide, was never seen with a 0.16 m tag).
+/// The object's top tag, as large as the layout's (at most 1.2 times the
+/// object's bounding radius) but no larger than fits on the object's top
+/// around its centre: its black square, and its white border out to the
+/// middle of each edge (10 cells of tag36h11 for the 8 of the black border;
+/// a round top may cut the white corners). The renderers draw it on the top
+/// face only, so an overhanging tag loses its border: the long box, 0.12 m
+/// wide, was never seen with a 0.16 m tag.
 double topTagSize(const sim::ObjectSpec& object, const perception::TagMount& tag) {
   constexpr double kImagePerBorder = 10.0 / 8.0;
   const Pose2 at{tag.offset.x(), tag.offset.y(), tag.yaw_offset};
+  const auto inside = [&](double x, double y) { return object.contains(at.transformToWorld(Vec2(x, y))); };
   const auto fits = [&](double size) {
-    const double h = 0.5 * kImagePerBorder * size;
+    const double h = 0.5 * size, w = 0.5 * kImagePerBorder * size;
     for (int i = -4; i <= 4; ++i)
       for (int j = -4; j <= 4; ++j)
-        if (!object.contains(at.transformToWorld(Vec2(h * i / 4.0, h * j / 4.0)))) return false;
-    return true;
+        if (!inside(h * i / 4.0, h * j / 4.0)) return false;
+    return inside(w, 0) && inside(-w, 0) && inside(0, w) && inside(0, -w);
   };
   double size = std::min(tag.size, 1.2 * object.bounding_radius);
   while (size > 0.02 && !fits(size)) size -= 0.002;
