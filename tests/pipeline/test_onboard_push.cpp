@@ -8,6 +8,7 @@
 
 #include <cstdio>
 
+#include "core/angles.hpp"
 #include "pipeline/scene.hpp"
 #include "vision_push_harness.hpp"
 
@@ -30,7 +31,14 @@ TEST(OnboardPush, OnlyTheCameraOnTheRobotDeliversTheEmbeddedBox) {
 }
 
 TEST(OnboardPush, AThreeSecondAbsenceWhileRelocatingDoesNotStopThePush) {
-  const Scene scene = loadScene(dataDir() / "scene_onboard.yaml");
+  Scene scene = loadScene(dataDir() / "scene_onboard.yaml");
+  // The robot starts beside the box, 100 deg round from straight behind it
+  // (the path leaves the box at 47 deg), turned so that the floor anchor by
+  // the door is in view as well as the box: the skill must relocate round
+  // the box before its first push. From the scene's own start, straight
+  // behind the box, `ours` now pushes without ever relocating, and the
+  // absence asked for is one during a relocation.
+  scene.sim.robot_start = Pose2{1.518, 0.726, deg2rad(170.0)};
   VisionPushOptions options;
   options.blackout_seconds = 3.0;
   // What the test asks is measured 5 s after the view came back: the push

@@ -40,7 +40,7 @@ void PushProbe::onTick(const TickRecord& t) {
       for (std::size_t i = 0; i < es.size(); ++i) shadow_error[i].add(es[i]);
     }
   }
-  if (t.out && first_relocate < 0 && t.out->state == control::PushState::Relocate && st.t > 1.0)
+  if (t.out && first_relocate < 0 && t.out->state == control::PushState::Relocate)
     first_relocate = st.t;
   if (blackout_from >= 0 && st.t >= blackout_from && st.t < blackout_from + blackout_for) {
     ++blackout_ticks;
