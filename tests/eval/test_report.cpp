@@ -46,6 +46,12 @@ TEST(Report, TheObjectOnlyJudgeIsReportedBesideThePapersCriterionNotInsteadOfIt)
   std::getline(in, first);
   std::getline(in, second);
   EXPECT_NE(header.find(",max_violation_m,object_violated,success_object_only"), std::string::npos) << header;
-  EXPECT_EQ(first.substr(first.size() - 4), ",0,1") << first;
-  EXPECT_EQ(second.substr(second.size() - 4), ",1,0") << second;
+  // The two columns right after max_violation_m (more columns follow them).
+  const auto columnsAfterViolation = [](const std::string& row) {
+    std::size_t at = 0;
+    for (int i = 0; i < 14; ++i) at = row.find(',', at) + 1;
+    return row.substr(at, 3);
+  };
+  EXPECT_EQ(columnsAfterViolation(first), "0,1") << first;
+  EXPECT_EQ(columnsAfterViolation(second), "1,0") << second;
 }
