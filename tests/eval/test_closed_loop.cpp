@@ -7,20 +7,18 @@
 
 #include "eval/trial_runner.hpp"
 #include "sim/object_set.hpp"
+#include "default_objects.hpp"
 
 using namespace cp;
 using namespace cp::eval;
 
-namespace {
-const std::vector<sim::ObjectSpec>& objects() {
-  static const auto set = sim::loadObjectSet(std::string(CP_SOURCE_DIR) + "/data/objects.yaml");
-  return set;
-}
+using cp::test::defaultObjects;
 
+namespace {
 TrialResult run(const std::string& path, double width, const std::string& object, std::uint64_t seed) {
   TrialConfig cfg;
   const TrialSpec spec{"ours", path, width, object, 0, seed};
-  const TrialResult r = runTrial(spec, sim::findObject(objects(), object), cfg);
+  const TrialResult r = runTrial(spec, cp::test::defaultObject(object), cfg);
   std::printf("[measured] %s w=%.1f %s seed=%llu: delivered=%d violated=%d time=%.1fs error=%.3fm (%s)\n",
               path.c_str(), width, object.c_str(), static_cast<unsigned long long>(seed), r.delivered,
               r.corridor_violated, r.time_s, r.final_error_m, r.reason.c_str());
@@ -66,7 +64,7 @@ TEST(ClosedLoopVision, ATrialWithTheRenderedCameraDelivers) {
   cfg.vision.tags = scene.tags;
   cfg.vision.perception = scene.perception;
   const TrialSpec spec{"ours", "straight", 1.6, "large_box", 0, 21};
-  const TrialResult r = runTrial(spec, sim::findObject(objects(), "large_box"), cfg);
+  const TrialResult r = runTrial(spec, cp::test::defaultObject("large_box"), cfg);
   std::printf("[measured] vision trial: delivered=%d violated=%d time=%.1fs error=%.3fm (%s)\n", r.delivered,
               r.corridor_violated, r.time_s, r.final_error_m, r.reason.c_str());
   EXPECT_TRUE(r.delivered) << r.reason;

@@ -14,16 +14,14 @@
 #include "eval/trial_runner.hpp"
 #include "eval/vision_rig.hpp"
 #include "sim/object_set.hpp"
+#include "default_objects.hpp"
 
 using namespace cp;
 using namespace cp::eval;
 
-namespace {
-const std::vector<sim::ObjectSpec>& objects() {
-  static const auto set = sim::loadObjectSet(std::string(CP_SOURCE_DIR) + "/data/objects.yaml");
-  return set;
-}
+using cp::test::defaultObjects;
 
+namespace {
 Vec2 facing(const TagMount3d& t) {
   const Eigen::Vector3d n = t.T_parent_tag.linear().col(2);
   return {n.x(), n.y()};
@@ -56,7 +54,7 @@ TEST(ProtocolAnchors, StandOutsideEveryCorridorFacingThePath) {
 TEST(ObjectFaceTags, OneTagPerFaceSizedToTheObject) {
   // The large box (0.30 x 0.25, 0.25 high): a 0.12 m tag on each of its four
   // sides, facing out, centred on the side, at 0.9 height - size / 2.
-  const auto box = objectFaceTags(sim::findObject(objects(), "large_box"), {});
+  const auto box = objectFaceTags(cp::test::defaultObject("large_box"), {});
   ASSERT_EQ(box.size(), 4u);
   std::set<int> ids;
   for (const auto& t : box) {
@@ -72,7 +70,7 @@ TEST(ObjectFaceTags, OneTagPerFaceSizedToTheObject) {
   EXPECT_EQ(ids.size(), 4u);
   // The tin of the paper's set (r = 0.06 m, 0.12 m high): four cards
   // touching its round side, as large as its height allows.
-  const auto tin = objectFaceTags(sim::findObject(objects(), "small_cylinder"), {});
+  const auto tin = objectFaceTags(cp::test::defaultObject("small_cylinder"), {});
   ASSERT_EQ(tin.size(), 4u);
   for (const auto& t : tin) {
     EXPECT_NEAR(t.size, 0.096, 1e-9);
@@ -81,7 +79,7 @@ TEST(ObjectFaceTags, OneTagPerFaceSizedToTheObject) {
   }
   // The L of two boxes: no tag on the sides inside the L, none twice where
   // the boxes share a side (no two tags of one direction overlap).
-  const sim::ObjectSpec& l = sim::findObject(objects(), "l_shape");
+  const sim::ObjectSpec& l = cp::test::defaultObject("l_shape");
   const auto ls = objectFaceTags(l, {});
   EXPECT_GE(ls.size(), 6u);
   for (std::size_t i = 0; i < ls.size(); ++i) {
@@ -101,7 +99,7 @@ TEST(ObjectFaceTags, OneTagPerFaceSizedToTheObject) {
 // enough to be read (geometry only: the closed-loop trial below detects them).
 TEST(ProtocolAnchors, TheOnboardCameraSeesThemAllAlongThePath) {
   const VisionTrialSetup setup = embeddedVisionSetup("onboard");
-  const sim::ObjectSpec& object = sim::findObject(objects(), "small_cylinder");
+  const sim::ObjectSpec& object = cp::test::defaultObject("small_cylinder");
   for (const std::string name : {"straight", "sine"}) {
     const Path path = protocolPath(name);
     const VisionRig rig = makeVisionRig(path, object, setup, 0.23, 1);
@@ -158,7 +156,7 @@ TEST(ClosedLoopVision, AnOnboardTrialDelivers) {
   // trial in test_closed_loop.cpp); between frames the estimates are predicted.
   cfg.vision.onboard_fps = 5.0;
   const TrialSpec spec{"ours", "straight", 1.6, "large_box", 0, 21};
-  const TrialResult r = runTrial(spec, sim::findObject(objects(), spec.object), cfg);
+  const TrialResult r = runTrial(spec, cp::test::defaultObject(spec.object), cfg);
   std::printf("[measured] onboard vision trial (straight, 1.6 m, large_box): delivered=%d violated=%d "
               "time=%.1fs error=%.3fm (%s); mean estimate error robot %.3f m, object %.3f m\n",
               r.delivered, r.corridor_violated, r.time_s, r.final_error_m, r.reason.c_str(),

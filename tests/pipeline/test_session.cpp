@@ -12,6 +12,7 @@
 #include "pipeline/sim_scene.hpp"
 #include "pipeline/sim_state_source.hpp"
 #include "sim/object_set.hpp"
+#include "default_objects.hpp"
 
 using namespace cp;
 using namespace cp::pipeline;
@@ -19,8 +20,7 @@ using namespace cp::pipeline;
 namespace {
 
 const sim::ObjectSpec& box() {
-  static const auto set = sim::loadObjectSet(std::string(CP_SOURCE_DIR) + "/data/objects.yaml");
-  return sim::findObject(set, "small_cylinder");
+  return cp::test::defaultObject("small_cylinder");
 }
 
 /// Hides the object from the sensing model for ticks [from, to).

@@ -21,22 +21,20 @@
 #include "sim/robotino_server.hpp"
 #include "sim/robotino_world_backend.hpp"
 #include "sim/world.hpp"
+#include "default_objects.hpp"
 
 using namespace cp;
 using namespace cp::sim;
 
-namespace {
+using cp::test::defaultObjects;
 
-const std::vector<ObjectSpec>& objects() {
-  static const std::vector<ObjectSpec> set = loadObjectSet(defaultObjectSetPath(CP_SOURCE_DIR));
-  return set;
-}
+namespace {
 
 constexpr int kFaceTag = 5;
 
 // The robot 1 m behind the large box, its camera looking at the box's -x face.
 struct OnboardRoom {
-  World world{WorldParams{}, findObject(objects(), "large_box"), nullptr, Pose2{0.0, 0.0, 0.0},
+  World world{WorldParams{}, cp::test::defaultObject("large_box"), nullptr, Pose2{0.0, 0.0, 0.0},
               Pose2{1.0, 0.0, 0.0}, 1};
   OnboardRenderer renderer{loadCameraIntrinsics(std::string(CP_SOURCE_DIR) + "/data/camera_onboard.yaml"),
                            cameraOpticalPose(0.15, 0.0, 0.40, 0.0, 12.0 * kPi / 180.0, 0.0),

@@ -20,16 +20,14 @@
 #include "perception/tag_pose.hpp"
 #include "sim/onboard_renderer.hpp"
 #include "sim/world.hpp"
+#include "default_objects.hpp"
 
 using namespace cp;
 using namespace cp::sim;
 
-namespace {
+using cp::test::defaultObjects;
 
-const std::vector<ObjectSpec>& objects() {
-  static const std::vector<ObjectSpec> set = loadObjectSet(defaultObjectSetPath(CP_SOURCE_DIR));
-  return set;
-}
+namespace {
 
 // A Robotino-like webcam with mild barrel distortion (data/camera_onboard.yaml).
 CameraIntrinsics webcam() { return loadCameraIntrinsics(std::string(CP_SOURCE_DIR) + "/data/camera_onboard.yaml"); }
@@ -113,7 +111,7 @@ TEST(OnboardRenderer, FaceAndWallTagsAreDetectedWhereTheCameraModelPutsThem) {
   ASSERT_EQ(cam.width, 640);
   ASSERT_EQ(cam.height, 480);
   const OccupancyGrid map = room();
-  const ObjectSpec& box = findObject(objects(), "large_box");
+  const ObjectSpec& box = cp::test::defaultObject("large_box");
   const Pose2 robot{0.2, -0.1, 0.15}, object{1.4, 0.0, 0.05};
   World w(WorldParams{}, box, &map, robot, object, 1);
   OnboardRenderer r(cam, mast(), scene(), RenderParams{});  // default blur and noise
@@ -153,7 +151,7 @@ TEST(OnboardRenderer, FaceAndWallTagsAreDetectedWhereTheCameraModelPutsThem) {
 
 TEST(OnboardRenderer, TheTopTagAndAFloorAnchorAreDrawnToo) {
   const CameraIntrinsics cam = webcam();
-  const ObjectSpec& box = findObject(objects(), "large_box");
+  const ObjectSpec& box = cp::test::defaultObject("large_box");
   const Pose2 robot{0.0, 0.0, 0.0}, object{0.9, 0.1, 0.3};
   World w(WorldParams{}, box, nullptr, robot, object, 1);
   OnboardScene s;
@@ -214,7 +212,7 @@ TEST(OnboardRenderer, TheObjectHidesAWallTagBehindIt) {
 
 TEST(OnboardRenderer, TheRobotsOwnBodyIsNotInTheImage) {
   const CameraIntrinsics cam = webcam();
-  const ObjectSpec& box = findObject(objects(), "large_box");
+  const ObjectSpec& box = cp::test::defaultObject("large_box");
   World w(WorldParams{}, box, nullptr, Pose2{0.3, 0.2, 0.0}, Pose2{3.0, 3.0, 0.0}, 1);
   // Straight down from above the robot's centre: a drawn robot (radius 0.23 m)
   // would fill the whole view.
@@ -237,7 +235,7 @@ TEST(OnboardRenderer, TheRobotsOwnBodyIsNotInTheImage) {
 
 TEST(OnboardRenderer, AboveTheWallsTheBackgroundShowsAndWallsAreShadedByOrientation) {
   const CameraIntrinsics cam = webcam();
-  const ObjectSpec& box = findObject(objects(), "large_box");
+  const ObjectSpec& box = cp::test::defaultObject("large_box");
   // A furniture block (x in [1.5, 2.0), y in [-0.25, 0.25)) seen across its
   // corner, 0.5 m high, and the room's wall at x = 3 behind it.
   OccupancyGrid map = room();
@@ -270,7 +268,7 @@ TEST(OnboardRenderer, AboveTheWallsTheBackgroundShowsAndWallsAreShadedByOrientat
 
 TEST(OnboardRenderer, FramesAreSeededAndBadSetupIsAnInputError) {
   const CameraIntrinsics cam = webcam();
-  const ObjectSpec& box = findObject(objects(), "large_box");
+  const ObjectSpec& box = cp::test::defaultObject("large_box");
   World w(WorldParams{}, box, nullptr, Pose2{0.0, 0.0, 0.0}, Pose2{1.0, 0.0, 0.0}, 1);
   RenderParams p;
   p.seed = 9;
@@ -299,7 +297,7 @@ TEST(OnboardRenderer, FramesAreSeededAndBadSetupIsAnInputError) {
 
 TEST(OnboardRenderer, MotionBlurSmearsTheViewOfATurningRobotOnly) {
   const CameraIntrinsics cam = webcam();
-  const ObjectSpec& box = findObject(objects(), "large_box");
+  const ObjectSpec& box = cp::test::defaultObject("large_box");
   World w(WorldParams{}, box, nullptr, Pose2{0.0, 0.0, 0.0}, Pose2{1.2, 0.0, 0.0}, 1);
   OnboardRenderer sharp(cam, mast(), scene(), clean());
   RenderParams p = clean();
@@ -368,7 +366,7 @@ TEST(OnboardRenderer, TheFastPathDrawsWhatTheReferencePathDraws) {
     for (const Case& c : cases) {
       WorldParams wp;
       wp.map_border_walls = c.border;
-      World w(wp, findObject(objects(), c.object), &map, c.robot, c.body, 1);
+      World w(wp, cp::test::defaultObject(c.object), &map, c.robot, c.body, 1);
       const cv::Mat fast = r.render(w), ref = r.renderReference(w);
       cv::Mat diff;
       cv::absdiff(fast, ref, diff);

@@ -14,16 +14,14 @@
 #include "core/errors.hpp"
 #include "sim/overhead_renderer.hpp"
 #include "sim/world.hpp"
+#include "default_objects.hpp"
 
 using namespace cp;
 using namespace cp::sim;
 
-namespace {
+using cp::test::defaultObjects;
 
-const std::vector<ObjectSpec>& objects() {
-  static const std::vector<ObjectSpec> set = loadObjectSet(defaultObjectSetPath(CP_SOURCE_DIR));
-  return set;
-}
+namespace {
 
 struct Detected {
   std::array<cv::Point2d, 4> corners;  // H at tag (-1,-1), (1,-1), (1,1), (-1,1)
@@ -91,7 +89,7 @@ const cv::Point2d kApriltagOffset(0.5, 0.5);
 
 TEST(OverheadRenderer, TagsAreDetectedWhereTheCameraModelPutsThem) {
   const CameraIntrinsics cam = CameraIntrinsics::fromFov(1280, 720, 70.0 * kPi / 180.0);
-  const ObjectSpec& o = findObject(objects(), "large_box");
+  const ObjectSpec& o = cp::test::defaultObject("large_box");
   const Pose2 robot{0.9, 0.25, 0.7}, object{2.0, -0.1, -0.4};
   World w(WorldParams{}, o, nullptr, robot, object, 1);
   OverheadRenderer r(cam, OverheadRenderer::lookDownFrom(1.5, 0.0, 3.0), scene(), RenderParams{});
@@ -117,7 +115,7 @@ TEST(OverheadRenderer, TagsAreDetectedWhereTheCameraModelPutsThem) {
 TEST(OverheadRenderer, LensDistortionIsRendered) {
   CameraIntrinsics cam = CameraIntrinsics::fromFov(1280, 720, 80.0 * kPi / 180.0);
   cam.D = {-0.28, 0.09, 0.0005, -0.0003, -0.01};
-  const ObjectSpec& o = findObject(objects(), "heavy_box");
+  const ObjectSpec& o = cp::test::defaultObject("heavy_box");
   // Near the image edge, where distortion moves pixels the most.
   const Pose2 robot{0.0, 1.0, 2.0}, object{3.6, 0.9, 0.2};
   World w(WorldParams{}, o, nullptr, robot, object, 1);
@@ -154,7 +152,7 @@ TEST(OverheadRenderer, LookDownFromIsAMapView) {
 
 TEST(OverheadRenderer, BackgroundHasNoRobotAndFramesAreSeeded) {
   const CameraIntrinsics cam = CameraIntrinsics::fromFov(640, 480, 60.0 * kPi / 180.0);
-  const ObjectSpec& o = findObject(objects(), "small_cylinder");
+  const ObjectSpec& o = cp::test::defaultObject("small_cylinder");
   World w(WorldParams{}, o, nullptr, Pose2{1.0, 0.0, 0.0}, Pose2{1.6, 0.3, 0.0}, 1);
   RenderParams p;
   p.seed = 77;
@@ -219,7 +217,7 @@ namespace {
 // A robot driving at `speed` along world +x, on a plain floor without noise.
 struct MovingRobot {
   CameraIntrinsics cam = CameraIntrinsics::fromFov(640, 480, 60.0 * kPi / 180.0);
-  World world{WorldParams{}, findObject(objects(), "small_cylinder"), nullptr, Pose2{0.0, 0.0, 0.0},
+  World world{WorldParams{}, cp::test::defaultObject("small_cylinder"), nullptr, Pose2{0.0, 0.0, 0.0},
               Pose2{1.2, 0.9, 0.0}, 1};
   explicit MovingRobot(double speed) {
     world.setCommand({speed, 0.0, 0.0});

@@ -6,14 +6,14 @@
 
 #include "core/errors.hpp"
 #include "sim/sensing.hpp"
+#include "default_objects.hpp"
 
 using namespace cp;
 using namespace cp::sim;
 
 namespace {
 const ObjectSpec& box() {
-  static const std::vector<ObjectSpec> set = loadObjectSet(defaultObjectSetPath(CP_SOURCE_DIR));
-  return findObject(set, "large_box");
+  return cp::test::defaultObject("large_box");
 }
 }  // namespace
 

@@ -5,14 +5,14 @@
 #include "core/angles.hpp"
 #include "core/errors.hpp"
 #include "sim/vision_sensing.hpp"
+#include "default_objects.hpp"
 
 using namespace cp;
 using namespace cp::sim;
 
 namespace {
 const ObjectSpec& cylinder() {
-  static const std::vector<ObjectSpec> set = loadObjectSet(defaultObjectSetPath(CP_SOURCE_DIR));
-  return findObject(set, "small_cylinder");
+  return cp::test::defaultObject("small_cylinder");
 }
 std::unique_ptr<OverheadRenderer> smallRenderer() {
   RenderParams p;

@@ -9,16 +9,14 @@
 
 #include "sim/object_set.hpp"
 #include "sim/world.hpp"
+#include "default_objects.hpp"
 
 using namespace cp;
 using namespace cp::sim;
 
-namespace {
+using cp::test::defaultObjects;
 
-const std::vector<ObjectSpec>& objects() {
-  static const std::vector<ObjectSpec> set = loadObjectSet(defaultObjectSetPath(CP_SOURCE_DIR));
-  return set;
-}
+namespace {
 
 // Robot parked far away so that only the object moves.
 World worldWith(const ObjectSpec& o, const WorldParams& p = {}) {
@@ -56,7 +54,7 @@ double yawAfterPush(const ObjectSpec& o, double seconds = 3.0) {
 }  // namespace
 
 TEST(WorldPhysics, ObjectAtRestStaysAtRest) {
-  for (const ObjectSpec& o : objects()) {
+  for (const ObjectSpec& o : defaultObjects()) {
     World w = worldWith(o);
     w.step(5.0);
     const Pose2 p = w.objectPose();
@@ -66,7 +64,7 @@ TEST(WorldPhysics, ObjectAtRestStaysAtRest) {
 }
 
 TEST(WorldPhysics, SupportPointsPutThePressureCentreAtTheCentreOfMass) {
-  for (const ObjectSpec& o : objects()) {
+  for (const ObjectSpec& o : defaultObjects()) {
     World w = worldWith(o);
     Vec2 centre = Vec2::Zero();
     double total = 0.0;
@@ -85,7 +83,7 @@ TEST(WorldPhysics, SupportPointsPutThePressureCentreAtTheCentreOfMass) {
 TEST(WorldPhysics, SlidingBoxStopsWhereCoulombFrictionPredicts) {
   // d = v0^2 / (2 mu g), for any mass.
   for (const char* name : {"low_friction_slider", "large_box", "heavy_box"}) {
-    const ObjectSpec& o = findObject(objects(), name);
+    const ObjectSpec& o = cp::test::defaultObject(name);
     World w = worldWith(o);
     const double v0 = 0.6;
     const double predicted = v0 * v0 / (2.0 * o.friction.coefficient * 9.81);
@@ -97,7 +95,7 @@ TEST(WorldPhysics, SlidingBoxStopsWhereCoulombFrictionPredicts) {
 }
 
 TEST(WorldPhysics, FloorFrictionScaleShortensTheSlide) {
-  const ObjectSpec& o = findObject(objects(), "low_friction_slider");
+  const ObjectSpec& o = cp::test::defaultObject("low_friction_slider");
   World base = worldWith(o);
   WorldParams rough;
   rough.floor_friction_scale = 2.0;
@@ -125,7 +123,7 @@ TEST(WorldPhysics, StickyCornerTurnsTheBox) {
   // The sticky front-left corner holds that side back: the box first yaws
   // towards it (counter-clockwise), then keeps turning as the bumper slides
   // on its smooth side; it does not go straight like the uniform box.
-  const ObjectSpec& o = findObject(objects(), "sticky_corner_box");
+  const ObjectSpec& o = cp::test::defaultObject("sticky_corner_box");
   const double early = yawAfterPush(o, 1.0);
   const double late = yawAfterPush(o, 5.0);
   std::cout << "sticky corner box yaw after 1 s: " << early << ", after 5 s: " << late << "\n";
@@ -137,7 +135,7 @@ TEST(WorldPhysics, StickyCornerTurnsTheBox) {
 }
 
 TEST(WorldPhysics, WheeledToySlidesFartherAlongItsEasyAxis) {
-  const ObjectSpec& o = findObject(objects(), "wheeled_toy");
+  const ObjectSpec& o = cp::test::defaultObject("wheeled_toy");
   World along = worldWith(o);
   World across = worldWith(o);
   const double d_along = slideDistance(along, {0.4, 0.0}, 5.0);
@@ -153,7 +151,7 @@ TEST(WorldPhysics, WheeledToySlidesFartherAlongItsEasyAxis) {
 }
 
 TEST(WorldPhysics, HeavyBoxIsPushedButSlowsTheRobotLittle) {
-  const ObjectSpec& o = findObject(objects(), "heavy_box");
+  const ObjectSpec& o = cp::test::defaultObject("heavy_box");
   const double start = -(o.bounding_radius + 0.23 + 0.02);
   World w(WorldParams{}, o, nullptr, Pose2{start, 0.0, 0.0}, Pose2{0.0, 0.0, 0.0}, 1);
   w.setCommand({0.15, 0.0, 0.0});
@@ -164,7 +162,7 @@ TEST(WorldPhysics, HeavyBoxIsPushedButSlowsTheRobotLittle) {
 }
 
 TEST(WorldPhysics, TooHeavyForTheMotorsStopsTheRobot) {
-  ObjectSpec o = findObject(objects(), "heavy_box");
+  ObjectSpec o = cp::test::defaultObject("heavy_box");
   o.mass = 100.0;  // 0.7 * 100 kg * g = 687 N of friction > 250 N of traction
   WorldParams p;
   World w(p, o, nullptr, Pose2{-0.42, 0.0, 0.0}, Pose2{0.0, 0.0, 0.0}, 1);
@@ -178,7 +176,7 @@ TEST(WorldPhysics, SliderPushedThenReleasedStopsWhereFrictionPredicts) {
   // The robot pushes the slippery box, then brakes harder (1 m/s^2) than
   // floor friction brakes the box (mu g = 0.78 m/s^2): the box leaves the
   // bumper and slides v^2 / (2 mu g) further.
-  const ObjectSpec& o = findObject(objects(), "low_friction_slider");
+  const ObjectSpec& o = cp::test::defaultObject("low_friction_slider");
   const double start = -(o.bounding_radius + 0.23 + 0.01);
   World w(WorldParams{}, o, nullptr, Pose2{start, 0.0, 0.0}, Pose2{0.0, 0.0, 0.0}, 1);
   w.setCommand({0.3, 0.0, 0.0});

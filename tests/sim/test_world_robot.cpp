@@ -9,6 +9,7 @@
 #include "core/errors.hpp"
 #include "sim/object_set.hpp"
 #include "sim/world.hpp"
+#include "default_objects.hpp"
 
 using namespace cp;
 using namespace cp::sim;
@@ -16,8 +17,7 @@ using namespace cp::sim;
 namespace {
 
 const ObjectSpec& cylinder() {
-  static const std::vector<ObjectSpec> set = loadObjectSet(defaultObjectSetPath(CP_SOURCE_DIR));
-  return findObject(set, "small_cylinder");
+  return cp::test::defaultObject("small_cylinder");
 }
 
 // A 6 x 4 m room at 5 cm with a 20 cm wall at x in [4.0, 4.2).
