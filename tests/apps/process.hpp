@@ -73,6 +73,15 @@ inline RunResult run(const std::vector<std::string>& args, const std::string& lo
   return r;
 }
 
+/// The cells of one CSV line (telemetry.csv has no quoted cells).
+inline std::vector<std::string> csvCells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) cells.push_back(cell);
+  return cells;
+}
+
 inline nlohmann::json readJson(const std::string& file) { return nlohmann::json::parse(readFile(file)); }
 
 inline std::string tempDir(const std::string& name) {

@@ -25,10 +25,7 @@ inline std::map<long long, TickEstimate> telemetryTicks(const std::string& telem
   std::string line;
   std::getline(in, line);  // header
   while (std::getline(in, line)) {
-    std::vector<std::string> c;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) c.push_back(cell);
+    const std::vector<std::string> c = csvCells(line);
     if (c.size() < 19) continue;
     TickEstimate e;
     e.robot = !c[1].empty();

@@ -60,10 +60,7 @@ TEST(ConsoleEndToEnd, SimWithUiHoldIsDrivenFromTheBrowserAndStopsOnStop) {
   std::string line, last;
   while (std::getline(in, line))
     if (!line.empty()) last = line;
-  std::vector<std::string> c;
-  std::stringstream ss(last);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) c.push_back(cell);
+  const std::vector<std::string> c = csvCells(last);
   ASSERT_GT(c.size(), 17u) << last;
   EXPECT_EQ(std::stod(c[15]), 0.0);
   EXPECT_EQ(std::stod(c[16]), 0.0);

@@ -127,10 +127,7 @@ TEST(EndToEnd, CameraStallStopsTheRobotAndThePushResumes) {
   int stopped = 0, moving_while_stopped = 0, pushing_after = 0, fresh_but_stopped = 0;
   double run_start = -1, longest = 0;
   while (std::getline(in, line)) {
-    std::vector<std::string> c;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) c.push_back(cell);
+    const std::vector<std::string> c = csvCells(line);
     if (c.size() < 19) continue;
     const double t = std::stod(c[0]);
     if (c[18] == "stopped") {
