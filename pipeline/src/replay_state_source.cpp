@@ -121,7 +121,7 @@ bool ReplayStateSource::next(TickState& out) {
   for (; next_odometry_ < odometry_.size() && odometry_[next_odometry_].first <= now + kSameStamp; ++next_odometry_)
     tracker_.addOdometry(odometry_[next_odometry_].first, odometry_[next_odometry_].second);
   // The frames up to this tick, oldest first; at one stamp, in the cameras' order.
-  bool fed = false, first_fed = false;
+  bool fed = false;
   for (;;) {
     Stream* oldest = nullptr;
     for (Stream& s : streams_)
@@ -137,13 +137,12 @@ bool ReplayStateSource::next(TickState& out) {
     else tracker_.update(frame.image, stamp, now, out);
     oldest->last = frame.image;
     fed = true;
-    first_fed = first_fed || oldest == &streams_.front();
   }
   if (!fed) tracker_.refresh(now, out);  // between frames: predicted, the ages grow
   // The tick's picture: the first camera's, held between its frames (as the
   // recorded loop's overlay video held the last view).
   if (!streams_.empty() && !streams_.front().last.empty())
-    out.frame = first_fed ? streams_.front().last : streams_.front().last.clone();
+    out.frame = streams_.front().last;  // shared: PushSession copies before it draws
   return true;
 }
 

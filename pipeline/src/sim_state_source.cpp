@@ -59,7 +59,9 @@ bool SimStateSource::next(TickState& out) {
   }
   if (onboard_ && now + 0.5 * dt_ < next_onboard_) {
     tracker_->refresh(now, out);  // between onboard frames: predicted
-    if (!renderer_ && !last_view_.empty()) out.frame = last_view_.clone();  // the video holds the last view
+    // The video holds the last view: shared, not copied (PushSession copies
+    // before it draws, and every render is a new image).
+    if (!renderer_ && !last_view_.empty()) out.frame = last_view_;
   } else if (onboard_) {
     // On the camera's own cadence (not the loop's), without drifting.
     next_onboard_ = next_onboard_ < -1e200 ? now + onboard_period_ : next_onboard_ + onboard_period_;
@@ -71,7 +73,7 @@ bool SimStateSource::next(TickState& out) {
     tracker_->updateOnboard(view, now, now, out);
     if (!renderer_) {
       last_view_ = view;
-      out.frame = view.clone();
+      out.frame = view;
     }
   }
   return true;

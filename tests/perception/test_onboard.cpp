@@ -10,32 +10,12 @@
 #include "perception/onboard_pose_estimator.hpp"
 #include "perception/pose_estimator.hpp"
 #include "perception/tag_pose.hpp"
+#include "projected_tag.hpp"
 
 namespace cp::perception {
 namespace {
 
-// A detection as libapriltag would report the tag at T_robot_tag seen by the
-// camera at T_robot_camera: exact projection, pixel noise, libapriltag's
-// half-pixel convention.
-TagDetection project(int id, double size, const Eigen::Isometry3d& T_cam_tag, const CameraModel& cam,
-                     std::mt19937& rng, double noise_px) {
-  std::normal_distribution<double> n(0, noise_px);
-  TagDetection d;
-  d.id = id;
-  d.family = "tag36h11";
-  d.decision_margin = 100;
-  const auto corners = tagCornersInTagFrame(size);
-  std::vector<cv::Point3d> pc;
-  for (const auto& c : corners) {
-    const Eigen::Vector3d p = T_cam_tag * c;
-    pc.emplace_back(p.x(), p.y(), p.z());
-  }
-  const auto px = cam.project(pc);
-  for (std::size_t k = 0; k < 4; ++k)
-    d.corners[k] = {px[k].x + kApriltagPixelOffset + n(rng), px[k].y + kApriltagPixelOffset + n(rng)};
-  d.center = 0.25 * (d.corners[0] + d.corners[1] + d.corners[2] + d.corners[3]);
-  return d;
-}
+using testing::projectedTag;
 
 Eigen::Isometry3d faceUp(double x, double y, double z, double yaw) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -63,7 +43,7 @@ TEST(OnboardGeometry, ObjectRelativeToTheRobotWithinACentimetre) {
   double worst = 0;
   for (const cp::Vec2& obj : {cp::Vec2(0.6, 0.0), cp::Vec2(0.9, 0.3), cp::Vec2(1.4, -0.4), cp::Vec2(0.7, -0.25)}) {
     const Eigen::Isometry3d T_cam_tag = T_rc.inverse() * faceUp(obj.x(), obj.y(), 0.20, 0.4);
-    const auto det = project(1, 0.16, T_cam_tag, cam, rng, 0.15);
+    const auto det = projectedTag(1, 0.16, T_cam_tag, cam, rng, 0.15);
     const OnboardObservation o = est.estimate({det}, 0.0);
     ASSERT_TRUE(o.object_seen);
     worst = std::max(worst, (o.object.position() - obj).norm());
@@ -85,7 +65,7 @@ TEST(OnboardGeometry, RobotInTheWorldFromAnchorsInView) {
   std::mt19937 rng(5);
   std::vector<TagDetection> dets;
   for (const auto& a : l.anchors)
-    dets.push_back(project(a.id, a.size, (T_wr * T_rc).inverse() * faceUp(a.x, a.y, 0.0, a.yaw), cam, rng, 0.1));
+    dets.push_back(projectedTag(a.id, a.size, (T_wr * T_rc).inverse() * faceUp(a.x, a.y, 0.0, a.yaw), cam, rng, 0.1));
   const OnboardObservation o = est.estimate(dets, 0.0);
   ASSERT_TRUE(o.robot_in_world_seen);
   EXPECT_EQ(o.anchors_seen.size(), 3u);

@@ -13,28 +13,12 @@
 #include "perception/onboard_pose_estimator.hpp"
 #include "perception/state_estimator.hpp"
 #include "perception/tag_pose.hpp"
+#include "projected_tag.hpp"
 
 namespace cp::perception {
 namespace {
 
-TagDetection projectTag(int id, double size, const Eigen::Isometry3d& T_optical_tag, const CameraModel& cam,
-                        std::mt19937& rng, double noise_px) {
-  std::normal_distribution<double> n(0, noise_px);
-  TagDetection d;
-  d.id = id;
-  d.family = "tag36h11";
-  d.decision_margin = 100;
-  std::vector<cv::Point3d> pc;
-  for (const auto& c : tagCornersInTagFrame(size)) {
-    const Eigen::Vector3d p = T_optical_tag * c;
-    pc.emplace_back(p.x(), p.y(), p.z());
-  }
-  const auto px = cam.project(pc);
-  for (std::size_t k = 0; k < 4; ++k)
-    d.corners[k] = {px[k].x + kApriltagPixelOffset + n(rng), px[k].y + kApriltagPixelOffset + n(rng)};
-  d.center = 0.25 * (d.corners[0] + d.corners[1] + d.corners[2] + d.corners[3]);
-  return d;
-}
+using testing::projectedTag;
 
 Eigen::Isometry3d planar(const cp::Pose2& p) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -80,7 +64,7 @@ std::vector<TagDetection> view(const TagLayout& l, const CameraModel& cam, const
     const Eigen::Isometry3d T = T_optical_world * st.second;
     // Facing the camera (normal towards it) and in front of it.
     if (T.translation().z() < 0.1 || T.linear().col(2).dot(T.translation()) > 0) continue;
-    const TagDetection d = projectTag(id, st.first, T, cam, rng, noise_px);
+    const TagDetection d = projectedTag(id, st.first, T, cam, rng, noise_px);
     bool inside = true;
     for (const auto& c : d.corners) inside = inside && c.x() > 0 && c.y() > 0 && c.x() < 640 && c.y() < 480;
     if (inside) out.push_back(d);

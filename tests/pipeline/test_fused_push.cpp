@@ -41,9 +41,7 @@ TEST(FusedPush, BothCamerasDeliverAndEstimateTheObjectBetterThanEitherAlone) {
   const ErrorStats& fused = p.common;
   const ErrorStats& overhead = p.shadow_error[0];
   const ErrorStats& onboard = p.shadow_error[1];
-  std::printf("[measured] fused: %s (%s) after %.1f s simulated, final error %.3f m, corridor %s\n",
-              o.result.delivered ? "delivered" : "not delivered", o.result.reason.c_str(), o.result.time_s,
-              o.result.final_error_m, o.result.corridor_violated ? "violated" : "kept");
+  std::printf("[measured] fused: %s\n", describeEnd(o.result).c_str());
   std::printf("[measured] object estimate error over the same %d ticks (mean / rms / max, m): "
               "overhead only %.4f / %.4f / %.4f, onboard only %.4f / %.4f / %.4f, fused %.4f / %.4f / %.4f\n",
               fused.n, overhead.mean(), overhead.rms(), overhead.max, onboard.mean(), onboard.rms(), onboard.max,

@@ -21,11 +21,8 @@ TEST(OnboardPush, OnlyTheCameraOnTheRobotDeliversTheEmbeddedBox) {
   ASSERT_NE(scene.onboardCamera(), nullptr);
   ASSERT_EQ(scene.overheadCamera(), nullptr);
   const VisionPushOutcome o = runVisionPush(scene);
-  std::printf("[measured] onboard only: %s (%s) after %.1f s simulated, final error %.3f m, corridor %s, "
-              "mean object estimate error %.4f m over %d ticks\n",
-              o.result.delivered ? "delivered" : "not delivered", o.result.reason.c_str(), o.result.time_s,
-              o.result.final_error_m, o.result.corridor_violated ? "violated" : "kept", o.probe.object_error.mean(),
-              o.probe.object_error.n);
+  std::printf("[measured] onboard only: %s, mean object estimate error %.4f m over %d ticks\n",
+              describeEnd(o.result).c_str(), o.probe.object_error.mean(), o.probe.object_error.n);
   EXPECT_TRUE(o.result.delivered) << o.result.reason;
   EXPECT_LT(o.probe.object_error.mean(), 0.10);
 }

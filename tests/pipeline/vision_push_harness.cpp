@@ -1,5 +1,7 @@
 #include "vision_push_harness.hpp"
 
+#include <cstdio>
+
 #include <cmath>
 
 #include "control/controller_factory.hpp"
@@ -99,6 +101,14 @@ Scene withOnlyCamera(const Scene& scene, const std::string& mount, double onboar
   s.camera2.reset();
   if (mount == "onboard" && !s.object_radius) s.object_radius = onboard_radius;
   return s;
+}
+
+std::string describeEnd(const SessionResult& r) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%s (%s) after %.1f s simulated, final error %.3f m, corridor %s",
+                r.delivered ? "delivered" : "not delivered", r.reason.c_str(), r.time_s, r.final_error_m,
+                r.corridor_violated ? "violated" : "kept");
+  return buf;
 }
 
 }  // namespace cp::pipeline::testing

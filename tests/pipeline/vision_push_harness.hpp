@@ -67,6 +67,10 @@ struct VisionPushOutcome {
 /// The push on `scene` with sensing: vision (every camera the scene has).
 VisionPushOutcome runVisionPush(const Scene& scene, const VisionPushOptions& options = {});
 
+/// "delivered (delivered) after 48.2 s simulated, final error 0.040 m,
+/// corridor kept": how a push ended, for the tests' [measured] lines.
+std::string describeEnd(const SessionResult& r);
+
 /// `scene` with only its camera of `mount` (overhead | onboard), for a
 /// shadow tracker of that camera alone. With only the onboard camera and
 /// `object.radius: auto`, the radius is `onboard_radius` (the onboard view
