@@ -1,8 +1,7 @@
 #include "vision_push_harness.hpp"
 
-#include <cstdio>
-
 #include <cmath>
+#include <cstdio>
 
 #include "control/controller_factory.hpp"
 #include "pipeline/map_plan.hpp"
