@@ -6,6 +6,7 @@ add_library(control
   src/adaptation.cpp
   src/motion_law.cpp
   src/push_controller.cpp
+  src/skill_watchdog.cpp
   src/reactive_controller.cpp
   src/authors_law.cpp
   src/authors_target.cpp

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "control/motion_law.hpp"
 #include "core/angles.hpp"
@@ -27,7 +26,8 @@ void AuthorsPushController::reset(const Corridor& corridor, const Vec2& goal) {
   heading_.reset();
   state_ = PushState::Approach;
   reason_ = "approaching the object";
-  started_ = false;
+  watchdog_.reset();
+  t_prev_ = kNaN;
   have_prev_ = false;
   gamma_ = gamma_old_ = 0.0;
   have_gamma_ = false;
@@ -45,10 +45,12 @@ SkillOutput AuthorsPushController::stopped(SkillOutput out, const std::string& r
   return out;
 }
 
-SkillOutput AuthorsPushController::finish(SkillOutput out, PushState s, const std::string& reason) {
-  state_ = s;
-  reason_ = reason;
-  return stopped(std::move(out), reason);
+SkillOutput AuthorsPushController::halt(SkillOutput out, const WatchVerdict& v) {
+  if (v.kind != WatchVerdict::Kind::Hold) {
+    state_ = v.kind == WatchVerdict::Kind::Done ? PushState::Done : PushState::Failed;
+    reason_ = v.reason;
+  }
+  return stopped(std::move(out), v.reason);
 }
 
 void AuthorsPushController::learn(const Vec2& o, double alpha) {
@@ -76,23 +78,13 @@ SkillOutput AuthorsPushController::step(const SkillInput& in) {
     out.reason = "not reset";
     return out;
   }
-  if (!std::isfinite(in.t)) return stopped(out, "invalid input: time is not finite");
   if (state_ == PushState::Done || state_ == PushState::Failed) return stopped(out, reason_);
-  if (!started_) {
-    started_ = true;
-    t_start_ = t_last_seen_ = t_progress_ = t_prev_ = in.t;
-    best_remaining_ = std::numeric_limits<double>::infinity();
-  }
-  const double dt = in.t - t_prev_;
-  t_prev_ = in.t;
-  if (in.t - t_start_ > p_.timeout) return finish(out, PushState::Failed, "timeout");
-  if (!in.object_visible || !isFinite(in.object)) {
-    if (in.t - t_last_seen_ > p_.object_lost_timeout) return finish(out, PushState::Failed, "object lost");
-    return stopped(out, in.object_visible ? "invalid input: object position is not finite" : "object not visible");
-  }
-  t_last_seen_ = in.t;
+  const WatchVerdict admitted = watchdog_.admit(in, goal_, p_);
+  // The heading loop's step, from the last tick whatever it did (0 on the first).
+  const double dt = std::isfinite(t_prev_) ? in.t - t_prev_ : 0.0;
+  if (std::isfinite(in.t)) t_prev_ = in.t;
+  if (!admitted.go()) return halt(out, admitted);
   const Vec2 o = in.object;
-  if ((o - goal_).norm() <= p_.goal_tolerance - p_.done_margin) return finish(out, PushState::Done, "delivered");
   if (!isFinite(in.robot)) return stopped(out, "invalid input: robot pose is not finite");
 
   const AuthorsTarget tp = selector_.select(o);
@@ -103,12 +95,7 @@ SkillOutput AuthorsPushController::step(const SkillInput& in) {
   // (from the nearest waypoint) or to the goal has not dropped enough.
   const Path& path = corridor_.path();
   const double remaining = std::max(path.length() - path.arcLength(tp.nearest), (o - goal_).norm());
-  if (remaining < best_remaining_ - p_.no_progress_min) {
-    best_remaining_ = remaining;
-    t_progress_ = in.t;
-  } else if (in.t - t_progress_ > p_.no_progress_window) {
-    return finish(out, PushState::Failed, "no progress");
-  }
+  if (const WatchVerdict v = watchdog_.progress(in.t, remaining, p_); !v.go()) return halt(out, v);
 
   const Vec2 r = in.robot.position();
   const double alpha = authorsAlpha(r, o, t);

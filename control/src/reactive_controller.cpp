@@ -42,7 +42,7 @@ void ReactivePushController::reset(const Corridor& corridor, const Vec2& goal) {
   gamma_stats_.reset(p_);
   state_ = PushState::Approach;
   reason_ = "approaching the object";
-  started_ = false;
+  watchdog_.reset();
   ref_valid_ = false;
   alpha_dev_sum_ = 0.0;
   alpha_count_ = 0;
@@ -63,10 +63,12 @@ SkillOutput ReactivePushController::stopped(SkillOutput out, const std::string& 
   return out;
 }
 
-SkillOutput ReactivePushController::finish(SkillOutput out, PushState s, const std::string& reason) {
-  state_ = s;
-  reason_ = reason;
-  return stopped(std::move(out), reason);
+SkillOutput ReactivePushController::halt(SkillOutput out, const WatchVerdict& v) {
+  if (v.kind != WatchVerdict::Kind::Hold) {
+    state_ = v.kind == WatchVerdict::Kind::Done ? PushState::Done : PushState::Failed;
+    reason_ = v.reason;
+  }
+  return stopped(std::move(out), v.reason);
 }
 
 void ReactivePushController::fillAdaptation(SkillOutput& out) const {
@@ -152,22 +154,9 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
     out.reason = "not reset";
     return out;
   }
-  if (!std::isfinite(in.t)) return stopped(out, "invalid input: time is not finite");
   if (state_ == PushState::Done || state_ == PushState::Failed) return stopped(out, reason_);
-  if (!started_) {
-    started_ = true;
-    t_start_ = t_last_seen_ = t_progress_ = in.t;
-    best_remaining_ = std::numeric_limits<double>::infinity();
-  }
-  if (in.t - t_start_ > p_.timeout) return finish(out, PushState::Failed, "timeout");
-
-  if (!in.object_visible || !isFinite(in.object)) {
-    if (in.t - t_last_seen_ > p_.object_lost_timeout) return finish(out, PushState::Failed, "object lost");
-    return stopped(out, in.object_visible ? "invalid input: object position is not finite" : "object not visible");
-  }
-  t_last_seen_ = in.t;
+  if (const WatchVerdict v = watchdog_.admit(in, goal_, p_); !v.go()) return halt(out, v);
   const Vec2 o = in.object;
-  if ((o - goal_).norm() <= p_.goal_tolerance - p_.done_margin) return finish(out, PushState::Done, "delivered");
 
   const TargetPoint tp = selector_.select(o);
   Vec2 t = tp.point;
@@ -182,12 +171,7 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
   // no_progress_min within no_progress_window. Remaining way = the arc length
   // left, or near the end (the object beside the goal) the distance to the goal.
   const double remaining = std::max(corridor_.path().length() - tp.s_object, (o - goal_).norm());
-  if (remaining < best_remaining_ - p_.no_progress_min) {
-    best_remaining_ = remaining;
-    t_progress_ = in.t;
-  } else if (in.t - t_progress_ > p_.no_progress_window) {
-    return finish(out, PushState::Failed, "no progress");
-  }
+  if (const WatchVerdict v = watchdog_.progress(in.t, remaining, p_); !v.go()) return halt(out, v);
 
   if (!isFinite(in.robot)) return stopped(out, "invalid input: robot pose is not finite");
   const Vec2 r = in.robot.position();

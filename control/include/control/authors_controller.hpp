@@ -12,6 +12,7 @@
 #include "control/authors_target.hpp"
 #include "control/params.hpp"
 #include "control/push_controller.hpp"
+#include "control/skill_watchdog.hpp"
 
 namespace cp::control {
 
@@ -24,7 +25,8 @@ class AuthorsPushController : public PushController {
 
  private:
   SkillOutput stopped(SkillOutput out, const std::string& reason) const;
-  SkillOutput finish(SkillOutput out, PushState s, const std::string& reason);
+  /// Stops the tick on the watchdog's verdict (Done and Fail end the push).
+  SkillOutput halt(SkillOutput out, const WatchVerdict& v);
   void learn(const Vec2& object, double alpha);
 
   std::string name_;
@@ -39,9 +41,8 @@ class AuthorsPushController : public PushController {
 
   PushState state_ = PushState::Approach;
   std::string reason_;
-  bool started_ = false;
-  double t_start_ = 0.0, t_last_seen_ = 0.0, t_prev_ = 0.0;
-  double best_remaining_ = 0.0, t_progress_ = 0.0;
+  SkillWatchdog watchdog_;
+  double t_prev_ = kNaN;  // the last tick's time, for the heading loop's dt
 
   // gamma between ticks: the object where it last moved, the previous tick's target and alpha.
   bool have_prev_ = false;

@@ -7,6 +7,7 @@
 #include "control/adaptation.hpp"
 #include "control/params.hpp"
 #include "control/push_controller.hpp"
+#include "control/skill_watchdog.hpp"
 #include "control/target_point.hpp"
 
 namespace cp::control {
@@ -28,7 +29,8 @@ class ReactivePushController : public PushController {
 
  private:
   SkillOutput stopped(SkillOutput out, const std::string& reason) const;
-  SkillOutput finish(SkillOutput out, PushState s, const std::string& reason);
+  /// Stops the tick on the watchdog's verdict (Done and Fail end the push).
+  SkillOutput halt(SkillOutput out, const WatchVerdict& v);
   void learn(const Vec2& object, const Vec2& target, double alpha);
   void fillAdaptation(SkillOutput& out) const;
   /// [ours] How far the robot's disc is from the (guarded) corridor edge, and the outward normal.
@@ -54,9 +56,7 @@ class ReactivePushController : public PushController {
 
   PushState state_ = PushState::Approach;
   std::string reason_;
-  bool started_ = false;
-  double t_start_ = 0.0, t_last_seen_ = 0.0;
-  double best_remaining_ = 0.0, t_progress_ = 0.0;
+  SkillWatchdog watchdog_;
 
   // Motion error measurement: from a reference object position (and the
   // target of that moment) to the first position at least

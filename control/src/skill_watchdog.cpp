@@ -1,0 +1,40 @@
+#include "control/skill_watchdog.hpp"
+
+#include <cmath>
+
+namespace cp::control {
+
+namespace {
+WatchVerdict verdict(WatchVerdict::Kind k, std::string reason) { return WatchVerdict{k, std::move(reason)}; }
+}  // namespace
+
+void SkillWatchdog::reset() { *this = SkillWatchdog{}; }
+
+WatchVerdict SkillWatchdog::admit(const SkillInput& in, const Vec2& goal, const SkillParams& p) {
+  using K = WatchVerdict::Kind;
+  if (!std::isfinite(in.t)) return verdict(K::Hold, "invalid input: time is not finite");
+  if (!started_) {
+    started_ = true;
+    t_start_ = t_last_seen_ = t_progress_ = in.t;
+  }
+  if (in.t - t_start_ > p.timeout) return verdict(K::Fail, "timeout");
+  if (!in.object_visible || !isFinite(in.object)) {
+    if (in.t - t_last_seen_ > p.object_lost_timeout) return verdict(K::Fail, "object lost");
+    return verdict(K::Hold, in.object_visible ? "invalid input: object position is not finite" : "object not visible");
+  }
+  t_last_seen_ = in.t;
+  if ((in.object - goal).norm() <= p.goal_tolerance - p.done_margin) return verdict(K::Done, "delivered");
+  return {};
+}
+
+WatchVerdict SkillWatchdog::progress(double t, double remaining, const SkillParams& p) {
+  if (remaining < best_remaining_ - p.no_progress_min) {
+    best_remaining_ = remaining;
+    t_progress_ = t;
+  } else if (t - t_progress_ > p.no_progress_window) {
+    return verdict(WatchVerdict::Kind::Fail, "no progress");
+  }
+  return {};
+}
+
+}  // namespace cp::control
