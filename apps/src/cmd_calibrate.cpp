@@ -33,6 +33,7 @@
 #include "perception/floor_pose.hpp"
 #include "perception/frame_source.hpp"
 #include "perception/tag_layout.hpp"
+#include "pipeline/scene.hpp"
 #include "robot_io/robotino_client.hpp"
 
 namespace {
@@ -201,13 +202,15 @@ int runFloor(FloorOptions o) {
   if (o.common.config.empty()) throw InputError("--config: the scene file (with its tags.anchors) is required");
   const auto scene = cp::YamlReader::fromFile(o.common.config);
   const auto layout = cp::perception::loadTagLayout(scene.child("tags"));
+  // The camera over the floor: `camera:`, or the overhead one of `cameras:`.
+  const cp::YamlReader camera = cp::pipeline::sceneCameraEntry(scene, "overhead");
   std::filesystem::path intrinsics_file = o.intrinsics;
-  if (intrinsics_file.empty()) intrinsics_file = scene.child("camera").getPath("intrinsics");
+  if (intrinsics_file.empty()) intrinsics_file = camera.getPath("intrinsics");
   const auto intrinsics = cp::loadCameraIntrinsics(intrinsics_file);
   if (o.source.images.empty() && o.source.video.empty() && o.source.camera < 0) {
     // The scene's own camera: a device index, or a video file / URL.
-    const std::string src = scene.child("camera").get<std::string>("source");
-    if (src == "sim") throw InputError(scene.where("camera.source") + ": 'sim' has no frames to calibrate from; "
+    const std::string src = camera.get<std::string>("source");
+    if (src == "sim") throw InputError(camera.where("source") + ": 'sim' has no frames to calibrate from; "
                                        "pass --image, --video or --camera");
     if (!src.empty() && std::all_of(src.begin(), src.end(), [](unsigned char c) { return std::isdigit(c); }))
       o.source.camera = std::stoi(src);
@@ -394,9 +397,13 @@ int runOnRobot(const OnRobotOptions& o) {
   const auto layout = cp::perception::loadTagLayout(scene.child("tags"));
   std::filesystem::path intrinsics_file = o.intrinsics;
   if (intrinsics_file.empty()) {
-    if (!scene.has("camera") || !scene.child("camera").has("intrinsics"))
+    // The camera on the robot: `camera:`, or the onboard one of `cameras:`.
+    if (!scene.has("camera") && !scene.has("cameras"))
       throw InputError(scene.where("camera.intrinsics") + ": missing; pass --intrinsics camera.yaml");
-    intrinsics_file = scene.child("camera").getPath("intrinsics");
+    const cp::YamlReader camera = cp::pipeline::sceneCameraEntry(scene, "onboard");
+    if (!camera.has("intrinsics"))
+      throw InputError(camera.where("intrinsics") + ": missing; pass --intrinsics camera.yaml");
+    intrinsics_file = camera.getPath("intrinsics");
   }
   const auto intrinsics = cp::loadCameraIntrinsics(intrinsics_file);
   std::vector<std::pair<std::string, cp::Pose2>> views;

@@ -106,6 +106,13 @@ void loadSim(const YamlReader& sim, SimSection& s, double robot_radius) {
 
 }  // namespace
 
+YamlReader sceneCameraEntry(const YamlReader& scene, const std::string& mount) {
+  if (!scene.has("cameras")) return scene.child("camera");
+  for (const YamlReader& cam : scene.sequence("cameras"))
+    if (cam.get<std::string>("mount", "overhead") == mount) return cam;
+  scene.fail("cameras", "no camera with mount: " + mount);
+}
+
 Scene loadScene(const std::filesystem::path& file) {
   const YamlReader r = YamlReader::fromFile(file);
   Scene s;

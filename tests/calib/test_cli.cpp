@@ -256,11 +256,22 @@ namespace {
 
 /// The on-robot scene (anchors 10..15, intrinsics floorCamera()) and one
 /// rendered onboard view per robot pose: view0.png ... view2.png.
-fs::path writeOnRobotScene(const fs::path& dir) {
+/// With `two_cameras`, the scene lists an overhead camera (other intrinsics)
+/// before the onboard one, as a fused scene does.
+fs::path writeOnRobotScene(const fs::path& dir, bool two_cameras = false) {
   saveCameraIntrinsics(floorCamera(), dir / "camera.yaml");
   std::ofstream s(dir / "scene.yaml");
-  s << "camera:\n  source: sim\n  intrinsics: camera.yaml\n"
-    << "tags:\n  family: tag36h11\n  robot: {id: 0, size: 0.16, height: 0.3}\n"
+  if (two_cameras) {
+    CameraIntrinsics overhead = floorCamera();
+    overhead.width *= 2;
+    overhead.height *= 2;
+    saveCameraIntrinsics(overhead, dir / "camera_overhead.yaml");
+    s << "cameras:\n  - {source: sim, mount: overhead, intrinsics: camera_overhead.yaml}\n"
+      << "  - {source: sim, mount: onboard, intrinsics: camera.yaml}\n";
+  } else {
+    s << "camera:\n  source: sim\n  intrinsics: camera.yaml\n";
+  }
+  s << "tags:\n  family: tag36h11\n  robot: {id: 0, size: 0.16, height: 0.3}\n"
     << "  object: {id: 1, size: 0.10, height: 0.2}\n  anchors:\n";
   for (const auto& a : onRobotLayout().anchors)
     s << "    - {id: " << a.id << ", size: " << a.size << ", x: " << a.x << ", y: " << a.y << ", yaw: " << a.yaw
@@ -319,6 +330,23 @@ TEST(CalibrateOnRobotCli, WritesTheCameraPoseOnTheRobot) {
   for (int i = 0; i < 3; ++i) EXPECT_TRUE(fs::exists(out / ("on_robot_check_" + std::to_string(i) + ".png")));
   // The line to paste into the scene is printed.
   EXPECT_NE(readAll(log).find("on_robot: {x: "), std::string::npos) << readAll(log);
+}
+
+TEST(CalibrateOnRobotCli, WithTwoCamerasItCalibratesTheOnboardOne) {
+  // The overhead entry comes first and has other intrinsics (twice the image
+  // size): picked by mistake, the views would be refused for their size.
+  const fs::path dir = freshDir("on_robot_two_cameras");
+  const fs::path scene = writeOnRobotScene(dir, true);
+  const fs::path out = dir / "out";
+  const fs::path log = dir / "log.txt";
+  EXPECT_EQ(run("calibrate on-robot --config " + scene.string() + viewArgs(dir, robotPoses()) + " --out " +
+                    out.string(),
+                log),
+            0)
+      << readAll(log);
+  const YAML::Node y = YAML::LoadFile((out / "on_robot.yaml").string());
+  EXPECT_NE(y["intrinsics"].as<std::string>().find("camera.yaml"), std::string::npos);
+  EXPECT_EQ(y["intrinsics"].as<std::string>().find("overhead"), std::string::npos);
 }
 
 TEST(CalibrateOnRobotCli, AWrongRobotPoseExits2AndWritesNoYaml) {

@@ -108,6 +108,12 @@ struct Scene {
 /// Reads and validates a scene; InputError naming the file and key.
 Scene loadScene(const std::filesystem::path& file);
 
+/// One camera entry of a scene, unread (for `calibrate`, which runs before
+/// the scene is complete): `camera:` whatever its mount, or the entry of
+/// `cameras:` whose mount is `mount` (overhead | onboard). InputError naming
+/// the file when the list has no such entry.
+YamlReader sceneCameraEntry(const YamlReader& scene, const std::string& mount);
+
 /// The embedded data folder (data/ of the source tree, or ./data).
 std::filesystem::path dataDir();
 /// The embedded demo scene (data/scene.yaml).
