@@ -10,6 +10,7 @@
 #include "core/clock.hpp"
 #include "core/errors.hpp"
 #include "perception/floor_pose.hpp"
+#include "pipeline/recording.hpp"
 
 namespace cp::pipeline {
 
@@ -81,6 +82,7 @@ void VisionTracker::setBackground(const cv::Mat& frame) {
 }
 
 void VisionTracker::addOdometry(double stamp, const std::array<double, 7>& o) {
+  stamp = onRecordedClock(stamp);
   state_.addOdometry(stamp, Pose2{o[0], o[1], o[2]});
   for (VisionTracker* s : shadows_) s->addOdometry(stamp, o);
 }
@@ -100,6 +102,8 @@ PerceptionCounts VisionTracker::counts(long source_dropped) const {
 }
 
 void VisionTracker::update(const cv::Mat& frame, double stamp, double now, TickState& out) {
+  stamp = onRecordedClock(stamp);
+  now = onRecordedClock(now);
   if (!camera_) {
     updateOnboard(frame, stamp, now, out);
     return;
@@ -111,6 +115,8 @@ void VisionTracker::update(const cv::Mat& frame, double stamp, double now, TickS
 }
 
 void VisionTracker::updateOnboard(const cv::Mat& frame, double stamp, double now, TickState& out) {
+  stamp = onRecordedClock(stamp);
+  now = onRecordedClock(now);
   TickState scratch;
   for (VisionTracker* s : shadows_)
     if (s->hasOnboard()) s->updateOnboard(frame, stamp, now, scratch);
@@ -190,6 +196,7 @@ void VisionTracker::updateOverhead(const cv::Mat& frame, double stamp, double no
 }
 
 void VisionTracker::refresh(double now, TickState& out) const {
+  now = onRecordedClock(now);
   const perception::PerceptionState ps = state_.state(now);
   out.robot_ok = ps.robot.valid;
   out.robot = ps.robot.pose;

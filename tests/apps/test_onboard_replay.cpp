@@ -15,9 +15,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// data/scene_onboard.yaml with only sim.time_limit changed, in `dir` beside
-/// links to the files it names (map, intrinsics), so that it reads the same.
-std::string shortOnboardScene(const std::string& dir, const std::string& time_limit) {
+/// data/scene_onboard.yaml with only sim.time_limit and sim.robot_start
+/// changed, in `dir` beside links to the files it names (map, intrinsics),
+/// so that it reads the same.
+std::string shortOnboardScene(const std::string& dir, const std::string& time_limit, const std::string& robot_start) {
   const fs::path data = fs::path(CP_SOURCE_DIR) / "data";
   fs::create_directory_symlink(data / "maps", fs::path(dir) / "maps");
   fs::create_symlink(data / "camera_onboard.yaml", fs::path(dir) / "camera_onboard.yaml");
@@ -26,6 +27,10 @@ std::string shortOnboardScene(const std::string& dir, const std::string& time_li
   const auto at = text.find(key);
   if (at == std::string::npos) return "";
   text.replace(at, key.size(), "time_limit: " + time_limit);
+  const std::string start = "robot_start: [0.38, 1.0, 0.0]";
+  const auto at_start = text.find(start);
+  if (at_start == std::string::npos) return "";
+  text.replace(at_start, start.size(), "robot_start: " + robot_start);
   const std::string file = dir + "/scene_onboard_short.yaml";
   std::ofstream(file) << text;
   return file;
@@ -37,11 +42,13 @@ void writeFile(const std::string& file, const std::string& text) { std::ofstream
 
 TEST(OnboardReplay, AnOnboardPushReplaysToTheSameEstimatesTickByTick) {
   const std::string dir = tempDir("onboard_replay");
-  // 22 s: the approach and 20 s of pushing. Cost, measured: about 34 CPU-s in all (the sim 27, of
-  // which the lossless encoder ~5 on its own thread; the replay 6), ~91 MB
-  // of recording in the test's output directory.
-  const std::string scene_file = shortOnboardScene(dir, "22");
-  ASSERT_FALSE(scene_file.empty()) << "data/scene_onboard.yaml has no 'time_limit: 300' any more";
+  // Started beside the box (100 deg round from behind, a floor anchor in
+  // view), so that the robot relocates before it pushes: 12 s, the approach,
+  // a relocation and 10 s of pushing, in which the object goes out of view
+  // and the contact prediction takes over. Cost, measured: about 20 CPU-s in all
+  // (the sim ~16, the replay ~4), ~50 MB of recording in the test's output directory.
+  const std::string scene_file = shortOnboardScene(dir, "12", "[1.518, 0.726, 2.967]");
+  ASSERT_FALSE(scene_file.empty()) << "data/scene_onboard.yaml has no 'time_limit: 300' or its robot_start changed";
   const auto sim = run({"sim", "--config", scene_file, "--record", "lossless", "--no-video", "--out", dir + "/sim",
                         "--headless"},
                        dir + "/sim.log");
@@ -82,11 +89,12 @@ TEST(OnboardReplay, AnOnboardPushReplaysToTheSameEstimatesTickByTick) {
               fs::file_size(dir + "/sim/camera.mkv") / 1e6, frames, live.size(), push, relocate, relocations,
               replayed.size(), cmp.matched, cmp.missing, cmp.known_differs, same_state, cmp.quantile(0.5),
               cmp.worst(), cmp.worst_yaw);
-  // The replay covers the approach and the push. (From the scene's own
-  // start `ours` now pushes without relocating; a start beside the box,
-  // which relocates first, replays with one tick in 302 differing — see
-  // docs/formats.md, "Replay", known limits.)
+  // The replay covers the approach, a relocation and the push. (A threshold
+  // on an age of exactly 0.2 s once went one way live and the other in
+  // replay, whose stamps are the recorded microseconds: the tracker now takes
+  // its stamps on that clock in both, pipeline::onRecordedClock.)
   EXPECT_GT(push, 100);
+  EXPECT_GE(relocations, 1);
   // Tick by tick: every live tick replayed, the same estimates known, within a micrometre.
   EXPECT_EQ(replayed.size(), live.size());
   EXPECT_EQ(cmp.missing, 0);

@@ -6,6 +6,7 @@
 // odometry.csv, and recording.yaml saying which file is which camera and
 // what paced the loop. A recording without recording.yaml (older, or any
 // video) is camera.mkv alone, paced by its frames.
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -39,6 +40,12 @@ struct RecordingLayout {
 };
 
 inline constexpr const char* kRecordingFile = "recording.yaml";
+
+/// Every recorded stamp is written to the microsecond (%.6f: odometry.csv,
+/// the videos' .timestamps). The vision tracker takes its stamps on that
+/// clock live as in replay, so that a decision at a time threshold (an
+/// object unseen for exactly 0.2 s, say) goes the same way in both.
+inline double onRecordedClock(double t) { return std::round(t * 1e6) / 1e6; }
 
 /// The base name of the `index`-th recorded camera's video: "camera" for the
 /// first (as a one-camera recording always was), "camera_<mount>" after it.
