@@ -300,18 +300,19 @@ std::string readAll(const fs::path& f) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+/// `calibrate on-robot` on the rendered views of writeOnRobotScene, robot poses as they were.
+int calibrateOnRobot(const fs::path& dir, const fs::path& scene, const fs::path& out, const fs::path& log) {
+  return run("calibrate on-robot --config " + scene.string() + viewArgs(dir, robotPoses()) + " --out " + out.string(),
+             log);
+}
+
 }  // namespace
 
 TEST(CalibrateOnRobotCli, WritesTheCameraPoseOnTheRobot) {
   const fs::path dir = freshDir("on_robot_ok");
-  const fs::path scene = writeOnRobotScene(dir);
   const fs::path out = dir / "out";
   const fs::path log = dir / "log.txt";
-  EXPECT_EQ(run("calibrate on-robot --config " + scene.string() + viewArgs(dir, robotPoses()) + " --out " +
-                    out.string(),
-                log),
-            0)
-      << readAll(log);
+  EXPECT_EQ(calibrateOnRobot(dir, writeOnRobotScene(dir), out, log), 0) << readAll(log);
   std::printf("%s", readAll(log).c_str());
   const YAML::Node y = YAML::LoadFile((out / "on_robot.yaml").string());
   const CameraBodyPose t = trueOnRobot();
@@ -336,14 +337,9 @@ TEST(CalibrateOnRobotCli, WithTwoCamerasItCalibratesTheOnboardOne) {
   // The overhead entry comes first and has other intrinsics (twice the image
   // size): picked by mistake, the views would be refused for their size.
   const fs::path dir = freshDir("on_robot_two_cameras");
-  const fs::path scene = writeOnRobotScene(dir, true);
   const fs::path out = dir / "out";
   const fs::path log = dir / "log.txt";
-  EXPECT_EQ(run("calibrate on-robot --config " + scene.string() + viewArgs(dir, robotPoses()) + " --out " +
-                    out.string(),
-                log),
-            0)
-      << readAll(log);
+  EXPECT_EQ(calibrateOnRobot(dir, writeOnRobotScene(dir, true), out, log), 0) << readAll(log);
   const YAML::Node y = YAML::LoadFile((out / "on_robot.yaml").string());
   EXPECT_NE(y["intrinsics"].as<std::string>().find("camera.yaml"), std::string::npos);
   EXPECT_EQ(y["intrinsics"].as<std::string>().find("overhead"), std::string::npos);
