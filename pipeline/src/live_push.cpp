@@ -90,7 +90,7 @@ int runLivePush(const Scene& scene, const LiveRunOptions& opts, const std::files
   if (opts.record) {
     // The first camera's frames pace the loop (and its replay); each camera's
     // stamps are its arrivals, its latency recorded beside them.
-    const RecordingLayout layout = sceneRecordingLayout(scene, RecordingClock::Camera, /*exposure_stamps=*/false, 30.0, 30.0);
+    const RecordingLayout layout = sceneRecordingLayout(scene, RecordingClock::Camera, 30.0, 30.0);
     checkRecordingSpace(out_dir, *opts.record, layout);
     recorder = std::make_unique<Recorder>(out_dir, layout, WhenBehind::Drop, *opts.record);
   }

@@ -13,8 +13,8 @@ std::string recordedVideoStem(std::size_t index, const std::string& mount) {
   return index == 0 ? "camera" : "camera_" + mount;
 }
 
-RecordingLayout sceneRecordingLayout(const Scene& scene, RecordingClock clock, bool exposure_stamps,
-                                     double overhead_fps, double onboard_fps) {
+RecordingLayout sceneRecordingLayout(const Scene& scene, RecordingClock clock, double overhead_fps,
+                                     double onboard_fps) {
   RecordingLayout layout;
   layout.clock = clock;
   const CameraSection* first = scene.overheadCamera() ? scene.overheadCamera() : &scene.camera;
@@ -24,7 +24,7 @@ RecordingLayout sceneRecordingLayout(const Scene& scene, RecordingClock clock, b
     RecordedCamera r;
     r.mount = c->mount;
     r.entry = c == &scene.camera ? 0 : 1;
-    r.latency = exposure_stamps ? 0.0 : c->latency;
+    r.latency = c->latency;
     r.fps = c->onboard() ? onboard_fps : overhead_fps;
     if (!c->intrinsics.empty()) {
       const CameraIntrinsics k = loadCameraIntrinsics(c->intrinsics);

@@ -48,12 +48,13 @@ int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::f
       tracker->setBackground(background);
     }
     source = std::make_unique<SimStateSource>(world, dt, room->renderer.get(), room->onboard.get(), *tracker);
-    source->setOnboardRate(scene.sim.onboard_fps);
+    source->applySceneCameras(scene);
     if (opts.record) {
-      // Lockstep: one odometry sample per tick paces the replay, and the
-      // stamps are the exposures' own. The push cannot outlast its time limit.
-      const RecordingLayout layout = sceneRecordingLayout(scene, RecordingClock::Odometry, /*exposure_stamps=*/true,
-                                                          scene.sim.control_rate, scene.sim.onboard_fps);
+      // Lockstep: one odometry sample per tick paces the replay; each frame
+      // is stamped with its arrival and the camera's latency recorded, as
+      // live. The push cannot outlast its time limit.
+      const RecordingLayout layout =
+          sceneRecordingLayout(scene, RecordingClock::Odometry, scene.sim.control_rate, scene.sim.onboard_fps);
       checkRecordingSpace(out_dir, *opts.record, layout, std::min(3600.0, scene.sim.time_limit));
       // The overhead background, for replaying the recording's footprint.
       if (!background.empty() && !cv::imwrite((out_dir / "background.png").string(), background))

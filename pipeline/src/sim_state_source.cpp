@@ -52,31 +52,47 @@ bool SimStateSource::next(TickState& out) {
   tracker_->addOdometry(now, odometry);
   if (recorder_) recorder_->recordOdometry(now, odometry);
   out.frame.release();
-  if (renderer_) {
-    out.frame = renderer_->render(world_);
-    record("overhead", out.frame, now);
-    tracker_->update(out.frame, now, now, out);
-  }
-  if (onboard_ && now + 0.5 * dt_ < next_onboard_) {
-    tracker_->refresh(now, out);  // between onboard frames: predicted
-    // The video holds the last view: shared, not copied (PushSession copies
-    // before it draws, and every render is a new image).
-    if (!renderer_ && !last_view_.empty()) out.frame = last_view_;
-  } else if (onboard_) {
+  if (renderer_) overhead_.in_flight.push_back({renderer_->render(world_), now});
+  if (onboard_ && !(now + 0.5 * dt_ < next_onboard_)) {
     // On the camera's own cadence (not the loop's), without drifting.
     next_onboard_ = next_onboard_ < -1e200 ? now + onboard_period_ : next_onboard_ + onboard_period_;
     if (next_onboard_ < now) next_onboard_ = now + onboard_period_;
-    // (The onboard stage times add to the overhead ones.)
     cv::Mat view = onboard_->render(world_);
     if (blackout_ && blackout_(now)) view.setTo(cv::Scalar(90, 90, 90));
-    record("onboard", view, now);
-    tracker_->updateOnboard(view, now, now, out);
-    if (!renderer_) {
-      last_view_ = view;
-      out.frame = view;
-    }
+    onboard_view_.in_flight.push_back({view, now});
   }
+  // (With both cameras the onboard stage times add to the overhead ones.)
+  const bool fed_overhead = deliver(overhead_, false, now, out);
+  const bool fed_onboard = deliver(onboard_view_, true, now, out);
+  if (!fed_overhead && !fed_onboard) tracker_->refresh(now, out);  // between frames: predicted
+  // The tick's picture: the overhead view when there is one, else the last
+  // onboard view, held between its frames. Shared, not copied (PushSession
+  // copies before it draws, and every render is a new image).
+  out.frame = renderer_ ? overhead_.last : onboard_view_.last;
   return true;
+}
+
+bool SimStateSource::deliver(DelayLine& line, bool onboard, double now, TickState& out) {
+  bool fed = false;
+  // Half a microsecond: an arrival due at this tick is not missed by rounding.
+  while (!line.in_flight.empty() && line.in_flight.front().exposure + line.latency <= now + 5e-7) {
+    const DelayLine::Exposed f = std::move(line.in_flight.front());
+    line.in_flight.pop_front();
+    // Recorded at its arrival, as live: a replay subtracts the latency again.
+    record(onboard ? "onboard" : "overhead", f.view, f.exposure + line.latency);
+    if (onboard) tracker_->updateOnboard(f.view, f.exposure, now, out);
+    else tracker_->update(f.view, f.exposure, now, out);
+    line.last = f.view;
+    fed = true;
+  }
+  return fed;
+}
+
+void SimStateSource::applySceneCameras(const Scene& scene) {
+  setOnboardRate(scene.sim.onboard_fps);
+  const CameraSection* over = scene.overheadCamera();
+  const CameraSection* on = scene.onboardCamera();
+  setLatency(over ? over->latency : 0.0, on ? on->latency : 0.0);
 }
 
 bool SimStateSource::settle(double seconds, TickState& out) {

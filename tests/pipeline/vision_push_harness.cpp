@@ -65,7 +65,7 @@ VisionPushOutcome runVisionPush(const Scene& scene, const VisionPushOptions& opt
   for (VisionTracker* s : options.shadows) tracker->addShadow(*s);
   if (room->renderer) tracker->setBackground(room->renderer->renderBackground());
   SimStateSource source(world, 1.0 / scene.sim.control_rate, room->renderer.get(), room->onboard.get(), *tracker);
-  source.setOnboardRate(scene.sim.onboard_fps);
+  source.applySceneCameras(scene);
   VisionPushOutcome o;
   o.probe.shadows.assign(options.shadows.begin(), options.shadows.end());
   const double blackout_seconds = options.blackout_seconds;

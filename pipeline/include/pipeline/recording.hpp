@@ -52,11 +52,11 @@ inline double onRecordedClock(double t) { return std::round(t * 1e6) / 1e6; }
 std::string recordedVideoStem(std::size_t index, const std::string& mount);
 
 /// The scene's cameras as a recording holds them (the overhead one first),
-/// video names still to be chosen by the recorder's codec. `exposure_stamps`:
-/// the stamps are exposure times (simulation), so no latency is recorded.
-/// `*_fps`: frames per second of a camera of that mount.
-RecordingLayout sceneRecordingLayout(const Scene& scene, RecordingClock clock, bool exposure_stamps,
-                                     double overhead_fps, double onboard_fps);
+/// video names still to be chosen by the recorder's codec. Frames are
+/// stamped with their arrival, live and simulated alike, so each camera's
+/// latency is recorded. `*_fps`: frames per second of a camera of that mount.
+RecordingLayout sceneRecordingLayout(const Scene& scene, RecordingClock clock, double overhead_fps,
+                                     double onboard_fps);
 
 /// Writes <dir>/recording.yaml; InputError naming it when it cannot be written.
 void writeRecordingYaml(const std::filesystem::path& dir, const RecordingLayout& layout);

@@ -4,11 +4,13 @@
 // driver set), then senses — perfectly, through the noise model, or through
 // the rendered cameras (overhead, onboard or both) and the real perception
 // ("vision").
+#include <deque>
 #include <functional>
 #include <memory>
 #include <string>
 
 #include "pipeline/recorder.hpp"
+#include "pipeline/scene.hpp"
 #include "pipeline/tick_state.hpp"
 #include "pipeline/vision_tracker.hpp"
 #include "sim/onboard_renderer.hpp"
@@ -34,6 +36,17 @@ class SimStateSource : public StateSource {
   /// webcam is slower than the control loop); between its frames the
   /// estimates are predicted. <= 0: every tick.
   void setOnboardRate(double hz) { onboard_period_ = hz > 0.0 ? 1.0 / hz : 0.0; }
+  /// s from exposure to arrival, per camera (the scene's `latency`): a frame
+  /// rendered at exposure reaches the tracker at the first tick at least
+  /// this much later, stamped with its exposure (arrival - latency), as a
+  /// real camera's frame does. 0: at once.
+  void setLatency(double overhead_s, double onboard_s) {
+    overhead_.latency = overhead_s;
+    onboard_view_.latency = onboard_s;
+  }
+  /// The scene's camera timing: the onboard camera's rate (sim.onboard_fps)
+  /// and each camera's latency.
+  void applySceneCameras(const Scene& scene);
   /// Test hook: while it returns true for the world's time, the onboard view
   /// is blanked (the object and every tag out of sight).
   void setOnboardBlackout(std::function<bool(double)> blackout) { blackout_ = std::move(blackout); }
@@ -45,13 +58,28 @@ class SimStateSource : public StateSource {
     if (!tracker_) return std::nullopt;
     return tracker_->counts(0);
   }
-  /// Records every rendered frame of each camera (into the recorder's
-  /// camera of its mount) and the odometry of every tick (vision mode).
+  /// Records every frame of each camera as it arrives, stamped with its
+  /// arrival (the recording's latency says how much earlier it was taken),
+  /// into the recorder's camera of its mount, and the odometry of every tick
+  /// (vision mode).
   void setRecorder(Recorder* recorder) { recorder_ = recorder; }
 
  private:
+  /// One simulated camera's frames between exposure and arrival.
+  struct DelayLine {
+    double latency = 0.0;
+    struct Exposed {
+      cv::Mat view;
+      double exposure;
+    };
+    std::deque<Exposed> in_flight;
+    cv::Mat last;  ///< the last view that arrived (the tick's picture between frames)
+  };
   void truth(TickState& out) const;
   void record(const std::string& mount, const cv::Mat& frame, double stamp);
+  /// Hands the tracker every frame of `line` that has arrived by `now`, oldest
+  /// first; false when none had.
+  bool deliver(DelayLine& line, bool onboard, double now, TickState& out);
 
   sim::World& world_;
   double dt_;
@@ -62,7 +90,7 @@ class SimStateSource : public StateSource {
   std::function<bool(double)> blackout_;
   double onboard_period_ = 0.0;
   double next_onboard_ = -1e300;
-  cv::Mat last_view_;
+  DelayLine overhead_, onboard_view_;
   VisionTracker* tracker_ = nullptr;
   Recorder* recorder_ = nullptr;
 };
