@@ -46,6 +46,8 @@ Vec2 alignCorrection(double alpha, double gain) {
   return std::min(1.0, gain * off) * relocateDirection(alpha);
 }
 
+double pushSlip(double motion_error, double push_offset) { return angleDiff(motion_error, push_offset); }
+
 Vec2 rotateAbout(const Vec2& target, const Vec2& object, double offset) {
   const double c = std::cos(offset), s = std::sin(offset);
   const Vec2 d = target - object;

@@ -58,6 +58,7 @@ void forEachField(SkillParams& p, F&& f) {
   f("stall_flip_time", p.stall_flip_time);
   f("done_margin", p.done_margin);
   f("push_align_gain", p.push_align_gain);
+  f("push_align_max_slip", p.push_align_max_slip);
   f("push_steer_gain", p.push_steer_gain);
   f("push_steer_max", p.push_steer_max);
   f("push_steer_alpha", p.push_steer_alpha);
@@ -155,6 +156,8 @@ void validate(const SkillParams& p, const std::string& where) {
   if (!(p.fit_max_miss >= 0.0 && p.fit_max_miss <= 0.3)) fail(where, "fit_max_miss", "must be in [0, 0.3]", p.fit_max_miss);
   if (!(p.push_align_gain >= 0.0 && p.push_align_gain <= 10.0))
     fail(where, "push_align_gain", "must be in [0, 10]", p.push_align_gain);
+  if (!(p.push_align_max_slip >= 0.0 && p.push_align_max_slip <= kPi))
+    fail(where, "push_align_max_slip", "must be in [0, pi]", p.push_align_max_slip);
   if (!(p.push_steer_gain >= 0.0 && p.push_steer_gain <= 2.0))
     fail(where, "push_steer_gain", "must be in [0, 2]", p.push_steer_gain);
   if (!(p.push_steer_max >= 0.0 && p.push_steer_max <= kPi / 2.0))

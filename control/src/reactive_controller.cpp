@@ -52,6 +52,7 @@ void ReactivePushController::reset(const Corridor& corridor, const Vec2& goal) {
   orbit_flip_side_ = 0.0;
   t_stall_ = 0.0;
   steer_ = ref_steer_ = 0.0;
+  slip_ = 0.0;
   ready_ = true;
 }
 
@@ -95,6 +96,7 @@ void ReactivePushController::learn(const Vec2& object, const Vec2& target, doubl
   const double alpha_mean = wrapAngle(kPi + alpha_dev_sum_ / alpha_count_);
   ref_valid_ = false;  // the next measurement starts here
   if (!std::isfinite(g) || std::abs(g) > p_.gamma_outlier) return;
+  slip_ = pushSlip(g, alpha_dev_sum_ / alpha_count_);
   // Sec. V-A: the alphas that made the motion error shrink are the samples of
   // p(alpha | d|gamma|/dt < 0), the push activation.
   if (p_.adaptation) {
@@ -217,7 +219,9 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
     // cost deliveries at w = 1.0.
     const bool fits_beside =
         2.0 * corridor_.robotRadius() + r_obj <= 0.5 * corridor_.widthAtArc(tp.s_object);
-    const Vec2 v_align = fits_beside ? alignCorrection(alpha, p_.push_align_gain) : Vec2(Vec2::Zero());
+    // ... and not round an object that does not go where it is pushed (a rail).
+    const bool follows = std::abs(slip_) <= p_.push_align_max_slip;
+    const Vec2 v_align = fits_beside && follows ? alignCorrection(alpha, p_.push_align_gain) : Vec2(Vec2::Zero());
     v_o = psi * (v_push + v_comp + v_align) + (1.0 - psi) * v_rel;
     if (p_.relocate_clearance > 0.0 && dist > 1e-9) {
       // [ours] relocating along the tangent while touching drags the object

@@ -142,6 +142,16 @@ TEST(MotionLaw, AlignCorrectionSlidesTheRobotBackOntoThePushLine) {
   EXPECT_NEAR(alignCorrection(kPi / 2, 2.0).norm(), 1.0, 1e-12);  // bounded
 }
 
+TEST(MotionLaw, PushSlipTellsARailFromAnObjectThatFollowsThePush) {
+  // Pushed from 0.3 rad off the line O->T (alpha = pi + 0.3), an object that
+  // follows the push moves 0.3 rad off O->T: no slip.
+  EXPECT_NEAR(pushSlip(0.3, angleDiff(kPi + 0.3, kPi)), 0.0, 1e-12);
+  // A rail at 0.6 rad to O->T moves along it whatever the push's angle.
+  for (double push : {-0.3, 0.0, 0.2}) EXPECT_NEAR(pushSlip(0.6, push), 0.6 - push, 1e-12) << push;
+  // Wrapped: motion and push on either side of +-pi.
+  EXPECT_NEAR(pushSlip(3.1, -3.1), 3.1 + 3.1 - 2.0 * kPi, 1e-12);
+}
+
 TEST(MotionLaw, RotateAboutKeepsTheDistance) {
   const Vec2 o(1, 1), t(2, 1);
   EXPECT_TRUE(rotateAbout(t, o, kPi / 2).isApprox(Vec2(1, 2), 1e-12));

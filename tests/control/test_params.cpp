@@ -65,6 +65,8 @@ TEST(SkillParams, WrongTypeAndOutOfRangeNameTheKey) {
   EXPECT_NE(errorOf("{push_steer_gain: 3}").find("controller.push_steer_gain"), std::string::npos);
   EXPECT_NE(errorOf("{push_steer_max: 2}").find("controller.push_steer_max"), std::string::npos);
   EXPECT_NE(errorOf("{push_steer_alpha: -0.1}").find("controller.push_steer_alpha"), std::string::npos);
+  EXPECT_NE(errorOf("{push_align_max_slip: 3.2}").find("controller.push_align_max_slip"), std::string::npos);
+  EXPECT_EQ(errorOf("{push_align_max_slip: 0.5}"), "");
   EXPECT_EQ(errorOf("{fit_max_miss: 0.1, push_steer_gain: 0.3, push_steer_max: 0.35, push_steer_alpha: 0.4}"), "");
 }
 

@@ -49,6 +49,14 @@ double steerOffset(double offset, double motion_error, double gain, double max_o
 /// gain 0: zero. Pure.
 Vec2 alignCorrection(double alpha, double gain);
 
+/// [ours] The object's motion against the robot's own push direction R->O
+/// rather than against O->T: Eq. 5's `motion_error` (against O->T) less
+/// `push_offset`, the push direction's angle off O->T (alpha - pi, averaged
+/// over the measurement). About 0 for an object that goes where it is pushed
+/// from wherever that is; for a rail (the wheeled toy) its axis' angle to
+/// the push. Pure.
+double pushSlip(double motion_error, double push_offset);
+
 /// [ours] T rotated about O by `offset` (rad, CCW): the target the push line
 /// points at when the push is steered off O->T. Same distance from O.
 Vec2 rotateAbout(const Vec2& target, const Vec2& object, double offset);

@@ -97,6 +97,10 @@ struct SkillParams {
                                 ///< (the corridor guard cancels the short way round) relocates the long way round.
   double push_align_gain = 0.0; ///< [ours] 1/rad, 0..10 (0 = off): while pushing, add the relocation direction scaled by
                                 ///< gain x |alpha - pi| (alignCorrection): the robot slides back onto the push line.
+  double push_align_max_slip = kPi; ///< [ours] rad, 0..pi: push_align_gain only while the object's last measured
+                                    ///< motion was within this of the robot's push direction (pushSlip): a rail
+                                    ///< (the wheeled toy) moves along its axis wherever it is pushed from, and
+                                    ///< sliding round it only moves the push off its end.
   double push_steer_gain = 0.0; ///< [ours] 0..2 (0 = off): after each gamma measurement while pushing, the push
                                 ///< line is rotated off O->T by -gain x the object's motion error against O->T
                                 ///< (steerOffset): an object that rolls only along its axis is pushed across it until it turns.

@@ -72,6 +72,7 @@ class ReactivePushController : public PushController {
   double t_stall_ = 0.0;          // [ours] last time the robot moved at >= V/4 (stall_flip_time)
   double steer_ = 0.0;            // [ours] rad: the push line's rotation off O->T (push_steer_gain)
   double ref_steer_ = 0.0;        // [ours] that rotation when the current gamma measurement began
+  double slip_ = 0.0;             // [ours] rad: the last measured motion against the robot's push direction
 };
 
 }  // namespace cp::control
