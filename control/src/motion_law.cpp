@@ -46,6 +46,10 @@ Vec2 alignCorrection(double alpha, double gain) {
   return std::min(1.0, gain * off) * relocateDirection(alpha);
 }
 
+double alignGain(double width, double robot_radius, double object_radius, double gain, double narrow_gain) {
+  return 2.0 * robot_radius + object_radius <= 0.5 * width ? gain : narrow_gain;
+}
+
 Vec2 rotateAbout(const Vec2& target, const Vec2& object, double offset) {
   const double c = std::cos(offset), s = std::sin(offset);
   const Vec2 d = target - object;

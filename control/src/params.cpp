@@ -45,6 +45,7 @@ void forEachField(SkillParams& p, F&& f) {
   f("fit_fallback_range", p.fit_fallback_range);
   f("fit_reserve", p.fit_reserve);
   f("fit_max_miss", p.fit_max_miss);
+  f("target_min_d_max", p.target_min_d_max);
   f("goal_tolerance", p.goal_tolerance);
   f("approach_distance", p.approach_distance);
   f("timeout", p.timeout);
@@ -58,6 +59,7 @@ void forEachField(SkillParams& p, F&& f) {
   f("stall_flip_time", p.stall_flip_time);
   f("done_margin", p.done_margin);
   f("push_align_gain", p.push_align_gain);
+  f("push_align_narrow_gain", p.push_align_narrow_gain);
   f("push_steer_gain", p.push_steer_gain);
   f("push_steer_max", p.push_steer_max);
   f("push_steer_alpha", p.push_steer_alpha);
@@ -153,8 +155,12 @@ void validate(const SkillParams& p, const std::string& where) {
     fail(where, "fit_fallback_range", "must be in [0, 1000]", p.fit_fallback_range);
   if (!(p.fit_reserve >= 0.0 && p.fit_reserve <= 0.3)) fail(where, "fit_reserve", "must be in [0, 0.3]", p.fit_reserve);
   if (!(p.fit_max_miss >= 0.0 && p.fit_max_miss <= 0.3)) fail(where, "fit_max_miss", "must be in [0, 0.3]", p.fit_max_miss);
+  if (!(p.target_min_d_max >= 0.0 && p.target_min_d_max <= 0.5))
+    fail(where, "target_min_d_max", "must be in [0, 0.5]", p.target_min_d_max);
   if (!(p.push_align_gain >= 0.0 && p.push_align_gain <= 10.0))
     fail(where, "push_align_gain", "must be in [0, 10]", p.push_align_gain);
+  if (!(p.push_align_narrow_gain >= 0.0 && p.push_align_narrow_gain <= 10.0))
+    fail(where, "push_align_narrow_gain", "must be in [0, 10]", p.push_align_narrow_gain);
   if (!(p.push_steer_gain >= 0.0 && p.push_steer_gain <= 2.0))
     fail(where, "push_steer_gain", "must be in [0, 2]", p.push_steer_gain);
   if (!(p.push_steer_max >= 0.0 && p.push_steer_max <= kPi / 2.0))

@@ -22,6 +22,7 @@ TargetPointConfig targetConfig(const SkillParams& p) {
   c.fit_fallback_range = p.fit_fallback_range;
   c.fit_reserve = p.fit_reserve;
   c.fit_max_miss = p.fit_max_miss;
+  c.min_d_max = p.target_min_d_max;
   return c;
 }
 }  // namespace
@@ -228,12 +229,11 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
     speed = p_.dipole_gain * p_.v_max;
   } else {
     psi = alpha_stats_.activation(alpha);
-    // [ours] push_align_gain only where the robot fits beside the object
-    // (2 r_R + r_O <= w/2): sliding round it where it does not (zeta < 1)
-    // cost deliveries at w = 1.0.
-    const bool fits_beside =
-        2.0 * corridor_.robotRadius() + r_obj <= 0.5 * corridor_.widthAtArc(tp.s_object);
-    const Vec2 v_align = fits_beside ? alignCorrection(alpha, p_.push_align_gain) : Vec2(Vec2::Zero());
+    // [ours] push_align_gain where the robot fits beside the object (2 r_R +
+    // r_O <= w/2), push_align_narrow_gain where it does not (alignGain).
+    const double align_gain = alignGain(corridor_.widthAtArc(tp.s_object), corridor_.robotRadius(), r_obj,
+                                        p_.push_align_gain, p_.push_align_narrow_gain);
+    const Vec2 v_align = alignCorrection(alpha, align_gain);
     v_o = psi * (v_push + v_comp + v_align) + (1.0 - psi) * v_rel;
     if (p_.relocate_clearance > 0.0 && dist > 1e-9) {
       // [ours] relocating along the tangent while touching drags the object

@@ -33,7 +33,7 @@ struct Bounds {
 Bounds eq2Bounds(const Corridor& c, double w, const TargetPointConfig& cfg) {
   Bounds b;
   b.zeta = cfg.zeta_override > 0.0 ? cfg.zeta_override : inflexibility(w, c.robotRadius(), c.objectRadius());
-  const double half = 0.5 * w - cfg.margin;
+  const double half = 0.5 * w - cappedMargin(cfg.margin, w, b.zeta, c.robotRadius(), cfg.min_d_max);
   b.max_d_max = half / b.zeta - 2.0 * c.robotRadius();
   b.max_d_min = half / b.zeta - c.robotRadius();
   return b;
@@ -139,6 +139,12 @@ TargetPoint fallback(const Corridor& c, const Vec2& o, double s_object, std::siz
 }
 
 }  // namespace
+
+double cappedMargin(double margin, double width, double zeta, double robot_radius, double min_d_max) {
+  if (!(min_d_max > 0.0)) return margin;
+  // (w/2 - m) / zeta - 2 r_R >= min_d_max  <=>  m <= w/2 - zeta (min_d_max + 2 r_R)
+  return std::clamp(0.5 * width - zeta * (min_d_max + 2.0 * robot_radius), 0.0, std::max(0.0, margin));
+}
 
 double straightPushExcess(const Corridor& c, const Vec2& o, const Vec2& t, double s_object, double reserve) {
   const Path& path = c.path();

@@ -142,6 +142,15 @@ TEST(MotionLaw, AlignCorrectionSlidesTheRobotBackOntoThePushLine) {
   EXPECT_NEAR(alignCorrection(kPi / 2, 2.0).norm(), 1.0, 1e-12);  // bounded
 }
 
+TEST(MotionLaw, AlignGainSwitchesWhereTheRobotCannotPassTheObject) {
+  // 2 r_R + r_O against w/2: 0.56 fits in 1.4 m, not in 1.0 m.
+  EXPECT_EQ(alignGain(1.4, 0.23, 0.10, 2.0, 0.5), 2.0);
+  EXPECT_EQ(alignGain(1.0, 0.23, 0.10, 2.0, 0.5), 0.5);
+  EXPECT_EQ(alignGain(1.0, 0.23, 0.04, 2.0, 0.5), 2.0);  // exactly beside: fits
+  EXPECT_EQ(alignGain(1.0, 0.23, 0.0401, 2.0, 0.5), 0.5);
+  EXPECT_EQ(alignGain(1.0, 0.23, 0.10, 2.0, 0.0), 0.0);  // off where it does not fit, as before
+}
+
 TEST(MotionLaw, RotateAboutKeepsTheDistance) {
   const Vec2 o(1, 1), t(2, 1);
   EXPECT_TRUE(rotateAbout(t, o, kPi / 2).isApprox(Vec2(1, 2), 1e-12));

@@ -65,7 +65,10 @@ TEST(SkillParams, WrongTypeAndOutOfRangeNameTheKey) {
   EXPECT_NE(errorOf("{push_steer_gain: 3}").find("controller.push_steer_gain"), std::string::npos);
   EXPECT_NE(errorOf("{push_steer_max: 2}").find("controller.push_steer_max"), std::string::npos);
   EXPECT_NE(errorOf("{push_steer_alpha: -0.1}").find("controller.push_steer_alpha"), std::string::npos);
+  EXPECT_NE(errorOf("{target_min_d_max: 0.6}").find("controller.target_min_d_max"), std::string::npos);
+  EXPECT_NE(errorOf("{push_align_narrow_gain: -1}").find("controller.push_align_narrow_gain"), std::string::npos);
   EXPECT_EQ(errorOf("{fit_max_miss: 0.1, push_steer_gain: 0.3, push_steer_max: 0.35, push_steer_alpha: 0.4}"), "");
+  EXPECT_EQ(errorOf("{target_min_d_max: 0.5, push_align_narrow_gain: 10}"), "");
 }
 
 TEST(SkillParams, OursKeepsTheScenesKeysAndImprovesTheRest) {
@@ -78,7 +81,11 @@ TEST(SkillParams, OursKeepsTheScenesKeysAndImprovesTheRest) {
   EXPECT_GT(ours.target_margin, 0.0);
   EXPECT_GT(ours.push_align_gain, 0.0);
   EXPECT_GT(ours.push_steer_gain, 0.0);
+  EXPECT_GT(ours.push_align_narrow_gain, 0.0);
+  EXPECT_GT(ours.target_min_d_max, 0.0);
   // The other controllers run the scene's values as they are.
   EXPECT_FALSE(p.approach_behind);
   EXPECT_EQ(p.target_margin, 0.0);
+  EXPECT_EQ(p.push_align_narrow_gain, 0.0);
+  EXPECT_EQ(p.target_min_d_max, 0.0);
 }

@@ -167,6 +167,53 @@ TEST(TargetPoint, FallsBackToTheNearestWaypointAheadWhenNothingSatisfiesEq2) {
   EXPECT_LT(tp.lookahead, 0.06);  // the first waypoint past the projection
 }
 
+TEST(TargetPoint, CappedMarginLeavesEq2ItsMinimumDMax) {
+  const double zeta = inflexibility(1.0, kRR, 0.06);  // 0.862: a small object in a 1.0 m corridor
+  // Off, or already met (1.4 m: zeta 1, the bound is 0.7 - 0.15 - 0.46 = 0.09): the margin as given.
+  EXPECT_EQ(cappedMargin(0.15, 1.0, zeta, kRR, 0.0), 0.15);
+  EXPECT_EQ(cappedMargin(0.15, 1.4, 1.0, kRR, 0.05), 0.15);
+  // Capped: the d_max bound (w/2 - m) / zeta - 2 r_R is then exactly min_d_max (0.15 would make it -0.054).
+  const double m = cappedMargin(0.15, 1.0, zeta, kRR, 0.05);
+  EXPECT_LT(m, 0.15);
+  EXPECT_NEAR((0.5 - m) / zeta - 2.0 * kRR, 0.05, 1e-12);
+  // Never below 0, never above the margin asked for.
+  EXPECT_EQ(cappedMargin(0.15, 0.8, 0.7, kRR, 0.2), 0.0);
+  EXPECT_EQ(cappedMargin(0.0, 1.0, zeta, kRR, 0.05), 0.0);
+}
+
+TEST(TargetPoint, CappedMarginGivesASmallObjectInANarrowCorridorARealTarget) {
+  // The sine of the protocol, 1.0 m wide, a 6 cm object on the path, target_margin 0.15 m.
+  const Path path = sinePath();
+  const Corridor c(path, 1.0, kRR, 0.06);
+  TargetPointConfig full;
+  full.margin = 0.15;
+  TargetPointConfig capped = full;
+  capped.min_d_max = 0.05;
+  int n = 0, full_feasible = 0, capped_feasible = 0;
+  double full_look = 0.0, capped_look = 0.0;
+  for (const Vec2& o : objectsAlong(path, 0.0)) {
+    if (path.project(o).s < 0.2) continue;  // at the start P lies behind the path's first waypoint (d_min)
+    TargetPointSelector a(c, full), b(c, capped);
+    const TargetPoint ta = a.select(o), tb = b.select(o);
+    ++n;
+    full_feasible += ta.feasible;
+    capped_feasible += tb.feasible;
+    full_look += ta.lookahead;
+    capped_look += tb.lookahead;
+    if (tb.feasible) {
+      EXPECT_TRUE(checkEq2(c, o, tb.s_object, tb.index, capped).satisfied);
+    }
+  }
+  std::printf("[measured] %d objects: feasible %d (full margin) / %d (capped), mean lookahead %.3f / %.3f m\n", n,
+              full_feasible, capped_feasible, full_look / n, capped_look / n);
+  // The full margin: nothing is feasible, the target is the waypoint a few centimetres ahead.
+  EXPECT_EQ(full_feasible, 0);
+  EXPECT_LT(full_look / n, 0.06);
+  // Capped: every one gets a target that satisfies Eq. 2, decimetres ahead.
+  EXPECT_EQ(capped_feasible, n);
+  EXPECT_GT(capped_look / n, 0.3);
+}
+
 TEST(TargetPoint, DegeneratePaths) {
   // One waypoint: the target is that waypoint.
   {

@@ -49,6 +49,12 @@ double steerOffset(double offset, double motion_error, double gain, double max_o
 /// gain 0: zero. Pure.
 Vec2 alignCorrection(double alpha, double gain);
 
+/// [ours] The gain alignCorrection runs with in a corridor of width w:
+/// `gain` where the robot fits beside the object (2 r_R + r_O <= w/2),
+/// `narrow_gain` where it does not (there the slide round the object needs
+/// the room past the edge the corridor guard allows). Pure.
+double alignGain(double width, double robot_radius, double object_radius, double gain, double narrow_gain);
+
 /// [ours] T rotated about O by `offset` (rad, CCW): the target the push line
 /// points at when the push is steered off O->T. Same distance from O.
 Vec2 rotateAbout(const Vec2& target, const Vec2& object, double offset);

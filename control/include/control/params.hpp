@@ -70,6 +70,8 @@ struct SkillParams {
   double fit_reserve = 0.0;               ///< [ours] m, 0..0.3: what both discs keep inside the edges for fit_fallback.
   double fit_max_miss = 0.05;             ///< [ours] m, 0..0.3: when no candidate fits, fit_fallback takes the one that
                                           ///< misses by least only if it misses by at most this (else the nearest waypoint).
+  double target_min_d_max = 0.0;          ///< [ours] m, 0..0.5 (0 = off): target_margin is reduced where it would leave
+                                          ///< Eq. 2's d_max bound below this (cappedMargin: small objects in narrow corridors).
 
   // --- State machine
   double goal_tolerance = 0.1;      ///< [design] m: success = the object's centre this close to the goal.
@@ -97,6 +99,8 @@ struct SkillParams {
                                 ///< (the corridor guard cancels the short way round) relocates the long way round.
   double push_align_gain = 0.0; ///< [ours] 1/rad, 0..10 (0 = off): while pushing, add the relocation direction scaled by
                                 ///< gain x |alpha - pi| (alignCorrection): the robot slides back onto the push line.
+  double push_align_narrow_gain = 0.0; ///< [ours] 1/rad, 0..10 (0 = off): push_align_gain where the robot does not fit
+                                      ///< beside the object (2 r_R + r_O > w/2, w = 1.0 m in the protocol; alignGain).
   double push_steer_gain = 0.0; ///< [ours] 0..2 (0 = off): after each gamma measurement while pushing, the push
                                 ///< line is rotated off O->T by -gain x the object's motion error against O->T
                                 ///< (steerOffset): an object that rolls only along its axis is pushed across it until it turns.

@@ -56,6 +56,11 @@ struct TargetPointConfig {
   /// m: when no candidate fits, the one that misses by least, if it misses by
   /// at most this; else the paper's nearest waypoint (nearestFittingTarget).
   double fit_max_miss = 0.05;
+  /// [ours] m, > 0: the margin never leaves Eq. 2's d_max bound below this
+  /// (cappedMargin). In a narrow corridor with a small object the full margin
+  /// makes every candidate infeasible, and the fallback, the waypoint a few
+  /// centimetres ahead, makes O->T (so alpha) follow the perception noise.
+  double min_d_max = 0.0;
 };
 
 struct TargetPoint {
@@ -117,6 +122,12 @@ double straightPushExcess(const Corridor& corridor, const Vec2& object, const Ve
 /// far-missing target made a long box orbit the goal). Pure.
 std::size_t nearestFittingTarget(const Corridor& corridor, const Vec2& object, double s_object, std::size_t i0,
                                  std::size_t i_end, double reserve, double max_miss);
+
+/// [ours] The margin Eq. 2 keeps in a corridor of width w with inflexibility
+/// zeta: `margin`, but at most what leaves the d_max bound (w/2 - margin) /
+/// zeta - 2 r_R at min_d_max, and never below 0. min_d_max <= 0: `margin`.
+/// Pure.
+double cappedMargin(double margin, double width, double zeta, double robot_radius, double min_d_max);
 
 /// The obvious implementation, for tests and the benchmark: the paper's
 /// selection (hold_excess and fallback_lookahead are not applied), projecting over the
