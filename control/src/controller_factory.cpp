@@ -27,7 +27,7 @@ SkillParams withImprovements(SkillParams p) {
   set("speed_modulation", p.speed_modulation, false);
   set("forget_prior", p.forget_prior, false);         // keep the prior: sigma_alpha stays wide enough for curves
   set("approach_behind", p.approach_behind, true);    // reach the pushing pose without dragging the object
-  set("goal_slowdown_distance", p.goal_slowdown_distance, 0.3);  // do not overshoot the goal
+  set("goal_slowdown_distance", p.goal_slowdown_distance, 0.15);  // do not overshoot the goal (0.3: the last 0.3 m took 5-9 s)
   set("goal_slowdown_min_speed", p.goal_slowdown_min_speed, 0.06);  // but do not creep to it either
   set("done_margin", p.done_margin, 0.03);            // stop inside the tolerance, not on its noisy edge
   set("fit_fallback_range", p.fit_fallback_range, 1.0);  // near the goal, a fallback target the robot can push from inside
