@@ -27,12 +27,14 @@ SkillParams withImprovements(SkillParams p) {
   set("speed_modulation", p.speed_modulation, false);
   set("forget_prior", p.forget_prior, false);         // keep the prior: sigma_alpha stays wide enough for curves
   set("approach_behind", p.approach_behind, true);    // reach the pushing pose without dragging the object
-  set("goal_slowdown_distance", p.goal_slowdown_distance, 0.3);  // do not overshoot the goal
+  set("goal_slowdown_distance", p.goal_slowdown_distance, 0.15);  // do not overshoot the goal (0.3: the last 0.3 m took 5-9 s)
   set("goal_slowdown_min_speed", p.goal_slowdown_min_speed, 0.06);  // but do not creep to it either
   set("done_margin", p.done_margin, 0.03);            // stop inside the tolerance, not on its noisy edge
   set("fit_fallback_range", p.fit_fallback_range, 1.0);  // near the goal, a fallback target the robot can push from inside
   set("push_align_gain", p.push_align_gain, 2.0);     // slide back onto the push line while pushing (time ratio)
   set("push_align_max_slip", p.push_align_max_slip, 0.5);  // but not round an object that goes its own way
+  set("push_align_narrow_gain", p.push_align_narrow_gain, 2.0);  // and where it cannot pass the object (w = 1.0)
+  set("target_min_d_max", p.target_min_d_max, 0.05);  // but the margin never leaves Eq. 2 infeasible (small objects)
   set("push_steer_gain", p.push_steer_gain, 0.3);     // an object that keeps its own direction is pushed across it
   set("push_steer_max", p.push_steer_max, 0.35);
   set("push_steer_alpha", p.push_steer_alpha, 0.2);

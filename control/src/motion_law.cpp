@@ -47,6 +47,9 @@ Vec2 alignCorrection(double alpha, double gain) {
 }
 
 double pushSlip(double motion_error, double push_offset) { return angleDiff(motion_error, push_offset); }
+double alignGain(double width, double robot_radius, double object_radius, double gain, double narrow_gain) {
+  return 2.0 * robot_radius + object_radius <= 0.5 * width ? gain : narrow_gain;
+}
 
 Vec2 rotateAbout(const Vec2& target, const Vec2& object, double offset) {
   const double c = std::cos(offset), s = std::sin(offset);
