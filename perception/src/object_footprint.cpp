@@ -69,16 +69,12 @@ ObjectFootprint estimateObjectFootprint(const cv::Mat& frame, const BackgroundMo
   if (!(H > top_height)) return fallback(tag_centre, fallback_radius, "camera is not above the object's top");
   cv::Mat robot_mask(n, n, CV_8U, cv::Scalar(0));
   if (robot.known) {
-    const cp::Vec2 nadir(cam.x(), cam.y());
-    const double top_z = std::min(robot.height, H - 1e-3);
-    for (int i = 0; i <= 8; ++i) {
-      const double z = top_z * i / 8.0;
-      const double s = (H - top_height) / (H - z);
-      const cp::Vec2 c = nadir + (robot.centre - nadir) * s;
-      const double rad = (robot.radius + params.robot_margin) * s;
-      const cv::Point pc(static_cast<int>(std::lround((c.x() - tag_centre.x()) / res)) + half,
-                         static_cast<int>(std::lround((c.y() - tag_centre.y()) / res)) + half);
-      cv::circle(robot_mask, pc, static_cast<int>(std::ceil(rad / res)), cv::Scalar(255), cv::FILLED);
+    // All of the body from the floor up: its walls below the top plane show
+    // in the image too.
+    for (const PlaneDisc& d : robotSilhouetteInPlane(robot, cam, top_height, 0.0, params.robot_margin)) {
+      const cv::Point pc(static_cast<int>(std::lround((d.centre.x() - tag_centre.x()) / res)) + half,
+                         static_cast<int>(std::lround((d.centre.y() - tag_centre.y()) / res)) + half);
+      cv::circle(robot_mask, pc, static_cast<int>(std::ceil(d.radius / res)), cv::Scalar(255), cv::FILLED);
     }
     region.setTo(0, robot_mask);
   }

@@ -85,6 +85,8 @@ PerceptionConfig loadPerceptionConfig(const YamlReader& p) {
     // would drive on a guess for a minute.
     read(r, "max_absence", o.max_absence, 0.0, 60.0);
   }
+  // The same ceiling: a push hidden behind the robot for longer drives on a guess.
+  read(p.childOrEmpty("overhead"), "max_occlusion", c.overhead.max_occlusion, 0.0, 60.0);
   return c;
 }
 

@@ -1,7 +1,10 @@
 #include "perception/state_estimator.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
+
+#include "perception/robot_silhouette.hpp"
 
 namespace cp::perception {
 
@@ -18,7 +21,7 @@ void StateEstimator::addObservation(const OverheadObservation& obs) {
     const cp::Vec2 centre = have_footprint_
                                 ? footprint_.centreFromTag(obs.object_tag.tag_centre, obs.object_tag.tag_yaw)
                                 : obs.object_tag.tag_centre;
-    addObjectFix(obs.stamp, centre);
+    if (addObjectFix(obs.stamp, centre) != FixResult::RejectedOutlier) tag_offset_ = obs.object_tag.tag_centre - centre;
   }
 }
 
@@ -36,6 +39,30 @@ void StateEstimator::noteObjectFix(double stamp) {
   contact_distance_ = std::min((o.position - r.pose.position()).norm(), p_.robot_radius + radius_);
   const cp::Vec2 bearing = r.pose.rotateToLocal(o.position - r.pose.position());
   if (bearing.norm() > 1e-9) contact_bearing_ = bearing.normalized();
+  swept_ = o.position;
+}
+
+void StateEstimator::addOdometry(double stamp, const cp::Pose2& odom) {
+  robot_.addOdometry(stamp, odom);
+  if (contact_distance_ <= 0.0) return;
+  // Step by step (each odometry sample moves the robot a few mm), so a
+  // robot that drives on pushes the object however far it goes; computed
+  // from the last fix alone, a robot more than twice the contact distance
+  // past it would find it behind again (a 0.6 m jump back to the last fix,
+  // overhead, straight path, the tin hidden behind the robot).
+  const RobotEstimate r = robot_.estimate(stamp);
+  if (r.valid) swept_ = pushedByRobot(swept_, r.pose);
+}
+
+cp::Vec2 StateEstimator::pushedByRobot(const cp::Vec2& object, const cp::Pose2& robot) const {
+  const cp::Vec2 d = object - robot.position();
+  const double n = d.norm();
+  if (n >= contact_distance_) return object;
+  // A robot that came past the object (a late fix, a jump of its pose)
+  // pushes it ahead of it, along the bearing it was last seen at, not behind.
+  const cp::Vec2 ahead = robot.rotateToWorld(contact_bearing_);
+  const cp::Vec2 u = n > 1e-9 && d.dot(ahead) > 0.0 ? cp::Vec2(d / n) : ahead;
+  return robot.position() + contact_distance_ * u;
 }
 
 void StateEstimator::addObservation(const OnboardObservation& obs) {
@@ -49,6 +76,15 @@ void StateEstimator::addObservation(const OnboardObservation& obs) {
   const RobotEstimate r = robot_.estimateAt(obs.stamp);
   if (!r.valid) return;
   addObjectFix(obs.stamp, r.pose.transformToWorld(obs.object.position()), grow(p_.onboard.object_sigma, obs.object_range));
+}
+
+void StateEstimator::setOverheadView(const Eigen::Vector3d& camera, double robot_height, const TagMount& object_tag,
+                                     double margin) {
+  // The tag with its white border (10 cells for the 8 of the black square),
+  // any yaw: its corners' circle.
+  constexpr double kImagePerBorder = 10.0 / 8.0;
+  overhead_ = OverheadView{camera, robot_height, object_tag.height, 0.5 * std::sqrt(2.0) * kImagePerBorder * object_tag.size,
+                           margin};
 }
 
 void StateEstimator::setFootprint(const ObjectFootprint& f) {
@@ -75,15 +111,12 @@ PerceptionState StateEstimator::state(double now) const {
   s.object = object_.estimate(now);
   // Out of view for a while: the object cannot be where the robot now is;
   // a robot that drove on towards it has pushed it (contact geometry).
-  if (s.object.valid && s.robot.valid && contact_distance_ > 0.0 && s.object.age > p_.contact_prediction_after) {
-    const cp::Vec2 d = s.object.position - s.robot.pose.position();
-    const double n = d.norm();
-    // A robot that drove past the last fix (a blind push longer than the
-    // gap) pushes the object ahead of it, along the bearing it was last seen
-    // at, not behind it.
-    const cp::Vec2 ahead = s.robot.pose.rotateToWorld(contact_bearing_);
-    const cp::Vec2 u = n > 1e-9 && d.dot(ahead) > 0.0 ? cp::Vec2(d / n) : ahead;
-    if (n < contact_distance_) s.object.position = s.robot.pose.position() + contact_distance_ * u;
+  if (s.object.valid && s.robot.valid && contact_distance_ > 0.0 && s.object.age > p_.contact_prediction_after)
+    s.object.position = pushedByRobot(swept_, s.robot.pose);
+  if (overhead_ && s.object.valid && s.robot.valid) {
+    const RobotSilhouette robot{true, s.robot.pose.position(), p_.robot_radius, overhead_->robot_height};
+    s.object_hidden_by_robot = robotHidesDisc(robot, overhead_->camera, overhead_->tag_height,
+                                              s.object.position + tag_offset_, overhead_->tag_reach, overhead_->margin);
   }
   s.object_radius = radius_;
   s.radius_from_image = have_footprint_;

@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -14,16 +15,18 @@
 namespace cp::pipeline {
 
 namespace {
-perception::StateEstimatorParams estimatorParams(const VisionParams& p, bool onboard) {
+perception::StateEstimatorParams estimatorParams(const VisionParams& p) {
   perception::StateEstimatorParams e;
   e.robot = p.perception.robot_filter;
   e.object = p.perception.object_tracker;
   e.onboard = p.perception.onboard;
   e.configured_object_radius = p.configured_object_radius.value_or(p.fallback_object_radius);
   e.robot_radius = p.robot_radius;
+  e.overhead = p.perception.overhead;
   // A camera on the robot loses the object whenever the robot turns away
-  // or comes close: past a few frames, the contact geometry predicts it.
-  if (onboard) e.contact_prediction_after = 0.2;
+  // or comes close, the overhead camera a low object behind the robot's
+  // body: past a few frames, the contact geometry predicts it.
+  e.contact_prediction_after = 0.2;
   return e;
 }
 perception::TrackerParams trackerParams(const perception::TagLayout& layout) {
@@ -46,7 +49,7 @@ VisionTracker::VisionTracker(const CameraIntrinsics& intrinsics, const perceptio
 
 VisionTracker::VisionTracker(const perception::TagLayout& layout, const VisionParams& params,
                              std::optional<OverheadCameraSpec> overhead, std::optional<OnboardCameraSpec> onboard)
-    : layout_(layout), background_(params.perception.background), params_(params), state_(estimatorParams(params, onboard.has_value())) {
+    : layout_(layout), background_(params.perception.background), params_(params), state_(estimatorParams(params)) {
   if (!overhead && !onboard) throw InputError("vision: no camera (neither overhead nor onboard)");
   if (overhead) {
     camera_.emplace(overhead->intrinsics);
@@ -72,6 +75,8 @@ void VisionTracker::adoptFloor(const perception::FloorCalibration& floor) {
   T_camera_world_ = floor.T_world_camera.inverse();
   screen_->setCameraPose(floor.T_world_camera);
   estimator_ = std::make_unique<perception::OverheadPoseEstimator>(*camera_, layout_, floor, params_.perception.pose);
+  state_.setOverheadView(floor.T_world_camera.translation(), layout_.robot.height, layout_.object,
+                         params_.perception.footprint.robot_margin);
 }
 
 void VisionTracker::setBackground(const cv::Mat& frame) {
@@ -198,9 +203,13 @@ void VisionTracker::refresh(double now, TickState& out) const {
   out.object = ps.object.position;
   out.object_age = ps.object.valid ? ps.object.age : 1e9;
   // The camera on the robot loses the object while the robot relocates
-  // around it: that absence is expected, and the estimate (predicted from
-  // the last fix and the contact) is trusted for max_absence.
-  out.object_absence_allowance = onboard_ ? params_.perception.onboard.max_absence : 0.0;
+  // around it, the overhead camera a low object the robot's body hides:
+  // that absence is expected, and the estimate (predicted from the last fix
+  // and the contact) is trusted for max_absence, resp. max_occlusion. An
+  // object missing where the overhead camera should see it gets none.
+  double allowance = onboard_ ? params_.perception.onboard.max_absence : 0.0;
+  if (ps.object_hidden_by_robot) allowance = std::max(allowance, params_.perception.overhead.max_occlusion);
+  out.object_absence_allowance = allowance;
   out.object_radius = params_.configured_object_radius.value_or(ps.object_radius);
 }
 

@@ -19,6 +19,7 @@
 #include "core/geometry.hpp"
 #include "perception/background_model.hpp"
 #include "perception/camera_model.hpp"
+#include "perception/robot_silhouette.hpp"
 
 namespace cp::perception {
 
@@ -37,15 +38,6 @@ struct FootprintParams {
   /// The region must fill at least this fraction of its bounding circle: a
   /// thin sliver is a segmentation failure, not an object.
   double min_fill = 0.12;
-};
-
-/// What the image says about the robot, so its silhouette is not taken for
-/// the object when they touch.
-struct RobotSilhouette {
-  bool known = false;
-  cp::Vec2 centre = cp::Vec2::Zero();
-  double radius = 0.23;
-  double height = 0.30;  ///< top of the robot
 };
 
 struct ObjectFootprint {

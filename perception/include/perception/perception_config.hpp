@@ -10,6 +10,7 @@
 //     robot_filter: {fix_position_sigma: 0.005, fix_yaw_sigma: 0.01, gate_chi2: 16.3, history_seconds: 1.5, ...}
 //     object_tracker: {accel_sigma: 0.8, fix_sigma: 0.005, gate_chi2: 13.8, max_extrapolation: 0.5, ...}
 //     onboard: {object_sigma: 0.004, robot_position_sigma: 0.01, robot_yaw_sigma: 0.01, max_absence: 4.0}
+//     overhead: {max_occlusion: 15.0}
 //
 // The detector's family comes from `tags.family`, not from here.
 #include "core/config.hpp"
@@ -29,6 +30,7 @@ struct PerceptionConfig {
   RobotFilterParams robot_filter;
   ObjectTrackerParams object_tracker;
   OnboardNoiseParams onboard;  ///< a camera on the robot
+  OverheadOcclusionParams overhead;  ///< the overhead camera's view hidden by the robot
 };
 
 /// Reads the mapping (an empty reader gives the defaults). Throws

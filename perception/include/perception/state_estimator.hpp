@@ -4,6 +4,7 @@
 // that a consumer can refuse stale input. Feed it camera observations and
 // odometry as they arrive, each with its own stamp; ask for the state at the
 // control tick's time.
+#include <optional>
 #include <string>
 
 #include "perception/object_footprint.hpp"
@@ -11,6 +12,7 @@
 #include "perception/onboard_pose_estimator.hpp"
 #include "perception/pose_estimator.hpp"
 #include "perception/robot_pose_filter.hpp"
+#include "perception/tag_layout.hpp"
 
 namespace cp::perception {
 
@@ -26,16 +28,29 @@ struct OnboardNoiseParams {
   double max_absence = 4.0;
 };
 
+/// The overhead camera loses a low object's top tag behind the robot's body
+/// while pushing it away from the camera's nadir (robot_silhouette.hpp)
+/// (perception.overhead).
+struct OverheadOcclusionParams {
+  /// s: how long the object may stay hidden behind the robot (its tag, where
+  /// the estimate puts it, covered by the robot's silhouette) before its
+  /// predicted estimate counts as stale. 0: no allowance (the tag hidden is
+  /// lost as any other).
+  double max_occlusion = 15.0;
+};
+
 struct StateEstimatorParams {
   RobotFilterParams robot;
   ObjectTrackerParams object;
   OnboardNoiseParams onboard;
   /// Contact prediction (an onboard camera loses the object while pushing
-  /// or relocating): once the object's fix is older than this (s), its
-  /// estimate is kept no closer to the robot than at its last fix (nor than
-  /// the discs touching), i.e. a robot that drives on pushes it along the
-  /// line of centres. <= 0: off (the overhead camera alone).
+  /// or relocating, the overhead camera a low one behind the robot): once
+  /// the object's fix is older than this (s), its estimate is the last fix
+  /// swept along by the robot, odometry step by step: kept no closer to the
+  /// robot than at that fix (nor than the discs touching), i.e. a robot that
+  /// drives on pushes it along the line of centres, however far. <= 0: off.
   double contact_prediction_after = 0.0;
+  OverheadOcclusionParams overhead;
   double robot_radius = 0.23;
   /// The object's radius until (or unless) the image gives a trustworthy one
   /// (scene `object.radius` when it is a number).
@@ -49,6 +64,11 @@ struct PerceptionState {
   double object_radius = 0;
   bool radius_from_image = false;
   std::string radius_note;  ///< where the radius came from, or why the image's was not used
+  /// The overhead camera cannot see the object's tag where the estimate
+  /// puts it: the robot's body stands between (setOverheadView). The
+  /// pipeline then trusts the (contact-predicted) estimate for
+  /// OverheadOcclusionParams::max_occlusion.
+  bool object_hidden_by_robot = false;
   /// True when either estimate is missing or older than `max_age` seconds.
   bool stale(double max_age) const {
     return !robot.valid || !object.valid || robot.age() > max_age || object.age > max_age;
@@ -59,7 +79,9 @@ class StateEstimator {
  public:
   explicit StateEstimator(const StateEstimatorParams& params = {});
 
-  void addOdometry(double stamp, const cp::Pose2& odom) { robot_.addOdometry(stamp, odom); }
+  /// Odometry; with the contact prediction on, the robot's new pose also
+  /// sweeps the unseen object along (the robot cannot drive through it).
+  void addOdometry(double stamp, const cp::Pose2& odom);
   FixResult addRobotFix(double stamp, const cp::Pose2& pose) { return robot_.addFix(stamp, pose); }
   FixResult addObjectFix(double stamp, const cp::Vec2& centre, double sigma = 0.0);
   /// An overhead frame's observation: the robot fix, and the object's centre
@@ -76,6 +98,11 @@ class StateEstimator {
   /// tag-to-centre offset; an untrustworthy one keeps the configured radius
   /// and records why.
   void setFootprint(const ObjectFootprint& footprint);
+  /// The overhead camera's centre (world) and the object tag's plane and
+  /// size: state() then says whether the robot hides that tag
+  /// (PerceptionState::object_hidden_by_robot). `robot_height` is the top of
+  /// the robot's body (its tag's height); `margin` grows its silhouette.
+  void setOverheadView(const Eigen::Vector3d& camera, double robot_height, const TagMount& object_tag, double margin);
 
   PerceptionState state(double now) const;
 
@@ -84,12 +111,21 @@ class StateEstimator {
 
  private:
   void noteObjectFix(double stamp);
+  /// `object` moved out of the way of the robot at `robot` (contact distance).
+  cp::Vec2 pushedByRobot(const cp::Vec2& object, const cp::Pose2& robot) const;
 
   StateEstimatorParams p_;
   double contact_distance_ = -1;  ///< robot-object distance at the last object fix (contact prediction)
   cp::Vec2 contact_bearing_ = cp::Vec2::UnitX();  ///< robot frame, towards the object at the last fix
+  cp::Vec2 swept_ = cp::Vec2::Zero();  ///< world: the last fix swept along by the robot since (contact prediction)
   RobotPoseFilter robot_;
   ObjectTracker object_;
+  struct OverheadView {
+    Eigen::Vector3d camera = Eigen::Vector3d::Zero();
+    double robot_height = 0, tag_height = 0, tag_reach = 0, margin = 0;
+  };
+  std::optional<OverheadView> overhead_;
+  cp::Vec2 tag_offset_ = cp::Vec2::Zero();  ///< world: the object tag's centre minus the object's, at the last overhead fix
   bool have_footprint_ = false;
   ObjectFootprint footprint_;
   double radius_;
