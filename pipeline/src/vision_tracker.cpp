@@ -75,8 +75,7 @@ void VisionTracker::adoptFloor(const perception::FloorCalibration& floor) {
   T_camera_world_ = floor.T_world_camera.inverse();
   screen_->setCameraPose(floor.T_world_camera);
   estimator_ = std::make_unique<perception::OverheadPoseEstimator>(*camera_, layout_, floor, params_.perception.pose);
-  state_.setOverheadView(floor.T_world_camera.translation(), layout_.robot.height, layout_.object,
-                         params_.perception.footprint.robot_margin);
+  state_.setOverheadView(floor.T_world_camera.translation(), layout_.robot.height, layout_.object);
 }
 
 void VisionTracker::setBackground(const cv::Mat& frame) {

@@ -101,8 +101,8 @@ class StateEstimator {
   /// The overhead camera's centre (world) and the object tag's plane and
   /// size: state() then says whether the robot hides that tag
   /// (PerceptionState::object_hidden_by_robot). `robot_height` is the top of
-  /// the robot's body (its tag's height); `margin` grows its silhouette.
-  void setOverheadView(const Eigen::Vector3d& camera, double robot_height, const TagMount& object_tag, double margin);
+  /// the robot's body (its tag's height).
+  void setOverheadView(const Eigen::Vector3d& camera, double robot_height, const TagMount& object_tag);
 
   PerceptionState state(double now) const;
 
@@ -122,7 +122,7 @@ class StateEstimator {
   ObjectTracker object_;
   struct OverheadView {
     Eigen::Vector3d camera = Eigen::Vector3d::Zero();
-    double robot_height = 0, tag_height = 0, tag_reach = 0, margin = 0;
+    double robot_height = 0, tag_height = 0, tag_reach = 0;  ///< tag_reach: its black square's corners' circle
   };
   std::optional<OverheadView> overhead_;
   cp::Vec2 tag_offset_ = cp::Vec2::Zero();  ///< world: the object tag's centre minus the object's, at the last overhead fix
