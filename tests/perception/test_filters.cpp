@@ -329,5 +329,59 @@ TEST(StateEstimator, OnboardObjectIsPlacedThroughTheRobotEstimate) {
   EXPECT_NEAR(s.object.position.y(), 1.0 + 0.8, 1e-6);
 }
 
+// A blind push much longer than the gap (the overhead camera loses a low
+// object behind the robot for a metre or more): the object stays in front
+// of the robot however far it drives, it does not fall back to its last fix
+// once the robot is more than twice the contact distance past it.
+TEST(StateEstimator, ABlindPushOfAMetreKeepsTheObjectInFrontOfTheRobot) {
+  StateEstimatorParams p;
+  p.contact_prediction_after = 0.2;
+  p.configured_object_radius = 0.06;
+  StateEstimator se(p);
+  se.addOdometry(0.0, {0, 0, 0});
+  se.addRobotFix(0.0, {0, 0, 0});
+  se.addObjectFix(0.0, {0.29, 0.0});
+  double worst = 0;
+  for (int k = 1; k <= 100; ++k) {
+    se.addOdometry(0.1 * k, {0.01 * k, 0, 0});  // 0.1 m/s for 10 s: 1 m
+    if (k % 5 == 0) worst = std::max(worst, std::abs(se.state(0.1 * k).object.position.x() - (0.29 + 0.01 * k)));
+  }
+  std::printf("[measured] 1 m blind push: object at x %.3f (true 1.29), worst error on the way %.4f m\n",
+              se.state(10.0).object.position.x(), worst);
+  EXPECT_LT(worst, 0.01);
+}
+
+// The overhead camera over (0, 0), 2.2 m up; the robot (r 0.23, 0.30 high)
+// touching a tin (top tag 0.072 m at 0.12 m): from the tin's nadir side it
+// hides nothing of the tag; between the nadir and the tin it hides it (from
+// 0.13 m before the nadir on: its top looks larger than its base); 0.2 m
+// before the nadir, pushing towards it, only the tin's rim.
+TEST(StateEstimator, TheOverheadViewSaysWhenTheRobotHidesTheObjectsTag) {
+  StateEstimatorParams p;
+  p.contact_prediction_after = 0.2;
+  p.configured_object_radius = 0.06;
+  TagMount tag;
+  tag.size = 0.072;
+  tag.height = 0.12;
+  const auto hidden = [&](double robot_x, double object_x) {
+    StateEstimator se(p);
+    se.setOverheadView({0.0, 0.0, 2.2}, 0.30, tag);
+    se.addOdometry(0.0, {0, 0, 0});
+    se.addRobotFix(0.0, {robot_x, 0, 0});
+    se.addObjectFix(0.0, {object_x, 0.0});
+    return se.state(0.0).object_hidden_by_robot;
+  };
+  EXPECT_FALSE(hidden(-0.4, -0.4 + 0.29)) << "the object between the robot and the nadir";
+  EXPECT_TRUE(hidden(-0.4, -0.4 - 0.29)) << "the robot between the nadir and the object";
+  EXPECT_TRUE(hidden(0.5, 0.5 + 0.29)) << "the same on the other side";
+  EXPECT_FALSE(hidden(-0.2, -0.2 + 0.29)) << "0.2 m before the nadir, pushing towards it: only the tin's rim";
+  EXPECT_FALSE(hidden(0.5, 0.5 + 0.6)) << "far enough ahead of the robot";
+  StateEstimator none(p);  // no overhead view (onboard only): never hidden
+  none.addOdometry(0.0, {0, 0, 0});
+  none.addRobotFix(0.0, {0.5, 0, 0});
+  none.addObjectFix(0.0, {0.79, 0.0});
+  EXPECT_FALSE(none.state(0.0).object_hidden_by_robot);
+}
+
 }  // namespace
 }  // namespace cp::perception
