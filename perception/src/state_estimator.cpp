@@ -110,12 +110,19 @@ PerceptionState StateEstimator::state(double now) const {
   s.object = object_.estimate(now);
   // Out of view for a while: the object cannot be where the robot now is;
   // a robot that drove on towards it has pushed it (contact geometry).
+  const cp::Vec2 tracked = s.object.position;  // the last fix (extrapolated a little): the object left where it was
   if (s.object.valid && s.robot.valid && contact_distance_ > 0.0 && s.object.age > p_.contact_prediction_after)
     s.object.position = pushedByRobot(swept_, s.robot.pose);
   if (overhead_ && s.object.valid && s.robot.valid) {
+    // Hidden where the prediction puts it or where it was last seen: the
+    // truth lies between (a robot approaching it pushes it later than the
+    // prediction, which only knows the distance at the last fix), and a
+    // prediction a few cm off must not call a hidden tag missing.
     const RobotSilhouette robot{true, s.robot.pose.position(), p_.robot_radius, overhead_->robot_height};
-    s.object_hidden_by_robot = robotHidesDisc(robot, overhead_->camera, overhead_->tag_height,
-                                              s.object.position + tag_offset_, overhead_->tag_reach);
+    const auto hidden = [&](const cp::Vec2& at) {
+      return robotHidesDisc(robot, overhead_->camera, overhead_->tag_height, at + tag_offset_, overhead_->tag_reach);
+    };
+    s.object_hidden_by_robot = hidden(s.object.position) || hidden(tracked);
   }
   s.object_radius = radius_;
   s.radius_from_image = have_footprint_;
