@@ -111,8 +111,15 @@ PerceptionState StateEstimator::state(double now) const {
   // Out of view for a while: the object cannot be where the robot now is;
   // a robot that drove on towards it has pushed it (contact geometry).
   const cp::Vec2 tracked = s.object.position;  // the last fix (extrapolated a little): the object left where it was
-  if (s.object.valid && s.robot.valid && contact_distance_ > 0.0 && s.object.age > p_.contact_prediction_after)
-    s.object.position = pushedByRobot(swept_, s.robot.pose);
+  if (s.object.valid && s.robot.valid && contact_distance_ > 0.0 && s.object.age > p_.contact_prediction_after) {
+    // From the last fix while the robot is short of it (relocating round
+    // the object, a robot grazing it leaves it where it was); the swept
+    // position once the robot has come past it along the bearing it was
+    // seen at: then it has pushed it that far.
+    const cp::Vec2 ahead = s.robot.pose.rotateToWorld(contact_bearing_);
+    const bool passed = (tracked - s.robot.pose.position()).dot(ahead) <= 0.0;
+    s.object.position = pushedByRobot(passed ? swept_ : tracked, s.robot.pose);
+  }
   if (overhead_ && s.object.valid && s.robot.valid) {
     // Hidden where the prediction puts it or where it was last seen: the
     // truth lies between (a robot approaching it pushes it later than the

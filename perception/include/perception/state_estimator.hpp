@@ -45,10 +45,11 @@ struct StateEstimatorParams {
   OnboardNoiseParams onboard;
   /// Contact prediction (an onboard camera loses the object while pushing
   /// or relocating, the overhead camera a low one behind the robot): once
-  /// the object's fix is older than this (s), its estimate is the last fix
-  /// swept along by the robot, odometry step by step: kept no closer to the
-  /// robot than at that fix (nor than the discs touching), i.e. a robot that
-  /// drives on pushes it along the line of centres, however far. <= 0: off.
+  /// the object's fix is older than this (s), its estimate is kept no closer
+  /// to the robot than at its last fix (nor than the discs touching), i.e. a
+  /// robot that drives on pushes it along the line of centres; once the
+  /// robot has come past the fix, it is the fix swept along by the robot
+  /// odometry step by step, however far. <= 0: off.
   double contact_prediction_after = 0.0;
   OverheadOcclusionParams overhead;
   double robot_radius = 0.23;
