@@ -112,13 +112,16 @@ PerceptionState StateEstimator::state(double now) const {
   // a robot that drove on towards it has pushed it (contact geometry).
   const cp::Vec2 tracked = s.object.position;  // the last fix (extrapolated a little): the object left where it was
   if (s.object.valid && s.robot.valid && contact_distance_ > 0.0 && s.object.age > p_.contact_prediction_after) {
-    // From the last fix while the robot is short of it (relocating round
-    // the object, a robot grazing it leaves it where it was); the swept
-    // position once the robot has come past it along the bearing it was
-    // seen at: then it has pushed it that far.
+    // The swept position once the robot has come past the last fix along
+    // the bearing it was seen at (then it has pushed it that far), and
+    // always with an overhead camera (it sees the object again as soon as
+    // the robot leaves it). From the last fix while an onboard camera's
+    // robot is short of it: relocating round the object, a robot grazing
+    // its bounding circle leaves it where it was, and a swept estimate
+    // would turn the camera away from it for good.
     const cp::Vec2 ahead = s.robot.pose.rotateToWorld(contact_bearing_);
     const bool passed = (tracked - s.robot.pose.position()).dot(ahead) <= 0.0;
-    s.object.position = pushedByRobot(passed ? swept_ : tracked, s.robot.pose);
+    s.object.position = pushedByRobot(passed || overhead_ ? swept_ : tracked, s.robot.pose);
   }
   if (overhead_ && s.object.valid && s.robot.valid) {
     // Hidden where the prediction puts it or where it was last seen: the
