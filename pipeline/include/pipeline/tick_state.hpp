@@ -40,7 +40,8 @@ struct TickState {
   double object_age = 1e9;        ///< s since the object's last fix
   /// s: an object fix this old still counts as current (its estimate is
   /// predicted from the last fix and the contact): a camera on the robot
-  /// loses the object while the robot relocates around it. 0: none.
+  /// loses the object while the robot relocates around it, the overhead
+  /// camera a low object the robot's body hides (only while it does). 0: none.
   double object_absence_allowance = 0.0;
   cv::Mat frame;                  ///< camera image of this tick (may be empty)
   StageTimes times;
