@@ -1,5 +1,6 @@
 #include "bars.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -23,6 +24,15 @@ void categoryLabels(PLINT /*axis*/, PLFLT value, char* label, PLINT length, PLPo
       k >= 0 && k < static_cast<long>(names->size()) && std::abs(value - static_cast<double>(std::lround(value))) < 1e-6;
   std::snprintf(label, static_cast<std::size_t>(length), "%s",
                 on_category ? (*names)[static_cast<std::size_t>(k)].c_str() : "");
+}
+
+std::size_t indexOf(const std::vector<std::string>& list, const std::string& v) {
+  return static_cast<std::size_t>(std::find(list.begin(), list.end(), v) - list.begin());
+}
+
+std::size_t indexOf(const std::vector<double>& list, double v) {
+  return static_cast<std::size_t>(
+      std::find_if(list.begin(), list.end(), [v](double x) { return std::abs(x - v) < 1e-6; }) - list.begin());
 }
 
 std::string widthText(double w) {

@@ -20,9 +20,7 @@ constexpr double kGroupWidth = 0.8;  // of the unit spacing between cells
 struct Layout {
   std::vector<std::string> controllers;                ///< bars, in order of first appearance
   std::vector<std::pair<std::string, double>> groups;  ///< (path, width): paths in order, wide to narrow
-  std::size_t controllerIndex(const std::string& c) const {
-    return static_cast<std::size_t>(std::find(controllers.begin(), controllers.end(), c) - controllers.begin());
-  }
+  std::size_t controllerIndex(const std::string& c) const { return indexOf(controllers, c); }
   std::size_t groupIndex(const std::string& p, double w) const {
     for (std::size_t i = 0; i < groups.size(); ++i)
       if (groups[i].first == p && std::abs(groups[i].second - w) < 1e-6) return i;
@@ -41,12 +39,12 @@ Layout layoutOf(const EfficiencyTable& table) {
       throw InputError("efficiency chart: cell " + c.controller + ", " + c.path + ", w = " + std::to_string(c.width) +
                        ": " + std::to_string(c.delivered) + " delivered, time ratio " + std::to_string(c.time_ratio) +
                        ", path ratio " + std::to_string(c.path_ratio));
-    if (l.controllerIndex(c.controller) == l.controllers.size()) l.controllers.push_back(c.controller);
-    if (std::find(paths.begin(), paths.end(), c.path) == paths.end()) paths.push_back(c.path);
+    addOnce(l.controllers, c.controller);
+    addOnce(paths, c.path);
     if (l.groupIndex(c.path, c.width) == l.groups.size()) l.groups.emplace_back(c.path, c.width);
   }
   std::stable_sort(l.groups.begin(), l.groups.end(), [&](const auto& a, const auto& b) {
-    const auto pa = std::find(paths.begin(), paths.end(), a.first), pb = std::find(paths.begin(), paths.end(), b.first);
+    const std::size_t pa = indexOf(paths, a.first), pb = indexOf(paths, b.first);
     return pa != pb ? pa < pb : a.second > b.second;
   });
   return l;

@@ -20,14 +20,8 @@ constexpr double kGroupWidth = 0.75;  // of the unit spacing between widths
 struct Layout {
   std::vector<std::string> paths;  ///< bars, in order of first appearance
   std::vector<double> widths;      ///< groups, wide to narrow as in Table I
-  std::size_t pathIndex(const std::string& p) const {
-    return static_cast<std::size_t>(std::find(paths.begin(), paths.end(), p) - paths.begin());
-  }
-  std::size_t widthIndex(double w) const {
-    for (std::size_t i = 0; i < widths.size(); ++i)
-      if (std::abs(widths[i] - w) < 1e-6) return i;
-    return widths.size();
-  }
+  std::size_t pathIndex(const std::string& p) const { return indexOf(paths, p); }
+  std::size_t widthIndex(double w) const { return indexOf(widths, w); }
 };
 
 Layout layoutOf(const SuccessTable& table) {
@@ -37,8 +31,8 @@ Layout layoutOf(const SuccessTable& table) {
       throw InputError("success rate chart (" + table.controller + "): cell " + c.path + ", w = " +
                        std::to_string(c.width) + ": " + std::to_string(c.successes) + " successes of " +
                        std::to_string(c.trials) + " trials");
-    if (l.pathIndex(c.path) == l.paths.size()) l.paths.push_back(c.path);
-    if (l.widthIndex(c.width) == l.widths.size()) l.widths.push_back(c.width);
+    addOnce(l.paths, c.path);
+    addOnce(l.widths, c.width);
   }
   std::sort(l.widths.rbegin(), l.widths.rend());
   return l;
