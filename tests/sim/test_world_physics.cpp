@@ -199,3 +199,35 @@ TEST(WorldPhysics, SliderPushedThenReleasedStopsWhereFrictionPredicts) {
   EXPECT_NEAR(slid, predicted, 0.05 * predicted);
   EXPECT_GT(w.objectPose().x - w.robotPose().x, 0.23 + 0.09 + 0.005) << "a gap opened (box half-length 0.09)";
 }
+
+TEST(WorldPhysics, ARobotTurningWhileItPushesDragsTheObjectSideways) {
+  // The bumper's Coulomb friction (contact_friction) acts on what it touches
+  // when the robot turns: turning counter-clockwise, the bumper's front
+  // moves to the robot's left and takes the object with it. This is why
+  // `ours` turns to face the object quickly (control/README.md, "The bumper
+  // drags what it touches"); a frictionless bumper does not drag.
+  auto lateralAfterTurn = [](ObjectSpec o, double contact_friction, double wz) {
+    o.contact_friction = contact_friction;
+    finalizeObjectSpec(o, "test");
+    const double start = -(o.bounding_radius + 0.23 + 0.005);
+    World w(WorldParams{}, o, nullptr, Pose2{start, 0.0, 0.0}, Pose2{0.0, 0.0, 0.0}, 1);
+    w.setCommand({0.05, 0.0, 0.0});
+    w.step(1.0);  // the bumper meets the box and pushes it
+    EXPECT_TRUE(w.robotObjectContact());
+    const double y0 = w.objectPose().y;
+    w.setCommand({0.05, 0.0, wz});
+    w.step(1.0);
+    return w.objectPose().y - y0;
+  };
+  const ObjectSpec box = boxWithCom({0.0, 0.0});
+  const double straight = lateralAfterTurn(box, 0.3, 0.0);
+  const double ccw = lateralAfterTurn(box, 0.3, 0.8);
+  const double cw = lateralAfterTurn(box, 0.3, -0.8);
+  const double frictionless = lateralAfterTurn(box, 0.01, 0.8);
+  std::cout << "[measured] box moved sideways in 1 s: straight " << straight << " m, turning ccw " << ccw
+            << " m, cw " << cw << " m, ccw with a frictionless bumper " << frictionless << " m\n";
+  EXPECT_LT(std::abs(straight), 0.002);
+  EXPECT_GT(ccw, 0.01);
+  EXPECT_LT(cw, -0.01);
+  EXPECT_LT(std::abs(frictionless), 0.25 * ccw);
+}
