@@ -38,6 +38,8 @@ SkillParams withImprovements(SkillParams p) {
   set("push_steer_gain", p.push_steer_gain, 0.3);     // an object that keeps its own direction is pushed across it
   set("push_steer_max", p.push_steer_max, 0.35);
   set("push_steer_alpha", p.push_steer_alpha, 0.2);
+  set("push_yaw_steer_gain", p.push_yaw_steer_gain, 1.0);  // while pushing, turn against gamma: the bumper drags
+  set("push_yaw_steer_max", p.push_yaw_steer_max, 0.5);    // the object back onto the push line
   set("heading_gain", p.heading_gain, 5.0);           // turn to face the object quickly: a turning bumper drags
                                                      // what it touches, and a slow turn drags longer
   return p;

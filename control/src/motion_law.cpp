@@ -47,6 +47,17 @@ Vec2 alignCorrection(double alpha, double gain) {
 }
 
 double pushSlip(double motion_error, double push_offset) { return angleDiff(motion_error, push_offset); }
+double pushYawRate(double gamma, double facing_error, double facing_rate, double gain, double max_rate,
+                   double window) {
+  if (!(gain > 0.0) || !std::isfinite(gamma)) return facing_rate;
+  const double steer = std::clamp(-gain * gamma, -max_rate, max_rate);
+  // A positive yaw rate lowers facing_error: a turn takes the heading
+  // farther off the bearing when its sign is facing_error's opposite.
+  const bool turns_away = steer * facing_error < 0.0;
+  if (std::abs(facing_error) >= window && turns_away) return facing_rate;
+  return steer;
+}
+
 double alignGain(double width, double robot_radius, double object_radius, double gain, double narrow_gain) {
   return 2.0 * robot_radius + object_radius <= 0.5 * width ? gain : narrow_gain;
 }

@@ -64,6 +64,9 @@ void forEachField(SkillParams& p, F&& f) {
   f("push_steer_gain", p.push_steer_gain);
   f("push_steer_max", p.push_steer_max);
   f("push_steer_alpha", p.push_steer_alpha);
+  f("push_yaw_steer_gain", p.push_yaw_steer_gain);
+  f("push_yaw_steer_max", p.push_yaw_steer_max);
+  f("push_yaw_window", p.push_yaw_window);
   f("goal_slowdown_distance", p.goal_slowdown_distance);
   f("goal_slowdown_min_speed", p.goal_slowdown_min_speed);
   f("dipole_gain", p.dipole_gain);
@@ -170,6 +173,12 @@ void validate(const SkillParams& p, const std::string& where) {
     fail(where, "push_steer_max", "must be in [0, pi/2]", p.push_steer_max);
   if (!(p.push_steer_alpha >= 0.0 && p.push_steer_alpha <= kPi))
     fail(where, "push_steer_alpha", "must be in [0, pi]", p.push_steer_alpha);
+  if (!(p.push_yaw_steer_gain >= 0.0 && p.push_yaw_steer_gain <= 5.0))
+    fail(where, "push_yaw_steer_gain", "must be in [0, 5]", p.push_yaw_steer_gain);
+  if (!(p.push_yaw_steer_max >= 0.0 && p.push_yaw_steer_max <= 3.0))
+    fail(where, "push_yaw_steer_max", "must be in [0, 3]", p.push_yaw_steer_max);
+  if (!(p.push_yaw_window >= 0.0 && p.push_yaw_window <= kPi))
+    fail(where, "push_yaw_window", "must be in [0, pi]", p.push_yaw_window);
   nonNegative("goal_slowdown_distance", p.goal_slowdown_distance);
   if (!(p.goal_slowdown_min_speed >= 0.0 && p.goal_slowdown_min_speed <= p.v_max))
     fail(where, "goal_slowdown_min_speed", "must be in [0, v_max]", p.goal_slowdown_min_speed);

@@ -274,8 +274,13 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
   const Vec2 v_robot = in.robot.rotateToLocal(v_world);
 
   const double face = dist > 1e-9 ? std::atan2(o.y() - r.y(), o.x() - r.x()) : in.robot.yaw;
-  const double wz =
-      std::clamp(p_.heading_gain * angleDiff(face, in.robot.yaw), -p_.max_yaw_rate, p_.max_yaw_rate);
+  const double facing_error = angleDiff(face, in.robot.yaw);
+  const double facing_rate = std::clamp(p_.heading_gain * facing_error, -p_.max_yaw_rate, p_.max_yaw_rate);
+  // [ours] while pushing (the last tick's state), turn so the bumper drags the object back onto the line.
+  const double wz = state_ == PushState::Push && have_gamma_
+                        ? pushYawRate(gamma_, facing_error, facing_rate, p_.push_yaw_steer_gain,
+                                      p_.push_yaw_steer_max, p_.push_yaw_window)
+                        : facing_rate;
   out.cmd = Twist2{v_robot.x(), v_robot.y(), wz};
   if (!isFinite(out.cmd)) out.cmd = Twist2{};
 

@@ -1,5 +1,6 @@
 #include "eval/trial_runner.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <random>
@@ -11,6 +12,7 @@
 #include "pipeline/push_judge.hpp"
 #include "pipeline/push_outputs.hpp"
 #include "pipeline/push_session.hpp"
+#include "pipeline/scene.hpp"
 #include "pipeline/sim_scene.hpp"
 #include "pipeline/sim_state_source.hpp"
 
@@ -117,7 +119,12 @@ TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const
         world, cfg.control_dt,
         cfg.sensing == "perfect" ? sim::makePerfectSensing() : sim::makeNoisySensing(cfg.noise, spec.seed ^ 0x5eedULL));
   }
-  std::unique_ptr<control::PushController> controller = control::makeController(spec.controller, cfg.skill);
+  control::SkillParams skill = cfg.skill;
+  // The camera on the robot keeps the object in view, as a scene's does (pipeline::loadScene).
+  const auto& keys = skill.explicit_keys;
+  if (rig.onboard && std::find(keys.begin(), keys.end(), "push_yaw_window") == keys.end())
+    skill.push_yaw_window = pipeline::onboardYawWindow(rig.onboard->intrinsics());
+  std::unique_ptr<control::PushController> controller = control::makeController(spec.controller, skill);
 
   pipeline::SessionParams sp;
   sp.goal = path.back();

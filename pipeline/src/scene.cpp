@@ -113,6 +113,10 @@ YamlReader sceneCameraEntry(const YamlReader& scene, const std::string& mount) {
   scene.fail("cameras", "no camera with mount: " + mount);
 }
 
+double onboardYawWindow(const CameraIntrinsics& intrinsics) {
+  return 0.5 * std::atan2(0.5 * intrinsics.width, intrinsics.fx());
+}
+
 Scene loadScene(const std::filesystem::path& file) {
   const YamlReader r = YamlReader::fromFile(file);
   Scene s;
@@ -151,6 +155,8 @@ Scene loadScene(const std::filesystem::path& file) {
   if (!controller.has("type")) s.skill.type = "ours";
   if (!controller.has("goal_tolerance")) s.skill.goal_tolerance = kSkillStopFraction * s.goal_tolerance;
   if (!controller.has("v_max")) s.skill.v_max = s.max_speed;
+  if (const CameraSection* c = s.onboardCamera(); c && !controller.has("push_yaw_window"))
+    s.skill.push_yaw_window = onboardYawWindow(loadCameraIntrinsics(c->intrinsics));
   if (s.skill.v_max > s.max_speed)
     controller.fail("v_max", "must not exceed robot.max_speed (" + std::to_string(s.max_speed) + ")");
 

@@ -21,7 +21,8 @@ VideoFile::~VideoFile() {
   }
   wake_.notify_all();
   thread_.join();
-  if (pipe_ && pclose(pipe_) != 0) spdlog::error("video {}: the encoder failed", codecs_.front().file);
+  if (pipe_ && pclose(pipe_) != 0)
+    spdlog::error("video {}: the encoder failed (disk full?); the recording is incomplete", codecs_.front().file);
   if (dropped_ > 0) spdlog::warn("video {}: {} frames dropped (encoder too slow)", codecs_.front().file, dropped_);
 }
 
@@ -58,9 +59,12 @@ FILE* openFfmpeg(const std::filesystem::path& file, const cv::Size& size, double
   // An encoder that dies must not take the push with it: a write to its
   // closed pipe fails instead of raising SIGPIPE.
   std::signal(SIGPIPE, SIG_IGN);
+  // -xerror: the first write error ends ffmpeg (the pipe then refuses frames
+  // while the push runs), and a trailer it cannot write is a non-zero exit;
+  // without it ffmpeg encodes on into a full disk and exits 0.
   char cmd[1024];
   std::snprintf(cmd, sizeof cmd,
-                "ffmpeg -hide_banner -loglevel error -y -f rawvideo -pix_fmt bgr24 -s %dx%d -r %.6f -i - %s '%s'",
+                "ffmpeg -hide_banner -loglevel error -xerror -y -f rawvideo -pix_fmt bgr24 -s %dx%d -r %.6f -i - %s '%s'",
                 size.width, size.height, fps, args.c_str(), file.string().c_str());
   return popen(cmd, "w");
 }

@@ -84,9 +84,13 @@ TEST(FullDisk, RecordingWriteFailureStopsTheRecordingNotThePush) {
   EXPECT_EQ(r.code, 0) << r.log;
   EXPECT_TRUE(summary["delivered"].get<bool>());
   EXPECT_LE(video_size, 256u * 1024u);
-  // The message names the recording and says the push goes on.
+  // The message names the recording: it stops while the push goes on, or,
+  // when the encoder (slower on a loaded machine) reaches the limit only
+  // with its last frames, it is reported incomplete when it closes.
   EXPECT_NE(r.log.find("camera.mkv"), std::string::npos) << r.log;
-  EXPECT_NE(r.log.find("the push goes on"), std::string::npos) << r.log;
+  const bool reported = r.log.find("recording stops (the push goes on)") != std::string::npos ||
+                        r.log.find("the recording is incomplete") != std::string::npos;
+  EXPECT_TRUE(reported) << r.log;
   ASSERT_FALSE(r.commands.empty());
   EXPECT_TRUE(r.commands.back().zero);
 }

@@ -152,6 +152,26 @@ TEST(MotionLaw, PushSlipTellsARailFromAnObjectThatFollowsThePush) {
   EXPECT_NEAR(pushSlip(3.1, -3.1), 3.1 + 3.1 - 2.0 * kPi, 1e-12);
 }
 
+TEST(MotionLaw, PushYawRateTurnsAgainstTheMotionErrorWithinItsWindow) {
+  const double facing = 0.7;  // what the heading loop would command
+  // An object drifting to the left of O->T (gamma > 0): turn clockwise, so
+  // the bumper's front drags it back to the right; and the other way round.
+  EXPECT_NEAR(pushYawRate(0.2, 0.0, facing, 1.0, 0.5, kPi), -0.2, 1e-12);
+  EXPECT_NEAR(pushYawRate(-0.3, 0.0, facing, 2.0, 1.0, kPi), 0.6, 1e-12);
+  // Bounded by max_rate.
+  EXPECT_NEAR(pushYawRate(2.0, 0.0, facing, 1.0, 0.5, kPi), -0.5, 1e-12);
+  // Off (gain 0) or no measurement yet: the heading loop's rate.
+  EXPECT_EQ(pushYawRate(0.2, 0.0, facing, 0.0, 0.5, kPi), facing);
+  EXPECT_EQ(pushYawRate(std::nan(""), 0.0, facing, 1.0, 0.5, kPi), facing);
+  // At the window's edge (the object 0.4 rad to the left of the heading), a
+  // clockwise turn would take the object farther out of view: the heading
+  // loop takes over; a counter-clockwise one brings it back and is kept.
+  EXPECT_EQ(pushYawRate(0.2, 0.4, facing, 1.0, 0.5, 0.4), facing);
+  EXPECT_NEAR(pushYawRate(-0.2, 0.4, facing, 1.0, 0.5, 0.4), 0.2, 1e-12);
+  EXPECT_NEAR(pushYawRate(0.2, 0.39, facing, 1.0, 0.5, 0.4), -0.2, 1e-12);  // inside: free
+  EXPECT_EQ(pushYawRate(-0.2, -0.4, -facing, 1.0, 0.5, 0.4), -facing);     // mirrored
+}
+
 TEST(MotionLaw, AlignGainSwitchesWhereTheRobotCannotPassTheObject) {
   // 2 r_R + r_O against w/2: 0.56 fits in 1.4 m, not in 1.0 m.
   EXPECT_EQ(alignGain(1.4, 0.23, 0.10, 2.0, 0.5), 2.0);

@@ -67,6 +67,10 @@ TEST(SkillParams, WrongTypeAndOutOfRangeNameTheKey) {
   EXPECT_NE(errorOf("{push_steer_alpha: -0.1}").find("controller.push_steer_alpha"), std::string::npos);
   EXPECT_NE(errorOf("{push_align_max_slip: 3.2}").find("controller.push_align_max_slip"), std::string::npos);
   EXPECT_EQ(errorOf("{push_align_max_slip: 0.5}"), "");
+  EXPECT_NE(errorOf("{push_yaw_steer_gain: 6}").find("controller.push_yaw_steer_gain"), std::string::npos);
+  EXPECT_NE(errorOf("{push_yaw_steer_max: -1}").find("controller.push_yaw_steer_max"), std::string::npos);
+  EXPECT_NE(errorOf("{push_yaw_window: 3.2}").find("controller.push_yaw_window"), std::string::npos);
+  EXPECT_EQ(errorOf("{push_yaw_steer_gain: 1, push_yaw_steer_max: 0.5, push_yaw_window: 0.4}"), "");
   EXPECT_NE(errorOf("{target_min_d_max: 0.6}").find("controller.target_min_d_max"), std::string::npos);
   EXPECT_NE(errorOf("{push_align_narrow_gain: -1}").find("controller.push_align_narrow_gain"), std::string::npos);
   EXPECT_EQ(errorOf("{fit_max_miss: 0.1, push_steer_gain: 0.3, push_steer_max: 0.35, push_steer_alpha: 0.4}"), "");

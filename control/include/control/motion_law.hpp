@@ -56,6 +56,18 @@ Vec2 alignCorrection(double alpha, double gain);
 /// from wherever that is; for a rail (the wheeled toy) its axis' angle to
 /// the push. Pure.
 double pushSlip(double motion_error, double push_offset);
+/// [ours] The yaw rate while pushing (rad/s, CCW positive). A turning robot
+/// drags what its bumper touches (Coulomb friction, for as long as it turns:
+/// control/README.md, "The bumper drags what it touches"), so the robot turns
+/// against the object's motion error: -gain x gamma, bounded by max_rate,
+/// which drags the object back towards the push line. While its heading is
+/// `window` or more off the bearing to the object (facing_error = bearing -
+/// heading; the onboard camera must keep the object in view) a turn that
+/// would take it farther off gives way to `facing_rate`, the turn that faces
+/// the object. gain 0 or gamma unknown (NaN): facing_rate. Pure.
+double pushYawRate(double gamma, double facing_error, double facing_rate, double gain, double max_rate,
+                   double window);
+
 /// [ours] The gain alignCorrection runs with in a corridor of width w:
 /// `gain` where the robot fits beside the object (2 r_R + r_O <= w/2),
 /// `narrow_gain` where it does not (there the slide round the object needs

@@ -111,6 +111,12 @@ struct SkillParams {
   double push_steer_max = 0.0;  ///< [ours] rad, 0..pi/2: bound on that rotation.
   double push_steer_alpha = 0.35; ///< [ours] rad, 0..pi: steer only after measurements whose mean alpha was this
                                   ///< close to pi (pushed from behind: the motion error is the object's own).
+  double push_yaw_steer_gain = 0.0; ///< [ours] 1/s, 0..5 (0 = off): while pushing, the robot turns at -gain x gamma
+                                    ///< (pushYawRate) instead of facing the object: its bumper drags the object
+                                    ///< back towards the push line.
+  double push_yaw_steer_max = 0.5;  ///< [ours] rad/s, 0..3: bound on that turn.
+  double push_yaw_window = kPi;     ///< [ours] rad, 0..pi: the turn never takes the heading farther than this off
+                                    ///< the bearing to the object (the pipeline sets it from an onboard camera's view).
   double goal_slowdown_distance = 0.0; ///< [ours] m: scale V down linearly inside this distance to the goal.
   double goal_slowdown_min_speed = 0.0; ///< [ours] m/s, 0..v_max: the slowdown never below this.
   double dipole_gain = 1.0;       ///< dipole baseline: speed = dipole_gain * V (Igarashi et al.).

@@ -105,7 +105,16 @@ struct Scene {
   CameraSection* onboardCamera();
 };
 
+/// How far (rad) the heading may turn off the bearing to the object while
+/// the robot steers a push by turning (control's push_yaw_window) when the
+/// camera on the robot must keep the object in view: half of its half
+/// horizontal field of view, so the object's face, which spans a good part
+/// of the view at pushing distance, stays in the image.
+double onboardYawWindow(const CameraIntrinsics& intrinsics);
+
 /// Reads and validates a scene; InputError naming the file and key.
+/// With an onboard camera, `controller.push_yaw_window` defaults to
+/// onboardYawWindow of its intrinsics.
 Scene loadScene(const std::filesystem::path& file);
 
 /// One camera entry of a scene, unread (for `calibrate`, which runs before
