@@ -53,6 +53,8 @@ struct SimulatedRoom {
   std::unique_ptr<sim::OverheadRenderer> renderer;
   std::unique_ptr<sim::OnboardRenderer> onboard;  ///< the scene's camera on the robot (/cam0), if any
   double onboard_fps = 10.0;
+  double overhead_latency = 0.0;  ///< s, the scene cameras' `latency`: their frames are served this late
+  double onboard_latency = 0.0;
 };
 
 /// No scene: an empty floor, the robot at the origin, a box 0.8 m ahead.
@@ -85,6 +87,8 @@ void fromScene(SimulatedRoom& room, const std::filesystem::path& file, bool came
   // `cameras:`): served as /cam0 and /cam0.mjpg, as a Robotino serves its own.
   room.onboard = std::move(sim_room->onboard);
   room.onboard_fps = scene.sim.onboard_fps;
+  if (const pipeline::CameraSection* c = scene.overheadCamera()) room.overhead_latency = c->latency;
+  if (const pipeline::CameraSection* c = scene.onboardCamera()) room.onboard_latency = c->latency;
   spdlog::info("sim-server: scene {} (object {})", file.string(), sim_room->object->name);
 }
 
@@ -98,27 +102,6 @@ void buildRoom(SimulatedRoom& room, const SimServerOptions& o) {
   if (!file.empty()) return fromScene(room, file, !o.no_camera);
   emptyFloor(room);
 }
-
-/// The world backend plus its simulated clock for GET /sim/time (process
-/// tests measure simulated time through it). Forwards everything else.
-class ClockedBackend : public sim::RobotBackend {
- public:
-  explicit ClockedBackend(sim::RobotinoWorldBackend& b) : b_(b) {}
-  void setVelocity(const Twist2& v) override { b_.setVelocity(v); }
-  std::array<double, 7> odometry() override { return b_.odometry(); }
-  bool bumper() override { return b_.bumper(); }
-  std::vector<double> distances() override { return b_.distances(); }
-  std::vector<unsigned char> cameraJpeg() override { return b_.cameraJpeg(); }
-  std::vector<unsigned char> overheadJpeg() override { return b_.overheadJpeg(); }
-  std::optional<double> simTime() override {
-    double t = 0.0;
-    b_.withWorld([&](const sim::World& w) { t = w.time(); });
-    return t;
-  }
-
- private:
-  sim::RobotinoWorldBackend& b_;
-};
 
 bool stopRequested() {
   return robot_io::StopGuard::stopRequested();
@@ -137,6 +120,10 @@ int runSimServer(const SimServerOptions& o) {
   sim::WorldBackendParams bp;
   bp.overhead_fps = o.fps;
   bp.onboard_fps = room.onboard_fps;
+  // Each camera's frames arrive its scene latency after their exposure, as
+  // the operator's side (which back-dates them by it) expects.
+  bp.overhead_latency = room.overhead_latency;
+  bp.onboard_latency = room.onboard_latency;
   sim::RobotinoWorldBackend backend(*room.world, bp, room.renderer.get());
   if (room.onboard) backend.setOnboardCamera(room.onboard.get());
   sim::RobotinoServerParams sp;
@@ -144,8 +131,7 @@ int runSimServer(const SimServerOptions& o) {
   sp.port = o.port;
   sp.command_timeout = o.command_timeout;
   sp.mjpeg_fps = o.fps;
-  ClockedBackend clocked(backend);
-  sim::RobotinoServer server(clocked, sp);
+  sim::RobotinoServer server(backend, sp);  // its /sim/time is the backend's simulated clock
   robot_io::StopGuard guard;  // SIGINT/SIGTERM end the loop below
   backend.start();
   server.start();

@@ -297,11 +297,15 @@ struct RobotinoServer::Impl {
   // One camera as a multipart/x-mixed-replace stream at mjpeg_fps: every
   // viewer is a connection with its own thread (ThreadPerConnection), and the
   // frames come from the backend's cache, so viewers never hold up a command.
+  // A part starts every period, however long the backend took to give its
+  // frame (a camera with latency answers when the frame arrives).
   void onMjpeg(httplib::Response& res, std::function<std::vector<unsigned char>()> frame) {
-    const double period = 1.0 / params.mjpeg_fps;
+    const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(1.0 / params.mjpeg_fps));
     res.set_content_provider(
         std::string("multipart/x-mixed-replace; boundary=") + kBoundary,
         [this, period, frame = std::move(frame)](size_t, httplib::DataSink& sink) {
+          const auto tick = std::chrono::steady_clock::now();
           {
             std::unique_lock lock(mutex);
             if (stopping) return false;
@@ -316,8 +320,7 @@ struct RobotinoServer::Impl {
             if (!sink.is_writable() || !sink.write(part.data(), part.size())) return false;
           }
           std::unique_lock lock(mutex);
-          fault_changed.wait_for(lock, std::chrono::duration<double>(period),
-                                 [&] { return stopping; });
+          fault_changed.wait_until(lock, tick + period, [&] { return stopping; });
           return !stopping;
         });
   }

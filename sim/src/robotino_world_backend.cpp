@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <mutex>
 #include <opencv2/imgcodecs.hpp>
 #include <thread>
@@ -12,14 +13,26 @@
 #include "core/angles.hpp"
 #include "core/clock.hpp"
 #include "core/errors.hpp"
+#include "sim/frame_ring.hpp"
 
 namespace cp::sim {
+
+namespace {
+
+/// One camera's frames: the ring they wait in until they arrive, and when
+/// (wall clock) the last one was exposed, which bounds the render rate.
+struct CameraLine {
+  FrameRing ring;
+  double last_render = -1e9;
+};
+
+}  // namespace
 
 struct RobotinoWorldBackend::Impl {
   World& world;
   WorldBackendParams params;
   OverheadRenderer* renderer;
-  std::mutex mutex;  // the world and the frame cache (held while rendering)
+  std::mutex mutex;  // the world and the camera lines (held while rendering)
   // What the server's threads read and write, so that a slow render (which
   // holds `mutex`) never delays a command or an odometry read.
   std::mutex state_mutex;
@@ -32,13 +45,13 @@ struct RobotinoWorldBackend::Impl {
   double object_radius = 0.0;
   double robot_radius = 0.0;
   const OccupancyGrid* map = nullptr;
+  double sim_time = 0.0;                     // the world's time after its latest step
+  std::condition_variable clock_advanced;    // with state_mutex: sim_time moved, or stepping stopped
   std::thread stepper;
   std::atomic<bool> running{false};
-  std::vector<unsigned char> overhead;
-  double overhead_time = -1e9;
+  CameraLine overhead;                 // under `mutex`
   OnboardRenderer* onboard = nullptr;  // under `mutex`
-  std::vector<unsigned char> onboard_jpeg;
-  double onboard_time = -1e9;
+  CameraLine onboard_line;             // under `mutex`
 
   Impl(World& w, const WorldBackendParams& p, OverheadRenderer* r)
       : world(w), params(p), renderer(r) {
@@ -54,6 +67,13 @@ struct RobotinoWorldBackend::Impl {
     positive(p.onboard_fps, "onboard_fps");
     if (p.onboard_effects) validate(*p.onboard_effects);
     positive(p.distance_range, "distance_range");
+    auto latency = [](double v, const char* name) {
+      if (!(v >= 0.0) || !std::isfinite(v))
+        throw InputError(std::string("world backend: ") + name + " must be >= 0 s (got " + std::to_string(v) + ")");
+      return FrameRing(v);
+    };
+    overhead.ring = latency(p.overhead_latency, "overhead_latency");
+    onboard_line.ring = latency(p.onboard_latency, "onboard_latency");
     if (p.jpeg_quality < 1 || p.jpeg_quality > 100)
       throw InputError("world backend: jpeg_quality must be within 1..100");
     if (renderer && p.camera_effects) {
@@ -66,23 +86,57 @@ struct RobotinoWorldBackend::Impl {
     publish();
   }
 
-  /// Renders `render()` as a JPEG into `cache` unless the cached frame is
-  /// younger than 1 / fps (world `mutex` held: the frame shows one
-  /// consistent world state).
+  /// A camera's frame as a viewer gets it (called without `mutex`): exposes
+  /// a new one through `render()` (world `mutex` held, so the frame shows one
+  /// consistent world state; an empty image: no camera) unless the last one
+  /// is younger than 1 / fps, encodes it once into the line's ring, and
+  /// returns the newest frame that has arrived, waiting on the simulated
+  /// clock for the one this call exposed (or for the first one on its way).
   template <typename RenderFn>
-  const std::vector<unsigned char>& cachedFrame(std::vector<unsigned char>& cache, double& stamp, double fps,
-                                                const RenderFn& render) {
-    const double now = monotonicNow();
-    if (now - stamp >= 1.0 / fps) {
-      const cv::Mat frame = render();
-      std::vector<unsigned char> jpeg;
-      if (!cv::imencode(".jpg", frame, jpeg, {cv::IMWRITE_JPEG_QUALITY, params.jpeg_quality}))
-        spdlog::warn("world backend: JPEG encoding failed");
-      else
-        cache = std::move(jpeg);
-      stamp = now;
+  std::vector<unsigned char> servedFrame(CameraLine& line, double fps, const RenderFn& render) {
+    // The rate bound is on the request's arrival (before the world lock,
+    // which another camera's render may hold for a while), within 5%: a
+    // stream polling at the render rate gets a new frame every tick.
+    const double wall = monotonicNow();
+    double until = 0.0;  // simulated time to wait for
+    {
+      std::lock_guard lock(mutex);
+      const double now = world.time();
+      bool exposed = false;
+      if (wall - line.last_render >= 0.95 / fps) {
+        line.last_render = wall;
+        if (const cv::Mat frame = render(); !frame.empty()) {
+          std::vector<unsigned char> jpeg;
+          if (!cv::imencode(".jpg", frame, jpeg, {cv::IMWRITE_JPEG_QUALITY, params.jpeg_quality}))
+            spdlog::warn("world backend: JPEG encoding failed");
+          else {
+            line.ring.push(now, std::move(jpeg));
+            exposed = true;
+          }
+        }
+      }
+      if (exposed) until = line.ring.arrival(*line.ring.newest());
+      else if (const StampedJpeg* f = line.ring.servable(now)) return f->jpeg;
+      else if (const StampedJpeg* first = line.ring.oldest()) until = line.ring.arrival(*first);
+      else return {};
+      if (until <= now) return line.ring.newest()->jpeg;  // no latency: at once
     }
-    return cache;
+    waitForSimTime(until);
+    std::lock_guard lock(mutex);
+    if (const StampedJpeg* f = line.ring.servable(world.time())) return f->jpeg;
+    // The clock did not get there: a world that is not stepped (its clock
+    // stands still), or a stepper that gave no step for seconds.
+    return line.ring.newest() ? line.ring.newest()->jpeg : std::vector<unsigned char>{};
+  }
+
+  /// Waits until the stepper has taken the world to `until` (s), bounded:
+  /// not at all when the world is not stepped, at most the wall time that
+  /// takes plus 2 s.
+  void waitForSimTime(double until) {
+    std::unique_lock lock(state_mutex);
+    const double wall = std::max(0.0, until - sim_time) / params.real_time_factor + 2.0;
+    clock_advanced.wait_for(lock, std::chrono::duration<double>(wall),
+                            [&] { return sim_time >= until - 1e-6 || !running; });
   }
 
   /// Applies a pending command to the world (world `mutex` held).
@@ -99,12 +153,16 @@ struct RobotinoWorldBackend::Impl {
     const Pose2 pose = world.robotPose();
     const Vec2 oc = world.objectCentre();
     const double orad = world.objectRadius();
-    std::lock_guard lock(state_mutex);
-    odom = o;
-    bump = b;
-    robot_pose = pose;
-    object_centre = oc;
-    object_radius = orad;
+    {
+      std::lock_guard lock(state_mutex);
+      odom = o;
+      bump = b;
+      robot_pose = pose;
+      object_centre = oc;
+      object_radius = orad;
+      sim_time = world.time();
+    }
+    clock_advanced.notify_all();
   }
 
   void stepLoop() {
@@ -170,7 +228,11 @@ void RobotinoWorldBackend::start() {
 }
 
 void RobotinoWorldBackend::stop() {
-  impl_->running = false;
+  {
+    std::lock_guard lock(impl_->state_mutex);  // a viewer waiting for a frame sees it at once
+    impl_->running = false;
+  }
+  impl_->clock_advanced.notify_all();
   if (impl_->stepper.joinable()) impl_->stepper.join();
 }
 
@@ -215,22 +277,26 @@ void RobotinoWorldBackend::setOnboardCamera(OnboardRenderer* renderer) {
     renderer->setEffects(e);
   }
   impl_->onboard = renderer;
-  impl_->onboard_jpeg.clear();
-  impl_->onboard_time = -1e9;
+  impl_->onboard_line.ring.clear();
+  impl_->onboard_line.last_render = -1e9;
 }
 
 std::vector<unsigned char> RobotinoWorldBackend::cameraJpeg() {
-  std::lock_guard lock(impl_->mutex);
-  if (!impl_->onboard) return {};
-  return impl_->cachedFrame(impl_->onboard_jpeg, impl_->onboard_time, impl_->params.onboard_fps,
-                            [&] { return impl_->onboard->render(impl_->world); });
+  // `onboard` is read under the world lock the render holds (it may be removed meanwhile).
+  return impl_->servedFrame(impl_->onboard_line, impl_->params.onboard_fps, [&] {
+    return impl_->onboard ? impl_->onboard->render(impl_->world) : cv::Mat();
+  });
 }
 
 std::vector<unsigned char> RobotinoWorldBackend::overheadJpeg() {
   if (!impl_->renderer) return {};
-  std::lock_guard lock(impl_->mutex);
-  return impl_->cachedFrame(impl_->overhead, impl_->overhead_time, impl_->params.overhead_fps,
+  return impl_->servedFrame(impl_->overhead, impl_->params.overhead_fps,
                             [&] { return impl_->renderer->render(impl_->world); });
+}
+
+std::optional<double> RobotinoWorldBackend::simTime() {
+  std::lock_guard lock(impl_->state_mutex);
+  return impl_->sim_time;
 }
 
 void RobotinoWorldBackend::withWorld(const std::function<void(const World&)>& f) {

@@ -1,11 +1,18 @@
 // The physics world (sim::World) in real time behind the REST server, driven
-// through the REST driver: the simulated robot moves as commanded.
+// through the REST driver: the simulated robot moves as commanded; its
+// camera's frames arrive their latency after their exposure.
+#include <Eigen/Core>  // before httplib.h (its <resolv.h> `_res` macro breaks Eigen)
+#include <httplib.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "rest_fixture.hpp"
+#include "core/angles.hpp"
 #include "sim/object_set.hpp"
+#include "sim/overhead_renderer.hpp"
 #include "sim/robotino_world_backend.hpp"
 #include "sim/world.hpp"
 
@@ -106,4 +113,64 @@ TEST(WorldBackend, DistanceSensorsSeeTheObject) {
   const double expected = 0.6 - std::hypot(0.15, 0.15) - 0.23;
   EXPECT_NEAR(d[0], expected, 1e-6);
   EXPECT_DOUBLE_EQ(d[4], 0.3);  // behind: nothing
+}
+
+namespace {
+
+double simTime(httplib::Client& c) {
+  const auto r = c.Get("/sim/time");
+  if (!r || r->status != 200) return -1.0;
+  return nlohmann::json::parse(r->body).at("time").get<double>();
+}
+
+}  // namespace
+
+// The frame rules themselves are tests/sim/test_frame_ring.cpp's, on explicit
+// times; this is the one loopback check. The first request exposes a frame
+// at simulated time e >= t0 (nothing was rendered before) and is answered
+// when it has arrived, at e + latency: the simulated time after the answer is
+// at least t0 + latency, however loaded the machine (the world's clock only
+// runs as fast as the stepper steps it). Costs about a second.
+TEST(WorldBackend, ACameraFrameIsServedItsLatencyAfterItsExposureOnTheSimulatedClock) {
+  cp::sim::World world({}, farBox(), nullptr, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, 7);
+  cp::sim::OverheadRenderer renderer(cp::CameraIntrinsics::fromFov(160, 120, 70.0 * cp::kPi / 180.0),
+                                     cp::sim::OverheadRenderer::lookDownFrom(0.5, 0.0, 3.0), cp::sim::RenderScene{},
+                                     cp::sim::RenderParams{});
+  cp::sim::WorldBackendParams bp;
+  bp.overhead_latency = 0.3;
+  cp::sim::RobotinoWorldBackend backend(world, bp, &renderer);
+  backend.start();
+  cp::sim::RobotinoServer server(backend);
+  server.start();
+  httplib::Client c("127.0.0.1", server.port());
+  c.set_read_timeout(10, 0);
+
+  const double t0 = simTime(c);
+  ASSERT_GE(t0, 0.0) << "no /sim/time";
+  const auto r = c.Get("/overhead.jpg");
+  const double t1 = simTime(c);
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200);
+  const std::vector<unsigned char> bytes(r->body.begin(), r->body.end());
+  const cv::Mat img = cv::imdecode(bytes, cv::IMREAD_COLOR);
+  ASSERT_FALSE(img.empty()) << "not a decodable JPEG";
+  EXPECT_EQ(img.cols, 160);
+  std::printf("[measured] first /overhead.jpg with 0.3 s latency: simulated %.3f s from request to answer\n",
+              t1 - t0);
+  EXPECT_GE(t1 - t0, 0.3 - 1e-6) << "served before its exposure + latency";
+
+  // The stream keeps sending (each part the newest frame that has arrived).
+  int parts = 0;
+  std::string seen;
+  httplib::Client sc("127.0.0.1", server.port());
+  sc.set_read_timeout(10, 0);
+  sc.Get("/overhead.mjpg", [&](const char* data, size_t n) {
+    seen.append(data, n);
+    parts = 0;
+    for (auto at = seen.find("--robotinoframe"); at != std::string::npos; at = seen.find("--robotinoframe", at + 1))
+      ++parts;
+    return parts < 3 && seen.size() < 2000000;
+  });
+  std::printf("[measured] /overhead.mjpg with 0.3 s latency: %d parts\n", parts);
+  EXPECT_GE(parts, 3);
 }

@@ -7,7 +7,8 @@
 // (at most overhead_fps) through an OverheadRenderer when one is given, and
 // onboard frames (/cam0, at most onboard_fps) through an OnboardRenderer when
 // setOnboardCamera() gave one; a render holds the world (the stepper waits),
-// never a command.
+// never a command. Each camera's frames arrive its latency after their
+// exposure, on the simulated clock (a FrameRing per camera, frame_ring.hpp).
 #include <functional>
 #include <memory>
 #include <optional>
@@ -48,6 +49,13 @@ struct WorldBackendParams {
   /// (the default) keeps the renderer's own effects. Motion blur
   /// (exposure_time) renders whole frames several times: costly.
   std::optional<CameraEffects> onboard_effects;
+  /// s (>= 0) from exposure to arrival of the overhead / onboard frames, on
+  /// the simulated clock (the scene camera's `latency`): a frame exposed at t
+  /// is served from t + latency on; a viewer gets the newest frame that has
+  /// arrived, and a request that exposes a new frame gets that one when it
+  /// arrives (the request waits). 0: the frame just rendered, as before.
+  double overhead_latency = 0.0;
+  double onboard_latency = 0.0;
   /// m, range of the 9 infrared distance sensors (Robotino: about 0.3 m);
   /// a sensor that sees nothing reports this.
   double distance_range = 0.3;
@@ -79,10 +87,18 @@ class RobotinoWorldBackend : public RobotBackend {
   /// next call); thread-safe, may be called while serving. Throws
   /// cp::InputError when onboard_effects is out of range.
   void setOnboardCamera(OnboardRenderer* renderer);
-  /// The onboard camera's frame (rendered at most onboard_fps, else the
-  /// cached one); empty when there is no onboard camera.
+  /// The onboard camera's frame: a new one is exposed at most onboard_fps
+  /// times a second (wall clock), and what is served is the newest frame
+  /// whose exposure + onboard_latency has passed on the simulated clock (the
+  /// request that exposed a frame waits for it). Empty when there is no
+  /// onboard camera. A world that is not stepped (before start(), after
+  /// stop()) has a clock that stands still: its frames are served at once.
   std::vector<unsigned char> cameraJpeg() override;
+  /// The overhead camera's frame, as cameraJpeg() at overhead_fps and
+  /// overhead_latency; empty without an overhead renderer.
   std::vector<unsigned char> overheadJpeg() override;
+  /// s, the world's simulated time after its latest step (GET /sim/time).
+  std::optional<double> simTime() override;
 
   /// Runs `f` with the world locked, after applying a pending command (tests, telemetry).
   void withWorld(const std::function<void(const World&)>& f);
