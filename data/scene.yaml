@@ -7,6 +7,7 @@ camera:
   source: sim
   mount: overhead
   intrinsics: camera_overhead.yaml
+  latency: 0.05             # s from exposure to arrival (simulated too: docs/formats.md)
   # no floor.yaml: the camera pose over the floor comes from the anchor tags
 tags:
   family: tag36h11

@@ -13,10 +13,12 @@ cameras:
   - source: sim
     mount: overhead
     intrinsics: camera_overhead.yaml
+    latency: 0.05
     # no floor.yaml: the camera pose over the floor comes from the anchor tags
   - source: sim
     mount: onboard
     intrinsics: camera_onboard.yaml
+    latency: 0.08
     on_robot: {x: 0.10, y: 0.0, z: 0.30, roll: 0.0, pitch: 0.30, yaw: 0.0}
 tags:
   family: tag36h11

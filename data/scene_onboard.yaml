@@ -11,6 +11,7 @@ camera:
   source: sim
   mount: onboard
   intrinsics: camera_onboard.yaml
+  latency: 0.08             # s from exposure to arrival (a USB webcam; simulated too)
   on_robot: {x: 0.10, y: 0.0, z: 0.30, roll: 0.0, pitch: 0.30, yaw: 0.0}
 tags:
   family: tag36h11

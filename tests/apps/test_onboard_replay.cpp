@@ -15,8 +15,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// data/scene_onboard.yaml with sim.time_limit and sim.robot_start changed
-/// and a camera latency of 0.08 s, in `dir` beside links to the files it names (map, intrinsics),
+/// data/scene_onboard.yaml with only sim.time_limit and sim.robot_start
+/// changed, in `dir` beside links to the files it names (map, intrinsics),
 /// so that it reads the same.
 std::string shortOnboardScene(const std::string& dir, const std::string& time_limit, const std::string& robot_start) {
   const fs::path data = fs::path(CP_SOURCE_DIR) / "data";
@@ -31,11 +31,6 @@ std::string shortOnboardScene(const std::string& dir, const std::string& time_li
   const auto at_start = text.find(start);
   if (at_start == std::string::npos) return "";
   text.replace(at_start, start.size(), "robot_start: " + robot_start);
-  // A camera with latency: frames recorded at their arrival, replayed at their exposure.
-  const std::string camera = "intrinsics: camera_onboard.yaml\n";
-  const auto at_camera = text.find(camera);
-  if (at_camera == std::string::npos) return "";
-  text.insert(at_camera + camera.size(), "  latency: 0.08\n");
   const std::string file = dir + "/scene_onboard_short.yaml";
   std::ofstream(file) << text;
   return file;

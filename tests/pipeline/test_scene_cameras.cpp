@@ -47,6 +47,7 @@ std::string loadError(const std::filesystem::path& file) {
 
 const std::string kOverheadCamera =
     "camera:\n  source: sim\n  mount: overhead\n  intrinsics: camera_overhead.yaml\n"
+    "  latency: 0.05             # s from exposure to arrival (simulated too: docs/formats.md)\n"
     "  # no floor.yaml: the camera pose over the floor comes from the anchor tags\n";
 
 }  // namespace
