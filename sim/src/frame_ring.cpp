@@ -32,4 +32,14 @@ const StampedJpeg* FrameRing::servable(double now) const {
   return nullptr;
 }
 
+FrameRing::Pick FrameRing::pick(double now, double horizon) const {
+  for (const StampedJpeg& f : frames_) {  // oldest first: the first arrival
+    const double at = arrival(f);
+    if (at > now + kClockTolerance && at <= now + horizon + kClockTolerance) return {&f, at};
+  }
+  if (const StampedJpeg* f = servable(now)) return {f, now};
+  if (!frames_.empty()) return {&frames_.front(), arrival(frames_.front())};
+  return {};
+}
+
 }  // namespace cp::sim

@@ -90,8 +90,9 @@ struct RobotinoWorldBackend::Impl {
   /// a new one through `render()` (world `mutex` held, so the frame shows one
   /// consistent world state; an empty image: no camera) unless the last one
   /// is younger than 1 / fps, encodes it once into the line's ring, and
-  /// returns the newest frame that has arrived, waiting on the simulated
-  /// clock for the one this call exposed (or for the first one on its way).
+  /// returns what FrameRing::pick says, waiting on the simulated clock (not
+  /// holding the world) for a frame that is still on its way: the one this
+  /// call exposed when the latency is below a frame period.
   template <typename RenderFn>
   std::vector<unsigned char> servedFrame(CameraLine& line, double fps, const RenderFn& render) {
     // The rate bound is on the request's arrival (before the world lock,
@@ -102,24 +103,20 @@ struct RobotinoWorldBackend::Impl {
     {
       std::lock_guard lock(mutex);
       const double now = world.time();
-      bool exposed = false;
       if (wall - line.last_render >= 0.95 / fps) {
         line.last_render = wall;
         if (const cv::Mat frame = render(); !frame.empty()) {
           std::vector<unsigned char> jpeg;
           if (!cv::imencode(".jpg", frame, jpeg, {cv::IMWRITE_JPEG_QUALITY, params.jpeg_quality}))
             spdlog::warn("world backend: JPEG encoding failed");
-          else {
+          else
             line.ring.push(now, std::move(jpeg));
-            exposed = true;
-          }
         }
       }
-      if (exposed) until = line.ring.arrival(*line.ring.newest());
-      else if (const StampedJpeg* f = line.ring.servable(now)) return f->jpeg;
-      else if (const StampedJpeg* first = line.ring.oldest()) until = line.ring.arrival(*first);
-      else return {};
-      if (until <= now) return line.ring.newest()->jpeg;  // no latency: at once
+      const FrameRing::Pick p = line.ring.pick(now, 1.0 / fps);
+      if (!p.frame) return {};
+      if (p.at <= now) return p.frame->jpeg;
+      until = p.at;
     }
     waitForSimTime(until);
     std::lock_guard lock(mutex);

@@ -3,7 +3,10 @@
 // t + latency and is from then on, until a newer one has arrived.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "core/errors.hpp"
 #include "sim/frame_ring.hpp"
@@ -82,4 +85,75 @@ TEST(FrameRing, IsBoundedByItsCapacity) {
 TEST(FrameRing, RefusesANegativeLatencyOrNoCapacity) {
   EXPECT_THROW(FrameRing(-0.01), cp::InputError);
   EXPECT_THROW(FrameRing(0.1, 0), cp::InputError);
+}
+
+namespace {
+
+/// A stream polling the ring as sim-server's does: a tick every `period`
+/// (or at once when the last answer came later), each tick exposing a frame
+/// and being answered with FrameRing::pick's frame when it is served.
+/// Returns each answer's delay (served time - exposure), -1 for a frame
+/// already sent (a repeat); `served` gets the times they were served.
+std::vector<double> streamDelays(double latency, double period, int ticks, std::vector<double>& served) {
+  FrameRing ring(latency);
+  std::vector<double> delays;
+  double tick = 0.0, last_sent = -1.0;
+  for (int k = 0; k < ticks; ++k) {
+    ring.push(tick, frame(static_cast<unsigned char>(k)));
+    const FrameRing::Pick p = ring.pick(tick, period);
+    EXPECT_NE(p.frame, nullptr);
+    if (!p.frame) break;
+    EXPECT_GE(p.at, tick);
+    const StampedJpeg* sent = ring.servable(p.at);  // the newest arrived when it is served
+    EXPECT_NE(sent, nullptr);
+    if (!sent) break;
+    EXPECT_LE(ring.arrival(*sent), p.at + 1e-9) << "served before its exposure + latency";
+    delays.push_back(sent->exposure > last_sent ? p.at - sent->exposure : -1.0);
+    served.push_back(p.at);
+    last_sent = std::max(last_sent, sent->exposure);
+    tick = std::max(tick + period, p.at);
+  }
+  return delays;
+}
+
+}  // namespace
+
+TEST(FrameRing, AStreamAtTheFrameRateGetsEveryFrameExactlyItsLatencyLate) {
+  // Below a frame period (the embedded scenes: 0.05 s, 0.08 s at 10 Hz) and
+  // above it (0.25 s: three frames on their way at once).
+  for (const double latency : {0.0, 0.05, 0.08, 0.25}) {
+    std::vector<double> at;
+    const std::vector<double> d = streamDelays(latency, 0.1, 40, at);
+    int exact = 0, repeats = 0, on_time = 0;
+    for (std::size_t k = 5; k < d.size(); ++k) {  // after the first frames' warm-up
+      if (d[k] < 0) ++repeats;
+      else if (std::abs(d[k] - latency) < 1e-9) ++exact;
+      if (std::abs(at[k] - at[k - 1] - 0.1) < 1e-9) ++on_time;  // the stream keeps its 10 Hz
+    }
+    std::printf("[measured] latency %.2f s, 10 Hz stream: %d of %zu frames after warm-up exactly that late, %d "
+                "repeats, %d a period after the previous one\n", latency, exact, d.size() - 5, repeats, on_time);
+    EXPECT_EQ(exact, static_cast<int>(d.size()) - 5);
+    EXPECT_EQ(repeats, 0);
+    EXPECT_EQ(on_time, static_cast<int>(d.size()) - 5);
+  }
+}
+
+TEST(FrameRing, PicksTheFrameArrivingWithinTheHorizonElseTheNewestArrivedElseTheFirstOnItsWay) {
+  FrameRing ring(0.3);
+  EXPECT_EQ(ring.pick(0.0, 0.1).frame, nullptr);
+  ring.push(1.0, frame(1));
+  FrameRing::Pick p = ring.pick(1.0, 0.1);  // the first frame of a camera: wait for it
+  ASSERT_NE(p.frame, nullptr);
+  EXPECT_EQ(p.frame->jpeg.at(0), 1);
+  EXPECT_DOUBLE_EQ(p.at, 1.3);
+  ring.push(1.1, frame(2));
+  p = ring.pick(1.15, 0.1);  // frame 1 has not arrived, and arrives at 1.3 > 1.25
+  EXPECT_EQ(p.frame->jpeg.at(0), 1);
+  EXPECT_DOUBLE_EQ(p.at, 1.3);
+  p = ring.pick(1.25, 0.1);  // frame 1 arrives within the horizon
+  EXPECT_EQ(p.frame->jpeg.at(0), 1);
+  EXPECT_DOUBLE_EQ(p.at, 1.3);
+  p = ring.pick(1.32, 0.05);  // frame 2 arrives at 1.4, beyond: the newest arrived, at once
+  EXPECT_EQ(p.frame->jpeg.at(0), 1);
+  EXPECT_DOUBLE_EQ(p.at, 1.32);
 }

@@ -31,6 +31,18 @@ class FrameRing {
   void push(double exposure, std::vector<unsigned char> jpeg);
   /// The newest frame with exposure + latency <= now; null when none is.
   const StampedJpeg* servable(double now) const;
+
+  /// What a viewer asking at `now` is to get, and from when: the first frame
+  /// still on its way that arrives within `horizon` s (the camera's frame
+  /// period: a stream polling at that rate gets every frame at its arrival,
+  /// even with a latency of several periods), else the newest that has
+  /// arrived (at `now`), else the first still on its way (the first frame
+  /// of a camera). `frame` is null when the ring is empty.
+  struct Pick {
+    const StampedJpeg* frame = nullptr;
+    double at = 0.0;  ///< s, when it is served: `now`, or the frame's arrival
+  };
+  Pick pick(double now, double horizon) const;
   const StampedJpeg* newest() const { return frames_.empty() ? nullptr : &frames_.back(); }
   const StampedJpeg* oldest() const { return frames_.empty() ? nullptr : &frames_.front(); }
   /// s, when `f` arrives: its exposure + latency.

@@ -52,8 +52,8 @@ struct WorldBackendParams {
   /// s (>= 0) from exposure to arrival of the overhead / onboard frames, on
   /// the simulated clock (the scene camera's `latency`): a frame exposed at t
   /// is served from t + latency on; a viewer gets the newest frame that has
-  /// arrived, and a request that exposes a new frame gets that one when it
-  /// arrives (the request waits). 0: the frame just rendered, as before.
+  /// arrived, or waits for one that arrives within a frame period
+  /// (FrameRing::pick). 0: the frame just rendered, as before.
   double overhead_latency = 0.0;
   double onboard_latency = 0.0;
   /// m, range of the 9 infrared distance sensors (Robotino: about 0.3 m);
@@ -89,8 +89,8 @@ class RobotinoWorldBackend : public RobotBackend {
   void setOnboardCamera(OnboardRenderer* renderer);
   /// The onboard camera's frame: a new one is exposed at most onboard_fps
   /// times a second (wall clock), and what is served is the newest frame
-  /// whose exposure + onboard_latency has passed on the simulated clock (the
-  /// request that exposed a frame waits for it). Empty when there is no
+  /// whose exposure + onboard_latency has passed on the simulated clock (a
+  /// request waits for one arriving within a frame period). Empty when there is no
   /// onboard camera. A world that is not stepped (before start(), after
   /// stop()) has a clock that stands still: its frames are served at once.
   std::vector<unsigned char> cameraJpeg() override;
