@@ -3,6 +3,7 @@
 // Each bad value is refused naming the file and the key.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -77,6 +78,19 @@ TEST(SceneCameras, TheOnboardSceneHasOneCameraOnTheRobot) {
   EXPECT_EQ(s.tags.findAnchor(10)->mount, perception::AnchorTag::Mount::Floor);
   ASSERT_TRUE(s.object_radius.has_value());
   EXPECT_DOUBLE_EQ(*s.object_radius, 0.19);
+}
+
+TEST(SceneCameras, ACameraOnTheRobotBoundsTheSteeringTurnByItsView) {
+  // The push's steering turn (control's push_yaw_window) keeps the object in
+  // the onboard camera's view: half its half field of view (70 deg -> 0.31 rad).
+  const Scene onboard = loadScene(dataDir() / "scene_onboard.yaml");
+  EXPECT_NEAR(onboard.skill.push_yaw_window, 0.5 * std::atan(320.0 / 457.0), 0.005);
+  EXPECT_NEAR(loadScene(dataDir() / "scene_fused.yaml").skill.push_yaw_window, onboard.skill.push_yaw_window, 1e-12);
+  // Without one the heading is free; a scene's own value is kept.
+  EXPECT_EQ(loadScene(dataDir() / "scene.yaml").skill.push_yaw_window, control::SkillParams{}.push_yaw_window);
+  const auto file = variant("scene_onboard.yaml", "yaw_window", "controller: {}", "controller: {push_yaw_window: 0.2}");
+  EXPECT_EQ(loadScene(file).skill.push_yaw_window, 0.2);
+  std::filesystem::remove(file);
 }
 
 TEST(SceneCameras, OneCameraMappingKeepsWorkingAsBefore) {
