@@ -41,7 +41,11 @@ INSTANTIATE_TEST_SUITE_P(
     TableIProtocol, ClosedLoop,
     ::testing::Values(std::make_tuple("straight", 1.6, "small_cylinder"), std::make_tuple("straight", 1.6, "large_box"),
                       std::make_tuple("straight", 1.6, "long_box_offset_com"), std::make_tuple("sine", 1.8, "small_cylinder"),
-                      std::make_tuple("sine", 1.8, "large_box"), std::make_tuple("sine", 1.8, "long_box_offset_com")));
+                      std::make_tuple("sine", 1.8, "large_box"), std::make_tuple("sine", 1.8, "long_box_offset_com"),
+                      // The rail that no push direction turns: delivered because the robot
+                      // steers it by turning (control/README.md, "Steering by turning"); with
+                      // push_yaw_steer_gain 0 all four of these trials end "no progress".
+                      std::make_tuple("straight", 1.4, "wheeled_toy"), std::make_tuple("sine", 1.4, "wheeled_toy")));
 
 TEST(ClosedLoopDeterminism, SameSeedSameTrialBitForBit) {
   const TrialResult a = run("sine", 1.6, "large_box", 7);
