@@ -35,8 +35,9 @@ SkillParams withImprovements(SkillParams p) {
   set("push_align_max_slip", p.push_align_max_slip, 0.5);  // but not round an object that goes its own way
   set("push_align_narrow_gain", p.push_align_narrow_gain, 2.0);  // and where it cannot pass the object (w = 1.0)
   set("target_min_d_max", p.target_min_d_max, 0.05);  // but the margin never leaves Eq. 2 infeasible (small objects)
-  // push_steer_gain (the push line rotated across an object that keeps its
-  // own direction) stays off: the steering turn below does it better.
+  set("push_steer_gain", p.push_steer_gain, 0.3);     // an object that keeps its own direction is pushed across it
+  set("push_steer_max", p.push_steer_max, 0.35);
+  set("push_steer_alpha", p.push_steer_alpha, 0.2);
   set("push_yaw_steer_gain", p.push_yaw_steer_gain, 1.0);  // while pushing, turn against gamma: the bumper drags
   set("push_yaw_steer_max", p.push_yaw_steer_max, 0.5);    // the object back onto the push line
   set("heading_gain", p.heading_gain, 5.0);           // turn to face the object quickly: a turning bumper drags

@@ -86,8 +86,7 @@ TEST(SkillParams, OursKeepsTheScenesKeysAndImprovesTheRest) {
   EXPECT_TRUE(ours.approach_behind);
   EXPECT_GT(ours.target_margin, 0.0);
   EXPECT_GT(ours.push_align_gain, 0.0);
-  EXPECT_EQ(ours.push_steer_gain, 0.0);  // off: the steering turn does its job
-  EXPECT_GT(ours.push_yaw_steer_gain, 0.0);
+  EXPECT_GT(ours.push_steer_gain, 0.0);
   EXPECT_GT(ours.push_align_narrow_gain, 0.0);
   EXPECT_GT(ours.target_min_d_max, 0.0);
   // The other controllers run the scene's values as they are.

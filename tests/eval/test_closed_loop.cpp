@@ -44,7 +44,7 @@ INSTANTIATE_TEST_SUITE_P(
                       std::make_tuple("sine", 1.8, "large_box"), std::make_tuple("sine", 1.8, "long_box_offset_com"),
                       // The rail that no push direction turns: delivered because the robot
                       // steers it by turning (control/README.md, "Steering by turning"); with
-                      // push_yaw_steer_gain 0 all four of these trials fail ("no progress", one time limit).
+                      // push_yaw_steer_gain 0 all four of these trials end "no progress".
                       std::make_tuple("straight", 1.4, "wheeled_toy"), std::make_tuple("sine", 1.4, "wheeled_toy")));
 
 TEST(ClosedLoopDeterminism, SameSeedSameTrialBitForBit) {
