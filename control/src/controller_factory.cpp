@@ -15,7 +15,7 @@ std::vector<std::string> controllerNames() {
 SkillParams withImprovements(SkillParams p) {
   // Keys the scene set explicitly keep the scene's value.
   auto set = [&](const char* key, auto& member, auto value) {
-    if (std::find(p.explicit_keys.begin(), p.explicit_keys.end(), key) == p.explicit_keys.end()) member = value;
+    if (!p.isExplicit(key)) member = value;
   };
   set("target_margin", p.target_margin, 0.15);        // Eq. 2 keeps 15 cm in reserve: shorter shortcuts,
                                                      // the object stays nearer the path

@@ -1,6 +1,5 @@
 #include "eval/trial_runner.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <random>
@@ -121,8 +120,7 @@ TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const
   }
   control::SkillParams skill = cfg.skill;
   // The camera on the robot keeps the object in view, as a scene's does (pipeline::loadScene).
-  const auto& keys = skill.explicit_keys;
-  if (rig.onboard && std::find(keys.begin(), keys.end(), "push_yaw_window") == keys.end())
+  if (rig.onboard && !skill.isExplicit("push_yaw_window"))
     skill.push_yaw_window = pipeline::onboardYawWindow(rig.onboard->intrinsics());
   std::unique_ptr<control::PushController> controller = control::makeController(spec.controller, skill);
 

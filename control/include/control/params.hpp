@@ -8,6 +8,7 @@
 // silent. Parameters marked [ours] are improvements beyond the paper; their
 // defaults leave the paper's method unchanged (the `paper` controller), and
 // the `ours` controller switches them on (controller_factory.hpp).
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -157,6 +158,10 @@ struct SkillParams {
   /// Not a parameter: the keys loadSkillParams found in the scene. The `ours`
   /// controller applies its improvements to every other key (withImprovements).
   std::vector<std::string> explicit_keys;
+  /// The scene's `controller:` mapping set `key` (it keeps the scene's value).
+  bool isExplicit(const std::string& key) const {
+    return std::find(explicit_keys.begin(), explicit_keys.end(), key) != explicit_keys.end();
+  }
 };
 
 /// Reads the scene's `controller:` mapping. Every key is optional (default

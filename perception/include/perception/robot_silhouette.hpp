@@ -33,6 +33,12 @@ struct PlaneDisc {
   double radius = 0.0;
 };
 
+/// The robot's cross-section at height `z` (its radius grown by `margin`),
+/// seen from `camera` and projected onto the plane z = `plane_height`
+/// (z < camera height).
+PlaneDisc robotDiscInPlane(const RobotSilhouette& robot, const Eigen::Vector3d& camera, double plane_height, double z,
+                           double margin);
+
 /// The robot's cylinder between heights `from_z` and its top, seen from the
 /// camera centre `camera` (world) and projected onto the plane z =
 /// `plane_height`: a point at height z lands scaled about the nadir by
@@ -44,7 +50,8 @@ std::vector<PlaneDisc> robotSilhouetteInPlane(const RobotSilhouette& robot, cons
 
 /// True when the robot's body, between the camera and the plane z =
 /// `plane_height`, covers any point of the disc (`centre`, `radius`) of that
-/// plane (a tag with its white border: its corners' circle).
+/// plane (a tag with its white border: its corners' circle). Allocates
+/// nothing: the state estimator asks every control tick.
 bool robotHidesDisc(const RobotSilhouette& robot, const Eigen::Vector3d& camera, double plane_height,
                     const cp::Vec2& centre, double radius, double margin = 0.0);
 
