@@ -54,7 +54,7 @@ target_compile_definitions(cp_httplib INTERFACE
   CPPHTTPLIB_OPENSSL_SUPPORT CPPHTTPLIB_ZLIB_SUPPORT CPPHTTPLIB_BROTLI_SUPPORT)
 target_link_libraries(cp_httplib INTERFACE ${CP_HTTPLIB_SO} Threads::Threads)
 
-# Modules of DESIGN.md, in dependency order: plots (every figure, drawn from
+# The modules (docs/architecture.md), in dependency order: plots (every figure, drawn from
 # plain data), pipeline (the push, for every mode), eval (the batch harness),
 # then the executable.
 foreach(module core control planning perception robot_io sim ui calib plots pipeline eval)

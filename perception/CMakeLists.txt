@@ -1,5 +1,5 @@
 # perception: frames -> tag detections -> poses on the floor -> fused, stamped
-# state for the controller (DESIGN.md). Sources are globbed so that adding a
+# state for the controller (docs/architecture.md). Sources are globbed so that adding a
 # file never needs a CMake edit.
 file(GLOB PERCEPTION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(perception ${PERCEPTION_SOURCES})

@@ -1,5 +1,5 @@
 # planning: occupancy maps, clearance field, OMPL planner, path
-# post-processing, pushing corridor, plan files (DESIGN.md); plan.png is
+# post-processing, pushing corridor, plan files (docs/formats.md); plan.png is
 # drawn by plots.
 add_library(planning
   src/map_io.cpp

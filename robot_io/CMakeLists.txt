@@ -2,7 +2,7 @@
 # callbacks), the safety layer between controller and driver, the stop
 # guard that zeros every driver on exit and on SIGINT/SIGTERM, and the
 # dead-man switch whose supervisor process zeros the robot when we crash.
-# Depends on core, cpp-httplib and nlohmann-json only (DESIGN.md).
+# Depends on core, cpp-httplib and nlohmann-json only (docs/architecture.md).
 
 # The wire: URL rules, payloads and the bounded HTTP client. Shared by the
 # library and the supervisor executable, which must not link the library

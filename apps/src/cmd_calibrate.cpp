@@ -1,4 +1,4 @@
-// `corridor_push calibrate intrinsics|floor|on-robot` (INTERFACES.md): wires frame
+// `corridor_push calibrate intrinsics|floor|on-robot` (docs/cli.md): wires frame
 // sources, the live display and the output files to calib/. The calibration
 // logic itself lives in the calib library.
 #include <glob.h>

@@ -1,5 +1,5 @@
 // corridor_push detect: AprilTags in images, a video, a camera or a stream,
-// printed per frame, human-readable or as JSON lines (INTERFACES.md).
+// printed per frame, human-readable or as JSON lines (docs/cli.md, docs/formats.md).
 #include <nlohmann/json.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>

@@ -1,5 +1,5 @@
 // corridor_push eval: the paper's protocol in simulation, for every
-// controller, with trials.csv, summary.md and figures (INTERFACES.md).
+// controller, with trials.csv, summary.md and figures (docs/cli.md, docs/formats.md).
 #include <spdlog/spdlog.h>
 
 #include <chrono>

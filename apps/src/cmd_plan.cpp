@@ -1,4 +1,4 @@
-// corridor_push plan: a path and its corridor on a map (INTERFACES.md).
+// corridor_push plan: a path and its corridor on a map (docs/cli.md).
 // Writes path.csv, corridor.json, plan.png and plan.svg; exit 1 when the goal
 // cannot be reached, 2 on bad input.
 #include <spdlog/spdlog.h>

@@ -1,4 +1,4 @@
-// `corridor_push robot status` / `robot jog` (INTERFACES.md): check a robot
+// `corridor_push robot status` / `robot jog` (docs/cli.md): check a robot
 // before a run, and drive it briefly. Only wiring: the driver, the safety
 // layer and the stop guard live in robot_io.
 #include <spdlog/spdlog.h>

@@ -1,5 +1,5 @@
 // `corridor_push sim-server`: the simulated world in real time behind the
-// Robotino REST paths (INTERFACES.md), bound to loopback by default, with the
+// Robotino REST paths (docs/formats.md), bound to loopback by default, with the
 // overhead camera as /overhead.jpg and /overhead.mjpg. Only wiring: the
 // server and the real-time backend live in sim.
 

@@ -1,5 +1,5 @@
 // `corridor_push tags`: printable PNGs of the tags a scene uses (or --ids),
-// at a given size and DPI (INTERFACES.md). Logic lives in calib/tag_sheet.
+// at a given size and DPI (docs/cli.md). Logic lives in calib/tag_sheet.
 #include <spdlog/spdlog.h>
 
 #include <map>

@@ -1,5 +1,5 @@
 #pragma once
-// Options every subcommand shares (INTERFACES.md): --config, --out,
+// Options every subcommand shares (docs/cli.md): --config, --out,
 // --log-level, --headless.
 #include <CLI/CLI.hpp>
 

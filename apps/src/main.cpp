@@ -1,4 +1,4 @@
-// corridor_push: one executable, one subcommand per job (INTERFACES.md).
+// corridor_push: one executable, one subcommand per job (docs/cli.md).
 #include <spdlog/spdlog.h>
 
 #include <iostream>

@@ -1,7 +1,7 @@
 #pragma once
 // Test-only floor scene: AprilTags lying on the floor, rendered through a
 // known overhead camera (with distortion) by warping libapriltag's bitmaps
-// with the exact camera model. The tag geometry follows INTERFACES.md,
+// with the exact camera model. The tag geometry follows docs/formats.md ("Tag mounting"),
 // derived here independently of perception: a tag lying face up with yaw 0
 // has its top edge towards world +x and its right edge towards world -y.
 #include <Eigen/Geometry>

@@ -42,7 +42,7 @@ struct SynthScene {
 /// world +x, optionally tilted about the camera's x axis by `tilt` radians.
 Eigen::Isometry3d lookDown(double x, double y, double height, double tilt = 0.0);
 
-/// A face-up tag at (x, y, z) with the given yaw (INTERFACES.md convention).
+/// A face-up tag at (x, y, z) with the given yaw (the mounting convention of docs/formats.md).
 Eigen::Isometry3d faceUpTag(double x, double y, double z, double yaw);
 
 /// A 1280x720 camera with a 70 degree horizontal field of view; with

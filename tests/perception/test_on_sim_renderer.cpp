@@ -24,7 +24,7 @@ TEST(OnSimRenderer, RobotObjectAndRadiusOfEveryObject) {
   const CameraModel cam(intr);
   const Eigen::Isometry3d T_wc = sim::OverheadRenderer::lookDownFrom(3.0, 2.5, 3.0);
   TagLayout layout = test::defaultLayout();
-  // A 0.10 m object tag (INTERFACES.md's example) fits the tops of most of
+  // A 0.10 m object tag (a small one) fits the tops of most of
   // the object set; 16 px wide, so quads are searched at full resolution.
   layout.object.size = 0.10;
   sim::RenderScene rs;

@@ -1,6 +1,6 @@
 // The overhead renderer: the real AprilTag detector finds every tag, at the
 // pixel where the camera model puts its corners (sub-pixel), with the
-// mounting convention of INTERFACES.md (top towards +x); lens distortion is
+// mounting convention of docs/formats.md (top towards +x); lens distortion is
 // applied; the background has no robot; frames are seeded.
 #include <apriltag/apriltag.h>
 #include <apriltag/common/homography.h>

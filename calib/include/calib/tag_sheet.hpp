@@ -1,7 +1,7 @@
 #pragma once
 // Printable AprilTag sheets: one PNG per tag, at an exact physical size for a
 // given DPI, with the family, id and size printed beside the tag and its top
-// marked (the top is the convention of INTERFACES.md for mounting).
+// marked (the top as docs/formats.md defines it for mounting).
 #include <opencv2/core.hpp>
 
 #include <filesystem>

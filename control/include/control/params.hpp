@@ -1,11 +1,11 @@
 #pragma once
-// Every constant of the pushing skill, with the paper's value (or DESIGN.md's
-// choice) as default. The scene's `controller:` mapping sets any of them by
+// Every constant of the pushing skill, with the paper's value (or our
+// choice where the paper is silent) as default. The scene's `controller:` mapping sets any of them by
 // its member name; see loadSkillParams().
 //
 // Parameters marked [paper] are the paper's (Krivic, Ugur, Piater, Sec. IV-V).
-// Parameters marked [design] are choices DESIGN.md makes where the paper is
-// silent. Parameters marked [ours] are improvements beyond the paper; their
+// Parameters marked [design] are our choices where the paper is
+// silent (docs/architecture.md, "Choices the paper leaves open"). Parameters marked [ours] are improvements beyond the paper; their
 // defaults leave the paper's method unchanged (the `paper` controller), and
 // the `ours` controller switches them on (controller_factory.hpp).
 #include <algorithm>
@@ -46,7 +46,7 @@ struct SkillParams {
   // --- Compensation (Eq. 6)
   bool compensation = true;  ///< [paper] add v_compensate to the push direction.
 
-  // --- Heading (not in the paper: DESIGN.md) and limits
+  // --- Heading (not in the paper) and limits
   double heading_gain = 1.5;    ///< [design] 1/s: P-gain turning the robot to face the object.
   double max_yaw_rate = 1.0;    ///< [design] rad/s: bound on the heading command.
 
@@ -57,7 +57,7 @@ struct SkillParams {
   double lookahead_distance = 1.0;  ///< [design] m: the fixed target distance of the `lookahead` baseline.
   double target_margin = 0.0;   ///< [ours] m: extra clearance subtracted from w/2 in Eq. 2.
   bool least_violation_fallback = false;  ///< [ours] no target satisfies Eq. 2: take the least violating
-                                          ///< candidate instead of the nearest waypoint ahead (DESIGN.md)
+                                          ///< candidate instead of the nearest waypoint ahead (the default)
                                           ///< when it violates by at most fallback_max_excess.
   double fallback_max_excess = 0.05;      ///< [ours] m, see least_violation_fallback.
   double target_hold_excess = 0.0;        ///< [ours] m, > 0: nothing satisfies Eq. 2: keep the last feasible

@@ -10,7 +10,7 @@
 //    to the push-line segment O-Q.
 //  - d_min: the distance from the ideal robot point P (on the push line, r_R + r_O
 //    behind O) to the path near the object: the segments with arc length from
-//    s_O - (r_R + r_O) to min(s_Q, s_O + 2 (r_R + r_O)). DESIGN.md names only the waypoints
+//    s_O - (r_R + r_O) to min(s_Q, s_O + 2 (r_R + r_O)). A literal reading takes only the waypoints
 //    ahead of the projection; P lies behind O, so the path behind it is included:
 //    the constraint is about the robot at P staying inside the corridor.
 //  - w: the corridor width (with a width profile: the narrowest between the
@@ -30,7 +30,7 @@ struct TargetPointConfig {
   double zeta_override = 0.0;   ///< > 0: use instead of the corridor's zeta
   double max_lookahead = 5.0;   ///< m of arc length searched ahead of the projection
   double margin = 0.0;          ///< m subtracted from w/2 in both constraints (0 = the paper)
-  /// [ours] When no candidate satisfies Eq. 2: false (DESIGN.md) takes the
+  /// [ours] When no candidate satisfies Eq. 2: false (the default) takes the
   /// nearest waypoint ahead; true takes the candidate that violates Eq. 2 the
   /// least (the larger of the two constraint excesses, in metres), so noise
   /// that makes a good target flicker infeasible does not make T jump back.

@@ -1,6 +1,6 @@
 #pragma once
 // The three ways a command ends badly, each with its exit code
-// (INTERFACES.md): the task failed (1), bad usage or input (2), a runtime
+// (docs/cli.md): the task failed (1), bad usage or input (2), a runtime
 // fault after a safe stop (3). Messages name the file, key or value.
 #include <stdexcept>
 #include <string>

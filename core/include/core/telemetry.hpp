@@ -1,5 +1,5 @@
 #pragma once
-// One control tick as recorded in telemetry.csv (INTERFACES.md). Unknown
+// One control tick as recorded in telemetry.csv (docs/formats.md). Unknown
 // values are NaN and are written as empty cells.
 #include <cmath>
 #include <filesystem>

@@ -1,6 +1,6 @@
 #pragma once
 // The camera's pose over the floor: read/written as floor.yaml
-// (INTERFACES.md), or estimated from anchor tags of known world pose.
+// (docs/formats.md), or estimated from anchor tags of known world pose.
 #include <Eigen/Geometry>
 
 #include <filesystem>

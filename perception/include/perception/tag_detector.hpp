@@ -15,7 +15,7 @@ namespace cp::perception {
 
 /// libapriltag's pixel coordinates put the centre of pixel (0,0) at
 /// (0.5, 0.5); OpenCV (projectPoints, undistortPoints, remap) puts it at
-/// (0, 0). TagDetection keeps libapriltag's numbers (INTERFACES.md); geometry
+/// (0, 0). TagDetection keeps libapriltag's numbers; geometry
 /// converts with openCvPixel() before using them with a camera model.
 constexpr double kApriltagPixelOffset = 0.5;
 

@@ -1,7 +1,7 @@
 #pragma once
-// The scene's `tags:` mapping (INTERFACES.md): which tag sits where.
+// The scene's `tags:` mapping (docs/formats.md): which tag sits where.
 //
-// Tag geometry convention (INTERFACES.md): a tag's top is the top edge of
+// Tag geometry convention (docs/formats.md, "Tag mounting"): a tag's top is the top edge of
 // its image as libapriltag draws it; a tag lying face up with yaw 0 has its
 // top edge towards world +x and its right edge towards world -y.
 #include <string>

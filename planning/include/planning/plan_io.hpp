@@ -1,5 +1,5 @@
 #pragma once
-// The files `corridor_push plan` writes (INTERFACES.md).
+// The files `corridor_push plan` writes (docs/formats.md, "Outputs of `plan`").
 #include <filesystem>
 
 #include "core/corridor.hpp"

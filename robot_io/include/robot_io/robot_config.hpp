@@ -1,5 +1,5 @@
 #pragma once
-// The scene file's `robot:` section (INTERFACES.md) as driver and safety
+// The scene file's `robot:` section (docs/formats.md) as driver and safety
 // parameters. Every key is optional; errors name the file and the full key.
 #include <string>
 

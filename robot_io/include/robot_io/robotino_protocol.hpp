@@ -1,5 +1,5 @@
 #pragma once
-// The Robotino REST payloads (INTERFACES.md), as pure functions so that the
+// The Robotino REST payloads (docs/formats.md, "Robotino REST API"), as pure functions so that the
 // exact wire format is tested without a network.
 #include <optional>
 #include <string>

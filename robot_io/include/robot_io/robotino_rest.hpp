@@ -1,5 +1,5 @@
 #pragma once
-// The Robotino REST driver (INTERFACES.md, "Robotino REST API"). A sender
+// The Robotino REST driver (docs/formats.md, "Robotino REST API"). A sender
 // thread owns one keep-alive connection and re-sends the current command at
 // resend_hz while moving (the Robotino stops by itself when commands stop
 // arriving); a poller thread owns a second connection and reads odometry and

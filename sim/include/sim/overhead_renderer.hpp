@@ -27,7 +27,7 @@ namespace cp::sim {
 
 class World;
 
-/// A tag lying face up on the robot or the object (INTERFACES.md mounting):
+/// A tag lying face up on the robot or the object (the mounting of docs/formats.md):
 /// centred on the body origin plus `offset`, its top towards the body's +x
 /// turned by `yaw_offset`.
 struct RenderTag {

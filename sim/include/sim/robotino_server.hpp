@@ -1,5 +1,5 @@
 #pragma once
-// A simulated Festo Robotino behind its REST API (INTERFACES.md): the same
+// A simulated Festo Robotino behind its REST API (docs/formats.md): the same
 // paths the real robot serves (its onboard camera as /cam0), plus a stream of
 // that camera as /cam0.mjpg and the overhead camera as /overhead.jpg and
 // /overhead.mjpg. Like the real robot it stops by itself when no velocity
