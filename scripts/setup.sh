@@ -28,7 +28,7 @@ for p in "${PACKAGES[@]}"; do
 done
 
 install_npm_packages() {
-# ---- begin: ui browser test (issue 16) --------------------------------------
+# ---- begin: ui browser test (the console page, tests/ui/browser) -------------
 # tests/ui drives the console page in the system Chromium (above) with
 # playwright-core from npm, pinned by tests/ui/browser/package-lock.json.
 # Playwright's own browser download is never used. The image's Node.js comes

@@ -1,4 +1,4 @@
-# ui: the operator's console (issue 16): an HTTP server with the page, a JSON
+# ui: the operator's console (ui/README.md): an HTTP server with the page, a JSON
 # API and the overlay as MJPEG. The page (ui/web/) is compiled into the
 # library, so the binary serves it without a path or a network.
 # Depends on core, cpp-httplib, nlohmann-json and OpenCV (JPEG/PNG encoding).

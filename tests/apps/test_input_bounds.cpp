@@ -1,6 +1,7 @@
-// Hostile input to `detect` and `plan` (issue 17): frames libapriltag cannot
-// take, detector knobs that crash it, NaN on the command line. Each is bad
-// input (exit 2) with a message naming the file or the option, never a crash.
+// Hostile input to `detect` and `plan`, end to end (fuzz/ feeds the readers
+// alone): frames libapriltag cannot take, detector knobs that crash it, NaN
+// on the command line. Each is bad input (exit 2) with a message naming the
+// file or the option, never a crash.
 #include <gtest/gtest.h>
 
 #include <fstream>

@@ -47,8 +47,8 @@ ProtocolPreset protocolPreset(const std::string& name);
 
 /// The synthetic paths of the paper: "straight" from (0,0) to (pi,0);
 /// "sine" y = sin(x), x in [0, 2 pi]; "sine_demo" the authors' code's demo
-/// sine y = 0.8 sin(2x), x in [0, pi] (issue 14: the shorter, tighter sine
-/// their robot may have run). Resampled to `spacing`. InputError for another name.
+/// sine y = 0.8 sin(2x), x in [0, pi] (the shorter, tighter sine their
+/// robot may have run; bench/eval/README.md measures both). Resampled to `spacing`. InputError for another name.
 cp::Path protocolPath(const std::string& name, double spacing = 0.05);
 
 /// Every trial of the protocol, in a stable order, restricted to this shard.

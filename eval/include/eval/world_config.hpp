@@ -2,8 +2,8 @@
 // The `eval:` mapping of an eval --config file: the trial's limits and the
 // properties of the simulated world, each one a key with its range, so a
 // sweep can change one property at a time and measure what it does
-// (issue 14: which property of our world keeps the authors' controller
-// from Table I). Nothing here changes a default: a missing key keeps it.
+// (bench/eval/README.md: which property of our world keeps the authors'
+// controller from Table I). Nothing here changes a default: a missing key keeps it.
 #include <optional>
 #include <vector>
 
