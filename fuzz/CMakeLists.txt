@@ -1,4 +1,4 @@
-# libFuzzer harnesses (issue 17), a CMake project of its own so that the
+# libFuzzer harnesses (fuzz/README.md), a CMake project of its own so that the
 # normal gcc build is untouched:
 #   cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ && cmake --build build-fuzz
 # (scripts/fuzz.sh does this and runs each harness for a bounded time).

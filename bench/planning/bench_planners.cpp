@@ -1,7 +1,7 @@
-// Planner comparison on the shipped maps (issue 5). Per map and planner:
-// planning time (median over seeds), path length relative to the shortest
-// path, and corridor width relative to the widest corridor the map allows
-// along a path at most 10 % longer than the shortest. References come from
+// Planner comparison on the shipped maps (results in bench/planning/README.md).
+// Per map and planner: planning time (median over seeds), path length
+// relative to the shortest path, and corridor width relative to the widest
+// corridor the map allows along a path at most 10 % longer than the shortest. References come from
 // full-resolution grid search (A* + line of sight) in this same run.
 //
 //   build-planning/bench/planning/planning_bench --benchmark_counters_tabular=true

@@ -179,8 +179,9 @@ TEST(AuthorsTarget, TwiceTheRobotRadiusInTheCurveConditionCutsTheCornerLess) {
   // A half circle of radius 1 m in 5 cm waypoints, w = 1.4 m, r_O = 0.1
   // (zeta = 1), the object on the path: the cost 1/d + d_max is lowest for
   // a chord whose sagitta is ~0.29 m, which the code's k = 1 allows (d_max
-  // <= 0.47 m) and the paper's k = 2 does not (d_max <= 0.24 m). Issue 14:
-  // the deep cut after which the robot relocates outside the corridor.
+  // <= 0.47 m) and the paper's k = 2 does not (d_max <= 0.24 m): the deep
+  // cut after which the robot relocates outside the corridor
+  // (bench/eval/README.md, why authors falls short of Table I).
   std::vector<Vec2> pts;
   for (int i = 0; i <= 62; ++i) pts.emplace_back(std::sin(0.05 * i), 1.0 - std::cos(0.05 * i));
   const Corridor c{Path(pts), 1.4, 0.23, 0.1};

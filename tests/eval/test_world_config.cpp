@@ -1,4 +1,4 @@
-// The `eval:` mapping of an eval --config (issue 14): each world property a
+// The `eval:` mapping of an eval --config: each world property a
 // key with its range, unknown keys and values out of range refused with the
 // file and the key named; and the object-only judge on a real trial.
 #include <gtest/gtest.h>
@@ -82,7 +82,7 @@ TEST(EvalObjectOnlyJudge, ARobotThatLeavesTheCorridorFailsOnlyThePapersCriterion
   // The paper-like protocol's cylinder on the sine at w = 1.4 m, the
   // authors' controller, perfect sensing: it delivers, but relocating around
   // the object in the last curve takes the robot's disc past the edge
-  // (bench/eval/README.md, issue 14). ~70 s simulated, about a second of CPU.
+  // (bench/eval/README.md, why authors falls short of Table I). ~70 s simulated, about a second of CPU.
   const auto objects = sim::loadObjectSet(std::string(CP_SOURCE_DIR) + "/data/objects_paper.yaml");
   ProtocolOptions proto;
   proto.controllers = {"authors"};

@@ -1,4 +1,4 @@
-// Accuracy on rendered frames with known ground truth (issue 4): the default
+// Accuracy on rendered frames with known ground truth: the default
 // scene's camera 3 m over the floor at 1280x720, its tags; robot and object
 // positions within 1 cm, robot yaw within 1 degree, object radius within 10 %,
 // with the scene's mild distortion and with a stronger one.

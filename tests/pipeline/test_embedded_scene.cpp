@@ -1,10 +1,10 @@
 // The embedded scene itself (data/scene.yaml, its default options: the large
 // box across the room, ours) through the whole `sim` pipeline with the
-// perfect and the noisy sensing models: it must deliver with both. It once
-// ended "no progress" 0.4 m short with either (issue 14): Eq. 2 found no
-// target near the goal, the fallback (the nearest waypoint ahead, beside the
-// off-path box) needed a pushing pose outside the corridor, and the corridor
-// guard held the robot there. Seeded by the scene (sim.seed), lockstep;
+// perfect and the noisy sensing models: it must deliver with both. Before
+// `fit_fallback_range` (control/README.md) it ended "no progress" 0.4 m
+// short with either: Eq. 2 found no target near the goal, the fallback (the
+// nearest waypoint ahead, beside the off-path box) needed a pushing pose
+// outside the corridor, and the corridor guard held the robot there. Seeded by the scene (sim.seed), lockstep;
 // overlay video off to keep it short.
 #include <gtest/gtest.h>
 

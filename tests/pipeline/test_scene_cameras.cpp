@@ -1,6 +1,7 @@
-// The camera keys of issue 13: `camera.mount: onboard` with `on_robot`, a
-// `cameras:` list (overhead and onboard), object face tags and wall anchors.
-// Each bad value is refused naming the file and the key.
+// The camera keys of a scene (docs/formats.md): `camera.mount: onboard`
+// with `on_robot`, a `cameras:` list (overhead and onboard), object face
+// tags and wall anchors. Each bad value is refused naming the file and the
+// key.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
-// The efficiency figure (issue 14): per cell (path, width) one bar per
-// controller, time / (L / V_max) above, robot path / object path below,
+// The efficiency figure (plots/efficiency_chart.hpp): per cell (path,
+// width) one bar per controller, time / (L / V_max) above, robot path / object path below,
 // each bar's median written on it, the ideal 1 and the 1.3 target as lines.
 #include <gtest/gtest.h>
 

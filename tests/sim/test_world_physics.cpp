@@ -1,4 +1,4 @@
-// Physics sanity of the object's floor friction (issue 3): rest stays rest,
+// Physics sanity of the object's floor friction: rest stays rest,
 // a sliding box stops where Coulomb friction says, an offset centre of mass
 // or a sticky corner turns the object the predicted way, a wheeled toy rolls
 // farther along its wheels.

@@ -1,8 +1,8 @@
 #pragma once
-// Efficiency beside success (issue 14): per cell (path, corridor width), for
-// every controller, the median time to deliver relative to path length /
-// V_max, and the median robot path / object path, over the delivered
-// trials. Two stacked bar panels, one bar per controller in each cell;
+// Efficiency beside success (bench/eval/README.md): per cell (path, corridor
+// width), for every controller, the median time to deliver relative to path
+// length / V_max, and the median robot path / object path, over the
+// delivered trials. Two stacked bar panels, one bar per controller in each cell;
 // 1 is the ideal of both (straight at V_max, the robot never leaving the
 // object).
 #include <string>
@@ -25,7 +25,7 @@ struct EfficiencyCell {
 struct EfficiencyTable {
   std::string title = "efficiency of the delivered trials";
   std::vector<EfficiencyCell> cells;
-  /// A dashed line on the time panel (issue 14 asks <= 1.3); NaN: none.
+  /// A dashed line on the time panel (the target: <= 1.3 x L / V_max); NaN: none.
   double time_target = 1.3;
 };
 
