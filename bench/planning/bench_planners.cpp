@@ -54,7 +54,7 @@ constexpr int kSeeds = 7;
 struct Query {
   const char* map;
   Vec2 start, goal;
-  double time_limit;  ///< the issue's goal for this map: 100 ms (room, home), 500 ms (warehouse)
+  double time_limit;  ///< the planning-time target for this map: 100 ms (room, home), 500 ms (warehouse)
 };
 
 const Query kQueries[] = {

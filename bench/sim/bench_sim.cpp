@@ -1,6 +1,6 @@
 // sim benchmarks. Run: build-sim/bench/sim/sim_bench --benchmark_repetitions=5
 //   --benchmark_report_aggregates_only=true
-// "realtime_x" is simulated seconds per wall second (the issue asks >= 300x
+// "realtime_x" is simulated seconds per wall second (the target is >= 300x
 // for the physics loop on one core); each world benchmark is paired with the
 // idle world of the same run as its baseline.
 #include <benchmark/benchmark.h>

@@ -76,7 +76,7 @@ void crashMidPush(const std::string& name, int sig) {
   ASSERT_TRUE(t_zero) << "no zero command reached the server after the signal\n" << run_log;
   EXPECT_GE(zeros_after, 2);
   EXPECT_EQ(motion_after_zero, 0);
-  // The issue asks for 200 ms; on a loaded 2-core machine the supervisor may
+  // The target is a zero within 200 ms; on a loaded 2-core machine the supervisor may
   // wait for a core, so the bound here is generous and the number is printed.
   EXPECT_LT(*t_zero - t_signal, 2.0);
   EXPECT_NE(run_log.find("corridor_push_deadman: the parent exited without disarming"), std::string::npos)
