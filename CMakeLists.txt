@@ -54,10 +54,11 @@ target_compile_definitions(cp_httplib INTERFACE
   CPPHTTPLIB_OPENSSL_SUPPORT CPPHTTPLIB_ZLIB_SUPPORT CPPHTTPLIB_BROTLI_SUPPORT)
 target_link_libraries(cp_httplib INTERFACE ${CP_HTTPLIB_SO} Threads::Threads)
 
-# The modules (docs/architecture.md), in dependency order: plots (every figure, drawn from
-# plain data), pipeline (the push, for every mode), eval (the batch harness),
-# then the executable.
-foreach(module core control planning perception robot_io sim ui calib plots pipeline eval)
+# The modules (docs/architecture.md), in dependency order: checkworld
+# (control's Box2D check world, for control's tests and bench only), plots
+# (every figure, drawn from plain data), pipeline (the push, for every mode),
+# eval (the batch harness), then the executable.
+foreach(module core control checkworld planning perception robot_io sim ui calib plots pipeline eval)
   add_subdirectory(${module})
 endforeach()
 

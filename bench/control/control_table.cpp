@@ -1,5 +1,5 @@
 // Task-level check of the pushing skill (not a micro-benchmark): runs the
-// paper's Table I protocol in control's small Box2D world (tests/control/support)
+// paper's Table I protocol in control's Box2D check world (checkworld/)
 // for the named controllers and prints success rates per path and width.
 //   control_table [controllers=paper,ours] [trials=5] [widths=1.8,1.6,1.4,1.0] [verbose=0] [object|all] [path] [first seed=1000]
 #include <cstdio>
@@ -8,10 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "box2d_push_world.hpp"
+#include "checkworld/box2d_push_world.hpp"
 #include "control/controller_factory.hpp"
 
 using namespace cp::control;
+namespace checkworld = cp::checkworld;
 
 namespace {
 std::vector<std::string> split(const std::string& s) {
@@ -31,8 +32,8 @@ int main(int argc, char** argv) {
   const std::string only_object = argc > 5 ? argv[5] : "";
   const std::string only_path = argc > 6 ? argv[6] : "";
   const unsigned seed0 = argc > 7 ? static_cast<unsigned>(std::stoul(argv[7])) : 1000u;
-  std::vector<pushworld::ObjectSpec> objects;
-  for (const auto& o : pushworld::standardObjects())
+  std::vector<checkworld::ObjectSpec> objects;
+  for (const auto& o : checkworld::standardObjects())
     if (only_object.empty() || only_object == "all" || o.name == only_object) objects.push_back(o);
   for (const auto& spec_name : names) {
     // "name@key=value@key=value": parameter overrides, read like the scene's controller: mapping.
@@ -59,8 +60,8 @@ int main(int argc, char** argv) {
         double time = 0.0;
         for (const auto& obj : objects) {
           for (int k = 0; k < trials; ++k) {
-            pushworld::TrialSpec spec;
-            spec.path = std::string(path_name) == "straight" ? pushworld::straightPath() : pushworld::sinePath();
+            checkworld::TrialSpec spec;
+            spec.path = std::string(path_name) == "straight" ? checkworld::straightPath() : checkworld::sinePath();
             spec.width = w;
             spec.object = obj;
             spec.seed = seed0 + static_cast<unsigned>(k);
@@ -68,7 +69,7 @@ int main(int argc, char** argv) {
             if (const char* v = std::getenv("CP_NOISE")) spec.noise = std::stod(v);
             if (const char* v = std::getenv("CP_DT")) spec.dt = std::stod(v);
             if (const char* v = std::getenv("CP_ACCEL")) spec.max_accel = std::stod(v);
-            const auto r = pushworld::runTrial(*ctrl, spec);
+            const auto r = checkworld::runTrial(*ctrl, spec);
             ++n;
             delivered += r.delivered;
             ok += r.delivered && !r.violated;

@@ -1,5 +1,4 @@
 cp_add_test(control_tests
   SOURCES test_params.cpp test_target_point.cpp test_motion_law.cpp test_adaptation.cpp
-          test_controller.cpp test_closed_loop.cpp test_authors_law.cpp test_skill_watchdog.cpp support/box2d_push_world.cpp
-  LIBS control box2d::box2d)
-target_include_directories(control_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+          test_controller.cpp test_closed_loop.cpp test_authors_law.cpp test_skill_watchdog.cpp
+  LIBS control checkworld)

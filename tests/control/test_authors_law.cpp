@@ -1,12 +1,12 @@
 // Each departure of the authors' implementation (control/authors_law.hpp,
 // authors_target.hpp) tested alone; then the `authors` controller in the
-// check world (support/box2d_push_world) with fixed seeds.
+// check world (checkworld/box2d_push_world.hpp) with fixed seeds.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
-#include "box2d_push_world.hpp"
+#include "checkworld/box2d_push_world.hpp"
 #include "control/authors_controller.hpp"
 #include "control/authors_law.hpp"
 #include "control/authors_target.hpp"
@@ -241,13 +241,13 @@ TEST(AuthorsController, DeliversInTheCheckWorld) {
   // Five objects of the check world along the straight path, w = 1.8 m, seed 42.
   auto ctrl = makeController("authors", SkillParams{});
   int delivered = 0;
-  for (const auto& obj : pushworld::standardObjects()) {
-    pushworld::TrialSpec spec;
-    spec.path = pushworld::straightPath();
+  for (const auto& obj : checkworld::standardObjects()) {
+    checkworld::TrialSpec spec;
+    spec.path = checkworld::straightPath();
     spec.width = 1.8;
     spec.object = obj;
     spec.seed = 42;
-    const auto r = pushworld::runTrial(*ctrl, spec);
+    const auto r = checkworld::runTrial(*ctrl, spec);
     std::printf("authors w=1.8 %-12s %s (%s) t=%.0fs err=%.3f violated %d\n", obj.name.c_str(), r.end_state.c_str(),
                 r.reason.c_str(), r.time, r.final_error, r.violated ? 1 : 0);
     delivered += r.delivered;

@@ -1,4 +1,4 @@
-#include "box2d_push_world.hpp"
+#include "checkworld/box2d_push_world.hpp"
 
 #include <box2d/box2d.h>
 
@@ -6,8 +6,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <random>
 
-namespace cp::control::pushworld {
+namespace cp::checkworld {
+
+using namespace cp::control;
 
 std::vector<ObjectSpec> standardObjects() {
   std::vector<ObjectSpec> v;
@@ -173,4 +176,4 @@ TrialResult runTrial(PushController& controller, const TrialSpec& spec) {
   return res;
 }
 
-}  // namespace cp::control::pushworld
+}  // namespace cp::checkworld

@@ -1,19 +1,20 @@
 #pragma once
-// A small Box2D top-view pushing world, used only by control's closed-loop
-// tests and the task-level table tool in bench/control (the product's
-// simulator is sim/, which control must not depend on). A kinematic disc
-// robot with acceleration limits pushes one dynamic object held back by floor
-// friction (a friction joint to the ground, optionally off-centre, which makes
-// the object drift to one side), observed with Gaussian position noise.
-#include <memory>
-#include <random>
+// control's check world: a small Box2D top-view pushing world, used by
+// control's closed-loop tests and the task-level table tool in bench/control
+// (never by the product, whose simulator is sim/). Deliberately simpler than
+// sim/ and independent of it, so that a choice of the skill measured in both
+// worlds is not an artefact of one physics model: a kinematic disc robot with
+// an acceleration limit pushes one dynamic object held back by floor friction
+// (one friction joint to the ground, optionally off-centre, which makes the
+// object drift to one side), observed with Gaussian position noise.
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "control/push_controller.hpp"
 #include "core/corridor.hpp"
 
-namespace cp::control::pushworld {
+namespace cp::checkworld {
 
 struct ObjectSpec {
   std::string name;
@@ -57,9 +58,9 @@ struct TrialResult {
 };
 
 /// Runs one push from the path's start to its end with the given controller.
-TrialResult runTrial(PushController& controller, const TrialSpec& spec);
+TrialResult runTrial(control::PushController& controller, const TrialSpec& spec);
 
 std::vector<Vec2> straightPath(double length = 3.14);
 std::vector<Vec2> sinePath(double x_end = 2.0 * 3.14159265358979);
 
-}  // namespace cp::control::pushworld
+}  // namespace cp::checkworld
