@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
 #include "command_registry.hpp"
@@ -138,6 +139,7 @@ int runJog(const RobotOptions& o) {
   const double period = 1.0 / o.rate;
   const double t0 = monotonicNow();
   bool fault = false;
+  std::optional<std::string> supervisor_lost;
   auto next = std::chrono::steady_clock::now();
   while (monotonicNow() - t0 < o.duration && !robot_io::StopGuard::stopRequested()) {
     const double now = monotonicNow();
@@ -147,12 +149,17 @@ int runJog(const RobotOptions& o) {
       fault = true;
       break;
     }
+    if (const auto lost = deadman->check()) {  // nothing would zero the robot should we die
+      supervisor_lost = lost;
+      break;
+    }
     next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
         std::chrono::duration<double>(period));
     std::this_thread::sleep_until(next);
   }
-  safety.stop(fault ? "connection failed" : "jog finished");
+  safety.stop(fault ? "connection failed" : supervisor_lost ? *supervisor_lost : "jog finished");
   const bool zero_delivered = driver.stopAndWait(stop_wait);
+  if (supervisor_lost) throw RuntimeFault("jog stopped: " + *supervisor_lost);
   // A confirmed stop ends the dead-man switch cleanly; otherwise it trips when
   // it goes out of scope and its supervisor sends zeros as well.
   if (zero_delivered) deadman->disarm();

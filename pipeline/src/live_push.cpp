@@ -102,8 +102,12 @@ int runLivePush(const Scene& scene, const LiveRunOptions& opts, const std::files
   PushSession session(sp, planOnMap(map, planner, scene.robot_radius, scene.corridor), *controller, safety);
   PushRun run(opts.run, scene, out_dir, 30.0, WhenBehind::Drop);  // live: never lose time for a video
   robot_io::Driver* d = driver.get();
-  run.attach(session, safety, [d]() -> std::optional<std::string> {
+  robot_io::DeadManSwitch* dm = deadman.get();
+  run.attach(session, safety, [d, dm]() -> std::optional<std::string> {
     if (d->state() == robot_io::ConnectionState::Failed) return "robot unreachable: " + d->lastError();
+    // A lost supervisor could zero nothing should we die: stop now (exit 3).
+    if (dm)
+      if (auto lost = dm->check()) return lost;
     return std::nullopt;
   });
   session.setOverlay([&tracker](cv::Mat& f, const Corridor* c, const TickState& st, const control::SkillOutput* o) {
@@ -113,9 +117,10 @@ int runLivePush(const Scene& scene, const LiveRunOptions& opts, const std::files
                scene.robot.rest.url, controller_name);
   const SessionResult r = session.run(source);
   if (driver->stopAndWait(scene.robot.rest.request_timeout + 0.1) && deadman) deadman->disarm();
-  spdlog::info("run: {} ({}), final error {:.3f} m, {} camera frames refused, outputs in {}",
-               r.delivered ? "delivered" : "not delivered", r.reason, r.final_error_m, frames->droppedFrames(),
-               out_dir.string());
+  spdlog::log(r.runtime_fault ? spdlog::level::err : spdlog::level::info,
+              "run: {} ({}), final error {:.3f} m, {} camera frames refused, outputs in {}",
+              r.runtime_fault ? "stopped on a runtime fault" : r.delivered ? "delivered" : "not delivered", r.reason,
+              r.final_error_m, frames->droppedFrames(), out_dir.string());
   return exitCodeOf(r);
 }
 

@@ -9,9 +9,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <thread>
 #include <vector>
@@ -74,6 +76,8 @@ DeadManSwitch::DeadManSwitch(const DeadManParams& params) : params_(params) {
   requireWithin(params_.zero_hz, "zero_hz", 0.0, 200.0);
   requireWithin(params_.request_timeout, "request_timeout", 0.0, 5.0);
   requireWithin(params_.ready_timeout, "ready_timeout", 0.0, 60.0);
+  requireWithin(params_.heartbeat_period, "heartbeat_period", 0.004, 1.0);
+  requireWithin(params_.heartbeat_timeout, "heartbeat_timeout", 2.0 * params_.heartbeat_period, 10.0);
   if (params_.supervisor.empty()) params_.supervisor = defaultSupervisorPath();
   const std::string exe = params_.supervisor.string();
   if (::access(exe.c_str(), X_OK) != 0)
@@ -100,7 +104,8 @@ DeadManSwitch::DeadManSwitch(const DeadManParams& params) : params_(params) {
                                 "--sid", params_.sid,
                                 "--duration", number(params_.zero_duration),
                                 "--hz", number(params_.zero_hz),
-                                "--request-timeout", number(params_.request_timeout)};
+                                "--request-timeout", number(params_.request_timeout),
+                                "--heartbeat", number(params_.heartbeat_period)};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -132,6 +137,7 @@ DeadManSwitch::DeadManSwitch(const DeadManParams& params) : params_(params) {
   }
   fd_ = sv[0];
   pid_ = pid;
+  spawned_pid_ = pid;
 
   // Armed only once the supervisor says so (it has parsed the URL and is
   // watching the socket).
@@ -151,6 +157,9 @@ DeadManSwitch::DeadManSwitch(const DeadManParams& params) : params_(params) {
     throw RuntimeFault("dead-man switch: supervisor " + exe + " did not report ready within " +
                        number(params_.ready_timeout) + " s");
   }
+  last_beat_ = monotonicNow();
+  inbox_ = got.substr(got.find(deadman::kReady) + std::char_traits<char>::length(deadman::kReady));
+  readBeats();
   spdlog::debug("dead-man switch armed: supervisor pid {} watches {}", pid_, url.str());
 }
 
@@ -180,6 +189,71 @@ void DeadManSwitch::trip() {
   fd_ = -1;
 }
 
+std::optional<std::string> DeadManSwitch::check() { return check(monotonicNow()); }
+
+std::optional<std::string> DeadManSwitch::check(double now) {
+  if (lost_ || !armed()) return lost_;
+  // Everything the supervisor wrote since the last tick, without waiting.
+  for (;;) {
+    char buf[512];
+    const ssize_t n = ::recv(fd_, buf, sizeof buf, MSG_DONTWAIT);
+    if (n > 0) {
+      inbox_.append(buf, static_cast<std::size_t>(n));
+      continue;
+    }
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) break;
+    readBeats();
+    // Closed (0) or broken: the supervisor is gone, however it went.
+    int status = 0;
+    std::string how = n == 0 ? "closed its end of the socket" : std::string("socket error: ") + std::strerror(errno);
+    if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+      how += WIFSIGNALED(status) ? " (killed by signal " + std::to_string(WTERMSIG(status)) + ")"
+                                 : " (exited with " + std::to_string(WEXITSTATUS(status)) + ")";
+      pid_ = -1;  // reaped
+    } else {
+      how += " (killed or crashed)";
+    }
+    lose(how);
+    return lost_;
+  }
+  readBeats();
+  const double age = now - last_beat_;
+  if (age > params_.heartbeat_timeout) {
+    char silent[32];
+    std::snprintf(silent, sizeof silent, "%.2f", age);
+    lose(std::string("sent no heartbeat for ") + silent + " s (heartbeat_timeout " +
+         number(params_.heartbeat_timeout) + " s; stopped or hung)");
+    return lost_;
+  }
+  return std::nullopt;
+}
+
+void DeadManSwitch::readBeats() {
+  const std::size_t prefix = std::char_traits<char>::length(deadman::kBeat);
+  std::size_t start = 0;
+  for (std::size_t end; (end = inbox_.find('\n', start)) != std::string::npos; start = end + 1) {
+    if (inbox_.compare(start, prefix, deadman::kBeat) != 0) continue;  // not a beat (a torn line): skipped
+    const std::string text = inbox_.substr(start + prefix, end - start - prefix);
+    char* stop = nullptr;
+    const double t = std::strtod(text.c_str(), &stop);
+    if (stop != text.c_str() && *stop == '\0' && std::isfinite(t)) last_beat_ = std::max(last_beat_, t);
+  }
+  inbox_.erase(0, start);
+  if (inbox_.size() > 4096) inbox_.clear();  // no line ends: nothing of it is a beat
+}
+
+void DeadManSwitch::lose(const std::string& how) {
+  lost_ = std::string("dead-man supervisor ") + kSupervisorName + " (pid " + std::to_string(spawned_pid_) +
+          ") lost: " + how +
+          "; nothing would zero the robot should this process die";
+  ::close(fd_);
+  fd_ = -1;
+  // A stopped supervisor must not wake later and zero a robot someone else
+  // drives by then; SIGKILL ends a stopped process too. Reaped on destruction.
+  if (pid_ > 0) ::kill(pid_, SIGKILL);
+}
+
 void DeadManSwitch::reap(double timeout_s) {
   if (pid_ <= 0) return;
   const double deadline = monotonicNow() + timeout_s;
@@ -202,6 +276,8 @@ std::unique_ptr<DeadManSwitch> armDeadManSwitch(const RestParams& rest) {
   DeadManParams p;
   p.url = rest.url;
   p.sid = rest.sid;
+  // A silent supervisor stops the push as soon as a dead link would.
+  p.heartbeat_timeout = std::max(rest.link_timeout, 4.0 * p.heartbeat_period);
   return std::make_unique<DeadManSwitch>(p);
 }
 

@@ -3,17 +3,23 @@
 // parent disarms it (exit 0, nothing sent) or the socket closes without a
 // disarm, the sign that the parent died however it died: then it POSTs zeros
 // to the robot for --duration at --hz, each on a fresh connection, and exits
-// (0 when at least one zero was delivered, 3 otherwise).
+// (0 when at least one zero was delivered, 3 otherwise). While it waits it
+// writes a heartbeat line every --heartbeat seconds, by which the parent
+// knows it is still there (DeadManSwitch::check).
 //
 //   corridor_push_deadman --fd 3 --url http://HOST[:PORT] [--sid ID]
 //                         [--duration 0.5] [--hz 20] [--request-timeout 0.1]
+//                         [--heartbeat 0.05]
 #include <poll.h>
 #include <signal.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <thread>
@@ -38,16 +44,39 @@ void closeInherited(int keep) {
     if (fd != keep) ::close(fd);
 }
 
-/// Blocks until the parent disarms (true) or goes away (false).
-bool waitForDisarmOrEof(int fd) {
+/// One heartbeat, never blocking: a parent that does not read (its buffer
+/// full) loses a beat, and it is a parent that does not check either.
+void sendBeat(int fd) {
+  char line[64];
+  const int n = std::snprintf(line, sizeof line, "%s%.6f\n", deadman::kBeat, cp::monotonicNow());
+  const ssize_t sent = ::send(fd, line, static_cast<std::size_t>(n), MSG_DONTWAIT | MSG_NOSIGNAL);
+  (void)sent;  // EAGAIN: skipped; EPIPE: the parent is gone, the read below sees it
+}
+
+/// Blocks until the parent disarms (true) or goes away (false), with a
+/// heartbeat every `beat_period` seconds meanwhile.
+bool waitForDisarmOrEof(int fd, double beat_period) {
   // A failed write means the parent is gone already: the read below sees it.
   const ssize_t told = ::write(fd, deadman::kReady, std::char_traits<char>::length(deadman::kReady));
   (void)told;
   std::string got;
+  double next_beat = cp::monotonicNow();
   for (;;) {
+    const double now = cp::monotonicNow();
+    if (now >= next_beat) {
+      sendBeat(fd);
+      // From now, not from the missed slot: after a stall (SIGSTOP, no CPU)
+      // one beat says "here again", not a burst of stale ones.
+      next_beat = now + beat_period;
+    }
+    pollfd p{fd, POLLIN, 0};
+    const int wait_ms = static_cast<int>(std::ceil((next_beat - cp::monotonicNow()) * 1e3));
+    const int r = ::poll(&p, 1, std::max(0, wait_ms));
+    if (r < 0 && errno == EINTR) continue;
+    if (r == 0) continue;  // time for the next beat
     char buf[64];
     const ssize_t n = ::read(fd, buf, sizeof buf);
-    if (n < 0 && errno == EINTR) continue;
+    if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
     if (n <= 0) return got.find(deadman::kDisarm) != std::string::npos;
     got.append(buf, static_cast<std::size_t>(n));
     if (got.size() > 4096) got.erase(0, got.size() - 64);  // only the tail matters
@@ -91,7 +120,7 @@ int main(int argc, char** argv) {
   CLI::App app{"dead-man switch supervisor: zeros to the robot when the parent dies"};
   int fd = -1;
   std::string url_text, sid = "corridor_push";
-  double duration = 0.5, hz = 20.0, request_timeout = 0.1;
+  double duration = 0.5, hz = 20.0, request_timeout = 0.1, heartbeat = 0.05;
   app.add_option("--fd", fd, "the socket the parent holds the other end of")->required();
   app.add_option("--url", url_text, "robot base URL")->required();
   app.add_option("--sid", sid, "Robotino client id");
@@ -100,6 +129,8 @@ int main(int argc, char** argv) {
   app.add_option("--hz", hz, "rate of the zeros")->check(CLI::Range(0.1, 200.0));
   app.add_option("--request-timeout", request_timeout, "s per zero POST")
       ->check(CLI::Range(0.001, 5.0));
+  app.add_option("--heartbeat", heartbeat, "s between heartbeats to the parent")
+      ->check(CLI::Range(0.005, 1.0));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -116,7 +147,7 @@ int main(int argc, char** argv) {
     cp.sid = sid;
     // Built before waiting: when the parent dies, the first zero goes out at once.
     RobotinoClient client(parseRobotinoUrl(url_text), cp);
-    if (waitForDisarmOrEof(fd)) return cp::kExitOk;
+    if (waitForDisarmOrEof(fd, heartbeat)) return cp::kExitOk;
     return sendZeros(client, duration, hz, url_text);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "corridor_push_deadman: %s\n", e.what());

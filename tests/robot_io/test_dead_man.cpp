@@ -1,6 +1,8 @@
 // The dead-man switch's supervisor process against a simulated Robotino on
 // loopback: a clean disarm sends nothing; letting go without a disarm (as a
 // crash does) brings zeros at once; a missing supervisor is a clear error.
+// The supervisor is watched in turn: its heartbeats keep check() quiet, a
+// SIGKILL shows at the next check, a SIGSTOP once heartbeat_timeout passed.
 // (The crash of a real process, SIGKILL and SIGSEGV of `robot jog`, is in
 // test_robot_cli.cpp.)
 #include <gtest/gtest.h>
@@ -8,6 +10,8 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <optional>
+#include <thread>
 
 #include "core/errors.hpp"
 #include "kinematic_backend.hpp"
@@ -114,6 +118,74 @@ TEST_F(DeadMan, AMissingSupervisorIsAClearError) {
   p = params();
   p.zero_duration = -1;
   EXPECT_THROW(DeadManSwitch{p}, cp::InputError);
+}
+
+TEST_F(DeadMan, HeartbeatsKeepAWatchedSupervisorFromBeingLost) {
+  DeadManParams p = params();
+  p.heartbeat_timeout = 1.0;
+  DeadManSwitch sw(p);
+  move();
+  const std::size_t before = server_->commandCount();
+  // Three timeouts long: without heartbeats it would be lost after the first.
+  const double until = cp::monotonicNow() + 3.0;
+  int checks = 0;
+  while (cp::monotonicNow() < until) {
+    const auto lost = sw.check();
+    ASSERT_FALSE(lost) << *lost;
+    ++checks;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  EXPECT_GT(checks, 10);
+  EXPECT_TRUE(sw.armed());
+  sw.disarm();  // still a clean disarm after the heartbeats: nothing sent
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(server_->commandCount(), before);
+}
+
+TEST_F(DeadMan, AKilledSupervisorIsLostAtTheNextCheckNamingItsPid) {
+  DeadManSwitch sw(params());
+  const int pid = sw.pid();
+  ASSERT_FALSE(sw.check());
+  const double t_kill = cp::monotonicNow();
+  ASSERT_EQ(kill(pid, SIGKILL), 0);
+  std::optional<std::string> lost;
+  ASSERT_TRUE(eventually([&] { return (lost = sw.check()).has_value(); }, 5.0));
+  const double seen = cp::monotonicNow() - t_kill;
+  std::printf("[measured] SIGKILL of the supervisor seen by check() after %.1f ms: %s\n", seen * 1e3, lost->c_str());
+  EXPECT_NE(lost->find("corridor_push_deadman"), std::string::npos) << *lost;
+  EXPECT_NE(lost->find("pid " + std::to_string(pid)), std::string::npos) << *lost;
+  EXPECT_NE(lost->find("closed its end"), std::string::npos) << *lost;
+  EXPECT_FALSE(sw.armed());
+  EXPECT_EQ(sw.check(), lost);  // the same on every later call
+  // Long before the heartbeat timeout: the closed socket, not the silence.
+  EXPECT_LT(seen, 5.0);
+}
+
+TEST_F(DeadMan, AStoppedSupervisorIsLostAfterTheHeartbeatTimeoutAndKilled) {
+  DeadManParams p = params();
+  p.heartbeat_timeout = 0.4;
+  int pid = -1;
+  {
+    DeadManSwitch sw(p);
+    pid = sw.pid();
+    ASSERT_FALSE(sw.check());
+    const double t_sig = cp::monotonicNow();
+    ASSERT_EQ(kill(pid, SIGSTOP), 0);
+    std::optional<std::string> lost;
+    ASSERT_TRUE(eventually([&] { return (lost = sw.check()).has_value(); }, 10.0));
+    const double seen = cp::monotonicNow() - t_sig;
+    std::printf("[measured] SIGSTOP of the supervisor seen by check() after %.0f ms (heartbeat_timeout %.0f ms): "
+                "%s\n", seen * 1e3, p.heartbeat_timeout * 1e3, lost->c_str());
+    EXPECT_NE(lost->find("pid " + std::to_string(pid)), std::string::npos) << *lost;
+    EXPECT_NE(lost->find("no heartbeat"), std::string::npos) << *lost;
+    // Its last beat came before the stop: the silence is at least the timeout
+    // less one heartbeat period (20 ms of slack for the clock reads).
+    EXPECT_GE(seen, p.heartbeat_timeout - p.heartbeat_period - 0.02);
+    EXPECT_FALSE(sw.armed());
+  }  // reaps what check() killed
+  EXPECT_EQ(kill(pid, 0), -1);  // the stopped supervisor is gone, it cannot wake up later
+  // Nothing reached the robot from it.
+  EXPECT_EQ(server_->commandCount(), 0u);
 }
 
 TEST(DeadManPath, TheDefaultSupervisorSitsNextToThisExecutable) {

@@ -8,8 +8,17 @@
 // zero_duration at zero_hz, each on a fresh connection, then exits. After a
 // clean disarm it exits quietly.
 //
+// The supervisor is watched in turn: it writes a heartbeat every
+// heartbeat_period, and check() (every control tick) reports it lost when its
+// end of the socket closed (it was killed or crashed: seen at the next
+// tick) or no heartbeat came for heartbeat_timeout (it was stopped, or hangs).
+// A lost supervisor can zero nothing, so its loss is a runtime fault: the
+// caller stops the robot itself and exits (exit 3); check() has already
+// killed what is left of the supervisor, so that no stopped one can wake up
+// later and send zeros to a robot someone else drives. There is no re-arm.
+//
 //   auto deadman = robot_io::armDeadManSwitch(scene.robot.rest);  // before moving
-//   ... drive ...
+//   ... drive; every tick: if (auto lost = deadman->check()) { stop; exit 3 } ...
 //   driver.stopAndWait(...);  // the robot is stopped
 //   deadman->disarm();        // clean end: the supervisor exits quietly
 //
@@ -18,6 +27,7 @@
 // found next to this executable (/proc/self/exe) unless a path is given.
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "robot_io/robotino_rest.hpp"
@@ -37,6 +47,13 @@ struct DeadManParams {
   double request_timeout = 0.1;
   /// s. Longest wait for the supervisor to report that it is ready.
   double ready_timeout = 2.0;
+  /// s. How often the supervisor writes its heartbeat.
+  double heartbeat_period = 0.05;
+  /// s. No heartbeat for this long: the supervisor is lost (check()). The
+  /// REST driver's link_timeout by default: a stopped supervisor stops the
+  /// push as soon as a dead link would. Ten heartbeats, so that a supervisor
+  /// kept from the CPU for a moment on a loaded machine is not lost.
+  double heartbeat_timeout = 0.5;
   /// The supervisor executable; empty: defaultSupervisorPath().
   std::filesystem::path supervisor;
 };
@@ -61,6 +78,13 @@ class DeadManSwitch {
   /// Does not wait.
   void trip();
   bool armed() const { return fd_ >= 0; }
+  /// Call every control tick (never blocks): nullopt while the supervisor is
+  /// there (or after a disarm or trip); once it is lost, a message naming it
+  /// (corridor_push_deadman, its pid) and how it was lost, the same on every
+  /// later call. On loss the switch is no longer armed, and the supervisor,
+  /// should it still exist (stopped), is killed. `now`: monotonic seconds.
+  std::optional<std::string> check(double now);
+  std::optional<std::string> check();
   /// The supervisor's process id (-1 once reaped).
   int pid() const { return pid_; }
 
@@ -71,10 +95,18 @@ class DeadManSwitch {
  private:
   /// Reaps the supervisor, waiting up to `timeout_s`, then kills it.
   void reap(double timeout_s);
+  /// Takes the complete lines of `inbox_` (heartbeats) into last_beat_.
+  void readBeats();
+  /// Records the loss (`how`), lets go of the socket, kills the supervisor.
+  void lose(const std::string& how);
 
   DeadManParams params_;
   int fd_ = -1;    // our end of the socket pair
   int pid_ = -1;
+  int spawned_pid_ = -1;     // for messages, after pid_ is reaped
+  std::string inbox_;        // bytes from the supervisor not yet parsed
+  double last_beat_ = -1.0;  // monotonic s of the newest heartbeat (or of "ready")
+  std::optional<std::string> lost_;
 };
 
 /// The one call a session needs: a switch for the robot of `rest` (url,
