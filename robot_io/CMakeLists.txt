@@ -24,6 +24,7 @@ add_library(robot_io
   src/robotino_rest.cpp
   src/sim_driver.cpp
   src/safety_layer.cpp
+  src/odometry_plausibility.cpp
   src/stop_guard.cpp
   src/robot_config.cpp
   src/dead_man_switch.cpp)
