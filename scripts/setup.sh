@@ -9,7 +9,7 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake pkg-config git ccache
   libeigen3-dev libyaml-cpp-dev libspdlog-dev libfmt-dev
-  nlohmann-json3-dev libcli11-dev libcpp-httplib-dev libssl-dev
+  nlohmann-json3-dev libcli11-dev libcpp-httplib-dev libssl-dev libmicrohttpd-dev
   libopencv-dev libopencv-contrib-dev
   libapriltag-dev
   libompl-dev libboost-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libboost-program-options-dev

@@ -1,7 +1,9 @@
 # ui: the operator's console (ui/README.md): an HTTP server with the page, a JSON
 # API and the overlay as MJPEG. The page (ui/web/) is compiled into the
 # library, so the binary serves it without a path or a network.
-# Depends on core, cpp-httplib, nlohmann-json and OpenCV (JPEG/PNG encoding).
+# Depends on core, GNU libmicrohttpd (the HTTP server: one epoll thread,
+# connection caps, per-connection memory and timeouts, suspend/resume for
+# replies that come from other threads), nlohmann-json and OpenCV (JPEG/PNG).
 set(UI_WEB_FILES
   index.html
   app.js
@@ -28,8 +30,15 @@ add_custom_command(
   COMMENT "ui: embedding the console page"
   VERBATIM)
 
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MICROHTTPD REQUIRED IMPORTED_TARGET libmicrohttpd)
+
 add_library(ui
   src/access_rules.cpp
+  src/connection_guard.cpp
+  src/deferred_replies.cpp
+  src/mjpeg_streams.cpp
+  src/serial_worker.cpp
   src/console_json.cpp
   src/console_state.cpp
   src/frame_encoder.cpp
@@ -42,4 +51,4 @@ target_include_directories(ui
 target_include_directories(ui SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(ui
   PUBLIC core nlohmann_json::nlohmann_json ${OpenCV_LIBS}
-  PRIVATE cp_httplib cp_warnings)
+  PRIVATE PkgConfig::MICROHTTPD Threads::Threads cp_warnings)

@@ -1,6 +1,8 @@
 #pragma once
 // Who may talk to the console: the loopback rule for binding without a token,
-// and where a request may carry the token (header, query, cookie).
+// where a request may carry the token (header, query, cookie), and which
+// Host and Origin headers name the console itself (a page of another site,
+// or one reached through a rebound DNS name, may change nothing).
 #include <optional>
 #include <string>
 #include <string_view>
@@ -22,5 +24,34 @@ bool tokensEqual(std::string_view a, std::string_view b);
 /// The cookie the page gets once it was opened with ?token=T, so that its
 /// scripts, styles and images are authorised without repeating the token.
 inline constexpr std::string_view kTokenCookie = "cp_ui_token";
+
+/// The address the console serves, for the Host and Origin checks. A
+/// request's Host must name it: the bound host and port, plus "localhost",
+/// "127.0.0.1" and "[::1]" with that port when bound to a loopback address;
+/// bound to a wildcard (0.0.0.0, ::), any IP literal, "localhost" or this
+/// machine's hostname with that port. A port left out of a header is 80.
+class ServedAddress {
+ public:
+  ServedAddress(std::string_view bound_host, int port);
+
+  /// True when a Host header value names the console (DNS rebinding defence).
+  bool isOwnHost(std::string_view host_header) const;
+  /// True when an Origin header value is the console's own page:
+  /// "http://" and an own host (see isOwnHost). "null" is never own.
+  bool isOwnOrigin(std::string_view origin) const;
+
+ private:
+  bool isOwnName(const std::string& lowercase_name) const;
+
+  std::string host_;  ///< lowercase, IPv6 without brackets
+  int port_;
+  bool loopback_, wildcard_;
+  std::string machine_name_;  ///< gethostname(), lowercase
+};
+
+/// True for "application/json" with any parameters ("; charset=utf-8"),
+/// in any case. A browser sends that cross-site only after asking (CORS),
+/// which the console never grants; forms and text/plain it sends unasked.
+bool isJsonContentType(std::string_view content_type);
 
 }  // namespace cp::ui

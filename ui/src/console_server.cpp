@@ -1,21 +1,30 @@
 #include "ui/console_server.hpp"
 
-#include <sys/socket.h>
+#include <arpa/inet.h>
+#include <microhttpd.h>
+#include <netdb.h>
+#include <netinet/in.h>
 
 #include <atomic>
-#include <chrono>
 #include <cctype>
 #include <cmath>
+#include <condition_variable>
+#include <cstring>
+#include <mutex>
 #include <thread>
 #include <variant>
 
-#include <httplib.h>
 #include <nlohmann/json.hpp>
 
 #include "access_rules.hpp"
+#include "connection_guard.hpp"
 #include "console_state.hpp"
+#include "core/clock.hpp"
 #include "core/errors.hpp"
+#include "deferred_replies.hpp"
 #include "frame_encoder.hpp"
+#include "mjpeg_streams.hpp"
+#include "serial_worker.hpp"
 #include "web_assets.hpp"
 
 namespace cp::ui {
@@ -24,16 +33,12 @@ using nlohmann::json;
 
 namespace {
 
-constexpr const char* kBoundary = "cpconsoleframe";
+/// s between two rounds of the housekeeping thread: request deadlines and
+/// waiting video streams (a 15 fps stream needs a part every 67 ms).
+constexpr double kHousekeepingPeriod = 0.01;
 
-void replyJson(httplib::Response& res, int status, const json& body) {
-  res.status = status;
-  res.set_content(body.dump(), "application/json");
-}
-
-void replyError(httplib::Response& res, int status, const std::string& message) {
-  replyJson(res, status, {{"error", message}});
-}
+HttpReply jsonReply(int status, const json& body) { return {status, body.dump(), "application/json"}; }
+HttpReply errorReply(int status, const std::string& message) { return jsonReply(status, {{"error", message}}); }
 
 /// The goal of a POST /api/goal body, or a message naming what is wrong.
 std::variant<Vec2, std::string> parseGoal(const std::string& body) {
@@ -58,16 +63,56 @@ std::variant<Vec2, std::string> parseGoal(const std::string& body) {
   return Vec2(xy[0], xy[1]);
 }
 
-/// Holds one of the bounded MJPEG stream slots for as long as it lives.
-class StreamSlot {
- public:
-  explicit StreamSlot(std::atomic<int>& count) : count_(count) {}
-  ~StreamSlot() { --count_; }
-  StreamSlot(const StreamSlot&) = delete;
-  StreamSlot& operator=(const StreamSlot&) = delete;
+std::string header(MHD_Connection* c, const char* name) {
+  const char* v = MHD_lookup_connection_value(c, MHD_HEADER_KIND, name);
+  return v ? v : "";
+}
 
- private:
-  std::atomic<int>& count_;
+std::optional<std::string> queryValue(MHD_Connection* c, const char* name) {
+  const char* v = MHD_lookup_connection_value(c, MHD_GET_ARGUMENT_KIND, name);
+  return v ? std::optional<std::string>(v) : std::nullopt;
+}
+
+/// The client's address without its port, for the per-client cap.
+std::string clientAddress(const sockaddr* addr) {
+  char text[INET6_ADDRSTRLEN] = {};
+  if (addr && addr->sa_family == AF_INET)
+    inet_ntop(AF_INET, &reinterpret_cast<const sockaddr_in*>(addr)->sin_addr, text, sizeof text);
+  else if (addr && addr->sa_family == AF_INET6)
+    inet_ntop(AF_INET6, &reinterpret_cast<const sockaddr_in6*>(addr)->sin6_addr, text, sizeof text);
+  return text;
+}
+
+enum class Route { Asset, State, Scene, MapPng, History, FrameJpg, Video, Goal, Start, Stop, Unknown };
+
+Route routeOf(const std::string& method, const std::string& path) {
+  const bool get = method == "GET" || method == "HEAD";
+  if (method == "POST") {
+    if (path == "/api/goal") return Route::Goal;
+    if (path == "/api/start") return Route::Start;
+    if (path == "/api/stop") return Route::Stop;
+    return Route::Unknown;
+  }
+  if (!get) return Route::Unknown;
+  if (path == "/api/state") return Route::State;
+  if (path == "/api/scene") return Route::Scene;
+  if (path == "/api/map.png") return Route::MapPng;
+  if (path == "/api/history") return Route::History;
+  if (path == "/api/frame.jpg") return Route::FrameJpg;
+  if (path == "/video.mjpg") return Route::Video;
+  return Route::Asset;
+}
+
+bool changesState(Route r) { return r == Route::Goal || r == Route::Start || r == Route::Stop; }
+
+/// One request's state between the server's calls of the handler.
+struct Request {
+  Route route = Route::Unknown;
+  std::string method, path;
+  std::string body;
+  std::optional<std::string> history_since;  ///< ?since= of /api/history
+  bool set_cookie = false;  ///< opened with ?token=: the reply sets the token cookie
+  std::shared_ptr<DeferredReplies::Ticket> ticket;
 };
 
 }  // namespace
@@ -76,183 +121,313 @@ struct ConsoleServer::Impl {
   ConsoleOptions options;
   ConsoleState state;
   FrameEncoder encoder;
+  MjpegStreams streams;
+  ConnectionGuard guard;
+  DeferredReplies deferred;
+  std::optional<ServedAddress> served;
   GoalHandler on_goal;
   std::function<void()> on_start, on_stop;
-  std::atomic<int> streams{0};
-  std::atomic<bool> stopping{false};
-  std::unique_ptr<httplib::Server> http;
-  std::thread listener;
+  std::atomic<bool> stop_requested{false};
+  std::atomic<bool> start_claimed{false};
+  std::atomic<bool> closing{false};  ///< stop() began: queued app callbacks are not run
+  // Stop has a worker of its own: nothing else ever queues in front of it.
+  std::unique_ptr<SerialWorker> stop_worker, app_worker, reply_worker;
+  MHD_Daemon* daemon = nullptr;
   int bound_port = 0;
+  std::thread housekeeper;
+  std::mutex housekeeper_mutex;
+  std::condition_variable housekeeper_cv;
+  bool housekeeper_quit = false;
 
   explicit Impl(ConsoleOptions o)
-      : options(std::move(o)), state(options.history_capacity), encoder(options.jpeg_quality) {}
+      : options(std::move(o)),
+        state(options.history_capacity),
+        encoder(options.jpeg_quality),
+        streams(encoder, options.max_streams, options.max_video_fps),
+        guard(ConnectionLimits{options.max_connections, options.max_connections_per_client,
+                               options.request_timeout}) {}
 
-  bool authorised(const httplib::Request& req) const {
+  // ---- replies ----
+
+  static void send(MHD_Connection* c, const HttpReply& r, bool set_cookie, const std::string& token,
+                   bool close = false) {
+    MHD_Response* res = MHD_create_response_from_buffer(r.body.size(), const_cast<char*>(r.body.data()),
+                                                        MHD_RESPMEM_MUST_COPY);
+    MHD_add_response_header(res, "Content-Type", r.content_type.c_str());
+    MHD_add_response_header(res, "Cache-Control", "no-cache");
+    if (r.status == 401) MHD_add_response_header(res, "WWW-Authenticate", "Bearer");
+    if (set_cookie)
+      MHD_add_response_header(
+          res, "Set-Cookie",
+          (std::string(kTokenCookie) + "=" + token + "; Path=/; HttpOnly; SameSite=Strict").c_str());
+    if (close) MHD_add_response_header(res, "Connection", "close");
+    MHD_queue_response(c, static_cast<unsigned>(r.status), res);
+    MHD_destroy_response(res);
+  }
+
+  void sendAsset(MHD_Connection* c, const Request& req) {
+    const WebAsset* asset = findWebAsset(req.path);
+    if (!asset) return send(c, errorReply(404, "no such page: " + req.path), false, options.token);
+    MHD_Response* res = MHD_create_response_from_buffer(asset->size, const_cast<unsigned char*>(asset->data),
+                                                        MHD_RESPMEM_PERSISTENT);
+    MHD_add_response_header(res, "Content-Type", std::string(asset->mime).c_str());
+    MHD_add_response_header(res, "Cache-Control", "no-cache");
+    if (req.set_cookie)
+      MHD_add_response_header(
+          res, "Set-Cookie",
+          (std::string(kTokenCookie) + "=" + options.token + "; Path=/; HttpOnly; SameSite=Strict").c_str());
+    MHD_queue_response(c, 200, res);
+    MHD_destroy_response(res);
+  }
+
+  /// Suspends the request and runs `make` on `worker`; its reply is sent
+  /// when the connection resumes.
+  void defer(MHD_Connection* c, Request& req, SerialWorker& worker, std::function<HttpReply()> make) {
+    req.ticket = deferred.suspend(c);
+    if (!req.ticket) return send(c, errorReply(503, "console: shutting down"), false, options.token, true);
+    auto ticket = req.ticket;
+    if (!worker.post([this, ticket, make = std::move(make)] { deferred.complete(ticket, make()); }))
+      deferred.complete(ticket, errorReply(503, "console: shutting down"));
+  }
+
+  // ---- who may ask ----
+
+  bool authorised(MHD_Connection* c) const {
     if (options.token.empty()) return true;
-    if (const auto t = bearerToken(req.get_header_value("Authorization")))
+    if (const auto t = bearerToken(header(c, "Authorization")))
       if (tokensEqual(*t, options.token)) return true;
-    if (req.has_param("token") && tokensEqual(req.get_param_value("token"), options.token))
-      return true;
-    if (const auto t = cookieValue(req.get_header_value("Cookie"), kTokenCookie))
+    if (const auto t = queryValue(c, "token"))
       if (tokensEqual(*t, options.token)) return true;
+    if (const char* t = MHD_lookup_connection_value(c, MHD_COOKIE_KIND, std::string(kTokenCookie).c_str()))
+      if (tokensEqual(t, options.token)) return true;
     return false;
   }
 
-  void serveAsset(const httplib::Request& req, httplib::Response& res) const {
-    const WebAsset* asset = findWebAsset(req.path);
-    if (!asset) {
-      replyError(res, 404, "no such page: " + req.path);
-      return;
+  /// The refusal of a request whose head is in, or nullopt to go on.
+  std::optional<HttpReply> refusal(MHD_Connection* c, const Request& req) const {
+    const std::string host = header(c, "Host");
+    if (!served->isOwnHost(host))
+      return errorReply(403, "Host '" + host + "' is not this console's address (" + url() +
+                                 "): refused, as a page reached through another name could otherwise use it");
+    if (!authorised(c))
+      return errorReply(401, "this console needs its token: open " + req.path +
+                                 "?token=... or send 'Authorization: Bearer ...' (see --ui-token)");
+    if (req.route == Route::Unknown)
+      return errorReply(req.method == "POST" ? 404 : 405, req.method + " " + req.path + ": no such endpoint");
+    if (changesState(req.route)) {
+      const char* origin = MHD_lookup_connection_value(c, MHD_HEADER_KIND, "Origin");
+      if (origin && !served->isOwnOrigin(origin))
+        return errorReply(403, std::string("Origin '") + origin + "' is not this console's page (" + url() +
+                                   "): a page of another site may change nothing");
+      // Stop is exempt: stopping is always safe, and `curl -X POST .../api/stop` must work.
+      if (req.route != Route::Stop && options.token.empty() && !isJsonContentType(header(c, "Content-Type")))
+        return errorReply(415, req.path + ": send the body as Content-Type: application/json (what a "
+                                          "page of another site cannot send unasked)");
     }
-    res.set_content(reinterpret_cast<const char*>(asset->data), asset->size,
-                    std::string(asset->mime));
-    res.set_header("Cache-Control", "no-cache");
-    // Opened with ?token=T: the page's own requests (scripts, styles, the
-    // video) then carry the token as a cookie.
-    if (!options.token.empty() && req.has_param("token"))
-      res.set_header("Set-Cookie", std::string(kTokenCookie) + "=" + options.token +
-                                       "; Path=/; HttpOnly; SameSite=Strict");
+    const char* length = MHD_lookup_connection_value(c, MHD_HEADER_KIND, "Content-Length");
+    if (length && std::strtoull(length, nullptr, 10) > options.max_body_bytes)
+      return errorReply(413, req.path + ": body of " + length + " bytes; at most " +
+                                 std::to_string(options.max_body_bytes));
+    return std::nullopt;
   }
 
-  void onGoalRequest(const httplib::Request& req, httplib::Response& res) {
-    const auto parsed = parseGoal(req.body);
-    if (const auto* message = std::get_if<std::string>(&parsed)) {
-      replyError(res, 400, *message);
-      return;
+  // ---- the handler ----
+
+  MHD_Result onHead(MHD_Connection* c, Request& req, const char* url, const char* method) {
+    req.method = method;
+    req.path = url;
+    req.route = routeOf(req.method, req.path);
+    if (const auto no = refusal(c, req)) {
+      // Queued before the body is read: the server reads none of it and
+      // closes the connection after this reply.
+      send(c, *no, false, options.token, true);
+      return MHD_YES;
     }
-    const Vec2 goal = std::get<Vec2>(parsed);
-    if (!on_goal) {
-      replyError(res, 409, "goal: this session does not take goals from the console");
-      return;
+    req.set_cookie = !options.token.empty() && queryValue(c, "token").has_value();
+    if (req.route == Route::History) req.history_since = queryValue(c, "since");
+    if (req.route == Route::Stop) {
+      // At once, before the body: the flag the app's control loop reads, and
+      // the app's stop on the stop worker. The reply follows on that worker
+      // (onComplete), so it comes after the app's onStop has returned.
+      stop_requested = true;
+      state.markStopped();
+      stop_worker->post([this] {
+        if (on_stop) on_stop();
+      });
     }
-    if (const auto refusal = on_goal(goal.x(), goal.y())) {
-      replyError(res, 400, *refusal);
-      return;
-    }
-    state.setGoal(goal);
-    replyJson(res, 200, {{"goal", {{"x", goal.x()}, {"y", goal.y()}}}});
+    return MHD_YES;
   }
 
-  void onStartRequest(httplib::Response& res) {
-    if (!on_start) {
-      replyError(res, 409, "start: this session starts on its own");
-      return;
-    }
-    if (state.started()) {
-      replyError(res, 409, "start: already started");
-      return;
-    }
-    on_start();
-    state.markStarted();
-    replyJson(res, 200, {{"started", true}});
+  MHD_Result onBody(Request& req, const char* data, std::size_t* size) {
+    if (req.body.size() + *size > options.max_body_bytes) return MHD_NO;  // a chunked body past the bound: close
+    req.body.append(data, *size);
+    *size = 0;
+    return MHD_YES;
   }
 
-  void onStopRequest(httplib::Response& res) {
-    // Synchronously, before the reply: the app zeros the robot in there.
-    if (on_stop) on_stop();
-    state.markStopped();
-    replyJson(res, 200, {{"stopped", true}});
-  }
-
-  void onVideo(httplib::Response& res) {
-    if (++streams > options.max_streams) {
-      --streams;
-      replyError(res, 503, "video: " + std::to_string(options.max_streams) +
-                               " viewers already; close one and reload");
-      return;
+  MHD_Result onComplete(MHD_Connection* c, Request& req) {
+    if (req.ticket) {  // resumed: the worker's reply is in
+      const auto reply = deferred.reply(req.ticket);
+      send(c, reply ? *reply : errorReply(503, "console: shutting down"), false, options.token);
+      return MHD_YES;
     }
-    auto slot = std::make_shared<StreamSlot>(streams);
-    auto last = std::make_shared<std::uint64_t>(0);
-    auto next_due = std::make_shared<std::chrono::steady_clock::time_point>();
-    const auto min_period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-        std::chrono::duration<double>(options.max_video_fps > 0 ? 1.0 / options.max_video_fps : 0.0));
-    res.set_header("Cache-Control", "no-cache, no-store");
-    res.set_content_provider(
-        std::string("multipart/x-mixed-replace; boundary=") + kBoundary,
-        [this, slot, last, next_due, min_period](std::size_t, httplib::DataSink& sink) {
-          // Pace the stream (this is the viewer's own worker thread), in
-          // short sleeps so that stop() ends it promptly.
-          while (std::chrono::steady_clock::now() < *next_due && !stopping)
-            std::this_thread::sleep_for(std::min<std::chrono::steady_clock::duration>(
-                *next_due - std::chrono::steady_clock::now(), std::chrono::milliseconds(50)));
-          const EncodedFrame frame = encoder.waitNewer(*last, 0.25);
-          if (stopping || encoder.isShutdown()) return false;
-          if (frame.seq == *last || !frame.jpeg) return sink.is_writable();
-          *last = frame.seq;
-          *next_due = std::chrono::steady_clock::now() + min_period;
-          std::string part = std::string("--") + kBoundary +
-                             "\r\nContent-Type: image/jpeg\r\nContent-Length: " +
-                             std::to_string(frame.jpeg->size()) + "\r\n\r\n";
-          part += *frame.jpeg;
-          part += "\r\n";
-          return sink.is_writable() && sink.write(part.data(), part.size());
+    guard.busy(entryOf(c));
+    switch (req.route) {
+      case Route::Asset: sendAsset(c, req); break;
+      case Route::State: send(c, jsonReply(200, state.stateJson(encoder.latest().seq)), false, options.token); break;
+      case Route::Scene: defer(c, req, *reply_worker, [this] { return jsonReply(200, state.sceneJson()); }); break;
+      case Route::MapPng:
+        defer(c, req, *reply_worker, [this] {
+          std::string png = state.mapPng();
+          if (png.empty()) return errorReply(404, "map: no map yet");
+          return HttpReply{200, std::move(png), "image/png"};
         });
+        break;
+      case Route::History: onHistory(c, req); break;
+      case Route::FrameJpg: {
+        const EncodedFrame frame = encoder.latest();
+        if (!frame.jpeg) {
+          send(c, errorReply(404, "video: no frame yet"), false, options.token);
+        } else {
+          send(c, HttpReply{200, *frame.jpeg, "image/jpeg"}, false, options.token);
+        }
+        break;
+      }
+      case Route::Video: onVideo(c); break;
+      case Route::Goal: onGoal(c, req); break;
+      case Route::Start: onStart(c, req); break;
+      case Route::Stop:
+        defer(c, req, *stop_worker, [] { return jsonReply(200, {{"stopped", true}}); });
+        break;
+      case Route::Unknown: send(c, errorReply(404, "no such endpoint"), false, options.token); break;
+    }
+    return MHD_YES;
   }
 
-  std::unique_ptr<httplib::Server> build() {
-    auto s = std::make_unique<httplib::Server>();
-    const auto workers = static_cast<std::size_t>(std::max(4, options.worker_threads));
-    s->new_task_queue = [workers] { return new httplib::ThreadPool(workers); };
-    // Idle keep-alive connections hold a worker: let them go soon (the page
-    // polls every 100-250 ms, so its connections are rarely idle that long).
-    s->set_keep_alive_timeout(2);
-    s->set_read_timeout(2, 0);
-    s->set_write_timeout(2, 0);
-    s->set_tcp_nodelay(true);
-    // SO_REUSEADDR only: SO_REUSEPORT (httplib's default) would let a second
-    // server silently share a port already in use.
-    s->set_socket_options([](socket_t sock) {
-      int yes = 1;
-      setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<const void*>(&yes), sizeof yes);
-    });
-    s->set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-      if (authorised(req)) return httplib::Server::HandlerResponse::Unhandled;
-      res.set_header("WWW-Authenticate", "Bearer");
-      replyError(res, 401,
-                 "this console needs its token: open " + req.path +
-                     "?token=... or send 'Authorization: Bearer ...' (see --ui-token)");
-      return httplib::Server::HandlerResponse::Handled;
-    });
-    s->Get("/api/state", [this](const httplib::Request&, httplib::Response& res) {
-      replyJson(res, 200, state.stateJson(encoder.latest().seq));
-    });
-    s->Get("/api/scene", [this](const httplib::Request&, httplib::Response& res) {
-      replyJson(res, 200, state.sceneJson());
-    });
-    s->Get("/api/map.png", [this](const httplib::Request&, httplib::Response& res) {
-      const std::string png = state.mapPng();
-      if (png.empty()) return replyError(res, 404, "map: no map yet");
-      res.set_content(png, "image/png");
-    });
-    s->Get("/api/history", [this](const httplib::Request& req, httplib::Response& res) {
-      std::uint64_t since = 0;
-      if (req.has_param("since")) {
-        try {
-          since = std::stoull(req.get_param_value("since"));
-        } catch (const std::exception&) {
-          return replyError(res, 400, "history: 'since' must be a tick number, got '" +
-                                          req.get_param_value("since") + "'");
-        }
+  void onHistory(MHD_Connection* c, Request& req) {
+    std::uint64_t since = 0;
+    if (req.history_since) {
+      try {
+        std::size_t used = 0;
+        since = std::stoull(*req.history_since, &used);
+        if (used != req.history_since->size()) throw std::invalid_argument(*req.history_since);
+      } catch (const std::exception&) {
+        return send(c, errorReply(400, "history: 'since' must be a tick number, got '" + *req.history_since + "'"),
+                    false, options.token);
       }
-      replyJson(res, 200, state.historyJson(since));
+    }
+    // Up to the whole ring (6000 ticks): built off the server's thread.
+    defer(c, req, *reply_worker, [this, since] { return jsonReply(200, state.historyJson(since)); });
+  }
+
+  void onVideo(MHD_Connection* c) {
+    const auto* fd = MHD_get_connection_info(c, MHD_CONNECTION_INFO_CONNECTION_FD);
+    MHD_Response* res = streams.open(c, fd ? fd->connect_fd : -1);
+    if (!res)
+      return send(c,
+                  errorReply(503, "video: " + std::to_string(options.max_streams) +
+                                      " viewers already; close one and reload"),
+                  false, options.token);
+    MHD_add_response_header(res, "Content-Type",
+                            (std::string("multipart/x-mixed-replace; boundary=") + kMjpegBoundary).c_str());
+    MHD_add_response_header(res, "Cache-Control", "no-cache, no-store");
+    MHD_queue_response(c, 200, res);
+    MHD_destroy_response(res);
+  }
+
+  void onGoal(MHD_Connection* c, Request& req) {
+    const auto parsed = parseGoal(req.body);
+    if (const auto* message = std::get_if<std::string>(&parsed))
+      return send(c, errorReply(400, *message), false, options.token);
+    if (!on_goal)
+      return send(c, errorReply(409, "goal: this session does not take goals from the console"), false,
+                  options.token);
+    const Vec2 goal = std::get<Vec2>(parsed);
+    // The app may plan to check it: on the app worker, never on this thread.
+    defer(c, req, *app_worker, [this, goal] {
+      if (closing) return errorReply(503, "console: shutting down");
+      if (const auto refused = on_goal(goal.x(), goal.y())) return errorReply(400, *refused);
+      state.setGoal(goal);
+      return jsonReply(200, {{"goal", {{"x", goal.x()}, {"y", goal.y()}}}});
     });
-    s->Get("/api/frame.jpg", [this](const httplib::Request&, httplib::Response& res) {
-      const EncodedFrame frame = encoder.latest();
-      if (!frame.jpeg) return replyError(res, 404, "video: no frame yet");
-      res.set_content(*frame.jpeg, "image/jpeg");
+  }
+
+  HttpReply stoppedRefusal() const {
+    return errorReply(409, "start: the operator pressed Stop; this session will not start (restart the app)");
+  }
+
+  void onStart(MHD_Connection* c, Request& req) {
+    if (!on_start) return send(c, errorReply(409, "start: this session starts on its own"), false, options.token);
+    if (stop_requested) return send(c, stoppedRefusal(), false, options.token);
+    if (state.started() || start_claimed.exchange(true))
+      return send(c, errorReply(409, "start: already started"), false, options.token);
+    defer(c, req, *app_worker, [this] {
+      // A Stop that came in while this waited wins.
+      if (stop_requested) return stoppedRefusal();
+      if (closing) return errorReply(503, "console: shutting down");
+      on_start();
+      state.markStarted();
+      return jsonReply(200, {{"started", true}});
     });
-    s->Post("/api/goal", [this](const httplib::Request& req, httplib::Response& res) {
-      onGoalRequest(req, res);
-    });
-    s->Post("/api/start",
-            [this](const httplib::Request&, httplib::Response& res) { onStartRequest(res); });
-    s->Post("/api/stop",
-            [this](const httplib::Request&, httplib::Response& res) { onStopRequest(res); });
-    s->Get("/video.mjpg", [this](const httplib::Request&, httplib::Response& res) { onVideo(res); });
-    s->Get(R"(/.*)", [this](const httplib::Request& req, httplib::Response& res) {
-      serveAsset(req, res);
-    });
-    return s;
+  }
+
+  ConnectionGuard::Entry* entryOf(MHD_Connection* c) const {
+    const auto* info = MHD_get_connection_info(c, MHD_CONNECTION_INFO_SOCKET_CONTEXT);
+    return info ? static_cast<ConnectionGuard::Entry*>(info->socket_context) : nullptr;
+  }
+
+  // ---- the server's callbacks ----
+
+  static MHD_Result handle(void* cls, MHD_Connection* c, const char* url, const char* method, const char*,
+                           const char* upload, std::size_t* upload_size, void** request_slot) {
+    Impl& self = *static_cast<Impl*>(cls);
+    auto* req = static_cast<Request*>(*request_slot);
+    if (!req) {
+      req = new Request;
+      *request_slot = req;
+      return self.onHead(c, *req, url, method);
+    }
+    if (*upload_size > 0) return self.onBody(*req, upload, upload_size);
+    return self.onComplete(c, *req);
+  }
+
+  static void completed(void* cls, MHD_Connection* c, void** request_slot, MHD_RequestTerminationCode) {
+    Impl& self = *static_cast<Impl*>(cls);
+    delete static_cast<Request*>(*request_slot);
+    *request_slot = nullptr;
+    self.guard.waiting(self.entryOf(c), monotonicNow());
+  }
+
+  static void connection(void* cls, MHD_Connection* c, void** socket_slot, MHD_ConnectionNotificationCode code) {
+    Impl& self = *static_cast<Impl*>(cls);
+    if (code == MHD_CONNECTION_NOTIFY_STARTED) {
+      const auto* fd = MHD_get_connection_info(c, MHD_CONNECTION_INFO_CONNECTION_FD);
+      const auto* addr = MHD_get_connection_info(c, MHD_CONNECTION_INFO_CLIENT_ADDRESS);
+      *socket_slot = self.guard.opened(fd ? fd->connect_fd : -1, clientAddress(addr ? addr->client_addr : nullptr),
+                                       monotonicNow());
+    } else {
+      self.guard.closed(static_cast<ConnectionGuard::Entry*>(*socket_slot));
+      *socket_slot = nullptr;
+    }
+  }
+
+  void housekeeping() {
+    std::unique_lock lock(housekeeper_mutex);
+    while (!housekeeper_quit) {
+      lock.unlock();
+      const double now = monotonicNow();
+      guard.reap(now);
+      streams.wake(now);
+      lock.lock();
+      housekeeper_cv.wait_for(lock, std::chrono::duration<double>(kHousekeepingPeriod),
+                              [this] { return housekeeper_quit; });
+    }
+  }
+
+  std::string url() const {
+    const auto& host = options.host;
+    const bool v6 = host.find(':') != std::string::npos;
+    return "http://" + (v6 ? "[" + host + "]" : host) + ":" + std::to_string(bound_port) + "/";
   }
 };
 
@@ -281,44 +456,98 @@ void ConsoleServer::onGoal(GoalHandler handler) { impl_->on_goal = std::move(han
 void ConsoleServer::onStart(std::function<void()> handler) { impl_->on_start = std::move(handler); }
 void ConsoleServer::onStop(std::function<void()> handler) { impl_->on_stop = std::move(handler); }
 
+namespace {
+
+/// The address to bind: an IP literal, or a name resolved (first answer).
+sockaddr_storage bindAddress(const std::string& host, int port, bool& v6) {
+  addrinfo hints{};
+  hints.ai_family = AF_UNSPEC;
+  hints.ai_socktype = SOCK_STREAM;
+  hints.ai_flags = AI_PASSIVE;
+  addrinfo* found = nullptr;
+  const std::string name = host.size() > 2 && host.front() == '[' ? host.substr(1, host.size() - 2) : host;
+  if (getaddrinfo(name.c_str(), nullptr, &hints, &found) != 0 || !found)
+    throw RuntimeFault("ui: cannot bind " + host + ": not an address of this machine");
+  sockaddr_storage out{};
+  std::memcpy(&out, found->ai_addr, found->ai_addrlen);
+  freeaddrinfo(found);
+  v6 = out.ss_family == AF_INET6;
+  if (v6)
+    reinterpret_cast<sockaddr_in6*>(&out)->sin6_port = htons(static_cast<std::uint16_t>(port));
+  else
+    reinterpret_cast<sockaddr_in*>(&out)->sin_port = htons(static_cast<std::uint16_t>(port));
+  return out;
+}
+
+}  // namespace
+
 void ConsoleServer::start() {
-  if (impl_->http) return;
-  impl_->stopping = false;
-  impl_->http = impl_->build();
-  const auto& host = impl_->options.host;
-  int port = impl_->options.port;
-  if (port == 0) {
-    port = impl_->http->bind_to_any_port(host);
-    if (port <= 0) throw RuntimeFault("ui: cannot bind " + host + " (any port)");
-  } else if (!impl_->http->bind_to_port(host, port)) {
-    throw RuntimeFault("ui: cannot bind " + host + ":" + std::to_string(port) +
+  Impl& d = *impl_;
+  if (d.daemon) return;
+  const ConsoleOptions& o = d.options;
+  bool v6 = false;
+  sockaddr_storage addr = bindAddress(o.host, o.port, v6);
+  d.stop_worker = std::make_unique<SerialWorker>();
+  d.app_worker = std::make_unique<SerialWorker>();
+  d.reply_worker = std::make_unique<SerialWorker>();
+  // One thread reads every connection (epoll) and never waits: callbacks
+  // into the app and slow replies run on the workers, video streams suspend
+  // while they have nothing to send. The connection limit is above the
+  // guard's cap: connections the guard closed count until the server
+  // notices, which must not refuse the new one that made room.
+  unsigned flags = MHD_USE_EPOLL_INTERNAL_THREAD | MHD_ALLOW_SUSPEND_RESUME;
+  if (v6) flags |= MHD_USE_IPv6;
+  d.daemon = MHD_start_daemon(
+      flags, static_cast<std::uint16_t>(o.port), nullptr, nullptr, &Impl::handle, &d,
+      MHD_OPTION_SOCK_ADDR, reinterpret_cast<sockaddr*>(&addr),
+      MHD_OPTION_CONNECTION_LIMIT, static_cast<unsigned>(2 * std::max(1, o.max_connections) + 16),
+      MHD_OPTION_CONNECTION_TIMEOUT, static_cast<unsigned>(std::max(1.0, std::ceil(o.idle_timeout))),
+      MHD_OPTION_CONNECTION_MEMORY_LIMIT, static_cast<std::size_t>(o.connection_memory),
+      MHD_OPTION_NOTIFY_COMPLETED, &Impl::completed, &d,
+      MHD_OPTION_NOTIFY_CONNECTION, &Impl::connection, &d,
+      MHD_OPTION_END);
+  if (!d.daemon) {
+    d.stop_worker.reset();
+    d.app_worker.reset();
+    d.reply_worker.reset();
+    throw RuntimeFault("ui: cannot bind " + o.host + ":" + std::to_string(o.port) +
                        " (in use, or not an address of this machine)");
   }
-  impl_->bound_port = port;
-  impl_->listener = std::thread([this] { impl_->http->listen_after_bind(); });
-  // httplib's stop() does nothing until the listener runs: wait for it, so a
-  // stop() right after start() cannot leave the thread blocked in accept().
-  for (int i = 0; i < 500 && !impl_->http->is_running(); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const MHD_DaemonInfo* info = MHD_get_daemon_info(d.daemon, MHD_DAEMON_INFO_BIND_PORT);
+  d.bound_port = info ? info->port : o.port;
+  d.served.emplace(o.host, d.bound_port);
+  d.housekeeper_quit = false;
+  d.housekeeper = std::thread([&d] { d.housekeeping(); });
 }
 
 void ConsoleServer::stop() {
-  if (!impl_ || !impl_->http) return;
-  impl_->stopping = true;
-  impl_->encoder.shutdown();  // wakes every stream, which then ends
-  impl_->http->stop();
-  if (impl_->listener.joinable()) impl_->listener.join();
-  impl_->http.reset();
+  if (!impl_ || !impl_->daemon) return;
+  Impl& d = *impl_;
+  d.closing = true;
+  // No connection may stay suspended when the daemon stops: end the
+  // streams, answer the deferred requests, then stop.
+  d.encoder.shutdown();
+  d.streams.shutdown();
+  d.deferred.shutdown(errorReply(503, "console: shutting down"));
+  {
+    std::lock_guard lock(d.housekeeper_mutex);
+    d.housekeeper_quit = true;
+  }
+  d.housekeeper_cv.notify_all();
+  if (d.housekeeper.joinable()) d.housekeeper.join();
+  MHD_stop_daemon(d.daemon);
+  d.daemon = nullptr;
+  // The workers finish what they run (an app callback) and drop the rest.
+  d.stop_worker.reset();
+  d.app_worker.reset();
+  d.reply_worker.reset();
 }
 
-std::string ConsoleServer::url() const {
-  const auto& host = impl_->options.host;
-  const bool v6 = host.find(':') != std::string::npos;
-  return "http://" + (v6 ? "[" + host + "]" : host) + ":" + std::to_string(impl_->bound_port) +
-         "/";
-}
+std::string ConsoleServer::url() const { return impl_->url(); }
 
 int ConsoleServer::port() const { return impl_->bound_port; }
+
+bool ConsoleServer::stopRequested() const { return impl_->stop_requested.load(); }
 
 void ConsoleServer::setScene(const SceneInfo& scene) { impl_->state.setScene(scene); }
 void ConsoleServer::publishTick(const TickInfo& tick) { impl_->state.publishTick(tick); }

@@ -1,11 +1,15 @@
 #pragma once
-// The operator's console: an HTTP server (cpp-httplib) with the page, a JSON
-// API and the live camera overlay as MJPEG (ui/README.md lists the endpoints).
+// The operator's console: an HTTP server (GNU libmicrohttpd) with the page, a
+// JSON API and the live camera overlay as MJPEG (ui/README.md lists the
+// endpoints and the limits that keep slow or hostile clients from holding it).
 //
 // Threading: the publish* calls come from the control loop and never block
 // it: they copy under a short mutex and return; JSON is built and JPEGs are
-// encoded on the server's or the encoder's threads. The callbacks run on a
-// server thread, in the request handler, before the reply is sent.
+// encoded on the server's, a worker's or the encoder's threads. One thread
+// reads every connection and never waits for the app: onStop runs on a
+// worker of its own, onGoal and onStart on another; the request's reply is
+// sent when the callback has returned.
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -22,8 +26,25 @@ struct ConsoleOptions {
   std::string host = "127.0.0.1";
   int port = 0;       ///< 0: any free port (url() tells which)
   std::string token;  ///< required when host is not a loopback address
-  int worker_threads = 32;  ///< HTTP workers: page, API and the MJPEG streams
   int max_streams = 8;      ///< concurrent /video.mjpg viewers; more get 503
+  /// Open connections in all and from one client address. Past a cap the
+  /// connection that has waited longest without sending a complete request
+  /// is closed to make room (only when every other one is busy is the new
+  /// one closed), so a fresh request gets in however many clients trickle.
+  int max_connections = 128;
+  int max_connections_per_client = 64;
+  /// s a connection has to send a whole request (head and body), counted
+  /// from its connect or from the end of its previous reply; then it is closed.
+  double request_timeout = 5.0;
+  /// s without any traffic (e.g. a viewer that stopped reading) before a
+  /// connection is closed.
+  double idle_timeout = 15.0;
+  /// Bytes of a request body at most (the API's bodies are < 1 KB); a longer
+  /// Content-Length is refused with 413 before any of it is read.
+  std::size_t max_body_bytes = 64 * 1024;
+  /// Bytes of memory per connection; the request head (request line and
+  /// headers) must fit in about half of it, else 431.
+  std::size_t connection_memory = 32 * 1024;
   std::size_t history_capacity = 6000;  ///< ticks kept for /api/history
   int jpeg_quality = 80;
   /// Frames per second per viewer at most: a console needs no more, and
@@ -55,6 +76,9 @@ class ConsoleServer {
   /// http://HOST:PORT/ once started.
   std::string url() const;
   int port() const;
+  /// True from the moment a POST /api/stop passed the access checks, before
+  /// onStop runs: lock-free, for the app's control loop to read every tick.
+  bool stopRequested() const;
 
   // Data in, from the control loop.
   void setScene(const SceneInfo& scene);

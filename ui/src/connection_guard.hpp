@@ -1,0 +1,75 @@
+#pragma once
+// Keeps slow and hostile clients from holding the console's connections:
+// a cap on open connections per client address and in all, and a deadline
+// for each request. A connection is "waiting" from its connect (or from the
+// end of its previous reply) until its request is complete (head and body);
+// only waiting connections are closed to make room or at the deadline, so a
+// request the console is answering, or a video stream, is never cut. When a
+// cap is reached the oldest waiting connection is closed rather than the
+// new one refused: the operator's fresh request gets in however many
+// clients trickle, as long as it is sent at once.
+//
+// Closing is shutdown(2) on the socket: the HTTP server notices at its next
+// read and frees the connection itself (it still owns the descriptor, which
+// closed() releases before the server closes it, so a descriptor number is
+// never shut down after reuse). Thread-safe.
+#include <cstddef>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace cp::ui {
+
+struct ConnectionLimits {
+  int max_connections = 128;
+  int max_per_client = 64;
+  double request_timeout_s = 5.0;
+};
+
+class ConnectionGuard {
+ public:
+  struct Entry;
+
+  explicit ConnectionGuard(const ConnectionLimits& limits);
+  ~ConnectionGuard();
+  ConnectionGuard(const ConnectionGuard&) = delete;
+  ConnectionGuard& operator=(const ConnectionGuard&) = delete;
+
+  /// A connection from `client` (its address, no port) on socket `fd` at
+  /// time `now` (s, monotonic). Over a cap, closes the oldest waiting
+  /// connection of that client (or of all) or, when every other one is
+  /// busy, this one. The entry lives until closed().
+  Entry* opened(int fd, const std::string& client, double now);
+  /// Its request is complete: it is no longer waiting.
+  void busy(Entry* e);
+  /// Its reply is done and it stays open for the next request.
+  void waiting(Entry* e, double now);
+  /// The server closed it (before it closes the socket).
+  void closed(Entry* e);
+  /// Closes every connection that has waited longer than the deadline;
+  /// returns how many.
+  int reap(double now);
+
+  struct Counts {
+    int open = 0;        ///< connections not yet closed by the server
+    long evicted = 0;    ///< closed to make room for a new one
+    long timed_out = 0;  ///< closed at the request deadline
+    long refused = 0;    ///< new ones closed at once: every other one was busy
+  };
+  Counts counts() const;
+
+ private:
+  /// Shuts the socket down; false when it already was.
+  bool close(Entry& e);
+  /// The oldest waiting, not yet closed entry (of `client` when not empty), other than `except`.
+  Entry* oldestWaiting(const std::string& client, const Entry* except) const;
+  int liveCount(const std::string& client) const;
+
+  ConnectionLimits limits_;
+  mutable std::mutex mutex_;
+  std::vector<std::unique_ptr<Entry>> entries_;
+  Counts counts_;
+};
+
+}  // namespace cp::ui
