@@ -1,7 +1,7 @@
 # calib: camera intrinsics (chessboard / ChArUco), camera pose over the floor
 # from anchor tags, an onboard camera's pose on the robot, printable tag images.
 add_library(calib
-  src/atomic_file.cpp
+  src/atomic_image.cpp
   src/board.cpp
   src/coverage.cpp
   src/view_collector.cpp

@@ -4,6 +4,7 @@ add_library(core
   src/corridor.cpp
   src/config.cpp
   src/camera_info.cpp
+  src/atomic_file.cpp
   src/logging.cpp
   src/telemetry.cpp
   src/tag_mount.cpp)

@@ -18,7 +18,7 @@
 #include <optional>
 #include <thread>
 
-#include "calib/atomic_file.hpp"
+#include "calib/atomic_image.hpp"
 #include "calib/floor_calibration.hpp"
 #include "calib/intrinsics.hpp"
 #include "calib/on_robot_calibration.hpp"

@@ -14,7 +14,7 @@
 #include <set>
 #include <tuple>
 
-#include "calib/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "perception/floor_pose.hpp"
 #include "perception/tag_pose.hpp"
@@ -454,8 +454,7 @@ void saveOnRobotCalibration(const OnRobotResult& r, const std::string& intrinsic
     e << YAML::EndMap;
   }
   e << YAML::EndSeq << YAML::EndMap;
-  const std::string text = std::string(e.c_str()) + "\n";
-  writeFileAtomically(file, std::vector<unsigned char>(text.begin(), text.end()));
+  writeFileAtomically(file, std::string(e.c_str()) + "\n");
 }
 
 std::string onRobotSceneLine(const CameraBodyPose& p) {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "calib/atomic_file.hpp"
+#include "calib/atomic_image.hpp"
 #include "core/errors.hpp"
 
 namespace cp::calib {

@@ -1,8 +1,9 @@
 #include "core/camera_info.hpp"
 
 #include <cmath>
-#include <fstream>
+#include <string>
 
+#include "core/atomic_file.hpp"
 #include "core/config.hpp"
 
 namespace cp {
@@ -69,14 +70,7 @@ void saveCameraIntrinsics(const CameraIntrinsics& c, const std::filesystem::path
   matrix("rectification_matrix", 3, 3, {1, 0, 0, 0, 1, 0, 0, 0, 1});
   matrix("projection_matrix", 3, 4, {c.K[0], c.K[1], c.K[2], 0, c.K[3], c.K[4], c.K[5], 0, 0, 0, 1, 0});
   e << YAML::EndMap;
-  const std::filesystem::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw InputError(file.string() + ": cannot write");
-    out << e.c_str() << "\n";
-    if (!out) throw InputError(file.string() + ": write failed");
-  }
-  std::filesystem::rename(tmp, file);
+  writeFileAtomically(file, std::string(e.c_str()) + "\n");
 }
 
 }  // namespace cp

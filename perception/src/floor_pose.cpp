@@ -6,8 +6,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
+#include <string>
 
+#include "core/atomic_file.hpp"
 #include "core/config.hpp"
 #include "core/errors.hpp"
 #include "perception/tag_pose.hpp"
@@ -71,24 +72,7 @@ void saveFloorCalibration(const FloorCalibration& c, const std::filesystem::path
   e << YAML::Key << "reprojection_error_px" << YAML::Value << c.reprojection_error_px;
   e << YAML::Key << "anchor_ids" << YAML::Value << YAML::Flow << c.anchor_ids;
   e << YAML::EndMap;
-  const std::filesystem::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw InputError(file.string() + ": cannot write");
-    out << e.c_str() << "\n";
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw InputError(file.string() + ": write failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw InputError(file.string() + ": cannot replace: " + ec.message());
-  }
+  writeFileAtomically(file, std::string(e.c_str()) + "\n");
 }
 
 FloorCalibration estimateFloorFromAnchors(const std::vector<TagDetection>& detections, const TagLayout& layout,

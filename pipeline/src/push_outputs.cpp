@@ -3,8 +3,9 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
-#include <fstream>
+#include <string>
 
+#include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "planning/plan_io.hpp"
 #include "plots/activation_figure.hpp"
@@ -105,14 +106,13 @@ void writeSummaryJson(const SessionResult& r, const std::filesystem::path& file)
                       {"timing_median", timesJson(r.timing_median)},
                       {"timing_p99", timesJson(r.timing_p99)},
                       {"perception", perceptionJson(r.perception)}};
-  const std::filesystem::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << j.dump(2) << "\n";
-    out.flush();
-    if (!out) throw RuntimeFault(file.string() + ": cannot write (disk full?)");
+  try {
+    writeFileAtomically(file, j.dump(2) + "\n");
+  } catch (const InputError& e) {
+    // Written when the push has ended: the folder was writable at its
+    // start, so a failure now is the disk's (full), a runtime fault.
+    throw RuntimeFault(std::string(e.what()) + " (disk full?)");
   }
-  std::filesystem::rename(tmp, file);
 }
 
 }  // namespace cp::pipeline

@@ -37,7 +37,8 @@ class PushOutputs : public SessionObserver {
   std::optional<PlanInfo> plan_;
 };
 
-/// Writes summary.json atomically (a temporary file renamed over the old one).
+/// Writes summary.json atomically (core's writeFileAtomically: a temporary
+/// file renamed over the old one). A failure is a RuntimeFault naming the file.
 void writeSummaryJson(const SessionResult& r, const std::filesystem::path& file);
 
 /// Collects the telemetry rows of the push ticks in memory (eval's figures, tests).
