@@ -22,6 +22,16 @@ std::vector<ObjectSpec> standardObjects() {
   return v;
 }
 
+namespace {
+b2Body* createBody(b2World& world, b2BodyType type, const Vec2& at, double angle) {
+  b2BodyDef def;
+  def.type = type;
+  def.position.Set(static_cast<float>(at.x()), static_cast<float>(at.y()));
+  def.angle = static_cast<float>(angle);
+  return world.CreateBody(&def);
+}
+}  // namespace
+
 std::vector<Vec2> straightPath(double length) {
   return {Vec2(0.0, 0.0), Vec2(length, 0.0)};
 }
@@ -57,11 +67,7 @@ TrialResult runTrial(PushController& controller, const TrialSpec& spec) {
   const Vec2 start = path.front();
   const Vec2 tangent = path.tangentAt(0.0);
   const double heading = std::atan2(tangent.y(), tangent.x());
-  b2BodyDef obj_def;
-  obj_def.type = b2_dynamicBody;
-  obj_def.position.Set(static_cast<float>(start.x()), static_cast<float>(start.y()));
-  obj_def.angle = static_cast<float>(heading);
-  b2Body* obj = world.CreateBody(&obj_def);
+  b2Body* obj = createBody(world, b2_dynamicBody, start, heading);
   b2FixtureDef fix;
   b2CircleShape circle;
   b2PolygonShape poly;
@@ -101,11 +107,7 @@ TrialResult runTrial(PushController& controller, const TrialSpec& spec) {
   std::uniform_real_distribution<double> lateral(-0.1, 0.1);
   const Vec2 normal_dir(-tangent.y(), tangent.x());
   const Vec2 r0 = start - tangent * (spec.robot_radius + r_obj + 0.15) + normal_dir * lateral(rng);
-  b2BodyDef rob_def;
-  rob_def.type = b2_kinematicBody;
-  rob_def.position.Set(static_cast<float>(r0.x()), static_cast<float>(r0.y()));
-  rob_def.angle = static_cast<float>(heading);
-  b2Body* robot = world.CreateBody(&rob_def);
+  b2Body* robot = createBody(world, b2_kinematicBody, r0, heading);
   b2CircleShape rc;
   rc.m_radius = static_cast<float>(spec.robot_radius);
   b2FixtureDef rf;

@@ -6,7 +6,6 @@
 // on a full disk), set only around the one write.
 #include <gtest/gtest.h>
 #include <sys/resource.h>
-#include <unistd.h>
 
 #include <csignal>
 #include <filesystem>
@@ -17,18 +16,15 @@
 #include "core/atomic_file.hpp"
 #include "core/camera_info.hpp"
 #include "core/errors.hpp"
+#include "error_message.hpp"
+#include "fresh_dir.hpp"
 
 using namespace cp;
+using cp::test::freshDir;
+using cp::test::messageOf;
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path freshDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("cp_atomic_" + std::to_string(getpid()) + "_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 std::string readAll(const fs::path& f) {
   std::ifstream in(f, std::ios::binary);
@@ -59,21 +55,10 @@ class FileSizeLimit {
   bool ok_ = false;
 };
 
-/// The message of the InputError `f` throws; empty when it throws none.
-template <typename F>
-std::string inputErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 }  // namespace
 
 TEST(AtomicFile, WritesEveryByteAndLeavesNoTemporary) {
-  const fs::path f = freshDir("bytes") / "out.bin";
+  const fs::path f = freshDir("atomic_bytes") / "out.bin";
   const std::string content("a\0b\nc\r\n\xff", 8);
   writeFileAtomically(f, content);
   EXPECT_EQ(readAll(f), content);
@@ -81,23 +66,23 @@ TEST(AtomicFile, WritesEveryByteAndLeavesNoTemporary) {
 }
 
 TEST(AtomicFile, ReplacesALongerFileWhole) {
-  const fs::path f = freshDir("replace") / "out.txt";
+  const fs::path f = freshDir("atomic_replace") / "out.txt";
   writeFileAtomically(f, std::string(5000, 'x'));
   writeFileAtomically(f, "short\n");
   EXPECT_EQ(readAll(f), "short\n");
 }
 
 TEST(AtomicFile, AMissingFolderIsAnInputErrorNamingTheFile) {
-  const fs::path f = freshDir("missing") / "no_such_dir" / "out.yaml";
-  const std::string what = inputErrorOf([&] { writeFileAtomically(f, "x"); });
+  const fs::path f = freshDir("atomic_missing") / "no_such_dir" / "out.yaml";
+  const std::string what = messageOf([&] { writeFileAtomically(f, "x"); });
   EXPECT_EQ(what, f.string() + ": cannot write");
 }
 
 TEST(AtomicFile, AFailedReplaceKeepsTheTargetAndRemovesTheTemporary) {
   // The target is a folder with a file in it: the rename over it fails.
-  const fs::path f = freshDir("rename") / "out.yaml";
+  const fs::path f = freshDir("atomic_rename") / "out.yaml";
   fs::create_directories(f / "inside");
-  const std::string what = inputErrorOf([&] { writeFileAtomically(f, "x"); });
+  const std::string what = messageOf([&] { writeFileAtomically(f, "x"); });
   EXPECT_EQ(what.rfind(f.string() + ": cannot replace: ", 0), 0u) << what;
   EXPECT_GT(what.size(), (f.string() + ": cannot replace: ").size()) << "no reason given";
   EXPECT_TRUE(fs::is_directory(f / "inside"));
@@ -105,7 +90,7 @@ TEST(AtomicFile, AFailedReplaceKeepsTheTargetAndRemovesTheTemporary) {
 }
 
 TEST(AtomicFile, AFullDiskKeepsTheOldFileAndRemovesTheTemporary) {
-  const fs::path f = freshDir("full") / "out.txt";
+  const fs::path f = freshDir("atomic_full") / "out.txt";
   writeFileAtomically(f, "old\n");
   std::string what;
   {
@@ -113,7 +98,7 @@ TEST(AtomicFile, AFullDiskKeepsTheOldFileAndRemovesTheTemporary) {
     ASSERT_TRUE(limit.ok());
     // Small enough to stay in the stream's buffer (libstdc++ writes 1 kB and
     // more directly): the failure shows only when it is flushed.
-    what = inputErrorOf([&] { writeFileAtomically(f, std::string(600, 'n')); });
+    what = messageOf([&] { writeFileAtomically(f, std::string(600, 'n')); });
   }
   EXPECT_EQ(what, f.string() + ": write failed");
   EXPECT_EQ(readAll(f), "old\n");
@@ -121,7 +106,7 @@ TEST(AtomicFile, AFullDiskKeepsTheOldFileAndRemovesTheTemporary) {
 }
 
 TEST(CameraInfoFile, AFullDiskKeepsTheOldCalibrationWhole) {
-  const fs::path f = freshDir("camera") / "camera.yaml";
+  const fs::path f = freshDir("atomic_camera") / "camera.yaml";
   const CameraIntrinsics old_cam = CameraIntrinsics::fromFov(640, 480, 1.0);
   saveCameraIntrinsics(old_cam, f);
   const std::string before = readAll(f);
@@ -132,7 +117,7 @@ TEST(CameraInfoFile, AFullDiskKeepsTheOldCalibrationWhole) {
   {
     FileSizeLimit limit(100);
     ASSERT_TRUE(limit.ok());
-    what = inputErrorOf([&] { saveCameraIntrinsics(new_cam, f); });
+    what = messageOf([&] { saveCameraIntrinsics(new_cam, f); });
   }
   EXPECT_EQ(what, f.string() + ": write failed");
   EXPECT_EQ(readAll(f), before);
@@ -140,9 +125,9 @@ TEST(CameraInfoFile, AFullDiskKeepsTheOldCalibrationWhole) {
 }
 
 TEST(CameraInfoFile, AnUnreplaceableTargetIsAnInputErrorNamingTheFile) {
-  const fs::path f = freshDir("camera_dir") / "camera.yaml";
+  const fs::path f = freshDir("atomic_camera_dir") / "camera.yaml";
   fs::create_directories(f / "inside");
-  const std::string what = inputErrorOf([&] { saveCameraIntrinsics(CameraIntrinsics::fromFov(640, 480, 1.0), f); });
+  const std::string what = messageOf([&] { saveCameraIntrinsics(CameraIntrinsics::fromFov(640, 480, 1.0), f); });
   EXPECT_EQ(what.rfind(f.string() + ": cannot replace", 0), 0u) << what;
   EXPECT_FALSE(fs::exists(f.string() + ".tmp"));
 }

@@ -3,22 +3,16 @@
 #include <fstream>
 
 #include "core/config.hpp"
+#include "error_message.hpp"
 
 using namespace cp;
+using cp::test::messageOf;
 
 namespace {
 std::filesystem::path writeTemp(const std::string& name, const std::string& text) {
   const auto p = std::filesystem::temp_directory_path() / name;
   std::ofstream(p) << text;
   return p;
-}
-std::string messageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
 }
 }  // namespace
 

@@ -2,7 +2,6 @@
 // never stays behind; a file that cannot be written at the end of a push is
 // a runtime fault (exit 3) naming the file, never a std::filesystem error.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -10,23 +9,17 @@
 #include <string>
 
 #include "core/errors.hpp"
+#include "error_message.hpp"
+#include "fresh_dir.hpp"
 #include "pipeline/push_outputs.hpp"
 
 using namespace cp;
 using namespace cp::pipeline;
+using cp::test::freshDir;
 namespace fs = std::filesystem;
 
-namespace {
-fs::path freshDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("cp_outputs_" + std::to_string(getpid()) + "_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-}  // namespace
-
 TEST(SummaryJson, IsWrittenWholeWithoutATemporary) {
-  const fs::path f = freshDir("ok") / "summary.json";
+  const fs::path f = freshDir("summary_ok") / "summary.json";
   SessionResult r;
   r.delivered = true;
   r.end_state = "done";
@@ -42,14 +35,9 @@ TEST(SummaryJson, IsWrittenWholeWithoutATemporary) {
 
 TEST(SummaryJson, AFileThatCannotBeReplacedIsARuntimeFaultNamingIt) {
   // summary.json is a folder with a file in it: the rename over it fails.
-  const fs::path f = freshDir("dir") / "summary.json";
+  const fs::path f = freshDir("summary_dir") / "summary.json";
   fs::create_directories(f / "inside");
-  std::string what;
-  try {
-    writeSummaryJson(SessionResult{}, f);
-  } catch (const RuntimeFault& e) {
-    what = e.what();
-  }
+  const std::string what = cp::test::messageOf<RuntimeFault>([&] { writeSummaryJson(SessionResult{}, f); });
   EXPECT_EQ(what.rfind(f.string() + ": cannot replace", 0), 0u) << what;
   EXPECT_FALSE(fs::exists(f.string() + ".tmp"));
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/errors.hpp"
+#include "error_message.hpp"
 #include "sim/sim_config.hpp"
 
 using namespace cp;
@@ -10,14 +11,7 @@ using namespace cp::sim;
 
 namespace {
 YamlReader reader(const std::string& text) { return YamlReader(YAML::Load(text), "scene.yaml", "sim"); }
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string errorOf(const std::function<void()>& f) { return cp::test::messageOf(f); }
 }  // namespace
 
 TEST(SimConfig, KeysOverrideDefaults) {
