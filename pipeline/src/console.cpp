@@ -55,13 +55,18 @@ Console::Console(const ConsoleSetup& setup, const Scene& scene)
       robot_radius_(scene.robot_radius), object_radius_guess_(scene.object_radius.value_or(0.2)) {
   server_ = std::make_unique<ui::ConsoleServer>(consoleOptions(setup));
   goal_ = scene.goal;
+  // On the console's stop worker, which nothing else queues on: the zero
+  // goes out now, before the next tick, even while the loop's own command
+  // is in flight. The loop itself sees server_->stopRequested() at once.
   server_->onStop([this] {
     stop_ = true;
-    if (safety_) safety_->operatorStop("console Stop");  // zeros now, before the next tick
+    if (safety_) safety_->operatorStop("console Stop");
   });
   if (setup.hold) {
     server_->onGoal([this](double x, double y) { return checkGoal(x, y); });
-    server_->onStart([this] { started_ = true; });
+    server_->onStart([this] {
+      if (!stop_) started_ = true;  // a Stop is final: nothing starts after it
+    });
   }
   server_->setScene(sceneInfo(map_, scene));
   server_->start();
@@ -75,7 +80,9 @@ Console::~Console() { server_->stop(); }
 void Console::bind(SessionControl& control, robot_io::SafetyLayer& safety) {
   safety_ = &safety;
   auto previous_stop = control.stop_requested;
-  control.stop_requested = [this, previous_stop] { return stop_.load() || (previous_stop && previous_stop()); };
+  control.stop_requested = [this, previous_stop] {
+    return stop_.load() || server_->stopRequested() || (previous_stop && previous_stop());
+  };
   if (setup_.hold) {
     control.holding = [this] { return !started_.load(); };
     control.goal = [this] {

@@ -234,8 +234,10 @@ struct RobotinoServer::Impl {
     moving = !twist->isZero();
     // Test hook (sim-server --log-level debug): each applied command with its
     // arrival on the monotonic clock, which the process tests share (the
-    // dead-man switch's zeros after a crash of `run`, tests/apps).
-    spdlog::debug("sim-server: omnidrive [{}, {}, {}] at {:.6f}", twist->vx, twist->vy, twist->wz, now);
+    // dead-man switch's zeros after a crash of `run`, tests/apps), and on the
+    // simulated clock (-1 without one), for delays measured in simulated time.
+    spdlog::debug("sim-server: omnidrive [{}, {}, {}] at {:.6f} sim {:.6f}", twist->vx, twist->vy, twist->wz, now,
+                  backend.simTime().value_or(-1.0));
     res.set_content(malformed ? kMalformed : "{}", kJson);
   }
 

@@ -5,7 +5,7 @@ add_library(ui_fake_session STATIC fake_session.cpp)
 target_link_libraries(ui_fake_session PUBLIC ui PRIVATE cp_warnings)
 
 cp_add_test(test_ui
-  SOURCES test_console_api.cpp test_console_hostile.cpp
+  SOURCES test_console_api.cpp test_console_hostile.cpp test_console_limits.cpp
   LIBS ui cp_httplib nlohmann_json::nlohmann_json)
 
 cp_add_test(test_ui_browser

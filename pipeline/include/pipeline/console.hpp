@@ -1,7 +1,8 @@
 #pragma once
 // The operator's web console (ui::ConsoleServer) as an observer of the
 // push: it shows the plan, every tick and the camera overlay, and takes the
-// operator's Stop (the robot zeroed in the request, as Ctrl-C does), and
+// operator's Stop (the robot zeroed at once on the console's stop worker, as
+// Ctrl-C does, and the loop stopping at its next tick), and
 // with --hold a goal clicked on the map (refused when it lies in an
 // obstacle or cannot be reached) and Start. Publishing copies under a short
 // lock; serialising and JPEG encoding happen on the server's threads, so

@@ -1,0 +1,239 @@
+// The console's limits, one at a time, over raw loopback sockets: the
+// connection caps close the oldest waiting connection for a new one (never
+// a busy one), a request not completed in time is closed, an oversized head
+// is 431, an oversized body 413 before it is sent, and an app callback that
+// blocks holds up no other request.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "raw_http.hpp"
+#include "ui/console_server.hpp"
+
+using cp::test::RawConnection;
+using cp::test::bodyOf;
+using cp::test::postRequest;
+using cp::test::roundTrip;
+using cp::test::statusOf;
+using cp::ui::ConsoleOptions;
+using cp::ui::ConsoleServer;
+
+namespace {
+
+ConsoleOptions loopback() {
+  ConsoleOptions o;
+  o.host = "127.0.0.1";
+  o.port = 0;
+  return o;
+}
+
+std::string getState(int port) {
+  return "GET /api/state HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(port) + "\r\n\r\n";
+}
+
+/// A gate app callbacks wait at until the test opens it (bounded: 30 s).
+class Gate {
+ public:
+  void wait() {
+    std::unique_lock lock(mutex_);
+    ++waiting_;
+    cv_.notify_all();
+    cv_.wait_for(lock, std::chrono::seconds(30), [this] { return open_; });
+    --waiting_;
+  }
+  void open() {
+    std::lock_guard lock(mutex_);
+    open_ = true;
+    cv_.notify_all();
+  }
+  /// Waits until `n` callbacks are at the gate (bounded: 10 s).
+  bool reached(int n) {
+    std::unique_lock lock(mutex_);
+    return cv_.wait_for(lock, std::chrono::seconds(10), [&] { return waiting_ >= n; });
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool open_ = false;
+  int waiting_ = 0;
+};
+
+}  // namespace
+
+TEST(ConsoleLimits, AtTheCapTheOldestWaitingConnectionMakesRoomForANewRequest) {
+  auto o = loopback();
+  o.max_connections = 8;
+  ConsoleServer s(o);
+  s.start();
+  // Eight connections that never send a request fill the cap.
+  std::vector<std::unique_ptr<RawConnection>> idle;
+  for (int i = 0; i < 8; ++i) {
+    idle.push_back(std::make_unique<RawConnection>(s.port()));
+    ASSERT_GE(idle.back()->fd(), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // in order: idle[0] is the oldest
+  }
+  const std::string reply = roundTrip(s.port(), getState(s.port()));
+  EXPECT_EQ(statusOf(reply), 200) << reply;
+  EXPECT_TRUE(idle[0]->closedWithin(5.0)) << "the oldest waiting connection was kept";
+  EXPECT_FALSE(idle[7]->closedWithin(0.2)) << "the newest waiting connection was closed as well";
+}
+
+TEST(ConsoleLimits, OneClientsCapLeavesTheOthersAlone) {
+  auto o = loopback();
+  o.max_connections_per_client = 4;
+  ConsoleServer s(o);
+  s.start();
+  std::vector<std::unique_ptr<RawConnection>> idle;
+  for (int i = 0; i < 4; ++i) {
+    idle.push_back(std::make_unique<RawConnection>(s.port()));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  EXPECT_EQ(statusOf(roundTrip(s.port(), getState(s.port()))), 200);
+  EXPECT_TRUE(idle[0]->closedWithin(5.0));
+}
+
+TEST(ConsoleLimits, BusyConnectionsAreNeverClosedToMakeRoom) {
+  auto o = loopback();
+  o.max_connections = 2;
+  ConsoleServer s(o);
+  Gate gate;
+  s.onGoal([&](double, double) {
+    gate.wait();
+    return std::optional<std::string>();
+  });
+  s.onStop([&] { gate.wait(); });
+  s.start();
+  const int port = s.port();
+  // A goal and a stop the app holds (each on its own worker): both
+  // connections are busy, their requests are in.
+  RawConnection a(port), b(port);
+  ASSERT_TRUE(a.send(postRequest(port, "/api/goal", R"({"x": 1, "y": 1})")));
+  ASSERT_TRUE(b.send(postRequest(port, "/api/stop", "{}")));
+  ASSERT_TRUE(gate.reached(2));
+  // The third connection is the one closed: nothing else is waiting.
+  RawConnection c(port);
+  EXPECT_TRUE(c.closedWithin(5.0));
+  gate.open();
+  EXPECT_EQ(statusOf(a.readReply(10.0)), 200);
+  EXPECT_EQ(statusOf(b.readReply(10.0)), 200);
+}
+
+TEST(ConsoleLimits, ARequestNotCompletedInTimeIsClosed) {
+  auto o = loopback();
+  o.request_timeout = 0.5;
+  ConsoleServer s(o);
+  s.start();
+  RawConnection partial(s.port());
+  ASSERT_TRUE(partial.send("GET /api/state HTTP/1.1\r\nHost: 127.0.0.1:"));
+  EXPECT_TRUE(partial.closedWithin(10.0)) << "a half-sent request kept its connection";
+  // A kept-alive connection waits for its next request under the same deadline.
+  RawConnection kept(s.port());
+  ASSERT_TRUE(kept.send(getState(s.port())));
+  EXPECT_EQ(statusOf(kept.readReply(10.0)), 200);
+  EXPECT_TRUE(kept.closedWithin(10.0));
+}
+
+TEST(ConsoleLimits, OversizedHeadIs431AndOversizedBodyIs413BeforeItIsSent) {
+  ConsoleServer s(loopback());
+  std::atomic<int> goals{0};
+  s.onGoal([&](double, double) {
+    ++goals;
+    return std::optional<std::string>();
+  });
+  s.start();
+  const int port = s.port();
+  const std::string big_header = "X-Big: " + std::string(40000, 'a') + "\r\n";
+  const std::string head = roundTrip(port, "GET /api/state HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(port) +
+                                               "\r\n" + big_header + "\r\n");
+  EXPECT_EQ(statusOf(head), 431) << head.substr(0, 200);
+  // Only the head is sent: the answer comes without the body.
+  RawConnection c(port);
+  ASSERT_TRUE(c.send("POST /api/goal HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(port) +
+                     "\r\nContent-Type: application/json\r\nContent-Length: 65537\r\n\r\n"));
+  const std::string reply = c.readReply(10.0);
+  EXPECT_EQ(statusOf(reply), 413) << reply;
+  EXPECT_NE(bodyOf(reply).find("at most 65536"), std::string::npos) << reply;
+  // A chunked body past the bound ends the connection; nothing reaches the app.
+  RawConnection chunked(port);
+  ASSERT_TRUE(chunked.send("POST /api/goal HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(port) +
+                           "\r\nContent-Type: application/json\r\nTransfer-Encoding: chunked\r\n\r\n"));
+  const std::string piece = std::string("8000\r\n") + std::string(0x8000, ' ') + "\r\n";
+  for (int i = 0; i < 4 && chunked.send(piece); ++i) {
+  }
+  EXPECT_TRUE(chunked.closedWithin(10.0));
+  EXPECT_EQ(goals, 0);
+}
+
+TEST(ConsoleLimits, AGoalTheAppIsSlowToCheckHoldsUpNeitherStateNorStop) {
+  ConsoleServer s(loopback());
+  Gate gate;
+  std::atomic<int> stops{0};
+  s.onGoal([&](double, double) {
+    gate.wait();  // a planner run that takes its time
+    return std::optional<std::string>();
+  });
+  s.onStop([&] { ++stops; });
+  s.start();
+  const int port = s.port();
+  RawConnection goal(port);
+  ASSERT_TRUE(goal.send(postRequest(port, "/api/goal", R"({"x": 1, "y": 1})")));
+  ASSERT_TRUE(gate.reached(1));
+  EXPECT_EQ(statusOf(roundTrip(port, getState(port))), 200);
+  EXPECT_EQ(statusOf(roundTrip(port, postRequest(port, "/api/stop", "{}"))), 200);
+  EXPECT_EQ(stops, 1);
+  gate.open();
+  EXPECT_EQ(statusOf(goal.readReply(10.0)), 200);
+}
+
+TEST(ConsoleLimits, AStopCallbackThatBlocksHoldsUpNoOtherRequest) {
+  ConsoleServer s(loopback());
+  Gate gate;
+  std::atomic<bool> stop_returned{false};
+  s.onStop([&] {
+    gate.wait();  // e.g. a robot link that takes its time
+    stop_returned = true;
+  });
+  s.start();
+  const int port = s.port();
+  EXPECT_FALSE(s.stopRequested());
+  RawConnection stop(port);
+  ASSERT_TRUE(stop.send(postRequest(port, "/api/stop", "{}")));
+  ASSERT_TRUE(gate.reached(1));
+  // The flag is up before the app's callback has returned ...
+  EXPECT_TRUE(s.stopRequested());
+  // ... and the console goes on answering.
+  const std::string state = roundTrip(port, getState(port));
+  EXPECT_EQ(statusOf(state), 200);
+  EXPECT_NE(bodyOf(state).find("\"stopped\":true"), std::string::npos) << state;
+  EXPECT_FALSE(stop_returned);
+  gate.open();
+  // The reply says the app has stopped: it comes after the callback returned.
+  EXPECT_EQ(statusOf(stop.readReply(10.0)), 200);
+  EXPECT_TRUE(stop_returned);
+}
+
+TEST(ConsoleLimits, LoopbackNamesOfTheServedAddressAreItsOwn) {
+  ConsoleServer s(loopback());
+  s.start();
+  const int port = s.port();
+  const std::string p = std::to_string(port);
+  for (const std::string& host : std::vector<std::string>{"127.0.0.1:" + p, "localhost:" + p, "LOCALHOST:" + p,
+                                                          "[::1]:" + p, "localhost.:" + p}) {
+    const std::string r = roundTrip(port, "GET /api/state HTTP/1.1\r\nHost: " + host + "\r\n\r\n");
+    EXPECT_EQ(statusOf(r), 200) << host;
+  }
+  for (const std::string& host :
+       std::vector<std::string>{"", "127.0.0.1", "127.0.0.1:" + p + "0", "127.0.0.2:" + p, "::1:" + p}) {
+    const std::string line = host.empty() ? "" : "Host: " + host + "\r\n";
+    const std::string r = roundTrip(port, "GET /api/state HTTP/1.1\r\n" + line + "\r\n");
+    EXPECT_EQ(statusOf(r), 403) << "'" << host << "'";
+  }
+}
