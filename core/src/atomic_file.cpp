@@ -18,7 +18,7 @@ void writeFileAtomically(const std::filesystem::path& file, std::string_view con
     out.close();  // flushes: a full disk shows here at the latest
     if (!out) {
       std::filesystem::remove(tmp, ignored);
-      throw InputError(file.string() + ": write failed");
+      throw InputError(file.string() + ": write failed (disk full?)");
     }
   }
   std::error_code ec;

@@ -110,8 +110,8 @@ void writeSummaryJson(const SessionResult& r, const std::filesystem::path& file)
     writeFileAtomically(file, j.dump(2) + "\n");
   } catch (const InputError& e) {
     // Written when the push has ended: the folder was writable at its
-    // start, so a failure now is the disk's (full), a runtime fault.
-    throw RuntimeFault(std::string(e.what()) + " (disk full?)");
+    // start, so a failure now is the machine's (a full disk), not bad input.
+    throw RuntimeFault(e.what());
   }
 }
 

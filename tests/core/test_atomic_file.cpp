@@ -100,7 +100,7 @@ TEST(AtomicFile, AFullDiskKeepsTheOldFileAndRemovesTheTemporary) {
     // more directly): the failure shows only when it is flushed.
     what = messageOf([&] { writeFileAtomically(f, std::string(600, 'n')); });
   }
-  EXPECT_EQ(what, f.string() + ": write failed");
+  EXPECT_EQ(what, f.string() + ": write failed (disk full?)");
   EXPECT_EQ(readAll(f), "old\n");
   EXPECT_FALSE(fs::exists(f.string() + ".tmp"));
 }
@@ -119,7 +119,7 @@ TEST(CameraInfoFile, AFullDiskKeepsTheOldCalibrationWhole) {
     ASSERT_TRUE(limit.ok());
     what = messageOf([&] { saveCameraIntrinsics(new_cam, f); });
   }
-  EXPECT_EQ(what, f.string() + ": write failed");
+  EXPECT_EQ(what, f.string() + ": write failed (disk full?)");
   EXPECT_EQ(readAll(f), before);
   EXPECT_EQ(loadCameraIntrinsics(f).width, 640);
 }

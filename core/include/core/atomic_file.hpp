@@ -10,7 +10,7 @@ namespace cp {
 
 /// Writes `content` to `file` through `file`.tmp + rename. Throws
 /// InputError naming the file: "<file>: cannot write" (the temporary cannot
-/// be created), "<file>: write failed" (a full disk), "<file>: cannot
+/// be created), "<file>: write failed (disk full?)", "<file>: cannot
 /// replace: <reason>" (the rename failed).
 void writeFileAtomically(const std::filesystem::path& file, std::string_view content);
 
