@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/errors.hpp"
 #include "raw_http.hpp"
 #include "ui/console_server.hpp"
 
@@ -71,6 +72,7 @@ class Gate {
 TEST(ConsoleLimits, AtTheCapTheOldestWaitingConnectionMakesRoomForANewRequest) {
   auto o = loopback();
   o.max_connections = 8;
+  o.request_timeout = 60.0;  // no connection here is closed for its age
   ConsoleServer s(o);
   s.start();
   // Eight connections that never send a request fill the cap.
@@ -236,4 +238,27 @@ TEST(ConsoleLimits, LoopbackNamesOfTheServedAddressAreItsOwn) {
     const std::string r = roundTrip(port, "GET /api/state HTTP/1.1\r\n" + line + "\r\n");
     EXPECT_EQ(statusOf(r), 403) << "'" << host << "'";
   }
+}
+
+TEST(ConsoleLimits, ARequestWithoutTheTokenIsAnsweredAndItsConnectionClosed) {
+  auto o = loopback();
+  o.token = "t0k";
+  ConsoleServer s(o);
+  s.start();
+  RawConnection c(s.port());
+  ASSERT_TRUE(c.send(getState(s.port())));
+  EXPECT_EQ(statusOf(c.readReply(10.0)), 401);
+  EXPECT_TRUE(c.closedWithin(5.0)) << "an unauthenticated connection was kept open";
+}
+
+TEST(ConsoleLimits, AnIpv6LoopbackConsoleAnswersItsOwnAddress) {
+  auto o = loopback();
+  o.host = "::1";
+  ConsoleServer s(o);
+  try {
+    s.start();
+  } catch (const cp::RuntimeFault& e) {
+    GTEST_SKIP() << "no IPv6 loopback here: " << e.what();
+  }
+  EXPECT_EQ(s.url(), "http://[::1]:" + std::to_string(s.port()) + "/");
 }

@@ -107,8 +107,8 @@ bool splitHostPort(std::string_view value, std::string& name, int& port) {
 
 }  // namespace
 
-ServedAddress::ServedAddress(std::string_view bound_host, int port)
-    : port_(port), loopback_(isLoopbackHost(bound_host)) {
+ServedAddress::ServedAddress(std::string_view bound_host, int port, std::string_view bound_ip)
+    : ip_(lowercase(bound_ip)), port_(port), loopback_(isLoopbackHost(bound_host)) {
   host_ = lowercase(bound_host);
   if (host_.size() > 2 && host_.front() == '[' && host_.back() == ']') host_ = host_.substr(1, host_.size() - 2);
   wildcard_ = host_ == "0.0.0.0" || host_ == "::" || host_.empty();
@@ -117,10 +117,15 @@ ServedAddress::ServedAddress(std::string_view bound_host, int port)
 }
 
 bool ServedAddress::isOwnName(const std::string& name) const {
-  if (name == host_) return true;
+  if (name == host_ || (!ip_.empty() && name == ip_)) return true;
   if (loopback_ || wildcard_)
     if (name == "localhost" || name == "127.0.0.1" || name == "::1") return true;
-  if (wildcard_) return isIpLiteral(name) || (!machine_name_.empty() && name == machine_name_);
+  if (wildcard_) {
+    if (isIpLiteral(name)) return true;
+    // The machine's name, bare or qualified (HOSTNAME.local, HOSTNAME.lab.example).
+    return !machine_name_.empty() &&
+           (name == machine_name_ || name.rfind(machine_name_ + ".", 0) == 0);
+  }
   return false;
 }
 

@@ -26,13 +26,15 @@ bool tokensEqual(std::string_view a, std::string_view b);
 inline constexpr std::string_view kTokenCookie = "cp_ui_token";
 
 /// The address the console serves, for the Host and Origin checks. A
-/// request's Host must name it: the bound host and port, plus "localhost",
-/// "127.0.0.1" and "[::1]" with that port when bound to a loopback address;
-/// bound to a wildcard (0.0.0.0, ::), any IP literal, "localhost" or this
-/// machine's hostname with that port. A port left out of a header is 80.
+/// request's Host must name it: the bound host (as given, and the address it
+/// resolved to) with the bound port, plus "localhost", "127.0.0.1" and
+/// "[::1]" when bound to a loopback address; bound to a wildcard (0.0.0.0,
+/// ::), any IP literal, "localhost", this machine's hostname or a name
+/// that begins with it and a dot (HOSTNAME.local, its fully qualified
+/// name). Names compare without case; a port left out is 80.
 class ServedAddress {
  public:
-  ServedAddress(std::string_view bound_host, int port);
+  ServedAddress(std::string_view bound_host, int port, std::string_view bound_ip = {});
 
   /// True when a Host header value names the console (DNS rebinding defence).
   bool isOwnHost(std::string_view host_header) const;
@@ -44,6 +46,7 @@ class ServedAddress {
   bool isOwnName(const std::string& lowercase_name) const;
 
   std::string host_;  ///< lowercase, IPv6 without brackets
+  std::string ip_;    ///< the address host_ resolved to, lowercase
   int port_;
   bool loopback_, wildcard_;
   std::string machine_name_;  ///< gethostname(), lowercase

@@ -425,7 +425,8 @@ struct ConsoleServer::Impl {
   }
 
   std::string url() const {
-    const auto& host = options.host;
+    std::string host = options.host;
+    if (host.size() > 2 && host.front() == '[' && host.back() == ']') host = host.substr(1, host.size() - 2);
     const bool v6 = host.find(':') != std::string::npos;
     return "http://" + (v6 ? "[" + host + "]" : host) + ":" + std::to_string(bound_port) + "/";
   }
@@ -515,7 +516,12 @@ void ConsoleServer::start() {
   }
   const MHD_DaemonInfo* info = MHD_get_daemon_info(d.daemon, MHD_DAEMON_INFO_BIND_PORT);
   d.bound_port = info ? info->port : o.port;
-  d.served.emplace(o.host, d.bound_port);
+  char ip[INET6_ADDRSTRLEN] = {};
+  if (v6)
+    inet_ntop(AF_INET6, &reinterpret_cast<const sockaddr_in6*>(&addr)->sin6_addr, ip, sizeof ip);
+  else
+    inet_ntop(AF_INET, &reinterpret_cast<const sockaddr_in*>(&addr)->sin_addr, ip, sizeof ip);
+  d.served.emplace(o.host, d.bound_port, ip);
   d.housekeeper_quit = false;
   d.housekeeper = std::thread([&d] { d.housekeeping(); });
 }
