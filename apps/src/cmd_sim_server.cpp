@@ -20,6 +20,7 @@
 #include "core/errors.hpp"
 #include "core/logging.hpp"
 #include "sim/object_set.hpp"
+#include "sim/odometry_fault.hpp"
 #include "sim/overhead_renderer.hpp"
 #include "sim/robotino_server.hpp"
 #include "sim/robotino_world_backend.hpp"
@@ -43,6 +44,8 @@ struct SimServerOptions {
   bool empty = false;
   double stall_camera_at = -1.0;   // fault injection: s after start
   double stall_camera_for = 0.0;   // s
+  std::string odometry_fault = "none";  // fault injection: jump | freeze | backwards
+  double odometry_fault_after = 1.0;    // s after the first motion command
 };
 
 /// Everything the backend serves, kept alive for the server's lifetime.
@@ -131,7 +134,9 @@ int runSimServer(const SimServerOptions& o) {
   sp.port = o.port;
   sp.command_timeout = o.command_timeout;
   sp.mjpeg_fps = o.fps;
-  sim::RobotinoServer server(backend, sp);  // its /sim/time is the backend's simulated clock
+  sim::OdometryFaultBackend served(backend, sim::parseOdometryFault(o.odometry_fault, "--odometry-fault"),
+                                   o.odometry_fault_after);
+  sim::RobotinoServer server(served, sp);  // its /sim/time is the backend's simulated clock
   robot_io::StopGuard guard;  // SIGINT/SIGTERM end the loop below
   backend.start();
   server.start();
@@ -175,6 +180,10 @@ Registration reg{"sim-server", [](CLI::App& parent) {
                                    "fault injection: stall the camera stream this many seconds after start");
                    cmd->add_option("--stall-camera-for", o->stall_camera_for,
                                    "fault injection: for this many seconds");
+                   cmd->add_option("--odometry-fault", o->odometry_fault,
+                                   "fault injection: none | jump (10 m along x) | freeze | backwards (seq)");
+                   cmd->add_option("--odometry-fault-after", o->odometry_fault_after,
+                                   "fault injection: seconds after the first motion command (default 1)");
                    cmd->add_flag("--empty", o->empty,
                                  "an empty floor with a 0.4 m box 0.8 m ahead, instead of the scene "
                                  "(default scene: --config, else the embedded data/scene.yaml)");

@@ -33,7 +33,10 @@ bool CameraStateSource::next(TickState& out) {
   }
   stall_start_ = -1.0;
   if (driver_) {
-    if (const auto o = driver_->odometry()) {
+    // Each sample once: the poller's latest is read again at every frame
+    // until the next arrives (odometry.csv holds each stamp once).
+    if (const auto o = driver_->odometry(); o && onRecordedClock(o->stamp) > last_odometry_stamp_) {
+      last_odometry_stamp_ = onRecordedClock(o->stamp);
       const std::array<double, 7> odo{o->x, o->y, o->phi, o->vx, o->vy, o->omega, static_cast<double>(o->seq)};
       tracker_.addOdometry(o->stamp, odo);
       if (recorder_) recorder_->recordOdometry(o->stamp, odo);

@@ -7,6 +7,7 @@
 #include "core/errors.hpp"
 #include "pipeline/camera_state_source.hpp"
 #include "pipeline/map_plan.hpp"
+#include "pipeline/odometry_watch.hpp"
 #include "pipeline/replay_state_source.hpp"
 #include "planning/map_io.hpp"
 #include "robot_io/dead_man_switch.hpp"
@@ -101,14 +102,18 @@ int runLivePush(const Scene& scene, const LiveRunOptions& opts, const std::files
 
   PushSession session(sp, planOnMap(map, planner, scene.robot_radius, scene.corridor), *controller, safety);
   PushRun run(opts.run, scene, out_dir, 30.0, WhenBehind::Drop);  // live: never lose time for a video
+  // Odometry that jumps, runs backwards or freezes while the robot is driven
+  // is not believed: a fault (robot_io/odometry_plausibility.hpp).
+  OdometryWatch odometry_watch(robot_io::plausibilityFor(scene.robot.safety), driverOdometryFeed(*driver));
+  session.addObserver(&odometry_watch);
   robot_io::Driver* d = driver.get();
   robot_io::DeadManSwitch* dm = deadman.get();
-  run.attach(session, safety, [d, dm]() -> std::optional<std::string> {
+  run.attach(session, safety, [d, dm, &odometry_watch]() -> std::optional<std::string> {
     if (d->state() == robot_io::ConnectionState::Failed) return "robot unreachable: " + d->lastError();
     // A lost supervisor could zero nothing should we die: stop now (exit 3).
     if (dm)
       if (auto lost = dm->check()) return lost;
-    return std::nullopt;
+    return odometry_watch.fault();
   });
   session.setOverlay([&tracker](cv::Mat& f, const Corridor* c, const TickState& st, const control::SkillOutput* o) {
     tracker->drawOverlay(f, c, st, o);
@@ -142,11 +147,15 @@ int runReplay(const Scene& scene, const ReplayOptions& opts, const std::filesyst
   if (background.empty() && std::filesystem::exists(input.dir / "background.png")) background = input.dir / "background.png";
   setBackgroundImage(*tracker, background);
   const std::string what = input.describe;
+  // The recorded odometry is checked as live odometry is, against the
+  // commands the replayed controller gives (those the recorded one gave).
+  OdometryWatch odometry_watch(robot_io::plausibilityFor(scene.robot.safety), recordedOdometryFeed(input.odometry));
   ReplayStateSource source(std::move(input.cameras), *tracker, std::move(input.odometry), input.clock);
 
   PushSession session(sp, planOnMap(map, planner, scene.robot_radius, scene.corridor), *controller, safety);
+  session.addObserver(&odometry_watch);
   PushRun run(opts.run, scene, out_dir, 30.0, WhenBehind::Wait);  // no clock to keep: the videos keep every frame
-  run.attach(session, safety, nullptr);
+  run.attach(session, safety, [&odometry_watch] { return odometry_watch.fault(); });
   session.setOverlay([&tracker](cv::Mat& f, const Corridor* c, const TickState& st, const control::SkillOutput* o) {
     tracker->drawOverlay(f, c, st, o);
   });
@@ -156,6 +165,10 @@ int runReplay(const Scene& scene, const ReplayOptions& opts, const std::filesyst
   const SessionResult r = session.run(source);
   spdlog::info("replay: {} frames, push would have ended {} ({}); outputs in {}", tracker->framesProcessed(),
                r.end_state, r.reason, out_dir.string());
+  if (const auto& implausible = odometry_watch.fault()) {
+    spdlog::error("replay: {}: {}", input.odometry_file.string(), *implausible);
+    return kExitRuntimeFault;
+  }
   return r.runtime_fault && tracker->framesProcessed() == 0 ? kExitBadInput : kExitOk;
 }
 

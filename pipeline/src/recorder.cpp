@@ -5,8 +5,11 @@
 
 #include <cctype>
 #include <cerrno>
-#include <cstring>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <optional>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -62,7 +65,7 @@ Recorder::Recorder(std::filesystem::path dir, RecordingLayout layout, WhenBehind
     : dir_(std::move(dir)), layout_(std::move(layout)), odometry_file_(dir_ / layout_.odometry),
       odometry_(odometry_file_) {
   if (!odometry_) throw InputError(odometry_file_.string() + ": cannot write");
-  odometry_ << "t,x,y,phi,vx,vy,omega,seq\n";
+  odometry_ << kOdometryHeader << "\n";
   for (std::size_t i = 0; i < layout_.cameras.size(); ++i) {
     RecordedCamera& c = layout_.cameras[i];
     const auto codecs = codecsFor(codec, recordedVideoStem(i, c.mount));
@@ -120,29 +123,64 @@ void Recorder::recordOdometry(double stamp, const std::array<double, 7>& o) {
   recording_ = false;
 }
 
+namespace {
+
+/// One cell as a finite number, the whole cell (no trailing text); nullopt otherwise.
+std::optional<double> finiteCell(const std::string& cell) {
+  if (cell.empty() || std::isspace(static_cast<unsigned char>(cell.front()))) return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(cell.c_str(), &end);
+  if (end != cell.c_str() + cell.size() || errno == ERANGE || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+}  // namespace
+
 std::vector<std::pair<double, std::array<double, 7>>> loadOdometryCsv(const std::filesystem::path& file) {
+  static const char* const kColumns[8] = {"t", "x", "y", "phi", "vx", "vy", "omega", "seq"};
   std::ifstream in(file);
   if (!in) throw InputError(file.string() + ": cannot open odometry file");
+  auto fail = [&](int line_no, const std::string& why) {
+    throw InputError(file.string() + ":" + std::to_string(line_no) + ": " + why);
+  };
   std::vector<std::pair<double, std::array<double, 7>>> out;
   std::string line;
-  int line_no = 0;
+  int line_no = 0, last_line = 0;
   while (std::getline(in, line)) {
     ++line_no;
-    if (line.empty() || !(std::isdigit(static_cast<unsigned char>(line[0])) || line[0] == '-')) continue;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line_no == 1) {
+      if (line != kOdometryHeader)
+        fail(1, std::string("expected the header ") + kOdometryHeader + " (got '" + line.substr(0, 80) + "')");
+      continue;
+    }
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;  // a blank line holds no sample
     std::stringstream ss(line);
     std::string cell;
-    std::vector<double> v;
+    std::array<double, 8> v{};
+    std::size_t n = 0;
     while (std::getline(ss, cell, ',')) {
-      try {
-        v.push_back(std::stod(cell));
-      } catch (const std::exception&) {
-        throw InputError(file.string() + ":" + std::to_string(line_no) + ": not a number: '" + cell + "'");
-      }
+      if (n == v.size()) fail(line_no, "more than 8 columns (t,x,y,phi,vx,vy,omega,seq)");
+      const std::optional<double> x = finiteCell(cell);
+      if (!x) fail(line_no, std::string(kColumns[n]) + ": not a finite number: '" + cell.substr(0, 40) + "'");
+      v[n++] = *x;
     }
-    if (v.size() != 8)
-      throw InputError(file.string() + ":" + std::to_string(line_no) + ": expected 8 columns (t,x,y,phi,vx,vy,omega,seq)");
+    if (n != v.size() || (!line.empty() && line.back() == ','))
+      fail(line_no, "expected 8 columns (t,x,y,phi,vx,vy,omega,seq), got " + std::to_string(n));
+    if (!(v[7] >= 0.0 && v[7] <= 9007199254740992.0 && v[7] == std::floor(v[7])))
+      fail(line_no, "seq: must be a whole number >= 0 (got '" + cell.substr(0, 40) + "')");
+    if (!out.empty() && !(v[0] > out.back().first)) {
+      char msg[200];
+      std::snprintf(msg, sizeof msg, "t %.6f %s line %d's %.6f (the samples must be in time order, each stamp once)",
+                    v[0], v[0] == out.back().first ? "repeats" : "is before", last_line, out.back().first);
+      fail(line_no, msg);
+    }
     out.push_back({v[0], {v[1], v[2], v[3], v[4], v[5], v[6], v[7]}});
+    last_line = line_no;
   }
+  if (line_no == 0) throw InputError(file.string() + ": empty (expected the header " + kOdometryHeader + " and samples)");
+  if (out.empty()) throw InputError(file.string() + ": no sample after the header (line 1)");
   return out;
 }
 

@@ -49,6 +49,8 @@ RecordingInput openRecording(const Scene& scene, const fs::path& video, const fs
   if (!in.odometry_file.empty() && !fs::exists(in.odometry_file))
     throw InputError(in.odometry_file.string() + ": missing (the recording's odometry" +
                      (in.clock == RecordingClock::Odometry ? ", which paces its replay)" : ")"));
+  // Read (and checked: sorted, finite, whole) before any video is opened.
+  if (!in.odometry_file.empty()) in.odometry = loadOdometryCsv(in.odometry_file);
 
   if (layout) {
     for (const RecordedCamera& c : layout->cameras) {
@@ -74,7 +76,6 @@ RecordingInput openRecording(const Scene& scene, const fs::path& video, const fs
     in.cameras.push_back({perception::openVideoFile(video), first.onboard(), first.latency});
     in.describe = video.string() + " (" + first.mount + ")";
   }
-  if (!in.odometry_file.empty()) in.odometry = loadOdometryCsv(in.odometry_file);
   if (in.clock == RecordingClock::Odometry && in.odometry.empty())
     throw InputError(in.odometry_file.string() + ": no sample (the recording's replay is paced by its odometry)");
   if (in.odometry_file.empty() && scene.onboardCamera())

@@ -57,6 +57,7 @@ class CameraStateSource : public StateSource {
   CameraSourceParams params_;
   double stall_start_ = -1.0;
   double now_ = 0.0;  ///< the last tick's time
+  double last_odometry_stamp_ = -1e300;  ///< the newest odometry sample taken
   std::string reason_ = "input ended";
 };
 

@@ -66,7 +66,13 @@ class Recorder {
   std::vector<std::unique_ptr<VideoFile>> videos_;  ///< one per camera, each encoding on its own thread
 };
 
+/// odometry.csv's first line.
+inline constexpr const char* kOdometryHeader = "t,x,y,phi,vx,vy,omega,seq";
+
 /// Reads odometry.csv as written by Recorder: (stamp, [x, y, phi, vx, vy, omega, seq]).
+/// InputError naming the file and line unless the first line is the header
+/// and every other (non-blank) line is 8 finite numbers, seq a whole number
+/// >= 0, each t later than the one before; and there is at least one sample.
 std::vector<std::pair<double, std::array<double, 7>>> loadOdometryCsv(const std::filesystem::path& file);
 
 }  // namespace cp::pipeline
