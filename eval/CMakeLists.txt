@@ -8,6 +8,7 @@ add_library(eval
   src/vision_rig.cpp
   src/batch.cpp
   src/report.cpp
+  src/tally.cpp
   src/figures.cpp
   src/world_config.cpp)
 target_include_directories(eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -2,6 +2,7 @@
 // controller, with trials.csv, summary.md and figures (docs/cli.md, docs/formats.md).
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -23,6 +24,10 @@
 namespace cp::app {
 namespace {
 
+// Declared upper bounds of the count options (the lower bound is 1).
+constexpr double kMaxTrials = 1e9;  // per (path, width, object); a sweep streams, so only time limits it
+constexpr double kMaxJobs = 256;    // worker threads
+
 struct EvalOptions {
   CommonOptions common;
   std::vector<std::string> controllers{"ours", "paper", "dipole", "lookahead"};
@@ -33,27 +38,25 @@ struct EvalOptions {
   std::string protocol = "ours";
   int trials = 5;
   std::uint64_t seed = 1;
-  int jobs = 0;
+  int jobs = 0;  // 0: all cores
   std::string shard = "1/1";
   std::string sensing = "noisy";
   std::string camera = "overhead";  // --sensing vision: overhead | onboard | both
-  double time_limit = 0;      // 0 = from config / default
-  double goal_tolerance = 0;  // 0 = from config / default
+  double time_limit = 0;      // 0: not given, from config / default (a given value is >= 1)
+  double goal_tolerance = 0;  // 0: not given, from config / default (a given value is >= 0.01)
   bool figures = true;
 };
 
+/// The names of a comma-separated list, each without surrounding blanks; empty entries dropped.
 std::vector<std::string> splitNames(const std::string& s) {
   std::vector<std::string> out;
-  std::string cur;
-  for (char c : s) {
-    if (c == ',') {
-      if (!cur.empty()) out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
+  std::size_t start = 0;
+  while (start <= s.size()) {
+    const std::size_t comma = std::min(s.find(',', start), s.size());
+    const std::size_t b = s.find_first_not_of(" \t", start);
+    if (b < comma) out.push_back(s.substr(b, s.find_last_not_of(" \t", comma - 1) + 1 - b));
+    start = comma + 1;
   }
-  if (!cur.empty()) out.push_back(cur);
   return out;
 }
 
@@ -64,22 +67,30 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
   cmd->add_option("--controllers", o->controllers, "controllers to compare")->delimiter(',');
   cmd->add_option("--paths", o->paths, "straight,sine")->delimiter(',');
   cmd->add_option("--widths", o->widths, "corridor widths in metres")->delimiter(',');
-  cmd->add_option("--objects", o->objects, "all | name,name,...");
+  cmd->add_option("--objects", o->objects, "all | name,name,...")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            return splitNames(text).empty() ? "must be all or name,name,... (got '" + text + "')" : std::string();
+          },
+          "all | NAME,..."));
   cmd->add_option("--objects-file", o->objects_file, "object set YAML (default data/objects.yaml)");
   cmd->add_option("--protocol", o->protocol, "ours (side starts, objects.yaml) | paper (behind starts, 5 trials, objects_paper.yaml)")
       ->check(CLI::IsMember({"ours", "paper"}));
   CLI::Option* trials_opt =
-      cmd->add_option("--trials", o->trials, "trials per (path, width, object) (default: the protocol's, 5)");
+      cmd->add_option("--trials", o->trials, "trials per (path, width, object) (default: the protocol's, 5)")
+          ->check(finiteInRange(1, kMaxTrials));
   cmd->add_option("--seed", o->seed, "base seed");
-  cmd->add_option("--jobs", o->jobs, "parallel trials (default: all cores)");
+  cmd->add_option("--jobs", o->jobs, "parallel trials (default: all cores)")->check(finiteInRange(1, kMaxJobs));
   cmd->add_option("--shard", o->shard, "run only shard K of N (K/N)");
   cmd->add_option("--sensing", o->sensing, "perfect | noisy | vision (the rendered camera and the real perception)")
       ->check(CLI::IsMember({"perfect", "noisy", "vision"}));
   CLI::Option* camera_opt = cmd->add_option(
       "--camera", o->camera,
       "--sensing vision: overhead (default) | onboard (the camera on the robot, data/scene_onboard.yaml's) | both");
-  cmd->add_option("--time-limit", o->time_limit, "seconds per trial");
-  cmd->add_option("--goal-tolerance", o->goal_tolerance, "metres");
+  cmd->add_option("--time-limit", o->time_limit, "seconds of simulated time per trial (default: the config's, 240)")
+      ->check(finiteInRange(eval::kTimeLimitRange.lo, eval::kTimeLimitRange.hi));
+  cmd->add_option("--goal-tolerance", o->goal_tolerance, "metres (default: the config's, 0.1)")
+      ->check(finiteInRange(eval::kGoalToleranceRange.lo, eval::kGoalToleranceRange.hi));
   cmd->add_flag("!--no-figures", o->figures, "skip the figures");
   return [o, trials_opt, camera_opt]() -> int {
     const auto out = prepareOutput(o->common, "eval");
@@ -123,28 +134,37 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
     std::vector<std::string> names;
     for (const auto& ob : objects) names.push_back(ob.name);
     for (const auto& n : proto.objects) sim::findObject(objects, n);
-    const auto specs = eval::expandTrials(proto, names);
+    eval::requireWidthsHoldRobot(proto.widths, cfg.world.robot_radius);
+    // Computed trial by trial: a sweep's memory does not grow with --trials.
+    const eval::TrialPlan plan(proto, names);
 
     const int jobs = o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    spdlog::info("eval: {} trials ({} controllers), protocol {}, {} jobs, sensing {}{}, shard {}", specs.size(),
+    spdlog::info("eval: {} trials ({} controllers), protocol {}, {} jobs, sensing {}{}, shard {}", plan.size(),
                  proto.controllers.size(), preset.name, jobs, cfg.sensing,
                  cfg.sensing == "vision" ? " (camera " + cfg.vision.camera + ")" : std::string(), o->shard);
     const auto t0 = std::chrono::steady_clock::now();
     // Every trial's safety layer says why it stopped: not worth a line each.
     const auto level = spdlog::get_level();
     if (level < spdlog::level::warn) spdlog::set_level(spdlog::level::warn);
-    const auto results = eval::runBatch(specs, objects, cfg, jobs, eval::stderrProgressBar());
+    // Each trial goes to trials.csv (flushed) and the tally as it finishes.
+    eval::TrialsCsvWriter csv(out / "trials.csv");
+    eval::EvalTally tally;
+    eval::streamBatch(
+        plan, objects, cfg, jobs,
+        [&](const eval::TrialResult& r) {
+          csv.append(r);
+          tally.add(r);
+        },
+        eval::stderrProgressBar());
     spdlog::set_level(level);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    double sim_time = 0;
-    for (const auto& r : results) sim_time += r.time_s;
+    const double sim_time = tally.simulatedSeconds();
     spdlog::info("eval: {:.1f} s wall for {:.0f} s simulated ({:.0f}x real time over {} jobs)", wall, sim_time,
                  wall > 0 ? sim_time / wall : 0.0, jobs);
-    eval::writeTrialsCsv(results, out / "trials.csv");
     const eval::SummaryOptions summary{preset.name, cfg.skill.v_max};
-    eval::writeSummary(results, out / "summary.md", summary);
-    if (o->figures) eval::writeEvalFigures(specs, results, objects, cfg, out);
-    std::printf("%s", eval::summaryMarkdown(results, summary).c_str());
+    eval::writeSummary(tally, out / "summary.md", summary);
+    if (o->figures) eval::writeEvalFigures(plan, tally, objects, cfg, out);
+    std::printf("%s", eval::summaryMarkdown(tally, summary).c_str());
     spdlog::info("eval: wrote {}", out.string());
     return kExitOk;
   };

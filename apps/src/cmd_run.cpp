@@ -25,7 +25,7 @@ Registration run_reg{"run", [](CLI::App& parent) -> Runner {
   cmd->add_option("--robot-url", o->robot_url, "override robot.url");
   cmd->add_option("--camera", o->camera, "override camera.source");
   cmd->add_option("--wait", o->run.wait_timeout, "seconds to see robot and object before giving up")
-      ->check(CLI::Range(0.1, 3600.0));
+      ->check(finiteInRange(0.1, 3600.0));
   cmd->add_option("--record", o->record,
                   "codec of each camera's video (camera.mkv, camera_onboard.mkv): compressed (H.264, default) | "
                   "lossless (FFV1)");
@@ -35,7 +35,10 @@ Registration run_reg{"run", [](CLI::App& parent) -> Runner {
     if (o->common.config.empty()) throw InputError("run: --config scene.yaml is required");
     const auto out = prepareOutput(o->common, "run");
     pipeline::Scene scene = pipeline::loadScene(o->common.config);
-    if (!o->goal.empty()) scene.goal = Vec2(o->goal[0], o->goal[1]);
+    if (!o->goal.empty()) {
+      scene.goal = Vec2(o->goal[0], o->goal[1]);
+      pipeline::requireGoalOnMap(*scene.goal, scene.map, "--goal");
+    }
     if (!o->robot_url.empty()) scene.robot.driver = "robotino_rest", scene.robot.rest.url = o->robot_url;
     if (!o->camera.empty()) scene.camera.source = o->camera;
     pipeline::LiveRunOptions run = o->run;
@@ -73,7 +76,10 @@ Registration replay_reg{"replay", [](CLI::App& parent) -> Runner {
       throw InputError("--video: " + o->replay.video.string() + ": no such file");
     const auto out = prepareOutput(o->common, "replay");
     pipeline::Scene scene = pipeline::loadScene(o->common.config);
-    if (!o->goal.empty()) scene.goal = Vec2(o->goal[0], o->goal[1]);
+    if (!o->goal.empty()) {
+      scene.goal = Vec2(o->goal[0], o->goal[1]);
+      pipeline::requireGoalOnMap(*scene.goal, scene.map, "--goal");
+    }
     pipeline::ReplayOptions replay = o->replay;
     replay.run.headless = o->common.headless;
     replay.run.overlay_video = !o->no_video;

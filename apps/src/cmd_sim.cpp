@@ -36,7 +36,10 @@ std::optional<pipeline::RecordCodec> recordCodec(const SimCliOptions& o) {
 int runSim(const SimCliOptions& o, const std::string& name) {
   const auto out = prepareOutput(o.common, name);
   pipeline::Scene scene = pipeline::loadScene(scenePath(o));
-  if (!o.goal.empty()) scene.goal = Vec2(o.goal[0], o.goal[1]);
+  if (!o.goal.empty()) {
+    scene.goal = Vec2(o.goal[0], o.goal[1]);
+    pipeline::requireGoalOnMap(*scene.goal, scene.map, "--goal");
+  }
   if (o.run.run.console.hold && o.run.run.console.address.empty()) throw InputError("--hold: needs --ui");
   pipeline::RunOptions run = o.run.run;
   run.headless = o.common.headless || name == "demo";

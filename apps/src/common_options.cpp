@@ -1,7 +1,10 @@
 #include "common_options.hpp"
 
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <ctime>
+#include <sstream>
 
 #include "core/errors.hpp"
 #include "core/logging.hpp"
@@ -20,6 +23,33 @@ void addConsoleOptions(CLI::App& cmd, pipeline::ConsoleSetup& c) {
                  "serve the operator's console at [HOST:]PORT (HOST 127.0.0.1 unless given; 0 = any free port)");
   cmd.add_option("--ui-token", c.token, "token every console request must carry (required for a non-loopback HOST)");
   cmd.add_flag("--hold", c.hold, "with --ui: wait for Start on the console (a goal may be clicked first)");
+}
+
+namespace {
+std::string rangeText(double lo, double hi) {
+  std::ostringstream os;
+  os << "[" << lo << ", " << hi << "]";
+  return os.str();
+}
+}  // namespace
+
+CLI::Validator finiteInRange(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v) || v < lo || v > hi)
+          return "must be a number in " + rangeText(lo, hi) + " (got " + text + ")";
+        return {};
+      },
+      "NUMBER in " + rangeText(lo, hi));
+}
+
+void requireOptionInRange(double v, double lo, double hi, const std::string& option) {
+  if (std::isfinite(v) && v >= lo && v <= hi) return;
+  std::ostringstream msg;
+  msg << option << ": must lie in " << rangeText(lo, hi) << " (got " << v << ")";
+  throw InputError(msg.str());
 }
 
 std::filesystem::path prepareOutput(const CommonOptions& o, const std::string& subcommand) {

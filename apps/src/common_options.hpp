@@ -28,6 +28,14 @@ void addConsoleOptions(CLI::App& cmd, pipeline::ConsoleSetup& console);
 /// out/<subcommand>-<YYYYmmdd-HHMMSS>.
 std::filesystem::path prepareOutput(const CommonOptions& opts, const std::string& subcommand);
 
+/// A CLI11 check for a number option: finite and within [lo, hi]
+/// (CLI::Range lets NaN through: every comparison with NaN is false).
+CLI::Validator finiteInRange(double lo, double hi);
+
+/// InputError "<option>: must lie in [lo, hi] (got v)" unless v is finite
+/// and within [lo, hi], for options whose check depends on another value.
+void requireOptionInRange(double v, double lo, double hi, const std::string& option);
+
 using pipeline::dataDir;
 using pipeline::defaultScenePath;
 

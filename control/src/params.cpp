@@ -106,12 +106,25 @@ void fail(const std::string& where, const std::string& key, const std::string& w
 }  // namespace
 
 void validate(const SkillParams& p, const std::string& where) {
-  auto positive = [&](const char* key, double v) {
-    if (!(v > 0.0) || !std::isfinite(v)) fail(where, key, "must be > 0", v);
+  // Each number with its range, declared here once: (0, hi] or [0, hi]. The
+  // upper bounds are far beyond any tuning (the Robotino's 1 m/s, a day of
+  // timeout, 100 m of look-ahead) but keep a typo such as 1e308 out, which
+  // would otherwise "deliver" at once (a goal tolerance) or never end.
+  auto positive = [&](const char* key, double v, double hi) {
+    if (!(v > 0.0 && v <= hi)) {
+      std::ostringstream why;
+      why << "must be in (0, " << hi << "]";
+      fail(where, key, why.str(), v);
+    }
   };
-  auto nonNegative = [&](const char* key, double v) {
-    if (!(v >= 0.0) || !std::isfinite(v)) fail(where, key, "must be >= 0", v);
+  auto nonNegative = [&](const char* key, double v, double hi) {
+    if (!(v >= 0.0 && v <= hi)) {
+      std::ostringstream why;
+      why << "must be in [0, " << hi << "]";
+      fail(where, key, why.str(), v);
+    }
   };
+  constexpr double kDay = 86400.0;  // s
   {
     const auto names = controllerNames();
     if (std::find(names.begin(), names.end(), p.type) == names.end()) {
@@ -121,40 +134,39 @@ void validate(const SkillParams& p, const std::string& where) {
       throw InputError(where + (open ? "" : ".") + "type: unknown controller '" + p.type + "' (valid: " + valid + ")");
     }
   }
-  positive("v_max", p.v_max);
-  nonNegative("v_min", p.v_min);
+  positive("v_max", p.v_max, 1.0);
+  nonNegative("v_min", p.v_min, 1.0);
   if (p.v_min > p.v_max) fail(where, "v_min", "must not exceed v_max", p.v_min);
-  if (!std::isfinite(p.mu_alpha0)) fail(where, "mu_alpha0", "must be finite", p.mu_alpha0);
-  positive("sigma_alpha0", p.sigma_alpha0);
-  nonNegative("prior_weight", p.prior_weight);
-  nonNegative("gamma_prior_weight", p.gamma_prior_weight);
-  if (!(p.adapt_memory >= 1.0) || !std::isfinite(p.adapt_memory))
-    fail(where, "adapt_memory", "must be >= 1", p.adapt_memory);
-  positive("sigma_alpha_min", p.sigma_alpha_min);
-  positive("sigma_alpha_max", p.sigma_alpha_max);
+  if (!(std::abs(p.mu_alpha0) <= 10.0)) fail(where, "mu_alpha0", "must be in [-10, 10] rad", p.mu_alpha0);
+  positive("sigma_alpha0", p.sigma_alpha0, 10.0);
+  nonNegative("prior_weight", p.prior_weight, 1e4);
+  nonNegative("gamma_prior_weight", p.gamma_prior_weight, 1e4);
+  if (!(p.adapt_memory >= 1.0 && p.adapt_memory <= 1e6)) fail(where, "adapt_memory", "must be in [1, 1e6]", p.adapt_memory);
+  positive("sigma_alpha_min", p.sigma_alpha_min, 10.0);
+  positive("sigma_alpha_max", p.sigma_alpha_max, 10.0);
   if (p.sigma_alpha_min > p.sigma_alpha_max)
     fail(where, "sigma_alpha_min", "must not exceed sigma_alpha_max", p.sigma_alpha_min);
-  positive("adapt_min_displacement", p.adapt_min_displacement);
-  positive("gamma_outlier", p.gamma_outlier);
-  nonNegative("heading_gain", p.heading_gain);
-  nonNegative("max_yaw_rate", p.max_yaw_rate);
-  nonNegative("zeta_override", p.zeta_override);
+  positive("adapt_min_displacement", p.adapt_min_displacement, 10.0);
+  positive("gamma_outlier", p.gamma_outlier, 10.0);
+  nonNegative("heading_gain", p.heading_gain, 100.0);
+  nonNegative("max_yaw_rate", p.max_yaw_rate, 10.0);
+  nonNegative("zeta_override", p.zeta_override, 1.0);
   if (p.zeta_override > 1.0) fail(where, "zeta_override", "must be <= 1 (0 = from the corridor)", p.zeta_override);
-  positive("max_lookahead", p.max_lookahead);
-  positive("lookahead_distance", p.lookahead_distance);
-  nonNegative("target_margin", p.target_margin);
-  positive("goal_tolerance", p.goal_tolerance);
-  nonNegative("approach_distance", p.approach_distance);
-  positive("timeout", p.timeout);
-  positive("no_progress_window", p.no_progress_window);
-  nonNegative("no_progress_min", p.no_progress_min);
-  positive("object_lost_timeout", p.object_lost_timeout);
-  nonNegative("relocate_clearance", p.relocate_clearance);
-  nonNegative("corridor_guard", p.corridor_guard);
-  nonNegative("stall_flip_time", p.stall_flip_time);
-  nonNegative("fallback_max_excess", p.fallback_max_excess);
-  nonNegative("target_hold_excess", p.target_hold_excess);
-  nonNegative("fallback_lookahead", p.fallback_lookahead);
+  positive("max_lookahead", p.max_lookahead, 100.0);
+  positive("lookahead_distance", p.lookahead_distance, 100.0);
+  nonNegative("target_margin", p.target_margin, 10.0);
+  positive("goal_tolerance", p.goal_tolerance, 2.0);
+  nonNegative("approach_distance", p.approach_distance, 10.0);
+  positive("timeout", p.timeout, kDay);
+  positive("no_progress_window", p.no_progress_window, kDay);
+  nonNegative("no_progress_min", p.no_progress_min, 100.0);
+  positive("object_lost_timeout", p.object_lost_timeout, kDay);
+  nonNegative("relocate_clearance", p.relocate_clearance, 10.0);
+  nonNegative("corridor_guard", p.corridor_guard, 10.0);
+  nonNegative("stall_flip_time", p.stall_flip_time, kDay);
+  nonNegative("fallback_max_excess", p.fallback_max_excess, 10.0);
+  nonNegative("target_hold_excess", p.target_hold_excess, 10.0);
+  nonNegative("fallback_lookahead", p.fallback_lookahead, 100.0);
   if (!(p.fit_fallback_range >= 0.0 && p.fit_fallback_range <= 1e3))
     fail(where, "fit_fallback_range", "must be in [0, 1000]", p.fit_fallback_range);
   if (!(p.fit_reserve >= 0.0 && p.fit_reserve <= 0.3)) fail(where, "fit_reserve", "must be in [0, 0.3]", p.fit_reserve);
@@ -179,25 +191,25 @@ void validate(const SkillParams& p, const std::string& where) {
     fail(where, "push_yaw_steer_max", "must be in [0, 3]", p.push_yaw_steer_max);
   if (!(p.push_yaw_window >= 0.0 && p.push_yaw_window <= kPi))
     fail(where, "push_yaw_window", "must be in [0, pi]", p.push_yaw_window);
-  nonNegative("goal_slowdown_distance", p.goal_slowdown_distance);
+  nonNegative("goal_slowdown_distance", p.goal_slowdown_distance, 100.0);
   if (!(p.goal_slowdown_min_speed >= 0.0 && p.goal_slowdown_min_speed <= p.v_max))
     fail(where, "goal_slowdown_min_speed", "must be in [0, v_max]", p.goal_slowdown_min_speed);
-  nonNegative("done_margin", p.done_margin);
+  nonNegative("done_margin", p.done_margin, 2.0);
   if (p.done_margin >= p.goal_tolerance) fail(where, "done_margin", "must be < goal_tolerance", p.done_margin);
-  positive("dipole_gain", p.dipole_gain);
+  positive("dipole_gain", p.dipole_gain, 100.0);
   if (!(p.authors_prior_count >= 1.0 && p.authors_prior_count <= 1e4))
     fail(where, "authors_prior_count", "must be in [1, 10000]", p.authors_prior_count);
   if (!(p.authors_alpha_gate >= 0.0 && p.authors_alpha_gate <= kPi))
     fail(where, "authors_alpha_gate", "must be in [0, pi]", p.authors_alpha_gate);
-  nonNegative("authors_approach_only", p.authors_approach_only);
-  nonNegative("authors_compensation_cap", p.authors_compensation_cap);
-  nonNegative("authors_v_floor", p.authors_v_floor);
-  positive("authors_start_lookahead", p.authors_start_lookahead);
-  nonNegative("authors_gamma_min_step", p.authors_gamma_min_step);
-  nonNegative("authors_heading_kp", p.authors_heading_kp);
-  nonNegative("authors_heading_kd", p.authors_heading_kd);
-  positive("authors_max_yaw_rate", p.authors_max_yaw_rate);
-  positive("authors_heading_pause", p.authors_heading_pause);
+  nonNegative("authors_approach_only", p.authors_approach_only, 10.0);
+  nonNegative("authors_compensation_cap", p.authors_compensation_cap, 10.0);
+  nonNegative("authors_v_floor", p.authors_v_floor, 1.0);
+  positive("authors_start_lookahead", p.authors_start_lookahead, 100.0);
+  nonNegative("authors_gamma_min_step", p.authors_gamma_min_step, 10.0);
+  nonNegative("authors_heading_kp", p.authors_heading_kp, 100.0);
+  nonNegative("authors_heading_kd", p.authors_heading_kd, 100.0);
+  positive("authors_max_yaw_rate", p.authors_max_yaw_rate, 10.0);
+  positive("authors_heading_pause", p.authors_heading_pause, kDay);
   if (!(p.authors_curve_robot_term >= 1.0 && p.authors_curve_robot_term <= 2.0))
     fail(where, "authors_curve_robot_term", "must be in [1, 2]", p.authors_curve_robot_term);
 }

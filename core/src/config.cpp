@@ -151,6 +151,28 @@ double YamlReader::number(const std::string& key, double fallback, double lo, do
   return v;
 }
 
+double YamlReader::number(const std::string& key, double lo, double hi) const {
+  if (!has(key)) fail(key, "missing");
+  return number(key, 0.0, lo, hi);
+}
+
+std::array<double, 2> YamlReader::pair(const std::string& key, double lo, double hi) const {
+  const auto v = get<std::vector<double>>(key);
+  if (v.size() != 2) fail(key, "expected [x, y]");
+  for (double x : v)
+    if (x < lo || x > hi) {
+      std::ostringstream os;
+      os << "must hold numbers in [" << lo << ", " << hi << "] (got " << x << ")";
+      fail(key, os.str());
+    }
+  return {v[0], v[1]};
+}
+
+void YamlReader::failNotFinite(const std::string& key) const {
+  std::string text = YAML::Dump(node_[key]);
+  fail(key, "must be a finite number (got " + text + ")");
+}
+
 double requirePositive(double v, const std::string& where) {
   if (!(v > 0.0) || !std::isfinite(v)) {
     std::ostringstream os;

@@ -53,48 +53,44 @@ plots::TrajectoryPanel panelOf(const Example& e) {
 
 }  // namespace
 
-plots::SuccessTable successTable(const std::vector<TrialResult>& results, const std::string& controller) {
+plots::SuccessTable successTable(const EvalTally& tally, const std::string& controller) {
   plots::SuccessTable table;
   table.controller = controller;
-  for (const TrialResult& r : results) {
-    if (r.spec.controller != controller) continue;
+  for (const TallyCell& t : tally.cells()) {
+    if (t.controller != controller) continue;
     auto it = std::find_if(table.cells.begin(), table.cells.end(), [&](const plots::SuccessCell& c) {
-      return c.path == r.spec.path && sameWidth(c.width, r.spec.width);
+      return c.path == t.path && sameWidth(c.width, t.width);
     });
     if (it == table.cells.end()) {
       plots::SuccessCell c;
-      c.path = r.spec.path;
-      c.width = r.spec.width;
-      const double paper = paperTableI(r.spec.path, r.spec.width);
+      c.path = t.path;
+      c.width = t.width;
+      const double paper = paperTableI(t.path, t.width);
       c.reference_percent = paper >= 0 ? paper : kNaN;
       table.cells.push_back(c);
       it = table.cells.end() - 1;
     }
-    ++it->trials;
-    it->successes += r.success() ? 1 : 0;
+    it->trials += static_cast<int>(t.trials);
+    it->successes += static_cast<int>(t.success);
   }
   return table;
 }
 
-plots::EfficiencyTable efficiencyTable(const std::vector<TrialResult>& results, double v_max) {
-  std::vector<std::tuple<std::string, std::string, double>> order;
-  std::map<std::tuple<std::string, std::string, double>, std::vector<const TrialResult*>> members;
-  for (const TrialResult& r : results) {
-    const auto key = std::make_tuple(r.spec.controller, r.spec.path, std::round(r.spec.width * 1000.0) / 1000.0);
-    if (!members.count(key)) order.push_back(key);
-    members[key].push_back(&r);
-  }
+plots::SuccessTable successTable(const std::vector<TrialResult>& results, const std::string& controller) {
+  return successTable(tallyOf(results), controller);
+}
+
+plots::EfficiencyTable efficiencyTable(const EvalTally& tally, double v_max) {
   plots::EfficiencyTable table;
   char title[120];
   std::snprintf(title, sizeof title, "efficiency of the delivered trials (medians, V#dmax#u = %.2f m/s)", v_max);
   table.title = title;
-  for (const auto& key : order) {
-    const auto& [controller, path, width] = key;
-    const CellEfficiency e = cellEfficiency(members[key], protocolPath(path).length(), v_max);
+  for (const TallyCell& t : tally.cells()) {
+    const CellEfficiency e = cellEfficiency(t, protocolPath(t.path).length(), v_max);
     plots::EfficiencyCell c;
-    c.controller = controller;
-    c.path = path;
-    c.width = width;
+    c.controller = t.controller;
+    c.path = t.path;
+    c.width = std::round(t.width * 1000.0) / 1000.0;
     c.delivered = e.delivered;
     c.time_ratio = e.time_ratio;
     c.path_ratio = e.path_ratio;
@@ -105,22 +101,22 @@ plots::EfficiencyTable efficiencyTable(const std::vector<TrialResult>& results, 
   return table;
 }
 
-void writeEvalFigures(const std::vector<TrialSpec>& specs, const std::vector<TrialResult>& results,
-                      const std::vector<sim::ObjectSpec>& objects, const TrialConfig& cfg,
-                      const std::filesystem::path& out) {
-  std::vector<std::string> controllers;
-  for (const TrialResult& r : results)
-    if (std::find(controllers.begin(), controllers.end(), r.spec.controller) == controllers.end())
-      controllers.push_back(r.spec.controller);
-  for (const std::string& c : controllers) plots::writeSuccessRateChart(out / ("table1_" + c), successTable(results, c));
-  plots::writeEfficiencyChart(out / "efficiency", efficiencyTable(results, cfg.skill.v_max));
-  if (specs.empty()) return;
+plots::EfficiencyTable efficiencyTable(const std::vector<TrialResult>& results, double v_max) {
+  return efficiencyTable(tallyOf(results), v_max);
+}
 
-  // One example per (path, width): the first controller's trial 0 of the first object.
-  const TrialSpec& first = specs.front();
+namespace {
+
+/// The tables of the tally, then the example trials re-run with their trace.
+void writeFigures(const std::vector<TrialSpec>& example_specs, const EvalTally& tally,
+                  const std::vector<sim::ObjectSpec>& objects, const TrialConfig& cfg,
+                  const std::filesystem::path& out) {
+  for (const std::string& c : tally.controllers())
+    plots::writeSuccessRateChart(out / ("table1_" + c), successTable(tally, c));
+  plots::writeEfficiencyChart(out / "efficiency", efficiencyTable(tally, cfg.skill.v_max));
+
   std::map<std::string, std::vector<Example>> per_path;
-  for (const TrialSpec& s : specs) {
-    if (s.controller != first.controller || s.trial != 0 || s.object != first.object) continue;
+  for (const TrialSpec& s : example_specs) {
     const sim::ObjectSpec& object = sim::findObject(objects, s.object);
     Example e{s, traced(s, s.controller, object, cfg),
               Corridor(protocolPath(s.path), s.width, cfg.world.robot_radius, object.bounding_radius)};
@@ -168,6 +164,38 @@ void writeEvalFigures(const std::vector<TrialSpec>& specs, const std::vector<Tri
   const TrialResult with = traced(fig6.spec, "paper", obj, with_cfg);
   const TrialResult without = traced(fig6.spec, "paper", obj, without_cfg);
   plots::writeCompensationFigure(out / "compensation", fig6.corridor, with.trace, without.trace, cfg.skill.v_max);
+}
+
+std::size_t indexOf(const std::vector<std::string>& names, const std::string& name) {
+  return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+}
+
+}  // namespace
+
+void writeEvalFigures(const TrialPlan& plan, const EvalTally& tally, const std::vector<sim::ObjectSpec>& objects,
+                      const TrialConfig& cfg, const std::filesystem::path& out) {
+  // One example per (path, width): the first controller's trial 0 of the
+  // first object, where this shard holds it.
+  std::vector<TrialSpec> examples;
+  if (plan.size() > 0) {
+    const TrialSpec first = plan.at(0);
+    const ProtocolOptions& o = plan.options();
+    const std::size_t c = indexOf(o.controllers, first.controller), ob = indexOf(plan.objects(), first.object);
+    for (std::size_t p = 0; p < o.paths.size(); ++p)
+      for (std::size_t w = 0; w < o.widths.size(); ++w)
+        if (auto s = plan.find(c, p, w, ob, 0)) examples.push_back(*s);
+  }
+  writeFigures(examples, tally, objects, cfg, out);
+}
+
+void writeEvalFigures(const std::vector<TrialSpec>& specs, const std::vector<TrialResult>& results,
+                      const std::vector<sim::ObjectSpec>& objects, const TrialConfig& cfg,
+                      const std::filesystem::path& out) {
+  std::vector<TrialSpec> examples;
+  for (const TrialSpec& s : specs)
+    if (s.controller == specs.front().controller && s.trial == 0 && s.object == specs.front().object)
+      examples.push_back(s);
+  writeFigures(examples, tallyOf(results), objects, cfg, out);
 }
 
 }  // namespace cp::eval

@@ -13,12 +13,14 @@
 
 namespace cp::eval {
 
-void writeTrialsCsv(const std::vector<TrialResult>& results, const std::filesystem::path& file) {
-  std::ofstream out(file);
-  if (!out) throw InputError(file.string() + ": cannot write");
-  out << "controller,path,width,object,trial,seed,delivered,corridor_violated,success,time_s,robot_path_m,"
-         "object_path_m,final_error_m,max_violation_m,object_violated,success_object_only,robot_estimate_error_m,"
-         "object_estimate_error_m,end_state,reason\n";
+namespace {
+
+const char* const kTrialsCsvHeader =
+    "controller,path,width,object,trial,seed,delivered,corridor_violated,success,time_s,robot_path_m,"
+    "object_path_m,final_error_m,max_violation_m,object_violated,success_object_only,robot_estimate_error_m,"
+    "object_estimate_error_m,end_state,reason\n";
+
+std::string trialsCsvRow(const TrialResult& r) {
   // NaN (no estimate: perfect sensing never reports one) as an empty cell.
   const auto cell = [](double v) {
     char c[32] = "";
@@ -26,19 +28,33 @@ void writeTrialsCsv(const std::vector<TrialResult>& results, const std::filesyst
     return std::string(c);
   };
   char buf[256];
-  for (const auto& r : results) {
-    std::snprintf(buf, sizeof buf, "%s,%s,%.2f,%s,%d,%llu,%d,%d,%d,%.3f,%.3f,%.3f,%.4f,%.4f,%d,%d\n", r.spec.controller.c_str(),
-                  r.spec.path.c_str(), r.spec.width, r.spec.object.c_str(), r.spec.trial,
-                  static_cast<unsigned long long>(r.spec.seed), r.delivered ? 1 : 0, r.corridor_violated ? 1 : 0,
-                  r.success() ? 1 : 0, r.time_s, r.robot_path_m, r.object_path_m, r.final_error_m,
-                  r.max_violation_m, r.object_violated ? 1 : 0, r.successObjectOnly() ? 1 : 0);
-    std::string reason = r.reason;  // quoted: a reason may hold commas
-    for (std::size_t i = 0; (i = reason.find('"', i)) != std::string::npos; i += 2) reason.insert(i, 1, '"');
-    std::string line(buf);
-    line.pop_back();  // the newline
-    out << line << ',' << cell(r.robot_estimate_error_m) << ',' << cell(r.object_estimate_error_m) << ','
-        << r.end_state << ",\"" << reason << "\"\n";
-  }
+  std::snprintf(buf, sizeof buf, "%s,%s,%.2f,%s,%d,%llu,%d,%d,%d,%.3f,%.3f,%.3f,%.4f,%.4f,%d,%d", r.spec.controller.c_str(),
+                r.spec.path.c_str(), r.spec.width, r.spec.object.c_str(), r.spec.trial,
+                static_cast<unsigned long long>(r.spec.seed), r.delivered ? 1 : 0, r.corridor_violated ? 1 : 0,
+                r.success() ? 1 : 0, r.time_s, r.robot_path_m, r.object_path_m, r.final_error_m, r.max_violation_m,
+                r.object_violated ? 1 : 0, r.successObjectOnly() ? 1 : 0);
+  std::string reason = r.reason;  // quoted: a reason may hold commas
+  for (std::size_t i = 0; (i = reason.find('"', i)) != std::string::npos; i += 2) reason.insert(i, 1, '"');
+  return std::string(buf) + ',' + cell(r.robot_estimate_error_m) + ',' + cell(r.object_estimate_error_m) + ',' +
+         r.end_state + ",\"" + reason + "\"\n";
+}
+
+}  // namespace
+
+TrialsCsvWriter::TrialsCsvWriter(const std::filesystem::path& file) : file_(file), out_(file) {
+  if (!out_) throw InputError(file.string() + ": cannot write");
+  out_ << kTrialsCsvHeader << std::flush;
+  if (!out_) throw InputError(file.string() + ": cannot write");
+}
+
+void TrialsCsvWriter::append(const TrialResult& r) {
+  out_ << trialsCsvRow(r) << std::flush;
+  if (!out_) throw RuntimeFault(file_.string() + ": cannot write a trial's row (disk full?)");
+}
+
+void writeTrialsCsv(const std::vector<TrialResult>& results, const std::filesystem::path& file) {
+  TrialsCsvWriter csv(file);
+  for (const auto& r : results) csv.append(r);
 }
 
 double paperTableI(const std::string& path, double width) {
@@ -49,20 +65,11 @@ double paperTableI(const std::string& path, double width) {
   return -1;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  const std::size_t m = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m), v.end());
-  const double hi = v[m];
-  if (v.size() % 2 == 1) return hi;
-  return 0.5 * (hi + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m)));
-}
-
 namespace {
-std::string percent(int num, int den) {
+std::string percent(std::uint64_t num, std::uint64_t den) {
   if (den == 0) return "-";
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.0f%%", 100.0 * num / den);
+  std::snprintf(buf, sizeof buf, "%.0f%%", 100.0 * static_cast<double>(num) / static_cast<double>(den));
   return buf;
 }
 }  // namespace
@@ -76,28 +83,24 @@ CellEfficiency cellEfficiency(const std::vector<const TrialResult*>& cell, doubl
   }
   CellEfficiency e;
   e.delivered = static_cast<int>(times.size());
-  e.time_ratio = median(times);
-  e.path_ratio = median(paths);
+  e.time_ratio = medianOf(times);
+  e.path_ratio = medianOf(paths);
   return e;
 }
 
-std::string summaryMarkdown(const std::vector<TrialResult>& results, const SummaryOptions& opts) {
-  std::vector<std::string> controllers, paths;
+CellEfficiency cellEfficiency(const TallyCell& cell, double path_length, double v_max) {
+  CellEfficiency e;
+  e.delivered = static_cast<int>(cell.delivered_time_s.count());
+  e.time_ratio = cell.delivered_time_s.median() / (path_length / v_max);
+  e.path_ratio = cell.delivered_path_ratio.median();
+  return e;
+}
+
+std::string summaryMarkdown(const EvalTally& tally, const SummaryOptions& opts) {
+  const std::vector<std::string>& controllers = tally.controllers();
+  const std::vector<std::string>& paths = tally.paths();
   std::set<double> widths_set;
-  std::map<std::tuple<std::string, std::string, double>, CellRates> cells;
-  std::map<std::tuple<std::string, std::string, double>, std::vector<const TrialResult*>> members;
-  for (const auto& r : results) {
-    if (std::find(controllers.begin(), controllers.end(), r.spec.controller) == controllers.end())
-      controllers.push_back(r.spec.controller);
-    if (std::find(paths.begin(), paths.end(), r.spec.path) == paths.end()) paths.push_back(r.spec.path);
-    widths_set.insert(r.spec.width);
-    members[{r.spec.controller, r.spec.path, r.spec.width}].push_back(&r);
-    CellRates& c = cells[{r.spec.controller, r.spec.path, r.spec.width}];
-    ++c.trials;
-    c.success += r.success() ? 1 : 0;
-    c.delivered += r.delivered ? 1 : 0;
-    c.success_object_only += r.successObjectOnly() ? 1 : 0;
-  }
+  for (const TallyCell& c : tally.cells()) widths_set.insert(c.width);
   const std::vector<double> widths(widths_set.rbegin(), widths_set.rend());  // wide to narrow, as in Table I
   std::ostringstream md;
   auto header = [&] {
@@ -113,14 +116,14 @@ std::string summaryMarkdown(const std::vector<TrialResult>& results, const Summa
     for (const auto& p : paths) {
       md << "| " << p << " |";
       for (double w : widths) {
-        auto it = cells.find({ctrl, p, w});
-        if (it == cells.end()) {
+        const TallyCell* c = tally.find(ctrl, p, w);
+        if (!c) {
           md << " - |";
           continue;
         }
-        const CellRates& c = it->second;
-        const int num = rate == Rate::Delivered ? c.delivered : rate == Rate::ObjectOnly ? c.success_object_only : c.success;
-        md << " " << percent(num, c.trials) << " (" << c.trials << ") |";
+        const std::uint64_t num =
+            rate == Rate::Delivered ? c->delivered : rate == Rate::ObjectOnly ? c->success_object_only : c->success;
+        md << " " << percent(num, c->trials) << " (" << c->trials << ") |";
       }
       md << "\n";
     }
@@ -133,12 +136,12 @@ std::string summaryMarkdown(const std::vector<TrialResult>& results, const Summa
     for (const auto& p : paths) {
       md << "| " << p << " |";
       for (double w : widths) {
-        auto it = members.find({ctrl, p, w});
-        if (it == members.end()) {
+        const TallyCell* c = tally.find(ctrl, p, w);
+        if (!c) {
           md << " - |";
           continue;
         }
-        const CellEfficiency e = cellEfficiency(it->second, path_length[p], opts.v_max);
+        const CellEfficiency e = cellEfficiency(*c, path_length[p], opts.v_max);
         char buf[64];
         if (e.delivered == 0)
           std::snprintf(buf, sizeof buf, " - |");
@@ -154,9 +157,9 @@ std::string summaryMarkdown(const std::vector<TrialResult>& results, const Summa
   md << "Success = delivered within the goal tolerance and no corridor violation (paper, Table I). "
         "Each cell: rate (trials).\n\n";
   for (const auto& ctrl : controllers) {
-    int n = 0, s = 0, d = 0;
-    for (const auto& [key, c] : cells)
-      if (std::get<0>(key) == ctrl) n += c.trials, s += c.success, d += c.delivered;
+    std::uint64_t n = 0, s = 0, d = 0;
+    for (const TallyCell& c : tally.cells())
+      if (c.controller == ctrl) n += c.trials, s += c.success, d += c.delivered;
     md << "## " << ctrl << "\n\n";
     md << "Overall: success " << percent(s, n) << ", delivered " << percent(d, n) << " of " << n << " trials.\n\n";
     md << "Success rate:\n\n";
@@ -170,6 +173,12 @@ std::string summaryMarkdown(const std::vector<TrialResult>& results, const Summa
           "robot path / object path (1 / 1 = straight at V_max with the robot never leaving the object):\n\n";
     efficiency(ctrl);
   }
+  bool sampled = false;
+  for (const TallyCell& c : tally.cells())
+    sampled = sampled || !c.delivered_time_s.exact() || !c.delivered_path_ratio.exact();
+  if (sampled)
+    md << "Where a cell delivered more than " << BoundedSample::kCapacity
+       << " trials, its medians are those of a uniform sample of that many (trials.csv holds every trial).\n\n";
   md << "## Paper, Table I (real Robotino, success rate)\n\n";
   header();
   for (const auto& p : paths) {
@@ -187,11 +196,15 @@ std::string summaryMarkdown(const std::vector<TrialResult>& results, const Summa
   return md.str();
 }
 
-void writeSummary(const std::vector<TrialResult>& results, const std::filesystem::path& file,
-                  const SummaryOptions& opts) {
+std::string summaryMarkdown(const std::vector<TrialResult>& results, const SummaryOptions& opts) {
+  return summaryMarkdown(tallyOf(results), opts);
+}
+
+void writeSummary(const EvalTally& tally, const std::filesystem::path& file, const SummaryOptions& opts) {
   std::ofstream out(file);
   if (!out) throw InputError(file.string() + ": cannot write");
-  out << summaryMarkdown(results, opts);
+  out << summaryMarkdown(tally, opts);
+  if (!out.flush()) throw RuntimeFault(file.string() + ": cannot write (disk full?)");
 }
 
 }  // namespace cp::eval

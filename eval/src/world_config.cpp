@@ -13,8 +13,8 @@ std::optional<double> optionalNumber(const YamlReader& r, const std::string& key
 }  // namespace
 
 void readEvalSection(const YamlReader& ev, TrialConfig& cfg, ObjectOverrides& objects) {
-  cfg.time_limit = ev.number("time_limit", cfg.time_limit, 1.0, 3600.0);
-  cfg.goal_tolerance = ev.number("goal_tolerance", cfg.goal_tolerance, 0.01, 1.0);
+  cfg.time_limit = ev.number("time_limit", cfg.time_limit, kTimeLimitRange.lo, kTimeLimitRange.hi);
+  cfg.goal_tolerance = ev.number("goal_tolerance", cfg.goal_tolerance, kGoalToleranceRange.lo, kGoalToleranceRange.hi);
   cfg.control_dt = ev.number("control_dt", cfg.control_dt, 0.005, 0.5);
   cfg.stale_timeout = ev.number("stale_timeout", cfg.stale_timeout, 0.01, 2.0);
   cfg.sensing = ev.get<std::string>("sensing", cfg.sensing);

@@ -15,28 +15,27 @@ int readId(const YamlReader& r) {
   return id;
 }
 
-double readPositive(const YamlReader& r, const std::string& key) {
-  const double v = r.get<double>(key);
-  if (!(v > 0.0) || !std::isfinite(v)) r.fail(key, "must be > 0 (got " + std::to_string(v) + ")");
-  return v;
-}
+// The ranges of the layout's numbers, each declared once here.
+// m, a tag's black border: a 1 cm tag is ~2 px at 1 m for our cameras, and
+// a 2 m one fits no wall of a room.
+constexpr double kMinTagSize = 0.01, kMaxTagSize = 2.0;
+// m, an anchor's x and y in the world frame (the map's): a room, not a city.
+constexpr double kMaxAnchorCoord = 1e3;
+// rad, any yaw (a few turns either way, as written by hand).
+constexpr double kMaxYaw = 10.0;
+// m, a mounted tag above the floor and its offset from the body's centre.
+constexpr double kMaxMountHeight = 5.0, kMaxMountOffset = 5.0;
 
-double readFinite(const YamlReader& r, const std::string& key, double fallback) {
-  const double v = r.get<double>(key, fallback);
-  if (!std::isfinite(v)) r.fail(key, "must be a finite number");
-  return v;
-}
+double readSize(const YamlReader& r) { return r.number("size", kMinTagSize, kMaxTagSize); }
 
 TagMount readMount(const YamlReader& r) {
   TagMount m;
   m.id = readId(r);
-  m.size = readPositive(r, "size");
-  m.height = r.get<double>("height", 0.0);
-  if (!(m.height >= 0.0) || !std::isfinite(m.height)) r.fail("height", "must be >= 0");
-  m.yaw_offset = readFinite(r, "yaw_offset", 0.0);
+  m.size = readSize(r);
+  m.height = r.number("height", 0.0, 0.0, kMaxMountHeight);
+  m.yaw_offset = r.number("yaw_offset", 0.0, -kMaxYaw, kMaxYaw);
   if (r.has("offset")) {
-    const auto v = r.get<std::vector<double>>("offset");
-    if (v.size() != 2 || !std::isfinite(v[0]) || !std::isfinite(v[1])) r.fail("offset", "expected [x, y]");
+    const auto v = r.pair("offset", -kMaxMountOffset, kMaxMountOffset);
     m.offset = {v[0], v[1]};
   }
   return m;
@@ -83,11 +82,10 @@ TagLayout loadTagLayout(const YamlReader& tags) {
     for (const YamlReader& a : tags.sequence("anchors")) {
       AnchorTag t;
       t.id = readId(a);
-      t.size = readPositive(a, "size");
-      t.x = a.get<double>("x");
-      t.y = a.get<double>("y");
-      t.yaw = a.get<double>("yaw", 0.0);
-      if (!std::isfinite(t.x) || !std::isfinite(t.y) || !std::isfinite(t.yaw)) a.fail("x", "pose must be finite");
+      t.size = readSize(a);
+      t.x = a.number("x", -kMaxAnchorCoord, kMaxAnchorCoord);
+      t.y = a.number("y", -kMaxAnchorCoord, kMaxAnchorCoord);
+      t.yaw = a.number("yaw", 0.0, -kMaxYaw, kMaxYaw);
       const std::string mount = a.get<std::string>("mount", "floor");
       if (mount == "wall") {
         t.mount = AnchorTag::Mount::Wall;
@@ -106,14 +104,14 @@ TagLayout loadTagLayout(const YamlReader& tags) {
     for (const YamlReader& f : tags.sequence("object_faces")) {
       TagMount3d m;
       m.id = readId(f);
-      m.size = readPositive(f, "size");
+      m.size = readSize(f);
       // Object frame: within a few metres of the bounding-circle centre, the
       // tag's centre above the floor by at least half its edge.
       const double x = f.number("x", 0.0, -5.0, 5.0);
       const double y = f.number("y", 0.0, -5.0, 5.0);
       if (!f.has("z")) f.fail("z", "missing (height of the tag's centre above the floor)");
       const double z = f.number("z", 0.0, 0.5 * m.size, 5.0);
-      const double yaw = f.number("yaw", 0.0, -10.0, 10.0);
+      const double yaw = f.number("yaw", 0.0, -kMaxYaw, kMaxYaw);
       m.T_parent_tag = uprightTag(x, y, z, yaw);
       if (!ids.insert(m.id).second) f.fail("id", "tag id " + std::to_string(m.id) + " is used twice");
       layout.object_faces.push_back(m);

@@ -1,12 +1,14 @@
 #include "pipeline/scene.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <utility>
 
 #include "core/angles.hpp"
 #include "core/tag_mount.hpp"
 
 #include "core/errors.hpp"
+#include "planning/map_io.hpp"
 #include "planning/planner_config.hpp"
 #include "sim/sim_config.hpp"
 
@@ -117,6 +119,20 @@ double onboardYawWindow(const CameraIntrinsics& intrinsics) {
   return 0.5 * std::atan2(0.5 * intrinsics.width, intrinsics.fx());
 }
 
+void requireGoalOnMap(const Vec2& goal, const std::filesystem::path& map_file, const std::string& where) {
+  std::ostringstream msg;
+  msg.precision(3);
+  msg << std::fixed << where << ": (" << goal.x() << ", " << goal.y() << ")";
+  if (!std::isfinite(goal.x()) || !std::isfinite(goal.y())) throw InputError(msg.str() + " is not finite");
+  const OccupancyGrid map = planning::loadMap(map_file);
+  int cx = 0, cy = 0;
+  map.worldToCell(goal, cx, cy);
+  if (map.inBounds(cx, cy)) return;
+  msg << " is outside the map " << map_file.string() << " (" << map.widthMetres() << " x " << map.heightMetres()
+      << " m from its corner (" << map.origin.x << ", " << map.origin.y << "))";
+  throw InputError(msg.str());
+}
+
 Scene loadScene(const std::filesystem::path& file) {
   const YamlReader r = YamlReader::fromFile(file);
   Scene s;
@@ -126,6 +142,7 @@ Scene loadScene(const std::filesystem::path& file) {
   if (r.has("goal")) {
     const Pose2 g = readPose(r, "goal", {});
     s.goal = Vec2(g.x, g.y);
+    requireGoalOnMap(*s.goal, s.map, r.where("goal"));
   }
   s.goal_tolerance = r.number("goal_tolerance", s.goal_tolerance, 0.005, 2.0);
 

@@ -3,11 +3,14 @@
 // project goes through YamlReader so a bad scene says exactly what is wrong.
 #include <yaml-cpp/yaml.h>
 
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <set>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/errors.hpp"
@@ -46,6 +49,10 @@ class YamlReader {
   /// is declared where the key is read, so no value outside what the code
   /// was built for gets in ("scene.yaml: sim.control_rate: must be in [1, 200] (got 1e-09)").
   double number(const std::string& key, double fallback, double lo, double hi) const;
+  /// Required number in [lo, hi] ("file: key: missing" when absent).
+  double number(const std::string& key, double lo, double hi) const;
+  /// Required [x, y] pair, each in [lo, hi].
+  std::array<double, 2> pair(const std::string& key, double lo, double hi) const;
 
   /// Required sub-mapping.
   YamlReader child(const std::string& key) const;
@@ -70,15 +77,27 @@ class YamlReader {
   /// Marks `key` of this mapping as read (shared by every reader of one document).
   void markRead(const std::string& key) const;
   std::string full(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
+  /// Every floating-point value read (alone or in a list) must be finite:
+  /// no reader of the project can be handed a NaN or an infinity, whatever
+  /// range it checks afterwards (a NaN passes every `v < lo` test).
   template <typename T>
   T convert(const std::string& key) const {
     markRead(key);
+    T v{};
     try {
-      return node_[key].as<T>();
+      v = node_[key].as<T>();
     } catch (const YAML::Exception&) {
       fail(key, "has a value of the wrong type (" + YAML::Dump(node_[key]) + ")");
     }
+    if constexpr (std::is_floating_point_v<T>) {
+      if (!std::isfinite(v)) failNotFinite(key);
+    } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+      for (double x : v)
+        if (!std::isfinite(x)) failNotFinite(key);
+    }
+    return v;
   }
+  [[noreturn]] void failNotFinite(const std::string& key) const;
   YAML::Node node_;
   std::string file_;
   std::string prefix_;

@@ -13,6 +13,15 @@
 
 namespace cp::eval {
 
+/// The ranges of the trial's limits, shared by the `eval:` keys and eval's
+/// --time-limit / --goal-tolerance options.
+struct LimitRange {
+  double lo;
+  double hi;
+};
+constexpr LimitRange kTimeLimitRange{1.0, 3600.0};    ///< s of simulated time per trial
+constexpr LimitRange kGoalToleranceRange{0.01, 1.0};  ///< m, the judge's tolerance
+
 /// Changes applied to every object of the set (the friction model and the
 /// contact with the robot); unset = as the object file says.
 struct ObjectOverrides {

@@ -117,6 +117,13 @@ double onboardYawWindow(const CameraIntrinsics& intrinsics);
 /// onboardYawWindow of its intrinsics.
 Scene loadScene(const std::filesystem::path& file);
 
+/// A goal must lie on the map's grid (a goal beyond it has no path): an
+/// InputError "<where>: (x, y) is outside the map <file> (...)" otherwise,
+/// and for a goal that is not finite. `where` names the key or the option
+/// the goal came from ("scene.yaml: goal", "--goal"). loadScene checks the
+/// scene's goal; a command overriding it checks its option.
+void requireGoalOnMap(const Vec2& goal, const std::filesystem::path& map_file, const std::string& where);
+
 /// One camera entry of a scene, unread (for `calibrate`, which runs before
 /// the scene is complete): `camera:` whatever its mount, or the entry of
 /// `cameras:` whose mount is `mount` (overhead | onboard). InputError naming
