@@ -262,3 +262,29 @@ TEST(ConsoleLimits, AnIpv6LoopbackConsoleAnswersItsOwnAddress) {
   }
   EXPECT_EQ(s.url(), "http://[::1]:" + std::to_string(s.port()) + "/");
 }
+
+TEST(ConsoleLimits, WhileAGoalIsCheckedAnotherIsRefusedNotQueued) {
+  ConsoleServer s(loopback());
+  Gate gate;
+  std::atomic<int> goals{0};
+  s.onGoal([&](double, double) {
+    ++goals;
+    gate.wait();
+    return std::optional<std::string>();
+  });
+  s.start();
+  const int port = s.port();
+  RawConnection first(port);
+  ASSERT_TRUE(first.send(postRequest(port, "/api/goal", R"({"x": 1, "y": 1})")));
+  ASSERT_TRUE(gate.reached(1));
+  // Waiting requests are never closed to make room: queued goals could fill the caps.
+  for (int i = 0; i < 20; ++i) {
+    const std::string r = roundTrip(port, postRequest(port, "/api/goal", R"({"x": 2, "y": 2})"));
+    EXPECT_EQ(statusOf(r), 409) << r;
+  }
+  gate.open();
+  EXPECT_EQ(statusOf(first.readReply(10.0)), 200);
+  EXPECT_EQ(goals, 1);
+  EXPECT_EQ(statusOf(roundTrip(port, postRequest(port, "/api/goal", R"({"x": 3, "y": 3})"))), 200);
+  EXPECT_EQ(goals, 2);
+}

@@ -37,8 +37,14 @@ namespace {
 /// waiting video streams (a 15 fps stream needs a part every 67 ms).
 constexpr double kHousekeepingPeriod = 0.01;
 
+/// Requests for the reply worker (history, scene, map) waiting at once at
+/// most: five pages ask for two or three each.
+constexpr int kMaxPendingReplies = 16;
+
 HttpReply jsonReply(int status, const json& body) { return {status, body.dump(), "application/json"}; }
 HttpReply errorReply(int status, const std::string& message) { return jsonReply(status, {{"error", message}}); }
+
+HttpReply busyReply() { return errorReply(503, "console: too many requests waiting; ask again"); }
 
 /// The goal of a POST /api/goal body, or a message naming what is wrong.
 std::variant<Vec2, std::string> parseGoal(const std::string& body) {
@@ -130,6 +136,7 @@ struct ConsoleServer::Impl {
   std::atomic<bool> stop_requested{false};
   std::atomic<bool> start_claimed{false};
   std::atomic<bool> closing{false};  ///< stop() began: queued app callbacks are not run
+  std::atomic<int> goals_pending{0}, replies_pending{0};
   // Stop has a worker of its own: nothing else ever queues in front of it.
   std::unique_ptr<SerialWorker> stop_worker, app_worker, reply_worker;
   MHD_Daemon* daemon = nullptr;
@@ -188,6 +195,23 @@ struct ConsoleServer::Impl {
     auto ticket = req.ticket;
     if (!worker.post([this, ticket, make = std::move(make)] { deferred.complete(ticket, make()); }))
       deferred.complete(ticket, errorReply(503, "console: shutting down"));
+  }
+
+  /// defer() with at most `limit` of these requests waiting at once (counted
+  /// in `pending`); past it `busy` at once. A request that waits is busy and
+  /// never closed to make room, so unbounded waiting requests could fill
+  /// the connection caps.
+  void deferBounded(MHD_Connection* c, Request& req, SerialWorker& worker, std::atomic<int>& pending, int limit,
+                    const HttpReply& busy, std::function<HttpReply()> make) {
+    if (pending.fetch_add(1) >= limit) {
+      --pending;
+      return send(c, busy, false, options.token);
+    }
+    defer(c, req, worker, [&pending, make = std::move(make)] {
+      HttpReply r = make();
+      --pending;
+      return r;
+    });
   }
 
   // ---- who may ask ----
@@ -275,9 +299,12 @@ struct ConsoleServer::Impl {
     switch (req.route) {
       case Route::Asset: sendAsset(c, req); break;
       case Route::State: send(c, jsonReply(200, state.stateJson(encoder.latest().seq)), false, options.token); break;
-      case Route::Scene: defer(c, req, *reply_worker, [this] { return jsonReply(200, state.sceneJson()); }); break;
+      case Route::Scene:
+        deferBounded(c, req, *reply_worker, replies_pending, kMaxPendingReplies, busyReply(),
+                     [this] { return jsonReply(200, state.sceneJson()); });
+        break;
       case Route::MapPng:
-        defer(c, req, *reply_worker, [this] {
+        deferBounded(c, req, *reply_worker, replies_pending, kMaxPendingReplies, busyReply(), [this] {
           std::string png = state.mapPng();
           if (png.empty()) return errorReply(404, "map: no map yet");
           return HttpReply{200, std::move(png), "image/png"};
@@ -317,7 +344,8 @@ struct ConsoleServer::Impl {
       }
     }
     // Up to the whole ring (6000 ticks): built off the server's thread.
-    defer(c, req, *reply_worker, [this, since] { return jsonReply(200, state.historyJson(since)); });
+    deferBounded(c, req, *reply_worker, replies_pending, kMaxPendingReplies, busyReply(),
+                 [this, since] { return jsonReply(200, state.historyJson(since)); });
   }
 
   void onVideo(MHD_Connection* c) {
@@ -344,7 +372,9 @@ struct ConsoleServer::Impl {
                   options.token);
     const Vec2 goal = std::get<Vec2>(parsed);
     // The app may plan to check it: on the app worker, never on this thread.
-    defer(c, req, *app_worker, [this, goal] {
+    const HttpReply busy =
+        errorReply(409, "goal: the previous goal is still being checked; send this one when it was answered");
+    deferBounded(c, req, *app_worker, goals_pending, 1, busy, [this, goal] {
       if (closing) return errorReply(503, "console: shutting down");
       if (const auto refused = on_goal(goal.x(), goal.y())) return errorReply(400, *refused);
       state.setGoal(goal);
