@@ -23,9 +23,11 @@ namespace cp::test {
 /// A blocking TCP connection to 127.0.0.1:port; fd() < 0 when connecting failed.
 class RawConnection {
  public:
-  explicit RawConnection(int port) {
+  /// `receive_buffer` > 0: SO_RCVBUF in bytes, for a client that takes a reply slowly.
+  explicit RawConnection(int port, int receive_buffer = 0) {
     fd_ = socket(AF_INET, SOCK_STREAM, 0);
     if (fd_ < 0) return;
+    if (receive_buffer > 0) setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &receive_buffer, sizeof receive_buffer);
     sockaddr_in addr{};
     addr.sin_family = AF_INET;
     addr.sin_port = htons(static_cast<std::uint16_t>(port));

@@ -14,6 +14,8 @@
 #include <thread>
 #include <vector>
 
+#include <opencv2/core.hpp>
+
 #include "core/errors.hpp"
 #include "raw_http.hpp"
 #include "ui/console_server.hpp"
@@ -287,4 +289,59 @@ TEST(ConsoleLimits, WhileAGoalIsCheckedAnotherIsRefusedNotQueued) {
   EXPECT_EQ(goals, 1);
   EXPECT_EQ(statusOf(roundTrip(port, postRequest(port, "/api/goal", R"({"x": 3, "y": 3})"))), 200);
   EXPECT_EQ(goals, 2);
+}
+
+namespace {
+
+/// A console whose map is a PNG of about 9 MB (noise does not compress):
+/// a reply that a client which does not read cannot take, as the sockets
+/// buffer a few MB at most.
+void bigMap(ConsoleServer& s) {
+  cp::ui::SceneInfo scene;
+  scene.map = cv::Mat(3000, 3000, CV_8UC1);
+  cv::randu(scene.map, 0, 256);
+  scene.map_resolution = 0.01;
+  s.setScene(scene);
+}
+
+std::string getMap(int port) {
+  return "GET /api/map.png HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(port) + "\r\n\r\n";
+}
+
+}  // namespace
+
+TEST(ConsoleLimits, AReplyTheClientDoesNotTakeIsClosedAtItsDeadline) {
+  auto o = loopback();
+  o.reply_timeout = 1.0;
+  ConsoleServer s(o);
+  bigMap(s);
+  s.start();
+  RawConnection slow(s.port(), 4096);
+  ASSERT_TRUE(slow.send(getMap(s.port())));
+  // The client reads the head, nothing for 3 s, then finds the connection closed early.
+  std::string all = slow.read(30.0, [](const std::string& x) { return x.find("\r\n\r\n") != std::string::npos; });
+  std::this_thread::sleep_for(std::chrono::seconds(3));
+  all += slow.read(20.0, [](const std::string&) { return false; });
+  const auto cl = all.find("Content-Length: ");
+  ASSERT_NE(cl, std::string::npos) << all.substr(0, 200);
+  const std::size_t length = std::stoul(all.substr(cl + 16));
+  EXPECT_LT(all.size() - all.find("\r\n\r\n") - 4, length) << "the whole reply arrived: it was not stuck";
+}
+
+TEST(ConsoleLimits, AtTheCapAStuckReplyMakesRoomWhenNothingWaits) {
+  auto o = loopback();
+  o.max_connections = 1;
+  o.reply_timeout = 600.0;
+  ConsoleServer s(o);
+  bigMap(s);
+  s.start();
+  RawConnection slow(s.port(), 4096);
+  ASSERT_TRUE(slow.send(getMap(s.port())));
+  // The PNG is encoded first: wait for its head, then let it be stuck for over a second.
+  const std::string head = slow.read(30.0, [](const std::string& x) { return x.find("\r\n\r\n") != std::string::npos; });
+  ASSERT_EQ(statusOf(head), 200) << head.substr(0, 200);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  const std::string reply = roundTrip(s.port(), getState(s.port()));
+  EXPECT_EQ(statusOf(reply), 200) << reply;
+  EXPECT_TRUE(slow.closedWithin(20.0));
 }

@@ -6,12 +6,20 @@
 
 namespace cp::ui {
 
+namespace {
+
+/// s a reply may sit unsent before its connection may be closed to make room.
+constexpr double kStuckReply = 1.0;
+
+}  // namespace
+
 struct ConnectionGuard::Entry {
+  enum class State { Waiting, Working, Sending };
   int fd = -1;
   std::string client;
-  bool waiting = true;
-  double since = 0.0;   ///< s, when it began waiting
-  bool shut = false;    ///< shut down by the guard; the server has not closed it yet
+  State state = State::Waiting;
+  double since = 0.0;  ///< s, when it entered its state
+  bool shut = false;   ///< shut down by the guard; the server has not closed it yet
 };
 
 ConnectionGuard::ConnectionGuard(const ConnectionLimits& limits) : limits_(limits) {
@@ -28,14 +36,17 @@ bool ConnectionGuard::close(Entry& e) {
   return true;
 }
 
-ConnectionGuard::Entry* ConnectionGuard::oldestWaiting(const std::string& client, const Entry* except) const {
-  Entry* best = nullptr;
+ConnectionGuard::Entry* ConnectionGuard::victim(const std::string& client, const Entry* except, double now) const {
+  Entry* waiting = nullptr;
+  Entry* stuck = nullptr;
   for (const auto& e : entries_) {
-    if (e.get() == except || e->shut || !e->waiting) continue;
+    if (e.get() == except || e->shut) continue;
     if (!client.empty() && e->client != client) continue;
-    if (!best || e->since < best->since) best = e.get();
+    if (e->state == Entry::State::Waiting && (!waiting || e->since < waiting->since)) waiting = e.get();
+    if (e->state == Entry::State::Sending && now - e->since > kStuckReply && (!stuck || e->since < stuck->since))
+      stuck = e.get();
   }
-  return best;
+  return waiting ? waiting : stuck;
 }
 
 int ConnectionGuard::liveCount(const std::string& client) const {
@@ -61,8 +72,8 @@ ConnectionGuard::Entry* ConnectionGuard::opened(int fd, const std::string& clien
   } caps[] = {{client, limits_.max_per_client}, {std::string(), limits_.max_connections}};
   for (const auto& cap : caps) {
     if (e->shut || liveCount(cap.scope) <= cap.cap) continue;
-    if (Entry* victim = oldestWaiting(cap.scope, e)) {
-      close(*victim);
+    if (Entry* v = victim(cap.scope, e, now)) {
+      close(*v);
       ++counts_.evicted;
     } else {
       close(*e);
@@ -75,13 +86,20 @@ ConnectionGuard::Entry* ConnectionGuard::opened(int fd, const std::string& clien
 void ConnectionGuard::busy(Entry* e) {
   if (!e) return;
   std::lock_guard lock(mutex_);
-  e->waiting = false;
+  e->state = Entry::State::Working;
+}
+
+void ConnectionGuard::sending(Entry* e, double now) {
+  if (!e) return;
+  std::lock_guard lock(mutex_);
+  e->state = Entry::State::Sending;
+  e->since = now;
 }
 
 void ConnectionGuard::waiting(Entry* e, double now) {
   if (!e) return;
   std::lock_guard lock(mutex_);
-  e->waiting = true;
+  e->state = Entry::State::Waiting;
   e->since = now;
 }
 
@@ -95,8 +113,12 @@ void ConnectionGuard::closed(Entry* e) {
 int ConnectionGuard::reap(double now) {
   std::lock_guard lock(mutex_);
   int n = 0;
-  for (const auto& e : entries_)
-    if (e->waiting && now - e->since > limits_.request_timeout_s && close(*e)) ++n;
+  for (const auto& e : entries_) {
+    const double age = now - e->since;
+    const bool late = (e->state == Entry::State::Waiting && age > limits_.request_timeout_s) ||
+                      (e->state == Entry::State::Sending && age > limits_.reply_timeout_s);
+    if (late && close(*e)) ++n;
+  }
   counts_.timed_out += n;
   return n;
 }

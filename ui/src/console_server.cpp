@@ -151,13 +151,12 @@ struct ConsoleServer::Impl {
         state(options.history_capacity),
         encoder(options.jpeg_quality),
         streams(encoder, options.max_streams, options.max_video_fps),
-        guard(ConnectionLimits{options.max_connections, options.max_connections_per_client,
-                               options.request_timeout}) {}
+        guard(ConnectionLimits{options.max_connections, options.max_connections_per_client, options.request_timeout,
+                               options.reply_timeout}) {}
 
   // ---- replies ----
 
-  static void send(MHD_Connection* c, const HttpReply& r, bool set_cookie, const std::string& token,
-                   bool close = false) {
+  void send(MHD_Connection* c, const HttpReply& r, bool set_cookie, const std::string& token, bool close = false) {
     MHD_Response* res = MHD_create_response_from_buffer(r.body.size(), const_cast<char*>(r.body.data()),
                                                         MHD_RESPMEM_MUST_COPY);
     MHD_add_response_header(res, "Content-Type", r.content_type.c_str());
@@ -168,6 +167,7 @@ struct ConsoleServer::Impl {
           res, "Set-Cookie",
           (std::string(kTokenCookie) + "=" + token + "; Path=/; HttpOnly; SameSite=Strict").c_str());
     if (close) MHD_add_response_header(res, "Connection", "close");
+    guard.sending(entryOf(c), monotonicNow());  // before: the reply may be out before queueing returns
     MHD_queue_response(c, static_cast<unsigned>(r.status), res);
     MHD_destroy_response(res);
   }
@@ -183,6 +183,7 @@ struct ConsoleServer::Impl {
       MHD_add_response_header(
           res, "Set-Cookie",
           (std::string(kTokenCookie) + "=" + options.token + "; Path=/; HttpOnly; SameSite=Strict").c_str());
+    guard.sending(entryOf(c), monotonicNow());
     MHD_queue_response(c, 200, res);
     MHD_destroy_response(res);
   }

@@ -36,6 +36,10 @@ struct ConsoleOptions {
   /// s a connection has to send a whole request (head and body), counted
   /// from its connect or from the end of its previous reply; then it is closed.
   double request_timeout = 5.0;
+  /// s a client has to take a whole reply (the video excepted), from when it
+  /// was ready; then the connection is closed. A reply stuck for over 1 s
+  /// may be closed to make room when a cap is reached and nothing waits.
+  double reply_timeout = 30.0;
   /// s without any traffic (e.g. a viewer that stopped reading) before a
   /// connection is closed.
   double idle_timeout = 15.0;
