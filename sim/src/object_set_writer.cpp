@@ -1,0 +1,104 @@
+#include "sim/object_set_writer.hpp"
+
+#include <charconv>
+#include <optional>
+#include <sstream>
+
+#include "core/atomic_file.hpp"
+
+namespace cp::sim {
+
+namespace {
+
+// Shortest decimal that parses back to exactly `v` (std::to_chars' guarantee).
+std::string num(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string vec(const Vec2& v) { return "[" + num(v.x()) + ", " + num(v.y()) + "]"; }
+
+// YAML double-quoted scalar.
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+struct BoxForm {
+  Vec2 size;
+  Vec2 centre;
+};
+
+// The box (size, centre, yaw 0) whose makeBoxPart has exactly these vertices.
+std::optional<BoxForm> asAxisAlignedBox(const ObjectPart& p) {
+  if (p.kind != ObjectPart::Kind::Polygon || p.vertices.size() != 4) return std::nullopt;
+  const Vec2 lo = p.vertices[0], hi = p.vertices[2];
+  const BoxForm box{hi - lo, 0.5 * (lo + hi)};
+  if (!(box.size.x() > 0.0) || !(box.size.y() > 0.0)) return std::nullopt;
+  if (makeBoxPart(box.size.x(), box.size.y(), box.centre).vertices != p.vertices) return std::nullopt;
+  return box;
+}
+
+void writePart(std::ostringstream& o, const ObjectPart& p) {
+  if (p.kind == ObjectPart::Kind::Circle) {
+    o << "      - circle: {radius: " << num(p.radius) << ", centre: " << vec(p.centre) << "}\n";
+    return;
+  }
+  if (const auto box = asAxisAlignedBox(p)) {
+    o << "      - box: {size: " << vec(box->size) << ", centre: " << vec(box->centre) << "}\n";
+    return;
+  }
+  o << "      - polygon: [";
+  for (std::size_t i = 0; i < p.vertices.size(); ++i) o << (i ? ", " : "") << vec(p.vertices[i]);
+  o << "]\n";
+}
+
+}  // namespace
+
+std::string objectSetYaml(const std::vector<ObjectSpec>& objects, const std::string& header) {
+  std::ostringstream o;
+  std::istringstream lines(header);
+  for (std::string line; std::getline(lines, line);) o << "# " << line << "\n";
+  o << "objects:\n";
+  for (const ObjectSpec& s : objects) {
+    o << "  - name: " << quoted(s.name) << "\n";
+    if (!s.description.empty()) o << "    description: " << quoted(s.description) << "\n";
+    o << "    mass: " << num(s.mass) << "\n";
+    o << "    height: " << num(s.height) << "\n";
+    o << "    colour: [" << int(s.colour_rgb[0]) << ", " << int(s.colour_rgb[1]) << ", " << int(s.colour_rgb[2])
+      << "]\n";
+    o << "    com_offset: " << vec(s.com_offset) << "\n";
+    o << "    contact_friction: " << num(s.contact_friction) << "\n";
+    o << "    shape:\n";
+    for (const ObjectPart& p : s.parts) writePart(o, p);
+    const FrictionModel& f = s.friction;
+    o << "    friction:\n";
+    o << "      coefficient: " << num(f.coefficient) << "\n";
+    o << "      easy_axis_ratio: " << num(f.easy_axis_ratio) << "\n";
+    o << "      easy_axis_yaw: " << num(f.easy_axis_yaw) << "\n";
+    o << "      support_spacing: " << num(f.support_spacing) << "\n";
+    if (!f.patches.empty()) {
+      o << "      patches:\n";
+      for (const FrictionPatch& p : f.patches)
+        o << "        - {centre: " << vec(p.centre) << ", radius: " << num(p.radius) << ", scale: " << num(p.scale)
+          << "}\n";
+    }
+  }
+  return o.str();
+}
+
+void writeObjectSet(const std::vector<ObjectSpec>& objects, const std::filesystem::path& file,
+                    const std::string& header) {
+  writeFileAtomically(file, objectSetYaml(objects, header));
+}
+
+}  // namespace cp::sim
