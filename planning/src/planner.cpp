@@ -29,6 +29,16 @@ void requireIn(const std::string& name, double v, double lo, bool lo_open) {
                      " (got " + std::to_string(v) + ")");
 }
 
+/// The same with an upper bound: within (lo, hi] or [lo, hi].
+void requireIn(const std::string& name, double v, double lo, bool lo_open, double hi) {
+  requireIn(name, v, lo, lo_open);
+  if (!(v <= hi)) {
+    std::ostringstream s;
+    s << "planner." << name << " must be at most " << hi << " (got " << v << ")";
+    throw InputError(s.str());
+  }
+}
+
 /// The start or goal must lie in the map with the object disc clear.
 void requireFree(const ClearanceField& field, const std::string& what, const cp::Vec2& p, double radius,
                  double min_clearance) {
@@ -56,17 +66,24 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 void PlannerParams::validate() const {
   if (!detail::knownAlgorithm(algorithm))
     throw InputError("planner.algorithm: unknown '" + algorithm + "' (one of " + detail::knownAlgorithms() + ")");
-  requireIn("time_limit", time_limit, 0.0, true);
-  requireIn("clearance_weight", clearance_weight, 0.0, false);
-  requireIn("clearance_falloff", clearance_falloff, 0.0, true);
-  requireIn("resample_spacing", resample_spacing, 0.0, true);
-  requireIn("max_width", max_width, 0.0, false);
-  requireIn("length_slack", length_slack, 0.0, false);
-  requireIn("collision_margin", collision_margin, 0.0, false);
-  requireIn("replan_time_limit", replan_time_limit, 0.0, true);
-  requireIn("max_escape_distance", max_escape_distance, 0.0, false);
-  requireIn("clearance_tolerance", clearance_tolerance, 0.0, true);
-  requireIn("tighten_spacing", tighten_spacing, 0.0, true);
+  // Each number's range, declared here once. The upper bounds are far beyond
+  // any use (a planning call of 10 minutes, a 100 m corridor, the map of a
+  // building) and keep a typo such as 1e308 from planning forever.
+  requireIn("time_limit", time_limit, 0.0, true, 600.0);
+  requireIn("clearance_weight", clearance_weight, 0.0, false, 1e3);
+  requireIn("clearance_falloff", clearance_falloff, 0.0, true, 100.0);
+  requireIn("resample_spacing", resample_spacing, 0.0, true, 10.0);
+  requireIn("max_width", max_width, 0.0, false, 100.0);
+  requireIn("length_slack", length_slack, 0.0, false, 100.0);
+  requireIn("collision_margin", collision_margin, 0.0, false, 10.0);
+  requireIn("replan_time_limit", replan_time_limit, 0.0, true, 600.0);
+  requireIn("max_escape_distance", max_escape_distance, 0.0, false, 100.0);
+  requireIn("clearance_tolerance", clearance_tolerance, 0.0, true, 10.0);
+  requireIn("tighten_spacing", tighten_spacing, 0.0, true, 10.0);
+  if (tighten_passes > 1000)
+    throw InputError("planner.tighten_passes must be at most 1000 (got " + std::to_string(tighten_passes) + ")");
+  if (grid_search_cells > 100000000)
+    throw InputError("planner.grid_search_cells must be at most 1e8 (got " + std::to_string(grid_search_cells) + ")");
   if (tighten_passes < 0)
     throw InputError("planner.tighten_passes must be >= 0 (got " + std::to_string(tighten_passes) + ")");
   if (grid_search_cells < 1)

@@ -58,8 +58,8 @@ CorridorOptions corridorOptionsFromYaml(const cp::YamlReader& y) {
   rejectUnknownKeys(y, {"mode", "max_width"});
   CorridorOptions o;
   if (y.has("mode")) o.mode = parseWidthMode(y.get<std::string>("mode"), y.where("mode"));
-  o.max_width = y.get<double>("max_width", o.max_width);
-  if (!(o.max_width >= 0.0)) y.fail("max_width", "must be >= 0");
+  // m; 0 = uncapped. 100 m is no corridor a room or a building holds.
+  o.max_width = y.number("max_width", o.max_width, 0.0, 100.0);
   return o;
 }
 

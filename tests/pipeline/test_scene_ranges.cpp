@@ -76,6 +76,25 @@ TEST(SceneRanges, HugeAndNonFiniteNumbersAreRefusedNamingTheFileAndTheirOwnKey) 
   }
 }
 
+TEST(SceneRanges, SimWorldAndPlannerNumbersHaveUpperBoundsToo) {
+  const Case cases[] = {
+      {"world_mass", "  seed: 1", "  seed: 1\n  world: {robot_mass: 1e308}", "sim.world.robot_mass"},
+      {"world_force", "  seed: 1", "  seed: 1\n  world: {max_drive_force: 1e308}", "sim.world.max_drive_force"},
+      {"noise_sigma", "  seed: 1", "  seed: 1\n  noise: {position_sigma: 1e308}", "sim.noise.position_sigma"},
+      {"render_tile", "  seed: 1", "  seed: 1\n  render: {floor_tile: 1e308}", "sim.render.floor_tile"},
+      {"corridor_width", "controller: {}", "controller: {}\ncorridor: {max_width: 1e308}", "corridor.max_width"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const std::string e = errorWith(c.name, c.from, c.to);
+    EXPECT_NE(e.find(std::string("test_ranges_") + c.name + ".yaml: " + c.key + ":"), std::string::npos) << e;
+  }
+  // The planner's checks name the file and the key as well.
+  const std::string e = errorWith("planner_time", "controller: {}", "controller: {}\nplanner: {time_limit: 1e308}");
+  EXPECT_NE(e.find("test_ranges_planner_time.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("planner.time_limit"), std::string::npos) << e;
+}
+
 TEST(SceneRanges, TheEdgesOfTheDeclaredRangesLoad) {
   EXPECT_EQ(errorWith("edge_tag", "size: 0.24", "size: 2.0"), "");
   EXPECT_EQ(errorWith("edge_goal_tol", "controller: {}", "controller: {goal_tolerance: 2.0}"), "");
