@@ -137,6 +137,17 @@ std::optional<double> finiteCell(const std::string& cell) {
 
 }  // namespace
 
+bool odometryCsvHasNoSample(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  if (!std::getline(in, line)) return false;
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line != kOdometryHeader) return false;
+  while (std::getline(in, line))
+    if (line.find_first_not_of(" \t\r") != std::string::npos) return false;
+  return true;
+}
+
 std::vector<std::pair<double, std::array<double, 7>>> loadOdometryCsv(const std::filesystem::path& file) {
   static const char* const kColumns[8] = {"t", "x", "y", "phi", "vx", "vy", "omega", "seq"};
   std::ifstream in(file);

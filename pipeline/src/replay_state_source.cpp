@@ -49,6 +49,14 @@ RecordingInput openRecording(const Scene& scene, const fs::path& video, const fs
   if (!in.odometry_file.empty() && !fs::exists(in.odometry_file))
     throw InputError(in.odometry_file.string() + ": missing (the recording's odometry" +
                      (in.clock == RecordingClock::Odometry ? ", which paces its replay)" : ")"));
+  // A live recording of a robot without odometry (robot.driver: none) holds
+  // the header alone: no odometry, as the recording was. Given by --odometry,
+  // or pacing the replay, such a file is refused below.
+  if (odometry.empty() && in.clock == RecordingClock::Camera && !in.odometry_file.empty() &&
+      odometryCsvHasNoSample(in.odometry_file)) {
+    spdlog::warn("replay: {} holds no sample (the recorded robot sent no odometry): replayed without", own.string());
+    in.odometry_file.clear();
+  }
   // Read (and checked: sorted, finite, whole) before any video is opened.
   if (!in.odometry_file.empty()) in.odometry = loadOdometryCsv(in.odometry_file);
 

@@ -137,6 +137,28 @@ TEST_F(ReplayOdometry, AFileWithoutSamplesOrHeaderIsRefused) {
   expectRefused(replayWith("no_header", l), file("no_header") + ":1:", "expected the header");
 }
 
+TEST_F(ReplayOdometry, ALiveRecordingOfARobotWithoutOdometryReplaysWithoutIt) {
+  // What `run` records with robot.driver: none: camera-paced, odometry.csv
+  // the header alone. Its own file, not given by --odometry: replayed
+  // without odometry, with a warning.
+  namespace fs = std::filesystem;
+  const std::string rec = dir_ + "/no_odometry_recording";
+  fs::create_directories(rec);
+  for (const char* f : {"camera.mkv", "camera.mkv.timestamps"})
+    fs::copy_file(dir_ + "/sim/" + f, rec + "/" + f, fs::copy_options::overwrite_existing);
+  std::string yaml = readFile(dir_ + "/sim/recording.yaml");
+  const std::size_t clock = yaml.find("clock: odometry");
+  ASSERT_NE(clock, std::string::npos) << yaml;
+  yaml.replace(clock, 15, "clock: camera");
+  std::ofstream(rec + "/recording.yaml") << yaml;
+  std::ofstream(rec + "/odometry.csv") << lines_[0] << "\n";
+  const auto r = run({"replay", "--config", scene("short_scene.yaml"), "--video", rec, "--background",
+                      dir_ + "/sim/background.png", "--no-video", "--out", dir_ + "/no_odometry"},
+                     dir_ + "/no_odometry.log");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("holds no sample (the recorded robot sent no odometry)"), std::string::npos) << r.output;
+}
+
 TEST_F(ReplayOdometry, ALastingJumpInTheRecordingEndsTheReplayWithExit3) {
   const auto r = replayWith("jump", editedFromMiddle([](std::vector<double>& v, std::size_t) { v[1] += 10.0; }));
   EXPECT_EQ(r.code, 3) << r.output;

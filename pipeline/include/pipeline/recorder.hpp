@@ -75,4 +75,8 @@ inline constexpr const char* kOdometryHeader = "t,x,y,phi,vx,vy,omega,seq";
 /// >= 0, each t later than the one before; and there is at least one sample.
 std::vector<std::pair<double, std::array<double, 7>>> loadOdometryCsv(const std::filesystem::path& file);
 
+/// True when `file` is the header alone (blank lines aside): what the
+/// Recorder leaves when the robot sent no odometry (robot.driver: none).
+bool odometryCsvHasNoSample(const std::filesystem::path& file);
+
 }  // namespace cp::pipeline
