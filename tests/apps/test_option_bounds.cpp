@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <fstream>
 #include <map>
 #include <string>
 #include <thread>
@@ -117,4 +118,27 @@ TEST(OptionBounds, RunRefusesANanWait) {
     EXPECT_TRUE(mentions(r, "--wait")) << r.output;
     EXPECT_TRUE(mentions(r, value)) << r.output;
   }
+}
+
+TEST(OptionBounds, AGoalOffTheMapNamesTheOptionOrTheSceneKey) {
+  const std::string dir = tempDir("bounds_goal_off_map");
+  // --goal beyond the room (6 x 5 m): refused naming the option and the map
+  // before the simulation starts.
+  const auto r = runBounded({"sim", "--config", cp::test::scene("short_scene.yaml"), "--sensing", "perfect", "--goal",
+                             "50", "3", "--headless", "--out", dir + "/out"},
+                            dir + "/log.txt");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(mentions(r, "--goal: (50.000, 3.000) is outside the map")) << r.output;
+  EXPECT_TRUE(mentions(r, "room.yaml")) << r.output;
+  // The scene's own goal off the map names the scene file and its key.
+  std::string text = cp::test::readFile(cp::test::scene("short_scene.yaml"));
+  const std::string src = std::string(CP_SOURCE_DIR) + "/data/";
+  for (std::size_t at; (at = text.find("../../../data/")) != std::string::npos;) text.replace(at, 14, src);
+  text.replace(text.find("goal: [2.2, 1.5]"), 16, "goal: [2.2, -7.5]");
+  const std::string file = dir + "/off_map.yaml";
+  std::ofstream(file) << text;
+  const auto s = runBounded({"sim", "--config", file, "--sensing", "perfect", "--headless", "--out", dir + "/out2"},
+                            dir + "/log2.txt");
+  EXPECT_EQ(s.code, 2) << s.output;
+  EXPECT_TRUE(mentions(s, "off_map.yaml: goal: (2.200, -7.500) is outside the map")) << s.output;
 }
