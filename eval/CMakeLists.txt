@@ -10,6 +10,8 @@ add_library(eval
   src/report.cpp
   src/tally.cpp
   src/figures.cpp
-  src/world_config.cpp)
+  src/world_config.cpp
+  src/object_choice.cpp
+  src/class_tally.cpp)
 target_include_directories(eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(eval PUBLIC core control sim pipeline plots ${OpenCV_LIBS} PRIVATE Threads::Threads cp_warnings)

@@ -15,7 +15,9 @@
 #include "core/config.hpp"
 #include "core/errors.hpp"
 #include "eval/batch.hpp"
+#include "eval/class_tally.hpp"
 #include "eval/figures.hpp"
+#include "eval/object_choice.hpp"
 #include "eval/report.hpp"
 #include "eval/vision_rig.hpp"
 #include "eval/world_config.hpp"
@@ -35,6 +37,7 @@ struct EvalOptions {
   std::vector<double> widths{1.8, 1.6, 1.4, 1.0};
   std::string objects = "all";
   std::string objects_file;
+  std::uint64_t object_seed = 1;  // --objects random:N only
   std::string protocol = "ours";
   int trials = 5;
   std::uint64_t seed = 1;
@@ -67,13 +70,16 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
   cmd->add_option("--controllers", o->controllers, "controllers to compare")->delimiter(',');
   cmd->add_option("--paths", o->paths, "straight,sine")->delimiter(',');
   cmd->add_option("--widths", o->widths, "corridor widths in metres")->delimiter(',');
-  cmd->add_option("--objects", o->objects, "all | name,name,...")
+  cmd->add_option("--objects", o->objects, "all | name,name,... | random:N (N objects drawn, sim/README.md)")
       ->check(CLI::Validator(
           [](std::string& text) -> std::string {
-            return splitNames(text).empty() ? "must be all or name,name,... (got '" + text + "')" : std::string();
+            return splitNames(text).empty() ? "must be all, random:N or name,name,... (got '" + text + "')"
+                                            : std::string();
           },
-          "all | NAME,..."));
+          "all | NAME,... | random:N"));
   cmd->add_option("--objects-file", o->objects_file, "object set YAML (default data/objects.yaml)");
+  CLI::Option* object_seed_opt =
+      cmd->add_option("--object-seed", o->object_seed, "seed of --objects random:N (default 1)");
   cmd->add_option("--protocol", o->protocol, "ours (side starts, objects.yaml) | paper (behind starts, 5 trials, objects_paper.yaml)")
       ->check(CLI::IsMember({"ours", "paper"}));
   CLI::Option* trials_opt =
@@ -92,13 +98,12 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
   cmd->add_option("--goal-tolerance", o->goal_tolerance, "metres (default: the config's, 0.1)")
       ->check(finiteInRange(eval::kGoalToleranceRange.lo, eval::kGoalToleranceRange.hi));
   cmd->add_flag("!--no-figures", o->figures, "skip the figures");
-  return [o, trials_opt, camera_opt]() -> int {
+  return [o, trials_opt, camera_opt, object_seed_opt]() -> int {
     const auto out = prepareOutput(o->common, "eval");
     eval::ProtocolOptions proto;
     proto.controllers = o->controllers;
     proto.paths = o->paths;
     proto.widths = o->widths;
-    if (o->objects != "all") proto.objects = splitNames(o->objects);
     const eval::ProtocolPreset preset = eval::protocolPreset(o->protocol);
     proto.trials = trials_opt->count() > 0 ? o->trials : preset.trials;
     proto.seed = o->seed;
@@ -128,12 +133,24 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
     requirePositive(cfg.goal_tolerance, "goal_tolerance");
     requirePositive(cfg.control_dt, "control_dt");
 
-    const auto objects_file = o->objects_file.empty() ? dataDir() / preset.objects_file : std::filesystem::path(o->objects_file);
-    std::vector<sim::ObjectSpec> objects = sim::loadObjectSet(objects_file);
+    // The protocol's object file, --objects-file, or a set drawn in this
+    // sweep's world (its feasibility rule: the robot's drive force).
+    eval::ObjectChoice choice;
+    choice.objects = o->objects;
+    choice.objects_file = o->objects_file;
+    if (object_seed_opt->count() > 0) choice.object_seed = o->object_seed;
+    const eval::SweepObjects chosen = eval::chooseSweepObjects(choice, dataDir() / preset.objects_file, cfg.world);
+    proto.objects = chosen.swept;
+    // The set as drawn (before the config's object overrides, which a rerun
+    // with the same --config applies again).
+    eval::writeDrawnObjects(chosen, out);
+    if (chosen.drawn)
+      spdlog::info("eval: drew {} objects (object seed {}), wrote {}", chosen.count, chosen.seed,
+                   (out / "objects.yaml").string());
+    std::vector<sim::ObjectSpec> objects = chosen.set;
     eval::applyObjectOverrides(objects, object_overrides);
     std::vector<std::string> names;
     for (const auto& ob : objects) names.push_back(ob.name);
-    for (const auto& n : proto.objects) sim::findObject(objects, n);
     eval::requireWidthsHoldRobot(proto.widths, cfg.world.robot_radius);
     // Computed trial by trial: a sweep's memory does not grow with --trials.
     const eval::TrialPlan plan(proto, names);
@@ -149,11 +166,13 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
     // Each trial goes to trials.csv (flushed) and the tally as it finishes.
     eval::TrialsCsvWriter csv(out / "trials.csv");
     eval::EvalTally tally;
+    eval::ClassTally class_tally(objects);
     eval::streamBatch(
         plan, objects, cfg, jobs,
         [&](const eval::TrialResult& r) {
           csv.append(r);
           tally.add(r);
+          class_tally.add(r);
         },
         eval::stderrProgressBar());
     spdlog::set_level(level);
@@ -161,7 +180,7 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
     const double sim_time = tally.simulatedSeconds();
     spdlog::info("eval: {:.1f} s wall for {:.0f} s simulated ({:.0f}x real time over {} jobs)", wall, sim_time,
                  wall > 0 ? sim_time / wall : 0.0, jobs);
-    const eval::SummaryOptions summary{preset.name, cfg.skill.v_max};
+    const eval::SummaryOptions summary{preset.name, cfg.skill.v_max, class_tally.markdown()};
     eval::writeSummary(tally, out / "summary.md", summary);
     if (o->figures) eval::writeEvalFigures(plan, tally, objects, cfg, out);
     std::printf("%s", eval::summaryMarkdown(tally, summary).c_str());

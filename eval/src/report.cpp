@@ -179,6 +179,7 @@ std::string summaryMarkdown(const EvalTally& tally, const SummaryOptions& opts) 
   if (sampled)
     md << "Where a cell delivered more than " << BoundedSample::kCapacity
        << " trials, its medians are those of a uniform sample of that many (trials.csv holds every trial).\n\n";
+  md << opts.sections;
   md << "## Paper, Table I (real Robotino, success rate)\n\n";
   header();
   for (const auto& p : paths) {

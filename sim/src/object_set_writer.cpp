@@ -1,6 +1,8 @@
 #include "sim/object_set_writer.hpp"
 
 #include <charconv>
+#include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <sstream>
 
@@ -17,7 +19,14 @@ std::string num(double v) {
   return std::string(buf, r.ptr);
 }
 
-std::string vec(const Vec2& v) { return "[" + num(v.x()) + ", " + num(v.y()) + "]"; }
+std::string vec(const Vec2& v) {
+  std::string out(1, '[');
+  out += num(v.x());
+  out += ", ";
+  out += num(v.y());
+  out += ']';
+  return out;
+}
 
 // YAML double-quoted scalar.
 std::string quoted(const std::string& s) {
@@ -38,14 +47,28 @@ struct BoxForm {
   Vec2 centre;
 };
 
-// The box (size, centre, yaw 0) whose makeBoxPart has exactly these vertices.
+// v rounded to `digits` significant digits.
+double rounded(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return std::strtod(buf, nullptr);
+}
+
+// The box (size, centre, yaw 0) whose makeBoxPart has exactly these
+// vertices, with the fewest significant digits that still rebuild them
+// (a centre of 0.01 rather than the 0.009999999999999995 that the corners'
+// midpoint may come out as).
 std::optional<BoxForm> asAxisAlignedBox(const ObjectPart& p) {
   if (p.kind != ObjectPart::Kind::Polygon || p.vertices.size() != 4) return std::nullopt;
   const Vec2 lo = p.vertices[0], hi = p.vertices[2];
-  const BoxForm box{hi - lo, 0.5 * (lo + hi)};
-  if (!(box.size.x() > 0.0) || !(box.size.y() > 0.0)) return std::nullopt;
-  if (makeBoxPart(box.size.x(), box.size.y(), box.centre).vertices != p.vertices) return std::nullopt;
-  return box;
+  const Vec2 size = hi - lo, centre = 0.5 * (lo + hi);
+  if (!(size.x() > 0.0) || !(size.y() > 0.0)) return std::nullopt;
+  for (int digits = 1; digits <= 17; ++digits) {
+    const BoxForm box{{rounded(size.x(), digits), rounded(size.y(), digits)},
+                      {rounded(centre.x(), digits), rounded(centre.y(), digits)}};
+    if (makeBoxPart(box.size.x(), box.size.y(), box.centre).vertices == p.vertices) return box;
+  }
+  return std::nullopt;
 }
 
 void writePart(std::ostringstream& o, const ObjectPart& p) {

@@ -22,7 +22,8 @@ constexpr int kMaxAttempts = 10000;
 
 // Rounding of the drawn values, so that objects.yaml reads like a hand-written
 // file: lengths to 0.1 mm, masses, coefficients and angles to 1e-3.
-double roundTo(double v, double per_unit) { return std::round(v * per_unit) / per_unit; }
+// (+ 0.0 turns a rounded -0 into 0, which the file then shows as 0.)
+double roundTo(double v, double per_unit) { return std::round(v * per_unit) / per_unit + 0.0; }
 double len(double v) { return roundTo(v, 1e4); }
 double milli(double v) { return roundTo(v, 1e3); }
 Vec2 len(const Vec2& v) { return {len(v.x()), len(v.y())}; }

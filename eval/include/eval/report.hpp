@@ -43,6 +43,9 @@ struct CellRates {
 struct SummaryOptions {
   std::string protocol = "ours";  ///< named in the title (ours | paper)
   double v_max = 0.15;            ///< m/s, for the time ratio's ideal time path length / V_max
+  /// Markdown placed after the controllers' sections, before the paper's
+  /// Table I (eval: ClassTally::markdown(), the tables per object class).
+  std::string sections;
 };
 
 /// Efficiency of one cell, over its delivered trials (NaN when none):
