@@ -156,16 +156,13 @@ struct ConsoleServer::Impl {
 
   // ---- replies ----
 
-  void send(MHD_Connection* c, const HttpReply& r, bool set_cookie, const std::string& token, bool close = false) {
+  /// Queues `r`; `close`: the connection ends after it (a refused request).
+  void send(MHD_Connection* c, const HttpReply& r, bool close = false) {
     MHD_Response* res = MHD_create_response_from_buffer(r.body.size(), const_cast<char*>(r.body.data()),
                                                         MHD_RESPMEM_MUST_COPY);
     MHD_add_response_header(res, "Content-Type", r.content_type.c_str());
     MHD_add_response_header(res, "Cache-Control", "no-cache");
     if (r.status == 401) MHD_add_response_header(res, "WWW-Authenticate", "Bearer");
-    if (set_cookie)
-      MHD_add_response_header(
-          res, "Set-Cookie",
-          (std::string(kTokenCookie) + "=" + token + "; Path=/; HttpOnly; SameSite=Strict").c_str());
     if (close) MHD_add_response_header(res, "Connection", "close");
     guard.sending(entryOf(c), monotonicNow());  // before: the reply may be out before queueing returns
     MHD_queue_response(c, static_cast<unsigned>(r.status), res);
@@ -174,7 +171,7 @@ struct ConsoleServer::Impl {
 
   void sendAsset(MHD_Connection* c, const Request& req) {
     const WebAsset* asset = findWebAsset(req.path);
-    if (!asset) return send(c, errorReply(404, "no such page: " + req.path), false, options.token);
+    if (!asset) return send(c, errorReply(404, "no such page: " + req.path));
     MHD_Response* res = MHD_create_response_from_buffer(asset->size, const_cast<unsigned char*>(asset->data),
                                                         MHD_RESPMEM_PERSISTENT);
     MHD_add_response_header(res, "Content-Type", std::string(asset->mime).c_str());
@@ -192,7 +189,7 @@ struct ConsoleServer::Impl {
   /// when the connection resumes.
   void defer(MHD_Connection* c, Request& req, SerialWorker& worker, std::function<HttpReply()> make) {
     req.ticket = deferred.suspend(c);
-    if (!req.ticket) return send(c, errorReply(503, "console: shutting down"), false, options.token, true);
+    if (!req.ticket) return send(c, errorReply(503, "console: shutting down"), true);
     auto ticket = req.ticket;
     if (!worker.post([this, ticket, make = std::move(make)] { deferred.complete(ticket, make()); }))
       deferred.complete(ticket, errorReply(503, "console: shutting down"));
@@ -206,7 +203,7 @@ struct ConsoleServer::Impl {
                     const HttpReply& busy, std::function<HttpReply()> make) {
     if (pending.fetch_add(1) >= limit) {
       --pending;
-      return send(c, busy, false, options.token);
+      return send(c, busy);
     }
     defer(c, req, worker, [&pending, make = std::move(make)] {
       HttpReply r = make();
@@ -265,7 +262,7 @@ struct ConsoleServer::Impl {
     if (const auto no = refusal(c, req)) {
       // Queued before the body is read: the server reads none of it and
       // closes the connection after this reply.
-      send(c, *no, false, options.token, true);
+      send(c, *no, true);
       return MHD_YES;
     }
     req.set_cookie = !options.token.empty() && queryValue(c, "token").has_value();
@@ -293,13 +290,13 @@ struct ConsoleServer::Impl {
   MHD_Result onComplete(MHD_Connection* c, Request& req) {
     if (req.ticket) {  // resumed: the worker's reply is in
       const auto reply = deferred.reply(req.ticket);
-      send(c, reply ? *reply : errorReply(503, "console: shutting down"), false, options.token);
+      send(c, reply ? *reply : errorReply(503, "console: shutting down"));
       return MHD_YES;
     }
     guard.busy(entryOf(c));
     switch (req.route) {
       case Route::Asset: sendAsset(c, req); break;
-      case Route::State: send(c, jsonReply(200, state.stateJson(encoder.latest().seq)), false, options.token); break;
+      case Route::State: send(c, jsonReply(200, state.stateJson(encoder.latest().seq))); break;
       case Route::Scene:
         deferBounded(c, req, *reply_worker, replies_pending, kMaxPendingReplies, busyReply(),
                      [this] { return jsonReply(200, state.sceneJson()); });
@@ -315,9 +312,9 @@ struct ConsoleServer::Impl {
       case Route::FrameJpg: {
         const EncodedFrame frame = encoder.latest();
         if (!frame.jpeg) {
-          send(c, errorReply(404, "video: no frame yet"), false, options.token);
+          send(c, errorReply(404, "video: no frame yet"));
         } else {
-          send(c, HttpReply{200, *frame.jpeg, "image/jpeg"}, false, options.token);
+          send(c, HttpReply{200, *frame.jpeg, "image/jpeg"});
         }
         break;
       }
@@ -327,7 +324,7 @@ struct ConsoleServer::Impl {
       case Route::Stop:
         defer(c, req, *stop_worker, [] { return jsonReply(200, {{"stopped", true}}); });
         break;
-      case Route::Unknown: send(c, errorReply(404, "no such endpoint"), false, options.token); break;
+      case Route::Unknown: send(c, errorReply(404, "no such endpoint")); break;
     }
     return MHD_YES;
   }
@@ -340,8 +337,7 @@ struct ConsoleServer::Impl {
         since = std::stoull(*req.history_since, &used);
         if (used != req.history_since->size()) throw std::invalid_argument(*req.history_since);
       } catch (const std::exception&) {
-        return send(c, errorReply(400, "history: 'since' must be a tick number, got '" + *req.history_since + "'"),
-                    false, options.token);
+        return send(c, errorReply(400, "history: 'since' must be a tick number, got '" + *req.history_since + "'"));
       }
     }
     // Up to the whole ring (6000 ticks): built off the server's thread.
@@ -353,10 +349,8 @@ struct ConsoleServer::Impl {
     const auto* fd = MHD_get_connection_info(c, MHD_CONNECTION_INFO_CONNECTION_FD);
     MHD_Response* res = streams.open(c, fd ? fd->connect_fd : -1);
     if (!res)
-      return send(c,
-                  errorReply(503, "video: " + std::to_string(options.max_streams) +
-                                      " viewers already; close one and reload"),
-                  false, options.token);
+      return send(c, errorReply(503, "video: " + std::to_string(options.max_streams) +
+                                         " viewers already; close one and reload"));
     MHD_add_response_header(res, "Content-Type",
                             (std::string("multipart/x-mixed-replace; boundary=") + kMjpegBoundary).c_str());
     MHD_add_response_header(res, "Cache-Control", "no-cache, no-store");
@@ -367,10 +361,9 @@ struct ConsoleServer::Impl {
   void onGoal(MHD_Connection* c, Request& req) {
     const auto parsed = parseGoal(req.body);
     if (const auto* message = std::get_if<std::string>(&parsed))
-      return send(c, errorReply(400, *message), false, options.token);
+      return send(c, errorReply(400, *message));
     if (!on_goal)
-      return send(c, errorReply(409, "goal: this session does not take goals from the console"), false,
-                  options.token);
+      return send(c, errorReply(409, "goal: this session does not take goals from the console"));
     const Vec2 goal = std::get<Vec2>(parsed);
     // The app may plan to check it: on the app worker, never on this thread.
     const HttpReply busy =
@@ -388,10 +381,10 @@ struct ConsoleServer::Impl {
   }
 
   void onStart(MHD_Connection* c, Request& req) {
-    if (!on_start) return send(c, errorReply(409, "start: this session starts on its own"), false, options.token);
-    if (stop_requested) return send(c, stoppedRefusal(), false, options.token);
+    if (!on_start) return send(c, errorReply(409, "start: this session starts on its own"));
+    if (stop_requested) return send(c, stoppedRefusal());
     if (state.started() || start_claimed.exchange(true))
-      return send(c, errorReply(409, "start: already started"), false, options.token);
+      return send(c, errorReply(409, "start: already started"));
     defer(c, req, *app_worker, [this] {
       // A Stop that came in while this waited wins.
       if (stop_requested) return stoppedRefusal();
