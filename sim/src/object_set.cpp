@@ -74,9 +74,19 @@ Circle minimalEnclosingCircle(const std::vector<Vec2>& pts) {
   return c;
 }
 
+// The ranges of an object's numbers, declared once here: far beyond any
+// object a Robotino pushes, they keep a typo such as 1e308 out of the physics.
+constexpr double kMaxExtent = 10.0;    // m, any coordinate, length or radius of the footprint
+constexpr double kMaxMass = 1000.0;    // kg
+constexpr double kMaxHeight = 5.0;     // m
+constexpr double kMaxFriction = 10.0;  // Coulomb coefficients
+constexpr double kMaxPatchScale = 100.0;
+constexpr double kMaxYaw = 10.0;       // rad
+
 Vec2 readVec2(const YamlReader& r, const std::string& key) {
   const auto v = r.get<std::vector<double>>(key);
-  if (v.size() != 2 || !std::isfinite(v[0]) || !std::isfinite(v[1])) r.fail(key, "must be [x, y] (two finite numbers)");
+  if (v.size() != 2 || !(std::abs(v[0]) <= kMaxExtent) || !(std::abs(v[1]) <= kMaxExtent))
+    r.fail(key, "must be [x, y] (two numbers within +-" + std::to_string(static_cast<int>(kMaxExtent)) + " m)");
   return {v[0], v[1]};
 }
 
@@ -84,14 +94,19 @@ Vec2 readVec2(const YamlReader& r, const std::string& key, const Vec2& fallback)
   return r.has(key) ? readVec2(r, key) : fallback;
 }
 
-double readPositive(const YamlReader& r, const std::string& key) {
+/// A number in (0, hi].
+double readPositive(const YamlReader& r, const std::string& key, double hi) {
   const double v = r.get<double>(key);
-  if (!(v > 0.0) || !std::isfinite(v)) r.fail(key, "must be > 0 (got " + std::to_string(v) + ")");
+  if (!(v > 0.0 && v <= hi)) {
+    std::ostringstream os;
+    os << "must be in (0, " << hi << "] (got " << v << ")";
+    r.fail(key, os.str());
+  }
   return v;
 }
 
-double readPositive(const YamlReader& r, const std::string& key, double fallback) {
-  return r.has(key) ? readPositive(r, key) : fallback;
+double readPositive(const YamlReader& r, const std::string& key, double hi, double fallback) {
+  return r.has(key) ? readPositive(r, key, hi) : fallback;
 }
 
 ObjectPart readPart(const YamlReader& r) {
@@ -99,20 +114,20 @@ ObjectPart readPart(const YamlReader& r) {
   if (kinds != 1) r.fail("circle|box|polygon", "a shape part needs exactly one of these keys");
   if (r.has("circle")) {
     const YamlReader c = r.child("circle");
-    return makeCirclePart(readPositive(c, "radius"), readVec2(c, "centre", Vec2::Zero()));
+    return makeCirclePart(readPositive(c, "radius", kMaxExtent), readVec2(c, "centre", Vec2::Zero()));
   }
   if (r.has("box")) {
     const YamlReader b = r.child("box");
     const Vec2 size = readVec2(b, "size");
     if (!(size.x() > 0.0) || !(size.y() > 0.0)) b.fail("size", "must be two lengths > 0");
-    return makeBoxPart(size.x(), size.y(), readVec2(b, "centre", Vec2::Zero()), b.get<double>("yaw", 0.0));
+    return makeBoxPart(size.x(), size.y(), readVec2(b, "centre", Vec2::Zero()), b.number("yaw", 0.0, -kMaxYaw, kMaxYaw));
   }
   ObjectPart p;
   p.kind = ObjectPart::Kind::Polygon;
   const auto verts = r.get<std::vector<std::vector<double>>>("polygon");
   for (std::size_t i = 0; i < verts.size(); ++i) {
-    if (verts[i].size() != 2 || !std::isfinite(verts[i][0]) || !std::isfinite(verts[i][1]))
-      r.fail("polygon[" + std::to_string(i) + "]", "must be [x, y]");
+    if (verts[i].size() != 2 || !(std::abs(verts[i][0]) <= kMaxExtent) || !(std::abs(verts[i][1]) <= kMaxExtent))
+      r.fail("polygon[" + std::to_string(i) + "]", "must be [x, y] within +-10 m");
     p.vertices.emplace_back(verts[i][0], verts[i][1]);
   }
   return p;
@@ -134,27 +149,25 @@ ObjectSpec readObject(const YamlReader& r) {
   s.name = r.get<std::string>("name");
   if (s.name.empty()) r.fail("name", "must not be empty");
   s.description = r.get<std::string>("description", "");
-  s.mass = readPositive(r, "mass");
-  s.height = readPositive(r, "height");
+  s.mass = readPositive(r, "mass", kMaxMass);
+  s.height = readPositive(r, "height", kMaxHeight);
   s.com_offset = readVec2(r, "com_offset", Vec2::Zero());
-  s.contact_friction = r.get<double>("contact_friction", s.contact_friction);
-  if (!(s.contact_friction >= 0.0) || !std::isfinite(s.contact_friction))
-    r.fail("contact_friction", "must be >= 0");
+  s.contact_friction = r.number("contact_friction", s.contact_friction, 0.0, kMaxFriction);
   if (r.has("colour")) s.colour_rgb = readColour(r, "colour");
   for (const YamlReader& part : r.sequence("shape")) s.parts.push_back(readPart(part));
   if (s.parts.empty()) r.fail("shape", "needs at least one part");
   const YamlReader f = r.childOrEmpty("friction");
-  s.friction.coefficient = readPositive(f, "coefficient", s.friction.coefficient);
-  s.friction.easy_axis_ratio = readPositive(f, "easy_axis_ratio", 1.0);
+  s.friction.coefficient = readPositive(f, "coefficient", kMaxFriction, s.friction.coefficient);
+  s.friction.easy_axis_ratio = readPositive(f, "easy_axis_ratio", 1.0, 1.0);
   if (s.friction.easy_axis_ratio > 1.0) f.fail("easy_axis_ratio", "must be in (0, 1]");
-  s.friction.easy_axis_yaw = f.get<double>("easy_axis_yaw", 0.0);
-  s.friction.support_spacing = readPositive(f, "support_spacing", s.friction.support_spacing);
+  s.friction.easy_axis_yaw = f.number("easy_axis_yaw", 0.0, -kMaxYaw, kMaxYaw);
+  s.friction.support_spacing = readPositive(f, "support_spacing", kMaxExtent, s.friction.support_spacing);
   if (f.has("patches")) {
     for (const YamlReader& p : f.sequence("patches")) {
       FrictionPatch patch;
       patch.centre = readVec2(p, "centre");
-      patch.radius = readPositive(p, "radius");
-      patch.scale = readPositive(p, "scale");
+      patch.radius = readPositive(p, "radius", kMaxExtent);
+      patch.scale = readPositive(p, "scale", kMaxPatchScale);
       s.friction.patches.push_back(patch);
     }
   }

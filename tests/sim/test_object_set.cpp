@@ -93,6 +93,25 @@ TEST(ObjectSet, MissingMassNamesTheKey) {
   EXPECT_NE(msg.find(f.string()), std::string::npos) << msg;
 }
 
+TEST(ObjectSet, HugeAndNonFiniteNumbersNameTheirKey) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"mass: 1e308\n    height: 0.1", "objects[0].mass"},
+      {"mass: 1\n    height: 1e308", "objects[0].height"},
+      {"mass: 1\n    height: 0.1\n    contact_friction: .nan", "objects[0].contact_friction"},
+      {"mass: 1\n    height: 0.1\n    com_offset: [0, 1e308]", "objects[0].com_offset"},
+      {"mass: 1\n    height: 0.1\n    friction: {coefficient: 1e308}", "objects[0].friction.coefficient"},
+  };
+  for (const auto& [field, key] : cases) {
+    const auto f = writeTemp("huge", "objects:\n  - name: a\n    " + field +
+                                         "\n    shape: [{circle: {radius: 0.1}}]\n");
+    SCOPED_TRACE(field);
+    EXPECT_NE(errorOf(f).find(key), std::string::npos) << errorOf(f);
+  }
+  const auto r = writeTemp("hugeradius",
+                           "objects:\n  - name: a\n    mass: 1\n    height: 0.1\n    shape: [{circle: {radius: 1e308}}]\n");
+  EXPECT_NE(errorOf(r).find("objects[0].shape[0].circle.radius"), std::string::npos) << errorOf(r);
+}
+
 TEST(ObjectSet, NegativeMassIsRejected) {
   const auto f =
       writeTemp("negmass", "objects:\n  - name: a\n    mass: -1\n    height: 0.1\n    shape: [{circle: {radius: 0.1}}]\n");
