@@ -98,6 +98,9 @@ void loadSim(const YamlReader& sim, SimSection& s, double robot_radius) {
   // camera renders faster than any real one.
   s.control_rate = sim.number("control_rate", s.control_rate, 1.0, 200.0);
   s.seed = sim.get<std::uint64_t>("seed", s.seed);
+  if (sim.has("object_seed") && s.object != "random")
+    sim.fail("object_seed", "only with object: random (got object: " + s.object + ")");
+  s.object_seed = sim.get<std::uint64_t>("object_seed", s.seed);
   sim::WorldParams world;
   world.robot_radius = robot_radius;
   s.world = sim::readWorldParams(sim.childOrEmpty("world"), world);

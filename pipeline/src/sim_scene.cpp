@@ -2,6 +2,7 @@
 
 #include "planning/map_io.hpp"
 #include "robot_io/sim_driver.hpp"
+#include "sim/random_objects.hpp"
 
 namespace cp::pipeline {
 
@@ -34,8 +35,14 @@ Pose2 bodyOriginFor(const sim::ObjectSpec& spec, const Pose2& centre_pose) {
 std::unique_ptr<SimulatedRoom> makeSimulatedRoom(const Scene& scene, bool with_camera) {
   auto room = std::make_unique<SimulatedRoom>();
   room->map = planning::loadMap(scene.map);
-  room->objects = sim::loadObjectSet(scene.sim.objects);
-  room->object = &sim::findObject(room->objects, scene.sim.object);
+  if (scene.sim.object == "random") {
+    // The object file is not read: the one object is drawn in this world.
+    room->objects = sim::drawRandomObjects(1, scene.sim.object_seed, scene.sim.world).objects;
+    room->object = &room->objects.front();
+  } else {
+    room->objects = sim::loadObjectSet(scene.sim.objects);
+    room->object = &sim::findObject(room->objects, scene.sim.object);
+  }
   room->world = std::make_unique<sim::World>(scene.sim.world, *room->object, &room->map, scene.sim.robot_start,
                                              bodyOriginFor(*room->object, scene.sim.object_start), scene.sim.seed);
   if (with_camera && scene.onboardCamera()) {

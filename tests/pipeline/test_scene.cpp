@@ -11,6 +11,7 @@
 #include "pipeline/sim_scene.hpp"
 #include "pipeline/vision_tracker.hpp"
 #include "planning/map_io.hpp"
+#include "sim/random_objects.hpp"
 
 using namespace cp;
 using namespace cp::pipeline;
@@ -121,4 +122,29 @@ TEST(Scene, ThePerceptionSectionReachesTheTracker) {
   makeVisionTracker(s)->update(frame, 0.0, 0.0, refused);
   EXPECT_TRUE(normal.robot_ok);
   EXPECT_FALSE(refused.robot_ok);
+}
+
+TEST(Scene, ARandomObjectIsDrawnFromItsSeed) {
+  const auto file = variant("random_object", "", "object: large_box", "object: random\n  object_seed: 4");
+  const Scene s = loadScene(file);
+  std::filesystem::remove(file);
+  auto room = makeSimulatedRoom(s, false);
+  const sim::ObjectSpec expected = sim::drawRandomObjects(1, 4, s.sim.world).objects.front();
+  EXPECT_EQ(room->object->name, expected.name);
+  EXPECT_EQ(room->object->name.rfind("s4_0_", 0), 0u) << room->object->name;
+  EXPECT_EQ(room->object->mass, expected.mass);
+  EXPECT_EQ(room->world->object().bounding_radius, expected.bounding_radius);
+  // Another seed, another object; a seed without `random` is refused.
+  const auto other = variant("random_object_5", "", "object: large_box", "object: random\n  object_seed: 5");
+  const Scene s5 = loadScene(other);
+  std::filesystem::remove(other);
+  EXPECT_NE(makeSimulatedRoom(s5, false)->object->mass, expected.mass);
+  const auto bad = variant("random_object_bad", "", "object: large_box", "object: large_box\n  object_seed: 5");
+  try {
+    loadScene(bad);
+    ADD_FAILURE() << "object_seed without random accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("object_seed"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(bad);
 }

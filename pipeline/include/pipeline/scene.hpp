@@ -54,7 +54,10 @@ struct CameraSection {
 
 /// What the simulated world holds (our extension of scene.yaml).
 struct SimSection {
-  std::string object = "large_box";           ///< name in the object set
+  /// Name in the object set, or `random`: one object drawn from the
+  /// documented distributions (sim/README.md, "Random objects"), object 0
+  /// of `object_seed`, checked against this world's drive force.
+  std::string object = "large_box";
   std::filesystem::path objects;              ///< object set YAML (default data/objects.yaml)
   Pose2 robot_start{0.4, 1.0, 0.0};
   Pose2 object_start{0.8, 1.0, 0.0};          ///< the object's bounding-circle centre and yaw
@@ -70,6 +73,7 @@ struct SimSection {
   double time_limit = 300.0;                  ///< s of simulated time
   double control_rate = 30.0;                 ///< Hz (one camera frame per tick)
   std::uint64_t seed = 1;
+  std::uint64_t object_seed = 1;              ///< object: random only (default: seed)
   sim::WorldParams world;                     ///< sim.world: physics (robot radius from robot.radius)
   sim::NoiseParams noise;                     ///< sim.noise: the noisy sensing model
   sim::RenderParams render;                   ///< sim.render: the rendered camera
