@@ -50,12 +50,15 @@ FloorCalibration loadFloorCalibration(const std::filesystem::path& file) {
   const Eigen::Matrix3d R = M.topLeftCorner<3, 3>();
   if ((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-4 || R.determinant() < 0.0)
     r.fail(key, "rotation part is not a proper rotation");
+  // m, the camera's place in the world (the map's frame): a room, not a city.
+  if (!(M.topRightCorner<3, 1>().cwiseAbs().maxCoeff() <= 1e3)) r.fail(key, "translation must lie within +-1000 m");
   FloorCalibration c;
   c.T_world_camera.matrix() = M;
   // Re-orthonormalise: the file keeps ~1e-9 rounding of a proper rotation.
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
   c.T_world_camera.linear() = svd.matrixU() * svd.matrixV().transpose();
-  c.reprojection_error_px = r.get<double>("reprojection_error_px", 0.0);
+  // px, what the calibration measured; beyond 1e4 px no camera's image holds the error.
+  c.reprojection_error_px = r.number("reprojection_error_px", 0.0, 0.0, 1e4);
   c.anchor_ids = r.get<std::vector<int>>("anchor_ids", {});
   return c;
 }

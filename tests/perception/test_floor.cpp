@@ -108,6 +108,11 @@ TEST(FloorCalibrationFile, MissingOrMalformedFilesAreInputErrors) {
   check("T_world_camera: {data: [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,1,1]}\n", "last row");
   check("T_world_camera: {data: [a, b]}\n", "T_world_camera");
   check("T_world_camera: [1, 2\n", "malformed");
+  // Finite and in range: a camera 1e308 m away, a NaN entry, a huge error.
+  check("T_world_camera: {data: [1,0,0,1e308, 0,1,0,0, 0,0,1,0, 0,0,0,1]}\n", "translation");
+  check("T_world_camera: {data: [1,0,0,.nan, 0,1,0,0, 0,0,1,0, 0,0,0,1]}\n", "T_world_camera.data");
+  check("T_world_camera: {data: [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]}\nreprojection_error_px: 1e308\n",
+        "reprojection_error_px");
 }
 
 TEST(FloorCalibrationFile, UnwritablePathIsAnInputError) {
