@@ -140,10 +140,11 @@ void stopWhileAHundredTrickle(const std::string& name, const std::string& token)
   }
   const std::string run_log = readFile(dir + "/run.log");
   std::printf("[measured] console Stop with 100 %s tricklers: HTTP %d after %.1f ms wall; first zero at sim-server "
-              "%.1f ms (simulated) after the POST; %ld trickler connections opened, %ld closed by the console; "
-              "run exit %d\n",
+              "%.1f ms simulated (%.1f ms monotonic) after the POST; %ld trickler connections opened, %ld closed by "
+              "the console; run exit %d\n",
               token.empty() ? "body" : "header", statusOf(reply), (t_reply - t_before) * 1e3,
-              first_zero ? (first_zero->sim - sim_before) * 1e3 : -1.0, tricklers.opened(), tricklers.closedByServer(),
+              first_zero ? (first_zero->sim - sim_before) * 1e3 : -1.0,
+              first_zero ? (first_zero->t - t_before) * 1e3 : -1.0, tricklers.opened(), tricklers.closedByServer(),
               *code);
   EXPECT_EQ(statusOf(reply), 200) << reply;
   ASSERT_TRUE(first_zero) << "no zero reached the server after the Stop\n" << run_log;
