@@ -67,6 +67,21 @@ TEST(BadInput, EvalRejectsUnknownObjectAndBadWidth) {
   EXPECT_NE(r.output.find("magic"), std::string::npos) << r.output;
 }
 
+TEST(BadInput, EvalRejectsRandomObjectsMisuse) {
+  const std::string dir = tempDir("bad_eval_random");
+  auto r = run({"eval", "--objects", "random:0", "--out", dir + "/a"}, dir + "/log1.txt");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("random:0"), std::string::npos) << r.output;
+  r = run({"eval", "--objects", "random:3", "--objects-file", dir + "/objects.yaml", "--out", dir + "/b"},
+          dir + "/log2.txt");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--objects-file"), std::string::npos) << r.output;
+  r = run({"eval", "--object-seed", "3", "--out", dir + "/c"}, dir + "/log3.txt");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--object-seed"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/b/objects.yaml"));
+}
+
 TEST(BadInput, MalformedObjectsFileIsNamed) {
   const std::string dir = tempDir("bad_objects");
   std::ofstream(dir + "/objects.yaml") << "objects:\n  - name: x\n    mass: [1\n";
