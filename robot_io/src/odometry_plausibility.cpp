@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -45,6 +46,7 @@ void validate(const PlausibilityParams& p) {
   requireNonNegative(p.distance_slack, "distance_slack", 10.0);
   requireNonNegative(p.angle_slack, "angle_slack", 10.0);
   requirePositive(p.frozen_time, "frozen_time", 600.0);
+  requirePositive(p.command_hold, "command_hold", 10.0);
   requirePositive(p.moving_speed, "moving_speed", 10.0);
   requirePositive(p.moving_angular_speed, "moving_angular_speed", 30.0);
   requireNonNegative(p.still_distance, "still_distance", 1.0);
@@ -90,11 +92,11 @@ std::optional<std::string> checkSeq(const Odometry& prev, const Odometry& cur) {
 
 std::optional<std::string> checkFrozen(double unchanged_for, double commanded_for, const Odometry& pose,
                                        const PlausibilityParams& p) {
-  if (!(unchanged_for >= p.frozen_time && commanded_for >= p.frozen_time)) return std::nullopt;
+  if (!(commanded_for >= p.frozen_time && unchanged_for >= p.frozen_time)) return std::nullopt;
   char msg[240];
   std::snprintf(msg, sizeof msg,
-                "odometry frozen at (%.3f, %.3f, %.3f rad) for %.2f s while the robot was commanded to move for "
-                "%.2f s (frozen_time %.2f s)",
+                "odometry frozen at (%.3f, %.3f, %.3f rad) for %.2f s, %.2f s of them commanded to move "
+                "(frozen_time %.2f s)",
                 pose.x, pose.y, pose.phi, unchanged_for, commanded_for, p.frozen_time);
   return std::string(msg);
 }
@@ -132,6 +134,7 @@ std::optional<std::string> OdometryPlausibility::addSample(const Odometry& s) {
   if (!still_ref_ || !isStill(*still_ref_, s, params_)) {
     still_ref_ = s;
     still_since_ = s.stamp;
+    commanded_for_ = 0.0;
   }
   if (!accepted_) {
     accepted_ = s;
@@ -148,13 +151,13 @@ std::optional<std::string> OdometryPlausibility::addSample(const Odometry& s) {
 }
 
 std::optional<std::string> OdometryPlausibility::tick(const Twist2& commanded, double now) {
-  if (!asksForMotion(commanded, params_)) {
-    commanded_since_ = -1.0;
-    return std::nullopt;
-  }
-  if (commanded_since_ < 0.0) commanded_since_ = now;
+  // The previous tick's command was in force until now.
+  if (last_tick_ >= 0.0 && last_moving_ && still_ref_)
+    commanded_for_ += std::min(std::max(now - last_tick_, 0.0), params_.command_hold);
+  last_tick_ = now;
+  last_moving_ = asksForMotion(commanded, params_);
   if (!still_ref_) return std::nullopt;  // no odometry yet: nothing to call frozen
-  auto v = checkFrozen(now - still_since_, now - commanded_since_, *still_ref_, params_);
+  auto v = checkFrozen(now - still_since_, commanded_for_, *still_ref_, params_);
   if (v) violate(*v, now);
   return v;
 }

@@ -194,6 +194,33 @@ TEST(OdometryChecker, FrozenWhileCommandedFaultsButNotWhileHeld) {
   EXPECT_TRUE(has(c.fault(), "odometry frozen at")) << *c.fault();
 }
 
+TEST(OdometryChecker, FrozenCountsTheCommandedTimeEvenWhenStaleTicksInterleave) {
+  // Every other tick's command is a safety zero (stale state under load):
+  // the motion commands still add up, 1 s of them after 2 s.
+  OdometryPlausibility c(slowRobot());
+  c.addSample(at(0.0, 1.0));
+  double t = 0.0;
+  for (int i = 0; t < 5.0 && !c.fault(); ++i, t += 0.05) {
+    c.addSample(at(t, 1.0, 0, 0, i));
+    c.tick(i % 2 ? cp::Twist2{} : cp::Twist2{0.1, 0.0, 0.0}, t);
+  }
+  ASSERT_TRUE(c.fault());
+  EXPECT_GE(t, 2.0);
+  EXPECT_LT(t, 2.5);
+}
+
+TEST(OdometryChecker, ALongGapBetweenTicksCountsOnlyTheCommandHold) {
+  // The loop stalls for 3 s with a motion command in force: the driver
+  // zeroed the robot after its TTL, so the odometry rightly stood still.
+  const PlausibilityParams p = slowRobot();
+  OdometryPlausibility c(p);
+  c.addSample(at(0.0, 1.0));
+  c.tick({0.1, 0.0, 0.0}, 0.0);
+  EXPECT_FALSE(c.tick({0.1, 0.0, 0.0}, 3.0));  // 0.25 s counted, not 3
+  EXPECT_FALSE(c.fault());
+  EXPECT_EQ(c.violations(), 0);
+}
+
 TEST(OdometryChecker, NoSampleAtAllWhileCommandedIsFrozenToo) {
   OdometryPlausibility c(slowRobot());
   c.addSample(at(0.0, 1.0));

@@ -7,8 +7,9 @@
 //    drive (its declared speed limits times speed_margin, over the samples'
 //    stamp difference plus stamp_slack, plus distance/angle slack);
 //  - seq: the robot's sequence number went backwards;
-//  - frozen: the pose has not changed for frozen_time while every command
-//    in that time asked for motion.
+//  - frozen: since the pose last changed, the commands have asked for
+//    motion for frozen_time in all (a tick's command counts until the next
+//    tick, for at most command_hold).
 //
 // A violating sample is not taken as the reference for the next one (the
 // next is compared with the last plausible sample), so a one-off glitch
@@ -44,9 +45,12 @@ struct PlausibilityParams {
   /// m and rad always allowed between two samples (the odometry's resolution).
   double distance_slack = 0.05;
   double angle_slack = 0.1;
-  /// s the pose may stay unchanged while commanded to move (a real robot
+  /// s of motion commands the pose may stay unchanged through (a real robot
   /// answers a command within about 0.1 s).
   double frozen_time = 1.0;
+  /// s a tick's command counts for at most: longer gaps between ticks count
+  /// this much, as the driver zeros a command not renewed (command_ttl).
+  double command_hold = 0.25;
   /// A command at least this fast asks for motion (m/s, rad/s).
   double moving_speed = 0.05;
   double moving_angular_speed = 0.2;
@@ -74,8 +78,8 @@ std::optional<std::string> checkJump(const Odometry& prev, const Odometry& cur, 
 /// `cur.seq` is below `prev.seq`: both numbers. Equal is fine (a re-read).
 std::optional<std::string> checkSeq(const Odometry& prev, const Odometry& cur);
 
-/// The pose has been unchanged for `unchanged_for` s while the commands
-/// asked for motion for `commanded_for` s: frozen when both reach
+/// The pose has been unchanged for `unchanged_for` s, and in that time the
+/// commands asked for motion for `commanded_for` s: frozen when both reach
 /// frozen_time. `pose`: where it is frozen, for the message.
 std::optional<std::string> checkFrozen(double unchanged_for, double commanded_for, const Odometry& pose,
                                        const PlausibilityParams& params);
@@ -93,8 +97,9 @@ class OdometryPlausibility {
   /// A sample as it arrived; one whose stamp is not later than the last one
   /// seen is a re-read and ignored. Returns the violation, if any.
   std::optional<std::string> addSample(const Odometry& sample);
-  /// Once per control tick: `commanded` is what the robot was sent, `now`
-  /// the samples' clock. Returns the frozen violation, if any.
+  /// Once per control tick: `commanded` is what the robot was sent (it
+  /// counts until the next tick), `now` the samples' clock. Returns the
+  /// frozen violation, if any.
   std::optional<std::string> tick(const Twist2& commanded, double now);
 
   /// Set at the max_violations-th violation within violation_window: what was
@@ -112,7 +117,9 @@ class OdometryPlausibility {
   std::optional<Odometry> accepted_;   // the last plausible sample, what the next is compared with
   std::optional<Odometry> still_ref_;  // the pose the odometry has stayed at
   double still_since_ = 0.0;           // when it arrived there (sample stamp)
-  double commanded_since_ = -1.0;      // start of the commands asking for motion; < 0: none now
+  double commanded_for_ = 0.0;         // s of motion commands since then
+  double last_tick_ = -1.0;            // the previous tick's time; < 0: none yet
+  bool last_moving_ = false;           // the previous tick's command asked for motion
   std::deque<double> recent_;          // times of the violations within the window
   long violations_ = 0;
   std::optional<std::string> fault_;
