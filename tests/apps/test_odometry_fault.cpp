@@ -1,8 +1,9 @@
 // Impossible odometry stops the push. sim-server serves odometry that goes
 // wrong one second after the first motion command (--odometry-fault: a
 // lasting 10 m jump, a freeze of every value, a seq counting down), and `run`
-// drives it over loopback: each must end in a safe stop (zeros at the robot,
-// nothing after them) and exit 3, the message naming what was implausible.
+// drives it over loopback (and `sim --robot-url`, the same live path): each
+// must end in a safe stop (zeros at the robot, nothing after them) and exit
+// 3, the message naming what was implausible.
 // The time from the fault's start (logged by sim-server on the monotonic
 // clock of its command log) to the robot's final stop is printed; the bound
 // on it is generous (a loaded machine).
@@ -26,15 +27,18 @@ std::optional<double> faultStart(const std::string& server_log) {
   return std::stod(m[1]);
 }
 
-void pushWithOdometryFault(const std::string& fault, const std::string& named) {
-  const std::string dir = tempDir("odometry_" + fault);
+void pushWithOdometryFault(const std::string& fault, const std::string& named, bool sim_robot_url = false) {
+  const std::string dir = tempDir("odometry_" + fault + (sim_robot_url ? "_sim" : ""));
   std::string url;
   const pid_t server = startServer(dir, url, {"--log-level", "debug", "--odometry-fault", fault});
   ASSERT_GT(server, 0) << readFile(dir + "/server.log");
   const std::string server_log = dir + "/server.log";
-  const pid_t app = spawn({"run", "--config", scene("short_scene.yaml"), "--robot-url", url, "--camera",
-                           url + "/overhead.mjpg", "--headless", "--out", dir + "/run"},
-                          dir + "/run.log");
+  const std::vector<std::string> args =
+      sim_robot_url ? std::vector<std::string>{"sim", "--config", scene("short_scene.yaml"), "--robot-url", url,
+                                               "--headless", "--no-video", "--out", dir + "/run"}
+                    : std::vector<std::string>{"run", "--config", scene("short_scene.yaml"), "--robot-url", url,
+                                               "--camera", url + "/overhead.mjpg", "--headless", "--out", dir + "/run"};
+  const pid_t app = spawn(args, dir + "/run.log");
   // The short push takes about 12 s; bounded at 120 s (then killed: a push
   // that believed its odometry to the end, delivered or not).
   int code = -1;
@@ -60,8 +64,8 @@ void pushWithOdometryFault(const std::string& fault, const std::string& named) {
   ASSERT_FALSE(cmds.empty());
   std::optional<double> t_stop;
   for (auto it = cmds.rbegin(); it != cmds.rend() && it->zero; ++it) t_stop = it->t;
-  std::printf("[measured] odometry fault '%s': run exit %d, the robot's final stop %.0f ms after the fault began\n",
-              fault.c_str(), code, t_stop ? (*t_stop - *t_fault) * 1e3 : -1.0);
+  std::printf("[measured] odometry fault '%s' (%s): exit %d, the robot's final stop %.0f ms after the fault began\n",
+              fault.c_str(), args[0].c_str(), code, t_stop ? (*t_stop - *t_fault) * 1e3 : -1.0);
   EXPECT_EQ(code, 3) << run_log;
   EXPECT_NE(run_log.find(named), std::string::npos) << run_log;
   ASSERT_TRUE(t_stop) << "the last command the robot got was motion";
@@ -81,4 +85,8 @@ TEST(OdometryFault, OdometryFrozenWhileDrivenStopsThePushWithExit3) {
 
 TEST(OdometryFault, ASeqRunningBackwardsStopsThePushWithExit3) {
   pushWithOdometryFault("backwards", "odometry seq went backwards");
+}
+
+TEST(OdometryFault, SimWithRobotUrlStopsOnAJumpToo) {
+  pushWithOdometryFault("jump", "odometry jumped 10.", /*sim_robot_url=*/true);
 }
