@@ -141,12 +141,6 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
     if (object_seed_opt->count() > 0) choice.object_seed = o->object_seed;
     const eval::SweepObjects chosen = eval::chooseSweepObjects(choice, dataDir() / preset.objects_file, cfg.world);
     proto.objects = chosen.swept;
-    // The set as drawn (before the config's object overrides, which a rerun
-    // with the same --config applies again).
-    eval::writeDrawnObjects(chosen, out);
-    if (chosen.drawn)
-      spdlog::info("eval: drew {} objects (object seed {}), wrote {}", chosen.count, chosen.seed,
-                   (out / "objects.yaml").string());
     std::vector<sim::ObjectSpec> objects = chosen.set;
     eval::applyObjectOverrides(objects, object_overrides);
     std::vector<std::string> names;
@@ -154,6 +148,12 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
     eval::requireWidthsHoldRobot(proto.widths, cfg.world.robot_radius);
     // Computed trial by trial: a sweep's memory does not grow with --trials.
     const eval::TrialPlan plan(proto, names);
+    // The drawn set as drawn (before the config's object overrides, which a
+    // rerun with the same --config applies again), once the options passed.
+    eval::writeDrawnObjects(chosen, out);
+    if (chosen.drawn)
+      spdlog::info("eval: drew {} objects (object seed {}), wrote {}", chosen.count, chosen.seed,
+                   (out / "objects.yaml").string());
 
     const int jobs = o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     spdlog::info("eval: {} trials ({} controllers), protocol {}, {} jobs, sensing {}{}, shard {}", plan.size(),
