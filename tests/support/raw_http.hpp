@@ -10,6 +10,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -223,7 +224,7 @@ class Tricklers {
   int port_;
   std::string head_, trickle_;
   std::vector<Conn> conns_;
-  long opened_ = 0, closed_by_server_ = 0;
+  std::atomic<long> opened_{0}, closed_by_server_{0};  // read by other threads while step() runs
 };
 
 }  // namespace cp::test
