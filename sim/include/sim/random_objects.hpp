@@ -5,7 +5,10 @@
 // can be written as objects.yaml (sim/object_set_writer.hpp) and read back.
 //
 // Deterministic: object i of seed S depends on (S, i) only, through its own
-// Rng stream, so random:N's first k objects are random:k's, on every machine.
+// Rng stream (library-independent numbers), so random:N's first k objects
+// are random:k's. The shapes also use the C library's sin, cos, exp and
+// log: on another libm a value could land one rounding step (0.1 mm, 1e-3)
+// apart; the written objects.yaml is what reruns a set exactly.
 #include <cstdint>
 #include <optional>
 #include <string>
