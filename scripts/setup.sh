@@ -17,6 +17,7 @@ PACKAGES=(
   libplplot-dev plplot-driver-cairo fonts-dejavu-core
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   ffmpeg
+  slurm-wlm munge
   chromium chromium-driver nodejs
   clang libclang-rt-14-dev libfuzzer-14-dev
 )
