@@ -29,8 +29,9 @@ struct ConsoleOptions {
   int max_streams = 8;      ///< concurrent /video.mjpg viewers; more get 503
   /// Open connections in all and from one client address. Past a cap the
   /// connection that has waited longest without sending a complete request
-  /// is closed to make room (only when every other one is busy is the new
-  /// one closed), so a fresh request gets in however many clients trickle.
+  /// is closed to make room (else one whose reply has been stuck for over
+  /// 1 s; only when every other one is being answered is the new one
+  /// closed), so a fresh request gets in however many clients trickle.
   int max_connections = 128;
   int max_connections_per_client = 64;
   /// s a connection has to send a whole request (head and body), counted
@@ -47,7 +48,8 @@ struct ConsoleOptions {
   /// Content-Length is refused with 413 before any of it is read.
   std::size_t max_body_bytes = 64 * 1024;
   /// Bytes of memory per connection; the request head (request line and
-  /// headers) must fit in about half of it, else 431.
+  /// headers) must fit in it with a little to spare (32 KB: heads up to
+  /// 32.0 KB pass, 32.7 KB get 431, in between the connection is closed).
   std::size_t connection_memory = 32 * 1024;
   std::size_t history_capacity = 6000;  ///< ticks kept for /api/history
   int jpeg_quality = 80;
