@@ -8,6 +8,7 @@
 #include "pipeline/camera_state_source.hpp"
 #include "pipeline/map_plan.hpp"
 #include "pipeline/odometry_watch.hpp"
+#include "pipeline/push_outputs.hpp"
 #include "pipeline/replay_state_source.hpp"
 #include "planning/map_io.hpp"
 #include "robot_io/dead_man_switch.hpp"
@@ -123,9 +124,9 @@ int runLivePush(const Scene& scene, const LiveRunOptions& opts, const std::files
   const SessionResult r = session.run(source);
   if (driver->stopAndWait(scene.robot.rest.request_timeout + 0.1) && deadman) deadman->disarm();
   spdlog::log(r.runtime_fault ? spdlog::level::err : spdlog::level::info,
-              "run: {} ({}), final error {:.3f} m, {} camera frames refused, outputs in {}",
+              "run: {} ({}), {}, {} camera frames refused, outputs in {}",
               r.runtime_fault ? "stopped on a runtime fault" : r.delivered ? "delivered" : "not delivered", r.reason,
-              r.final_error_m, frames->droppedFrames(), out_dir.string());
+              outcomeText(r), frames->droppedFrames(), out_dir.string());
   return exitCodeOf(r);
 }
 

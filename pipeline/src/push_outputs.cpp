@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <string>
 
 #include "core/atomic_file.hpp"
@@ -92,6 +93,8 @@ void PushOutputs::onEnd(const SessionResult& result) {
 
 void writeSummaryJson(const SessionResult& r, const std::filesystem::path& file) {
   nlohmann::json j = {{"delivered", r.delivered},
+                      {"pushed", r.pushed},
+                      {"waited_s", r.waited_s},
                       {"corridor_violated", r.corridor_violated},
                       {"time_s", r.time_s},
                       {"robot_path_m", r.robot_path_m},
@@ -113,6 +116,13 @@ void writeSummaryJson(const SessionResult& r, const std::filesystem::path& file)
     // start, so a failure now is the machine's (a full disk), not bad input.
     throw RuntimeFault(e.what());
   }
+}
+
+std::string outcomeText(const SessionResult& r) {
+  if (r.pushed) return fmt::format("final error {:.3f} m", r.final_error_m);
+  return fmt::format("no push (ended after {:.1f} s of waiting), the object {}", r.waited_s,
+                     std::isfinite(r.final_error_m) ? fmt::format("{:.2f} m from the goal", r.final_error_m)
+                                                    : std::string("never seen"));
 }
 
 }  // namespace cp::pipeline

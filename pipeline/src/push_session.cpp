@@ -71,14 +71,25 @@ SessionResult PushSession::run(StateSource& source) {
   try {
     // 1. Until robot and object are both seen (and the operator lets go),
     //    hold the robot still.
+    //    A session that ends here never pushed: its summary says so, with
+    //    the time it waited and the distance of the object last seen to the
+    //    goal (NaN when never seen), not the zeros of a push of no length.
     double t_first = -1.0;
+    std::optional<Vec2> object_seen;
+    auto endWaiting = [&]() {
+      const Vec2 goal = control_.goal ? control_.goal().value_or(params_.goal) : params_.goal;
+      res.final_error_m = object_seen ? (*object_seen - goal).norm() : kNaN;
+      res.waited_s = t_first < 0 ? 0.0 : st.t - t_first;
+      return end();
+    };
     for (;;) {
       if (!source.next(st)) {
         res.runtime_fault = true;
         finish("failed", "input ended before robot and object were seen: " + source.endReason());
-        return end();
+        return endWaiting();
       }
       if (t_first < 0) t_first = st.t;
+      if (st.object_ok) object_seen = st.true_object ? *st.true_object : st.object;
       const Twist2 sent = tick_.hold(st);
       TelemetryRow row = telemetryRow(st, nullptr, sent);
       notifyTick(st, nullptr, sent, nullptr, row);
@@ -86,12 +97,12 @@ SessionResult PushSession::run(StateSource& source) {
       if (stopRequested()) {
         res.stopped_by_operator = true;
         finish("stopped", "operator stop");
-        return end();
+        return endWaiting();
       }
       if (const auto f = fault()) {
         res.runtime_fault = true;
         finish("failed", *f);
-        return end();
+        return endWaiting();
       }
       const bool holding = control_.holding && control_.holding();
       if (st.robot_ok && st.object_ok && !holding) break;
@@ -99,9 +110,11 @@ SessionResult PushSession::run(StateSource& source) {
         res.runtime_fault = true;
         finish("failed", std::string(st.robot_ok ? "" : "robot ") + (st.object_ok ? "" : "object ") +
                              "not seen within " + std::to_string(params_.wait_timeout) + " s");
-        return end();
+        return endWaiting();
       }
     }
+    res.pushed = true;
+    res.waited_s = st.t - t_first;
 
     // 2. Plan from where the object is.
     const Vec2 goal = control_.goal ? control_.goal().value_or(params_.goal) : params_.goal;

@@ -9,6 +9,7 @@
 #include "core/errors.hpp"
 #include "perception/floor_pose.hpp"
 #include "pipeline/map_plan.hpp"
+#include "pipeline/push_outputs.hpp"
 #include "pipeline/sim_scene.hpp"
 #include "pipeline/sim_state_source.hpp"
 #include "robot_io/safety_layer.hpp"
@@ -80,8 +81,8 @@ int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::f
   spdlog::info("sim: scene {}, object {}, controller {}, sensing {}", scene.file.string(), room->object->name,
                controller_name, sensing);
   const SessionResult r = session.run(*source);
-  spdlog::info("sim: {} after {:.1f} s, final error {:.3f} m, corridor {} (outputs in {})",
-               r.delivered ? "delivered" : "not delivered", r.time_s, r.final_error_m,
+  spdlog::info("sim: {} after {:.1f} s, {}, corridor {} (outputs in {})",
+               r.delivered ? "delivered" : "not delivered", r.time_s, outcomeText(r),
                r.corridor_violated ? "violated" : "kept", out_dir.string());
   return exitCodeOf(r);
 }

@@ -5,9 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "control/controller_factory.hpp"
+#include "fresh_dir.hpp"
 #include "pipeline/map_plan.hpp"
+#include "pipeline/push_outputs.hpp"
 #include "pipeline/push_session.hpp"
 #include "pipeline/sim_scene.hpp"
 #include "pipeline/sim_state_source.hpp"
@@ -172,4 +176,76 @@ TEST(PushSession, AFaultStopsTheRobotAndIsReported) {
   EXPECT_TRUE(r.runtime_fault);
   EXPECT_EQ(r.reason, "robot unreachable: test");
   EXPECT_TRUE(rig.safety.stopped());
+}
+
+namespace {
+std::string printed(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+}  // namespace
+
+// A Stop while the session holds (console --hold, before Start): no push
+// began, and summary.json and the log line say so, with the distance the
+// object was seen at (0.6 m to 2.6 m: 2.0 m minus the box's offset from its
+// body origin) and the seconds it waited, not the zeros of an empty push.
+TEST(PushSession, AStopWhileHoldingReportsNoPushAndTheMeasuredDistance) {
+  Rig rig;
+  SimStateSource source(rig.world, 1.0 / 30.0, sim::makePerfectSensing());
+  PushSession s = rig.session();
+  const auto dir = cp::test::freshDir("stop_while_holding");
+  PushOutputs outputs(dir, 0.15);
+  s.addObserver(&outputs);
+  int polls = 0;
+  SessionControl control;
+  control.holding = [] { return true; };
+  control.stop_requested = [&] { return ++polls >= 150; };  // 5 s of holding at 30 Hz
+  s.setControl(control);
+  const SessionResult r = s.run(source);
+  const double distance = (rig.world.objectCentre() - rig.params.goal).norm();
+  EXPECT_TRUE(r.stopped_by_operator);
+  EXPECT_FALSE(r.pushed);
+  EXPECT_FALSE(r.delivered);
+  EXPECT_NEAR(r.final_error_m, distance, 1e-6);
+  EXPECT_GT(r.final_error_m, 1.9);
+  EXPECT_NEAR(r.waited_s, 149.0 / 30.0, 0.01);  // the world steps in its own substeps
+  EXPECT_EQ(r.time_s, 0.0) << "no push: it lasted no time";
+  std::ifstream in(dir / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_FALSE(j["pushed"].get<bool>());
+  EXPECT_NEAR(j["final_error_m"].get<double>(), distance, 1e-6);
+  EXPECT_NEAR(j["waited_s"].get<double>(), r.waited_s, 1e-9);
+  const std::string text = outcomeText(r);
+  EXPECT_NE(text.find("no push"), std::string::npos) << text;
+  EXPECT_NE(text.find(printed("%.2f m from the goal", distance)), std::string::npos) << text;
+}
+
+// An object never seen has no distance: null in summary.json, "never seen".
+TEST(PushSession, AnObjectNeverSeenHasNoFinalError) {
+  Rig rig;
+  SimStateSource source(rig.world, 1.0 / 30.0, std::make_unique<Dropout>(0, 1000000));
+  rig.params.wait_timeout = 1.0;
+  PushSession s = rig.session();
+  const auto dir = cp::test::freshDir("never_seen");
+  PushOutputs outputs(dir, 0.15);
+  s.addObserver(&outputs);
+  const SessionResult r = s.run(source);
+  EXPECT_FALSE(r.pushed);
+  EXPECT_TRUE(std::isnan(r.final_error_m));
+  EXPECT_GT(r.waited_s, 1.0);
+  std::ifstream in(dir / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j["final_error_m"].is_null());
+  EXPECT_NE(outcomeText(r).find("never seen"), std::string::npos) << outcomeText(r);
+}
+
+TEST(PushSession, APushThatRanSaysSoInItsSummary) {
+  Rig rig;
+  SimStateSource source(rig.world, 1.0 / 30.0, sim::makePerfectSensing());
+  PushSession s = rig.session();
+  const SessionResult r = s.run(source);
+  EXPECT_TRUE(r.pushed);
+  EXPECT_GT(r.time_s, 1.0);
+  EXPECT_EQ(outcomeText(r), printed("final error %.3f m", r.final_error_m));
 }

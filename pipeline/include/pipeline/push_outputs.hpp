@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/telemetry.hpp"
@@ -40,6 +41,12 @@ class PushOutputs : public SessionObserver {
 /// Writes summary.json atomically (core's writeFileAtomically: a temporary
 /// file renamed over the old one). A failure is a RuntimeFault naming the file.
 void writeSummaryJson(const SessionResult& r, const std::filesystem::path& file);
+
+/// How the push ended, for the operator's log line: "final error 0.042 m"
+/// after a push; for a session that ended before its push began, "no push
+/// (ended after 12.3 s of waiting), the object 4.70 m from the goal" (or
+/// "never seen").
+std::string outcomeText(const SessionResult& r);
 
 /// Collects the telemetry rows of the push ticks in memory (eval's figures, tests).
 class TraceCollector : public SessionObserver {

@@ -45,6 +45,15 @@ struct SessionResult {
   bool runtime_fault = false;
   std::string end_state;  ///< done | failed | stopped
   std::string reason;
+  /// True once the push began (robot and object seen, the hold released,
+  /// the plan made); false for a session that ended while it waited.
+  bool pushed = false;
+  /// s the session waited (holding the robot still) before the push began,
+  /// or until it ended when it never began.
+  double waited_s = 0.0;
+  /// time_s: s of push (0 when it never began). final_error_m: m from the
+  /// object to the goal at the end; when the session ended while it waited,
+  /// the distance of the object last seen, NaN when it was never seen.
   double time_s = 0.0, robot_path_m = 0.0, object_path_m = 0.0, final_error_m = 0.0;
   double max_violation_m = 0.0;
   double corridor_width_m = 0.0;
