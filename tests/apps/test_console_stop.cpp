@@ -115,8 +115,10 @@ void stopWhileAHundredTrickle(const std::string& name, const std::string& token)
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
   });
-  for (int i = 0; i < 100 && tricklers.opened() < 100; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  std::this_thread::sleep_for(std::chrono::seconds(1));  // all of them mid-request now
+  // All of them connected and mid-request, well before the push would end
+  // on its own (12 s of the short scene).
+  for (int i = 0; i < 60 && tricklers.opened() < 100; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
 
   // What `curl -X POST http://127.0.0.1:PORT/api/stop` sends (with the token when there is one).
   const double sim_before = simTime(portOf(url));
