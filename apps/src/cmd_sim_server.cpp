@@ -1,6 +1,7 @@
 // `corridor_push sim-server`: the simulated world in real time behind the
 // Robotino REST paths (docs/formats.md), bound to loopback by default, with the
-// overhead camera as /overhead.jpg and /overhead.mjpg. Only wiring: the
+// overhead camera as /overhead.jpg and /overhead.mjpg and the list of its
+// cameras as /sim/cameras; it prints every URL it serves. Only wiring: the
 // server and the real-time backend live in sim.
 
 #include <spdlog/spdlog.h>
@@ -11,6 +12,7 @@
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -106,6 +108,23 @@ void buildRoom(SimulatedRoom& room, const SimServerOptions& o) {
   emptyFloor(room);
 }
 
+/// Every URL the server answers, so an operator can copy any of them: the
+/// robot's (for --robot-url), each camera's stream and still image (for
+/// --camera, detect, calibrate) and the list `run` asks for its cameras.
+/// The first line stays "sim-server: URL" (scripts and tests read it).
+void printServedUrls(const std::string& url, const SimulatedRoom& room) {
+  std::printf("sim-server: %s\n", url.c_str());
+  std::printf("sim-server: robot (Robotino REST, --robot-url): %s  e.g. %s/data/odometry\n", url.c_str(), url.c_str());
+  if (room.renderer)
+    std::printf("sim-server: overhead camera: stream %s/overhead.mjpg  still %s/overhead.jpg\n", url.c_str(),
+                url.c_str());
+  if (room.onboard)
+    std::printf("sim-server: onboard camera: stream %s/cam0.mjpg  still %s/cam0\n", url.c_str(), url.c_str());
+  if (!room.renderer && !room.onboard) std::printf("sim-server: no camera\n");
+  std::printf("sim-server: camera list (JSON): %s/sim/cameras\n", url.c_str());
+  std::fflush(stdout);
+}
+
 bool stopRequested() {
   return robot_io::StopGuard::stopRequested();
 }
@@ -140,8 +159,7 @@ int runSimServer(const SimServerOptions& o) {
   robot_io::StopGuard guard;  // SIGINT/SIGTERM end the loop below
   backend.start();
   server.start();
-  std::printf("sim-server: %s\n", server.url().c_str());
-  std::fflush(stdout);
+  printServedUrls(server.url(), room);
 
   const double t0 = monotonicNow();
   bool stalled = false;

@@ -10,6 +10,7 @@
 #include "pipeline/odometry_watch.hpp"
 #include "pipeline/push_outputs.hpp"
 #include "pipeline/replay_state_source.hpp"
+#include "pipeline/sim_server_cameras.hpp"
 #include "planning/map_io.hpp"
 #include "robot_io/dead_man_switch.hpp"
 #include "robot_io/robotino_rest.hpp"
@@ -36,7 +37,10 @@ void setBackgroundImage(VisionTracker& tracker, const std::filesystem::path& fil
 
 }  // namespace
 
-int runLivePush(const Scene& scene, const LiveRunOptions& opts, const std::filesystem::path& out_dir) {
+int runLivePush(const Scene& given, const LiveRunOptions& opts, const std::filesystem::path& out_dir) {
+  // Against a sim-server, `sim` cameras are the streams it lists.
+  Scene scene = given;
+  useSimServerCameras(scene);
   SessionParams sp = sessionParams(scene);
   sp.wait_timeout = opts.wait_timeout;
   sp.settle_time = 0.0;  // no world to run: the judge takes the last estimate

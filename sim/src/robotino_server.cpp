@@ -402,6 +402,18 @@ struct RobotinoServer::Impl {
       if (injectFault(r, malformed)) return;
       onMjpeg(r, [this] { return backend.overheadJpeg(); });
     });
+    // The cameras this server has (a corridor_push extension): `run` asks it
+    // for a scene whose camera.source is `sim` (pipeline/sim_server_cameras.hpp).
+    s->Get("/sim/cameras", [this](const httplib::Request&, httplib::Response& r) {
+      bool malformed = false;
+      if (injectFault(r, malformed)) return;
+      nlohmann::json cameras = nlohmann::json::array();
+      if (backend.hasOverheadCamera())
+        cameras.push_back({{"mount", "overhead"}, {"stream", "/overhead.mjpg"}, {"still", "/overhead.jpg"}});
+      if (backend.hasOnboardCamera())
+        cameras.push_back({{"mount", "onboard"}, {"stream", "/cam0.mjpg"}, {"still", "/cam0"}});
+      serveJson(r, nlohmann::json{{"cameras", cameras}}, malformed);
+    });
     s->Get("/sim/time", [this](const httplib::Request&, httplib::Response& r) {
       bool malformed = false;
       if (injectFault(r, malformed)) return;

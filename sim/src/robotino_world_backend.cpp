@@ -285,6 +285,13 @@ std::vector<unsigned char> RobotinoWorldBackend::cameraJpeg() {
   });
 }
 
+bool RobotinoWorldBackend::hasOnboardCamera() {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->onboard != nullptr;
+}
+
+bool RobotinoWorldBackend::hasOverheadCamera() { return impl_->renderer != nullptr; }
+
 std::vector<unsigned char> RobotinoWorldBackend::overheadJpeg() {
   if (!impl_->renderer) return {};
   return impl_->servedFrame(impl_->overhead, impl_->params.overhead_fps,

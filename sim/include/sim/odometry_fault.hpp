@@ -40,6 +40,8 @@ class OdometryFaultBackend : public RobotBackend {
   std::vector<unsigned char> cameraJpeg() override { return inner_.cameraJpeg(); }
   std::vector<unsigned char> overheadJpeg() override { return inner_.overheadJpeg(); }
   std::optional<double> simTime() override { return inner_.simTime(); }
+  bool hasOnboardCamera() override { return inner_.hasOnboardCamera(); }
+  bool hasOverheadCamera() override { return inner_.hasOverheadCamera(); }
 
   /// True once the fault is in force (after the first read past its start).
   bool active() const;

@@ -15,6 +15,11 @@
 // /overhead.jpg JPEG; GET /overhead.mjpg stream; a camera the backend does
 // not have is a 404 with a text body naming it. GET /sim/time
 // {"time": s} the simulated world time (404 when the backend has no clock).
+// GET /sim/cameras (a corridor_push extension, not the Robotino's API): the
+// cameras served, {"cameras": [{"mount": "overhead", "stream":
+// "/overhead.mjpg", "still": "/overhead.jpg"}, {"mount": "onboard", "stream":
+// "/cam0.mjpg", "still": "/cam0"}]}, only those the backend has; paths
+// relative to the server's URL, so they hold under any address it is reached by.
 //
 // Every connection is served by a thread of its own (up to max_connections;
 // more wait for one to end), so long-lived camera streams and idle
@@ -50,6 +55,10 @@ class RobotBackend {
   /// The simulated world time in seconds, for process tests that measure
   /// simulated rather than wall time (GET /sim/time); nullopt: no clock (404).
   virtual std::optional<double> simTime() { return std::nullopt; }
+  /// Whether the backend has each camera (GET /sim/cameras lists those it
+  /// has); by default whether it gives a frame now.
+  virtual bool hasOnboardCamera() { return !cameraJpeg().empty(); }
+  virtual bool hasOverheadCamera() { return !overheadJpeg().empty(); }
 };
 
 /// Faults the server can inject, for tests of the driver.

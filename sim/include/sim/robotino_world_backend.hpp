@@ -99,6 +99,10 @@ class RobotinoWorldBackend : public RobotBackend {
   std::vector<unsigned char> overheadJpeg() override;
   /// s, the world's simulated time after its latest step (GET /sim/time).
   std::optional<double> simTime() override;
+  /// Whether setOnboardCamera() gave a camera / an overhead renderer was
+  /// given (GET /sim/cameras), without rendering a frame.
+  bool hasOnboardCamera() override;
+  bool hasOverheadCamera() override;
 
   /// Runs `f` with the world locked, after applying a pending command (tests, telemetry).
   void withWorld(const std::function<void(const World&)>& f);
