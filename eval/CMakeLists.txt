@@ -12,6 +12,14 @@ add_library(eval
   src/figures.cpp
   src/world_config.cpp
   src/object_choice.cpp
-  src/class_tally.cpp)
+  src/class_tally.cpp
+  src/sweep.cpp
+  src/sweep_cost.cpp
+  src/sweep_record.cpp
+  src/sweep_run.cpp
+  src/exact_trials.cpp
+  src/merge.cpp)
 target_include_directories(eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(eval PUBLIC core control sim pipeline plots ${OpenCV_LIBS} PRIVATE Threads::Threads cp_warnings)
+# sweep.yaml records the program version beside the options of a sweep.
+target_compile_definitions(eval PRIVATE CP_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,74 @@
+#include "eval/sweep.hpp"
+
+#include <algorithm>
+
+#include "control/controller_factory.hpp"
+#include "control/params.hpp"
+#include "core/config.hpp"
+#include "core/errors.hpp"
+#include "eval/sweep_cost.hpp"
+#include "eval/vision_rig.hpp"
+#include "eval/world_config.hpp"
+#include "pipeline/scene.hpp"
+
+namespace cp::eval {
+
+Sweep prepareSweep(const SweepOptions& o) {
+  Sweep s;
+  s.options = o;
+  s.preset = protocolPreset(o.protocol);
+  ProtocolOptions& proto = s.protocol;
+  proto.controllers = o.controllers;
+  proto.paths = o.paths;
+  proto.widths = o.widths;
+  proto.trials = o.trials ? *o.trials : s.preset.trials;
+  proto.seed = o.seed;
+  proto.shard_index = o.shard_index;
+  proto.shard_count = o.shard_count;
+  for (const auto& c : proto.controllers) control::makeController(c, control::SkillParams{});  // validates names
+
+  TrialConfig& cfg = s.trial;
+  ObjectOverrides object_overrides;
+  if (!o.config.empty()) {
+    const YamlReader scene = YamlReader::fromFile(o.config);
+    cfg.skill = control::loadSkillParams(scene.childOrEmpty("controller"));
+    // The trial's limits and the world's properties (friction, contact,
+    // acceleration limits, sensing noise and latency), docs/formats.md.
+    readEvalSection(scene.childOrEmpty("eval"), cfg, object_overrides);
+  }
+  cfg.sensing = o.sensing;
+  if (o.camera && cfg.sensing != "vision")
+    throw InputError("--camera: only with --sensing vision (got --sensing " + cfg.sensing + ")");
+  // The embedded scenes' tags, perception settings and cameras on every
+  // trial (a bad --camera is refused here, exit 2).
+  if (cfg.sensing == "vision") cfg.vision = embeddedVisionSetup(o.camera ? *o.camera : "overhead");
+  cfg.beside_fraction = s.preset.beside_fraction;
+  if (o.time_limit) cfg.time_limit = *o.time_limit;
+  if (o.goal_tolerance) cfg.goal_tolerance = *o.goal_tolerance;
+  cfg.skill.goal_tolerance = std::min(cfg.skill.goal_tolerance, kSkillStopFraction * cfg.goal_tolerance);
+  requirePositive(cfg.time_limit, "time_limit");
+  requirePositive(cfg.goal_tolerance, "goal_tolerance");
+  requirePositive(cfg.control_dt, "control_dt");
+
+  // The protocol's object file, --objects-file, or a set drawn in this
+  // sweep's world (its feasibility rule: the robot's drive force).
+  ObjectChoice choice;
+  choice.objects = o.objects;
+  choice.objects_file = o.objects_file;
+  choice.object_seed = o.object_seed;
+  s.chosen = chooseSweepObjects(choice, pipeline::dataDir() / s.preset.objects_file, cfg.world);
+  proto.objects = s.chosen.swept;
+  s.objects = s.chosen.set;
+  applyObjectOverrides(s.objects, object_overrides);
+  for (const auto& ob : s.objects) s.names.push_back(ob.name);
+  requireWidthsHoldRobot(proto.widths, cfg.world.robot_radius);
+  s.plan();  // its checks: trials, widths, paths, shard
+  return s;
+}
+
+SummaryOptions sweepSummaryOptions(const Sweep& sweep, const ClassTally& classes, std::uint64_t trials) {
+  return SummaryOptions{sweep.preset.name, sweep.trial.skill.v_max,
+                        classes.markdown() + costEstimateMarkdown(trials, sweep.trial)};
+}
+
+}  // namespace cp::eval
