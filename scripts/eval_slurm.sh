@@ -83,6 +83,8 @@ done
 echo "eval_slurm: $shards shards, $((shards - ${#todo[@]})) complete, ${#todo[@]} to run; outputs in $out"
 
 quoted_args="$(printf '%q ' "${eval_args[@]}")"
+no_figures="--no-figures"
+for a in "${eval_args[@]}"; do [ "$a" = "--no-figures" ] && no_figures=""; done
 cat > "$out/slurm/shard.sh" << EOF
 #!/usr/bin/env bash
 # Array task K: shard K/$shards of the sweep (written by scripts/eval_slurm.sh).
@@ -94,7 +96,7 @@ if [ -f "\$dir/sweep.yaml" ] && grep -qx 'complete: true' "\$dir/sweep.yaml"; th
   exit 0
 fi
 # No figures here: the merge draws them for the whole sweep.
-exec $(printf '%q' "$app") eval $quoted_args --no-figures --shard "\$k/$shards" --jobs "\${SLURM_CPUS_PER_TASK:-$cpus}" --out "\$dir"
+exec $(printf '%q' "$app") eval $quoted_args $no_figures --shard "\$k/$shards" --jobs "\${SLURM_CPUS_PER_TASK:-$cpus}" --out "\$dir"
 EOF
 shard_dirs=""
 for ((k = 1; k <= shards; ++k)); do shard_dirs+="$(printf '%q' "$(shard_dir "$k")") "; done

@@ -1,0 +1,44 @@
+// `corridor_push eval merge` on the command line: the shards of a sweep run
+// by the executable merge into the whole sweep's trials.csv and summary.md;
+// a missing shard is refused with exit 2 and named.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "fresh_dir.hpp"
+#include "process.hpp"
+
+namespace fs = std::filesystem;
+using cp::test::readFile;
+using cp::test::run;
+
+namespace {
+std::vector<std::string> sweep(const std::string& out, const std::string& shard) {
+  return {"eval", "--sensing", "noisy", "--controllers", "ours", "--paths", "straight", "--widths", "1.8,1.4",
+          "--objects", "small_cylinder", "--trials", "2", "--time-limit", "60", "--jobs", "1", "--no-figures",
+          "--shard", shard, "--out", out};
+}
+}  // namespace
+
+TEST(EvalMergeCli, ShardsMergeIntoTheWholeSweepAndAMissingOneExits2) {
+  const fs::path dir = cp::test::freshDir("eval_merge_cli");
+  const std::string log = (dir / "log.txt").string();
+  ASSERT_EQ(run(sweep((dir / "whole").string(), "1/1"), log).code, 0) << readFile(log);
+  for (const std::string k : {"1", "2"})
+    ASSERT_EQ(run(sweep((dir / ("s" + k)).string(), k + "/2"), log).code, 0) << readFile(log);
+
+  const auto missing = run({"eval", "merge", (dir / "m1").string(), (dir / "s2").string()}, log);
+  EXPECT_EQ(missing.code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("shard 1/2 missing"), std::string::npos) << missing.output;
+  EXPECT_FALSE(fs::exists(dir / "m1" / "trials.csv"));
+
+  const auto merged = run({"eval", "merge", "--no-figures", (dir / "m").string(), (dir / "s2").string(),
+                           (dir / "s1").string()},
+                          log);
+  ASSERT_EQ(merged.code, 0) << merged.output;
+  EXPECT_EQ(readFile((dir / "m" / "trials.csv").string()), readFile((dir / "whole" / "trials.csv").string()));
+  EXPECT_EQ(readFile((dir / "m" / "summary.md").string()), readFile((dir / "whole" / "summary.md").string()));
+  EXPECT_NE(merged.output.find("4 trials of 2 shards"), std::string::npos) << merged.output;
+  fs::remove_all(dir);
+}
