@@ -45,11 +45,12 @@ int runSim(const SimCliOptions& o, const std::string& name) {
   run.headless = o.common.headless || name == "demo";
   run.overlay_video = !o.no_video;
   if (!o.robot_url.empty()) {
-    // Against `corridor_push sim-server`: the REST driver, the camera from its MJPEG stream.
+    // Against `corridor_push sim-server`: the REST driver, each camera the
+    // stream the server lists for its mount (GET /sim/cameras).
     scene.robot.driver = "robotino_rest";
     scene.robot.rest.url = o.robot_url;
-    if (pipeline::CameraSection* c = scene.overheadCamera()) c->source = o.robot_url + "/overhead.mjpg";
-    if (pipeline::CameraSection* c = scene.onboardCamera()) c->source = o.robot_url + "/cam0.mjpg";
+    if (pipeline::CameraSection* c = scene.overheadCamera()) c->source = "sim";
+    if (pipeline::CameraSection* c = scene.onboardCamera()) c->source = "sim";
     pipeline::LiveRunOptions live;
     live.run = run;
     live.record = recordCodec(o);
