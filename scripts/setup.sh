@@ -15,6 +15,7 @@ PACKAGES=(
   libompl-dev libboost-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libboost-program-options-dev
   libbox2d-dev
   libplplot-dev plplot-driver-cairo fonts-dejavu-core
+  libcairo2-dev poppler-utils
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   ffmpeg
   slurm-wlm munge
