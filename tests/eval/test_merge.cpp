@@ -232,3 +232,43 @@ TEST(SweepRecord, ReadsBackWhatItWroteAndRebuildsTheSameSweep) {
   EXPECT_EQ(whole.plan().at(47).seed, prepareSweep(one).plan().at(47).seed);
   fs::remove_all(dir);
 }
+
+TEST(MergeSweep, ADrawnObjectSetAndAConfigAreRebuiltFromTheShardsAlone) {
+  const fs::path root = cp::test::freshDir("eval_merge_config");
+  const fs::path config = root / "world.yaml";
+  std::ofstream(config) << "eval: {time_limit: 40, objects: {contact_friction: 0.3}}\n"
+                        << "controller: {v_max: 0.12}\n";
+  SweepOptions o;
+  o.controllers = {"ours"};
+  o.paths = {"straight"};
+  o.widths = {1.8, 1.4};
+  o.objects = "random:2";
+  o.object_seed = 11;
+  o.trials = 2;
+  o.config = config.string();
+  runShard(o, 1, 1, root / "whole", false);
+  runShard(o, 1, 2, root / "s1", false);
+  runShard(o, 2, 2, root / "s2", false);
+  fs::remove(config);  // the merge reads the shards' copy
+
+  MergeOptions m;
+  m.out = root / "merged";
+  m.shards = {root / "s1", root / "s2"};
+  m.figures = false;
+  EXPECT_EQ(mergeShards(m).trials, 8u);
+  EXPECT_EQ(slurp(root / "merged" / "trials.csv"), slurp(root / "whole" / "trials.csv"));
+  EXPECT_EQ(slurp(root / "merged" / "summary.md"), slurp(root / "whole" / "summary.md"));
+  EXPECT_EQ(slurp(root / "merged" / "objects.yaml"), slurp(root / "whole" / "objects.yaml"));
+  const SweepRecord rec = readSweepRecord(root / "merged" / "sweep.yaml");
+  EXPECT_EQ(rec.time_limit, 40.0);  // from the config's eval: mapping
+  EXPECT_FALSE(rec.config_hash.empty());
+
+  // A shard's copy of the config changed after it ran: refused, naming it.
+  std::ofstream(root / "s1" / "sweep_config.yaml") << "eval: {time_limit: 41}\n";
+  m.out = root / "merged2";
+  const std::string msg = cp::test::messageOf([&] { mergeShards(m); });
+  EXPECT_NE(msg.find((root / "s1" / "sweep_config.yaml").string() + ": not the config the shards ran with"),
+            std::string::npos)
+      << msg;
+  fs::remove_all(root);
+}
