@@ -32,7 +32,8 @@ SkillParams withImprovements(SkillParams p) {
   set("done_margin", p.done_margin, 0.03);            // stop inside the tolerance, not on its noisy edge
   set("fit_fallback_range", p.fit_fallback_range, 1.0);  // near the goal, a fallback target the robot can push from inside
   set("push_align_gain", p.push_align_gain, 2.0);     // slide back onto the push line while pushing (time ratio)
-  set("push_align_max_slip", p.push_align_max_slip, 0.5);  // but not round an object that goes its own way
+  set("push_align_max_slip", p.push_align_max_slip, 0.5);  // but not round an object that goes its own way:
+  set("response_rail_gate", p.response_rail_gate, true);     // a rail as the learned response model judges it
   set("push_align_narrow_gain", p.push_align_narrow_gain, 2.0);  // and where it cannot pass the object (w = 1.0)
   set("target_min_d_max", p.target_min_d_max, 0.05);  // but the margin never leaves Eq. 2 infeasible (small objects)
   set("push_steer_gain", p.push_steer_gain, 0.3);     // an object that keeps its own direction is pushed across it

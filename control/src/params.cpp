@@ -67,6 +67,14 @@ void forEachField(SkillParams& p, F&& f) {
   f("push_yaw_steer_gain", p.push_yaw_steer_gain);
   f("push_yaw_steer_max", p.push_yaw_steer_max);
   f("push_yaw_window", p.push_yaw_window);
+  f("response_max_offset", p.response_max_offset);
+  f("response_turn_distance", p.response_turn_distance);
+  f("response_turn_ratio", p.response_turn_ratio);
+  f("response_rail_gate", p.response_rail_gate);
+  f("response_turn_max", p.response_turn_max);
+  f("response_rotation_prior", p.response_rotation_prior);
+  f("response_memory", p.response_memory);
+  f("response_prior_weight", p.response_prior_weight);
   f("goal_slowdown_distance", p.goal_slowdown_distance);
   f("goal_slowdown_min_speed", p.goal_slowdown_min_speed);
   f("dipole_gain", p.dipole_gain);
@@ -191,6 +199,18 @@ void validate(const SkillParams& p, const std::string& where) {
     fail(where, "push_yaw_steer_max", "must be in [0, 3]", p.push_yaw_steer_max);
   if (!(p.push_yaw_window >= 0.0 && p.push_yaw_window <= kPi))
     fail(where, "push_yaw_window", "must be in [0, pi]", p.push_yaw_window);
+  if (!(p.response_max_offset >= 0.0 && p.response_max_offset <= kPi / 2.0))
+    fail(where, "response_max_offset", "must be in [0, pi/2]", p.response_max_offset);
+  nonNegative("response_turn_distance", p.response_turn_distance, 10.0);
+  if (!(p.response_turn_max >= 0.0 && p.response_turn_max <= kPi / 2.0))
+    fail(where, "response_turn_max", "must be in [0, pi/2]", p.response_turn_max);
+  if (!(std::abs(p.response_rotation_prior) <= 100.0))
+    fail(where, "response_rotation_prior", "must be in [-100, 100]", p.response_rotation_prior);
+  if (!(p.response_turn_ratio >= 0.0 && p.response_turn_ratio <= 1.0))
+    fail(where, "response_turn_ratio", "must be in [0, 1]", p.response_turn_ratio);
+  if (!(p.response_memory >= 1.0 && p.response_memory <= 1e4))
+    fail(where, "response_memory", "must be in [1, 10000]", p.response_memory);
+  nonNegative("response_prior_weight", p.response_prior_weight, 1e4);
   nonNegative("goal_slowdown_distance", p.goal_slowdown_distance, 100.0);
   if (!(p.goal_slowdown_min_speed >= 0.0 && p.goal_slowdown_min_speed <= p.v_max))
     fail(where, "goal_slowdown_min_speed", "must be in [0, v_max]", p.goal_slowdown_min_speed);

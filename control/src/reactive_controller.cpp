@@ -10,6 +10,13 @@
 namespace cp::control {
 
 namespace {
+// m: the robot counts as touching the object within this of the approach
+// distance (the bounding disc is larger than a box's faces, so a push has gap < 0).
+constexpr double kContactSlack = 0.02;
+// rad: the push line is never rotated further than this off O->T (beyond
+// it the robot would push the object backwards).
+constexpr double kMaxTurnSteer = 1.4;
+
 TargetPointConfig targetConfig(const SkillParams& p) {
   TargetPointConfig c;
   c.zeta_override = p.zeta_override;
@@ -54,6 +61,14 @@ void ReactivePushController::reset(const Corridor& corridor, const Vec2& goal) {
   t_stall_ = 0.0;
   steer_ = ref_steer_ = 0.0;
   slip_ = 0.0;
+  ObjectResponseConfig rc;
+  rc.memory = p_.response_memory;
+  rc.prior_weight = p_.response_prior_weight;
+  response_.reset(rc);
+  push_dir_sum_ = Vec2::Zero();
+  push_ticks_ = 0;
+  rotation_.reset(p_.response_memory, p_.response_rotation_prior, p_.response_prior_weight);
+  have_prev_motion_ = false;
   ready_ = true;
 }
 
@@ -80,18 +95,41 @@ void ReactivePushController::fillAdaptation(SkillOutput& out) const {
   if (have_gamma_) out.gamma = gamma_;
 }
 
-void ReactivePushController::learn(const Vec2& object, const Vec2& target, double alpha) {
+void ReactivePushController::learn(const Vec2& object, const Vec2& target, double alpha, const Vec2& robot,
+                                   bool pushing) {
   if (!ref_valid_) {
     ref_object_ = object;
     ref_target_ = target;
     ref_steer_ = steer_;
     alpha_dev_sum_ = 0.0;
     alpha_count_ = 0;
+    push_dir_sum_ = Vec2::Zero();
+    push_ticks_ = 0;
     ref_valid_ = true;
   }
   alpha_dev_sum_ += angleDiff(alpha, kPi);
   ++alpha_count_;
+  if (pushing && (object - robot).norm() > 1e-9) {
+    push_dir_sum_ += (object - robot).normalized();
+    ++push_ticks_;
+  }
   if ((object - ref_object_).norm() < p_.adapt_min_displacement) return;
+  // [ours] The response model learns from displacements the robot made by
+  // pushing (at least 80 % of the ticks in contact, in the push state); a
+  // pushed object never moves against the push, so such a step is noise.
+  const Vec2 moved = object - ref_object_;
+  const bool pushed = push_ticks_ >= 0.8 * alpha_count_ && moved.dot(push_dir_sum_) > 0.0;
+  if (responseOn() && pushed) {
+    response_.observe(push_dir_sum_, moved);
+    // The rotation: how far the motion's direction (for a rail, its axis)
+    // turned per metre since the last pushed step, against the push's angle
+    // to that motion.
+    const double heading = std::atan2(moved.y(), moved.x());
+    const double beta = angleDiff(std::atan2(push_dir_sum_.y(), push_dir_sum_.x()), heading);
+    if (have_prev_motion_) rotation_.observe(beta, axisMisalignment(heading, prev_motion_) / moved.norm());
+    prev_motion_ = heading;
+  }
+  have_prev_motion_ = responseOn() && pushed;
 
   const double g = motionError(ref_object_, ref_target_, object);
   const double alpha_mean = wrapAngle(kPi + alpha_dev_sum_ / alpha_count_);
@@ -107,7 +145,8 @@ void ReactivePushController::learn(const Vec2& object, const Vec2& target, doubl
   // [ours] The push line was steered by ref_steer_ off O->T: the object's
   // motion error against O->T is g + ref_steer_.
   // Only from pushes from (nearly) behind: pushed from the side, any object goes off the line.
-  if (state_ == PushState::Push && std::abs(angleDiff(alpha_mean, kPi)) <= p_.push_steer_alpha)
+  if (p_.response_max_offset <= 0.0 && state_ == PushState::Push &&
+      std::abs(angleDiff(alpha_mean, kPi)) <= p_.push_steer_alpha)
     steer_ = steerOffset(steer_, g + ref_steer_, p_.push_steer_gain, p_.push_steer_max);
   gamma_ = g;
   prev_abs_gamma_ = std::abs(g);
@@ -117,7 +156,14 @@ void ReactivePushController::learn(const Vec2& object, const Vec2& target, doubl
   ref_steer_ = steer_;
   alpha_dev_sum_ = 0.0;
   alpha_count_ = 0;
+  push_dir_sum_ = Vec2::Zero();
+  push_ticks_ = 0;
   ref_valid_ = true;
+}
+
+bool ReactivePushController::railLike() const {
+  if (p_.response_rail_gate) return response_.evidence() > 0.0 && response_.ratio() < p_.response_turn_ratio;
+  return std::abs(slip_) > p_.push_align_max_slip;
 }
 
 ReactivePushController::RobotMargin ReactivePushController::robotMargin(const Vec2& robot,
@@ -167,7 +213,20 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
     t = corridor_.path().pointAt(tp.s_object + p_.lookahead_distance);
   if (!((t - o).norm() > 1e-9)) t = goal_;  // the object sits on its target: push to the goal
   out.target = t;
-  // [ours] push_steer_gain: the push line points at T rotated about O.
+  // [ours] The learned response (object_response.hpp): response_max_offset
+  // pushes along its inverse; a rail (ratio below response_turn_ratio) whose
+  // easy axis is off O->T is first turned onto it: the push's angle to the
+  // axis that the rotation model says turns it back within response_turn_distance.
+  if (responseOn()) {
+    const Vec2 ot = t - o;
+    if (p_.response_max_offset > 0.0) steer_ = responseOffset(response_, ot, p_.response_max_offset);
+    if (p_.response_turn_distance > 0.0 && response_.ratio() < p_.response_turn_ratio) {
+      const double psi_axis = axisMisalignment(response_.axisAngle(), std::atan2(ot.y(), ot.x()));
+      const double beta = rotation_.pushFor(-psi_axis / p_.response_turn_distance, p_.response_turn_max);
+      steer_ = std::clamp(psi_axis + beta, -kMaxTurnSteer, kMaxTurnSteer);
+    }
+  }
+  // [ours] push_steer_gain / response_max_offset: the push line points at T rotated about O.
   if (steer_ != 0.0) t = rotateAbout(t, o, steer_);
 
   // No progress: the object's remaining way has not dropped by
@@ -187,7 +246,8 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
   if (state_ == PushState::Approach && gap <= p_.approach_distance) state_ = PushState::Push;
   const double alpha = dist > 1e-9 ? robotAngle(r, o, t) : kPi;
   out.alpha = alpha;
-  if (state_ != PushState::Approach) learn(o, t, alpha);
+  if (state_ != PushState::Approach)
+    learn(o, t, alpha, r, state_ == PushState::Push && gap <= p_.approach_distance + kContactSlack);
   fillAdaptation(out);
 
   const double gamma = have_gamma_ ? gamma_ : 0.0;
@@ -218,7 +278,7 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
     // [ours] push_align_gain where the robot fits beside the object (2 r_R +
     // r_O <= w/2), push_align_narrow_gain where it does not (alignGain); and
     // not round an object that does not go where it is pushed (a rail).
-    const double align_gain = std::abs(slip_) <= p_.push_align_max_slip
+    const double align_gain = !railLike()
                                   ? alignGain(corridor_.widthAtArc(tp.s_object), corridor_.robotRadius(), r_obj,
                                               p_.push_align_gain, p_.push_align_narrow_gain)
                                   : 0.0;

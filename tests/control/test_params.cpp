@@ -75,6 +75,16 @@ TEST(SkillParams, WrongTypeAndOutOfRangeNameTheKey) {
   EXPECT_NE(errorOf("{push_align_narrow_gain: -1}").find("controller.push_align_narrow_gain"), std::string::npos);
   EXPECT_EQ(errorOf("{fit_max_miss: 0.1, push_steer_gain: 0.3, push_steer_max: 0.35, push_steer_alpha: 0.4}"), "");
   EXPECT_EQ(errorOf("{target_min_d_max: 0.5, push_align_narrow_gain: 10}"), "");
+  EXPECT_NE(errorOf("{response_max_offset: 1.6}").find("controller.response_max_offset"), std::string::npos);
+  EXPECT_NE(errorOf("{response_memory: 0.5}").find("controller.response_memory"), std::string::npos);
+  EXPECT_NE(errorOf("{response_prior_weight: -1}").find("controller.response_prior_weight"), std::string::npos);
+  EXPECT_NE(errorOf("{response_turn_distance: 11}").find("controller.response_turn_distance"), std::string::npos);
+  EXPECT_NE(errorOf("{response_turn_ratio: 1.1}").find("controller.response_turn_ratio"), std::string::npos);
+  EXPECT_NE(errorOf("{response_turn_max: -0.1}").find("controller.response_turn_max"), std::string::npos);
+  EXPECT_NE(errorOf("{response_rotation_prior: 101}").find("controller.response_rotation_prior"), std::string::npos);
+  EXPECT_EQ(errorOf("{response_max_offset: 1.5, response_memory: 1, response_prior_weight: 0, response_turn_distance: 10, "
+                    "response_turn_ratio: 1, response_turn_max: 1.5, response_rotation_prior: -100}"),
+            "");
 }
 
 TEST(SkillParams, OursKeepsTheScenesKeysAndImprovesTheRest) {

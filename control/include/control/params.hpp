@@ -118,6 +118,20 @@ struct SkillParams {
   double push_yaw_steer_max = 0.5;  ///< [ours] rad/s, 0..3: bound on that turn.
   double push_yaw_window = kPi;     ///< [ours] rad, 0..pi: the turn never takes the heading farther than this off
                                     ///< the bearing to the object (the pipeline sets it from an onboard camera's view).
+  double response_max_offset = 0.0; ///< [ours] rad, 0..pi/2 (0 = off): the push line is rotated off O->T to the
+                                    ///< push the learned response model (object_response.hpp) says moves the object
+                                    ///< along O->T, by at most this (replaces push_steer_gain's integrator).
+  double response_turn_distance = 0.0; ///< [ours] m, 0..10 (0 = off): a rail (learned ratio below response_turn_ratio)
+                                       ///< whose easy axis lies off O->T is turned onto it within about this much
+                                       ///< travel: pushed at the angle to its axis the rotation model asks for.
+  double response_turn_ratio = 0.4;    ///< [ours] 0..1: the learned ratio below which the object counts as a rail.
+  bool response_rail_gate = false;     ///< [ours] push_align_gain is off round a rail as the response model judges it
+                                       ///< (learned ratio below response_turn_ratio) instead of by the last pushSlip.
+  double response_turn_max = 0.5;      ///< [ours] rad, 0..pi/2: bound on the push's angle to the axis while turning.
+  double response_rotation_prior = -3.0; ///< [ours] 1/m per rad, -100..100: the rotation model's prior slope (how
+                                         ///< fast a rail's axis turns per metre per radian of push off it).
+  double response_memory = 10.0;    ///< [ours] pushes, 1..1e4: the response model forgets by 1 - 1/memory per push.
+  double response_prior_weight = 2.0; ///< [ours] pushes, 0..1e4: the isotropic prior of the response model is worth this.
   double goal_slowdown_distance = 0.0; ///< [ours] m: scale V down linearly inside this distance to the goal.
   double goal_slowdown_min_speed = 0.0; ///< [ours] m/s, 0..v_max: the slowdown never below this.
   double dipole_gain = 1.0;       ///< dipole baseline: speed = dipole_gain * V (Igarashi et al.).

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "control/adaptation.hpp"
+#include "control/object_response.hpp"
 #include "control/params.hpp"
 #include "control/push_controller.hpp"
 #include "control/skill_watchdog.hpp"
@@ -26,13 +27,25 @@ class ReactivePushController : public PushController {
 
   const SkillParams& params() const { return p_; }
   PushState state() const { return state_; }
+  /// [ours] What the skill learned of the object's response (response_max_offset).
+  const ObjectResponse& response() const { return response_; }
+  const RotationResponse& rotation() const { return rotation_; }
+  /// [ours] rad: the push line's rotation off O->T this tick (push_steer_gain, response_*).
+  double steer() const { return steer_; }
 
  private:
   SkillOutput stopped(SkillOutput out, const std::string& reason) const;
   /// Stops the tick on the watchdog's verdict (Done and Fail end the push).
   SkillOutput halt(SkillOutput out, const WatchVerdict& v);
-  void learn(const Vec2& object, const Vec2& target, double alpha);
+  void learn(const Vec2& object, const Vec2& target, double alpha, const Vec2& robot, bool pushing);
   void fillAdaptation(SkillOutput& out) const;
+  /// [ours] The response model is learned and used (response_max_offset or response_turn_distance).
+  bool responseOn() const {
+    return p_.response_max_offset > 0.0 || p_.response_turn_distance > 0.0 || p_.response_rail_gate;
+  }
+  /// [ours] Is the object a rail (the object does not go where it is pushed)?
+  /// The response model's verdict with response_rail_gate, else the last pushSlip's.
+  bool railLike() const;
   /// [ours] How far the robot's disc is from the (guarded) corridor edge, and the outward normal.
   struct RobotMargin {
     bool valid = false;
@@ -73,6 +86,12 @@ class ReactivePushController : public PushController {
   double steer_ = 0.0;            // [ours] rad: the push line's rotation off O->T (push_steer_gain)
   double ref_steer_ = 0.0;        // [ours] that rotation when the current gamma measurement began
   double slip_ = 0.0;             // [ours] rad: the last measured motion against the robot's push direction
+  ObjectResponse response_;       // [ours] the object's learned response to pushes (response_max_offset)
+  Vec2 push_dir_sum_ = Vec2::Zero();  // [ours] sum of the unit push directions R->O over the measurement
+  RotationResponse rotation_;     // [ours] how its motion turns against the push's angle to it
+  bool have_prev_motion_ = false; // [ours] the last measurement was a push (its direction below)
+  double prev_motion_ = 0.0;      // [ours] rad: that measurement's motion direction
+  int push_ticks_ = 0;            // [ours] ticks of the measurement in contact and pushing
 };
 
 }  // namespace cp::control
