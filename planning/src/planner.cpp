@@ -80,6 +80,8 @@ void PlannerParams::validate() const {
   requireIn("max_escape_distance", max_escape_distance, 0.0, false, 100.0);
   requireIn("clearance_tolerance", clearance_tolerance, 0.0, true, 10.0);
   requireIn("tighten_spacing", tighten_spacing, 0.0, true, 10.0);
+  if (smoothing_steps > 1000)
+    throw InputError("planner.smoothing_steps must be at most 1000 (got " + std::to_string(smoothing_steps) + ")");
   if (tighten_passes > 1000)
     throw InputError("planner.tighten_passes must be at most 1000 (got " + std::to_string(tighten_passes) + ")");
   if (grid_search_cells > 100000000)

@@ -93,6 +93,9 @@ TEST(SceneRanges, SimWorldAndPlannerNumbersHaveUpperBoundsToo) {
   const std::string e = errorWith("planner_time", "controller: {}", "controller: {}\nplanner: {time_limit: 1e308}");
   EXPECT_NE(e.find("test_ranges_planner_time.yaml"), std::string::npos) << e;
   EXPECT_NE(e.find("planner.time_limit"), std::string::npos) << e;
+  const std::string steps = errorWith("planner_steps", "controller: {}", "controller: {}\nplanner: {smoothing_steps: 100000}");
+  EXPECT_NE(steps.find("test_ranges_planner_steps.yaml"), std::string::npos) << steps;
+  EXPECT_NE(steps.find("planner.smoothing_steps"), std::string::npos) << steps;
 }
 
 TEST(SceneRanges, TheEdgesOfTheDeclaredRangesLoad) {
