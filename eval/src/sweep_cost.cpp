@@ -28,7 +28,7 @@ std::string costEstimateText(std::uint64_t trials, const TrialConfig& cfg) {
 }
 
 std::string costEstimateMarkdown(std::uint64_t trials, const TrialConfig& cfg) {
-  return "## Cost\n\nEstimated before the run: " + costEstimateText(trials, cfg) +
+  return "## Cost\n\nBefore the run: " + costEstimateText(trials, cfg) +
          ", from the CPU time a trial took per sensing mode (bench/eval/README.md). The CPU time measured is in "
          "sweep.yaml (cpu_seconds) and the log.\n\n";
 }

@@ -72,9 +72,11 @@ std::string runSweep(const Sweep& sweep, const std::filesystem::path& out, const
                cpuSecondsPerTrial(cfg));
   const SummaryOptions summary = sweepSummaryOptions(sweep, class_tally, plan.size());
   writeSummary(tally, out / "summary.md", summary);
-  const double cpu_figures = processCpuSeconds();
-  if (run.figures) writeEvalFigures(plan, tally, sweep.objects, cfg, out);
-  record.figures_cpu_seconds = processCpuSeconds() - cpu_figures;
+  if (run.figures) {
+    const double cpu_figures = processCpuSeconds();
+    writeEvalFigures(plan, tally, sweep.objects, cfg, out);
+    record.figures_cpu_seconds = processCpuSeconds() - cpu_figures;
+  }
   record.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   record.complete = true;
   record.trials_done = plan.size();
