@@ -7,7 +7,12 @@ add_library(calib
   src/view_collector.cpp
   src/intrinsics.cpp
   src/tag_sheet.cpp
+  src/tag_pdf.cpp
+  src/png_dpi.cpp
   src/floor_calibration.cpp
   src/on_robot_calibration.cpp)
 target_include_directories(calib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(calib PUBLIC core perception ${OpenCV_LIBS} PRIVATE cp_warnings)
+# cairo draws the tag PDFs (vector, true to scale on A4).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+target_link_libraries(calib PUBLIC core perception ${OpenCV_LIBS} PRIVATE PkgConfig::CAIRO cp_warnings)

@@ -5,7 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "calib/atomic_image.hpp"
+#include "calib/png_dpi.hpp"
+#include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 
 namespace cp::calib {
@@ -112,7 +113,8 @@ std::vector<std::filesystem::path> writeTagSheets(const perception::TagFamilyHan
   }
   std::vector<std::filesystem::path> written;
   for (const auto& [file, img] : sheets) {
-    writeImageAtomically(file, img);
+    // With its DPI stored (pHYs), so it prints at 100 % as its size says.
+    writeFileAtomically(file, encodePngWithDpi(img, params.dpi));
     written.push_back(file);
   }
   return written;

@@ -17,6 +17,7 @@
 #include <string>
 
 #include "board_scenes.hpp"
+#include "calib/png_dpi.hpp"
 #include "core/camera_info.hpp"
 #include "floor_scene.hpp"
 #include "on_robot_scene.hpp"
@@ -247,9 +248,27 @@ TEST(TagsCli, WritesTheScenesTags) {
   const fs::path scene = writeFloorScene(dir, true);
   const fs::path out = dir / "out";
   EXPECT_EQ(run("tags --config " + scene.string() + " --dpi 72 --out " + out.string()), 0);
-  EXPECT_EQ(filesIn(out).size(), 7u);  // robot, object, five anchors
+  EXPECT_EQ(filesIn(out).size(), 8u);  // robot, object, five anchors, and the A4 PDF
   EXPECT_TRUE(fs::exists(out / "tag36h11_12_200mm.png"));
-  EXPECT_EQ(run("tags --ids 3 --out " + (dir / "out2").string()), 2);  // no size for an id outside the scene
+  EXPECT_TRUE(fs::exists(out / "tag36h11_tags_A4.pdf"));
+  // No size for an id outside the (embedded) scene: refused, and no folder left.
+  EXPECT_EQ(run("tags --ids 3 --out " + (dir / "out2").string()), 2);
+  EXPECT_FALSE(fs::exists(dir / "out2"));
+}
+
+// `tags --ids 0,1` as its help says: each tag at its size in the scene,
+// without --config the embedded data/scene.yaml (robot 0.24 m, object
+// 0.16 m), each PNG with its DPI stored (pHYs: 300 DPI = 11811 px/m).
+TEST(TagsCli, IdsTakeTheirSizesFromTheEmbeddedSceneByDefault) {
+  const fs::path dir = freshDir("tags_ids");
+  ASSERT_EQ(run("tags --ids 0,1 --out " + dir.string()), 0);
+  const fs::path robot = dir / "tag36h11_0_240mm.png", object = dir / "tag36h11_1_160mm.png";
+  ASSERT_TRUE(fs::exists(robot));
+  ASSERT_TRUE(fs::exists(object));
+  EXPECT_TRUE(fs::exists(dir / "tag36h11_tags_A4.pdf"));
+  std::ifstream in(object, std::ios::binary);
+  const std::string png((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(pngPixelsPerMetre(png), 11811);
 }
 
 namespace {

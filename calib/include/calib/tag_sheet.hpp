@@ -42,8 +42,8 @@ cv::Mat renderTagSheet(const perception::TagFamilyHandle& family, const TagPrint
 /// Black-border edge in sheet pixels for a size and DPI.
 int tagEdgePixels(double size_m, int dpi);
 
-/// Writes one PNG per tag into `dir` as <family>_<id>_<mm>mm.png (atomic).
-/// Returns the files written.
+/// Writes one PNG per tag into `dir` as <family>_<id>_<mm>mm.png (atomic),
+/// its DPI stored in a pHYs chunk. Returns the files written.
 std::vector<std::filesystem::path> writeTagSheets(const perception::TagFamilyHandle& family,
                                                   const std::vector<TagPrint>& tags, const TagSheetParams& params,
                                                   const std::filesystem::path& dir);
