@@ -3,10 +3,18 @@
 // bit-for-bit reproducibility.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <vector>
 
+#include "control/controller_factory.hpp"
+#include "control/object_response.hpp"
+#include "control/reactive_controller.hpp"
+#include "eval/protocol.hpp"
 #include "eval/trial_runner.hpp"
 #include "sim/object_set.hpp"
+#include "sim/world.hpp"
 #include "default_objects.hpp"
 
 using namespace cp;
@@ -73,4 +81,89 @@ TEST(ClosedLoopVision, ATrialWithTheRenderedCameraDelivers) {
               r.corridor_violated, r.time_s, r.final_error_m, r.reason.c_str());
   EXPECT_TRUE(r.delivered) << r.reason;
   EXPECT_GT(r.time_s, 5.0) << "the push ran (the camera saw robot and object)";
+}
+
+// What `ours` learns of an object's response (control/object_response.hpp)
+// in the simulator's physics: the skill pushes along the sine (w = 1.4 m,
+// perfect sensing, 30 Hz, the controller stepping sim::World directly) and,
+// on every push tick once it has learned from 3 pushes, its estimate is
+// compared with the truth. The caster cart whose easy axis lies on its
+// diagonal (0.30 x 0.20 m, 1.2 kg, ratio 0.15, axis 0.785 rad in its body
+// frame), from five start yaws: measured, pooled median axis error 22.4 deg
+// over 489 push ticks, median learned ratio 0.36 (the truth 0.15: the push
+// direction it learns from is R->O, and the force a face passes on is not;
+// while the robot relocates the cart turns unseen); an isotropic box of the
+// same size: median ratio 0.95. The cart is not delivered (control/README.md,
+// "Learning each object's response").
+namespace {
+struct Learned {
+  std::vector<double> axis_error, ratio;
+  double median(std::vector<double> v) const {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? kNaN : v[v.size() / 2];
+  }
+};
+
+sim::ObjectSpec boxObject(const std::string& name, double lx, double ly, double mass, double ratio, double axis) {
+  sim::ObjectSpec s;
+  s.name = name;
+  sim::ObjectPart part;
+  part.vertices = {{-lx / 2, -ly / 2}, {lx / 2, -ly / 2}, {lx / 2, ly / 2}, {-lx / 2, ly / 2}};
+  s.parts = {part};
+  s.mass = mass;
+  s.friction.coefficient = 0.4;
+  s.friction.easy_axis_ratio = ratio;
+  s.friction.easy_axis_yaw = axis;
+  s.bounding_radius = std::hypot(lx / 2, ly / 2);
+  return s;
+}
+
+void learnAlongTheSine(const sim::ObjectSpec& spec, double start_yaw, Learned& out, bool print) {
+  const Path path = protocolPath("sine");
+  sim::WorldParams wp;
+  auto controller = control::makeController("ours", control::SkillParams{});
+  auto* ours = dynamic_cast<control::ReactivePushController*>(controller.get());
+  ASSERT_NE(ours, nullptr);
+  controller->reset(Corridor(path, 1.4, wp.robot_radius, spec.bounding_radius), path.back());
+  const Vec2 behind = -(wp.robot_radius + spec.bounding_radius + 0.05) * path.tangentAt(0.0);
+  sim::World world(wp, spec, nullptr, Pose2{behind.x(), behind.y(), 0.0}, Pose2{0.0, 0.0, start_yaw}, 1);
+  constexpr double kDt = 1.0 / 30.0;
+  for (int k = 0; k < 90 * 30; ++k) {
+    const double t = k * kDt;
+    const control::SkillOutput o =
+        controller->step(control::SkillInput{t, world.robotPose(), world.objectCentre(), spec.bounding_radius, true});
+    if (o.state == control::PushState::Done || o.state == control::PushState::Failed) break;
+    const control::ObjectResponse& m = ours->response();
+    const double truth = world.objectPose().yaw + spec.friction.easy_axis_yaw;
+    if (m.evidence() >= 3.0 && o.state == control::PushState::Push) {
+      out.axis_error.push_back(std::abs(control::axisMisalignment(m.axisAngle(), truth)));
+      out.ratio.push_back(m.ratio());
+    }
+    if (print && k % 150 == 0)
+      std::printf("[measured] %s t=%4.0fs object (%.2f, %.2f) true axis %6.1f deg, learned %6.1f deg, ratio %.2f, %4.1f pushes\n",
+                  spec.name.c_str(), t, world.objectCentre().x(), world.objectCentre().y(),
+                  180.0 / kPi * control::axisMisalignment(truth, 0.0), 180.0 / kPi * m.axisAngle(), m.ratio(),
+                  m.evidence());
+    world.setCommand(o.cmd);
+    world.step(kDt);
+  }
+}
+}  // namespace
+
+TEST(ClosedLoopResponse, OursLearnsTheDiagonalCartsRollingAxisAndTellsItFromABox) {
+  const sim::ObjectSpec cart = boxObject("diagonal_cart", 0.30, 0.20, 1.2, 0.15, 0.785);
+  const sim::ObjectSpec box = boxObject("isotropic_box", 0.30, 0.25, 2.0, 1.0, 0.0);
+  Learned on_cart, on_box;
+  for (double yaw : {0.3, 1.0, -0.5, 2.0, -1.2}) {
+    learnAlongTheSine(cart, yaw, on_cart, yaw == 2.0);
+    learnAlongTheSine(box, yaw, on_box, false);
+  }
+  const double cart_error = on_cart.median(on_cart.axis_error), cart_ratio = on_cart.median(on_cart.ratio);
+  const double box_ratio = on_box.median(on_box.ratio);
+  std::printf("[measured] diagonal cart: median axis error %.1f deg over %zu push ticks, median ratio %.2f; box: median ratio %.2f\n",
+              180.0 / kPi * cart_error, on_cart.axis_error.size(), cart_ratio, box_ratio);
+  ASSERT_GT(on_cart.axis_error.size(), 200u);
+  EXPECT_LT(cart_error, 30.0 * kPi / 180.0);
+  EXPECT_LT(cart_ratio, 0.5);
+  EXPECT_GT(box_ratio, 0.85);
 }
