@@ -122,7 +122,7 @@ int runPlan(const PlanOptions& o) {
   cp::planning::writePathCsv(out / "path.csv", plan);
   cp::planning::writeCorridorJson(out / "corridor.json", corridor, plan);
   cp::plots::writePlanFigure(out / "plan", grid, corridor, start, goal_xy);
-  spdlog::info("plan: {} m path, corridor width {:.3f} m (zeta {:.3f}), {} in {:.1f} ms -> {}",
+  spdlog::info("plan: {:.2f} m path, corridor width {:.3f} m (zeta {:.3f}), {} in {:.1f} ms -> {}",
                corridor.path().length(), corridor.width(), corridor.zeta(), plan.algorithm,
                1e3 * plan.planning_time_s, out.string());
   return cp::kExitOk;

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <sstream>
+#include <vector>
 
 #include "core/errors.hpp"
 #include "core/logging.hpp"
@@ -26,6 +27,11 @@ void addConsoleOptions(CLI::App& cmd, pipeline::ConsoleSetup& c) {
 }
 
 namespace {
+std::vector<std::filesystem::path>& createdOutputs() {
+  static std::vector<std::filesystem::path> dirs;
+  return dirs;
+}
+
 std::string rangeText(double lo, double hi) {
   std::ostringstream os;
   os << "[" << lo << ", " << hi << "]";
@@ -62,9 +68,22 @@ std::filesystem::path prepareOutput(const CommonOptions& o, const std::string& s
     dir = std::filesystem::path("out") / (subcommand + "-" + stamp);
   }
   std::error_code ec;
+  // Every level this call creates, so a failed command can take them back.
+  std::vector<std::filesystem::path> fresh;
+  for (auto p = dir; !p.empty() && !std::filesystem::exists(p, ec); p = p.parent_path()) fresh.push_back(p);
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError("--out: cannot create " + dir.string() + ": " + ec.message());
+  auto& created = createdOutputs();
+  created.insert(created.end(), fresh.begin(), fresh.end());
   return dir;
+}
+
+void removeEmptyCreatedOutputs() {
+  for (const auto& p : createdOutputs()) {  // innermost first
+    std::error_code ec;
+    if (std::filesystem::is_directory(p, ec) && std::filesystem::is_empty(p, ec)) std::filesystem::remove(p, ec);
+  }
+  createdOutputs().clear();
 }
 
 }  // namespace cp::app

@@ -28,6 +28,11 @@ void addConsoleOptions(CLI::App& cmd, pipeline::ConsoleSetup& console);
 /// out/<subcommand>-<YYYYmmdd-HHMMSS>.
 std::filesystem::path prepareOutput(const CommonOptions& opts, const std::string& subcommand);
 
+/// Removes the folders prepareOutput created in this process that are still
+/// empty (innermost first): a command that failed leaves no empty --out
+/// folder behind. main() calls it when a command exits non-zero.
+void removeEmptyCreatedOutputs();
+
 /// A CLI11 check for a number option: finite and within [lo, hi]
 /// (CLI::Range lets NaN through: every comparison with NaN is false).
 CLI::Validator finiteInRange(double lo, double hi);

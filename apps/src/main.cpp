@@ -3,7 +3,9 @@
 
 #include <iostream>
 
+#include "cli_suggestions.hpp"
 #include "command_registry.hpp"
+#include "common_options.hpp"
 #include "core/errors.hpp"
 
 namespace cp::app {
@@ -12,6 +14,26 @@ std::vector<CommandEntry>& commandRegistry() {
   return registry;
 }
 }  // namespace cp::app
+
+namespace {
+/// Runs the chosen subcommand, its exceptions turned into exit codes.
+int runChosen(const std::vector<std::pair<CLI::App*, cp::app::Runner>>& runners) {
+  try {
+    for (auto& [cmd, run] : runners)
+      if (cmd->parsed()) return run();
+  } catch (const cp::InputError& e) {
+    spdlog::error("{}", e.what());
+    return cp::kExitBadInput;
+  } catch (const cp::RuntimeFault& e) {
+    spdlog::error("runtime fault: {}", e.what());
+    return cp::kExitRuntimeFault;
+  } catch (const std::exception& e) {
+    spdlog::error("unexpected error: {}", e.what());
+    return cp::kExitRuntimeFault;
+  }
+  return cp::kExitBadInput;
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"corridor_push: deliver an object by pushing it along a corridor"};
@@ -30,21 +52,19 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    // A mistyped command or option: name it with the nearest known one.
+    if (e.get_exit_code() != 0) {
+      const std::string why = cp::app::explainRefusal(app, std::vector<std::string>(argv + 1, argv + argc));
+      if (!why.empty()) {
+        std::cerr << why << "\n";
+        return cp::kExitBadInput;
+      }
+    }
     const int rc = app.exit(e);
     return rc == 0 ? 0 : cp::kExitBadInput;
   }
-  try {
-    for (auto& [cmd, run] : runners)
-      if (cmd->parsed()) return run();
-  } catch (const cp::InputError& e) {
-    spdlog::error("{}", e.what());
-    return cp::kExitBadInput;
-  } catch (const cp::RuntimeFault& e) {
-    spdlog::error("runtime fault: {}", e.what());
-    return cp::kExitRuntimeFault;
-  } catch (const std::exception& e) {
-    spdlog::error("unexpected error: {}", e.what());
-    return cp::kExitRuntimeFault;
-  }
-  return cp::kExitBadInput;
+  const int rc = runChosen(runners);
+  // A command that failed leaves no empty --out folder behind.
+  if (rc != cp::kExitOk) cp::app::removeEmptyCreatedOutputs();
+  return rc;
 }

@@ -1,7 +1,10 @@
 #include "eval/batch.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <cstdio>
 #include <exception>
@@ -89,15 +92,28 @@ std::vector<TrialResult> runBatch(const std::vector<TrialSpec>& specs, const std
 }
 
 ProgressFn stderrProgressBar() {
-  // Redrawn at most 10 times a second (and at the end): short trials finish
-  // ~700 a second, and a log file would grow by a line each.
+  // On a terminal: one bar redrawn in place, at most 10 times a second (and
+  // at the end): short trials finish ~700 a second. Into a file or a pipe
+  // (a log, Slurm's output) a "\r" redraw piles every update onto one line,
+  // so there it writes one line per 10 % done instead.
+  const bool terminal = isatty(fileno(stderr)) != 0;
   auto last = std::make_shared<std::chrono::steady_clock::time_point>();
-  return [last](std::size_t done, std::size_t total) {
+  auto last_tenth = std::make_shared<int>(-1);
+  return [terminal, last, last_tenth](std::size_t done, std::size_t total) {
+    const double fraction = total ? static_cast<double>(done) / static_cast<double>(total) : 1.0;
+    if (!terminal) {
+      const int tenth = static_cast<int>(std::floor(fraction * 10.0 + 1e-9));
+      if (tenth <= *last_tenth) return;
+      *last_tenth = tenth;
+      std::fprintf(stderr, "eval: %zu/%zu trials (%d %%)\n", done, total, tenth * 10);
+      std::fflush(stderr);
+      return;
+    }
     const auto now = std::chrono::steady_clock::now();
     if (done != total && done != 1 && now - *last < std::chrono::milliseconds(100)) return;
     *last = now;
     const int width = 40;
-    const int filled = total ? static_cast<int>(width * static_cast<double>(done) / static_cast<double>(total)) : width;
+    const int filled = static_cast<int>(width * fraction);
     std::string bar(static_cast<std::size_t>(filled), '#');
     bar.resize(width, '.');
     std::fprintf(stderr, "\r[%s] %zu/%zu trials", bar.c_str(), done, total);

@@ -109,7 +109,7 @@ SessionResult PushSession::run(StateSource& source) {
       if (!holding && st.t - t_first > params_.wait_timeout) {
         res.runtime_fault = true;
         finish("failed", std::string(st.robot_ok ? "" : "robot ") + (st.object_ok ? "" : "object ") +
-                             "not seen within " + std::to_string(params_.wait_timeout) + " s");
+                             "not seen within " + fmt::format("{:g}", params_.wait_timeout) + " s");
         return endWaiting();
       }
     }
@@ -175,7 +175,7 @@ SessionResult PushSession::run(StateSource& source) {
         break;
       }
       if (st.t - t0 > params_.time_limit) {
-        finish("failed", "time limit of " + std::to_string(params_.time_limit) + " s");
+        finish("failed", "time limit of " + fmt::format("{:g}", params_.time_limit) + " s");
         break;
       }
       if (!source.next(st)) {

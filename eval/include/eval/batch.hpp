@@ -39,7 +39,9 @@ void streamBatch(const TrialPlan& plan, const std::vector<sim::ObjectSpec>& obje
 std::vector<TrialResult> runBatch(const std::vector<TrialSpec>& specs, const std::vector<sim::ObjectSpec>& objects,
                                   const TrialConfig& cfg, int jobs, const ProgressFn& progress = {});
 
-/// A progress bar on stderr ("[#####.....] 123/480 trials"), redrawn in place.
+/// Progress on stderr: on a terminal a bar ("[#####.....] 123/480 trials")
+/// redrawn in place; otherwise (a log file, a pipe) one line per 10 % done
+/// ("eval: 48/480 trials (10 %)"), 11 lines at most.
 ProgressFn stderrProgressBar();
 
 }  // namespace cp::eval

@@ -1,0 +1,84 @@
+// What the command line says when it is used wrongly or reports: a mistyped
+// option or command is named with the nearest known one, numbers in
+// messages are rounded, a failed command leaves no empty --out folder, and
+// eval's progress written to a file is a line per 10 %, not a bar redrawn
+// with carriage returns.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <regex>
+
+#include "process.hpp"
+
+using namespace cp::test;
+
+TEST(CliMessages, AMistypedOptionNamesTheNearestOne) {
+  const std::string dir = tempDir("cli_typo_option");
+  const auto r = run({"sim", "--confg", "x"}, dir + "/log.txt");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("sim: unknown option --confg: did you mean --config?"), std::string::npos) << r.output;
+  const auto p = run({"plan", "--mapp", "m.yaml"}, dir + "/log2.txt");
+  EXPECT_EQ(p.code, 2);
+  EXPECT_NE(p.output.find("did you mean --map?"), std::string::npos) << p.output;
+}
+
+TEST(CliMessages, AMistypedCommandNamesTheNearestOne) {
+  const std::string dir = tempDir("cli_typo_command");
+  const auto r = run({"simm"}, dir + "/log.txt");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("unknown command 'simm': did you mean sim?"), std::string::npos) << r.output;
+  const auto c = run({"calibrate", "flor"}, dir + "/log2.txt");
+  EXPECT_EQ(c.code, 2);
+  EXPECT_NE(c.output.find("calibrate: unknown subcommand 'flor': did you mean floor?"), std::string::npos)
+      << c.output;
+  const auto none = run({}, dir + "/log3.txt");
+  EXPECT_EQ(none.code, 2);
+  EXPECT_NE(none.output.find("a command is required: "), std::string::npos) << none.output;
+  EXPECT_NE(none.output.find("sim-server"), std::string::npos) << none.output;
+}
+
+TEST(CliMessages, PlanPrintsItsLengthRounded) {
+  const std::string dir = tempDir("cli_plan_rounded");
+  const auto r = run({"plan", "--map", std::string(CP_SOURCE_DIR) + "/data/maps/room.yaml", "--start", "1", "1",
+                      "--goal", "5.2", "3.9", "--out", dir + "/plan"},
+                     dir + "/log.txt");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(std::regex_search(r.output, std::regex("plan: [0-9]+\\.[0-9]{2} m path"))) << r.output;
+  EXPECT_FALSE(std::regex_search(r.output, std::regex("[0-9]\\.[0-9]{6,}"))) << "no unrounded number:\n" << r.output;
+}
+
+TEST(CliMessages, AFailedCommandLeavesNoEmptyOutFolder) {
+  const std::string dir = tempDir("cli_no_empty_out");
+  const auto r = run({"run", "--config", dir + "/missing.yaml", "--out", dir + "/new/run"}, dir + "/log.txt");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/new")) << "the folders it made are taken back";
+  // A folder that was there before is kept (empty or not).
+  std::filesystem::create_directories(dir + "/old");
+  const auto s = run({"sim", "--config", dir + "/missing.yaml", "--out", dir + "/old"}, dir + "/log2.txt");
+  EXPECT_EQ(s.code, 2) << s.output;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/old"));
+}
+
+TEST(CliMessages, EvalProgressIntoAFileIsALinePerTenPercent) {
+  const std::string dir = tempDir("cli_eval_progress");
+  const auto r = run({"eval", "--trials", "40", "--sensing", "perfect", "--controllers", "paper", "--paths", "straight",
+                      "--widths", "1.8", "--objects", "small_cylinder", "--time-limit", "1", "--jobs", "1",
+                      "--no-figures", "--out", dir + "/out"},
+                     dir + "/log.txt");
+  ASSERT_EQ(r.code == 0 || r.code == 1, true) << r.output;
+  EXPECT_EQ(r.output.find('\r'), std::string::npos) << "no carriage-return redraws in a file";
+  std::smatch m;
+  const std::regex line("eval: ([0-9]+)/([0-9]+) trials \\(([0-9]+) %\\)");
+  int lines = 0, last_percent = -1;
+  for (std::sregex_iterator it(r.output.begin(), r.output.end(), line), end; it != end; ++it) {
+    ++lines;
+    const int percent = std::stoi((*it)[3]);
+    EXPECT_GT(percent, last_percent);
+    EXPECT_EQ(percent % 10, 0);
+    last_percent = percent;
+  }
+  EXPECT_GE(lines, 2);
+  EXPECT_LE(lines, 11);
+  EXPECT_EQ(last_percent, 100);
+}
