@@ -10,6 +10,8 @@
 
 #include "core/errors.hpp"
 #include "eval/class_tally.hpp"
+#include "eval/feasibility_tally.hpp"
+#include "eval/oracle_controller.hpp"
 #include "eval/exact_trials.hpp"
 #include "eval/figures.hpp"
 #include "eval/report.hpp"
@@ -153,6 +155,9 @@ MergeOutcome mergeShards(const MergeOptions& o) {
   ExactTrialsWriter exact(o.out / "trials_exact.csv");
   EvalTally tally;
   ClassTally class_tally(sweep.objects);
+  // The oracle's reference: only a sweep that runs it joins its trials (a few bytes per trial).
+  const bool with_oracle = runsOracle(sweep.protocol.controllers);
+  FeasibilityTally feasibility;
   const double cpu0 = processCpuSeconds();
   std::string line;
   for (std::uint64_t g = 0; g < plan.size(); ++g) {
@@ -172,6 +177,7 @@ MergeOutcome mergeShards(const MergeOptions& o) {
     exact.append(r);
     tally.add(r);
     class_tally.add(r);
+    if (with_oracle) feasibility.add(r);
   }
   TrialResult extra;
   for (ShardRows& s : rows)
@@ -179,7 +185,9 @@ MergeOutcome mergeShards(const MergeOptions& o) {
       throw InputError(s.csv_file.parent_path().string() + ": more rows than its sweep.yaml's " +
                        std::to_string(s.rows));
   if (!csv.flush()) throw RuntimeFault((o.out / "trials.csv").string() + ": cannot write (disk full?)");
-  writeSummary(tally, o.out / "summary.md", sweepSummaryOptions(sweep, class_tally, plan.size()));
+  SummaryOptions summary = sweepSummaryOptions(sweep, class_tally, plan.size());
+  summary.sections = feasibility.markdown() + summary.sections;
+  writeSummary(tally, o.out / "summary.md", summary);
   if (o.figures) writeEvalFigures(plan, tally, sweep.objects, sweep.trial, o.out);
 
   MergeOutcome out;

@@ -6,6 +6,7 @@
 #include "control/params.hpp"
 #include "core/config.hpp"
 #include "core/errors.hpp"
+#include "eval/oracle_controller.hpp"
 #include "eval/sweep_cost.hpp"
 #include "eval/vision_rig.hpp"
 #include "eval/world_config.hpp"
@@ -25,7 +26,7 @@ Sweep prepareSweep(const SweepOptions& o) {
   proto.seed = o.seed;
   proto.shard_index = o.shard_index;
   proto.shard_count = o.shard_count;
-  for (const auto& c : proto.controllers) control::makeController(c, control::SkillParams{});  // validates names
+  for (const auto& c : proto.controllers) requireEvalController(c);  // validates names (and knows the oracle)
 
   TrialConfig& cfg = s.trial;
   ObjectOverrides object_overrides;

@@ -7,6 +7,8 @@
 #include "core/errors.hpp"
 #include "eval/batch.hpp"
 #include "eval/class_tally.hpp"
+#include "eval/feasibility_tally.hpp"
+#include "eval/oracle_controller.hpp"
 #include "eval/exact_trials.hpp"
 #include "eval/figures.hpp"
 #include "eval/report.hpp"
@@ -52,6 +54,9 @@ std::string runSweep(const Sweep& sweep, const std::filesystem::path& out, const
   ExactTrialsWriter exact(out / "trials_exact.csv");
   EvalTally tally;
   ClassTally class_tally(sweep.objects);
+  // The oracle's reference: only a sweep that runs it joins its trials (a few bytes per trial).
+  const bool with_oracle = runsOracle(sweep.protocol.controllers);
+  FeasibilityTally feasibility;
   streamBatch(
       plan, sweep.objects, cfg, run.jobs,
       [&](const TrialResult& r) {
@@ -59,6 +64,7 @@ std::string runSweep(const Sweep& sweep, const std::filesystem::path& out, const
         exact.append(r);
         tally.add(r);
         class_tally.add(r);
+        if (with_oracle) feasibility.add(r);
       },
       stderrProgressBar());
   spdlog::set_level(level);
@@ -70,7 +76,8 @@ std::string runSweep(const Sweep& sweep, const std::filesystem::path& out, const
   spdlog::info("eval: measured {:.1f} CPU-s for {} trials ({:.3g} CPU-s per trial; estimated {:.3g})",
                record.cpu_seconds, plan.size(), plan.size() ? record.cpu_seconds / plan.size() : 0.0,
                cpuSecondsPerTrial(cfg));
-  const SummaryOptions summary = sweepSummaryOptions(sweep, class_tally, plan.size());
+  SummaryOptions summary = sweepSummaryOptions(sweep, class_tally, plan.size());
+  summary.sections = feasibility.markdown() + summary.sections;
   writeSummary(tally, out / "summary.md", summary);
   if (run.figures) {
     const double cpu_figures = processCpuSeconds();

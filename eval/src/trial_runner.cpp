@@ -7,6 +7,7 @@
 #include "control/controller_factory.hpp"
 #include "core/angles.hpp"
 #include "core/corridor.hpp"
+#include "eval/oracle_controller.hpp"
 #include "pipeline/map_plan.hpp"
 #include "pipeline/push_judge.hpp"
 #include "pipeline/push_outputs.hpp"
@@ -122,7 +123,9 @@ TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const
   // The camera on the robot keeps the object in view, as a scene's does (pipeline::loadScene).
   if (rig.onboard && !skill.isExplicit("push_yaw_window"))
     skill.push_yaw_window = pipeline::onboardYawWindow(rig.onboard->intrinsics());
-  std::unique_ptr<control::PushController> controller = control::makeController(spec.controller, skill);
+  // The oracle reads this world's truth (eval/oracle_controller.hpp); the others see only the sensing.
+  std::unique_ptr<control::PushController> controller =
+      makeTrialController(spec.controller, skill, world, object, cfg.goal_tolerance);
 
   pipeline::SessionParams sp;
   sp.goal = path.back();

@@ -475,6 +475,18 @@ void World::setObjectPose(const Pose2& pose) {
   impl_->object->SetAwake(true);
 }
 
+void World::setRobotVelocity(const Twist2& v) {
+  const Twist2 c = isFinite(v) ? v : Twist2{};
+  Impl& w = *impl_;
+  const Pose2 frame{0.0, 0.0, w.robot->GetAngle()};
+  w.robot->SetLinearVelocity(toB2(frame.rotateToWorld(Vec2(c.vx, c.vy))));
+  w.robot->SetAngularVelocity(static_cast<float>(c.wz));
+  w.setpoint_lin = Vec2(c.vx, c.vy);
+  w.setpoint_ang = c.wz;
+  w.integral_lin = Vec2::Zero();
+  w.integral_ang = 0.0;
+}
+
 int World::obstacleFixtureCount() const { return impl_->obstacle_fixtures; }
 
 const std::vector<std::pair<Vec2, double>>& World::supportPoints() const { return impl_->support; }

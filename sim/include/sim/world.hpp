@@ -116,6 +116,10 @@ class World {
   /// Sets the object's velocity (body origin, world frame) and yaw rate.
   void setObjectVelocity(const Vec2& v_world, double yaw_rate);
   void setObjectPose(const Pose2& pose);
+  /// Sets the robot's velocity (robot frame) and the drive's setpoints to it,
+  /// as if the wheels had been turning at that speed (a copy of a running
+  /// world, eval's oracle): non-finite values are treated as a stop.
+  void setRobotVelocity(const Twist2& v_robot_frame);
   /// Number of static obstacle fixtures (merged map rectangles + border).
   int obstacleFixtureCount() const;
   /// Support points of the floor friction, body frame, and their share of the weight (sums to 1).
