@@ -53,6 +53,29 @@ int runLivePush(const Scene& given, const LiveRunOptions& opts, const std::files
   const std::string controller_name = controllerName(scene, opts.run);
   auto controller = control::makeController(controller_name, scene.skill);
 
+  // The cameras first: one that cannot be opened is the first cause, reported
+  // before the robot's link (which starts polling, and warning, at once) is
+  // made. The robot has not been sent anything yet.
+  perception::FrameSourceOptions fo;
+  fo.timeout = 0.1;  // short, so a stalled camera gives stale ticks and the loop keeps stopping the robot
+  // With two cameras the overhead one paces the loop, the onboard one is
+  // read beside it; both are recorded.
+  const CameraSection& first = scene.overheadCamera() ? *scene.overheadCamera() : scene.camera;
+  const CameraSection* second = scene.camera2 ? scene.onboardCamera() : nullptr;
+  fo.limits = perception::FrameLimits::forDecimation(first.onboard() ? 1.0 : scene.perception.detector.decimate)
+                  .withCamera(loadCameraIntrinsics(first.intrinsics));
+  std::unique_ptr<perception::FrameSource> frames, frames2;
+  frames = perception::openFrameSource(first.source, fo);
+  if (second) {
+    // The second camera (the other mount) is read hardly waiting (a
+    // millisecond: the HTTP source refuses no wait at all): the first one
+    // paces the loop.
+    perception::FrameSourceOptions fo2 = fo;
+    fo2.timeout = 1e-3;
+    fo2.limits = perception::FrameLimits::forDecimation(1.0).withCamera(loadCameraIntrinsics(second->intrinsics));
+    frames2 = perception::openFrameSource(second->source, fo2);
+  }
+
   // The dead-man switch outlives the driver: should this process die
   // (SIGSEGV, abort, OOM kill), its supervisor still sends the robot zeros.
   std::unique_ptr<robot_io::DeadManSwitch> deadman;
@@ -67,30 +90,6 @@ int runLivePush(const Scene& given, const LiveRunOptions& opts, const std::files
   robot_io::StopGuard guard({driver.get()});
   robot_io::SafetyLayer safety(*driver, scene.robot.safety);
 
-  perception::FrameSourceOptions fo;
-  fo.timeout = 0.1;  // short, so a stalled camera gives stale ticks and the loop keeps stopping the robot
-  // With two cameras the overhead one paces the loop, the onboard one is
-  // read beside it; both are recorded.
-  const CameraSection& first = scene.overheadCamera() ? *scene.overheadCamera() : scene.camera;
-  const CameraSection* second = scene.camera2 ? scene.onboardCamera() : nullptr;
-  fo.limits = perception::FrameLimits::forDecimation(first.onboard() ? 1.0 : scene.perception.detector.decimate)
-                  .withCamera(loadCameraIntrinsics(first.intrinsics));
-  std::unique_ptr<perception::FrameSource> frames, frames2;
-  try {
-    frames = perception::openFrameSource(first.source, fo);
-    if (second) {
-      // The second camera (the other mount) is read hardly waiting (a
-      // millisecond: the HTTP source refuses no wait at all): the first one
-      // paces the loop.
-      perception::FrameSourceOptions fo2 = fo;
-      fo2.timeout = 1e-3;
-      fo2.limits = perception::FrameLimits::forDecimation(1.0).withCamera(loadCameraIntrinsics(second->intrinsics));
-      frames2 = perception::openFrameSource(second->source, fo2);
-    }
-  } catch (...) {
-    driver->stop();
-    throw;
-  }
   auto tracker = makeVisionTracker(scene);
   std::unique_ptr<Recorder> recorder;
   if (opts.record) {

@@ -3,7 +3,11 @@
 // messages are rounded, a failed command leaves no empty --out folder, and
 // eval's progress written to a file is a line per 10 %, not a bar redrawn
 // with carriage returns.
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -81,4 +85,37 @@ TEST(CliMessages, EvalProgressIntoAFileIsALinePerTenPercent) {
   EXPECT_GE(lines, 2);
   EXPECT_LE(lines, 11);
   EXPECT_EQ(last_percent, 100);
+}
+
+namespace {
+/// A loopback port nothing listens on: bound by this test, then closed.
+int closedLoopbackPort() {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = 0;
+  bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  socklen_t len = sizeof a;
+  getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
+  const int port = ntohs(a.sin_port);
+  close(fd);
+  return port;
+}
+}  // namespace
+
+// With an unreachable robot and a camera that cannot be opened, the camera
+// (the first cause: nothing can start without it) is reported first, before
+// any warning of the robot's link.
+TEST(CliMessages, TheCameraErrorComesBeforeTheRobotsLinkWarnings) {
+  const std::string dir = tempDir("cli_first_cause");
+  const std::string url = "http://127.0.0.1:" + std::to_string(closedLoopbackPort());
+  const auto r = run({"run", "--config", scene("short_scene.yaml"), "--robot-url", url, "--camera", "7", "--headless",
+                      "--out", dir + "/run"},
+                     dir + "/log.txt");
+  EXPECT_EQ(r.code, 2) << r.output;
+  const auto camera = r.output.find("camera device 7 cannot be opened");
+  ASSERT_NE(camera, std::string::npos) << r.output;
+  EXPECT_EQ(r.output.substr(0, camera).find("[warning]"), std::string::npos) << "a warning before the cause:\n"
+                                                                               << r.output;
 }
