@@ -7,13 +7,19 @@
 namespace cp::eval {
 
 double cpuSecondsPerTrial(const TrialConfig& cfg) {
-  // CPU-s per trial, bench/eval/README.md "Cost of a trial" (a 2-core
-  // x86-64 VM shared with builds; each the mean over the trials of one run).
-  if (cfg.sensing == "perfect") return 0.074;  // 352 trials: 26.2 CPU-s
-  if (cfg.sensing == "noisy") return 0.075;    // 352 trials: 26.3 CPU-s
-  if (cfg.vision.camera == "onboard") return 9.0;
-  if (cfg.vision.camera == "both") return 15.0;
-  return 9.0;  // overhead camera
+  // CPU-s per trial, bench/eval/README.md "Cost of a trial" (the 2-core
+  // x86-64 VM, shared with builds; --jobs 1, user + system time / trials).
+  // perfect and noisy: the 352 trials of `--trials 1` (26.2 and 26.3 CPU-s).
+  if (cfg.sensing == "perfect") return 0.074;
+  if (cfg.sensing == "noisy") return 0.075;
+  // overhead: 36 trials of `--widths 1.4 --trials 1` (ours and paper, both
+  // paths, the 11 objects): 490 CPU-s, 42 s simulated per trial. The cost
+  // follows the simulated time (0.30 CPU-s per simulated second overhead,
+  // 0.26 onboard, 0.53 both, on the same 4 trials), so onboard and both
+  // are the overhead's per-trial cost scaled by those ratios.
+  if (cfg.vision.camera == "onboard") return 11.0;
+  if (cfg.vision.camera == "both") return 23.0;
+  return 13.0;
 }
 
 std::string costEstimateText(std::uint64_t trials, const TrialConfig& cfg) {

@@ -10,12 +10,14 @@
 
 namespace cp::eval {
 
-/// Measured CPU seconds per trial (with start-up and the summary) of the
-/// default protocol (ours, 4 controllers, straight and sine, w = 1.0-1.8 m,
-/// data/objects.yaml, 240 s time limit), for the sensing and camera of `cfg`.
+/// Measured CPU seconds per trial (start-up and summary included) of samples
+/// of the default protocol (ours, data/objects.yaml, 240 s time limit), for
+/// the sensing and camera of `cfg`. A trial's cost follows its simulated
+/// length (a trial that runs to the time limit costs most), so a sweep of
+/// other cells may take half or twice the estimate.
 double cpuSecondsPerTrial(const TrialConfig& cfg);
 
-/// "88 trials, estimated 0.24 CPU-hours (9.8 CPU-s per trial, sensing vision, camera overhead)".
+/// "88 trials, estimated 0.32 CPU-hours (13 CPU-s per trial, sensing vision, camera overhead)".
 std::string costEstimateText(std::uint64_t trials, const TrialConfig& cfg);
 
 /// summary.md's "## Cost" section: the estimate only (the same for a sweep
