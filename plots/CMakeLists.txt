@@ -22,6 +22,8 @@ add_library(plots
   src/compensation_figure.cpp
   src/bars.cpp
   src/success_rate_chart.cpp
-  src/efficiency_chart.cpp)
+  src/efficiency_chart.cpp
+  src/heat_map.cpp
+  src/binned_rate_chart.cpp)
 target_include_directories(plots PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(plots PUBLIC core PRIVATE control PkgConfig::PLPLOTCXX Threads::Threads cp_warnings)

@@ -14,6 +14,7 @@
 #include "eval/oracle_controller.hpp"
 #include "eval/exact_trials.hpp"
 #include "eval/figures.hpp"
+#include "eval/object_figures.hpp"
 #include "eval/report.hpp"
 #include "eval/sweep.hpp"
 #include "eval/sweep_cost.hpp"
@@ -158,6 +159,7 @@ MergeOutcome mergeShards(const MergeOptions& o) {
   // The oracle's reference: only a sweep that runs it joins its trials (a few bytes per trial).
   const bool with_oracle = runsOracle(sweep.protocol.controllers);
   FeasibilityTally feasibility;
+  ObjectTally object_tally(sweep.objects);
   const double cpu0 = processCpuSeconds();
   std::string line;
   for (std::uint64_t g = 0; g < plan.size(); ++g) {
@@ -178,6 +180,7 @@ MergeOutcome mergeShards(const MergeOptions& o) {
     tally.add(r);
     class_tally.add(r);
     if (with_oracle) feasibility.add(r);
+    object_tally.add(r);
   }
   TrialResult extra;
   for (ShardRows& s : rows)
@@ -188,7 +191,10 @@ MergeOutcome mergeShards(const MergeOptions& o) {
   SummaryOptions summary = sweepSummaryOptions(sweep, class_tally, plan.size());
   summary.sections = feasibility.markdown() + summary.sections;
   writeSummary(tally, o.out / "summary.md", summary);
-  if (o.figures) writeEvalFigures(plan, tally, sweep.objects, sweep.trial, o.out);
+  if (o.figures) {
+    writeEvalFigures(plan, tally, sweep.objects, sweep.trial, o.out);
+    object_tally.writeFigures(o.out);
+  }
 
   MergeOutcome out;
   out.trials = plan.size();

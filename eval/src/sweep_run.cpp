@@ -11,6 +11,7 @@
 #include "eval/oracle_controller.hpp"
 #include "eval/exact_trials.hpp"
 #include "eval/figures.hpp"
+#include "eval/object_figures.hpp"
 #include "eval/report.hpp"
 #include "eval/sweep_cost.hpp"
 #include "eval/sweep_record.hpp"
@@ -57,6 +58,7 @@ std::string runSweep(const Sweep& sweep, const std::filesystem::path& out, const
   // The oracle's reference: only a sweep that runs it joins its trials (a few bytes per trial).
   const bool with_oracle = runsOracle(sweep.protocol.controllers);
   FeasibilityTally feasibility;
+  ObjectTally object_tally(sweep.objects);
   streamBatch(
       plan, sweep.objects, cfg, run.jobs,
       [&](const TrialResult& r) {
@@ -65,6 +67,7 @@ std::string runSweep(const Sweep& sweep, const std::filesystem::path& out, const
         tally.add(r);
         class_tally.add(r);
         if (with_oracle) feasibility.add(r);
+        object_tally.add(r);
       },
       stderrProgressBar());
   spdlog::set_level(level);
@@ -82,6 +85,7 @@ std::string runSweep(const Sweep& sweep, const std::filesystem::path& out, const
   if (run.figures) {
     const double cpu_figures = processCpuSeconds();
     writeEvalFigures(plan, tally, sweep.objects, cfg, out);
+    object_tally.writeFigures(out);
     record.figures_cpu_seconds = processCpuSeconds() - cpu_figures;
   }
   record.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
