@@ -1,7 +1,9 @@
 # The pushing skill: target point (Sec. IV), reactive controller with online
 # adaptation (Sec. V), push state machine, baselines. Depends on core only.
 add_library(control
+  src/skill_param_table.cpp
   src/params.cpp
+  src/skill_presets.cpp
   src/target_point.cpp
   src/adaptation.cpp
   src/object_response.cpp

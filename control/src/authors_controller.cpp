@@ -10,9 +10,7 @@
 namespace cp::control {
 
 AuthorsPushController::AuthorsPushController(const SkillParams& p, std::string name)
-    : name_(std::move(name)), p_(p) {
-  validate(p_);
-}
+    : name_(std::move(name)), p_(p) {}
 
 void AuthorsPushController::reset(const Corridor& corridor, const Vec2& goal) {
   if (corridor.path().empty()) throw InputError("controller: the corridor has no waypoints");

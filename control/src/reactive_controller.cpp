@@ -36,9 +36,7 @@ TargetPointConfig targetConfig(const SkillParams& p) {
 
 ReactivePushController::ReactivePushController(std::string name, const SkillParams& p, MotionLaw law,
                                                TargetMode target)
-    : name_(std::move(name)), p_(p), law_(law), target_mode_(target) {
-  validate(p_);
-}
+    : name_(std::move(name)), p_(p), law_(law), target_mode_(target) {}
 
 void ReactivePushController::reset(const Corridor& corridor, const Vec2& goal) {
   if (corridor.path().empty()) throw InputError("controller: the corridor has no waypoints");

@@ -1,7 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
 #include "control/controller_factory.hpp"
 #include "control/params.hpp"
+#include "control/skill_param_table.hpp"
+#include "control/skill_presets.hpp"
 #include "core/errors.hpp"
 
 using namespace cp::control;
@@ -51,6 +57,11 @@ TEST(SkillParams, UnknownKeyIsAnInputErrorNamingIt) {
   EXPECT_NE(e.find("scene.yaml"), std::string::npos) << e;
   EXPECT_NE(e.find("controller.v_maxx"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'v_max'?"), std::string::npos) << e;
+  // Far from every key: no guess, but where the keys are listed.
+  const std::string far = errorOf("{completely_different: 1}");
+  EXPECT_EQ(far.find("did you mean"), std::string::npos) << far;
+  EXPECT_NE(far.find("control/README.md"), std::string::npos) << far;
 }
 
 TEST(SkillParams, WrongTypeAndOutOfRangeNameTheKey) {
@@ -90,7 +101,7 @@ TEST(SkillParams, WrongTypeAndOutOfRangeNameTheKey) {
 TEST(SkillParams, OursKeepsTheScenesKeysAndImprovesTheRest) {
   const SkillParams p = loadSkillParams(reader("{corridor_guard: 0.2, forget_prior: true}"));
   EXPECT_EQ(p.explicit_keys.size(), 2u);
-  const SkillParams ours = withImprovements(p);
+  const SkillParams ours = applyPreset("ours", p);
   EXPECT_DOUBLE_EQ(ours.corridor_guard, 0.2);
   EXPECT_TRUE(ours.forget_prior);
   EXPECT_TRUE(ours.approach_behind);
@@ -104,4 +115,64 @@ TEST(SkillParams, OursKeepsTheScenesKeysAndImprovesTheRest) {
   EXPECT_EQ(p.target_margin, 0.0);
   EXPECT_EQ(p.push_align_narrow_gain, 0.0);
   EXPECT_EQ(p.target_min_d_max, 0.0);
+}
+
+TEST(SkillParams, OursPresetGivesTheMeasuredValues) {
+  // The values Table I was measured with (control/README.md, "Improvements in `ours`").
+  const SkillParams ours = applyPreset("ours", SkillParams{});
+  EXPECT_DOUBLE_EQ(ours.target_margin, 0.15);
+  EXPECT_DOUBLE_EQ(ours.corridor_guard, 0.12);
+  EXPECT_DOUBLE_EQ(ours.heading_gain, 5.0);
+  EXPECT_DOUBLE_EQ(ours.goal_slowdown_min_speed, 0.06);
+  EXPECT_FALSE(ours.compensation || ours.speed_modulation || ours.forget_prior);
+  EXPECT_TRUE(ours.approach_behind && ours.response_rail_gate);
+  EXPECT_NO_THROW(validate(ours));
+  // The other named controllers: the defaults but for their own keys.
+  EXPECT_FALSE(applyPreset("no_adaptation", SkillParams{}).adaptation);
+  EXPECT_DOUBLE_EQ(applyPreset("zeta1", SkillParams{}).zeta_override, 1.0);
+  EXPECT_FALSE(applyPreset("no_compensation", SkillParams{}).compensation);
+  EXPECT_TRUE(presetOf("paper").empty());
+  EXPECT_TRUE(presetOf("authors").empty());
+}
+
+TEST(SkillParams, EveryPresetNamesDeclaredKeysWithValuesInRange) {
+  for (const std::string& name : controllerNames()) {
+    SkillParams p = applyPreset(name, SkillParams{});
+    EXPECT_NO_THROW(validate(p)) << name;
+    for (const PresetEntry& e : presetOf(name)) EXPECT_NE(findSkillParam(e.key), nullptr) << name << ": " << e.key;
+  }
+}
+
+TEST(SkillParams, MakeControllerRefusesWhatThePresetMakesInconsistent) {
+  // goal_tolerance 0.02 is valid alone, but ours' done_margin 0.03 must stay below it.
+  const SkillParams p = loadSkillParams(reader("{goal_tolerance: 0.02}"));
+  EXPECT_NO_THROW(makeController("paper", p));
+  EXPECT_THROW(makeController("ours", p), cp::InputError);
+}
+
+TEST(SkillParams, DefaultsComeFromTheDeclarations) {
+  const SkillParams p;
+  for (const SkillParamDecl& d : skillParamDecls()) {
+    switch (d.kind) {
+      case SkillParamDecl::Kind::Number: EXPECT_EQ(p.*d.number, d.default_number) << d.key; break;
+      case SkillParamDecl::Kind::Flag: EXPECT_EQ(p.*d.flag, d.default_flag) << d.key; break;
+      case SkillParamDecl::Kind::Text: EXPECT_EQ(p.*d.text, d.default_text) << d.key; break;
+    }
+  }
+  EXPECT_NO_THROW(validate(p));
+}
+
+TEST(SkillParams, EveryDeclaredRangeIsEnforcedAtItsBounds) {
+  // Just outside each declared bound is refused naming the key; the bounds themselves are read.
+  for (const SkillParamDecl& d : skillParamDecls()) {
+    if (d.kind != SkillParamDecl::Kind::Number) continue;
+    const double below = d.lo_open ? d.lo : d.lo - 1e-9 * std::max(1.0, std::abs(d.lo));
+    const double over = d.hi + 1e-9 * std::max(1.0, std::abs(d.hi));
+    for (double bad : {below, over}) {
+      std::ostringstream yaml;
+      yaml.precision(17);
+      yaml << "{" << d.key << ": " << bad << "}";
+      EXPECT_NE(errorOf(yaml.str()).find(std::string("controller.") + d.key), std::string::npos) << yaml.str();
+    }
+  }
 }

@@ -17,16 +17,12 @@ namespace cp::control {
 /// no_compensation the paper without Eq. 6 and without the Eq. 7 speed modulation.
 /// no_adaptation   the paper with mu_alpha, sigma_alpha, mu_gamma frozen at their priors.
 /// zeta1           the paper with zeta forced to 1 in Eq. 1-2.
-/// ours            the paper plus the [ours] improvements of params.hpp switched on:
-///                 withImprovements(p), which keeps every key the scene set.
-/// Unknown name: cp::InputError listing the valid ones. `p` is validated.
+/// ours            the paper plus the [ours] improvements switched on.
+/// Each runs `p` with its preset (skill_presets.hpp) applied, except the keys
+/// the scene set. Unknown name: cp::InputError listing the valid ones; the
+/// resulting parameters are validated here (validate), once.
 std::unique_ptr<PushController> makeController(const std::string& name, const SkillParams& p);
 
 std::vector<std::string> controllerNames();
-
-/// The parameters `ours` runs with: `p` with every [ours] improvement on
-/// (values documented in controller_factory.cpp and control/README.md),
-/// except the keys listed in p.explicit_keys (set by the scene).
-SkillParams withImprovements(SkillParams p);
 
 }  // namespace cp::control
