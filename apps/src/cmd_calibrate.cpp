@@ -467,7 +467,7 @@ cp::app::Registration reg{"calibrate", [](CLI::App& parent) -> cp::app::Runner {
 
   auto io = std::make_shared<IntrinsicsOptions>();
   auto* in = cal->add_subcommand("intrinsics", "camera intrinsics from chessboard or ChArUco views; writes camera.yaml");
-  cp::app::addCommonOptions(*in, io->common);
+  cp::app::addCommonOptions(*in, io->common, cp::app::kOutOption | cp::app::kHeadlessOption);
   addSourceOptions(*in, io->source, true);
   in->add_option("--board", io->board, "inner corners COLSxROWS (squares minus one), default 9x6");
   in->add_option("--board-type", io->board_type, "chessboard | charuco");
@@ -493,7 +493,7 @@ cp::app::Registration reg{"calibrate", [](CLI::App& parent) -> cp::app::Runner {
   auto ro = std::make_shared<OnRobotOptions>();
   auto* rb = cal->add_subcommand("on-robot", "an onboard camera's pose on the robot (camera.on_robot) from anchor "
                                              "tags seen at known robot poses; writes on_robot.yaml");
-  cp::app::addCommonOptions(*rb, ro->common);
+  cp::app::addCommonOptions(*rb, ro->common, cp::app::kConfigOption | cp::app::kOutOption);
   rb->add_option("--view", ro->views,
                  "IMAGE:x,y,yaw, an image and the robot's world pose when it was taken (m, rad or NNdeg); repeat "
                  "for several poses");

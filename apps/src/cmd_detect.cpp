@@ -148,7 +148,7 @@ int runDetect(const DetectOptions& o) {
 cp::app::Registration reg{"detect", [](CLI::App& parent) -> cp::app::Runner {
   auto opts = std::make_shared<DetectOptions>();
   CLI::App* cmd = parent.add_subcommand("detect", "detect AprilTags in images or a video and print them");
-  cp::app::addCommonOptions(*cmd, opts->common);
+  cp::app::addCommonOptions(*cmd, opts->common, cp::app::kConfigOption);
   cmd->add_option("inputs", opts->inputs, "image files, video files, a camera index or an http(s) URL")->required();
   cmd->add_option("--family", opts->family, "tag family (default: the scene's tags.family, else tag36h11)");
   cmd->add_option("--decimate", opts->decimate, "quad decimation factor, 1..8");

@@ -131,7 +131,7 @@ int runPlan(const PlanOptions& o) {
 cp::app::Registration registration{"plan", [](CLI::App& parent) -> cp::app::Runner {
   auto opts = std::make_shared<PlanOptions>();
   CLI::App* cmd = parent.add_subcommand("plan", "plan a path and its pushing corridor on a map");
-  cp::app::addCommonOptions(*cmd, opts->common);
+  cp::app::addCommonOptions(*cmd, opts->common, cp::app::kConfigOption | cp::app::kOutOption);
   // These options override the scene: their variables hold "not given"
   // sentinels, not defaults, so their help states the defaults in words.
   cmd->option_defaults()->always_capture_default(false);

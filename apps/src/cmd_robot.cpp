@@ -189,7 +189,7 @@ Registration reg{"robot", [](CLI::App& parent) {
                        "jog", "drive briefly (robot frame, through the safety limits), then stop; "
                               "exit 1 when interrupted by SIGINT/SIGTERM, 3 when the robot is unreachable");
                    for (auto* c : {status, jog}) {
-                     addCommonOptions(*c, o->common);
+                     addCommonOptions(*c, o->common, kConfigOption);
                      c->add_option("--url", o->url, "robot base URL (overrides the scene's robot.url)");
                    }
                    status->add_flag("--json", o->json, "one JSON object instead of text");

@@ -186,7 +186,7 @@ Registration reg{"sim-server", [](CLI::App& parent) {
                    auto o = std::make_shared<SimServerOptions>();
                    auto* cmd = parent.add_subcommand(
                        "sim-server", "serve a simulated Robotino REST API and its overhead camera on loopback");
-                   addCommonOptions(*cmd, o->common);
+                   addCommonOptions(*cmd, o->common, kConfigOption);
                    cmd->add_option("--host", o->host, "address to bind");
                    cmd->add_option("--port", o->port, "TCP port (0 = any free port, printed)");
                    cmd->add_option("--command-timeout", o->command_timeout,

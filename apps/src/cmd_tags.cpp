@@ -85,7 +85,7 @@ cp::app::Registration reg{"tags", [](CLI::App& parent) -> cp::app::Runner {
   auto opts = std::make_shared<TagsOptions>();
   auto* cmd = parent.add_subcommand(
       "tags", "printable tags of a scene: a PNG per tag (its DPI stored) and A4 PDFs at true scale");
-  cp::app::addCommonOptions(*cmd, opts->common);
+  cp::app::addCommonOptions(*cmd, opts->common, cp::app::kConfigOption | cp::app::kOutOption);
   cmd->add_option("--ids", opts->ids, "tag ids to print, e.g. 0,1 (default: every tag of the scene)")->delimiter(',');
   cmd->add_option("--size", opts->size,
                   "black border edge, metres (default: each tag's size in the scene: --config, else the embedded "

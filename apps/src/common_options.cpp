@@ -12,11 +12,11 @@
 
 namespace cp::app {
 
-void addCommonOptions(CLI::App& cmd, CommonOptions& o) {
-  cmd.add_option("--config", o.config, "scene YAML");
-  cmd.add_option("--out", o.out, "output directory (default out/<subcommand>-<timestamp>)");
+void addCommonOptions(CLI::App& cmd, CommonOptions& o, unsigned which) {
+  if (which & kConfigOption) cmd.add_option("--config", o.config, "scene YAML");
+  if (which & kOutOption) cmd.add_option("--out", o.out, "output directory (default out/<subcommand>-<timestamp>)");
   cmd.add_option("--log-level", o.log_level, "trace|debug|info|warn|error");
-  cmd.add_flag("--headless", o.headless, "no window even where a display exists");
+  if (which & kHeadlessOption) cmd.add_flag("--headless", o.headless, "no window even where a display exists");
 }
 
 void addConsoleOptions(CLI::App& cmd, pipeline::ConsoleSetup& c) {

@@ -18,8 +18,12 @@ struct CommonOptions {
   bool headless = false;
 };
 
-/// Adds the shared options to a subcommand.
-void addCommonOptions(CLI::App& cmd, CommonOptions& opts);
+/// Which of the shared options a subcommand takes (--log-level always):
+/// each is shown only where it does something.
+enum CommonOption : unsigned { kConfigOption = 1, kOutOption = 2, kHeadlessOption = 4, kAllCommonOptions = 7 };
+
+/// Adds the shared options `which` (CommonOption bits) to a subcommand.
+void addCommonOptions(CLI::App& cmd, CommonOptions& opts, unsigned which = kAllCommonOptions);
 
 /// --ui [HOST:]PORT, --ui-token, --hold: the operator's web console.
 void addConsoleOptions(CLI::App& cmd, pipeline::ConsoleSetup& console);

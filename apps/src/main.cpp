@@ -6,6 +6,7 @@
 #include "cli_suggestions.hpp"
 #include "command_registry.hpp"
 #include "common_options.hpp"
+#include "help_formatter.hpp"
 #include "core/errors.hpp"
 
 namespace cp::app {
@@ -42,6 +43,8 @@ int main(int argc, char** argv) {
   // Every option's help shows the value it defaults to, taken from the
   // variable it binds, so no help text repeats a default by hand.
   app.option_defaults()->always_capture_default();
+  // Help in words, not parser notation; copied into every subcommand.
+  app.formatter(std::make_shared<cp::app::PlainHelpFormatter>());
   std::vector<std::pair<CLI::App*, cp::app::Runner>> runners;
   for (auto& entry : cp::app::commandRegistry()) {
     const std::size_t before = app.get_subcommands({}).size();

@@ -119,3 +119,26 @@ TEST(CliMessages, TheCameraErrorComesBeforeTheRobotsLinkWarnings) {
   EXPECT_EQ(r.output.substr(0, camera).find("[warning]"), std::string::npos) << "a warning before the cause:\n"
                                                                                << r.output;
 }
+
+// Help in words: no CLI11 notation ("{false}", "FLOAT:", "TEXT", "=[]",
+// "x 2"), value placeholders and ranges spelled out, and each shared option
+// only on the commands it does something for.
+TEST(CliMessages, HelpShowsNoParserNotationAndOnlyTheOptionsThatApply) {
+  const std::string dir = tempDir("cli_help");
+  for (const std::string cmd : {"sim", "run", "eval", "plan", "tags", "sim-server", "detect"}) {
+    const auto r = run({cmd, "--help"}, dir + "/" + cmd + ".txt");
+    EXPECT_EQ(r.code, 0) << r.output;
+    for (const char* notation : {"{false}", "{true}", "FLOAT", "TEXT", "=[", " x 2", "NUMBER in ["})
+      EXPECT_EQ(r.output.find(notation), std::string::npos) << cmd << " --help shows " << notation << ":\n" << r.output;
+  }
+  const auto run_help = run({"run", "--help"}, dir + "/run2.txt").output;
+  EXPECT_NE(run_help.find("--goal NUMBER NUMBER"), std::string::npos) << run_help;
+  EXPECT_NE(run_help.find("(range 0.1 .. 3600) (default 10)"), std::string::npos) << run_help;
+  EXPECT_NE(run_help.find("--headless"), std::string::npos);
+  const auto server_help = run({"sim-server", "--help"}, dir + "/server2.txt").output;
+  EXPECT_EQ(server_help.find("--out"), std::string::npos) << server_help;
+  EXPECT_EQ(server_help.find("--headless"), std::string::npos) << server_help;
+  const auto tags_help = run({"tags", "--help"}, dir + "/tags2.txt").output;
+  EXPECT_EQ(tags_help.find("--headless"), std::string::npos) << tags_help;
+  EXPECT_NE(tags_help.find("--out"), std::string::npos) << tags_help;
+}
