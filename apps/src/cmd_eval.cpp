@@ -52,7 +52,7 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
   auto o = std::make_shared<EvalOptions>();
   eval::SweepOptions& s = o->sweep;
   auto* cmd = parent.add_subcommand("eval", "batch evaluation in simulation (the paper's Table I protocol)");
-  addCommonOptions(*cmd, o->common);
+  addCommonOptions(*cmd, o->common, kConfigOption | kOutOption);  // no window to suppress
   cmd->add_option("--controllers", s.controllers, "controllers to compare")->delimiter(',');
   cmd->add_option("--paths", s.paths, "straight,sine")->delimiter(',');
   cmd->add_option("--widths", s.widths, "corridor widths in metres")->delimiter(',');
