@@ -75,7 +75,12 @@ Console::Console(const ConsoleSetup& setup, const Scene& scene)
   std::fflush(stdout);
 }
 
-Console::~Console() { server_->stop(); }
+Console::~Console() {
+  // Open pages poll every 100 ms: let them see the end before the server goes
+  // (the robot was stopped before; only the exit waits).
+  server_->lingerForPages(2.0);
+  server_->stop();
+}
 
 void Console::bind(SessionControl& control, robot_io::SafetyLayer& safety) {
   safety_ = &safety;

@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
 #include "core/errors.hpp"
@@ -344,4 +345,28 @@ TEST(ConsoleLimits, AtTheCapAStuckReplyMakesRoomWhenNothingWaits) {
   const std::string reply = roundTrip(s.port(), getState(s.port()));
   EXPECT_EQ(statusOf(reply), 200) << reply;
   EXPECT_TRUE(slow.closedWithin(20.0));
+}
+
+TEST(ConsoleLimits, AtTheEndAPollingPageIsServedTheEndBeforeTheServerGoes) {
+  ConsoleServer s(loopback());
+  s.start();
+  const int port = s.port();
+  {
+    // Nobody polls: no wait (1 s would be the linger).
+    const auto t0 = std::chrono::steady_clock::now();
+    s.lingerForPages(1.0);
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0.9);
+  }
+  EXPECT_EQ(statusOf(roundTrip(port, getState(port))), 200);  // a page polls
+  s.publishEnd(nlohmann::json{{"delivered", false}, {"stopped_by_operator", true}});
+  // The app's end: linger, then stop. The page's next poll, 0.3 s later, still gets the end.
+  std::thread end([&] {
+    s.lingerForPages(3.0);
+    s.stop();
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const std::string last = roundTrip(port, getState(port));
+  end.join();
+  EXPECT_EQ(statusOf(last), 200);
+  EXPECT_NE(bodyOf(last).find("\"ended\":true"), std::string::npos) << last;
 }

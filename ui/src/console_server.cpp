@@ -38,8 +38,9 @@ namespace {
 constexpr double kHousekeepingPeriod = 0.01;
 
 /// Requests for the reply worker (history, scene, map) waiting at once at
-/// most: five pages ask for two or three each.
-constexpr int kMaxPendingReplies = 16;
+/// most: a page has one of each out at most, so six pages ask for 18; on a
+/// loaded machine they wait in line, which must not turn into 503s.
+constexpr int kMaxPendingReplies = 48;
 
 HttpReply jsonReply(int status, const json& body) { return {status, body.dump(), "application/json"}; }
 HttpReply errorReply(int status, const std::string& message) { return jsonReply(status, {{"error", message}}); }
@@ -137,6 +138,7 @@ struct ConsoleServer::Impl {
   std::atomic<bool> start_claimed{false};
   std::atomic<bool> closing{false};  ///< stop() began: queued app callbacks are not run
   std::atomic<int> goals_pending{0}, replies_pending{0};
+  std::atomic<double> last_state_served{-1.0};  ///< s, monotonic (lingerForPages)
   // Stop has a worker of its own: nothing else ever queues in front of it.
   std::unique_ptr<SerialWorker> stop_worker, app_worker, reply_worker;
   MHD_Daemon* daemon = nullptr;
@@ -296,7 +298,10 @@ struct ConsoleServer::Impl {
     guard.busy(entryOf(c));
     switch (req.route) {
       case Route::Asset: sendAsset(c, req); break;
-      case Route::State: send(c, jsonReply(200, state.stateJson(encoder.latest().seq))); break;
+      case Route::State:
+        last_state_served = monotonicNow();
+        send(c, jsonReply(200, state.stateJson(encoder.latest().seq)));
+        break;
       case Route::Scene:
         deferBounded(c, req, *reply_worker, replies_pending, kMaxPendingReplies, busyReply(),
                      [this] { return jsonReply(200, state.sceneJson()); });
@@ -576,6 +581,14 @@ void ConsoleServer::stop() {
 std::string ConsoleServer::url() const { return impl_->url(); }
 
 int ConsoleServer::port() const { return impl_->bound_port; }
+
+void ConsoleServer::lingerForPages(double seconds) {
+  Impl& d = *impl_;
+  if (!d.daemon) return;
+  const double last = d.last_state_served.load();
+  if (last < 0.0 || monotonicNow() - last > 2.0) return;  // nobody is looking
+  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+}
 
 bool ConsoleServer::stopRequested() const { return impl_->stop_requested.load(); }
 

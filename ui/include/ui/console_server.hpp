@@ -79,6 +79,11 @@ class ConsoleServer {
   void start();
   /// Ends every stream and joins the server threads; idempotent.
   void stop();
+  /// For the end of a session, before stop(): when a page polled /api/state
+  /// within the last 2 s, keeps serving for `seconds` more, so that every
+  /// open page (each polls every 100 ms) shows how the session ended
+  /// (stopped, the summary); returns at once when no page is polling.
+  void lingerForPages(double seconds);
   /// http://HOST:PORT/ once started.
   std::string url() const;
   int port() const;
