@@ -16,6 +16,9 @@ constexpr std::uint64_t kRan = 1, kDelivered = 2, kSuccess = 4;
 
 std::uint64_t codeOf(std::uint64_t bits, int controller) { return (bits >> (4 * controller)) & 0xF; }
 
+/// Whether any controller delivered the trial: its delivery bits, one per 4.
+bool deliveredByAny(std::uint64_t bits) { return (bits & 0x2222222222222222ULL) != 0; }
+
 std::string percent(std::uint64_t n, std::uint64_t of) {
   if (of == 0) return "-";
   char buf[32];
@@ -70,7 +73,7 @@ std::vector<FeasibilityTally::Cell> FeasibilityTally::cells() const {
   std::map<std::array<int, 3>, Cell> by_cell;
   for (const auto& [key, bits] : outcomes_) {
     const int p = static_cast<int>(key >> 56), w = static_cast<int>((key >> 48) & 0xFF);
-    const bool feasible = oracle_index_ >= 0 && (codeOf(bits, oracle_index_) & kDelivered) != 0;
+    const bool feasible = oracle_index_ >= 0 && deliveredByAny(bits);
     for (int c = 0; c < static_cast<int>(controllers_.size()); ++c) {
       const std::uint64_t code = codeOf(bits, c);
       if (!(code & kRan)) continue;
@@ -108,7 +111,8 @@ FeasibilityTally::Infeasible FeasibilityTally::infeasible(const std::string& pat
     const std::uint64_t code = codeOf(bits, oracle_index_);
     if (!(code & kRan)) continue;
     ++n.oracle_trials;
-    n.infeasible += (code & kDelivered) ? 0 : 1;
+    n.oracle_failed += (code & kDelivered) ? 0 : 1;
+    n.infeasible += deliveredByAny(bits) ? 0 : 1;
   }
   return n;
 }
@@ -124,9 +128,10 @@ std::string FeasibilityTally::markdown() const {
   if (!hasOracle()) return {};
   std::ostringstream md;
   md << "## Feasibility (the oracle as reference)\n\n"
-     << "A trial is feasible when the oracle (it reads the simulator's true object model and state) delivered the "
-        "same trial: same path, width, object and trial index, so the same seed and start. Infeasible: the "
-        "oracle's trials it did not deliver.\n\n";
+     << "A trial is feasible when the oracle (it reads the simulator's true object model and state) or any other "
+        "controller of the sweep delivered the same trial: same path, width, object and trial index, so the same "
+        "seed and start (a delivery proves it can be done). Infeasible: the oracle's trials nobody delivered; "
+        "beside them, how many the oracle itself did not deliver.\n\n";
   md << "| path |";
   for (double w : widths_) md << " w = " << widthText(w) << " m |";
   md << "\n|---|";
@@ -136,7 +141,8 @@ std::string FeasibilityTally::markdown() const {
     md << "| " << path << " |";
     for (double w : widths_) {
       const Infeasible n = infeasible(path, w);
-      md << " " << n.infeasible << " of " << n.oracle_trials << " infeasible |";
+      md << " " << n.infeasible << " of " << n.oracle_trials << " infeasible (oracle failed " << n.oracle_failed
+         << ") |";
     }
     md << "\n";
   }

@@ -16,6 +16,7 @@ constexpr double kTick = 1.0 / 30.0;        // s, the rollout's control period (
 constexpr double kStillSpeed = 0.03;        // m/s: an object slower than this has come to rest
 constexpr double kGlideRange = 0.3;         // m before the goal where the object's speed counts as overshoot
 constexpr double kFinalRange = 0.4;         // m of path left: the final push, where short and slow pushes are tried too
+constexpr double kAimAtGoalFrom = 0.05;     // m: closer than this the final push aims along the path
 constexpr double kFinalSettle = 1.0;        // s the final push's rollouts go on with the robot stopped (the glide)
 constexpr double kViolationSlack = 0.005;   // m, the judge's tolerance
 constexpr int kFullSearchEvery = 8;         // plans: every candidate pair, not only the neighbours
@@ -91,6 +92,10 @@ struct OracleController::Impl {
   Vec2 aimDirection(const Vec2& c) const {
     const Path& path = corridor.path();
     const PathProjection pr = path.project(c);
+    // The final push aims at the goal itself (an object beside or past it
+    // is pushed back), until it is nearly there.
+    const Vec2 to_goal = goal - c;
+    if (path.length() - pr.s < kFinalRange && to_goal.norm() > kAimAtGoalFrom) return to_goal.normalized();
     const double s_aim = pr.s + params.lookahead;
     const Vec2 aim = s_aim <= path.length() ? path.pointAt(s_aim)
                                             : Vec2(path.back() + (s_aim - path.length()) * path.tangentAt(path.length()));
@@ -250,7 +255,9 @@ struct OracleController::Impl {
       for (const auto& [i, j] : pairs)
         consider(Candidate{params.direction_offsets[i], params.lateral_offsets[j], false, 1.0, kForever}, i, j);
     }
-    consider(Candidate{0.0, 0.0, true, 1.0, kForever}, best_direction, best_lateral);
+    // Holding still is a choice only for the final push: elsewhere it would
+    // be a way to wait for ever whenever every push looks worse at first.
+    if (final) consider(Candidate{0.0, 0.0, true, 1.0, kForever}, best_direction, best_lateral);
     current = best;
     current_since = truth.time();
     current = best;

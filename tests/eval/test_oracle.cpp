@@ -1,8 +1,8 @@
 // The oracle, eval's feasibility reference: it delivers a drawn object that
 // the paper's controller fails on (the same trial: seed, start, noise), is
 // known by eval's controller names, and the feasibility tally counts the
-// trials it did not deliver as infeasible and every controller's rates over
-// the feasible ones.
+// trials nobody delivered as infeasible (beside the oracle's own failures)
+// and every controller's rates over the feasible ones.
 #include <gtest/gtest.h>
 
 #include "core/errors.hpp"
@@ -65,54 +65,65 @@ TrialResult fake(const std::string& controller, const std::string& object, bool 
 }
 }  // namespace
 
-TEST(FeasibilityTally, CountsTheOraclesFailuresAsInfeasibleAndRatesOverTheRest) {
+TEST(FeasibilityTally, CountsWhatNobodyDeliveredAsInfeasibleAndRatesOverTheRest) {
   FeasibilityTally t;
   // ours before the oracle, paper after it: the join waits for either order.
   t.add(fake("ours", "a", true, false));
   t.add(fake("ours", "b", true, true));  // delivered with a violation: no success
   t.add(fake("ours", "c", true, false));
+  t.add(fake("ours", "d", false, false));
   EXPECT_FALSE(t.hasOracle());
   t.add(fake(kOracleName, "a", true, false));
-  t.add(fake(kOracleName, "b", true, true));   // delivered (a violation does not make it infeasible)
-  t.add(fake(kOracleName, "c", false, false));  // infeasible
+  t.add(fake(kOracleName, "b", true, true));    // delivered (a violation does not make it infeasible)
+  t.add(fake(kOracleName, "c", false, false));  // the oracle failed, ours and paper delivered: feasible
+  t.add(fake(kOracleName, "d", false, false));  // nobody delivered: infeasible
   t.add(fake("paper", "a", false, false));
   t.add(fake("paper", "b", true, false));
   t.add(fake("paper", "c", true, false));
-  // Another width: its own cells and its own infeasible count.
+  t.add(fake("paper", "d", false, false));
+  // Another width: its own cells and its own counts.
   t.add(fake(kOracleName, "a", false, false, 1.0));
   t.add(fake("ours", "a", true, false, 1.0));
   ASSERT_TRUE(t.hasOracle());
 
   const FeasibilityTally::Infeasible wide = t.infeasible("straight", 1.4);
-  EXPECT_EQ(wide.oracle_trials, 3u);
+  EXPECT_EQ(wide.oracle_trials, 4u);
   EXPECT_EQ(wide.infeasible, 1u);
-  EXPECT_EQ(t.infeasible("straight", 1.0).infeasible, 1u);
-  EXPECT_EQ(t.infeasibleTotal(), 2u);
+  EXPECT_EQ(wide.oracle_failed, 2u);
+  EXPECT_EQ(t.infeasible("straight", 1.0).infeasible, 0u);
+  EXPECT_EQ(t.infeasible("straight", 1.0).oracle_failed, 1u);
+  EXPECT_EQ(t.infeasibleTotal(), 1u);
 
   const auto cells = t.cells();
   ASSERT_EQ(cells.size(), 5u);  // ours, oracle, paper at 1.4; oracle, ours at 1.0
   const auto& ours = cells[0];
   EXPECT_EQ(ours.controller, "ours");
-  EXPECT_EQ(ours.trials, 3u);
+  EXPECT_EQ(ours.trials, 4u);
   EXPECT_EQ(ours.success, 2u);
   EXPECT_EQ(ours.delivered, 3u);
-  EXPECT_EQ(ours.feasible, 2u);  // a and b
-  EXPECT_EQ(ours.feasible_success, 1u);
-  EXPECT_EQ(ours.feasible_delivered, 2u);
+  EXPECT_EQ(ours.feasible, 3u);  // a, b, c
+  EXPECT_EQ(ours.feasible_success, 2u);
+  EXPECT_EQ(ours.feasible_delivered, 3u);
+  const auto& oracle = cells[1];
+  EXPECT_EQ(oracle.controller, kOracleName);
+  EXPECT_EQ(oracle.feasible, 3u);
+  EXPECT_EQ(oracle.feasible_delivered, 2u);
   const auto& paper = cells[2];
   EXPECT_EQ(paper.controller, "paper");
   EXPECT_EQ(paper.success, 2u);
-  EXPECT_EQ(paper.feasible, 2u);
-  EXPECT_EQ(paper.feasible_success, 1u);  // b; c succeeded but was infeasible
+  EXPECT_EQ(paper.feasible, 3u);
+  EXPECT_EQ(paper.feasible_success, 2u);
   EXPECT_EQ(cells[4].controller, "ours");
-  EXPECT_EQ(cells[4].feasible, 0u);
+  EXPECT_EQ(cells[4].feasible, 1u);
 
   const std::string md = t.markdown();
   EXPECT_NE(md.find("## Feasibility"), std::string::npos) << md;
-  EXPECT_NE(md.find("| straight | 1 of 3 infeasible | 1 of 1 infeasible |"), std::string::npos) << md;
-  EXPECT_NE(md.find("Total infeasible: 2."), std::string::npos) << md;
-  EXPECT_NE(md.find("| ours | straight | 1.4 | 67% | 50% | 100% | 100% | 3 | 2 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| ours | straight | 1.0 | 100% | - | 100% | - | 1 | 0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| straight | 1 of 4 infeasible (oracle failed 2) | 0 of 1 infeasible (oracle failed 1) |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("Total infeasible: 1."), std::string::npos) << md;
+  EXPECT_NE(md.find("| ours | straight | 1.4 | 50% | 67% | 75% | 100% | 4 | 3 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| ours | straight | 1.0 | 100% | 100% | 100% | 100% | 1 | 1 |"), std::string::npos) << md;
 }
 
 TEST(FeasibilityTally, SaysNothingWithoutTheOracle) {

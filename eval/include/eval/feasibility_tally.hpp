@@ -1,10 +1,14 @@
 #pragma once
 // Which trials could be done at all: a trial is feasible when the oracle
-// (eval/oracle_controller.hpp) delivered the same trial, the one with the
-// same path, width, object and trial index (so the same seed, start poses
-// and noise). The others are infeasible and are counted apart. Per
-// (controller, path, width) cell summary.md gives every controller's rates
-// over all its trials and over the feasible ones.
+// (eval/oracle_controller.hpp) or any other controller of the sweep
+// delivered the same trial, the one with the same path, width, object and
+// trial index (so the same seed, start poses and noise): a delivery proves
+// it can be done, and the oracle, a short-horizon planner, misses some that
+// `ours` delivers. The trials nobody delivered are infeasible and are
+// counted apart, beside the oracle's own failures. Per (controller, path,
+// width) cell summary.md gives every controller's rates over all its trials
+// and over the feasible ones. Without an oracle trial nothing is feasible:
+// the section needs the oracle's run.
 //
 // Unlike EvalTally this keeps a few bytes per trial (about 40 per (path,
 // width, object, trial) in a hash map: the join waits for the oracle's
@@ -32,15 +36,17 @@ class FeasibilityTally {
     std::string path;
     double width = 0.0;
     std::uint64_t trials = 0, success = 0, delivered = 0;                    ///< over all its trials
-    std::uint64_t feasible = 0, feasible_success = 0, feasible_delivered = 0;  ///< over those the oracle delivered
+    std::uint64_t feasible = 0, feasible_success = 0, feasible_delivered = 0;  ///< over the feasible ones
   };
   /// Every (controller, path, width) cell, in the order the trials first named them.
   std::vector<Cell> cells() const;
 
-  /// The oracle's trials of (path, width) and how many of them it did not deliver.
+  /// The oracle's trials of (path, width), how many of them nobody
+  /// delivered (infeasible) and how many the oracle did not.
   struct Infeasible {
     std::uint64_t oracle_trials = 0;
     std::uint64_t infeasible = 0;
+    std::uint64_t oracle_failed = 0;
   };
   Infeasible infeasible(const std::string& path, double width) const;
   std::uint64_t infeasibleTotal() const;

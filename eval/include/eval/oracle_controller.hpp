@@ -20,14 +20,14 @@
 // turned by an offset) and a lateral offset of the push line from the true
 // centre of mass; the robot blends pushing along that line with going round
 // the object on a ring outside its disc, by its angle off the line behind
-// the object (the paper's Eq. 4 with the primitive's direction). A "hold"
-// candidate stops the robot. The cost: the object's distance at the end from
+// the object (the paper's Eq. 4 with the primitive's direction). The cost: the object's distance at the end from
 // where V_max would have taken it along the path, its distance from the
 // path, how far the robot has to go round to push towards the path again
 // (the short rollout's cost to go), and any excursion past the corridor edge.
-// In the last 0.4 m of the path the previous choice is also tried
-// slower and shorter (then stopped, the object gliding on for a second of
-// the rollout), so the object can come to rest on the goal. Done once it
+// In the last 0.4 m of the path the push aims at the goal itself, the
+// previous choice is also tried slower and shorter (then stopped, the object
+// gliding on for a second of the rollout) and a "hold" candidate stops the
+// robot, so the object can come to rest on the goal. Done once it
 // rests within `done_tolerance`; "no progress" as the skill's
 // (no_progress_window): a trial the oracle cannot finish ends like the others.
 //
