@@ -29,6 +29,10 @@ void copySweepConfig(const Sweep& sweep, const std::filesystem::path& out) {
 
 std::string runSweep(const Sweep& sweep, const std::filesystem::path& out, const SweepRunOptions& run) {
   const TrialPlan plan = sweep.plan();
+  // A reused folder's record of an earlier sweep goes first: until the new
+  // one is written, nothing there may claim to be complete.
+  std::error_code stale;
+  std::filesystem::remove(out / "sweep.yaml", stale);
   // The drawn set as drawn (before the config's object overrides, which a
   // rerun with the same --config applies again), once the options passed.
   writeDrawnObjects(sweep.chosen, out);
