@@ -1,6 +1,7 @@
 // `corridor_push eval merge` on the command line: the shards of a sweep run
 // by the executable merge into the whole sweep's trials.csv and summary.md;
-// a missing shard is refused with exit 2 and named.
+// a missing shard is refused with exit 2 and named; the log states the
+// sweep's cost before and after.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -24,7 +25,13 @@ std::vector<std::string> sweep(const std::string& out, const std::string& shard)
 TEST(EvalMergeCli, ShardsMergeIntoTheWholeSweepAndAMissingOneExits2) {
   const fs::path dir = cp::test::freshDir("eval_merge_cli");
   const std::string log = (dir / "log.txt").string();
-  ASSERT_EQ(run(sweep((dir / "whole").string(), "1/1"), log).code, 0) << readFile(log);
+  const auto whole = run(sweep((dir / "whole").string(), "1/1"), log);
+  ASSERT_EQ(whole.code, 0) << whole.output;
+  // The cost, stated before the trials (from the measured cost per trial) and measured after.
+  EXPECT_NE(whole.output.find("4 trials, estimated 0.00 CPU-hours (0.075 CPU-s per trial, sensing noisy)"),
+            std::string::npos)
+      << whole.output;
+  EXPECT_NE(whole.output.find("eval: measured "), std::string::npos) << whole.output;
   for (const std::string k : {"1", "2"})
     ASSERT_EQ(run(sweep((dir / ("s" + k)).string(), k + "/2"), log).code, 0) << readFile(log);
 
