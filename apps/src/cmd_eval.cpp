@@ -86,8 +86,15 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
   cmd->add_flag("!--no-figures", o->figures, "skip the figures");
   auto merge_run = std::make_shared<Runner>();
   CLI::App* merge_cmd = addEvalMergeCommand(*cmd, *merge_run);
-  return [o, trials_opt, camera_opt, object_seed_opt, merge_cmd, merge_run]() -> int {
-    if (merge_cmd->parsed()) return (*merge_run)();
+  return [o, cmd, trials_opt, camera_opt, object_seed_opt, merge_cmd, merge_run]() -> int {
+    if (merge_cmd->parsed()) {
+      // The merged sweep is the shards' (their sweep.yaml): an eval option would be ignored.
+      for (const CLI::Option* opt : cmd->get_options())
+        if (opt->count() > 0)
+          throw InputError("eval merge: " + opt->get_name() + " is an option of eval, not of merge (the sweep is "
+                           "the shards' sweep.yaml)");
+      return (*merge_run)();
+    }
     const auto out = prepareOutput(o->common, "eval");
     eval::SweepOptions sweep = o->sweep;
     sweep.config = o->common.config;
