@@ -40,6 +40,13 @@ TEST(EvalMergeCli, ShardsMergeIntoTheWholeSweepAndAMissingOneExits2) {
   EXPECT_NE(missing.output.find("shard 1/2 missing"), std::string::npos) << missing.output;
   EXPECT_FALSE(fs::exists(dir / "m1" / "trials.csv"));
 
+  // eval's own options would be ignored by the merge: refused.
+  const auto option = run({"eval", "--seed", "3", "merge", (dir / "m1").string(), (dir / "s1").string(),
+                           (dir / "s2").string()},
+                          log);
+  EXPECT_EQ(option.code, 2) << option.output;
+  EXPECT_NE(option.output.find("--seed is an option of eval, not of merge"), std::string::npos) << option.output;
+
   const auto merged = run({"eval", "merge", "--no-figures", (dir / "m").string(), (dir / "s2").string(),
                            (dir / "s1").string()},
                           log);
