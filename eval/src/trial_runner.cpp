@@ -19,7 +19,7 @@
 namespace cp::eval {
 
 TrialConfig::TrialConfig() {
-  skill.type = "ours";
+  skill.type = control::kSceneController;
   skill.goal_tolerance = kSkillStopFraction * goal_tolerance;
 }
 

@@ -172,7 +172,7 @@ Scene loadScene(const std::filesystem::path& file) {
   const YamlReader controller = r.childOrEmpty("controller");
   s.skill = control::loadSkillParams(controller);
   // The product's controller is `ours` (control/README.md) unless the scene names another.
-  if (!controller.has("type")) s.skill.type = "ours";
+  if (!controller.has("type")) s.skill.type = control::kSceneController;
   if (!controller.has("goal_tolerance")) s.skill.goal_tolerance = kSkillStopFraction * s.goal_tolerance;
   if (!controller.has("v_max")) s.skill.v_max = s.max_speed;
   if (const CameraSection* c = s.onboardCamera(); c && !controller.has("push_yaw_window"))

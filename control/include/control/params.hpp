@@ -123,6 +123,10 @@ struct SkillParams {
   }
 };
 
+/// The controller a scene runs when its `controller:` mapping names no `type`:
+/// the product's, `ours` (the declared default `paper` is the method as published).
+inline constexpr const char* kSceneController = "ours";
+
 /// Reads the scene's `controller:` mapping. Every key is optional (its
 /// declared default); the keys present are listed in explicit_keys. An
 /// unknown key (with the nearest declared one), a value of the wrong type or
