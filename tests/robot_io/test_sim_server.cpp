@@ -307,3 +307,35 @@ TEST(RobotinoServer, RejectsBadConnectionLimits) {
   p.keep_alive_timeout = 0;
   EXPECT_THROW(RobotinoServer(backend, p), cp::InputError);
 }
+
+// GET /sim/cameras lists exactly the cameras the backend serves, with the
+// paths of their stream and still image (what `run` asks a sim-server).
+TEST(RobotinoServer, ListsTheCamerasItServes) {
+  cp::test::KinematicBackend none;
+  RobotinoServer a(none);
+  a.start();
+  httplib::Client ca("127.0.0.1", a.port());
+  auto r = ca.Get("/sim/cameras");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200);
+  EXPECT_TRUE(nlohmann::json::parse(r->body)["cameras"].empty()) << r->body;
+
+  cp::test::KinematicBackend both;  // its frame serves as either camera's
+  both.setJpeg(fakeJpeg());
+  RobotinoServer b(both);
+  b.start();
+  httplib::Client cb("127.0.0.1", b.port());
+  r = cb.Get("/sim/cameras");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200);
+  const auto cameras = nlohmann::json::parse(r->body)["cameras"];
+  ASSERT_EQ(cameras.size(), 2u) << r->body;
+  EXPECT_EQ(cameras[0]["mount"], "overhead");
+  EXPECT_EQ(cameras[0]["stream"], "/overhead.mjpg");
+  EXPECT_EQ(cameras[0]["still"], "/overhead.jpg");
+  EXPECT_EQ(cameras[1]["mount"], "onboard");
+  EXPECT_EQ(cameras[1]["stream"], "/cam0.mjpg");
+  EXPECT_EQ(cameras[1]["still"], "/cam0");
+  for (const auto& c : cameras)
+    EXPECT_EQ(cb.Get(c["still"].get<std::string>())->status, 200) << "the listed path serves";
+}
