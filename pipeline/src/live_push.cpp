@@ -47,7 +47,8 @@ int runLivePush(const Scene& given, const LiveRunOptions& opts, const std::files
   clearPushOutputs(out_dir);
   for (const CameraSection* c : {&scene.camera, scene.camera2 ? &*scene.camera2 : nullptr})
     if (c && c->source == "sim")
-      throw InputError(scene.file.string() + ": camera.source: 'sim' has no live camera (use corridor_push sim)");
+      throw InputError(scene.file.string() + ": camera.source: 'sim' has no live camera (use corridor_push sim, or "
+                       "--robot-url URL of a running sim-server, which lists its cameras)");
   const OccupancyGrid map = planning::loadMap(scene.map);
   planning::Planner planner(map, scene.planner);
   const std::string controller_name = controllerName(scene, opts.run);
