@@ -186,7 +186,9 @@ TEST(CrossOrigin, RequestForAnotherHostIsRefusedAsDnsRebinding) {
   s.start();
   const int port = s.port();
   const std::string p = std::to_string(port);
-  for (const std::string& host : std::vector<std::string>{"evil.example:" + p, "evil.example", "127.0.0.1:1", "10.0.0.1:" + p}) {
+  // Host values only (a header of requests sent to this loopback server): an
+  // IP literal from the documentation range (RFC 5737) stands for a foreign one.
+  for (const std::string& host : std::vector<std::string>{"evil.example:" + p, "evil.example", "127.0.0.1:1", "192.0.2.1:" + p}) {
     const std::string get = roundTrip(port, "GET /api/state HTTP/1.1\r\nHost: " + host + "\r\n\r\n");
     EXPECT_EQ(statusOf(get), 403) << host << "\n" << get;
     const std::string page = roundTrip(port, "GET / HTTP/1.1\r\nHost: " + host + "\r\n\r\n");
