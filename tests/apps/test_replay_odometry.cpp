@@ -8,6 +8,7 @@
 // drives, seq counting down) ends the replay as it would a live push: exit 3
 // naming the rule and the values. The recording as it was replays cleanly.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -26,7 +27,9 @@ namespace {
 class ReplayOdometry : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = tempDir("replay_odometry");
+    // Each test of the suite is a process of its own, and ctest runs two at
+    // once: each records into a folder of its own.
+    dir_ = tempDir("replay_odometry_" + std::to_string(::getpid()));
     const auto sim = run({"sim", "--config", scene("short_scene.yaml"), "--record", "--out", dir_ + "/sim",
                           "--headless", "--no-video"},
                          dir_ + "/sim.log");
