@@ -140,6 +140,21 @@ inline std::vector<ServerCommand> serverCommands(const std::string& log_file) {
   return out;
 }
 
+/// Waits until the push is under way, as the commands `read()` returns (each
+/// with `.zero`) show it: five motion commands in, and the last one motion.
+/// Polls every 100 ms for at most 60 s; false when the robot never drove.
+template <class ReadCommands>
+bool waitUntilMidPush(ReadCommands read) {
+  for (int i = 0; i < 600; ++i) {
+    const auto cmds = read();
+    int motion = 0;
+    for (const auto& c : cmds) motion += c.zero ? 0 : 1;
+    if (!cmds.empty() && motion >= 5 && !cmds.back().zero) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return false;
+}
+
 /// The clock sim-server stamps commands with (core/clock.hpp).
 inline double monotonicSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();

@@ -91,15 +91,7 @@ void stopWhileAHundredTrickle(const std::string& name, const std::string& token)
     else std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   if (ui_port == 0) return give_up("no 'ui: URL' line");
-  // Mid-push: a few motion commands in, and the last one motion (bounded: 60 s).
-  bool moving = false;
-  for (int i = 0; i < 600 && !moving; ++i) {
-    const auto cmds = simCommands(server_log);
-    int motion = 0;
-    for (const auto& c : cmds) motion += c.zero ? 0 : 1;
-    moving = motion >= 5 && !cmds.back().zero;
-    if (!moving) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
+  const bool moving = waitUntilMidPush([&] { return simCommands(server_log); });
   if (!moving) return give_up("run never drove the robot");
 
   const std::string host = "Host: 127.0.0.1:" + std::to_string(ui_port) + "\r\n";

@@ -55,15 +55,7 @@ void loseSupervisorMidPush(const std::string& name, int sig) {
   const pid_t app = spawn({"run", "--config", scene("short_scene.yaml"), "--robot-url", url, "--camera",
                            url + "/overhead.mjpg", "--headless", "--out", dir + "/run"},
                           dir + "/run.log");
-  // Mid-push: a few motion commands in, and the last one motion (bounded: 60 s).
-  bool moving = false;
-  for (int i = 0; i < 600 && !moving; ++i) {
-    const auto cmds = serverCommands(server_log);
-    int motion = 0;
-    for (const auto& c : cmds) motion += c.zero ? 0 : 1;
-    moving = !cmds.empty() && motion >= 5 && !cmds.back().zero;
-    if (!moving) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
+  const bool moving = waitUntilMidPush([&] { return serverCommands(server_log); });
   ASSERT_TRUE(moving) << "run never drove the robot:\n" << readFile(dir + "/run.log");
   const pid_t supervisor = supervisorOf(app);
   ASSERT_GT(supervisor, 0) << "no corridor_push_deadman among the children of run (pid " << app << ")";

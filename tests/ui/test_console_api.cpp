@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/errors.hpp"
+#include "loopback_console.hpp"
 #include "ui/console_server.hpp"
 // After Eigen (via ui/): httplib pulls in <resolv.h>, whose `_res` macro
 // breaks Eigen's headers when they come later.
@@ -23,14 +24,6 @@ using cp::ui::TickInfo;
 using nlohmann::json;
 
 namespace {
-
-ConsoleOptions loopback(std::string token = "") {
-  ConsoleOptions o;
-  o.host = "127.0.0.1";
-  o.port = 0;
-  o.token = std::move(token);
-  return o;
-}
 
 httplib::Client client(const ConsoleServer& s) {
   httplib::Client c("127.0.0.1", s.port());
@@ -71,12 +64,12 @@ TEST(ConsoleServer, NonLoopbackHostWithoutTokenIsRefusedNamingTheOption) {
 }
 
 TEST(ConsoleServer, TokenWithCharactersThatNeedEscapingIsRefused) {
-  EXPECT_THROW(ConsoleServer{loopback("a b")}, cp::InputError);
-  EXPECT_THROW(ConsoleServer{loopback("a;b")}, cp::InputError);
+  EXPECT_THROW(ConsoleServer{cp::test::loopbackConsole("a b")}, cp::InputError);
+  EXPECT_THROW(ConsoleServer{cp::test::loopbackConsole("a;b")}, cp::InputError);
 }
 
 TEST(ConsoleServer, EveryRequestNeedsTheTokenWhenOneIsSet) {
-  ConsoleServer s(loopback("s3cret-T"));
+  ConsoleServer s(cp::test::loopbackConsole("s3cret-T"));
   s.start();
   auto c = client(s);
   for (const char* path : {"/api/state", "/api/scene", "/api/history", "/", "/app.js", "/video.mjpg"}) {
@@ -111,7 +104,7 @@ TEST(ConsoleServer, EveryRequestNeedsTheTokenWhenOneIsSet) {
 }
 
 TEST(ConsoleServer, WithoutTokenOnLoopbackEverythingIsOpen) {
-  ConsoleServer s(loopback());
+  ConsoleServer s(cp::test::loopbackConsole());
   s.start();
   auto c = client(s);
   auto r = c.Get("/api/state");
@@ -122,7 +115,7 @@ TEST(ConsoleServer, WithoutTokenOnLoopbackEverythingIsOpen) {
 }
 
 TEST(ConsoleServer, MalformedGoalGets400NamingTheField) {
-  ConsoleServer s(loopback());
+  ConsoleServer s(cp::test::loopbackConsole());
   int calls = 0;
   s.onGoal([&](double, double) -> std::optional<std::string> {
     ++calls;
@@ -148,7 +141,7 @@ TEST(ConsoleServer, MalformedGoalGets400NamingTheField) {
 }
 
 TEST(ConsoleServer, GoalRefusedByTheAppGets400WithItsMessageAndAcceptedGoalIsReported) {
-  ConsoleServer s(loopback());
+  ConsoleServer s(cp::test::loopbackConsole());
   s.onGoal([](double x, double) -> std::optional<std::string> {
     if (x > 5) return "goal lies in an obstacle";
     return std::nullopt;
@@ -170,7 +163,7 @@ TEST(ConsoleServer, GoalRefusedByTheAppGets400WithItsMessageAndAcceptedGoalIsRep
 }
 
 TEST(ConsoleServer, GoalWithoutAHandlerIsRefused) {
-  ConsoleServer s(loopback());
+  ConsoleServer s(cp::test::loopbackConsole());
   s.start();
   auto c = client(s);
   auto r = c.Post("/api/goal", R"({"x": 1, "y": 1})", "application/json");
@@ -179,7 +172,7 @@ TEST(ConsoleServer, GoalWithoutAHandlerIsRefused) {
 }
 
 TEST(ConsoleServer, StartCallsTheAppOnceAndStopCallsItBeforeReplying) {
-  ConsoleServer s(loopback());
+  ConsoleServer s(cp::test::loopbackConsole());
   std::atomic<int> starts{0}, stops{0};
   s.onStart([&] { ++starts; });
   s.onStop([&] { ++stops; });
@@ -202,7 +195,7 @@ TEST(ConsoleServer, StartCallsTheAppOnceAndStopCallsItBeforeReplying) {
 }
 
 TEST(ConsoleServer, StateCarriesTheLatestTickWithUnknownsAsNull) {
-  ConsoleServer s(loopback());
+  ConsoleServer s(cp::test::loopbackConsole());
   s.start();
   TickInfo k = tickAt(1.5);
   k.target = cp::Vec2(3, 4);
@@ -225,7 +218,7 @@ TEST(ConsoleServer, StateCarriesTheLatestTickWithUnknownsAsNull) {
 }
 
 TEST(ConsoleServer, HistoryIsABoundedRingReadIncrementally) {
-  auto o = loopback();
+  auto o = cp::test::loopbackConsole();
   o.history_capacity = 10;
   ConsoleServer s(o);
   s.start();
@@ -246,7 +239,7 @@ TEST(ConsoleServer, HistoryIsABoundedRingReadIncrementally) {
 }
 
 TEST(ConsoleServer, SceneHasPathCorridorEdgesAndTheMapAsPng) {
-  ConsoleServer s(loopback());
+  ConsoleServer s(cp::test::loopbackConsole());
   s.start();
   cp::ui::SceneInfo scene;
   scene.map = cv::Mat(20, 40, CV_8UC1, cv::Scalar(255));
@@ -273,7 +266,7 @@ TEST(ConsoleServer, SceneHasPathCorridorEdgesAndTheMapAsPng) {
 }
 
 TEST(ConsoleServer, ServesItsPageFromTheBinary) {
-  ConsoleServer s(loopback());
+  ConsoleServer s(cp::test::loopbackConsole());
   s.start();
   auto c = client(s);
   auto page = c.Get("/");
@@ -335,7 +328,7 @@ struct Viewer {
 }  // namespace
 
 TEST(ConsoleServer, FiveVideoViewersAndTheApiAnswerTogether) {
-  ConsoleServer s(loopback());
+  ConsoleServer s(cp::test::loopbackConsole());
   s.start();
   std::atomic<bool> done{false}, quit_feed{false};
   std::thread feed([&] {
@@ -383,7 +376,7 @@ TEST(ConsoleServer, FiveVideoViewersAndTheApiAnswerTogether) {
 }
 
 TEST(ConsoleServer, VideoViewersAreBoundedSoTheyCannotTakeEveryWorker) {
-  auto o = loopback();
+  auto o = cp::test::loopbackConsole();
   o.max_streams = 2;
   ConsoleServer s(o);
   s.start();
@@ -408,7 +401,7 @@ TEST(ConsoleServer, VideoViewersAreBoundedSoTheyCannotTakeEveryWorker) {
 }
 
 TEST(ConsoleServer, StopEndsOpenVideoStreams) {
-  ConsoleServer s(loopback());
+  ConsoleServer s(cp::test::loopbackConsole());
   s.start();
   s.publishFrame(cv::Mat(60, 80, CV_8UC3, cv::Scalar(1, 2, 3)));
   std::atomic<bool> done{false};

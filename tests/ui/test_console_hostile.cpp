@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "raw_http.hpp"
+#include "loopback_console.hpp"
 #include "ui/console_server.hpp"
 
 using cp::test::RawConnection;
@@ -25,14 +26,6 @@ using cp::ui::ConsoleOptions;
 using cp::ui::ConsoleServer;
 
 namespace {
-
-ConsoleOptions loopback(std::string token = "") {
-  ConsoleOptions o;
-  o.host = "127.0.0.1";
-  o.port = 0;
-  o.token = std::move(token);
-  return o;
-}
 
 std::string hostHeader(int port) { return "Host: 127.0.0.1:" + std::to_string(port) + "\r\n"; }
 
@@ -74,7 +67,7 @@ StopResult operatorStop(int port, const std::string& extra = "") {
 }  // namespace
 
 TEST(HostileClients, StopGetsThroughWhileAHundredClientsTrickleBodies) {
-  ConsoleServer s(loopback());
+  ConsoleServer s(cp::test::loopbackConsole());
   std::atomic<int> stops{0};
   s.onGoal([](double, double) { return std::optional<std::string>(); });
   s.onStop([&] { ++stops; });
@@ -98,7 +91,7 @@ TEST(HostileClients, StopGetsThroughWhileAHundredClientsTrickleBodies) {
 }
 
 TEST(HostileClients, StopGetsThroughWhileAHundredUnauthenticatedClientsTrickleHeaders) {
-  ConsoleServer s(loopback("op-token"));
+  ConsoleServer s(cp::test::loopbackConsole("op-token"));
   std::atomic<int> stops{0};
   s.onStop([&] { ++stops; });
   s.start();
@@ -118,7 +111,7 @@ TEST(HostileClients, StopGetsThroughWhileAHundredUnauthenticatedClientsTrickleHe
 }
 
 TEST(HostileClients, PostWithoutContentLengthOrTransferEncodingIsAnEmptyBody) {
-  ConsoleServer s(loopback());
+  ConsoleServer s(cp::test::loopbackConsole());
   std::atomic<int> stops{0}, starts{0};
   s.onStart([&] { ++starts; });
   s.onStop([&] { ++stops; });
@@ -142,7 +135,7 @@ TEST(HostileClients, PostWithoutContentLengthOrTransferEncodingIsAnEmptyBody) {
 }
 
 TEST(CrossOrigin, ForeignOriginCannotStartSetAGoalOrStop) {
-  ConsoleServer s(loopback());
+  ConsoleServer s(cp::test::loopbackConsole());
   std::atomic<int> stops{0}, starts{0}, goals{0};
   s.onStart([&] { ++starts; });
   s.onStop([&] { ++stops; });
@@ -180,7 +173,7 @@ TEST(CrossOrigin, ForeignOriginCannotStartSetAGoalOrStop) {
 }
 
 TEST(CrossOrigin, RequestForAnotherHostIsRefusedAsDnsRebinding) {
-  ConsoleServer s(loopback());
+  ConsoleServer s(cp::test::loopbackConsole());
   std::atomic<int> starts{0};
   s.onStart([&] { ++starts; });
   s.start();
@@ -207,7 +200,7 @@ TEST(CrossOrigin, RequestForAnotherHostIsRefusedAsDnsRebinding) {
 
 TEST(CrossOrigin, StateChangeNeedsJsonContentTypeOrTheToken) {
   {
-    ConsoleServer s(loopback());
+    ConsoleServer s(cp::test::loopbackConsole());
     std::atomic<int> starts{0};
     s.onStart([&] { ++starts; });
     s.start();
@@ -223,7 +216,7 @@ TEST(CrossOrigin, StateChangeNeedsJsonContentTypeOrTheToken) {
     EXPECT_EQ(starts, 1);
   }
   {
-    ConsoleServer s(loopback("tok-1"));
+    ConsoleServer s(cp::test::loopbackConsole("tok-1"));
     std::atomic<int> starts{0};
     s.onStart([&] { ++starts; });
     s.start();
@@ -236,7 +229,7 @@ TEST(CrossOrigin, StateChangeNeedsJsonContentTypeOrTheToken) {
 }
 
 TEST(StartAfterStop, IsRefusedWith409AndStartsNothing) {
-  ConsoleServer s(loopback());
+  ConsoleServer s(cp::test::loopbackConsole());
   std::atomic<int> starts{0}, stops{0};
   s.onStart([&] { ++starts; });
   s.onStop([&] { ++stops; });
@@ -253,7 +246,7 @@ TEST(StartAfterStop, IsRefusedWith409AndStartsNothing) {
 }
 
 TEST(RefusedBodies, HundredRefused50MBPostsLeaveMemoryWhereItWas) {
-  ConsoleServer s(loopback());
+  ConsoleServer s(cp::test::loopbackConsole());
   s.onGoal([](double, double) { return std::optional<std::string>(); });
   s.start();
   const int port = s.port();

@@ -19,6 +19,7 @@
 
 #include "core/errors.hpp"
 #include "raw_http.hpp"
+#include "loopback_console.hpp"
 #include "ui/console_server.hpp"
 
 using cp::test::RawConnection;
@@ -30,13 +31,6 @@ using cp::ui::ConsoleOptions;
 using cp::ui::ConsoleServer;
 
 namespace {
-
-ConsoleOptions loopback() {
-  ConsoleOptions o;
-  o.host = "127.0.0.1";
-  o.port = 0;
-  return o;
-}
 
 std::string getState(int port) {
   return "GET /api/state HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(port) + "\r\n\r\n";
@@ -73,7 +67,7 @@ class Gate {
 }  // namespace
 
 TEST(ConsoleLimits, AtTheCapTheOldestWaitingConnectionMakesRoomForANewRequest) {
-  auto o = loopback();
+  auto o = cp::test::loopbackConsole();
   o.max_connections = 8;
   o.request_timeout = 60.0;  // no connection here is closed for its age
   ConsoleServer s(o);
@@ -92,7 +86,7 @@ TEST(ConsoleLimits, AtTheCapTheOldestWaitingConnectionMakesRoomForANewRequest) {
 }
 
 TEST(ConsoleLimits, OneClientsCapLeavesTheOthersAlone) {
-  auto o = loopback();
+  auto o = cp::test::loopbackConsole();
   o.max_connections_per_client = 4;
   ConsoleServer s(o);
   s.start();
@@ -106,7 +100,7 @@ TEST(ConsoleLimits, OneClientsCapLeavesTheOthersAlone) {
 }
 
 TEST(ConsoleLimits, BusyConnectionsAreNeverClosedToMakeRoom) {
-  auto o = loopback();
+  auto o = cp::test::loopbackConsole();
   o.max_connections = 2;
   ConsoleServer s(o);
   Gate gate;
@@ -132,7 +126,7 @@ TEST(ConsoleLimits, BusyConnectionsAreNeverClosedToMakeRoom) {
 }
 
 TEST(ConsoleLimits, ARequestNotCompletedInTimeIsClosed) {
-  auto o = loopback();
+  auto o = cp::test::loopbackConsole();
   o.request_timeout = 0.5;
   ConsoleServer s(o);
   s.start();
@@ -147,7 +141,7 @@ TEST(ConsoleLimits, ARequestNotCompletedInTimeIsClosed) {
 }
 
 TEST(ConsoleLimits, OversizedHeadIs431AndOversizedBodyIs413BeforeItIsSent) {
-  ConsoleServer s(loopback());
+  ConsoleServer s(cp::test::loopbackConsole());
   std::atomic<int> goals{0};
   s.onGoal([&](double, double) {
     ++goals;
@@ -178,7 +172,7 @@ TEST(ConsoleLimits, OversizedHeadIs431AndOversizedBodyIs413BeforeItIsSent) {
 }
 
 TEST(ConsoleLimits, AGoalTheAppIsSlowToCheckHoldsUpNeitherStateNorStop) {
-  ConsoleServer s(loopback());
+  ConsoleServer s(cp::test::loopbackConsole());
   Gate gate;
   std::atomic<int> stops{0};
   s.onGoal([&](double, double) {
@@ -199,7 +193,7 @@ TEST(ConsoleLimits, AGoalTheAppIsSlowToCheckHoldsUpNeitherStateNorStop) {
 }
 
 TEST(ConsoleLimits, AStopCallbackThatBlocksHoldsUpNoOtherRequest) {
-  ConsoleServer s(loopback());
+  ConsoleServer s(cp::test::loopbackConsole());
   Gate gate;
   std::atomic<bool> stop_returned{false};
   s.onStop([&] {
@@ -226,7 +220,7 @@ TEST(ConsoleLimits, AStopCallbackThatBlocksHoldsUpNoOtherRequest) {
 }
 
 TEST(ConsoleLimits, LoopbackNamesOfTheServedAddressAreItsOwn) {
-  ConsoleServer s(loopback());
+  ConsoleServer s(cp::test::loopbackConsole());
   s.start();
   const int port = s.port();
   const std::string p = std::to_string(port);
@@ -244,7 +238,7 @@ TEST(ConsoleLimits, LoopbackNamesOfTheServedAddressAreItsOwn) {
 }
 
 TEST(ConsoleLimits, ARequestWithoutTheTokenIsAnsweredAndItsConnectionClosed) {
-  auto o = loopback();
+  auto o = cp::test::loopbackConsole();
   o.token = "t0k";
   ConsoleServer s(o);
   s.start();
@@ -255,7 +249,7 @@ TEST(ConsoleLimits, ARequestWithoutTheTokenIsAnsweredAndItsConnectionClosed) {
 }
 
 TEST(ConsoleLimits, AnIpv6LoopbackConsoleAnswersItsOwnAddress) {
-  auto o = loopback();
+  auto o = cp::test::loopbackConsole();
   o.host = "::1";
   ConsoleServer s(o);
   try {
@@ -267,7 +261,7 @@ TEST(ConsoleLimits, AnIpv6LoopbackConsoleAnswersItsOwnAddress) {
 }
 
 TEST(ConsoleLimits, WhileAGoalIsCheckedAnotherIsRefusedNotQueued) {
-  ConsoleServer s(loopback());
+  ConsoleServer s(cp::test::loopbackConsole());
   Gate gate;
   std::atomic<int> goals{0};
   s.onGoal([&](double, double) {
@@ -312,7 +306,7 @@ std::string getMap(int port) {
 }  // namespace
 
 TEST(ConsoleLimits, AReplyTheClientDoesNotTakeIsClosedAtItsDeadline) {
-  auto o = loopback();
+  auto o = cp::test::loopbackConsole();
   o.reply_timeout = 1.0;
   ConsoleServer s(o);
   bigMap(s);
@@ -330,7 +324,7 @@ TEST(ConsoleLimits, AReplyTheClientDoesNotTakeIsClosedAtItsDeadline) {
 }
 
 TEST(ConsoleLimits, AtTheCapAStuckReplyMakesRoomWhenNothingWaits) {
-  auto o = loopback();
+  auto o = cp::test::loopbackConsole();
   o.max_connections = 1;
   o.reply_timeout = 600.0;
   ConsoleServer s(o);
@@ -348,7 +342,7 @@ TEST(ConsoleLimits, AtTheCapAStuckReplyMakesRoomWhenNothingWaits) {
 }
 
 TEST(ConsoleLimits, AtTheEndAPollingPageIsServedTheEndBeforeTheServerGoes) {
-  ConsoleServer s(loopback());
+  ConsoleServer s(cp::test::loopbackConsole());
   s.start();
   const int port = s.port();
   {
