@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/geometry.hpp"
+#include "core/moving_obstacles.hpp"
 #include "core/telemetry.hpp"
 
 namespace cp::pipeline {
@@ -43,6 +44,9 @@ struct TickState {
   /// loses the object while the robot relocates around it, the overhead
   /// camera a low object the robot's body hides (only while it does). 0: none.
   double object_absence_allowance = 0.0;
+  /// People and other untagged movers, and the robot's distance sensors
+  /// (empty where the source has none).
+  MoverPicture movers;
   cv::Mat frame;                  ///< camera image of this tick (may be empty)
   StageTimes times;
   std::optional<Pose2> true_robot;   ///< simulation only
