@@ -97,6 +97,10 @@ WorldParams readWorldParams(const YamlReader& r, const WorldParams& defaults) {
   t.number("odometry_scale_sigma", p.odometry_scale_sigma, 0.0, 1.0);
   t.number("odometry_yaw_bias_sigma", p.odometry_yaw_bias_sigma, 0.0, 1.0);
   t.flag("odometry_starts_at_zero", p.odometry_starts_at_zero);
+  t.number("distance_sensor_range", p.distance_sensor_range, 0.01, 10.0);
+  t.number("distance_sensor_noise", p.distance_sensor_noise, 0.0, 1.0);
+  t.number("person_yield_margin", p.person_yield_margin, 0.0, 5.0);
+  t.number("rest_speed", p.rest_speed, 1e-4, 1.0);
   // Each range declared with its key above (kg, m/s, m/s^2, N, s ...): far
   // beyond any Robotino, they keep a typo such as 1e308 out of the physics;
   // validate() then checks what depends on more than one key.

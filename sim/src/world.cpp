@@ -9,6 +9,7 @@
 
 #include "core/angles.hpp"
 #include "core/errors.hpp"
+#include "mover_route.hpp"
 #include "sim/obstacle_rects.hpp"
 #include "sim/random.hpp"
 #include "sim/support_points.hpp"
@@ -104,6 +105,12 @@ void validate(const WorldParams& p) {
     throw InputError("world parameter velocity_iterations / position_iterations must be >= 1");
   if (!(p.odometry_scale_sigma >= 0.0) || !(p.odometry_yaw_bias_sigma >= 0.0))
     throw InputError("world parameter odometry_*_sigma must be >= 0");
+  requireFinitePositive(p.distance_sensor_range, "distance_sensor_range");
+  if (!(p.distance_sensor_noise >= 0.0) || !std::isfinite(p.distance_sensor_noise))
+    throw InputError("world parameter distance_sensor_noise must be >= 0");
+  if (!(p.person_yield_margin >= 0.0) || !std::isfinite(p.person_yield_margin))
+    throw InputError("world parameter person_yield_margin must be >= 0");
+  requireFinitePositive(p.rest_speed, "rest_speed");
 }
 
 struct World::Impl {
@@ -116,6 +123,17 @@ struct World::Impl {
   b2Body* robot = nullptr;
   b2Body* object = nullptr;
   int obstacle_fixtures = 0;
+  std::uint64_t seed = 0;
+
+  // Movers: kinematic discs walking their routes.
+  struct Mover {
+    MoverSpec spec;
+    MoverRoute route;
+    b2Body* body = nullptr;
+    bool held = false;  // this substep: a person standing for a robot at rest
+  };
+  std::vector<Mover> movers;
+  std::vector<MoverSpec> mover_specs;
 
   // Floor friction of the object.
   std::vector<std::pair<Vec2, double>> support;  // body frame, weight share
@@ -146,6 +164,10 @@ struct World::Impl {
   void applyAnisotropicFriction();
   void drive();
   void integrateOdometry();
+  void moveMovers();
+  void advanceMovers();
+  bool personHolds(const Mover& m, const Vec2& v) const;
+  bool touches(const b2Body* other_of_robot) const;
 };
 
 void World::Impl::buildObstacles() {
@@ -340,11 +362,64 @@ void World::Impl::integrateOdometry() {
   odo[6] += 1.0;
 }
 
+// A person about to come within person_yield_margin of the surface of the
+// robot (or the object) while that stands still, and closer than now, stands
+// instead: real people stop for a robot standing still. They do not stop
+// for a moving one (the robot must keep clear of them).
+bool World::Impl::personHolds(const Mover& m, const Vec2& v) const {
+  if (m.spec.kind != MoverKind::Person || v.squaredNorm() == 0.0) return false;
+  const double dt = params.physics_dt;
+  const Vec2 now = fromB2(m.body->GetPosition());
+  const Vec2 next = now + v * dt;
+  const double margin = params.person_yield_margin;
+  const double robot_rim_speed = fromB2(robot->GetLinearVelocity()).norm() +
+                                 std::abs(robot->GetAngularVelocity()) * params.robot_radius;
+  if (robot_rim_speed < params.rest_speed) {
+    const Vec2 rc = fromB2(robot->GetPosition());
+    const double gap_next = (next - rc).norm() - params.robot_radius - m.spec.radius;
+    const double gap_now = (now - rc).norm() - params.robot_radius - m.spec.radius;
+    if (gap_next < margin && gap_next < gap_now) return true;
+  }
+  const double object_speed = fromB2(object->GetLinearVelocity()).norm() +
+                              std::abs(object->GetAngularVelocity()) * spec.bounding_radius;
+  if (object_speed < params.rest_speed) {
+    const b2Transform& tf = object->GetTransform();
+    const Pose2 pose{tf.p.x, tf.p.y, tf.q.GetAngle()};
+    const double gap_next = footprintDistance(spec, pose.transformToLocal(next)) - m.spec.radius;
+    const double gap_now = footprintDistance(spec, pose.transformToLocal(now)) - m.spec.radius;
+    if (gap_next < margin && gap_next < gap_now) return true;
+  }
+  return false;
+}
+
+void World::Impl::moveMovers() {
+  const double dt = params.physics_dt;
+  for (Mover& m : movers) {
+    Vec2 v = m.route.velocity(fromB2(m.body->GetPosition()), dt);
+    m.held = personHolds(m, v);
+    if (m.held) v = Vec2::Zero();
+    m.body->SetLinearVelocity(toB2(v));
+  }
+}
+
+void World::Impl::advanceMovers() {
+  const double dt = params.physics_dt;
+  for (Mover& m : movers) m.route.advance(fromB2(m.body->GetPosition()), dt, m.held);
+}
+
+bool World::Impl::touches(const b2Body* other) const {
+  for (const b2ContactEdge* e = robot->GetContactList(); e != nullptr; e = e->next)
+    if (e->contact->IsTouching() && e->other == other) return true;
+  return false;
+}
+
 void World::Impl::substep() {
   drive();
   applyAnisotropicFriction();
+  moveMovers();
   world.Step(static_cast<float>(params.physics_dt), params.velocity_iterations, params.position_iterations);
   ++substeps;
+  advanceMovers();
   integrateOdometry();
 }
 
@@ -364,6 +439,7 @@ World::World(const WorldParams& params, const ObjectSpec& object, const Occupanc
                      std::to_string(params.robot_radius) + " m)");
   Impl& w = *impl_;
   w.params = params;
+  w.seed = seed;
   w.spec = std::move(spec);
   w.map = map;
   w.world.SetAllowSleeping(true);
@@ -437,11 +513,15 @@ Twist2 World::objectVelocityWorld() const {
 
 std::array<double, 7> World::odometry() const { return impl_->odo; }
 
-bool World::bumper() const {
-  for (const b2ContactEdge* e = impl_->robot->GetContactList(); e != nullptr; e = e->next)
-    if (e->contact->IsTouching() && e->other == impl_->obstacles) return true;
+bool World::bumperPressed() const {
+  const Impl& w = *impl_;
+  if (w.obstacles != nullptr && w.touches(w.obstacles)) return true;
+  for (const Impl::Mover& m : w.movers)
+    if (w.touches(m.body)) return true;
   return false;
 }
+
+bool World::bumper() const { return bumperPressed(); }
 
 bool World::robotObjectContact() const {
   for (const b2ContactEdge* e = impl_->robot->GetContactList(); e != nullptr; e = e->next)
@@ -454,6 +534,137 @@ bool World::objectObstacleContact() const {
     if (e->contact->IsTouching() && e->other == impl_->obstacles) return true;
   return false;
 }
+
+namespace {
+
+// The first fixture along a ray that is not the robot's.
+class NearestHit : public b2RayCastCallback {
+ public:
+  explicit NearestHit(const b2Body* skip) : skip_(skip) {}
+  float ReportFixture(b2Fixture* fixture, const b2Vec2&, const b2Vec2& normal, float fraction) override {
+    if (fixture->GetBody() == skip_) return -1.0f;  // ignore, go on
+    hit = true;
+    this->fraction = fraction;
+    this->normal = normal;
+    polygon = fixture->GetType() == b2Shape::e_polygon;
+    return fraction;  // clip the ray here: only nearer hits follow
+  }
+  bool hit = false;
+  float fraction = 1.0f;
+  b2Vec2 normal{0.0f, 0.0f};
+  bool polygon = false;
+
+ private:
+  const b2Body* skip_;
+};
+
+// splitmix64: the noise of one reading from (seed, substep, sensor) alone,
+// so rangeReadings() is a pure function of the world's state.
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+constexpr int kDistanceSensors = 9;  // the Robotino's, 40 degrees apart
+
+}  // namespace
+
+std::vector<cp::RangeReading> World::rangeReadings() const {
+  const Impl& w = *impl_;
+  const double r = w.params.robot_radius, range = w.params.distance_sensor_range;
+  const Vec2 c = fromB2(w.robot->GetPosition());
+  const double yaw = w.robot->GetAngle();
+  std::vector<cp::RangeReading> out;
+  out.reserve(kDistanceSensors);
+  for (int i = 0; i < kDistanceSensors; ++i) {
+    cp::RangeReading reading;
+    reading.bearing = wrapAngle(i * 2.0 * kPi / kDistanceSensors);
+    reading.max_range = range;
+    const Vec2 u(std::cos(yaw + reading.bearing), std::sin(yaw + reading.bearing));
+    // From the centre (the robot's own fixture is skipped), so something
+    // already touching the rim is seen at 0 rather than missed.
+    NearestHit hit(w.robot);
+    w.world.RayCast(&hit, toB2(c), toB2(c + (r + range) * u));
+    double d = range;
+    if (hit.hit) {
+      d = hit.fraction * (r + range) - r;
+      // Polygons are inset by Box2D's skin (buildObstacles, buildObject):
+      // the true face is that much nearer, more so at a slant.
+      if (hit.polygon) d -= b2_polygonRadius / std::max(0.2, std::abs(u.dot(fromB2(hit.normal))));
+      if (w.params.distance_sensor_noise > 0.0) {
+        Rng rng(mix(w.seed ^ mix(w.substeps * kDistanceSensors + static_cast<std::uint64_t>(i))));
+        d += rng.normal(w.params.distance_sensor_noise);
+      }
+      d = std::clamp(d, 0.0, range);
+    }
+    reading.distance = d;
+    out.push_back(reading);
+  }
+  return out;
+}
+
+int World::addMover(const MoverSpec& spec) {
+  Impl& w = *impl_;
+  const std::string name = "mover " + std::to_string(w.movers.size());
+  if (!(spec.radius > 0.0) || !std::isfinite(spec.radius))
+    throw InputError("world: " + name + " radius must be > 0 (got " + std::to_string(spec.radius) + ")");
+  if (!spec.start.allFinite()) throw InputError("world: " + name + " start is not finite");
+  if (!(spec.start_delay_s >= 0.0) || !std::isfinite(spec.start_delay_s))
+    throw InputError("world: " + name + " start_delay must be >= 0");
+  for (std::size_t k = 0; k < spec.route.size(); ++k) {
+    const MoverWaypoint& wp = spec.route[k];
+    const std::string where = "world: " + name + " route[" + std::to_string(k) + "]";
+    if (!wp.position.allFinite()) throw InputError(where + " position is not finite");
+    if (!(wp.speed > 0.0) || !std::isfinite(wp.speed))
+      throw InputError(where + " speed must be > 0 (got " + std::to_string(wp.speed) + ")");
+    if (!(wp.pause_s >= 0.0) || !std::isfinite(wp.pause_s)) throw InputError(where + " pause must be >= 0");
+  }
+  const double robot_gap = (spec.start - fromB2(w.robot->GetPosition())).norm() - w.params.robot_radius;
+  if (robot_gap < spec.radius)
+    throw InputError("world: " + name + " starts on the robot (its centre " + std::to_string(robot_gap) +
+                     " m from the robot's rim, radius " + std::to_string(spec.radius) + " m)");
+  const b2Transform& tf = w.object->GetTransform();
+  const Pose2 object_pose{tf.p.x, tf.p.y, tf.q.GetAngle()};
+  const double object_gap = footprintDistance(w.spec, object_pose.transformToLocal(spec.start));
+  if (object_gap < spec.radius)
+    throw InputError("world: " + name + " starts on the object (its centre " + std::to_string(object_gap) +
+                     " m from the footprint, radius " + std::to_string(spec.radius) + " m)");
+
+  b2BodyDef def;
+  def.type = b2_kinematicBody;
+  def.position = toB2(spec.start);
+  def.allowSleep = false;
+  b2Body* body = w.world.CreateBody(&def);
+  b2CircleShape disc;
+  disc.m_radius = static_cast<float>(spec.radius);
+  b2FixtureDef fd;
+  fd.shape = &disc;
+  // Against the robot (friction 1, see buildRobot): clothes on a bumper.
+  fd.friction = 0.3f;
+  body->CreateFixture(&fd);
+  w.movers.push_back(Impl::Mover{spec, MoverRoute(spec), body});
+  w.mover_specs.push_back(spec);
+  return static_cast<int>(w.movers.size()) - 1;
+}
+
+std::vector<MoverState> World::movers() const {
+  std::vector<MoverState> out;
+  out.reserve(impl_->movers.size());
+  for (const Impl::Mover& m : impl_->movers) {
+    MoverState s;
+    s.position = fromB2(m.body->GetPosition());
+    s.velocity = fromB2(m.body->GetLinearVelocity());
+    s.radius = m.spec.radius;
+    s.kind = m.spec.kind;
+    s.heading = m.route.heading();
+    out.push_back(s);
+  }
+  return out;
+}
+
+const std::vector<MoverSpec>& World::moverSpecs() const { return impl_->mover_specs; }
 
 const ObjectSpec& World::object() const { return impl_->spec; }
 const WorldParams& World::params() const { return impl_->params; }

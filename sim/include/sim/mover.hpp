@@ -34,6 +34,7 @@ struct MoverState {
   Vec2 velocity = Vec2::Zero();
   double radius = 0.25;
   MoverKind kind = MoverKind::Person;
+  double heading = 0.0;  ///< rad, the way it faces: along its current (or last) leg
 };
 
 }  // namespace cp::sim

@@ -18,7 +18,9 @@
 #include <vector>
 
 #include "core/geometry.hpp"
+#include "core/moving_obstacles.hpp"
 #include "core/occupancy_grid.hpp"
+#include "sim/mover.hpp"
 #include "sim/object_set.hpp"
 
 namespace cp::sim {
@@ -63,6 +65,20 @@ struct WorldParams {
   /// true: odometry starts at [0, 0, 0] like a freshly booted Robotino;
   /// false: it starts at the robot's start pose (world frame).
   bool odometry_starts_at_zero = true;
+  // --- distance sensors (the Robotino's 9 infrared sensors on its rim) ---
+  /// m from the robot's surface: the Robotino's Sharp sensors see 0.04 to
+  /// ~0.30 m; beyond, a reading says nothing is there (reads this value).
+  double distance_sensor_range = 0.30;
+  /// m, 1-sigma white noise on a reading that sees something (0 = exact),
+  /// seeded by the world's seed, the substep and the sensor.
+  double distance_sensor_noise = 0.0;
+  // --- movers (people, a second robot) ---
+  /// m: a person does not walk closer than this to the surface of a robot
+  /// (or an object) that stands still; it waits until it moves again.
+  double person_yield_margin = 0.10;
+  /// m/s: the robot (its rim: linear speed + |yaw rate| x radius) and the
+  /// object count as standing still below this.
+  double rest_speed = 0.02;
 };
 
 /// Throws cp::InputError naming the parameter when a value is out of range.
@@ -104,9 +120,32 @@ class World {
   /// pose integrated from the measured wheel motion (seeded scale error and
   /// yaw bias), velocities in the robot frame, seq counts substeps.
   std::array<double, 7> odometry() const;
-  bool bumper() const;               ///< robot touching an obstacle (map wall)
+  /// The bumper ring at the robot's base rim: pressed by any contact of
+  /// the robot's body with a wall or a mover. Pushing the object is not a
+  /// bumper hit (the object touches the robot where it pushes: the pipeline
+  /// would otherwise stop every push).
+  bool bumperPressed() const;
+  bool bumper() const;               ///< the same as bumperPressed()
   bool robotObjectContact() const;   ///< robot touching the object
   bool objectObstacleContact() const;  ///< object touching an obstacle (map wall)
+
+  /// The robot's 9 infrared distance sensors (sensor i at bearing i x 40
+  /// deg from its front, counter-clockwise), each a ray from the robot's
+  /// rim against walls, the object and the movers: distance from the
+  /// robot's surface to the first thing it meets, distance_sensor_range when
+  /// nothing within it (0 when something touches the rim).
+  std::vector<cp::RangeReading> rangeReadings() const;
+
+  // --- movers ---
+  /// Adds a person or a second robot walking its route from now on (a
+  /// kinematic body: it blocks the robot and the object, they do not push
+  /// it). Returns its index in movers(). Throws cp::InputError naming the
+  /// mover on a bad value or a start that overlaps the robot or the object.
+  int addMover(const MoverSpec& spec);
+  /// Every mover's ground truth, in the order added.
+  std::vector<MoverState> movers() const;
+  /// What each mover was given (a copy of a running world adds them again).
+  const std::vector<MoverSpec>& moverSpecs() const;
 
   const ObjectSpec& object() const;
   const WorldParams& params() const;
