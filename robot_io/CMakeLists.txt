@@ -24,6 +24,8 @@ add_library(robot_io
   src/robotino_rest.cpp
   src/sim_driver.cpp
   src/safety_layer.cpp
+  src/collision_monitor.cpp
+  src/collision_monitor_params.cpp
   src/odometry_plausibility.cpp
   src/stop_guard.cpp
   src/robot_config.cpp

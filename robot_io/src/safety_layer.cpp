@@ -19,6 +19,7 @@ const char* toString(SafetyVerdict v) {
     case SafetyVerdict::StaleState: return "stale state";
     case SafetyVerdict::Bumper: return "bumper";
     case SafetyVerdict::NotFinite: return "not finite";
+    case SafetyVerdict::Halted: return "halted";
   }
   return "unknown";
 }
@@ -71,6 +72,11 @@ void SafetyLayer::latch(const std::string& reason, bool expected) {
   }
   stopped_ = true;
   if (reason_.empty()) reason_ = reason;  // the first reason is the cause
+}
+
+cp::Twist2 SafetyLayer::halt(double now) {
+  std::lock_guard lock(mutex_);
+  return sendZero(now, stopped_ ? SafetyVerdict::Stopped : SafetyVerdict::Halted);
 }
 
 cp::Twist2 SafetyLayer::apply(const cp::Twist2& cmd, double now, double state_age) {

@@ -58,6 +58,7 @@ enum class SafetyVerdict {
   StaleState,    ///< the state estimate was too old (or its age unknown)
   Bumper,        ///< the bumper is pressed
   NotFinite,     ///< the command had a NaN or infinity
+  Halted,        ///< halt(): the collision monitor stopped the robot (not latched)
 };
 const char* toString(SafetyVerdict v);
 
@@ -77,6 +78,11 @@ class SafetyLayer {
   cp::Twist2 apply(const cp::Twist2& cmd, double now, double state_age);
   /// Same, with the time the controller computed `cmd` (command_timeout).
   cp::Twist2 apply(const cp::Twist2& cmd, double cmd_stamp, double now, double state_age);
+
+  /// Zeros the robot at once, without the deceleration ramp and without
+  /// latching: the collision monitor's stop (its stop zone already allows
+  /// for braking at max_linear_accel). The next apply() ramps up from zero.
+  cp::Twist2 halt(double now);
 
   /// Call periodically from a thread other than the control loop (or from the
   /// loop between blocking waits): zeros the driver when apply() was not

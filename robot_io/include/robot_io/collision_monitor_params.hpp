@@ -1,0 +1,34 @@
+#pragma once
+// The collision monitor's parameters, each declared once (key, default,
+// range, unit, description in collision_monitor_params.cpp): the defaults
+// of CollisionMonitorParams, the scene's `collision_monitor:` section with
+// its ranges, and the table in docs/formats.md all come from it.
+#include <string>
+#include <vector>
+
+#include "core/config.hpp"
+#include "robot_io/collision_monitor.hpp"
+
+namespace cp::robot_io {
+
+struct MonitorParamDecl {
+  const char* key = "";
+  double CollisionMonitorParams::*number = nullptr;  ///< null for the flag `enabled`
+  double lo = 0.0, hi = 0.0;  ///< the value must lie in [lo, hi]
+  const char* unit = "";
+  const char* description = "";
+};
+
+/// Every declaration, in the order of docs/formats.md's table.
+const std::vector<MonitorParamDecl>& monitorParamDecls();
+
+/// Reads `collision_monitor:` (an empty reader: the defaults). Throws
+/// cp::InputError naming the file, the key and the value when a number lies
+/// outside its declared range. `deceleration` is not a key: the caller sets
+/// it from the safety layer's max_linear_accel.
+CollisionMonitorParams loadCollisionMonitorParams(const YamlReader& section);
+
+/// The Markdown table of every declaration (docs/formats.md, scene.yaml).
+std::string monitorParamsMarkdownTable();
+
+}  // namespace cp::robot_io
