@@ -41,6 +41,9 @@ void readRest(const YamlReader& rest, RestParams& p) {
   p.odometry_hz = bounded(rest, "odometry_hz", p.odometry_hz, 0, B::kMaxRateHz, "Hz", true,
                           " (0 = no polling)");
   p.poll_bumper = rest.get<bool>("poll_bumper", p.poll_bumper);
+  p.poll_distance_sensors = rest.get<bool>("poll_distance_sensors", p.poll_distance_sensors);
+  p.distance_sensor_range =
+      bounded(rest, "distance_sensor_range", p.distance_sensor_range, 0, B::kMaxDistanceRange, "m");
   p.stop_zero_duration =
       bounded(rest, "stop_zero_duration", p.stop_zero_duration, 0, B::kMaxTimeout, "s");
   p.command_ttl = bounded(rest, "command_ttl", p.command_ttl, 0, B::kMaxTimeout, "s");

@@ -1,8 +1,11 @@
 #include "robot_io/robotino_protocol.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+
+#include "core/angles.hpp"
 
 namespace cp::robot_io {
 
@@ -92,6 +95,20 @@ std::optional<std::vector<double>> parseDistances(std::string_view body, std::st
       return std::nullopt;
     }
     out.push_back(*n);
+  }
+  return out;
+}
+
+std::vector<cp::RangeReading> rangeReadingsOf(const std::vector<double>& metres, double max_range) {
+  std::vector<cp::RangeReading> out;
+  out.reserve(metres.size());
+  const double step = metres.empty() ? 0.0 : 2.0 * kPi / static_cast<double>(metres.size());
+  for (std::size_t i = 0; i < metres.size(); ++i) {
+    cp::RangeReading r;
+    r.bearing = wrapAngle(static_cast<double>(i) * step);
+    r.max_range = max_range;
+    r.distance = std::clamp(metres[i], 0.0, max_range);
+    out.push_back(r);
   }
   return out;
 }

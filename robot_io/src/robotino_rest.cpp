@@ -91,6 +91,7 @@ void validate(const RestParams& p) {
   requireWithin(p.link_timeout, "link_timeout", 0.0, B::kMaxTimeout);
   requireWithin(p.odometry_hz, "odometry_hz", 0.0, B::kMaxRateHz, true, " (0 = no polling)");
   requireWithin(p.stop_zero_duration, "stop_zero_duration", 0.0, B::kMaxTimeout);
+  requireWithin(p.distance_sensor_range, "distance_sensor_range", 0.0, B::kMaxDistanceRange);
   requireWithin(p.command_ttl, "command_ttl", 0.0, B::kMaxTimeout);
   requireWithin(p.backoff_initial, "backoff_initial", 0.0, B::kMaxTimeout);
   requireWithin(p.backoff_max, "backoff_max", 0.0, B::kMaxTimeout);
@@ -140,6 +141,7 @@ struct RobotinoRestDriver::Impl {
   // Latest readings.
   std::optional<Odometry> odom;
   bool bumper = false;
+  RangeScan ranges;
   std::string last_error;
   RestStats stats;
 
@@ -326,14 +328,21 @@ struct RobotinoRestDriver::Impl {
       auto o = client.getOdometry(error);
       std::optional<bool> b;
       if (o && params.poll_bumper) b = client.getBumper(error);
+      std::optional<std::vector<double>> d;
+      double d_stamp = -1.0;
+      if (o && (!params.poll_bumper || b) && params.poll_distance_sensors) {
+        d = client.getDistances(error);
+        d_stamp = monotonicNow();
+      }
       lock.lock();
       const double now = monotonicNow();
-      const bool ok = o && (!params.poll_bumper || b);
+      const bool ok = o && (!params.poll_bumper || b) && (!params.poll_distance_sensors || d);
       if (o) {
         odom = *o;
         ++stats.polls_ok;
       }
       if (b) bumper = *b;
+      if (d) ranges = RangeScan{rangeReadingsOf(*d, params.distance_sensor_range), d_stamp};
       if (ok) {
         recordSuccess(poll_health, now);
         poll_backoff = 0.0;
@@ -428,6 +437,11 @@ std::optional<Odometry> RobotinoRestDriver::odometry() {
 bool RobotinoRestDriver::bumper() {
   std::lock_guard lock(impl_->mutex);
   return impl_->bumper;
+}
+
+RangeScan RobotinoRestDriver::rangeScan() {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->ranges;
 }
 
 ConnectionState RobotinoRestDriver::state() const {

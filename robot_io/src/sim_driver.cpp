@@ -11,8 +11,9 @@ namespace {
 class CallbackDriver : public Driver {
  public:
   CallbackDriver(std::function<void(const cp::Twist2&)> send,
-                 std::function<std::optional<Odometry>()> odom, std::function<bool()> bumper)
-      : send_(std::move(send)), odom_(std::move(odom)), bumper_(std::move(bumper)) {}
+                 std::function<std::optional<Odometry>()> odom, std::function<bool()> bumper,
+                 std::function<RangeScan()> ranges)
+      : send_(std::move(send)), odom_(std::move(odom)), bumper_(std::move(bumper)), ranges_(std::move(ranges)) {}
 
   ~CallbackDriver() override { stop(); }
 
@@ -29,6 +30,12 @@ class CallbackDriver : public Driver {
     return o;
   }
   bool bumper() override { return bumper_ ? bumper_() : false; }
+  RangeScan rangeScan() override {
+    if (!ranges_) return {};
+    RangeScan s = ranges_();
+    if (s.stamp < 0.0 && !s.readings.empty()) s.stamp = monotonicNow();
+    return s;
+  }
   ConnectionState state() const override { return ConnectionState::Connected; }
   std::string lastError() const override { return {}; }
 
@@ -37,14 +44,16 @@ class CallbackDriver : public Driver {
   std::function<void(const cp::Twist2&)> send_;
   std::function<std::optional<Odometry>()> odom_;
   std::function<bool()> bumper_;
+  std::function<RangeScan()> ranges_;
 };
 
 }  // namespace
 
 std::unique_ptr<Driver> makeCallbackDriver(std::function<void(const cp::Twist2&)> send,
                                            std::function<std::optional<Odometry>()> odom,
-                                           std::function<bool()> bumper) {
-  return std::make_unique<CallbackDriver>(std::move(send), std::move(odom), std::move(bumper));
+                                           std::function<bool()> bumper,
+                                           std::function<RangeScan()> ranges) {
+  return std::make_unique<CallbackDriver>(std::move(send), std::move(odom), std::move(bumper), std::move(ranges));
 }
 
 }  // namespace cp::robot_io

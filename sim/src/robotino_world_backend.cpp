@@ -40,11 +40,7 @@ struct RobotinoWorldBackend::Impl {
   bool pending_dirty = false;
   std::array<double, 7> odom{};
   bool bump = false;
-  Pose2 robot_pose;
-  Vec2 object_centre = Vec2::Zero();
-  double object_radius = 0.0;
-  double robot_radius = 0.0;
-  const OccupancyGrid* map = nullptr;
+  std::vector<double> ranges;  // the distance sensors, m (World::rangeReadings)
   double sim_time = 0.0;                     // the world's time after its latest step
   std::condition_variable clock_advanced;    // with state_mutex: sim_time moved, or stepping stopped
   std::thread stepper;
@@ -81,8 +77,6 @@ struct RobotinoWorldBackend::Impl {
       e.jpeg_quality = 0;  // the stream's own encoding is the JPEG step
       renderer->setEffects(e);  // InputError naming the field when out of range
     }
-    robot_radius = world.params().robot_radius;
-    map = world.map();
     publish();
   }
 
@@ -146,17 +140,15 @@ struct RobotinoWorldBackend::Impl {
   /// Copies what the server reads out of the world (world `mutex` held).
   void publish() {
     const auto o = world.odometry();
-    const bool b = world.bumper();
-    const Pose2 pose = world.robotPose();
-    const Vec2 oc = world.objectCentre();
-    const double orad = world.objectRadius();
+    const bool b = world.bumperPressed();
+    std::vector<double> r;
+    for (const cp::RangeReading& reading : world.rangeReadings())
+      r.push_back(std::min(reading.distance, params.distance_range));
     {
       std::lock_guard lock(state_mutex);
       odom = o;
       bump = b;
-      robot_pose = pose;
-      object_centre = oc;
-      object_radius = orad;
+      ranges = std::move(r);
       sim_time = world.time();
     }
     clock_advanced.notify_all();
@@ -181,35 +173,6 @@ struct RobotinoWorldBackend::Impl {
       if (std::chrono::steady_clock::now() > next + 10 * period)
         next = std::chrono::steady_clock::now();  // fell behind: do not burst
     }
-  }
-
-  /// Distance along `dir` (world) from the robot rim to an obstacle or the object.
-  /// Uses the published state (`state_mutex` held).
-  double castRay(const Pose2& robot, const Vec2& dir) const {
-    const double r0 = robot_radius;
-    double best = params.distance_range;
-    // The object's bounding circle.
-    const Vec2 oc = object_centre - robot.position();
-    const double b = oc.dot(dir);
-    const double disc = b * b - (oc.squaredNorm() - object_radius * object_radius);
-    if (disc >= 0.0) {
-      const double t = b - std::sqrt(disc);
-      if (t >= r0) best = std::min(best, t - r0);
-    }
-    // Obstacle cells, marched at half a cell.
-    if (map) {
-      const double step = map->resolution * 0.5;
-      for (double s = 0.0; s < best; s += step) {
-        const Vec2 p = robot.position() + dir * (r0 + s);
-        int cx, cy;
-        map->worldToCell(p, cx, cy);
-        if (map->inBounds(cx, cy) && map->blocked(cx, cy)) {
-          best = s;
-          break;
-        }
-      }
-    }
-    return std::max(0.0, best);
   }
 };
 
@@ -257,13 +220,7 @@ bool RobotinoWorldBackend::bumper() {
 
 std::vector<double> RobotinoWorldBackend::distances() {
   std::lock_guard lock(impl_->state_mutex);
-  const Pose2 robot = impl_->robot_pose;
-  std::vector<double> out(9);
-  for (int i = 0; i < 9; ++i) {
-    const double a = robot.yaw + i * (2.0 * kPi / 9.0);
-    out[i] = impl_->castRay(robot, Vec2(std::cos(a), std::sin(a)));
-  }
-  return out;
+  return impl_->ranges;
 }
 
 void RobotinoWorldBackend::setOnboardCamera(OnboardRenderer* renderer) {

@@ -5,6 +5,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "core/angles.hpp"
 #include "core/errors.hpp"
 #include "robot_io/robotino_protocol.hpp"
 #include "robot_io/robotino_url.hpp"
@@ -93,6 +94,16 @@ TEST(RobotinoProtocol, ParsesBumperDistancesPower) {
   EXPECT_EQ(d->size(), 9u);
   EXPECT_DOUBLE_EQ((*d)[8], 0.9);
   EXPECT_FALSE(parseDistances("[0.1, \"x\"]", err));
+  // As readings: sensor i at i x 40 deg, clamped to the range.
+  const auto r = rangeReadingsOf({0.1, 0.5, -0.01, 0.2, 0.3, 0.3, 0.3, 0.3, 0.05}, 0.3);
+  ASSERT_EQ(r.size(), 9u);
+  EXPECT_DOUBLE_EQ(r[0].bearing, 0.0);
+  EXPECT_NEAR(r[1].bearing, 40.0 * cp::kPi / 180.0, 1e-12);
+  EXPECT_NEAR(r[5].bearing, -160.0 * cp::kPi / 180.0, 1e-12);
+  EXPECT_DOUBLE_EQ(r[0].distance, 0.1);
+  EXPECT_DOUBLE_EQ(r[1].distance, 0.3);
+  EXPECT_DOUBLE_EQ(r[2].distance, 0.0);
+  EXPECT_DOUBLE_EQ(r[8].max_range, 0.3);
   auto p = parsePower("{\"voltage\": 23.5, \"current\": 1.2, \"batteryLow\": true}", err);
   ASSERT_TRUE(p);
   EXPECT_DOUBLE_EQ(p->voltage, 23.5);

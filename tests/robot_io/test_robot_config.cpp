@@ -49,6 +49,10 @@ TEST(RobotConfig, DefaultsAndSaneValuesLoad) {
   EXPECT_DOUBLE_EQ(c.safety.max_angular_speed, 2.0);
   const RobotConfig d = load(writeScene("  driver: sim\n"));
   EXPECT_DOUBLE_EQ(d.rest.link_timeout, 0.5);
+  EXPECT_FALSE(d.rest.poll_distance_sensors);
+  const RobotConfig e = load(writeScene("  rest: {poll_distance_sensors: true, distance_sensor_range: 0.4}\n"));
+  EXPECT_TRUE(e.rest.poll_distance_sensors);
+  EXPECT_DOUBLE_EQ(e.rest.distance_sensor_range, 0.4);
   EXPECT_NO_THROW(validate(d.safety));
 }
 
@@ -81,6 +85,9 @@ TEST(RobotConfig, EveryNumberOutsideItsBoundsIsRefusedNamingTheKey) {
       {"  rest: {backoff_initial: 1, backoff_max: 0.5}\n", "robot.rest.backoff_initial"},
       {"  rest: {failures_failed: 100000}\n", "robot.rest.failures_failed"},
       {"  rest: {failures_degraded: 3, failures_failed: 2}\n", "robot.rest.failures_failed"},
+      {"  rest: {distance_sensor_range: 0}\n", "robot.rest.distance_sensor_range"},
+      {"  rest: {distance_sensor_range: 50}\n", "robot.rest.distance_sensor_range"},
+      {"  rest: {poll_distance_sensors: maybe}\n", "robot.rest.poll_distance_sensors"},
   };
   for (const auto& [yaml, key] : cases) {
     const std::string msg = refusal(yaml);

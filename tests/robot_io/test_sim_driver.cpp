@@ -44,4 +44,18 @@ TEST(CallbackDriver, NullCallbacksAreSafe) {
   d->sendVelocity({0.1, 0, 0});
   EXPECT_FALSE(d->odometry());
   EXPECT_FALSE(d->bumper());
+  EXPECT_TRUE(d->ranges().empty());
+  EXPECT_LT(d->rangesStamp(), 0.0);
+}
+
+TEST(CallbackDriver, ForwardsTheDistanceSensorsWithTheirStamp) {
+  cp::RangeReading near;
+  near.bearing = 0.7;
+  near.distance = 0.12;
+  auto d = makeCallbackDriver(nullptr, nullptr, nullptr, [&] { return RangeScan{{near}, 4.5}; });
+  const RangeScan s = d->rangeScan();
+  ASSERT_EQ(s.readings.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.readings[0].distance, 0.12);
+  EXPECT_DOUBLE_EQ(s.readings[0].bearing, 0.7);
+  EXPECT_DOUBLE_EQ(d->rangesStamp(), 4.5);
 }

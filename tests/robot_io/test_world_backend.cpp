@@ -109,10 +109,106 @@ TEST(WorldBackend, DistanceSensorsSeeTheObject) {
   cp::sim::World world({}, farBox(), nullptr, {0.0, 0.0, 0.0}, {0.6, 0.0, 0.0}, 7);
   cp::sim::RobotinoWorldBackend backend(world, {});
   const auto d = backend.distances();
-  // Front sensor: object bounding circle (r = 0.212) at 0.6 m, robot rim at 0.23 m.
-  const double expected = 0.6 - std::hypot(0.15, 0.15) - 0.23;
-  EXPECT_NEAR(d[0], expected, 1e-6);
+  // Front sensor: the box's near face (0.3 m box at 0.6 m), robot rim at 0.23 m.
+  EXPECT_NEAR(d[0], 0.6 - 0.15 - 0.23, 2e-3);
   EXPECT_DOUBLE_EQ(d[4], 0.3);  // behind: nothing
+}
+
+namespace {
+
+cp::sim::MoverSpec moverAt(const cp::Vec2& start, cp::sim::MoverKind kind = cp::sim::MoverKind::Person) {
+  cp::sim::MoverSpec m;
+  m.kind = kind;
+  m.radius = 0.25;
+  m.start = start;
+  return m;
+}
+
+std::vector<double> getDistances(httplib::Client& c) {
+  const auto r = c.Get("/data/distancesensorarray");
+  if (!r || r->status != 200) return {};
+  return nlohmann::json::parse(r->body).get<std::vector<double>>();
+}
+
+int getBumper(httplib::Client& c) {
+  const auto r = c.Get("/data/bumper");
+  if (!r || r->status != 200) return -1;
+  return nlohmann::json::parse(r->body).at("value").get<bool>() ? 1 : 0;
+}
+
+}  // namespace
+
+// A person 0.15 m in front of the robot's rim, seen by sensor 0 over
+// loopback (GET /data/distancesensorarray), the others see nothing.
+TEST(WorldBackend, TheDistanceSensorArraySeesAMoverOverLoopback) {
+  cp::sim::World world({}, farBox(), nullptr, {0.0, 0.0, 0.0}, {3.0, 3.0, 0.0}, 7);
+  world.addMover(moverAt({0.23 + 0.15 + 0.25, 0.0}));
+  cp::sim::RobotinoWorldBackend backend(world, {});
+  cp::sim::RobotinoServer server(backend);
+  server.start();
+  httplib::Client c("127.0.0.1", server.port());
+  c.set_read_timeout(5, 0);
+  const std::vector<double> d = getDistances(c);
+  ASSERT_EQ(d.size(), 9u);
+  EXPECT_NEAR(d[0], 0.15, 2e-3);
+  for (std::size_t i = 1; i < 9; ++i) EXPECT_DOUBLE_EQ(d[i], 0.3) << "sensor " << i;
+  EXPECT_EQ(getBumper(c), 0);
+}
+
+// A second robot driving into ours presses the bumper (GET /data/bumper),
+// and the front sensor sees it coming first. Bounded waits: the world runs
+// in real time, the mover needs ~1.3 s of it to arrive.
+TEST(WorldBackend, ASecondRobotDrivingIntoOursPressesTheBumperOverLoopback) {
+  cp::sim::World world({}, farBox(), nullptr, {0.0, 0.0, 0.0}, {3.0, 3.0, 0.0}, 7);
+  cp::sim::MoverSpec m = moverAt({1.0, 0.0}, cp::sim::MoverKind::Robot);
+  m.route = {{cp::Vec2(-5.0, 0.0), 0.4, 0.0}};
+  world.addMover(m);
+  cp::sim::RobotinoWorldBackend backend(world, {});
+  cp::sim::RobotinoServer server(backend);
+  server.start();
+  httplib::Client c("127.0.0.1", server.port());
+  c.set_read_timeout(5, 0);
+  ASSERT_EQ(getBumper(c), 0);
+  backend.start();
+  double seen = 1.0;
+  EXPECT_TRUE(eventually([&] {
+    const auto d = getDistances(c);
+    if (d.size() == 9 && d[0] < 0.3) seen = d[0];
+    return seen < 0.3;
+  }, 20.0)) << "the front sensor never saw the mover";
+  EXPECT_GT(seen, 0.0);
+  EXPECT_TRUE(eventually([&] { return getBumper(c) == 1; }, 20.0)) << "no bumper contact";
+}
+
+// The REST driver polls the distance sensors with the odometry when asked
+// (poll_distance_sensors) and gives them as readings with their bearings.
+TEST(WorldBackend, TheRestDriverPollsTheDistanceSensors) {
+  cp::sim::World world({}, farBox(), nullptr, {0.0, 0.0, 0.0}, {3.0, 3.0, 0.0}, 7);
+  const double a = 2.0 * 40.0 * cp::kPi / 180.0;  // sensor 2
+  const double centre = 0.23 + 0.1 + 0.25;
+  world.addMover(moverAt({centre * std::cos(a), centre * std::sin(a)}));
+  cp::sim::RobotinoWorldBackend backend(world, {});
+  cp::sim::RobotinoServer server(backend);
+  server.start();
+  RestParams rp;
+  rp.url = server.url();
+  {
+    RobotinoRestDriver off(rp);
+    ASSERT_TRUE(eventually([&] { return off.odometry().has_value(); }, 5.0)) << off.lastError();
+    EXPECT_TRUE(off.rangeScan().readings.empty()) << "polled without poll_distance_sensors";
+  }
+  rp.poll_distance_sensors = true;
+  RobotinoRestDriver d(rp);
+  ASSERT_TRUE(eventually([&] { return !d.ranges().empty(); }, 5.0)) << d.lastError();
+  const RangeScan scan = d.rangeScan();
+  ASSERT_EQ(scan.readings.size(), 9u);
+  EXPECT_GT(scan.stamp, 0.0);
+  EXPECT_LE(scan.stamp, cp::monotonicNow());
+  EXPECT_NEAR(scan.readings[2].bearing, a, 1e-9);
+  EXPECT_NEAR(scan.readings[2].distance, 0.1, 2e-3);
+  EXPECT_DOUBLE_EQ(scan.readings[0].distance, 0.3);
+  EXPECT_DOUBLE_EQ(scan.readings[0].max_range, 0.3);
+  EXPECT_NEAR(scan.readings[8].bearing, -40.0 * cp::kPi / 180.0, 1e-9);
 }
 
 namespace {

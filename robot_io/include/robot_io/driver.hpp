@@ -4,8 +4,10 @@
 // directly; it goes through robot_io::SafetyLayer.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/geometry.hpp"
+#include "core/moving_obstacles.hpp"
 
 namespace cp::robot_io {
 
@@ -31,6 +33,13 @@ struct Odometry {
   double stamp = -1.0;                      ///< monotonic seconds when received (cp::monotonicNow)
 };
 
+/// The robot's distance sensors at one reading (Robotino: GET
+/// /data/distancesensorarray, 9 infrared sensors around the rim).
+struct RangeScan {
+  std::vector<cp::RangeReading> readings;  ///< empty: no sensors, or none read yet
+  double stamp = -1.0;                     ///< s when read (the driver's clock; < 0: never)
+};
+
 class Driver {
  public:
   virtual ~Driver() = default;
@@ -53,6 +62,12 @@ class Driver {
   virtual std::optional<Odometry> odometry() = 0;
   /// The latest bumper reading (false until one was received).
   virtual bool bumper() = 0;
+  /// The latest distance sensor reading with its stamp, taken together.
+  /// A robot without sensors (or not polling them) gives an empty scan.
+  virtual RangeScan rangeScan() { return {}; }
+  /// The readings and the stamp of rangeScan() (two calls may see two scans).
+  std::vector<cp::RangeReading> ranges() { return rangeScan().readings; }
+  double rangesStamp() { return rangeScan().stamp; }
   virtual ConnectionState state() const = 0;
   /// The most recent error, empty when none occurred since the last success.
   virtual std::string lastError() const = 0;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/geometry.hpp"
+#include "core/moving_obstacles.hpp"
 #include "robot_io/driver.hpp"
 
 namespace cp::robot_io {
@@ -31,6 +32,12 @@ std::optional<bool> parseBumper(std::string_view body, std::string& error);
 
 /// Parses the distance sensor array: a JSON array of finite numbers (metres).
 std::optional<std::vector<double>> parseDistances(std::string_view body, std::string& error);
+
+/// The Robotino's distance sensor array as readings: sensor i (of n, the
+/// Robotino has 9) at bearing i x 360/n deg from the front, counter-clockwise,
+/// its value the distance from the robot's surface (m), clamped to
+/// [0, max_range] (the infrared sensors see about 0.04-0.30 m).
+std::vector<cp::RangeReading> rangeReadingsOf(const std::vector<double>& metres, double max_range);
 
 /// Parses {"voltage": V, "current": A, "batteryLow": bool} (missing keys: 0 / false).
 std::optional<PowerState> parsePower(std::string_view body, std::string& error);

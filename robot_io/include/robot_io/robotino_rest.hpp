@@ -40,6 +40,13 @@ struct RestParams {
   double odometry_hz = 20;
   /// Poll GET /data/bumper together with the odometry.
   bool poll_bumper = true;
+  /// Poll GET /data/distancesensorarray (the 9 infrared sensors) together
+  /// with the odometry: rangeScan(). Off by default (one more request per
+  /// poll); the collision monitor needs it on a real robot.
+  bool poll_distance_sensors = false;
+  /// m, what the distance sensors see at most (Robotino: ~0.30 m); readings
+  /// are clamped to it.
+  double distance_sensor_range = 0.30;
   /// s. After a stop (or a zero command, or at start-up) zeros keep being
   /// sent this long, so one lost packet cannot leave the robot moving.
   double stop_zero_duration = 0.5;
@@ -80,6 +87,9 @@ class RobotinoRestDriver : public Driver {
   bool stopAndWait(double timeout_s) override;
   std::optional<Odometry> odometry() override;
   bool bumper() override;
+  /// The latest distance sensor array (poll_distance_sensors), stamped at
+  /// receipt (cp::monotonicNow); empty until one was read.
+  RangeScan rangeScan() override;
   ConnectionState state() const override;
   std::string lastError() const override;
 
@@ -105,6 +115,7 @@ struct RestBounds {
   static constexpr double kMinResendHz = 1.0;
   static constexpr double kMaxTimeout = 5.0;      ///< s, every timeout and duration
   static constexpr int kMaxFailures = 1000;
+  static constexpr double kMaxDistanceRange = 5.0;  ///< m, distance_sensor_range
 };
 
 }  // namespace cp::robot_io

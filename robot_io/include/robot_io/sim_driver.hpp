@@ -13,11 +13,13 @@ namespace cp::robot_io {
 
 /// `send` receives every command (zeros on stop); `odom` returns the latest
 /// odometry (stamp set by the callee, or -1 for "stamp it now"); `bumper`
-/// the bumper. Null callbacks are allowed: odometry() then returns nullopt,
-/// bumper() false, and a null `send` makes commands no-ops. The state is
-/// always Connected.
+/// the bumper; `ranges` the distance sensors (stamp likewise). Null
+/// callbacks are allowed: odometry() then returns nullopt, bumper() false,
+/// rangeScan() an empty scan, and a null `send` makes commands no-ops. The
+/// state is always Connected.
 std::unique_ptr<Driver> makeCallbackDriver(std::function<void(const cp::Twist2&)> send,
                                            std::function<std::optional<Odometry>()> odom,
-                                           std::function<bool()> bumper);
+                                           std::function<bool()> bumper,
+                                           std::function<RangeScan()> ranges = {});
 
 }  // namespace cp::robot_io

@@ -2,8 +2,8 @@
 // sim::World in real time as the backend of the simulated Robotino server: a
 // thread steps the world at the wall-clock rate. The server's threads never
 // wait for the world: commands go through a small slot the stepper applies
-// (at once when the world is free), odometry / bumper / distances come from
-// a copy published after every step. Overhead frames are rendered on demand
+// (at once when the world is free), odometry / bumper (walls and movers) /
+// distances come from a copy published after every step. Overhead frames are rendered on demand
 // (at most overhead_fps) through an OverheadRenderer when one is given, and
 // onboard frames (/cam0, at most onboard_fps) through an OnboardRenderer when
 // setOnboardCamera() gave one; a render holds the world (the stepper waits),
@@ -56,8 +56,9 @@ struct WorldBackendParams {
   /// (FrameRing::pick). 0: the frame just rendered, as before.
   double overhead_latency = 0.0;
   double onboard_latency = 0.0;
-  /// m, range of the 9 infrared distance sensors (Robotino: about 0.3 m);
-  /// a sensor that sees nothing reports this.
+  /// m, most the served distance sensors report (the world's readings,
+  /// World::rangeReadings, are capped at it; the world's own
+  /// distance_sensor_range, 0.30 m like the Robotino's, applies first).
   double distance_range = 0.3;
 };
 
@@ -78,8 +79,9 @@ class RobotinoWorldBackend : public RobotBackend {
   std::array<double, 7> odometry() override;
   bool bumper() override;
   /// 9 sensors at 40 degree steps from the robot's front, counter-clockwise:
-  /// distance from the robot's rim to the nearest obstacle cell or the
-  /// object's bounding circle, capped at distance_range.
+  /// World::rangeReadings() after the latest step (rays from the robot's rim
+  /// against walls, the object's footprint and the movers), capped at
+  /// distance_range.
   std::vector<double> distances() override;
   /// Gives the robot its onboard camera (GET /cam0, /cam0.mjpg): frames of
   /// `renderer` at the robot's pose, JPEG at jpeg_quality. nullptr removes
