@@ -15,8 +15,11 @@ WatchVerdict SkillWatchdog::admit(const SkillInput& in, const Vec2& goal, const 
   if (!std::isfinite(in.t)) return verdict(K::Hold, "invalid input: time is not finite");
   if (!started_) {
     started_ = true;
-    t_start_ = t_last_seen_ = t_progress_ = in.t;
+    t_start_ = t_last_seen_ = t_progress_ = t_last_ = in.t;
   }
+  // Held still from outside: the no-progress clock stops meanwhile.
+  if (in.held && in.t > t_last_) t_progress_ += in.t - t_last_;
+  t_last_ = in.t;
   if (in.t - t_start_ > p.timeout) return verdict(K::Fail, "timeout");
   if (!in.object_visible || !isFinite(in.object)) {
     if (in.t - t_last_seen_ > p.object_lost_timeout) return verdict(K::Fail, "object lost");

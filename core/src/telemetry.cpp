@@ -9,7 +9,7 @@ namespace cp {
 const char* telemetryHeader() {
   return "t,robot_x,robot_y,robot_yaw,object_x,object_y,object_r,target_x,target_y,alpha,gamma,"
          "mu_alpha,sigma_alpha,mu_gamma,psi_push,cmd_vx,cmd_vy,cmd_wz,state,"
-         "t_detect_ms,t_estimate_ms,t_skill_ms,t_send_ms";
+         "t_detect_ms,t_estimate_ms,t_skill_ms,t_send_ms,monitor,monitor_scale,mover_clearance_m";
 }
 
 TelemetryWriter::TelemetryWriter(const std::filesystem::path& file) : file_(file), out_(file) {
@@ -32,6 +32,14 @@ void TelemetryWriter::write(const TelemetryRow& r) {
     cell(v);
   out_ << r.state;
   for (double v : {r.t_detect_ms, r.t_estimate_ms, r.t_skill_ms, r.t_send_ms}) {
+    out_ << ',';
+    if (std::isfinite(v)) {
+      std::snprintf(buf, sizeof buf, "%.4g", v);
+      out_ << buf;
+    }
+  }
+  out_ << ',' << r.monitor;
+  for (double v : {r.monitor_scale, r.mover_clearance}) {
     out_ << ',';
     if (std::isfinite(v)) {
       std::snprintf(buf, sizeof buf, "%.4g", v);

@@ -88,5 +88,42 @@ TEST(SkillWatchdog, NoProgressWhenTheWayLeftStopsShrinking) {
   EXPECT_TRUE(w.progress(100.0, 1.93, p).go());
 }
 
+TEST(SkillWatchdog, HeldStillFromOutsideTheNoProgressClockStops) {
+  // A person in the way holds the robot for 20 s, far beyond the 3 s
+  // window; the push goes on afterwards and fails only after 3 s more
+  // without progress.
+  SkillWatchdog w;
+  SkillParams p = params();
+  p.timeout = 100.0;
+  const Vec2 object(1.0, 0.0);
+  double t = 0.0;
+  for (; t < 1.0; t += 0.1) {
+    ASSERT_TRUE(w.admit(seen(t, object), kGoal, p).go());
+    ASSERT_TRUE(w.progress(t, 4.0, p).go());
+  }
+  for (; t < 21.0; t += 0.1) {
+    SkillInput in = seen(t, object);
+    in.held = true;
+    ASSERT_TRUE(w.admit(in, kGoal, p).go()) << t;
+    ASSERT_TRUE(w.progress(t, 4.0, p).go()) << t;
+  }
+  for (; t < 22.85; t += 0.1) {
+    ASSERT_TRUE(w.admit(seen(t, object), kGoal, p).go()) << t;
+    ASSERT_TRUE(w.progress(t, 4.0, p).go()) << t;
+  }
+  bool failed = false;
+  for (; t < 25.0 && !failed; t += 0.1) {
+    if (!w.admit(seen(t, object), kGoal, p).go()) break;
+    failed = w.progress(t, 4.0, p).kind == K::Fail;
+  }
+  EXPECT_TRUE(failed);
+  // Not held: the same 20 s fail.
+  SkillWatchdog plain;
+  EXPECT_TRUE(plain.admit(seen(0.0, object), kGoal, p).go());
+  EXPECT_TRUE(plain.progress(0.0, 4.0, p).go());
+  EXPECT_TRUE(plain.admit(seen(20.0, object), kGoal, p).go());
+  EXPECT_EQ(plain.progress(20.0, 4.0, p).kind, K::Fail);
+}
+
 }  // namespace
 }  // namespace cp::control

@@ -22,6 +22,10 @@ struct SkillInput {
   cp::Vec2 object = cp::Vec2::Zero();  ///< object centre
   double object_radius = 0.0;          ///< bounding radius; <= 0 or non-finite: the corridor's
   bool object_visible = true;          ///< false while perception does not see the object
+  /// True while a safety function outside the skill holds the robot still
+  /// (the collision monitor, for a person in the way): the no-progress
+  /// clock does not run, as no progress is possible.
+  bool held = false;
 };
 
 /// One tick of the skill: the command and everything worth recording.

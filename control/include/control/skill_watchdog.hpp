@@ -24,7 +24,9 @@ class SkillWatchdog {
   /// The start of a tick: time finite, the push within its timeout, the
   /// object seen (Hold while it is missing, Fail once missing longer than
   /// object_lost_timeout) and not yet delivered (within goal_tolerance -
-  /// done_margin of the goal). The first call starts the clock.
+  /// done_margin of the goal). The first call starts the clock. The time
+  /// since the last call is not counted against no_progress_window while
+  /// `in.held` (the robot held still from outside).
   WatchVerdict admit(const SkillInput& in, const Vec2& goal, const SkillParams& p);
   /// Progress: `remaining` (m, the object's way left) must drop by
   /// no_progress_min within every no_progress_window.
@@ -32,7 +34,7 @@ class SkillWatchdog {
 
  private:
   bool started_ = false;
-  double t_start_ = 0.0, t_last_seen_ = 0.0, t_progress_ = 0.0;
+  double t_start_ = 0.0, t_last_seen_ = 0.0, t_progress_ = 0.0, t_last_ = 0.0;
   double best_remaining_ = std::numeric_limits<double>::infinity();
 };
 

@@ -23,6 +23,11 @@ struct TelemetryRow {
   /// Milliseconds per stage of the tick (after `state`, so older readers
   /// that stop at `state` keep working).
   double t_detect_ms = kNaN, t_estimate_ms = kNaN, t_skill_ms = kNaN, t_send_ms = kNaN;
+  /// The collision monitor's verdict (clear | slowdown | stop; empty where
+  /// it did not run), the speed scale it applied, and the smallest gap from
+  /// any mover to the robot or the object (m; empty without movers).
+  std::string monitor;
+  double monitor_scale = kNaN, mover_clearance = kNaN;
 };
 
 /// The header line of telemetry.csv, without newline.
