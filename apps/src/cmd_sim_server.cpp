@@ -1,7 +1,8 @@
 // `corridor_push sim-server`: the simulated world in real time behind the
 // Robotino REST paths (docs/formats.md), bound to loopback by default, with the
 // overhead camera as /overhead.jpg and /overhead.mjpg and the list of its
-// cameras as /sim/cameras; it prints every URL it serves. Only wiring: the
+// cameras as /sim/cameras, the scene's movers in the world, its cameras, the
+// distance sensors and the bumper; it prints every URL it serves. Only wiring: the
 // server and the real-time backend live in sim.
 
 #include <spdlog/spdlog.h>
@@ -84,6 +85,8 @@ void fromScene(SimulatedRoom& room, const std::filesystem::path& file, bool came
   room.world = std::make_unique<sim::World>(scene.sim.world, *sim_room->object, &room.map, scene.sim.robot_start,
                                             pipeline::bodyOriginFor(*sim_room->object, scene.sim.object_start),
                                             scene.sim.seed);
+  // The scene's people and robots walk here too (and are drawn by its cameras).
+  pipeline::addSceneMovers(scene, *room.world);
   if (sim_room->renderer) {
     room.renderer = std::move(sim_room->renderer);
     room.renderer->setMap(&room.map);
@@ -94,7 +97,8 @@ void fromScene(SimulatedRoom& room, const std::filesystem::path& file, bool came
   room.onboard_fps = scene.sim.onboard_fps;
   if (const pipeline::CameraSection* c = scene.overheadCamera()) room.overhead_latency = c->latency;
   if (const pipeline::CameraSection* c = scene.onboardCamera()) room.onboard_latency = c->latency;
-  spdlog::info("sim-server: scene {} (object {})", file.string(), sim_room->object->name);
+  spdlog::info("sim-server: scene {} (object {}, {} mover(s))", file.string(), sim_room->object->name,
+               scene.sim.movers.size());
 }
 
 void buildRoom(SimulatedRoom& room, const SimServerOptions& o) {

@@ -8,8 +8,10 @@
 #include "core/tag_mount.hpp"
 
 #include "core/errors.hpp"
+#include "robot_io/collision_monitor_params.hpp"
 #include "planning/map_io.hpp"
 #include "planning/planner_config.hpp"
+#include "sim/mover_config.hpp"
 #include "sim/sim_config.hpp"
 
 namespace cp::pipeline {
@@ -107,6 +109,7 @@ void loadSim(const YamlReader& sim, SimSection& s, double robot_radius) {
   s.noise = sim::readNoiseParams(sim.childOrEmpty("noise"), s.noise);
   s.render = sim::readRenderParams(sim.childOrEmpty("render"), s.render);
   if (!sim.childOrEmpty("render").has("seed")) s.render.seed = s.seed;
+  s.movers = sim::readMovers(sim);
 }
 
 }  // namespace
@@ -182,6 +185,8 @@ Scene loadScene(const std::filesystem::path& file) {
 
   s.planner = planning::plannerParamsFromYaml(r.childOrEmpty("planner"));
   s.corridor = planning::corridorOptionsFromYaml(r.childOrEmpty("corridor"));
+  s.monitor = robot_io::loadCollisionMonitorParams(r.childOrEmpty("collision_monitor"));
+  s.monitor.deceleration = s.robot.safety.max_linear_accel;
   loadSim(r.childOrEmpty("sim"), s.sim, s.robot_radius);
   if (!r.childOrEmpty("planner").has("seed")) s.planner.seed = s.sim.seed;
 

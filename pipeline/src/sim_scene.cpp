@@ -1,5 +1,8 @@
 #include "pipeline/sim_scene.hpp"
 
+#include <string>
+
+#include "core/errors.hpp"
 #include "planning/map_io.hpp"
 #include "robot_io/sim_driver.hpp"
 #include "sim/random_objects.hpp"
@@ -32,6 +35,16 @@ Pose2 bodyOriginFor(const sim::ObjectSpec& spec, const Pose2& centre_pose) {
   return {origin.x(), origin.y(), centre_pose.yaw};
 }
 
+void addSceneMovers(const Scene& scene, sim::World& world) {
+  for (std::size_t i = 0; i < scene.sim.movers.size(); ++i) {
+    try {
+      world.addMover(scene.sim.movers[i]);
+    } catch (const InputError& e) {
+      throw InputError(scene.file.string() + ": sim.movers[" + std::to_string(i) + "]: " + e.what());
+    }
+  }
+}
+
 std::unique_ptr<SimulatedRoom> makeSimulatedRoom(const Scene& scene, bool with_camera) {
   auto room = std::make_unique<SimulatedRoom>();
   room->map = planning::loadMap(scene.map);
@@ -45,6 +58,7 @@ std::unique_ptr<SimulatedRoom> makeSimulatedRoom(const Scene& scene, bool with_c
   }
   room->world = std::make_unique<sim::World>(scene.sim.world, *room->object, &room->map, scene.sim.robot_start,
                                              bodyOriginFor(*room->object, scene.sim.object_start), scene.sim.seed);
+  addSceneMovers(scene, *room->world);
   if (with_camera && scene.onboardCamera()) {
     const CameraSection& c = *scene.onboardCamera();
     room->onboard = std::make_unique<sim::OnboardRenderer>(loadCameraIntrinsics(c.intrinsics), c.robotToOptical(),
@@ -69,7 +83,8 @@ std::unique_ptr<robot_io::Driver> worldDriver(sim::World& world) {
         const auto o = world.odometry();
         return robot_io::Odometry{o[0], o[1], o[2], o[3], o[4], o[5], static_cast<long>(o[6]), world.time()};
       },
-      [&world] { return world.bumper(); });
+      [&world] { return world.bumper(); },
+      [&world] { return robot_io::RangeScan{world.rangeReadings(), world.time()}; });
 }
 
 }  // namespace cp::pipeline

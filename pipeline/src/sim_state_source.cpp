@@ -23,6 +23,28 @@ void SimStateSource::truth(TickState& out) const {
   out.true_object = world_.objectCentre();
 }
 
+void SimStateSource::movers(TickState& out) {
+  const double now = world_.time();
+  MoverPicture& m = out.movers;
+  m.ranges = world_.rangeReadings();
+  m.ranges_stamp = now;
+  m.bumper = world_.bumperPressed();
+  m.movers.clear();
+  if (!sensing_) return;  // vision: movers are for the camera to find
+  const std::vector<sim::MoverState> truth = world_.movers();
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    MovingObstacle o;
+    o.id = static_cast<int>(i);
+    o.position = truth[i].position;
+    if (mover_sigma_ > 0.0)
+      o.position += Vec2(mover_rng_.normal(mover_sigma_), mover_rng_.normal(mover_sigma_));
+    o.velocity = truth[i].velocity;
+    o.radius = truth[i].radius;
+    o.stamp = now;
+    m.movers.push_back(o);
+  }
+}
+
 void SimStateSource::record(const std::string& mount, const cv::Mat& frame, double stamp) {
   if (!recorder_) return;
   if (const int i = recorder_->cameraIndex(mount); i >= 0) recorder_->recordFrame(static_cast<std::size_t>(i), frame, stamp);
@@ -33,6 +55,7 @@ bool SimStateSource::next(TickState& out) {
   first_ = false;
   const double now = world_.time();
   truth(out);
+  movers(out);
   out.times = StageTimes{};
   if (sensing_) {
     const double t0 = monotonicNow();

@@ -117,3 +117,48 @@ TEST(SceneRanges, AGoalOffTheMapNamesTheFileTheKeyAndTheMap) {
   }
   EXPECT_NO_THROW(requireGoalOnMap(Vec2(5.2, 3.9), std::string(CP_SOURCE_DIR) + "/data/maps/room.yaml", "--goal"));
 }
+
+TEST(SceneRanges, SimMoversLoadAndEveryBadValueNamesItsKey) {
+  const std::string movers =
+      "  seed: 1\n  movers:\n"
+      "    - {kind: person, radius: 0.25, start: [3.0, 3.0], start_delay: 1.5, loop: true,\n"
+      "       route: [{x: 4.0, y: 3.0, speed: 1.2, pause: 2}, {x: 3.0, y: 3.0}]}\n"
+      "    - {kind: robot, start: [5.0, 1.0]}\n";
+  EXPECT_EQ(errorWith("movers_ok", "  seed: 1", movers), "");
+  {
+    std::string text = embedded();
+    text.replace(text.find("  seed: 1"), 9, movers);
+    const std::filesystem::path file = std::filesystem::path(CP_SOURCE_DIR) / "data" / "test_ranges_movers_load.yaml";
+    std::ofstream(file) << text;
+    const Scene s = loadScene(file);
+    std::filesystem::remove(file);
+    ASSERT_EQ(s.sim.movers.size(), 2u);
+    const sim::MoverSpec& p = s.sim.movers[0];
+    EXPECT_EQ(p.kind, sim::MoverKind::Person);
+    EXPECT_DOUBLE_EQ(p.start_delay_s, 1.5);
+    EXPECT_TRUE(p.loop);
+    ASSERT_EQ(p.route.size(), 2u);
+    EXPECT_DOUBLE_EQ(p.route[0].speed, 1.2);
+    EXPECT_DOUBLE_EQ(p.route[0].pause_s, 2.0);
+    EXPECT_DOUBLE_EQ(p.route[1].position.x(), 3.0);
+    EXPECT_EQ(s.sim.movers[1].kind, sim::MoverKind::Robot);
+    EXPECT_TRUE(s.sim.movers[1].route.empty());
+  }
+  const Case cases[] = {
+      {"mover_speed", "  seed: 1", "  seed: 1\n  movers: [{start: [3, 3], route: [{x: 4, y: 3, speed: 9}]}]",
+       "sim.movers[0].route[0].speed"},
+      {"mover_kind", "  seed: 1", "  seed: 1\n  movers: [{kind: ghost, start: [3, 3]}]", "sim.movers[0].kind"},
+      {"mover_radius", "  seed: 1", "  seed: 1\n  movers: [{radius: .nan, start: [3, 3]}]", "sim.movers[0].radius"},
+      {"mover_start", "  seed: 1", "  seed: 1\n  movers: [{start: [3]}]", "sim.movers[0].start"},
+      {"mover_no_start", "  seed: 1", "  seed: 1\n  movers: [{radius: 0.2}]", "sim.movers[0].start"},
+      {"mover_pause", "  seed: 1", "  seed: 1\n  movers: [{start: [3, 3], route: [{x: 4, y: 3, pause: -1}]}]",
+       "sim.movers[0].route[0].pause"},
+      {"mover_loop", "  seed: 1", "  seed: 1\n  movers: [{start: [3, 3], loop: true}]", "sim.movers[0].loop"},
+      {"mover_typo", "  seed: 1", "  seed: 1\n  movers: [{start: [3, 3], sped: 1}]", "sim.movers[0].sped"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const std::string e = errorWith(c.name, c.from, c.to);
+    EXPECT_NE(e.find(std::string("test_ranges_") + c.name + ".yaml: " + c.key + ":"), std::string::npos) << e;
+  }
+}

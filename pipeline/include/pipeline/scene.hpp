@@ -18,6 +18,7 @@
 #include "perception/tag_layout.hpp"
 #include "planning/corridor_builder.hpp"
 #include "planning/planner.hpp"
+#include "robot_io/collision_monitor.hpp"
 #include "robot_io/robot_config.hpp"
 #include "sim/overhead_renderer.hpp"
 #include "sim/sensing.hpp"
@@ -77,6 +78,7 @@ struct SimSection {
   sim::WorldParams world;                     ///< sim.world: physics (robot radius from robot.radius)
   sim::NoiseParams noise;                     ///< sim.noise: the noisy sensing model
   sim::RenderParams render;                   ///< sim.render: the rendered camera
+  std::vector<sim::MoverSpec> movers;         ///< sim.movers: people and robots walking routes
 };
 
 struct Scene {
@@ -100,6 +102,8 @@ struct Scene {
   control::SkillParams skill;
   planning::PlannerParams planner;
   planning::CorridorOptions corridor;
+  /// collision_monitor: (docs/formats.md); its deceleration is robot.safety.max_linear_accel.
+  robot_io::CollisionMonitorParams monitor;
   SimSection sim;
 
   /// The overhead / onboard camera, or nullptr when the scene has none.

@@ -34,11 +34,17 @@ struct SimulatedRoom {
   std::unique_ptr<sim::OnboardRenderer> onboard;    ///< the camera on the robot; likewise
 };
 
-/// Loads the scene's map and object set and builds its world (and, when
+/// Puts the scene's sim.movers into `world` (every mode that builds a world
+/// from a scene). Throws cp::InputError naming the scene file and the mover
+/// when one cannot stand where it starts (on the robot or the object).
+void addSceneMovers(const Scene& scene, sim::World& world);
+
+/// Loads the scene's map and object set and builds its world (with its movers) (and, when
 /// `with_camera`, the scene's cameras: overhead, onboard or both).
 std::unique_ptr<SimulatedRoom> makeSimulatedRoom(const Scene& scene, bool with_camera);
 
-/// A driver whose commands move `world`'s robot and whose odometry is the world's.
+/// A driver whose commands move `world`'s robot and whose odometry, bumper
+/// and distance sensors are the world's (stamped with the world's time).
 std::unique_ptr<robot_io::Driver> worldDriver(sim::World& world);
 
 }  // namespace cp::pipeline

@@ -3,7 +3,11 @@
 // tick steps the physics by one control period (applying the command the
 // driver set), then senses — perfectly, through the noise model, or through
 // the rendered cameras (overhead, onboard or both) and the real perception
-// ("vision").
+// ("vision"). Every tick also carries the movers' picture (TickState::movers):
+// the robot's distance sensors and bumper from the world, and with perfect or
+// noisy sensing the movers' ground truth (vision leaves the movers to be seen
+// in the frames: none here).
+#include <cstdint>
 #include <deque>
 #include <functional>
 #include <memory>
@@ -15,6 +19,7 @@
 #include "pipeline/vision_tracker.hpp"
 #include "sim/onboard_renderer.hpp"
 #include "sim/overhead_renderer.hpp"
+#include "sim/random.hpp"
 #include "sim/sensing.hpp"
 #include "sim/world.hpp"
 
@@ -50,6 +55,13 @@ class SimStateSource : public StateSource {
   /// Test hook: while it returns true for the world's time, the onboard view
   /// is blanked (the object and every tag out of sight).
   void setOnboardBlackout(std::function<bool(double)> blackout) { blackout_ = std::move(blackout); }
+  /// Perfect or noisy sensing: white noise (m, 1-sigma per axis, seeded) on
+  /// the movers' positions, like the noise model puts on the object's
+  /// (sim.noise.position_sigma). 0 (the default): their true positions.
+  void setMoverNoise(double position_sigma, std::uint64_t seed) {
+    mover_sigma_ = position_sigma;
+    mover_rng_ = sim::Rng(seed);
+  }
 
   bool next(TickState& out) override;
   bool settle(double seconds, TickState& out) override;
@@ -76,6 +88,8 @@ class SimStateSource : public StateSource {
     cv::Mat last;  ///< the last view that arrived (the tick's picture between frames)
   };
   void truth(TickState& out) const;
+  /// The distance sensors and bumper, and (sensing modes) the movers.
+  void movers(TickState& out);
   void record(const std::string& mount, const cv::Mat& frame, double stamp);
   /// Hands the tracker every frame of `line` that has arrived by `now`, oldest
   /// first; false when none had.
@@ -93,6 +107,8 @@ class SimStateSource : public StateSource {
   DelayLine overhead_, onboard_view_;
   VisionTracker* tracker_ = nullptr;
   Recorder* recorder_ = nullptr;
+  double mover_sigma_ = 0.0;
+  sim::Rng mover_rng_{1};
 };
 
 }  // namespace cp::pipeline
