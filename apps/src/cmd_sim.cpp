@@ -4,6 +4,7 @@
 #include "core/errors.hpp"
 #include "pipeline/live_push.hpp"
 #include "pipeline/sim_push.hpp"
+#include "pipeline/wall_clock_pacer.hpp"
 
 namespace cp::app {
 namespace {
@@ -16,7 +17,15 @@ struct SimCliOptions {
   std::string robot_url;
   std::string record;  ///< "" (not asked), compressed or lossless
   std::string camera;  ///< demo: "" | overhead | onboard | both (which embedded scene)
+  double speed = -1.0; ///< --speed; negative: not given (1 with --ui, else 0)
 };
+
+/// Simulated seconds per wall second: --speed, else real time for an
+/// operator watching the console and as fast as possible otherwise.
+double simSpeed(const SimCliOptions& o) {
+  if (o.speed >= 0.0) return o.speed;
+  return o.run.run.console.address.empty() ? 0.0 : 1.0;
+}
 
 /// The scene file: --config, else the embedded scene of the demo's --camera.
 std::filesystem::path scenePath(const SimCliOptions& o) {
@@ -41,6 +50,10 @@ int runSim(const SimCliOptions& o, const std::string& name) {
     pipeline::requireGoalOnMap(*scene.goal, scene.map, "--goal");
   }
   if (o.run.run.console.hold && o.run.run.console.address.empty()) throw InputError("--hold: needs --ui");
+  if (o.run.run.console.linger_s >= 0.0 && o.run.run.console.address.empty())
+    throw InputError("--ui-linger: needs --ui");
+  if (o.speed >= 0.0 && !o.robot_url.empty())
+    throw InputError("--speed: paces the in-process world; a sim-server (--robot-url) keeps its own clock");
   pipeline::RunOptions run = o.run.run;
   run.headless = o.common.headless || name == "demo";
   run.overlay_video = !o.no_video;
@@ -56,6 +69,8 @@ int runSim(const SimCliOptions& o, const std::string& name) {
     live.record = recordCodec(o);
     return pipeline::runLivePush(scene, live, out);
   }
+  pipeline::WallClockPacer pacer(simSpeed(o));
+  run.observers.push_back(&pacer);
   pipeline::SimRunOptions sim = o.run;
   sim.run = run;
   sim.record = recordCodec(o);
@@ -75,6 +90,10 @@ void addSimOptions(CLI::App* cmd, SimCliOptions& o) {
       ->expected(0, 1)
       ->default_str("compressed");
   cmd->add_flag("--no-video", o.no_video, "do not write overlay.mp4");
+  cmd->add_option("--speed", o.speed,
+                  "simulated seconds per wall second: 1 = real time (the default with --ui), 0 = as fast as "
+                  "possible (the default without)")
+      ->check(finiteInRange(0.0, 1000.0));
   cmd->add_option("--robot-url", o.robot_url, "drive a running sim-server over HTTP instead of the in-process world");
   addConsoleOptions(*cmd, o.run.run.console);
 }

@@ -24,6 +24,10 @@ void addConsoleOptions(CLI::App& cmd, pipeline::ConsoleSetup& c) {
                  "serve the operator's console at [HOST:]PORT (HOST 127.0.0.1 unless given; 0 = any free port)");
   cmd.add_option("--ui-token", c.token, "token every console request must carry (required for a non-loopback HOST)");
   cmd.add_flag("--hold", c.hold, "with --ui: wait for Start on the console (a goal may be clicked first)");
+  cmd.add_option("--ui-linger", c.linger_s,
+                 "with --ui: seconds the console stays up after the push ended, for review (Ctrl-C ends it; "
+                 "default 60 when stdin is a terminal, else 0)")
+      ->check(finiteInRange(0.0, 86400.0));
 }
 
 namespace {

@@ -3,11 +3,20 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
-#include <cstdio>
+#include <unistd.h>
 
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "console_log_sink.hpp"
+#include "core/clock.hpp"
 #include "core/errors.hpp"
 #include "planning/map_io.hpp"
 #include "planning/planner.hpp"
+#include "pipeline/overlay_colours.hpp"
+#include "pipeline/push_outputs.hpp"
+#include "robot_io/stop_guard.hpp"
 
 namespace cp::pipeline {
 
@@ -27,6 +36,11 @@ ui::ConsoleOptions consoleOptions(const ConsoleSetup& setup) {
   if (o.host.empty()) throw InputError("--ui: empty HOST in '" + a + "'");
   o.token = setup.token;
   return o;
+}
+
+double consoleLinger(const ConsoleSetup& setup, bool interactive) {
+  if (setup.linger_s >= 0.0) return setup.linger_s;
+  return interactive ? 60.0 : 0.0;
 }
 
 namespace {
@@ -71,15 +85,37 @@ Console::Console(const ConsoleSetup& setup, const Scene& scene)
   server_->setScene(sceneInfo(map_, scene));
   server_->start();
   if (!setup.hold) server_->markStarted();
+  forwardWarnings([this](const ui::LogLine& line) { log(line); });
   std::printf("ui: %s\n", server_->url().c_str());
   std::fflush(stdout);
 }
 
 Console::~Console() {
+  forwardWarnings({});
+  // The push is over and the robot stopped: the console stays up for review
+  // (the end state, the summary, the plots) until the linger ends or Ctrl-C
+  // (which StopGuard turns into stopRequested(); a Ctrl-C that ended the
+  // push ends this at once too).
+  const double linger = consoleLinger(setup_, isatty(STDIN_FILENO) == 1);
+  const bool review = linger > 0.0 && !robot_io::StopGuard::stopRequested();
+  if (review) {
+    std::printf("ui: the push has ended; the console stays up at %s for %.0f s (Ctrl-C ends it)\n",
+                server_->url().c_str(), linger);
+    std::fflush(stdout);
+    const double until = monotonicNow() + linger;
+    while (monotonicNow() < until && !robot_io::StopGuard::stopRequested())
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
   // Open pages poll every 100 ms: let them see the end before the server goes
-  // (the robot was stopped before; only the exit waits).
-  server_->lingerForPages(2.0);
+  // (the robot was stopped before; only the exit waits). After a review they
+  // have; and a Ctrl-C leaves StopGuard's 3 s to exit.
+  if (!review) server_->lingerForPages(2.0);
   server_->stop();
+}
+
+void Console::watchRobot(robot_io::Driver& driver, const std::string& kind) {
+  driver_ = &driver;
+  driver_kind_ = kind;
 }
 
 void Console::bind(SessionControl& control, robot_io::SafetyLayer& safety) {
@@ -145,6 +181,17 @@ void Console::onTick(const TickRecord& tick) {
   }
   ui::TickInfo t;
   t.t = st.t - t0_;
+  // The push's clock (summary.json's time_s) starts at its first tick.
+  if (tick.out && push_t0_ < 0) push_t0_ = st.t;
+  if (tick.out) t.push_t = st.t - push_t0_;
+  if (driver_) {
+    ui::RobotLink link;
+    link.driver = driver_kind_;
+    link.state = robot_io::toString(driver_->state());
+    link.error = driver_->lastError();
+    link.bumper = driver_->bumper();
+    t.link = link;
+  }
   t.state = tick.row.state.empty() ? "waiting" : tick.row.state;
   if (!tick.out) t.state = setup_.hold && !started_ ? "holding" : "waiting";
   t.robot = st.robot;
@@ -169,16 +216,16 @@ void Console::onTick(const TickRecord& tick) {
   server_->publishTick(t);
 }
 
-void Console::onFrame(const cv::Mat& overlay, const TickRecord&) { server_->publishFrame(overlay); }
+void Console::onFrame(const cv::Mat& overlay, const TickRecord&) {
+  // The legend on a copy: the frame is the session's, shared with the others.
+  overlay.copyTo(frame_);
+  drawOverlayLegend(frame_);
+  server_->publishFrame(frame_);
+}
 
 void Console::onEnd(const SessionResult& r) {
-  server_->publishEnd({{"delivered", r.delivered},
-                       {"end_state", r.end_state},
-                       {"reason", r.reason},
-                       {"stopped_by_operator", r.stopped_by_operator},
-                       {"runtime_fault", r.runtime_fault},
-                       {"final_error_m", r.final_error_m},
-                       {"time_s", r.time_s}});
+  // Exactly what summary.json says: the page's end message reads it.
+  server_->publishEnd(summaryJson(r));
 }
 
 }  // namespace cp::pipeline

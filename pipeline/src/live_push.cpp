@@ -120,6 +120,7 @@ int runLivePush(const Scene& given, const LiveRunOptions& opts, const std::files
       if (auto lost = dm->check()) return lost;
     return odometry_watch.fault();
   });
+  run.watchRobot(*driver, scene.robot.driver);
   session.setOverlay([&tracker](cv::Mat& f, const Corridor* c, const TickState& st, const control::SkillOutput* o) {
     tracker->drawOverlay(f, c, st, o);
   });

@@ -91,24 +91,28 @@ void PushOutputs::onEnd(const SessionResult& result) {
   plots::writeActivationFigure(dir_ / "activation", trace_);
 }
 
+nlohmann::json summaryJson(const SessionResult& r) {
+  return {{"delivered", r.delivered},
+          {"pushed", r.pushed},
+          {"waited_s", r.waited_s},
+          {"corridor_violated", r.corridor_violated},
+          {"time_s", r.time_s},
+          {"robot_path_m", r.robot_path_m},
+          {"object_path_m", r.object_path_m},
+          {"final_error_m", r.final_error_m},
+          {"corridor_width_m", r.corridor_width_m},
+          {"end_state", r.end_state},
+          {"reason", r.reason},
+          {"stopped_by_operator", r.stopped_by_operator},
+          {"runtime_fault", r.runtime_fault},
+          {"ticks", r.ticks},
+          {"timing_median", timesJson(r.timing_median)},
+          {"timing_p99", timesJson(r.timing_p99)},
+          {"perception", perceptionJson(r.perception)}};
+}
+
 void writeSummaryJson(const SessionResult& r, const std::filesystem::path& file) {
-  nlohmann::json j = {{"delivered", r.delivered},
-                      {"pushed", r.pushed},
-                      {"waited_s", r.waited_s},
-                      {"corridor_violated", r.corridor_violated},
-                      {"time_s", r.time_s},
-                      {"robot_path_m", r.robot_path_m},
-                      {"object_path_m", r.object_path_m},
-                      {"final_error_m", r.final_error_m},
-                      {"corridor_width_m", r.corridor_width_m},
-                      {"end_state", r.end_state},
-                      {"reason", r.reason},
-                      {"stopped_by_operator", r.stopped_by_operator},
-                      {"runtime_fault", r.runtime_fault},
-                      {"ticks", r.ticks},
-                      {"timing_median", timesJson(r.timing_median)},
-                      {"timing_p99", timesJson(r.timing_p99)},
-                      {"perception", perceptionJson(r.perception)}};
+  const nlohmann::json j = summaryJson(r);
   try {
     writeFileAtomically(file, j.dump(2) + "\n");
   } catch (const InputError& e) {

@@ -74,6 +74,7 @@ int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::f
   // Lockstep: no clock to keep, so the videos keep every frame.
   PushRun run(opts.run, scene, out_dir, scene.sim.control_rate, WhenBehind::Wait);
   run.attach(session, safety, nullptr);
+  run.watchRobot(*driver, "simulated");
   if (tracker) {
     session.setOverlay([&tracker](cv::Mat& frame, const Corridor* c, const TickState& st,
                                   const control::SkillOutput* out) { tracker->drawOverlay(frame, c, st, out); });

@@ -11,6 +11,7 @@
 #include "core/clock.hpp"
 #include "core/errors.hpp"
 #include "perception/floor_pose.hpp"
+#include "pipeline/overlay_colours.hpp"
 #include "pipeline/recording.hpp"
 
 namespace cp::pipeline {
@@ -254,15 +255,15 @@ void VisionTracker::drawOverlay(cv::Mat& frame, const Corridor* corridor, const 
       left.push_back(path[i] + 0.5 * corridor->widthAt(i) * n);
       right.push_back(path[i] - 0.5 * corridor->widthAt(i) * n);
     }
-    polyline(left, 0.0, cv::Scalar(0, 215, 255), 2);
-    polyline(right, 0.0, cv::Scalar(0, 215, 255), 2);
-    polyline(path.points(), 0.0, cv::Scalar(40, 40, 230), 2);
+    polyline(left, 0.0, bgr(palette::kCorridorEdge), 2);
+    polyline(right, 0.0, bgr(palette::kCorridorEdge), 2);
+    polyline(path.points(), 0.0, bgr(palette::kPath), 2);
   }
-  if (st.robot_ok) circle(st.robot.position(), params_.robot_radius, layout_.robot.height, cv::Scalar(255, 140, 40));
-  if (st.object_ok) circle(st.object, st.object_radius, layout_.object.height, cv::Scalar(40, 40, 230));
+  if (st.robot_ok) circle(st.robot.position(), params_.robot_radius, layout_.robot.height, bgr(palette::kRobot));
+  if (st.object_ok) circle(st.object, st.object_radius, layout_.object.height, bgr(palette::kObject));
   if (out && isFinite(out->target)) {
     cv::Point q;
-    if (project(out->target, 0.0, st.robot, q)) cv::circle(frame, q, 7, cv::Scalar(60, 200, 60), cv::FILLED, cv::LINE_AA);
+    if (project(out->target, 0.0, st.robot, q)) cv::circle(frame, q, 7, bgr(palette::kTarget), cv::FILLED, cv::LINE_AA);
     auto arrow = [&](const Vec2& v, const cv::Scalar& colour) {
       if (!isFinite(v) || !st.robot_ok) return;
       cv::Point a, b;
@@ -270,8 +271,8 @@ void VisionTracker::drawOverlay(cv::Mat& frame, const Corridor* corridor, const 
           project(st.robot.position() + 0.4 * v, layout_.robot.height, st.robot, b))
         cv::arrowedLine(frame, a, b, colour, 2, cv::LINE_AA, 0, 0.25);
     };
-    arrow(out->v_push, cv::Scalar(60, 200, 60));
-    arrow(out->v_relocate, cv::Scalar(200, 60, 200));
+    arrow(out->v_push, bgr(palette::kTarget));
+    arrow(out->v_relocate, bgr(kRelocateArrow));
   }
   char text[200];
   if (out) {

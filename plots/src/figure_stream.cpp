@@ -7,6 +7,7 @@
 #include <mutex>
 
 #include "core/errors.hpp"
+#include "core/palette.hpp"
 
 namespace cp::plots {
 
@@ -34,24 +35,28 @@ struct Rgb {
   PLINT r, g, b;
 };
 
+// The scene's colours come from core's palette, shared with the console and
+// the camera overlay.
+constexpr Rgb rgb(palette::Rgb c) { return {c.r, c.g, c.b}; }
+
 // Colour-blind-safe hues (Tableau 10) for data, greys and yellow for the scene.
 constexpr std::array<Rgb, kInkCount> kPalette{{
     {255, 255, 255},  // background
     {0, 0, 0},        // black
-    {31, 119, 180},   // blue
-    {255, 127, 14},   // orange
-    {44, 160, 44},    // green
-    {214, 39, 40},    // red
-    {148, 103, 189},  // purple
+    rgb(palette::kRobot),   // blue: robot
+    rgb(palette::kObject),  // orange: object
+    rgb(palette::kTarget),  // green: target points
+    rgb(palette::kPath),    // red: path
+    {148, 103, 189},  // purple (series; the goal's hue too)
     {140, 86, 75},    // brown
     {227, 119, 194},  // pink
     {23, 190, 207},   // cyan
     {225, 225, 225},  // grid grey
     {190, 190, 190},  // unknown grey
     {70, 70, 70},     // obstacle
-    {255, 238, 150},  // corridor fill
-    {220, 165, 0},    // corridor edge
-    {140, 0, 0},      // dark red
+    rgb(palette::kCorridorFill),
+    rgb(palette::kCorridorEdge),
+    rgb(palette::kGoal),  // the goal
 }};
 
 std::mutex& plplotMutex() {

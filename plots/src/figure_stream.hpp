@@ -29,9 +29,11 @@ enum Ink : PLINT {
   kObstacle,
   kCorridorFill,
   kCorridorEdge,
-  kDarkRed,    // goal
+  kGoalInk,    // goal
   kInkCount
 };
+// The scene's things, in core's palette (core/palette.hpp).
+inline constexpr Ink kRobotInk = kBlue, kObjectInk = kOrange, kTargetInk = kGreen, kPathInk = kRed;
 
 /// Colours of successive series in a panel (time series, activation curves).
 Ink seriesInk(std::size_t i);

@@ -77,7 +77,7 @@ std::vector<LegendEntry> legendOf(const TrajectoryPanel& p, const Tracks& t) {
   if (firstFinite(t.rx, t.ry, false)) legend.push_back({"robot", LegendEntry::Kind::Line, kBlue});
   if (firstFinite(t.ox, t.oy, false)) legend.push_back({"object", LegendEntry::Kind::Line, kOrange});
   if (p.start) legend.push_back({"object start", LegendEntry::Kind::Symbol, kOrange, 1, 2.0, kCircle});
-  if (p.goal) legend.push_back({"goal", LegendEntry::Kind::Symbol, kDarkRed, 1, 2.0, kCross});
+  if (p.goal) legend.push_back({"goal", LegendEntry::Kind::Symbol, kGoalInk, 1, 2.0, kCross});
   return legend;
 }
 
@@ -112,7 +112,7 @@ void drawTrajectoryPanel(plstream& pls, const Cell& cell, const TrajectoryPanel&
   if (p.start) drawDisc(pls, *p.start, r_object, kOrange, 2.0);
   if (p.goal) {
     const std::vector<double> gx{p.goal->x()}, gy{p.goal->y()};
-    drawSymbols(pls, gx, gy, kDarkRed, 1.6, kCross);
+    drawSymbols(pls, gx, gy, kGoalInk, 1.6, kCross);
   }
   pls.width(1.0);
   drawFrame(pls, {p.title, "x [m]", "y [m]"}, {.grid = false});

@@ -1,5 +1,7 @@
 #include "console_json.hpp"
 
+#include "core/palette.hpp"
+
 namespace cp::ui {
 
 using nlohmann::json;
@@ -8,9 +10,26 @@ json vecJson(const Vec2& v) { return {{"x", v.x()}, {"y", v.y()}}; }
 
 static json optionalVec(const std::optional<Vec2>& v) { return v ? vecJson(*v) : json(nullptr); }
 
+static json linkJson(const std::optional<RobotLink>& link) {
+  if (!link) return nullptr;
+  return {{"driver", link->driver},
+          {"state", link->state},
+          {"error", link->error},
+          {"bumper", link->bumper ? json(*link->bumper) : json(nullptr)},
+          {"battery_v", link->battery_v}};
+}
+
+json paletteJson() {
+  return {{"robot", palette::hex(palette::kRobot)},        {"object", palette::hex(palette::kObject)},
+          {"goal", palette::hex(palette::kGoal)},          {"path", palette::hex(palette::kPath)},
+          {"corridor", palette::hex(palette::kCorridorEdge)}, {"target", palette::hex(palette::kTarget)}};
+}
+
 json tickJson(const TickInfo& k) {
   return {
       {"t", k.t},
+      {"push_t", k.push_t},
+      {"link", linkJson(k.link)},
       {"state", k.state},
       {"reason", k.reason},
       {"robot", {{"x", k.robot.x}, {"y", k.robot.y}, {"yaw", k.robot.yaw}, {"ok", k.robot_ok}}},
@@ -79,7 +98,8 @@ json sceneJson(const SceneInfo& s) {
           {"corridor", corridor},
           {"goal", optionalVec(s.goal)},
           {"robot_radius", s.robot_radius},
-          {"object_radius", s.object_radius}};
+          {"object_radius", s.object_radius},
+          {"palette", paletteJson()}};
 }
 
 }  // namespace cp::ui

@@ -11,6 +11,8 @@ namespace cp::ui {
 
 nlohmann::json vecJson(const Vec2& v);
 nlohmann::json tickJson(const TickInfo& tick);
+/// core's palette as CSS colours, by thing: the page draws with these.
+nlohmann::json paletteJson();
 /// Map geometry (not the pixels: those are /api/map.png), path, corridor edges.
 nlohmann::json sceneJson(const SceneInfo& scene);
 

@@ -596,6 +596,7 @@ void ConsoleServer::setScene(const SceneInfo& scene) { impl_->state.setScene(sce
 void ConsoleServer::publishTick(const TickInfo& tick) { impl_->state.publishTick(tick); }
 void ConsoleServer::publishFrame(const cv::Mat& overlay_bgr) { impl_->encoder.publish(overlay_bgr); }
 void ConsoleServer::publishEnd(const nlohmann::json& summary) { impl_->state.publishEnd(summary); }
+void ConsoleServer::publishLog(const LogLine& line) { impl_->state.publishLog(line, kLogLines); }
 void ConsoleServer::markStarted() { impl_->state.markStarted(); }
 
 }  // namespace cp::ui

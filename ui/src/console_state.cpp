@@ -2,6 +2,8 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <cmath>
+
 #include "console_json.hpp"
 
 namespace cp::ui {
@@ -31,6 +33,14 @@ void ConsoleState::publishEnd(const json& summary) {
   std::lock_guard lock(mutex_);
   ended_ = true;
   summary_ = summary;
+}
+
+void ConsoleState::publishLog(const LogLine& line, std::size_t capacity) {
+  std::lock_guard lock(mutex_);
+  log_.push_back(line);
+  if (latest_ && !std::isfinite(log_.back().t)) log_.back().t = latest_->t;
+  while (log_.size() > capacity) log_.pop_front();
+  ++log_next_;
 }
 
 void ConsoleState::setGoal(const Vec2& goal) {
@@ -66,6 +76,10 @@ json ConsoleState::stateJson(std::uint64_t frame_seq) const {
     out["summary"] = summary_;
     out["scene_version"] = scene_version_;
     out["history_next"] = next_seq_;
+    json log = json::array();
+    for (const LogLine& l : log_) log.push_back({{"level", l.level}, {"text", l.text}, {"t", l.t}});
+    out["log"] = std::move(log);
+    out["log_next"] = log_next_;
   }
   out["frame_seq"] = frame_seq;
   if (latest) {
@@ -130,7 +144,7 @@ json ConsoleState::historyJson(std::uint64_t since) const {
     for (std::uint64_t n = first; n < next_seq_; ++n) ticks.push_back(ring_[n % ring_.size()]);
   }
   // Columns, the shape uPlot plots directly.
-  json t = json::array(), rx = json::array(), ry = json::array(), ryaw = json::array(),
+  json t = json::array(), push_t = json::array(), rx = json::array(), ry = json::array(), ryaw = json::array(),
        ox = json::array(), oy = json::array(), tx = json::array(), ty = json::array(),
        speed = json::array(), gamma = json::array(), mu_gamma = json::array(),
        psi = json::array(), alpha = json::array(), mu_alpha = json::array(),
@@ -138,6 +152,7 @@ json ConsoleState::historyJson(std::uint64_t since) const {
   const double nan = kUnknown;
   for (const TickInfo& k : ticks) {
     t.push_back(k.t);
+    push_t.push_back(k.push_t);
     rx.push_back(k.robot_ok ? k.robot.x : nan);
     ry.push_back(k.robot_ok ? k.robot.y : nan);
     ryaw.push_back(k.robot_ok ? k.robot.yaw : nan);
@@ -157,7 +172,7 @@ json ConsoleState::historyJson(std::uint64_t since) const {
   return {{"first", first},
           {"next", next},
           {"columns",
-           {{"t", t}, {"robot_x", rx}, {"robot_y", ry}, {"robot_yaw", ryaw},
+           {{"t", t}, {"push_t", push_t}, {"robot_x", rx}, {"robot_y", ry}, {"robot_yaw", ryaw},
             {"object_x", ox}, {"object_y", oy}, {"target_x", tx}, {"target_y", ty},
             {"speed", speed}, {"gamma", gamma}, {"mu_gamma", mu_gamma}, {"psi_push", psi},
             {"alpha", alpha}, {"mu_alpha", mu_alpha}, {"sigma_alpha", sigma_alpha},

@@ -3,6 +3,7 @@
 // only copy values in; readers (server threads) build JSON from a copy taken
 // under the lock, so the loop never waits for serialisation.
 #include <cstdint>
+#include <deque>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -21,6 +22,8 @@ class ConsoleState {
   void setScene(const SceneInfo& scene);
   void publishTick(const TickInfo& tick);
   void publishEnd(const nlohmann::json& summary);
+  /// Keeps the last `capacity` lines (ConsoleServer::kLogLines).
+  void publishLog(const LogLine& line, std::size_t capacity);
   void setGoal(const Vec2& goal);
   void markStarted();
   void markStopped();
@@ -42,6 +45,8 @@ class ConsoleState {
   bool started_ = false, stopped_ = false, ended_ = false;
   nlohmann::json summary_;
   std::optional<TickInfo> latest_;
+  std::deque<LogLine> log_;
+  std::uint64_t log_next_ = 0;  ///< lines logged in all (the page tells new from seen)
   // Ring of the last ticks; tick number n lives at n % capacity.
   std::vector<TickInfo> ring_;
   std::uint64_t next_seq_ = 0;

@@ -43,7 +43,7 @@ function goalMessage(message, kind) {
 }
 
 // ---- history (plots and trails) ----
-const COLUMNS = ['t', 'robot_x', 'robot_y', 'robot_yaw', 'object_x', 'object_y', 'target_x', 'target_y',
+const COLUMNS = ['t', 'push_t', 'robot_x', 'robot_y', 'robot_yaw', 'object_x', 'object_y', 'target_x', 'target_y',
   'speed', 'gamma', 'mu_gamma', 'psi_push', 'alpha', 'mu_alpha', 'sigma_alpha', 'state'];
 const ticks = { next: 0, cols: Object.fromEntries(COLUMNS.map(c => [c, []])) };
 
@@ -91,24 +91,104 @@ function showTimings(t) {
       <span class="num">${fmt(r.now)}</span><span class="num dim">${fmt(r.mean)}</span><span class="num dim">${fmt(r.max)}</span></div>`).join('');
 }
 
+// The end message: what summary.json says (the console is given the same).
+function endText(sum) {
+  const num = (v, d, unit) => (Number.isFinite(v) ? `${v.toFixed(d)} ${unit}` : 'unknown');
+  const head = sum.delivered ? 'Delivered' : 'Not delivered';
+  const parts = [`end state ${sum.end_state}${sum.reason ? ` (${sum.reason})` : ''}`];
+  if (sum.pushed) {
+    parts.push(`final error ${num(sum.final_error_m, 3, 'm')}`, `push time ${num(sum.time_s, 1, 's')}`);
+  } else {
+    parts.push(`no push (ended after ${num(sum.waited_s, 1, 's')} of waiting)`,
+      Number.isFinite(sum.final_error_m) ? `the object ${num(sum.final_error_m, 2, 'm')} from the goal` : 'the object never seen');
+  }
+  if (sum.corridor_violated) parts.push('corridor violated');
+  if (sum.stopped_by_operator) parts.push('stopped by the operator');
+  if (sum.runtime_fault) parts.push('runtime fault');
+  return { head, detail: parts.join(' · '), ok: !!sum.delivered };
+}
+
+function showEnd(s) {
+  const el = $('end-message');
+  if (!s.ended || !s.summary) { el.hidden = true; return; }
+  const e = endText(s.summary);
+  el.hidden = false;
+  el.className = `end-message ${e.ok ? 'ok' : 'bad'}`;
+  el.innerHTML = '';
+  const head = document.createElement('span');
+  head.textContent = `Run ended: ${e.head}`;
+  const detail = document.createElement('span');
+  detail.className = 'detail';
+  detail.textContent = e.detail;
+  el.append(head, detail);
+}
+
+function showLink(l) {
+  const link = $('ro-link');
+  if (!l) {
+    link.textContent = 'no robot driven (replay)';
+    link.className = '';
+    $('ro-bumper').textContent = '–';
+    $('ro-battery').textContent = '–';
+    return;
+  }
+  link.textContent = `${l.state} (${l.driver})${l.error ? `: ${l.error}` : ''}`;
+  link.className = `link-${l.state}`;
+  $('ro-bumper').textContent = l.bumper == null ? 'not reported' : l.bumper ? 'PRESSED' : 'released';
+  $('ro-battery').textContent = Number.isFinite(l.battery_v) ? `${l.battery_v.toFixed(1)} V` : 'not reported by the driver';
+}
+
+let logShown = -1;
+function showLog(s) {
+  if (!Array.isArray(s.log) || s.log_next === logShown) return;
+  logShown = s.log_next;
+  const el = $('log');
+  el.innerHTML = '';
+  if (!s.log.length) {
+    const none = document.createElement('div');
+    none.className = 'dim';
+    none.textContent = 'no warnings';
+    el.append(none);
+  }
+  for (const l of s.log) {
+    const row = document.createElement('div');
+    row.className = `line ${l.level}`;
+    const t = document.createElement('span');
+    t.className = 't';
+    t.textContent = Number.isFinite(l.t) ? `${l.t.toFixed(1)} s` : 'start';
+    const text = document.createElement('span');
+    text.textContent = `${l.level}: ${l.text}`;
+    row.append(t, text);
+    el.append(row);
+  }
+  $('log-count').textContent = `${s.log_next} warning or error line${s.log_next === 1 ? '' : 's'} of the app`;
+  el.scrollTop = el.scrollHeight;
+}
+
 function showState(s) {
   const badge = $('state-badge');
   const name = s.state || 'waiting';
   badge.textContent = s.stopped && !['stopped', 'done', 'failed'].includes(name) ? `${name} · stop sent` : name;
   badge.className = `badge state-${name.replace(/[^a-z_]/g, '')}`;
   $('state-reason').textContent = s.reason || '';
-  $('clock').textContent = fmt(s.t, 1);
+  // The push's clock once it runs (summary.json's time_s), the session's before.
+  const pushing = Number.isFinite(s.push_t);
+  $('clock-label').textContent = pushing ? 'push t' : 'waiting t';
+  $('clock').textContent = fmt(pushing ? s.push_t : s.t, 1);
   const r = s.robot, o = s.object;
-  $('ro-robot').textContent = r ? `x ${fmt(r.x)}  y ${fmt(r.y)}  yaw ${fmt(r.yaw)}${r.ok ? '' : '  (lost)'}` : '–';
-  $('ro-object').textContent = o ? `x ${fmt(o.x)}  y ${fmt(o.y)}  r ${fmt(o.radius, 3)}${o.ok ? '' : '  (lost)'}` : '–';
-  $('ro-target').textContent = s.target ? `x ${fmt(s.target.x)}  y ${fmt(s.target.y)}` : '–';
-  $('ro-goal').textContent = s.goal ? `x ${fmt(s.goal.x)}  y ${fmt(s.goal.y)}` : '–';
+  $('ro-robot').textContent = r ? `x ${fmt(r.x)} m  y ${fmt(r.y)} m  yaw ${fmt(r.yaw)} rad${r.ok ? '' : '  (lost)'}` : '–';
+  $('ro-object').textContent = o ? `x ${fmt(o.x)} m  y ${fmt(o.y)} m  r ${fmt(o.radius, 3)} m${o.ok ? '' : '  (lost)'}` : '–';
+  $('ro-target').textContent = s.target ? `x ${fmt(s.target.x)} m  y ${fmt(s.target.y)} m` : '–';
+  $('ro-goal').textContent = s.goal ? `x ${fmt(s.goal.x)} m  y ${fmt(s.goal.y)} m` : '–';
   const c = s.command;
-  $('ro-command').textContent = c ? `vx ${fmt(c.vx, 3)}  vy ${fmt(c.vy, 3)}  wz ${fmt(c.wz, 3)}` : '–';
+  $('ro-command').textContent = c ? `vx ${fmt(c.vx, 3)} m/s  vy ${fmt(c.vy, 3)} m/s  wz ${fmt(c.wz, 3)} rad/s` : '–';
   $('ro-speed').textContent = `${fmt(s.speed, 3)} m/s`;
-  $('ro-gamma').textContent = `${fmt(s.gamma, 3)} / ${fmt(s.mu_gamma, 3)}`;
-  $('ro-alpha').textContent = `${fmt(s.alpha, 3)} / ${fmt(s.mu_alpha, 3)} / ${fmt(s.sigma_alpha, 3)}`;
-  $('ro-psi').textContent = fmt(s.psi_push, 3);
+  $('ro-gamma').textContent = `${fmt(s.gamma, 3)} / ${fmt(s.mu_gamma, 3)} rad`;
+  $('ro-alpha').textContent = `${fmt(s.alpha, 3)} / ${fmt(s.mu_alpha, 3)} / ${fmt(s.sigma_alpha, 3)} rad`;
+  $('ro-psi').textContent = `${fmt(s.psi_push, 3)} (0..1)`;
+  if ('link' in s) showLink(s.link);
+  showLog(s);
+  showEnd(s);
   showTimings(s.timings);
   $('start-btn').disabled = !!(s.started || s.ended || s.stopped);
   $('start-btn').textContent = s.started ? 'Started' : 'Start';
@@ -183,12 +263,25 @@ async function loadScene() {
     await image.decode();
   }
   mapView.setScene(scene, image);
+  // The scene's colours for the legend, from the same palette as the map.
+  if (scene.palette) {
+    for (const [thing, colour] of Object.entries(scene.palette)) document.documentElement.style.setProperty(`--c-${thing}`, colour);
+  }
   sceneVersion = scene.version;
 }
 
 let videoSeq = 0;
-function updateVideo(frameSeq) {
+let stillShown = false;
+function updateVideo(frameSeq, ended) {
   const img = $('video');
+  // After the end the stream stops: the last frame as a still, for review.
+  if (ended && frameSeq > 0 && !stillShown) {
+    stillShown = true;
+    img.src = `/api/frame.jpg?seq=${frameSeq}` + (TOKEN ? `&token=${encodeURIComponent(TOKEN)}` : '');
+    $('video-status').textContent = `last frame ${frameSeq}`;
+    return;
+  }
+  if (stillShown) return;
   if (frameSeq > 0 && !img.getAttribute('src')) {
     img.src = '/video.mjpg' + (TOKEN ? `?token=${encodeURIComponent(TOKEN)}` : '');
   }
@@ -208,7 +301,7 @@ async function pollState() {
     if (s.scene_version !== sceneVersion) await loadScene();
     showState(s);
     mapView.setState(s);
-    updateVideo(s.frame_seq);
+    updateVideo(s.frame_seq, s.ended);
   } catch (e) {
     setConnection(false, 'connection lost');
   } finally {

@@ -2,6 +2,9 @@
 // occupancy map, the corridor, the path, trails, the robot and object discs,
 // the target point and the goal. Click sets the goal; drag pans; wheel zooms.
 
+// The scene's colours (robot, object, goal, path, corridor, target) are
+// replaced by the server's palette (/api/scene "palette", core/palette.hpp),
+// the one the figures and the video overlay use; these stand until it came.
 const COLORS = {
   background: '#14181d',
   free: [38, 44, 51],
@@ -59,6 +62,11 @@ export class MapView {
 
   setScene(scene, mapImage) {
     this.scene = scene;
+    const p = scene.palette;
+    if (p) {
+      Object.assign(COLORS, { robot: p.robot, object: p.object, goal: p.goal, path: p.path, target: p.target,
+        command: p.robot, corridorEdge: p.corridor, corridorFill: p.corridor + '26' });
+    }
     this.mapCanvas = mapImage ? recolourMap(mapImage) : null;
     if (!this.userMoved) this.view = null;
     this.dirty = true;
@@ -188,7 +196,39 @@ export class MapView {
     const goal = (this.state && this.state.goal) || (s && s.goal);
     if (goal) this.drawGoal(goal);
     this.drawLive();
+    this.drawAxes();
     this.drawScaleBar();
+  }
+
+  // The world frame: x and y arrows (1 m) at the origin, or at the lower left
+  // corner when the origin is out of view, and metre labels on the grid
+  // lines along the bottom and left edges.
+  drawAxes() {
+    const g = this.ctx;
+    const [wx0, wy1] = this.toWorld(0, 0);
+    const [wx1, wy0] = this.toWorld(this.cssW, this.cssH);
+    const step = this.view.scale > 25 ? 1 : 5;
+    g.fillStyle = '#8b949e';
+    g.font = '10px system-ui, sans-serif';
+    for (let x = Math.ceil(wx0 / step) * step; x <= wx1; x += step) {
+      const [px] = this.toPx(x, 0);
+      if (px > 40) g.fillText(`${x} m`, px + 2, this.cssH - 30);
+    }
+    for (let y = Math.ceil(wy0 / step) * step; y <= wy1; y += step) {
+      const [, py] = this.toPx(0, y);
+      if (py < this.cssH - 40) g.fillText(`${y} m`, 3, py - 2);
+    }
+    let [ox, oy] = this.toPx(0, 0);
+    const inView = ox > 10 && ox < this.cssW - 40 && oy > 40 && oy < this.cssH - 10;
+    if (!inView) { ox = this.cssW - 60; oy = this.cssH - 40; }
+    const len = Math.max(24, Math.min(60, this.view.scale));
+    this.arrow(ox, oy, ox + len, oy, '#e6edf3');
+    this.arrow(ox, oy, ox, oy - len, '#e6edf3');
+    g.fillStyle = '#e6edf3';
+    g.font = '600 11px system-ui, sans-serif';
+    g.fillText('x', ox + len + 4, oy + 4);
+    g.fillText('y', ox - 3, oy - len - 5);
+    if (inView) g.fillText('0', ox - 10, oy + 12);
   }
 
   drawGrid() {

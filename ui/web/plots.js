@@ -68,15 +68,21 @@ export class Plots {
     new ResizeObserver(() => this.activation.setSize({ width: el.clientWidth, height: Math.max(160, el.clientHeight - 30) })).observe(el);
   }
 
-  // cols: the client's history columns (arrays of equal length).
+  // cols: the client's history columns (arrays of equal length). The time
+  // plots run on the push's clock (push_t, summary.json's time_s): the ticks
+  // while the session waited (holding, robot or object not seen) have none
+  // and are left out, so the plots start where the push starts.
   update(cols) {
-    const t = cols.t;
-    if (!t.length) return;
+    const keep = [];
+    for (let i = 0; i < cols.push_t.length; ++i) if (Number.isFinite(cols.push_t[i])) keep.push(i);
+    if (!keep.length) return;
     const nil = v => (v == null || !Number.isFinite(v) ? null : v);
-    this.speed.setData([t, cols.speed.map(nil)], false);
-    this.gamma.setData([t, cols.gamma.map(nil), cols.mu_gamma.map(nil)], false);
-    this.psi.setData([t, cols.psi_push.map(nil)], false);
-    this.cols = cols;
+    const pick = c => keep.map(i => nil(c[i]));
+    const t = keep.map(i => cols.push_t[i]);
+    this.speed.setData([t, pick(cols.speed)], false);
+    this.gamma.setData([t, pick(cols.gamma), pick(cols.mu_gamma)], false);
+    this.psi.setData([t, pick(cols.psi_push)], false);
+    this.cols = { ...cols, t };
     if (this.follow) this.refollow();
     this.updateActivation(cols);
   }

@@ -1,6 +1,7 @@
 #pragma once
 // Observers that show the camera with the overlay: overlay.mp4 (encoded on
-// its own thread) and the live OpenCV window (q or ESC asks for a stop).
+// its own thread, with a legend of the overlay's marks) and the live OpenCV
+// window (q or ESC asks for a stop).
 #include <atomic>
 #include <filesystem>
 
@@ -18,6 +19,7 @@ class OverlayVideo : public SessionObserver {
 
  private:
   VideoFile video_;
+  cv::Mat frame_;  ///< the overlay with the legend, reused frame to frame
 };
 
 class LiveWindow : public SessionObserver {

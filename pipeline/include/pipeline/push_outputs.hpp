@@ -5,6 +5,8 @@
 // zero command the session's stop sent (a Stop can land between a tick's
 // send and the next tick), summary.json (with the stage timings) and the
 // figures. An observer of the session.
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -37,6 +39,9 @@ class PushOutputs : public SessionObserver {
   std::optional<TelemetryRow> last_row_;
   std::optional<PlanInfo> plan_;
 };
+
+/// summary.json's content (the console's end message shows the same).
+nlohmann::json summaryJson(const SessionResult& r);
 
 /// Writes summary.json atomically (core's writeFileAtomically: a temporary
 /// file renamed over the old one). A failure is a RuntimeFault naming the file.

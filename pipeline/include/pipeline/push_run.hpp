@@ -38,6 +38,10 @@ class PushRun {
           WhenBehind when_behind);
   /// Adds the observers and the control to `session` (`fault` may be empty).
   void attach(PushSession& session, robot_io::SafetyLayer& safety, std::function<std::optional<std::string>()> fault);
+  /// The console (if any) shows `driver`'s link and bumper; `kind` names it.
+  void watchRobot(robot_io::Driver& driver, const std::string& kind) {
+    if (console_) console_->watchRobot(driver, kind);
+  }
   const PushOutputs& outputs() const { return outputs_; }
 
  private:

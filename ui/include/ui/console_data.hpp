@@ -39,9 +39,22 @@ struct StageTimings {
   double send = kUnknown;
 };
 
+/// The link to the robot as the driver sees it (robot_io::ConnectionState).
+struct RobotLink {
+  std::string driver;  ///< what drives: robotino_rest, simulated, ...
+  std::string state;   ///< connected, connecting, degraded, failed, disconnected
+  std::string error;   ///< the driver's latest error, empty since the last success
+  std::optional<bool> bumper;      ///< pressed; nullopt when not reported
+  double battery_v = kUnknown;     ///< V; unknown where the driver does not report it
+};
+
 /// One control tick, as the page plots and draws it.
 struct TickInfo {
   double t = 0.0;       ///< seconds since the session started
+  /// Seconds since the push began (the plan made, the hold released): the
+  /// clock of summary.json's time_s and of the signal plots; unknown while
+  /// the session still waits (holding, robot or object not yet seen).
+  double push_t = kUnknown;
   std::string state;    ///< approach, push, relocate, done, failed, stopped, waiting, ...
   std::string reason;   ///< why the state is what it is (free text for the operator)
   Pose2 robot;
@@ -59,6 +72,14 @@ struct TickInfo {
   double mu_alpha = kUnknown;
   double sigma_alpha = kUnknown;
   StageTimings timings;
+  std::optional<RobotLink> link;  ///< nullopt where no robot is driven (replay)
+};
+
+/// A warning or error of the app's log, for the console's log panel.
+struct LogLine {
+  std::string level;  ///< warning | error | critical
+  std::string text;
+  double t = kUnknown;  ///< the session's t of the latest tick when it was logged
 };
 
 }  // namespace cp::ui

@@ -96,7 +96,11 @@ class ConsoleServer {
   void publishTick(const TickInfo& tick);
   /// BGR overlay; newest frame wins, encoded off the caller's thread.
   void publishFrame(const cv::Mat& overlay_bgr);
+  /// The summary the push wrote (summary.json), shown as the end message.
   void publishEnd(const nlohmann::json& summary);
+  /// A warning for the log panel; the last kLogLines are kept.
+  void publishLog(const LogLine& line);
+  static constexpr std::size_t kLogLines = 200;
   /// For runs that start on their own (no --hold): the page then shows
   /// "started" without a Start click.
   void markStarted();
