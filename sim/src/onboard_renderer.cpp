@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "camera_rays.hpp"
+#include "mover_solids.hpp"
 #include "core/angles.hpp"
 #include "core/errors.hpp"
 #include "ray_render.hpp"
@@ -203,6 +204,7 @@ struct OnboardRenderer::Impl {
   std::vector<render::Prism> prisms;
   std::vector<render::Cylinder> cylinders;
   Colour object_colour{0, 0, 0};
+  std::vector<render::MoverSolid> mover_solids;  // the world's movers (no tags)
   Vec2 object_centre = Vec2::Zero();
   double object_radius = 0.0, object_height = 0.0;
   // The fast path's culling: the walls from `faces` (the camera below the
@@ -241,7 +243,7 @@ struct OnboardRenderer::Impl {
   }
 
   // Sets the camera and the object at these poses.
-  void place(const World& world, const Pose2& robot, const Pose2& body) {
+  void place(const World& world, const Pose2& robot, const Pose2& body, double mover_dt = 0.0) {
     const Eigen::Isometry3d T_world_optical = onFloor(robot) * T_robot_optical;
     R = T_world_optical.linear();
     C = T_world_optical.translation();
@@ -253,6 +255,9 @@ struct OnboardRenderer::Impl {
     render::placeObjectSolids(spec, body, object_height, prisms, cylinders);
     const auto& rgb = spec.colour_rgb;
     object_colour = {static_cast<float>(rgb[2]), static_cast<float>(rgb[1]), static_cast<float>(rgb[0])};
+    std::vector<MoverState> movers = world.movers();
+    for (MoverState& m : movers) m.position += mover_dt * m.velocity;
+    mover_solids = render::placeMoverSolids(movers, render::toColour(params.robot_bgr), 1e9);
     object_centre = body.transformToWorld(spec.bounding_centre);
     object_radius = spec.bounding_radius;
     const Eigen::Isometry3d T_obj = objectFrame(spec, body);
@@ -522,6 +527,18 @@ struct OnboardRenderer::Impl {
       s.key = kKeyObject + (top ? 0 : 1);
       s.bgr = top ? object_colour : render::scaled(object_colour, faceShade(obj.normal));
     }
+    if (!mover_solids.empty()) {
+      Colour colour{0, 0, 0};
+      int part = 0;
+      const RayHit m = render::intersectMovers(mover_solids, C, d, colour, part);
+      if (m.s < best) {
+        best = m.s;
+        const bool top = m.face == Face::Top;
+        // Keys below -1 (never a tag's, never "nothing"), one per surface.
+        s.key = -2 - (2 * part + (top ? 0 : 1));
+        s.bgr = top ? colour : render::scaled(colour, faceShade(m.normal));
+      }
+    }
     // The nearest tag on (or in front of) that surface.
     double tag_s = best + kDecalTolerance;
     auto tag = [&](std::size_t i) {
@@ -673,7 +690,7 @@ cv::Mat OnboardRenderer::Impl::render(const World& world, bool reference) {
   cv::Mat acc = cv::Mat::zeros(clean.size(), CV_32FC3);
   for (int k = 0; k < subframes; ++k) {
     const double dt = (static_cast<double>(k) / (subframes - 1) - 0.5) * T;
-    r.place(world, at(robot, vr_world, vr.wz, dt), at(body, Vec2(vo.vx, vo.vy), vo.wz, dt));
+    r.place(world, at(robot, vr_world, vr.wz, dt), at(body, Vec2(vo.vx, vo.vy), vo.wz, dt), dt);
     r.renderInto(clean, reference);
     cv::accumulate(clean, acc);
   }

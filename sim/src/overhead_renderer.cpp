@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "camera_rays.hpp"
+#include "mover_solids.hpp"
 #include "ray_render.hpp"
 #include "core/angles.hpp"
 #include "core/errors.hpp"
@@ -75,6 +76,8 @@ struct OverheadRenderer::Impl {
   std::vector<Prism> object_prisms;
   std::vector<Cylinder> object_cylinders;
   Colour object_colour{0, 0, 0};
+  std::vector<render::MoverSolid> mover_solids;
+  std::vector<cv::Rect> mover_boxes;
 
   Impl(const CameraIntrinsics& c, const Eigen::Isometry3d& T) : cam(c), rays(c), R(T.rotation()), C(T.translation()) {}
 
@@ -126,6 +129,17 @@ struct OverheadRenderer::Impl {
       if (h.s < best.s) {
         best = h;
         which = 2;
+      }
+    }
+    Colour mover_colour{0, 0, 0};
+    int mover_part = -1;
+    if (!mover_solids.empty()) {
+      const RayHit h = render::intersectMovers(mover_solids, C, d, mover_colour, mover_part);
+      if (h.s < best.s) {
+        // Movers carry no tag: a top face or a shaded side.
+        s.key = 1000 + 10 * mover_part + (h.face == Face::Side ? 1 : 0);
+        s.bgr = h.face == Face::Side ? scaled(mover_colour, render::sideShade(h.normal)) : mover_colour;
+        return s;
       }
     }
     if (which < 0) return s;
@@ -200,9 +214,10 @@ struct OverheadRenderer::Impl {
     background_map = map;
   }
 
-  // Sets the dynamic scene (robot, object, their tags) at the given poses;
-  // returns the pixel box that shows it.
-  cv::Rect placeDynamic(const World& world, const Pose2& robot, const Pose2& obj) {
+  // Sets the dynamic scene (robot, object, their tags) at the given poses,
+  // the movers `mover_dt` seconds on at their velocity; returns the pixel
+  // box that shows it.
+  cv::Rect placeDynamic(const World& world, const Pose2& robot, const Pose2& obj, double mover_dt = 0.0) {
     robot_cyl = Cylinder{robot.position(), world.params().robot_radius, scene.robot_tag.height};
     const RenderTag& rt = scene.robot_tag;
     const Vec2 rt_centre = robot.transformToWorld(rt.offset);
@@ -222,20 +237,54 @@ struct OverheadRenderer::Impl {
     const Vec2 obj_centre = obj.transformToWorld(spec.bounding_centre);
     box_robot = boxAround(circlePoints(robot.position(), world.params().robot_radius, rt.height), 3);
     box_object = boxAround(circlePoints(obj_centre, world.objectRadius(), object_height), 3);
-    return box_robot | box_object;
+    placeMovers(world, mover_dt);
+    cv::Rect all = box_robot | box_object;
+    for (const cv::Rect& b : mover_boxes) all |= b;
+    return all;
+  }
+
+  // The movers' solids and pixel boxes (kept below the camera).
+  void placeMovers(const World& world, double dt) {
+    std::vector<MoverState> movers = world.movers();
+    for (MoverState& m : movers) m.position += dt * m.velocity;
+    mover_solids = render::placeMoverSolids(movers, toColour(params.robot_bgr), 0.8 * C.z());
+    mover_boxes.clear();
+    for (const render::MoverSolid& m : mover_solids)
+      mover_boxes.push_back(boxAround(circlePoints(m.centre, m.radius, std::max(m.top.height, m.shoulders.height)), 3));
+  }
+
+  // The pixel boxes to render, none overlapping another (a pixel rendered
+  // twice would blend its edge samples with itself): the robot's and the
+  // object's (their union when they overlap, as ever) and the movers'.
+  std::vector<cv::Rect> dynamicBoxes() const {
+    std::vector<cv::Rect> boxes;
+    if ((box_robot & box_object).area() > 0) {
+      boxes.push_back(box_robot | box_object);
+    } else {
+      boxes.push_back(box_robot);
+      boxes.push_back(box_object);
+    }
+    for (const cv::Rect& b : mover_boxes)
+      if (b.area() > 0) boxes.push_back(b);
+    for (bool merged = true; merged;) {
+      merged = false;
+      for (std::size_t i = 0; i < boxes.size() && !merged; ++i)
+        for (std::size_t j = i + 1; j < boxes.size() && !merged; ++j)
+          if ((boxes[i] & boxes[j]).area() > 0) {
+            boxes[i] |= boxes[j];
+            boxes.erase(boxes.begin() + static_cast<std::ptrdiff_t>(j));
+            merged = true;
+          }
+    }
+    return boxes;
   }
 
   // Renders the dynamic scene at the given poses into `img`.
-  void renderDynamic(cv::Mat& img, const World& world, const Pose2& robot, const Pose2& obj) {
-    placeDynamic(world, robot, obj);
+  void renderDynamic(cv::Mat& img, const World& world, const Pose2& robot, const Pose2& obj, double mover_dt = 0.0) {
+    placeDynamic(world, robot, obj, mover_dt);
     auto dyn = [this](double u, double v) { return dynamicSample(u, v); };
     // Overlapping boxes are rendered once: the union when they overlap.
-    if ((box_robot & box_object).area() > 0) {
-      renderRegion(img, box_robot | box_object, dyn);
-    } else {
-      renderRegion(img, box_robot, dyn);
-      renderRegion(img, box_object, dyn);
-    }
+    for (const cv::Rect& b : dynamicBoxes()) renderRegion(img, b, dyn);
   }
 
   // Sub-frames for the motion blur: enough that a body's fastest point
@@ -246,8 +295,9 @@ struct OverheadRenderer::Impl {
     const Twist2 vr = world.robotVelocity();
     const Twist2 vo = world.objectVelocityWorld();
     const double r_obj = world.objectRadius() + (world.objectCentre() - world.objectPose().position()).norm();
-    const double speed = std::max(std::hypot(vr.vx, vr.vy) + std::abs(vr.wz) * world.params().robot_radius,
-                                  std::hypot(vo.vx, vo.vy) + std::abs(vo.wz) * r_obj);  // m/s
+    double speed = std::max(std::hypot(vr.vx, vr.vy) + std::abs(vr.wz) * world.params().robot_radius,
+                            std::hypot(vo.vx, vo.vy) + std::abs(vo.wz) * r_obj);  // m/s
+    for (const MoverState& m : world.movers()) speed = std::max(speed, m.velocity.norm());
     const double top = std::max(scene.robot_tag.height, world.object().height);
     const double px_per_m = std::max(cam.fx(), cam.fy()) / std::max(0.1, C.z() - top);
     const double motion_px = speed * T * px_per_m;
@@ -334,7 +384,8 @@ cv::Mat OverheadRenderer::render(const World& world) {
   const double T = r.params.effects.exposure_time;
   cv::Rect swept;
   for (double f : {-0.5, 0.5}) {
-    const cv::Rect b = r.placeDynamic(world, at(robot, vr_world, vr.wz, f * T), at(obj, Vec2(vo.vx, vo.vy), vo.wz, f * T));
+    const cv::Rect b =
+        r.placeDynamic(world, at(robot, vr_world, vr.wz, f * T), at(obj, Vec2(vo.vx, vo.vy), vo.wz, f * T), f * T);
     swept = swept.area() > 0 ? (swept | b) : b;
   }
   // A little room for the arc the bodies' bounding circles follow when turning.
@@ -345,7 +396,7 @@ cv::Mat OverheadRenderer::render(const World& world) {
   for (int k = 0; k < subframes; ++k) {
     const double dt = (static_cast<double>(k) / (subframes - 1) - 0.5) * T;
     r.background.copyTo(sub);
-    r.renderDynamic(sub, world, at(robot, vr_world, vr.wz, dt), at(obj, Vec2(vo.vx, vo.vy), vo.wz, dt));
+    r.renderDynamic(sub, world, at(robot, vr_world, vr.wz, dt), at(obj, Vec2(vo.vx, vo.vy), vo.wz, dt), dt);
     cv::accumulate(sub(swept), acc);
   }
   acc.convertTo(clean(swept), CV_8UC3, 1.0 / subframes);

@@ -7,8 +7,9 @@
 // tags, the map's obstacles as vertical walls of `obstacle_height` (the ray
 // marches through the occupancy grid), wall and furniture anchor tags, the
 // object as its prism with shaded sides, its face tags and its top tag, and
-// a plain background above the walls. The robot itself is not drawn: the
-// camera sits on it. Tags and edges are supersampled, so tag corners are
+// a plain background above the walls, and the world's movers without tags
+// (a person as shoulders and a darker head, a second robot as a grey disc).
+// The robot itself is not drawn: the camera sits on it. Tags and edges are supersampled, so tag corners are
 // sub-pixel exact. Then blur, seeded noise and the camera effects.
 //
 // Poses follow core/tag_mount.hpp: a tag's T_parent_tag has x towards the

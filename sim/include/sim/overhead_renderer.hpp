@@ -4,7 +4,8 @@
 // the camera model (pinhole + plumb_bob / rational distortion, exactly as
 // core::CameraIntrinsics defines it): the floor with the map's obstacle
 // footprints and the anchor tags, the robot as a cylinder and the object as a
-// prism, each with its tag on top. Pixels that show a tag or an edge of the
+// prism, each with its tag on top, and the world's movers without tags (a
+// person as shoulders and a darker head, a second robot as a grey disc). Pixels that show a tag or an edge of the
 // robot or object are supersampled, so tag corners are sub-pixel exact (the
 // bitmap is sampled through the exact plane-to-image mapping, never resampled
 // from a raster). Then blur and seeded noise, and the camera effects of
@@ -83,7 +84,8 @@ class OverheadRenderer {
   OverheadRenderer& operator=(OverheadRenderer&&) noexcept;
 
   /// BGR 8UC3, intrinsics.width x height: the view of `world` now (its map's
-  /// obstacles, the anchors, the robot, the object), blurred and noisy.
+  /// obstacles, the anchors, the robot, the object, the movers), blurred
+  /// and noisy. Without movers, the same image as before movers existed.
   cv::Mat render(const World& world);
   /// The same view without robot and object, with blur and noise, for
   /// background models. Uses the map of the last render() or setMap().
