@@ -270,3 +270,32 @@ TEST(WorldBackend, ACameraFrameIsServedItsLatencyAfterItsExposureOnTheSimulatedC
   std::printf("[measured] /overhead.mjpg with 0.3 s latency: %d parts\n", parts);
   EXPECT_GE(parts, 3);
 }
+
+// sim-server's overhead camera draws the world's movers: a person standing
+// under the camera shows its dark head in /overhead.jpg.
+TEST(WorldBackend, TheServedOverheadCameraShowsAMover) {
+  cp::sim::World world({}, farBox(), nullptr, {0.0, 0.0, 0.0}, {3.0, 3.0, 0.0}, 7);
+  world.addMover(moverAt({1.0, 0.0}));
+  cp::sim::RenderParams rp;
+  rp.noise_sigma = 0.0;
+  cp::sim::OverheadRenderer renderer(cp::CameraIntrinsics::fromFov(160, 120, 70.0 * cp::kPi / 180.0),
+                                     cp::sim::OverheadRenderer::lookDownFrom(1.0, 0.0, 3.0), cp::sim::RenderScene{}, rp);
+  cp::sim::RobotinoWorldBackend backend(world, {}, &renderer);
+  cp::sim::RobotinoServer server(backend);
+  server.start();
+  httplib::Client c("127.0.0.1", server.port());
+  c.set_read_timeout(10, 0);
+  const auto r = c.Get("/overhead.jpg");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200);
+  const std::vector<unsigned char> bytes(r->body.begin(), r->body.end());
+  const cv::Mat img = cv::imdecode(bytes, cv::IMREAD_COLOR);
+  ASSERT_FALSE(img.empty());
+  cv::Point2d head, floor;
+  ASSERT_TRUE(renderer.project({1.0, 0.0, 1.7}, head));
+  ASSERT_TRUE(renderer.project({1.0, 0.9, 0.0}, floor));
+  const cv::Vec3b h = img.at<cv::Vec3b>(cvRound(head.y), cvRound(head.x));
+  const cv::Vec3b f = img.at<cv::Vec3b>(cvRound(floor.y), cvRound(floor.x));
+  EXPECT_LT(h[1], 80) << "the head is dark";
+  EXPECT_GT(f[1], 120) << "the floor is not";
+}
