@@ -7,6 +7,7 @@
 #include "core/errors.hpp"
 #include "pipeline/camera_state_source.hpp"
 #include "pipeline/map_plan.hpp"
+#include "pipeline/mover_replan.hpp"
 #include "pipeline/odometry_watch.hpp"
 #include "pipeline/push_outputs.hpp"
 #include "pipeline/replay_state_source.hpp"
@@ -106,6 +107,7 @@ int runLivePush(const Scene& given, const LiveRunOptions& opts, const std::files
   if (frames2) source.setSecondCamera(frames2.get(), second->latency);
 
   PushSession session(sp, planOnMap(map, planner, scene.robot_radius, scene.corridor), *controller, safety);
+  session.setReplan(replanOnMap(map, scene.planner, scene.robot_radius, scene.corridor, scene.monitor.replan_inflation));
   PushRun run(opts.run, scene, out_dir, 30.0, WhenBehind::Drop);  // live: never lose time for a video
   // Odometry that jumps, runs backwards or freezes while the robot is driven
   // is not believed: a fault (robot_io/odometry_plausibility.hpp).
@@ -159,6 +161,7 @@ int runReplay(const Scene& scene, const ReplayOptions& opts, const std::filesyst
   ReplayStateSource source(std::move(input.cameras), *tracker, std::move(input.odometry), input.clock);
 
   PushSession session(sp, planOnMap(map, planner, scene.robot_radius, scene.corridor), *controller, safety);
+  session.setReplan(replanOnMap(map, scene.planner, scene.robot_radius, scene.corridor, scene.monitor.replan_inflation));
   session.addObserver(&odometry_watch);
   PushRun run(opts.run, scene, out_dir, 30.0, WhenBehind::Wait);  // no clock to keep: the videos keep every frame
   run.attach(session, safety, [&odometry_watch] { return odometry_watch.fault(); });

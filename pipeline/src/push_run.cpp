@@ -43,6 +43,7 @@ SessionParams sessionParams(const Scene& scene) {
   sp.object_radius = scene.object_radius;
   sp.goal_tolerance = scene.goal_tolerance;
   sp.stale_timeout = scene.robot.safety.state_timeout;
+  sp.monitor = scene.monitor;
   return sp;
 }
 

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pipeline/mover_wait.hpp"
+
 namespace cp::pipeline {
 
 namespace {
@@ -123,11 +125,15 @@ SessionResult PushSession::run(StateSource& source) {
       spdlog::info("object seen at ({:.2f}, {:.2f}), bounding radius {:.3f} m{}; robot at ({:.2f}, {:.2f})",
                  st.object.x(), st.object.y(), object_radius, params_.object_radius ? " (configured)" : "",
                  st.robot.x, st.robot.y);
-    const PlanInfo plan = plan_(st.object, goal, object_radius);
-    const Corridor& corridor = plan.corridor;
+    PlanInfo plan = plan_(st.object, goal, object_radius);
+    // The corridor the push follows; a replan around movers replaces it
+    // (the judge and the tick look at it through this one variable).
+    Corridor corridor = plan.corridor;
     res.corridor_width_m = corridor.width();
     for (SessionObserver* o : observers_) o->onPlan(plan);
     controller_.reset(corridor, goal);
+    tick_.setMonitor(params_.monitor, params_.robot_radius);
+    tick_.setCorridor(&corridor);
 
     // 3. Push.
     PushJudge judge(corridor, params_.robot_radius, object_radius);
@@ -139,15 +145,54 @@ SessionResult PushSession::run(StateSource& source) {
       judge.update(robot_pos, object_pos);
       res.final_error_m = (object_pos - goal).norm();
     };
+    MoverWait wait(params_.monitor.stuck_timeout);
+    std::string waiting;  // why the robot waits for a mover with no other way; empty otherwise
     for (;;) {
       const TickOutcome o = tick_.step(st, object_radius);
-      TelemetryRow row = telemetryRow(st, &o.out, o.sent);
-      if (o.stale) row.state = "stopped";
-      notifyTick(st, &o.out, o.sent, &corridor, row);
+      const bool stuck = wait.update(st.t, o.monitor);
+      if (!wait.stopped()) waiting.clear();
+      if (stuck) {
+        // Stopped for a mover for stuck_timeout: go round it where the map
+        // leaves another way, otherwise wait (and look again later).
+        std::vector<MovingObstacle> movers;
+        for (const MovingObstacle& m : st.movers.movers)
+          if (const auto now = robot_io::moverAt(m, st.t, params_.monitor)) movers.push_back(*now);
+        std::optional<PlanInfo> next;
+        if (replan_ && !movers.empty() && st.object_ok) next = replan_(st.object, goal, object_radius, movers);
+        if (next) {
+          plan = std::move(*next);
+          corridor = plan.corridor;
+          ++res.replans;
+          for (SessionObserver* obs : observers_) obs->onPlan(plan);
+          controller_.reset(corridor, goal);
+          wait.restart(st.t);
+          waiting.clear();
+          if (params_.log_states)
+            spdlog::info("t={:.1f}s replanned around {}: the push resumes on a new corridor ({:.2f} m wide)",
+                         st.t - t0, o.monitor.mover_id >= 0 ? fmt::format("mover {}", o.monitor.mover_id)
+                                                            : std::string("the movers"),
+                         corridor.width());
+        } else if (waiting.empty()) {
+          waiting = movers.empty() ? "waiting: " + o.monitor.reason
+                                   : "waiting for the mover to leave (no other way): " + o.monitor.reason;
+          if (params_.log_states) spdlog::info("t={:.1f}s {}", st.t - t0, waiting);
+        }
+      }
+      TelemetryRow row = telemetryRow(st, &o.out, o.sent, &o.monitor);
+      // What the operator sees (console, log): a stop for a mover says so.
+      control::SkillOutput shown = o.out;
+      if (o.stale) {
+        row.state = "stopped";
+      } else if (o.monitor.verdict == robot_io::MonitorVerdict::Stop) {
+        row.state = "held";
+        shown.reason = waiting.empty() ? "stopped for a mover: " + o.monitor.reason : waiting;
+      }
+      res.min_mover_clearance_m = std::min(res.min_mover_clearance_m, o.monitor.clearance);
+      notifyTick(st, &shown, o.sent, &corridor, row);
       ++res.ticks;
       if (params_.log_states && row.state != last_state) {
-        spdlog::info("t={:.1f}s state {}{}{}", st.t - t0, row.state, o.out.reason.empty() ? "" : ": ",
-                     o.out.reason);
+        spdlog::info("t={:.1f}s state {}{}{}", st.t - t0, row.state, shown.reason.empty() ? "" : ": ",
+                     shown.reason);
         last_state = row.state;
       }
       judgeTick(st);
@@ -184,6 +229,7 @@ SessionResult PushSession::run(StateSource& source) {
         break;
       }
     }
+    tick_.setCorridor(nullptr);  // the corridor ends with this push
     // The judge's last look, once the world has come to rest (simulation).
     if (params_.settle_time > 0.0 && source.settle(params_.settle_time, st)) judgeTick(st);
     res.robot_path_m = judge.robotPath();
@@ -191,7 +237,9 @@ SessionResult PushSession::run(StateSource& source) {
     res.corridor_violated = judge.violated();
     res.max_violation_m = judge.worstViolation();
     res.delivered = res.final_error_m <= params_.goal_tolerance;
+    res.time_stopped_s = wait.timeStopped();
   } catch (...) {
+    tick_.setCorridor(nullptr);
     safety_.stop("session aborted");  // the robot stops before any error is reported
     throw;
   }

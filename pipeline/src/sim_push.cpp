@@ -9,6 +9,7 @@
 #include "core/errors.hpp"
 #include "perception/floor_pose.hpp"
 #include "pipeline/map_plan.hpp"
+#include "pipeline/mover_replan.hpp"
 #include "pipeline/push_outputs.hpp"
 #include "pipeline/sim_scene.hpp"
 #include "pipeline/sim_state_source.hpp"
@@ -71,6 +72,8 @@ int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::f
   }
 
   PushSession session(sp, planOnMap(room->map, planner, scene.robot_radius, scene.corridor), *controller, safety);
+  session.setReplan(
+      replanOnMap(room->map, scene.planner, scene.robot_radius, scene.corridor, scene.monitor.replan_inflation));
   // Lockstep: no clock to keep, so the videos keep every frame.
   PushRun run(opts.run, scene, out_dir, scene.sim.control_rate, WhenBehind::Wait);
   run.attach(session, safety, nullptr);

@@ -3,3 +3,9 @@ cp_add_test(pipeline_tests
           test_embedded_scene.cpp test_sim_latency.cpp test_push_outputs.cpp test_scene_ranges.cpp
           test_odometry_watch.cpp test_wall_clock_pacer.cpp
   LIBS pipeline)
+
+# People in the way: the collision monitor in the tick, the wait, the
+# replan around a person, on the simulated world in lockstep.
+cp_add_test(pipeline_mover_tests
+  SOURCES test_mover_push.cpp
+  LIBS pipeline)

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "control/push_controller.hpp"
+#include "pipeline/mover_replan.hpp"
 #include "pipeline/push_judge.hpp"
 #include "pipeline/push_tick.hpp"
 #include "pipeline/session_observer.hpp"
@@ -33,6 +34,10 @@ struct SessionParams {
   double settle_time = 2.0;
   /// Log every state change (the operator's log); off for batch trials.
   bool log_states = true;
+  /// The collision monitor's zones and the reaction to movers (scene.yaml
+  /// collision_monitor:); stuck_timeout is when the push replans around a
+  /// mover (setReplan) or, without another way, waits and says so.
+  robot_io::CollisionMonitorParams monitor;
 };
 
 /// Plans from the object's first position to the goal: path and corridor.
@@ -59,6 +64,9 @@ class PushSession {
   void addObserver(SessionObserver* observer) { observers_.push_back(observer); }
   void setControl(SessionControl control) { control_ = std::move(control); }
   void setOverlay(OverlayFn fn) { overlay_ = std::move(fn); }
+  /// How to plan around movers that keep the push stopped; without it the
+  /// robot waits for them.
+  void setReplan(ReplanFn fn) { replan_ = std::move(fn); }
 
   /// Runs the whole push; the robot is stopped when it returns or throws.
   SessionResult run(StateSource& source);
@@ -76,6 +84,7 @@ class PushSession {
   PushTick tick_;
   SessionControl control_;
   OverlayFn overlay_;
+  ReplanFn replan_;
   std::vector<SessionObserver*> observers_;
   std::vector<StageTimes> times_;
 };

@@ -7,6 +7,7 @@
 // observers; so is a test that wants to see every tick.
 #include <opencv2/core.hpp>
 
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -57,6 +58,12 @@ struct SessionResult {
   double time_s = 0.0, robot_path_m = 0.0, object_path_m = 0.0, final_error_m = 0.0;
   double max_violation_m = 0.0;
   double corridor_width_m = 0.0;
+  /// Movers: s the collision monitor held the push stopped, the replans
+  /// around them, and the smallest estimated gap from a mover to the robot
+  /// or the object over the push (m, infinite without movers).
+  double time_stopped_s = 0.0;
+  int replans = 0;
+  double min_mover_clearance_m = std::numeric_limits<double>::infinity();
   long ticks = 0;
   /// Median and 99th percentile of each stage over the push, ms.
   StageTimes timing_median, timing_p99;

@@ -31,7 +31,7 @@ struct CollisionMonitorParams {
   bool enabled = true;
   double horizon = 2.0;             ///< s, how far ahead the swept areas and the movers are predicted
   double latency = 0.15;            ///< s, from a mover's exposure to the command reaching the robot
-  double stop_margin = 0.15;        ///< m, kept between a mover and the robot or object at rest
+  double stop_margin = 0.3;         ///< m, kept between a mover and the robot or object at rest (room to replan round it)
   double slowdown_distance = 0.5;   ///< m of travel beyond the stop zone over which speed drops to 0
   double min_scale = 0.2;           ///< a slowdown below this scale is a stop (no endless creeping up to a person)
   double corridor_ahead = 1.5;      ///< m of corridor ahead of the object that must be clear
@@ -42,7 +42,7 @@ struct CollisionMonitorParams {
   double mover_timeout = 0.5;       ///< s, a mover this fresh is predicted at its velocity
   double mover_hold = 2.0;          ///< s more it is kept standing at its last position, then dropped
   double stuck_timeout = 8.0;       ///< s stopped for a mover before the push replans around it
-  double replan_inflation = 0.15;   ///< m added to a mover's radius when it becomes a map obstacle
+  double replan_inflation = 0.3;    ///< m added to a mover's radius when it becomes a map obstacle
   /// m/s^2, the deceleration the stopping distance assumes: the safety
   /// layer's max_linear_accel (not a key of its own; loadScene copies it).
   double deceleration = 0.8;
