@@ -69,6 +69,8 @@ int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::f
                                                    ? sim::makePerfectSensing()
                                                    : sim::makeNoisySensing(scene.sim.noise, scene.sim.seed);
     source = std::make_unique<SimStateSource>(world, dt, std::move(model));
+    // The movers get the noise the object gets, from a stream of their own.
+    if (sensing == "noisy") source->setMoverNoise(scene.sim.noise.position_sigma, scene.sim.seed + 0x6d6f766572ULL);
   }
 
   PushSession session(sp, planOnMap(room->map, planner, scene.robot_radius, scene.corridor), *controller, safety);
