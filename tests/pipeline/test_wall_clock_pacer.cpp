@@ -1,10 +1,12 @@
-// sim --speed: the pacer's schedule on a fake clock (no wall-clock timing in
-// the test): the wait before each tick, the speed factor, unpaced speed 0,
-// and a loop that fell behind paced from where it is.
+// sim --speed and --ui-linger: the pacer's schedule on a fake clock (no
+// wall-clock timing in the test): the wait before each tick, the speed
+// factor, unpaced speed 0, a loop that fell behind paced from where it is;
+// and the console's linger default.
 #include <gtest/gtest.h>
 
 #include <vector>
 
+#include "pipeline/console.hpp"
 #include "pipeline/wall_clock_pacer.hpp"
 
 using namespace cp::pipeline;
@@ -77,4 +79,16 @@ TEST(WallClockPacer, ALoopThatFellBehindIsPacedFromWhereItIsWithoutABurst) {
   }
   ASSERT_EQ(wall.sleeps.size(), 8u);
   for (double s : wall.sleeps) EXPECT_NEAR(s, 0.02, 1e-9);
+}
+
+// --ui-linger's default: an operator at a terminal gets a minute of review;
+// a script or a test (no terminal to press Ctrl-C at) is not held up.
+TEST(ConsoleLinger, SixtySecondsAtATerminalNoneOtherwiseAndAGivenValueKept) {
+  ConsoleSetup setup;
+  EXPECT_DOUBLE_EQ(consoleLinger(setup, true), 60.0);
+  EXPECT_DOUBLE_EQ(consoleLinger(setup, false), 0.0);
+  setup.linger_s = 5.0;
+  EXPECT_DOUBLE_EQ(consoleLinger(setup, false), 5.0);
+  setup.linger_s = 0.0;
+  EXPECT_DOUBLE_EQ(consoleLinger(setup, true), 0.0);
 }
