@@ -38,11 +38,21 @@ struct Example {
   Corridor corridor;
 };
 
-plots::TrajectoryPanel panelOf(const Example& e) {
-  char title[160];
-  // zeta as the paper gives it for narrow corridors (Fig. 8).
-  std::snprintf(title, sizeof title, "%s, %s, w = %.1f m, #gz = %.2f: %s", e.spec.controller.c_str(),
-                e.spec.object.c_str(), e.spec.width, e.corridor.zeta(), outcome(e.result).c_str());
+/// Trials of the example's cell (controller, path, width) in the sweep.
+std::uint64_t cellTrials(const EvalTally& tally, const TrialSpec& spec) {
+  for (const TallyCell& t : tally.cells())
+    if (t.controller == spec.controller && t.path == spec.path && sameWidth(t.width, spec.width)) return t.trials;
+  return 0;
+}
+
+plots::TrajectoryPanel panelOf(const Example& e, const EvalTally& tally) {
+  const std::uint64_t cell_trials = cellTrials(tally, e.spec);
+  char title[200];
+  // zeta as the paper gives it for narrow corridors (Fig. 8); which trial of
+  // its cell the panel draws.
+  std::snprintf(title, sizeof title, "%s, %s, w = %.1f m, #gz = %.2f, one of %llu trials: %s",
+                e.spec.controller.c_str(), e.spec.object.c_str(), e.spec.width, e.corridor.zeta(),
+                static_cast<unsigned long long>(cell_trials), outcome(e.result).c_str());
   plots::TrajectoryPanel p;
   p.title = title;
   p.corridor = e.corridor;
@@ -132,8 +142,14 @@ void writeFigures(const std::vector<TrialSpec>& example_specs, const EvalTally& 
     std::sort(examples.begin(), examples.end(),
               [](const Example& a, const Example& b) { return a.spec.width > b.spec.width; });
     std::vector<plots::TrajectoryPanel> panels;
-    for (const Example& e : examples) panels.push_back(panelOf(e));
-    plots::writeTrajectoryPanels(out / ("trajectories_" + path), panels, 2);
+    std::uint64_t most = 0;
+    for (const Example& e : examples) {
+      most = std::max(most, cellTrials(tally, e.spec));
+      panels.push_back(panelOf(e, tally));
+    }
+    const std::string sample = path + " path: one example trial per cell (of up to " + std::to_string(most) +
+                               " trials per cell; every trial is in trials.csv)";
+    plots::writeTrajectoryPanels(out / ("trajectories_" + path), panels, 2, sample);
   }
 
   const auto sine = per_path.find("sine");
@@ -143,9 +159,9 @@ void writeFigures(const std::vector<TrialSpec>& example_specs, const EvalTally& 
   const Example& fig6 = *std::min_element(examples.begin(), examples.end(), [](const Example& a, const Example& b) {
     return std::abs(a.spec.width - 1.6) < std::abs(b.spec.width - 1.6);
   });
-  plots::writeTrajectoryPanels(out / "fig6_sine", {panelOf(fig6)});
+  plots::writeTrajectoryPanels(out / "fig6_sine", {panelOf(fig6, tally)});
   if (examples.size() >= 2)
-    plots::writeTrajectoryPanels(out / "fig8_corridor_widths", {panelOf(examples.front()), panelOf(examples.back())});
+    plots::writeTrajectoryPanels(out / "fig8_corridor_widths", {panelOf(examples.front(), tally), panelOf(examples.back(), tally)});
   plots::writeActivationFigure(out / "activation", fig6.result.trace);
   plots::SignalsOptions signals;
   char title[96];

@@ -85,7 +85,7 @@ void PushOutputs::onEnd(const SessionResult& result) {
   if (!plan_) return;
   if (plan_->map) plots::writeTrajectoryFigure(dir_ / "trajectory", *plan_->map, plan_->corridor, trace_, plan_->goal);
   plots::SignalsOptions signals;
-  signals.title = result.end_state + ": " + result.reason;
+  signals.title = "push " + result.end_state + (result.reason.empty() ? "" : " (" + result.reason + ")");
   signals.v_max = v_max_;
   plots::writeSignalsFigure(dir_ / "signals", trace_, signals);
   plots::writeActivationFigure(dir_ / "activation", trace_);

@@ -51,7 +51,7 @@ Layout layoutOf(const EfficiencyTable& table) {
 }
 
 /// One panel: a bar per controller in each cell, its value on top.
-void drawRatioPanel(plstream& pls, const Cell& cell, const Margins& margins, const Layout& l,
+void drawRatioPanel(plstream& pls, const Cell& cell, const Margins& margins, const Range& x_range, const Layout& l,
                     const EfficiencyTable& table, bool time, const std::vector<LegendEntry>& legend) {
   RangeBuilder range;
   range.add(1.0);
@@ -59,20 +59,19 @@ void drawRatioPanel(plstream& pls, const Cell& cell, const Margins& margins, con
     if (c.delivered > 0) range.add(time ? c.time_ratio : c.path_ratio);
   if (time && std::isfinite(table.time_target)) range.add(table.time_target);
   const double y_hi = range.empty() ? 2.0 : 1.15 * range.padded(0.0).hi;
-  const int groups = std::max<int>(1, static_cast<int>(l.groups.size()));
   std::vector<std::string> labels;
   for (const auto& [path, width] : l.groups) labels.push_back(path + " " + widthText(width));
   pls.slabelfunc(&categoryLabels, &labels);
-  placePanel(pls, cell, margins, {0.5, groups + 0.5}, {0.0, y_hi});
+  placePanel(pls, cell, margins, x_range, {0.0, y_hi});
   drawFrame(pls,
-            {time ? table.title : "", "path, corridor width w [m]",
+            {"", "path, corridor width w [m]",
              time ? "time / (path length / V#dmax#u)" : "robot path / object path"},
             {.grid = true, .custom_x_labels = true, .x_tick = 1.0, .x_subticks = 1});
   pls.slabelfunc(nullptr, nullptr);
 
   // The ideal (1) and the target, across the panel (drawn after the bars).
   auto across = [&](double y, PLINT style) {
-    const PLFLT x[2] = {0.5, groups + 0.5}, yy[2] = {y, y};
+    const PLFLT x[2] = {x_range.lo, x_range.hi}, yy[2] = {y, y};
     pls.col0(kBlack);
     pls.lsty(style);
     pls.width(1.5);
@@ -120,15 +119,21 @@ FigureFiles writeEfficiencyChart(const std::filesystem::path& stem, const Effici
     std::snprintf(text, sizeof text, "target (%.2g)", table.time_target);
     legend.push_back({text, LegendEntry::Kind::Line, kBlack, 2, 1.5, {}});
   }
-  const Margins margins{6.5, std::max(4.0, legendWidthChars(legend) + 0.5), 4.4, 2.4};
+  const Margins margins{6.5, std::max(4.0, legendWidthChars(legend) + 0.5), 4.4, 1.2};
   const int groups = std::max<int>(1, static_cast<int>(l.groups.size()));
   const int bars = std::max<int>(1, static_cast<int>(l.controllers.size()));
-  const PageSize page{static_cast<int>(std::max(110, 28 * bars + 40) * groups + (margins.left + margins.right) * kCharPx),
-                      820};
+  const double side_px = (margins.left + margins.right) * kCharPx;
+  // The title sets the least width (it is never cut); cells keep their
+  // width, centred, when the page is wider than they need.
+  const double group_px = std::max(110, 28 * bars + 40);
+  const PageSize page{pageWidthFor(static_cast<int>(group_px * groups + side_px), table.title), 820};
+  const double span = std::max<double>(groups, (page.width_px - side_px) / group_px);
+  const Range x_range{0.5 * (groups + 1) - 0.5 * span, 0.5 * (groups + 1) + 0.5 * span};
   return writeFigure(stem, page, [&](plstream& pls) {
-    const std::vector<Cell> cells = gridCells(2, 1);
-    drawRatioPanel(pls, cells[0], margins, l, table, true, legend);
-    drawRatioPanel(pls, cells[1], margins, l, table, false, legend);
+    drawPageTitle(pls, table.title);
+    const std::vector<Cell> cells = gridCells(2, 1, belowPageTitle(page.height_px));
+    drawRatioPanel(pls, cells[0], margins, x_range, l, table, true, legend);
+    drawRatioPanel(pls, cells[1], margins, x_range, l, table, false, legend);
   });
 }
 

@@ -57,6 +57,9 @@ constexpr std::array<Rgb, kInkCount> kPalette{{
     rgb(palette::kCorridorFill),
     rgb(palette::kCorridorEdge),
     rgb(palette::kGoal),  // the goal
+    {222, 235, 247},      // approach phase (light blue)
+    {229, 245, 224},      // push phase (light green)
+    {254, 230, 206},      // relocate phase (light orange)
 }};
 
 std::mutex& plplotMutex() {

@@ -30,6 +30,9 @@ enum Ink : PLINT {
   kCorridorFill,
   kCorridorEdge,
   kGoalInk,    // goal
+  kApproachShade,  // the skill's phases behind time series
+  kPushShade,
+  kRelocateShade,
   kInkCount
 };
 // The scene's things, in core's palette (core/palette.hpp).

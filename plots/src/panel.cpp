@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "figure_stream.hpp"
+#include "legend.hpp"
 
 namespace cp::plots::detail {
 
@@ -73,6 +74,29 @@ void drawFrame(plstream& pls, const AxisText& text, const FrameStyle& style) {
 void noteInPanel(plstream& pls, const std::string& text) {
   pls.col0(kBlack);
   pls.mtex("t", -3.0, 0.5, 0.5, text.c_str());
+}
+
+double textWidthChars(const std::string& plplot_text, double relative) {
+  constexpr double kLetterWidth = 0.78;
+  return relative * kLetterWidth * static_cast<double>(visibleLength(plplot_text));
+}
+
+int pageWidthFor(int min_px, const std::string& title) {
+  const double need = (textWidthChars(title) + 2.0) * kCharPx;
+  return std::max(min_px, static_cast<int>(std::ceil(need)));
+}
+
+Cell belowPageTitle(int height_px) {
+  return {0.0, 1.0, 0.0, 1.0 - kPageTitleChars * kCharPx / std::max(1, height_px)};
+}
+
+void drawPageTitle(plstream& pls, const std::string& title) {
+  if (title.empty()) return;
+  pls.vpor(0.0, 1.0, 0.0, 1.0);
+  pls.wind(0.0, 1.0, 0.0, 1.0);
+  pls.col0(kBlack);
+  // One character from the left edge, left-justified: it starts inside the page.
+  pls.mtex("t", -1.5, 0.0, 0.0, (" " + title).c_str());
 }
 
 }  // namespace cp::plots::detail

@@ -65,4 +65,25 @@ void drawFrame(plstream& pls, const AxisText& text, const FrameStyle& style = {}
 /// A note in the middle of the viewport ("no samples"), for empty input.
 void noteInPanel(plstream& pls, const std::string& text);
 
+/// Character heights the figure's title takes at the top of the page.
+inline constexpr double kPageTitleChars = 2.4;
+
+/// Width of PLplot text as printed, in character heights (DejaVu Sans
+/// letters average 0.78 of PLplot's character height; escapes count as the
+/// glyphs they print).
+double textWidthChars(const std::string& plplot_text, double relative = 1.0);
+
+/// A page width of at least `min_px` in which `title` fits with a character
+/// of margin on each side: a figure's title is never cut, however few cells.
+int pageWidthFor(int min_px, const std::string& title);
+
+/// The page below the title band (the area for gridCells), on a page
+/// `height_px` tall.
+Cell belowPageTitle(int height_px);
+
+/// The figure's title, at the top left of the page, inside the canvas
+/// whatever the panels below (a panel's own title is centred on its axes
+/// and runs off a narrow page).
+void drawPageTitle(plstream& pls, const std::string& title);
+
 }  // namespace cp::plots::detail

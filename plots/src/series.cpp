@@ -41,7 +41,8 @@ Margins withLegendRoom(Margins margins, std::initializer_list<const SeriesPanel*
   return margins;
 }
 
-void drawSeriesPanel(plstream& pls, const Cell& cell, const Margins& margins, const SeriesPanel& panel) {
+void drawSeriesPanel(plstream& pls, const Cell& cell, const Margins& margins, const SeriesPanel& panel,
+                     std::span<const Band> bands, const std::vector<LegendEntry>& extra_legend) {
   RangeBuilder xr, yr;
   bool any = false;
   for (const Series& s : panel.series) {
@@ -56,8 +57,16 @@ void drawSeriesPanel(plstream& pls, const Cell& cell, const Margins& margins, co
   if (panel.include_zero && any) yr.add(0.0);
   const Range x = panel.x_range ? *panel.x_range : xr.padded(0.0, {0.0, 1.0});
   const Range y = panel.y_range ? *panel.y_range : yr.padded(0.08, {-1.0, 1.0});
-  const std::vector<LegendEntry> legend = legendOf(panel);
+  std::vector<LegendEntry> legend = legendOf(panel);
+  legend.insert(legend.end(), extra_legend.begin(), extra_legend.end());
   placePanel(pls, cell, withLegendRoom(margins, {&panel}), x, y);
+  for (const Band& b : bands) {
+    const PLFLT bx[4] = {std::max(b.x0, x.lo), std::min(b.x1, x.hi), std::min(b.x1, x.hi), std::max(b.x0, x.lo)};
+    const PLFLT by[4] = {y.lo, y.lo, y.hi, y.hi};
+    if (bx[1] <= bx[0]) continue;
+    pls.col0(b.ink);
+    pls.fill(4, bx, by);
+  }
   drawFrame(pls, panel.text, panel.frame);
   for (const Series& s : panel.series) {
     pls.col0(s.ink);

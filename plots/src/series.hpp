@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "legend.hpp"
 #include "panel.hpp"
 
 namespace cp::plots::detail {
@@ -22,6 +23,12 @@ struct Series {
   PLINT ink = 2;
   PLINT line_style = 1;
   double line_width = 2.0;
+};
+
+/// A shaded span of x behind a panel's lines (the skill's phases).
+struct Band {
+  double x0 = 0.0, x1 = 0.0;
+  PLINT ink = 0;
 };
 
 struct SeriesPanel {
@@ -40,6 +47,9 @@ Margins withLegendRoom(Margins margins, std::initializer_list<const SeriesPanel*
 /// Frame, lines and a legend (right of the axes) in `cell`; a "no samples"
 /// note when no series has a finite point. The right margin grows when the
 /// legend needs it.
-void drawSeriesPanel(plstream& pls, const Cell& cell, const Margins& margins, const SeriesPanel& panel);
+/// `bands` are shaded behind the lines; `extra_legend` follows the series'
+/// entries (the bands' names; the margins must have room for it).
+void drawSeriesPanel(plstream& pls, const Cell& cell, const Margins& margins, const SeriesPanel& panel,
+                     std::span<const Band> bands = {}, const std::vector<LegendEntry>& extra_legend = {});
 
 }  // namespace cp::plots::detail

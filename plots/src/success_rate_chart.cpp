@@ -63,15 +63,23 @@ FigureFiles writeSuccessRateChart(const std::filesystem::path& stem, const Succe
       legend.push_back({table.reference_label, LegendEntry::Kind::Line, kBlack, 1, 3.0, {}});
       break;
     }
-  const Margins margins{6.5, std::max(4.0, legendWidthChars(legend) + 0.5), 4.4, 2.4};
-  const PageSize page{static_cast<int>(170 * groups + (margins.left + margins.right) * kCharPx), 520};
+  const Margins margins{6.5, std::max(4.0, legendWidthChars(legend) + 0.5), 4.4, 1.2};
+  const double side_px = (margins.left + margins.right) * kCharPx;
+  // A group is kGroupPx wide; the page is at least wide enough for the
+  // title, and a sweep of a cell or two keeps groups of that width centred
+  // in it rather than one bar stretched over the page.
+  constexpr double kGroupPx = 170.0;
+  const PageSize page{pageWidthFor(static_cast<int>(kGroupPx * groups + side_px), title), 520};
+  const double span = std::max<double>(groups, (page.width_px - side_px) / kGroupPx);
+  const Range x_range{0.5 * (groups + 1) - 0.5 * span, 0.5 * (groups + 1) + 0.5 * span};
 
   return writeFigure(stem, page, [&](plstream& pls) {
+    drawPageTitle(pls, title);
     std::vector<std::string> labels;
     for (double w : l.widths) labels.push_back(widthText(w));
     pls.slabelfunc(&categoryLabels, &labels);
-    placePanel(pls, gridCells(1, 1)[0], margins, {0.5, groups + 0.5}, {0.0, 112.0});
-    drawFrame(pls, {title, "corridor width w [m]", "success rate [%]"},
+    placePanel(pls, gridCells(1, 1, belowPageTitle(page.height_px))[0], margins, x_range, {0.0, 112.0});
+    drawFrame(pls, {"", "corridor width w [m]", "success rate [%]"},
               {.grid = true, .custom_x_labels = true, .x_tick = 1.0, .x_subticks = 1});
     pls.slabelfunc(nullptr, nullptr);
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "figure_stream.hpp"
+#include "panel.hpp"
 #include "trajectory_panel.hpp"
 
 namespace cp::plots {
@@ -16,7 +17,7 @@ constexpr double kPlotWidthPx = 620.0;
 }  // namespace
 
 FigureFiles writeTrajectoryPanels(const std::filesystem::path& stem, const std::vector<TrajectoryPanel>& panels,
-                                  int columns) {
+                                  int columns, const std::string& title) {
   const int n = std::max<int>(1, static_cast<int>(panels.size()));
   const int cols = columns > 0 ? std::min(columns, n) : n;
   const int rows = (n + cols - 1) / cols;
@@ -27,9 +28,11 @@ FigureFiles writeTrajectoryPanels(const std::filesystem::path& stem, const std::
   }
   const double cell_w = kPlotWidthPx + (kWorldMargins.left + right) * kCharPx;
   const double cell_h = kPlotWidthPx * aspect + (kWorldMargins.bottom + kWorldMargins.top) * kCharPx;
-  const PageSize page{static_cast<int>(cols * cell_w), static_cast<int>(rows * cell_h)};
+  const double title_h = title.empty() ? 0.0 : kPageTitleChars * kCharPx;
+  const PageSize page{pageWidthFor(static_cast<int>(cols * cell_w), title), static_cast<int>(rows * cell_h + title_h)};
   return writeFigure(stem, page, [&](plstream& pls) {
-    const auto cells = gridCells(rows, cols);
+    drawPageTitle(pls, title);
+    const auto cells = gridCells(rows, cols, title.empty() ? Cell{} : belowPageTitle(page.height_px));
     for (std::size_t i = 0; i < panels.size(); ++i) drawTrajectoryPanel(pls, cells[i], panels[i]);
     if (panels.empty()) {
       placePanel(pls, cells[0], kWorldMargins, {0, 1}, {0, 1});

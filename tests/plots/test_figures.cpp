@@ -68,7 +68,7 @@ TEST(SignalsFigure, WritesSpeedGammaAndActivationWithUnitsAndLegend) {
   expectBothFiles(f);
   expectContains(svgAllText(f.svg.string()),
                  {"t [s]", "speed [m/s]", "angle [rad]", "ψpush [-]", "|u| commanded", "V (Eq. 7)", "γ", "μγ",
-                  "push: speed", "object movement error", "push activation"});
+                  "commanded speed", "object movement error", "push activation"});
   EXPECT_EQ(tickProblems(svgTexts(f.svg.string())), "");
 }
 

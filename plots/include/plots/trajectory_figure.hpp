@@ -26,9 +26,10 @@ struct TrajectoryPanel {
   std::optional<Vec2> start;            ///< object start disc, for a plan without a trace
 };
 
-/// Panels side by side (`columns` per row; 0 = all in one row).
+/// Panels side by side (`columns` per row; 0 = all in one row), under the
+/// figure's `title` when given (e.g. which sample of the trials is drawn).
 FigureFiles writeTrajectoryPanels(const std::filesystem::path& stem, const std::vector<TrajectoryPanel>& panels,
-                                  int columns = 0);
+                                  int columns = 0, const std::string& title = "");
 
 /// trajectory.png of a push: one panel on the map.
 FigureFiles writeTrajectoryFigure(const std::filesystem::path& stem, const OccupancyGrid& map, const Corridor& corridor,
