@@ -101,6 +101,7 @@ WorldParams readWorldParams(const YamlReader& r, const WorldParams& defaults) {
   t.number("distance_sensor_noise", p.distance_sensor_noise, 0.0, 1.0);
   t.number("person_yield_margin", p.person_yield_margin, 0.0, 5.0);
   t.number("rest_speed", p.rest_speed, 1e-4, 1.0);
+  t.number("person_patience", p.person_patience, 0.0, 86400.0);
   // Each range declared with its key above (kg, m/s, m/s^2, N, s ...): far
   // beyond any Robotino, they keep a typo such as 1e308 out of the physics;
   // validate() then checks what depends on more than one key.

@@ -111,6 +111,8 @@ void validate(const WorldParams& p) {
   if (!(p.person_yield_margin >= 0.0) || !std::isfinite(p.person_yield_margin))
     throw InputError("world parameter person_yield_margin must be >= 0");
   requireFinitePositive(p.rest_speed, "rest_speed");
+  if (!(p.person_patience >= 0.0) || !std::isfinite(p.person_patience))
+    throw InputError("world parameter person_patience must be >= 0");
 }
 
 struct World::Impl {
@@ -130,7 +132,8 @@ struct World::Impl {
     MoverSpec spec;
     MoverRoute route;
     b2Body* body = nullptr;
-    bool held = false;  // this substep: a person standing for a robot at rest
+    bool held = false;      // this substep: a person standing for a robot at rest
+    double blocked_s = 0.0;  // s its way has been blocked by a robot or object at rest
   };
   std::vector<Mover> movers;
   std::vector<MoverSpec> mover_specs;
@@ -166,7 +169,9 @@ struct World::Impl {
   void integrateOdometry();
   void moveMovers();
   void advanceMovers();
-  bool personHolds(const Mover& m, const Vec2& v) const;
+  Vec2 personVelocity(Mover& m, const Vec2& v);
+  double robotGap(const Vec2& p, double radius) const;
+  double objectGap(const Vec2& p, double radius) const;
   bool touches(const b2Body* other_of_robot) const;
 };
 
@@ -362,42 +367,85 @@ void World::Impl::integrateOdometry() {
   odo[6] += 1.0;
 }
 
+// Gaps from a disc of `radius` at p to the robot's surface and the
+// object's footprint.
+double World::Impl::robotGap(const Vec2& p, double radius) const {
+  return (p - fromB2(robot->GetPosition())).norm() - params.robot_radius - radius;
+}
+
+double World::Impl::objectGap(const Vec2& p, double radius) const {
+  const b2Transform& tf = object->GetTransform();
+  const Pose2 pose{tf.p.x, tf.p.y, tf.q.GetAngle()};
+  return footprintDistance(spec, pose.transformToLocal(p)) - radius;
+}
+
 // A person about to come within person_yield_margin of the surface of the
-// robot (or the object) while that stands still, and closer than now, stands
-// instead: real people stop for a robot standing still. They do not stop
-// for a moving one (the robot must keep clear of them).
-bool World::Impl::personHolds(const Mover& m, const Vec2& v) const {
-  if (m.spec.kind != MoverKind::Person || v.squaredNorm() == 0.0) return false;
+// robot (or the object) while that stands still, and closer than it is now,
+// stands instead: real people stop for a robot standing still. They do not
+// stop for a moving one (the robot must keep clear of them). After standing
+// person_patience, they walk around it along its surface, on the side their
+// way lies (the other side if that is blocked too), as people do; a
+// standing robot never makes them walk into it.
+Vec2 World::Impl::personVelocity(Mover& m, const Vec2& v) {
+  m.held = false;
+  if (m.spec.kind != MoverKind::Person || v.squaredNorm() == 0.0) {
+    m.blocked_s = 0.0;
+    return v;
+  }
   const double dt = params.physics_dt;
+  const double margin = params.person_yield_margin, r = m.spec.radius;
   const Vec2 now = fromB2(m.body->GetPosition());
-  const Vec2 next = now + v * dt;
-  const double margin = params.person_yield_margin;
-  const double robot_rim_speed = fromB2(robot->GetLinearVelocity()).norm() +
-                                 std::abs(robot->GetAngularVelocity()) * params.robot_radius;
-  if (robot_rim_speed < params.rest_speed) {
-    const Vec2 rc = fromB2(robot->GetPosition());
-    const double gap_next = (next - rc).norm() - params.robot_radius - m.spec.radius;
-    const double gap_now = (now - rc).norm() - params.robot_radius - m.spec.radius;
-    if (gap_next < margin && gap_next < gap_now) return true;
+  const bool robot_rests = fromB2(robot->GetLinearVelocity()).norm() +
+                               std::abs(robot->GetAngularVelocity()) * params.robot_radius <
+                           params.rest_speed;
+  const bool object_rests = fromB2(object->GetLinearVelocity()).norm() +
+                                std::abs(object->GetAngularVelocity()) * spec.bounding_radius <
+                            params.rest_speed;
+  // Which resting body a step at `vel` would come too near (0 none, 1 robot, 2 object).
+  auto blocker = [&](const Vec2& vel) {
+    const Vec2 next = now + vel * dt;
+    auto blocks = [&](double gap_next, double gap_now) { return gap_next < margin && gap_next < gap_now; };
+    if (robot_rests && blocks(robotGap(next, r), robotGap(now, r))) return 1;
+    if (object_rests && blocks(objectGap(next, r), objectGap(now, r))) return 2;
+    return 0;
+  };
+  const int first = blocker(v);
+  if (first == 0) {
+    // Walking around, its direct way clears and closes again on every
+    // step along the surface: the patience restarts only once it is clear
+    // of every resting body's margin by half as much again.
+    const double clear = std::min(robot_rests ? robotGap(now, r) : 1e9, object_rests ? objectGap(now, r) : 1e9);
+    if (clear > 1.5 * margin) m.blocked_s = 0.0;
+    return v;
   }
-  const double object_speed = fromB2(object->GetLinearVelocity()).norm() +
-                              std::abs(object->GetAngularVelocity()) * spec.bounding_radius;
-  if (object_speed < params.rest_speed) {
-    const b2Transform& tf = object->GetTransform();
-    const Pose2 pose{tf.p.x, tf.p.y, tf.q.GetAngle()};
-    const double gap_next = footprintDistance(spec, pose.transformToLocal(next)) - m.spec.radius;
-    const double gap_now = footprintDistance(spec, pose.transformToLocal(now)) - m.spec.radius;
-    if (gap_next < margin && gap_next < gap_now) return true;
+  m.blocked_s += dt;
+  if (m.blocked_s < params.person_patience) {
+    m.held = true;
+    return Vec2::Zero();
   }
-  return false;
+  // The blocking surface's outward normal here (central differences of the gap).
+  const double h = 1e-3;
+  auto gap = [&](const Vec2& p) { return first == 1 ? robotGap(p, r) : objectGap(p, r); };
+  Vec2 n(gap(now + Vec2(h, 0)) - gap(now - Vec2(h, 0)), gap(now + Vec2(0, h)) - gap(now - Vec2(0, h)));
+  if (n.norm() < 1e-9) n = now - (first == 1 ? fromB2(robot->GetPosition()) : fromB2(object->GetWorldCenter()));
+  if (n.norm() < 1e-9) n = Vec2::UnitX();
+  n.normalize();
+  const Vec2 left(-n.y(), n.x());
+  const double speed = v.norm();
+  const Vec2 sides[2] = {left.dot(v) >= 0.0 ? left : Vec2(-left), left.dot(v) >= 0.0 ? Vec2(-left) : left};
+  for (const Vec2& t : sides) {
+    // Along the surface, and out to the margin if it stands closer.
+    const Vec2 around = speed * t + std::max(0.0, margin - gap(now)) / dt * 0.1 * n;
+    if (blocker(around) == 0) return around;
+  }
+  m.held = true;
+  return Vec2::Zero();
 }
 
 void World::Impl::moveMovers() {
   const double dt = params.physics_dt;
   for (Mover& m : movers) {
-    Vec2 v = m.route.velocity(fromB2(m.body->GetPosition()), dt);
-    m.held = personHolds(m, v);
-    if (m.held) v = Vec2::Zero();
+    const Vec2 v = personVelocity(m, m.route.velocity(fromB2(m.body->GetPosition()), dt));
     m.body->SetLinearVelocity(toB2(v));
   }
 }

@@ -81,7 +81,7 @@ TEST(WorldMovers, BlocksTheRobotDrivenAtIt) {
 TEST(WorldMovers, APersonStopsForARobotAtRest) {
   World w = openFloor();
   w.addMover(walker({3, 0}, {{Vec2(-3, 0), 1.0, 0.0}}));
-  w.step(5.0);
+  w.step(4.0);  // at the margin from 2.4 s on, standing out its patience (2 s)
   const MoverState s = w.movers()[0];
   const double gap = s.position.x() - 0.23 - 0.25;
   // It stands at the margin, within one 5 ms substep at 1 m/s of it.
@@ -94,6 +94,20 @@ TEST(WorldMovers, APersonStopsForARobotAtRest) {
   w.setCommand({0, 0.5, 0});
   w.step(4.0);
   EXPECT_LT(w.movers()[0].position.x(), -2.0);
+}
+
+TEST(WorldMovers, APersonWalksAroundARobotThatKeepsStandingWithoutTouchingIt) {
+  World w = openFloor();
+  w.addMover(walker({3, 0}, {{Vec2(-3, 0), 1.0, 0.0}}));
+  double closest = 1e9;
+  for (int k = 0; k < 500; ++k) {  // 10 s
+    w.step(0.02);
+    closest = std::min(closest, (w.movers()[0].position - Vec2(0, 0)).norm() - 0.23 - 0.25);
+    ASSERT_FALSE(w.bumperPressed()) << "touched at " << w.time() << " s";
+  }
+  EXPECT_GE(closest, WorldParams{}.person_yield_margin - 0.01);
+  EXPECT_NEAR(w.movers()[0].position.x(), -3.0, 1e-3) << "arrived past the robot";
+  EXPECT_NEAR(w.robotPose().x, 0.0, 1e-6);
 }
 
 TEST(WorldMovers, APersonDoesNotStopForAMovingRobot) {
@@ -111,9 +125,12 @@ TEST(WorldMovers, APersonDoesNotStopForAMovingRobot) {
 TEST(WorldMovers, APersonStopsForAnObjectAtRest) {
   World w(WorldParams{}, cylinder(), nullptr, Pose2{-5, 0, 0}, Pose2{0, 0, 0}, 1);
   w.addMover(walker({2, 0}, {{Vec2(-2, 0), 1.0, 0.0}}));
-  w.step(4.0);
+  w.step(3.0);  // at the margin from 1.6 s on, within its patience
+  EXPECT_GT(w.movers()[0].position.x(), 0.06 + 0.25 + WorldParams{}.person_yield_margin - 1e-6);
+  w.step(5.0);  // then around it
+  EXPECT_NEAR(w.movers()[0].position.x(), -2.0, 1e-3);
   EXPECT_NEAR(w.objectPose().x, 0.0, 1e-6) << "the object was not shoved";
-  EXPECT_GT(w.movers()[0].position.x(), 0.06 + 0.25);
+  EXPECT_NEAR(w.objectPose().y, 0.0, 1e-6);
 }
 
 TEST(WorldMovers, SameMoversSameRunIsBitIdentical) {

@@ -79,6 +79,9 @@ struct WorldParams {
   /// m/s: the robot (its rim: linear speed + |yaw rate| x radius) and the
   /// object count as standing still below this.
   double rest_speed = 0.02;
+  /// s a person stands for a robot (or object) at rest in its way before it
+  /// walks around it along its surface, keeping the margin.
+  double person_patience = 2.0;
 };
 
 /// Throws cp::InputError naming the parameter when a value is out of range.
