@@ -21,7 +21,9 @@ add_library(eval
   src/merge.cpp
   src/oracle_controller.cpp
   src/feasibility_tally.cpp
-  src/object_figures.cpp)
+  src/object_figures.cpp
+  src/mover_scenarios.cpp
+  src/mover_tally.cpp)
 target_include_directories(eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(eval PUBLIC core control sim pipeline plots ${OpenCV_LIBS} PRIVATE Threads::Threads cp_warnings)
 # sweep.yaml records the program version beside the options of a sweep.

@@ -76,6 +76,10 @@ Registration reg{"eval", [](CLI::App& parent) -> Runner {
   cmd->add_option("--shard", o->shard, "run only shard K of N (K/N)");
   cmd->add_option("--sensing", s.sensing, "perfect | noisy | vision (the rendered camera and the real perception)")
       ->check(CLI::IsMember({"perfect", "noisy", "vision"}));
+  cmd->add_option("--movers", s.movers,
+                  "people walking through each trial: crossing | oncoming | standing | beside | mixed (one of the "
+                  "four drawn per trial); default none")
+      ->check(CLI::IsMember({"crossing", "oncoming", "standing", "beside", "mixed"}));
   CLI::Option* camera_opt = cmd->add_option(
       "--camera", o->camera,
       "--sensing vision: overhead (default) | onboard (the camera on the robot, data/scene_onboard.yaml's) | both");

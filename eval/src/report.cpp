@@ -18,7 +18,7 @@ namespace {
 const char* const kTrialsCsvHeader =
     "controller,path,width,object,trial,seed,delivered,corridor_violated,success,time_s,robot_path_m,"
     "object_path_m,final_error_m,max_violation_m,object_violated,success_object_only,robot_estimate_error_m,"
-    "object_estimate_error_m,end_state,reason\n";
+    "object_estimate_error_m,movers,contacts,min_clearance_m,time_stopped_s,replans,end_state,reason\n";
 
 std::string trialsCsvRow(const TrialResult& r) {
   // NaN (no estimate: perfect sensing never reports one) as an empty cell.
@@ -35,8 +35,12 @@ std::string trialsCsvRow(const TrialResult& r) {
                 r.object_violated ? 1 : 0, r.successObjectOnly() ? 1 : 0);
   std::string reason = r.reason;  // quoted: a reason may hold commas
   for (std::size_t i = 0; (i = reason.find('"', i)) != std::string::npos; i += 2) reason.insert(i, 1, '"');
+  // The movers' columns (eval --movers): empty clearance without movers.
+  char movers[128];
+  std::snprintf(movers, sizeof movers, "%s,%d,%s,%.2f,%d", r.movers_kind.c_str(), r.contacts, cell(r.min_clearance_m).c_str(), r.time_stopped_s,
+                r.replans);
   return std::string(buf) + ',' + cell(r.robot_estimate_error_m) + ',' + cell(r.object_estimate_error_m) + ',' +
-         r.end_state + ",\"" + reason + "\"\n";
+         movers + ',' + r.end_state + ",\"" + reason + "\"\n";
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "eval/sweep.hpp"
 
+#include "eval/mover_scenarios.hpp"
+
 #include <algorithm>
 
 #include "control/controller_factory.hpp"
@@ -38,6 +40,8 @@ Sweep prepareSweep(const SweepOptions& o) {
     readEvalSection(scene.childOrEmpty("eval"), cfg, object_overrides);
   }
   cfg.sensing = o.sensing;
+  if (!o.movers.empty()) validateMoverScenario(o.movers);
+  cfg.movers = o.movers;
   if (o.camera && cfg.sensing != "vision")
     throw InputError("--camera: only with --sensing vision (got --sensing " + cfg.sensing + ")");
   // The embedded scenes' tags, perception settings and cameras on every

@@ -1,5 +1,7 @@
 #include "eval/sweep_run.hpp"
 
+#include "eval/mover_tally.hpp"
+
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -63,6 +65,7 @@ std::string runSweep(const Sweep& sweep, const std::filesystem::path& out, const
   const bool with_oracle = runsOracle(sweep.protocol.controllers);
   FeasibilityTally feasibility;
   ObjectTally object_tally(sweep.objects);
+  MoverTally mover_tally;
   streamBatch(
       plan, sweep.objects, cfg, run.jobs,
       [&](const TrialResult& r) {
@@ -72,6 +75,7 @@ std::string runSweep(const Sweep& sweep, const std::filesystem::path& out, const
         class_tally.add(r);
         if (with_oracle) feasibility.add(r);
         object_tally.add(r);
+        mover_tally.add(r);
       },
       stderrProgressBar());
   spdlog::set_level(level);
@@ -84,7 +88,7 @@ std::string runSweep(const Sweep& sweep, const std::filesystem::path& out, const
                record.cpu_seconds, plan.size(), plan.size() ? record.cpu_seconds / plan.size() : 0.0,
                cpuSecondsPerTrial(cfg));
   SummaryOptions summary = sweepSummaryOptions(sweep, class_tally, plan.size());
-  summary.sections = feasibility.markdown() + summary.sections;
+  summary.sections = mover_tally.markdown() + feasibility.markdown() + summary.sections;
   writeSummary(tally, out / "summary.md", summary);
   if (run.figures) {
     const double cpu_figures = processCpuSeconds();

@@ -1,12 +1,15 @@
 #include "eval/trial_runner.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <random>
 
 #include "control/controller_factory.hpp"
 #include "core/angles.hpp"
 #include "core/corridor.hpp"
+#include "eval/mover_scenarios.hpp"
 #include "eval/oracle_controller.hpp"
 #include "pipeline/map_plan.hpp"
 #include "pipeline/push_judge.hpp"
@@ -90,6 +93,41 @@ class ObjectOnlyJudge : public pipeline::SessionObserver {
   pipeline::ViolationMonitor monitor_;
 };
 
+/// Contacts and clearance between the world's movers and the true robot
+/// and object, every tick (the truth, whatever the sensing saw).
+class MoverContacts : public pipeline::SessionObserver {
+ public:
+  MoverContacts(const sim::World& world, double robot_radius, double object_radius)
+      : world_(world), robot_radius_(robot_radius), object_radius_(object_radius) {}
+  void onTick(const pipeline::TickRecord&) override {
+    const std::vector<sim::MoverState> movers = world_.movers();
+    if (touching_.size() < movers.size()) touching_.resize(movers.size(), false);
+    const Pose2 robot = world_.robotPose();
+    const Vec2 robot_v = robot.rotateToWorld(Vec2(world_.robotVelocity().vx, world_.robotVelocity().vy));
+    const Vec2 object = world_.objectCentre();
+    const Twist2 ov = world_.objectVelocityWorld();
+    const Vec2 object_v(ov.vx, ov.vy);
+    for (std::size_t i = 0; i < movers.size(); ++i) {
+      const sim::MoverState& m = movers[i];
+      const Vec2 to_r = m.position - robot.position(), to_o = m.position - object;
+      const double gap_r = to_r.norm() - robot_radius_ - m.radius;
+      const double gap_o = to_o.norm() - object_radius_ - m.radius;
+      min_gap = std::min({min_gap, gap_r, gap_o});
+      const bool contact = (gap_r < kContactTolerance && robot_v.dot(to_r) > 0.0) ||
+                           (gap_o < kContactTolerance && object_v.dot(to_o) > 0.0);
+      if (contact && !touching_[i]) ++contacts;
+      touching_[i] = contact;
+    }
+  }
+  int contacts = 0;
+  double min_gap = std::numeric_limits<double>::infinity();
+
+ private:
+  const sim::World& world_;
+  double robot_radius_, object_radius_;
+  std::vector<bool> touching_;
+};
+
 }  // namespace
 
 TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const TrialConfig& cfg) {
@@ -101,6 +139,11 @@ TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const
   const StartPoses start = startPoses(path, object, cfg, rng);
 
   sim::World world(cfg.world, object, nullptr, start.robot, start.object, spec.seed);
+  if (!cfg.movers.empty()) {
+    MoverScenario sc = drawMoverScenario(cfg.movers, path, spec.width, spec.seed);
+    res.movers_kind = sc.kind;
+    for (const sim::MoverSpec& m : sc.movers) world.addMover(m);
+  }
   auto driver = pipeline::worldDriver(world);
   robot_io::SafetyParams safety_params = cfg.safety;
   safety_params.max_speed = std::max(safety_params.max_speed, cfg.skill.v_max);
@@ -137,6 +180,8 @@ TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const
   sp.goal_tolerance = cfg.goal_tolerance;
   sp.settle_time = cfg.settle_time;
   sp.log_states = false;
+  sp.monitor = cfg.monitor;
+  sp.monitor.deceleration = safety_params.max_linear_accel;
   pipeline::PushSession session(sp, pipeline::fixedCorridor(corridor, cfg.world.robot_radius), *controller, safety);
   pipeline::TraceCollector trace;
   if (cfg.record_trace) session.addObserver(&trace);
@@ -144,6 +189,8 @@ TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const
   session.addObserver(&object_judge);
   EstimateProbe probe;
   session.addObserver(&probe);
+  MoverContacts contacts(world, cfg.world.robot_radius, object.bounding_radius);
+  if (!cfg.movers.empty()) session.addObserver(&contacts);
   const pipeline::SessionResult r = session.run(*source);
   object_judge.look(world.objectCentre());  // the judge's last look, after the settle
 
@@ -160,6 +207,12 @@ TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const
   if (probe.robot_n) res.robot_estimate_error_m = probe.robot_sum / probe.robot_n;
   if (probe.object_n) res.object_estimate_error_m = probe.object_sum / probe.object_n;
   if (cfg.record_trace) res.trace = std::move(trace.rows);
+  if (!cfg.movers.empty()) {
+    res.contacts = contacts.contacts;
+    if (std::isfinite(contacts.min_gap)) res.min_clearance_m = contacts.min_gap;
+  }
+  res.time_stopped_s = r.time_stopped_s;
+  res.replans = r.replans;
   return res;
 }
 

@@ -32,6 +32,7 @@ struct SweepOptions {
   std::uint64_t seed = 1;
   std::string sensing = "noisy";
   std::optional<std::string> camera;  ///< --sensing vision only
+  std::string movers;                 ///< --movers (eval/mover_scenarios.hpp); empty: none
   std::optional<double> time_limit;
   std::optional<double> goal_tolerance;
   std::string config;  ///< --config; empty: none

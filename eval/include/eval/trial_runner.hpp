@@ -13,6 +13,7 @@
 #include "eval/protocol.hpp"
 #include "eval/vision_rig.hpp"
 #include "pipeline/scene.hpp"
+#include "robot_io/collision_monitor.hpp"
 #include "robot_io/safety_layer.hpp"
 #include "sim/object_set.hpp"
 #include "sim/sensing.hpp"
@@ -44,6 +45,12 @@ struct TrialConfig {
   double beside_fraction = 0.4;     ///< share of trials that start with the robot beside the object
   double beside_angle = 1.05;       ///< rad off the behind direction for a "beside" start (+- 0.25 jitter)
   bool record_trace = false;        ///< keep one TelemetryRow per tick (for plots)
+  /// --movers: people added to each trial (eval/mover_scenarios.hpp:
+  /// crossing | oncoming | standing | beside | mixed); empty: none.
+  std::string movers;
+  /// The collision monitor of every trial (the scene's defaults; its
+  /// deceleration follows safety.max_linear_accel).
+  robot_io::CollisionMonitorParams monitor;
 };
 
 struct TrialResult {
@@ -67,7 +74,22 @@ struct TrialResult {
   double robot_estimate_error_m = kNaN;
   double object_estimate_error_m = kNaN;
   std::vector<cp::TelemetryRow> trace;  ///< when record_trace (estimates, controller internals)
+  /// With --movers: the kind drawn for this trial, the contacts (a mover
+  /// within kContactTolerance of the robot or the object while that one
+  /// moves towards it, counted once per approach), the smallest true gap
+  /// between a mover and the robot or object (m; NaN without movers), the
+  /// seconds the collision monitor held the push stopped, and the replans.
+  std::string movers_kind;
+  int contacts = 0;
+  double min_clearance_m = kNaN;
+  double time_stopped_s = 0.0;
+  int replans = 0;
 };
+
+/// m: a mover this close to the robot or the object (its disc touching,
+/// give or take the physics' contact slop) while that one moves towards it
+/// is a contact.
+constexpr double kContactTolerance = 0.01;
 
 /// Runs one trial. Deterministic for a given spec (seed) and config.
 TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const TrialConfig& cfg);
