@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/angles.hpp"
 
@@ -9,6 +10,7 @@ namespace cp::sim::render {
 
 namespace {
 constexpr int kEllipseVertices = 20;  // the shoulders' outline, convex
+constexpr int kShadeFacets = 16;      // shading steps around a round side
 }  // namespace
 
 std::vector<MoverSolid> placeMoverSolids(const std::vector<MoverState>& movers, const Colour& robot_colour,
@@ -55,10 +57,23 @@ RayHit intersectMovers(const std::vector<MoverSolid>& solids, const Vec3& o, con
   const double dd = d2.squaredNorm();
   for (std::size_t i = 0; i < solids.size(); ++i) {
     const MoverSolid& s = solids[i];
-    // Skip rays that pass the bounding circle (seen from above: dd ~ 0).
+    // Skip rays that pass the bounding cylinder: the part of the ray between
+    // the floor and the solid's top must come within its radius (a steep
+    // ray from above spans little of the floor; dd ~ 0: straight down).
     const Vec2 rel = s.centre - o.head<2>();
     if (dd > 1e-18) {
-      const double t = std::max(0.0, rel.dot(d2) / dd);
+      const double top = std::max(s.top.height, s.shoulders.height);
+      double lo = 0.0, hi = std::numeric_limits<double>::infinity();
+      if (d.z() < 0.0) {
+        lo = std::max(0.0, (top - o.z()) / d.z());
+        hi = -o.z() / d.z();
+      } else if (d.z() > 0.0) {
+        hi = (top - o.z()) / d.z();
+      } else if (o.z() < 0.0 || o.z() > top) {
+        continue;
+      }
+      if (!(hi >= lo)) continue;
+      const double t = std::clamp(rel.dot(d2) / dd, lo, hi);
       if ((rel - t * d2).squaredNorm() > s.radius * s.radius * 1.0001 + 1e-6) continue;
     }
     const RayHit top = intersect(s.top, o, d);
@@ -74,6 +89,14 @@ RayHit intersectMovers(const std::vector<MoverSolid>& solids, const Vec3& o, con
       colour = s.body_colour;
       part = 2 * static_cast<int>(i);
     }
+  }
+  // A round side shaded by its exact normal differs from pixel to pixel, so
+  // every pixel of it would be supersampled (8x the cost of a frame with four
+  // people): shade it by 16 facets, uniform within each, like the shoulders.
+  if (best.face == Face::Side) {
+    const double a = std::atan2(best.normal.y(), best.normal.x());
+    const double snapped = std::round(a / (2.0 * kPi / kShadeFacets)) * (2.0 * kPi / kShadeFacets);
+    best.normal = Vec2(std::cos(snapped), std::sin(snapped));
   }
   return best;
 }
