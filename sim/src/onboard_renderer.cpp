@@ -595,8 +595,11 @@ struct OnboardRenderer::Impl {
     const Twist2 vr = world.robotVelocity();
     const Twist2 vo = world.objectVelocityWorld();
     constexpr double kNear = 0.5;  // m, a near distance for the translations
-    const double rad_per_s = std::abs(vr.wz) + std::hypot(vr.vx, vr.vy) / kNear +
-                             (std::hypot(vo.vx, vo.vy) + std::abs(vo.wz) * world.objectRadius()) / kNear;
+    double rad_per_s = std::abs(vr.wz) + std::hypot(vr.vx, vr.vy) / kNear +
+                       (std::hypot(vo.vx, vo.vy) + std::abs(vo.wz) * world.objectRadius()) / kNear;
+    double mover_speed = 0.0;  // m/s, the fastest mover: it smears like the object
+    for (const MoverState& m : world.movers()) mover_speed = std::max(mover_speed, m.velocity.norm());
+    rad_per_s += mover_speed / kNear;
     const double motion_px = rad_per_s * T * std::max(cam.fx(), cam.fy());
     if (motion_px < 0.25) return 1;
     return std::clamp(static_cast<int>(std::ceil(motion_px / 0.5)) + 1, 2, params.effects.max_subframes);
