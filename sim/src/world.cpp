@@ -714,6 +714,28 @@ std::vector<MoverState> World::movers() const {
 
 const std::vector<MoverSpec>& World::moverSpecs() const { return impl_->mover_specs; }
 
+void World::addMoversOf(const World& running) {
+  Impl& w = *impl_;
+  for (const Impl::Mover& m : running.impl_->movers) {
+    b2BodyDef def;
+    def.type = b2_kinematicBody;
+    def.position = m.body->GetPosition();
+    def.linearVelocity = m.body->GetLinearVelocity();
+    def.allowSleep = false;
+    b2Body* body = w.world.CreateBody(&def);
+    for (const b2Fixture* f = m.body->GetFixtureList(); f != nullptr; f = f->GetNext()) {
+      b2FixtureDef fd;
+      fd.shape = f->GetShape();
+      fd.friction = f->GetFriction();
+      body->CreateFixture(&fd);
+    }
+    Impl::Mover copy = m;
+    copy.body = body;
+    w.movers.push_back(copy);
+    w.mover_specs.push_back(m.spec);
+  }
+}
+
 const ObjectSpec& World::object() const { return impl_->spec; }
 const WorldParams& World::params() const { return impl_->params; }
 const OccupancyGrid* World::map() const { return impl_->map; }

@@ -207,3 +207,25 @@ TEST(WorldBumper, PushingTheObjectIsNotABumperHit) {
   ASSERT_TRUE(w.robotObjectContact());
   EXPECT_FALSE(w.bumperPressed());
 }
+
+TEST(WorldMovers, ACopyOfARunningWorldsMoversFollowsThem) {
+  World w = openFloor();
+  MoverSpec m = walker({2, 1}, {{Vec2(2, -1), 0.8, 0.7}, {Vec2(3, 0), 1.1, 0.0}});
+  m.loop = true;
+  m.start_delay_s = 0.3;
+  w.addMover(m);
+  w.step(2.1);  // into its pause at (2, -1)
+  World copy = openFloor();
+  copy.addMoversOf(w);
+  ASSERT_EQ(copy.movers().size(), 1u);
+  for (int k = 0; k < 60; ++k) {
+    w.step(0.05);
+    copy.step(0.05);
+  }
+  EXPECT_NEAR((copy.movers()[0].position - w.movers()[0].position).norm(), 0.0, 1e-4);
+  EXPECT_GT((w.movers()[0].position - Vec2(2, -1)).norm(), 0.5) << "it walked on after its pause";
+  World fresh = openFloor();
+  fresh.addMover(m);  // the same spec from the start is elsewhere now
+  fresh.step(3.0);
+  EXPECT_GT((fresh.movers()[0].position - w.movers()[0].position).norm(), 0.1);
+}

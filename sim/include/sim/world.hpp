@@ -147,8 +147,13 @@ class World {
   int addMover(const MoverSpec& spec);
   /// Every mover's ground truth, in the order added.
   std::vector<MoverState> movers() const;
-  /// What each mover was given (a copy of a running world adds them again).
+  /// What each mover was given, in the order added.
   const std::vector<MoverSpec>& moverSpecs() const;
+  /// Adds every mover of `running` as it is now: where it stands, how fast
+  /// it goes, how far along its route (delay, leg, pause) and how long it has
+  /// waited for a robot at rest (a copy of a running world, eval's oracle).
+  /// Not checked against this world's robot and object.
+  void addMoversOf(const World& running);
 
   const ObjectSpec& object() const;
   const WorldParams& params() const;
