@@ -175,7 +175,8 @@ SessionResult PushSession::run(StateSource& source) {
         } else if (waiting.empty()) {
           waiting = movers.empty() ? "waiting: " + o.monitor.reason
                                    : "waiting for the mover to leave (no other way): " + o.monitor.reason;
-          if (params_.log_states) spdlog::info("t={:.1f}s {}", st.t - t0, waiting);
+          // A warning: the operator's console lists it (its log shows warnings).
+          if (params_.log_states) spdlog::warn("t={:.1f}s {}", st.t - t0, waiting);
         }
       }
       TelemetryRow row = telemetryRow(st, &o.out, o.sent, &o.monitor);
