@@ -259,3 +259,41 @@ TEST(MoverPush, EmbeddedSceneAPersonWhoStepsAsideWithinTheTimeoutIsWaitedForOnTh
   EXPECT_GT(run.watch.held_ticks, 0);
   EXPECT_GT(run.watch.min_gap, 0.1) << "the robot or the box came too close to the person";
 }
+
+namespace {
+
+/// The robot driven straight at a person standing 1 m ahead, with the
+/// camera blind to them (no tracked movers): only the distance sensors can
+/// see them. Returns the smallest true gap between the two discs.
+double driveAtAPersonSeenOnlyByTheDistanceSensors(bool monitor_on) {
+  sim::World world(sim::WorldParams{}, cylinder(), nullptr, Pose2{0.0, 0.0, 0.0}, Pose2{3.0, 3.0, 0.0}, 1);
+  world.addMover(person({1.0 + 0.23 + 0.25, 0.0}, 0.0));
+  auto driver = worldDriver(world);
+  robot_io::SafetyLayer safety(*driver, robot_io::SafetyParams{});
+  Forward skill;
+  PushTick tick(skill, safety, 0.3);
+  robot_io::CollisionMonitorParams p;
+  p.enabled = monitor_on;
+  tick.setMonitor(p, 0.23);
+  SimStateSource source(world, kDt, sim::makePerfectSensing());
+  TickState st;
+  double min_gap = kInf;
+  for (int i = 0; i < 400 && source.next(st); ++i) {
+    st.movers.movers.clear();  // the camera does not see them
+    tick.step(st, cylinder().bounding_radius);
+    const sim::MoverState m = world.movers().at(0);
+    min_gap = std::min(min_gap, (m.position - world.robotPose().position()).norm() - 0.23 - m.radius);
+  }
+  return min_gap;
+}
+
+}  // namespace
+
+TEST(MoverPush, TheDistanceSensorsAloneStopTheRobotBeforeAPersonTheCameraCannotSee) {
+  const double with = driveAtAPersonSeenOnlyByTheDistanceSensors(true);
+  const double without = driveAtAPersonSeenOnlyByTheDistanceSensors(false);
+  std::printf("[measured] distance sensors alone: closest gap %.3f m with the monitor, %.3f m without\n", with,
+              without);
+  EXPECT_GT(with, 0.03);
+  EXPECT_LT(without, 0.01);
+}
