@@ -5,7 +5,8 @@
 // entering the stop zone and the push completes without contact; a person
 // standing in the way of the embedded scene's push for 20 s makes it
 // replan around them and deliver, one who walks away after 5 s makes it
-// wait and resume on its first corridor.
+// wait and resume on its first corridor; the distance sensors alone stop
+// the robot short of a person the camera does not see.
 #include <gtest/gtest.h>
 
 #include <cmath>
