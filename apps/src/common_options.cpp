@@ -26,7 +26,7 @@ void addConsoleOptions(CLI::App& cmd, pipeline::ConsoleSetup& c) {
   cmd.add_flag("--hold", c.hold, "with --ui: wait for Start on the console (a goal may be clicked first)");
   cmd.add_option("--ui-linger", c.linger_s,
                  "with --ui: seconds the console stays up after the push ended, for review (Ctrl-C ends it; "
-                 "default 60 when stdin is a terminal, else 0)")
+                 "default 60 at a terminal, else 0)")
       ->check(finiteInRange(0.0, 86400.0));
 }
 

@@ -96,7 +96,9 @@ Console::~Console() {
   // (the end state, the summary, the plots) until the linger ends or Ctrl-C
   // (which StopGuard turns into stopRequested(); a Ctrl-C that ended the
   // push ends this at once too).
-  const double linger = consoleLinger(setup_, isatty(STDIN_FILENO) == 1);
+  // An operator at a terminal: both ends of it (a test or script that
+  // redirects the output to a file is not held up).
+  const double linger = consoleLinger(setup_, isatty(STDIN_FILENO) == 1 && isatty(STDOUT_FILENO) == 1);
   const bool review = linger > 0.0 && !robot_io::StopGuard::stopRequested();
   if (review) {
     std::printf("ui: the push has ended; the console stays up at %s for %.0f s (Ctrl-C ends it)\n",

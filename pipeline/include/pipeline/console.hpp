@@ -36,8 +36,9 @@ struct ConsoleSetup {
 };
 
 /// The default of --ui-linger: 60 s when the operator can end it with Ctrl-C
-/// at a terminal (`interactive`: stdin is one), else 0 (scripts and tests
-/// are not held up). A value given is kept.
+/// at a terminal (`interactive`: stdin and stdout are one), else 0 (scripts
+/// and tests, whose output goes to a file, are not held up). A value given
+/// is kept.
 double consoleLinger(const ConsoleSetup& setup, bool interactive);
 
 /// Parses "[HOST:]PORT" into the server's options; InputError naming --ui.
