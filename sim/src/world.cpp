@@ -1,7 +1,5 @@
 #include "sim/world.hpp"
 
-#include <box2d/box2d.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,7 +7,7 @@
 
 #include "core/angles.hpp"
 #include "core/errors.hpp"
-#include "mover_route.hpp"
+#include "world_impl.hpp"
 #include "sim/obstacle_rects.hpp"
 #include "sim/random.hpp"
 #include "sim/support_points.hpp"
@@ -17,9 +15,6 @@
 namespace cp::sim {
 
 namespace {
-
-b2Vec2 toB2(const Vec2& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y())}; }
-Vec2 fromB2(const b2Vec2& v) { return {v.x, v.y}; }
 
 void requireFinitePositive(double v, const char* name) {
   if (!(v > 0.0) || !std::isfinite(v))
@@ -60,7 +55,8 @@ Vec2 clampNorm(const Vec2& v, double max) {
 
 double clampAbs(double v, double max) { return std::clamp(v, -max, max); }
 
-// Distance from body-frame point p to the footprint (0 inside).
+}  // namespace
+
 double footprintDistance(const ObjectSpec& spec, const Vec2& p) {
   double best = std::numeric_limits<double>::infinity();
   for (const ObjectPart& part : spec.parts) {
@@ -81,8 +77,6 @@ double footprintDistance(const ObjectSpec& spec, const Vec2& p) {
   }
   return best;
 }
-
-}  // namespace
 
 void validate(const WorldParams& p) {
   requireFinitePositive(p.robot_radius, "robot_radius");
@@ -114,66 +108,6 @@ void validate(const WorldParams& p) {
   if (!(p.person_patience >= 0.0) || !std::isfinite(p.person_patience))
     throw InputError("world parameter person_patience must be >= 0");
 }
-
-struct World::Impl {
-  WorldParams params;
-  ObjectSpec spec;
-  const OccupancyGrid* map = nullptr;
-  b2World world{b2Vec2(0.0f, 0.0f)};
-  b2Body* ground = nullptr;     // anchor of the friction joints
-  b2Body* obstacles = nullptr;  // static map rectangles
-  b2Body* robot = nullptr;
-  b2Body* object = nullptr;
-  int obstacle_fixtures = 0;
-  std::uint64_t seed = 0;
-
-  // Movers: kinematic discs walking their routes.
-  struct Mover {
-    MoverSpec spec;
-    MoverRoute route;
-    b2Body* body = nullptr;
-    bool held = false;      // this substep: a person standing for a robot at rest
-    double blocked_s = 0.0;  // s its way has been blocked by a robot or object at rest
-  };
-  std::vector<Mover> movers;
-  std::vector<MoverSpec> mover_specs;
-
-  // Floor friction of the object.
-  std::vector<std::pair<Vec2, double>> support;  // body frame, weight share
-  std::vector<double> across_limit;              // N, extra friction across the easy axis per point
-  Vec2 easy_axis_body = Vec2::UnitX();
-  bool anisotropic = false;
-
-  // Drive state.
-  Twist2 command;
-  Vec2 setpoint_lin = Vec2::Zero();  // robot frame, ramped towards the command
-  double setpoint_ang = 0.0;
-  Vec2 integral_lin = Vec2::Zero();  // world frame, accumulated velocity error x dt
-  double integral_ang = 0.0;
-
-  // Time.
-  std::uint64_t substeps = 0;
-  double requested_time = 0.0;
-
-  // Odometry.
-  std::array<double, 3> odo_scale{1.0, 1.0, 1.0};
-  double odo_yaw_bias = 0.0;
-  std::array<double, 7> odo{};
-
-  void buildObstacles();
-  void buildRobot(const Pose2& start);
-  void buildObject(const Pose2& start);
-  void substep();
-  void applyAnisotropicFriction();
-  void drive();
-  void integrateOdometry();
-  void moveMovers();
-  void advanceMovers();
-  Vec2 personVelocity(Mover& m, const Vec2& v);
-  double robotGap(const Vec2& p, double radius) const;
-  double objectGap(const Vec2& p, double radius) const;
-  bool touches(const b2Body* other_of_robot) const;
-};
 
 void World::Impl::buildObstacles() {
   b2BodyDef def;
@@ -367,100 +301,6 @@ void World::Impl::integrateOdometry() {
   odo[6] += 1.0;
 }
 
-// Gaps from a disc of `radius` at p to the robot's surface and the
-// object's footprint.
-double World::Impl::robotGap(const Vec2& p, double radius) const {
-  return (p - fromB2(robot->GetPosition())).norm() - params.robot_radius - radius;
-}
-
-double World::Impl::objectGap(const Vec2& p, double radius) const {
-  const b2Transform& tf = object->GetTransform();
-  const Pose2 pose{tf.p.x, tf.p.y, tf.q.GetAngle()};
-  return footprintDistance(spec, pose.transformToLocal(p)) - radius;
-}
-
-// A person about to come within person_yield_margin of the surface of the
-// robot (or the object) while that stands still, and closer than it is now,
-// stands instead: real people stop for a robot standing still. They do not
-// stop for a moving one (the robot must keep clear of them). After standing
-// person_patience, they walk around it along its surface, on the side their
-// way lies (the other side if that is blocked too), as people do; a
-// standing robot never makes them walk into it.
-Vec2 World::Impl::personVelocity(Mover& m, const Vec2& v) {
-  m.held = false;
-  if (m.spec.kind != MoverKind::Person || v.squaredNorm() == 0.0) {
-    m.blocked_s = 0.0;
-    return v;
-  }
-  const double dt = params.physics_dt;
-  const double margin = params.person_yield_margin, r = m.spec.radius;
-  const Vec2 now = fromB2(m.body->GetPosition());
-  const bool robot_rests = fromB2(robot->GetLinearVelocity()).norm() +
-                               std::abs(robot->GetAngularVelocity()) * params.robot_radius <
-                           params.rest_speed;
-  const bool object_rests = fromB2(object->GetLinearVelocity()).norm() +
-                                std::abs(object->GetAngularVelocity()) * spec.bounding_radius <
-                            params.rest_speed;
-  // Which resting body a step at `vel` would come too near (0 none, 1 robot, 2 object).
-  auto blocker = [&](const Vec2& vel) {
-    const Vec2 next = now + vel * dt;
-    auto blocks = [&](double gap_next, double gap_now) { return gap_next < margin && gap_next < gap_now; };
-    if (robot_rests && blocks(robotGap(next, r), robotGap(now, r))) return 1;
-    if (object_rests && blocks(objectGap(next, r), objectGap(now, r))) return 2;
-    return 0;
-  };
-  const int first = blocker(v);
-  if (first == 0) {
-    // Walking around, its direct way clears and closes again on every
-    // step along the surface: the patience restarts only once it is clear
-    // of every resting body's margin by half as much again.
-    const double clear = std::min(robot_rests ? robotGap(now, r) : 1e9, object_rests ? objectGap(now, r) : 1e9);
-    if (clear > 1.5 * margin) m.blocked_s = 0.0;
-    return v;
-  }
-  m.blocked_s += dt;
-  if (m.blocked_s < params.person_patience) {
-    m.held = true;
-    return Vec2::Zero();
-  }
-  // The blocking surface's outward normal here (central differences of the gap).
-  const double h = 1e-3;
-  auto gap = [&](const Vec2& p) { return first == 1 ? robotGap(p, r) : objectGap(p, r); };
-  Vec2 n(gap(now + Vec2(h, 0)) - gap(now - Vec2(h, 0)), gap(now + Vec2(0, h)) - gap(now - Vec2(0, h)));
-  if (n.norm() < 1e-9) n = now - (first == 1 ? fromB2(robot->GetPosition()) : fromB2(object->GetWorldCenter()));
-  if (n.norm() < 1e-9) n = Vec2::UnitX();
-  n.normalize();
-  const Vec2 left(-n.y(), n.x());
-  const double speed = v.norm();
-  const Vec2 sides[2] = {left.dot(v) >= 0.0 ? left : Vec2(-left), left.dot(v) >= 0.0 ? Vec2(-left) : left};
-  for (const Vec2& t : sides) {
-    // Along the surface, and out to the margin if it stands closer.
-    const Vec2 around = speed * t + std::max(0.0, margin - gap(now)) / dt * 0.1 * n;
-    if (blocker(around) == 0) return around;
-  }
-  m.held = true;
-  return Vec2::Zero();
-}
-
-void World::Impl::moveMovers() {
-  const double dt = params.physics_dt;
-  for (Mover& m : movers) {
-    const Vec2 v = personVelocity(m, m.route.velocity(fromB2(m.body->GetPosition()), dt));
-    m.body->SetLinearVelocity(toB2(v));
-  }
-}
-
-void World::Impl::advanceMovers() {
-  const double dt = params.physics_dt;
-  for (Mover& m : movers) m.route.advance(fromB2(m.body->GetPosition()), dt, m.held);
-}
-
-bool World::Impl::touches(const b2Body* other) const {
-  for (const b2ContactEdge* e = robot->GetContactList(); e != nullptr; e = e->next)
-    if (e->contact->IsTouching() && e->other == other) return true;
-  return false;
-}
-
 void World::Impl::substep() {
   drive();
   applyAnisotropicFriction();
@@ -561,16 +401,6 @@ Twist2 World::objectVelocityWorld() const {
 
 std::array<double, 7> World::odometry() const { return impl_->odo; }
 
-bool World::bumperPressed() const {
-  const Impl& w = *impl_;
-  if (w.obstacles != nullptr && w.touches(w.obstacles)) return true;
-  for (const Impl::Mover& m : w.movers)
-    if (w.touches(m.body)) return true;
-  return false;
-}
-
-bool World::bumper() const { return bumperPressed(); }
-
 bool World::robotObjectContact() const {
   for (const b2ContactEdge* e = impl_->robot->GetContactList(); e != nullptr; e = e->next)
     if (e->contact->IsTouching() && e->other == impl_->object) return true;
@@ -581,159 +411,6 @@ bool World::objectObstacleContact() const {
   for (const b2ContactEdge* e = impl_->object->GetContactList(); e != nullptr; e = e->next)
     if (e->contact->IsTouching() && e->other == impl_->obstacles) return true;
   return false;
-}
-
-namespace {
-
-// The first fixture along a ray that is not the robot's.
-class NearestHit : public b2RayCastCallback {
- public:
-  explicit NearestHit(const b2Body* skip) : skip_(skip) {}
-  float ReportFixture(b2Fixture* fixture, const b2Vec2&, const b2Vec2& normal, float fraction) override {
-    if (fixture->GetBody() == skip_) return -1.0f;  // ignore, go on
-    hit = true;
-    this->fraction = fraction;
-    this->normal = normal;
-    polygon = fixture->GetType() == b2Shape::e_polygon;
-    return fraction;  // clip the ray here: only nearer hits follow
-  }
-  bool hit = false;
-  float fraction = 1.0f;
-  b2Vec2 normal{0.0f, 0.0f};
-  bool polygon = false;
-
- private:
-  const b2Body* skip_;
-};
-
-// splitmix64: the noise of one reading from (seed, substep, sensor) alone,
-// so rangeReadings() is a pure function of the world's state.
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
-constexpr int kDistanceSensors = 9;  // the Robotino's, 40 degrees apart
-
-}  // namespace
-
-std::vector<cp::RangeReading> World::rangeReadings() const {
-  const Impl& w = *impl_;
-  const double r = w.params.robot_radius, range = w.params.distance_sensor_range;
-  const Vec2 c = fromB2(w.robot->GetPosition());
-  const double yaw = w.robot->GetAngle();
-  std::vector<cp::RangeReading> out;
-  out.reserve(kDistanceSensors);
-  for (int i = 0; i < kDistanceSensors; ++i) {
-    cp::RangeReading reading;
-    reading.bearing = wrapAngle(i * 2.0 * kPi / kDistanceSensors);
-    reading.max_range = range;
-    const Vec2 u(std::cos(yaw + reading.bearing), std::sin(yaw + reading.bearing));
-    // From the centre (the robot's own fixture is skipped), so something
-    // already touching the rim is seen at 0 rather than missed.
-    NearestHit hit(w.robot);
-    w.world.RayCast(&hit, toB2(c), toB2(c + (r + range) * u));
-    double d = range;
-    if (hit.hit) {
-      d = hit.fraction * (r + range) - r;
-      // Polygons are inset by Box2D's skin (buildObstacles, buildObject):
-      // the true face is that much nearer, more so at a slant.
-      if (hit.polygon) d -= b2_polygonRadius / std::max(0.2, std::abs(u.dot(fromB2(hit.normal))));
-      if (w.params.distance_sensor_noise > 0.0) {
-        Rng rng(mix(w.seed ^ mix(w.substeps * kDistanceSensors + static_cast<std::uint64_t>(i))));
-        d += rng.normal(w.params.distance_sensor_noise);
-      }
-      d = std::clamp(d, 0.0, range);
-    }
-    reading.distance = d;
-    out.push_back(reading);
-  }
-  return out;
-}
-
-int World::addMover(const MoverSpec& spec) {
-  Impl& w = *impl_;
-  const std::string name = "mover " + std::to_string(w.movers.size());
-  if (!(spec.radius > 0.0) || !std::isfinite(spec.radius))
-    throw InputError("world: " + name + " radius must be > 0 (got " + std::to_string(spec.radius) + ")");
-  if (!spec.start.allFinite()) throw InputError("world: " + name + " start is not finite");
-  if (!(spec.start_delay_s >= 0.0) || !std::isfinite(spec.start_delay_s))
-    throw InputError("world: " + name + " start_delay must be >= 0");
-  for (std::size_t k = 0; k < spec.route.size(); ++k) {
-    const MoverWaypoint& wp = spec.route[k];
-    const std::string where = "world: " + name + " route[" + std::to_string(k) + "]";
-    if (!wp.position.allFinite()) throw InputError(where + " position is not finite");
-    if (!(wp.speed > 0.0) || !std::isfinite(wp.speed))
-      throw InputError(where + " speed must be > 0 (got " + std::to_string(wp.speed) + ")");
-    if (!(wp.pause_s >= 0.0) || !std::isfinite(wp.pause_s)) throw InputError(where + " pause must be >= 0");
-  }
-  const double robot_gap = (spec.start - fromB2(w.robot->GetPosition())).norm() - w.params.robot_radius;
-  if (robot_gap < spec.radius)
-    throw InputError("world: " + name + " starts on the robot (its centre " + std::to_string(robot_gap) +
-                     " m from the robot's rim, radius " + std::to_string(spec.radius) + " m)");
-  const b2Transform& tf = w.object->GetTransform();
-  const Pose2 object_pose{tf.p.x, tf.p.y, tf.q.GetAngle()};
-  const double object_gap = footprintDistance(w.spec, object_pose.transformToLocal(spec.start));
-  if (object_gap < spec.radius)
-    throw InputError("world: " + name + " starts on the object (its centre " + std::to_string(object_gap) +
-                     " m from the footprint, radius " + std::to_string(spec.radius) + " m)");
-
-  b2BodyDef def;
-  def.type = b2_kinematicBody;
-  def.position = toB2(spec.start);
-  def.allowSleep = false;
-  b2Body* body = w.world.CreateBody(&def);
-  b2CircleShape disc;
-  disc.m_radius = static_cast<float>(spec.radius);
-  b2FixtureDef fd;
-  fd.shape = &disc;
-  // Against the robot (friction 1, see buildRobot): clothes on a bumper.
-  fd.friction = 0.3f;
-  body->CreateFixture(&fd);
-  w.movers.push_back(Impl::Mover{spec, MoverRoute(spec), body});
-  w.mover_specs.push_back(spec);
-  return static_cast<int>(w.movers.size()) - 1;
-}
-
-std::vector<MoverState> World::movers() const {
-  std::vector<MoverState> out;
-  out.reserve(impl_->movers.size());
-  for (const Impl::Mover& m : impl_->movers) {
-    MoverState s;
-    s.position = fromB2(m.body->GetPosition());
-    s.velocity = fromB2(m.body->GetLinearVelocity());
-    s.radius = m.spec.radius;
-    s.kind = m.spec.kind;
-    s.heading = m.route.heading();
-    out.push_back(s);
-  }
-  return out;
-}
-
-const std::vector<MoverSpec>& World::moverSpecs() const { return impl_->mover_specs; }
-
-void World::addMoversOf(const World& running) {
-  Impl& w = *impl_;
-  for (const Impl::Mover& m : running.impl_->movers) {
-    b2BodyDef def;
-    def.type = b2_kinematicBody;
-    def.position = m.body->GetPosition();
-    def.linearVelocity = m.body->GetLinearVelocity();
-    def.allowSleep = false;
-    b2Body* body = w.world.CreateBody(&def);
-    for (const b2Fixture* f = m.body->GetFixtureList(); f != nullptr; f = f->GetNext()) {
-      b2FixtureDef fd;
-      fd.shape = f->GetShape();
-      fd.friction = f->GetFriction();
-      body->CreateFixture(&fd);
-    }
-    Impl::Mover copy = m;
-    copy.body = body;
-    w.movers.push_back(copy);
-    w.mover_specs.push_back(m.spec);
-  }
 }
 
 const ObjectSpec& World::object() const { return impl_->spec; }
