@@ -162,6 +162,7 @@ SessionResult PushSession::run(StateSource& source) {
         if (next) {
           plan = std::move(*next);
           corridor = plan.corridor;
+          judge.newCorridor();
           ++res.replans;
           for (SessionObserver* obs : observers_) obs->onPlan(plan);
           controller_.reset(corridor, goal);

@@ -15,6 +15,9 @@ class ViolationMonitor {
  public:
   explicit ViolationMonitor(double tolerance = 0.005) : tolerance_(tolerance) {}
   void update(const Corridor& corridor, const Vec2& centre, double radius);
+  /// The push goes on along a new corridor (a replan around a person): the
+  /// disc is judged from where it lies at the next update, as at a start.
+  void restart() { started_ = false; }
   bool violated() const { return violated_; }
   double worst() const { return worst_; }  ///< deepest excursion past the edge (or past the start), m
 
@@ -32,6 +35,12 @@ class PushJudge {
       : corridor_(corridor), robot_radius_(robot_radius), object_radius_(object_radius) {}
   /// Call with the true (or best estimated) positions after every tick.
   void update(const Vec2& robot, const Vec2& object);
+  /// The corridor it judges by was replaced (a replan): neither disc is
+  /// blamed for lying outside the new one where the replan found it.
+  void newCorridor() {
+    robot_.restart();
+    object_.restart();
+  }
   double robotPath() const { return robot_path_; }
   double objectPath() const { return object_path_; }
   bool violated() const { return robot_.violated() || object_.violated(); }
