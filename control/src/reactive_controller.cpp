@@ -16,6 +16,8 @@ constexpr double kContactSlack = 0.02;
 // rad: the push line is never rotated further than this off O->T (beyond
 // it the robot would push the object backwards).
 constexpr double kMaxTurnSteer = 1.4;
+// m: less progress than this counts as none for stall_fit_time.
+constexpr double kStallProgress = 0.02;
 
 TargetPointConfig targetConfig(const SkillParams& p) {
   TargetPointConfig c;
@@ -57,6 +59,9 @@ void ReactivePushController::reset(const Corridor& corridor, const Vec2& goal) {
   prev_abs_gamma_ = 0.0;
   orbit_flip_side_ = 0.0;
   t_stall_ = 0.0;
+  fit_anywhere_ = false;
+  best_remaining_ = 1e300;
+  t_best_remaining_ = 0.0;
   steer_ = ref_steer_ = 0.0;
   slip_ = 0.0;
   ObjectResponseConfig rc;
@@ -159,6 +164,26 @@ void ReactivePushController::learn(const Vec2& object, const Vec2& target, doubl
   ref_valid_ = true;
 }
 
+void ReactivePushController::updateFitAnywhere(double t, double remaining) {
+  // [ours] No progress for stall_fit_time: the target's pushing pose may lie
+  // where the corridor guard does not let the robot go (an object at the
+  // edge, the target beside it across the path). The fitting fallback, which
+  // asks only for pushes that fit inside the corridor, then applies along the
+  // whole path until the object has made kFitProgress of progress.
+  constexpr double kFitProgress = 0.1;  // m
+  if (!(remaining < best_remaining_ - (fit_anywhere_ ? kFitProgress : kStallProgress))) {
+    if (!fit_anywhere_ && t - t_best_remaining_ > p_.stall_fit_time) {
+      fit_anywhere_ = true;
+      best_remaining_ = remaining;
+      t_best_remaining_ = t;
+    }
+    return;
+  }
+  fit_anywhere_ = false;
+  best_remaining_ = remaining;
+  t_best_remaining_ = t;
+}
+
 bool ReactivePushController::railLike() const {
   if (p_.response_rail_gate) return response_.evidence() > 0.0 && response_.ratio() < p_.response_turn_ratio;
   return std::abs(slip_) > p_.push_align_max_slip;
@@ -205,7 +230,7 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
   if (const WatchVerdict v = watchdog_.admit(in, goal_, p_); !v.go()) return halt(out, v);
   const Vec2 o = in.object;
 
-  const TargetPoint tp = selector_.select(o);
+  const TargetPoint tp = selector_.select(o, fit_anywhere_);
   Vec2 t = tp.point;
   if (target_mode_ == TargetMode::FixedLookahead)
     t = corridor_.path().pointAt(tp.s_object + p_.lookahead_distance);
@@ -232,6 +257,7 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
   // left, or near the end (the object beside the goal) the distance to the goal.
   const double remaining = std::max(corridor_.path().length() - tp.s_object, (o - goal_).norm());
   if (const WatchVerdict v = watchdog_.progress(in.t, remaining, p_); !v.go()) return halt(out, v);
+  if (p_.stall_fit_time > 0.0) updateFitAnywhere(in.t, remaining);
 
   if (!isFinite(in.robot)) return stopped(out, "invalid input: robot pose is not finite");
   const Vec2 r = in.robot.position();
@@ -322,7 +348,7 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
     // this long relocates the other way round.
     if (out.speed >= 0.25 * speed || psi >= 0.5) {
       t_stall_ = in.t;
-    } else if (in.t - t_stall_ > p_.stall_flip_time) {
+    } else if (p_.stall_flip_time > 0.0 && in.t - t_stall_ > p_.stall_flip_time) {
       orbit_flip_side_ = side;
       t_stall_ = in.t;
     }

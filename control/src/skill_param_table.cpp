@@ -150,6 +150,8 @@ std::vector<SkillParamDecl> declare() {
            "with corridor_guard: relocate the long way round when the short way leaves the corridor"),
       num("stall_flip_time", &S::stall_flip_time, 0.0, in(0, kDay), "s", "ours",
           "relocating below V/4 this long: relocate the long way round (0 = off)"),
+      num("stall_fit_time", &S::stall_fit_time, 0.0, in(0, kDay), "s", "ours",
+          "no progress this long: the fitting fallback target along the whole path until the object moves on (0 = off)"),
       num("push_align_gain", &S::push_align_gain, 0.0, in(0, 10), "1/rad", "ours",
           "while pushing, add the relocation direction x gain x abs(alpha - pi) (0 = off)"),
       num("push_align_max_slip", &S::push_align_max_slip, kPi, in(0, kPi), "rad", "ours",

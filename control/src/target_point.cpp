@@ -220,7 +220,7 @@ void TargetPointSelector::reset(const Corridor& corridor, TargetPointConfig conf
   width_min_.assign(corridor_.path().size(), corridor_.width());
 }
 
-TargetPoint TargetPointSelector::select(const Vec2& o) {
+TargetPoint TargetPointSelector::select(const Vec2& o, bool fit_anywhere) {
   const Path& path = corridor_.path();
   const double reach = corridor_.robotRadius() + corridor_.objectRadius();
 
@@ -288,7 +288,7 @@ TargetPoint TargetPointSelector::select(const Vec2& o) {
     }
     have_prev_ = false;
     std::size_t j = i0;
-    const bool near_end = path.length() - pr.s <= config_.fit_fallback_range;
+    const bool near_end = fit_anywhere || path.length() - pr.s <= config_.fit_fallback_range;
     const std::size_t fit =
         near_end ? nearestFittingTarget(corridor_, o, pr.s, i0, i_end, config_.fit_reserve, config_.fit_max_miss)
                  : path.size();

@@ -321,3 +321,21 @@ TEST(StraightPushFits, FallbackSkipsTheWaypointBesideTheObject) {
   EXPECT_FALSE(straightPushFits(c, o, nearer.point, b.s_object, 0.0));
   std::printf("[measured] fallback: paper's %.2f m ahead, fit_fallback's %.2f m ahead\n", a.lookahead, b.lookahead);
 }
+
+// fit_anywhere (the controller's stall_fit_time): the same fitting fallback
+// mid-path, where fit_fallback_range (here 0.5 m of a 4 m path) does not reach.
+TEST(StraightPushFits, FitAnywhereAppliesTheFittingFallbackMidPath) {
+  const Corridor c(Path({{0.0, 0.0}, {4.0, 0.0}}).resampled(0.05), 1.4, kRR, kRO);
+  TargetPointConfig cfg;
+  cfg.margin = 0.4;  // nothing satisfies Eq. 2
+  cfg.fit_fallback_range = 0.5;
+  const Vec2 o(1.0, 0.3);
+  TargetPointSelector selector(c, cfg);
+  const TargetPoint plain = selector.select(o);
+  ASSERT_FALSE(plain.feasible);
+  EXPECT_FALSE(straightPushFits(c, o, plain.point, plain.s_object, 0.0));
+  const TargetPoint fit = selector.select(o, true);
+  EXPECT_FALSE(fit.feasible);
+  EXPECT_TRUE(straightPushFits(c, o, fit.point, fit.s_object, 0.0));
+  EXPECT_GT(fit.lookahead, plain.lookahead);
+}

@@ -75,6 +75,7 @@ struct SkillParams {
   double corridor_guard{};
   bool orbit_flip{};
   double stall_flip_time{};
+  double stall_fit_time{};
   double push_align_gain{};
   double push_align_max_slip{};
   double push_align_narrow_gain{};

@@ -46,6 +46,8 @@ class ReactivePushController : public PushController {
   /// [ours] Is the object a rail (the object does not go where it is pushed)?
   /// The response model's verdict with response_rail_gate, else the last pushSlip's.
   bool railLike() const;
+  /// [ours] stall_fit_time: turns the fitting fallback on after no progress, off after some.
+  void updateFitAnywhere(double t, double remaining);
   /// [ours] How far the robot's disc is from the (guarded) corridor edge, and the outward normal.
   struct RobotMargin {
     bool valid = false;
@@ -83,6 +85,9 @@ class ReactivePushController : public PushController {
   double prev_abs_gamma_ = 0.0;
   double orbit_flip_side_ = 0.0;  // [ours] != 0: relocating the long way round, from this side
   double t_stall_ = 0.0;          // [ours] last time the robot moved at >= V/4 (stall_flip_time)
+  bool fit_anywhere_ = false;     // [ours] no progress: the fitting fallback anywhere (stall_fit_time)
+  double best_remaining_ = 1e300; // [ours] m, the least remaining way since the last progress
+  double t_best_remaining_ = 0.0; // [ours] s, when it was reached
   double steer_ = 0.0;            // [ours] rad: the push line's rotation off O->T (push_steer_gain)
   double ref_steer_ = 0.0;        // [ours] that rotation when the current gamma measurement began
   double slip_ = 0.0;             // [ours] rad: the last measured motion against the robot's push direction

@@ -83,8 +83,10 @@ class TargetPointSelector {
   TargetPointSelector(const Corridor& corridor, TargetPointConfig config);
   void reset(const Corridor& corridor, TargetPointConfig config);
 
-  /// Requires a finite object position (callers check).
-  TargetPoint select(const Vec2& object);
+  /// Requires a finite object position (callers check). `fit_anywhere`:
+  /// when nothing satisfies Eq. 2, the fitting fallback (fit_fallback_range)
+  /// applies along the whole path, not only near its end.
+  TargetPoint select(const Vec2& object, bool fit_anywhere = false);
 
   const Corridor& corridor() const { return corridor_; }
   /// Arc length of the object's last projection.
