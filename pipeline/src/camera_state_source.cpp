@@ -41,6 +41,12 @@ bool CameraStateSource::next(TickState& out) {
       tracker_.addOdometry(o->stamp, odo);
       if (recorder_) recorder_->recordOdometry(o->stamp, odo);
     }
+    // The robot's own distance sensors and bumper, for the collision monitor:
+    // what is near the robot, also where the camera does not see.
+    const robot_io::RangeScan scan = driver_->rangeScan();
+    out.movers.ranges = scan.readings;
+    out.movers.ranges_stamp = scan.stamp;
+    out.movers.bumper = driver_->bumper();
   }
   if (recorder_) recorder_->recordFrame(0, frame.image, frame.stamp);
   out.frame = frame.image;
