@@ -45,7 +45,10 @@ TickOutcome PushTick::step(TickState& st, double object_radius) {
   mi.robot_radius = robot_radius_;
   mi.cmd = o.out.cmd;
   mi.current_speed = std::hypot(last_sent_.vx, last_sent_.vy);
-  mi.object_known = st.object_ok;
+  // The object's last estimate, also while unseen (a camera on the robot
+  // loses it when relocating beside it): the distance sensors that see it
+  // then must still know it for the object, not a person.
+  mi.object_known = isFinite(st.object) && (st.object_ok || st.object_age < 1e8);
   mi.object = st.object;
   mi.object_radius = object_radius;
   mi.corridor = corridor_;

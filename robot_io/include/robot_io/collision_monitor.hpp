@@ -38,7 +38,7 @@ struct CollisionMonitorParams {
   double range_stop_distance = 0.08;  ///< m, a distance reading below this in the direction of motion stops
   double range_cone = 1.0471975511965976;  ///< rad, half-angle of "the direction of motion" (pi/3)
   double range_timeout = 0.5;       ///< s, older distance readings are ignored
-  double object_tolerance = 0.05;   ///< m, a reading ending this close to the object's disc is the object
+  double object_tolerance = 0.15;   ///< m, a reading ending this close to the object's disc is the object (its estimate drifts while a camera on the robot does not see it)
   double mover_timeout = 0.5;       ///< s, a mover this fresh is predicted at its velocity
   double mover_hold = 2.0;          ///< s more it is kept standing at its last position, then dropped
   double stuck_timeout = 8.0;       ///< s stopped for a mover before the push replans around it
