@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "pipeline/map_plan.hpp"
 #include "planning/errors.hpp"
 
 namespace cp::pipeline {
@@ -41,14 +42,9 @@ ReplanFn replanOnMap(const OccupancyGrid& map, const planning::PlannerParams& pl
     const OccupancyGrid blocked = withMoverDiscs(map, movers, std::max(0.0, grow));
     try {
       planning::Planner p(blocked, planner);
-      PlanInfo info;
-      info.map = &map;
       // A start the movers' grown discs already reach is moved out first.
-      info.plan = p.replan(object, goal, object_radius);
-      info.corridor = planning::buildCorridor(*info.plan, robot_radius, object_radius, corridor);
-      info.goal = goal;
-      info.robot_radius = robot_radius;
-      info.object_radius = object_radius;
+      PlanInfo info =
+          planInfoOnMap(map, p.replan(object, goal, object_radius), goal, robot_radius, object_radius, corridor);
       spdlog::info("replanned around {} mover(s): {:.2f} m in {:.0f} ms; corridor width {:.2f} m", movers.size(),
                    info.plan->path.length(), info.plan->planning_time_s * 1e3, info.corridor.width());
       return info;

@@ -12,6 +12,10 @@ namespace cp::pipeline {
 PlanFn planOnMap(const OccupancyGrid& map, planning::Planner& planner, double robot_radius,
                  const planning::CorridorOptions& corridor);
 
+/// The PlanInfo of `plan` on `map`: its corridor with the scene's options.
+PlanInfo planInfoOnMap(const OccupancyGrid& map, planning::PlanResult plan, const Vec2& goal, double robot_radius,
+                       double object_radius, const planning::CorridorOptions& corridor);
+
 /// A corridor given in advance (the evaluation's protocol paths).
 PlanFn fixedCorridor(const Corridor& corridor, double robot_radius);
 
