@@ -64,6 +64,7 @@ std::vector<std::pair<std::string, std::string>> identityOf(const SweepRecord& r
           {"seed", std::to_string(o.seed)},
           {"sensing", quoted(o.sensing)},
           {"camera", quoted(r.camera)},
+          {"movers", quoted(o.movers)},
           {"time_limit", exact(r.time_limit)},
           {"goal_tolerance", exact(r.goal_tolerance)},
           {"config_hash", quoted(r.config_hash)},
@@ -158,6 +159,7 @@ SweepRecord readSweepRecord(const std::filesystem::path& file) {
   o.sensing = y.get<std::string>("sensing");
   r.camera = y.get<std::string>("camera");
   if (!r.camera.empty()) o.camera = r.camera;
+  o.movers = y.get<std::string>("movers", "");  // a folder written before --movers has none
   r.time_limit = y.number("time_limit", 1e-9, 1e9);
   r.goal_tolerance = y.number("goal_tolerance", 1e-9, 1e9);
   o.time_limit = r.time_limit;

@@ -211,6 +211,7 @@ TEST(SweepRecord, ReadsBackWhatItWroteAndRebuildsTheSameSweep) {
   const fs::path dir = cp::test::freshDir("sweep_record");
   SweepOptions o = smallSweep();
   o.widths = {1.8, 1.234567890123};
+  o.movers = "mixed";
   o.shard_index = 2;
   o.shard_count = 3;
   const Sweep s = prepareSweep(o);
@@ -222,6 +223,10 @@ TEST(SweepRecord, ReadsBackWhatItWroteAndRebuildsTheSameSweep) {
   EXPECT_EQ(sweepDifference(back, r), "");
   EXPECT_EQ(back.options.widths, o.widths);  // exact doubles
   EXPECT_EQ(back.options.shard_index, 2);
+  EXPECT_EQ(back.options.movers, "mixed");
+  SweepRecord without = r;
+  without.options.movers.clear();
+  EXPECT_NE(sweepDifference(back, without).find("movers"), std::string::npos);  // shards of other sweeps
   EXPECT_EQ(back.sweep_trials, 48u);
   EXPECT_EQ(back.shard_trials, 16u);
   EXPECT_TRUE(back.complete);
