@@ -213,6 +213,9 @@ void Console::onTick(const TickRecord& tick) {
     t.mu_alpha = orNaN(o.mu_alpha);
     t.sigma_alpha = orNaN(o.sigma_alpha);
   }
+  for (const MovingObstacle& m : st.movers.movers) t.movers.push_back({m.position, m.velocity, m.radius});
+  t.monitor = tick.row.monitor;
+  t.monitor_scale = orNaN(tick.row.monitor_scale);
   t.timings = {orNaN(st.times.detect_ms), orNaN(st.times.estimate_ms), orNaN(st.times.skill_ms),
                orNaN(st.times.send_ms)};
   server_->publishTick(t);

@@ -159,6 +159,8 @@ void FakeSession::loop() {
       tick.robot_ok = true;
       tick.object = object;
       tick.object_radius = kObjectRadius;
+      // A person standing beside the path, for the map's movers.
+      tick.movers.push_back({pointAt(path_, 0.5 * pathLength(path_), nullptr) + Vec2(0.0, 0.8), Vec2::Zero(), 0.25});
       tick.object_ok = true;
       tick.target = pointAt(path_, s_ + 0.5, nullptr);
       const double v = moving ? kSpeed : 0.0;

@@ -414,3 +414,23 @@ TEST(ConsoleServer, StopEndsOpenVideoStreams) {
   v.thread.join();
   SUCCEED();
 }
+
+TEST(ConsoleServer, StateCarriesTheMoversAndTheMonitorsVerdict) {
+  ConsoleServer s(cp::test::loopbackConsole());
+  s.start();
+  TickInfo k = tickAt(2.0);
+  k.movers.push_back({cp::Vec2(1.5, -0.5), cp::Vec2(0.0, 0.8), 0.22});
+  k.monitor = "stop";
+  k.monitor_scale = 0.0;
+  s.publishTick(k);
+  auto c = client(s);
+  const json st = body(c.Get("/api/state"));
+  ASSERT_EQ(st["movers"].size(), 1u);
+  EXPECT_DOUBLE_EQ(st["movers"][0]["x"].get<double>(), 1.5);
+  EXPECT_DOUBLE_EQ(st["movers"][0]["vy"].get<double>(), 0.8);
+  EXPECT_DOUBLE_EQ(st["movers"][0]["radius"].get<double>(), 0.22);
+  EXPECT_EQ(st["monitor"], "stop");
+  EXPECT_DOUBLE_EQ(st["monitor_scale"].get<double>(), 0.0);
+  s.publishTick(tickAt(2.1));  // no movers: an empty list, not the last one's
+  EXPECT_TRUE(body(c.Get("/api/state"))["movers"].empty());
+}

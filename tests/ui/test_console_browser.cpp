@@ -38,7 +38,7 @@ TEST(ConsoleBrowser, PageShowsTheSessionTakesAGoalStartsAndStopsWithFiveViewers)
   const std::string command = "node " + cp::test::consoleCheckScript().string() + " --url " + server.url() +
                               " --token " + options.token + " --goal 7.5,4.5" +
                               " --refused-goal 5.0,3.1 --chromium " + cp::test::chromiumPath() +
-                              " --screenshot " + shot.string() + " --timeout 60 --viewers 5";
+                              " --screenshot " + shot.string() + " --timeout 60 --viewers 5 --movers 1";
   std::string output;
   const int code = cp::test::runEchoed(command, output);
   session.join();

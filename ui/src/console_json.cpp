@@ -10,6 +10,14 @@ json vecJson(const Vec2& v) { return {{"x", v.x()}, {"y", v.y()}}; }
 
 static json optionalVec(const std::optional<Vec2>& v) { return v ? vecJson(*v) : json(nullptr); }
 
+static json moversJson(const std::vector<MoverView>& movers) {
+  json a = json::array();
+  for (const MoverView& m : movers)
+    a.push_back({{"x", m.position.x()}, {"y", m.position.y()}, {"vx", m.velocity.x()}, {"vy", m.velocity.y()},
+                 {"radius", m.radius}});
+  return a;
+}
+
 static json linkJson(const std::optional<RobotLink>& link) {
   if (!link) return nullptr;
   return {{"driver", link->driver},
@@ -36,6 +44,9 @@ json tickJson(const TickInfo& k) {
       {"object",
        {{"x", k.object.x()}, {"y", k.object.y()}, {"radius", k.object_radius}, {"ok", k.object_ok}}},
       {"target", optionalVec(k.target)},
+      {"movers", moversJson(k.movers)},
+      {"monitor", k.monitor},
+      {"monitor_scale", k.monitor_scale},
       {"command", {{"vx", k.command.vx}, {"vy", k.command.vy}, {"wz", k.command.wz}}},
       {"speed", k.speed},
       {"gamma", k.gamma},

@@ -170,7 +170,10 @@ function showState(s) {
   const name = s.state || 'waiting';
   badge.textContent = s.stopped && !['stopped', 'done', 'failed'].includes(name) ? `${name} · stop sent` : name;
   badge.className = `badge state-${name.replace(/[^a-z_]/g, '')}`;
-  $('state-reason').textContent = s.reason || '';
+  const held = s.monitor === 'stop' || s.monitor === 'slowdown'
+    ? `collision monitor: ${s.monitor}${Number.isFinite(s.monitor_scale) ? ` (speed x ${s.monitor_scale.toFixed(2)})` : ''}`
+    : '';
+  $('state-reason').textContent = [s.reason || '', held].filter((x) => x).join(' · ');
   // The push's clock once it runs (summary.json's time_s), the session's before.
   const pushing = Number.isFinite(s.push_t);
   $('clock-label').textContent = pushing ? 'push t' : 'waiting t';

@@ -336,6 +336,19 @@ export class MapView {
       g.beginPath(); g.arc(tx, ty, 4.5, 0, 2 * Math.PI); g.fill();
       drawn.target = { x: tx, y: ty };
     }
+    // People and other movers: grey discs with their velocity (1 s ahead),
+    // outlined in the collision monitor's colour while it slows or stops the push.
+    const movers = st && Array.isArray(st.movers) ? st.movers : [];
+    const ring = st && st.monitor === 'stop' ? '#f85149' : st && st.monitor === 'slowdown' ? '#d29922' : '#8b949e';
+    for (const m of movers) {
+      if (!Number.isFinite(m.x) || !Number.isFinite(m.y)) continue;
+      const [px, py] = this.disc(m.x, m.y, Number.isFinite(m.radius) ? m.radius : 0.25, ring);
+      if (Number.isFinite(m.vx) && Number.isFinite(m.vy)) {
+        const [ex, ey] = this.toPx(m.x + m.vx, m.y + m.vy);
+        if (Math.hypot(ex - px, ey - py) > 2) this.arrow(px, py, ex, ey, ring);
+      }
+    }
+    drawn.movers = movers.filter((m) => Number.isFinite(m.x) && Number.isFinite(m.y)).length;
     if (st && st.robot && st.robot.ok && Number.isFinite(st.robot.x)) {
       const rr = this.scene ? this.scene.robot_radius : 0.23;
       const [px, py, pr] = this.disc(st.robot.x, st.robot.y, rr, COLORS.robot);

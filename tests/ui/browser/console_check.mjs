@@ -17,6 +17,7 @@
 //        [--timeout SECONDS]     per waiting step (default 60)
 //        [--chromium PATH]       default /usr/bin/chromium
 //        [--size WxH]            viewport (default 1600x1000)
+//        [--movers N]            expect N movers drawn on the map (default: none checked)
 //        [--viewers N]           N browsers in all (separate browser contexts,
 //                                so separate connection pools): the other
 //                                N-1 must stay live, with video, meanwhile
@@ -29,7 +30,7 @@ import { chromium } from 'playwright-core';
 
 function parseArgs(argv) {
   const a = { token: '', goal: null, refusedGoal: null, clickGoal: true, move: true, objectMove: true,
-    stop: true, viewers: 1, screenshot: null, timeout: 60, chromium: '/usr/bin/chromium', width: 1600, height: 1000 };
+    stop: true, viewers: 1, movers: 0, screenshot: null, timeout: 60, chromium: '/usr/bin/chromium', width: 1600, height: 1000 };
   const xy = (name, v) => {
     const m = /^(-?[\d.]+),(-?[\d.]+)$/.exec(v || '');
     if (!m) usage(`${name} wants X,Y in metres, got '${v}'`);
@@ -49,6 +50,7 @@ function parseArgs(argv) {
       case '--screenshot': a.screenshot = v; ++i; break;
       case '--timeout': a.timeout = Number(v); ++i; if (!(a.timeout > 0)) usage(`--timeout wants seconds, got '${v}'`); break;
       case '--chromium': a.chromium = v; ++i; break;
+      case '--movers': a.movers = Number(v); ++i; if (!(a.movers >= 0 && a.movers <= 100)) usage(`--movers wants 0..100, got '${v}'`); break;
       case '--viewers': a.viewers = Number(v); ++i; if (!(a.viewers >= 1 && a.viewers <= 20)) usage(`--viewers wants 1..20, got '${v}'`); break;
       case '--size': {
         const m = /^(\d+)x(\d+)$/.exec(v || '');
@@ -64,7 +66,7 @@ function parseArgs(argv) {
 }
 
 function usage(message) {
-  console.error(`console_check: ${message}\nusage: node console_check.mjs --url URL [--token T] [--goal X,Y] [--refused-goal X,Y] [--no-goal] [--no-move] [--no-object-move] [--no-stop] [--screenshot FILE] [--timeout S] [--chromium PATH] [--size WxH] [--viewers N]`);
+  console.error(`console_check: ${message}\nusage: node console_check.mjs --url URL [--token T] [--goal X,Y] [--refused-goal X,Y] [--no-goal] [--no-move] [--no-object-move] [--no-stop] [--screenshot FILE] [--timeout S] [--chromium PATH] [--size WxH] [--movers N] [--viewers N]`);
   process.exit(2);
 }
 
@@ -208,6 +210,10 @@ try {
   // 5. Start.
   const drawnAt = () => page.evaluate(() => window.cpConsole.drawn() || {});
   await until('the robot to be drawn', async () => (await drawnAt()).robot, 30);
+  if (args.movers > 0) {
+    await until(`${args.movers} mover(s) to be drawn`, async () => (await drawnAt()).movers === args.movers, 30);
+    pass('movers drawn', `${args.movers} on the map`);
+  }
   const before = await drawnAt();
   times.start_click_ms = Date.now();
   await page.click('#start-btn');

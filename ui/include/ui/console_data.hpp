@@ -48,6 +48,13 @@ struct RobotLink {
   double battery_v = kUnknown;     ///< V; unknown where the driver does not report it
 };
 
+/// A person or other untagged mover as the loop knows it (world frame).
+struct MoverView {
+  Vec2 position{0.0, 0.0};
+  Vec2 velocity{0.0, 0.0};  ///< m/s
+  double radius = 0.25;     ///< m
+};
+
 /// One control tick, as the page plots and draws it.
 struct TickInfo {
   double t = 0.0;       ///< seconds since the session started
@@ -73,6 +80,11 @@ struct TickInfo {
   double sigma_alpha = kUnknown;
   StageTimings timings;
   std::optional<RobotLink> link;  ///< nullopt where no robot is driven (replay)
+  std::vector<MoverView> movers;  ///< people and other movers in the tick's state
+  /// The collision monitor's verdict (clear | slowdown | stop; empty where it
+  /// does not run) and its speed scale.
+  std::string monitor;
+  double monitor_scale = kUnknown;
 };
 
 /// A warning or error of the app's log, for the console's log panel.
