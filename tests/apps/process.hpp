@@ -119,6 +119,19 @@ inline pid_t startServer(const std::string& dir, std::string& url, std::vector<s
   return -1;
 }
 
+/// The operator's console URL from the app's "ui: URL" line in `log_file`;
+/// empty when the line did not appear within 60 s.
+inline std::string waitForConsoleUrl(const std::string& log_file) {
+  const std::regex re("ui: (http://127\\.0\\.0\\.1:[0-9]+/)");
+  for (int i = 0; i < 600; ++i) {
+    std::smatch m;
+    const std::string text = readFile(log_file);
+    if (std::regex_search(text, m, re)) return m[1];
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return "";
+}
+
 struct ServerCommand {
   double t = 0.0;  ///< arrival at the server, s on the monotonic clock
   bool zero = false;

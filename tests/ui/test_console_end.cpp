@@ -32,14 +32,7 @@ TEST(ConsoleEnd, AfterThePushTheConsoleStaysUpWithTheSummaryAndTheWarningsUntilC
   const pid_t app = spawn({"sim", "--ui", "0", "--headless", "--no-video", "--speed", "0", "--ui-linger", "300",
                            "--out", dir + "/sim"},
                           dir + "/sim.log");
-  const std::regex re("ui: (http://127\\.0\\.0\\.1:[0-9]+/)");
-  std::string url;
-  for (int i = 0; i < 600 && url.empty(); ++i) {
-    std::smatch m;
-    const std::string text = readFile(dir + "/sim.log");
-    if (std::regex_search(text, m, re)) url = m[1];
-    else std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
+  const std::string url = waitForConsoleUrl(dir + "/sim.log");
   if (url.empty()) {
     kill(app, SIGKILL);
     waitFor(app);
