@@ -26,7 +26,7 @@
 // "console_check:" holding timestamps (epoch ms) of the clicks (and
 // stop_sent_ms: when the page's click handler sent POST /api/stop), and exits
 // 0 when every step passed, 1 otherwise, 2 on bad arguments.
-import { chromium } from 'playwright-core';
+import { launchLoopbackBrowser, loopbackContext, requireLoopbackUrl } from './loopback_browser.mjs';
 
 function parseArgs(argv) {
   const a = { token: '', goal: null, refusedGoal: null, clickGoal: true, move: true, objectMove: true,
@@ -61,6 +61,7 @@ function parseArgs(argv) {
     }
   }
   if (!a.url) usage('--url is required');
+  requireLoopbackUrl(a.url, usage);
   if (!a.url.endsWith('/')) a.url += '/';
   return a;
 }
@@ -103,18 +104,9 @@ let expectingRefusal = false;
 let exitCode = 1;
 try {
   // Playwright gives the browser a fresh, empty profile (--user-data-dir) of its own.
-  browser = await chromium.launch({
-    executablePath: args.chromium,
-    headless: true,
-    // This machine's flags: no sandbox as root, no GPU, and no background
-    // connections. The resolver rule makes every host but 127.0.0.1 fail to
-    // resolve, and the proxy bypass keeps loopback direct: the browser can
-    // reach only the app under test, whatever a page or a library asks for.
-    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-      '--disable-background-networking', '--disable-component-update', '--disable-sync',
-      '--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1', '--no-proxy-server'],
-  });
-  context = await browser.newContext({ viewport: { width: args.width, height: args.height } });
+  // The browser reaches only the app under test (loopback_browser.mjs).
+  browser = await launchLoopbackBrowser(args.chromium);
+  context = await loopbackContext(browser, { viewport: { width: args.width, height: args.height } });
   page = await context.newPage();
   page.on('console', msg => {
     if (msg.type() !== 'error') return;
@@ -137,7 +129,7 @@ try {
   // if on another laptop; their errors count too.
   const others = [];
   for (let i = 1; i < args.viewers; ++i) {
-    const ctx = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+    const ctx = await loopbackContext(browser, { viewport: { width: 1280, height: 800 } });
     const p = await ctx.newPage();
     p.on('console', msg => { if (msg.type() === 'error') consoleErrors.push(`viewer ${i}: ${msg.text()}`); });
     p.on('pageerror', e => consoleErrors.push(`viewer ${i}: page error: ${e.message}`));

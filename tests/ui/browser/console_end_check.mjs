@@ -10,7 +10,7 @@
 // Prints one line per step ("ok" / "FAIL"), then "console_end_check: {json}"
 // with the end message and the log lines as the page shows them; exits 0
 // when every step passed, 1 otherwise, 2 on bad arguments.
-import { chromium } from 'playwright-core';
+import { launchLoopbackBrowser, loopbackContext, requireLoopbackUrl } from './loopback_browser.mjs';
 
 function usage(message) {
   console.error(`console_end_check: ${message}\nusage: node console_end_check.mjs --url URL --screenshot FILE [--token T] [--expect-log TEXT] [--timeout S] [--chromium PATH] [--size WxH]`);
@@ -37,6 +37,7 @@ for (let i = 2; i < process.argv.length; ++i) {
 }
 if (!a.url) usage('--url is required');
 if (!a.screenshot) usage('--screenshot is required');
+requireLoopbackUrl(a.url, usage);
 if (!a.url.endsWith('/')) a.url += '/';
 
 const results = [];
@@ -47,15 +48,9 @@ let browser;
 let exitCode = 1;
 const report = {};
 try {
-  browser = await chromium.launch({
-    executablePath: a.chromium,
-    headless: true,
-    // As console_check.mjs: no sandbox as root, no GPU, nothing but 127.0.0.1 resolves.
-    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-      '--disable-background-networking', '--disable-component-update', '--disable-sync',
-      '--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1', '--no-proxy-server'],
-  });
-  const context = await browser.newContext({ viewport: { width: a.width, height: a.height } });
+  // The browser reaches only the app under test (loopback_browser.mjs).
+  browser = await launchLoopbackBrowser(a.chromium);
+  const context = await loopbackContext(browser, { viewport: { width: a.width, height: a.height } });
   const page = await context.newPage();
   const errors = [];
   page.on('console', msg => { if (msg.type() === 'error') errors.push(msg.text()); });
