@@ -189,6 +189,15 @@ Scene loadScene(const std::filesystem::path& file) {
   s.monitor.deceleration = s.robot.safety.max_linear_accel;
   loadSim(r.childOrEmpty("sim"), s.sim, s.robot_radius);
   if (!r.childOrEmpty("planner").has("seed")) s.planner.seed = s.sim.seed;
+  loadRoomObjects(r, s.objects, s.receptacle);
+  for (std::size_t i = 0; i < s.objects.size(); ++i) {
+    const RoomObject& o = s.objects[i];
+    const std::string key = "objects[" + std::to_string(i) + "]";
+    if (o.tag == s.tags.robot.id) r.fail(key + ".tag", "is the robot's tag (" + std::to_string(o.tag) + ")");
+    for (const auto& a : s.tags.anchors)
+      if (a.id == o.tag) r.fail(key + ".tag", "is an anchor's tag (" + std::to_string(o.tag) + ")");
+    if (o.goal) requireGoalOnMap(*o.goal, s.map, r.where(key + ".goal"));
+  }
 
   r.rejectUnreadKeys();
   return s;

@@ -171,12 +171,16 @@ void World::Impl::buildRobot(const Pose2& start) {
   robot->SetMassData(&md);
 }
 
-void World::Impl::buildObject(const Pose2& start) {
+World::Impl::Body World::Impl::buildObject(const ObjectSpec& spec, const Pose2& start) {
+  Body b;
+  b.spec = spec;
+  b.last = start.position();
   b2BodyDef def;
   def.type = b2_dynamicBody;
   def.position = toB2(start.position());
   def.angle = static_cast<float>(start.yaw);
-  object = world.CreateBody(&def);
+  b2Body* object = world.CreateBody(&def);
+  b.body = object;
   for (const ObjectPart& part : spec.parts) {
     b2FixtureDef fd;
     // sqrt(1 * c^2) = c against the robot (see buildRobot).
@@ -204,7 +208,7 @@ void World::Impl::buildObject(const Pose2& start) {
   }
 
   const SupportDistribution dist = computeSupportPoints(spec, params.max_support_points);
-  support = dist.points;
+  b.support = dist.points;
   b2MassData md;
   md.mass = static_cast<float>(spec.mass);
   md.center = toB2(spec.com_offset);
@@ -214,10 +218,10 @@ void World::Impl::buildObject(const Pose2& start) {
 
   const FrictionModel& f = spec.friction;
   const double mu = f.coefficient * params.floor_friction_scale;
-  anisotropic = f.easy_axis_ratio < 1.0;
-  easy_axis_body = Vec2(std::cos(f.easy_axis_yaw), std::sin(f.easy_axis_yaw));
+  b.anisotropic = f.easy_axis_ratio < 1.0;
+  b.easy_axis_body = Vec2(std::cos(f.easy_axis_yaw), std::sin(f.easy_axis_yaw));
   const double weight = spec.mass * params.gravity;
-  for (const auto& [p, share] : support) {
+  for (const auto& [p, share] : b.support) {
     double scale = 1.0;
     for (const FrictionPatch& patch : f.patches)
       if ((p - patch.centre).norm() <= patch.radius) scale *= patch.scale;
@@ -231,24 +235,27 @@ void World::Impl::buildObject(const Pose2& start) {
     jd.maxTorque = 0.0f;
     jd.collideConnected = false;
     world.CreateJoint(&jd);
-    across_limit.push_back(limit * (1.0 - f.easy_axis_ratio));
+    b.across_limit.push_back(limit * (1.0 - f.easy_axis_ratio));
   }
+  return b;
 }
 
 // Friction across the easy axis beyond the isotropic part: per point, an
 // impulse that cancels at most that point's share of the across-axis momentum
 // and at most the Coulomb limit x dt (so it never reverses the motion).
-void World::Impl::applyAnisotropicFriction() {
-  if (!anisotropic || !object->IsAwake()) return;
+void World::Impl::applyAnisotropicFriction(Body& b) {
+  b2Body* object = b.body;
+  if (!b.anisotropic || b.removed || !object->IsAwake()) return;
   const double dt = params.physics_dt;
-  const Vec2 axis = fromB2(object->GetWorldVector(toB2(easy_axis_body)));
+  const std::vector<std::pair<Vec2, double>>& support = b.support;
+  const Vec2 axis = fromB2(object->GetWorldVector(toB2(b.easy_axis_body)));
   const Vec2 across(-axis.y(), axis.x());
   const b2Vec2 across_b2 = toB2(across);
   for (std::size_t i = 0; i < support.size(); ++i) {
     const b2Vec2 wp = object->GetWorldPoint(toB2(support[i].first));
     const double v_across = across.dot(fromB2(object->GetLinearVelocityFromWorldPoint(wp)));
-    const double momentum = support[i].second * spec.mass * v_across;
-    const double j = -clampAbs(momentum, across_limit[i] * dt);
+    const double momentum = support[i].second * b.spec.mass * v_across;
+    const double j = -clampAbs(momentum, b.across_limit[i] * dt);
     object->ApplyLinearImpulse(static_cast<float>(j) * across_b2, wp, false);
   }
 }
@@ -301,14 +308,36 @@ void World::Impl::integrateOdometry() {
   odo[6] += 1.0;
 }
 
+// The paths of the robot and of every object in the room (the interaction
+// effort of a tidy run weighs each by its mass).
+void World::Impl::trackPaths() {
+  const Vec2 r = fromB2(robot->GetPosition());
+  robot_path += (r - robot_last).norm();
+  robot_last = r;
+  for (Body& b : bodies) {
+    if (b.removed) continue;
+    const Vec2 p = fromB2(b.body->GetPosition());
+    b.path += (p - b.last).norm();
+    b.last = p;
+  }
+}
+
+const World::Impl::Body& World::Impl::at(int i) const {
+  if (i < 0 || i >= static_cast<int>(bodies.size()))
+    throw InputError("world: no object " + std::to_string(i) + " (the room holds " + std::to_string(bodies.size()) +
+                     ")");
+  return bodies[static_cast<std::size_t>(i)];
+}
+
 void World::Impl::substep() {
   drive();
-  applyAnisotropicFriction();
+  for (Body& b : bodies) applyAnisotropicFriction(b);
   moveMovers();
   world.Step(static_cast<float>(params.physics_dt), params.velocity_iterations, params.position_iterations);
   ++substeps;
   advanceMovers();
   integrateOdometry();
+  trackPaths();
 }
 
 World::World(const WorldParams& params, const ObjectSpec& object, const OccupancyGrid* map, const Pose2& robot_start,
@@ -328,13 +357,15 @@ World::World(const WorldParams& params, const ObjectSpec& object, const Occupanc
   Impl& w = *impl_;
   w.params = params;
   w.seed = seed;
-  w.spec = std::move(spec);
   w.map = map;
   w.world.SetAllowSleeping(true);
   w.world.SetContinuousPhysics(false);  // speeds are a few cm per substep at most
   w.buildObstacles();
   w.buildRobot(robot_start);
-  w.buildObject(object_start);
+  w.robot_last = robot_start.position();
+  w.bodies.push_back(w.buildObject(spec, object_start));
+  w.object = w.bodies.front().body;
+  w.spec = std::move(spec);
 
   Rng rng(seed);
   for (double& s : w.odo_scale) s = 1.0 + rng.normal(params.odometry_scale_sigma);
@@ -447,6 +478,8 @@ void World::setRobotVelocity(const Twist2& v) {
 
 int World::obstacleFixtureCount() const { return impl_->obstacle_fixtures; }
 
-const std::vector<std::pair<Vec2, double>>& World::supportPoints() const { return impl_->support; }
+const std::vector<std::pair<Vec2, double>>& World::supportPoints() const {
+  return impl_->bodies[static_cast<std::size_t>(impl_->pushed)].support;
+}
 
 }  // namespace cp::sim

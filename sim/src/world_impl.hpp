@@ -22,13 +22,13 @@ double footprintDistance(const ObjectSpec& spec, const Vec2& p);
 
 struct World::Impl {
   WorldParams params;
-  ObjectSpec spec;
+  ObjectSpec spec;  // bodies[pushed].spec
   const OccupancyGrid* map = nullptr;
   b2World world{b2Vec2(0.0f, 0.0f)};
   b2Body* ground = nullptr;     // anchor of the friction joints
   b2Body* obstacles = nullptr;  // static map rectangles
   b2Body* robot = nullptr;
-  b2Body* object = nullptr;
+  b2Body* object = nullptr;  // bodies[pushed].body: the object the one-object accessors mean
   int obstacle_fixtures = 0;
   std::uint64_t seed = 0;
 
@@ -43,11 +43,22 @@ struct World::Impl {
   std::vector<Mover> movers;
   std::vector<MoverSpec> mover_specs;
 
-  // Floor friction of the object.
-  std::vector<std::pair<Vec2, double>> support;  // body frame, weight share
-  std::vector<double> across_limit;              // N, extra friction across the easy axis per point
-  Vec2 easy_axis_body = Vec2::UnitX();
-  bool anisotropic = false;
+  // Every pushable object (0: the constructor's), each with its floor friction.
+  struct Body {
+    ObjectSpec spec;
+    b2Body* body = nullptr;
+    std::vector<std::pair<Vec2, double>> support;  // body frame, weight share
+    std::vector<double> across_limit;              // N, extra friction across the easy axis per point
+    Vec2 easy_axis_body = Vec2::UnitX();
+    bool anisotropic = false;
+    bool removed = false;      // taken out of the room (disabled body)
+    Vec2 last = Vec2::Zero();  // body origin after the previous substep
+    double path = 0.0;         // m the body origin has travelled
+  };
+  std::vector<Body> bodies;
+  int pushed = 0;
+  Vec2 robot_last = Vec2::Zero();
+  double robot_path = 0.0;  // m the robot's centre has travelled
 
   // Drive state.
   Twist2 command;
@@ -67,9 +78,11 @@ struct World::Impl {
 
   void buildObstacles();
   void buildRobot(const Pose2& start);
-  void buildObject(const Pose2& start);
+  Body buildObject(const ObjectSpec& spec, const Pose2& start);
   void substep();
-  void applyAnisotropicFriction();
+  void applyAnisotropicFriction(Body& b);
+  void trackPaths();
+  const Body& at(int i) const;
   void drive();
   void integrateOdometry();
   void moveMovers();

@@ -16,6 +16,7 @@
 #include "core/geometry.hpp"
 #include "perception/perception_config.hpp"
 #include "perception/tag_layout.hpp"
+#include "pipeline/room_objects.hpp"
 #include "planning/corridor_builder.hpp"
 #include "planning/planner.hpp"
 #include "robot_io/collision_monitor.hpp"
@@ -105,6 +106,10 @@ struct Scene {
   /// collision_monitor: (docs/formats.md); its deceleration is robot.safety.max_linear_accel.
   robot_io::CollisionMonitorParams monitor;
   SimSection sim;
+  /// A room to tidy (`corridor_push tidy`): its objects, each by its tag, and
+  /// the receptacle for those without a goal of their own. Empty: one object.
+  std::vector<RoomObject> objects;
+  std::optional<Receptacle> receptacle;
 
   /// The overhead / onboard camera, or nullptr when the scene has none.
   const CameraSection* overheadCamera() const;

@@ -1,9 +1,9 @@
 #pragma once
-// The simulated planar world seen from above: a Robotino-like disc robot, one
-// pushable object with distributed floor friction, and static obstacles from
-// an occupancy map. Box2D 2.4 with zero gravity does the rigid-body contacts;
-// floor friction is Coulomb friction at support points of the object's
-// footprint (b2FrictionJoints to a static ground body, plus an across-axis
+// The simulated planar world seen from above: a Robotino-like disc robot,
+// pushable objects (one, or a room of them to tidy) with distributed floor
+// friction, and static obstacles from an occupancy map. Box2D 2.4 with zero
+// gravity does the rigid-body contacts; floor friction is Coulomb friction at
+// support points of each object's footprint (b2FrictionJoints to a static ground body, plus an across-axis
 // impulse for anisotropic objects), so offset centres of mass, uneven
 // friction and wheeled objects behave as they should.
 //
@@ -154,6 +154,33 @@ class World {
   /// waited for a robot at rest (a copy of a running world, eval's oracle).
   /// Not checked against this world's robot and object.
   void addMoversOf(const World& running);
+
+  // --- several objects (a room to tidy; world_objects.cpp) ---
+  /// Adds another pushable object, its body origin at `pose`; returns its
+  /// index (the constructor's object is 0). Throws cp::InputError naming the
+  /// object when its bounding circle overlaps the robot or another object's,
+  /// or the pose is not finite.
+  int addObject(const ObjectSpec& spec, const Pose2& pose);
+  int objectCount() const;
+  /// Object i's body origin and heading; its bounding circle; its spec. An
+  /// object taken away keeps the pose it had. InputError for a bad index.
+  Pose2 objectPose(int i) const;
+  Vec2 objectCentre(int i) const;
+  double objectRadius(int i) const;
+  const ObjectSpec& object(int i) const;
+  /// m object i's body origin has travelled since it was added; the robot's
+  /// centre since construction (the interaction effort weighs each by its mass).
+  double objectPath(int i) const;
+  double robotPath() const;
+  /// The object the one-object accessors (objectPose(), object(), the
+  /// contacts, supportPoints(), the sensing models, the renderer's object
+  /// tag, movers yielding) mean: 0 unless set. InputError for a bad index.
+  void setPushedObject(int i);
+  int pushedObject() const;
+  /// Takes object i out of the room (a box delivered into a receptacle that
+  /// takes it away): it no longer collides, nor do the sensors see it.
+  void removeObject(int i);
+  bool objectRemoved(int i) const;
 
   const ObjectSpec& object() const;
   const WorldParams& params() const;
