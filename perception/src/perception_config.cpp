@@ -87,6 +87,7 @@ PerceptionConfig loadPerceptionConfig(const YamlReader& p) {
   }
   // The same ceiling: a push hidden behind the robot for longer drives on a guess.
   read(p.childOrEmpty("overhead"), "max_occlusion", c.overhead.max_occlusion, 0.0, 60.0);
+  c.movers = loadMoverVisionParams(p.childOrEmpty("movers"));
   return c;
 }
 

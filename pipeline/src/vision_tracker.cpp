@@ -78,10 +78,17 @@ void VisionTracker::adoptFloor(const perception::FloorCalibration& floor) {
   screen_->setCameraPose(floor.T_world_camera);
   estimator_ = std::make_unique<perception::OverheadPoseEstimator>(*camera_, layout_, floor, params_.perception.pose);
   state_.setOverheadView(floor.T_world_camera.translation(), layout_.robot.height, layout_.object);
+  if (params_.perception.movers.enabled) {
+    mover_detector_ = std::make_unique<perception::MoverDetector>(*camera_, floor.T_world_camera, params_.perception.movers);
+    mover_tracker_ = std::make_unique<perception::MoverTracker>(params_.perception.movers);
+    if (background_given_) mover_detector_->setBackground(background_.background());
+  }
 }
 
 void VisionTracker::setBackground(const cv::Mat& frame) {
   background_.setBackground(frame);
+  background_given_ = true;
+  if (mover_detector_) mover_detector_->setBackground(frame);
   for (VisionTracker* s : shadows_)
     if (s->hasOverhead()) s->setBackground(frame);
 }
@@ -194,10 +201,27 @@ void VisionTracker::updateOverhead(const cv::Mat& frame, double stamp, double no
       footprint_done_ = true;
     }
     state_.addObservation(obs);
+    updateMovers(frame, stamp);
   }
   refresh(now, out);
   out.times.detect_ms = 1e3 * (t1 - t0);
   out.times.estimate_ms = 1e3 * (monotonicNow() - t1);
+}
+
+void VisionTracker::updateMovers(const cv::Mat& frame, double stamp) {
+  if (!mover_detector_) return;
+  if (frame.type() != CV_8UC3 || frame.cols != camera_->intrinsics().width || frame.rows != camera_->intrinsics().height)
+    return;  // (a grey camera: no colour to tell a person from a shadow)
+  // Until robot and object are known their own blobs would be taken for movers.
+  const perception::PerceptionState ps = state_.state(stamp);
+  if (!ps.robot.valid || !ps.object.valid) return;
+  const double object_radius = params_.configured_object_radius.value_or(ps.object_radius);
+  const std::vector<perception::KnownBody> known{
+      {ps.robot.pose.position(), params_.robot_radius, layout_.robot.height},
+      {ps.object.position, object_radius, layout_.object.height}};
+  const std::vector<perception::MoverBlob> blobs = mover_detector_->detect(frame, known);
+  if (!background_given_) mover_detector_->learn(frame, stamp, known, blobs);
+  mover_tracker_->update(blobs, stamp, mover_detector_->cameraCentre());
 }
 
 void VisionTracker::refresh(double now, TickState& out) const {
@@ -218,6 +242,9 @@ void VisionTracker::refresh(double now, TickState& out) const {
   if (ps.object_hidden_by_robot) allowance = std::max(allowance, params_.perception.overhead.max_occlusion);
   out.object_absence_allowance = allowance;
   out.object_radius = params_.configured_object_radius.value_or(ps.object_radius);
+  // Each stamped with its frame's capture time: the collision monitor
+  // predicts it from there.
+  if (mover_tracker_) out.movers.movers = mover_tracker_->movers();
 }
 
 bool VisionTracker::project(const Vec2& p, double height, const Pose2& robot, cv::Point& px) const {

@@ -11,10 +11,12 @@
 //     object_tracker: {accel_sigma: 0.8, fix_sigma: 0.005, gate_chi2: 13.8, max_extrapolation: 0.5, ...}
 //     onboard: {object_sigma: 0.004, robot_position_sigma: 0.01, robot_yaw_sigma: 0.01, max_absence: 4.0}
 //     overhead: {max_occlusion: 15.0}
+//     movers: {cell: 0.02, mask_margin: 0.08, confirm_frames: 3, ...}  (mover_params.hpp)
 //
 // The detector's family comes from `tags.family`, not from here.
 #include "core/config.hpp"
 #include "perception/background_model.hpp"
+#include "perception/mover_params.hpp"
 #include "perception/object_footprint.hpp"
 #include "perception/pose_estimator.hpp"
 #include "perception/state_estimator.hpp"
@@ -31,6 +33,7 @@ struct PerceptionConfig {
   ObjectTrackerParams object_tracker;
   OnboardNoiseParams onboard;  ///< a camera on the robot
   OverheadOcclusionParams overhead;  ///< the overhead camera's view hidden by the robot
+  MoverVisionParams movers;  ///< people and other untagged movers in the overhead camera
 };
 
 /// Reads the mapping (an empty reader gives the defaults). Throws

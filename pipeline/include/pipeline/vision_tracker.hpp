@@ -5,8 +5,10 @@
 //   onboard (a camera on the robot, onboard_view.hpp): face / top tag ->
 //     the object relative to the robot; anchors in view -> the robot's pose;
 // -> perception's StateEstimator (fused with odometry, each frame at its own
-// stamp) -> the tick's estimates with their ages. Also draws the operator's
-// overlay, since it owns the camera geometry.
+// stamp) -> the tick's estimates with their ages; and, in the overhead
+// camera, the movers without tags (foreground blobs that are neither the
+// robot nor the object, tracked with a velocity: TickState::movers.movers).
+// Also draws the operator's overlay, since it owns the camera geometry.
 #include <memory>
 #include <optional>
 #include <vector>
@@ -17,6 +19,8 @@
 #include "perception/camera_model.hpp"
 #include "perception/floor_pose.hpp"
 #include "perception/frame_check.hpp"
+#include "perception/mover_detector.hpp"
+#include "perception/mover_tracker.hpp"
 #include "perception/object_footprint.hpp"
 #include "perception/pose_estimator.hpp"
 #include "perception/state_estimator.hpp"
@@ -107,6 +111,9 @@ class VisionTracker {
   bool project(const Vec2& world, double height, const Pose2& robot, cv::Point& px) const;
   void adoptFloor(const perception::FloorCalibration& floor);
   void updateOverhead(const cv::Mat& frame, double stamp, double now, TickState& out);
+  /// The frame's movers: blobs that are neither the robot nor the object
+  /// where the estimate puts them at the frame's stamp, into the tracker.
+  void updateMovers(const cv::Mat& frame, double stamp);
 
   std::optional<perception::CameraModel> camera_;  ///< the overhead camera, if any
   perception::TagLayout layout_;
@@ -122,6 +129,9 @@ class VisionTracker {
   VisionParams params_;
   perception::StateEstimator state_;
   bool footprint_done_ = false;
+  std::unique_ptr<perception::MoverDetector> mover_detector_;  ///< once the floor is known
+  std::unique_ptr<perception::MoverTracker> mover_tracker_;
+  bool background_given_ = false;  ///< else the mover detector learns one from the frames
   perception::FrameLimits limits_;
   int frames_ = 0, refused_ = 0;
 };
