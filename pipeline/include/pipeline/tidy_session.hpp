@@ -1,0 +1,76 @@
+#pragma once
+// Tidying a room: every object delivered, one after another, each push an
+// ordinary PushSession on the simulated world (lockstep). Before each push
+// the next object is chosen (tidy_order.hpp) from where every object lies
+// now, its goal assigned (its own, the receptacle's centre when delivered
+// objects are taken away, else the receptacle's deepest free slot), and
+// its corridor planned on the map with every other object drawn in as an
+// obstacle (tidy_obstacles.hpp). An object without a corridor, or whose
+// push fails, is skipped and tried once more after the others; what is
+// still not delivered then is reported.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "pipeline/push_run.hpp"
+#include "pipeline/scene.hpp"
+#include "pipeline/tidy_room.hpp"
+
+namespace cp::pipeline {
+
+struct TidyOptions {
+  RunOptions run;            ///< controller and further observers (per push)
+  std::string sensing;       ///< noisy | perfect; empty: the scene's sim.sensing
+  /// m added to every other object's radius on the planning map: the
+  /// corridor keeps this far off them.
+  double obstacle_margin = 0.05;
+  double slot_gap = 0.06;    ///< m between neighbouring slots of a receptacle that keeps its objects
+  int attempts = 2;          ///< tries per object (the second after every other object had its turn)
+  /// Each push's own outputs (telemetry.csv, summary.json, figures) in
+  /// push_<k>_<name>/ of the output folder; off: only the room's.
+  bool push_outputs = true;
+};
+
+struct ObjectOutcome {
+  std::string name;
+  int tag = 0;
+  bool delivered = false;
+  int attempts = 0;
+  int order = -1;              ///< 0-based position in the delivery order; -1 undelivered
+  double delivered_at_s = 0.0; ///< s since the tidy run began (NaN undelivered)
+  double push_time_s = 0.0;    ///< s of push over every attempt
+  double path_m = 0.0;         ///< m the object travelled (the effort's l_i)
+  double mass_kg = 0.0;
+  Vec2 goal = Vec2::Zero();    ///< the last goal it was pushed to
+  Vec2 final_position = Vec2::Zero();
+  bool corridor_violated = false;
+  std::string reason;          ///< why it was not delivered
+};
+
+struct TidyResult {
+  std::vector<ObjectOutcome> objects;  ///< in the room's order
+  int delivered = 0;
+  double time_s = 0.0;         ///< s of simulated time, the whole run
+  double robot_path_m = 0.0;
+  double robot_mass_kg = 0.0;
+  /// m0 l0 / (m0 l0 + sum_i m_i l_i): robot mass x path over that plus
+  /// every object's mass x path (1: nothing moved but the robot).
+  double effort = 1.0;
+  bool corridor_violated = false;
+  bool runtime_fault = false;
+  std::string fault;
+  bool stopped_by_operator = false;
+};
+
+/// Tidies `room` in the simulator with the scene's robot, controller,
+/// planner, corridor and simulation settings (the scene's own goal and
+/// object are not used). Writes summary.json and tidy.csv into `out_dir`
+/// (and each push's outputs unless turned off). The robot is stopped when
+/// it returns or throws.
+TidyResult runTidy(const Scene& scene, const TidyRoom& room, const TidyOptions& opts,
+                   const std::filesystem::path& out_dir);
+
+/// 0 every object delivered, 1 some not (the log names them), 3 runtime fault.
+int exitCodeOf(const TidyResult& r);
+
+}  // namespace cp::pipeline

@@ -1,0 +1,311 @@
+#include "pipeline/tidy_session.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "control/controller_factory.hpp"
+#include "core/errors.hpp"
+#include "pipeline/map_plan.hpp"
+#include "pipeline/mover_replan.hpp"
+#include "pipeline/push_outputs.hpp"
+#include "pipeline/receptacle_slots.hpp"
+#include "pipeline/sim_scene.hpp"
+#include "pipeline/sim_state_source.hpp"
+#include "pipeline/tidy_obstacles.hpp"
+#include "pipeline/tidy_order.hpp"
+#include "pipeline/tidy_outputs.hpp"
+#include "planning/errors.hpp"
+#include "robot_io/safety_layer.hpp"
+#include "robot_io/stop_guard.hpp"
+#include "sim/random.hpp"
+
+namespace cp::pipeline {
+
+namespace {
+
+enum class Status { Pending, Delivered, GivenUp };
+
+// Distance from `p` to the nearest edge of the receptacle.
+double edgeDistance(const Receptacle& r, const Vec2& p) {
+  double d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < r.polygon.size(); ++i)
+    d = std::min(d, distanceToSegment(p, r.polygon[i], r.polygon[(i + 1) % r.polygon.size()]));
+  return d;
+}
+
+std::string folderName(int k, const std::string& name) {
+  std::string safe = name;
+  for (char& c : safe)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') c = '_';
+  return "push_" + std::to_string(k) + "_" + safe;
+}
+
+// Everything one tidy run shares between its pushes.
+class Tidy {
+ public:
+  Tidy(const Scene& scene, const TidyRoom& room, const TidyOptions& opts, const std::filesystem::path& out)
+      : scene_(scene), room_(room), opts_(opts), out_(out), rng_(scene.sim.seed + 0x7469647955ULL) {
+    sensing_ = opts.sensing.empty() ? scene.sim.sensing : opts.sensing;
+    if (sensing_ != "noisy" && sensing_ != "perfect")
+      throw InputError("--sensing: tidy simulates noisy or perfect sensing (got '" + sensing_ + "')");
+    for (std::size_t i = 0; i < room.objects.size(); ++i)
+      if (!room.objects[i].goal && !room.receptacle)
+        throw InputError("tidy: object '" + room.objects[i].name + "' has no goal and the room no receptacle");
+    world_ = makeTidyWorld(room, scene.sim.world, scene.sim.seed);
+    const std::size_t n = room.objects.size();
+    status_.assign(n, Status::Pending);
+    result_.objects.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      ObjectOutcome& o = result_.objects[i];
+      o.name = room.objects[i].name;
+      o.tag = room.objects[i].tag;
+      o.mass_kg = room.objects[i].spec.mass;
+      o.delivered_at_s = kNaN;
+    }
+    if (room.receptacle && !room.receptacle->takes_away) {
+      double r = 0.0;
+      for (const TidyObject& o : room.objects)
+        if (!o.goal) r = std::max(r, o.radius());
+      slots_ = receptacleSlots(*room.receptacle, r, opts.slot_gap);
+      slot_taken_.assign(slots_.size(), false);
+    }
+    room_centre_ = room.map.origin.transformToWorld(Vec2(0.5 * room.map.widthMetres(), 0.5 * room.map.heightMetres()));
+  }
+
+  TidyResult run() {
+    const double t0 = world_->time();
+    int k = 0;
+    while (!result_.runtime_fault && !result_.stopped_by_operator) {
+      const int i = pick();
+      if (i < 0) break;
+      pushOne(i, k++);
+    }
+    for (std::size_t i = 0; i < room_.objects.size(); ++i) {
+      ObjectOutcome& o = result_.objects[i];
+      o.path_m = world_->objectPath(static_cast<int>(i));
+      o.final_position = world_->objectCentre(static_cast<int>(i));
+      if (!o.delivered && o.reason.empty()) o.reason = result_.runtime_fault ? "run ended by a fault" : "not tried";
+    }
+    result_.time_s = world_->time() - t0;
+    result_.robot_path_m = world_->robotPath();
+    result_.robot_mass_kg = scene_.sim.world.robot_mass;
+    result_.effort = interactionEffort(result_.robot_mass_kg, result_.robot_path_m, result_.objects);
+    return result_;
+  }
+
+ private:
+  // Where object j lies as the room is looked at again (its true centre
+  // plus the sensing model's noise).
+  Vec2 sensed(int j) {
+    Vec2 p = world_->objectCentre(j);
+    if (sensing_ == "noisy") {
+      const double s = scene_.sim.noise.position_sigma;
+      p += Vec2(rng_.normal(s), rng_.normal(s));
+    }
+    return p;
+  }
+
+  std::optional<Vec2> goalOf(int i, const Vec2& at) const {
+    const TidyObject& o = room_.objects[static_cast<std::size_t>(i)];
+    if (o.goal) return *o.goal;
+    if (room_.receptacle->takes_away) return room_.receptacle->centre();
+    (void)at;
+    const std::optional<int> s = deepestFreeSlot(slots_, slot_taken_, room_centre_);
+    if (!s) return std::nullopt;
+    return slots_[static_cast<std::size_t>(*s)];
+  }
+
+  // The next object: first those not yet tried, then those tried once.
+  int pick() {
+    for (int tries = 0; tries < opts_.attempts; ++tries) {
+      std::vector<TidyCandidate> c;
+      for (std::size_t i = 0; i < status_.size(); ++i) {
+        if (status_[i] != Status::Pending || result_.objects[i].attempts != tries) continue;
+        const Vec2 at = world_->objectCentre(static_cast<int>(i));
+        if (const auto g = goalOf(static_cast<int>(i), at)) c.push_back({static_cast<int>(i), at, *g});
+        else giveUp(static_cast<int>(i), "no free place left in the receptacle");
+      }
+      if (!c.empty()) return nextToDeliver(world_->robotPose().position(), c);
+    }
+    return -1;
+  }
+
+  void giveUp(int i, const std::string& why) {
+    status_[static_cast<std::size_t>(i)] = Status::GivenUp;
+    result_.objects[static_cast<std::size_t>(i)].reason = why;
+    spdlog::warn("tidy: {} not delivered: {}", room_.objects[static_cast<std::size_t>(i)].name, why);
+  }
+
+  void failed(int i, const std::string& why) {
+    ObjectOutcome& o = result_.objects[static_cast<std::size_t>(i)];
+    o.reason = why;
+    if (o.attempts >= opts_.attempts) giveUp(i, why);
+    else spdlog::info("tidy: {} skipped for now ({}); tried again later", o.name, why);
+  }
+
+  bool delivered(int i, const SessionResult& r, const Vec2& goal) const {
+    const TidyObject& o = room_.objects[static_cast<std::size_t>(i)];
+    if (o.goal || !room_.receptacle) return r.delivered;
+    const Vec2 c = world_->objectCentre(i);
+    (void)goal;
+    return room_.receptacle->contains(c);
+  }
+
+  void pushOne(int i, int k) {
+    const auto ui = static_cast<std::size_t>(i);
+    const TidyObject& obj = room_.objects[ui];
+    ObjectOutcome& out = result_.objects[ui];
+    ++out.attempts;
+    const Vec2 at = sensed(i);
+    const std::optional<int> slot =
+        obj.goal || room_.receptacle->takes_away ? std::nullopt : deepestFreeSlot(slots_, slot_taken_, room_centre_);
+    const Vec2 goal = *goalOf(i, at);
+    out.goal = goal;
+
+    // Every other object still in the room is an obstacle where it lies now.
+    std::vector<MovingObstacle> others;
+    for (int j = 0; j < world_->objectCount(); ++j)
+      if (j != i && !world_->objectRemoved(j)) {
+        MovingObstacle m;
+        m.id = j;
+        m.position = sensed(j);
+        m.radius = world_->objectRadius(j);
+        others.push_back(m);
+      }
+    const double clearance = 2.0 * scene_.planner.collision_margin;
+    auto blocked = std::make_shared<OccupancyGrid>(
+        mapWithObjects(room_.map, others, at, obj.radius(), opts_.obstacle_margin, clearance));
+    std::optional<PlanInfo> plan;
+    try {
+      planning::Planner planner(*blocked, scene_.planner);
+      plan = planInfoOnMap(*blocked, planner.plan(at, goal, obj.radius()), goal, scene_.robot_radius, obj.radius(),
+                           scene_.corridor);
+    } catch (const planning::Unreachable& e) {
+      failed(i, std::string("no corridor: ") + e.what());
+      return;
+    } catch (const InputError& e) {
+      failed(i, std::string("no corridor: ") + e.what());
+      return;
+    }
+    spdlog::info("tidy: push {}: {} from ({:.2f}, {:.2f}) to ({:.2f}, {:.2f}), {:.2f} m, around {} object(s)", k,
+                 obj.name, at.x(), at.y(), goal.x(), goal.y(), plan->plan->path.length(), others.size());
+
+    world_->setPushedObject(i);
+    SessionParams sp;
+    sp.goal = goal;
+    sp.robot_radius = scene_.robot_radius;
+    sp.object_radius = obj.radius();
+    sp.goal_tolerance = scene_.goal_tolerance;
+    control::SkillParams skill = scene_.skill;
+    if (!obj.goal && room_.receptacle->takes_away) {
+      // Anywhere well inside the receptacle counts: stop once the object's
+      // centre is half-way from the centre to the nearest edge.
+      sp.goal_tolerance = std::max(sp.goal_tolerance, 0.5 * edgeDistance(*room_.receptacle, goal));
+      skill.goal_tolerance = kSkillStopFraction * sp.goal_tolerance;
+    }
+    // The skill's watchdog counts the object's progress along the path from
+    // the first tick; in a room the robot first crosses it to the object:
+    // twice that drive's time more before "no progress" or a timeout.
+    const double travel_s = 2.0 * (world_->robotPose().position() - at).norm() / std::max(0.01, skill.v_max);
+    skill.no_progress_window += travel_s;
+    skill.timeout += travel_s;
+    sp.stale_timeout = scene_.robot.safety.state_timeout;
+    sp.monitor = scene_.monitor;
+    sp.time_limit = scene_.sim.time_limit + travel_s;
+    sp.log_states = false;
+    const std::string controller_name = controllerName(scene_, opts_.run);
+    auto controller = control::makeController(controller_name, skill);
+    auto driver = worldDriver(*world_);
+    robot_io::StopGuard guard({driver.get()});
+    robot_io::SafetyLayer safety(*driver, scene_.robot.safety);
+    const PlanInfo first = *plan;
+    PushSession session(sp, [first](const Vec2&, const Vec2&, double) { return first; }, *controller, safety);
+    session.setReplan(replanOnMap(*blocked, scene_.planner, scene_.robot_radius, scene_.corridor,
+                                  scene_.monitor.replan_inflation));
+    std::unique_ptr<PushRun> run;
+    RunOptions ro = opts_.run;
+    ro.overlay_video = false;
+    if (opts_.push_outputs) {
+      const std::filesystem::path dir = out_.string().empty() ? std::filesystem::path() : out_ / folderName(k, obj.name);
+      std::filesystem::create_directories(dir);
+      clearPushOutputs(dir);
+      run = std::make_unique<PushRun>(ro, scene_, dir, scene_.sim.control_rate, WhenBehind::Wait);
+      run->attach(session, safety, nullptr);
+    } else {
+      SessionControl control;
+      control.stop_requested = [] { return robot_io::StopGuard::stopRequested(); };
+      session.setControl(control);
+    }
+    const double dt = 1.0 / scene_.sim.control_rate;
+    std::unique_ptr<sim::SensingModel> model =
+        sensing_ == "perfect" ? sim::makePerfectSensing()
+                              : sim::makeNoisySensing(scene_.sim.noise, scene_.sim.seed + 1000003ULL * (k + 1));
+    SimStateSource source(*world_, dt, std::move(model));
+    const SessionResult r = session.run(source);
+    out.push_time_s += r.time_s;
+    out.corridor_violated = out.corridor_violated || r.corridor_violated;
+    result_.corridor_violated = result_.corridor_violated || r.corridor_violated;
+    if (r.runtime_fault) {
+      result_.runtime_fault = true;
+      result_.fault = r.reason;
+      return;
+    }
+    if (r.stopped_by_operator) {
+      result_.stopped_by_operator = true;
+      return;
+    }
+    if (!delivered(i, r, goal)) {
+      failed(i, "push " + r.end_state + ": " + r.reason + fmt::format(" ({:.2f} m from the goal)", r.final_error_m));
+      return;
+    }
+    status_[ui] = Status::Delivered;
+    out.delivered = true;
+    out.reason.clear();
+    out.order = result_.delivered++;
+    out.delivered_at_s = world_->time();
+    if (slot) slot_taken_[static_cast<std::size_t>(*slot)] = true;
+    if (!obj.goal && room_.receptacle->takes_away) world_->removeObject(i);
+    spdlog::info("tidy: {} delivered ({} of {}) at t={:.1f} s", obj.name, result_.delivered, status_.size(),
+                 world_->time());
+  }
+
+  const Scene& scene_;
+  const TidyRoom& room_;
+  TidyOptions opts_;
+  std::filesystem::path out_;
+  std::string sensing_;
+  std::unique_ptr<sim::World> world_;
+  std::vector<Status> status_;
+  std::vector<Vec2> slots_;
+  std::vector<bool> slot_taken_;
+  Vec2 room_centre_ = Vec2::Zero();
+  sim::Rng rng_;
+  TidyResult result_;
+};
+
+}  // namespace
+
+TidyResult runTidy(const Scene& scene, const TidyRoom& room, const TidyOptions& opts,
+                   const std::filesystem::path& out_dir) {
+  Tidy tidy(scene, room, opts, out_dir);
+  TidyResult r = tidy.run();
+  if (!out_dir.empty()) writeTidyOutputs(r, out_dir);
+  std::string missing;
+  for (const ObjectOutcome& o : r.objects)
+    if (!o.delivered) missing += (missing.empty() ? "" : ", ") + o.name;
+  spdlog::info("tidy: {} of {} delivered in {:.1f} s, robot path {:.1f} m, effort {:.3f}{}{}", r.delivered,
+               r.objects.size(), r.time_s, r.robot_path_m, r.effort, missing.empty() ? "" : "; not delivered: ",
+               missing);
+  return r;
+}
+
+int exitCodeOf(const TidyResult& r) {
+  if (r.runtime_fault) return kExitRuntimeFault;
+  return r.delivered == static_cast<int>(r.objects.size()) ? kExitOk : kExitTaskFailed;
+}
+
+}  // namespace cp::pipeline
