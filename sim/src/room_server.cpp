@@ -45,6 +45,7 @@ void serveRoom(ServedRoom& room, const RoomServerParams& p, const std::function<
   backend.start();
   server.start();
   printServedUrls(server.url(), room);
+  if (p.on_serving) p.on_serving(server.url());
 
   const double t0 = monotonicNow();
   bool stalled = false;

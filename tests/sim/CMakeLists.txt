@@ -8,3 +8,7 @@ cp_add_test(sim_tests
 cp_add_test(sim_onboard_tests
   SOURCES test_onboard_renderer.cpp test_onboard_camera_server.cpp
   LIBS sim perception cp_httplib)
+# sim-server's serving loop (sim::serveRoom) over loopback HTTP, in-process.
+cp_add_test(sim_server_tests
+  SOURCES test_room_server.cpp
+  LIBS sim cp_httplib nlohmann_json::nlohmann_json)

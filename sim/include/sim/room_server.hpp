@@ -22,6 +22,9 @@ struct RoomServerParams {
   double stall_camera_for = 0.0;  ///< s
   OdometryFault odometry_fault = OdometryFault::None;
   double odometry_fault_after = 1.0;  ///< s after the first motion command
+  /// Called once with the server's URL when it serves (after the URLs are
+  /// printed): how a caller that asked for port 0 learns the port.
+  std::function<void(const std::string& url)> on_serving;
 };
 
 /// Every URL the server answers, so an operator can copy any of them: the
