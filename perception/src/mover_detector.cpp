@@ -84,42 +84,50 @@ cv::Mat MoverDetector::warp(const cv::Mat& frame) const {
   return out;
 }
 
-void MoverDetector::setBackground(const cv::Mat& frame) { background_ = warp(frame); }
+void MoverDetector::setBackground(const cv::Mat& frame) {
+  background_ = warp(frame);
+  learned_ = valid_.clone();
+}
 
-void MoverDetector::learn(const cv::Mat& frame, double stamp, const std::vector<KnownBody>& known,
-                          const std::vector<MoverBlob>& blobs) {
-  if (background_.empty()) {
-    background_ = warp(frame);
-    last_learn_ = stamp;
-    return;
-  }
-  if (stamp - last_learn_ < params_.learn_period) return;
-  last_learn_ = stamp;
-  // Not where the robot, the object or a mover is: a person standing still
-  // would otherwise fade into the background.
-  cv::Mat keep = valid_.clone();
+void MoverDetector::maskOut(cv::Mat& mask, const std::vector<KnownBody>& known) const {
+  // Each body from the floor to its top as the camera sees it: discs scaled
+  // about the nadir, their union the silhouette.
   const double cell = params_.cell;
   for (const KnownBody& b : known) {
     RobotSilhouette s{true, b.centre, b.radius, b.height};
     for (const PlaneDisc& d : robotSilhouetteInPlane(s, centre_, 0.0, 0.0, params_.mask_margin)) {
       const Vec2 c = (d.centre - origin_) / cell;
-      cv::circle(keep, cv::Point(static_cast<int>(c.x()), static_cast<int>(c.y())),
+      cv::circle(mask, cv::Point(static_cast<int>(std::floor(c.x())), static_cast<int>(std::floor(c.y()))),
                  static_cast<int>(std::ceil(d.radius / cell)), cv::Scalar(0), cv::FILLED);
     }
   }
-  if (!blobs.empty() && !last_mask_.empty()) {
-    cv::Mat grown;
-    cv::dilate(last_mask_, grown, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(7, 7)));
-    keep.setTo(0, grown);
-  }
+}
+
+void MoverDetector::learn(const cv::Mat& frame, double stamp, const std::vector<KnownBody>& known) {
   const cv::Mat now = warp(frame);
-  for (int r = 0; r < background_.rows; ++r)
+  cv::Mat free = valid_.clone();
+  maskOut(free, known);
+  if (background_.empty()) {
+    background_ = cv::Mat::zeros(now.size(), now.type());
+    learned_ = cv::Mat::zeros(now.size(), CV_8U);
+  }
+  const bool step = stamp - last_learn_ >= params_.learn_period;
+  if (step) last_learn_ = stamp;
+  for (int r = 0; r < background_.rows; ++r) {
+    const std::uint8_t* ok = free.ptr<std::uint8_t>(r);
+    std::uint8_t* have = learned_.ptr<std::uint8_t>(r);
+    cv::Vec3b* b = background_.ptr<cv::Vec3b>(r);
+    const cv::Vec3b* f = now.ptr<cv::Vec3b>(r);
     for (int c = 0; c < background_.cols; ++c) {
-      if (!keep.at<std::uint8_t>(r, c)) continue;
-      cv::Vec3b& b = background_.at<cv::Vec3b>(r, c);
-      const cv::Vec3b f = now.at<cv::Vec3b>(r, c);
-      for (int k = 0; k < 3; ++k) b[k] = static_cast<std::uint8_t>(b[k] + (f[k] > b[k]) - (f[k] < b[k]));
+      if (!ok[c]) continue;
+      if (!have[c]) {
+        b[c] = f[c];
+        have[c] = 255;
+      } else if (step) {
+        for (int k = 0; k < 3; ++k) b[c][k] = static_cast<std::uint8_t>(b[c][k] + (f[c][k] > b[c][k]) - (f[c][k] < b[c][k]));
+      }
     }
+  }
 }
 
 std::vector<MoverBlob> MoverDetector::detect(const cv::Mat& frame, const std::vector<KnownBody>& known) const {
@@ -133,9 +141,10 @@ std::vector<MoverBlob> MoverDetector::detect(const cv::Mat& frame, const std::ve
     const cv::Vec3b* f = now.ptr<cv::Vec3b>(r);
     const cv::Vec3b* b = background_.ptr<cv::Vec3b>(r);
     const std::uint8_t* v = valid_.ptr<std::uint8_t>(r);
+    const std::uint8_t* have = learned_.ptr<std::uint8_t>(r);
     std::uint8_t* m = mask.ptr<std::uint8_t>(r);
     for (int c = 0; c < cols; ++c) {
-      if (!v[c]) continue;
+      if (!v[c] || !have[c]) continue;
       int diff = 0;
       for (int k = 0; k < 3; ++k) diff = std::max(diff, std::abs(int(f[c][k]) - int(b[c][k])));
       if (diff <= thr) continue;
@@ -147,16 +156,8 @@ std::vector<MoverBlob> MoverDetector::detect(const cv::Mat& frame, const std::ve
       m[c] = 255;
     }
   }
-  // The robot and the object, from the floor to their tops as the camera sees them.
+  maskOut(mask, known);
   const double cell = params_.cell;
-  for (const KnownBody& b : known) {
-    RobotSilhouette s{true, b.centre, b.radius, b.height};
-    for (const PlaneDisc& d : robotSilhouetteInPlane(s, centre_, 0.0, 0.0, params_.mask_margin)) {
-      const Vec2 c = (d.centre - origin_) / cell;
-      cv::circle(mask, cv::Point(static_cast<int>(std::floor(c.x())), static_cast<int>(std::floor(c.y()))),
-                 static_cast<int>(std::ceil(d.radius / cell)), cv::Scalar(0), cv::FILLED);
-    }
-  }
   const int k = static_cast<int>(params_.open_cells);
   if (k > 0) cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * k + 1, 2 * k + 1)));
   last_mask_ = mask;

@@ -219,9 +219,8 @@ void VisionTracker::updateMovers(const cv::Mat& frame, double stamp) {
   const std::vector<perception::KnownBody> known{
       {ps.robot.pose.position(), params_.robot_radius, layout_.robot.height},
       {ps.object.position, object_radius, layout_.object.height}};
-  const std::vector<perception::MoverBlob> blobs = mover_detector_->detect(frame, known);
-  if (!background_given_) mover_detector_->learn(frame, stamp, known, blobs);
-  mover_tracker_->update(blobs, stamp, mover_detector_->cameraCentre());
+  if (!background_given_) mover_detector_->learn(frame, stamp, known);
+  mover_tracker_->update(mover_detector_->detect(frame, known), stamp, mover_detector_->cameraCentre());
 }
 
 void VisionTracker::refresh(double now, TickState& out) const {

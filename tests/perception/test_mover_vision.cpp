@@ -136,6 +136,35 @@ TEST(MoverTracker, AWalkingPersonsVelocityOverFramesAndNoTrackForNoise) {
   EXPECT_EQ(tracker.trackCount(), 1u);
 }
 
+TEST(MoverDetector, ALearnedBackgroundShowsNoGhostOfTheRobotOrTheObjectWhereTheyStarted) {
+  // `run` has no background image: the detector learns one from the frames,
+  // never from the cells the robot and the object cover.
+  Rig rig;
+  MoverDetector detector(rig.camera, rig.T_wc, rig.params);
+  const sim::World start = rig.world();
+  const cv::Mat first = rig.renderer.render(start);
+  const std::vector<KnownBody> known_first = rig.known(start);
+  detector.learn(first, 0.0, known_first);
+  EXPECT_TRUE(detector.detect(rig.renderer.render(start), rig.known(start)).empty());
+  // Both have moved on 0.8 m: where they stood is floor the detector has not
+  // seen yet (no blob), and the next frame learns it.
+  rig.robot = Pose2{-0.1, 0.25, 0.0};
+  rig.object = Pose2{0.35, 0.25, 0.0};
+  const sim::World moved = rig.world();
+  EXPECT_TRUE(detector.detect(rig.renderer.render(moved), rig.known(moved)).empty());
+  detector.learn(rig.renderer.render(moved), 0.1, rig.known(moved));
+  // A person walking in is seen against the learned floor.
+  sim::World with_person = rig.world();
+  with_person.addMover(person({1.2, -0.6}, 0.25, {1.2, 2.0}, 1.0));
+  const std::vector<MoverBlob> blobs = detector.detect(rig.renderer.render(with_person), rig.known(with_person));
+  ASSERT_EQ(blobs.size(), 1u);
+  EXPECT_LT((blobs[0].position - with_person.movers()[0].position).norm(), 0.15);
+  // Learned without the known bodies' masks, their start would stay a ghost.
+  MoverDetector naive(rig.camera, rig.T_wc, rig.params);
+  naive.learn(first, 0.0, {});
+  EXPECT_GE(naive.detect(rig.renderer.render(moved), rig.known(moved)).size(), 1u);
+}
+
 TEST(MoverParams, DeclaredRangesAreEnforcedAndTheFormatsTableIsTheDeclarations) {
   for (const MoverParamDecl& d : moverParamDecls()) {
     if (!d.number) continue;

@@ -58,11 +58,13 @@ class MoverDetector {
   /// The empty scene (the same size as the frames).
   void setBackground(const cv::Mat& frame);
   bool hasBackground() const { return !background_.empty(); }
-  /// No background image: the first frame starts one, later frames move it
-  /// one grey level per `learn_period` towards what they show, except where
-  /// `known` bodies or the blobs found in that frame are.
-  void learn(const cv::Mat& frame, double stamp, const std::vector<KnownBody>& known,
-             const std::vector<MoverBlob>& blobs);
+  /// No background image: a frame fills in the cells no `known` body covers
+  /// that have none yet (the robot's and the object's start are learned once
+  /// they have left it, never as a ghost of them), and every
+  /// `learn_period` moves the others one grey level towards what it shows
+  /// (a person who stands still longer than their contrast in grey levels
+  /// times learn_period fades into it; so does anything left behind).
+  void learn(const cv::Mat& frame, double stamp, const std::vector<KnownBody>& known);
 
   /// The blobs of `frame` that are none of `known`.
   std::vector<MoverBlob> detect(const cv::Mat& frame, const std::vector<KnownBody>& known) const;
@@ -81,7 +83,11 @@ class MoverDetector {
   cv::Mat map_x_, map_y_;       ///< per cell: its pixel (CV_32F; -1: not in the image)
   cv::Mat valid_;               ///< CV_8U, 255 where a cell is in the image
   cv::Size image_size_;
+  /// Paints the known bodies' silhouettes (grown by mask_margin) into `mask` as 0.
+  void maskOut(cv::Mat& mask, const std::vector<KnownBody>& known) const;
+
   cv::Mat background_;          ///< warped onto the raster (CV_8UC3)
+  cv::Mat learned_;             ///< CV_8U, 255 where background_ holds the empty floor
   double last_learn_ = -1e300;
   mutable cv::Mat last_mask_;
 };
