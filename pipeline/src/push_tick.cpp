@@ -29,6 +29,7 @@ TickOutcome PushTick::step(TickState& st, double object_radius) {
   in.robot = st.robot;
   in.object = st.object;
   in.object_radius = object_radius;
+  in.object_yaw = st.object_yaw;
   // The estimator predicts through a short dropout; the skill sees the
   // object as lost only once its fix is older than the staleness timeout
   // (or, for a camera on the robot, than the expected absence).

@@ -64,7 +64,9 @@ bool SimStateSource::next(TickState& out) {
     // The sensing model holds the last value through a dropout; its age grows.
     if (obs.robot_seen) out.robot = obs.robot, out.robot_age = now - obs.t;
     else out.robot_age += dt_;
-    if (obs.object_seen) out.object = obs.object, out.object_radius = obs.object_radius, out.object_age = now - obs.t;
+    if (obs.object_seen)
+      out.object = obs.object, out.object_radius = obs.object_radius, out.object_yaw = obs.object_yaw,
+      out.object_age = now - obs.t;
     else out.object_age += dt_;
     out.robot_ok = out.robot_age < 1e8;
     out.object_ok = out.object_age < 1e8;

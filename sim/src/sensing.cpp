@@ -17,6 +17,7 @@ Observation trueState(const World& world) {
   o.robot = world.robotPose();
   o.object = world.objectCentre();
   o.object_radius = world.objectRadius();
+  o.object_yaw = world.objectPose().yaw;
   return o;
 }
 
@@ -29,7 +30,9 @@ class PerfectSensing final : public SensingModel {
 // captured `latency` ago (linearly interpolated between ticks), with noise.
 class NoisySensing final : public SensingModel {
  public:
-  NoisySensing(const NoiseParams& p, std::uint64_t seed) : p_(p), rng_(seed) {
+  // The object's yaw noise comes from a stream of its own, so the other
+  // values' noise is the same draw for draw as before the yaw was sensed.
+  NoisySensing(const NoiseParams& p, std::uint64_t seed) : p_(p), rng_(seed), yaw_rng_(seed + 0x5851f42d4c957f2dULL) {
     radius_bias_ = rng_.normal(p_.radius_sigma);
   }
 
@@ -44,6 +47,7 @@ class NoisySensing final : public SensingModel {
     o.object.x() += rng_.normal(p_.position_sigma);
     o.object.y() += rng_.normal(p_.position_sigma);
     o.object_radius = std::max(0.0, o.object_radius + radius_bias_);
+    o.object_yaw = wrapAngle(o.object_yaw + yaw_rng_.normal(p_.yaw_sigma));
     robot_lost_ = dropout(robot_lost_);
     object_lost_ = dropout(object_lost_);
     if (robot_lost_) {
@@ -52,6 +56,7 @@ class NoisySensing final : public SensingModel {
     }
     if (object_lost_) {
       o.object = last_.object;
+      o.object_yaw = last_.object_yaw;
       o.object_seen = false;
     }
     if (!has_last_) {  // nothing to hold yet: the first observation is always seen
@@ -83,11 +88,13 @@ class NoisySensing final : public SensingModel {
     o.robot.y = a.robot.y + s * (b.robot.y - a.robot.y);
     o.robot.yaw = wrapAngle(a.robot.yaw + s * angleDiff(b.robot.yaw, a.robot.yaw));
     o.object = a.object + s * (b.object - a.object);
+    o.object_yaw = wrapAngle(a.object_yaw + s * angleDiff(b.object_yaw, a.object_yaw));
     return o;
   }
 
   NoiseParams p_;
   Rng rng_;
+  Rng yaw_rng_;
   double radius_bias_ = 0.0;
   std::deque<Observation> history_;
   Observation last_;

@@ -2,6 +2,7 @@
 // The interface every pushing controller implements (the paper's skill and
 // the baselines), so the simulator loop, the evaluation and the live app
 // drive them all the same way.
+#include <cmath>
 #include <string>
 
 #include "core/corridor.hpp"
@@ -22,6 +23,11 @@ struct SkillInput {
   cp::Vec2 object = cp::Vec2::Zero();  ///< object centre
   double object_radius = 0.0;          ///< bounding radius; <= 0 or non-finite: the corridor's
   bool object_visible = true;          ///< false while perception does not see the object
+  /// rad, the object's yaw (its tag's, or the simulator's sensing) when
+  /// perception measures it; NaN when it does not (objectYawKnown()). With
+  /// it, `ours` learns the object's response in the object's own frame.
+  double object_yaw = kNaN;
+  bool objectYawKnown() const { return std::isfinite(object_yaw); }
   /// True while a safety function outside the skill holds the robot still
   /// (the collision monitor, for a person in the way): the no-progress
   /// clock does not run, as no progress is possible.

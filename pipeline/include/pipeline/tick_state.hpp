@@ -39,6 +39,7 @@ struct TickState {
   Vec2 object = Vec2::Zero();     ///< bounding-circle centre
   double object_radius = 0.0;     ///< estimated (or configured) bounding radius
   double object_age = 1e9;        ///< s since the object's last fix
+  double object_yaw = kNaN;       ///< rad, the object's yaw where the source measures it (NaN: it does not)
   /// s: an object fix this old still counts as current (its estimate is
   /// predicted from the last fix and the contact): a camera on the robot
   /// loses the object while the robot relocates around it, the overhead

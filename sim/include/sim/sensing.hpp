@@ -6,6 +6,7 @@
 // frames is built outside sim, which must not depend on perception).
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <memory>
 
 #include "core/geometry.hpp"
@@ -18,6 +19,8 @@ struct Observation {
   Pose2 robot;                 ///< world frame
   Vec2 object = Vec2::Zero();  ///< bounding-circle centre, world frame
   double object_radius = 0.0;  ///< m
+  /// rad, the object body's yaw (the yaw its tag gives), world frame
+  double object_yaw = std::numeric_limits<double>::quiet_NaN();
   bool robot_seen = true;      ///< false: robot not detected this time (robot holds the last value)
   bool object_seen = true;     ///< false: object not detected (object holds the last value)
 };
@@ -34,7 +37,7 @@ std::unique_ptr<SensingModel> makePerfectSensing();
 
 struct NoiseParams {
   double position_sigma = 0.005;   ///< m, white noise on robot and object positions (per axis)
-  double yaw_sigma = 0.01;         ///< rad, white noise on the robot yaw
+  double yaw_sigma = 0.01;         ///< rad, white noise on the robot's and the object's yaw
   double radius_sigma = 0.0;       ///< m, per-run bias of the object radius estimate (drawn once)
   double latency = 0.05;           ///< s, age of the state reported (camera + processing delay)
   double dropout_prob = 0.02;      ///< chance per tick that a target is not seen (independent per target)
