@@ -11,6 +11,8 @@
 namespace cp::app {
 namespace {
 
+constexpr double kBenchmarkLengthSlack = 0.5;
+
 struct TidyCliOptions {
   CommonOptions common;
   pipeline::TidyOptions tidy;
@@ -46,9 +48,15 @@ int runTidyCommand(const TidyCliOptions& o, const std::vector<std::string>& give
   const pipeline::BoxDeliveryRoom bench = pipeline::makeBoxDelivery(layout, o.large, o.seed);
   scene.sim.seed = o.seed;
   scene.planner.seed = o.seed;
+  // Between the benchmark's columns a box through a gap barely wider than
+  // itself snags on a column's corner: a way up to half as long again is
+  // worth its clearance.
+  scene.planner.length_slack = std::max(scene.planner.length_slack, kBenchmarkLengthSlack);
   if (tidy.sensing.empty()) tidy.sensing = "noisy";
   spdlog::info("tidy: {} ({} boxes, {} obstacle(s))", bench.room.map_name, bench.room.objects.size(),
                bench.obstacles.size());
+  for (const pipeline::Rect& r : bench.obstacles)
+    spdlog::info("tidy: obstacle ({:.2f}, {:.2f}) to ({:.2f}, {:.2f})", r.lo.x(), r.lo.y(), r.hi.x(), r.hi.y());
   return pipeline::exitCodeOf(pipeline::runTidy(scene, bench.room, tidy, out));
 }
 

@@ -8,11 +8,14 @@
 #include <memory>
 
 #include "control/controller_factory.hpp"
+#include "core/angles.hpp"
 #include "core/errors.hpp"
 #include "pipeline/map_plan.hpp"
 #include "pipeline/mover_replan.hpp"
 #include "pipeline/push_outputs.hpp"
 #include "pipeline/receptacle_slots.hpp"
+#include "pipeline/robot_travel.hpp"
+#include "pipeline/room_range_filter.hpp"
 #include "pipeline/sim_scene.hpp"
 #include "pipeline/sim_state_source.hpp"
 #include "pipeline/tidy_obstacles.hpp"
@@ -244,7 +247,25 @@ class Tidy {
     std::unique_ptr<sim::SensingModel> model =
         sensing_ == "perfect" ? sim::makePerfectSensing()
                               : sim::makeNoisySensing(scene_.sim.noise, scene_.sim.seed + 1000003ULL * (k + 1));
-    SimStateSource source(*world_, dt, std::move(model));
+    SimStateSource sim_source(*world_, dt, std::move(model));
+    // The other objects where the sensing model would see them (true centre
+    // plus its noise): the distance sensors' readings ending on one are
+    // dropped (room_range_filter.hpp).
+    RoomRangeFilter source(
+        sim_source,
+        [this, i] {
+          std::vector<MovingObstacle> discs;
+          for (int j = 0; j < world_->objectCount(); ++j)
+            if (j != i && !world_->objectRemoved(j)) {
+              MovingObstacle m;
+              m.position = sensed(j);
+              m.radius = world_->objectRadius(j);
+              discs.push_back(m);
+            }
+          return discs;
+        },
+        scene_.robot_radius, scene_.monitor.object_tolerance);
+    travel(source, safety, *blocked, i, at, plan->plan->path, skill.v_max);
     const SessionResult r = session.run(source);
     out.push_time_s += r.time_s;
     out.corridor_violated = out.corridor_violated || r.corridor_violated;
@@ -271,6 +292,67 @@ class Tidy {
     if (!obj.goal && room_.receptacle->takes_away) world_->removeObject(i);
     spdlog::info("tidy: {} delivered ({} of {}) at t={:.1f} s", obj.name, result_.delivered, status_.size(),
                  world_->time());
+  }
+
+  // The robot's path from `from` to `to`; a robot that the last push left
+  // closer to an obstacle (or a shoved object) than the planner admits
+  // first steps straight out to the nearest point it admits (rings of
+  // 0.1 m up to 0.5 m, 16 bearings each).
+  static Path robotWay(planning::Planner& planner, const Vec2& from, const Vec2& to, double radius) {
+    try {
+      return planner.plan(from, to, radius).path;
+    } catch (const InputError&) {
+    }
+    for (int ring = 1; ring <= 5; ++ring)
+      for (int k = 0; k < 16; ++k) {
+        const double a = k * kPi / 8.0;
+        const Vec2 out = from + 0.1 * ring * Vec2(std::cos(a), std::sin(a));
+        try {
+          const Path rest = planner.plan(out, to, radius).path;
+          std::vector<Vec2> pts{from};
+          pts.insert(pts.end(), rest.points().begin(), rest.points().end());
+          return Path(pts);
+        } catch (const InputError&) {
+        }
+      }
+    return planner.plan(from, to, radius).path;  // throws the planner's own reason
+  }
+
+  // The robot's way to a staging point behind object i (robot_travel.hpp),
+  // planned for its disc on `blocked` with the object drawn in as well; no
+  // travel when the robot is near already, or no such way exists (the
+  // push's approach starts from wherever the robot is).
+  void travel(StateSource& source, robot_io::SafetyLayer& safety, const OccupancyGrid& blocked, int i,
+              const Vec2& at, const Path& object_path, double speed) {
+    const double r_o = world_->objectRadius(i), r_r = scene_.robot_radius;
+    const Vec2 robot = world_->robotPose().position();
+    if ((robot - at).norm() < r_o + r_r + 0.5 || object_path.size() < 2) return;
+    Vec2 ahead = object_path.back();
+    for (std::size_t k = 1; k < object_path.size(); ++k)
+      if (object_path.arcLength(k) >= 0.3) {
+        ahead = object_path[k];
+        break;
+      }
+    const Vec2 u = (ahead - at).normalized();
+    const Vec2 staging = at - (r_o + r_r + 0.15) * u;
+    MovingObstacle self;
+    self.position = at;
+    self.radius = r_o + 0.02;
+    const OccupancyGrid map = withMoverDiscs(blocked, {self}, 0.0);
+    try {
+      planning::Planner planner(map, scene_.planner);
+      const Path way = robotWay(planner, robot, staging, r_r);
+      TravelParams tp;
+      tp.speed = speed;
+      TickState st;
+      const TravelResult t = travelAlong(source, safety, way, at, tp, st);
+      if (!t.arrived) spdlog::info("tidy: the robot's way to {} ended early ({})", room_.objects[static_cast<std::size_t>(i)].name, t.reason);
+      if (safety.stopped()) safety.clearStop();
+    } catch (const planning::Unreachable& e) {
+      spdlog::info("tidy: no way for the robot to {}: {}", room_.objects[static_cast<std::size_t>(i)].name, e.what());
+    } catch (const InputError& e) {
+      spdlog::info("tidy: no way for the robot to {}: {}", room_.objects[static_cast<std::size_t>(i)].name, e.what());
+    }
   }
 
   const Scene& scene_;
