@@ -200,6 +200,7 @@ struct FloorOptions {
 
 int runFloor(FloorOptions o) {
   if (o.common.config.empty()) throw InputError("--config: the scene file (with its tags.anchors) is required");
+  (void)cp::pipeline::loadScene(o.common.config, cp::pipeline::SceneUse::Tool);  // every key, as `sim` checks them
   const auto scene = cp::YamlReader::fromFile(o.common.config);
   const auto layout = cp::perception::loadTagLayout(scene.child("tags"));
   // The camera over the floor: `camera:`, or the overhead one of `cameras:`.
@@ -393,6 +394,7 @@ int runOnRobot(const OnRobotOptions& o) {
   if (!live && o.views.empty())
     throw InputError("--view IMAGE:x,y,yaw: give at least one image and the robot's pose when it was taken "
                      "(2 or more poses check each other), or --camera and --robot-url");
+  (void)cp::pipeline::loadScene(o.common.config, cp::pipeline::SceneUse::Tool);  // every key, as `sim` checks them
   const auto scene = cp::YamlReader::fromFile(o.common.config);
   const auto layout = cp::perception::loadTagLayout(scene.child("tags"));
   std::filesystem::path intrinsics_file = o.intrinsics;

@@ -10,7 +10,7 @@
 
 #include "command_registry.hpp"
 #include "common_options.hpp"
-#include "core/config.hpp"
+#include "pipeline/scene.hpp"
 #include "core/errors.hpp"
 #include "core/logging.hpp"
 #include "perception/frame_check.hpp"
@@ -80,10 +80,9 @@ int runDetect(const DetectOptions& o) {
   cp::setupLogging(o.common.log_level);
   checkDetectOptions(o);
   cp::perception::DetectorParams params;
-  if (!o.common.config.empty()) {
-    const cp::YamlReader scene = cp::YamlReader::fromFile(o.common.config);
-    params.family = scene.childOrEmpty("tags").get<std::string>("family", params.family);
-  }
+  // The one validating load: a misspelt key anywhere in the scene is refused as by `sim`.
+  if (!o.common.config.empty())
+    params.family = cp::pipeline::loadScene(o.common.config, cp::pipeline::SceneUse::Tool).tags.family;
   if (!o.family.empty()) params.family = o.family;
   params.decimate = o.decimate;
   params.blur = o.blur;

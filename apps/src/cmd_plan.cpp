@@ -8,13 +8,12 @@
 
 #include "command_registry.hpp"
 #include "common_options.hpp"
-#include "core/config.hpp"
 #include "core/errors.hpp"
 #include "planning/corridor_builder.hpp"
 #include "planning/map_io.hpp"
 #include "planning/plan_io.hpp"
 #include "planning/planner.hpp"
-#include "planning/planner_config.hpp"
+#include "pipeline/scene.hpp"
 #include "plots/trajectory_figure.hpp"
 
 namespace {
@@ -81,19 +80,15 @@ int runPlan(const PlanOptions& o) {
   std::vector<double> goal = o.goal;
   double object_radius = 0.12, robot_radius = 0.23;
   if (!o.common.config.empty()) {
-    const cp::YamlReader scene = cp::YamlReader::fromFile(o.common.config);
-    if (map_file.empty() && scene.has("map")) map_file = scene.getPath("map");
-    if (goal.empty() && scene.has("goal")) {
-      goal = scene.get<std::vector<double>>("goal");
-      if (goal.size() != 2) scene.fail("goal", "must be [x, y]");
-    }
-    const cp::YamlReader robot = scene.childOrEmpty("robot");
-    robot_radius = robot.get<double>("radius", robot_radius);
-    const cp::YamlReader object = scene.childOrEmpty("object");
-    if (object.has("radius") && object.get<std::string>("radius") != "auto")
-      object_radius = object.get<double>("radius");
-    params = cp::planning::plannerParamsFromYaml(scene.childOrEmpty("planner"));
-    corridor_options = cp::planning::corridorOptionsFromYaml(scene.childOrEmpty("corridor"));
+    // The one validating load (a misspelt key is refused as by `sim`); the
+    // map and the camera files may be missing, --map and --goal override.
+    const cp::pipeline::Scene scene = cp::pipeline::loadScene(o.common.config, cp::pipeline::SceneUse::Tool);
+    if (map_file.empty()) map_file = scene.map;
+    if (goal.empty() && scene.goal) goal = {scene.goal->x(), scene.goal->y()};
+    robot_radius = scene.robot_radius;
+    object_radius = scene.object_radius.value_or(object_radius);
+    params = scene.planner;
+    corridor_options = scene.corridor;
   }
   if (map_file.empty()) throw cp::InputError("--map: required (or `map:` in --config)");
   if (o.start.empty()) throw cp::InputError("--start: required");

@@ -13,9 +13,9 @@
 #include "command_registry.hpp"
 #include "common_options.hpp"
 #include "core/clock.hpp"
-#include "core/config.hpp"
 #include "core/errors.hpp"
 #include "core/logging.hpp"
+#include "pipeline/scene.hpp"
 #include "robot_io/dead_man_switch.hpp"
 #include "robot_io/robot_config.hpp"
 #include "robot_io/robotino_client.hpp"
@@ -39,8 +39,8 @@ struct RobotOptions {
 /// Scene robot section (if --config) with --url on top.
 robot_io::RobotConfig robotConfig(const RobotOptions& o) {
   robot_io::RobotConfig c;
-  if (!o.common.config.empty())
-    c = robot_io::loadRobotConfig(YamlReader::fromFile(o.common.config).childOrEmpty("robot"));
+  // The one validating load: a misspelt key anywhere in the scene is refused as by `sim`.
+  if (!o.common.config.empty()) c = pipeline::loadScene(o.common.config, pipeline::SceneUse::Tool).robot;
   if (!o.url.empty()) c.rest.url = o.url;
   if (c.rest.url.empty())
     throw InputError("--url: no robot URL (pass --url http://HOST[:PORT] or set robot.url in --config)");

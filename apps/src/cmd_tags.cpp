@@ -14,6 +14,7 @@
 #include "core/logging.hpp"
 #include "perception/tag_family.hpp"
 #include "perception/tag_layout.hpp"
+#include "pipeline/scene.hpp"
 
 namespace {
 
@@ -38,8 +39,10 @@ int runTags(const TagsOptions& o) {
   std::vector<cp::calib::TagPrint> tags;
   const std::filesystem::path scene = sceneFile(o);
   if (!scene.empty()) {
-    const auto yaml = cp::YamlReader::fromFile(scene);
-    const auto layout = cp::perception::loadTagLayout(yaml.child("tags"));
+    // The one validating load (a misspelt key anywhere is refused as by
+    // `sim`), then the tags, which this command cannot do without.
+    (void)cp::pipeline::loadScene(scene, cp::pipeline::SceneUse::Tool);
+    const auto layout = cp::perception::loadTagLayout(cp::YamlReader::fromFile(scene).child("tags"));
     if (family.empty()) family = layout.family;
     tags = cp::calib::tagsOfLayout(layout);
   }

@@ -30,13 +30,16 @@ Pose2 readPose(const YamlReader& r, const std::string& key, const Pose2& fallbac
 // The Robotino's own limits: no scene may ask for more, whatever a typo says.
 constexpr double kRobotinoMaxSpeed = 1.0;  // m/s
 
-void loadCamera(const YamlReader& cam, CameraSection& c) {
+// A tool's scene may name camera files that calibration has not written yet.
+void loadCamera(const YamlReader& cam, CameraSection& c, SceneUse use) {
+  const bool need_files = use == SceneUse::Push;
   c.source = cam.get<std::string>("source", c.source);
   c.mount = cam.get<std::string>("mount", c.mount);
   if (c.mount != "overhead" && c.mount != "onboard")
     cam.fail("mount", "must be overhead or onboard (got '" + c.mount + "')");
-  c.intrinsics = cam.getPath("intrinsics");
-  if (!std::filesystem::exists(c.intrinsics)) cam.fail("intrinsics", "file not found: " + c.intrinsics.string());
+  if (need_files || cam.has("intrinsics")) c.intrinsics = cam.getPath("intrinsics");
+  if (need_files && !std::filesystem::exists(c.intrinsics))
+    cam.fail("intrinsics", "file not found: " + c.intrinsics.string());
   c.latency = cam.number("latency", c.latency, 0.0, 1.0);
   if (c.onboard()) {
     if (cam.has("floor")) cam.fail("floor", "an onboard camera has no fixed pose over the floor (use on_robot)");
@@ -54,26 +57,27 @@ void loadCamera(const YamlReader& cam, CameraSection& c) {
     if (cam.has("on_robot")) cam.fail("on_robot", "only for mount: onboard");
     if (cam.has("floor")) {
       c.floor = cam.getPath("floor");
-      if (!std::filesystem::exists(*c.floor)) cam.fail("floor", "file not found: " + c.floor->string());
+      if (need_files && !std::filesystem::exists(*c.floor)) cam.fail("floor", "file not found: " + c.floor->string());
     }
   }
 }
 
 // `camera:` (one camera, as ever) or `cameras:` (a list of one or two, one
 // per mount: overhead and onboard fused).
-void loadCameras(const YamlReader& r, Scene& s) {
+void loadCameras(const YamlReader& r, Scene& s, SceneUse use) {
   if (r.has("camera") && r.has("cameras"))
     r.fail("cameras", "give either camera: (one camera) or cameras: (a list), not both");
+  if (use == SceneUse::Tool && !r.has("camera") && !r.has("cameras")) return;
   if (!r.has("cameras")) {
-    loadCamera(r.child("camera"), s.camera);
+    loadCamera(r.child("camera"), s.camera, use);
     return;
   }
   const std::vector<YamlReader> list = r.sequence("cameras");
   if (list.empty() || list.size() > 2) r.fail("cameras", "expected one or two cameras (got " + std::to_string(list.size()) + ")");
-  loadCamera(list[0], s.camera);
+  loadCamera(list[0], s.camera, use);
   if (list.size() == 2) {
     s.camera2.emplace();
-    loadCamera(list[1], *s.camera2);
+    loadCamera(list[1], *s.camera2, use);
     if (s.camera2->mount == s.camera.mount)
       list[1].fail("mount", "two " + s.camera.mount + " cameras: one overhead and one onboard camera at most");
   }
@@ -139,21 +143,22 @@ void requireGoalOnMap(const Vec2& goal, const std::filesystem::path& map_file, c
   throw InputError(msg.str());
 }
 
-Scene loadScene(const std::filesystem::path& file) {
+Scene loadScene(const std::filesystem::path& file, SceneUse use) {
   const YamlReader r = YamlReader::fromFile(file);
+  const bool push = use == SceneUse::Push;
   Scene s;
   s.file = file;
-  s.map = r.getPath("map");
-  if (!std::filesystem::exists(s.map)) r.fail("map", "file not found: " + s.map.string());
+  if (push || r.has("map")) s.map = r.getPath("map");
+  if (push && !std::filesystem::exists(s.map)) r.fail("map", "file not found: " + s.map.string());
   if (r.has("goal")) {
     const Pose2 g = readPose(r, "goal", {});
     s.goal = Vec2(g.x, g.y);
-    requireGoalOnMap(*s.goal, s.map, r.where("goal"));
+    if (push || std::filesystem::exists(s.map)) requireGoalOnMap(*s.goal, s.map, r.where("goal"));
   }
   s.goal_tolerance = r.number("goal_tolerance", s.goal_tolerance, 0.005, 2.0);
 
-  loadCameras(r, s);
-  s.tags = perception::loadTagLayout(r.child("tags"));
+  loadCameras(r, s, use);
+  if (push || r.has("tags")) s.tags = perception::loadTagLayout(r.child("tags"));
   s.perception = perception::loadPerceptionConfig(r.childOrEmpty("perception"));
 
   const YamlReader robot = r.childOrEmpty("robot");
@@ -168,7 +173,8 @@ Scene loadScene(const std::filesystem::path& file) {
   }
   // The footprint (the radius under `auto`) is segmented in the overhead
   // view; the onboard camera sees the object's sides, not its outline.
-  if (!s.object_radius && !s.overheadCamera())
+  const bool has_camera = push || r.has("camera") || r.has("cameras");
+  if (!s.object_radius && has_camera && !s.overheadCamera())
     object.fail("radius", "'auto' needs an overhead camera (the onboard view does not show the object's "
                           "footprint): give the bounding radius in metres");
 
@@ -178,7 +184,8 @@ Scene loadScene(const std::filesystem::path& file) {
   if (!controller.has("type")) s.skill.type = control::kSceneController;
   if (!controller.has("goal_tolerance")) s.skill.goal_tolerance = kSkillStopFraction * s.goal_tolerance;
   if (!controller.has("v_max")) s.skill.v_max = s.max_speed;
-  if (const CameraSection* c = s.onboardCamera(); c && !controller.has("push_yaw_window"))
+  if (const CameraSection* c = s.onboardCamera();
+      c && !controller.has("push_yaw_window") && (push || std::filesystem::exists(c->intrinsics)))
     s.skill.push_yaw_window = onboardYawWindow(loadCameraIntrinsics(c->intrinsics));
   if (s.skill.v_max > s.max_speed)
     controller.fail("v_max", "must not exceed robot.max_speed (" + std::to_string(s.max_speed) + ")");

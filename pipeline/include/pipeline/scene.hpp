@@ -125,10 +125,20 @@ struct Scene {
 /// of the view at pushing distance, stays in the image.
 double onboardYawWindow(const CameraIntrinsics& intrinsics);
 
+/// What a command needs of its scene. A push (run, sim, replay, demo,
+/// sim-server, eval) needs it whole: the map, a camera and the tags, and the
+/// files they name. The tools that help put a scene together (plan, tags,
+/// detect, robot, calibrate) take it as far as it goes: `map:`, `camera:` /
+/// `cameras:` and `tags:` may be absent and the map and camera files may not
+/// exist yet (calibrate writes them), but every key that is there is read and
+/// checked exactly as for a push (types, ranges, a misspelt key refused with
+/// the nearest known one).
+enum class SceneUse { Push, Tool };
+
 /// Reads and validates a scene; InputError naming the file and key.
 /// With an onboard camera, `controller.push_yaw_window` defaults to
-/// onboardYawWindow of its intrinsics.
-Scene loadScene(const std::filesystem::path& file);
+/// onboardYawWindow of its intrinsics (Tool: when the file exists).
+Scene loadScene(const std::filesystem::path& file, SceneUse use = SceneUse::Push);
 
 /// A goal must lie on the map's grid (a goal beyond it has no path): an
 /// InputError "<where>: (x, y) is outside the map <file> (...)" otherwise,
