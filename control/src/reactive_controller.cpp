@@ -72,6 +72,8 @@ void ReactivePushController::reset(const Corridor& corridor, const Vec2& goal) {
   push_ticks_ = 0;
   rotation_.reset(p_.response_memory, p_.response_rotation_prior, p_.response_prior_weight);
   have_prev_motion_ = false;
+  body_frame_ = false;
+  last_yaw_ = ref_yaw_ = 0.0;
   ready_ = true;
 }
 
@@ -104,6 +106,7 @@ void ReactivePushController::learn(const Vec2& object, const Vec2& target, doubl
     ref_object_ = object;
     ref_target_ = target;
     ref_steer_ = steer_;
+    ref_yaw_ = responseFrameYaw();
     alpha_dev_sum_ = 0.0;
     alpha_count_ = 0;
     push_dir_sum_ = Vec2::Zero();
@@ -122,16 +125,7 @@ void ReactivePushController::learn(const Vec2& object, const Vec2& target, doubl
   // pushed object never moves against the push, so such a step is noise.
   const Vec2 moved = object - ref_object_;
   const bool pushed = push_ticks_ >= 0.8 * alpha_count_ && moved.dot(push_dir_sum_) > 0.0;
-  if (responseOn() && pushed) {
-    response_.observe(push_dir_sum_, moved);
-    // The rotation: how far the motion's direction (for a rail, its axis)
-    // turned per metre since the last pushed step, against the push's angle
-    // to that motion.
-    const double heading = std::atan2(moved.y(), moved.x());
-    const double beta = angleDiff(std::atan2(push_dir_sum_.y(), push_dir_sum_.x()), heading);
-    if (have_prev_motion_) rotation_.observe(beta, axisMisalignment(heading, prev_motion_) / moved.norm());
-    prev_motion_ = heading;
-  }
+  if (responseOn() && pushed) learnResponse(push_dir_sum_, moved, ref_yaw_, responseFrameYaw());
   have_prev_motion_ = responseOn() && pushed;
 
   const double g = motionError(ref_object_, ref_target_, object);
@@ -157,11 +151,37 @@ void ReactivePushController::learn(const Vec2& object, const Vec2& target, doubl
   ref_object_ = object;
   ref_target_ = target;
   ref_steer_ = steer_;
+  ref_yaw_ = responseFrameYaw();
   alpha_dev_sum_ = 0.0;
   alpha_count_ = 0;
   push_dir_sum_ = Vec2::Zero();
   push_ticks_ = 0;
   ref_valid_ = true;
+}
+
+void ReactivePushController::learnResponse(const Vec2& push, const Vec2& moved, double yaw0, double yaw1) {
+  // Held in the object's frame (the yaw halfway through the step): a cart
+  // that turns keeps its learned axis, which in the world frame would have
+  // to be forgotten and learned again. The push's angle to the motion is the
+  // same in either frame.
+  const double yaw_mid = yaw0 + 0.5 * angleDiff(yaw1, yaw0);
+  const Pose2 frame{0.0, 0.0, yaw_mid};
+  response_.observe(frame.rotateToLocal(push), frame.rotateToLocal(moved));
+  const double heading = std::atan2(moved.y(), moved.x());
+  const double beta = angleDiff(std::atan2(push.y(), push.x()), heading);
+  if (body_frame_) {
+    // The rotation: how far the object turned per metre of this step,
+    // against the push's angle off the line to the target (the push off
+    // the object's centre that turns it).
+    const Vec2 line = ref_target_ - ref_object_;
+    const double beta_t = angleDiff(std::atan2(push.y(), push.x()), std::atan2(line.y(), line.x()));
+    rotation_.observe(beta_t, angleDiff(yaw1, yaw0) / moved.norm());
+  } else {
+    // Without the yaw, the motion's direction (for a rail, its axis) stands
+    // for it: how far it turned per metre since the last pushed step.
+    if (have_prev_motion_) rotation_.observe(beta, axisMisalignment(heading, prev_motion_) / moved.norm());
+    prev_motion_ = heading;
+  }
 }
 
 void ReactivePushController::updateFitAnywhere(double t, double remaining) {
@@ -229,6 +249,12 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
   if (state_ == PushState::Done || state_ == PushState::Failed) return stopped(out, reason_);
   if (const WatchVerdict v = watchdog_.admit(in, goal_, p_); !v.go()) return halt(out, v);
   const Vec2 o = in.object;
+  if (in.objectYawKnown()) {
+    // [ours] The response model is held in the object's frame from its first
+    // step on when the yaw is measured from the start (else in the world's).
+    if (response_.evidence() == 0.0) body_frame_ = true;
+    last_yaw_ = in.object_yaw;
+  }
 
   const TargetPoint tp = selector_.select(o, fit_anywhere_);
   Vec2 t = tp.point;
@@ -236,17 +262,22 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
     t = corridor_.path().pointAt(tp.s_object + p_.lookahead_distance);
   if (!((t - o).norm() > 1e-9)) t = goal_;  // the object sits on its target: push to the goal
   out.target = t;
-  // [ours] The learned response (object_response.hpp): response_max_offset
-  // pushes along its inverse; a rail (ratio below response_turn_ratio) whose
-  // easy axis is off O->T is first turned onto it: the push's angle to the
-  // axis that the rotation model says turns it back within response_turn_distance.
+  // [ours] The learned response (object_response.hpp), held in the object's
+  // frame when its yaw is measured: response_max_offset pushes along its
+  // inverse; a rail (ratio below response_turn_ratio) whose easy axis is off
+  // O->T is first turned onto it within response_turn_distance. With the yaw,
+  // by the push off O->T (off the object's centre) that the rotation model
+  // says turns the object so; without it, by the push's angle to the axis.
   if (responseOn()) {
     const Vec2 ot = t - o;
-    if (p_.response_max_offset > 0.0) steer_ = responseOffset(response_, ot, p_.response_max_offset);
+    const Pose2 frame{0.0, 0.0, responseFrameYaw()};
+    if (p_.response_max_offset > 0.0)
+      steer_ = responseOffset(response_, frame.rotateToLocal(ot), p_.response_max_offset);
     if (p_.response_turn_distance > 0.0 && response_.ratio() < p_.response_turn_ratio) {
-      const double psi_axis = axisMisalignment(response_.axisAngle(), std::atan2(ot.y(), ot.x()));
+      const double psi_axis =
+          axisMisalignment(response_.axisAngle() + frame.yaw, std::atan2(ot.y(), ot.x()));
       const double beta = rotation_.pushFor(-psi_axis / p_.response_turn_distance, p_.response_turn_max);
-      steer_ = std::clamp(psi_axis + beta, -kMaxTurnSteer, kMaxTurnSteer);
+      steer_ = body_frame_ ? beta : std::clamp(psi_axis + beta, -kMaxTurnSteer, kMaxTurnSteer);
     }
   }
   // [ours] push_steer_gain / response_max_offset: the push line points at T rotated about O.

@@ -30,6 +30,10 @@ class ReactivePushController : public PushController {
   /// [ours] What the skill learned of the object's response (response_max_offset).
   const ObjectResponse& response() const { return response_; }
   const RotationResponse& rotation() const { return rotation_; }
+  /// [ours] rad: the frame the response model is held in, the object's last
+  /// measured yaw while perception measures it (SkillInput::object_yaw), else
+  /// 0 (the world frame). The easy axis in the world: response().axisAngle() + this.
+  double responseFrameYaw() const { return body_frame_ ? last_yaw_ : 0.0; }
   /// [ours] rad: the push line's rotation off O->T this tick (push_steer_gain, response_*).
   double steer() const { return steer_; }
 
@@ -38,6 +42,8 @@ class ReactivePushController : public PushController {
   /// Stops the tick on the watchdog's verdict (Done and Fail end the push).
   SkillOutput halt(SkillOutput out, const WatchVerdict& v);
   void learn(const Vec2& object, const Vec2& target, double alpha, const Vec2& robot, bool pushing);
+  /// [ours] One pushed step into the response models: push and motion (world), the frame's yaw at the step's ends.
+  void learnResponse(const Vec2& push, const Vec2& moved, double yaw0, double yaw1);
   void fillAdaptation(SkillOutput& out) const;
   /// [ours] The response model is learned and used (response_max_offset or response_turn_distance).
   bool responseOn() const {
@@ -97,6 +103,9 @@ class ReactivePushController : public PushController {
   bool have_prev_motion_ = false; // [ours] the last measurement was a push (its direction below)
   double prev_motion_ = 0.0;      // [ours] rad: that measurement's motion direction
   int push_ticks_ = 0;            // [ours] ticks of the measurement in contact and pushing
+  bool body_frame_ = false;       // [ours] the response model is in the object's frame (its yaw is measured)
+  double last_yaw_ = 0.0;         // [ours] rad, the object's last measured yaw
+  double ref_yaw_ = 0.0;          // [ours] rad, responseFrameYaw() when the current measurement began
 };
 
 }  // namespace cp::control
