@@ -239,6 +239,7 @@ class Tidy {
       run = std::make_unique<PushRun>(ro, scene_, dir, scene_.sim.control_rate, WhenBehind::Wait);
       run->attach(session, safety, nullptr);
     } else {
+      for (SessionObserver* o : opts_.run.observers) session.addObserver(o);
       SessionControl control;
       control.stop_requested = [] { return robot_io::StopGuard::stopRequested(); };
       session.setControl(control);
@@ -373,6 +374,7 @@ class Tidy {
 
 TidyResult runTidy(const Scene& scene, const TidyRoom& room, const TidyOptions& opts,
                    const std::filesystem::path& out_dir) {
+  if (!out_dir.empty()) std::filesystem::create_directories(out_dir);
   Tidy tidy(scene, room, opts, out_dir);
   TidyResult r = tidy.run();
   if (!out_dir.empty()) writeTidyOutputs(r, out_dir);

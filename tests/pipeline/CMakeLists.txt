@@ -9,3 +9,9 @@ cp_add_test(pipeline_tests
 cp_add_test(pipeline_mover_tests
   SOURCES test_mover_push.cpp
   LIBS pipeline)
+
+# A room to tidy: several objects delivered one after another (lockstep,
+# noisy sensing), the receptacle's slots, the Box-Delivery generator.
+cp_add_test(pipeline_tidy_tests
+  SOURCES test_tidy_session.cpp test_box_delivery.cpp test_room_objects.cpp
+  LIBS pipeline)

@@ -1,0 +1,119 @@
+// A room tidied in one run (simulated, lockstep, noisy sensing): every
+// object delivered, a shoved object planned from where it lies, and an
+// object walled in reported while the rest are delivered.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "pipeline/tidy_session.hpp"
+#include "tidy_scene.hpp"
+
+using namespace cp;
+using namespace cp::pipeline;
+
+namespace {
+
+TidyOptions quietOptions() {
+  TidyOptions o;
+  o.push_outputs = false;
+  return o;
+}
+
+// Per push: where its plan starts and where the pushed object truly lies
+// at the push's first tick.
+struct PlanStarts : SessionObserver {
+  void onPlan(const PlanInfo& plan) override {
+    if (plan.plan && !plan.plan->path.empty()) starts.push_back(plan.plan->path.front());
+  }
+  void onTick(const TickRecord& tick) override {
+    if (truth.size() < starts.size() && tick.state.true_object) truth.push_back(*tick.state.true_object);
+  }
+  std::vector<Vec2> starts, truth;
+};
+
+}  // namespace
+
+TEST(TidySession, ThreeObjectsWithGoalsAreDeliveredInOneRun) {
+  const std::string dir = test::tidyDir("three");
+  const Scene scene = loadScene(test::writeTidyScene(dir, test::kThreeObjects));
+  const TidyRoom room = tidyRoomOfScene(scene);
+  ASSERT_EQ(room.objects.size(), 3u);
+  const TidyResult r = runTidy(scene, room, quietOptions(), dir + "/out");
+  EXPECT_EQ(r.delivered, 3);
+  EXPECT_EQ(exitCodeOf(r), 0);
+  std::vector<int> orders;
+  for (const ObjectOutcome& o : r.objects) {
+    EXPECT_TRUE(o.delivered) << o.name << ": " << o.reason;
+    EXPECT_EQ(o.attempts, 1) << o.name;
+    EXPECT_LT((o.final_position - o.goal).norm(), scene.goal_tolerance) << o.name;
+    EXPECT_GT(o.path_m, 0.5) << o.name;
+    orders.push_back(o.order);
+  }
+  std::sort(orders.begin(), orders.end());
+  EXPECT_EQ(orders, (std::vector<int>{0, 1, 2}));
+  // Nearest first from the robot at (0.38, 1.0): the box beside it, then the tin, then the cube.
+  EXPECT_EQ(r.objects[0].order, 0);
+  EXPECT_EQ(r.objects[2].order, 2);
+  EXPECT_LT(r.objects[0].delivered_at_s, r.objects[2].delivered_at_s);
+  EXPECT_GT(r.robot_path_m, 3.0);
+  EXPECT_GT(r.effort, 0.5);
+  EXPECT_LT(r.effort, 1.0);
+
+  std::ifstream js(dir + "/out/summary.json");
+  const nlohmann::json j = nlohmann::json::parse(js);
+  EXPECT_EQ(j["objects_total"], 3);
+  EXPECT_EQ(j["objects_delivered"], 3);
+  EXPECT_EQ(j["delivery_times_s"].size(), 3u);
+  EXPECT_DOUBLE_EQ(j["effort"].get<double>(), r.effort);
+  std::ifstream csv(dir + "/out/tidy.csv");
+  int lines = 0;
+  for (std::string line; std::getline(csv, line);) ++lines;
+  EXPECT_EQ(lines, 4);  // header + one row per object
+}
+
+TEST(TidySession, AShovedObjectIsPlannedFromWhereItNowLies) {
+  // `nudged` stands 0.1 m beside `first`: delivering `first` shoves it
+  // (measured: 0.14 m; the robot may shove a room object:
+  // room_range_filter.hpp). The plan of `nudged` must start where it lies
+  // after that push, not where the room began.
+  const std::string dir = test::tidyDir("nudge");
+  const Scene scene = loadScene(test::writeTidyScene(dir, R"(objects:
+  - {tag: 1, name: first, object: large_box, start: [2.0, 2.4, 0.0], goal: [2.0, 3.3]}
+  - {tag: 2, name: nudged, object: large_box, start: [2.35, 2.1, 0.5], goal: [5.0, 3.8]}
+)"));
+  const TidyRoom room = tidyRoomOfScene(scene);
+  PlanStarts plans;
+  TidyOptions opts = quietOptions();
+  opts.run.observers.push_back(&plans);
+  const TidyResult r = runTidy(scene, room, opts, dir + "/out");
+  ASSERT_EQ(r.delivered, 2) << r.objects[0].reason << " / " << r.objects[1].reason;
+  ASSERT_EQ(r.objects[0].order, 0);
+  ASSERT_EQ(plans.starts.size(), 2u);
+  ASSERT_EQ(plans.truth.size(), 2u);
+  const Vec2 began = room.objects[1].start.position();
+  const Vec2 lay = plans.truth[1];
+  EXPECT_GT((lay - began).norm(), 0.1) << "the first push did not shove the second object";
+  // The plan starts where the object lies (the sensing's noise: 5 mm).
+  EXPECT_LT((plans.starts[1] - lay).norm(), 0.03);
+  EXPECT_GT((plans.starts[1] - began).norm(), 0.07);
+}
+
+TEST(TidySession, AWalledInObjectIsReportedAndTheRestDelivered) {
+  const std::string dir = test::tidyDir("pocket");
+  const std::string map = test::writePocketMap(dir);
+  std::string tail = test::kPocketObjects;
+  const Scene scene = loadScene(test::writeTidyScene(dir, tail, map));
+  const TidyRoom room = tidyRoomOfScene(scene);
+  const TidyResult r = runTidy(scene, room, quietOptions(), dir + "/out");
+  EXPECT_EQ(r.delivered, 1);
+  EXPECT_EQ(exitCodeOf(r), 1);
+  EXPECT_TRUE(r.objects[0].delivered) << r.objects[0].reason;
+  const ObjectOutcome& tin = r.objects[1];
+  EXPECT_FALSE(tin.delivered);
+  EXPECT_EQ(tin.attempts, 2);  // skipped, tried once more after the others
+  EXPECT_NE(tin.reason.find("no corridor"), std::string::npos) << tin.reason;
+  EXPECT_LT((tin.final_position - room.objects[1].start.position()).norm(), 0.01);  // never touched
+}
