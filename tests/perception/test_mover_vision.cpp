@@ -5,6 +5,7 @@
 // across the view, frame by frame on the simulated clock.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -71,11 +72,14 @@ TEST(MoverDetector, APersonIsOneDiscAtTheirPlaceAndTheRobotAndTheObjectAreNone) 
   };
   const Case cases[] = {{{1.0, -0.5}, 0.25, {0, 1}},  {{1.2, 0.4}, 0.22, {1, 0}},   {{0.4, -0.9}, 0.28, {1, 1}},
                         {{-1.5, -0.6}, 0.25, {0, -1}}, {{1.8, -0.2}, 0.20, {-1, 0}}, {{0.1, 0.9}, 0.30, {1, 0}}};
-  double worst_with = 0.0, worst_r_with = 0.0, worst_without = 0.0;
+  double worst_with = 0.0, worst_r_with = 0.0, worst_without = 0.0, detect_ms = 0.0;
   for (const Case& c : cases) {
     sim::World w = rig.world();
     w.addMover(person(c.at, c.radius, c.at + 3.0 * c.heading.normalized(), 1.0));
-    const std::vector<MoverBlob> blobs = detector.detect(rig.renderer.render(w), rig.known(w));
+    const cv::Mat frame = rig.renderer.render(w);
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::vector<MoverBlob> blobs = detector.detect(frame, rig.known(w));
+    detect_ms += 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / 6.0;
     ASSERT_EQ(blobs.size(), 1u) << "person at " << c.at.transpose();
     const sim::MoverState truth = w.movers().at(0);
     const Vec2 heading(std::cos(truth.heading), std::sin(truth.heading));
@@ -94,8 +98,8 @@ TEST(MoverDetector, APersonIsOneDiscAtTheirPlaceAndTheRobotAndTheObjectAreNone) 
     // orientation is a guess, the centre off by at most its depth difference.
     EXPECT_LT(e_without, 0.45 * c.radius + 0.05) << c.at.transpose();
   }
-  std::printf("worst: %.3f m, radius %.3f m with the heading; %.3f m as a disc\n", worst_with, worst_r_with,
-              worst_without);
+  std::printf("worst: %.3f m, radius %.3f m with the heading; %.3f m as a disc; detect %.2f ms per frame\n",
+              worst_with, worst_r_with, worst_without, detect_ms);
 }
 
 TEST(MoverTracker, AWalkingPersonsVelocityOverFramesAndNoTrackForNoise) {
