@@ -10,7 +10,10 @@ add_library(calib
   src/tag_pdf.cpp
   src/png_dpi.cpp
   src/floor_calibration.cpp
-  src/on_robot_calibration.cpp)
+  src/on_robot_calibration.cpp
+  src/frame_feed.cpp
+  src/robot_pose_text.cpp
+  src/live_views.cpp)
 target_include_directories(calib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # cairo draws the tag PDFs (vector, true to scale on A4).
 find_package(PkgConfig REQUIRED)

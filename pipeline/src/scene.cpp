@@ -30,22 +30,24 @@ Pose2 readPose(const YamlReader& r, const std::string& key, const Pose2& fallbac
 // The Robotino's own limits: no scene may ask for more, whatever a typo says.
 constexpr double kRobotinoMaxSpeed = 1.0;  // m/s
 
-// A tool's scene may name camera files that calibration has not written yet.
+// A tool's scene may name camera files that calibration has not written yet,
+// and its onboard camera may have no on_robot pose yet.
 void loadCamera(const YamlReader& cam, CameraSection& c, SceneUse use) {
-  const bool need_files = use == SceneUse::Push;
+  const bool whole = use == SceneUse::Push;
   c.source = cam.get<std::string>("source", c.source);
   c.mount = cam.get<std::string>("mount", c.mount);
   if (c.mount != "overhead" && c.mount != "onboard")
     cam.fail("mount", "must be overhead or onboard (got '" + c.mount + "')");
-  if (need_files || cam.has("intrinsics")) c.intrinsics = cam.getPath("intrinsics");
-  if (need_files && !std::filesystem::exists(c.intrinsics))
+  if (whole || cam.has("intrinsics")) c.intrinsics = cam.getPath("intrinsics");
+  if (whole && !std::filesystem::exists(c.intrinsics))
     cam.fail("intrinsics", "file not found: " + c.intrinsics.string());
   c.latency = cam.number("latency", c.latency, 0.0, 1.0);
   if (c.onboard()) {
     if (cam.has("floor")) cam.fail("floor", "an onboard camera has no fixed pose over the floor (use on_robot)");
     // The camera sits on the base: within a metre of its centre, below 2 m,
     // and a pitch beyond straight down or up is a typo.
-    const YamlReader p = cam.child("on_robot");
+    // A tool's onboard camera may have no pose yet: `calibrate on-robot` measures it.
+    const YamlReader p = whole ? cam.child("on_robot") : cam.childOrEmpty("on_robot");
     OnRobotPose& o = c.on_robot;
     o.x = p.number("x", o.x, -1.0, 1.0);
     o.y = p.number("y", o.y, -1.0, 1.0);
@@ -57,7 +59,7 @@ void loadCamera(const YamlReader& cam, CameraSection& c, SceneUse use) {
     if (cam.has("on_robot")) cam.fail("on_robot", "only for mount: onboard");
     if (cam.has("floor")) {
       c.floor = cam.getPath("floor");
-      if (need_files && !std::filesystem::exists(*c.floor)) cam.fail("floor", "file not found: " + c.floor->string());
+      if (whole && !std::filesystem::exists(*c.floor)) cam.fail("floor", "file not found: " + c.floor->string());
     }
   }
 }
