@@ -29,7 +29,9 @@ add_library(robot_io
   src/odometry_plausibility.cpp
   src/stop_guard.cpp
   src/robot_config.cpp
-  src/dead_man_switch.cpp)
+  src/dead_man_switch.cpp
+  src/jog_loop.cpp
+  src/jog.cpp)
 target_include_directories(robot_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
 target_link_libraries(robot_io

@@ -1,27 +1,20 @@
 // `corridor_push robot status` / `robot jog` (docs/cli.md): check a robot
-// before a run, and drive it briefly. Only wiring: the driver, the safety
-// layer and the stop guard live in robot_io.
+// before a run, and drive it briefly. Only options: the jog (driver, safety
+// layer, stop guard, dead-man switch, its control loop) is robot_io::jogRobot.
 #include <spdlog/spdlog.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
-#include <optional>
-#include <thread>
 
 #include "command_registry.hpp"
 #include "common_options.hpp"
-#include "core/clock.hpp"
 #include "core/errors.hpp"
 #include "core/logging.hpp"
 #include "pipeline/scene.hpp"
-#include "robot_io/dead_man_switch.hpp"
+#include "robot_io/jog.hpp"
 #include "robot_io/robot_config.hpp"
 #include "robot_io/robotino_client.hpp"
-#include "robot_io/robotino_rest.hpp"
-#include "robot_io/safety_layer.hpp"
-#include "robot_io/stop_guard.hpp"
 
 namespace cp::app {
 namespace {
@@ -109,72 +102,11 @@ int runJog(const RobotOptions& o) {
   if (!(o.rate >= 10.0) || o.rate > 200.0)
     throw InputError("--rate: must be within 10..200 Hz (got " + std::to_string(o.rate) + ")");
   const robot_io::RobotConfig c = robotConfig(o);
-  // How long a stop may take to be confirmed: one bounded request, plus slack.
-  const double stop_wait = c.rest.request_timeout + 0.1;
-
-  // Armed before anything moves; if this process dies (SIGSEGV, SIGKILL,
-  // OOM), the supervisor sends the zeros. Disarmed only after a confirmed stop.
-  const auto deadman = robot_io::armDeadManSwitch(c.rest);
-  robot_io::RobotinoRestDriver driver(c.rest);
-  robot_io::StopGuard guard({&driver});
-  if (!driver.waitConnected(o.connect_wait)) {
-    const bool stopped = driver.stopAndWait(stop_wait);
-    if (stopped) deadman->disarm();
-    throw RuntimeFault("robot " + c.rest.url + " unreachable (" + driver.lastError() + ")" +
-                       (stopped ? "" : "; the stop could not be delivered"));
-  }
-  // The first odometry can trail the first answered command; the safety
-  // layer (state age) and the travelled distance both need it.
-  if (c.rest.odometry_hz > 0.0) {
-    const double until = monotonicNow() + o.connect_wait;
-    while (!driver.odometry() && monotonicNow() < until)
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  robot_io::SafetyLayer safety(driver, c.safety);
-  const auto start = driver.odometry();
-  const Twist2 cmd{o.vx, o.vy, o.wz};
-  spdlog::info("jog: ({:.3f}, {:.3f}) m/s, {:.3f} rad/s for {:.2f} s (limits {:.2f} m/s, {:.2f} rad/s)",
-               o.vx, o.vy, o.wz, o.duration, c.safety.max_speed, c.safety.max_angular_speed);
-
-  const double period = 1.0 / o.rate;
-  const double t0 = monotonicNow();
-  bool fault = false;
-  std::optional<std::string> supervisor_lost;
-  auto next = std::chrono::steady_clock::now();
-  while (monotonicNow() - t0 < o.duration && !robot_io::StopGuard::stopRequested()) {
-    const double now = monotonicNow();
-    const auto odom = driver.odometry();
-    safety.apply(cmd, now, odom ? now - odom->stamp : -1.0);
-    if (driver.state() == robot_io::ConnectionState::Failed) {
-      fault = true;
-      break;
-    }
-    if (const auto lost = deadman->check()) {  // nothing would zero the robot should we die
-      supervisor_lost = lost;
-      break;
-    }
-    next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-        std::chrono::duration<double>(period));
-    std::this_thread::sleep_until(next);
-  }
-  safety.stop(fault ? "connection failed" : supervisor_lost ? *supervisor_lost : "jog finished");
-  const bool zero_delivered = driver.stopAndWait(stop_wait);
-  if (supervisor_lost) throw RuntimeFault("jog stopped: " + *supervisor_lost);
-  // A confirmed stop ends the dead-man switch cleanly; otherwise it trips when
-  // it goes out of scope and its supervisor sends zeros as well.
-  if (zero_delivered) deadman->disarm();
-  if (robot_io::StopGuard::stopRequested()) {
-    spdlog::warn("jog: interrupted by signal {}; robot stopped", robot_io::StopGuard::signalNumber());
-    return kExitTaskFailed;
-  }
-  if (fault || !zero_delivered)
-    throw RuntimeFault("robot " + c.rest.url + ": connection lost during jog (" + driver.lastError() + ")");
-  if (c.rest.odometry_hz > 0.0)  // let the final odometry arrive
-    std::this_thread::sleep_for(std::chrono::duration<double>(2.0 / c.rest.odometry_hz));
-  const auto end = driver.odometry();
-  if (start && end)
-    std::printf("jog done: odometry moved (%.3f, %.3f) m, %.3f rad\n", end->x - start->x,
-                end->y - start->y, end->phi - start->phi);
+  const robot_io::JogResult r = robot_io::jogRobot(c, {Twist2{o.vx, o.vy, o.wz}, o.duration, o.rate}, o.connect_wait);
+  if (r.interrupted) return kExitTaskFailed;
+  if (r.start && r.end)
+    std::printf("jog done: odometry moved (%.3f, %.3f) m, %.3f rad\n", r.end->x - r.start->x, r.end->y - r.start->y,
+                r.end->phi - r.start->phi);
   else
     std::printf("jog done (no odometry)\n");
   return kExitOk;
