@@ -1,15 +1,13 @@
 // corridor_push detect: AprilTags in images, a video, a camera or a stream,
 // printed per frame, human-readable or as JSON lines (docs/cli.md, docs/formats.md).
-#include <nlohmann/json.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
-#include <cmath>
 #include <iostream>
-#include <sstream>
 
 #include "command_registry.hpp"
 #include "common_options.hpp"
+#include "detection_print.hpp"
 #include "pipeline/scene.hpp"
 #include "core/errors.hpp"
 #include "core/logging.hpp"
@@ -33,45 +31,14 @@ struct DetectOptions {
   double timeout = 2.0;
 };
 
-nlohmann::ordered_json toJson(const std::string& source, int frame, const std::vector<cp::perception::TagDetection>& dets) {
-  nlohmann::ordered_json j{{"source", source}, {"frame", frame}, {"detections", nlohmann::ordered_json::array()}};
-  for (const auto& d : dets) {
-    nlohmann::ordered_json corners = nlohmann::ordered_json::array();
-    for (const auto& c : d.corners) corners.push_back({c.x(), c.y()});
-    j["detections"].push_back({{"id", d.id},
-                               {"family", d.family},
-                               {"hamming", d.hamming},
-                               {"decision_margin", d.decision_margin},
-                               {"center", {d.center.x(), d.center.y()}},
-                               {"corners", corners}});
-  }
-  return j;
-}
-
-void printHuman(const std::string& source, int frame, const std::vector<cp::perception::TagDetection>& dets) {
-  std::cout << source << " frame " << frame << ": " << dets.size() << (dets.size() == 1 ? " tag" : " tags") << "\n";
-  for (const auto& d : dets) {
-    std::cout << "  id " << d.id << " (" << d.family << ") centre (" << d.center.x() << ", " << d.center.y()
-              << ") margin " << d.decision_margin << " hamming " << d.hamming << "\n";
-  }
-}
-
-/// Refuses an option outside [lo, hi] (or NaN) with a message naming it: the
-/// detector's knobs go straight into libapriltag, which crashes on --blur
+/// The detector's knobs go straight into libapriltag, which crashes on --blur
 /// 1000 or --decimate 1000 and silently finds nothing with --threads 100000.
-void requireInRange(double v, double lo, double hi, const std::string& option) {
-  if (v >= lo && v <= hi) return;
-  std::ostringstream msg;
-  msg << option << ": must lie in [" << lo << ", " << hi << "] (got " << v << ")";
-  throw cp::InputError(msg.str());
-}
-
 void checkDetectOptions(const DetectOptions& o) {
-  requireInRange(o.decimate, 1.0, 8.0, "--decimate");
-  requireInRange(o.blur, -10.0, 10.0, "--blur");
-  requireInRange(o.threads, 1.0, 64.0, "--threads");
-  requireInRange(o.max_frames, 0.0, 1e9, "--max-frames");
-  requireInRange(o.timeout, 0.001, 3600.0, "--timeout");
+  cp::app::requireOptionInRange(o.decimate, 1.0, 8.0, "--decimate");
+  cp::app::requireOptionInRange(o.blur, -10.0, 10.0, "--blur");
+  cp::app::requireOptionInRange(o.threads, 1.0, 64.0, "--threads");
+  cp::app::requireOptionInRange(o.max_frames, 0.0, 1e9, "--max-frames");
+  cp::app::requireOptionInRange(o.timeout, 0.001, 3600.0, "--timeout");
 }
 
 int runDetect(const DetectOptions& o) {
@@ -124,9 +91,9 @@ int runDetect(const DetectOptions& o) {
       const auto dets = detector.detect(frame.image);
       total += dets.size();
       if (o.json)
-        std::cout << toJson(name, frame.index, dets).dump() << "\n";
+        std::cout << cp::app::detectionsJson(name, frame.index, dets).dump() << "\n";
       else
-        printHuman(name, frame.index, dets);
+        cp::app::printDetections(name, frame.index, dets);
       ++n;
     }
     reportDrops();
