@@ -29,23 +29,23 @@ void BackgroundModel::learn(const cv::Mat& frame) {
   cv::add(background_, up / 255, background_);
 }
 
-cv::Mat BackgroundModel::foreground(const cv::Mat& frame) const {
+cv::Mat BackgroundModel::difference(const cv::Mat& frame) const {
   if (background_.empty()) throw InputError("background: no background learned yet");
   if (frame.size() != background_.size() || frame.type() != background_.type())
     throw InputError("background: frame size/type differs from the background's");
   cv::Mat diff;
   cv::absdiff(frame, background_, diff);
-  cv::Mat maxdiff;
-  if (diff.channels() == 1) {
-    maxdiff = diff;
-  } else {
-    std::vector<cv::Mat> ch;
-    cv::split(diff, ch);
-    maxdiff = ch[0];
-    for (std::size_t i = 1; i < ch.size(); ++i) cv::max(maxdiff, ch[i], maxdiff);
-  }
+  if (diff.channels() == 1) return diff;
+  std::vector<cv::Mat> ch;
+  cv::split(diff, ch);
+  cv::Mat maxdiff = ch[0];
+  for (std::size_t i = 1; i < ch.size(); ++i) cv::max(maxdiff, ch[i], maxdiff);
+  return maxdiff;
+}
+
+cv::Mat BackgroundModel::foreground(const cv::Mat& frame) const {
   cv::Mat mask;
-  cv::threshold(maxdiff, mask, params_.threshold, 255, cv::THRESH_BINARY);
+  cv::threshold(difference(frame), mask, params_.threshold, 255, cv::THRESH_BINARY);
   return mask;
 }
 

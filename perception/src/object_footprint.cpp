@@ -2,6 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/errors.hpp"
@@ -16,6 +17,20 @@ ObjectFootprint fallback(const cp::Vec2& tag_centre, double radius, std::string 
   f.centre = tag_centre;
   f.radius = radius;
   return f;
+}
+
+/// The difference image between pixel centres, bilinearly; -1 outside.
+/// The raster's cells are finer than a pixel, so the nearest pixel would put
+/// every edge on a pixel boundary, and a compressed frame's edge pixel that
+/// lands on the other side of the threshold would move the edge (and the
+/// bounding circle) by a whole pixel: 5 mm on the embedded scene. Between
+/// pixel centres the edge moves with the grey levels instead.
+double bilinear(const cv::Mat& img, const cv::Point2d& p) {
+  if (!(p.x >= 0.0 && p.y >= 0.0 && p.x <= img.cols - 1.0 && p.y <= img.rows - 1.0)) return -1.0;
+  const int u = std::min(static_cast<int>(p.x), img.cols - 2), v = std::min(static_cast<int>(p.y), img.rows - 2);
+  const double fx = p.x - u, fy = p.y - v;
+  const auto at = [&](int du, int dv) { return static_cast<double>(img.at<uint8_t>(v + dv, u + du)); };
+  return (1 - fy) * ((1 - fx) * at(0, 0) + fx * at(1, 0)) + fy * ((1 - fx) * at(0, 1) + fx * at(1, 1));
 }
 
 }  // namespace
@@ -34,7 +49,8 @@ ObjectFootprint estimateObjectFootprint(const cv::Mat& frame, const BackgroundMo
     throw InputError("footprint: resolution must be > 0 and below search_radius");
   if (!background.ready()) return fallback(tag_centre, fallback_radius, "no background model");
   if (frame.empty()) return fallback(tag_centre, fallback_radius, "empty frame");
-  const cv::Mat fg = background.foreground(frame);
+  const cv::Mat diff = background.difference(frame);
+  const double threshold = background.threshold();
 
   // Raster in the top-face plane: cell (col, row) centre = tag + (col - c0, row - c0) * res.
   const int half = static_cast<int>(std::ceil(params.search_radius / params.resolution));
@@ -57,9 +73,7 @@ ObjectFootprint estimateObjectFootprint(const cv::Mat& frame, const BackgroundMo
     for (int c = 0; c < n; ++c) {
       const std::size_t i = static_cast<std::size_t>(r * n + c);
       if (pts[i].z <= 0) continue;
-      const int u = static_cast<int>(std::lround(px[i].x)), v = static_cast<int>(std::lround(px[i].y));
-      if (u < 0 || v < 0 || u >= fg.cols || v >= fg.rows) continue;
-      if (fg.at<uint8_t>(v, u) && inside_circle.at<uint8_t>(r, c)) region.at<uint8_t>(r, c) = 255;
+      if (inside_circle.at<uint8_t>(r, c) && bilinear(diff, px[i]) > threshold) region.at<uint8_t>(r, c) = 255;
     }
 
   // The robot's silhouette in this plane: its points at height z project onto
@@ -96,6 +110,17 @@ ObjectFootprint estimateObjectFootprint(const cv::Mat& frame, const BackgroundMo
   if (votes[static_cast<std::size_t>(label)] == 0)
     return fallback(tag_centre, fallback_radius, "the object's tag is not in the foreground");
   cv::Mat object = (labels == label);
+  // Seen from above the object is one region without holes; the holes are
+  // pixels that match the floor by chance: the grey edges between a tag's
+  // black and white cells. Left in, they cut the side-wall test's segments
+  // below and drop much of the top face (the embedded scene's box kept 26 %
+  // of its bounding circle instead of 64 %), so they are filled first. The
+  // bounding circle is unchanged by it: it rests on the outer contour only.
+  {
+    std::vector<std::vector<cv::Point>> outer;
+    cv::findContours(object.clone(), outer, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+    cv::drawContours(object, outer, -1, cv::Scalar(255), cv::FILLED);
+  }
 
   // Leak tests before the side-wall correction, on the raw region.
   cv::Mat rim;
@@ -161,6 +186,22 @@ ObjectFootprint estimateObjectFootprint(const cv::Mat& frame, const BackgroundMo
   f.trustworthy = true;
   f.reason = "segmented footprint";
   return f;
+}
+
+ObjectFootprint medianFootprint(const std::vector<ObjectFootprint>& estimates) {
+  if (estimates.empty()) throw InputError("footprint: no estimates to take the median of");
+  const auto median = [&](auto member) {
+    std::vector<double> v;
+    for (const ObjectFootprint& f : estimates) v.push_back(member(f));
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  ObjectFootprint m = estimates.back();
+  m.radius = median([](const ObjectFootprint& f) { return f.radius; });
+  m.offset_tag = {median([](const ObjectFootprint& f) { return f.offset_tag.x(); }),
+                  median([](const ObjectFootprint& f) { return f.offset_tag.y(); })};
+  m.fill = median([](const ObjectFootprint& f) { return f.fill; });
+  return m;
 }
 
 }  // namespace cp::perception

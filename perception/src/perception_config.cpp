@@ -46,6 +46,7 @@ PerceptionConfig loadPerceptionConfig(const YamlReader& p) {
     read(r, "open_radius_cells", c.footprint.open_radius_cells, 0, 10);
     read(r, "robot_margin", c.footprint.robot_margin, 0.0, 1.0);
     read(r, "min_fill", c.footprint.min_fill, 0.0, 1.0);
+    read(r, "frames", c.footprint.frames, 1, 60);
     if (c.footprint.resolution >= c.footprint.search_radius) r.fail("resolution", "must be below search_radius");
   }
   {

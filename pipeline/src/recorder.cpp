@@ -23,8 +23,11 @@ std::vector<VideoCodec> codecsFor(RecordCodec codec, const std::string& stem) {
     return {{stem + ".mkv", cv::VideoWriter::fourcc('F', 'F', 'V', '1')},
             {stem + ".avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G')}};
   // CRF 14 is well below x264's "visually lossless" 18; veryfast keeps a 720p stream
-  // well inside one core. Replayed estimates: median 1.6 mm, p99 2.3 mm from the live ones (tests/apps; CRF 16: 2.2 mm median).
-  return {{stem + ".mkv", cv::VideoWriter::fourcc('H', '2', '6', '4'), "-c:v libx264 -preset veryfast -crf 14 -pix_fmt yuv420p"},
+  // well inside one core. 4:4:4, not 4:2:0: chroma subsampling moved the edge of a
+  // coloured object by a pixel, and the object's footprint with it (3.8 mm on the
+  // embedded scene; 4:4:4: 0.1 mm median, 0.5 mm p99, tests/apps), and the file is
+  // smaller too (18.6 MB against 55.5 MB for the embedded scene's 37 s at 15 fps).
+  return {{stem + ".mkv", cv::VideoWriter::fourcc('H', '2', '6', '4'), "-c:v libx264 -preset veryfast -crf 14 -pix_fmt yuv444p"},
           {stem + ".avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G')}};
 }
 

@@ -180,8 +180,9 @@ void VisionTracker::updateOverhead(const cv::Mat& frame, double stamp, double no
   }
   if (estimator_) {
     const perception::OverheadObservation obs = estimator_->estimate(detections, stamp);
-    // The footprint is measured once, against the background, on the first
-    // clear view of the object; later frames carry its centre from the tag.
+    // The footprint is measured against the background on the first clear
+    // views of the object (the median of `footprint.frames` of them, while it
+    // still stands where it was put); later frames carry its centre from the tag.
     if (obs.object_seen && !footprint_done_ && background_.ready()) {
       perception::RobotSilhouette robot;
       robot.known = obs.robot_seen;
@@ -192,13 +193,19 @@ void VisionTracker::updateOverhead(const cv::Mat& frame, double stamp, double no
           frame, background_, *camera_, floor_->T_world_camera, obs.object_tag.tag_centre, obs.object_tag.tag_yaw,
           layout_.object.height, robot, params_.configured_object_radius.value_or(params_.fallback_object_radius),
           params_.perception.footprint);
-      if (fp.trustworthy) {
-        spdlog::info("object bounding radius {:.3f} m from the image (fill {:.2f})", fp.radius, fp.fill);
-      } else {
+      if (fp.trustworthy) footprints_.push_back(fp);
+      // Done at the first untrusted view (the robot may be close enough to
+      // hide part of the object) or once enough views are in.
+      footprint_done_ = !fp.trustworthy ||
+                        static_cast<int>(footprints_.size()) >= params_.perception.footprint.frames;
+      const perception::ObjectFootprint best = footprints_.empty() ? fp : perception::medianFootprint(footprints_);
+      if (footprint_done_ && best.trustworthy) {
+        spdlog::info("object bounding radius {:.3f} m from the image (median of {}, fill {:.2f})", best.radius,
+                     footprints_.size(), best.fill);
+      } else if (footprint_done_) {
         spdlog::warn("object footprint not trustworthy ({}); using radius {:.3f} m", fp.reason, fp.radius);
       }
-      if (!params_.configured_object_radius) state_.setFootprint(fp);
-      footprint_done_ = true;
+      if (!params_.configured_object_radius) state_.setFootprint(best);
     }
     state_.addObservation(obs);
     updateMovers(frame, stamp);

@@ -91,6 +91,8 @@ inline std::string tempDir(const std::string& name) {
 }
 
 inline std::string scene(const std::string& name) { return std::string(CP_SOURCE_DIR) + "/tests/apps/data/" + name; }
+/// The product's own embedded scene (what `demo` runs).
+inline std::string embeddedScene() { return std::string(CP_SOURCE_DIR) + "/data/scene.yaml"; }
 
 /// Starts `corridor_push sim-server` on a free loopback port, its output to
 /// dir/server.log; returns its pid and URL (-1 when it did not come up within

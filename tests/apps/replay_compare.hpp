@@ -43,9 +43,13 @@ struct EstimateComparison {
   int missing = 0;            ///< live ticks the replay has not
   int known_differs = 0;      ///< ticks where one knows an estimate the other does not
   std::vector<double> diffs;  ///< m, robot and object position differences, sorted
+  std::vector<double> object_diffs;  ///< m, the object's alone, sorted
   double worst_yaw = 0.0;     ///< rad
   double quantile(double q) const { return diffs.empty() ? 0.0 : diffs[static_cast<std::size_t>(q * (diffs.size() - 1))]; }
   double worst() const { return diffs.empty() ? 0.0 : diffs.back(); }
+  double objectQuantile(double q) const {
+    return object_diffs.empty() ? 0.0 : object_diffs[static_cast<std::size_t>(q * (object_diffs.size() - 1))];
+  }
 };
 
 inline EstimateComparison compareEstimates(const std::map<long long, TickEstimate>& live,
@@ -63,9 +67,11 @@ inline EstimateComparison compareEstimates(const std::map<long long, TickEstimat
     ++r.matched;
     r.diffs.push_back(std::hypot(a.rx - b.rx, a.ry - b.ry));
     r.diffs.push_back(std::hypot(a.ox - b.ox, a.oy - b.oy));
+    r.object_diffs.push_back(r.diffs.back());
     r.worst_yaw = std::max(r.worst_yaw, std::abs(std::remainder(a.ryaw - b.ryaw, 2 * M_PI)));
   }
   std::sort(r.diffs.begin(), r.diffs.end());
+  std::sort(r.object_diffs.begin(), r.object_diffs.end());
   return r;
 }
 

@@ -12,7 +12,6 @@
 using namespace cp::test;
 
 namespace {
-std::string embeddedScene() { return std::string(CP_SOURCE_DIR) + "/data/scene.yaml"; }
 
 /// The robot's velocity at the server, from `robot status --json`.
 std::array<double, 3> robotVelocity(const std::string& url, const std::string& dir) {

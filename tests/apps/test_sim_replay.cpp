@@ -45,3 +45,31 @@ TEST(SimAndReplay, VisionPushDeliversAndItsRecordingReplaysToTheSameEstimates) {
   EXPECT_LT(median, 0.002);
   EXPECT_LT(p99, 0.005);
 }
+
+// The embedded scene (what `demo` runs, 37 s of 1280x720 at 15 fps) recorded
+// compressed and replayed: the object's estimate must come back as well as
+// the robot's. It rests on the footprint segmented from the frames, which
+// chroma subsampling (the edge of a coloured box moved by a pixel, 3.8 mm)
+// and one frame's noise (an edge cell, 2 mm) used to move.
+TEST(SimAndReplay, TheEmbeddedScenesCompressedRecordingReplaysToTheSameEstimates) {
+  const std::string dir = tempDir("sim_replay_embedded");
+  const auto sim = run({"sim", "--config", embeddedScene(), "--record", "--out", dir + "/sim", "--headless"},
+                       dir + "/sim.log");
+  ASSERT_EQ(sim.code, 0) << sim.output;
+  const auto replay = run({"replay", "--config", embeddedScene(), "--video", dir + "/sim/camera.mkv", "--background",
+                           dir + "/sim/background.png", "--out", dir + "/replay"},
+                          dir + "/replay.log");
+  ASSERT_EQ(replay.code, 0) << replay.output;
+  const auto live = telemetryTicks(dir + "/sim/telemetry.csv");
+  const EstimateComparison cmp = compareEstimates(live, telemetryTicks(dir + "/replay/telemetry.csv"));
+  ASSERT_FALSE(cmp.object_diffs.empty());
+  std::printf("[measured] embedded scene replay: %d ticks matched of %zu; robot and object median %.4f m, p99 %.4f m; "
+              "object alone median %.4f m, p99 %.4f m, worst %.4f m\n",
+              cmp.matched, live.size(), cmp.quantile(0.5), cmp.quantile(0.99), cmp.objectQuantile(0.5),
+              cmp.objectQuantile(0.99), cmp.object_diffs.back());
+  EXPECT_GT(cmp.matched, static_cast<int>(live.size() * 9 / 10));
+  EXPECT_LT(cmp.objectQuantile(0.5), 0.002);
+  EXPECT_LT(cmp.objectQuantile(0.99), 0.005);
+  EXPECT_LT(cmp.quantile(0.5), 0.002);
+  EXPECT_LT(cmp.quantile(0.99), 0.005);
+}

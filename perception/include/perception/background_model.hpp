@@ -31,6 +31,11 @@ class BackgroundModel {
   /// cp::InputError when the model is empty or the frame does not match it
   /// in size or channels.
   cv::Mat foreground(const cv::Mat& frame) const;
+  /// CV_8UC1, the largest colour channel's absolute difference from the
+  /// background (what `foreground` thresholds). Throws as `foreground` does.
+  cv::Mat difference(const cv::Mat& frame) const;
+  /// The grey-level difference above which a pixel is foreground.
+  int threshold() const { return params_.threshold; }
 
  private:
   BackgroundParams params_;

@@ -15,6 +15,7 @@
 #include <opencv2/core.hpp>
 
 #include <string>
+#include <vector>
 
 #include "core/geometry.hpp"
 #include "perception/background_model.hpp"
@@ -38,6 +39,10 @@ struct FootprintParams {
   /// The region must fill at least this fraction of its bounding circle: a
   /// thin sliver is a segmentation failure, not an object.
   double min_fill = 0.12;
+  /// Trustworthy estimates (consecutive frames of the still object) whose
+  /// median is the footprint: one frame's camera noise moves an edge cell,
+  /// and with it the bounding circle, by a few mm.
+  int frames = 5;
 };
 
 struct ObjectFootprint {
@@ -67,5 +72,10 @@ ObjectFootprint estimateObjectFootprint(const cv::Mat& frame, const BackgroundMo
                                         const cp::Vec2& tag_centre, double tag_yaw, double top_height,
                                         const RobotSilhouette& robot, double fallback_radius,
                                         const FootprintParams& params = {});
+
+/// The component-wise median of trustworthy estimates (radius, offset in the
+/// tag's frame), with the centre and world offset of the last of them.
+/// Throws cp::InputError when `estimates` is empty.
+ObjectFootprint medianFootprint(const std::vector<ObjectFootprint>& estimates);
 
 }  // namespace cp::perception

@@ -6,7 +6,7 @@
 //     detector:   {decimate: 2.0, blur: 0.8, refine_edges: true, threads: 1, max_bits_corrected: 2}
 //     pose:       {max_hamming: 1, min_decision_margin: 15, max_size_error: 0.15, max_anchor_reprojection_px: 3}
 //     background: {threshold: 28}
-//     footprint:  {search_radius: 0.6, resolution: 0.004, open_radius_cells: 1, robot_margin: 0.02, min_fill: 0.12}
+//     footprint:  {search_radius: 0.6, resolution: 0.004, open_radius_cells: 1, robot_margin: 0.02, min_fill: 0.12, frames: 5}
 //     robot_filter: {fix_position_sigma: 0.005, fix_yaw_sigma: 0.01, gate_chi2: 16.3, history_seconds: 1.5, ...}
 //     object_tracker: {accel_sigma: 0.8, fix_sigma: 0.005, gate_chi2: 13.8, max_extrapolation: 0.5, ...}
 //     onboard: {object_sigma: 0.004, robot_position_sigma: 0.01, robot_yaw_sigma: 0.01, max_absence: 4.0}

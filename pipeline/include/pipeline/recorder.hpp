@@ -19,8 +19,8 @@
 
 namespace cp::pipeline {
 
-/// compressed: H.264 (x264, CRF 14) in camera.mkv (per camera: recording.hpp), about 1.4 MB/s for rendered 720p at 15 fps,
-/// replayed estimates within about a millimetre of the live ones
+/// compressed: H.264 (x264, CRF 14, 4:4:4) in camera.mkv (per camera: recording.hpp), about 0.5 MB/s for rendered 720p
+/// at 15 fps, replayed estimates within about a millimetre of the live ones
 /// (tests/apps); MJPEG in camera.avi where no H.264 encoder exists.
 /// lossless: FFV1 in camera.mkv, about 36 MB/s at 720p.
 enum class RecordCodec { Compressed, Lossless };

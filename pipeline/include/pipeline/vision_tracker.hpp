@@ -128,6 +128,7 @@ class VisionTracker {
   perception::BackgroundModel background_;
   VisionParams params_;
   perception::StateEstimator state_;
+  std::vector<perception::ObjectFootprint> footprints_;  // trustworthy views so far
   bool footprint_done_ = false;
   std::unique_ptr<perception::MoverDetector> mover_detector_;  ///< once the floor is known
   std::unique_ptr<perception::MoverTracker> mover_tracker_;
