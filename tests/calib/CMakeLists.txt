@@ -1,6 +1,6 @@
 cp_add_test(calib_tests
   SOURCES synthetic_camera.cpp board_scenes.cpp floor_scene.cpp on_robot_scene.cpp
-          test_intrinsics.cpp test_tag_sheet.cpp test_tag_pdf.cpp test_floor.cpp test_on_robot.cpp
+          test_intrinsics.cpp test_tag_sheet.cpp test_tag_pdf.cpp test_floor.cpp test_on_robot.cpp test_live_views.cpp
   LIBS calib perception)
 
 # The commands end to end through the corridor_push binary (exit codes, files
