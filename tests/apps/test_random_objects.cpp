@@ -3,9 +3,13 @@
 // any shape, mass, friction, centre of mass and rolling axis) with `ours` on
 // the straight path at w = 1.4 m, noisy sensing, one trial each. Seeded, so
 // the count is the same on every run; it is printed for the record. The bound
-// guards what the skill reaches today (17 of 20 on this seed, measured; the
-// three left are two rails, easy-axis ratio <= 0.15, and a light object pushed
-// out of the corridor); the aim is 18.
+// guards what the skill reaches today (17 of 20 on this seed, measured, with
+// and without the object's yaw and stall_fit_time; the three left are two
+// rails, easy-axis ratio <= 0.15, and a light object pushed out of the
+// corridor). The aim is 18, but the `oracle` controller, which reads the
+// simulator's true model, fails the same three (two delivered with a
+// corridor violation, one "no progress"): on this seed 17 is what is
+// feasible.
 #include <gtest/gtest.h>
 
 #include <fstream>
