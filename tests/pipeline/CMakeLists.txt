@@ -7,7 +7,7 @@ cp_add_test(pipeline_tests
 # People in the way: the collision monitor in the tick, the wait, the
 # replan around a person, on the simulated world in lockstep.
 cp_add_test(pipeline_mover_tests
-  SOURCES test_mover_push.cpp
+  SOURCES test_mover_push.cpp test_camera_movers.cpp
   LIBS pipeline)
 
 # A room to tidy: several objects delivered one after another (lockstep,
