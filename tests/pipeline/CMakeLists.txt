@@ -5,7 +5,8 @@ cp_add_test(pipeline_tests
   LIBS pipeline)
 
 # People in the way: the collision monitor in the tick, the wait, the
-# replan around a person, on the simulated world in lockstep.
+# replan around a person, on the simulated world in lockstep; the live state
+# source seeing a person through its camera.
 cp_add_test(pipeline_mover_tests
   SOURCES test_mover_push.cpp test_camera_movers.cpp
   LIBS pipeline)
