@@ -30,7 +30,7 @@ cp::app::Registration reg{"calibrate", [](CLI::App& parent) -> cp::app::Runner {
   auto* in = cal->add_subcommand("intrinsics", "camera intrinsics from chessboard or ChArUco views; writes camera.yaml");
   cp::app::addCommonOptions(*in, io->common, cp::app::kOutOption | cp::app::kHeadlessOption);
   addSourceOptions(*in, io->source, true);
-  in->add_option("--board", io->board, "inner corners COLSxROWS (squares minus one), default 9x6");
+  in->add_option("--board", io->board, "inner corners COLSxROWS (squares minus one)");
   in->add_option("--board-type", io->board_type, "chessboard | charuco");
   in->add_option("--square", io->square, "square edge, metres");
   in->add_option("--marker", io->marker, "ChArUco marker edge, metres (default 0.75 x square)");
@@ -62,7 +62,7 @@ cp::app::Registration reg{"calibrate", [](CLI::App& parent) -> cp::app::Runner {
   rb->add_option("--camera", ro->camera, "live: the onboard camera (URL, e.g. http://ROBOT/cam0, or device index)");
   rb->add_option("--robot-url", ro->robot_url, "live: the Robotino REST server whose odometry gives the robot poses");
   rb->add_option("--odometry-origin", ro->odometry_origin,
-                 "live: x,y,yaw, the world pose of the odometry frame (where it was reset; default 0,0,0)");
+                 "live: x,y,yaw, the world pose of the odometry frame (where it was reset)");
   rb->add_option("--views", ro->live_views, "live: views to take");
   rb->add_option("--settle", ro->settle, "live: seconds the robot must stand still before a view");
   rb->add_option("--timeout", ro->timeout, "live: seconds for all views");

@@ -8,6 +8,7 @@
 
 #include "command_registry.hpp"
 #include "common_options.hpp"
+#include "plan_options.hpp"
 #include "core/errors.hpp"
 #include "planning/corridor_builder.hpp"
 #include "planning/map_io.hpp"
@@ -18,67 +19,28 @@
 
 namespace {
 
-struct PlanOptions {
-  cp::app::CommonOptions common;
-  std::string map;
-  std::vector<double> start, goal;
-  double object_radius = 0.0;
-  double robot_radius = 0.0;
-  std::string algorithm;
-  double time_limit = 0.0;
-  long long seed = -1;
-  std::string width_mode;
-  double max_width = -1.0;
-  /// Set after parsing: which numeric options were given (a given value is
-  /// checked, never silently ignored: `--object-radius nan` is an error).
-  const CLI::Option* object_radius_opt = nullptr;
-  const CLI::Option* robot_radius_opt = nullptr;
-  const CLI::Option* time_limit_opt = nullptr;
-  const CLI::Option* max_width_opt = nullptr;
-  const CLI::Option* seed_opt = nullptr;
-};
+using cp::app::PlanOptions;
 
-bool given(const CLI::Option* opt) { return opt != nullptr && opt->count() > 0; }
+/// Without a scene or an option: the object plan's own default; the robot,
+/// the time limit and the seed those a scene without them gets.
+constexpr double kObjectRadius = 0.12;  // m
+double defaultRobotRadius() { return cp::pipeline::Scene{}.robot_radius; }
 
-/// Refuses a value outside [lo, hi] or NaN, naming the option. `lo_open`
-/// excludes lo itself (a radius of 0 is not a radius).
-void requireInRange(double v, double lo, double hi, const std::string& option, bool lo_open = false) {
-  if ((lo_open ? v > lo : v >= lo) && v <= hi) return;
-  std::ostringstream msg;
-  msg << option << ": must lie in " << (lo_open ? "(" : "[") << lo << ", " << hi << "] (got " << v << ")";
-  throw cp::InputError(msg.str());
+/// "(default X)", X from the declaration the command falls back to.
+std::string defaultText(double v) {
+  std::ostringstream os;
+  os << "(default " << v << ")";
+  return os.str();
 }
-
-void requireFinite(const std::vector<double>& xy, const std::string& option) {
-  for (double v : xy)
-    if (!std::isfinite(v)) {
-      std::ostringstream msg;
-      msg << option << ": must be finite (got " << v << ")";
-      throw cp::InputError(msg.str());
-    }
-}
-
-/// Bounds on the command line's numbers; the physical caps are generous
-/// (a Robotino is 0.23 m in radius) but exclude typos and NaN.
-void checkPlanOptions(const PlanOptions& o) {
-  if (given(o.object_radius_opt)) requireInRange(o.object_radius, 0.0, 5.0, "--object-radius", true);
-  if (given(o.robot_radius_opt)) requireInRange(o.robot_radius, 0.0, 2.0, "--robot-radius", true);
-  if (given(o.time_limit_opt)) requireInRange(o.time_limit, 0.0, 600.0, "--time-limit", true);
-  if (given(o.max_width_opt)) requireInRange(o.max_width, 0.0, 100.0, "--max-width");
-  if (given(o.seed_opt) && o.seed < 0) throw cp::InputError("--seed: must be >= 0 (got " + std::to_string(o.seed) + ")");
-  requireFinite(o.start, "--start");
-  requireFinite(o.goal, "--goal");
-}
-
 
 int runPlan(const PlanOptions& o) {
-  checkPlanOptions(o);
+  cp::app::checkPlanOptions(o);
   const std::filesystem::path out = cp::app::prepareOutput(o.common, "plan");
   cp::planning::PlannerParams params;
   cp::planning::CorridorOptions corridor_options;
   std::filesystem::path map_file = o.map;
   std::vector<double> goal = o.goal;
-  double object_radius = 0.12, robot_radius = 0.23;
+  double object_radius = kObjectRadius, robot_radius = defaultRobotRadius();
   if (!o.common.config.empty()) {
     // The one validating load (a misspelt key is refused as by `sim`); the
     // map and the camera files may be missing, --map and --goal override.
@@ -93,13 +55,13 @@ int runPlan(const PlanOptions& o) {
   if (map_file.empty()) throw cp::InputError("--map: required (or `map:` in --config)");
   if (o.start.empty()) throw cp::InputError("--start: required");
   if (goal.empty()) throw cp::InputError("--goal: required (or `goal:` in --config)");
-  if (given(o.object_radius_opt)) object_radius = o.object_radius;
-  if (given(o.robot_radius_opt)) robot_radius = o.robot_radius;
+  if (cp::app::given(o.object_radius_opt)) object_radius = o.object_radius;
+  if (cp::app::given(o.robot_radius_opt)) robot_radius = o.robot_radius;
   if (!o.algorithm.empty()) params.algorithm = o.algorithm;
-  if (given(o.time_limit_opt)) params.time_limit = o.time_limit;
-  if (given(o.seed_opt)) params.seed = static_cast<std::uint64_t>(o.seed);
+  if (cp::app::given(o.time_limit_opt)) params.time_limit = o.time_limit;
+  if (cp::app::given(o.seed_opt)) params.seed = static_cast<std::uint64_t>(o.seed);
   if (!o.width_mode.empty()) corridor_options.mode = cp::planning::parseWidthMode(o.width_mode, "--width-mode");
-  if (given(o.max_width_opt)) corridor_options.max_width = params.max_width = o.max_width;
+  if (cp::app::given(o.max_width_opt)) corridor_options.max_width = params.max_width = o.max_width;
   if (corridor_options.max_width > 0.0 && params.max_width == 0.0) params.max_width = corridor_options.max_width;
   params.validate();
 
@@ -128,17 +90,18 @@ cp::app::Registration registration{"plan", [](CLI::App& parent) -> cp::app::Runn
   CLI::App* cmd = parent.add_subcommand("plan", "plan a path and its pushing corridor on a map");
   cp::app::addCommonOptions(*cmd, opts->common, cp::app::kConfigOption | cp::app::kOutOption);
   // These options override the scene: their variables hold "not given"
-  // sentinels, not defaults, so their help states the defaults in words.
+  // sentinels, not defaults, so their help states the defaults taken from
+  // where they are declared.
   cmd->option_defaults()->always_capture_default(false);
   cmd->add_option("--map", opts->map, "ROS map_server YAML (default: `map:` of --config)");
   cmd->add_option("--start", opts->start, "object start X Y, metres (world frame)")->expected(2);
   cmd->add_option("--goal", opts->goal, "goal X Y, metres (default: `goal:` of --config)")->expected(2);
   opts->object_radius_opt =
-      cmd->add_option("--object-radius", opts->object_radius, "object radius, metres, (0, 5] (default 0.12)");
-  opts->robot_radius_opt = cmd->add_option("--robot-radius", opts->robot_radius, "robot radius, metres, (0, 2] (default 0.23)");
+      cmd->add_option("--object-radius", opts->object_radius, "object radius, metres, (0, 5] " + defaultText(kObjectRadius));
+  opts->robot_radius_opt = cmd->add_option("--robot-radius", opts->robot_radius, "robot radius, metres, (0, 2] " + defaultText(defaultRobotRadius()));
   cmd->add_option("--algorithm", opts->algorithm, "rrtconnect|rrtstar|informedrrtstar|prmstar|bitstar");
-  opts->time_limit_opt = cmd->add_option("--time-limit", opts->time_limit, "OMPL time limit, seconds, (0, 600] (default 1)");
-  opts->seed_opt = cmd->add_option("--seed", opts->seed, "random seed, >= 0 (default 1)");
+  opts->time_limit_opt = cmd->add_option("--time-limit", opts->time_limit, "OMPL time limit, seconds, (0, 600] " + defaultText(cp::planning::PlannerParams{}.time_limit));
+  opts->seed_opt = cmd->add_option("--seed", opts->seed, "random seed, >= 0 " + defaultText(static_cast<double>(cp::planning::PlannerParams{}.seed)));
   cmd->add_option("--width-mode", opts->width_mode, "fixed (the paper) | per_waypoint");
   opts->max_width_opt =
       cmd->add_option("--max-width", opts->max_width, "cap on the corridor width, metres, [0, 100] (0 = uncapped)");

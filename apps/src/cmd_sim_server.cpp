@@ -78,7 +78,7 @@ Registration reg{"sim-server", [](CLI::App& parent) {
                    cmd->add_option("--odometry-fault", o->odometry_fault,
                                    "fault injection: none | jump (10 m along x) | freeze | backwards (seq)");
                    cmd->add_option("--odometry-fault-after", o->serve.odometry_fault_after,
-                                   "fault injection: seconds after the first motion command (default 1)");
+                                   "fault injection: seconds after the first motion command");
                    cmd->add_flag("--empty", o->empty,
                                  "an empty floor with a 0.4 m box 0.8 m ahead, instead of the scene "
                                  "(default scene: --config, else the embedded data/scene.yaml)");
