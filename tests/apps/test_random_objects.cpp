@@ -68,5 +68,5 @@ TEST(RandomObjects, TwentyDrawnObjectsOnTheStraightPathAtOnePointFourMostlySucce
   std::printf("[measured] random:20 --object-seed 4, ours, straight, w = 1.4: %d delivered, %d without violation;"
               " not:%s\n",
               c.delivered, c.succeeded, c.failures.c_str());
-  EXPECT_GE(c.succeeded, 16) << "not succeeded:" << c.failures;
+  EXPECT_GE(c.succeeded, 17) << "not succeeded:" << c.failures;
 }
