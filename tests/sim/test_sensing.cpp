@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/angles.hpp"
 #include "core/errors.hpp"
 #include "sim/sensing.hpp"
 #include "default_objects.hpp"
@@ -27,7 +28,29 @@ TEST(Sensing, PerfectIsTheTruth) {
   EXPECT_EQ(o.robot.x, w.robotPose().x);
   EXPECT_EQ(o.object, w.objectCentre());
   EXPECT_EQ(o.object_radius, w.objectRadius());
+  EXPECT_EQ(o.object_yaw, w.objectPose().yaw);
   EXPECT_TRUE(o.robot_seen && o.object_seen);
+}
+
+// The object's yaw (what its tag gives) with the yaw sigma's noise, and the
+// same position noise draw for draw whatever that sigma (its own stream).
+TEST(Sensing, NoisyReportsTheObjectsYawWithItsSigma) {
+  NoiseParams np, wide;
+  np.latency = wide.latency = 0.0;
+  np.yaw_sigma = 0.01;
+  wide.yaw_sigma = 0.2;
+  World w(WorldParams{}, box(), nullptr, Pose2{0, 0, 0}, Pose2{1, 0.5, 0.3}, 1);
+  auto s = makeNoisySensing(np, 5), s_wide = makeNoisySensing(wide, 5);
+  double sum2 = 0.0;
+  for (int k = 0; k < 500; ++k) {
+    w.step(0.02);
+    const Observation o = s->sense(w), o_wide = s_wide->sense(w);
+    ASSERT_TRUE(std::isfinite(o.object_yaw));
+    sum2 += std::pow(angleDiff(o.object_yaw, w.objectPose().yaw), 2);
+    EXPECT_EQ(o.object, o_wide.object);
+    EXPECT_EQ(o.robot.x, o_wide.robot.x);
+  }
+  EXPECT_NEAR(std::sqrt(sum2 / 500.0), 0.01, 0.003);
 }
 
 TEST(Sensing, NoisyHasItsLatencyNoiseAndDropouts) {
