@@ -62,6 +62,7 @@ void ReactivePushController::reset(const Corridor& corridor, const Vec2& goal) {
   fit_anywhere_ = false;
   best_remaining_ = 1e300;
   t_best_remaining_ = 0.0;
+  t_last_ = 0.0;
   steer_ = ref_steer_ = 0.0;
   slip_ = 0.0;
   ObjectResponseConfig rc;
@@ -288,6 +289,10 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
   // left, or near the end (the object beside the goal) the distance to the goal.
   const double remaining = std::max(corridor_.path().length() - tp.s_object, (o - goal_).norm());
   if (const WatchVerdict v = watchdog_.progress(in.t, remaining, p_); !v.go()) return halt(out, v);
+  // While a safety function holds the robot, no progress is possible: the
+  // stall clock does not run (as the watchdog's no-progress clock).
+  if (in.held && in.t > t_last_) t_best_remaining_ += in.t - t_last_;
+  t_last_ = in.t;
   if (p_.stall_fit_time > 0.0) updateFitAnywhere(in.t, remaining);
 
   if (!isFinite(in.robot)) return stopped(out, "invalid input: robot pose is not finite");

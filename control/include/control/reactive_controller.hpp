@@ -93,7 +93,8 @@ class ReactivePushController : public PushController {
   double t_stall_ = 0.0;          // [ours] last time the robot moved at >= V/4 (stall_flip_time)
   bool fit_anywhere_ = false;     // [ours] no progress: the fitting fallback anywhere (stall_fit_time)
   double best_remaining_ = 1e300; // [ours] m, the least remaining way since the last progress
-  double t_best_remaining_ = 0.0; // [ours] s, when it was reached
+  double t_best_remaining_ = 0.0; // [ours] s, when it was reached (moved on by the time held)
+  double t_last_ = 0.0;           // [ours] s, the last tick's time
   double steer_ = 0.0;            // [ours] rad: the push line's rotation off O->T (push_steer_gain)
   double ref_steer_ = 0.0;        // [ours] that rotation when the current gamma measurement began
   double slip_ = 0.0;             // [ours] rad: the last measured motion against the robot's push direction
