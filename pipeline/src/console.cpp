@@ -192,6 +192,7 @@ void Console::onTick(const TickRecord& tick) {
     link.state = robot_io::toString(driver_->state());
     link.error = driver_->lastError();
     link.bumper = driver_->bumper();
+    if (const auto power = driver_->power()) link.battery_v = power->voltage, link.battery_low = power->battery_low;
     t.link = link;
   }
   t.state = tick.row.state.empty() ? "waiting" : tick.row.state;

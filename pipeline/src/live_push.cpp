@@ -8,6 +8,7 @@
 #include "pipeline/camera_state_source.hpp"
 #include "pipeline/map_plan.hpp"
 #include "pipeline/mover_replan.hpp"
+#include "pipeline/battery_watch.hpp"
 #include "pipeline/odometry_watch.hpp"
 #include "pipeline/push_outputs.hpp"
 #include "pipeline/replay_state_source.hpp"
@@ -113,6 +114,8 @@ int runLivePush(const Scene& given, const LiveRunOptions& opts, const std::files
   // is not believed: a fault (robot_io/odometry_plausibility.hpp).
   OdometryWatch odometry_watch(robot_io::plausibilityFor(scene.robot.safety), driverOdometryFeed(*driver));
   session.addObserver(&odometry_watch);
+  BatteryWatch battery_watch(*driver);
+  session.addObserver(&battery_watch);
   robot_io::Driver* d = driver.get();
   robot_io::DeadManSwitch* dm = deadman.get();
   run.attach(session, safety, [d, dm, &odometry_watch]() -> std::optional<std::string> {

@@ -44,6 +44,7 @@ void readRest(const YamlReader& rest, RestParams& p) {
   p.poll_distance_sensors = rest.get<bool>("poll_distance_sensors", p.poll_distance_sensors);
   p.distance_sensor_range =
       bounded(rest, "distance_sensor_range", p.distance_sensor_range, 0, B::kMaxDistanceRange, "m");
+  p.power_hz = bounded(rest, "power_hz", p.power_hz, 0, B::kMaxRateHz, "Hz", true, " (0 = never)");
   p.stop_zero_duration =
       bounded(rest, "stop_zero_duration", p.stop_zero_duration, 0, B::kMaxTimeout, "s");
   p.command_ttl = bounded(rest, "command_ttl", p.command_ttl, 0, B::kMaxTimeout, "s");

@@ -92,6 +92,7 @@ void validate(const RestParams& p) {
   requireWithin(p.odometry_hz, "odometry_hz", 0.0, B::kMaxRateHz, true, " (0 = no polling)");
   requireWithin(p.stop_zero_duration, "stop_zero_duration", 0.0, B::kMaxTimeout);
   requireWithin(p.distance_sensor_range, "distance_sensor_range", 0.0, B::kMaxDistanceRange);
+  requireWithin(p.power_hz, "power_hz", 0.0, B::kMaxRateHz, true, " (0 = never)");
   requireWithin(p.command_ttl, "command_ttl", 0.0, B::kMaxTimeout);
   requireWithin(p.backoff_initial, "backoff_initial", 0.0, B::kMaxTimeout);
   requireWithin(p.backoff_max, "backoff_max", 0.0, B::kMaxTimeout);
@@ -142,6 +143,7 @@ struct RobotinoRestDriver::Impl {
   std::optional<Odometry> odom;
   bool bumper = false;
   RangeScan ranges;
+  std::optional<PowerState> power;
   std::string last_error;
   RestStats stats;
 
@@ -320,6 +322,7 @@ struct RobotinoRestDriver::Impl {
     double poll_backoff = 0.0;
     std::unique_lock lock(mutex);
     double next = monotonicNow();
+    double next_power = next;
     while (!shutting_down) {
       wake_poller.wait_until(lock, at(next), [&] { return shutting_down; });
       if (shutting_down) break;
@@ -343,6 +346,14 @@ struct RobotinoRestDriver::Impl {
       }
       if (b) bumper = *b;
       if (d) ranges = RangeScan{rangeReadingsOf(*d, params.distance_sensor_range), d_stamp};
+      if (o && params.power_hz > 0.0 && now >= next_power) {
+        next_power = now + 1.0 / params.power_hz;
+        lock.unlock();
+        std::string power_error;  // not the link's: a missing endpoint is no fault
+        auto p = client.getPower(power_error);
+        lock.lock();
+        if (p) power = PowerState{p->voltage, p->current, p->battery_low, monotonicNow()};
+      }
       if (ok) {
         recordSuccess(poll_health, now);
         poll_backoff = 0.0;
@@ -442,6 +453,11 @@ bool RobotinoRestDriver::bumper() {
 RangeScan RobotinoRestDriver::rangeScan() {
   std::lock_guard lock(impl_->mutex);
   return impl_->ranges;
+}
+
+std::optional<PowerState> RobotinoRestDriver::power() {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->power;
 }
 
 ConnectionState RobotinoRestDriver::state() const {

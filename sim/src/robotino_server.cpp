@@ -270,7 +270,7 @@ struct RobotinoServer::Impl {
     serveJson(res,
               nlohmann::json{{"voltage", params.battery_voltage},
                              {"current", 1.0},
-                             {"batteryLow", false},
+                             {"batteryLow", params.battery_voltage < params.battery_low_below},
                              {"ext_power", false}},
               malformed);
   }

@@ -224,3 +224,42 @@ TEST(RestDriverBadInput, UnreachableHostFailsClearlyWithoutBlocking) {
   EXPECT_FALSE(d->stopAndWait(0.3));  // tries, reports that the zero did not get through
   EXPECT_LT(cp::monotonicNow() - t0, 0.5);
 }
+
+// The battery is read with the odometry (robot.rest.power_hz) and reaches the
+// driver's power(); a robot whose pack is low says so.
+TEST(RestDriverBattery, ReadsTheBatteryAndTheRobotsLowVerdict) {
+  for (const double volts : {24.3, 21.5}) {
+    cp::test::KinematicBackend backend;
+    cp::sim::RobotinoServerParams sp;
+    sp.battery_voltage = volts;
+    cp::sim::RobotinoServer server(backend, sp);
+    server.start();
+    RestParams p;
+    p.url = server.url();
+    p.power_hz = 5.0;
+    RobotinoRestDriver d(p);
+    EXPECT_TRUE(eventually([&] { return d.power().has_value(); }, 3.0)) << volts << " V";
+    const auto power = d.power();
+    server.stop();
+    ASSERT_TRUE(power.has_value());
+    std::printf("[measured] server at %.1f V: driver reads %.1f V, battery low %d\n", volts, power->voltage,
+                power->battery_low);
+    EXPECT_DOUBLE_EQ(power->voltage, volts);
+    EXPECT_EQ(power->battery_low, volts < sp.battery_low_below);
+    EXPECT_GE(power->stamp, 0.0);
+  }
+}
+
+TEST(RestDriverBattery, PowerHzZeroNeverAsks) {
+  cp::test::KinematicBackend backend;
+  cp::sim::RobotinoServer server(backend, {});
+  server.start();
+  RestParams p;
+  p.url = server.url();
+  p.power_hz = 0.0;
+  RobotinoRestDriver d(p);
+  ASSERT_TRUE(eventually([&] { return d.odometry().has_value(); }, 3.0));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_FALSE(d.power().has_value());
+  server.stop();
+}

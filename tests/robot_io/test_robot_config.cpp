@@ -86,6 +86,8 @@ TEST(RobotConfig, EveryNumberOutsideItsBoundsIsRefusedNamingTheKey) {
       {"  rest: {failures_failed: 100000}\n", "robot.rest.failures_failed"},
       {"  rest: {failures_degraded: 3, failures_failed: 2}\n", "robot.rest.failures_failed"},
       {"  rest: {distance_sensor_range: 0}\n", "robot.rest.distance_sensor_range"},
+      {"  rest: {power_hz: -1}\n", "robot.rest.power_hz"},
+      {"  rest: {power_hz: 5000}\n", "robot.rest.power_hz"},
       {"  rest: {distance_sensor_range: 50}\n", "robot.rest.distance_sensor_range"},
       {"  rest: {poll_distance_sensors: maybe}\n", "robot.rest.poll_distance_sensors"},
   };

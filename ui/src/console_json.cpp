@@ -24,7 +24,8 @@ static json linkJson(const std::optional<RobotLink>& link) {
           {"state", link->state},
           {"error", link->error},
           {"bumper", link->bumper ? json(*link->bumper) : json(nullptr)},
-          {"battery_v", link->battery_v}};
+          {"battery_v", link->battery_v},
+          {"battery_low", link->battery_low}};
 }
 
 json paletteJson() {

@@ -130,12 +130,17 @@ function showLink(l) {
     link.className = '';
     $('ro-bumper').textContent = '–';
     $('ro-battery').textContent = '–';
+    $('ro-battery').className = '';
     return;
   }
   link.textContent = `${l.state} (${l.driver})${l.error ? `: ${l.error}` : ''}`;
   link.className = `link-${l.state}`;
   $('ro-bumper').textContent = l.bumper == null ? 'not reported' : l.bumper ? 'PRESSED' : 'released';
-  $('ro-battery').textContent = Number.isFinite(l.battery_v) ? `${l.battery_v.toFixed(1)} V` : 'not reported by the driver';
+  const battery = $('ro-battery');
+  battery.textContent = Number.isFinite(l.battery_v)
+    ? `${l.battery_v.toFixed(1)} V${l.battery_low ? ' LOW: charge it after this push' : ''}`
+    : 'not reported by the driver';
+  battery.className = l.battery_low ? 'link-failed' : '';
 }
 
 let logShown = -1;

@@ -40,6 +40,14 @@ struct RangeScan {
   double stamp = -1.0;                     ///< s when read (the driver's clock; < 0: never)
 };
 
+/// The robot's battery (Robotino: GET /data/powermanagement).
+struct PowerState {
+  double voltage = 0.0;  ///< V
+  double current = 0.0;  ///< A
+  bool battery_low = false;  ///< the robot's own verdict (it shuts down soon after)
+  double stamp = -1.0;       ///< s when read (the driver's clock; < 0: not by a driver)
+};
+
 class Driver {
  public:
   virtual ~Driver() = default;
@@ -67,6 +75,9 @@ class Driver {
   virtual RangeScan rangeScan() { return {}; }
   /// The readings and the stamp of rangeScan() (two calls may see two scans).
   std::vector<cp::RangeReading> ranges() { return rangeScan().readings; }
+  /// The latest battery reading; nullopt for a robot that reports none (or
+  /// before the first reading).
+  virtual std::optional<PowerState> power() { return std::nullopt; }
   double rangesStamp() { return rangeScan().stamp; }
   virtual ConnectionState state() const = 0;
   /// The most recent error, empty when none occurred since the last success.

@@ -12,13 +12,6 @@
 
 namespace cp::robot_io {
 
-/// Battery / power state (GET /data/powermanagement), when the robot offers it.
-struct PowerState {
-  double voltage = 0.0;  ///< V
-  double current = 0.0;  ///< A
-  bool battery_low = false;
-};
-
 /// Body of POST /data/omnidrive: "[vx,vy,omega]" (m/s, m/s, rad/s, robot frame).
 /// Non-finite components are sent as 0 (a NaN must never reach the robot).
 std::string formatOmnidrive(const cp::Twist2& robot_frame);

@@ -47,6 +47,9 @@ struct RestParams {
   /// m, what the distance sensors see at most (Robotino: ~0.30 m); readings
   /// are clamped to it.
   double distance_sensor_range = 0.30;
+  /// Hz, how often GET /data/powermanagement is read (power()); 0 = never.
+  /// A failed read changes no link state: not every firmware serves it.
+  double power_hz = 1.0;
   /// s. After a stop (or a zero command, or at start-up) zeros keep being
   /// sent this long, so one lost packet cannot leave the robot moving.
   double stop_zero_duration = 0.5;
@@ -90,6 +93,7 @@ class RobotinoRestDriver : public Driver {
   /// The latest distance sensor array (poll_distance_sensors), stamped at
   /// receipt (cp::monotonicNow); empty until one was read.
   RangeScan rangeScan() override;
+  std::optional<PowerState> power() override;
   ConnectionState state() const override;
   std::string lastError() const override;
 

@@ -96,6 +96,9 @@ struct RobotinoServerParams {
   std::size_t max_recorded_commands = 100000;
   /// Battery voltage reported by /data/powermanagement, V.
   double battery_voltage = 24.0;
+  /// V: /data/powermanagement says batteryLow below it (a 24 V Robotino pack
+  /// is low near 22 V).
+  double battery_low_below = 22.0;
 };
 
 /// One applied velocity command, as received.

@@ -46,6 +46,7 @@ struct RobotLink {
   std::string error;   ///< the driver's latest error, empty since the last success
   std::optional<bool> bumper;      ///< pressed; nullopt when not reported
   double battery_v = kUnknown;     ///< V; unknown where the driver does not report it
+  bool battery_low = false;        ///< the robot says so
 };
 
 /// A person or other untagged mover as the loop knows it (world frame).
