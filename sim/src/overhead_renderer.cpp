@@ -78,6 +78,15 @@ struct OverheadRenderer::Impl {
   Colour object_colour{0, 0, 0};
   std::vector<render::MoverSolid> mover_solids;
   std::vector<cv::Rect> mover_boxes;
+  // The room's other objects (a world of several; not the pushed one, none
+  // taken away): their solids in their colours, without tags so far.
+  struct OtherObject {
+    std::vector<Prism> prisms;
+    std::vector<Cylinder> cylinders;
+    Colour colour{0, 0, 0};
+    cv::Rect box;
+  };
+  std::vector<OtherObject> others;
 
   Impl(const CameraIntrinsics& c, const Eigen::Isometry3d& T) : cam(c), rays(c), R(T.rotation()), C(T.translation()) {}
 
@@ -141,6 +150,25 @@ struct OverheadRenderer::Impl {
         s.bgr = h.face == Face::Side ? scaled(mover_colour, render::sideShade(h.normal)) : mover_colour;
         return s;
       }
+    }
+    for (std::size_t k = 0; k < others.size(); ++k) {
+      RayHit h;  // no hit yet
+      for (const Prism& p : others[k].prisms)
+        if (const RayHit hp = render::intersect(p, C, d); hp.s < h.s) h = hp;
+      for (const Cylinder& c : others[k].cylinders)
+        if (const RayHit hc = render::intersect(c, C, d); hc.s < h.s) h = hc;
+      if (h.s < best.s) {
+        best = h;
+        which = 3 + static_cast<int>(k);
+      }
+    }
+    if (which >= 3) {
+      // Another object of the room: its top face or a shaded side (no tag).
+      const Colour base = others[static_cast<std::size_t>(which - 3)].colour;
+      const bool side = best.face == Face::Side;
+      s.key = 2000 + 10 * (which - 3) + (side ? 1 : 0);
+      s.bgr = side ? scaled(base, render::sideShade(best.normal)) : base;
+      return s;
     }
     if (which < 0) return s;
     const Colour base = which == 1 ? toColour(params.robot_bgr) : object_colour;
@@ -238,9 +266,27 @@ struct OverheadRenderer::Impl {
     box_robot = boxAround(circlePoints(robot.position(), world.params().robot_radius, rt.height), 3);
     box_object = boxAround(circlePoints(obj_centre, world.objectRadius(), object_height), 3);
     placeMovers(world, mover_dt);
+    placeOthers(world);
     cv::Rect all = box_robot | box_object;
     for (const cv::Rect& b : mover_boxes) all |= b;
+    for (const OtherObject& o : others) all |= o.box;
     return all;
+  }
+
+  // The room's other objects where the world has them now.
+  void placeOthers(const World& world) {
+    others.clear();
+    for (int i = 0; i < world.objectCount(); ++i) {
+      if (i == world.pushedObject() || world.objectRemoved(i)) continue;
+      const ObjectSpec& spec = world.object(i);
+      const double height = std::min(spec.height, 0.8 * C.z());
+      OtherObject o;
+      render::placeObjectSolids(spec, world.objectPose(i), height, o.prisms, o.cylinders);
+      const auto& rgb = spec.colour_rgb;
+      o.colour = {static_cast<float>(rgb[2]), static_cast<float>(rgb[1]), static_cast<float>(rgb[0])};
+      o.box = boxAround(circlePoints(world.objectCentre(i), world.objectRadius(i), height), 3);
+      others.push_back(std::move(o));
+    }
   }
 
   // The movers' solids and pixel boxes (kept below the camera).
@@ -266,6 +312,8 @@ struct OverheadRenderer::Impl {
     }
     for (const cv::Rect& b : mover_boxes)
       if (b.area() > 0) boxes.push_back(b);
+    for (const OtherObject& o : others)
+      if (o.box.area() > 0) boxes.push_back(o.box);
     for (bool merged = true; merged;) {
       merged = false;
       for (std::size_t i = 0; i < boxes.size() && !merged; ++i)
