@@ -14,6 +14,7 @@
 #include "eval/oracle_controller.hpp"
 #include "eval/exact_trials.hpp"
 #include "eval/figures.hpp"
+#include "eval/mover_tally.hpp"
 #include "eval/object_figures.hpp"
 #include "eval/report.hpp"
 #include "eval/sweep.hpp"
@@ -160,6 +161,7 @@ MergeOutcome mergeShards(const MergeOptions& o) {
   const bool with_oracle = runsOracle(sweep.protocol.controllers);
   FeasibilityTally feasibility;
   ObjectTally object_tally(sweep.objects);
+  MoverTally mover_tally;
   const double cpu0 = processCpuSeconds();
   std::string line;
   for (std::uint64_t g = 0; g < plan.size(); ++g) {
@@ -181,6 +183,7 @@ MergeOutcome mergeShards(const MergeOptions& o) {
     class_tally.add(r);
     if (with_oracle) feasibility.add(r);
     object_tally.add(r);
+    mover_tally.add(r);
   }
   TrialResult extra;
   for (ShardRows& s : rows)
@@ -189,7 +192,7 @@ MergeOutcome mergeShards(const MergeOptions& o) {
                        std::to_string(s.rows));
   if (!csv.flush()) throw RuntimeFault((o.out / "trials.csv").string() + ": cannot write (disk full?)");
   SummaryOptions summary = sweepSummaryOptions(sweep, class_tally, plan.size());
-  summary.sections = feasibility.markdown() + summary.sections;
+  summary.sections = mover_tally.markdown() + feasibility.markdown() + summary.sections;
   writeSummary(tally, o.out / "summary.md", summary);
   if (o.figures) {
     writeEvalFigures(plan, tally, sweep.objects, sweep.trial, o.out);

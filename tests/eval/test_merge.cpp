@@ -277,3 +277,30 @@ TEST(MergeSweep, ADrawnObjectSetAndAConfigAreRebuiltFromTheShardsAlone) {
       << msg;
   fs::remove_all(root);
 }
+
+// A sweep with movers: the merged summary.md has the whole sweep's Movers
+// section (contacts, time stopped, clearance), from trials_exact.csv.
+TEST(MergeSweep, ASweepWithMoversMergesItsMoversSection) {
+  const fs::path root = cp::test::freshDir("eval_merge_movers");
+  SweepOptions o = smallSweep();
+  o.controllers = {"ours"};
+  o.paths = {"straight"};
+  o.widths = {1.4};
+  o.trials = 2;
+  o.movers = "crossing";
+  runShard(o, 1, 1, root / "whole", false);
+  runShard(o, 1, 2, root / "s1", false);
+  runShard(o, 2, 2, root / "s2", false);
+  MergeOptions m;
+  m.out = root / "merged";
+  m.shards = {root / "s2", root / "s1"};
+  m.figures = false;
+  mergeShards(m);
+  const std::string whole = slurp(root / "whole" / "summary.md");
+  ASSERT_NE(whole.find("Movers"), std::string::npos) << whole;
+  EXPECT_EQ(slurp(root / "merged" / "summary.md"), whole);
+  EXPECT_EQ(slurp(root / "merged" / "trials_exact.csv"), slurp(root / "whole" / "trials_exact.csv"));
+  const std::string exact = slurp(root / "whole" / "trials_exact.csv");
+  EXPECT_NE(exact.find(",crossing,"), std::string::npos) << exact;
+  fs::remove_all(root);
+}
