@@ -44,6 +44,12 @@ TravelResult travelAlong(StateSource& source, robot_io::SafetyLayer& safety, con
       return res;
     }
     if (t0 < 0.0) t0 = st.t;
+    if (p.stop_requested && p.stop_requested()) {
+      safety.stop("operator stop");
+      res.stopped = true;
+      res.reason = "operator stop";
+      return res;
+    }
     res.time_s = st.t - t0;
     const Vec2 at = st.robot.position();
     const double to_end = (path.back() - at).norm();

@@ -345,9 +345,11 @@ class Tidy {
       const Path way = robotWay(planner, robot, staging, r_r);
       TravelParams tp;
       tp.speed = speed;
+      tp.stop_requested = [] { return robot_io::StopGuard::stopRequested(); };
       TickState st;
       const TravelResult t = travelAlong(source, safety, way, at, tp, st);
       if (!t.arrived) spdlog::info("tidy: the robot's way to {} ended early ({})", room_.objects[static_cast<std::size_t>(i)].name, t.reason);
+      if (t.stopped) return;  // the latched stop stays: the session ends at once as stopped
       if (safety.stopped()) safety.clearStop();
     } catch (const planning::Unreachable& e) {
       spdlog::info("tidy: no way for the robot to {}: {}", room_.objects[static_cast<std::size_t>(i)].name, e.what());

@@ -6,6 +6,7 @@
 // stop for good in front of a column). Each tick goes through the safety
 // layer, which limits and sends the command; the robot is halted (not
 // latched) at the end, and the push takes over from there.
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -23,11 +24,14 @@ struct TravelParams {
   double yaw_gain = 1.5;     ///< 1/s, turning to face `face`
   double max_yaw_rate = 1.0; ///< rad/s
   double time_limit = 120.0; ///< s, then the travel gives up (the push's approach goes on from there)
+  /// Polled every tick: true (Ctrl-C, the operator) halts the robot and ends the travel.
+  std::function<bool()> stop_requested;
 };
 
 struct TravelResult {
   bool arrived = false;
   bool input_ended = false;  ///< the source ended (a fault for the caller)
+  bool stopped = false;      ///< the operator's stop
   double time_s = 0.0;
   std::string reason;
 };
