@@ -17,6 +17,7 @@ add_library(eval
   src/sweep_cost.cpp
   src/sweep_record.cpp
   src/sweep_run.cpp
+  src/sweep_scene.cpp
   src/exact_trials.cpp
   src/merge.cpp
   src/oracle_controller.cpp

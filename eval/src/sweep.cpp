@@ -3,6 +3,7 @@
 #include "eval/mover_scenarios.hpp"
 
 #include <algorithm>
+#include <optional>
 
 #include "control/controller_factory.hpp"
 #include "control/params.hpp"
@@ -10,6 +11,7 @@
 #include "core/errors.hpp"
 #include "eval/oracle_controller.hpp"
 #include "eval/sweep_cost.hpp"
+#include "eval/sweep_scene.hpp"
 #include "eval/vision_rig.hpp"
 #include "eval/world_config.hpp"
 #include "pipeline/scene.hpp"
@@ -32,12 +34,13 @@ Sweep prepareSweep(const SweepOptions& o) {
 
   TrialConfig& cfg = s.trial;
   ObjectOverrides object_overrides;
+  // The --config scene, checked whole as every command checks one; without
+  // it the embedded scenes' defaults.
+  std::optional<SweepScene> scene;
+  double max_speed = pipeline::Scene{}.max_speed;
   if (!o.config.empty()) {
-    const YamlReader scene = YamlReader::fromFile(o.config);
-    cfg.skill = control::loadSkillParams(scene.childOrEmpty("controller"));
-    // The trial's limits and the world's properties (friction, contact,
-    // acceleration limits, sensing noise and latency), docs/formats.md.
-    readEvalSection(scene.childOrEmpty("eval"), cfg, object_overrides);
+    scene = loadSweepScene(o.config, cfg, object_overrides);
+    max_speed = scene->scene.max_speed;
   }
   cfg.sensing = o.sensing;
   if (!o.movers.empty()) validateMoverScenario(o.movers);
@@ -46,11 +49,16 @@ Sweep prepareSweep(const SweepOptions& o) {
     throw InputError("--camera: only with --sensing vision (got --sensing " + cfg.sensing + ")");
   // The embedded scenes' tags, perception settings and cameras on every
   // trial (a bad --camera is refused here, exit 2).
-  if (cfg.sensing == "vision") cfg.vision = embeddedVisionSetup(o.camera ? *o.camera : "overhead");
+  if (cfg.sensing == "vision") {
+    const std::string camera = o.camera ? *o.camera : "overhead";
+    cfg.vision = scene ? sceneVisionSetup(*scene, camera) : embeddedVisionSetup(camera);
+  }
   cfg.beside_fraction = s.preset.beside_fraction;
   if (o.time_limit) cfg.time_limit = *o.time_limit;
   if (o.goal_tolerance) cfg.goal_tolerance = *o.goal_tolerance;
-  cfg.skill.goal_tolerance = std::min(cfg.skill.goal_tolerance, kSkillStopFraction * cfg.goal_tolerance);
+  // The skill's scene defaults for the sweep's judge and speed, as every
+  // push gets them (the onboard camera's window: runTrial).
+  pipeline::applySceneSkillDefaults(cfg.skill, cfg.goal_tolerance, max_speed);
   requirePositive(cfg.time_limit, "time_limit");
   requirePositive(cfg.goal_tolerance, "goal_tolerance");
   requirePositive(cfg.control_dt, "control_dt");
@@ -72,8 +80,9 @@ Sweep prepareSweep(const SweepOptions& o) {
 }
 
 SummaryOptions sweepSummaryOptions(const Sweep& sweep, const ClassTally& classes, std::uint64_t trials) {
+  const std::string cameras = sweep.trial.sensing == "vision" ? visionSetupMarkdown(sweep.trial.vision) : "";
   return SummaryOptions{sweep.preset.name, sweep.trial.skill.v_max,
-                        classes.markdown() + costEstimateMarkdown(trials, sweep.trial)};
+                        cameras + classes.markdown() + costEstimateMarkdown(trials, sweep.trial)};
 }
 
 }  // namespace cp::eval

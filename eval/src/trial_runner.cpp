@@ -21,10 +21,7 @@
 
 namespace cp::eval {
 
-TrialConfig::TrialConfig() {
-  skill.type = control::kSceneController;
-  skill.goal_tolerance = kSkillStopFraction * goal_tolerance;
-}
+TrialConfig::TrialConfig() { pipeline::applySceneSkillDefaults(skill, goal_tolerance, pipeline::Scene{}.max_speed); }
 
 namespace {
 
@@ -157,6 +154,8 @@ TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const
     source = std::make_unique<pipeline::SimStateSource>(world, cfg.control_dt, rig.overhead.get(), rig.onboard.get(),
                                                         *rig.tracker);
     source->setOnboardRate(cfg.vision.onboard_fps);
+    // Each camera's frames reach the tracker its latency after exposure, as in `sim`.
+    source->setLatency(cfg.vision.latency, cfg.vision.onboard_latency);
   } else {
     source = std::make_unique<pipeline::SimStateSource>(
         world, cfg.control_dt,
@@ -164,8 +163,7 @@ TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const
   }
   control::SkillParams skill = cfg.skill;
   // The camera on the robot keeps the object in view, as a scene's does (pipeline::loadScene).
-  if (rig.onboard && !skill.isExplicit("push_yaw_window"))
-    skill.push_yaw_window = pipeline::onboardYawWindow(rig.onboard->intrinsics());
+  if (rig.onboard) pipeline::applyOnboardSkillDefault(skill, rig.onboard->intrinsics());
   // The oracle reads this world's truth (eval/oracle_controller.hpp); the others see only the sensing.
   std::unique_ptr<control::PushController> controller =
       makeTrialController(spec.controller, skill, world, object, cfg.goal_tolerance);

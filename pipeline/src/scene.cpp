@@ -127,10 +127,6 @@ YamlReader sceneCameraEntry(const YamlReader& scene, const std::string& mount) {
   scene.fail("cameras", "no camera with mount: " + mount);
 }
 
-double onboardYawWindow(const CameraIntrinsics& intrinsics) {
-  return 0.5 * std::atan2(0.5 * intrinsics.width, intrinsics.fx());
-}
-
 void requireGoalOnMap(const Vec2& goal, const std::filesystem::path& map_file, const std::string& where) {
   std::ostringstream msg;
   msg.precision(3);
@@ -145,7 +141,7 @@ void requireGoalOnMap(const Vec2& goal, const std::filesystem::path& map_file, c
   throw InputError(msg.str());
 }
 
-Scene loadScene(const std::filesystem::path& file, SceneUse use) {
+Scene loadScene(const std::filesystem::path& file, SceneUse use, const SceneSectionReader& more) {
   const YamlReader r = YamlReader::fromFile(file);
   const bool push = use == SceneUse::Push;
   Scene s;
@@ -182,13 +178,10 @@ Scene loadScene(const std::filesystem::path& file, SceneUse use) {
 
   const YamlReader controller = r.childOrEmpty("controller");
   s.skill = control::loadSkillParams(controller);
-  // The product's controller is `ours` (control/README.md) unless the scene names another.
-  if (!controller.has("type")) s.skill.type = control::kSceneController;
-  if (!controller.has("goal_tolerance")) s.skill.goal_tolerance = kSkillStopFraction * s.goal_tolerance;
-  if (!controller.has("v_max")) s.skill.v_max = s.max_speed;
+  applySceneSkillDefaults(s.skill, s.goal_tolerance, s.max_speed);
   if (const CameraSection* c = s.onboardCamera();
-      c && !controller.has("push_yaw_window") && (push || std::filesystem::exists(c->intrinsics)))
-    s.skill.push_yaw_window = onboardYawWindow(loadCameraIntrinsics(c->intrinsics));
+      c && !s.skill.isExplicit("push_yaw_window") && (push || std::filesystem::exists(c->intrinsics)))
+    applyOnboardSkillDefault(s.skill, loadCameraIntrinsics(c->intrinsics));
   if (s.skill.v_max > s.max_speed)
     controller.fail("v_max", "must not exceed robot.max_speed (" + std::to_string(s.max_speed) + ")");
 
@@ -208,6 +201,7 @@ Scene loadScene(const std::filesystem::path& file, SceneUse use) {
     if (o.goal) requireGoalOnMap(*o.goal, s.map, r.where(key + ".goal"));
   }
 
+  if (more) more(r);
   r.rejectUnreadKeys();
   return s;
 }

@@ -55,6 +55,9 @@ struct VisionTrialSetup {
   // --- the overhead camera: straight down over the middle of the path ---
   std::filesystem::path intrinsics;  ///< camera_info YAML; empty: data/camera_overhead.yaml
   double camera_height = 0.0;        ///< m above the floor; 0: as low as the path's view allows
+  /// s from exposure to arrival of the overhead camera's frames (the scene
+  /// camera's `latency`; the embedded protocol cameras deliver at once).
+  double latency = 0.0;
   /// Robot and object tags (data/scene.yaml's). Overhead: used as they are
   /// (the floor pose is known, anchors unused). Onboard and both: the
   /// anchors and object faces are replaced by the protocol's (above).
@@ -64,6 +67,7 @@ struct VisionTrialSetup {
   std::filesystem::path onboard_intrinsics;  ///< camera_info YAML; empty: data/camera_onboard.yaml
   pipeline::OnRobotPose on_robot;            ///< camera.on_robot (embeddedVisionSetup: data/scene_onboard.yaml's)
   double onboard_fps = 10.0;                 ///< Hz, as the scene's sim.onboard_fps
+  double onboard_latency = 0.0;              ///< s, as `latency`, for the camera on the robot
   ProtocolAnchorParams anchors;
   ObjectFaceParams faces;
 };

@@ -7,6 +7,7 @@
 // typo ("planer:") is an error naming the file and the key instead of a
 // silently ignored setting.
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -16,6 +17,7 @@
 #include "core/geometry.hpp"
 #include "perception/perception_config.hpp"
 #include "perception/tag_layout.hpp"
+#include "pipeline/skill_defaults.hpp"
 #include "pipeline/room_objects.hpp"
 #include "planning/corridor_builder.hpp"
 #include "planning/planner.hpp"
@@ -26,11 +28,6 @@
 #include "sim/world.hpp"
 
 namespace cp::pipeline {
-
-/// The skill stops at this fraction of the judge's goal tolerance, so that
-/// sensing noise and latency do not turn its "done" into a near miss. Used
-/// by the scene defaults and by the evaluation alike.
-constexpr double kSkillStopFraction = 0.6;
 
 /// camera.on_robot: the camera's body frame (REP-103: x forward, y left, z
 /// up) in the robot frame (origin on the floor under the robot's centre).
@@ -118,13 +115,6 @@ struct Scene {
   CameraSection* onboardCamera();
 };
 
-/// How far (rad) the heading may turn off the bearing to the object while
-/// the robot steers a push by turning (control's push_yaw_window) when the
-/// camera on the robot must keep the object in view: half of its half
-/// horizontal field of view, so the object's face, which spans a good part
-/// of the view at pushing distance, stays in the image.
-double onboardYawWindow(const CameraIntrinsics& intrinsics);
-
 /// What a command needs of its scene. A push (run, sim, replay, demo,
 /// sim-server, eval) needs it whole: the map, a camera and the tags, and the
 /// files they name. The tools that help put a scene together (plan, tags,
@@ -135,10 +125,17 @@ double onboardYawWindow(const CameraIntrinsics& intrinsics);
 /// the nearest known one).
 enum class SceneUse { Push, Tool };
 
-/// Reads and validates a scene; InputError naming the file and key.
-/// With an onboard camera, `controller.push_yaw_window` defaults to
-/// onboardYawWindow of its intrinsics (Tool: when the file exists).
-Scene loadScene(const std::filesystem::path& file, SceneUse use = SceneUse::Push);
+/// Reads a section of the scene file that a layer above the pipeline owns
+/// (eval's `eval:`), from the file's root, before the unknown keys are refused.
+using SceneSectionReader = std::function<void(const YamlReader& root)>;
+
+/// Reads and validates a scene; InputError naming the file and key. The
+/// skill's scene defaults (applySceneSkillDefaults) are applied, and with an
+/// onboard camera applyOnboardSkillDefault (Tool: when its file exists). `more` reads the
+/// sections of the file that only its caller knows; every other key must be
+/// one of the scene's.
+Scene loadScene(const std::filesystem::path& file, SceneUse use = SceneUse::Push,
+                const SceneSectionReader& more = {});
 
 /// A goal must lie on the map's grid (a goal beyond it has no path): an
 /// InputError "<where>: (x, y) is outside the map <file> (...)" otherwise,
