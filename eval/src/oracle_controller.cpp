@@ -153,8 +153,9 @@ struct OracleController::Impl {
 
   /// A copy of the true world now: rebuilt from the trial's parameters, the
   /// object and the bodies' poses and velocities. A robot resting against the
-  /// object (Box2D lets it sink a few millimetres) is moved back out first:
-  /// the world refuses overlapping starts.
+  /// object (Box2D lets it sink a few millimetres; a heavy concave object
+  /// pressed by the robot, 12 mm measured) is moved back out first, 2 mm a
+  /// step up to 5 cm: the world refuses overlapping starts.
   sim::World copyOfTruth(const BodyState& s) const {
     Pose2 robot = s.robot;
     const Vec2 away = robot.position() - centreOf(s.object);
@@ -166,7 +167,7 @@ struct OracleController::Impl {
         w.setObjectVelocity({s.object_velocity.vx, s.object_velocity.vy}, s.object_velocity.wz);
         return w;
       } catch (const InputError&) {
-        if (attempt >= 6) throw;
+        if (attempt >= 25) throw;
         robot.x += 0.002 * out.x();
         robot.y += 0.002 * out.y();
       }
