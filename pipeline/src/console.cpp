@@ -217,6 +217,9 @@ void Console::onTick(const TickRecord& tick) {
   for (const MovingObstacle& m : st.movers.movers) t.movers.push_back({m.position, m.velocity, m.radius});
   t.monitor = tick.row.monitor;
   t.monitor_scale = orNaN(tick.row.monitor_scale);
+  if (tick.monitor && tick.monitor->direction.norm() > 0.5)
+    t.zone = ui::MonitorZone{tick.monitor->direction, tick.monitor->stop_distance, tick.monitor->slowdown_distance,
+                             tick.monitor->object_swept};
   t.timings = {orNaN(st.times.detect_ms), orNaN(st.times.estimate_ms), orNaN(st.times.skill_ms),
                orNaN(st.times.send_ms)};
   server_->publishTick(t);

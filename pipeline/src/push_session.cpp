@@ -41,9 +41,9 @@ PushSession::PushSession(const SessionParams& params, PlanFn plan, control::Push
       tick_(controller, safety, params.stale_timeout) {}
 
 void PushSession::notifyTick(const TickState& st, const control::SkillOutput* out, const Twist2& sent,
-                             const Corridor* corridor, TelemetryRow& row) {
+                             const Corridor* corridor, TelemetryRow& row, const robot_io::MonitorResult* monitor) {
   times_.push_back(st.times);
-  const TickRecord rec{st, out, sent, row};
+  const TickRecord rec{st, out, sent, row, monitor};
   for (SessionObserver* o : observers_) o->onTick(rec);
   const bool wanted = std::any_of(observers_.begin(), observers_.end(), [](const SessionObserver* o) { return o->wantsFrames(); });
   if (st.frame.empty() || !wanted) return;
@@ -190,7 +190,7 @@ SessionResult PushSession::run(StateSource& source) {
         shown.reason = waiting.empty() ? "stopped for a mover: " + o.monitor.reason : waiting;
       }
       res.min_mover_clearance_m = std::min(res.min_mover_clearance_m, o.monitor.clearance);
-      notifyTick(st, &shown, o.sent, &corridor, row);
+      notifyTick(st, &shown, o.sent, &corridor, row, &o.monitor);
       ++res.ticks;
       if (params_.log_states && row.state != last_state) {
         spdlog::info("t={:.1f}s state {}{}{}", st.t - t0, row.state, shown.reason.empty() ? "" : ": ",

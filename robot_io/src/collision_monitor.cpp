@@ -125,9 +125,12 @@ MonitorResult checkCollision(const MonitorInput& in, const CollisionMonitorParam
   const Vec2 v = in.robot.rotateToWorld(linear(in.cmd));
   const double speed = std::max(in.current_speed, v.norm());
   res.stop_distance = stopDistance(speed, p);
+  res.slowdown_distance = p.slowdown_distance;
+  if (v.norm() > 1e-9) res.direction = v.normalized();
   const Vec2 robot = in.robot.position();
   // The object moves with the robot only while the robot drives towards it.
   const bool object_swept = in.object_known && v.dot(in.object - robot) > 0.0;
+  res.object_swept = object_swept;
   const char* where = "";
   if (in.movers) {
     for (const MovingObstacle& seen : in.movers->movers) {

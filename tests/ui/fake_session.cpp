@@ -166,6 +166,8 @@ void FakeSession::loop() {
       const double v = moving ? kSpeed : 0.0;
       tick.command = Twist2{v, 0.02 * std::sin(t_), 0.0};
       tick.speed = v;
+      // The collision monitor's zones while pushing: the robot and the object swept along the path.
+      if (moving) tick.zone = cp::ui::MonitorZone{tangent, 0.35, 0.5, true};
       tick.gamma = moving ? 0.15 * std::sin(0.7 * t_) : 0.0;
       tick.mu_gamma = 0.05 * std::tanh(t_ / 10.0);
       tick.alpha = M_PI + 0.35 * std::sin(1.3 * t_);

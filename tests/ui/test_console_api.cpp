@@ -422,6 +422,7 @@ TEST(ConsoleServer, StateCarriesTheMoversAndTheMonitorsVerdict) {
   k.movers.push_back({cp::Vec2(1.5, -0.5), cp::Vec2(0.0, 0.8), 0.22});
   k.monitor = "stop";
   k.monitor_scale = 0.0;
+  k.zone = cp::ui::MonitorZone{cp::Vec2(0.0, 1.0), 0.42, 0.5, true};
   s.publishTick(k);
   auto c = client(s);
   const json st = body(c.Get("/api/state"));
@@ -431,6 +432,12 @@ TEST(ConsoleServer, StateCarriesTheMoversAndTheMonitorsVerdict) {
   EXPECT_DOUBLE_EQ(st["movers"][0]["radius"].get<double>(), 0.22);
   EXPECT_EQ(st["monitor"], "stop");
   EXPECT_DOUBLE_EQ(st["monitor_scale"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(st["zone"]["dy"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(st["zone"]["stop_m"].get<double>(), 0.42);
+  EXPECT_DOUBLE_EQ(st["zone"]["slowdown_m"].get<double>(), 0.5);
+  EXPECT_TRUE(st["zone"]["object"].get<bool>());
   s.publishTick(tickAt(2.1));  // no movers: an empty list, not the last one's
-  EXPECT_TRUE(body(c.Get("/api/state"))["movers"].empty());
+  const json later = body(c.Get("/api/state"));
+  EXPECT_TRUE(later["movers"].empty());
+  EXPECT_TRUE(later["zone"].is_null()) << "a tick without a zone draws none";
 }

@@ -48,6 +48,12 @@ json tickJson(const TickInfo& k) {
       {"movers", moversJson(k.movers)},
       {"monitor", k.monitor},
       {"monitor_scale", k.monitor_scale},
+      {"zone", k.zone ? json{{"dx", k.zone->direction.x()},
+                             {"dy", k.zone->direction.y()},
+                             {"stop_m", k.zone->stop_m},
+                             {"slowdown_m", k.zone->slowdown_m},
+                             {"object", k.zone->object}}
+                      : json(nullptr)},
       {"command", {{"vx", k.command.vx}, {"vy", k.command.vy}, {"wz", k.command.wz}}},
       {"speed", k.speed},
       {"gamma", k.gamma},

@@ -314,9 +314,43 @@ export class MapView {
     return [px, py, pr];
   }
 
+  // A disc of radius r (m) swept from (x, y) along the unit (dx, dy) over
+  // [from, to] metres: the outline of the area it covers, dashed.
+  sweep(x, y, r, dx, dy, from, to, color) {
+    const g = this.ctx;
+    const [ax, ay] = this.toPx(x + from * dx, y + from * dy);
+    const [bx, by] = this.toPx(x + to * dx, y + to * dy);
+    const pr = Math.max(3, r * this.view.scale);
+    const a = Math.atan2(by - ay, bx - ax);  // pixel space: y points down
+    g.beginPath();
+    g.arc(ax, ay, pr, a + Math.PI / 2, a + 3 * Math.PI / 2);
+    g.arc(bx, by, pr, a - Math.PI / 2, a + Math.PI / 2);
+    g.closePath();
+    g.setLineDash([5, 4]); g.strokeStyle = color; g.lineWidth = 1.5; g.stroke(); g.setLineDash([]);
+  }
+
+  // The collision monitor's zones as it swept them this tick: the stop zone
+  // (red) and the slowdown zone beyond it (amber), for the robot and, while
+  // it drives towards it, the object. Returns how many outlines were drawn.
+  drawZones(st) {
+    const z = st && st.zone;
+    if (!z || !Number.isFinite(z.dx) || !Number.isFinite(z.stop_m) || !st.robot || !st.robot.ok) return 0;
+    const discs = [[st.robot.x, st.robot.y, this.scene ? this.scene.robot_radius : 0.23]];
+    if (z.object && st.object && st.object.ok && Number.isFinite(st.object.x))
+      discs.push([st.object.x, st.object.y, Number.isFinite(st.object.radius) ? st.object.radius : 0.1]);
+    let n = 0;
+    for (const [x, y, r] of discs) {
+      this.sweep(x, y, r, z.dx, z.dy, 0, z.stop_m, '#f85149');
+      this.sweep(x, y, r, z.dx, z.dy, z.stop_m, z.stop_m + z.slowdown_m, '#d29922');
+      n += 2;
+    }
+    return n;
+  }
+
   drawLive() {
     const st = this.state;
     const drawn = {};
+    drawn.zones = this.drawZones(st);
     if (st && st.object && st.object.ok && Number.isFinite(st.object.x)) {
       const r = Number.isFinite(st.object.radius) ? st.object.radius
         : (this.scene && Number.isFinite(this.scene.object_radius) ? this.scene.object_radius : 0.1);

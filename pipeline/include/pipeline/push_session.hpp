@@ -73,7 +73,7 @@ class PushSession {
 
  private:
   void notifyTick(const TickState& st, const control::SkillOutput* out, const Twist2& sent,
-                  const Corridor* corridor, TelemetryRow& row);
+                  const Corridor* corridor, TelemetryRow& row, const robot_io::MonitorResult* monitor = nullptr);
   bool stopRequested() const { return control_.stop_requested && control_.stop_requested(); }
   std::optional<std::string> fault() const { return control_.fault ? control_.fault() : std::nullopt; }
 

@@ -17,6 +17,7 @@
 #include "core/telemetry.hpp"
 #include "pipeline/tick_state.hpp"
 #include "planning/planner.hpp"
+#include "robot_io/collision_monitor.hpp"
 
 namespace cp::pipeline {
 
@@ -37,6 +38,9 @@ struct TickRecord {
   const control::SkillOutput* out = nullptr;
   Twist2 sent;             ///< what the driver got (after the safety layer)
   TelemetryRow row;        ///< the telemetry.csv row of this tick
+  /// The collision monitor's look at this tick; null while the session
+  /// waits (no skill tick) or where no monitor runs.
+  const robot_io::MonitorResult* monitor = nullptr;
 };
 
 struct SessionResult {

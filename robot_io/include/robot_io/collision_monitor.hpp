@@ -76,6 +76,13 @@ struct MonitorResult {
   /// m the robot may still travel before the deciding contact (infinite: none).
   double travel = std::numeric_limits<double>::infinity();
   double stop_distance = 0.0;       ///< m, the stop zone this tick
+  /// The zones as the monitor swept them this tick, for drawing: the
+  /// commanded direction of travel (world, unit; zero while the robot does
+  /// not translate), the slowdown zone's length beyond the stop zone, and
+  /// whether the object was swept with the robot (it is driven towards).
+  Vec2 direction = Vec2::Zero();
+  double slowdown_distance = 0.0;
+  bool object_swept = false;
   std::string reason;               ///< empty when clear
 };
 

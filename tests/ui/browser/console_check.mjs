@@ -220,6 +220,11 @@ try {
       return d > 5 && d;
     });
     pass('robot moves on the page', `${robotMove.toFixed(0)} px`);
+    if (args.movers > 0) {
+      // While the robot drives, the collision monitor's zones are drawn (stop and slowdown, robot and object).
+      const zones = await until('the monitor zones to be drawn', async () => (await drawnAt()).zones >= 4 && (await drawnAt()).zones, 30);
+      pass('monitor zones drawn', `${zones} outlines`);
+    }
     if (args.objectMove) {
       const objectMove = await until('the object to move on the page', async () => {
         const now = await drawnAt();

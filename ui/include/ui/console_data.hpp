@@ -56,6 +56,16 @@ struct MoverView {
   double radius = 0.25;     ///< m
 };
 
+/// The collision monitor's zones on one tick, as it swept them: the robot's
+/// disc (and the object's, when swept) along `direction` over the stop
+/// zone, then over the slowdown zone beyond it.
+struct MonitorZone {
+  Vec2 direction{0.0, 0.0};  ///< world, unit
+  double stop_m = 0.0;
+  double slowdown_m = 0.0;
+  bool object = false;       ///< the object's disc is swept too
+};
+
 /// One control tick, as the page plots and draws it.
 struct TickInfo {
   double t = 0.0;       ///< seconds since the session started
@@ -86,6 +96,7 @@ struct TickInfo {
   /// does not run) and its speed scale.
   std::string monitor;
   double monitor_scale = kUnknown;
+  std::optional<MonitorZone> zone;  ///< nullopt while the robot does not translate or no monitor runs
 };
 
 /// A warning or error of the app's log, for the console's log panel.
