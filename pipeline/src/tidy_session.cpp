@@ -61,6 +61,7 @@ class Tidy {
     world_ = makeTidyWorld(room, scene.sim.world, scene.sim.seed);
     const std::size_t n = room.objects.size();
     status_.assign(n, Status::Pending);
+    clearings_.assign(n, 0);
     result_.objects.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       ObjectOutcome& o = result_.objects[i];
@@ -81,11 +82,10 @@ class Tidy {
 
   TidyResult run() {
     const double t0 = world_->time();
-    int k = 0;
     while (!result_.runtime_fault && !result_.stopped_by_operator) {
       const int i = pick();
       if (i < 0) break;
-      pushOne(i, k++);
+      pushOne(i);
     }
     for (std::size_t i = 0; i < room_.objects.size(); ++i) {
       ObjectOutcome& o = result_.objects[i];
@@ -158,16 +158,19 @@ class Tidy {
     return room_.receptacle->contains(c);
   }
 
-  void pushOne(int i, int k) {
+  // Pushes object i to its goal, or (`aside`) out of another's way: then
+  // it is no attempt of its own and never counts as delivered.
+  void pushOne(int i, std::optional<Vec2> aside = std::nullopt) {
     const auto ui = static_cast<std::size_t>(i);
     const TidyObject& obj = room_.objects[ui];
     ObjectOutcome& out = result_.objects[ui];
-    ++out.attempts;
+    if (!aside) ++out.attempts;
     const Vec2 at = sensed(i);
-    const std::optional<int> slot =
-        obj.goal || room_.receptacle->takes_away ? std::nullopt : deepestFreeSlot(slots_, slot_taken_, room_centre_);
-    const Vec2 goal = *goalOf(i, at);
-    out.goal = goal;
+    const std::optional<int> slot = aside || obj.goal || room_.receptacle->takes_away
+                                        ? std::nullopt
+                                        : deepestFreeSlot(slots_, slot_taken_, room_centre_);
+    const Vec2 goal = aside ? *aside : *goalOf(i, at);
+    if (!aside) out.goal = goal;
 
     // Every other object still in the room is an obstacle where it lies now.
     std::vector<MovingObstacle> others;
@@ -188,14 +191,24 @@ class Tidy {
       plan = planInfoOnMap(*blocked, planner.plan(at, goal, obj.radius()), goal, scene_.robot_radius, obj.radius(),
                            scene_.corridor);
     } catch (const planning::Unreachable& e) {
+      if (aside) return;
+      // Other objects in the way: push the first of them aside, then choose again.
+      if (clearings_[ui] < kMostClearings && clearWay(i, at, goal, others)) {
+        ++clearings_[ui];
+        --out.attempts;
+        return;
+      }
       failed(i, std::string("no corridor: ") + e.what());
       return;
     } catch (const InputError& e) {
+      if (aside) return;
       failed(i, std::string("no corridor: ") + e.what());
       return;
     }
-    spdlog::info("tidy: push {}: {} from ({:.2f}, {:.2f}) to ({:.2f}, {:.2f}), {:.2f} m, around {} object(s)", k,
-                 obj.name, at.x(), at.y(), goal.x(), goal.y(), plan->plan->path.length(), others.size());
+    const int k = pushes_++;
+    spdlog::info("tidy: push {}: {}{} from ({:.2f}, {:.2f}) to ({:.2f}, {:.2f}), {:.2f} m, around {} object(s)", k,
+                 obj.name, aside ? " aside" : "", at.x(), at.y(), goal.x(), goal.y(), plan->plan->path.length(),
+                 others.size());
 
     world_->setPushedObject(i);
     SessionParams sp;
@@ -204,7 +217,7 @@ class Tidy {
     sp.object_radius = obj.radius();
     sp.goal_tolerance = scene_.goal_tolerance;
     control::SkillParams skill = scene_.skill;
-    if (!obj.goal && room_.receptacle->takes_away) {
+    if (!aside && !obj.goal && room_.receptacle->takes_away) {
       // Anywhere well inside the receptacle counts: stop once the object's
       // centre is half-way from the centre to the nearest edge.
       sp.goal_tolerance = std::max(sp.goal_tolerance, 0.5 * edgeDistance(*room_.receptacle, goal));
@@ -280,6 +293,10 @@ class Tidy {
       result_.stopped_by_operator = true;
       return;
     }
+    if (aside) {
+      spdlog::info("tidy: {} pushed aside ({}, {:.2f} m from the spot)", obj.name, r.end_state, r.final_error_m);
+      return;
+    }
     if (!delivered(i, r, goal)) {
       failed(i, "push " + r.end_state + ": " + r.reason + fmt::format(" ({:.2f} m from the goal)", r.final_error_m));
       return;
@@ -293,6 +310,68 @@ class Tidy {
     if (!obj.goal && room_.receptacle->takes_away) world_->removeObject(i);
     spdlog::info("tidy: {} delivered ({} of {}) at t={:.1f} s", obj.name, result_.delivered, status_.size(),
                  world_->time());
+  }
+
+  // When object i has no corridor among the others but has one on the
+  // static map: the first other object (along that way) whose disc stands
+  // in it is pushed to a free spot beside the way, as far off it as both
+  // radii and 0.35 m (further in steps of 0.25 m), on the side where a
+  // corridor to it exists. False when the way is blocked by walls, or no
+  // spot was found.
+  bool clearWay(int i, const Vec2& at, const Vec2& goal, const std::vector<MovingObstacle>& others) {
+    const double r_i = world_->objectRadius(i);
+    Path way;
+    try {
+      planning::Planner planner(room_.map, scene_.planner);
+      way = planner.plan(at, goal, r_i).path;
+    } catch (const std::exception&) {
+      return false;
+    }
+    auto nearest = [&way](const Vec2& p, std::size_t& index) {
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t n = 0; n < way.size(); ++n)
+        if (const double d = (way[n] - p).norm(); d < best) best = d, index = n;
+      return best;
+    };
+    const MovingObstacle* blocker = nullptr;
+    std::size_t at_index = way.size();
+    for (const MovingObstacle& o : others) {
+      std::size_t n = 0;
+      if (nearest(o.position, n) < o.radius + r_i + opts_.obstacle_margin && n < at_index) blocker = &o, at_index = n;
+    }
+    if (blocker == nullptr || way.size() < 2) return false;
+    const std::size_t a = std::min(at_index, way.size() - 2);
+    const Vec2 t = (way[a + 1] - way[a]).normalized();
+    const Vec2 normal(-t.y(), t.x());
+    const double keep = blocker->radius + r_i + 0.1;
+    std::vector<MovingObstacle> rest;  // the room as the blocker's plan sees it: i included
+    for (const MovingObstacle& o : others)
+      if (o.id != blocker->id) rest.push_back(o);
+    MovingObstacle self;
+    self.id = i;
+    self.position = at;
+    self.radius = r_i;
+    rest.push_back(self);
+    const OccupancyGrid map = mapWithObjects(room_.map, rest, blocker->position, blocker->radius,
+                                             opts_.obstacle_margin, 2.0 * scene_.planner.collision_margin);
+    planning::Planner planner(map, scene_.planner);
+    for (int step = 0; step < 5; ++step)
+      for (const double side : {1.0, -1.0}) {
+        const Vec2 spot = way[a] + side * (blocker->radius + r_i + 0.35 + 0.25 * step) * normal;
+        std::size_t n = 0;
+        if (nearest(spot, n) < keep) continue;
+        try {
+          planner.plan(blocker->position, spot, blocker->radius);
+        } catch (const std::exception&) {
+          continue;
+        }
+        spdlog::info("tidy: {} stands in the way of {}: pushed aside to ({:.2f}, {:.2f})",
+                     room_.objects[static_cast<std::size_t>(blocker->id)].name,
+                     room_.objects[static_cast<std::size_t>(i)].name, spot.x(), spot.y());
+        pushOne(blocker->id, spot);
+        return true;
+      }
+    return false;
   }
 
   // The robot's path from `from` to `to`; a robot that the last push left
@@ -364,7 +443,10 @@ class Tidy {
   std::filesystem::path out_;
   std::string sensing_;
   std::unique_ptr<sim::World> world_;
+  static constexpr int kMostClearings = 2;  // ways cleared per object before it is skipped
   std::vector<Status> status_;
+  std::vector<int> clearings_;
+  int pushes_ = 0;
   std::vector<Vec2> slots_;
   std::vector<bool> slot_taken_;
   Vec2 room_centre_ = Vec2::Zero();
