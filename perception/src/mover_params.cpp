@@ -1,7 +1,5 @@
 #include "perception/mover_params.hpp"
 
-#include <charconv>
-
 namespace cp::perception {
 
 namespace {
@@ -10,7 +8,7 @@ using P = MoverVisionParams;
 
 std::vector<MoverParamDecl> declare() {
   return {
-      {"enabled", nullptr, 0, 1, "", "false: the overhead camera finds no movers (the distance sensors still do)"},
+      {"enabled", nullptr, 0, 1, "", "false: the overhead camera finds no movers (the distance sensors still do)", &P::enabled},
       {"cell", &P::cell, 0.005, 0.1, "m", "floor raster cell the foreground is sampled on"},
       {"range", &P::range, 0.5, 30, "m", "searched at most this far from the camera's nadir"},
       {"threshold", &P::threshold, 1, 254, "grey", "foreground: a colour channel differs from the background by more"},
@@ -34,12 +32,6 @@ std::vector<MoverParamDecl> declare() {
   };
 }
 
-std::string numberText(double v) {
-  char text[32];
-  const auto end = std::to_chars(text, text + sizeof text, v).ptr;
-  return std::string(text, end);
-}
-
 }  // namespace
 
 const std::vector<MoverParamDecl>& moverParamDecls() {
@@ -48,29 +40,12 @@ const std::vector<MoverParamDecl>& moverParamDecls() {
 }
 
 MoverVisionParams loadMoverVisionParams(const YamlReader& section) {
-  MoverVisionParams p;
-  for (const MoverParamDecl& d : moverParamDecls()) {
-    if (!d.number) {
-      p.enabled = section.get<bool>(d.key, p.enabled);
-      continue;
-    }
-    p.*d.number = section.number(d.key, p.*d.number, d.lo, d.hi);
-  }
+  const MoverVisionParams p = readDeclared(section, moverParamDecls());
   if (p.shadow_min > p.shadow_max) section.fail("shadow_min", "must not exceed shadow_max");
   if (p.min_radius > p.max_radius) section.fail("min_radius", "must not exceed max_radius");
   return p;
 }
 
-std::string moverParamsMarkdownTable() {
-  const MoverVisionParams defaults;
-  std::string out = "| key | default | range | unit | what |\n|---|---|---|---|---|\n";
-  for (const MoverParamDecl& d : moverParamDecls()) {
-    const std::string def = d.number ? numberText(defaults.*d.number) : (defaults.enabled ? "true" : "false");
-    std::string range = "true / false";
-    if (d.number) range = "[" + numberText(d.lo) + ", " + numberText(d.hi) + "]";
-    out += std::string("| `") + d.key + "` | " + def + " | " + range + " | " + d.unit + " | " + d.description + " |\n";
-  }
-  return out;
-}
+std::string moverParamsMarkdownTable() { return declaredMarkdownTable(moverParamDecls()); }
 
 }  // namespace cp::perception

@@ -1,7 +1,5 @@
 #include "robot_io/collision_monitor_params.hpp"
 
-#include <charconv>
-
 #include "core/angles.hpp"
 
 namespace cp::robot_io {
@@ -16,7 +14,7 @@ std::vector<MonitorParamDecl> declare() {
   // the loop acts on it within a 1/30 s tick, so 0.15 s of latency covers
   // both with room for perception's time.
   return {
-      {"enabled", nullptr, 0, 1, "", "false: the monitor is off (the push ignores movers)"},
+      {"enabled", nullptr, 0, 1, "", "false: the monitor is off (the push ignores movers)", &P::enabled},
       {"horizon", &P::horizon, 0.1, 10, "s", "the swept areas and the movers are predicted this far ahead"},
       {"latency", &P::latency, 0, 2, "s", "from a mover's exposure to the command at the robot (the stop zone grows by v x latency)"},
       {"stop_margin", &P::stop_margin, 0, 2, "m", "gap kept to a mover beyond the stopping distance"},
@@ -34,14 +32,6 @@ std::vector<MonitorParamDecl> declare() {
   };
 }
 
-std::string numberText(double v) {
-  if (v == kPi) return "pi";
-  if (v == kPi / 3.0) return "pi/3";
-  char text[32];
-  const auto end = std::to_chars(text, text + sizeof text, v).ptr;
-  return std::string(text, end);
-}
-
 }  // namespace
 
 const std::vector<MonitorParamDecl>& monitorParamDecls() {
@@ -50,33 +40,9 @@ const std::vector<MonitorParamDecl>& monitorParamDecls() {
 }
 
 CollisionMonitorParams loadCollisionMonitorParams(const YamlReader& section) {
-  CollisionMonitorParams p;
-  for (const MonitorParamDecl& d : monitorParamDecls()) {
-    if (!d.number) {
-      p.enabled = section.get<bool>(d.key, p.enabled);
-      continue;
-    }
-    p.*d.number = section.number(d.key, p.*d.number, d.lo, d.hi);
-  }
-  return p;
+  return readDeclared(section, monitorParamDecls());
 }
 
-std::string monitorParamsMarkdownTable() {
-  const CollisionMonitorParams defaults;
-  std::string out = "| key | default | range | unit | what |\n|---|---|---|---|---|\n";
-  for (const MonitorParamDecl& d : monitorParamDecls()) {
-    const std::string def = d.number ? numberText(defaults.*d.number) : (defaults.enabled ? "true" : "false");
-    std::string range = "true / false";
-    if (d.number) {
-      range = "[";
-      range += numberText(d.lo);
-      range += ", ";
-      range += numberText(d.hi);
-      range += "]";
-    }
-    out += std::string("| `") + d.key + "` | " + def + " | " + range + " | " + d.unit + " | " + d.description + " |\n";
-  }
-  return out;
-}
+std::string monitorParamsMarkdownTable() { return declaredMarkdownTable(monitorParamDecls()); }
 
 }  // namespace cp::robot_io

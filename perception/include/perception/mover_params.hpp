@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/config.hpp"
+#include "core/declared_params.hpp"
 
 namespace cp::perception {
 
@@ -37,13 +38,7 @@ struct MoverVisionParams {
   double walking_speed = 0.25;   ///< m/s, above it a track's heading orients the person's shape
 };
 
-struct MoverParamDecl {
-  const char* key = "";
-  double MoverVisionParams::*number = nullptr;  ///< null for the flag `enabled`
-  double lo = 0.0, hi = 0.0;  ///< the value must lie in [lo, hi]
-  const char* unit = "";
-  const char* description = "";
-};
+using MoverParamDecl = ParamDecl<MoverVisionParams>;
 
 /// Every declaration, in the order of docs/formats.md's table.
 const std::vector<MoverParamDecl>& moverParamDecls();

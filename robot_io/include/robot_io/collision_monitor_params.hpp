@@ -7,17 +7,12 @@
 #include <vector>
 
 #include "core/config.hpp"
+#include "core/declared_params.hpp"
 #include "robot_io/collision_monitor.hpp"
 
 namespace cp::robot_io {
 
-struct MonitorParamDecl {
-  const char* key = "";
-  double CollisionMonitorParams::*number = nullptr;  ///< null for the flag `enabled`
-  double lo = 0.0, hi = 0.0;  ///< the value must lie in [lo, hi]
-  const char* unit = "";
-  const char* description = "";
-};
+using MonitorParamDecl = ParamDecl<CollisionMonitorParams>;
 
 /// Every declaration, in the order of docs/formats.md's table.
 const std::vector<MonitorParamDecl>& monitorParamDecls();
