@@ -90,39 +90,16 @@ class ObjectOnlyJudge : public pipeline::SessionObserver {
   pipeline::ViolationMonitor monitor_;
 };
 
-/// Contacts and clearance between the world's movers and the true robot
-/// and object, every tick (the truth, whatever the sensing saw).
+/// The true contacts and clearance (sim::MoverContactTally), every tick.
 class MoverContacts : public pipeline::SessionObserver {
  public:
   MoverContacts(const sim::World& world, double robot_radius, double object_radius)
-      : world_(world), robot_radius_(robot_radius), object_radius_(object_radius) {}
-  void onTick(const pipeline::TickRecord&) override {
-    const std::vector<sim::MoverState> movers = world_.movers();
-    if (touching_.size() < movers.size()) touching_.resize(movers.size(), false);
-    const Pose2 robot = world_.robotPose();
-    const Vec2 robot_v = robot.rotateToWorld(Vec2(world_.robotVelocity().vx, world_.robotVelocity().vy));
-    const Vec2 object = world_.objectCentre();
-    const Twist2 ov = world_.objectVelocityWorld();
-    const Vec2 object_v(ov.vx, ov.vy);
-    for (std::size_t i = 0; i < movers.size(); ++i) {
-      const sim::MoverState& m = movers[i];
-      const Vec2 to_r = m.position - robot.position(), to_o = m.position - object;
-      const double gap_r = to_r.norm() - robot_radius_ - m.radius;
-      const double gap_o = to_o.norm() - object_radius_ - m.radius;
-      min_gap = std::min({min_gap, gap_r, gap_o});
-      const bool contact = (gap_r < kContactTolerance && robot_v.dot(to_r) > 0.0) ||
-                           (gap_o < kContactTolerance && object_v.dot(to_o) > 0.0);
-      if (contact && !touching_[i]) ++contacts;
-      touching_[i] = contact;
-    }
-  }
-  int contacts = 0;
-  double min_gap = std::numeric_limits<double>::infinity();
+      : tally(robot_radius, object_radius), world_(world) {}
+  void onTick(const pipeline::TickRecord&) override { tally.update(world_); }
+  sim::MoverContactTally tally;
 
  private:
   const sim::World& world_;
-  double robot_radius_, object_radius_;
-  std::vector<bool> touching_;
 };
 
 }  // namespace
@@ -206,8 +183,8 @@ TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const
   if (probe.object_n) res.object_estimate_error_m = probe.object_sum / probe.object_n;
   if (cfg.record_trace) res.trace = std::move(trace.rows);
   if (!cfg.movers.empty()) {
-    res.contacts = contacts.contacts;
-    if (std::isfinite(contacts.min_gap)) res.min_clearance_m = contacts.min_gap;
+    res.contacts = contacts.tally.contacts();
+    if (std::isfinite(contacts.tally.minGap())) res.min_clearance_m = contacts.tally.minGap();
   }
   res.time_stopped_s = r.time_stopped_s;
   res.replans = r.replans;

@@ -414,6 +414,23 @@ struct RobotinoServer::Impl {
         cameras.push_back({{"mount", "onboard"}, {"stream", "/cam0.mjpg"}, {"still", "/cam0"}});
       serveJson(r, nlohmann::json{{"cameras", cameras}}, malformed);
     });
+    // The movers' truth (a corridor_push extension, for process tests: did
+    // anyone get touched?).
+    s->Get("/sim/movers", [this](const httplib::Request&, httplib::Response& r) {
+      bool malformed = false;
+      if (injectFault(r, malformed)) return;
+      const auto m = backend.moverTruth();
+      if (!m) {
+        r.status = 404;
+        r.set_content("{\"error\": \"no simulated world\"}", kJson);
+        return;
+      }
+      serveJson(r,
+                nlohmann::json{{"movers", m->movers},
+                               {"contacts", m->contacts},
+                               {"min_gap_m", std::isfinite(m->min_gap_m) ? nlohmann::json(m->min_gap_m) : nlohmann::json()}},
+                malformed);
+    });
     s->Get("/sim/time", [this](const httplib::Request&, httplib::Response& r) {
       bool malformed = false;
       if (injectFault(r, malformed)) return;

@@ -14,6 +14,7 @@
 #include "core/clock.hpp"
 #include "core/errors.hpp"
 #include "sim/frame_ring.hpp"
+#include "sim/mover_contacts.hpp"
 
 namespace cp::sim {
 
@@ -42,6 +43,8 @@ struct RobotinoWorldBackend::Impl {
   bool bump = false;
   std::vector<double> ranges;  // the distance sensors, m (World::rangeReadings)
   double sim_time = 0.0;                     // the world's time after its latest step
+  MoverContactTally contacts;                // the movers' true contacts, under `mutex`
+  MoverTruth mover_truth;                    // its copy for the server's threads
   std::condition_variable clock_advanced;    // with state_mutex: sim_time moved, or stepping stopped
   std::thread stepper;
   std::atomic<bool> running{false};
@@ -50,7 +53,7 @@ struct RobotinoWorldBackend::Impl {
   CameraLine onboard_line;             // under `mutex`
 
   Impl(World& w, const WorldBackendParams& p, OverheadRenderer* r)
-      : world(w), params(p), renderer(r) {
+      : world(w), params(p), renderer(r), contacts(w.params().robot_radius, w.objectRadius()) {
     auto positive = [](double v, const char* name) {
       if (!(v > 0.0) || !std::isfinite(v))
         throw InputError(std::string("world backend: ") + name + " must be > 0 (got " +
@@ -139,6 +142,8 @@ struct RobotinoWorldBackend::Impl {
 
   /// Copies what the server reads out of the world (world `mutex` held).
   void publish() {
+    contacts.update(world);
+    const MoverTruth truth{static_cast<int>(world.movers().size()), contacts.contacts(), contacts.minGap()};
     const auto o = world.odometry();
     const bool b = world.bumperPressed();
     std::vector<double> r;
@@ -150,6 +155,7 @@ struct RobotinoWorldBackend::Impl {
       bump = b;
       ranges = std::move(r);
       sim_time = world.time();
+      mover_truth = truth;
     }
     clock_advanced.notify_all();
   }
@@ -253,6 +259,11 @@ std::vector<unsigned char> RobotinoWorldBackend::overheadJpeg() {
   if (!impl_->renderer) return {};
   return impl_->servedFrame(impl_->overhead, impl_->params.overhead_fps,
                             [&] { return impl_->renderer->render(impl_->world); });
+}
+
+std::optional<MoverTruth> RobotinoWorldBackend::moverTruth() {
+  std::lock_guard lock(impl_->state_mutex);
+  return impl_->mover_truth;
 }
 
 std::optional<double> RobotinoWorldBackend::simTime() {

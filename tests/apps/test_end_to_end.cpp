@@ -1,6 +1,10 @@
 // The whole product over real processes: `sim-server` on loopback and
 // `corridor_push run` against it (REST driver, MJPEG camera, vision).
+// Eigen first: httplib.h pulls in <resolv.h>, whose `_res` macro breaks
+// Eigen headers included after it.
+#include <Eigen/Core>
 #include <gtest/gtest.h>
+#include <httplib.h>
 
 #include <algorithm>
 #include <array>
@@ -158,4 +162,45 @@ TEST(EndToEnd, CameraStallStopsTheRobotAndThePushResumes) {
   EXPECT_GT(pushing_after, 10);
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(summary["delivered"].get<bool>());
+}
+
+// A person crosses the embedded room's corridor ahead of the box while `run`
+// pushes it over REST (MJPEG camera, distance sensors polled): the robot
+// stops for them, seen through the camera and the sensors alone, and the
+// push completes. sim-server's world is the truth: GET /sim/movers says
+// whether the person was ever touched (a mover within 1 cm of the robot or
+// the object while that one moves towards it) and how close they came.
+TEST(EndToEnd, APersonCrossingTheCorridorOverRestIsNeverTouchedAndThePushCompletes) {
+  const std::string dir = tempDir("e2e_crossing");
+  const std::string crossing = scene("crossing_scene.yaml");
+  std::string url;
+  const pid_t server = startServer(dir, url, {}, crossing);
+  ASSERT_GT(server, 0) << readFile(dir + "/server.log");
+  const auto r = run({"run", "--config", crossing, "--robot-url", url, "--camera", url + "/overhead.mjpg",
+                      "--headless", "--out", dir + "/run"},
+                     dir + "/run.log");
+  httplib::Client client(url);
+  client.set_read_timeout(5, 0);
+  const auto truth = client.Get("/sim/movers");
+  kill(server, SIGINT);
+  waitFor(server);
+  ASSERT_TRUE(truth && truth->status == 200) << "GET /sim/movers";
+  const auto t = nlohmann::json::parse(truth->body);
+  const auto summary = readJson(dir + "/run/summary.json");
+  const std::string telemetry = readFile(dir + "/run/telemetry.csv");
+  const long held = [&] {
+    long n = 0;
+    for (std::size_t at = telemetry.find(",held,"); at != std::string::npos; at = telemetry.find(",held,", at + 1)) ++n;
+    return n;
+  }();
+  std::printf("[measured] person crossing over REST: exit %d, delivered %d, push %.1f s; truth: %d mover(s), "
+              "%d contacts, closest %.3f m; %ld ticks held for the mover\n",
+              r.code, summary["delivered"].get<bool>(), summary["time_s"].get<double>(), t["movers"].get<int>(),
+              t["contacts"].get<int>(), t["min_gap_m"].is_number() ? t["min_gap_m"].get<double>() : -1.0, held);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(summary["delivered"].get<bool>());
+  EXPECT_EQ(t["movers"].get<int>(), 1);
+  EXPECT_EQ(t["contacts"].get<int>(), 0);
+  ASSERT_TRUE(t["min_gap_m"].is_number());
+  EXPECT_GT(t["min_gap_m"].get<double>(), 0.0);
 }

@@ -15,6 +15,7 @@
 #include "pipeline/scene.hpp"
 #include "robot_io/collision_monitor.hpp"
 #include "robot_io/safety_layer.hpp"
+#include "sim/mover_contacts.hpp"
 #include "sim/object_set.hpp"
 #include "sim/sensing.hpp"
 #include "sim/world.hpp"
@@ -86,10 +87,9 @@ struct TrialResult {
   int replans = 0;
 };
 
-/// m: a mover this close to the robot or the object (its disc touching,
-/// give or take the physics' contact slop) while that one moves towards it
-/// is a contact.
-constexpr double kContactTolerance = 0.01;
+/// m: a mover this close to the robot or the object while that one moves
+/// towards it is a contact (sim/mover_contacts.hpp).
+using sim::kContactTolerance;
 
 /// Runs one trial. Deterministic for a given spec (seed) and config.
 TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const TrialConfig& cfg);

@@ -40,6 +40,7 @@ class OdometryFaultBackend : public RobotBackend {
   std::vector<unsigned char> cameraJpeg() override { return inner_.cameraJpeg(); }
   std::vector<unsigned char> overheadJpeg() override { return inner_.overheadJpeg(); }
   std::optional<double> simTime() override { return inner_.simTime(); }
+  std::optional<MoverTruth> moverTruth() override { return inner_.moverTruth(); }
   bool hasOnboardCamera() override { return inner_.hasOnboardCamera(); }
   bool hasOverheadCamera() override { return inner_.hasOverheadCamera(); }
 

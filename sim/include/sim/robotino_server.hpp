@@ -27,6 +27,7 @@
 // keep-alive connections are closed after keep_alive_timeout.
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -35,6 +36,15 @@
 #include "core/geometry.hpp"
 
 namespace cp::sim {
+
+/// A simulated world's movers as the truth has them (GET /sim/movers):
+/// how many, their contacts with the robot or the object (mover_contacts.hpp)
+/// and the smallest gap, since the server started.
+struct MoverTruth {
+  int movers = 0;
+  int contacts = 0;
+  double min_gap_m = std::numeric_limits<double>::infinity();  ///< infinite: no mover seen
+};
 
 /// What the server serves. Every method may be called from several server
 /// threads at once: implementations must be thread-safe.
@@ -55,6 +65,8 @@ class RobotBackend {
   /// The simulated world time in seconds, for process tests that measure
   /// simulated rather than wall time (GET /sim/time); nullopt: no clock (404).
   virtual std::optional<double> simTime() { return std::nullopt; }
+  /// The movers' truth (GET /sim/movers); nullopt: no simulated world (404).
+  virtual std::optional<MoverTruth> moverTruth() { return std::nullopt; }
   /// Whether the backend has each camera (GET /sim/cameras lists those it
   /// has); by default whether it gives a frame now.
   virtual bool hasOnboardCamera() { return !cameraJpeg().empty(); }

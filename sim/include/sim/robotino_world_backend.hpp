@@ -101,6 +101,8 @@ class RobotinoWorldBackend : public RobotBackend {
   std::vector<unsigned char> overheadJpeg() override;
   /// s, the world's simulated time after its latest step (GET /sim/time).
   std::optional<double> simTime() override;
+  /// The world's movers and their true contacts since start (sim/mover_contacts.hpp).
+  std::optional<MoverTruth> moverTruth() override;
   /// Whether setOnboardCamera() gave a camera / an overhead renderer was
   /// given (GET /sim/cameras), without rendering a frame.
   bool hasOnboardCamera() override;
