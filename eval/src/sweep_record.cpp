@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/atomic_file.hpp"
 #include "core/config.hpp"
 #include "core/errors.hpp"
 #include "pipeline/scene.hpp"
@@ -128,14 +129,12 @@ void writeSweepRecord(const SweepRecord& r, const std::filesystem::path& dir) {
     << "cpu_seconds: " << exact(r.cpu_seconds) << "\n"
     << "figures_cpu_seconds: " << exact(r.figures_cpu_seconds) << "\n"
     << "wall_seconds: " << exact(r.wall_seconds) << "\n";
-  const std::filesystem::path file = dir / "sweep.yaml", tmp = dir / "sweep.yaml.tmp";
-  {
-    std::ofstream out(tmp);
-    if (!(out << y.str()) || !out.flush()) throw RuntimeFault(tmp.string() + ": cannot write (disk full?)");
+  // A sweep that cannot record itself fails at run time (exit 3), as a trial's row does.
+  try {
+    writeFileAtomically(dir / "sweep.yaml", y.str());
+  } catch (const InputError& e) {
+    throw RuntimeFault(e.what());
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) throw RuntimeFault(file.string() + ": cannot write: " + ec.message());
 }
 
 SweepRecord readSweepRecord(const std::filesystem::path& file) {
