@@ -21,6 +21,10 @@ void SimStateSource::truth(TickState& out) const {
   out.t = world_.time();
   out.true_robot = world_.robotPose();
   out.true_object = world_.objectCentre();
+  out.true_movers.clear();
+  const std::vector<sim::MoverState> movers = world_.movers();
+  for (std::size_t i = 0; i < movers.size(); ++i)
+    out.true_movers.push_back({static_cast<int>(i), movers[i].position, movers[i].velocity, movers[i].radius, out.t});
 }
 
 void SimStateSource::movers(TickState& out) {

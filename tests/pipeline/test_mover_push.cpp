@@ -298,3 +298,76 @@ TEST(MoverPush, TheDistanceSensorsAloneStopTheRobotBeforeAPersonTheCameraCannotS
   EXPECT_GT(with, 0.03);
   EXPECT_LT(without, 0.01);
 }
+
+// The embedded scene with its rendered camera in the loop (vision, the
+// scene's 0.05 s latency): a person walks across the room and the corridor
+// ahead of the box, seen only through the camera and the distance sensors.
+// From the tick the truth enters the stop zone (the monitor's own judgement
+// on the true person) to the first zero command at the robot: at most one
+// control period plus the camera's latency, and one more period (the first
+// frame that shows the person there is exposed on the tick after).
+// Measured: the same tick (the tracked walker is predicted across the
+// latency). A person who starts walking inside the corridor is slower to
+// stop for: 0.23 s, the tracker's velocity catching up (start (2.3, 0.3),
+// 8 s standing, then 0.6 m/s up the room; still untouched, 0.21 m).
+TEST(MoverPush, EmbeddedSceneWithTheCameraTheStopComesWithinAControlPeriodPlusTheLatency) {
+  Scene scene = loadScene(std::filesystem::path(CP_SOURCE_DIR) / "data" / "scene.yaml");
+  ASSERT_EQ(scene.sim.sensing, "vision");
+  scene.sim.movers = {person({2.3, 4.0}, 0.0, {{{2.3, 0.3}, 0.3, 0.0}})};
+  const auto out = std::filesystem::path(CP_BINARY_DIR) / "test_out" / "mover_push_vision_timing";
+  std::filesystem::create_directories(out);
+  struct Timing : SessionObserver {
+    robot_io::CollisionMonitorParams p;
+    double robot_radius = 0.23, object_radius = 0.195;
+    const Corridor* corridor = nullptr;
+    Corridor planned;
+    double t_zone = -1.0, t_zero = -1.0, min_gap = kInf;
+    void onPlan(const PlanInfo& plan) override {
+      planned = plan.corridor;
+      corridor = &planned;
+    }
+    void onTick(const TickRecord& t) override {
+      const TickState& st = t.state;
+      if (!st.true_robot || !st.true_object) return;
+      for (const MovingObstacle& m : st.true_movers)
+        min_gap = std::min({min_gap, (m.position - st.true_robot->position()).norm() - robot_radius - m.radius,
+                            (m.position - *st.true_object).norm() - object_radius - m.radius});
+      if (!t.out || t_zero >= 0) return;
+      MoverPicture truth;
+      truth.movers = st.true_movers;
+      robot_io::MonitorInput in;
+      in.now = st.t;
+      in.robot = *st.true_robot;
+      in.robot_radius = robot_radius;
+      in.cmd = t.out->cmd;
+      in.object_known = true;
+      in.object = *st.true_object;
+      in.object_radius = object_radius;
+      in.corridor = corridor;
+      in.movers = &truth;
+      if (t_zone < 0 && robot_io::checkCollision(in, p).verdict == robot_io::MonitorVerdict::Stop) t_zone = st.t;
+      if (t_zone >= 0 && t.sent.isZero()) t_zero = st.t;
+    }
+  } timing;
+  timing.p = scene.monitor;
+  timing.robot_radius = scene.robot_radius;
+  struct Last : SessionObserver {
+    SessionResult r;
+    void onEnd(const SessionResult& res) override { r = res; }
+  } last;
+  SimRunOptions opts;
+  opts.run.headless = true;
+  opts.run.overlay_video = false;
+  opts.run.observers = {&last, &timing};
+  const int code = runSimulatedPush(scene, opts, out);
+  const double dt = 1.0 / scene.sim.control_rate, latency = scene.camera.latency;
+  std::printf("[measured] embedded scene, vision, person crossing: exit %d, %s after %.1f s, stopped %.1f s, truth in "
+              "the stop zone at t=%.3f s, zero at the robot at t=%.3f s (%.3f s later; bound %.3f s), closest %.3f m\n",
+              code, last.r.reason.c_str(), last.r.time_s, last.r.time_stopped_s, timing.t_zone, timing.t_zero,
+              timing.t_zero - timing.t_zone, 2 * dt + latency, timing.min_gap);
+  EXPECT_EQ(code, 0);
+  ASSERT_GE(timing.t_zone, 0.0) << "the person never came into the stop zone";
+  ASSERT_GE(timing.t_zero, 0.0);
+  EXPECT_LE(timing.t_zero - timing.t_zone, 2 * dt + latency + 1e-9);
+  EXPECT_GT(timing.min_gap, 0.0) << "the person was touched";
+}

@@ -52,6 +52,7 @@ struct TickState {
   StageTimes times;
   std::optional<Pose2> true_robot;   ///< simulation only
   std::optional<Vec2> true_object;   ///< simulation only
+  std::vector<MovingObstacle> true_movers;  ///< simulation only: the movers as they are, stamped now
 };
 
 /// What perception did over a push (summary.json "perception"): the frames
