@@ -62,6 +62,16 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 
 }  // namespace
 
+std::string nearestName(const std::string& key, const std::vector<std::string>& known) {
+  std::string hint;
+  std::size_t best = 3;
+  for (const std::string& k : known) {
+    const std::size_t d = editDistance(key, k);
+    if (d < best) best = d, hint = k;
+  }
+  return hint;
+}
+
 void YamlReader::rejectUnreadKeys() const {
   // Walks the mappings depth first; lists are entered element by element
   // ("tags.anchors[0].x"). A key counts as read when a loader asked for it;
@@ -79,16 +89,15 @@ void YamlReader::rejectUnreadKeys() const {
       const std::string key = kv.first.as<std::string>();
       const std::string name = base.empty() ? key : base + "." + key;
       if (!read_->count(name)) {
-        std::string hint;
-        std::size_t best = 3;
+        std::vector<std::string> level_keys;
         const std::string level = base.empty() ? "" : base + ".";
         for (const std::string& r : *read_) {
           if (r.rfind(level, 0) != 0) continue;
           const std::string rest = r.substr(level.size());
           if (rest.empty() || rest.find_first_of(".[") != std::string::npos) continue;
-          const std::size_t d = editDistance(key, rest);
-          if (d < best) best = d, hint = rest;
+          level_keys.push_back(rest);
         }
+        const std::string hint = nearestName(key, level_keys);
         throw InputError(file_ + ": " + name + ": unknown key" +
                          (hint.empty() ? std::string() : " (did you mean '" + hint + "'?)"));
       }

@@ -8,7 +8,7 @@ using P = MoverVisionParams;
 
 std::vector<MoverParamDecl> declare() {
   return {
-      {"enabled", nullptr, 0, 1, "", "false: the overhead camera finds no movers (the distance sensors still do)", &P::enabled},
+      {"enabled", &P::enabled, 0, 1, "", "false: the overhead camera finds no movers (the distance sensors still do)"},
       {"cell", &P::cell, 0.005, 0.1, "m", "floor raster cell the foreground is sampled on"},
       {"range", &P::range, 0.5, 30, "m", "searched at most this far from the camera's nadir"},
       {"threshold", &P::threshold, 1, 254, "grey", "foreground: a colour channel differs from the background by more"},

@@ -177,6 +177,8 @@ bool knownAlgorithm(const std::string& name) {
   return std::find(kAlgorithms.begin(), kAlgorithms.end(), name) != kAlgorithms.end();
 }
 
+std::vector<std::string> algorithmNames() { return {kAlgorithms.begin(), kAlgorithms.end()}; }
+
 std::string knownAlgorithms() {
   std::string s;
   for (const char* a : kAlgorithms) s += (s.empty() ? "" : ", ") + std::string(a);

@@ -27,6 +27,8 @@ struct OmplQuery {
 bool knownAlgorithm(const std::string& name);
 /// "rrtconnect, rrtstar, ..." for messages.
 std::string knownAlgorithms();
+/// The same names, for planner.algorithm's declaration.
+std::vector<std::string> algorithmNames();
 
 /// Solves, then removes redundant vertices and shortcuts (OMPL's
 /// PathSimplifier, fixed step counts: deterministic for a seed); the

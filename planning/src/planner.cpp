@@ -11,6 +11,7 @@
 #include "ompl_setup.hpp"
 #include "planning/grid_search.hpp"
 #include "planning/path_postprocess.hpp"
+#include "planning/planner_config.hpp"
 
 namespace cp::planning {
 
@@ -23,20 +24,11 @@ std::string fmtPoint(const cp::Vec2& p) {
   return s.str();
 }
 
+/// The object's radius of a plan or replan call: > 0 and finite.
 void requireIn(const std::string& name, double v, double lo, bool lo_open) {
   if (!std::isfinite(v) || (lo_open ? !(v > lo) : !(v >= lo)))
     throw InputError("planner." + name + " must be " + (lo_open ? "> " : ">= ") + std::to_string(lo) +
                      " (got " + std::to_string(v) + ")");
-}
-
-/// The same with an upper bound: within (lo, hi] or [lo, hi].
-void requireIn(const std::string& name, double v, double lo, bool lo_open, double hi) {
-  requireIn(name, v, lo, lo_open);
-  if (!(v <= hi)) {
-    std::ostringstream s;
-    s << "planner." << name << " must be at most " << hi << " (got " << v << ")";
-    throw InputError(s.str());
-  }
 }
 
 /// The start or goal must lie in the map with the object disc clear.
@@ -64,32 +56,9 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 void PlannerParams::validate() const {
-  if (!detail::knownAlgorithm(algorithm))
-    throw InputError("planner.algorithm: unknown '" + algorithm + "' (one of " + detail::knownAlgorithms() + ")");
-  // Each number's range, declared here once. The upper bounds are far beyond
-  // any use (a planning call of 10 minutes, a 100 m corridor, the map of a
-  // building) and keep a typo such as 1e308 from planning forever.
-  requireIn("time_limit", time_limit, 0.0, true, 600.0);
-  requireIn("clearance_weight", clearance_weight, 0.0, false, 1e3);
-  requireIn("clearance_falloff", clearance_falloff, 0.0, true, 100.0);
-  requireIn("resample_spacing", resample_spacing, 0.0, true, 10.0);
-  requireIn("max_width", max_width, 0.0, false, 100.0);
-  requireIn("length_slack", length_slack, 0.0, false, 100.0);
-  requireIn("collision_margin", collision_margin, 0.0, false, 10.0);
-  requireIn("replan_time_limit", replan_time_limit, 0.0, true, 600.0);
-  requireIn("max_escape_distance", max_escape_distance, 0.0, false, 100.0);
-  requireIn("clearance_tolerance", clearance_tolerance, 0.0, true, 10.0);
-  requireIn("tighten_spacing", tighten_spacing, 0.0, true, 10.0);
-  if (smoothing_steps > 1000)
-    throw InputError("planner.smoothing_steps must be at most 1000 (got " + std::to_string(smoothing_steps) + ")");
-  if (tighten_passes > 1000)
-    throw InputError("planner.tighten_passes must be at most 1000 (got " + std::to_string(tighten_passes) + ")");
-  if (grid_search_cells > 100000000)
-    throw InputError("planner.grid_search_cells must be at most 1e8 (got " + std::to_string(grid_search_cells) + ")");
-  if (tighten_passes < 0)
-    throw InputError("planner.tighten_passes must be >= 0 (got " + std::to_string(tighten_passes) + ")");
-  if (grid_search_cells < 1)
-    throw InputError("planner.grid_search_cells must be >= 1 (got " + std::to_string(grid_search_cells) + ")");
+  // Each number's range and the algorithm's names: the declarations of
+  // planner_config.cpp, which reading a scene checks too.
+  checkDeclared(*this, plannerParamDecls(), "planner");
 }
 
 Planner::Planner(const cp::OccupancyGrid& grid, const PlannerParams& params) : params_(params) {

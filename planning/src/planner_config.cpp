@@ -1,61 +1,61 @@
 #include "planning/planner_config.hpp"
 
-#include <set>
+#include "ompl_setup.hpp"
 
 namespace cp::planning {
 
 namespace {
-void rejectUnknownKeys(const cp::YamlReader& yaml, const std::set<std::string>& known) {
-  if (!yaml.node().IsMap()) {
-    if (yaml.node().IsNull() || !yaml.node().IsDefined()) return;
-    yaml.fail("", "must be a mapping");
-  }
-  for (const auto& kv : yaml.node()) {
-    const std::string key = kv.first.as<std::string>();
-    if (!known.count(key)) yaml.fail(key, "unknown key");
-  }
+
+using P = PlannerParams;
+
+std::vector<PlannerParamDecl> declare() {
+  // The upper bounds are far beyond any use (a planning call of 10 minutes,
+  // a 100 m corridor, the map of a building) and keep a typo such as 1e308
+  // from planning forever.
+  constexpr double kMaxSeed = 18446744073709551615.0;  // 2^64 - 1
+  static const std::vector<std::string> algorithms = detail::algorithmNames();
+  return {
+      {"algorithm", &P::algorithm, 0, 0, "", "OMPL planner (rrtconnect stops at its first solution; the others optimise over the whole time_limit)", &algorithms},
+      {"time_limit", &P::time_limit, 0, 600, "s", "wall-clock budget of a plan (OMPL gets what stage 1 leaves, at least 5 %)", nullptr, true},
+      {"seed", &P::seed, 0, kMaxSeed, "", "OMPL's random numbers: the same seed, map and query give the same path (the scene's default: sim.seed)"},
+      {"clearance_weight", &P::clearance_weight, 0, 1e3, "", "weight of clearance against length in the optimising planners' cost (0: shortest valid path)"},
+      {"clearance_falloff", &P::clearance_falloff, 0, 100, "m", "clearance beyond c_plan by more than this costs nothing", nullptr, true},
+      {"resample_spacing", &P::resample_spacing, 0, 10, "m", "spacing of the output path's points", nullptr, true},
+      {"max_width", &P::max_width, 0, 100, "m", "cap on the corridor width sought (0: uncapped)"},
+      {"length_slack", &P::length_slack, 0, 100, "", "a path may be this much longer than the shortest to gain clearance (0.09: 9 %)"},
+      {"collision_margin", &P::collision_margin, 0, 10, "m", "kept between the object's disc and obstacles"},
+      {"max_iterations", &P::max_iterations, 0, kMaxSeed, "", "iteration cap of the OMPL solve (0: none; with it the optimising planners are deterministic)"},
+      {"smoothing_steps", &P::smoothing_steps, 0, 1000, "", "rounds of B-spline smoothing after shortcutting, each kept only where the clearance stays"},
+      {"lattice_fallback", &P::lattice_fallback, 0, 1, "", "keep stage 1's taut lattice path when it is shorter than OMPL's or OMPL finds none"},
+      {"replan_time_limit", &P::replan_time_limit, 0, 600, "s", "budget of a replan during a push", nullptr, true},
+      {"max_escape_distance", &P::max_escape_distance, 0, 100, "m", "a replan's start too close to an obstacle is moved out up to this far"},
+      {"clearance_tolerance", &P::clearance_tolerance, 0, 10, "m", "precision of stage 1's search for c_plan", nullptr, true},
+      {"grid_search_cells", &P::grid_search_cells, 1, 1e8, "", "stage 1 searches a lattice of at most about this many blocks (bounded time on large maps)"},
+      {"tighten_spacing", &P::tighten_spacing, 0, 10, "m", "the simplified path is pulled taut with points this far apart", nullptr, true},
+      {"tighten_passes", &P::tighten_passes, 0, 1000, "", "times it is pulled taut (0: off)"},
+  };
 }
 
-/// An optional key into `field`, which keeps its default when the key is absent.
-template <typename T>
-void read(const cp::YamlReader& yaml, const std::string& key, T& field) {
-  field = yaml.get<T>(key, field);
-}
 }  // namespace
 
-PlannerParams plannerParamsFromYaml(const cp::YamlReader& y) {
-  rejectUnknownKeys(y, {"algorithm", "time_limit", "seed", "clearance_weight", "clearance_falloff",
-                        "resample_spacing", "max_width", "length_slack", "collision_margin", "max_iterations", "smoothing_steps", "lattice_fallback",
-                        "replan_time_limit", "max_escape_distance", "clearance_tolerance", "grid_search_cells", "tighten_spacing", "tighten_passes"});
-  PlannerParams p;
-  read(y, "algorithm", p.algorithm);
-  read(y, "time_limit", p.time_limit);
-  read(y, "seed", p.seed);
-  read(y, "clearance_weight", p.clearance_weight);
-  read(y, "clearance_falloff", p.clearance_falloff);
-  read(y, "resample_spacing", p.resample_spacing);
-  read(y, "max_width", p.max_width);
-  read(y, "length_slack", p.length_slack);
-  read(y, "collision_margin", p.collision_margin);
-  read(y, "max_iterations", p.max_iterations);
-  read(y, "smoothing_steps", p.smoothing_steps);
-  read(y, "lattice_fallback", p.lattice_fallback);
-  read(y, "replan_time_limit", p.replan_time_limit);
-  read(y, "max_escape_distance", p.max_escape_distance);
-  read(y, "clearance_tolerance", p.clearance_tolerance);
-  read(y, "grid_search_cells", p.grid_search_cells);
-  read(y, "tighten_spacing", p.tighten_spacing);
-  read(y, "tighten_passes", p.tighten_passes);
-  try {
-    p.validate();
-  } catch (const cp::InputError& e) {
-    throw cp::InputError(y.file() + ": " + e.what());
-  }
-  return p;
+const std::vector<PlannerParamDecl>& plannerParamDecls() {
+  static const std::vector<PlannerParamDecl> decls = declare();
+  return decls;
 }
 
+std::string plannerParamsMarkdownTable() { return declaredMarkdownTable(plannerParamDecls()); }
+
+PlannerParams plannerParamsFromYaml(const cp::YamlReader& y) { return readDeclared(y, plannerParamDecls()); }
+
 CorridorOptions corridorOptionsFromYaml(const cp::YamlReader& y) {
-  rejectUnknownKeys(y, {"mode", "max_width"});
+  const YAML::Node& n = y.node();
+  if (n && n.IsMap())
+    for (const auto& kv : n) {
+      const std::string key = kv.first.as<std::string>();
+      if (key == "mode" || key == "max_width") continue;
+      const std::string hint = nearestName(key, {"mode", "max_width"});
+      y.fail(key, "unknown key" + (hint.empty() ? std::string() : " (did you mean '" + hint + "'?)"));
+    }
   CorridorOptions o;
   if (y.has("mode")) o.mode = parseWidthMode(y.get<std::string>("mode"), y.where("mode"));
   // m; 0 = uncapped. 100 m is no corridor a room or a building holds.

@@ -14,7 +14,7 @@ std::vector<MonitorParamDecl> declare() {
   // the loop acts on it within a 1/30 s tick, so 0.15 s of latency covers
   // both with room for perception's time.
   return {
-      {"enabled", nullptr, 0, 1, "", "false: the monitor is off (the push ignores movers)", &P::enabled},
+      {"enabled", &P::enabled, 0, 1, "", "false: the monitor is off (the push ignores movers)"},
       {"horizon", &P::horizon, 0.1, 10, "s", "the swept areas and the movers are predicted this far ahead"},
       {"latency", &P::latency, 0, 2, "s", "from a mover's exposure to the command at the robot (the stop zone grows by v x latency)"},
       {"stop_margin", &P::stop_margin, 0, 2, "m", "gap kept to a mover beyond the stopping distance"},

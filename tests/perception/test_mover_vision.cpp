@@ -171,7 +171,7 @@ TEST(MoverDetector, ALearnedBackgroundShowsNoGhostOfTheRobotOrTheObjectWhereThey
 
 TEST(MoverParams, DeclaredRangesAreEnforcedAndTheFormatsTableIsTheDeclarations) {
   for (const MoverParamDecl& d : moverParamDecls()) {
-    if (!d.number) continue;
+    if (!std::holds_alternative<double MoverVisionParams::*>(d.member)) continue;
     YAML::Node n;
     n[d.key] = d.hi + 1.0;
     try {

@@ -256,7 +256,8 @@ TEST(CollisionMonitorParams, DefaultsAndEveryDeclaredBoundEnforced) {
   EXPECT_EQ(defaults.stuck_timeout, CollisionMonitorParams{}.stuck_timeout);
   EXPECT_TRUE(defaults.enabled);
   for (const MonitorParamDecl& d : monitorParamDecls()) {
-    if (!d.number) continue;
+    const auto* number = std::get_if<double CollisionMonitorParams::*>(&d.member);
+    if (!number) continue;
     for (double bad : {d.lo - 1.0, d.hi * 2.0 + 1.0}) {
       YAML::Node n;
       n[d.key] = bad;
@@ -269,7 +270,7 @@ TEST(CollisionMonitorParams, DefaultsAndEveryDeclaredBoundEnforced) {
     }
     YAML::Node ok;
     ok[d.key] = 0.5 * (d.lo + d.hi);
-    EXPECT_DOUBLE_EQ(loadCollisionMonitorParams(cp::YamlReader(ok, "scene.yaml")).*d.number, 0.5 * (d.lo + d.hi));
+    EXPECT_DOUBLE_EQ(loadCollisionMonitorParams(cp::YamlReader(ok, "scene.yaml")).**number, 0.5 * (d.lo + d.hi));
   }
   YAML::Node off;
   off["enabled"] = false;

@@ -104,6 +104,10 @@ class YamlReader {
   std::shared_ptr<std::set<std::string>> read_ = std::make_shared<std::set<std::string>>();
 };
 
+/// The name of `known` nearest to `key` (at most two edits away), or "" when
+/// none is: the hint of an unknown key ("did you mean 'max_speed'?").
+std::string nearestName(const std::string& key, const std::vector<std::string>& known);
+
 /// Throws InputError "<where>: <what> must be > 0 (got v)" unless v > 0 and finite.
 double requirePositive(double v, const std::string& where);
 

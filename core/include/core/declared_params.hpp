@@ -1,11 +1,16 @@
 #pragma once
 // A parameter struct's keys declared once: name, range, unit and a one-line
-// description beside the member they set. Reading a YAML section and the
-// docs table both come from the one declaration list (a test compares the
-// table with docs/formats.md), so a default or a range is written once.
-// The struct's member initialisers are the defaults.
+// description beside the member they set. Reading a YAML section (unknown
+// keys refused with the nearest declared one as a hint, values outside
+// their range refused naming file, key and value) and the docs table both
+// come from the one declaration list (a test compares the table with
+// docs/formats.md), so a default or a range is written once. The struct's
+// member initialisers are the defaults.
 #include <charconv>
+#include <cstdint>
 #include <string>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 #include "core/angles.hpp"
@@ -15,30 +20,23 @@ namespace cp {
 
 template <class Params>
 struct ParamDecl {
+  /// The member a key sets: a number (double, float, int, unsigned,
+  /// uint64), a flag or a string (one of `choices`).
+  using Member = std::variant<double Params::*, float Params::*, int Params::*, unsigned Params::*,
+                              std::uint64_t Params::*, bool Params::*, std::string Params::*>;
   const char* key = "";
-  double Params::*number = nullptr;  ///< the numeric member; null for a flag
-  double lo = 0.0, hi = 0.0;         ///< a number must lie in [lo, hi]
+  Member member{};
+  double lo = 0.0, hi = 0.0;  ///< a number must lie in [lo, hi] ((lo, hi] with open_lo)
   const char* unit = "";
   const char* description = "";
-  bool Params::*flag = nullptr;      ///< the boolean member, when `number` is null
+  /// A string's allowed values (null: any). A pointer to a list that lives
+  /// as long as the declarations (GCC 12 fails on a list member here).
+  const std::vector<std::string>* choices = nullptr;
+  bool open_lo = false;                ///< lo itself is refused (a timeout of 0 s)
 };
 
-/// Each declared key of `section` (an empty reader: the defaults) over the
-/// struct's defaults. Throws cp::InputError naming the file, the key and the
-/// value when a number lies outside its range or a flag is not a boolean.
-template <class Params>
-Params readDeclared(const YamlReader& section, const std::vector<ParamDecl<Params>>& decls) {
-  Params p;
-  for (const ParamDecl<Params>& d : decls) {
-    if (d.number)
-      p.*d.number = section.number(d.key, p.*d.number, d.lo, d.hi);
-    else if (d.flag)
-      p.*d.flag = section.get<bool>(d.key, p.*d.flag);
-  }
-  return p;
-}
-
-/// A declared number as the docs write it (pi and pi/3 by name).
+/// A declared number as the docs write it (pi and pi/3 by name; a float
+/// member's default as the float it is: 0.8, not 0.800000011920929).
 inline std::string declaredNumberText(double v) {
   if (v == kPi) return "pi";
   if (v == kPi / 3.0) return "pi/3";
@@ -46,20 +44,140 @@ inline std::string declaredNumberText(double v) {
   const auto end = std::to_chars(text, text + sizeof text, v).ptr;
   return std::string(text, end);
 }
+inline std::string declaredNumberText(float v) {
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof text, v).ptr;
+  return std::string(text, end);
+}
+
+namespace declared_detail {
+
+template <class T>
+constexpr bool kIsNumber = std::is_arithmetic_v<T> && !std::is_same_v<T, bool>;
+
+inline std::string joined(const std::vector<std::string>& names, const char* sep) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : sep) + n;
+  return out;
+}
+
+/// Why `v` does not fit the declaration's range ("" when it does; NaN never does).
+template <class Params>
+std::string rangeViolation(const ParamDecl<Params>& d, double v) {
+  if (v >= d.lo && v <= d.hi && !(d.open_lo && v == d.lo)) return "";
+  return "must be in " + std::string(d.open_lo ? "(" : "[") + declaredNumberText(d.lo) + ", " +
+         declaredNumberText(d.hi) + "] (got " + declaredNumberText(v) + ")";
+}
+
+template <class Params>
+std::string choiceViolation(const ParamDecl<Params>& d, const std::string& v) {
+  if (!d.choices) return "";
+  for (const std::string& c : *d.choices)
+    if (c == v) return "";
+  return "must be one of " + joined(*d.choices, ", ") + " (got '" + v + "')";
+}
+
+template <class Params>
+void readOne(const YamlReader& section, const ParamDecl<Params>& d, Params& p) {
+  std::visit(
+      [&](auto member) {
+        using T = std::remove_cv_t<std::remove_reference_t<decltype(p.*member)>>;
+        if (!member || !section.has(d.key)) return;
+        if constexpr (kIsNumber<T>) {
+          // Integers are read as integers (2.5 for a count is refused).
+          const double v = std::is_floating_point_v<T> ? section.get<double>(d.key)
+                                                       : static_cast<double>(section.get<T>(d.key));
+          if (const std::string why = rangeViolation(d, v); !why.empty()) section.fail(d.key, why);
+          p.*member = static_cast<T>(v);
+        } else if constexpr (std::is_same_v<T, bool>) {
+          p.*member = section.get<bool>(d.key);
+        } else {
+          const std::string v = section.get<std::string>(d.key);
+          if (const std::string why = choiceViolation(d, v); !why.empty()) section.fail(d.key, why);
+          p.*member = v;
+        }
+      },
+      d.member);
+}
+
+}  // namespace declared_detail
+
+/// Throws cp::InputError naming the file and the key for a key of `section`
+/// no declaration has, with the nearest declared key as a hint
+/// ("scene.yaml: planner.time_limt: unknown key (did you mean 'time_limit'?)").
+template <class Params>
+void rejectUndeclaredKeys(const YamlReader& section, const std::vector<ParamDecl<Params>>& decls) {
+  const YAML::Node& n = section.node();
+  if (!n || !n.IsMap()) return;
+  std::vector<std::string> known;
+  for (const ParamDecl<Params>& d : decls) known.emplace_back(d.key);
+  for (const auto& kv : n) {
+    const std::string key = kv.first.as<std::string>();
+    bool found = false;
+    for (const std::string& k : known) found = found || k == key;
+    if (found) continue;
+    const std::string hint = nearestName(key, known);
+    section.fail(key, "unknown key" + (hint.empty() ? std::string() : " (did you mean '" + hint + "'?)"));
+  }
+}
+
+/// Each declared key of `section` over `start` (the struct's defaults unless
+/// given). Throws cp::InputError naming the file, the key and the value for
+/// an undeclared key, a number outside its range, a flag that is not a
+/// boolean or a string that is not one of its choices.
+template <class Params>
+Params readDeclared(const YamlReader& section, const std::vector<ParamDecl<Params>>& decls, Params start = Params{}) {
+  rejectUndeclaredKeys(section, decls);
+  for (const ParamDecl<Params>& d : decls) declared_detail::readOne(section, d, start);
+  return start;
+}
+
+/// A struct built in code (not read) checked against the same declarations:
+/// throws cp::InputError "<section>.<key>: must be in [lo, hi] (got v)" for
+/// the first number outside its range or string not among its choices.
+template <class Params>
+void checkDeclared(const Params& p, const std::vector<ParamDecl<Params>>& decls, const std::string& section) {
+  for (const ParamDecl<Params>& d : decls) {
+    std::string why;
+    std::visit(
+        [&](auto member) {
+          using T = std::remove_cv_t<std::remove_reference_t<decltype(p.*member)>>;
+          if (!member) return;
+          if constexpr (declared_detail::kIsNumber<T>)
+            why = declared_detail::rangeViolation(d, static_cast<double>(p.*member));
+          else if constexpr (std::is_same_v<T, std::string>)
+            why = declared_detail::choiceViolation(d, p.*member);
+        },
+        d.member);
+    if (!why.empty()) throw InputError(section + "." + d.key + ": " + why);
+  }
+}
 
 /// The Markdown table of every declaration: key, default, range, unit, what.
 template <class Params>
-std::string declaredMarkdownTable(const std::vector<ParamDecl<Params>>& decls) {
-  const Params defaults;
+std::string declaredMarkdownTable(const std::vector<ParamDecl<Params>>& decls, const Params& defaults = Params{}) {
   std::string out = "| key | default | range | unit | what |\n|---|---|---|---|---|\n";
   for (const ParamDecl<Params>& d : decls) {
-    std::string def = "", range = "true / false";
-    if (d.number) {
-      def = declaredNumberText(defaults.*d.number);
-      range = "[" + declaredNumberText(d.lo) + ", " + declaredNumberText(d.hi) + "]";
-    } else if (d.flag) {
-      def = defaults.*d.flag ? "true" : "false";
-    }
+    std::string def, range;
+    std::visit(
+        [&](auto member) {
+          using T = std::remove_cv_t<std::remove_reference_t<decltype(defaults.*member)>>;
+          if (!member) return;
+          if constexpr (declared_detail::kIsNumber<T>) {
+            if constexpr (std::is_same_v<T, float>)
+              def = declaredNumberText(defaults.*member);
+            else
+              def = declaredNumberText(static_cast<double>(defaults.*member));
+            range = (d.open_lo ? "(" : "[") + declaredNumberText(d.lo) + ", " + declaredNumberText(d.hi) + "]";
+          } else if constexpr (std::is_same_v<T, bool>) {
+            def = defaults.*member ? "true" : "false";
+            range = "true / false";
+          } else {
+            def = defaults.*member;
+            range = d.choices ? declared_detail::joined(*d.choices, " / ") : "";
+          }
+        },
+        d.member);
     out += std::string("| `") + d.key + "` | " + def + " | " + range + " | " + d.unit + " | " + d.description + " |\n";
   }
   return out;
