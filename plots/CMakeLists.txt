@@ -24,6 +24,7 @@ add_library(plots
   src/success_rate_chart.cpp
   src/efficiency_chart.cpp
   src/heat_map.cpp
-  src/binned_rate_chart.cpp)
+  src/binned_rate_chart.cpp
+  src/room_figure.cpp)
 target_include_directories(plots PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(plots PUBLIC core PRIVATE control PkgConfig::PLPLOTCXX Threads::Threads cp_warnings)

@@ -44,7 +44,12 @@ struct ObjectOutcome {
   Vec2 goal = Vec2::Zero();    ///< the last goal it was pushed to
   Vec2 final_position = Vec2::Zero();
   bool corridor_violated = false;
+  /// Its pushes whose robot or object disc reached into a wall, a column
+  /// or the divider (static_contact.hpp).
+  int static_violations = 0;
   std::string reason;          ///< why it was not delivered
+  /// Where it was seen during its pushes (tidy_tracks.hpp; NaN between pushes).
+  std::vector<Vec2> track;
 };
 
 struct TidyResult {
@@ -52,11 +57,19 @@ struct TidyResult {
   int delivered = 0;
   double time_s = 0.0;         ///< s of simulated time, the whole run
   double robot_path_m = 0.0;
+  /// Where the robot was seen during the pushes (NaN between pushes).
+  std::vector<Vec2> robot_track;
   double robot_mass_kg = 0.0;
   /// m0 l0 / (m0 l0 + sum_i m_i l_i): robot mass x path over that plus
   /// every object's mass x path (1: nothing moved but the robot).
   double effort = 1.0;
   bool corridor_violated = false;
+  /// Pushes whose robot or object disc reached into a static obstacle (a
+  /// wall, a column, the divider; static_contact.hpp), and pushes the judge
+  /// found violated without that (a disc only past the corridor's edge in
+  /// open floor, or against another object).
+  int static_violations = 0, edge_violations = 0;
+  int backouts = 0;            ///< times the robot backed out of a wedge (robot_backout.hpp)
   bool runtime_fault = false;
   std::string fault;
   bool stopped_by_operator = false;
@@ -64,7 +77,7 @@ struct TidyResult {
 
 /// Tidies `room` in the simulator with the scene's robot, controller,
 /// planner, corridor and simulation settings (the scene's own goal and
-/// object are not used). Writes summary.json and tidy.csv into `out_dir`
+/// object are not used). Writes summary.json, tidy.csv and room.png into `out_dir`
 /// (and each push's outputs unless turned off). The robot is stopped when
 /// it returns or throws.
 TidyResult runTidy(const Scene& scene, const TidyRoom& room, const TidyOptions& opts,
