@@ -21,6 +21,7 @@
 #include "pipeline/tidy_obstacles.hpp"
 #include "pipeline/tidy_order.hpp"
 #include "pipeline/tidy_outputs.hpp"
+#include "pipeline/tidy_sensing.hpp"
 #include "planning/errors.hpp"
 #include "robot_io/safety_layer.hpp"
 #include "robot_io/stop_guard.hpp"
@@ -51,14 +52,14 @@ std::string folderName(int k, const std::string& name) {
 class Tidy {
  public:
   Tidy(const Scene& scene, const TidyRoom& room, const TidyOptions& opts, const std::filesystem::path& out)
-      : scene_(scene), room_(room), opts_(opts), out_(out), rng_(scene.sim.seed + 0x7469647955ULL) {
-    sensing_ = opts.sensing.empty() ? scene.sim.sensing : opts.sensing;
-    if (sensing_ != "noisy" && sensing_ != "perfect")
-      throw InputError("--sensing: tidy simulates noisy or perfect sensing (got '" + sensing_ + "')");
+      : scene_(scene), room_(room), opts_(opts), out_(out) {
+    const std::string sensing = opts.sensing.empty() ? scene.sim.sensing : opts.sensing;
+    checkTidySensing(sensing);
     for (std::size_t i = 0; i < room.objects.size(); ++i)
       if (!room.objects[i].goal && !room.receptacle)
         throw InputError("tidy: object '" + room.objects[i].name + "' has no goal and the room no receptacle");
     world_ = makeTidyWorld(room, scene.sim.world, scene.sim.seed);
+    sensing_ = makeTidySensing(sensing, scene, room, *world_);
     const std::size_t n = room.objects.size();
     status_.assign(n, Status::Pending);
     clearings_.assign(n, 0);
@@ -101,16 +102,8 @@ class Tidy {
   }
 
  private:
-  // Where object j lies as the room is looked at again (its true centre
-  // plus the sensing model's noise).
-  Vec2 sensed(int j) {
-    Vec2 p = world_->objectCentre(j);
-    if (sensing_ == "noisy") {
-      const double s = scene_.sim.noise.position_sigma;
-      p += Vec2(rng_.normal(s), rng_.normal(s));
-    }
-    return p;
-  }
+  // Where object j lies as the room is looked at again (tidy_sensing.hpp).
+  Vec2 sensed(int j) { return sensing_->sensed(j); }
 
   std::optional<Vec2> goalOf(int i, const Vec2& at) const {
     const TidyObject& o = room_.objects[static_cast<std::size_t>(i)];
@@ -257,28 +250,7 @@ class Tidy {
       control.stop_requested = [] { return robot_io::StopGuard::stopRequested(); };
       session.setControl(control);
     }
-    const double dt = 1.0 / scene_.sim.control_rate;
-    std::unique_ptr<sim::SensingModel> model =
-        sensing_ == "perfect" ? sim::makePerfectSensing()
-                              : sim::makeNoisySensing(scene_.sim.noise, scene_.sim.seed + 1000003ULL * (k + 1));
-    SimStateSource sim_source(*world_, dt, std::move(model));
-    // The other objects where the sensing model would see them (true centre
-    // plus its noise): the distance sensors' readings ending on one are
-    // dropped (room_range_filter.hpp).
-    RoomRangeFilter source(
-        sim_source,
-        [this, i] {
-          std::vector<MovingObstacle> discs;
-          for (int j = 0; j < world_->objectCount(); ++j)
-            if (j != i && !world_->objectRemoved(j)) {
-              MovingObstacle m;
-              m.position = sensed(j);
-              m.radius = world_->objectRadius(j);
-              discs.push_back(m);
-            }
-          return discs;
-        },
-        scene_.robot_radius, scene_.monitor.object_tolerance);
+    StateSource& source = sensing_->pushSource(k, i);
     travel(source, safety, *blocked, i, at, plan->plan->path, skill.v_max);
     const SessionResult r = session.run(source);
     out.push_time_s += r.time_s;
@@ -441,8 +413,8 @@ class Tidy {
   const TidyRoom& room_;
   TidyOptions opts_;
   std::filesystem::path out_;
-  std::string sensing_;
   std::unique_ptr<sim::World> world_;
+  std::unique_ptr<TidySensing> sensing_;  // after world_: it refers to the world
   static constexpr int kMostClearings = 2;  // ways cleared per object before it is skipped
   std::vector<Status> status_;
   std::vector<int> clearings_;
@@ -450,7 +422,6 @@ class Tidy {
   std::vector<Vec2> slots_;
   std::vector<bool> slot_taken_;
   Vec2 room_centre_ = Vec2::Zero();
-  sim::Rng rng_;
   TidyResult result_;
 };
 
