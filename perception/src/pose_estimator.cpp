@@ -56,6 +56,7 @@ OverheadObservation OverheadPoseEstimator::estimate(const std::vector<TagDetecti
           (!obs.object_seen || fix.decision_margin > obs.object_tag.decision_margin)) {
         obs.object_seen = true;
         obs.object_tag = fix;
+        obs.object_yaw = layout_.object.bodyPoseFromTag(fix.tag_centre, fix.tag_yaw).yaw;
       }
     } else if (layout_.findAnchor(d.id)) {
       obs.anchors_seen.push_back(d.id);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/angles.hpp"
 #include "perception/robot_silhouette.hpp"
 
 namespace cp::perception {
@@ -21,7 +22,10 @@ void StateEstimator::addObservation(const OverheadObservation& obs) {
     const cp::Vec2 centre = have_footprint_
                                 ? footprint_.centreFromTag(obs.object_tag.tag_centre, obs.object_tag.tag_yaw)
                                 : obs.object_tag.tag_centre;
-    if (addObjectFix(obs.stamp, centre) != FixResult::RejectedOutlier) tag_offset_ = obs.object_tag.tag_centre - centre;
+    if (addObjectFix(obs.stamp, centre) != FixResult::RejectedOutlier) {
+      tag_offset_ = obs.object_tag.tag_centre - centre;
+      noteObjectYaw(obs.stamp, obs.object_yaw);
+    }
   }
 }
 
@@ -29,6 +33,13 @@ FixResult StateEstimator::addObjectFix(double stamp, const cp::Vec2& centre, dou
   const FixResult r = object_.addFix(stamp, centre, sigma);
   if (r == FixResult::Accepted || r == FixResult::Initialised || r == FixResult::Reinitialised) noteObjectFix(stamp);
   return r;
+}
+
+void StateEstimator::noteObjectYaw(double stamp, double yaw) {
+  // Frames may arrive out of order (two cameras, each with its latency).
+  if (std::isfinite(yaw_) && stamp < yaw_stamp_) return;
+  yaw_ = cp::wrapAngle(yaw);
+  yaw_stamp_ = stamp;
 }
 
 void StateEstimator::noteObjectFix(double stamp) {
@@ -75,7 +86,9 @@ void StateEstimator::addObservation(const OnboardObservation& obs) {
   // a late frame places the object where the robot was when it was taken.
   const RobotEstimate r = robot_.estimateAt(obs.stamp);
   if (!r.valid) return;
-  addObjectFix(obs.stamp, r.pose.transformToWorld(obs.object.position()), grow(p_.onboard.object_sigma, obs.object_range));
+  if (addObjectFix(obs.stamp, r.pose.transformToWorld(obs.object.position()),
+                   grow(p_.onboard.object_sigma, obs.object_range)) != FixResult::RejectedOutlier)
+    noteObjectYaw(obs.stamp, r.pose.yaw + obs.object.yaw);
 }
 
 void StateEstimator::setOverheadView(const Eigen::Vector3d& camera, double robot_height, const TagMount& object_tag) {
@@ -135,6 +148,10 @@ PerceptionState StateEstimator::state(double now) const {
     s.object_hidden_by_robot = hidden(s.object.position) || hidden(tracked);
   }
   s.object_radius = radius_;
+  if (std::isfinite(yaw_)) {
+    s.object_yaw = yaw_;
+    s.object_yaw_age = std::max(0.0, now - yaw_stamp_);
+  }
   s.radius_from_image = have_footprint_;
   s.radius_note = radius_note_;
   return s;

@@ -21,6 +21,7 @@ void SimStateSource::truth(TickState& out) const {
   out.t = world_.time();
   out.true_robot = world_.robotPose();
   out.true_object = world_.objectCentre();
+  out.true_object_yaw = world_.objectPose().yaw;
   out.true_movers.clear();
   const std::vector<sim::MoverState> movers = world_.movers();
   for (std::size_t i = 0; i < movers.size(); ++i)
@@ -70,8 +71,8 @@ bool SimStateSource::next(TickState& out) {
     else out.robot_age += dt_;
     if (obs.object_seen)
       out.object = obs.object, out.object_radius = obs.object_radius, out.object_yaw = obs.object_yaw,
-      out.object_age = now - obs.t;
-    else out.object_age += dt_;
+      out.object_age = out.object_yaw_age = now - obs.t;
+    else out.object_age += dt_, out.object_yaw_age += dt_;
     out.robot_ok = out.robot_age < 1e8;
     out.object_ok = out.object_age < 1e8;
     out.times.estimate_ms = 1e3 * (monotonicNow() - t0);

@@ -248,6 +248,10 @@ void VisionTracker::refresh(double now, TickState& out) const {
   if (ps.object_hidden_by_robot) allowance = std::max(allowance, params_.perception.overhead.max_occlusion);
   out.object_absence_allowance = allowance;
   out.object_radius = params_.configured_object_radius.value_or(ps.object_radius);
+  // The object's yaw from its tag (its body frame is the tag's), with the
+  // age of that tag's last fix.
+  out.object_yaw = ps.object_yaw;
+  out.object_yaw_age = std::isfinite(ps.object_yaw) ? ps.object_yaw_age : 1e9;
   // Each stamped with its frame's capture time: the collision monitor
   // predicts it from there.
   if (mover_tracker_) out.movers.movers = mover_tracker_->movers();

@@ -55,6 +55,9 @@ struct OverheadObservation {
   TagFix robot_tag;
   bool object_seen = false;
   TagFix object_tag;     ///< the object's position is its bounding-circle centre, see ObjectFootprint
+  /// rad: the object's yaw, its tag's top direction less the mount's
+  /// yaw_offset (an unknown object's body frame is its tag's).
+  double object_yaw = 0;
   std::vector<int> anchors_seen;
 };
 

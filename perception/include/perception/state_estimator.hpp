@@ -4,6 +4,7 @@
 // that a consumer can refuse stale input. Feed it camera observations and
 // odometry as they arrive, each with its own stamp; ask for the state at the
 // control tick's time.
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -63,6 +64,11 @@ struct PerceptionState {
   RobotEstimate robot;
   ObjectEstimate object;
   double object_radius = 0;
+  /// rad: the object's yaw at its last yaw fix (an overhead frame's top tag,
+  /// an onboard frame's face or top tag), NaN before the first; not
+  /// predicted between fixes (a pushed object turns little per frame).
+  double object_yaw = std::numeric_limits<double>::quiet_NaN();
+  double object_yaw_age = std::numeric_limits<double>::infinity();  ///< s since that fix
   bool radius_from_image = false;
   std::string radius_note;  ///< where the radius came from, or why the image's was not used
   /// The overhead camera cannot see the object's tag where the estimate
@@ -112,6 +118,8 @@ class StateEstimator {
 
  private:
   void noteObjectFix(double stamp);
+  /// A yaw fix of the object (world, rad) taken at `stamp`.
+  void noteObjectYaw(double stamp, double yaw);
   /// `object` moved out of the way of the robot at `robot` (contact distance).
   cp::Vec2 pushedByRobot(const cp::Vec2& object, const cp::Pose2& robot) const;
 
@@ -126,6 +134,8 @@ class StateEstimator {
     double robot_height = 0, tag_height = 0, tag_reach = 0;  ///< tag_reach: its black square's corners' circle
   };
   std::optional<OverheadView> overhead_;
+  double yaw_ = std::numeric_limits<double>::quiet_NaN();  ///< the object's yaw at its last yaw fix
+  double yaw_stamp_ = 0;
   cp::Vec2 tag_offset_ = cp::Vec2::Zero();  ///< world: the object tag's centre minus the object's, at the last overhead fix
   bool have_footprint_ = false;
   ObjectFootprint footprint_;

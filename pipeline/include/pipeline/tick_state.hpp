@@ -40,6 +40,9 @@ struct TickState {
   double object_radius = 0.0;     ///< estimated (or configured) bounding radius
   double object_age = 1e9;        ///< s since the object's last fix
   double object_yaw = kNaN;       ///< rad, the object's yaw where the source measures it (NaN: it does not)
+  /// s since the yaw was measured (vision: the object tag's last fix; the
+  /// yaw is held, not predicted, in between)
+  double object_yaw_age = 1e9;
   /// s: an object fix this old still counts as current (its estimate is
   /// predicted from the last fix and the contact): a camera on the robot
   /// loses the object while the robot relocates around it, the overhead
@@ -52,6 +55,7 @@ struct TickState {
   StageTimes times;
   std::optional<Pose2> true_robot;   ///< simulation only
   std::optional<Vec2> true_object;   ///< simulation only
+  std::optional<double> true_object_yaw;  ///< simulation only: rad, the pushed object's yaw
   std::vector<MovingObstacle> true_movers;  ///< simulation only: the movers as they are, stamped now
 };
 
