@@ -61,6 +61,7 @@ struct OverheadRenderer::Impl {
   RenderScene scene;
   RenderParams params;
   TagBitmap robot_bitmap, object_bitmap;
+  std::vector<TagBitmap> room_bitmaps;  // scene.room_tag_ids' (by object index)
   std::vector<PlacedTag> anchors;  // bitmaps point into anchor_bitmaps
   std::vector<TagBitmap> anchor_bitmaps;
   const OccupancyGrid* map = nullptr;
@@ -79,12 +80,14 @@ struct OverheadRenderer::Impl {
   std::vector<render::MoverSolid> mover_solids;
   std::vector<cv::Rect> mover_boxes;
   // The room's other objects (a world of several; not the pushed one, none
-  // taken away): their solids in their colours, without tags so far.
+  // taken away): their solids in their colours, each with its tag when the
+  // scene names the room's tags.
   struct OtherObject {
     std::vector<Prism> prisms;
     std::vector<Cylinder> cylinders;
     Colour colour{0, 0, 0};
     cv::Rect box;
+    PlacedTag tag;  // no bitmap: none
   };
   std::vector<OtherObject> others;
 
@@ -163,9 +166,17 @@ struct OverheadRenderer::Impl {
       }
     }
     if (which >= 3) {
-      // Another object of the room: its top face or a shaded side (no tag).
-      const Colour base = others[static_cast<std::size_t>(which - 3)].colour;
+      // Another object of the room: its top face (with its tag) or a shaded side.
+      const OtherObject& o = others[static_cast<std::size_t>(which - 3)];
+      const Colour base = o.colour;
       const bool side = best.face == Face::Side;
+      std::uint8_t value;
+      if (!side && o.tag.bitmap != nullptr && o.tag.lookup(best.point.head<2>(), value)) {
+        const float g = static_cast<float>(value ? params.tag_white : params.tag_black);
+        s.key = 2000 + 10 * (which - 3) + 2;
+        s.bgr = {g, g, g};
+        return s;
+      }
       s.key = 2000 + 10 * (which - 3) + (side ? 1 : 0);
       s.bgr = side ? scaled(base, render::sideShade(best.normal)) : base;
       return s;
@@ -256,8 +267,12 @@ struct OverheadRenderer::Impl {
     const double object_height = ot.height > 0.0 ? ot.height : spec.height;
     if (object_height >= C.z()) throw InputError("renderer: the camera must be above the object's top");
     const Vec2 ot_centre = obj.transformToWorld(ot.offset);
-    object_tag = PlacedTag{&object_bitmap, Pose2{ot_centre.x(), ot_centre.y(), obj.yaw + ot.yaw_offset},
-                           ot.size / object_bitmap.width_at_border};
+    const int pushed = world.pushedObject();
+    const TagBitmap& pushed_bitmap = pushed >= 0 && pushed < static_cast<int>(room_bitmaps.size())
+                                         ? room_bitmaps[static_cast<std::size_t>(pushed)]
+                                         : object_bitmap;
+    object_tag = PlacedTag{&pushed_bitmap, Pose2{ot_centre.x(), ot_centre.y(), obj.yaw + ot.yaw_offset},
+                           ot.size / pushed_bitmap.width_at_border};
     render::placeObjectSolids(spec, obj, object_height, object_prisms, object_cylinders);
     const auto& rgb = spec.colour_rgb;
     object_colour = {static_cast<float>(rgb[2]), static_cast<float>(rgb[1]), static_cast<float>(rgb[0])};
@@ -285,6 +300,13 @@ struct OverheadRenderer::Impl {
       const auto& rgb = spec.colour_rgb;
       o.colour = {static_cast<float>(rgb[2]), static_cast<float>(rgb[1]), static_cast<float>(rgb[0])};
       o.box = boxAround(circlePoints(world.objectCentre(i), world.objectRadius(i), height), 3);
+      if (i < static_cast<int>(room_bitmaps.size())) {
+        const RenderTag& ot = scene.object_tag;
+        const Pose2 pose = world.objectPose(i);
+        const Vec2 c = pose.transformToWorld(ot.offset);
+        const TagBitmap& b = room_bitmaps[static_cast<std::size_t>(i)];
+        o.tag = PlacedTag{&b, Pose2{c.x(), c.y(), pose.yaw + ot.yaw_offset}, ot.size / b.width_at_border};
+      }
       others.push_back(std::move(o));
     }
   }
@@ -387,6 +409,7 @@ OverheadRenderer::OverheadRenderer(const CameraIntrinsics& intrinsics, const Eig
   r.robot_bitmap = bitmaps[0];
   r.object_bitmap = bitmaps[1];
   r.anchor_bitmaps.assign(bitmaps.begin() + 2, bitmaps.end());
+  if (!scene.room_tag_ids.empty()) r.room_bitmaps = loadTagBitmaps(scene.family, scene.room_tag_ids);
   for (std::size_t i = 0; i < scene.anchors.size(); ++i) {
     const RenderAnchor& a = scene.anchors[i];
     PlacedTag t;

@@ -73,3 +73,58 @@ TEST(ObjectRendering, EveryObjectIsDrawnWhereItLies) {
   cv::cvtColor(diff, grey, cv::COLOR_BGR2GRAY);
   EXPECT_EQ(cv::countNonZero(grey), 0);
 }
+
+// With the room's tags named (RenderScene::room_tag_ids), every object
+// carries its own tag on its top face, the pushed one's by its index too;
+// an object's tag shows the tag's black and white where before it showed
+// the object's colour only.
+TEST(ObjectRendering, WithTheRoomsTagsEveryObjectCarriesItsOwn) {
+  RenderParams p;
+  p.noise_sigma = 0.0;
+  p.blur_sigma = 0.0;
+  const auto make = [&p](std::vector<int> ids) {
+    RenderScene s;
+    s.room_tag_ids = std::move(ids);
+    return OverheadRenderer(CameraIntrinsics::fromFov(640, 480, 60.0 * kPi / 180.0),
+                            OverheadRenderer::lookDownFrom(0.5, 0.0, 3.0), s, p);
+  };
+  World w(WorldParams{}, box("a", {200, 60, 40}), nullptr, {-0.6, 0.0, 0.0}, {0.0, 0.0, 0.0}, 1);
+  w.addObject(box("b", {40, 60, 200}), {1.2, 0.6, 0.3});
+  OverheadRenderer plain = renderer(), tagged = make({1, 7});
+  const cv::Mat before = plain.render(w), after = tagged.render(w);
+  // The pushed object's tag id 1 is the scene's object tag: the same pixels.
+  const auto disc = [&](const OverheadRenderer& r, const Vec2& c, int radius_px) {
+    cv::Point2d px;
+    r.project(Eigen::Vector3d(c.x(), c.y(), 0.2), px);
+    cv::Mat m(before.size(), CV_8U, cv::Scalar(0));
+    cv::circle(m, cv::Point(cvRound(px.x), cvRound(px.y)), radius_px, cv::Scalar(255), -1);
+    return m;
+  };
+  cv::Mat diff, grey;
+  cv::absdiff(before, after, diff);
+  cv::cvtColor(diff, grey, cv::COLOR_BGR2GRAY);
+  EXPECT_EQ(cv::countNonZero(grey & disc(plain, Vec2(0.0, 0.0), 40)), 0);
+  // b's top round its centre: its colour only before, the tag's greys now.
+  const cv::Mat b_top = disc(plain, Vec2(1.2, 0.6), 12);
+  const auto greys = [&](const cv::Mat& img) {
+    int black = 0, white = 0;
+    for (int y = 0; y < img.rows; ++y)
+      for (int x = 0; x < img.cols; ++x) {
+        if (!b_top.at<std::uint8_t>(y, x)) continue;
+        const cv::Vec3b v = img.at<cv::Vec3b>(y, x);
+        if (v[0] == v[1] && v[1] == v[2]) ++(v[0] < 128 ? black : white);
+      }
+    return std::pair<int, int>(black, white);
+  };
+  EXPECT_EQ(greys(before), std::make_pair(0, 0));
+  const auto [black, white] = greys(after);
+  EXPECT_GT(black, 20);
+  EXPECT_GT(white, 20);
+  // Pushing b: its tag is still id 7 (the same pixels), a's still id 1.
+  w.setPushedObject(1);
+  const cv::Mat swapped = tagged.render(w);
+  cv::absdiff(after, swapped, diff);
+  cv::cvtColor(diff, grey, cv::COLOR_BGR2GRAY);
+  EXPECT_EQ(cv::countNonZero(grey & (disc(plain, Vec2(1.2, 0.6), 12) | disc(plain, Vec2(0.0, 0.0), 12))), 0)
+      << "each object keeps its own tag whichever is pushed";
+}

@@ -54,6 +54,11 @@ struct RenderScene {
   std::string family = "tag36h11";
   RenderTag robot_tag{0, 0.16, 0.30, 0.0, Vec2::Zero()};
   RenderTag object_tag{1, 0.10, 0.0, 0.0, Vec2::Zero()};
+  /// A room of several objects: the tag id of each of the world's objects
+  /// (by index), each drawn as `object_tag` is mounted (size, offset,
+  /// yaw_offset; on its own top face), the pushed one's included. Empty:
+  /// only the pushed object carries a tag, `object_tag`.
+  std::vector<int> room_tag_ids;
   std::vector<RenderAnchor> anchors;
 };
 
