@@ -7,6 +7,7 @@ add_library(control
   src/target_point.cpp
   src/adaptation.cpp
   src/object_response.cpp
+  src/bearing_response.cpp
   src/motion_law.cpp
   src/push_controller.cpp
   src/skill_watchdog.cpp

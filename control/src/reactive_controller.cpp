@@ -73,6 +73,14 @@ void ReactivePushController::reset(const Corridor& corridor, const Vec2& goal) {
   push_ticks_ = 0;
   rotation_.reset(p_.response_memory, p_.response_rotation_prior, p_.response_prior_weight);
   have_prev_motion_ = false;
+  BearingResponseConfig bc;
+  bc.width = p_.response_bearing_width;
+  bc.memory = p_.response_memory;
+  bc.prior_weight = p_.response_prior_weight;
+  bearing_.reset(bc);
+  bearing_goal_ = kNaN;
+  t_bearing_ = 0.0;
+  bearing_learned_ = false;
   body_frame_ = false;
   last_yaw_ = ref_yaw_ = 0.0;
   ready_ = true;
@@ -143,7 +151,7 @@ void ReactivePushController::learn(const Vec2& object, const Vec2& target, doubl
   // [ours] The push line was steered by ref_steer_ off O->T: the object's
   // motion error against O->T is g + ref_steer_.
   // Only from pushes from (nearly) behind: pushed from the side, any object goes off the line.
-  if (p_.response_max_offset <= 0.0 && state_ == PushState::Push &&
+  if (p_.response_max_offset <= 0.0 && !(p_.response_bearing_push && body_frame_) && state_ == PushState::Push &&
       std::abs(angleDiff(alpha_mean, kPi)) <= p_.push_steer_alpha)
     steer_ = steerOffset(steer_, g + ref_steer_, p_.push_steer_gain, p_.push_steer_max);
   gamma_ = g;
@@ -171,6 +179,13 @@ void ReactivePushController::learnResponse(const Vec2& push, const Vec2& moved, 
   const double heading = std::atan2(moved.y(), moved.x());
   const double beta = angleDiff(std::atan2(push.y(), push.x()), heading);
   if (body_frame_) {
+    // The bearing model: where the robot touched it (the line from its
+    // centre to the robot, the reverse of the push, in its frame), where it
+    // went and how far it turned per metre.
+    const Vec2 push_local = frame.rotateToLocal(push);
+    bearing_.observe(std::atan2(-push_local.y(), -push_local.x()), frame.rotateToLocal(moved),
+                     angleDiff(yaw1, yaw0) / moved.norm());
+    bearing_learned_ = true;
     // The rotation: how far the object turned per metre of this step,
     // against the push's angle off the line to the target (the push off
     // the object's centre that turns it).
@@ -183,6 +198,30 @@ void ReactivePushController::learnResponse(const Vec2& push, const Vec2& moved, 
     if (have_prev_motion_) rotation_.observe(beta, axisMisalignment(heading, prev_motion_) / moved.norm());
     prev_motion_ = heading;
   }
+}
+
+double ReactivePushController::bearingSteer(const Vec2& robot, const Vec2& object, const Vec2& ot, double t) {
+  // Chosen again after each learned step and at least every second (the
+  // target moves along the path); in between the bearing stays fixed to the
+  // object's body, so the push line turns with the object.
+  constexpr double kChoosePeriod = 1.0;  // s
+  const double yaw = last_yaw_;
+  if (!std::isfinite(bearing_goal_) || bearing_learned_ || t - t_bearing_ >= kChoosePeriod) {
+    BearingChoiceConfig c;
+    c.max_steer = p_.response_bearing_max;
+    c.lookahead = p_.response_bearing_lookahead;
+    c.future_weight = p_.response_bearing_future_weight;
+    c.explore = p_.response_bearing_explore;
+    c.switch_cost = p_.response_bearing_switch;
+    const Vec2 or_ = robot - object;
+    const double current = or_.norm() > 1e-9 ? wrapAngle(std::atan2(or_.y(), or_.x()) - yaw) : kPi;
+    bearing_goal_ = chooseBearing(bearing_, yaw, ot, current, c).bearing;
+    t_bearing_ = t;
+    bearing_learned_ = false;
+  }
+  // The push from that bearing runs along bearing + pi (world: + the yaw).
+  const double steer = angleDiff(yaw + bearing_goal_ + kPi, std::atan2(ot.y(), ot.x()));
+  return std::clamp(steer, -p_.response_bearing_max, p_.response_bearing_max);
 }
 
 void ReactivePushController::updateFitAnywhere(double t, double remaining) {
@@ -280,6 +319,8 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
       const double beta = rotation_.pushFor(-psi_axis / p_.response_turn_distance, p_.response_turn_max);
       steer_ = body_frame_ ? beta : std::clamp(psi_axis + beta, -kMaxTurnSteer, kMaxTurnSteer);
     }
+    if (p_.response_bearing_push && body_frame_ && state_ != PushState::Approach && isFinite(in.robot))
+      steer_ = bearingSteer(in.robot.position(), o, ot, in.t);
   }
   // [ours] push_steer_gain / response_max_offset: the push line points at T rotated about O.
   if (steer_ != 0.0) t = rotateAbout(t, o, steer_);

@@ -93,6 +93,13 @@ struct SkillParams {
   double response_rotation_prior{};
   double response_memory{};
   double response_prior_weight{};
+  bool response_bearing_push{};
+  double response_bearing_width{};
+  double response_bearing_max{};
+  double response_bearing_lookahead{};
+  double response_bearing_future_weight{};
+  double response_bearing_explore{};
+  double response_bearing_switch{};
   double goal_slowdown_distance{};
   double goal_slowdown_min_speed{};
   double dipole_gain{};

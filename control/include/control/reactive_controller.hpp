@@ -5,6 +5,7 @@
 #include <string>
 
 #include "control/adaptation.hpp"
+#include "control/bearing_response.hpp"
 #include "control/object_response.hpp"
 #include "control/params.hpp"
 #include "control/push_controller.hpp"
@@ -30,6 +31,10 @@ class ReactivePushController : public PushController {
   /// [ours] What the skill learned of the object's response (response_max_offset).
   const ObjectResponse& response() const { return response_; }
   const RotationResponse& rotation() const { return rotation_; }
+  /// [ours] The response keyed by the contact bearing (response_bearing_push), in the object's frame.
+  const BearingResponse& bearingResponse() const { return bearing_; }
+  /// [ours] rad, object frame: the contact bearing chosen (NaN before the first choice).
+  double chosenBearing() const { return bearing_goal_; }
   /// [ours] rad: the frame the response model is held in, the object's last
   /// measured yaw while perception measures it (SkillInput::object_yaw), else
   /// 0 (the world frame). The easy axis in the world: response().axisAngle() + this.
@@ -47,8 +52,11 @@ class ReactivePushController : public PushController {
   void fillAdaptation(SkillOutput& out) const;
   /// [ours] The response model is learned and used (response_max_offset or response_turn_distance).
   bool responseOn() const {
-    return p_.response_max_offset > 0.0 || p_.response_turn_distance > 0.0 || p_.response_rail_gate;
+    return p_.response_max_offset > 0.0 || p_.response_turn_distance > 0.0 || p_.response_rail_gate ||
+           p_.response_bearing_push;
   }
+  /// [ours] response_bearing_push: the push line's rotation off O->T (`ot`) to the bearing chosen.
+  double bearingSteer(const Vec2& robot, const Vec2& object, const Vec2& ot, double t);
   /// [ours] Is the object a rail (the object does not go where it is pushed)?
   /// The response model's verdict with response_rail_gate, else the last pushSlip's.
   bool railLike() const;
@@ -107,6 +115,10 @@ class ReactivePushController : public PushController {
   bool body_frame_ = false;       // [ours] the response model is in the object's frame (its yaw is measured)
   double last_yaw_ = 0.0;         // [ours] rad, the object's last measured yaw
   double ref_yaw_ = 0.0;          // [ours] rad, responseFrameYaw() when the current measurement began
+  BearingResponse bearing_;       // [ours] the response keyed by the contact bearing (response_bearing_push)
+  double bearing_goal_ = kNaN;    // [ours] rad, object frame: the bearing chosen to push from
+  double t_bearing_ = 0.0;        // [ours] s, when it was chosen
+  bool bearing_learned_ = false;  // [ours] a step was learned since (choose again)
 };
 
 }  // namespace cp::control
