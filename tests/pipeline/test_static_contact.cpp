@@ -1,0 +1,78 @@
+// The static-obstacle watch tells a push that grazes a column from one
+// whose disc is only past the corridor's edge in open floor; and a long
+// push that turns is cut into legs at its turn.
+#include <gtest/gtest.h>
+
+#include "core/corridor.hpp"
+#include "pipeline/push_judge.hpp"
+#include "pipeline/push_legs.hpp"
+#include "pipeline/static_contact.hpp"
+
+using namespace cp;
+using namespace cp::pipeline;
+
+namespace {
+
+// A 6 x 4 m floor (0.05 m cells) with a 1 x 1 m column at x 2.5..3.5, y 2.5..3.5.
+OccupancyGrid floorWithColumn() {
+  OccupancyGrid g;
+  g.resolution = 0.05;
+  g.width = 120;
+  g.height = 80;
+  g.origin = Pose2{0.0, 0.0, 0.0};
+  g.cells.assign(static_cast<std::size_t>(g.width) * g.height, 0);
+  for (int cy = 0; cy < g.height; ++cy)
+    for (int cx = 0; cx < g.width; ++cx) {
+      const Vec2 c = g.cellCentre(cx, cy);
+      if (c.x() > 2.5 && c.x() < 3.5 && c.y() > 2.5 && c.y() < 3.5) g.cells[static_cast<std::size_t>(cy) * g.width + cx] = 1;
+    }
+  return g;
+}
+
+constexpr double kRobot = 0.23, kObject = 0.2;
+
+}  // namespace
+
+TEST(StaticContact, AnObjectGrazingAColumnCounts) {
+  StaticContactWatch watch(floorWithColumn(), kRobot, kObject);
+  // The object's disc passes 2 cm into the column's bottom face (y = 2.5).
+  for (double x = 1.0; x <= 4.0; x += 0.05) watch.look(Vec2(x, 1.4), Vec2(x, 2.5 - kObject + 0.02));
+  EXPECT_TRUE(watch.touched());
+  EXPECT_NEAR(watch.deepest(), 0.02, 0.006);
+}
+
+TEST(StaticContact, ADiscPastTheCorridorsEdgeInOpenFloorDoesNot) {
+  // A corridor 0.5 m wide along y = 1.0; the object strays 0.3 m off it,
+  // far from the column: the judge calls it a violation, the watch not.
+  const Corridor corridor(Path({Vec2(0.5, 1.0), Vec2(5.5, 1.0)}), 0.5, kRobot, kObject);
+  PushJudge judge(corridor, kRobot, kObject);
+  StaticContactWatch watch(floorWithColumn(), kRobot, kObject);
+  for (double x = 1.0; x <= 5.0; x += 0.05) {
+    const double off = x > 3.0 ? 0.3 : 0.0;
+    const Vec2 robot(x - 0.45, 1.0 + off), object(x, 1.0 + off);
+    judge.update(robot, object);
+    watch.look(robot, object);
+  }
+  EXPECT_TRUE(judge.violated());
+  EXPECT_FALSE(watch.touched());
+  EXPECT_DOUBLE_EQ(watch.deepest(), 0.0);
+}
+
+TEST(StaticContact, TheRobotAgainstAWallCountsToo) {
+  StaticContactWatch watch(floorWithColumn(), kRobot, kObject);
+  watch.look(Vec2(2.5 - kRobot + 0.015, 3.0), Vec2(1.5, 3.0));  // robot 1.5 cm into the column's left face
+  EXPECT_TRUE(watch.touched());
+}
+
+TEST(PushLegs, AStraightPushIsWholeATurningOneEndsAtItsTurn) {
+  const Path straight = Path({Vec2(0.0, 0.0), Vec2(6.0, 0.0)}).resampled(0.05);
+  EXPECT_FALSE(firstLegEnd(straight, LegParams{}));
+  // An L: 4 m east, then 3 m north: the first leg ends at the corner.
+  const Path ell = Path({Vec2(0.0, 0.0), Vec2(4.0, 0.0), Vec2(4.0, 3.0)}).resampled(0.05);
+  const auto end = firstLegEnd(ell, LegParams{});
+  ASSERT_TRUE(end);
+  EXPECT_LT((ell[*end] - Vec2(4.0, 0.0)).norm(), 0.25);
+  // A turn within the last metre: pushed whole.
+  const Path hook = Path({Vec2(0.0, 0.0), Vec2(4.0, 0.0), Vec2(4.0, 0.6)}).resampled(0.05);
+  EXPECT_FALSE(firstLegEnd(hook, LegParams{}));
+}
