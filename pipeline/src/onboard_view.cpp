@@ -12,7 +12,7 @@ perception::DetectorParams onboardDetector(const perception::PerceptionConfig& p
   d.family = l.family;
   // A webcam's image is small and the anchors across the room are a few
   // tens of pixels wide: search it at full resolution.
-  d.decimate = 1.0;
+  d.decimate = perception::DetectorParams::stillImage().decimate;
   return d;
 }
 }  // namespace

@@ -31,8 +31,8 @@ perception::StateEstimatorParams estimatorParams(const VisionParams& p) {
   e.contact_prediction_after = 0.2;
   return e;
 }
-perception::TrackerParams trackerParams(const perception::TagLayout& layout) {
-  perception::TrackerParams t = perception::TrackerParams::live();
+perception::TrackerParams trackerParams(const VisionParams& p, const perception::TagLayout& layout) {
+  perception::TrackerParams t = perception::liveTrackerParams(p.perception);
   for (auto* d : {&t.roi, &t.full, &t.fine}) d->family = layout.family;
   t.expected_ids = {layout.robot.id, layout.object.id};
   return t;
@@ -56,7 +56,7 @@ VisionTracker::VisionTracker(const perception::TagLayout& layout, const VisionPa
   if (overhead) {
     camera_.emplace(overhead->intrinsics);
     detector_ = std::make_unique<perception::TagDetector>(detectorParams(params, layout));
-    tag_tracker_ = std::make_unique<perception::TagTracker>(trackerParams(layout));
+    tag_tracker_ = std::make_unique<perception::TagTracker>(trackerParams(params, layout));
     screen_ = std::make_unique<perception::DetectionScreen>(layout, *camera_,
                                                             perception::ScreenParams::from(params.perception.pose));
     limits_ = perception::FrameLimits::forDecimation(params.perception.detector.decimate).withCamera(overhead->intrinsics);

@@ -11,16 +11,18 @@
 
 namespace cp::planning::detail {
 
+/// One OMPL solve. The planner fills every field from PlannerParams (whose
+/// members are the declared defaults), so none has a default of its own.
 struct OmplQuery {
   cp::Vec2 start = cp::Vec2::Zero();
   cp::Vec2 goal = cp::Vec2::Zero();
   double min_clearance = 0.0;  ///< validity: field clearance >= this
   std::string algorithm;
-  double time_limit = 1.0;
+  double time_limit = 0.0;
   std::uint64_t max_iterations = 0;  ///< 0 = until time_limit or, for RRTConnect, the first solution
-  std::uint64_t seed = 1;
-  double clearance_weight = 1.0;
-  double clearance_falloff = 0.5;
+  std::uint64_t seed = 0;
+  double clearance_weight = 0.0;
+  double clearance_falloff = 0.0;
 };
 
 /// True for the names makePlanner() knows.

@@ -69,11 +69,12 @@ TEST(DeclaredParams, UndeclaredKeyNamesTheNearestDeclaredOne) {
   const std::string far = errorOf("{zzzzzzzz: 3}");
   EXPECT_NE(far.find("knobs.zzzzzzzz: unknown key"), std::string::npos) << far;
   EXPECT_EQ(far.find("did you mean"), std::string::npos) << far;
+  EXPECT_NE(far.find("(the keys: gain, blur, passes, steps, seed, enabled, mode)"), std::string::npos) << far;
 }
 
 TEST(DeclaredParams, BadValuesNameFileKeyAndValue) {
   EXPECT_NE(errorOf("{gain: 0}").find("scene.yaml: knobs.gain: must be in (0, 1] (got 0)"), std::string::npos);
-  EXPECT_NE(errorOf("{blur: 11}").find("scene.yaml: knobs.blur: must be in [-5, 10] (got 11)"), std::string::npos);
+  EXPECT_NE(errorOf("{blur: 11}").find("scene.yaml: knobs.blur: must be in [-5, 10] px (got 11)"), std::string::npos);
   EXPECT_NE(errorOf("{passes: 11}").find("scene.yaml: knobs.passes: must be in [0, 10] (got 11)"), std::string::npos);
   EXPECT_NE(errorOf("{passes: 2.5}").find("scene.yaml: knobs.passes"), std::string::npos);
   EXPECT_NE(errorOf("{enabled: maybe}").find("scene.yaml: knobs.enabled"), std::string::npos);

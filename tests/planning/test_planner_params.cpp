@@ -37,7 +37,7 @@ TEST(PlannerParams, UnknownKeyNamesTheNearestDeclaredOne) {
 
 TEST(PlannerParams, ValuesOutsideTheirRangeNameFileKeyAndValue) {
   std::string e = errorOf("{time_limit: 0}");
-  EXPECT_NE(e.find("scene.yaml: planner.time_limit: must be in (0, 600] (got 0)"), std::string::npos) << e;
+  EXPECT_NE(e.find("scene.yaml: planner.time_limit: must be in (0, 600] s (got 0)"), std::string::npos) << e;
   e = errorOf("{grid_search_cells: 0}");
   EXPECT_NE(e.find("scene.yaml: planner.grid_search_cells: must be in [1, 1e+08] (got 0)"), std::string::npos) << e;
   e = errorOf("{tighten_passes: 2.5}");

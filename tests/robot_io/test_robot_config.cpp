@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "core/errors.hpp"
+#include "formats_table.hpp"
 #include "robot_io/robot_config.hpp"
 #include "robot_io/safety_layer.hpp"
 
@@ -61,7 +62,7 @@ TEST(RobotConfig, ATypoCannotRemoveTheSpeedCap) {
   const std::string msg = refusal("  max_speed: 1e6\n", &file);
   EXPECT_NE(msg.find(file), std::string::npos) << msg;
   EXPECT_NE(msg.find("robot.max_speed"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("at most 1 m/s"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("robot.max_speed: must be in (0, 1] m/s (got 1e+06)"), std::string::npos) << msg;
   EXPECT_NE(refusal("  max_speed: 1.01\n"), "");
   EXPECT_EQ(refusal("  max_speed: 1.0\n"), "");  // the physical limit itself is allowed
 }
@@ -114,4 +115,24 @@ TEST(SafetyBounds, TheSafetyLayerRefusesLimitsBeyondTheRobot) {
   p.max_angular_speed = SafetyBounds::kMaxAngularSpeed * 1.5;
   EXPECT_THROW(validate(p), cp::InputError);
   EXPECT_NO_THROW(validate(SafetyParams{}));
+}
+
+TEST(RobotConfig, AnUndeclaredRestOrSafetyKeyNamesTheNearestOne) {
+  std::string msg = refusal("  rest: {link_timout: 0.8}\n");
+  EXPECT_NE(msg.find("robot.rest.link_timout: unknown key (did you mean 'link_timeout'?)"), std::string::npos) << msg;
+  msg = refusal("  safety: {stop_on_bumpr: false}\n");
+  EXPECT_NE(msg.find("robot.safety.stop_on_bumpr: unknown key (did you mean 'stop_on_bumper'?)"), std::string::npos) << msg;
+  msg = refusal("  driver: robotino\n");
+  EXPECT_NE(msg.find("robot.driver: must be one of robotino_rest, sim, none (got 'robotino')"), std::string::npos) << msg;
+}
+
+TEST(RobotConfig, EveryDefaultLiesInItsDeclaredRange) {
+  EXPECT_NO_THROW(cp::checkDeclared(RestParams{}, restParamDecls(), "robot.rest"));
+  EXPECT_NO_THROW(cp::checkDeclared(SafetyParams{}, safetyParamDecls(), "robot.safety"));
+}
+
+TEST(RobotConfig, TheFormatsTablesAreTheDeclarations) {
+  cp::test::expectFormatsTable("robot", "robotParamsMarkdownTable_robot", robotParamsMarkdownTable("robot"));
+  cp::test::expectFormatsTable("robot.rest", "robotParamsMarkdownTable_rest", robotParamsMarkdownTable("rest"));
+  cp::test::expectFormatsTable("robot.safety", "robotParamsMarkdownTable_safety", robotParamsMarkdownTable("safety"));
 }

@@ -2,8 +2,11 @@
 // bad values name the file and key.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "core/errors.hpp"
 #include "error_message.hpp"
+#include "formats_table.hpp"
 #include "sim/sim_config.hpp"
 
 using namespace cp;
@@ -40,5 +43,28 @@ TEST(SimConfig, BadValuesAreNamed) {
             std::string::npos);
   EXPECT_NE(errorOf([] { readNoiseParams(reader("{dropout_prob: 2}")); }).find("dropout_prob"), std::string::npos);
   EXPECT_NE(errorOf([] { readRenderParams(reader("{supersampling: 0}")); }).find("sim.supersampling"),
+            std::string::npos);
+}
+
+TEST(SimConfig, TheFormatsTablesAreTheDeclarations) {
+  cp::test::expectFormatsTable("sim.world", "worldParamsMarkdownTable", worldParamsMarkdownTable());
+  cp::test::expectFormatsTable("sim.noise", "noiseParamsMarkdownTable", noiseParamsMarkdownTable());
+  cp::test::expectFormatsTable("sim.render", "renderParamsMarkdownTable", renderParamsMarkdownTable());
+}
+
+TEST(SimConfig, EveryDeclaredDefaultLiesInItsRangeAndKeysAreUnique) {
+  // A default outside its own range would make the scene that writes the
+  // default refused; a key declared twice would read one member twice.
+  EXPECT_NO_THROW(checkDeclared(WorldParams{}, worldParamDecls(), "sim.world"));
+  EXPECT_NO_THROW(checkDeclared(NoiseParams{}, noiseParamDecls(), "sim.noise"));
+  EXPECT_NO_THROW(checkDeclared(RenderParams{}, renderParamDecls(), "sim.render"));
+  std::set<std::string> keys;
+  for (const auto& d : worldParamDecls()) EXPECT_TRUE(keys.insert(d.key).second) << d.key;
+}
+
+TEST(SimConfig, AColourIsThreeComponentsInRange) {
+  EXPECT_NE(errorOf([] { readRenderParams(reader("{floor_bgr: [1, 2]}")); }).find("sim.floor_bgr: must be a list of 3"),
+            std::string::npos);
+  EXPECT_NE(errorOf([] { readRenderParams(reader("{robot_bgr: [1, 2, 300]}")); }).find("sim.robot_bgr: must be in [0, 255] (got 300)"),
             std::string::npos);
 }

@@ -6,6 +6,7 @@
 // come from the one declaration list (a test compares the table with
 // docs/formats.md), so a default or a range is written once. The struct's
 // member initialisers are the defaults.
+#include <array>
 #include <charconv>
 #include <cstdint>
 #include <string>
@@ -21,9 +22,11 @@ namespace cp {
 template <class Params>
 struct ParamDecl {
   /// The member a key sets: a number (double, float, int, unsigned,
-  /// uint64), a flag or a string (one of `choices`).
+  /// uint64), a flag, a string (one of `choices`) or a triple of numbers
+  /// (a BGR colour), each in [lo, hi].
   using Member = std::variant<double Params::*, float Params::*, int Params::*, unsigned Params::*,
-                              std::uint64_t Params::*, bool Params::*, std::string Params::*>;
+                              std::uint64_t Params::*, bool Params::*, std::string Params::*,
+                              std::array<double, 3> Params::*>;
   const char* key = "";
   Member member{};
   double lo = 0.0, hi = 0.0;  ///< a number must lie in [lo, hi] ((lo, hi] with open_lo)
@@ -61,12 +64,14 @@ inline std::string joined(const std::vector<std::string>& names, const char* sep
   return out;
 }
 
-/// Why `v` does not fit the declaration's range ("" when it does; NaN never does).
+/// Why `v` does not fit the declaration's range ("must be in (0, 5] s (got 0)";
+/// "" when it fits; NaN never does).
 template <class Params>
 std::string rangeViolation(const ParamDecl<Params>& d, double v) {
   if (v >= d.lo && v <= d.hi && !(d.open_lo && v == d.lo)) return "";
   return "must be in " + std::string(d.open_lo ? "(" : "[") + declaredNumberText(d.lo) + ", " +
-         declaredNumberText(d.hi) + "] (got " + declaredNumberText(v) + ")";
+         declaredNumberText(d.hi) + "]" + (*d.unit ? std::string(" ") + d.unit : std::string()) + " (got " +
+         declaredNumberText(v) + ")";
 }
 
 template <class Params>
@@ -75,6 +80,15 @@ std::string choiceViolation(const ParamDecl<Params>& d, const std::string& v) {
   for (const std::string& c : *d.choices)
     if (c == v) return "";
   return "must be one of " + joined(*d.choices, ", ") + " (got '" + v + "')";
+}
+
+/// The member of `p`, through a call GCC does not inline: inlined into a
+/// struct of one int, the alternatives of the member variant that a
+/// declaration of that struct never holds (a double, a triple) look like
+/// reads past its end to -Warray-bounds.
+template <class Object, class T, class Params>
+[[gnu::noinline]] auto& memberOf(Object& p, T Params::*member) {
+  return p.*member;
 }
 
 template <class Params>
@@ -88,13 +102,20 @@ void readOne(const YamlReader& section, const ParamDecl<Params>& d, Params& p) {
           const double v = std::is_floating_point_v<T> ? section.get<double>(d.key)
                                                        : static_cast<double>(section.get<T>(d.key));
           if (const std::string why = rangeViolation(d, v); !why.empty()) section.fail(d.key, why);
-          p.*member = static_cast<T>(v);
+          memberOf(p, member) = static_cast<T>(v);
         } else if constexpr (std::is_same_v<T, bool>) {
-          p.*member = section.get<bool>(d.key);
-        } else {
+          memberOf(p, member) = section.get<bool>(d.key);
+        } else if constexpr (std::is_same_v<T, std::string>) {
           const std::string v = section.get<std::string>(d.key);
           if (const std::string why = choiceViolation(d, v); !why.empty()) section.fail(d.key, why);
-          p.*member = v;
+          memberOf(p, member) = v;
+        } else {
+          const auto v = section.get<std::vector<double>>(d.key);
+          if (v.size() != 3) section.fail(d.key, "must be a list of 3 numbers");
+          for (std::size_t i = 0; i < 3; ++i) {
+            if (const std::string why = rangeViolation(d, v[i]); !why.empty()) section.fail(d.key, why);
+            memberOf(p, member)[i] = v[i];
+          }
         }
       },
       d.member);
@@ -104,7 +125,8 @@ void readOne(const YamlReader& section, const ParamDecl<Params>& d, Params& p) {
 
 /// Throws cp::InputError naming the file and the key for a key of `section`
 /// no declaration has, with the nearest declared key as a hint
-/// ("scene.yaml: planner.time_limt: unknown key (did you mean 'time_limit'?)").
+/// ("scene.yaml: planner.time_limt: unknown key (did you mean 'time_limit'?)")
+/// or, when none is near, every declared key.
 template <class Params>
 void rejectUndeclaredKeys(const YamlReader& section, const std::vector<ParamDecl<Params>>& decls) {
   const YAML::Node& n = section.node();
@@ -116,9 +138,20 @@ void rejectUndeclaredKeys(const YamlReader& section, const std::vector<ParamDecl
     bool found = false;
     for (const std::string& k : known) found = found || k == key;
     if (found) continue;
+    // A near miss names the key meant; anything else lists the section's keys.
     const std::string hint = nearestName(key, known);
-    section.fail(key, "unknown key" + (hint.empty() ? std::string() : " (did you mean '" + hint + "'?)"));
+    section.fail(key, "unknown key" + (hint.empty() ? " (the keys: " + declared_detail::joined(known, ", ") + ")"
+                                                    : " (did you mean '" + hint + "'?)"));
   }
+}
+
+/// The declared keys of a section that holds other keys too (read by other
+/// loaders, checked by the scene's rejectUnreadKeys): `robot.max_speed`
+/// beside `robot.radius`.
+template <class Params>
+Params readDeclaredKeys(const YamlReader& section, const std::vector<ParamDecl<Params>>& decls, Params start) {
+  for (const ParamDecl<Params>& d : decls) declared_detail::readOne(section, d, start);
+  return start;
 }
 
 /// Each declared key of `section` over `start` (the struct's defaults unless
@@ -128,8 +161,7 @@ void rejectUndeclaredKeys(const YamlReader& section, const std::vector<ParamDecl
 template <class Params>
 Params readDeclared(const YamlReader& section, const std::vector<ParamDecl<Params>>& decls, Params start = Params{}) {
   rejectUndeclaredKeys(section, decls);
-  for (const ParamDecl<Params>& d : decls) declared_detail::readOne(section, d, start);
-  return start;
+  return readDeclaredKeys(section, decls, start);
 }
 
 /// A struct built in code (not read) checked against the same declarations:
@@ -144,43 +176,59 @@ void checkDeclared(const Params& p, const std::vector<ParamDecl<Params>>& decls,
           using T = std::remove_cv_t<std::remove_reference_t<decltype(p.*member)>>;
           if (!member) return;
           if constexpr (declared_detail::kIsNumber<T>)
-            why = declared_detail::rangeViolation(d, static_cast<double>(p.*member));
+            why = declared_detail::rangeViolation(d, static_cast<double>(declared_detail::memberOf(p, member)));
           else if constexpr (std::is_same_v<T, std::string>)
-            why = declared_detail::choiceViolation(d, p.*member);
+            why = declared_detail::choiceViolation(d, declared_detail::memberOf(p, member));
+          else if constexpr (std::is_same_v<T, std::array<double, 3>>)
+            for (double v : declared_detail::memberOf(p, member))
+              if (why.empty()) why = declared_detail::rangeViolation(d, v);
         },
         d.member);
     if (!why.empty()) throw InputError(section + "." + d.key + ": " + why);
   }
 }
 
-/// The Markdown table of every declaration: key, default, range, unit, what.
+/// The header of a declarations table.
+inline const char* declaredMarkdownHeader() { return "| key | default | range | unit | what |\n|---|---|---|---|---|\n"; }
+
+/// One Markdown row per declaration: key, default, range, unit, what.
 template <class Params>
-std::string declaredMarkdownTable(const std::vector<ParamDecl<Params>>& decls, const Params& defaults = Params{}) {
-  std::string out = "| key | default | range | unit | what |\n|---|---|---|---|---|\n";
+std::string declaredMarkdownRows(const std::vector<ParamDecl<Params>>& decls, const Params& defaults = Params{}) {
+  std::string out;
   for (const ParamDecl<Params>& d : decls) {
     std::string def, range;
     std::visit(
         [&](auto member) {
-          using T = std::remove_cv_t<std::remove_reference_t<decltype(defaults.*member)>>;
+          using T = std::remove_cv_t<std::remove_reference_t<decltype(declared_detail::memberOf(defaults, member))>>;
           if (!member) return;
           if constexpr (declared_detail::kIsNumber<T>) {
             if constexpr (std::is_same_v<T, float>)
-              def = declaredNumberText(defaults.*member);
+              def = declaredNumberText(declared_detail::memberOf(defaults, member));
             else
-              def = declaredNumberText(static_cast<double>(defaults.*member));
+              def = declaredNumberText(static_cast<double>(declared_detail::memberOf(defaults, member)));
             range = (d.open_lo ? "(" : "[") + declaredNumberText(d.lo) + ", " + declaredNumberText(d.hi) + "]";
           } else if constexpr (std::is_same_v<T, bool>) {
-            def = defaults.*member ? "true" : "false";
+            def = declared_detail::memberOf(defaults, member) ? "true" : "false";
             range = "true / false";
-          } else {
-            def = defaults.*member;
+          } else if constexpr (std::is_same_v<T, std::string>) {
+            def = declared_detail::memberOf(defaults, member);
             range = d.choices ? declared_detail::joined(*d.choices, " / ") : "";
+          } else {
+            def = "[" + declaredNumberText((declared_detail::memberOf(defaults, member))[0]) + ", " + declaredNumberText((declared_detail::memberOf(defaults, member))[1]) +
+                  ", " + declaredNumberText((declared_detail::memberOf(defaults, member))[2]) + "]";
+            range = "3 x [" + declaredNumberText(d.lo) + ", " + declaredNumberText(d.hi) + "]";
           }
         },
         d.member);
     out += std::string("| `") + d.key + "` | " + def + " | " + range + " | " + d.unit + " | " + d.description + " |\n";
   }
   return out;
+}
+
+/// The Markdown table of every declaration (header and rows).
+template <class Params>
+std::string declaredMarkdownTable(const std::vector<ParamDecl<Params>>& decls, const Params& defaults = Params{}) {
+  return declaredMarkdownHeader() + declaredMarkdownRows(decls, defaults);
 }
 
 }  // namespace cp

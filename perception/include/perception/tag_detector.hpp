@@ -76,7 +76,7 @@ struct DetectorParams {
   /// noise without blur is small on a crop.
   static DetectorParams live();
   /// The live pipeline's whole-frame search (TagTracker, at a low rate or
-  /// when a tag is missing): decimate 2, blur 0.8.
+  /// when a tag is missing): the member defaults (decimated, blurred).
   static DetectorParams liveFullFrame();
 };
 

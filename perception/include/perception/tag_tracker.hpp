@@ -35,8 +35,8 @@ struct TagPrediction {
 struct TrackerParams {
   /// Detector for the regions of interest: full resolution.
   DetectorParams roi = DetectorParams::live();
-  /// Detector for the whole-frame search: decimated (DetectorParams::live()
-  /// with decimate 2).
+  /// Detector for the whole-frame search: decimated (DetectorParams' member
+  /// defaults; live, the scene's perception.detector: liveTrackerParams).
   DetectorParams full = DetectorParams::liveFullFrame();
   /// A whole-frame search every this many frames even when every expected tag
   /// was found (catches new tags and ids that are not expected); 0 = only
@@ -70,7 +70,9 @@ struct TrackerParams {
   /// tracked, and a lost one triggers the search.
   std::vector<int> expected_ids;
 
-  /// The live pipeline's defaults (perception/README.md).
+  /// The live pipeline's defaults: the member initialisers above, which the
+  /// scene's `perception.tracker` keys override (perception_config.hpp;
+  /// their table: docs/formats.md).
   static TrackerParams live() { return {}; }
 };
 
