@@ -31,6 +31,10 @@ nlohmann::json tidySummaryJson(const TidyResult& r) {
   j["robot_mass_kg"] = r.robot_mass_kg;
   j["effort"] = r.effort;
   j["corridor_violated"] = r.corridor_violated;
+  j["static_violations"] = r.static_violations;
+  j["edge_violations"] = r.edge_violations;
+  j["backouts"] = r.backouts;
+  j["ways_cleared"] = r.ways_cleared;
   j["runtime_fault"] = r.runtime_fault;
   if (r.runtime_fault) j["fault"] = r.fault;
   j["stopped_by_operator"] = r.stopped_by_operator;
@@ -49,6 +53,7 @@ nlohmann::json tidySummaryJson(const TidyResult& r) {
                        {"goal", {o.goal.x(), o.goal.y()}},
                        {"final_position", {o.final_position.x(), o.final_position.y()}},
                        {"corridor_violated", o.corridor_violated},
+                       {"static_violations", o.static_violations},
                        {"reason", o.reason}});
   }
   j["delivery_times_s"] = times;
@@ -61,7 +66,7 @@ void writeTidyOutputs(const TidyResult& r, const std::filesystem::path& dir) {
   std::ostringstream csv;
   csv.precision(6);
   csv << "name,tag,delivered,order,delivered_at_s,attempts,push_time_s,path_m,mass_kg,goal_x,goal_y,final_x,"
-         "final_y,corridor_violated,reason\n";
+         "final_y,corridor_violated,static_violations,reason\n";
   for (const ObjectOutcome& o : r.objects) {
     std::string reason = o.reason;
     for (char& c : reason)
@@ -70,7 +75,7 @@ void writeTidyOutputs(const TidyResult& r, const std::filesystem::path& dir) {
         << (o.delivered ? std::to_string(o.delivered_at_s) : std::string("")) << ',' << o.attempts << ','
         << o.push_time_s << ',' << o.path_m << ',' << o.mass_kg << ',' << o.goal.x() << ',' << o.goal.y() << ','
         << o.final_position.x() << ',' << o.final_position.y() << ',' << (o.corridor_violated ? 1 : 0) << ','
-        << reason << '\n';
+        << o.static_violations << ',' << reason << '\n';
   }
   writeFileAtomically(dir / "tidy.csv", csv.str());
 }

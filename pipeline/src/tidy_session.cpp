@@ -10,18 +10,25 @@
 #include "control/controller_factory.hpp"
 #include "core/angles.hpp"
 #include "core/errors.hpp"
+#include "pipeline/console.hpp"
 #include "pipeline/map_plan.hpp"
 #include "pipeline/mover_replan.hpp"
+#include "pipeline/push_legs.hpp"
 #include "pipeline/push_outputs.hpp"
 #include "pipeline/receptacle_slots.hpp"
+#include "pipeline/robot_backout.hpp"
 #include "pipeline/robot_travel.hpp"
 #include "pipeline/room_range_filter.hpp"
 #include "pipeline/sim_scene.hpp"
 #include "pipeline/sim_state_source.hpp"
+#include "pipeline/static_contact.hpp"
+#include "pipeline/tidy_console.hpp"
+#include "pipeline/tidy_figure.hpp"
 #include "pipeline/tidy_obstacles.hpp"
 #include "pipeline/tidy_order.hpp"
 #include "pipeline/tidy_outputs.hpp"
 #include "pipeline/tidy_sensing.hpp"
+#include "pipeline/tidy_tracks.hpp"
 #include "planning/errors.hpp"
 #include "robot_io/safety_layer.hpp"
 #include "robot_io/stop_guard.hpp"
@@ -60,9 +67,11 @@ class Tidy {
         throw InputError("tidy: object '" + room.objects[i].name + "' has no goal and the room no receptacle");
     world_ = makeTidyWorld(room, scene.sim.world, scene.sim.seed);
     sensing_ = makeTidySensing(sensing, scene, room, *world_);
+    if (!opts.run.console.address.empty()) console_ = std::make_unique<Console>(opts.run.console, scene, room.map);
     const std::size_t n = room.objects.size();
     status_.assign(n, Status::Pending);
     clearings_.assign(n, 0);
+    legs_.assign(n, 0);
     result_.objects.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       ObjectOutcome& o = result_.objects[i];
@@ -98,6 +107,12 @@ class Tidy {
     result_.robot_path_m = world_->robotPath();
     result_.robot_mass_kg = scene_.sim.world.robot_mass;
     result_.effort = interactionEffort(result_.robot_mass_kg, result_.robot_path_m, result_.objects);
+    if (console_) {
+      std::vector<Vec2> at;
+      for (const ObjectOutcome& o : result_.objects) at.push_back(o.final_position);
+      console_->showRoom(queueView(-1, at));
+      console_->endRoom(tidySummaryJson(result_));
+    }
     return result_;
   }
 
@@ -117,6 +132,11 @@ class Tidy {
 
   // The next object: first those not yet tried, then those tried once.
   int pick() {
+    if (continuing_ >= 0) {
+      const int i = continuing_;
+      continuing_ = -1;
+      if (status_[static_cast<std::size_t>(i)] == Status::Pending) return i;
+    }
     for (int tries = 0; tries < opts_.attempts; ++tries) {
       std::vector<TidyCandidate> c;
       for (std::size_t i = 0; i < status_.size(); ++i) {
@@ -179,10 +199,17 @@ class Tidy {
     auto blocked = std::make_shared<OccupancyGrid>(
         mapWithObjects(room_.map, others, at, obj.radius(), opts_.obstacle_margin, clearance));
     std::optional<PlanInfo> plan;
+    Vec2 target = goal;  // the goal, or the end of the push's first leg
     try {
       planning::Planner planner(*blocked, scene_.planner);
-      plan = planInfoOnMap(*blocked, planner.plan(at, goal, obj.radius()), goal, scene_.robot_radius, obj.radius(),
-                           scene_.corridor);
+      planning::PlanResult whole = planner.plan(at, goal, obj.radius());
+      const std::optional<std::size_t> leg =
+          aside || legs_[ui] >= kMostLegs ? std::nullopt : firstLegEnd(whole.path, LegParams{});
+      if (leg) {
+        target = whole.path[*leg];
+        whole = planUpTo(whole, *leg);
+      }
+      plan = planInfoOnMap(*blocked, std::move(whole), target, scene_.robot_radius, obj.radius(), scene_.corridor);
     } catch (const planning::Unreachable& e) {
       if (aside) return;
       // Other objects in the way: push the first of them aside, then choose again.
@@ -198,19 +225,24 @@ class Tidy {
       failed(i, std::string("no corridor: ") + e.what());
       return;
     }
+    const bool is_leg = (target - goal).norm() > 1e-9;
     const int k = pushes_++;
     spdlog::info("tidy: push {}: {}{} from ({:.2f}, {:.2f}) to ({:.2f}, {:.2f}), {:.2f} m, around {} object(s)", k,
-                 obj.name, aside ? " aside" : "", at.x(), at.y(), goal.x(), goal.y(), plan->plan->path.length(),
-                 others.size());
+                 obj.name, aside ? " aside" : is_leg ? " (a leg)" : "", at.x(), at.y(), target.x(), target.y(),
+                 plan->plan->path.length(), others.size());
 
     world_->setPushedObject(i);
     SessionParams sp;
-    sp.goal = goal;
+    sp.goal = target;
     sp.robot_radius = scene_.robot_radius;
     sp.object_radius = obj.radius();
     sp.goal_tolerance = scene_.goal_tolerance;
     control::SkillParams skill = scene_.skill;
-    if (!aside && !obj.goal && room_.receptacle->takes_away) {
+    if (is_leg) {
+      // A leg's end is a waypoint, not a place: near it is enough.
+      sp.goal_tolerance = std::max(sp.goal_tolerance, kLegTolerance);
+      skill.goal_tolerance = kSkillStopFraction * sp.goal_tolerance;
+    } else if (!aside && !obj.goal && room_.receptacle->takes_away) {
       // Anywhere well inside the receptacle counts: stop once the object's
       // centre is half-way from the centre to the nearest edge.
       sp.goal_tolerance = std::max(sp.goal_tolerance, 0.5 * edgeDistance(*room_.receptacle, goal));
@@ -231,31 +263,61 @@ class Tidy {
     auto driver = worldDriver(*world_);
     robot_io::StopGuard guard({driver.get()});
     robot_io::SafetyLayer safety(*driver, scene_.robot.safety);
+    StaticContactWatch contact(room_.map, scene_.robot_radius, obj.radius());
     const PlanInfo first = *plan;
     PushSession session(sp, [first](const Vec2&, const Vec2&, double) { return first; }, *controller, safety);
+    TidyTrackRecorder tracks(result_.robot_track, out.track);
+    session.addObserver(&tracks);
+    if (console_) {
+      // The room as this plan saw it; the one console watches every push.
+      std::vector<Vec2> seen(room_.objects.size(), Vec2(kNaN, kNaN));
+      seen[ui] = at;
+      for (const MovingObstacle& m : others) seen[static_cast<std::size_t>(m.id)] = m.position;
+      for (std::size_t j = 0; j < seen.size(); ++j)
+        if (!isFinite(seen[j])) seen[j] = result_.objects[j].delivered ? result_.objects[j].goal : room_.objects[j].start.position();
+      console_->showRoom(queueView(i, seen));
+      session.addObserver(console_.get());
+    }
     session.setReplan(replanOnMap(*blocked, scene_.planner, scene_.robot_radius, scene_.corridor,
                                   scene_.monitor.replan_inflation));
     std::unique_ptr<PushRun> run;
     RunOptions ro = opts_.run;
     ro.overlay_video = false;
+    ro.console = {};  // the room's console_ instead, one for every push
+    if (console_) {
+      ro.customise = [this, &safety, previous = opts_.run.customise](SessionControl& c) {
+        console_->bind(c, safety);
+        if (previous) previous(c);
+      };
+    }
     if (opts_.push_outputs) {
       const std::filesystem::path dir = out_.string().empty() ? std::filesystem::path() : out_ / folderName(k, obj.name);
       std::filesystem::create_directories(dir);
       clearPushOutputs(dir);
       run = std::make_unique<PushRun>(ro, scene_, dir, scene_.sim.control_rate, WhenBehind::Wait);
       run->attach(session, safety, nullptr);
+      session.addObserver(&contact);
     } else {
       for (SessionObserver* o : opts_.run.observers) session.addObserver(o);
+      session.addObserver(&contact);
       SessionControl control;
       control.stop_requested = [] { return robot_io::StopGuard::stopRequested(); };
+      if (console_) console_->bind(control, safety);
       session.setControl(control);
     }
     StateSource& source = sensing_->pushSource(k, i);
-    travel(source, safety, *blocked, i, at, plan->plan->path, skill.v_max);
+    travel(source, *driver, safety, *blocked, i, at, plan->plan->path, skill.v_max);
     const SessionResult r = session.run(source);
     out.push_time_s += r.time_s;
     out.corridor_violated = out.corridor_violated || r.corridor_violated;
     result_.corridor_violated = result_.corridor_violated || r.corridor_violated;
+    if (contact.touched()) {
+      ++out.static_violations;
+      ++result_.static_violations;
+      spdlog::info("tidy: push {} reached {:.3f} m into a wall or obstacle", k, contact.deepest());
+    } else if (r.corridor_violated) {
+      ++result_.edge_violations;
+    }
     if (r.runtime_fault) {
       result_.runtime_fault = true;
       result_.fault = r.reason;
@@ -267,6 +329,17 @@ class Tidy {
     }
     if (aside) {
       spdlog::info("tidy: {} pushed aside ({}, {:.2f} m from the spot)", obj.name, r.end_state, r.final_error_m);
+      return;
+    }
+    if (is_leg) {
+      if (!r.delivered) {
+        failed(i, "leg " + r.end_state + ": " + r.reason + fmt::format(" ({:.2f} m from its end)", r.final_error_m));
+        return;
+      }
+      // At the leg's end: the next leg (planned from where it now lies) at once.
+      --out.attempts;
+      ++legs_[ui];
+      continuing_ = i;
       return;
     }
     if (!delivered(i, r, goal)) {
@@ -341,6 +414,7 @@ class Tidy {
                      room_.objects[static_cast<std::size_t>(blocker->id)].name,
                      room_.objects[static_cast<std::size_t>(i)].name, spot.x(), spot.y());
         pushOne(blocker->id, spot);
+        ++result_.ways_cleared;
         return true;
       }
     return false;
@@ -374,9 +448,14 @@ class Tidy {
   // planned for its disc on `blocked` with the object drawn in as well; no
   // travel when the robot is near already, or no such way exists (the
   // push's approach starts from wherever the robot is).
-  void travel(StateSource& source, robot_io::SafetyLayer& safety, const OccupancyGrid& blocked, int i,
-              const Vec2& at, const Path& object_path, double speed) {
+  void travel(StateSource& source, robot_io::Driver& driver, robot_io::SafetyLayer& safety,
+              const OccupancyGrid& blocked, int i, const Vec2& at, const Path& object_path, double speed) {
     const double r_o = world_->objectRadius(i), r_r = scene_.robot_radius;
+    MovingObstacle self;
+    self.position = at;
+    self.radius = r_o + 0.02;
+    const OccupancyGrid map = withMoverDiscs(blocked, {self}, 0.0);
+    if (!backOutIfWedged(source, driver, safety, map)) return;
     const Vec2 robot = world_->robotPose().position();
     if ((robot - at).norm() < r_o + r_r + 0.5 || object_path.size() < 2) return;
     Vec2 ahead = object_path.back();
@@ -387,10 +466,6 @@ class Tidy {
       }
     const Vec2 u = (ahead - at).normalized();
     const Vec2 staging = at - (r_o + r_r + 0.15) * u;
-    MovingObstacle self;
-    self.position = at;
-    self.radius = r_o + 0.02;
-    const OccupancyGrid map = withMoverDiscs(blocked, {self}, 0.0);
     try {
       planning::Planner planner(map, scene_.planner);
       const Path way = robotWay(planner, robot, staging, r_r);
@@ -409,13 +484,55 @@ class Tidy {
     }
   }
 
+  // A robot the last push left wedged (bumper pressed, or closer to an
+  // obstacle than the planner admits) backs out first (robot_backout.hpp);
+  // without it every later push of the episode failed at once (box-delivery
+  // divider seed 3: 1 of 10 delivered, each travel "stopped: bumper").
+  // False when the operator's stop ended it (latched on `safety`).
+  bool backOutIfWedged(StateSource& source, robot_io::Driver& driver, robot_io::SafetyLayer& safety,
+                       const OccupancyGrid& map) {
+    const BackoutParams bp = [] {
+      BackoutParams p;
+      p.stop_requested = [] { return robot_io::StopGuard::stopRequested(); };
+      return p;
+    }();
+    const Vec2 robot = world_->robotPose().position();
+    if (!robotWedged(map, robot, scene_.robot_radius, 0.5 * bp.clear, driver.bumper())) return true;
+    TickState st;
+    const BackoutResult b = backOut(source, driver, scene_.robot.safety, map, scene_.robot_radius, bp, st);
+    ++result_.backouts;
+    spdlog::info("tidy: the robot was wedged: backed out {:.2f} m{}", b.moved_m,
+                 b.freed ? "" : " (" + b.reason + ")");
+    if (b.stopped) {
+      safety.stop("operator stop");
+      return false;
+    }
+    if (safety.stopped()) safety.clearStop();
+    return true;
+  }
+
   const Scene& scene_;
+  // The console's queue: every object where `at` says, `pushing` (or -1) now.
+  std::vector<ui::RoomObjectView> queueView(int pushing, const std::vector<Vec2>& at) const {
+    std::vector<TidyQueueEntry> entries;
+    for (std::size_t j = 0; j < room_.objects.size(); ++j)
+      entries.push_back({&result_.objects[j], room_.objects[j].radius(), at[j], status_[j] == Status::GivenUp});
+    return tidyQueueView(entries, pushing);
+  }
+
   const TidyRoom& room_;
   TidyOptions opts_;
   std::filesystem::path out_;
   std::unique_ptr<sim::World> world_;
+  std::unique_ptr<Console> console_;  ///< with --ui: one for the whole room
   std::unique_ptr<TidySensing> sensing_;  // after world_: it refers to the world
   static constexpr int kMostClearings = 2;  // ways cleared per object before it is skipped
+  // Legs per object: a way round the divider has two or three turns; more
+  // means the object goes round in circles.
+  static constexpr int kMostLegs = 8;
+  static constexpr double kLegTolerance = 0.25;  // m from a leg's end that ends it
+  std::vector<int> legs_;
+  int continuing_ = -1;  // the object whose next leg follows at once; -1 none
   std::vector<Status> status_;
   std::vector<int> clearings_;
   int pushes_ = 0;
@@ -432,7 +549,10 @@ TidyResult runTidy(const Scene& scene, const TidyRoom& room, const TidyOptions& 
   if (!out_dir.empty()) std::filesystem::create_directories(out_dir);
   Tidy tidy(scene, room, opts, out_dir);
   TidyResult r = tidy.run();
-  if (!out_dir.empty()) writeTidyOutputs(r, out_dir);
+  if (!out_dir.empty()) {
+    writeTidyOutputs(r, out_dir);
+    writeTidyFigure(r, room, out_dir);
+  }
   std::string missing;
   for (const ObjectOutcome& o : r.objects)
     if (!o.delivered) missing += (missing.empty() ? "" : ", ") + o.name;

@@ -15,5 +15,6 @@ cp_add_test(pipeline_mover_tests
 # A room to tidy: several objects delivered one after another (lockstep,
 # noisy sensing), the receptacle's slots, the Box-Delivery generator.
 cp_add_test(pipeline_tidy_tests
-  SOURCES test_tidy_session.cpp test_box_delivery.cpp test_room_objects.cpp test_robot_travel.cpp test_tidy_tracks.cpp
+  SOURCES test_tidy_session.cpp test_box_delivery.cpp test_room_objects.cpp test_robot_travel.cpp test_tidy_tracks.cpp test_tidy_console.cpp
+          test_static_contact.cpp
   LIBS pipeline)

@@ -1,6 +1,8 @@
 // A room tidied in one run (simulated, lockstep, noisy sensing): every
-// object delivered, a shoved object planned from where it lies, and an
-// object walled in reported while the rest are delivered.
+// object delivered, a shoved object planned from where it lies, an object
+// walled in reported while the rest are delivered, the way cleared of an
+// object that blocks the only corridor, and a robot that starts wedged
+// against a wall backing out.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -9,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pipeline/tidy_session.hpp"
+#include "sim/world.hpp"
 #include "tidy_scene.hpp"
 
 using namespace cp;
@@ -33,6 +36,26 @@ struct PlanStarts : SessionObserver {
   }
   std::vector<Vec2> starts, truth;
 };
+
+// A 4 x 3 m room (0.05 m cells, walls one cell thick all round) split at
+// x = 2.0..2.1 m by a wall whose only gap is y = 1.15..2.05 m. Returns the
+// map YAML.
+std::string writeGapMap(const std::string& dir) {
+  const int w = 80, h = 60;
+  std::ofstream pgm(dir + "/gap.pgm", std::ios::binary);
+  pgm << "P5\n" << w << " " << h << "\n255\n";
+  for (int row = 0; row < h; ++row)
+    for (int col = 0; col < w; ++col) {
+      const double x = (col + 0.5) * 0.05, y = (h - 1 - row + 0.5) * 0.05;  // row 0 is the top
+      const bool border = row == 0 || col == 0 || row == h - 1 || col == w - 1;
+      const bool wall = x > 2.0 && x < 2.1 && (y < 1.15 || y > 2.05);
+      pgm.put(static_cast<char>(border || wall ? 0 : 254));
+    }
+  const std::string yaml = dir + "/gap.yaml";
+  std::ofstream(yaml) << "image: gap.pgm\nresolution: 0.05\norigin: [0.0, 0.0, 0.0]\nnegate: 0\n"
+                         "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  return yaml;
+}
 
 }  // namespace
 
@@ -116,4 +139,49 @@ TEST(TidySession, AWalledInObjectIsReportedAndTheRestDelivered) {
   EXPECT_EQ(tin.attempts, 2);  // skipped, tried once more after the others
   EXPECT_NE(tin.reason.find("no corridor"), std::string::npos) << tin.reason;
   EXPECT_LT((tin.final_position - room.objects[1].start.position()).norm(), 0.01);  // never touched
+}
+
+TEST(TidySession, AnObjectBlockingTheOnlyCorridorIsPushedAsideAndBothDelivered) {
+  // `through` must pass the wall's gap; `blocker` stands just past it, its
+  // disc and the corridor's margins closing the gap's mouth (measured: no
+  // corridor for `through` among the others). One attempt per object: without
+  // clearing the way `through` is given up at once.
+  const std::string dir = test::tidyDir("clear_way");
+  const std::string map = writeGapMap(dir);
+  const Scene scene = loadScene(test::writeTidyScene(dir, R"(objects:
+  - {tag: 1, name: through, object: large_box, start: [1.0, 1.6, 0.0], goal: [3.5, 1.6]}
+  - {tag: 2, name: blocker, object: large_box, start: [2.45, 1.6, 0.0], goal: [3.5, 2.6]}
+)", map));
+  const TidyRoom room = tidyRoomOfScene(scene);
+  TidyOptions opts = quietOptions();
+  opts.attempts = 1;
+  const TidyResult r = runTidy(scene, room, opts, dir + "/out");
+  EXPECT_GE(r.ways_cleared, 1);
+  EXPECT_EQ(r.delivered, 2) << r.objects[0].reason << " / " << r.objects[1].reason;
+  EXPECT_TRUE(r.objects[0].delivered) << r.objects[0].reason;
+  EXPECT_TRUE(r.objects[1].delivered) << r.objects[1].reason;
+  EXPECT_EQ(exitCodeOf(r), 0);
+}
+
+TEST(TidySession, ARobotWedgedAgainstAWallBacksOutAndDelivers) {
+  // The robot starts pressed 3 mm into the room's left wall (bumper
+  // pressed): the safety layer zeros every command while it is, so the
+  // travel and the push stopped at once; backing out frees it.
+  const std::string dir = test::tidyDir("wedged");
+  const std::string map = writeGapMap(dir);
+  const Scene scene = loadScene(test::writeTidyScene(dir, R"(objects:
+  - {tag: 1, name: box, object: large_box, start: [1.2, 2.4, 0.0], goal: [1.2, 1.2]}
+)", map));
+  TidyRoom room = tidyRoomOfScene(scene);
+  room.robot_start = Pose2{0.05 + scene.robot_radius - 0.003, 2.4, 0.0};
+  {
+    // The start as the tidy run's world makes it: the bumper is pressed.
+    const auto world = makeTidyWorld(room, scene.sim.world, scene.sim.seed);
+    world->step(1.0 / scene.sim.control_rate);
+    ASSERT_TRUE(world->bumperPressed());
+  }
+  const TidyResult r = runTidy(scene, room, quietOptions(), dir + "/out");
+  EXPECT_GE(r.backouts, 1);
+  EXPECT_EQ(r.delivered, 1) << r.objects[0].reason;
+  EXPECT_EQ(r.objects[0].attempts, 1);
 }
