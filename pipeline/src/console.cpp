@@ -65,8 +65,14 @@ double orNaN(double v) { return std::isfinite(v) ? v : ui::kUnknown; }
 }  // namespace
 
 Console::Console(const ConsoleSetup& setup, const Scene& scene)
-    : setup_(setup), map_(planning::loadMap(scene.map)), planner_params_(scene.planner),
-      robot_radius_(scene.robot_radius), object_radius_guess_(scene.object_radius.value_or(0.2)) {
+    : Console(setup, scene, planning::loadMap(scene.map), /*room_run=*/false) {}
+
+Console::Console(const ConsoleSetup& setup, const Scene& scene, const OccupancyGrid& map)
+    : Console(setup, scene, map, /*room_run=*/true) {}
+
+Console::Console(const ConsoleSetup& setup, const Scene& scene, const OccupancyGrid& map, bool room_run)
+    : setup_(setup), map_(map), planner_params_(scene.planner), robot_radius_(scene.robot_radius),
+      object_radius_guess_(scene.object_radius.value_or(0.2)), room_run_(room_run) {
   server_ = std::make_unique<ui::ConsoleServer>(consoleOptions(setup));
   goal_ = scene.goal;
   // On the console's stop worker, which nothing else queues on: the zero
@@ -77,12 +83,14 @@ Console::Console(const ConsoleSetup& setup, const Scene& scene)
     if (safety_) safety_->operatorStop("console Stop");
   });
   if (setup.hold) {
-    server_->onGoal([this](double x, double y) { return checkGoal(x, y); });
+    // A room's goals are its objects' own: no goal is taken from the page.
+    if (!room_run_) server_->onGoal([this](double x, double y) { return checkGoal(x, y); });
     server_->onStart([this] {
       if (!stop_) started_ = true;  // a Stop is final: nothing starts after it
     });
   }
-  server_->setScene(sceneInfo(map_, scene));
+  last_scene_ = sceneInfo(map_, scene);
+  server_->setScene(last_scene_);
   server_->start();
   if (!setup.hold) server_->markStarted();
   forwardWarnings([this](const ui::LogLine& line) { log(line); });
@@ -128,7 +136,7 @@ void Console::bind(SessionControl& control, robot_io::SafetyLayer& safety) {
   };
   if (setup_.hold) {
     control.holding = [this] { return !started_.load(); };
-    control.goal = [this] {
+    if (!room_run_) control.goal = [this] {
       std::lock_guard lock(mutex_);
       return goal_;
     };
@@ -169,9 +177,27 @@ void Console::onPlan(const PlanInfo& plan) {
   s.goal = plan.goal;
   s.robot_radius = plan.robot_radius;
   s.object_radius = plan.object_radius;
+  {
+    std::lock_guard lock(mutex_);
+    s.room = room_;
+    last_scene_ = s;
+  }
   server_->setScene(s);
   server_->markStarted();
 }
+
+void Console::showRoom(std::vector<ui::RoomObjectView> room) {
+  ui::SceneInfo s;
+  {
+    std::lock_guard lock(mutex_);
+    room_ = std::move(room);
+    last_scene_.room = room_;
+    s = last_scene_;
+  }
+  server_->setScene(s);
+}
+
+void Console::endRoom(const nlohmann::json& summary) { server_->publishEnd(summary); }
 
 void Console::onTick(const TickRecord& tick) {
   const TickState& st = tick.state;
@@ -233,8 +259,9 @@ void Console::onFrame(const cv::Mat& overlay, const TickRecord&) {
 }
 
 void Console::onEnd(const SessionResult& r) {
-  // Exactly what summary.json says: the page's end message reads it.
-  server_->publishEnd(summaryJson(r));
+  // Exactly what summary.json says: the page's end message reads it. A
+  // room's push is one of many: its end is endRoom's.
+  if (!room_run_) server_->publishEnd(summaryJson(r));
 }
 
 }  // namespace cp::pipeline

@@ -8,7 +8,8 @@ namespace cp::pipeline {
 
 void writeTidyFigure(const TidyResult& result, const TidyRoom& room, const std::filesystem::path& dir) {
   plots::RoomFigure f;
-  f.title = fmt::format("{}: {} of {} delivered in {:.0f} s, robot path {:.1f} m", room.map_name, result.delivered,
+  f.title = fmt::format("{}: {} of {} delivered in {:.0f} s, robot path {:.1f} m",
+                        std::filesystem::path(room.map_name).filename().string(), result.delivered,
                         result.objects.size(), result.time_s, result.robot_path_m);
   f.map = &room.map;
   if (room.receptacle) f.receptacle = room.receptacle->polygon;

@@ -36,7 +36,7 @@ std::vector<LegendEntry> legendOf(const RoomFigure& f) {
   const bool any_missed = std::any_of(f.objects.begin(), f.objects.end(), [](const auto& o) { return o.order < 0; });
   if (any_delivered) legend.push_back({"delivered: (k) its order", LegendEntry::Kind::Line, objectInk(0)});
   if (any_missed) legend.push_back({"not delivered", LegendEntry::Kind::Symbol, kBlack, 1, 2.0, kCross});
-  legend.push_back({"start", LegendEntry::Kind::Line, kGridGrey, 2, 1.0});
+  legend.push_back({"start", LegendEntry::Kind::Line, kBlack, 2, 0.8});
   return legend;
 }
 
@@ -70,7 +70,7 @@ FigureFiles writeRoomFigure(const std::filesystem::path& stem, const RoomFigure&
     for (const RoomFigureObject& o : f.objects) {
       const PLINT ink = o.order >= 0 ? objectInk(o.order) : kBlack;
       pls.lsty(2);
-      drawDisc(pls, o.start, o.radius, kGridGrey, 1.0);
+      drawDisc(pls, o.start, o.radius, kBlack, 0.8);
       pls.lsty(1);
       pls.col0(ink);
       pls.width(2.0);

@@ -95,6 +95,19 @@ static json points(const std::vector<Vec2>& pts) {
   return out;
 }
 
+static json roomJson(const std::vector<RoomObjectView>& room) {
+  json a = json::array();
+  for (const RoomObjectView& o : room)
+    a.push_back({{"name", o.name},
+                 {"status", o.status},
+                 {"x", o.position.x()},
+                 {"y", o.position.y()},
+                 {"radius", o.radius},
+                 {"order", o.order},
+                 {"reason", o.reason}});
+  return a;
+}
+
 json sceneJson(const SceneInfo& s) {
   json map = nullptr;
   if (!s.map.empty()) {
@@ -117,6 +130,7 @@ json sceneJson(const SceneInfo& s) {
           {"goal", optionalVec(s.goal)},
           {"robot_radius", s.robot_radius},
           {"object_radius", s.object_radius},
+          {"room", roomJson(s.room)},
           {"palette", paletteJson()}};
 }
 

@@ -105,6 +105,7 @@ json ConsoleState::sceneJson() const {
     scene.goal = scene_.goal;
     scene.robot_radius = scene_.robot_radius;
     scene.object_radius = scene_.object_radius;
+    scene.room = scene_.room;
     scene.map = scene_.map;  // shares the buffer (cv::Mat is reference counted); only size is read
     version = scene_version_;
   }

@@ -271,11 +271,29 @@ async function loadScene() {
     await image.decode();
   }
   mapView.setScene(scene, image);
+  showRoom(scene.room || []);
   // The scene's colours for the legend, from the same palette as the map.
   if (scene.palette) {
     for (const [thing, colour] of Object.entries(scene.palette)) document.documentElement.style.setProperty(`--c-${thing}`, colour);
   }
   sceneVersion = scene.version;
+}
+
+// A tidy run's queue: the object pushed now, those to come, then the
+// delivered ones (greyed, with their order) and those given up (why).
+function showRoom(room) {
+  $('room-panel').hidden = room.length === 0;
+  const delivered = room.filter(o => o.status === 'delivered').length;
+  $('room-count').textContent = room.length ? `${delivered} of ${room.length} delivered` : '';
+  const list = $('room-queue');
+  list.replaceChildren(...room.map(o => {
+    const li = document.createElement('li');
+    li.className = `room-${o.status.replace(' ', '-')}`;
+    li.dataset.status = o.status;
+    const what = o.status === 'delivered' && o.order > 0 ? `delivered (${o.order})` : o.status;
+    li.textContent = `${o.name} · ${what}` + (o.reason ? ` · ${o.reason}` : '');
+    return li;
+  }));
 }
 
 let videoSeq = 0;

@@ -193,6 +193,7 @@ export class MapView {
     if (s && s.corridor) this.drawCorridor(s.corridor);
     if (s && s.path.length) this.polyline(s.path, COLORS.path, 2);
     this.drawTrails();
+    this.roomDrawn = s && Array.isArray(s.room) ? this.drawRoom(s.room) : 0;
     const goal = (this.state && this.state.goal) || (s && s.goal);
     if (goal) this.drawGoal(goal);
     this.drawLive();
@@ -290,6 +291,28 @@ export class MapView {
       g.fillRect(x - 1, y - 1, 2, 2);
     }
     g.globalAlpha = 1;
+  }
+
+  // The other objects of a room being tidied: still to come in the
+  // object's colour (dashed), delivered ones grey, those given up red; the
+  // one pushed now is the live object. Returns how many were drawn.
+  drawRoom(room) {
+    const g = this.ctx;
+    let n = 0;
+    for (const o of room) {
+      if (o.status === 'pushing' || !Number.isFinite(o.x) || !Number.isFinite(o.y)) continue;
+      const [px, py] = this.toPx(o.x, o.y);
+      const pr = Math.max(3, o.radius * this.view.scale);
+      const colour = o.status === 'delivered' ? '#6e7681' : o.status === 'waiting' ? COLORS.object : '#f85149';
+      g.beginPath(); g.arc(px, py, pr, 0, 2 * Math.PI);
+      if (o.status === 'delivered') { g.fillStyle = colour + '66'; g.fill(); }
+      if (o.status === 'waiting') g.setLineDash([4, 3]);
+      g.strokeStyle = colour; g.lineWidth = 1.5; g.stroke(); g.setLineDash([]);
+      g.fillStyle = colour; g.font = '10px system-ui, sans-serif';
+      g.fillText(o.status === 'delivered' && o.order > 0 ? `${o.name} (${o.order})` : o.name, px + pr + 3, py + 3);
+      ++n;
+    }
+    return n;
   }
 
   drawGoal(goal) {
@@ -400,6 +423,7 @@ export class MapView {
       }
       drawn.robot = { x: px, y: py };
     }
+    drawn.room = this.roomDrawn || 0;
     this.drawn = drawn;
     // For tests and for anyone inspecting the page: where the robot was drawn.
     this.canvas.dataset.robot = drawn.robot ? `${drawn.robot.x.toFixed(1)},${drawn.robot.y.toFixed(1)}` : '';

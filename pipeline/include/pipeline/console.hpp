@@ -16,6 +16,9 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "core/occupancy_grid.hpp"
 #include "pipeline/push_session.hpp"
@@ -49,6 +52,10 @@ class Console : public SessionObserver {
   /// Starts the server (prints "ui: URL"); `map` is shown and used to check
   /// goals, `planner_params` to check that a goal can be reached.
   Console(const ConsoleSetup& setup, const Scene& scene);
+  /// A room's console (`corridor_push tidy`): `map` is the room's (a
+  /// generated room has no map file), and the pushes are many: a push's end
+  /// is not the console's (endRoom is), and showRoom lists the queue.
+  Console(const ConsoleSetup& setup, const Scene& scene, const OccupancyGrid& map);
   ~Console() override;
 
   /// Takes the stop, hold and goal of the operator into `control`; the stop
@@ -64,11 +71,18 @@ class Console : public SessionObserver {
   void onFrame(const cv::Mat& overlay, const TickRecord& tick) override;
   void onEnd(const SessionResult& result) override;
 
+  /// The room's objects, in queue order: shown in the Room panel and drawn
+  /// on the map from now on (a room's console only).
+  void showRoom(std::vector<ui::RoomObjectView> room);
+  /// The end of a room's run: `summary` (its summary.json) as the end message.
+  void endRoom(const nlohmann::json& summary);
+
   std::string url() const { return server_->url(); }
   /// A warning for the log panel (the log sink calls it; any thread).
   void log(const ui::LogLine& line) { server_->publishLog(line); }
 
  private:
+  Console(const ConsoleSetup& setup, const Scene& scene, const OccupancyGrid& map, bool room_run);
   std::optional<std::string> checkGoal(double x, double y);
 
   ConsoleSetup setup_;
@@ -88,6 +102,9 @@ class Console : public SessionObserver {
   double t0_ = -1.0;
   double push_t0_ = -1.0;  ///< the session's t of the first push tick
   cv::Mat frame_;          ///< the overlay with its legend
+  bool room_run_ = false;  ///< a room's console: many pushes, one end
+  std::vector<ui::RoomObjectView> room_;  ///< guarded by mutex_
+  ui::SceneInfo last_scene_;              ///< the last plan's, guarded by mutex_
 };
 
 }  // namespace cp::pipeline

@@ -15,6 +15,17 @@ namespace cp::ui {
 
 inline constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
 
+/// One object of a room being tidied (`corridor_push tidy`), as the queue
+/// panel lists it and the map draws it (delivered ones greyed).
+struct RoomObjectView {
+  std::string name;
+  std::string status;  ///< waiting | pushing | delivered | skipped | not delivered
+  Vec2 position{0.0, 0.0};  ///< where it was last seen
+  double radius = 0.1;
+  int order = -1;      ///< 1-based delivery order once delivered, else -1
+  std::string reason;  ///< why it was skipped or not delivered
+};
+
 /// The plan: drawn once per (re)plan, under the live layer.
 struct SceneInfo {
   /// The occupancy map as an image (CV_8UC1 or CV_8UC3, row 0 at the top, as
@@ -29,6 +40,9 @@ struct SceneInfo {
   std::optional<Vec2> goal;
   double robot_radius = 0.23;
   double object_radius = kUnknown;  ///< until estimated
+  /// A tidy run's room, in its queue order (the one pushed now first, then
+  /// those still to come, then the delivered and given up); empty: one push.
+  std::vector<RoomObjectView> room;
 };
 
 /// Per-stage latency of one tick, milliseconds.

@@ -1,0 +1,72 @@
+// The operator's console on a room: `tidy --ui` on the embedded room with
+// three objects. While it runs, the console's scene lists the room in queue
+// order with the object being pushed first; at the end every object is
+// delivered, listed in its delivery order, and the end message is the
+// room's summary. The pushes are paced at 5 simulated seconds per wall
+// second, so each push stands on the page for seconds while it is polled
+// every 50 ms.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <set>
+
+#include "../pipeline/tidy_scene.hpp"
+#include "process.hpp"
+// After Eigen-free headers only: httplib pulls in <resolv.h>.
+#include <httplib.h>
+
+using namespace cp::test;
+using nlohmann::json;
+
+TEST(TidyConsole, TheRoomPanelShowsTheObjectBeingPushedThenEveryObjectInItsDeliveryOrder) {
+  const std::string dir = tempDir("tidy_console");
+  const std::string scene_file = writeTidyScene(dir, kThreeObjects);
+  const pid_t app = spawn({"tidy", "--config", scene_file, "--ui", "0", "--speed", "5", "--ui-linger", "300",
+                           "--no-push-outputs", "--out", dir + "/out"},
+                          dir + "/tidy.log");
+  const std::string url = waitForConsoleUrl(dir + "/tidy.log");
+  if (url.empty()) {
+    kill(app, SIGKILL);
+    waitFor(app);
+    FAIL() << "no 'ui: URL' line: " << readFile(dir + "/tidy.log");
+  }
+  const int port = std::stoi(url.substr(url.rfind(':') + 1));
+  httplib::Client c("127.0.0.1", port);
+  c.set_connection_timeout(5, 0);
+  c.set_read_timeout(10, 0);
+
+  std::set<std::string> seen_pushing;  // every object seen first in the queue as "pushing"
+  bool ended = false;
+  json room;
+  // Bounded: three pushes of well under 100 simulated seconds each, paced 5x.
+  for (int i = 0; i < 6000 && !ended; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const auto scene = c.Get("/api/scene");
+    const auto state = c.Get("/api/state");
+    if (!scene || scene->status != 200 || !state || state->status != 200) continue;
+    room = json::parse(scene->body)["room"];
+    if (!room.empty() && room[0]["status"] == "pushing") seen_pushing.insert(room[0]["name"].get<std::string>());
+    ended = json::parse(state->body).value("ended", false);
+  }
+  ASSERT_TRUE(ended) << readFile(dir + "/tidy.log");
+  kill(app, SIGINT);  // ends the review
+  EXPECT_EQ(waitFor(app), 0) << readFile(dir + "/tidy.log");
+
+  EXPECT_EQ(seen_pushing, (std::set<std::string>{"box", "tin", "cube"}))
+      << "each object heads the queue while it is pushed";
+  ASSERT_EQ(room.size(), 3u) << room.dump();
+  const json summary = readJson(dir + "/out/summary.json");
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(room[k]["status"], "delivered") << room.dump();
+    EXPECT_EQ(room[k]["order"], static_cast<int>(k) + 1) << room.dump();
+    // The queue's k-th is the object summary.json says was delivered k-th.
+    for (const json& o : summary["objects"]) {
+      if (o["name"] == room[k]["name"]) {
+        EXPECT_EQ(o["order"], static_cast<int>(k)) << o.dump();
+      }
+    }
+  }
+  std::cout << "[measured] objects seen pushing: " << seen_pushing.size() << ", delivery order:";
+  for (const json& o : room) std::cout << " " << o["name"].get<std::string>();
+  std::cout << "\n";
+}
