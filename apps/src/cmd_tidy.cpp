@@ -7,6 +7,7 @@
 #include "core/errors.hpp"
 #include "pipeline/box_delivery.hpp"
 #include "pipeline/tidy_session.hpp"
+#include "pipeline/wall_clock_pacer.hpp"
 
 namespace cp::app {
 namespace {
@@ -21,6 +22,7 @@ struct TidyCliOptions {
   bool large = false;
   std::uint64_t seed = 1;
   bool no_push_outputs = false;
+  double speed = -1.0;  ///< --speed; negative: not given (1 with --ui, else 0)
 };
 
 int runTidyCommand(const TidyCliOptions& o, const std::vector<std::string>& given) {
@@ -32,6 +34,9 @@ int runTidyCommand(const TidyCliOptions& o, const std::vector<std::string>& give
   } else if (o.benchmark != "box-delivery") {
     throw InputError("--benchmark: must be box-delivery (got '" + o.benchmark + "')");
   }
+  const pipeline::ConsoleSetup& console = o.tidy.run.console;
+  if (console.hold && console.address.empty()) throw InputError("--hold: needs --ui");
+  if (console.linger_s >= 0.0 && console.address.empty()) throw InputError("--ui-linger: needs --ui");
   const auto out = prepareOutput(o.common, "tidy");
   // The benchmark's robot, controller and planner are the embedded scene's
   // (or --config's); its room replaces the scene's.
@@ -40,6 +45,9 @@ int runTidyCommand(const TidyCliOptions& o, const std::vector<std::string>& give
   pipeline::TidyOptions tidy = o.tidy;
   tidy.push_outputs = !o.no_push_outputs;
   tidy.run.headless = true;
+  // An operator at the console watches the room at the robot's pace.
+  pipeline::WallClockPacer pacer(o.speed >= 0.0 ? o.speed : console.address.empty() ? 0.0 : 1.0);
+  tidy.run.observers.push_back(&pacer);
   if (o.benchmark.empty()) {
     const pipeline::TidyRoom room = pipeline::tidyRoomOfScene(scene);
     return pipeline::exitCodeOf(pipeline::runTidy(scene, room, tidy, out));
@@ -72,6 +80,11 @@ Registration tidy_reg{"tidy", [](CLI::App& parent) -> Runner {
   cmd->add_option("--controller", o->tidy.run.controller, "default: the scene's controller.type (ours)");
   cmd->add_option("--attempts", o->tidy.attempts, "tries per object (the later ones after every other object)")
       ->check(CLI::Range(1, 5));
+  cmd->add_option("--speed", o->speed,
+                  "simulated seconds per wall second during the pushes: 1 = real time (the default with --ui), 0 = "
+                  "as fast as possible (the default without)")
+      ->check(finiteInRange(0.0, 1000.0));
+  addConsoleOptions(*cmd, o->tidy.run.console);
   cmd->add_flag("--no-push-outputs", o->no_push_outputs, "only the room's summary.json and tidy.csv, no push_<k>_<name>/");
   return [o, cmd]() {
     std::vector<std::string> given;

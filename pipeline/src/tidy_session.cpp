@@ -524,6 +524,10 @@ class Tidy {
   TidyOptions opts_;
   std::filesystem::path out_;
   std::unique_ptr<sim::World> world_;
+  // Ctrl-C is taken for the whole run, the console's review after the last
+  // push included (each push's own guard stops its driver); destroyed after
+  // the console.
+  robot_io::StopGuard run_guard_;
   std::unique_ptr<Console> console_;  ///< with --ui: one for the whole room
   std::unique_ptr<TidySensing> sensing_;  // after world_: it refers to the world
   static constexpr int kMostClearings = 2;  // ways cleared per object before it is skipped

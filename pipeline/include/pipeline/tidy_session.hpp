@@ -70,6 +70,7 @@ struct TidyResult {
   /// open floor, or against another object).
   int static_violations = 0, edge_violations = 0;
   int backouts = 0;            ///< times the robot backed out of a wedge (robot_backout.hpp)
+  int ways_cleared = 0;        ///< objects pushed aside out of another's way
   bool runtime_fault = false;
   std::string fault;
   bool stopped_by_operator = false;
