@@ -8,15 +8,27 @@
 using namespace cp;
 using namespace cp::pipeline;
 
+namespace {
+
+ObjectOutcome outcome(const std::string& name, bool delivered, int order, int attempts, const std::string& reason = {}) {
+  ObjectOutcome o;
+  o.name = name;
+  o.delivered = delivered;
+  o.order = order;
+  o.attempts = attempts;
+  o.reason = reason;
+  return o;
+}
+
+}  // namespace
+
 TEST(TidyQueue, PushingFirstThenWaitingSkippedDeliveredInOrderAndGivenUp) {
-  std::vector<ObjectOutcome> o(6);
-  const char* names[] = {"done_second", "waiting", "given_up", "pushed", "done_first", "skipped"};
-  for (std::size_t i = 0; i < o.size(); ++i) o[i].name = names[i];
-  o[0].delivered = true, o[0].order = 1, o[0].attempts = 1;
-  o[4].delivered = true, o[4].order = 0, o[4].attempts = 1;
-  o[2].attempts = 2, o[2].reason = "no corridor: no path";
-  o[3].attempts = 1;
-  o[5].attempts = 1, o[5].reason = "push failed: no progress";
+  const std::vector<ObjectOutcome> o{outcome("done_second", true, 1, 1),
+                                     outcome("waiting", false, -1, 0),
+                                     outcome("given_up", false, -1, 2, "no corridor: no path"),
+                                     outcome("pushed", false, -1, 1),
+                                     outcome("done_first", true, 0, 1),
+                                     outcome("skipped", false, -1, 1, "push failed: no progress")};
   std::vector<TidyQueueEntry> entries;
   for (std::size_t i = 0; i < o.size(); ++i) entries.push_back({&o[i], 0.2, Vec2(static_cast<double>(i), 0.0), i == 2});
 
@@ -40,9 +52,7 @@ TEST(TidyQueue, PushingFirstThenWaitingSkippedDeliveredInOrderAndGivenUp) {
 }
 
 TEST(TidyQueue, AfterTheRunNothingIsPushing) {
-  std::vector<ObjectOutcome> o(2);
-  o[0].name = "a", o[0].delivered = true, o[0].order = 0, o[0].attempts = 1;
-  o[1].name = "b", o[1].attempts = 1, o[1].reason = "timeout";
+  const std::vector<ObjectOutcome> o{outcome("a", true, 0, 1), outcome("b", false, -1, 1, "timeout")};
   const auto q = tidyQueueView({{&o[0], 0.1, Vec2::Zero(), false}, {&o[1], 0.1, Vec2::Zero(), true}}, -1);
   EXPECT_EQ(q[0].status, "delivered");
   EXPECT_EQ(q[1].status, "not delivered");
