@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "pipeline/robot_travel.hpp"
 #include "pipeline/sim_scene.hpp"
@@ -24,14 +25,19 @@ sim::ObjectSpec box() {
 
 Path ell() { return Path({{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}}); }
 
+// The robot at the origin, the box at (2, 2), perfect sensing at 30 Hz.
+class RobotTravel : public ::testing::Test {
+ protected:
+  sim::World world{sim::WorldParams{}, box(), nullptr, {0.0, 0.0, 0.0}, {2.0, 2.0, 0.0}, 1};
+  std::unique_ptr<robot_io::Driver> driver = worldDriver(world);
+  robot_io::SafetyLayer safety{*driver, robot_io::SafetyParams{}};
+  SimStateSource source{world, 1.0 / 30.0, sim::makePerfectSensing()};
+  TickState st;
+};
+
 }  // namespace
 
-TEST(RobotTravel, FollowsThePathToItsEndFacingTheObjectAndStops) {
-  sim::World world(sim::WorldParams{}, box(), nullptr, {0.0, 0.0, 0.0}, {2.0, 2.0, 0.0}, 1);
-  auto driver = worldDriver(world);
-  robot_io::SafetyLayer safety(*driver, robot_io::SafetyParams{});
-  SimStateSource source(world, 1.0 / 30.0, sim::makePerfectSensing());
-  TickState st;
+TEST_F(RobotTravel, FollowsThePathToItsEndFacingTheObjectAndStops) {
   TravelParams p;
   p.speed = 0.3;
   const TravelResult r = travelAlong(source, safety, ell(), Vec2(2.0, 2.0), p, st);
@@ -45,12 +51,7 @@ TEST(RobotTravel, FollowsThePathToItsEndFacingTheObjectAndStops) {
   EXPECT_LT(std::hypot(world.robotVelocity().vx, world.robotVelocity().vy), 0.02);
 }
 
-TEST(RobotTravel, TheOperatorsStopEndsItAtOnce) {
-  sim::World world(sim::WorldParams{}, box(), nullptr, {0.0, 0.0, 0.0}, {2.0, 2.0, 0.0}, 1);
-  auto driver = worldDriver(world);
-  robot_io::SafetyLayer safety(*driver, robot_io::SafetyParams{});
-  SimStateSource source(world, 1.0 / 30.0, sim::makePerfectSensing());
-  TickState st;
+TEST_F(RobotTravel, TheOperatorsStopEndsItAtOnce) {
   TravelParams p;
   int ticks = 0;
   p.stop_requested = [&ticks] { return ++ticks > 30; };  // after one second
