@@ -6,6 +6,7 @@
 #include "core/angles.hpp"
 #include "core/errors.hpp"
 #include "sim/random.hpp"
+#include "sim/sim_config.hpp"
 
 namespace cp::sim {
 
@@ -103,21 +104,18 @@ class NoisySensing final : public SensingModel {
   bool object_lost_ = false;
 };
 
-void requireNonNegative(double v, const char* name) {
-  if (!(v >= 0.0) || !std::isfinite(v))
-    throw InputError(std::string("noise parameter ") + name + " must be >= 0 (got " + std::to_string(v) + ")");
-}
-
 }  // namespace
 
+// Every key within its declared range (sim_config.cpp); a dropout chance of
+// 1 would hide a target for good (persistence 1: once it is gone), so both
+// stay below 1, which a closed range cannot say.
 void validate(const NoiseParams& p) {
-  requireNonNegative(p.position_sigma, "position_sigma");
-  requireNonNegative(p.yaw_sigma, "yaw_sigma");
-  requireNonNegative(p.radius_sigma, "radius_sigma");
-  requireNonNegative(p.latency, "latency");
-  if (!(p.dropout_prob >= 0.0 && p.dropout_prob < 1.0)) throw InputError("noise parameter dropout_prob must be in [0, 1)");
-  if (!(p.dropout_persistence >= 0.0 && p.dropout_persistence < 1.0))
-    throw InputError("noise parameter dropout_persistence must be in [0, 1)");
+  checkDeclared(p, noiseParamDecls(), "sim.noise");
+  const auto belowOne = [](double v, const char* key) {
+    if (!(v < 1.0)) throw InputError(std::string("sim.noise.") + key + ": must be < 1 (got " + declaredNumberText(v) + ")");
+  };
+  belowOne(p.dropout_prob, "dropout_prob");
+  belowOne(p.dropout_persistence, "dropout_persistence");
 }
 
 std::unique_ptr<SensingModel> makePerfectSensing() { return std::make_unique<PerfectSensing>(); }

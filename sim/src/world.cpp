@@ -10,16 +10,12 @@
 #include "world_impl.hpp"
 #include "sim/obstacle_rects.hpp"
 #include "sim/random.hpp"
+#include "sim/sim_config.hpp"
 #include "sim/support_points.hpp"
 
 namespace cp::sim {
 
 namespace {
-
-void requireFinitePositive(double v, const char* name) {
-  if (!(v > 0.0) || !std::isfinite(v))
-    throw InputError(std::string("world parameter ") + name + " must be > 0 (got " + std::to_string(v) + ")");
-}
 
 // Box2D keeps a skin of b2_polygonRadius around every polygon; shrinking the
 // polygon by it makes the collision outline the true outline (corners get a
@@ -78,36 +74,9 @@ double footprintDistance(const ObjectSpec& spec, const Vec2& p) {
   return best;
 }
 
-void validate(const WorldParams& p) {
-  requireFinitePositive(p.robot_radius, "robot_radius");
-  requireFinitePositive(p.robot_mass, "robot_mass");
-  requireFinitePositive(p.max_linear_accel, "max_linear_accel");
-  requireFinitePositive(p.max_angular_accel, "max_angular_accel");
-  requireFinitePositive(p.max_speed, "max_speed");
-  requireFinitePositive(p.max_angular_speed, "max_angular_speed");
-  requireFinitePositive(p.max_drive_force, "max_drive_force");
-  requireFinitePositive(p.max_drive_torque, "max_drive_torque");
-  requireFinitePositive(p.drive_integral_time, "drive_integral_time");
-  requireFinitePositive(p.floor_friction_scale, "floor_friction_scale");
-  requireFinitePositive(p.gravity, "gravity");
-  requireFinitePositive(p.physics_dt, "physics_dt");
-  if (p.physics_dt > 0.05) throw InputError("world parameter physics_dt must be <= 0.05 s");
-  if (!(p.obstacle_friction >= 0.0) || !std::isfinite(p.obstacle_friction))
-    throw InputError("world parameter obstacle_friction must be >= 0");
-  if (p.max_support_points < 3) throw InputError("world parameter max_support_points must be >= 3");
-  if (p.velocity_iterations < 1 || p.position_iterations < 1)
-    throw InputError("world parameter velocity_iterations / position_iterations must be >= 1");
-  if (!(p.odometry_scale_sigma >= 0.0) || !(p.odometry_yaw_bias_sigma >= 0.0))
-    throw InputError("world parameter odometry_*_sigma must be >= 0");
-  requireFinitePositive(p.distance_sensor_range, "distance_sensor_range");
-  if (!(p.distance_sensor_noise >= 0.0) || !std::isfinite(p.distance_sensor_noise))
-    throw InputError("world parameter distance_sensor_noise must be >= 0");
-  if (!(p.person_yield_margin >= 0.0) || !std::isfinite(p.person_yield_margin))
-    throw InputError("world parameter person_yield_margin must be >= 0");
-  requireFinitePositive(p.rest_speed, "rest_speed");
-  if (!(p.person_patience >= 0.0) || !std::isfinite(p.person_patience))
-    throw InputError("world parameter person_patience must be >= 0");
-}
+// Every key within its declared range (sim_config.cpp declares each once):
+// a WorldParams built in code meets the same bounds as one read from a scene.
+void validate(const WorldParams& p) { checkDeclared(p, worldParamDecls(), "sim.world"); }
 
 void World::Impl::buildObstacles() {
   b2BodyDef def;

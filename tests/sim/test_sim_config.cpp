@@ -46,6 +46,21 @@ TEST(SimConfig, BadValuesAreNamed) {
             std::string::npos);
 }
 
+TEST(SimConfig, ParamsBuiltInCodeMeetTheDeclaredRanges) {
+  // validate() checks a struct built in code (eval's, a test's) against the
+  // same declarations a scene is read with: one range per key.
+  WorldParams w;
+  w.max_speed = 50.0;  // declared [0.01, 10] m/s
+  const std::string world_msg = errorOf([&] { validate(w); });
+  EXPECT_NE(world_msg.find("sim.world.max_speed: must be in [0.01, 10] m/s (got 50)"), std::string::npos) << world_msg;
+  NoiseParams n;
+  n.dropout_prob = 1.0;  // within the declared [0, 1], but a target never seen again
+  const std::string noise_msg = errorOf([&] { validate(n); });
+  EXPECT_NE(noise_msg.find("sim.noise.dropout_prob: must be < 1"), std::string::npos) << noise_msg;
+  EXPECT_NO_THROW(validate(WorldParams{}));
+  EXPECT_NO_THROW(validate(NoiseParams{}));
+}
+
 TEST(SimConfig, TheFormatsTablesAreTheDeclarations) {
   cp::test::expectFormatsTable("sim.world", "worldParamsMarkdownTable", worldParamsMarkdownTable());
   cp::test::expectFormatsTable("sim.noise", "noiseParamsMarkdownTable", noiseParamsMarkdownTable());
