@@ -41,10 +41,11 @@ TidyRoom tidyRoomOfScene(const Scene& scene) {
   return room;
 }
 
-std::unique_ptr<sim::World> makeTidyWorld(const TidyRoom& room, const sim::WorldParams& params, std::uint64_t seed) {
+std::unique_ptr<sim::World> makeTidyWorld(const TidyRoom& room, const sim::WorldParams& params, std::uint64_t seed,
+                                          const OccupancyGrid* map) {
   if (room.objects.empty()) throw InputError("tidy: the room holds no object");
   const TidyObject& first = room.objects.front();
-  auto world = std::make_unique<sim::World>(params, first.spec, &room.map, room.robot_start,
+  auto world = std::make_unique<sim::World>(params, first.spec, map ? map : &room.map, room.robot_start,
                                             bodyOriginFor(first.spec, first.start), seed);
   for (std::size_t i = 1; i < room.objects.size(); ++i)
     world->addObject(room.objects[i].spec, bodyOriginFor(room.objects[i].spec, room.objects[i].start));

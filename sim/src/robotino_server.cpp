@@ -431,6 +431,28 @@ struct RobotinoServer::Impl {
                                {"min_gap_m", std::isfinite(m->min_gap_m) ? nlohmann::json(m->min_gap_m) : nlohmann::json()}},
                 malformed);
     });
+    // Every object's truth (a corridor_push extension, for process tests:
+    // where did each object of a room end, which were taken away?).
+    s->Get("/sim/objects", [this](const httplib::Request&, httplib::Response& r) {
+      bool malformed = false;
+      if (injectFault(r, malformed)) return;
+      const auto objects = backend.objectTruth();
+      if (!objects) {
+        r.status = 404;
+        r.set_content("{\"error\": \"no simulated world\"}", kJson);
+        return;
+      }
+      nlohmann::json list = nlohmann::json::array();
+      for (const ObjectTruth& o : *objects)
+        list.push_back({{"index", o.index},
+                        {"x", o.pose.x},
+                        {"y", o.pose.y},
+                        {"yaw", o.pose.yaw},
+                        {"centre", {o.centre.x(), o.centre.y()}},
+                        {"radius", o.radius},
+                        {"removed", o.removed}});
+      serveJson(r, nlohmann::json{{"objects", list}}, malformed);
+    });
     s->Get("/sim/time", [this](const httplib::Request&, httplib::Response& r) {
       bool malformed = false;
       if (injectFault(r, malformed)) return;

@@ -45,6 +45,7 @@ struct RobotinoWorldBackend::Impl {
   double sim_time = 0.0;                     // the world's time after its latest step
   MoverContactTally contacts;                // the movers' true contacts, under `mutex`
   MoverTruth mover_truth;                    // its copy for the server's threads
+  std::vector<ObjectTruth> objects;          // every object, copied after each step
   std::condition_variable clock_advanced;    // with state_mutex: sim_time moved, or stepping stopped
   std::thread stepper;
   std::atomic<bool> running{false};
@@ -149,6 +150,9 @@ struct RobotinoWorldBackend::Impl {
     std::vector<double> r;
     for (const cp::RangeReading& reading : world.rangeReadings())
       r.push_back(std::min(reading.distance, params.distance_range));
+    std::vector<ObjectTruth> obj;
+    for (int i = 0; i < world.objectCount(); ++i)
+      obj.push_back({i, world.objectPose(i), world.objectCentre(i), world.objectRadius(i), world.objectRemoved(i)});
     {
       std::lock_guard lock(state_mutex);
       odom = o;
@@ -156,6 +160,7 @@ struct RobotinoWorldBackend::Impl {
       ranges = std::move(r);
       sim_time = world.time();
       mover_truth = truth;
+      objects = std::move(obj);
     }
     clock_advanced.notify_all();
   }
@@ -175,6 +180,7 @@ struct RobotinoWorldBackend::Impl {
       std::lock_guard lock(mutex);
       applyPending();
       world.step(dt);
+      if (params.after_step) params.after_step(world);
       publish();
       if (std::chrono::steady_clock::now() > next + 10 * period)
         next = std::chrono::steady_clock::now();  // fell behind: do not burst
@@ -264,6 +270,11 @@ std::vector<unsigned char> RobotinoWorldBackend::overheadJpeg() {
 std::optional<MoverTruth> RobotinoWorldBackend::moverTruth() {
   std::lock_guard lock(impl_->state_mutex);
   return impl_->mover_truth;
+}
+
+std::optional<std::vector<ObjectTruth>> RobotinoWorldBackend::objectTruth() {
+  std::lock_guard lock(impl_->state_mutex);
+  return impl_->objects;
 }
 
 std::optional<double> RobotinoWorldBackend::simTime() {

@@ -22,6 +22,7 @@ void printServedUrls(const std::string& url, const ServedRoom& room) {
     std::printf("sim-server: onboard camera: stream %s/cam0.mjpg  still %s/cam0\n", url.c_str(), url.c_str());
   if (!room.renderer && !room.onboard) std::printf("sim-server: no camera\n");
   std::printf("sim-server: camera list (JSON): %s/sim/cameras\n", url.c_str());
+  std::printf("sim-server: every object's true pose (JSON): %s/sim/objects\n", url.c_str());
   std::fflush(stdout);
 }
 
@@ -33,6 +34,7 @@ void serveRoom(ServedRoom& room, const RoomServerParams& p, const std::function<
   // the operator's side (which back-dates them by it) expects.
   bp.overhead_latency = room.overhead_latency;
   bp.onboard_latency = room.onboard_latency;
+  bp.after_step = room.after_step;
   RobotinoWorldBackend backend(*room.world, bp, room.renderer.get());
   if (room.onboard) backend.setOnboardCamera(room.onboard.get());
   RobotinoServerParams sp;

@@ -39,7 +39,10 @@ struct TidyRoom {
 TidyRoom tidyRoomOfScene(const Scene& scene);
 
 /// The simulated world of `room`: object i of the room is the world's
-/// object i. `room` must outlive it (the world keeps its map).
-std::unique_ptr<sim::World> makeTidyWorld(const TidyRoom& room, const sim::WorldParams& params, std::uint64_t seed);
+/// object i. Its walls are `map` when given (a copy of the room's that
+/// outlives the room, as sim-server's), else the room's: whichever it is
+/// must outlive the world.
+std::unique_ptr<sim::World> makeTidyWorld(const TidyRoom& room, const sim::WorldParams& params, std::uint64_t seed,
+                                          const OccupancyGrid* map = nullptr);
 
 }  // namespace cp::pipeline

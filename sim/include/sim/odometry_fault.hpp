@@ -41,6 +41,7 @@ class OdometryFaultBackend : public RobotBackend {
   std::vector<unsigned char> overheadJpeg() override { return inner_.overheadJpeg(); }
   std::optional<double> simTime() override { return inner_.simTime(); }
   std::optional<MoverTruth> moverTruth() override { return inner_.moverTruth(); }
+  std::optional<std::vector<ObjectTruth>> objectTruth() override { return inner_.objectTruth(); }
   bool hasOnboardCamera() override { return inner_.hasOnboardCamera(); }
   bool hasOverheadCamera() override { return inner_.hasOverheadCamera(); }
 

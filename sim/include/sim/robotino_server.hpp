@@ -15,6 +15,9 @@
 // /overhead.jpg JPEG; GET /overhead.mjpg stream; a camera the backend does
 // not have is a 404 with a text body naming it. GET /sim/time
 // {"time": s} the simulated world time (404 when the backend has no clock).
+// GET /sim/objects (a corridor_push extension, the truth for process tests):
+// {"objects": [{"index", "x", "y", "yaw", "centre": [x, y], "radius",
+// "removed"}, ...]}, every object of the world (404 without one).
 // GET /sim/cameras (a corridor_push extension, not the Robotino's API): the
 // cameras served, {"cameras": [{"mount": "overhead", "stream":
 // "/overhead.mjpg", "still": "/overhead.jpg"}, {"mount": "onboard", "stream":
@@ -46,6 +49,18 @@ struct MoverTruth {
   double min_gap_m = std::numeric_limits<double>::infinity();  ///< infinite: no mover seen
 };
 
+/// One object of a simulated world as the truth has it (GET /sim/objects):
+/// its index in the world (a room scene's `objects:` order), body origin and
+/// heading, bounding-circle centre and radius, and whether a receptacle took
+/// it away (it keeps the pose it had then).
+struct ObjectTruth {
+  int index = 0;
+  Pose2 pose;
+  Vec2 centre = Vec2::Zero();
+  double radius = 0.0;
+  bool removed = false;
+};
+
 /// What the server serves. Every method may be called from several server
 /// threads at once: implementations must be thread-safe.
 class RobotBackend {
@@ -67,6 +82,8 @@ class RobotBackend {
   virtual std::optional<double> simTime() { return std::nullopt; }
   /// The movers' truth (GET /sim/movers); nullopt: no simulated world (404).
   virtual std::optional<MoverTruth> moverTruth() { return std::nullopt; }
+  /// Every object's truth (GET /sim/objects); nullopt: no simulated world (404).
+  virtual std::optional<std::vector<ObjectTruth>> objectTruth() { return std::nullopt; }
   /// Whether the backend has each camera (GET /sim/cameras lists those it
   /// has); by default whether it gives a frame now.
   virtual bool hasOnboardCamera() { return !cameraJpeg().empty(); }

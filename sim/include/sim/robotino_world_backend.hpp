@@ -60,6 +60,10 @@ struct WorldBackendParams {
   /// World::rangeReadings, are capped at it; the world's own
   /// distance_sensor_range, 0.30 m like the Robotino's, applies first).
   double distance_range = 0.3;
+  /// Run on the world (locked) after every step, before what the server
+  /// reads is published: what the room does by itself (a receptacle taking
+  /// delivered objects away, ServedRoom::after_step). Empty: nothing.
+  std::function<void(World&)> after_step;
 };
 
 class RobotinoWorldBackend : public RobotBackend {
@@ -103,6 +107,8 @@ class RobotinoWorldBackend : public RobotBackend {
   std::optional<double> simTime() override;
   /// The world's movers and their true contacts since start (sim/mover_contacts.hpp).
   std::optional<MoverTruth> moverTruth() override;
+  /// Every object of the world after the latest step.
+  std::optional<std::vector<ObjectTruth>> objectTruth() override;
   /// Whether setOnboardCamera() gave a camera / an overhead renderer was
   /// given (GET /sim/cameras), without rendering a frame.
   bool hasOnboardCamera() override;

@@ -3,6 +3,7 @@
 // Robotino REST paths, its map and its cameras, kept together so that the
 // world's pointer to the map and the renderers stay valid while it is served
 // (a ServedRoom is held by pointer and never moved once built).
+#include <functional>
 #include <memory>
 
 #include "core/occupancy_grid.hpp"
@@ -22,6 +23,9 @@ struct ServedRoom {
   double onboard_fps = 10.0;
   double overhead_latency = 0.0;  ///< s, the scene cameras' `latency`: their frames are served this late
   double onboard_latency = 0.0;
+  /// What the room does by itself after every step of its world (a
+  /// receptacle that takes delivered objects away); empty: nothing.
+  std::function<void(World&)> after_step;
 };
 
 /// No scene: an empty floor, the robot at the origin, a 0.4 m 3 kg box 0.8 m
