@@ -1,13 +1,15 @@
 #pragma once
 // Tidying a room: every object delivered, one after another, each push an
-// ordinary PushSession on the simulated world (lockstep). Before each push
-// the next object is chosen (tidy_order.hpp) from where every object lies
-// now, its goal assigned (its own, the receptacle's centre when delivered
-// objects are taken away, else the receptacle's deepest free slot), and
-// its corridor planned on the map with every other object drawn in as an
-// obstacle (tidy_obstacles.hpp). An object without a corridor, or whose
-// push fails, is skipped and tried once more after the others; what is
-// still not delivered then is reported.
+// ordinary PushSession on the room's world (tidy_world.hpp; the simulated
+// one in lockstep, tidy_sim_world.hpp). Before each push the next object is
+// chosen (tidy_book.hpp, tidy_order.hpp) from where every object lies now,
+// its goal assigned (its own, the receptacle's centre when delivered objects
+// are taken away, else the receptacle's deepest free slot), and its corridor
+// planned on the map with every other object drawn in as an obstacle
+// (tidy_push_plan.hpp, tidy_obstacles.hpp); the push itself is
+// tidy_push.hpp. An object without a corridor, or whose push fails, is
+// skipped and tried once more after the others; what is still not
+// delivered then is reported.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -83,6 +85,14 @@ struct TidyResult {
 /// it returns or throws.
 TidyResult runTidy(const Scene& scene, const TidyRoom& room, const TidyOptions& opts,
                    const std::filesystem::path& out_dir);
+
+/// The same in any world: `world` (whose object i is the room's object i)
+/// as `sensing` sees it; both must outlive the call. The scene's
+/// sim.world.robot_mass is the effort's robot mass.
+class TidyWorld;
+class TidySensing;
+TidyResult runTidyIn(TidyWorld& world, TidySensing& sensing, const Scene& scene, const TidyRoom& room,
+                     const TidyOptions& opts, const std::filesystem::path& out_dir);
 
 /// 0 every object delivered, 1 some not (the log names them), 3 runtime fault.
 int exitCodeOf(const TidyResult& r);

@@ -1,0 +1,109 @@
+#include "pipeline/tidy_drive.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+
+#include "core/angles.hpp"
+#include "core/errors.hpp"
+#include "pipeline/mover_replan.hpp"
+#include "pipeline/robot_backout.hpp"
+#include "pipeline/robot_travel.hpp"
+#include "planning/errors.hpp"
+#include "planning/planner.hpp"
+#include "robot_io/stop_guard.hpp"
+
+namespace cp::pipeline {
+
+namespace {
+
+// The robot's path from `from` to `to`; a robot that the last push left
+// closer to an obstacle (or a shoved object) than the planner admits
+// first steps straight out to the nearest point it admits (rings of
+// 0.1 m up to 0.5 m, 16 bearings each).
+Path robotWay(planning::Planner& planner, const Vec2& from, const Vec2& to, double radius) {
+  try {
+    return planner.plan(from, to, radius).path;
+  } catch (const InputError&) {
+  }
+  for (int ring = 1; ring <= 5; ++ring)
+    for (int k = 0; k < 16; ++k) {
+      const double a = k * kPi / 8.0;
+      const Vec2 out = from + 0.1 * ring * Vec2(std::cos(a), std::sin(a));
+      try {
+        const Path rest = planner.plan(out, to, radius).path;
+        std::vector<Vec2> pts{from};
+        pts.insert(pts.end(), rest.points().begin(), rest.points().end());
+        return Path(pts);
+      } catch (const InputError&) {
+      }
+    }
+  return planner.plan(from, to, radius).path;  // throws the planner's own reason
+}
+
+// A robot the last push left wedged (bumper pressed, or closer to an
+// obstacle than the planner admits) backs out first (robot_backout.hpp);
+// without it every later push of the episode failed at once (box-delivery
+// divider seed 3: 1 of 10 delivered, each travel "stopped: bumper").
+// False when the operator's stop ended it (latched on `safety`).
+bool backOutIfWedged(TidyContext& c, StateSource& source, robot_io::Driver& driver, robot_io::SafetyLayer& safety,
+                     const OccupancyGrid& map) {
+  const BackoutParams bp = [] {
+    BackoutParams p;
+    p.stop_requested = [] { return robot_io::StopGuard::stopRequested(); };
+    return p;
+  }();
+  const Vec2 robot = c.world.robotPose().position();
+  if (!robotWedged(map, robot, c.scene.robot_radius, 0.5 * bp.clear, driver.bumper())) return true;
+  TickState st;
+  const BackoutResult b = backOut(source, driver, c.scene.robot.safety, map, c.scene.robot_radius, bp, st);
+  ++c.book.result().backouts;
+  spdlog::info("tidy: the robot was wedged: backed out {:.2f} m{}", b.moved_m, b.freed ? "" : " (" + b.reason + ")");
+  if (b.stopped) {
+    safety.stop("operator stop");
+    return false;
+  }
+  if (safety.stopped()) safety.clearStop();
+  return true;
+}
+
+}  // namespace
+
+void driveToObject(TidyContext& c, StateSource& source, robot_io::Driver& driver, robot_io::SafetyLayer& safety,
+                   const OccupancyGrid& blocked, int i, const Vec2& at, const Path& object_path, double speed) {
+  const std::string& name = c.room.objects[static_cast<std::size_t>(i)].name;
+  const double r_o = c.world.objectRadius(i), r_r = c.scene.robot_radius;
+  MovingObstacle self;
+  self.position = at;
+  self.radius = r_o + 0.02;
+  const OccupancyGrid map = withMoverDiscs(blocked, {self}, 0.0);
+  if (!backOutIfWedged(c, source, driver, safety, map)) return;
+  const Vec2 robot = c.world.robotPose().position();
+  if ((robot - at).norm() < r_o + r_r + 0.5 || object_path.size() < 2) return;
+  Vec2 ahead = object_path.back();
+  for (std::size_t k = 1; k < object_path.size(); ++k)
+    if (object_path.arcLength(k) >= 0.3) {
+      ahead = object_path[k];
+      break;
+    }
+  const Vec2 u = (ahead - at).normalized();
+  const Vec2 staging = at - (r_o + r_r + 0.15) * u;
+  try {
+    planning::Planner planner(map, c.scene.planner);
+    const Path way = robotWay(planner, robot, staging, r_r);
+    TravelParams tp;
+    tp.speed = speed;
+    tp.stop_requested = [] { return robot_io::StopGuard::stopRequested(); };
+    TickState st;
+    const TravelResult t = travelAlong(source, safety, way, at, tp, st);
+    if (!t.arrived) spdlog::info("tidy: the robot's way to {} ended early ({})", name, t.reason);
+    if (t.stopped) return;  // the latched stop stays: the session ends at once as stopped
+    if (safety.stopped()) safety.clearStop();
+  } catch (const planning::Unreachable& e) {
+    spdlog::info("tidy: no way for the robot to {}: {}", name, e.what());
+  } catch (const InputError& e) {
+    spdlog::info("tidy: no way for the robot to {}: {}", name, e.what());
+  }
+}
+
+}  // namespace cp::pipeline
