@@ -40,7 +40,7 @@ Registration run_reg{"run", [](CLI::App& parent) -> Runner {
       pipeline::requireGoalOnMap(*scene.goal, scene.map, "--goal");
     }
     if (!o->robot_url.empty()) scene.robot.driver = "robotino_rest", scene.robot.rest.url = o->robot_url;
-    if (!o->camera.empty()) scene.camera.source = o->camera;
+    if (!o->camera.empty()) scene.cameras.front().source = o->camera;
     pipeline::LiveRunOptions run = o->run;
     run.run.headless = o->common.headless;
     if (o->no_record) run.record.reset();

@@ -17,13 +17,13 @@ RecordingLayout sceneRecordingLayout(const Scene& scene, RecordingClock clock, d
                                      double onboard_fps) {
   RecordingLayout layout;
   layout.clock = clock;
-  const CameraSection* first = scene.overheadCamera() ? scene.overheadCamera() : &scene.camera;
-  const CameraSection* second = scene.camera2 ? scene.onboardCamera() : nullptr;
+  const CameraSection* first = scene.fixedCameras().empty() ? &scene.cameras.front() : scene.fixedCameras().front();
+  const CameraSection* second = scene.cameras.size() > 1 ? scene.onboardCamera() : nullptr;
   for (const CameraSection* c : {first, second}) {
     if (!c) continue;
     RecordedCamera r;
     r.mount = c->mount;
-    r.entry = c == &scene.camera ? 0 : 1;
+    r.entry = static_cast<int>(c - scene.cameras.data());
     r.latency = c->latency;
     r.fps = c->onboard() ? onboard_fps : overhead_fps;
     if (!c->intrinsics.empty()) {
@@ -67,7 +67,7 @@ RecordingLayout loadRecordingYaml(const std::filesystem::path& dir) {
     if (stamps != r.timestamps().string()) c.fail("timestamps", "must be the video's name + .timestamps ('" + r.timestamps().string() + "')");
     r.mount = c.get<std::string>("mount");
     if (r.mount != "overhead" && r.mount != "onboard") c.fail("mount", "must be overhead or onboard (got '" + r.mount + "')");
-    r.entry = static_cast<int>(c.number("entry", 0, 0, 1));
+    r.entry = static_cast<int>(c.number("entry", 0, 0, 999));
     r.latency = c.number("latency", 0.0, 0.0, 1.0);
     layout.cameras.push_back(r);
   }

@@ -80,7 +80,7 @@ RecordingInput openRecording(const Scene& scene, const fs::path& video, const fs
     // Any video, or a recording from before recording.yaml: the scene's first
     // camera (the overhead one, or the camera on the robot when it is the
     // only one), paced by its frames.
-    const CameraSection& first = scene.overheadCamera() ? *scene.overheadCamera() : scene.camera;
+    const CameraSection& first = scene.fixedCameras().empty() ? scene.cameras.front() : *scene.fixedCameras().front();
     in.cameras.push_back({perception::openVideoFile(video), first.onboard(), first.latency});
     in.describe = video.string() + " (" + first.mount + ")";
   }

@@ -4,8 +4,6 @@
 #include <sstream>
 #include <utility>
 
-#include "core/angles.hpp"
-#include "core/tag_mount.hpp"
 
 #include "core/errors.hpp"
 #include "robot_io/collision_monitor_params.hpp"
@@ -30,71 +28,12 @@ Pose2 readPose(const YamlReader& r, const std::string& key, const Pose2& fallbac
 // The Robotino's own limits: no scene may ask for more, whatever a typo says.
 constexpr double kRobotinoMaxSpeed = 1.0;  // m/s
 
-// A tool's scene may name camera files that calibration has not written yet,
-// and its onboard camera may have no on_robot pose yet.
-void loadCamera(const YamlReader& cam, CameraSection& c, SceneUse use) {
-  const bool whole = use == SceneUse::Push;
-  c.source = cam.get<std::string>("source", c.source);
-  c.mount = cam.get<std::string>("mount", c.mount);
-  if (c.mount != "overhead" && c.mount != "onboard")
-    cam.fail("mount", "must be overhead or onboard (got '" + c.mount + "')");
-  if (whole || cam.has("intrinsics")) c.intrinsics = cam.getPath("intrinsics");
-  if (whole && !std::filesystem::exists(c.intrinsics))
-    cam.fail("intrinsics", "file not found: " + c.intrinsics.string());
-  c.latency = cam.number("latency", c.latency, 0.0, 1.0);
-  if (c.onboard()) {
-    if (cam.has("floor")) cam.fail("floor", "an onboard camera has no fixed pose over the floor (use on_robot)");
-    // The camera sits on the base: within a metre of its centre, below 2 m,
-    // and a pitch beyond straight down or up is a typo.
-    // A tool's onboard camera may have no pose yet: `calibrate on-robot` measures it.
-    const YamlReader p = whole ? cam.child("on_robot") : cam.childOrEmpty("on_robot");
-    OnRobotPose& o = c.on_robot;
-    o.x = p.number("x", o.x, -1.0, 1.0);
-    o.y = p.number("y", o.y, -1.0, 1.0);
-    o.z = p.number("z", o.z, 0.0, 2.0);
-    o.roll = p.number("roll", o.roll, -kPi, kPi);
-    o.pitch = p.number("pitch", o.pitch, -kPi / 2, kPi / 2);
-    o.yaw = p.number("yaw", o.yaw, -kPi, kPi);
-  } else {
-    if (cam.has("on_robot")) cam.fail("on_robot", "only for mount: onboard");
-    if (cam.has("floor")) {
-      c.floor = cam.getPath("floor");
-      if (whole && !std::filesystem::exists(*c.floor)) cam.fail("floor", "file not found: " + c.floor->string());
-    }
-  }
-}
-
-// `camera:` (one camera, as ever) or `cameras:` (a list of one or two, one
-// per mount: overhead and onboard fused).
-void loadCameras(const YamlReader& r, Scene& s, SceneUse use) {
-  if (r.has("camera") && r.has("cameras"))
-    r.fail("cameras", "give either camera: (one camera) or cameras: (a list), not both");
-  if (use == SceneUse::Tool && !r.has("camera") && !r.has("cameras")) return;
-  if (!r.has("cameras")) {
-    loadCamera(r.child("camera"), s.camera, use);
-    return;
-  }
-  const std::vector<YamlReader> list = r.sequence("cameras");
-  if (list.empty() || list.size() > 2) r.fail("cameras", "expected one or two cameras (got " + std::to_string(list.size()) + ")");
-  loadCamera(list[0], s.camera, use);
-  if (list.size() == 2) {
-    s.camera2.emplace();
-    loadCamera(list[1], *s.camera2, use);
-    if (s.camera2->mount == s.camera.mount)
-      list[1].fail("mount", "two " + s.camera.mount + " cameras: one overhead and one onboard camera at most");
-  }
-}
-
 void loadSim(const YamlReader& sim, SimSection& s, double robot_radius) {
   s.object = sim.get<std::string>("object", s.object);
   s.objects = sim.has("objects") ? sim.getPath("objects") : dataDir() / "objects.yaml";
   s.robot_start = readPose(sim, "robot_start", s.robot_start);
   s.object_start = readPose(sim, "object_start", s.object_start);
-  const YamlReader cam = sim.childOrEmpty("camera");
-  s.camera_x = cam.number("x", s.camera_x, -1e3, 1e3);
-  s.camera_y = cam.number("y", s.camera_y, -1e3, 1e3);
-  s.camera_height = cam.number("height", s.camera_height, 0.3, 30.0);
-  s.camera_yaw = cam.number("yaw", s.camera_yaw, -10.0, 10.0);
+  s.camera = readDeclared(sim.childOrEmpty("camera"), overheadSimDecls(), s.camera);
   s.obstacle_height = sim.number("obstacle_height", s.obstacle_height, 0.01, 10.0);
   s.onboard_fps = sim.number("onboard_fps", s.onboard_fps, 0.5, 200.0);
   s.sensing = sim.get<std::string>("sensing", s.sensing);
@@ -155,7 +94,10 @@ Scene loadScene(const std::filesystem::path& file, SceneUse use, const SceneSect
   }
   s.goal_tolerance = r.number("goal_tolerance", s.goal_tolerance, 0.005, 2.0);
 
-  loadCameras(r, s, use);
+  // The overhead cameras without a `sim:` of their own hang where sim.camera says.
+  const FixedCameraSim overhead_sim =
+      readDeclared(r.childOrEmpty("sim").childOrEmpty("camera"), overheadSimDecls(), overheadSimDefaults());
+  s.cameras = loadCameraList(r, push, push, overhead_sim);
   if (push || r.has("tags")) s.tags = perception::loadTagLayout(r.child("tags"));
   s.perception = perception::loadPerceptionConfig(r.childOrEmpty("perception"));
 
@@ -206,18 +148,23 @@ Scene loadScene(const std::filesystem::path& file, SceneUse use, const SceneSect
   return s;
 }
 
-Eigen::Isometry3d CameraSection::robotToOptical() const {
-  return cameraOpticalPose(on_robot.x, on_robot.y, on_robot.z, on_robot.roll, on_robot.pitch, on_robot.yaw);
+std::vector<const CameraSection*> Scene::fixedCameras() const {
+  std::vector<const CameraSection*> fixed;
+  for (const CameraSection& c : cameras)
+    if (c.fixed()) fixed.push_back(&c);
+  return fixed;
 }
 
 const CameraSection* Scene::overheadCamera() const {
-  if (!camera.onboard()) return &camera;
-  return camera2 && !camera2->onboard() ? &*camera2 : nullptr;
+  for (const CameraSection& c : cameras)
+    if (c.looksDown()) return &c;
+  return nullptr;
 }
 
 const CameraSection* Scene::onboardCamera() const {
-  if (camera.onboard()) return &camera;
-  return camera2 && camera2->onboard() ? &*camera2 : nullptr;
+  for (const CameraSection& c : cameras)
+    if (c.onboard()) return &c;
+  return nullptr;
 }
 
 CameraSection* Scene::overheadCamera() { return const_cast<CameraSection*>(std::as_const(*this).overheadCamera()); }

@@ -65,15 +65,26 @@ std::unique_ptr<SimulatedRoom> makeSimulatedRoom(const Scene& scene, bool with_c
                                                            onboardSceneOf(scene.tags, scene.sim.obstacle_height),
                                                            scene.sim.render);
   }
-  if (with_camera && scene.overheadCamera()) {
-    room->renderer = std::make_unique<sim::OverheadRenderer>(
-        loadCameraIntrinsics(scene.overheadCamera()->intrinsics),
-        sim::OverheadRenderer::lookDownFrom(scene.sim.camera_x, scene.sim.camera_y, scene.sim.camera_height,
-                                            scene.sim.camera_yaw),
-        renderSceneOf(scene.tags), scene.sim.render);
-    room->renderer->setMap(&room->map);
+  if (with_camera) {
+    // One renderer per fixed camera, each at the pose its mount gives it
+    // (CameraSection::simulatedPose): a wall camera is ray-traced obliquely
+    // as the overhead one is straight down.
+    for (const CameraSection* c : scene.fixedCameras()) {
+      auto r = std::make_unique<sim::OverheadRenderer>(loadCameraIntrinsics(c->intrinsics), c->simulatedPose(),
+                                                       renderSceneOf(scene.tags), scene.sim.render);
+      r->setMap(&room->map);
+      if (!room->renderer) room->renderer = std::move(r);
+      else room->more_renderers.push_back(std::move(r));
+    }
   }
   return room;
+}
+
+std::vector<sim::OverheadRenderer*> SimulatedRoom::fixedRenderers() const {
+  std::vector<sim::OverheadRenderer*> all;
+  if (renderer) all.push_back(renderer.get());
+  for (const auto& r : more_renderers) all.push_back(r.get());
+  return all;
 }
 
 std::unique_ptr<robot_io::Driver> worldDriver(sim::World& world) {

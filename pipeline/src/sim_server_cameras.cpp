@@ -48,8 +48,8 @@ std::map<std::string, std::string> askCameras(const Scene& scene) {
 
 void useSimServerCameras(Scene& scene) {
   std::vector<CameraSection*> sims;
-  for (CameraSection* c : {&scene.camera, scene.camera2 ? &*scene.camera2 : nullptr})
-    if (c && c->source == "sim") sims.push_back(c);
+  for (CameraSection& c : scene.cameras)
+    if (c.source == "sim") sims.push_back(&c);
   if (sims.empty() || scene.robot.driver != "robotino_rest") return;
   const auto streams = askCameras(scene);
   const std::string base = robot_io::parseRobotinoUrl(scene.robot.rest.url).str();

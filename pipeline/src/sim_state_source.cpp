@@ -11,11 +11,36 @@ SimStateSource::SimStateSource(sim::World& world, double dt, std::unique_ptr<sim
 
 SimStateSource::SimStateSource(sim::World& world, double dt, sim::OverheadRenderer& renderer,
                                VisionTracker& tracker)
-    : world_(world), dt_(dt), renderer_(&renderer), tracker_(&tracker) {}
+    : SimStateSource(world, dt, std::vector<sim::OverheadRenderer*>{&renderer}, nullptr, tracker) {}
 
 SimStateSource::SimStateSource(sim::World& world, double dt, sim::OverheadRenderer* overhead,
                                sim::OnboardRenderer* onboard, VisionTracker& tracker)
-    : world_(world), dt_(dt), renderer_(overhead), onboard_(onboard), tracker_(&tracker) {}
+    : SimStateSource(world, dt, overhead ? std::vector<sim::OverheadRenderer*>{overhead}
+                                         : std::vector<sim::OverheadRenderer*>{},
+                     onboard, tracker) {}
+
+SimStateSource::SimStateSource(sim::World& world, double dt, std::vector<sim::OverheadRenderer*> fixed,
+                               sim::OnboardRenderer* onboard, VisionTracker& tracker)
+    : world_(world), dt_(dt), onboard_(onboard), tracker_(&tracker) {
+  for (sim::OverheadRenderer* r : fixed) {
+    FixedFeed f;
+    f.renderer = r;
+    fixed_.push_back(std::move(f));
+  }
+}
+
+void SimStateSource::setFixedTiming(std::size_t i, double latency_s, double hz) {
+  FixedFeed& f = fixed_.at(i);
+  f.line.latency = latency_s;
+  f.period = hz > 0.0 ? 1.0 / hz : 0.0;
+}
+
+bool SimStateSource::due(double period, double& next, double now) const {
+  if (now + 0.5 * dt_ < next) return false;
+  next = next < -1e200 ? now + period : next + period;
+  if (next < now) next = now + period;
+  return true;
+}
 
 void SimStateSource::truth(TickState& out) const {
   out.t = world_.time();
@@ -50,11 +75,6 @@ void SimStateSource::movers(TickState& out) {
   }
 }
 
-void SimStateSource::record(const std::string& mount, const cv::Mat& frame, double stamp) {
-  if (!recorder_) return;
-  if (const int i = recorder_->cameraIndex(mount); i >= 0) recorder_->recordFrame(static_cast<std::size_t>(i), frame, stamp);
-}
-
 bool SimStateSource::next(TickState& out) {
   if (!first_) world_.step(dt_);
   first_ = false;
@@ -82,36 +102,41 @@ bool SimStateSource::next(TickState& out) {
   tracker_->addOdometry(now, odometry);
   if (recorder_) recorder_->recordOdometry(now, odometry);
   out.frame.release();
-  if (renderer_) overhead_.in_flight.push_back({renderer_->render(world_), now});
-  if (onboard_ && !(now + 0.5 * dt_ < next_onboard_)) {
-    // On the camera's own cadence (not the loop's), without drifting.
-    next_onboard_ = next_onboard_ < -1e200 ? now + onboard_period_ : next_onboard_ + onboard_period_;
-    if (next_onboard_ < now) next_onboard_ = now + onboard_period_;
+  for (FixedFeed& f : fixed_)
+    if (due(f.period, f.next, now)) f.line.in_flight.push_back({f.renderer->render(world_), now});
+  if (onboard_ && due(onboard_period_, next_onboard_, now)) {
     cv::Mat view = onboard_->render(world_);
     if (blackout_ && blackout_(now)) view.setTo(cv::Scalar(90, 90, 90));
     onboard_view_.in_flight.push_back({view, now});
   }
-  // (With both cameras the onboard stage times add to the overhead ones.)
-  const bool fed_overhead = deliver(overhead_, false, now, out);
-  const bool fed_onboard = deliver(onboard_view_, true, now, out);
-  if (!fed_overhead && !fed_onboard) tracker_->refresh(now, out);  // between frames: predicted
-  // The tick's picture: the overhead view when there is one, else the last
-  // onboard view, held between its frames. Shared, not copied (PushSession
-  // copies before it draws, and every render is a new image).
-  out.frame = renderer_ ? overhead_.last : onboard_view_.last;
+  // (With several cameras the stage times add up.) The recording holds the
+  // first fixed camera (its first video) and the onboard one.
+  bool fed = false;
+  for (std::size_t i = 0; i < fixed_.size(); ++i)
+    fed |= deliver(fixed_[i].line, i == 0 && recorder_ ? 0 : -1, now, [&](const cv::Mat& view, double exposure) {
+      tracker_->updateFixed(i, view, exposure, now, out);
+    });
+  const int onboard_video = recorder_ ? recorder_->cameraIndex("onboard") : -1;
+  fed |= deliver(onboard_view_, onboard_video, now,
+                 [&](const cv::Mat& view, double exposure) { tracker_->updateOnboard(view, exposure, now, out); });
+  if (!fed) tracker_->refresh(now, out);  // between frames: predicted
+  // The tick's picture: the first fixed camera's view when there is one,
+  // else the last onboard view, held between its frames. Shared, not copied
+  // (PushSession copies before it draws, and every render is a new image).
+  out.frame = fixed_.empty() ? onboard_view_.last : fixed_.front().line.last;
   return true;
 }
 
-bool SimStateSource::deliver(DelayLine& line, bool onboard, double now, TickState& out) {
+template <class Feed>
+bool SimStateSource::deliver(DelayLine& line, int record, double now, const Feed& feed) {
   bool fed = false;
   // Half a microsecond: an arrival due at this tick is not missed by rounding.
   while (!line.in_flight.empty() && line.in_flight.front().exposure + line.latency <= now + 5e-7) {
     const DelayLine::Exposed f = std::move(line.in_flight.front());
     line.in_flight.pop_front();
     // Recorded at its arrival, as live: a replay subtracts the latency again.
-    record(onboard ? "onboard" : "overhead", f.view, f.exposure + line.latency);
-    if (onboard) tracker_->updateOnboard(f.view, f.exposure, now, out);
-    else tracker_->update(f.view, f.exposure, now, out);
+    if (record >= 0) recorder_->recordFrame(static_cast<std::size_t>(record), f.view, f.exposure + line.latency);
+    feed(f.view, f.exposure);
     line.last = f.view;
     fed = true;
   }
@@ -120,9 +145,11 @@ bool SimStateSource::deliver(DelayLine& line, bool onboard, double now, TickStat
 
 void SimStateSource::applySceneCameras(const Scene& scene) {
   setOnboardRate(scene.sim.onboard_fps);
-  const CameraSection* over = scene.overheadCamera();
+  const std::vector<const CameraSection*> fixed = scene.fixedCameras();
+  for (std::size_t i = 0; i < fixed.size() && i < fixed_.size(); ++i)
+    setFixedTiming(i, fixed[i]->latency, fixed[i]->sim.fps);
   const CameraSection* on = scene.onboardCamera();
-  setLatency(over ? over->latency : 0.0, on ? on->latency : 0.0);
+  onboard_view_.latency = on ? on->latency : 0.0;
 }
 
 bool SimStateSource::settle(double seconds, TickState& out) {

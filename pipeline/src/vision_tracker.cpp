@@ -17,6 +17,9 @@
 namespace cp::pipeline {
 
 namespace {
+// Mover ids of fixed camera i start at i times this (a tracker numbers its own from 0).
+constexpr int kMoverIdsPerCamera = 100000;
+
 perception::StateEstimatorParams estimatorParams(const VisionParams& p) {
   perception::StateEstimatorParams e;
   e.robot = p.perception.robot_filter;
@@ -31,66 +34,74 @@ perception::StateEstimatorParams estimatorParams(const VisionParams& p) {
   e.contact_prediction_after = 0.2;
   return e;
 }
-perception::TrackerParams trackerParams(const VisionParams& p, const perception::TagLayout& layout) {
-  perception::TrackerParams t = perception::liveTrackerParams(p.perception);
-  for (auto* d : {&t.roi, &t.full, &t.fine}) d->family = layout.family;
-  t.expected_ids = {layout.robot.id, layout.object.id};
-  return t;
-}
-
-perception::DetectorParams detectorParams(const VisionParams& p, const perception::TagLayout& layout) {
-  perception::DetectorParams d = p.perception.detector;
-  d.family = layout.family;
-  return d;
-}
 }  // namespace
 
 VisionTracker::VisionTracker(const CameraIntrinsics& intrinsics, const perception::TagLayout& layout,
                              std::optional<perception::FloorCalibration> floor, const VisionParams& params)
     : VisionTracker(layout, params, OverheadCameraSpec{intrinsics, std::move(floor)}, std::nullopt) {}
 
+namespace {
+std::vector<FixedCameraSpec> overheadOnly(std::optional<OverheadCameraSpec> overhead) {
+  std::vector<FixedCameraSpec> fixed;
+  if (overhead) {
+    FixedCameraSpec f;
+    f.intrinsics = overhead->intrinsics;
+    f.floor = std::move(overhead->floor);
+    fixed.push_back(std::move(f));
+  }
+  return fixed;
+}
+}  // namespace
+
 VisionTracker::VisionTracker(const perception::TagLayout& layout, const VisionParams& params,
                              std::optional<OverheadCameraSpec> overhead, std::optional<OnboardCameraSpec> onboard)
-    : layout_(layout), background_(params.perception.background), params_(params), state_(estimatorParams(params)) {
-  if (!overhead && !onboard) throw InputError("vision: no camera (neither overhead nor onboard)");
-  if (overhead) {
-    camera_.emplace(overhead->intrinsics);
-    detector_ = std::make_unique<perception::TagDetector>(detectorParams(params, layout));
-    tag_tracker_ = std::make_unique<perception::TagTracker>(trackerParams(params, layout));
-    screen_ = std::make_unique<perception::DetectionScreen>(layout, *camera_,
-                                                            perception::ScreenParams::from(params.perception.pose));
-    limits_ = perception::FrameLimits::forDecimation(params.perception.detector.decimate).withCamera(overhead->intrinsics);
-    if (overhead->floor) adoptFloor(*overhead->floor);
+    : VisionTracker(layout, params, overheadOnly(std::move(overhead)), std::move(onboard)) {}
+
+VisionTracker::VisionTracker(const perception::TagLayout& layout, const VisionParams& params,
+                             std::vector<FixedCameraSpec> fixed, std::optional<OnboardCameraSpec> onboard)
+    : layout_(layout), params_(params), state_(estimatorParams(params)) {
+  if (fixed.empty() && !onboard) throw InputError("vision: no camera (neither a fixed camera nor one on the robot)");
+  for (const FixedCameraSpec& f : fixed) {
+    if (fixedCameraIndex(f.name) >= 0) throw InputError("vision: two fixed cameras named '" + f.name + "'");
+    fixed_.push_back(std::make_unique<FixedCameraView>(f, layout, params, state_));
   }
   if (onboard) onboard_ = std::make_unique<OnboardView>(*onboard, layout, params.perception);
 }
 
 VisionTracker::~VisionTracker() = default;
 
-const perception::ScreenCounters& VisionTracker::refusedDetections() const {
-  static const perception::ScreenCounters none{};
-  return screen_ ? screen_->counters() : none;
+int VisionTracker::fixedCameraIndex(const std::string& name) const {
+  for (std::size_t i = 0; i < fixed_.size(); ++i)
+    if (fixed_[i]->name() == name) return static_cast<int>(i);
+  return -1;
 }
 
-void VisionTracker::adoptFloor(const perception::FloorCalibration& floor) {
-  floor_ = floor;
-  T_camera_world_ = floor.T_world_camera.inverse();
-  screen_->setCameraPose(floor.T_world_camera);
-  estimator_ = std::make_unique<perception::OverheadPoseEstimator>(*camera_, layout_, floor, params_.perception.pose);
-  state_.setOverheadView(floor.T_world_camera.translation(), layout_.robot.height, layout_.object);
-  if (params_.perception.movers.enabled) {
-    mover_detector_ = std::make_unique<perception::MoverDetector>(*camera_, floor.T_world_camera, params_.perception.movers);
-    mover_tracker_ = std::make_unique<perception::MoverTracker>(params_.perception.movers);
-    if (background_given_) mover_detector_->setBackground(background_.background());
-  }
+const perception::ScreenCounters& VisionTracker::refusedDetections() const {
+  static const perception::ScreenCounters none{};
+  return fixed_.empty() ? none : fixed_.front()->screenCounters();
+}
+
+int VisionTracker::framesProcessed() const {
+  int n = onboard_ ? onboard_->framesProcessed() : 0;
+  for (const auto& f : fixed_) n += f->framesProcessed();
+  return n;
+}
+
+int VisionTracker::framesRefused() const {
+  int n = 0;
+  for (const auto& f : fixed_) n += f->framesRefused();
+  return n;
 }
 
 void VisionTracker::setBackground(const cv::Mat& frame) {
-  background_.setBackground(frame);
-  background_given_ = true;
-  if (mover_detector_) mover_detector_->setBackground(frame);
+  if (!fixed_.empty()) setBackground(0, frame);
+}
+
+void VisionTracker::setBackground(std::size_t i, const cv::Mat& frame) {
+  FixedCameraView& camera = *fixed_.at(i);
+  camera.setBackground(frame);
   for (VisionTracker* s : shadows_)
-    if (s->hasOverhead()) s->setBackground(frame);
+    if (const int j = s->fixedCameraIndex(camera.name()); j >= 0) s->setBackground(static_cast<std::size_t>(j), frame);
 }
 
 void VisionTracker::addOdometry(double stamp, const std::array<double, 7>& o) {
@@ -100,30 +111,36 @@ void VisionTracker::addOdometry(double stamp, const std::array<double, 7>& o) {
 }
 
 PerceptionCounts VisionTracker::counts(long source_dropped) const {
-  const perception::ScreenCounters& s = refusedDetections();
   PerceptionCounts c;
   c.frames = framesProcessed();
-  c.frames_dropped = source_dropped + refused_;
-  c.detections_accepted = s.accepted;
-  c.low_margin = s.low_margin;
-  c.hamming = s.hamming;
-  c.unknown_id = s.unknown_id;
-  c.wrong_size = s.wrong_size;
-  c.wrong_height = s.wrong_height;
+  c.frames_dropped = source_dropped + framesRefused();
+  for (const auto& f : fixed_) {
+    const perception::ScreenCounters& s = f->screenCounters();
+    c.detections_accepted += s.accepted;
+    c.low_margin += s.low_margin;
+    c.hamming += s.hamming;
+    c.unknown_id += s.unknown_id;
+    c.wrong_size += s.wrong_size;
+    c.wrong_height += s.wrong_height;
+  }
   return c;
 }
 
 void VisionTracker::update(const cv::Mat& frame, double stamp, double now, TickState& out) {
+  if (fixed_.empty()) updateOnboard(frame, stamp, now, out);
+  else updateFixed(0, frame, stamp, now, out);
+}
+
+void VisionTracker::updateFixed(std::size_t i, const cv::Mat& frame, double stamp, double now, TickState& out) {
   stamp = onRecordedClock(stamp);
   now = onRecordedClock(now);
-  if (!camera_) {
-    updateOnboard(frame, stamp, now, out);
-    return;
-  }
-  updateOverhead(frame, stamp, now, out);
+  FixedCameraView& camera = *fixed_.at(i);
+  camera.observe(frame, stamp, out.times);
+  refresh(now, out);
   TickState scratch;
   for (VisionTracker* s : shadows_)
-    if (s->hasOverhead()) s->update(frame, stamp, now, scratch);
+    if (const int j = s->fixedCameraIndex(camera.name()); j >= 0)
+      s->updateFixed(static_cast<std::size_t>(j), frame, stamp, now, scratch);
 }
 
 void VisionTracker::updateOnboard(const cv::Mat& frame, double stamp, double now, TickState& out) {
@@ -137,97 +154,10 @@ void VisionTracker::updateOnboard(const cv::Mat& frame, double stamp, double now
   const double t1 = monotonicNow();
   if (obs) state_.addObservation(*obs);
   refresh(now, out);
-  // With both cameras the tick's stage times add up.
+  // With several cameras the tick's stage times add up.
   const auto add = [](double& into, double ms) { into = std::isnan(into) ? ms : into + ms; };
   add(out.times.detect_ms, 1e3 * (t1 - t0));
   add(out.times.estimate_ms, 1e3 * (monotonicNow() - t1));
-}
-
-void VisionTracker::updateOverhead(const cv::Mat& frame, double stamp, double now, TickState& out) {
-  // libapriltag must never see a frame it cannot take (a few rows high
-  // crashes it): such a frame is counted and the estimates just age.
-  if (const auto why = perception::checkFrame(frame, limits_)) {
-    if (refused_++ % 100 == 0) spdlog::warn("frame refused ({}): {} so far", *why, refused_);
-    refresh(now, out);
-    return;
-  }
-  ++frames_;
-  const double t0 = monotonicNow();
-  // Until the floor is known the whole frame is searched for the anchors;
-  // then the tracker looks at full resolution where robot and object are
-  // expected (the robot's pose predicted with odometry to this frame's stamp).
-  std::vector<perception::TagDetection> detections;
-  if (!floor_) {
-    detections = detector_->detect(frame);
-  } else {
-    std::vector<perception::TagPrediction> predictions;
-    const perception::PerceptionState ps = state_.state(stamp);
-    if (ps.robot.valid) {
-      if (auto p = perception::predictMountedTag(layout_.robot, ps.robot.pose, *camera_, floor_->T_world_camera))
-        predictions.push_back(*p);
-    }
-    detections = tag_tracker_->track(frame, predictions, screen_.get()).detections;
-  }
-  const double t1 = monotonicNow();
-  if (!floor_) {
-    try {
-      adoptFloor(perception::estimateFloorFromAnchors(detections, layout_, *camera_));
-      spdlog::info("camera pose over the floor from {} anchors, reprojection {:.2f} px", floor_->anchor_ids.size(),
-                   floor_->reprojection_error_px);
-    } catch (const std::exception& e) {
-      spdlog::debug("no floor yet: {}", e.what());
-    }
-  }
-  if (estimator_) {
-    const perception::OverheadObservation obs = estimator_->estimate(detections, stamp);
-    // The footprint is measured against the background on the first clear
-    // views of the object (the median of `footprint.frames` of them, while it
-    // still stands where it was put); later frames carry its centre from the tag.
-    if (obs.object_seen && !footprint_done_ && background_.ready()) {
-      perception::RobotSilhouette robot;
-      robot.known = obs.robot_seen;
-      robot.centre = obs.robot.position();
-      robot.radius = params_.robot_radius;
-      robot.height = layout_.robot.height;
-      const perception::ObjectFootprint fp = perception::estimateObjectFootprint(
-          frame, background_, *camera_, floor_->T_world_camera, obs.object_tag.tag_centre, obs.object_tag.tag_yaw,
-          layout_.object.height, robot, params_.configured_object_radius.value_or(params_.fallback_object_radius),
-          params_.perception.footprint);
-      if (fp.trustworthy) footprints_.push_back(fp);
-      // Done at the first untrusted view (the robot may be close enough to
-      // hide part of the object) or once enough views are in.
-      footprint_done_ = !fp.trustworthy ||
-                        static_cast<int>(footprints_.size()) >= params_.perception.footprint.frames;
-      const perception::ObjectFootprint best = footprints_.empty() ? fp : perception::medianFootprint(footprints_);
-      if (footprint_done_ && best.trustworthy) {
-        spdlog::info("object bounding radius {:.3f} m from the image (median of {}, fill {:.2f})", best.radius,
-                     footprints_.size(), best.fill);
-      } else if (footprint_done_) {
-        spdlog::warn("object footprint not trustworthy ({}); using radius {:.3f} m", fp.reason, fp.radius);
-      }
-      if (!params_.configured_object_radius) state_.setFootprint(best);
-    }
-    state_.addObservation(obs);
-    updateMovers(frame, stamp);
-  }
-  refresh(now, out);
-  out.times.detect_ms = 1e3 * (t1 - t0);
-  out.times.estimate_ms = 1e3 * (monotonicNow() - t1);
-}
-
-void VisionTracker::updateMovers(const cv::Mat& frame, double stamp) {
-  if (!mover_detector_) return;
-  if (frame.type() != CV_8UC3 || frame.cols != camera_->intrinsics().width || frame.rows != camera_->intrinsics().height)
-    return;  // (a grey camera: no colour to tell a person from a shadow)
-  // Until robot and object are known their own blobs would be taken for movers.
-  const perception::PerceptionState ps = state_.state(stamp);
-  if (!ps.robot.valid || !ps.object.valid) return;
-  const double object_radius = params_.configured_object_radius.value_or(ps.object_radius);
-  const std::vector<perception::KnownBody> known{
-      {ps.robot.pose.position(), params_.robot_radius, layout_.robot.height},
-      {ps.object.position, object_radius, layout_.object.height}};
-  if (!background_given_) mover_detector_->learn(frame, stamp, known);
-  mover_tracker_->update(mover_detector_->detect(frame, known), stamp, mover_detector_->cameraCentre());
 }
 
 void VisionTracker::refresh(double now, TickState& out) const {
@@ -254,18 +184,25 @@ void VisionTracker::refresh(double now, TickState& out) const {
   out.object_yaw_age = std::isfinite(ps.object_yaw) ? ps.object_yaw_age : 1e9;
   // Each stamped with its frame's capture time: the collision monitor
   // predicts it from there.
-  if (mover_tracker_) out.movers.movers = mover_tracker_->movers();
+  // Every camera that looks down tracks its own; with two, a person both
+  // see is two nearby obstacles to the collision monitor (ids kept apart).
+  bool tracked = false;
+  for (std::size_t i = 0; i < fixed_.size(); ++i) {
+    if (!fixed_[i]->findsMovers()) continue;
+    if (!tracked) out.movers.movers.clear();
+    tracked = true;
+    for (MovingObstacle m : fixed_[i]->movers()) {
+      m.id += static_cast<int>(i) * kMoverIdsPerCamera;
+      out.movers.movers.push_back(m);
+    }
+  }
 }
 
 bool VisionTracker::project(const Vec2& p, double height, const Pose2& robot, cv::Point& px) const {
   if (!isFinite(p)) return false;
-  if (!camera_) return onboard_->project(Eigen::Vector3d(p.x(), p.y(), height), robot, px);
-  if (!floor_) return false;
-  const Eigen::Vector3d pc = T_camera_world_ * Eigen::Vector3d(p.x(), p.y(), height);
-  if (pc.z() <= 0.05) return false;
-  const auto pts = camera_->project({cv::Point3d(pc.x(), pc.y(), pc.z())});
-  px = cv::Point(static_cast<int>(std::lround(pts[0].x)), static_cast<int>(std::lround(pts[0].y)));
-  return true;
+  const Eigen::Vector3d world(p.x(), p.y(), height);
+  if (fixed_.empty()) return onboard_->project(world, robot, px);
+  return fixed_.front()->project(world, px);
 }
 
 void VisionTracker::drawOverlay(cv::Mat& frame, const Corridor* corridor, const TickState& st,
@@ -331,16 +268,20 @@ std::unique_ptr<VisionTracker> makeVisionTracker(const Scene& scene) {
   vp.perception = scene.perception;
   vp.robot_radius = scene.robot_radius;
   vp.configured_object_radius = scene.object_radius;
-  std::optional<OverheadCameraSpec> overhead;
-  if (const CameraSection* c = scene.overheadCamera()) {
-    overhead.emplace();
-    overhead->intrinsics = loadCameraIntrinsics(c->intrinsics);
-    if (c->floor) overhead->floor = perception::loadFloorCalibration(*c->floor);
+  std::vector<FixedCameraSpec> fixed;
+  for (const CameraSection* c : scene.fixedCameras()) {
+    FixedCameraSpec f;
+    f.name = c->name;
+    f.intrinsics = loadCameraIntrinsics(c->intrinsics);
+    f.looks_down = c->looksDown();
+    if (c->floor) f.floor = perception::loadFloorCalibration(*c->floor);
+    if (c->floor_from_sim) f.floor = perception::FloorCalibration{c->simulatedPose(), 0.0, {}};
+    fixed.push_back(std::move(f));
   }
   std::optional<OnboardCameraSpec> onboard;
   if (const CameraSection* c = scene.onboardCamera())
     onboard = OnboardCameraSpec{loadCameraIntrinsics(c->intrinsics), c->robotToOptical()};
-  return std::make_unique<VisionTracker>(scene.tags, vp, std::move(overhead), std::move(onboard));
+  return std::make_unique<VisionTracker>(scene.tags, vp, std::move(fixed), std::move(onboard));
 }
 
 }  // namespace cp::pipeline

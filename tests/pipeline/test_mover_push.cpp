@@ -360,7 +360,7 @@ TEST(MoverPush, EmbeddedSceneWithTheCameraTheStopComesWithinAControlPeriodPlusTh
   opts.run.overlay_video = false;
   opts.run.observers = {&last, &timing};
   const int code = runSimulatedPush(scene, opts, out);
-  const double dt = 1.0 / scene.sim.control_rate, latency = scene.camera.latency;
+  const double dt = 1.0 / scene.sim.control_rate, latency = scene.cameras.front().latency;
   std::printf("[measured] embedded scene, vision, person crossing: exit %d, %s after %.1f s, stopped %.1f s, truth in "
               "the stop zone at t=%.3f s, zero at the robot at t=%.3f s (%.3f s later; bound %.3f s), closest %.3f m\n",
               code, last.r.reason.c_str(), last.r.time_s, last.r.time_stopped_s, timing.t_zone, timing.t_zero,

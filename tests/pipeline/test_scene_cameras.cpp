@@ -11,6 +11,7 @@
 #include "core/errors.hpp"
 #include "core/tag_mount.hpp"
 #include "pipeline/scene.hpp"
+#include "formats_table.hpp"
 
 using namespace cp;
 using namespace cp::pipeline;
@@ -58,14 +59,14 @@ TEST(SceneCameras, TheOnboardSceneHasOneCameraOnTheRobot) {
   const Scene s = loadScene(dataDir() / "scene_onboard.yaml");
   ASSERT_NE(s.onboardCamera(), nullptr);
   EXPECT_EQ(s.overheadCamera(), nullptr);
-  EXPECT_FALSE(s.camera2.has_value());
-  const OnRobotPose& o = s.camera.on_robot;
+  EXPECT_EQ(s.cameras.size(), 1u);
+  const OnRobotPose& o = s.cameras.front().on_robot;
   EXPECT_DOUBLE_EQ(o.x, 0.10);
   EXPECT_DOUBLE_EQ(o.z, 0.30);
   EXPECT_DOUBLE_EQ(o.pitch, 0.30);
   // T_robot_optical is core/tag_mount.hpp's, so the renderer and the
   // perception agree: the optical axis points forward and down by the pitch.
-  const Eigen::Isometry3d T = s.camera.robotToOptical();
+  const Eigen::Isometry3d T = s.cameras.front().robotToOptical();
   EXPECT_TRUE(T.isApprox(cameraOpticalPose(0.10, 0.0, 0.30, 0.0, 0.30, 0.0)));
   const Eigen::Vector3d axis = T.linear().col(2);
   EXPECT_NEAR(std::atan2(-axis.z(), axis.x()), 0.30, 1e-9);
@@ -98,8 +99,9 @@ TEST(SceneCameras, OneCameraMappingKeepsWorkingAsBefore) {
   const Scene s = loadScene(dataDir() / "scene.yaml");
   ASSERT_NE(s.overheadCamera(), nullptr);
   EXPECT_EQ(s.onboardCamera(), nullptr);
-  EXPECT_EQ(s.overheadCamera(), &s.camera);
-  EXPECT_FALSE(s.camera.floor.has_value());
+  EXPECT_EQ(s.overheadCamera(), &s.cameras.front());
+  EXPECT_EQ(s.cameras.front().name, "overhead");
+  EXPECT_FALSE(s.cameras.front().floor.has_value());
 }
 
 TEST(SceneCameras, ACamerasListFusesOverheadAndOnboard) {
@@ -113,7 +115,9 @@ TEST(SceneCameras, ACamerasListFusesOverheadAndOnboard) {
   std::filesystem::remove(file);
   ASSERT_NE(s.overheadCamera(), nullptr);
   ASSERT_NE(s.onboardCamera(), nullptr);
-  EXPECT_EQ(s.overheadCamera(), &s.camera);
+  EXPECT_EQ(s.overheadCamera(), &s.cameras.front());
+  EXPECT_EQ(s.onboardCamera(), &s.cameras[1]);
+  EXPECT_EQ(s.fixedCameras().size(), 1u);
   EXPECT_DOUBLE_EQ(s.onboardCamera()->latency, 0.05);
   EXPECT_DOUBLE_EQ(s.onboardCamera()->on_robot.y, 0.0);
 }
@@ -126,13 +130,114 @@ TEST(SceneCameras, CameraAndCamerasTogetherAreRefusedNamingTheFile) {
   EXPECT_NE(e.find("not both"), std::string::npos) << e;
 }
 
-TEST(SceneCameras, TwoCamerasOfOneMountAreRefused) {
+TEST(SceneCameras, TwoOnboardCamerasAreRefused) {
   const std::string two =
       "cameras:\n"
       "  - {source: sim, mount: overhead, intrinsics: camera_overhead.yaml}\n"
-      "  - {source: sim, mount: overhead, intrinsics: camera_overhead.yaml}\n";
+      "  - {source: sim, mount: onboard, intrinsics: camera_onboard.yaml, on_robot: {z: 0.3}}\n"
+      "  - {source: sim, mount: onboard, intrinsics: camera_onboard.yaml, on_robot: {z: 0.4}}\n";
   const std::string e = loadError(variant("scene.yaml", "two", kOverheadCamera, two));
-  EXPECT_NE(e.find("cameras[1].mount"), std::string::npos) << e;
+  EXPECT_NE(e.find("cameras[2].mount"), std::string::npos) << e;
+  EXPECT_NE(e.find("second onboard camera"), std::string::npos) << e;
+}
+
+TEST(SceneCameras, AListTakesAnyNumberOfFixedCamerasEachNamedOnce) {
+  const std::string list =
+      "cameras:\n"
+      "  - {source: sim, mount: overhead, intrinsics: camera_overhead.yaml}\n"
+      "  - {source: sim, mount: overhead, intrinsics: camera_overhead.yaml, sim: {x: 1.0, height: 3.5, fps: 15}}\n"
+      "  - {source: sim, mount: wall, intrinsics: camera_overhead.yaml, floor: sim,\n"
+      "     sim: {x: 3.0, y: 0.1, z: 2.5, look_at_x: 3.0, look_at_y: 2.6}}\n";
+  const auto file = variant("scene.yaml", "three", kOverheadCamera, list);
+  const Scene s = loadScene(file);
+  std::filesystem::remove(file);
+  ASSERT_EQ(s.cameras.size(), 3u);
+  EXPECT_EQ(s.cameras[0].name, "overhead");
+  EXPECT_EQ(s.cameras[1].name, "overhead_2");
+  EXPECT_EQ(s.cameras[2].name, "wall");
+  EXPECT_EQ(s.fixedCameras().size(), 3u);
+  EXPECT_EQ(s.onboardCamera(), nullptr);
+  // The first overhead camera hangs where sim.camera says, the second where its own sim: does.
+  EXPECT_DOUBLE_EQ(s.cameras[0].sim.x, s.sim.camera.x);
+  EXPECT_DOUBLE_EQ(s.cameras[1].sim.x, 1.0);
+  EXPECT_DOUBLE_EQ(s.cameras[1].sim.y, s.sim.camera.y);
+  EXPECT_DOUBLE_EQ(s.cameras[1].sim.fps, 15.0);
+  EXPECT_TRUE(s.cameras[2].floor_from_sim);
+  EXPECT_FALSE(s.cameras[2].looksDown());
+  // The wall camera at its position, its optical axis through the floor point, its image x axis level.
+  const Eigen::Isometry3d T = s.cameras[2].simulatedPose();
+  EXPECT_TRUE(T.translation().isApprox(Eigen::Vector3d(3.0, 0.1, 2.5)));
+  const Eigen::Vector3d axis = T.linear().col(2);
+  const Eigen::Vector3d to_point = (Eigen::Vector3d(3.0, 2.6, 0.0) - T.translation()).normalized();
+  EXPECT_GT(axis.dot(to_point), 1.0 - 1e-9);
+  EXPECT_NEAR(T.linear().col(0).z(), 0.0, 1e-12);
+  EXPECT_GT(T.linear().col(1).dot(-Eigen::Vector3d::UnitZ()), 0.0);  // image down is world down-ish
+  EXPECT_NEAR(T.linear().determinant(), 1.0, 1e-9);
+}
+
+TEST(SceneCameras, BadWallCamerasAndNamesAreRefusedNamingTheKey) {
+  const std::string base =
+      "cameras:\n"
+      "  - {source: sim, mount: overhead, intrinsics: camera_overhead.yaml}\n"
+      "  - {intrinsics: camera_overhead.yaml, ";
+  const auto error = [&](const std::string& name, const std::string& rest) {
+    const std::string entry = rest.find("mount:") == std::string::npos ? "mount: wall, " + rest : rest;
+    const std::string full = entry.find("source:") == std::string::npos ? "source: sim, " + entry : entry;
+    return loadError(variant("scene.yaml", name, kOverheadCamera, base + full + "}\n"));
+  };
+  const std::string height = error("wheight", "sim: {x: 1, height: 3}");
+  EXPECT_NE(height.find("cameras[1].sim.height"), std::string::npos) << height;
+  EXPECT_NE(height.find("unknown key"), std::string::npos) << height;
+  const std::string z = error("wz", "sim: {z: 40}");
+  EXPECT_NE(z.find("cameras[1].sim.z"), std::string::npos) << z;
+  EXPECT_NE(z.find("(got 40)"), std::string::npos) << z;
+  const std::string flat = error("wflat", "sim: {x: 0, y: 0, z: 0.5, look_at_x: 20, look_at_y: 0}");
+  EXPECT_NE(flat.find("cameras[1].sim.look_at_x"), std::string::npos) << flat;
+  const std::string below = error("wbelow", "sim: {x: 3, y: 2.5, look_at_x: 3, look_at_y: 2.5}");
+  EXPECT_NE(below.find("mount: overhead"), std::string::npos) << below;
+  const std::string mount = error("wmount", "mount: ceiling");
+  EXPECT_NE(mount.find("cameras[1].mount"), std::string::npos) << mount;
+  const std::string floor = error("wfloor", "source: '0', floor: sim");
+  EXPECT_NE(floor.find("cameras[1].floor"), std::string::npos) << floor;
+  const std::string name = error("wname", "name: overhead");
+  EXPECT_NE(name.find("cameras[1].name"), std::string::npos) << name;
+  const std::string on_robot = error("wonrobot", "on_robot: {z: 0.3}");
+  EXPECT_NE(on_robot.find("cameras[1].on_robot"), std::string::npos) << on_robot;
+}
+
+TEST(SceneCameras, TheCameraTablesInTheFormatsAreTheDeclarations) {
+  for (const std::string what : {"camera", "camera.on_robot", "camera.sim.overhead", "camera.sim.wall"})
+    test::expectFormatsTable(what, "cameraParamsMarkdownTable_" + what, cameraParamsMarkdownTable(what));
+}
+
+TEST(SceneCameras, TheThreeCameraSceneIsTheFusedOnePlusAWallCamera) {
+  const Scene fused = loadScene(dataDir() / "scene_fused.yaml");
+  const Scene three = loadScene(std::filesystem::path(CP_SOURCE_DIR) / "tests/pipeline/data/scene_three_cameras.yaml");
+  const auto canonical = [](const std::filesystem::path& p) { return std::filesystem::weakly_canonical(p); };
+  EXPECT_EQ(canonical(three.map), canonical(fused.map));
+  ASSERT_TRUE(three.goal && fused.goal);
+  EXPECT_TRUE(three.goal->isApprox(*fused.goal));
+  ASSERT_EQ(three.cameras.size(), fused.cameras.size() + 1);
+  for (std::size_t i = 0; i < fused.cameras.size(); ++i) {
+    const CameraSection &a = three.cameras[i], &b = fused.cameras[i];
+    EXPECT_EQ(a.mount, b.mount);
+    EXPECT_EQ(canonical(a.intrinsics), canonical(b.intrinsics));
+    EXPECT_DOUBLE_EQ(a.latency, b.latency);
+    EXPECT_TRUE(a.robotToOptical().isApprox(b.robotToOptical()));
+    if (a.fixed()) {
+      EXPECT_TRUE(a.simulatedPose().isApprox(b.simulatedPose()));
+    }
+  }
+  EXPECT_EQ(three.cameras.back().mount, "wall");
+  EXPECT_EQ(three.tags.anchors.size(), fused.tags.anchors.size());
+  EXPECT_EQ(three.tags.object_faces.size(), fused.tags.object_faces.size());
+  EXPECT_EQ(three.object_radius, fused.object_radius);
+  EXPECT_EQ(three.sim.object, fused.sim.object);
+  EXPECT_TRUE(three.sim.robot_start.position().isApprox(fused.sim.robot_start.position()));
+  EXPECT_TRUE(three.sim.object_start.position().isApprox(fused.sim.object_start.position()));
+  EXPECT_EQ(three.sim.seed, fused.sim.seed);
+  EXPECT_DOUBLE_EQ(three.sim.onboard_fps, fused.sim.onboard_fps);
+  EXPECT_DOUBLE_EQ(three.sim.obstacle_height, fused.sim.obstacle_height);
 }
 
 TEST(SceneCameras, OnRobotValuesAreRangeChecked) {
@@ -235,10 +340,7 @@ TEST(SceneCameras, TheFusedSceneIsTheOtherTwoTogether) {
   ASSERT_NE(both.onboardCamera(), nullptr);
   expectSameCamera(*both.overheadCamera(), *over.overheadCamera());
   expectSameCamera(*both.onboardCamera(), *on.onboardCamera());
-  EXPECT_DOUBLE_EQ(both.sim.camera_x, over.sim.camera_x);
-  EXPECT_DOUBLE_EQ(both.sim.camera_y, over.sim.camera_y);
-  EXPECT_DOUBLE_EQ(both.sim.camera_height, over.sim.camera_height);
-  EXPECT_DOUBLE_EQ(both.sim.camera_yaw, over.sim.camera_yaw);
+  EXPECT_TRUE(both.overheadCamera()->simulatedPose().isApprox(over.overheadCamera()->simulatedPose()));
   EXPECT_DOUBLE_EQ(both.sim.obstacle_height, on.sim.obstacle_height);
   EXPECT_DOUBLE_EQ(both.sim.onboard_fps, on.sim.onboard_fps);
   // The radius as in the overhead scene (auto: the overhead footprint).

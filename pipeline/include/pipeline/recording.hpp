@@ -22,7 +22,7 @@ enum class RecordingClock { Odometry, Camera };
 
 struct RecordedCamera {
   std::string mount = "overhead";  ///< overhead | onboard
-  /// The scene's camera entry: 0 `camera:` (or the first of `cameras:`), 1 the second of `cameras:`.
+  /// The scene's camera entry: its index in `cameras:` (0: `camera:`).
   int entry = 0;
   /// s: how long before its stamp each frame was taken (0 when the stamps are exposure times, as in simulation).
   double latency = 0.0;

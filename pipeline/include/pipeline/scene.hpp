@@ -17,6 +17,7 @@
 #include "core/geometry.hpp"
 #include "perception/perception_config.hpp"
 #include "perception/tag_layout.hpp"
+#include "pipeline/camera_section.hpp"
 #include "pipeline/skill_defaults.hpp"
 #include "pipeline/room_objects.hpp"
 #include "planning/corridor_builder.hpp"
@@ -29,28 +30,6 @@
 
 namespace cp::pipeline {
 
-/// camera.on_robot: the camera's body frame (REP-103: x forward, y left, z
-/// up) in the robot frame (origin on the floor under the robot's centre).
-struct OnRobotPose {
-  double x = 0.0, y = 0.0, z = 0.5;
-  double roll = 0.0, pitch = 0.0, yaw = 0.0;  ///< rad; pitch > 0 looks down
-};
-
-struct CameraSection {
-  std::string source = "sim";                 ///< device index | video file | MJPEG/HTTP URL | "sim"
-  std::string mount = "overhead";             ///< overhead | onboard
-  std::filesystem::path intrinsics;           ///< camera_info YAML
-  std::optional<std::filesystem::path> floor; ///< overhead: floor.yaml; absent: from anchors
-  OnRobotPose on_robot;                       ///< onboard: where the camera sits on the robot
-  /// s from exposure to the frame's arrival: a frame's stamp is its arrival
-  /// time minus this, so each camera's fixes land at their own time.
-  double latency = 0.0;
-
-  bool onboard() const { return mount == "onboard"; }
-  /// onboard: T_robot_optical (core/tag_mount.hpp).
-  Eigen::Isometry3d robotToOptical() const;
-};
-
 /// What the simulated world holds (our extension of scene.yaml).
 struct SimSection {
   /// Name in the object set, or `random`: one object drawn from the
@@ -60,9 +39,10 @@ struct SimSection {
   std::filesystem::path objects;              ///< object set YAML (default data/objects.yaml)
   Pose2 robot_start{0.4, 1.0, 0.0};
   Pose2 object_start{0.8, 1.0, 0.0};          ///< the object's bounding-circle centre and yaw
-  /// Where the simulated overhead camera hangs: straight down from
-  /// (x, y, height) with its image x axis turned by yaw.
-  double camera_x = 3.0, camera_y = 2.5, camera_height = 3.0, camera_yaw = 0.0;
+  /// sim.camera: where the simulated overhead camera hangs (straight down
+  /// from (x, y, height), its image x axis turned by yaw) when its camera
+  /// entry has no `sim:` of its own.
+  FixedCameraSim camera = overheadSimDefaults();
   /// m: the onboard view draws the map's obstacles as walls this high.
   double obstacle_height = 0.5;
   /// Hz: frames of the camera on the robot (a Robotino's /cam0 webcam gives
@@ -87,10 +67,10 @@ struct Scene {
   /// skill stops at its own controller.goal_tolerance, by default
   /// kSkillStopFraction of this.
   double goal_tolerance = 0.1;
-  /// The first camera: `camera:`, or the first of a `cameras:` list.
-  CameraSection camera;
-  /// The second of a `cameras:` list (the other mount), if any.
-  std::optional<CameraSection> camera2;
+  /// `camera:` (one), or every entry of a `cameras:` list in its order:
+  /// fixed cameras (overhead, wall) and at most one onboard camera. Never
+  /// empty for a push.
+  std::vector<CameraSection> cameras;
   perception::TagLayout tags;
   perception::PerceptionConfig perception;
   double robot_radius = 0.23;
@@ -108,7 +88,10 @@ struct Scene {
   std::vector<RoomObject> objects;
   std::optional<Receptacle> receptacle;
 
-  /// The overhead / onboard camera, or nullptr when the scene has none.
+  /// The cameras with a pose over the floor (overhead and wall), in the list's order.
+  std::vector<const CameraSection*> fixedCameras() const;
+  /// The first overhead camera / the onboard camera, or nullptr when the
+  /// scene has none (for callers that want "the" camera of a mount).
   const CameraSection* overheadCamera() const;
   const CameraSection* onboardCamera() const;
   CameraSection* overheadCamera();

@@ -1,8 +1,9 @@
 #pragma once
 // The simulated room of a scene: the Box2D world with the scene's object
-// and start poses, and the overhead camera rendering it. Shared by `sim`,
+// and start poses, and a renderer for each of its cameras. Shared by `sim`,
 // `demo`, `sim-server` and the benchmarks, so they all simulate one room.
 #include <memory>
+#include <vector>
 
 #include "core/occupancy_grid.hpp"
 #include "pipeline/scene.hpp"
@@ -30,8 +31,17 @@ struct SimulatedRoom {
   std::vector<sim::ObjectSpec> objects;
   const sim::ObjectSpec* object = nullptr;
   std::unique_ptr<sim::World> world;
-  std::unique_ptr<sim::OverheadRenderer> renderer;  ///< the overhead camera; null unless asked for and in the scene
+  /// The scene's first fixed camera (overhead or wall); null unless asked
+  /// for and in the scene.
+  std::unique_ptr<sim::OverheadRenderer> renderer;
+  /// Its other fixed cameras (a wall camera, a second overhead one), in the
+  /// scene's order after the first.
+  std::vector<std::unique_ptr<sim::OverheadRenderer>> more_renderers;
   std::unique_ptr<sim::OnboardRenderer> onboard;    ///< the camera on the robot; likewise
+
+  /// Every fixed camera's renderer in the scene's order (`renderer` first),
+  /// as SimStateSource takes them.
+  std::vector<sim::OverheadRenderer*> fixedRenderers() const;
 };
 
 /// Puts the scene's sim.movers into `world` (every mode that builds a world
@@ -40,7 +50,7 @@ struct SimulatedRoom {
 void addSceneMovers(const Scene& scene, sim::World& world);
 
 /// Loads the scene's map and object set and builds its world (with its movers) (and, when
-/// `with_camera`, the scene's cameras: overhead, onboard or both).
+/// `with_camera`, a renderer for each of the scene's cameras).
 std::unique_ptr<SimulatedRoom> makeSimulatedRoom(const Scene& scene, bool with_camera);
 
 /// A driver whose commands move `world`'s robot and whose odometry, bumper

@@ -2,7 +2,7 @@
 // The simulated world as the push loop's state source, in lockstep: each
 // tick steps the physics by one control period (applying the command the
 // driver set), then senses — perfectly, through the noise model, or through
-// the rendered cameras (overhead, onboard or both) and the real perception
+// the rendered cameras (any number of fixed ones, the onboard one) and the real perception
 // ("vision"). Every tick also carries the movers' picture (TickState::movers):
 // the robot's distance sensors and bumper from the world, and with perfect or
 // noisy sensing the movers' ground truth (vision leaves the movers to be seen
@@ -12,6 +12,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "pipeline/recorder.hpp"
 #include "pipeline/scene.hpp"
@@ -37,6 +38,13 @@ class SimStateSource : public StateSource {
   /// overhead one when there is one.
   SimStateSource(sim::World& world, double dt, sim::OverheadRenderer* overhead, sim::OnboardRenderer* onboard,
                  VisionTracker& tracker);
+  /// Vision with any number of fixed cameras (renderer i is the tracker's
+  /// fixed camera i, SimulatedRoom::fixedRenderers) and the onboard one, if
+  /// any (at least one camera): each renders at its own rate, its frames reach
+  /// the tracker after its own latency; the tick's frame is the first fixed
+  /// camera's when there is one.
+  SimStateSource(sim::World& world, double dt, std::vector<sim::OverheadRenderer*> fixed,
+                 sim::OnboardRenderer* onboard, VisionTracker& tracker);
   /// Renders the onboard view at most this often (Hz; a real onboard
   /// webcam is slower than the control loop); between its frames the
   /// estimates are predicted. <= 0: every tick.
@@ -45,12 +53,15 @@ class SimStateSource : public StateSource {
   /// rendered at exposure reaches the tracker at the first tick at least
   /// this much later, stamped with its exposure (arrival - latency), as a
   /// real camera's frame does. 0: at once.
+  /// (The first fixed camera's, and the onboard one's.)
   void setLatency(double overhead_s, double onboard_s) {
-    overhead_.latency = overhead_s;
+    if (!fixed_.empty()) fixed_.front().line.latency = overhead_s;
     onboard_view_.latency = onboard_s;
   }
-  /// The scene's camera timing: the onboard camera's rate (sim.onboard_fps)
-  /// and each camera's latency.
+  /// Fixed camera i: its latency (s) and its rate (Hz; <= 0: every tick).
+  void setFixedTiming(std::size_t i, double latency_s, double hz);
+  /// The scene's camera timing: the onboard camera's rate (sim.onboard_fps),
+  /// each fixed camera's rate (its sim.fps) and each camera's latency.
   void applySceneCameras(const Scene& scene);
   /// Test hook: while it returns true for the world's time, the onboard view
   /// is blanked (the object and every tag out of sight).
@@ -90,21 +101,32 @@ class SimStateSource : public StateSource {
   void truth(TickState& out) const;
   /// The distance sensors and bumper, and (sensing modes) the movers.
   void movers(TickState& out);
-  void record(const std::string& mount, const cv::Mat& frame, double stamp);
+  /// One simulated fixed camera: its renderer, cadence and frames in flight.
+  struct FixedFeed {
+    sim::OverheadRenderer* renderer = nullptr;
+    double period = 0.0;
+    double next = -1e300;
+    DelayLine line;
+  };
+  /// True when a camera of this period renders at `now` (and steps `next`):
+  /// on the camera's own cadence, not the loop's, without drifting.
+  bool due(double period, double& next, double now) const;
   /// Hands the tracker every frame of `line` that has arrived by `now`, oldest
-  /// first; false when none had.
-  bool deliver(DelayLine& line, bool onboard, double now, TickState& out);
+  /// first, through `feed` (the tracker's update of that camera); `record`
+  /// the recorder's camera index (-1: not recorded). False when none had.
+  template <class Feed>
+  bool deliver(DelayLine& line, int record, double now, const Feed& feed);
 
   sim::World& world_;
   double dt_;
   bool first_ = true;
   std::unique_ptr<sim::SensingModel> sensing_;
-  sim::OverheadRenderer* renderer_ = nullptr;
+  std::vector<FixedFeed> fixed_;
   sim::OnboardRenderer* onboard_ = nullptr;
   std::function<bool(double)> blackout_;
   double onboard_period_ = 0.0;
   double next_onboard_ = -1e300;
-  DelayLine overhead_, onboard_view_;
+  DelayLine onboard_view_;
   VisionTracker* tracker_ = nullptr;
   Recorder* recorder_ = nullptr;
   double mover_sigma_ = 0.0;
