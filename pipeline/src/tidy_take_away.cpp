@@ -47,6 +47,14 @@ std::function<void(sim::World&)> takeAwayDelivered(const TidyRoom& room, double 
         r.since = world.time();
       } else if (world.time() - r.since >= rest_s) {
         world.removeObject(i);
+        // The world's one-object accessors (and the renderer's pushed
+        // object, drawn whatever its state) move on to one still in the room.
+        if (world.pushedObject() == i)
+          for (int j = 0; j < world.objectCount(); ++j)
+            if (!world.objectRemoved(j)) {
+              world.setPushedObject(j);
+              break;
+            }
       }
     }
   };

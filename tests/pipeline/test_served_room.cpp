@@ -180,4 +180,5 @@ TEST(ServedRoom, AnObjectIsTakenAwayOnlyOnceItRestsInsideTheReceptacle) {
   EXPECT_GE(taken_at, 0.5 - 1e-9);
   EXPECT_LT(taken_at, 0.7);
   for (int i = 0; i < 3; ++i) EXPECT_FALSE(world->objectRemoved(i));
+  EXPECT_EQ(world->pushedObject(), 0) << "the pushed object taken: the first one still in the room is";
 }

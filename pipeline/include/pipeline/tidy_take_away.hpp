@@ -26,8 +26,9 @@ bool takenAwayWhenDelivered(const TidyRoom& room, int i);
 /// every step, it removes each object the receptacle takes away once its
 /// centre has lain inside, moving less than 1 cm, for `rest_s` seconds of
 /// simulated time (a box still being shoved in is left alone: the camera
-/// and the pushing session would lose it mid-push). Copies what it needs of
-/// `room`. Empty when nothing is ever taken away.
+/// and the pushing session would lose it mid-push). The world's pushed
+/// object, when taken, becomes the first one still in the room. Copies what
+/// it needs of `room`. Empty when nothing is ever taken away.
 std::function<void(sim::World&)> takeAwayDelivered(const TidyRoom& room, double rest_s = 0.5);
 
 }  // namespace cp::pipeline
