@@ -57,12 +57,17 @@ target_link_libraries(cp_httplib INTERFACE ${CP_HTTPLIB_SO} Threads::Threads)
 # The modules (docs/architecture.md), in dependency order: checkworld
 # (control's Box2D check world, for control's tests and bench only), plots
 # (every figure, drawn from plain data), pipeline (the push, for every mode),
-# eval (the batch harness), then the executable.
+# eval (the batch harness), then the executable; fixtures (known inputs for
+# the tests and the benchmarks) when either is built.
 foreach(module core control checkworld planning perception robot_io sim ui calib plots pipeline eval)
   add_subdirectory(${module})
 endforeach()
 
 add_subdirectory(apps)
+
+if(CP_BUILD_TESTS OR CP_BUILD_BENCH)
+  add_subdirectory(fixtures)
+endif()
 
 if(CP_BUILD_TESTS)
   find_package(GTest REQUIRED)

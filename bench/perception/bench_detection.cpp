@@ -17,7 +17,7 @@
 #include <cstdlib>
 #include <map>
 
-#include "default_scene.hpp"
+#include "fixtures/default_scene.hpp"
 #include "perception/pose_estimator.hpp"
 #include "perception/tag_detector.hpp"
 

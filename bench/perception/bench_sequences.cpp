@@ -27,7 +27,7 @@
 #include <string>
 
 #include "perception/tag_tracker.hpp"
-#include "push_sequence.hpp"
+#include "fixtures/push_sequence.hpp"
 
 namespace {
 using namespace cp::perception;

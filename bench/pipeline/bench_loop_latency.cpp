@@ -10,7 +10,7 @@
 
 #include "control/controller_factory.hpp"
 #include "pipeline/map_plan.hpp"
-#include "pipeline/push_run.hpp"
+#include "pipeline/session_setup.hpp"
 #include "pipeline/push_session.hpp"
 #include "pipeline/sim_scene.hpp"
 #include "pipeline/sim_state_source.hpp"
@@ -29,16 +29,17 @@ void BM_PushLoop(benchmark::State& st) {
     st.PauseTiming();
     auto room = makeSimulatedRoom(scene, true);
     planning::Planner planner(room->map, scene.planner);
-    auto controller = control::makeController(scene.skill.type, scene.skill);
+    SessionOverrides overrides;
+    overrides.time_limit = ticks / scene.sim.control_rate;
+    overrides.settle_time = 0.0;
+    const SessionSetup setup = sessionSetup(scene, overrides);
+    auto controller = control::makeController(setup.skill.type, setup.skill);
     auto driver = worldDriver(*room->world);
-    robot_io::SafetyLayer safety(*driver, scene.robot.safety);
+    robot_io::SafetyLayer safety(*driver, setup.safety);
     auto tracker = makeVisionTracker(scene);
     tracker->setBackground(room->renderer->renderBackground());
     SimStateSource source(*room->world, 1.0 / scene.sim.control_rate, *room->renderer, *tracker);
-    SessionParams sp = sessionParams(scene);
-    sp.time_limit = ticks / scene.sim.control_rate;
-    sp.settle_time = 0.0;
-    PushSession session(sp, planOnMap(room->map, planner, scene.robot_radius, scene.corridor), *controller, safety);
+    PushSession session(setup.session, planOnMap(room->map, planner, scene.robot_radius, scene.corridor), *controller, safety);
     struct Times : SessionObserver {
       std::vector<StageTimes>* out;
       void onTick(const TickRecord& t) override {

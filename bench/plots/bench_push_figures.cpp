@@ -8,7 +8,7 @@
 #include "plots/activation_figure.hpp"
 #include "plots/signals_figure.hpp"
 #include "plots/trajectory_figure.hpp"
-#include "synthetic_trace.hpp"
+#include "fixtures/synthetic_trace.hpp"
 
 namespace {
 

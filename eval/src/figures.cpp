@@ -123,7 +123,7 @@ void writeFigures(const std::vector<TrialSpec>& example_specs, const EvalTally& 
                   const std::filesystem::path& out) {
   for (const std::string& c : tally.controllers())
     plots::writeSuccessRateChart(out / ("table1_" + c), successTable(tally, c));
-  plots::writeEfficiencyChart(out / "efficiency", efficiencyTable(tally, cfg.skill.v_max));
+  plots::writeEfficiencyChart(out / "efficiency", efficiencyTable(tally, cfg.scene.skill.v_max));
 
   std::map<std::string, std::vector<Example>> per_path;
   for (const TrialSpec& s : example_specs) {
@@ -167,7 +167,7 @@ void writeFigures(const std::vector<TrialSpec>& example_specs, const EvalTally& 
   char title[96];
   std::snprintf(title, sizeof title, "%s, sine, w = %.1f m", fig6.spec.controller.c_str(), fig6.spec.width);
   signals.title = title;
-  signals.v_max = cfg.skill.v_max;
+  signals.v_max = cfg.scene.skill.v_max;
   plots::writeSignalsFigure(out / "signals", fig6.result.trace, signals);
   // Fig. 9: the paper's controller on the same trial with and without its
   // compensation term (Eq. 6) and nothing else changed (Eq. 7 stays on in
@@ -175,11 +175,11 @@ void writeFigures(const std::vector<TrialSpec>& example_specs, const EvalTally& 
   // first run so a scene's `compensation: false` cannot make both lack it.
   const sim::ObjectSpec& obj = sim::findObject(objects, fig6.spec.object);
   TrialConfig with_cfg = cfg, without_cfg = cfg;
-  with_cfg.skill.compensation = true;
-  without_cfg.skill.compensation = false;
+  with_cfg.scene.skill.compensation = true;
+  without_cfg.scene.skill.compensation = false;
   const TrialResult with = traced(fig6.spec, "paper", obj, with_cfg);
   const TrialResult without = traced(fig6.spec, "paper", obj, without_cfg);
-  plots::writeCompensationFigure(out / "compensation", fig6.corridor, with.trace, without.trace, cfg.skill.v_max);
+  plots::writeCompensationFigure(out / "compensation", fig6.corridor, with.trace, without.trace, cfg.scene.skill.v_max);
 }
 
 std::size_t indexOf(const std::vector<std::string>& names, const std::string& name) {

@@ -15,6 +15,7 @@
 #include "eval/vision_rig.hpp"
 #include "eval/world_config.hpp"
 #include "pipeline/scene.hpp"
+#include "pipeline/session_setup.hpp"
 
 namespace cp::eval {
 
@@ -37,11 +38,7 @@ Sweep prepareSweep(const SweepOptions& o) {
   // The --config scene, checked whole as every command checks one; without
   // it the embedded scenes' defaults.
   std::optional<SweepScene> scene;
-  double max_speed = pipeline::Scene{}.max_speed;
-  if (!o.config.empty()) {
-    scene = loadSweepScene(o.config, cfg, object_overrides);
-    max_speed = scene->scene.max_speed;
-  }
+  if (!o.config.empty()) scene = loadSweepScene(o.config, cfg, object_overrides);
   cfg.sensing = o.sensing;
   if (!o.movers.empty()) validateMoverScenario(o.movers);
   cfg.movers = o.movers;
@@ -55,12 +52,13 @@ Sweep prepareSweep(const SweepOptions& o) {
   }
   cfg.beside_fraction = s.preset.beside_fraction;
   if (o.time_limit) cfg.time_limit = *o.time_limit;
-  if (o.goal_tolerance) cfg.goal_tolerance = *o.goal_tolerance;
+  if (o.goal_tolerance) cfg.scene.goal_tolerance = *o.goal_tolerance;
   // The skill's scene defaults for the sweep's judge and speed, as every
-  // push gets them (the onboard camera's window: runTrial).
-  pipeline::applySceneSkillDefaults(cfg.skill, cfg.goal_tolerance, max_speed);
+  // push gets them (pipeline::sessionSetup derives them again per trial; here
+  // for the reports' V_max; the onboard camera's window: runTrial).
+  pipeline::applySceneSkillDefaults(cfg.scene.skill, cfg.scene.goal_tolerance, cfg.scene.max_speed);
   requirePositive(cfg.time_limit, "time_limit");
-  requirePositive(cfg.goal_tolerance, "goal_tolerance");
+  requirePositive(cfg.scene.goal_tolerance, "goal_tolerance");
   requirePositive(cfg.control_dt, "control_dt");
 
   // The protocol's object file, --objects-file, or a set drawn in this
@@ -80,8 +78,10 @@ Sweep prepareSweep(const SweepOptions& o) {
 }
 
 SummaryOptions sweepSummaryOptions(const Sweep& sweep, const ClassTally& classes, std::uint64_t trials) {
-  const std::string cameras = sweep.trial.sensing == "vision" ? visionSetupMarkdown(sweep.trial.vision) : "";
-  return SummaryOptions{sweep.preset.name, sweep.trial.skill.v_max,
+  const std::string cameras = sweep.trial.sensing == "vision"
+                                  ? visionSetupMarkdown(sweep.trial.vision, pipeline::cameraTiming(sweep.trial.scene))
+                                  : "";
+  return SummaryOptions{sweep.preset.name, sweep.trial.scene.skill.v_max,
                         cameras + classes.markdown() + costEstimateMarkdown(trials, sweep.trial)};
 }
 

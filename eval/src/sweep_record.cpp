@@ -98,7 +98,7 @@ SweepRecord sweepRecordOf(const Sweep& s, const std::filesystem::path& drawn_obj
   r.trials = static_cast<std::uint64_t>(s.protocol.trials);
   r.camera = s.trial.sensing == "vision" ? s.trial.vision.camera : "";
   r.time_limit = s.trial.time_limit;
-  r.goal_tolerance = s.trial.goal_tolerance;
+  r.goal_tolerance = s.trial.scene.goal_tolerance;
   if (!s.options.config.empty()) r.config_hash = fileHash(s.options.config);
   const std::filesystem::path objects_file =
       s.chosen.drawn ? drawn_objects

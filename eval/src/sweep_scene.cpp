@@ -8,18 +8,27 @@ namespace cp::eval {
 
 SweepScene loadSweepScene(const std::filesystem::path& file, TrialConfig& cfg, ObjectOverrides& objects) {
   SweepScene s;
-  bool eval_tolerance = false;
+  // The eval: mapping is read inside loadScene, so that its keys count as
+  // the scene's and a misspelt one is refused with the others (its values
+  // land on a copy: the scene they patch is not loaded yet) ...
   s.scene = pipeline::loadScene(file, pipeline::SceneUse::Tool, [&](const YamlReader& root) {
     s.cameras = root.has("camera") || root.has("cameras");
     s.tags = root.has("tags");
-    const YamlReader ev = root.childOrEmpty("eval");
-    eval_tolerance = ev.has("goal_tolerance");
-    // The trial's limits and the world's properties (friction, contact,
-    // acceleration limits, sensing noise and latency), docs/formats.md.
-    readEvalSection(ev, cfg, objects);
+    TrialConfig checked = cfg;
+    ObjectOverrides unused;
+    readEvalSection(root.childOrEmpty("eval"), checked, unused);
   });
-  if (!eval_tolerance) cfg.goal_tolerance = s.scene.goal_tolerance;
-  cfg.skill = s.scene.skill;
+  // ... and then onto the scene's values: the trial's world, noise and
+  // control period default to the scene's sim: ones, the judge's tolerance,
+  // the staleness limit and the acceleration limits are the scene's, and an
+  // eval: key given overrides each (docs/formats.md).
+  cfg.scene = s.scene;
+  cfg.world = s.scene.sim.world;
+  cfg.noise = s.scene.sim.noise;
+  cfg.control_dt = 1.0 / s.scene.sim.control_rate;
+  readEvalSection(YamlReader::fromFile(file).childOrEmpty("eval"), cfg, objects);
+  // One robot disc: the world's (eval.world.robot_radius, else robot.radius).
+  cfg.scene.robot_radius = cfg.world.robot_radius;
   return s;
 }
 
@@ -39,30 +48,26 @@ VisionTrialSetup sceneVisionSetup(const SweepScene& s, const std::string& camera
   const pipeline::Scene& scene = s.scene;
   if (s.tags) v.tags = scene.tags;
   v.perception = scene.perception;
-  v.onboard_fps = scene.sim.onboard_fps;
+  v.render = scene.sim.render;
   if (!s.cameras) return v;
-  if (const pipeline::CameraSection* c = scene.overheadCamera()) {
-    v.intrinsics = existingCameraFile(scene, *c);
-    v.latency = c->latency;
-  }
+  if (const pipeline::CameraSection* c = scene.overheadCamera()) v.intrinsics = existingCameraFile(scene, *c);
   if (const pipeline::CameraSection* c = scene.onboardCamera()) {
     v.onboard_intrinsics = existingCameraFile(scene, *c);
     v.on_robot = c->on_robot;
-    v.onboard_latency = c->latency;
   }
   return v;
 }
 
-std::string visionSetupMarkdown(const VisionTrialSetup& v) {
+std::string visionSetupMarkdown(const VisionTrialSetup& v, const pipeline::CameraTiming& t) {
   char line[160];
   std::string out = "Cameras (--sensing vision):";
   if (v.camera != "onboard") {
-    std::snprintf(line, sizeof line, " overhead camera, latency %.3f s", v.latency);
+    std::snprintf(line, sizeof line, " overhead camera, latency %.3f s", t.overhead_latency);
     out += line;
   }
   if (v.camera != "overhead") {
     std::snprintf(line, sizeof line, "%s onboard camera, latency %.3f s, %.1f Hz", v.camera == "both" ? ";" : "",
-                  v.onboard_latency, v.onboard_fps);
+                  t.onboard_latency, t.onboard_fps);
     out += line;
   }
   return out + ".\n\n";

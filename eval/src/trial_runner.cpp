@@ -16,12 +16,13 @@
 #include "pipeline/push_outputs.hpp"
 #include "pipeline/push_session.hpp"
 #include "pipeline/scene.hpp"
+#include "pipeline/session_setup.hpp"
 #include "pipeline/sim_scene.hpp"
 #include "pipeline/sim_state_source.hpp"
 
 namespace cp::eval {
 
-TrialConfig::TrialConfig() { pipeline::applySceneSkillDefaults(skill, goal_tolerance, pipeline::Scene{}.max_speed); }
+TrialConfig::TrialConfig() { pipeline::applySceneSkillDefaults(scene.skill, scene.goal_tolerance, scene.max_speed); }
 
 namespace {
 
@@ -59,12 +60,15 @@ StartPoses startPoses(const Path& path, const sim::ObjectSpec& object, const Tri
 
 /// How far the estimates were from the truth, tick by tick.
 struct EstimateProbe : pipeline::SessionObserver {
-  double robot_sum = 0, object_sum = 0;
+  double robot_sum = 0, object_sum = 0, object_age_sum = 0;
   long robot_n = 0, object_n = 0;
   void onTick(const pipeline::TickRecord& t) override {
     const pipeline::TickState& st = t.state;
     if (st.robot_ok && st.true_robot) robot_sum += (st.robot.position() - st.true_robot->position()).norm(), ++robot_n;
-    if (st.object_ok && st.true_object) object_sum += (st.object - *st.true_object).norm(), ++object_n;
+    if (st.object_ok && st.true_object) {
+      object_sum += (st.object - *st.true_object).norm(), ++object_n;
+      object_age_sum += st.object_age;
+    }
   }
 };
 
@@ -104,6 +108,31 @@ class MoverContacts : public pipeline::SessionObserver {
 
 }  // namespace
 
+pipeline::SessionSetup trialSessionSetup(const Path& path, const sim::ObjectSpec& object, const TrialConfig& cfg) {
+  // The session as `sim` builds it from the same scene (pipeline::sessionSetup),
+  // and then only what the protocol decides for a trial:
+  //  - its plan: the goal is the protocol path's end, and the corridor is
+  //    built around that path for the object's true bounding radius, so the
+  //    corridor the robot keeps and the judge's are the same in every trial
+  //    (a perceived radius would move its edges from trial to trial);
+  //  - its world: the robot disc the session guards is the world's
+  //    (eval.world.robot_radius, by default the scene's robot.radius);
+  //  - its limits: eval's time limit (240 s, the paper's protocol), a 5 s
+  //    wait for the first fix (robot and object are in view from the first
+  //    tick: a longer wait only costs CPU when the perception fails) and no
+  //    state log (thousands of trials).
+  pipeline::SessionOverrides overrides;
+  overrides.goal = path.back();
+  overrides.object_radius = object.bounding_radius;
+  overrides.time_limit = cfg.time_limit;
+  overrides.wait_timeout = 5.0;
+  overrides.settle_time = cfg.settle_time;
+  overrides.log_states = false;
+  pipeline::SessionSetup setup = pipeline::sessionSetup(cfg.scene, overrides);
+  setup.session.robot_radius = cfg.world.robot_radius;
+  return setup;
+}
+
 TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const TrialConfig& cfg) {
   TrialResult res;
   res.spec = spec;
@@ -118,46 +147,34 @@ TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const
     res.movers_kind = sc.kind;
     for (const sim::MoverSpec& m : sc.movers) world.addMover(m);
   }
+  const pipeline::SessionSetup setup = trialSessionSetup(path, object, cfg);
   auto driver = pipeline::worldDriver(world);
-  robot_io::SafetyParams safety_params = cfg.safety;
-  safety_params.max_speed = std::max(safety_params.max_speed, cfg.skill.v_max);
-  safety_params.state_timeout = cfg.stale_timeout;
-  robot_io::SafetyLayer safety(*driver, safety_params);
+  robot_io::SafetyLayer safety(*driver, setup.safety);
 
   std::unique_ptr<pipeline::SimStateSource> source;
   VisionRig rig;
   if (cfg.sensing == "vision") {
-    rig = makeVisionRig(path, object, cfg.vision, cfg.world.robot_radius, spec.seed);
+    rig = makeVisionRig(path, object, cfg.vision, setup.cameras, cfg.world.robot_radius, spec.seed);
     source = std::make_unique<pipeline::SimStateSource>(world, cfg.control_dt, rig.overhead.get(), rig.onboard.get(),
                                                         *rig.tracker);
-    source->setOnboardRate(cfg.vision.onboard_fps);
-    // Each camera's frames reach the tracker its latency after exposure, as in `sim`.
-    source->setLatency(cfg.vision.latency, cfg.vision.onboard_latency);
+    // Each camera's frames reach the tracker its latency after exposure, the
+    // onboard one at its rate, as in `sim`.
+    source->setOnboardRate(rig.timing.onboard_fps);
+    source->setLatency(rig.timing.overhead_latency, rig.timing.onboard_latency);
   } else {
     source = std::make_unique<pipeline::SimStateSource>(
         world, cfg.control_dt,
         cfg.sensing == "perfect" ? sim::makePerfectSensing() : sim::makeNoisySensing(cfg.noise, spec.seed ^ 0x5eedULL));
   }
-  control::SkillParams skill = cfg.skill;
-  // The camera on the robot keeps the object in view, as a scene's does (pipeline::loadScene).
+  control::SkillParams skill = setup.skill;
+  // The camera on the robot keeps the object in view, as a scene's does
+  // (pipeline::loadScene): the rig's camera, the embedded one when the scene has none.
   if (rig.onboard) pipeline::applyOnboardSkillDefault(skill, rig.onboard->intrinsics());
   // The oracle reads this world's truth (eval/oracle_controller.hpp); the others see only the sensing.
   std::unique_ptr<control::PushController> controller =
-      makeTrialController(spec.controller, skill, world, object, cfg.goal_tolerance);
+      makeTrialController(spec.controller, skill, world, object, setup.session.goal_tolerance);
 
-  pipeline::SessionParams sp;
-  sp.goal = path.back();
-  sp.robot_radius = cfg.world.robot_radius;
-  sp.object_radius = object.bounding_radius;  // the protocol's corridor is built for the true radius
-  sp.wait_timeout = 5.0;
-  sp.stale_timeout = cfg.stale_timeout;
-  sp.time_limit = cfg.time_limit;
-  sp.goal_tolerance = cfg.goal_tolerance;
-  sp.settle_time = cfg.settle_time;
-  sp.log_states = false;
-  sp.monitor = cfg.monitor;
-  sp.monitor.deceleration = safety_params.max_linear_accel;
-  pipeline::PushSession session(sp, pipeline::fixedCorridor(corridor, cfg.world.robot_radius), *controller, safety);
+  pipeline::PushSession session(setup.session, pipeline::fixedCorridor(corridor, cfg.world.robot_radius), *controller, safety);
   pipeline::TraceCollector trace;
   if (cfg.record_trace) session.addObserver(&trace);
   ObjectOnlyJudge object_judge;
@@ -180,7 +197,10 @@ TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const
   res.end_state = r.end_state;
   res.reason = r.reason;
   if (probe.robot_n) res.robot_estimate_error_m = probe.robot_sum / probe.robot_n;
-  if (probe.object_n) res.object_estimate_error_m = probe.object_sum / probe.object_n;
+  if (probe.object_n) {
+    res.object_estimate_error_m = probe.object_sum / probe.object_n;
+    res.object_estimate_age_s = probe.object_age_sum / probe.object_n;
+  }
   if (cfg.record_trace) res.trace = std::move(trace.rows);
   if (!cfg.movers.empty()) {
     res.contacts = contacts.tally.contacts();

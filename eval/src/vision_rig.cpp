@@ -18,13 +18,12 @@ VisionTrialSetup embeddedVisionSetup(const std::string& camera) {
   const pipeline::Scene scene = pipeline::loadScene(pipeline::defaultScenePath());
   v.tags = scene.tags;
   v.perception = scene.perception;
-  v.intrinsics = scene.camera.intrinsics;
+  v.intrinsics = scene.cameras.front().intrinsics;
   const pipeline::Scene onboard = pipeline::loadScene(pipeline::dataDir() / "scene_onboard.yaml");
   const pipeline::CameraSection* c = onboard.onboardCamera();
   if (!c) throw InputError(onboard.file.string() + ": camera: no onboard camera");
   v.onboard_intrinsics = c->intrinsics;
   v.on_robot = c->on_robot;
-  v.onboard_fps = onboard.sim.onboard_fps;
   return v;
 }
 
@@ -181,11 +180,12 @@ void requireFreeIds(const perception::TagLayout& tags) {
 }  // namespace
 
 VisionRig makeVisionRig(const Path& path, const sim::ObjectSpec& object, const VisionTrialSetup& v,
-                        double robot_radius, std::uint64_t seed) {
+                        const pipeline::CameraTiming& timing, double robot_radius, std::uint64_t seed) {
   const bool overhead = v.camera == "overhead" || v.camera == "both";
   const bool onboard = v.camera == "onboard" || v.camera == "both";
   if (!overhead && !onboard) throw InputError("--camera: must be overhead, onboard or both (got '" + v.camera + "')");
   VisionRig rig;
+  rig.timing = timing;
   rig.tags = v.tags;
   // The object's top tag lies on its top face and must fit on it (a tin of
   // r = 6 cm carries a smaller tag than a box).
@@ -196,7 +196,7 @@ VisionRig makeVisionRig(const Path& path, const sim::ObjectSpec& object, const V
     rig.tags.object_faces = objectFaceTags(object, v.faces);
     requireFreeIds(rig.tags);
   }
-  sim::RenderParams rp;
+  sim::RenderParams rp = v.render;
   rp.seed = seed;
   pipeline::VisionParams vp;
   vp.perception = v.perception;

@@ -14,18 +14,20 @@ std::optional<double> optionalNumber(const YamlReader& r, const std::string& key
 
 void readEvalSection(const YamlReader& ev, TrialConfig& cfg, ObjectOverrides& objects) {
   cfg.time_limit = ev.number("time_limit", cfg.time_limit, kTimeLimitRange.lo, kTimeLimitRange.hi);
-  cfg.goal_tolerance = ev.number("goal_tolerance", cfg.goal_tolerance, kGoalToleranceRange.lo, kGoalToleranceRange.hi);
+  // The judge's tolerance and the staleness limit patch the scene (its
+  // goal_tolerance, robot.safety.state_timeout), which the session is built from.
+  pipeline::Scene& scene = cfg.scene;
+  scene.goal_tolerance = ev.number("goal_tolerance", scene.goal_tolerance, kGoalToleranceRange.lo, kGoalToleranceRange.hi);
   cfg.control_dt = ev.number("control_dt", cfg.control_dt, 0.005, 0.5);
-  cfg.stale_timeout = ev.number("stale_timeout", cfg.stale_timeout, 0.01, 2.0);
+  robot_io::SafetyParams& sp = scene.robot.safety;
+  sp.state_timeout = ev.number("stale_timeout", sp.state_timeout, 0.01, 2.0);
   cfg.sensing = ev.get<std::string>("sensing", cfg.sensing);
   cfg.world = sim::readWorldParams(ev.childOrEmpty("world"), cfg.world);
   cfg.noise = sim::readNoiseParams(ev.childOrEmpty("noise"), cfg.noise);
   const YamlReader safety = ev.childOrEmpty("safety");
   using B = robot_io::SafetyBounds;
-  cfg.safety.max_linear_accel =
-      safety.number("max_linear_accel", cfg.safety.max_linear_accel, 0.05, B::kMaxLinearAccel);
-  cfg.safety.max_angular_accel =
-      safety.number("max_angular_accel", cfg.safety.max_angular_accel, 0.1, B::kMaxAngularAccel);
+  sp.max_linear_accel = safety.number("max_linear_accel", sp.max_linear_accel, 0.05, B::kMaxLinearAccel);
+  sp.max_angular_accel = safety.number("max_angular_accel", sp.max_angular_accel, 0.1, B::kMaxAngularAccel);
   const YamlReader o = ev.childOrEmpty("objects");
   objects.contact_friction = optionalNumber(o, "contact_friction", 0.0, 2.0);
   objects.floor_friction = optionalNumber(o, "floor_friction", 0.01, 2.0);

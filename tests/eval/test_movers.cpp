@@ -81,7 +81,7 @@ TEST(MoverTrials, APersonStandingInTheWayIsNeverTouchedWithTheMonitorAndTouchedW
   cfg.time_limit = 120.0;
   const TrialSpec spec{"ours", "straight", 1.4, "large_box", 0, 3};
   const TrialResult with = runTrial(spec, cp::test::defaultObject("large_box"), cfg);
-  cfg.monitor.enabled = false;
+  cfg.scene.monitor.enabled = false;
   const TrialResult without = runTrial(spec, cp::test::defaultObject("large_box"), cfg);
   std::printf("[measured] standing person, monitor on: %d contacts, min clearance %.3f m, stopped %.1f s, %s; "
               "off: %d contacts, min clearance %.3f m\n",

@@ -25,10 +25,10 @@ using namespace cp::eval;
 TEST(OverheadOcclusion, TheTinHiddenBehindTheRobotIsCarriedReacquiredAndStillMissedWhenGone) {
   const sim::ObjectSpec& tin = cp::test::defaultObject("small_cylinder");
   const Path path = protocolPath("straight");  // (0, 0) to (pi, 0): the camera over x = pi / 2
-  VisionRig rig = makeVisionRig(path, tin, embeddedVisionSetup("overhead"), 0.23, 7);
+  VisionRig rig = makeVisionRig(path, tin, embeddedVisionSetup("overhead"), {}, 0.23, 7);
   ASSERT_TRUE(rig.overhead && rig.tracker);
   const double nadir_x = 0.5 * path.length();
-  const double stale = TrialConfig{}.stale_timeout;
+  const double stale = TrialConfig{}.scene.robot.safety.state_timeout;
 
   // The tin 0.4 m before the nadir, the robot touching it from behind.
   sim::WorldParams wp;

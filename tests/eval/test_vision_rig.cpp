@@ -102,7 +102,7 @@ TEST(ProtocolAnchors, TheOnboardCameraSeesThemAllAlongThePath) {
   const sim::ObjectSpec& object = cp::test::defaultObject("small_cylinder");
   for (const std::string name : {"straight", "sine"}) {
     const Path path = protocolPath(name);
-    const VisionRig rig = makeVisionRig(path, object, setup, 0.23, 1);
+    const VisionRig rig = makeVisionRig(path, object, setup, {}, 0.23, 1);
     ASSERT_TRUE(rig.onboard && rig.tracker && !rig.overhead);
     const CameraIntrinsics& K = rig.onboard->intrinsics();
     int fewest = 1 << 20;
@@ -154,7 +154,7 @@ TEST(ClosedLoopVision, AnOnboardTrialDelivers) {
   // Half the eval's 10 Hz: the rendered view is most of the cost (about
   // 19 s of CPU instead of 34 s for this trial, as much as the overhead
   // trial in test_closed_loop.cpp); between frames the estimates are predicted.
-  cfg.vision.onboard_fps = 5.0;
+  cfg.scene.sim.onboard_fps = 5.0;
   const TrialSpec spec{"ours", "straight", 1.6, "large_box", 0, 21};
   const TrialResult r = runTrial(spec, cp::test::defaultObject(spec.object), cfg);
   std::printf("[measured] onboard vision trial (straight, 1.6 m, large_box): delivered=%d violated=%d "

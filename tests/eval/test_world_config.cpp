@@ -47,7 +47,7 @@ TEST(EvalWorldConfig, EachPropertyChangesOnlyWhatItNames) {
   EXPECT_DOUBLE_EQ(cfg.world.max_angular_accel, def.world.max_angular_accel);
   EXPECT_DOUBLE_EQ(cfg.noise.latency, 0.15);
   EXPECT_DOUBLE_EQ(cfg.noise.position_sigma, def.noise.position_sigma);
-  EXPECT_DOUBLE_EQ(cfg.safety.max_linear_accel, 0.3);
+  EXPECT_DOUBLE_EQ(cfg.scene.robot.safety.max_linear_accel, 0.3);
   EXPECT_DOUBLE_EQ(cfg.time_limit, def.time_limit);
   ASSERT_TRUE(o.contact_friction && o.easy_axis_ratio);
   EXPECT_FALSE(o.floor_friction || o.support_spacing);

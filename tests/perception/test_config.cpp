@@ -3,7 +3,7 @@
 
 #include "core/errors.hpp"
 #include "perception/perception_config.hpp"
-#include "default_scene.hpp"
+#include "fixtures/default_scene.hpp"
 
 namespace cp::perception {
 namespace {

@@ -7,7 +7,7 @@
 #include "perception/camera_model.hpp"
 #include "perception/tag_detector.hpp"
 #include "perception/tag_pose.hpp"
-#include "synthetic_scene.hpp"
+#include "fixtures/synthetic_scene.hpp"
 
 namespace cp::perception {
 namespace {

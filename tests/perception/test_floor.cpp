@@ -9,7 +9,7 @@
 #include "core/errors.hpp"
 #include "perception/floor_pose.hpp"
 #include "perception/tag_layout.hpp"
-#include "synthetic_scene.hpp"
+#include "fixtures/synthetic_scene.hpp"
 
 namespace cp::perception {
 namespace {

@@ -12,7 +12,7 @@
 
 #include "core/angles.hpp"
 #include "core/errors.hpp"
-#include "default_scene.hpp"
+#include "fixtures/default_scene.hpp"
 #include "perception/object_footprint.hpp"
 #include "perception/pose_estimator.hpp"
 #include "sim/object_set.hpp"

@@ -9,7 +9,7 @@
 #include "core/angles.hpp"
 #include "perception/object_footprint.hpp"
 #include "perception/pose_estimator.hpp"
-#include "default_scene.hpp"
+#include "fixtures/default_scene.hpp"
 
 namespace cp::perception {
 namespace {

@@ -8,7 +8,7 @@
 #include <cstdio>
 
 #include "core/angles.hpp"
-#include "default_scene.hpp"
+#include "fixtures/default_scene.hpp"
 #include "perception/floor_pose.hpp"
 #include "perception/room_tags.hpp"
 #include "sim/overhead_renderer.hpp"

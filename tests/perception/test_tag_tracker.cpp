@@ -10,7 +10,7 @@
 #include "perception/detection_screen.hpp"
 #include "perception/tag_prediction.hpp"
 #include "perception/tag_tracker.hpp"
-#include "push_sequence.hpp"
+#include "fixtures/push_sequence.hpp"
 
 namespace cp::perception {
 namespace {

@@ -12,7 +12,7 @@
 #include "plots/trajectory_figure.hpp"
 #include "svg_text.hpp"
 #include "test_dirs.hpp"
-#include "synthetic_trace.hpp"
+#include "fixtures/synthetic_trace.hpp"
 
 namespace fs = std::filesystem;
 using namespace cp::plots;

@@ -15,7 +15,7 @@
 #include "plots/success_rate_chart.hpp"
 #include "plots/trajectory_figure.hpp"
 #include "svg_text.hpp"
-#include "synthetic_trace.hpp"
+#include "fixtures/synthetic_trace.hpp"
 #include "test_dirs.hpp"
 
 using namespace cp::plots;

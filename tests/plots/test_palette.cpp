@@ -10,7 +10,7 @@
 
 #include "core/palette.hpp"
 #include "plots/trajectory_figure.hpp"
-#include "synthetic_trace.hpp"
+#include "fixtures/synthetic_trace.hpp"
 #include "test_dirs.hpp"
 
 using namespace cp::plots;

@@ -13,6 +13,7 @@
 #include "eval/protocol.hpp"
 #include "eval/vision_rig.hpp"
 #include "pipeline/scene.hpp"
+#include "pipeline/session_setup.hpp"
 #include "robot_io/collision_monitor.hpp"
 #include "robot_io/safety_layer.hpp"
 #include "sim/mover_contacts.hpp"
@@ -26,19 +27,22 @@ using pipeline::kSkillStopFraction;
 
 struct TrialConfig {
   TrialConfig();
-  control::SkillParams skill;       ///< controller parameters (V_max, its own stop tolerance, timeouts)
-  /// m, the judge's tolerance: delivered when the true object centre ends
-  /// this close to the goal (the skill stops at its own, smaller tolerance).
-  double goal_tolerance = 0.1;
-  sim::WorldParams world;           ///< robot disc, base limits, physics step
-  robot_io::SafetyParams safety;    ///< the live loop's safety layer (max_speed follows skill.v_max)
+  /// The sweep's scene (eval --config, with its `eval:` mapping applied:
+  /// sweep_scene.hpp; without --config a default Scene with the skill's scene
+  /// defaults). Every trial's session comes from it through
+  /// pipeline::sessionSetup, as `sim`'s does: the skill (`controller:`, V_max,
+  /// its own stop tolerance), the judge's `goal_tolerance`, the safety layer
+  /// (`robot.safety`; its state_timeout is the staleness limit: an older
+  /// object fix is not visible to the skill), the collision monitor, the
+  /// cameras' latency and rate, sim.render.
+  pipeline::Scene scene;
+  /// The trial's world (eval.world; by default the scene's sim.world, with
+  /// its robot disc robot.radius): robot disc, base limits, physics step.
+  sim::WorldParams world;
   std::string sensing = "noisy";    ///< perfect | noisy | vision
-  sim::NoiseParams noise;           ///< for sensing = noisy
+  sim::NoiseParams noise;           ///< for sensing = noisy (eval.noise; by default the scene's sim.noise)
   VisionTrialSetup vision;          ///< for sensing = vision: which cameras (vision_rig.hpp)
-  double control_dt = 1.0 / 30.0;   ///< controller period (a 30 Hz camera), seconds
-  /// s: an object fix older than this is not visible to the skill and the
-  /// safety layer zeros the command, as in the live loop.
-  double stale_timeout = 0.3;
+  double control_dt = 1.0 / 30.0;   ///< controller period (eval.control_dt; by default 1 / sim.control_rate), s
   double time_limit = 240.0;        ///< seconds of simulated time before a trial fails
   double settle_time = 2.0;         ///< s the world runs stopped before the final error is taken
   double start_gap = 0.08;          ///< free space between robot and object discs at the start, metres
@@ -49,9 +53,6 @@ struct TrialConfig {
   /// --movers: people added to each trial (eval/mover_scenarios.hpp:
   /// crossing | oncoming | standing | beside | mixed); empty: none.
   std::string movers;
-  /// The collision monitor of every trial (the scene's defaults; its
-  /// deceleration follows safety.max_linear_accel).
-  robot_io::CollisionMonitorParams monitor;
 };
 
 struct TrialResult {
@@ -74,6 +75,9 @@ struct TrialResult {
   /// that had one (m): how well the sensing saw the trial. NaN: no estimate.
   double robot_estimate_error_m = kNaN;
   double object_estimate_error_m = kNaN;
+  /// Mean age of the object's estimate (s since the exposure of its last
+  /// fix) over the same ticks: what a camera's latency adds to.
+  double object_estimate_age_s = kNaN;
   std::vector<cp::TelemetryRow> trace;  ///< when record_trace (estimates, controller internals)
   /// With --movers: the kind drawn for this trial, the contacts (a mover
   /// within kContactTolerance of the robot or the object while that one
@@ -90,6 +94,13 @@ struct TrialResult {
 /// m: a mover this close to the robot or the object while that one moves
 /// towards it is a contact (sim/mover_contacts.hpp).
 using sim::kContactTolerance;
+
+/// The session of a trial on `path` with `object`: `sim`'s from the same
+/// scene (pipeline::sessionSetup of cfg.scene) but for what the protocol
+/// decides (the goal at the path's end, the corridor's true object radius,
+/// the world's robot disc, eval's time limit and settle time, a 5 s wait for
+/// the first fix, no state log).
+pipeline::SessionSetup trialSessionSetup(const Path& path, const sim::ObjectSpec& object, const TrialConfig& cfg);
 
 /// Runs one trial. Deterministic for a given spec (seed) and config.
 TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const TrialConfig& cfg);

@@ -17,6 +17,7 @@
 #include "perception/perception_config.hpp"
 #include "perception/tag_layout.hpp"
 #include "pipeline/scene.hpp"
+#include "pipeline/session_setup.hpp"
 #include "pipeline/vision_tracker.hpp"
 #include "sim/object_set.hpp"
 #include "sim/onboard_renderer.hpp"
@@ -55,9 +56,6 @@ struct VisionTrialSetup {
   // --- the overhead camera: straight down over the middle of the path ---
   std::filesystem::path intrinsics;  ///< camera_info YAML; empty: data/camera_overhead.yaml
   double camera_height = 0.0;        ///< m above the floor; 0: as low as the path's view allows
-  /// s from exposure to arrival of the overhead camera's frames (the scene
-  /// camera's `latency`; the embedded protocol cameras deliver at once).
-  double latency = 0.0;
   /// Robot and object tags (data/scene.yaml's). Overhead: used as they are
   /// (the floor pose is known, anchors unused). Onboard and both: the
   /// anchors and object faces are replaced by the protocol's (above).
@@ -66,8 +64,11 @@ struct VisionTrialSetup {
   // --- the camera on the robot ---
   std::filesystem::path onboard_intrinsics;  ///< camera_info YAML; empty: data/camera_onboard.yaml
   pipeline::OnRobotPose on_robot;            ///< camera.on_robot (embeddedVisionSetup: data/scene_onboard.yaml's)
-  double onboard_fps = 10.0;                 ///< Hz, as the scene's sim.onboard_fps
-  double onboard_latency = 0.0;              ///< s, as `latency`, for the camera on the robot
+  /// How the renderers draw (the scene's sim.render: blur, noise, lighting);
+  /// its seed is replaced by each trial's.
+  sim::RenderParams render;
+  // The cameras' timing (latency, the onboard rate) is the scene's, as every
+  // mode takes it: pipeline::cameraTiming, passed to makeVisionRig.
   ProtocolAnchorParams anchors;
   ObjectFaceParams faces;
 };
@@ -91,11 +92,15 @@ struct VisionRig {
   std::unique_ptr<sim::OnboardRenderer> onboard;
   std::unique_ptr<pipeline::VisionTracker> tracker;
   perception::TagLayout tags;  ///< what the renderers draw and the tracker knows
+  /// When the frames arrive (the scene's latency per mount, the onboard
+  /// rate): what the trial's state source delays and paces them by.
+  pipeline::CameraTiming timing;
 };
 
 /// The cameras of `setup.camera` for one trial on `path` with `object`
-/// (render noise seeded by `seed`).
+/// (render noise seeded by `seed`), their frames arriving as `timing` says
+/// (the scene's: pipeline::cameraTiming).
 VisionRig makeVisionRig(const Path& path, const sim::ObjectSpec& object, const VisionTrialSetup& setup,
-                        double robot_radius, std::uint64_t seed);
+                        const pipeline::CameraTiming& timing, double robot_radius, std::uint64_t seed);
 
 }  // namespace cp::eval

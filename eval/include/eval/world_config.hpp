@@ -37,7 +37,9 @@ struct ObjectOverrides {
 
 /// Reads `eval: {time_limit, goal_tolerance, control_dt, stale_timeout,
 /// sensing, world: {...}, noise: {...}, safety: {...}, objects: {...}}`
-/// into `cfg` and `objects`: world and noise take the keys of
+/// into `cfg` and `objects` (goal_tolerance into cfg.scene.goal_tolerance,
+/// stale_timeout and safety into cfg.scene.robot.safety: the scene the
+/// trial's session is built from): world and noise take the keys of
 /// sim::readWorldParams / readNoiseParams, safety `max_linear_accel` and
 /// `max_angular_accel`, objects the fields of ObjectOverrides (`patches:
 /// false` drops the patches). A key outside its range or unknown throws
