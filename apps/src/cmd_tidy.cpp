@@ -76,7 +76,9 @@ Registration tidy_reg{"tidy", [](CLI::App& parent) -> Runner {
   cmd->add_option("--layout", o->layout, "empty | small_columns | large_columns | divider (with --benchmark)");
   cmd->add_flag("--large", o->large, "the large room: 10 x 10 m with 20 boxes (with --benchmark)");
   cmd->add_option("--seed", o->seed, "the room's seed (with --benchmark; also the simulation's)");
-  cmd->add_option("--sensing", o->tidy.sensing, "noisy | perfect (default: the scene's; noisy for --benchmark)");
+  cmd->add_option("--sensing", o->tidy.sensing,
+                  "noisy | perfect | vision (the rendered camera and the real perception; default: the scene's, noisy "
+                  "for --benchmark)");
   cmd->add_option("--controller", o->tidy.run.controller, "default: the scene's controller.type (ours)");
   cmd->add_option("--attempts", o->tidy.attempts, "tries per object (the later ones after every other object)")
       ->check(CLI::Range(1, 5));

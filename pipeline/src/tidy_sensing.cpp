@@ -3,6 +3,7 @@
 #include "core/errors.hpp"
 #include "pipeline/room_range_filter.hpp"
 #include "pipeline/sim_state_source.hpp"
+#include "pipeline/tidy_vision_sensing.hpp"
 #include "sim/random.hpp"
 #include "sim/sensing.hpp"
 
@@ -66,14 +67,14 @@ class ModelSensing : public TidySensing {
 }  // namespace
 
 void checkTidySensing(const std::string& sensing) {
-  if (sensing != "noisy" && sensing != "perfect")
-    throw InputError("--sensing: tidy simulates noisy or perfect sensing (got '" + sensing + "')");
+  if (sensing != "noisy" && sensing != "perfect" && sensing != "vision")
+    throw InputError("--sensing: tidy senses noisy, perfect or vision (got '" + sensing + "')");
 }
 
 std::unique_ptr<TidySensing> makeTidySensing(const std::string& sensing, const Scene& scene, const TidyRoom& room,
                                              sim::World& world) {
   checkTidySensing(sensing);
-  (void)room;
+  if (sensing == "vision") return makeVisionTidySensing(scene, room, world);
   return std::make_unique<ModelSensing>(sensing == "noisy", scene, world);
 }
 

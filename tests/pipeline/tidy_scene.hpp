@@ -67,6 +67,15 @@ inline const char* kThreeObjects = R"(objects:
   - {tag: 3, name: cube, object: large_box, start: [4.2, 3.0], goal: [5.2, 3.9]}
 )";
 
+/// Three objects with goals for the camera in the loop (`--sensing vision`):
+/// each tag (0.16 m) fits on its object's top, and the pushes are short
+/// (0.7-0.9 m, the robot's travel between them under 2 m).
+inline const char* kVisionObjects = R"(objects:
+  - {tag: 1, name: box, object: large_box, start: [1.10, 1.0], goal: [2.0, 1.0]}
+  - {tag: 2, name: cushion, object: round_cushion, start: [1.0, 2.6], goal: [1.0, 3.4]}
+  - {tag: 3, name: crate, object: large_box, start: [2.0, 3.0], goal: [2.7, 3.0]}
+)";
+
 /// The pocket room: a box to deliver, and a tin walled in.
 inline const char* kPocketObjects = R"(objects:
   - {tag: 1, name: box, object: large_box, start: [1.2, 1.5], goal: [1.8, 2.3]}

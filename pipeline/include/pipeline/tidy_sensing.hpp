@@ -2,7 +2,8 @@
 // How a tidy run senses its room: where each object lies as the room is
 // looked at before a plan, and the state source each push runs on. The
 // noisy and perfect kinds read the world's truth (plus the noise model's
-// noise).
+// noise); the vision kind the rendered overhead camera through the real
+// perception (tidy_vision_sensing.hpp).
 #include <memory>
 #include <string>
 
@@ -29,9 +30,10 @@ class TidySensing {
 /// InputError naming --sensing unless `sensing` is one tidy runs on.
 void checkTidySensing(const std::string& sensing);
 
-/// `sensing` is noisy or perfect (anything else: InputError naming
-/// --sensing). `room` is the world's (object i of the room is its object i);
-/// both must outlive the result.
+/// `sensing` is noisy, perfect or vision (anything else: InputError naming
+/// --sensing; vision without an overhead camera in the scene too). `room`
+/// is the world's (object i of the room is its object i); both must outlive
+/// the result.
 std::unique_ptr<TidySensing> makeTidySensing(const std::string& sensing, const Scene& scene, const TidyRoom& room,
                                              sim::World& world);
 
