@@ -5,7 +5,7 @@
 
 #include "control/controller_factory.hpp"
 #include "pipeline/map_plan.hpp"
-#include "pipeline/push_run.hpp"
+#include "pipeline/session_setup.hpp"
 #include "pipeline/sim_scene.hpp"
 #include "pipeline/sim_state_source.hpp"
 #include "planning/planner.hpp"
@@ -41,6 +41,22 @@ void PushProbe::onTick(const TickRecord& t) {
       for (std::size_t i = 0; i < es.size(); ++i) shadow_error[i].add(es[i]);
     }
   }
+  if (st.robot_ok && st.true_robot) {
+    const double e = (st.robot.position() - st.true_robot->position()).norm();
+    robot_error.add(e);
+    shadow_robot_error.resize(shadows.size());
+    std::vector<double> es;
+    for (const VisionTracker* s : shadows) {
+      TickState sst;
+      s->refresh(st.t, sst);
+      if (!sst.robot_ok) break;
+      es.push_back((sst.robot.position() - st.true_robot->position()).norm());
+    }
+    if (es.size() == shadows.size()) {
+      common_robot.add(e);
+      for (std::size_t i = 0; i < es.size(); ++i) shadow_robot_error[i].add(es[i]);
+    }
+  }
   if (t.out && first_relocate < 0 && t.out->state == control::PushState::Relocate)
     first_relocate = st.t;
   if (blackout_from >= 0 && st.t >= blackout_from && st.t < blackout_from + blackout_for) {
@@ -63,8 +79,9 @@ VisionPushOutcome runVisionPush(const Scene& scene, const VisionPushOptions& opt
   robot_io::SafetyLayer safety(*driver, scene.robot.safety);
   auto tracker = makeVisionTracker(scene);
   for (VisionTracker* s : options.shadows) tracker->addShadow(*s);
-  if (room->renderer) tracker->setBackground(room->renderer->renderBackground());
-  SimStateSource source(world, 1.0 / scene.sim.control_rate, room->renderer.get(), room->onboard.get(), *tracker);
+  const std::vector<sim::OverheadRenderer*> fixed = room->fixedRenderers();
+  for (std::size_t i = 0; i < fixed.size(); ++i) tracker->setBackground(i, fixed[i]->renderBackground());
+  SimStateSource source(world, 1.0 / scene.sim.control_rate, fixed, room->onboard.get(), *tracker);
   source.applySceneCameras(scene);
   VisionPushOutcome o;
   o.probe.shadows.assign(options.shadows.begin(), options.shadows.end());
@@ -78,9 +95,10 @@ VisionPushOutcome runVisionPush(const Scene& scene, const VisionPushOptions& opt
       return t < o.probe.blackout_from + blackout_seconds;
     });
   }
-  SessionParams sp = sessionParams(scene);
-  sp.time_limit = scene.sim.time_limit;
-  sp.log_states = false;
+  SessionOverrides overrides;
+  overrides.time_limit = scene.sim.time_limit;
+  overrides.log_states = false;
+  const SessionParams sp = sessionSetup(scene, overrides).session;
   PushSession session(sp, planOnMap(room->map, planner, scene.robot_radius, scene.corridor), *controller, safety);
   session.addObserver(&o.probe);
   if (options.stop_when) {
@@ -92,13 +110,13 @@ VisionPushOutcome runVisionPush(const Scene& scene, const VisionPushOptions& opt
   return o;
 }
 
-Scene withOnlyCamera(const Scene& scene, const std::string& mount, double onboard_radius) {
+Scene withOnlyCamera(const Scene& scene, const std::string& name, double onboard_radius) {
   Scene s = scene;
-  const CameraSection* c = mount == "onboard" ? scene.onboardCamera() : scene.overheadCamera();
-  if (!c) throw std::invalid_argument("withOnlyCamera: the scene has no " + mount + " camera");
-  s.camera = *c;
-  s.camera2.reset();
-  if (mount == "onboard" && !s.object_radius) s.object_radius = onboard_radius;
+  s.cameras.clear();
+  for (const CameraSection& c : scene.cameras)
+    if (c.name == name) s.cameras.push_back(c);
+  if (s.cameras.empty()) throw std::invalid_argument("withOnlyCamera: the scene has no camera named " + name);
+  if (!s.cameras.front().looksDown() && !s.object_radius) s.object_radius = onboard_radius;
   return s;
 }
 

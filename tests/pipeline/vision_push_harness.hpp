@@ -38,6 +38,10 @@ struct PushProbe : SessionObserver {
   std::vector<const VisionTracker*> shadows;
   ErrorStats common;
   std::vector<ErrorStats> shadow_error;
+  /// The robot's position estimate likewise: every valid tick, and on the
+  /// ticks where the tick's and every shadow's robot estimate are valid.
+  ErrorStats robot_error, common_robot;
+  std::vector<ErrorStats> shadow_robot_error;
 
   double first_relocate = -1;
   double blackout_from = -1, blackout_for = 0;
@@ -71,10 +75,10 @@ VisionPushOutcome runVisionPush(const Scene& scene, const VisionPushOptions& opt
 /// corridor kept": how a push ended, for the tests' [measured] lines.
 std::string describeEnd(const SessionResult& r);
 
-/// `scene` with only its camera of `mount` (overhead | onboard), for a
-/// shadow tracker of that camera alone. With only the onboard camera and
-/// `object.radius: auto`, the radius is `onboard_radius` (the onboard view
-/// does not show the footprint).
-Scene withOnlyCamera(const Scene& scene, const std::string& mount, double onboard_radius);
+/// `scene` with only its camera named `name` (by default its mount:
+/// overhead, wall, onboard), for a shadow tracker of that camera alone. With
+/// a camera that does not look down and `object.radius: auto`, the radius is
+/// `onboard_radius` (only the overhead view shows the footprint).
+Scene withOnlyCamera(const Scene& scene, const std::string& name, double onboard_radius);
 
 }  // namespace cp::pipeline::testing
