@@ -108,20 +108,16 @@ class VisionSensing : public TidySensing {
     // The overhead camera's own latency and rate (the scene's first fixed
     // camera may be another).
     source_->setFixedTiming(0, camera_section_.latency, camera_section_.sim.fps);
-    // The other objects where the camera saw them before this push's plan.
-    std::vector<MovingObstacle> discs;
-    for (int j = 0; j < world_.objectCount(); ++j)
-      if (j != pushed && !world_.objectRemoved(j)) {
-        const perception::RoomObjectEstimate& e = seen_.at(static_cast<std::size_t>(j));
-        if (!e.valid) continue;
-        MovingObstacle m;
-        m.id = j;
-        m.position = e.position;
-        m.radius = e.radius;
-        discs.push_back(m);
-      }
+    // The other objects where the camera sees them: as before the push's
+    // plan, looked at again every kGlance s of the push (a shoved neighbour
+    // moves; the noise model's discs follow the truth every tick).
     filter_ = std::make_unique<RoomRangeFilter>(
-        *source_, [discs] { return discs; }, scene_.robot_radius, scene_.monitor.object_tolerance);
+        *source_,
+        [this, pushed] {
+          if (world_.time() - looked_at_ >= kGlance - 1e-9) see(world_.time());
+          return othersThan(pushed);
+        },
+        scene_.robot_radius, scene_.monitor.object_tolerance);
     firstSight();
     return *filter_;
   }
@@ -152,12 +148,9 @@ class VisionSensing : public TidySensing {
   void look() {
     const double now = world_.time();
     if (now == looked_at_) return;
-    looked_at_ = now;
-    const cv::Mat frame = renderer_.render(world_);
-    if (!sighting_.look(frame, now))
+    if (!see(now))
       throw RuntimeFault("tidy: the overhead camera's frame at t=" + fmtTime(now) +
                          " could not be used (no camera pose over the floor: no anchors seen)");
-    seen_ = sighting_.at(now);
     std::string line;
     for (int j = 0; j < world_.objectCount(); ++j) {
       if (world_.objectRemoved(j)) continue;
@@ -171,6 +164,30 @@ class VisionSensing : public TidySensing {
       line += b;
     }
     spdlog::info("tidy: the room seen at t={:.1f} s, off the truth by:{}", now, line);
+  }
+
+  // One frame of the world at `now` into the sighting; false when it placed
+  // nobody (an object hidden in it keeps its last fix).
+  bool see(double now) {
+    looked_at_ = now;
+    const bool used = sighting_.look(renderer_.render(world_), now);
+    seen_ = sighting_.at(now);
+    return used;
+  }
+
+  // Every object still in the room but `pushed`, where it was last seen.
+  std::vector<MovingObstacle> othersThan(int pushed) const {
+    std::vector<MovingObstacle> discs;
+    for (int j = 0; j < world_.objectCount(); ++j) {
+      const perception::RoomObjectEstimate& e = seen_.at(static_cast<std::size_t>(j));
+      if (j == pushed || world_.objectRemoved(j) || !e.valid) continue;
+      MovingObstacle m;
+      m.id = j;
+      m.position = e.position;
+      m.radius = e.radius;
+      discs.push_back(m);
+    }
+    return discs;
   }
 
   // The overhead view of the room with every object in it but `pushed` (and
@@ -212,6 +229,10 @@ class VisionSensing : public TidySensing {
   std::unique_ptr<SimStateSource> source_;
   std::unique_ptr<RoomRangeFilter> filter_;
   static constexpr double kFirstSight = 2.0;  // s
+  // s between the looks at the room during a push: at V_max 0.15 m/s a
+  // shoved neighbour moves at most 0.15 m between two, the range filter's
+  // tolerance (collision monitor's object_tolerance).
+  static constexpr double kGlance = 1.0;
 };
 
 }  // namespace
