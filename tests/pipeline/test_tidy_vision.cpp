@@ -2,7 +2,8 @@
 // vision`): the embedded room, three objects with goals, each read from the
 // rendered overhead camera by its own tag before its plan and each pushed on
 // the rendered camera with the vision tracker following its tag; simulated
-// time, lockstep. An object whose tag the camera cannot read is a runtime
+// time, lockstep. An object a push shoved is planned from where the camera
+// sees it next; an object whose tag the camera cannot read is a runtime
 // fault naming it.
 #include <gtest/gtest.h>
 
@@ -95,4 +96,34 @@ TEST(TidyVision, AnObjectWhoseTagIsNotSeenIsARuntimeFaultNamingIt) {
     EXPECT_NE(std::string(e.what()).find("object 'tin' (tag 2) not seen by the overhead camera"), std::string::npos)
         << e.what();
   }
+}
+
+TEST(TidyVision, AShovedObjectIsPlannedFromWhereTheCameraNowSeesIt) {
+  // As TidySession's case with the noise model: `nudged` stands 0.1 m beside
+  // `first`, whose push shoves it; its plan must start where the camera sees
+  // it after that push.
+  const std::string dir = test::tidyDir("vision_nudge");
+  const Scene scene = loadScene(test::writeTidyScene(dir, R"(objects:
+  - {tag: 1, name: first, object: large_box, start: [2.0, 2.4, 0.0], goal: [2.0, 3.3]}
+  - {tag: 2, name: nudged, object: large_box, start: [2.35, 2.1, 0.5], goal: [2.4, 1.3]}
+)"));
+  const TidyRoom room = tidyRoomOfScene(scene);
+  PlanStarts plans;
+  TidyOptions opts;
+  opts.push_outputs = false;
+  opts.sensing = "vision";
+  opts.run.observers.push_back(&plans);
+  const TidyResult r = runTidy(scene, room, opts, dir + "/out");
+  ASSERT_EQ(r.delivered, 2) << r.objects[0].reason << " / " << r.objects[1].reason;
+  ASSERT_EQ(r.objects[0].order, 0);
+  ASSERT_EQ(plans.starts.size(), 2u);
+  ASSERT_EQ(plans.truth.size(), 2u);
+  const Vec2 began = room.objects[1].start.position();
+  const Vec2 lay = plans.truth[1];
+  std::printf("[measured] nudged %.3f m by the first push; its plan starts %.4f m from where it lay\n",
+              (lay - began).norm(), (plans.starts[1] - lay).norm());
+  // Measured: shoved 0.105 m, its plan starting 0.3 mm from where it lay.
+  EXPECT_GT((lay - began).norm(), 0.05) << "the first push did not shove the second object";
+  EXPECT_LT((plans.starts[1] - lay).norm(), 0.005);
+  EXPECT_GT((plans.starts[1] - began).norm(), 0.05);
 }
