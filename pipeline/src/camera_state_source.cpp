@@ -61,6 +61,10 @@ bool CameraStateSource::next(TickState& out) {
       tracker_.updateOnboard(other.image, other.stamp - second_latency_, now, out);
     }
   }
+  for (const FixedCamera& c : more_fixed_) {
+    perception::Frame other;
+    if (c.frames->read(other)) tracker_.updateFixed(c.index, other.image, other.stamp - c.latency, now, out);
+  }
   return true;
 }
 

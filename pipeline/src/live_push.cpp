@@ -12,6 +12,7 @@
 #include "pipeline/odometry_watch.hpp"
 #include "pipeline/push_outputs.hpp"
 #include "pipeline/replay_state_source.hpp"
+#include "pipeline/session_setup.hpp"
 #include "pipeline/sim_server_cameras.hpp"
 #include "planning/map_io.hpp"
 #include "robot_io/dead_man_switch.hpp"
@@ -43,12 +44,14 @@ int runLivePush(const Scene& given, const LiveRunOptions& opts, const std::files
   // Against a sim-server, `sim` cameras are the streams it lists.
   Scene scene = given;
   useSimServerCameras(scene);
-  SessionParams sp = sessionParams(scene);
-  sp.wait_timeout = opts.wait_timeout;
-  sp.settle_time = 0.0;  // no world to run: the judge takes the last estimate
+  SessionOverrides overrides;
+  overrides.wait_timeout = opts.wait_timeout;
+  overrides.settle_time = 0.0;  // no world to run: the judge takes the last estimate
+  const SessionSetup setup = sessionSetup(scene, overrides);
+  const SessionParams& sp = setup.session;
   clearPushOutputs(out_dir);
-  for (const CameraSection* c : {&scene.camera, scene.camera2 ? &*scene.camera2 : nullptr})
-    if (c && c->source == "sim")
+  for (const CameraSection& c : scene.cameras)
+    if (c.source == "sim")
       throw InputError(scene.file.string() + ": camera.source: 'sim' has no live camera (use corridor_push sim, or "
                        "--robot-url URL of a running sim-server, which lists its cameras)");
   const OccupancyGrid map = planning::loadMap(scene.map);
@@ -63,8 +66,8 @@ int runLivePush(const Scene& given, const LiveRunOptions& opts, const std::files
   fo.timeout = 0.1;  // short, so a stalled camera gives stale ticks and the loop keeps stopping the robot
   // With two cameras the overhead one paces the loop, the onboard one is
   // read beside it; both are recorded.
-  const CameraSection& first = scene.overheadCamera() ? *scene.overheadCamera() : scene.camera;
-  const CameraSection* second = scene.camera2 ? scene.onboardCamera() : nullptr;
+  const CameraSection& first = scene.fixedCameras().empty() ? scene.cameras.front() : *scene.fixedCameras().front();
+  const CameraSection* second = scene.cameras.size() > 1 ? scene.onboardCamera() : nullptr;
   fo.limits = perception::FrameLimits::forDecimation(first.onboard() ? 1.0 : scene.perception.detector.decimate)
                   .withCamera(loadCameraIntrinsics(first.intrinsics));
   std::unique_ptr<perception::FrameSource> frames, frames2;
@@ -77,6 +80,17 @@ int runLivePush(const Scene& given, const LiveRunOptions& opts, const std::files
     fo2.timeout = 1e-3;
     fo2.limits = perception::FrameLimits::forDecimation(1.0).withCamera(loadCameraIntrinsics(second->intrinsics));
     frames2 = perception::openFrameSource(second->source, fo2);
+  }
+  // Further fixed cameras (a wall camera, a second overhead one): read
+  // beside the first the same way, fused, not recorded.
+  const std::vector<const CameraSection*> fixed = scene.fixedCameras();
+  std::vector<std::unique_ptr<perception::FrameSource>> more_fixed;
+  for (std::size_t i = 1; i < fixed.size(); ++i) {
+    perception::FrameSourceOptions fo3 = fo;
+    fo3.timeout = 1e-3;
+    fo3.limits = perception::FrameLimits::forDecimation(scene.perception.detector.decimate)
+                     .withCamera(loadCameraIntrinsics(fixed[i]->intrinsics));
+    more_fixed.push_back(perception::openFrameSource(fixed[i]->source, fo3));
   }
 
   // The dead-man switch outlives the driver: should this process die
@@ -106,6 +120,7 @@ int runLivePush(const Scene& given, const LiveRunOptions& opts, const std::files
   csp.latency = first.latency;
   CameraStateSource source(*frames, *tracker, driver.get(), recorder.get(), csp);
   if (frames2) source.setSecondCamera(frames2.get(), second->latency);
+  for (std::size_t i = 1; i < fixed.size(); ++i) source.addFixedCamera(more_fixed[i - 1].get(), i, fixed[i]->latency);
 
   PushSession session(sp, planOnMap(map, planner, scene.robot_radius, scene.corridor), *controller, safety);
   session.setReplan(replanOnMap(map, scene.planner, scene.robot_radius, scene.corridor, scene.monitor.replan_inflation));
@@ -141,10 +156,13 @@ int runLivePush(const Scene& given, const LiveRunOptions& opts, const std::files
 }
 
 int runReplay(const Scene& scene, const ReplayOptions& opts, const std::filesystem::path& out_dir) {
-  SessionParams sp = sessionParams(scene);
-  sp.wait_timeout = 1e9;
-  sp.time_limit = 1e9;
-  sp.settle_time = 0.0;
+  // The recording decides when the push ends: no wait, no limit, no world to settle.
+  SessionOverrides overrides;
+  overrides.wait_timeout = 1e9;
+  overrides.time_limit = 1e9;
+  overrides.settle_time = 0.0;
+  const SessionSetup setup = sessionSetup(scene, overrides);
+  const SessionParams& sp = setup.session;
   clearPushOutputs(out_dir);
   const OccupancyGrid map = planning::loadMap(scene.map);
   planning::Planner planner(map, scene.planner);

@@ -1,5 +1,5 @@
 cp_add_test(pipeline_tests
-  SOURCES test_scene.cpp test_judge.cpp test_session.cpp test_scene_cameras.cpp test_onboard_push.cpp test_fused_push.cpp test_three_cameras.cpp vision_push_harness.cpp
+  SOURCES test_scene.cpp test_judge.cpp test_session.cpp test_scene_cameras.cpp test_onboard_push.cpp test_fused_push.cpp test_three_cameras.cpp test_live_fixed_cameras.cpp vision_push_harness.cpp
           test_embedded_scene.cpp test_sim_latency.cpp test_push_outputs.cpp test_scene_ranges.cpp
           test_odometry_watch.cpp test_battery_watch.cpp test_wall_clock_pacer.cpp test_sim_server_room.cpp
           test_vision_yaw.cpp

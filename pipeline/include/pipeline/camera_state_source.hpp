@@ -39,6 +39,12 @@ class CameraStateSource : public StateSource {
     second_ = frames;
     second_latency_ = latency;
   }
+  /// A further fixed camera (a wall camera, a second overhead one): the
+  /// tracker's fixed camera `index`, read without waiting each tick like the
+  /// second camera and fused; not recorded.
+  void addFixedCamera(perception::FrameSource* frames, std::size_t index, double latency) {
+    more_fixed_.push_back({frames, index, latency});
+  }
 
   bool next(TickState& out) override;
   std::string endReason() const override { return reason_; }
@@ -51,6 +57,12 @@ class CameraStateSource : public StateSource {
   perception::FrameSource& frames_;
   perception::FrameSource* second_ = nullptr;
   double second_latency_ = 0.0;
+  struct FixedCamera {
+    perception::FrameSource* frames;
+    std::size_t index;
+    double latency;
+  };
+  std::vector<FixedCamera> more_fixed_;
   VisionTracker& tracker_;
   robot_io::Driver* driver_ = nullptr;
   Recorder* recorder_ = nullptr;
