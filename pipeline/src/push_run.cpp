@@ -35,18 +35,6 @@ std::string controllerName(const Scene& scene, const RunOptions& opts) {
   return opts.controller.empty() ? scene.skill.type : opts.controller;
 }
 
-SessionParams sessionParams(const Scene& scene) {
-  if (!scene.goal) throw InputError(scene.file.string() + ": goal: missing (or pass --goal X Y)");
-  SessionParams sp;
-  sp.goal = *scene.goal;
-  sp.robot_radius = scene.robot_radius;
-  sp.object_radius = scene.object_radius;
-  sp.goal_tolerance = scene.goal_tolerance;
-  sp.stale_timeout = scene.robot.safety.state_timeout;
-  sp.monitor = scene.monitor;
-  return sp;
-}
-
 int exitCodeOf(const SessionResult& r) {
   if (r.runtime_fault) return kExitRuntimeFault;
   return r.delivered ? kExitOk : kExitTaskFailed;

@@ -11,6 +11,7 @@
 #include "pipeline/map_plan.hpp"
 #include "pipeline/mover_replan.hpp"
 #include "pipeline/push_outputs.hpp"
+#include "pipeline/session_setup.hpp"
 #include "pipeline/sim_scene.hpp"
 #include "pipeline/sim_state_source.hpp"
 #include "robot_io/safety_layer.hpp"
@@ -23,8 +24,10 @@ int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::f
   const std::string sensing = opts.sensing.empty() ? scene.sim.sensing : opts.sensing;
   if (sensing != "vision" && sensing != "noisy" && sensing != "perfect")
     throw InputError("--sensing: must be vision, noisy or perfect (got '" + sensing + "')");
-  SessionParams sp = sessionParams(scene);
-  sp.time_limit = scene.sim.time_limit;
+  // The simulated push's own limit: sim.time_limit of simulated time.
+  SessionOverrides overrides;
+  overrides.time_limit = scene.sim.time_limit;
+  const SessionSetup setup = sessionSetup(scene, overrides);
   clearPushOutputs(out_dir);
 
   const bool vision = sensing == "vision";
@@ -32,11 +35,11 @@ int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::f
   sim::World& world = *room->world;
   planning::Planner planner(room->map, scene.planner);
   const std::string controller_name = controllerName(scene, opts.run);
-  auto controller = control::makeController(controller_name, scene.skill);
+  auto controller = control::makeController(controller_name, setup.skill);
 
   auto driver = worldDriver(world);
   robot_io::StopGuard guard({driver.get()});
-  robot_io::SafetyLayer safety(*driver, scene.robot.safety);
+  robot_io::SafetyLayer safety(*driver, setup.safety);
 
   const double dt = 1.0 / scene.sim.control_rate;
   std::unique_ptr<SimStateSource> source;
@@ -45,11 +48,14 @@ int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::f
   if (vision) {
     tracker = makeVisionTracker(scene);
     cv::Mat background;
-    if (room->renderer) {
-      background = room->renderer->renderBackground();
-      tracker->setBackground(background);
+    // Each fixed camera's own background (the first one's is recorded).
+    const std::vector<sim::OverheadRenderer*> fixed = room->fixedRenderers();
+    for (std::size_t i = 0; i < fixed.size(); ++i) {
+      const cv::Mat b = fixed[i]->renderBackground();
+      tracker->setBackground(i, b);
+      if (i == 0) background = b;
     }
-    source = std::make_unique<SimStateSource>(world, dt, room->renderer.get(), room->onboard.get(), *tracker);
+    source = std::make_unique<SimStateSource>(world, dt, fixed, room->onboard.get(), *tracker);
     source->applySceneCameras(scene);
     if (opts.record) {
       // Lockstep: one odometry sample per tick paces the replay; each frame
@@ -73,7 +79,7 @@ int runSimulatedPush(const Scene& scene, const SimRunOptions& opts, const std::f
     if (sensing == "noisy") source->setMoverNoise(scene.sim.noise.position_sigma, scene.sim.seed + 0x6d6f766572ULL);
   }
 
-  PushSession session(sp, planOnMap(room->map, planner, scene.robot_radius, scene.corridor), *controller, safety);
+  PushSession session(setup.session, planOnMap(room->map, planner, scene.robot_radius, scene.corridor), *controller, safety);
   session.setReplan(
       replanOnMap(room->map, scene.planner, scene.robot_radius, scene.corridor, scene.monitor.replan_inflation));
   // Lockstep: no clock to keep, so the videos keep every frame.

@@ -55,9 +55,6 @@ class PushRun {
 /// The controller of this run: --controller, else the scene's.
 std::string controllerName(const Scene& scene, const RunOptions& opts);
 
-/// The session's parameters from the scene (goal, radii, tolerances, timeouts).
-SessionParams sessionParams(const Scene& scene);
-
 /// 0 delivered, 1 not delivered, 3 runtime fault (docs/cli.md).
 int exitCodeOf(const SessionResult& r);
 
