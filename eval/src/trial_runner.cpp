@@ -157,10 +157,11 @@ TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const
     rig = makeVisionRig(path, object, cfg.vision, setup.cameras, cfg.world.robot_radius, spec.seed);
     source = std::make_unique<pipeline::SimStateSource>(world, cfg.control_dt, rig.overhead.get(), rig.onboard.get(),
                                                         *rig.tracker);
-    // Each camera's frames reach the tracker its latency after exposure, the
-    // onboard one at its rate, as in `sim`.
+    // Each camera's frames reach the tracker its latency after exposure, each
+    // at its rate, as in `sim`.
     source->setOnboardRate(rig.timing.onboard_fps);
     source->setLatency(rig.timing.overhead_latency, rig.timing.onboard_latency);
+    if (rig.overhead) source->setFixedTiming(0, rig.timing.overhead_latency, rig.timing.overhead_fps);
   } else {
     source = std::make_unique<pipeline::SimStateSource>(
         world, cfg.control_dt,

@@ -6,7 +6,10 @@ namespace cp::pipeline {
 
 CameraTiming cameraTiming(const Scene& scene) {
   CameraTiming t;
-  if (const CameraSection* c = scene.overheadCamera()) t.overhead_latency = c->latency;
+  if (const CameraSection* c = scene.overheadCamera()) {
+    t.overhead_latency = c->latency;
+    t.overhead_fps = c->sim.fps;
+  }
   if (const CameraSection* c = scene.onboardCamera()) t.onboard_latency = c->latency;
   t.onboard_fps = scene.sim.onboard_fps;
   return t;

@@ -1,8 +1,8 @@
 // Every subcommand that reads a scene validates all of it the same way: a
 // misspelt key anywhere (here `robot.max_sped`) is bad input (exit 2) whose
 // message names the scene file, the key and the nearest known key, whether
-// the command pushes (sim) or only takes a part of the scene (plan, tags,
-// detect, robot status / jog, calibrate floor / on-robot). None of these
+// the command pushes (sim, run, eval) or only takes a part of the scene
+// (plan, tags, detect, robot status / jog, calibrate floor / on-robot). None of these
 // commands reaches a network: the scene names no robot URL, and the scene is
 // refused before any frame or robot is asked for.
 #include <gtest/gtest.h>
@@ -66,6 +66,12 @@ const std::vector<Case>& cases() {
       {"robot_jog", {"robot", "jog", "--config", "{scene}", "--vx", "0.05", "--for", "0.2"}},
       {"calibrate_floor", {"calibrate", "floor", "--config", "{scene}", "--image", "{image}", "--headless", "--out", "{out}"}},
       {"calibrate_on_robot", {"calibrate", "on-robot", "--config", "{scene}", "--view", "{view}", "--out", "{out}"}},
+      // The scene is refused before the robot's link or a camera is opened.
+      {"run", {"run", "--config", "{scene}", "--headless", "--out", "{out}"}},
+      // One trial of one simulated second, should the scene be accepted.
+      {"eval", {"eval", "--config", "{scene}", "--controllers", "ours", "--paths", "straight", "--widths", "1.4",
+                "--objects", "large_box", "--trials", "1", "--sensing", "perfect", "--time-limit", "1", "--jobs", "1",
+                "--no-figures", "--out", "{out}"}},
   };
   return all;
 }

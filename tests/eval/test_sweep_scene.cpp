@@ -132,7 +132,7 @@ TEST(EvalSweepScene, TheTrialsSessionIsSimsFromTheSameScene) {
                  "max_angular_speed: 1.2}\ncollision_monitor: {stop_margin: 0.4, stuck_timeout: 5}\n"
                  "goal_tolerance: 0.08\ncamera:\n  mount: overhead\n  intrinsics: " +
                      (pipeline::dataDir() / "camera_overhead.yaml").string() +
-                     "\n  latency: 0.12\nsim: {onboard_fps: 7, control_rate: 20}\n");
+                     "\n  latency: 0.12\n  sim: {fps: 15}\nsim: {onboard_fps: 7, control_rate: 20}\n");
   SweepOptions o = visionSweep(file);
   o.sensing = "noisy";
   const Sweep s = prepareSweep(o);
@@ -158,6 +158,7 @@ TEST(EvalSweepScene, TheTrialsSessionIsSimsFromTheSameScene) {
   EXPECT_DOUBLE_EQ(trial.skill.v_max, sim.skill.v_max);
   EXPECT_DOUBLE_EQ(trial.skill.goal_tolerance, sim.skill.goal_tolerance);
   EXPECT_DOUBLE_EQ(trial.cameras.overhead_latency, 0.12);
+  EXPECT_DOUBLE_EQ(trial.cameras.overhead_fps, 15.0);
   EXPECT_DOUBLE_EQ(trial.cameras.onboard_fps, 7.0);
   EXPECT_DOUBLE_EQ(s.trial.control_dt, 1.0 / 20.0) << "the control period is the scene's sim.control_rate";
   // The protocol's own: the plan and the limits.

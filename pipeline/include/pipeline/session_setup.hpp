@@ -16,10 +16,14 @@
 
 namespace cp::pipeline {
 
-/// When the frames of the scene's cameras arrive (sim.onboard_fps and each
-/// camera's `latency`); a mount the scene has no camera for delivers at once.
+/// When the frames of the scene's first overhead camera and of its onboard
+/// camera arrive (each camera's `latency`, the overhead one's simulated rate
+/// `sim.fps`, sim.onboard_fps); a mount the scene has no camera for
+/// delivers at once, every tick. (`sim` times every fixed camera of the
+/// list itself: SimStateSource::applySceneCameras.)
 struct CameraTiming {
   double overhead_latency = 0.0;  ///< s from exposure to arrival
+  double overhead_fps = 0.0;      ///< Hz the simulated overhead camera renders at; 0: every tick
   double onboard_latency = 0.0;   ///< s, the camera on the robot
   double onboard_fps = 10.0;      ///< Hz of the camera on the robot (sim.onboard_fps)
 };
