@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <string>
@@ -66,6 +67,7 @@ class VisionSensing : public TidySensing {
         renderer_(camera_.intrinsics, camera_section_.simulatedPose(), roomRenderScene(scene, room), scene.sim.render),
         sighting_(scene.tags, roomTagSpecs(room), camera_, scene.perception) {
     renderer_.setMap(world.map());
+    checkInView();
   }
 
   Vec2 sensed(int j) override {
@@ -126,6 +128,36 @@ class VisionSensing : public TidySensing {
   static std::string fmtTime(double t) {
     char b[32];
     std::snprintf(b, sizeof b, "%.1f s", t);
+    return b;
+  }
+
+  // Every object must start where the camera sees it (its tag's centre at
+  // least a tag's width inside the image): else the first look would fail
+  // at run time for what the scene says (the benchmark's 10 m room under the
+  // embedded scene's camera, which sees about 9 x 5 m of it).
+  void checkInView() const {
+    const double w = camera_.intrinsics.width, h = camera_.intrinsics.height;
+    for (const TidyObject& o : room_.objects) {
+      const Eigen::Vector3d top(o.start.x, o.start.y, o.spec.height);
+      cv::Point2d px;
+      bool seen = renderer_.project(top, px);
+      if (seen) {
+        // A tag's width in pixels there, from a point beside it.
+        cv::Point2d beside;
+        const bool b = renderer_.project(top + Eigen::Vector3d(scene_.tags.object.size, 0.0, 0.0), beside);
+        const double margin = b ? std::hypot(beside.x - px.x, beside.y - px.y) : 0.0;
+        seen = b && px.x >= margin && px.y >= margin && px.x < w - margin && px.y < h - margin;
+      }
+      if (!seen)
+        throw InputError("--sensing: vision: object '" + o.name + "' starts at (" + fmtMetres(o.start.x) + ", " +
+                         fmtMetres(o.start.y) + ") outside the view of " + scene_.file.string() +
+                         "'s overhead camera");
+    }
+  }
+
+  static std::string fmtMetres(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.2f", v);
     return b;
   }
 

@@ -1,7 +1,8 @@
 // corridor_push tidy --sensing vision as a process: the embedded room's
 // three objects delivered with the rendered camera and the real perception
 // in the loop (simulated time, lockstep), the log giving every object's
-// sighting error at every look; a sensing tidy does not know exits 2.
+// sighting error at every look; a sensing tidy does not know, or a room the
+// camera does not see whole, exits 2.
 #include <gtest/gtest.h>
 
 #include <regex>
@@ -40,11 +41,19 @@ TEST(TidyVisionCli, ThreeObjectsAreDeliveredOnTheCameraAndEachSightingIsLogged) 
   EXPECT_LT(worst, 0.005);  // measured: 0.001 m
 }
 
-TEST(TidyVisionCli, ASensingTidyDoesNotKnowExitsTwoNamingIt) {
+TEST(TidyVisionCli, BadSensingExitsTwoNamingIt) {
   const std::string dir = tempDir("tidy_sensing_bad");
   const std::string scene_file = writeTidyScene(dir, kVisionObjects);
-  const auto r = run({"tidy", "--config", scene_file, "--sensing", "telepathy", "--out", dir + "/out"}, dir + "/log.txt");
+  auto r = run({"tidy", "--config", scene_file, "--sensing", "telepathy", "--out", dir + "/o1"}, dir + "/log1.txt");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("--sensing: tidy senses noisy, perfect or vision (got 'telepathy')"), std::string::npos)
       << r.output;
+  // The benchmark's 10 m room under the embedded scene's camera (about
+  // 9 x 5 m of it in view): refused before any push.
+  r = run({"tidy", "--benchmark", "box-delivery", "--sensing", "vision", "--out", dir + "/o2"}, dir + "/log2.txt");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--sensing: vision: object 'box3' starts at (7.51, 4.16) outside the view of"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("tidy: push 0"), std::string::npos) << r.output;
 }
