@@ -11,6 +11,7 @@ add_library(control
   src/motion_law.cpp
   src/push_controller.cpp
   src/skill_watchdog.cpp
+  src/stall_latch.cpp
   src/reactive_controller.cpp
   src/authors_law.cpp
   src/authors_target.cpp

@@ -32,6 +32,7 @@ TargetPointConfig targetConfig(const SkillParams& p) {
   c.fit_reserve = p.fit_reserve;
   c.fit_max_miss = p.fit_max_miss;
   c.min_d_max = p.target_min_d_max;
+  c.room_share = p.corridor_guard_room;
   return c;
 }
 }  // namespace
@@ -63,6 +64,7 @@ void ReactivePushController::reset(const Corridor& corridor, const Vec2& goal) {
   best_remaining_ = 1e300;
   t_best_remaining_ = 0.0;
   t_last_ = 0.0;
+  room_latch_ = StallLatch(p_.stall_room_time, kStallProgress);
   steer_ = ref_steer_ = 0.0;
   slip_ = 0.0;
   ObjectResponseConfig rc;
@@ -260,7 +262,10 @@ ReactivePushController::RobotMargin ReactivePushController::robotMargin(const Ve
   // Where the robot cannot fit beside the object (2 r_R + r_O > w/2, the
   // paper's zeta < 1 case), relocating needs that much room past the edge.
   const double half = 0.5 * corridor_.widthAtArc(pr.s);
-  const double room = std::max(0.0, 2.0 * corridor_.robotRadius() + corridor_.objectRadius() - half);
+  // corridor_guard_room: how much of that room; all of it while the push is
+  // stuck without it (stall_room_time).
+  const double share = room_latch_.closed() ? 1.0 : p_.corridor_guard_room;
+  const double room = guardRoom(half, corridor_.robotRadius(), corridor_.objectRadius(), share);
   // A few centimetres of the guard are kept in reserve: perception noise and
   // the base's acceleration limit carry the robot a little past where it is stopped.
   constexpr double kReserve = 0.02;
@@ -332,9 +337,13 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
   if (const WatchVerdict v = watchdog_.progress(in.t, remaining, p_); !v.go()) return halt(out, v);
   // While a safety function holds the robot, no progress is possible: the
   // stall clock does not run (as the watchdog's no-progress clock).
-  if (in.held && in.t > t_last_) t_best_remaining_ += in.t - t_last_;
+  if (in.held && in.t > t_last_) {
+    t_best_remaining_ += in.t - t_last_;
+    room_latch_.hold(in.t - t_last_);
+  }
   t_last_ = in.t;
   if (p_.stall_fit_time > 0.0) updateFitAnywhere(in.t, remaining);
+  room_latch_.update(in.t, remaining);
 
   if (!isFinite(in.robot)) return stopped(out, "invalid input: robot pose is not finite");
   const Vec2 r = in.robot.position();

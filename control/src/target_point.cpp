@@ -146,7 +146,12 @@ double cappedMargin(double margin, double width, double zeta, double robot_radiu
   return std::clamp(0.5 * width - zeta * (min_d_max + 2.0 * robot_radius), 0.0, std::max(0.0, margin));
 }
 
-double straightPushExcess(const Corridor& c, const Vec2& o, const Vec2& t, double s_object, double reserve) {
+double guardRoom(double half_width, double robot_radius, double object_radius, double share) {
+  return std::clamp(share, 0.0, 1.0) * std::max(0.0, 2.0 * robot_radius + object_radius - half_width);
+}
+
+double straightPushExcess(const Corridor& c, const Vec2& o, const Vec2& t, double s_object, double reserve,
+                          double room_share) {
   const Path& path = c.path();
   const Vec2 ot = t - o;
   const double len = ot.norm();
@@ -161,7 +166,7 @@ double straightPushExcess(const Corridor& c, const Vec2& o, const Vec2& t, doubl
   // object (2 r_R + r_O > w/2, zeta < 1) relocating may take it that far past the edge.
   const Vec2 pose = o - (c.robotRadius() + c.objectRadius()) * u;
   const double half = 0.5 * c.widthAtArc(path.projectWindow(pose, s_lo, s_hi).s);
-  const double room = std::max(0.0, 2.0 * c.robotRadius() + c.objectRadius() - half);
+  const double room = guardRoom(half, c.robotRadius(), c.objectRadius(), room_share);
   double worst = excess(pose, c.robotRadius()) - room;
   // An object already past its bound may keep that excess, not grow it.
   const double allowed = std::max(0.0, excess(o, c.objectRadius()));
@@ -172,11 +177,11 @@ double straightPushExcess(const Corridor& c, const Vec2& o, const Vec2& t, doubl
 }
 
 std::size_t nearestFittingTarget(const Corridor& c, const Vec2& o, double s_object, std::size_t i0,
-                                 std::size_t i_end, double reserve, double max_miss) {
+                                 std::size_t i_end, double reserve, double max_miss, double room_share) {
   double best = std::numeric_limits<double>::infinity();
   std::size_t best_j = i0;
   for (std::size_t j = i0; j <= i_end; ++j) {
-    const double e = straightPushExcess(c, o, c.path()[j], s_object, reserve);
+    const double e = straightPushExcess(c, o, c.path()[j], s_object, reserve, room_share);
     if (e <= 0.0) return j;
     if (e < best) {
       best = e;
@@ -186,8 +191,9 @@ std::size_t nearestFittingTarget(const Corridor& c, const Vec2& o, double s_obje
   return best <= max_miss ? best_j : i0;
 }
 
-bool straightPushFits(const Corridor& c, const Vec2& o, const Vec2& t, double s_object, double reserve) {
-  return straightPushExcess(c, o, t, s_object, reserve) <= 0.0;
+bool straightPushFits(const Corridor& c, const Vec2& o, const Vec2& t, double s_object, double reserve,
+                      double room_share) {
+  return straightPushExcess(c, o, t, s_object, reserve, room_share) <= 0.0;
 }
 
 Eq2Check checkEq2(const Corridor& c, const Vec2& o, double s_object, std::size_t target_index,
@@ -290,7 +296,8 @@ TargetPoint TargetPointSelector::select(const Vec2& o, bool fit_anywhere) {
     std::size_t j = i0;
     const bool near_end = fit_anywhere || path.length() - pr.s <= config_.fit_fallback_range;
     const std::size_t fit =
-        near_end ? nearestFittingTarget(corridor_, o, pr.s, i0, i_end, config_.fit_reserve, config_.fit_max_miss)
+        near_end ? nearestFittingTarget(corridor_, o, pr.s, i0, i_end, config_.fit_reserve, config_.fit_max_miss,
+                                             config_.room_share)
                  : path.size();
     if (fit < path.size())
       j = fit;

@@ -73,9 +73,11 @@ struct SkillParams {
   bool approach_behind{};
   double relocate_clearance{};
   double corridor_guard{};
+  double corridor_guard_room{};
   bool orbit_flip{};
   double stall_flip_time{};
   double stall_fit_time{};
+  double stall_room_time{};
   double push_align_gain{};
   double push_align_max_slip{};
   double push_align_narrow_gain{};

@@ -10,6 +10,7 @@
 #include "control/params.hpp"
 #include "control/push_controller.hpp"
 #include "control/skill_watchdog.hpp"
+#include "control/stall_latch.hpp"
 #include "control/target_point.hpp"
 
 namespace cp::control {
@@ -103,6 +104,7 @@ class ReactivePushController : public PushController {
   double best_remaining_ = 1e300; // [ours] m, the least remaining way since the last progress
   double t_best_remaining_ = 0.0; // [ours] s, when it was reached (moved on by the time held)
   double t_last_ = 0.0;           // [ours] s, the last tick's time
+  StallLatch room_latch_;         // [ours] stuck stall_room_time: the guard's room past the edge granted
   double steer_ = 0.0;            // [ours] rad: the push line's rotation off O->T (push_steer_gain)
   double ref_steer_ = 0.0;        // [ours] that rotation when the current gamma measurement began
   double slip_ = 0.0;             // [ours] rad: the last measured motion against the robot's push direction
