@@ -66,7 +66,8 @@ RecordingLayout loadRecordingYaml(const std::filesystem::path& dir) {
     const std::string stamps = c.get<std::string>("timestamps");
     if (stamps != r.timestamps().string()) c.fail("timestamps", "must be the video's name + .timestamps ('" + r.timestamps().string() + "')");
     r.mount = c.get<std::string>("mount");
-    if (r.mount != "overhead" && r.mount != "onboard") c.fail("mount", "must be overhead or onboard (got '" + r.mount + "')");
+    if (r.mount != "overhead" && r.mount != "wall" && r.mount != "onboard")
+      c.fail("mount", "must be overhead, wall or onboard (got '" + r.mount + "')");
     r.entry = static_cast<int>(c.number("entry", 0, 0, 999));
     r.latency = c.number("latency", 0.0, 0.0, 1.0);
     layout.cameras.push_back(r);

@@ -64,7 +64,8 @@ RecordingInput openRecording(const Scene& scene, const fs::path& video, const fs
     for (const RecordedCamera& c : layout->cameras) {
       const fs::path file = in.dir / c.video;
       const bool onboard = c.mount == "onboard";
-      if (!(onboard ? scene.onboardCamera() : scene.overheadCamera())) {
+      // A fixed camera's recording is the scene's first fixed camera's.
+      if (!(onboard ? scene.onboardCamera() != nullptr : !scene.fixedCameras().empty())) {
         spdlog::warn("replay: {} holds the {} camera, which {} has not: left out", file.string(), c.mount,
                      scene.file.string());
         continue;

@@ -21,7 +21,7 @@ namespace cp::pipeline {
 enum class RecordingClock { Odometry, Camera };
 
 struct RecordedCamera {
-  std::string mount = "overhead";  ///< overhead | onboard
+  std::string mount = "overhead";  ///< overhead | wall | onboard
   /// The scene's camera entry: its index in `cameras:` (0: `camera:`).
   int entry = 0;
   /// s: how long before its stamp each frame was taken (0 when the stamps are exposure times, as in simulation).
