@@ -3,6 +3,10 @@
 // and the stall latch that grants the room only while the push is stuck.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
+#include "checkworld/box2d_push_world.hpp"
+#include "control/controller_factory.hpp"
 #include "control/stall_latch.hpp"
 #include "control/target_point.hpp"
 
@@ -73,4 +77,51 @@ TEST(StallLatch, HeldTimeDoesNotCountAndZeroTimeNeverCloses) {
   latch.reset();
   EXPECT_FALSE(latch.update(20.0, 3.0));
   EXPECT_FALSE(latch.update(25.0, 3.0));
+}
+
+// Closed loop in the check world, the sine at w = 1.0 m (the robot never fits
+// beside the object there), seed 42. With the whole room past the edge (the
+// old `ours`: corridor_guard_room 1, no stall_room_time) the robot left the
+// corridor relocating round the offset-mass box (0.041 m past the edge) and
+// in 2 more of the 5 objects; `ours` now keeps it inside in all five.
+namespace {
+cp::checkworld::TrialResult narrowSine(const cp::checkworld::ObjectSpec& obj, const SkillParams& p) {
+  auto ctrl = makeController("ours", p);
+  cp::checkworld::TrialSpec spec;
+  spec.path = cp::checkworld::sinePath();
+  spec.width = 1.0;
+  spec.object = obj;
+  spec.seed = 42;
+  return cp::checkworld::runTrial(*ctrl, spec);
+}
+}  // namespace
+
+TEST(GuardRoomClosedLoop, TheRobotStaysInsideTheNarrowSine) {
+  SkillParams old_room;
+  old_room.corridor_guard_room = 1.0;
+  old_room.stall_room_time = 0.0;
+  old_room.explicit_keys = {"corridor_guard_room", "stall_room_time"};
+  int old_ok = 0, new_ok = 0, new_delivered = 0;
+  for (const auto& obj : cp::checkworld::standardObjects()) {
+    const auto before = narrowSine(obj, old_room);
+    const auto after = narrowSine(obj, SkillParams{});
+    std::printf("[measured] %-12s room 1: %s, robot %.3f m past the edge | ours: %s, robot %.3f m, object %.3f m, %.0f s\n",
+                obj.name.c_str(), before.end_state.c_str(), before.max_robot_violation, after.end_state.c_str(),
+                after.max_robot_violation, after.max_object_violation, after.time);
+    old_ok += before.delivered && !before.violated;
+    new_ok += after.delivered && !after.violated;
+    new_delivered += after.delivered;
+    if (obj.name == "offset_mass") {
+      // The case from the failing set: delivered before, but outside the corridor.
+      EXPECT_TRUE(before.delivered);
+      EXPECT_TRUE(before.violated);
+      EXPECT_GT(before.max_robot_violation, 0.01);
+      EXPECT_TRUE(after.delivered);
+      EXPECT_FALSE(after.violated);
+    }
+  }
+  std::printf("[measured] delivered inside the corridor: %d of 5 before, %d of 5 now\n", old_ok, new_ok);
+  EXPECT_EQ(new_delivered, 5);
+  EXPECT_GE(new_ok, 4);
+  EXPECT_LT(old_ok, new_ok);
 }
