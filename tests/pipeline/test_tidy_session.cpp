@@ -13,6 +13,7 @@
 #include "pipeline/tidy_session.hpp"
 #include "sim/world.hpp"
 #include "tidy_scene.hpp"
+#include "tidy_shove.hpp"
 
 using namespace cp;
 using namespace cp::pipeline;
@@ -24,18 +25,6 @@ TidyOptions quietOptions() {
   o.push_outputs = false;
   return o;
 }
-
-// Per push: where its plan starts and where the pushed object truly lies
-// at the push's first tick.
-struct PlanStarts : SessionObserver {
-  void onPlan(const PlanInfo& plan) override {
-    if (plan.plan && !plan.plan->path.empty()) starts.push_back(plan.plan->path.front());
-  }
-  void onTick(const TickRecord& tick) override {
-    if (truth.size() < starts.size() && tick.state.true_object) truth.push_back(*tick.state.true_object);
-  }
-  std::vector<Vec2> starts, truth;
-};
 
 // A 6 x 3 m room (0.05 m cells, walls one cell thick all round) split at
 // x = 2.0..2.1 m by a wall whose only gap is y = 1.15..2.05 m. Returns the
@@ -98,30 +87,14 @@ TEST(TidySession, ThreeObjectsWithGoalsAreDeliveredInOneRun) {
 }
 
 TEST(TidySession, AShovedObjectIsPlannedFromWhereItNowLies) {
-  // `nudged` stands 0.1 m beside `first`: delivering `first` shoves it
-  // (measured: 0.14 m; the robot may shove a room object:
-  // room_range_filter.hpp). The plan of `nudged` must start where it lies
-  // after that push, not where the room began.
-  const std::string dir = test::tidyDir("nudge");
-  const Scene scene = loadScene(test::writeTidyScene(dir, R"(objects:
-  - {tag: 1, name: first, object: large_box, start: [2.0, 2.4, 0.0], goal: [2.0, 3.3]}
-  - {tag: 2, name: nudged, object: large_box, start: [2.35, 2.1, 0.5], goal: [5.0, 3.8]}
-)"));
-  const TidyRoom room = tidyRoomOfScene(scene);
-  PlanStarts plans;
-  TidyOptions opts = quietOptions();
-  opts.run.observers.push_back(&plans);
-  const TidyResult r = runTidy(scene, room, opts, dir + "/out");
-  ASSERT_EQ(r.delivered, 2) << r.objects[0].reason << " / " << r.objects[1].reason;
-  ASSERT_EQ(r.objects[0].order, 0);
-  ASSERT_EQ(plans.starts.size(), 2u);
-  ASSERT_EQ(plans.truth.size(), 2u);
-  const Vec2 began = room.objects[1].start.position();
-  const Vec2 lay = plans.truth[1];
-  EXPECT_GT((lay - began).norm(), 0.1) << "the first push did not shove the second object";
+  // Delivering `first` shoves `nudged` (measured: 0.14 m; the robot may
+  // shove a room object: room_range_filter.hpp). The plan of `nudged` must
+  // start where it lies after that push, not where the room began.
+  const test::Shove s = test::tidyWithAShove("nudge", "[5.0, 3.8]", quietOptions());
+  EXPECT_GT(s.shoved_m, 0.1) << "the first push did not shove the second object";
   // The plan starts where the object lies (the sensing's noise: 5 mm).
-  EXPECT_LT((plans.starts[1] - lay).norm(), 0.03);
-  EXPECT_GT((plans.starts[1] - began).norm(), 0.07);
+  EXPECT_LT(s.plan_from_lay_m, 0.03);
+  EXPECT_GT(s.plan_from_start_m, 0.07);
 }
 
 TEST(TidySession, AWalledInObjectIsReportedAndTheRestDelivered) {

@@ -13,35 +13,17 @@
 #include "core/errors.hpp"
 #include "pipeline/tidy_session.hpp"
 #include "tidy_scene.hpp"
+#include "tidy_shove.hpp"
 
 using namespace cp;
 using namespace cp::pipeline;
-
-namespace {
-
-// Per push: where its plan starts (where the camera saw the object), where
-// the object truly lies at the push's first tick, and how many of its ticks
-// carried a camera frame (none with the noise model).
-struct PlanStarts : SessionObserver {
-  void onPlan(const PlanInfo& plan) override {
-    if (plan.plan && !plan.plan->path.empty()) starts.push_back(plan.plan->path.front()), framed.push_back(0);
-  }
-  void onTick(const TickRecord& tick) override {
-    if (truth.size() < starts.size() && tick.state.true_object) truth.push_back(*tick.state.true_object);
-    if (!framed.empty() && !tick.state.frame.empty()) ++framed.back();
-  }
-  std::vector<Vec2> starts, truth;
-  std::vector<int> framed;
-};
-
-}  // namespace
 
 TEST(TidyVision, ThreeObjectsAreDeliveredWithTheRenderedCameraInTheLoop) {
   const std::string dir = test::tidyDir("vision");
   const Scene scene = loadScene(test::writeTidyScene(dir, test::kVisionObjects));
   const TidyRoom room = tidyRoomOfScene(scene);
   ASSERT_EQ(room.objects.size(), 3u);
-  PlanStarts plans;
+  test::PlanStarts plans;
   TidyOptions opts;
   opts.push_outputs = false;
   opts.sensing = "vision";
@@ -99,31 +81,15 @@ TEST(TidyVision, AnObjectWhoseTagIsNotSeenIsARuntimeFaultNamingIt) {
 }
 
 TEST(TidyVision, AShovedObjectIsPlannedFromWhereTheCameraNowSeesIt) {
-  // As TidySession's case with the noise model: `nudged` stands 0.1 m beside
-  // `first`, whose push shoves it; its plan must start where the camera sees
-  // it after that push.
-  const std::string dir = test::tidyDir("vision_nudge");
-  const Scene scene = loadScene(test::writeTidyScene(dir, R"(objects:
-  - {tag: 1, name: first, object: large_box, start: [2.0, 2.4, 0.0], goal: [2.0, 3.3]}
-  - {tag: 2, name: nudged, object: large_box, start: [2.35, 2.1, 0.5], goal: [2.4, 1.3]}
-)"));
-  const TidyRoom room = tidyRoomOfScene(scene);
-  PlanStarts plans;
+  // As TidySession's case with the noise model, the plan of the shoved
+  // object from where the camera sees it after the first push.
   TidyOptions opts;
-  opts.push_outputs = false;
   opts.sensing = "vision";
-  opts.run.observers.push_back(&plans);
-  const TidyResult r = runTidy(scene, room, opts, dir + "/out");
-  ASSERT_EQ(r.delivered, 2) << r.objects[0].reason << " / " << r.objects[1].reason;
-  ASSERT_EQ(r.objects[0].order, 0);
-  ASSERT_EQ(plans.starts.size(), 2u);
-  ASSERT_EQ(plans.truth.size(), 2u);
-  const Vec2 began = room.objects[1].start.position();
-  const Vec2 lay = plans.truth[1];
-  std::printf("[measured] nudged %.3f m by the first push; its plan starts %.4f m from where it lay\n",
-              (lay - began).norm(), (plans.starts[1] - lay).norm());
+  const test::Shove s = test::tidyWithAShove("vision_nudge", "[2.4, 1.3]", opts);
+  std::printf("[measured] nudged %.3f m by the first push; its plan starts %.4f m from where it lay\n", s.shoved_m,
+              s.plan_from_lay_m);
   // Measured: shoved 0.105 m, its plan starting 0.3 mm from where it lay.
-  EXPECT_GT((lay - began).norm(), 0.05) << "the first push did not shove the second object";
-  EXPECT_LT((plans.starts[1] - lay).norm(), 0.005);
-  EXPECT_GT((plans.starts[1] - began).norm(), 0.05);
+  EXPECT_GT(s.shoved_m, 0.05) << "the first push did not shove the second object";
+  EXPECT_LT(s.plan_from_lay_m, 0.005);
+  EXPECT_GT(s.plan_from_start_m, 0.05);
 }
