@@ -11,6 +11,7 @@
 #include "pipeline/scene.hpp"
 #include "pipeline/sim_scene.hpp"
 #include "pipeline/vision_tracker.hpp"
+#include "vision_push_harness.hpp"
 
 namespace cp::pipeline {
 namespace {
@@ -33,18 +34,9 @@ class StillCamera : public perception::FrameSource {
   int index_ = 0;
 };
 
-/// The scene's cameras but the one named `name`.
-Scene without(const Scene& scene, const std::string& name) {
-  Scene s = scene;
-  s.cameras.clear();
-  for (const CameraSection& c : scene.cameras)
-    if (c.name != name) s.cameras.push_back(c);
-  return s;
-}
-
 TEST(LiveFixedCameras, AWallCameraReadBesideTheOverheadOneReachesTheTracker) {
-  const Scene scene =
-      without(loadScene(std::string(CP_SOURCE_DIR) + "/tests/pipeline/data/scene_three_cameras.yaml"), "onboard");
+  const Scene scene = testing::withoutCamera(
+      loadScene(std::string(CP_SOURCE_DIR) + "/tests/pipeline/data/scene_three_cameras.yaml"), "onboard");
   ASSERT_EQ(scene.fixedCameras().size(), 2u);
   auto room = makeSimulatedRoom(scene, true);
   const std::vector<sim::OverheadRenderer*> renderers = room->fixedRenderers();

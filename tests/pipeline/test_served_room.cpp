@@ -24,41 +24,14 @@
 #include "pipeline/tidy_room.hpp"
 #include "pipeline/tidy_take_away.hpp"
 #include "sim/room_server.hpp"
+#include "served_in_thread.hpp"
 #include "tidy_scene.hpp"
 
 using namespace cp;
 
 namespace {
 
-/// Serves `room` on a free loopback port in a thread; url() waits for it.
-class ServedInThread {
- public:
-  explicit ServedInThread(sim::ServedRoom& room) {
-    sim::RoomServerParams params;
-    params.host = "127.0.0.1";
-    params.port = 0;
-    params.on_serving = [this](const std::string& url) { url_promise_.set_value(url); };
-    done_ = std::async(std::launch::async, [&room, params, this] {
-      sim::serveRoom(room, params, [this] { return stop_.load(); });
-    });
-  }
-  ~ServedInThread() {
-    stop_ = true;
-    if (done_.valid()) done_.wait();
-  }
-  /// The port, or 0 when it did not serve within 30 s.
-  int port() {
-    auto f = url_promise_.get_future();
-    if (f.wait_for(std::chrono::seconds(30)) != std::future_status::ready) return 0;
-    const std::string url = f.get();
-    return std::stoi(url.substr(url.rfind(':') + 1));
-  }
-
- private:
-  std::atomic<bool> stop_{false};
-  std::promise<std::string> url_promise_;
-  std::future<void> done_;
-};
+using test::ServedInThread;
 
 nlohmann::json getJson(httplib::Client& c, const std::string& path) {
   const auto r = c.Get(path);

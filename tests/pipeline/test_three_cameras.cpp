@@ -27,14 +27,6 @@ std::filesystem::path threeCameraScene() {
   return std::filesystem::path(CP_SOURCE_DIR) / "tests/pipeline/data/scene_three_cameras.yaml";
 }
 
-/// The scene without its camera named `name`.
-Scene without(const Scene& scene, const std::string& name) {
-  Scene s = scene;
-  s.cameras.clear();
-  for (const CameraSection& c : scene.cameras)
-    if (c.name != name) s.cameras.push_back(c);
-  return s;
-}
 
 }  // namespace
 
@@ -46,7 +38,7 @@ TEST(ThreeCameras, AWallCameraIsFusedWithTheOverheadAndOnboardOnes) {
   const std::optional<double> onboard_radius = loadScene(dataDir() / "scene_onboard.yaml").object_radius;
   ASSERT_TRUE(onboard_radius.has_value());
   auto one = makeVisionTracker(withOnlyCamera(scene, "overhead", *onboard_radius));
-  auto two = makeVisionTracker(without(scene, "wall"));
+  auto two = makeVisionTracker(withoutCamera(scene, "wall"));
   auto wall = makeVisionTracker(withOnlyCamera(scene, "wall", *onboard_radius));
   ASSERT_EQ(two->fixedCameraCount(), 1u);
   ASSERT_TRUE(two->hasOnboard());

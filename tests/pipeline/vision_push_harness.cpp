@@ -120,6 +120,14 @@ Scene withOnlyCamera(const Scene& scene, const std::string& name, double onboard
   return s;
 }
 
+Scene withoutCamera(const Scene& scene, const std::string& name) {
+  Scene s = scene;
+  s.cameras.clear();
+  for (const CameraSection& c : scene.cameras)
+    if (c.name != name) s.cameras.push_back(c);
+  return s;
+}
+
 std::string describeEnd(const SessionResult& r) {
   char buf[256];
   std::snprintf(buf, sizeof buf, "%s (%s) after %.1f s simulated, final error %.3f m, corridor %s",

@@ -81,4 +81,7 @@ std::string describeEnd(const SessionResult& r);
 /// `onboard_radius` (only the overhead view shows the footprint).
 Scene withOnlyCamera(const Scene& scene, const std::string& name, double onboard_radius);
 
+/// `scene` with every camera but the one named `name`.
+Scene withoutCamera(const Scene& scene, const std::string& name);
+
 }  // namespace cp::pipeline::testing

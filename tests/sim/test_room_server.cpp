@@ -16,44 +16,14 @@
 
 #include "sim/room_server.hpp"
 #include "sim/served_room.hpp"
+#include "served_in_thread.hpp"
 
 using namespace cp;
 
 namespace {
 
-/// Serves `room` on a free loopback port in a thread; url() waits for it.
-class ServedInThread {
- public:
-  ServedInThread(sim::ServedRoom& room, sim::RoomServerParams params) {
-    params.host = "127.0.0.1";
-    params.port = 0;
-    params.on_serving = [this](const std::string& url) { url_promise_.set_value(url); };
-    done_ = std::async(std::launch::async, [&room, params, this] {
-      sim::serveRoom(room, params, [this] { return stop_.load(); });
-    });
-  }
-  ~ServedInThread() {
-    stop_ = true;
-    if (done_.valid()) done_.wait();
-  }
-  /// The URL, or "" when it did not serve within 30 s.
-  std::string url() {
-    auto f = url_promise_.get_future();
-    return f.wait_for(std::chrono::seconds(30)) == std::future_status::ready ? f.get() : std::string();
-  }
-  void requestStop() { stop_ = true; }
-  /// True when serveRoom returned within `seconds`.
-  bool endsWithin(double seconds) {
-    return done_.wait_for(std::chrono::duration<double>(seconds)) == std::future_status::ready;
-  }
-
- private:
-  std::atomic<bool> stop_{false};
-  std::promise<std::string> url_promise_;
-  std::future<void> done_;
-};
-
-int portOf(const std::string& url) { return std::stoi(url.substr(url.rfind(':') + 1)); }
+using test::ServedInThread;
+int portOf(const std::string& url) { return ServedInThread::portOf(url); }
 
 }  // namespace
 
