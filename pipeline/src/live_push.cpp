@@ -57,7 +57,7 @@ int runLivePush(const Scene& given, const LiveRunOptions& opts, const std::files
   const OccupancyGrid map = planning::loadMap(scene.map);
   planning::Planner planner(map, scene.planner);
   const std::string controller_name = controllerName(scene, opts.run);
-  auto controller = control::makeController(controller_name, scene.skill);
+  auto controller = control::makeController(controller_name, setup.skill);
 
   // The cameras first: one that cannot be opened is the first cause, reported
   // before the robot's link (which starts polling, and warning, at once) is
@@ -105,7 +105,7 @@ int runLivePush(const Scene& given, const LiveRunOptions& opts, const std::files
   else throw InputError(scene.file.string() + ": robot.driver: '" + scene.robot.driver +
                         "' cannot be driven live (robotino_rest | none; use corridor_push sim for the simulator)");
   robot_io::StopGuard guard({driver.get()});
-  robot_io::SafetyLayer safety(*driver, scene.robot.safety);
+  robot_io::SafetyLayer safety(*driver, setup.safety);
 
   auto tracker = makeVisionTracker(scene);
   std::unique_ptr<Recorder> recorder;
@@ -127,7 +127,7 @@ int runLivePush(const Scene& given, const LiveRunOptions& opts, const std::files
   PushRun run(opts.run, scene, out_dir, 30.0, WhenBehind::Drop);  // live: never lose time for a video
   // Odometry that jumps, runs backwards or freezes while the robot is driven
   // is not believed: a fault (robot_io/odometry_plausibility.hpp).
-  OdometryWatch odometry_watch(robot_io::plausibilityFor(scene.robot.safety), driverOdometryFeed(*driver));
+  OdometryWatch odometry_watch(robot_io::plausibilityFor(setup.safety), driverOdometryFeed(*driver));
   session.addObserver(&odometry_watch);
   BatteryWatch battery_watch(*driver);
   session.addObserver(&battery_watch);
@@ -166,9 +166,9 @@ int runReplay(const Scene& scene, const ReplayOptions& opts, const std::filesyst
   clearPushOutputs(out_dir);
   const OccupancyGrid map = planning::loadMap(scene.map);
   planning::Planner planner(map, scene.planner);
-  auto controller = control::makeController(controllerName(scene, opts.run), scene.skill);
+  auto controller = control::makeController(controllerName(scene, opts.run), setup.skill);
   auto driver = makeNullDriver();
-  robot_io::SafetyLayer safety(*driver, scene.robot.safety);
+  robot_io::SafetyLayer safety(*driver, setup.safety);
 
   RecordingInput input = openRecording(scene, opts.video, opts.odometry);
   auto tracker = makeVisionTracker(scene);
@@ -178,7 +178,7 @@ int runReplay(const Scene& scene, const ReplayOptions& opts, const std::filesyst
   const std::string what = input.describe;
   // The recorded odometry is checked as live odometry is, against the
   // commands the replayed controller gives (those the recorded one gave).
-  OdometryWatch odometry_watch(robot_io::plausibilityFor(scene.robot.safety), recordedOdometryFeed(input.odometry));
+  OdometryWatch odometry_watch(robot_io::plausibilityFor(setup.safety), recordedOdometryFeed(input.odometry));
   ReplayStateSource source(std::move(input.cameras), *tracker, std::move(input.odometry), input.clock);
 
   PushSession session(sp, planOnMap(map, planner, scene.robot_radius, scene.corridor), *controller, safety);
