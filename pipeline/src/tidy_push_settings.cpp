@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "pipeline/scene.hpp"
+#include "pipeline/session_setup.hpp"
 
 namespace cp::pipeline {
 
@@ -23,14 +24,18 @@ TidyPushSettings tidyPushSettings(const TidyContext& c, int i, TidyPushKind kind
                                   const Vec2& goal) {
   const Scene& scene = c.scene;
   const TidyObject& obj = c.room.objects[static_cast<std::size_t>(i)];
+  // The scene's session as every mode takes it (session_setup.hpp); a room
+  // decides the push's target, the object's known radius and no state log.
+  SessionOverrides overrides;
+  overrides.goal = target;
+  overrides.object_radius = obj.radius();
+  overrides.log_states = false;
+  const SessionSetup setup = sessionSetup(scene, overrides);
   TidyPushSettings s;
+  s.session = setup.session;
+  s.skill = setup.skill;
   SessionParams& sp = s.session;
-  sp.goal = target;
-  sp.robot_radius = scene.robot_radius;
-  sp.object_radius = obj.radius();
-  sp.goal_tolerance = scene.goal_tolerance;
   control::SkillParams& skill = s.skill;
-  skill = scene.skill;
   if (kind == TidyPushKind::Leg) {
     // A leg's end is a waypoint, not a place: near it is enough.
     sp.goal_tolerance = std::max(sp.goal_tolerance, kLegTolerance);
@@ -47,10 +52,7 @@ TidyPushSettings tidyPushSettings(const TidyContext& c, int i, TidyPushKind kind
   const double travel_s = 2.0 * (c.world.robotPose().position() - at).norm() / std::max(0.01, skill.v_max);
   skill.no_progress_window += travel_s;
   skill.timeout += travel_s;
-  sp.stale_timeout = scene.robot.safety.state_timeout;
-  sp.monitor = scene.monitor;
   sp.time_limit = scene.sim.time_limit + travel_s;
-  sp.log_states = false;
   return s;
 }
 
