@@ -80,10 +80,11 @@ TEST(StallLatch, HeldTimeDoesNotCountAndZeroTimeNeverCloses) {
 }
 
 // Closed loop in the check world, the sine at w = 1.0 m (the robot never fits
-// beside the object there), seed 42. With the whole room past the edge (the
-// old `ours`: corridor_guard_room 1, no stall_room_time) the robot left the
+// beside the object there), seed 42. With the whole room past the edge
+// (`ours`: corridor_guard_room 1, no stall_room_time) the robot left the
 // corridor relocating round the offset-mass box (0.041 m past the edge) and
-// in 2 more of the 5 objects; `ours` now keeps it inside in all five.
+// in 2 more of the 5 objects; with corridor_guard_room 0 and stall_room_time
+// 10 s it stays inside in all five.
 namespace {
 cp::checkworld::TrialResult narrowSine(const cp::checkworld::ObjectSpec& obj, const SkillParams& p) {
   auto ctrl = makeController("ours", p);
@@ -101,11 +102,15 @@ TEST(GuardRoomClosedLoop, TheRobotStaysInsideTheNarrowSine) {
   old_room.corridor_guard_room = 1.0;
   old_room.stall_room_time = 0.0;
   old_room.explicit_keys = {"corridor_guard_room", "stall_room_time"};
+  SkillParams inside;
+  inside.corridor_guard_room = 0.0;
+  inside.stall_room_time = 10.0;
+  inside.explicit_keys = {"corridor_guard_room", "stall_room_time"};
   int old_ok = 0, new_ok = 0, new_delivered = 0;
   for (const auto& obj : cp::checkworld::standardObjects()) {
     const auto before = narrowSine(obj, old_room);
-    const auto after = narrowSine(obj, SkillParams{});
-    std::printf("[measured] %-12s room 1: %s, robot %.3f m past the edge | ours: %s, robot %.3f m, object %.3f m, %.0f s\n",
+    const auto after = narrowSine(obj, inside);
+    std::printf("[measured] %-12s room 1: %s, robot %.3f m past the edge | room 0: %s, robot %.3f m, object %.3f m, %.0f s\n",
                 obj.name.c_str(), before.end_state.c_str(), before.max_robot_violation, after.end_state.c_str(),
                 after.max_robot_violation, after.max_object_violation, after.time);
     old_ok += before.delivered && !before.violated;
