@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "control/controller_factory.hpp"
 #include "pipeline/map_plan.hpp"
@@ -22,41 +23,51 @@ void ErrorStats::add(double e) {
 
 double ErrorStats::rms() const { return n ? std::sqrt(sum2 / n) : 1e9; }
 
+namespace {
+
+// One estimate's error on this tick (`error` of a TickState: nullopt where it
+// is not valid): always into `all`; into `common` and each shadow's own only
+// on the ticks where every shadow's estimate is valid too, so that they are
+// compared on one set of instants.
+template <class Error>
+void addErrors(const TickState& st, const std::vector<const VisionTracker*>& shadows, Error error, ErrorStats& all,
+               ErrorStats& common, std::vector<ErrorStats>& per_shadow) {
+  const std::optional<double> e = error(st);
+  if (!e) return;
+  all.add(*e);
+  per_shadow.resize(shadows.size());
+  std::vector<double> es;
+  for (const VisionTracker* s : shadows) {
+    TickState sst;
+    s->refresh(st.t, sst);
+    sst.true_object = st.true_object;
+    sst.true_robot = st.true_robot;
+    const std::optional<double> se = error(sst);
+    if (!se) return;
+    es.push_back(*se);
+  }
+  common.add(*e);
+  for (std::size_t i = 0; i < es.size(); ++i) per_shadow[i].add(es[i]);
+}
+
+}  // namespace
+
 void PushProbe::onTick(const TickRecord& t) {
   const TickState& st = t.state;
-  if (st.object_ok && st.true_object) {
-    const double e = (st.object - *st.true_object).norm();
-    object_error.add(e);
-    // The shadows' estimates at this very instant; counted only when all are valid.
-    shadow_error.resize(shadows.size());
-    std::vector<double> es;
-    for (const VisionTracker* s : shadows) {
-      TickState sst;
-      s->refresh(st.t, sst);
-      if (!sst.object_ok) break;
-      es.push_back((sst.object - *st.true_object).norm());
-    }
-    if (es.size() == shadows.size()) {
-      common.add(e);
-      for (std::size_t i = 0; i < es.size(); ++i) shadow_error[i].add(es[i]);
-    }
-  }
-  if (st.robot_ok && st.true_robot) {
-    const double e = (st.robot.position() - st.true_robot->position()).norm();
-    robot_error.add(e);
-    shadow_robot_error.resize(shadows.size());
-    std::vector<double> es;
-    for (const VisionTracker* s : shadows) {
-      TickState sst;
-      s->refresh(st.t, sst);
-      if (!sst.robot_ok) break;
-      es.push_back((sst.robot.position() - st.true_robot->position()).norm());
-    }
-    if (es.size() == shadows.size()) {
-      common_robot.add(e);
-      for (std::size_t i = 0; i < es.size(); ++i) shadow_robot_error[i].add(es[i]);
-    }
-  }
+  addErrors(
+      st, shadows,
+      [](const TickState& s) -> std::optional<double> {
+        if (!s.object_ok || !s.true_object) return std::nullopt;
+        return (s.object - *s.true_object).norm();
+      },
+      object_error, common, shadow_error);
+  addErrors(
+      st, shadows,
+      [](const TickState& s) -> std::optional<double> {
+        if (!s.robot_ok || !s.true_robot) return std::nullopt;
+        return (s.robot.position() - s.true_robot->position()).norm();
+      },
+      robot_error, common_robot, shadow_robot_error);
   if (t.out && first_relocate < 0 && t.out->state == control::PushState::Relocate)
     first_relocate = st.t;
   if (blackout_from >= 0 && st.t >= blackout_from && st.t < blackout_from + blackout_for) {
