@@ -16,14 +16,13 @@
 
 namespace cp::pipeline {
 
-namespace {
-
-// Every object without a goal of its own needs the room's receptacle.
-void checkGoals(const TidyRoom& room) {
+void checkTidyGoals(const TidyRoom& room) {
   for (const TidyObject& o : room.objects)
     if (!o.goal && !room.receptacle)
       throw InputError("tidy: object '" + o.name + "' has no goal and the room no receptacle");
 }
+
+namespace {
 
 // One tidy run: the books, the room's console, and the pushes one after
 // another until no object is left, a fault, or the operator's stop.
@@ -71,7 +70,7 @@ class Tidy {
 
 TidyResult runTidyIn(TidyWorld& world, TidySensing& sensing, const Scene& scene, const TidyRoom& room,
                      const TidyOptions& opts, const std::filesystem::path& out_dir) {
-  checkGoals(room);
+  checkTidyGoals(room);
   if (!out_dir.empty()) std::filesystem::create_directories(out_dir);
   TidyResult r = Tidy(scene, room, opts, out_dir, world, sensing).run();
   if (!out_dir.empty()) {
@@ -86,7 +85,7 @@ TidyResult runTidy(const Scene& scene, const TidyRoom& room, const TidyOptions& 
                    const std::filesystem::path& out_dir) {
   const std::string sensing = opts.sensing.empty() ? scene.sim.sensing : opts.sensing;
   checkTidySensing(sensing);
-  checkGoals(room);
+  checkTidyGoals(room);
   SimTidyWorld world(room, scene.sim.world, scene.sim.seed);
   const std::unique_ptr<TidySensing> sensed = makeTidySensing(sensing, scene, room, world.world());
   return runTidyIn(world, *sensed, scene, room, opts, out_dir);

@@ -9,35 +9,18 @@
 #include <string>
 #include <vector>
 
-#include "core/camera_info.hpp"
 #include "core/errors.hpp"
-#include "perception/floor_pose.hpp"
 #include "pipeline/room_range_filter.hpp"
 #include "pipeline/room_sighting.hpp"
 #include "pipeline/sim_scene.hpp"
 #include "pipeline/sim_state_source.hpp"
+#include "pipeline/tidy_room_camera.hpp"
 #include "pipeline/vision_tracker.hpp"
 #include "sim/overhead_renderer.hpp"
 
 namespace cp::pipeline {
 
 namespace {
-
-const CameraSection& overheadOf(const Scene& scene) {
-  const CameraSection* c = scene.overheadCamera();
-  if (c == nullptr)
-    throw InputError("--sensing: vision: tidy looks at the room through an overhead camera, and " +
-                     scene.file.string() + " has none (camera: mount: overhead)");
-  return *c;
-}
-
-OverheadCameraSpec cameraSpecOf(const CameraSection& c) {
-  OverheadCameraSpec s;
-  s.intrinsics = loadCameraIntrinsics(c.intrinsics);
-  if (c.floor) s.floor = perception::loadFloorCalibration(*c.floor);
-  if (c.floor_from_sim) s.floor = perception::FloorCalibration{c.simulatedPose(), 0.0, {}};
-  return s;
-}
 
 // The room's tags as the renderer draws them: each object's own tag
 // (by its index in the world), every one on its object's own top face, the
@@ -50,20 +33,14 @@ sim::RenderScene roomRenderScene(const Scene& scene, const TidyRoom& room) {
   return rs;
 }
 
-std::vector<perception::RoomTagSpec> roomTagSpecs(const TidyRoom& room) {
-  std::vector<perception::RoomTagSpec> specs;
-  for (const TidyObject& o : room.objects) specs.push_back({o.tag, o.spec.height, o.radius()});
-  return specs;
-}
-
 class VisionSensing : public TidySensing {
  public:
   VisionSensing(const Scene& scene, const TidyRoom& room, sim::World& world)
       : scene_(scene),
         room_(room),
         world_(world),
-        camera_section_(overheadOf(scene)),
-        camera_(cameraSpecOf(camera_section_)),
+        camera_section_(roomOverheadCamera(scene, "--sensing: vision")),
+        camera_(roomCameraSpec(camera_section_)),
         renderer_(camera_.intrinsics, camera_section_.simulatedPose(), roomRenderScene(scene, room), scene.sim.render),
         sighting_(scene.tags, roomTagSpecs(room), camera_, scene.perception) {
     renderer_.setMap(world.map());
@@ -88,19 +65,8 @@ class VisionSensing : public TidySensing {
     source_.reset();
     tracker_.reset();
     look();
-    const auto p = static_cast<std::size_t>(pushed);
-    // The push's tracker follows the pushed object's own tag on its top;
-    // its radius is known from the room (no footprint needed for it).
-    perception::TagLayout layout = scene_.tags;
-    layout.object.id = room_.objects[p].tag;
-    layout.object.height = world_.object(pushed).height;
-    VisionParams vp;
-    vp.perception = scene_.perception;
-    vp.robot_radius = scene_.robot_radius;
-    vp.configured_object_radius = world_.objectRadius(pushed);
-    OverheadCameraSpec camera = camera_;
-    if (!camera.floor && sighting_.floorKnown()) camera.floor = sighting_.floor();  // one camera, one pose
-    tracker_ = std::make_unique<VisionTracker>(layout, vp, camera, std::nullopt);
+    // The push's tracker follows the pushed object's own tag on its top.
+    tracker_ = pushedObjectTracker(scene_, room_, pushed, camera_, sighting_);
     // Its background (footprint, movers): the room without the robot and the
     // pushed object, every other object in it, so that they are not taken
     // for movers.

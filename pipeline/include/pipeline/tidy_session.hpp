@@ -94,6 +94,10 @@ class TidySensing;
 TidyResult runTidyIn(TidyWorld& world, TidySensing& sensing, const Scene& scene, const TidyRoom& room,
                      const TidyOptions& opts, const std::filesystem::path& out_dir);
 
+/// InputError naming the first object with no goal of its own in a room
+/// without a receptacle.
+void checkTidyGoals(const TidyRoom& room);
+
 /// 0 every object delivered, 1 some not (the log names them), 3 runtime fault.
 int exitCodeOf(const TidyResult& r);
 

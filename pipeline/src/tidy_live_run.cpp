@@ -1,0 +1,56 @@
+#include "pipeline/tidy_live_run.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include "core/camera_info.hpp"
+#include "core/errors.hpp"
+#include "perception/frame_source.hpp"
+#include "pipeline/sim_server_cameras.hpp"
+#include "pipeline/tidy_live_sensing.hpp"
+#include "pipeline/tidy_live_world.hpp"
+#include "pipeline/tidy_room.hpp"
+#include "pipeline/tidy_room_camera.hpp"
+
+namespace cp::pipeline {
+
+int runLiveTidy(const Scene& given, const LiveTidyOptions& opts, const std::filesystem::path& out_dir) {
+  // Against a sim-server, `sim` cameras are the streams it lists.
+  Scene scene = given;
+  useSimServerCameras(scene);
+  const TidyRoom room = tidyRoomOfScene(scene);
+  checkTidyGoals(room);
+  if (scene.robot.driver != "robotino_rest")
+    throw InputError(scene.file.string() + ": robot.driver: '" + scene.robot.driver +
+                     "': a room is tidied live over REST only (robotino_rest, or --robot-url URL)");
+  const CameraSection& camera = roomOverheadCamera(scene, "run");
+  if (camera.source == "sim")
+    throw InputError(scene.file.string() + ": camera.source: 'sim' has no live camera (use corridor_push tidy, or "
+                     "--robot-url URL of a running sim-server, which lists its cameras)");
+
+  // The camera first: one that cannot be opened is the first cause,
+  // reported before the robot's link is made.
+  perception::FrameSourceOptions fo;
+  fo.timeout = 0.1;  // short, so a stalled camera gives stale ticks and the loop keeps stopping the robot
+  fo.limits = perception::FrameLimits::forDecimation(scene.perception.detector.decimate)
+                  .withCamera(loadCameraIntrinsics(camera.intrinsics));
+  const std::unique_ptr<perception::FrameSource> frames = perception::openFrameSource(camera.source, fo);
+
+  LiveTidyWorld world(scene, room);
+  LiveTidySensing sensing(scene, room, world, *frames, opts.wait_timeout);
+  TidyOptions tidy = opts.tidy;
+  tidy.run.observers.push_back(&sensing.watch());
+  spdlog::info("run: a room of {} object(s), camera {}, robot {} {}", room.objects.size(), frames->describe(),
+               scene.robot.driver, scene.robot.rest.url);
+  try {
+    const TidyResult r = runTidyIn(world, sensing, scene, room, tidy, out_dir);
+    return exitCodeOf(r);
+  } catch (const RuntimeFault& e) {
+    // A look at the room that failed (an object or the camera not seen):
+    // stop first, then report (the world waits for the zero as it goes).
+    world.robot().stop();
+    spdlog::error("run: stopped on a runtime fault: {}", e.what());
+    return kExitRuntimeFault;
+  }
+}
+
+}  // namespace cp::pipeline
