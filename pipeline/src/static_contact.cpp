@@ -1,5 +1,7 @@
 #include "pipeline/static_contact.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 namespace cp::pipeline {
@@ -15,7 +17,18 @@ void StaticContactWatch::onTick(const TickRecord& tick) {
 }
 
 void StaticContactWatch::look(const Vec2& robot, const Vec2& object) {
-  deepest_ = std::max({deepest_, robot_radius_ - field_.clearance(robot), object_radius_ - field_.clearance(object)});
+  auto deeper = [](Reach& r, double depth, const Vec2& at) {
+    if (depth > r.depth) r = {depth, at};
+  };
+  deeper(robot_, robot_radius_ - field_.clearance(robot), robot);
+  deeper(object_, object_radius_ - field_.clearance(object), object);
+}
+
+std::string StaticContactWatch::describe() const {
+  const bool robot = robot_.depth >= object_.depth;
+  const Reach& r = robot ? robot_ : object_;
+  return fmt::format("the {} disc {:.3f} m at ({:.2f}, {:.2f})", robot ? "robot's" : "object's", r.depth, r.at.x(),
+                     r.at.y());
 }
 
 }  // namespace cp::pipeline

@@ -69,6 +69,41 @@ bool backOutIfWedged(TidyContext& c, StateSource& source, robot_io::Driver& driv
 
 }  // namespace
 
+std::vector<Vec2> stagingPoints(const Vec2& at, const Vec2& ahead, double r_o, double r_r) {
+  const Vec2 u = (ahead - at).normalized();
+  std::vector<Vec2> out;
+  for (const double gap : {0.15, 0.08, 0.03})
+    for (const double turn : {0.0, 0.3, -0.3, 0.6, -0.6}) {
+      const Vec2 d(std::cos(turn) * u.x() - std::sin(turn) * u.y(), std::sin(turn) * u.x() + std::cos(turn) * u.y());
+      out.push_back(at - (r_o + r_r + gap) * d);
+    }
+  return out;
+}
+
+namespace {
+
+// The robot's way to the first staging point it can reach: planned with
+// kTravelMargin of room round its disc where there is that much (the travel
+// steers at a point 0.3 m ahead on the path and cut a column's corner
+// planned at the planner's 1 cm margin: "stopped: bumper"), else with its
+// bare disc. Throws the last planner's reason when no staging point is
+// reachable.
+constexpr double kTravelMargin = 0.05;
+
+Path wayToStaging(planning::Planner& planner, const Vec2& robot, const std::vector<Vec2>& staging, double r_r) {
+  for (const double margin : {kTravelMargin, 0.0})
+    for (std::size_t k = 0; k < staging.size(); ++k) {
+      try {
+        return robotWay(planner, robot, staging[k], r_r + margin);
+      } catch (const std::exception&) {
+        if (margin == 0.0 && k + 1 == staging.size()) throw;
+      }
+    }
+  return {};
+}
+
+}  // namespace
+
 void driveToObject(TidyContext& c, StateSource& source, robot_io::Driver& driver, robot_io::SafetyLayer& safety,
                    const OccupancyGrid& blocked, int i, const Vec2& at, const Path& object_path, double speed) {
   const std::string& name = c.room.objects[static_cast<std::size_t>(i)].name;
@@ -78,31 +113,37 @@ void driveToObject(TidyContext& c, StateSource& source, robot_io::Driver& driver
   self.radius = r_o + 0.02;
   const OccupancyGrid map = withMoverDiscs(blocked, {self}, 0.0);
   if (!backOutIfWedged(c, source, driver, safety, map)) return;
-  const Vec2 robot = c.world.robotPose().position();
-  if ((robot - at).norm() < r_o + r_r + 0.5 || object_path.size() < 2) return;
+  if (object_path.size() < 2) return;
   Vec2 ahead = object_path.back();
   for (std::size_t k = 1; k < object_path.size(); ++k)
     if (object_path.arcLength(k) >= 0.3) {
       ahead = object_path[k];
       break;
     }
-  const Vec2 u = (ahead - at).normalized();
-  const Vec2 staging = at - (r_o + r_r + 0.15) * u;
-  try {
-    planning::Planner planner(map, c.scene.planner);
-    const Path way = robotWay(planner, robot, staging, r_r);
-    TravelParams tp;
-    tp.speed = speed;
-    tp.stop_requested = [] { return robot_io::StopGuard::stopRequested(); };
-    TickState st;
-    const TravelResult t = travelAlong(source, safety, way, at, tp, st);
-    if (!t.arrived) spdlog::info("tidy: the robot's way to {} ended early ({})", name, t.reason);
-    if (t.stopped) return;  // the latched stop stays: the session ends at once as stopped
-    if (safety.stopped()) safety.clearStop();
-  } catch (const planning::Unreachable& e) {
-    spdlog::info("tidy: no way for the robot to {}: {}", name, e.what());
-  } catch (const InputError& e) {
-    spdlog::info("tidy: no way for the robot to {}: {}", name, e.what());
+  const std::vector<Vec2> staging = stagingPoints(at, ahead, r_o, r_r);
+  // A travel that ran into something (the bumper) backs out and goes again, once.
+  for (int go = 0; go < 2; ++go) {
+    const Vec2 robot = c.world.robotPose().position();
+    if ((robot - at).norm() < r_o + r_r + 0.5) return;
+    try {
+      planning::Planner planner(map, c.scene.planner);
+      const Path way = wayToStaging(planner, robot, staging, r_r);
+      TravelParams tp;
+      tp.speed = speed;
+      tp.stop_requested = [] { return robot_io::StopGuard::stopRequested(); };
+      TickState st;
+      const TravelResult t = travelAlong(source, safety, way, at, tp, st);
+      if (!t.arrived) spdlog::info("tidy: the robot's way to {} ended early ({})", name, t.reason);
+      if (t.stopped) return;  // the latched stop stays: the session ends at once as stopped
+      if (safety.stopped()) safety.clearStop();
+      if (t.arrived || !driver.bumper() || !backOutIfWedged(c, source, driver, safety, map)) return;
+    } catch (const planning::Unreachable& e) {
+      spdlog::info("tidy: no way for the robot to {}: {}", name, e.what());
+      return;
+    } catch (const InputError& e) {
+      spdlog::info("tidy: no way for the robot to {}: {}", name, e.what());
+      return;
+    }
   }
 }
 

@@ -10,7 +10,11 @@ OccupancyGrid mapWithObjects(const OccupancyGrid& map, const std::vector<MovingO
                              double pushed_radius, double margin, double clearance) {
   OccupancyGrid out = map;
   for (const MovingObstacle& o : others) {
-    const double room = (o.position - pushed).norm() - pushed_radius - clearance;  // most the disc may reach
+    // Most the disc may reach: drawn in cells, a disc reaches up to a cell
+    // further than its radius as the clearance field measures it (a box
+    // shoved against the pushed one left its start 1-2 cm short of the
+    // planner's clearance: "start too close", box-delivery divider seed 1).
+    const double room = (o.position - pushed).norm() - pushed_radius - clearance - map.resolution;
     MovingObstacle disc = o;
     disc.radius = std::max(0.0, std::min(o.radius + margin, room));
     if (disc.radius > 0.0) out = withMoverDiscs(out, {disc}, 0.0);

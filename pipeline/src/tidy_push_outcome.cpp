@@ -28,7 +28,7 @@ void recordTidyPush(TidyContext& c, int i, int k, TidyPushKind kind, std::option
   if (contact.touched()) {
     ++out.static_violations;
     ++result.static_violations;
-    spdlog::info("tidy: push {} reached {:.3f} m into a wall or obstacle", k, contact.deepest());
+    spdlog::info("tidy: push {} reached into a wall or obstacle: {}", k, contact.describe());
   } else if (r.corridor_violated) {
     ++result.edge_violations;
   }

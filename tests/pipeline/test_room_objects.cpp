@@ -3,6 +3,8 @@
 // the distance readings on room objects dropped.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/angles.hpp"
 #include "core/errors.hpp"
 #include "pipeline/receptacle_slots.hpp"
@@ -10,6 +12,7 @@
 #include "pipeline/scene.hpp"
 #include "pipeline/tidy_obstacles.hpp"
 #include "pipeline/tidy_order.hpp"
+#include "planning/planner.hpp"
 #include "tidy_scene.hpp"
 
 using namespace cp;
@@ -128,6 +131,28 @@ TEST(RoomObjects, OtherObjectsAreObstaclesButNeverOverThePushedOne) {
   const OccupancyGrid near = mapWithObjects(g, {other}, Vec2(2.0, 2.55), 0.2, 0.05, 0.02);
   EXPECT_TRUE(blockedAt(near, Vec2(2.0, 2.2)));
   EXPECT_FALSE(blockedAt(near, Vec2(2.0, 2.36)));
+}
+
+TEST(RoomObjects, ANeighbourTouchingThePushedObjectLeavesItsStartFree) {
+  // Two Bench-Push boxes (bounding discs 0.311 m) touching: drawn in cells,
+  // the neighbour's disc reached a cell past its radius and the planner
+  // refused the pushed box's start ("start too close to an obstacle",
+  // clearance 0.31 m where 0.321 m is needed).
+  OccupancyGrid g;
+  g.width = g.height = 100;
+  g.resolution = 0.05;
+  g.cells.assign(10000, 0);
+  const double r = 0.311;
+  planning::PlannerParams pp;
+  for (const double angle : {0.0, 0.4, 0.8, 1.2}) {
+    const Vec2 pushed(2.5, 2.5);
+    MovingObstacle other;
+    other.position = pushed + 2.0 * r * Vec2(std::cos(angle), std::sin(angle));
+    other.radius = r;
+    const OccupancyGrid map = mapWithObjects(g, {other}, pushed, r, 0.05, 2.0 * pp.collision_margin);
+    planning::Planner planner(map, pp);
+    EXPECT_NO_THROW(planner.plan(pushed, Vec2(0.8, 0.8), r)) << "angle " << angle;
+  }
 }
 
 namespace {

@@ -62,6 +62,11 @@ TEST(StaticContact, TheRobotAgainstAWallCountsToo) {
   StaticContactWatch watch(floorWithColumn(), kRobot, kObject);
   watch.look(Vec2(2.5 - kRobot + 0.015, 3.0), Vec2(1.5, 3.0));  // robot 1.5 cm into the column's left face
   EXPECT_TRUE(watch.touched());
+  // Which disc, how deep and where: the robot's, not the object's.
+  EXPECT_NEAR(watch.robotReach().depth, 0.015, 0.006);
+  EXPECT_NEAR(watch.robotReach().at.x(), 2.5 - kRobot + 0.015, 1e-9);
+  EXPECT_DOUBLE_EQ(watch.objectReach().depth, 0.0);
+  EXPECT_NE(watch.describe().find("robot's disc"), std::string::npos) << watch.describe();
 }
 
 TEST(PushLegs, AStraightPushIsWholeATurningOneEndsAtItsTurn) {

@@ -164,3 +164,27 @@ TEST(TidySession, ARobotWedgedAgainstAWallBacksOutAndDelivers) {
   EXPECT_EQ(r.delivered, 1) << r.objects[0].reason;
   EXPECT_EQ(r.objects[0].attempts, 1);
 }
+
+TEST(TidySession, ABoxBesideAWallIsReachedFromCloserBehindIt) {
+  // The box lies 0.76 m from the room's left wall and goes east through the
+  // wall's gap; 0.15 m behind its disc the robot's disc would reach into
+  // the left wall, 0.03 m behind it fits. The robot starts past the wall:
+  // without a reachable staging point the skill's own approach drives
+  // straight at the box, into the wall between them, and the push times out.
+  const std::string dir = test::tidyDir("beside_wall");
+  const std::string map = writeGapMap(dir);
+  const Scene scene = loadScene(test::writeTidyScene(dir, R"(objects:
+  - {tag: 1, name: box, object: large_box, start: [0.76, 1.6, 0.0], goal: [3.4, 1.6]}
+)", map));
+  TidyRoom room = tidyRoomOfScene(scene);
+  room.robot_start = Pose2{3.0, 0.5, 0.0};
+  const double r_o = room.objects[0].radius();
+  // The test's premise: 0.15 m behind, the robot's disc is in the wall; 0.03 m behind, it is not.
+  ASSERT_LT(0.76 - (r_o + scene.robot_radius + 0.15), 0.05 + scene.robot_radius);
+  ASSERT_GT(0.76 - (r_o + scene.robot_radius + 0.03), 0.05 + scene.robot_radius + 0.01);
+  TidyOptions opts = quietOptions();
+  opts.attempts = 1;
+  const TidyResult r = runTidy(scene, room, opts, dir + "/out");
+  EXPECT_EQ(r.delivered, 1) << r.objects[0].reason;
+  EXPECT_EQ(r.static_violations, 0);
+}

@@ -6,6 +6,9 @@
 // on the static map alone (no other object of the room) and records the
 // deepest reach into an obstacle. A push touched a static obstacle when a
 // disc reached more than `tolerance` into one.
+#include <algorithm>
+#include <string>
+
 #include "core/occupancy_grid.hpp"
 #include "pipeline/session_observer.hpp"
 #include "planning/clearance_field.hpp"
@@ -19,13 +22,23 @@ class StaticContactWatch : public SessionObserver {
   void onTick(const TickRecord& tick) override;
   /// Looks at one pair of true positions (the session's ticks call it).
   void look(const Vec2& robot, const Vec2& object);
-  bool touched() const { return deepest_ > tolerance_; }
-  double deepest() const { return deepest_; }  ///< m, the deepest reach of either disc into an obstacle (0: none)
+  bool touched() const { return deepest() > tolerance_; }
+  double deepest() const { return std::max(robot_.depth, object_.depth); }  ///< m, the deepest reach of either disc into an obstacle (0: none)
+
+  /// One disc's deepest reach into an obstacle and where its centre was then.
+  struct Reach {
+    double depth = 0.0;  ///< m (0: never reached one)
+    Vec2 at = Vec2::Zero();
+  };
+  const Reach& robotReach() const { return robot_; }
+  const Reach& objectReach() const { return object_; }
+  /// Which disc reached deepest and where, e.g. "the robot's disc 0.031 m at (1.20, 0.25)".
+  std::string describe() const;
 
  private:
   planning::ClearanceField field_;
   double robot_radius_, object_radius_, tolerance_;
-  double deepest_ = 0.0;
+  Reach robot_, object_;
 };
 
 }  // namespace cp::pipeline

@@ -2,9 +2,17 @@
 // The robot's drive to the next object of a tidy run, before its push: a
 // robot the last push left wedged backs out first (robot_backout.hpp), then
 // one farther than 0.5 m from the object drives to a staging point 0.15 m
-// behind it (robot_travel.hpp) on a path planned for its disc around the
-// walls and every object. No such way: the push's approach starts from
-// wherever the robot is.
+// behind it (robot_travel.hpp) on a path planned for its disc (with 5 cm
+// of room where there is) around the walls and every object. A box near a
+// wall or a column has its staging point in it: then closer behind it
+// (0.08, 0.03 m) or off its line by up to 0.6 rad, the first the robot can
+// reach (without them the skill's own approach drove straight at a box
+// beside the wall and was held in front of a column until its timeout:
+// box-delivery small_columns seed 7). A travel that ran into something
+// (bumper) backs out and goes again, once. No way at all: the push's
+// approach starts from wherever the robot is.
+#include <vector>
+
 #include "core/occupancy_grid.hpp"
 #include "core/path.hpp"
 #include "pipeline/tick_state.hpp"
@@ -18,6 +26,12 @@ namespace cp::pipeline {
 /// `object_path`, at `speed` m/s; `blocked` is the map with the other
 /// objects drawn in. An operator's stop stays latched on `safety` (the
 /// session then ends at once as stopped); any other stop is cleared.
+/// Where the robot may stand to push an object lying at `at` towards
+/// `ahead`, best first: behind it, 0.15, 0.08 or 0.03 m clear of its disc
+/// (radius `r_o`, the robot's `r_r`), straight behind or turned by 0.3 or
+/// 0.6 rad either way.
+std::vector<Vec2> stagingPoints(const Vec2& at, const Vec2& ahead, double r_o, double r_r);
+
 void driveToObject(TidyContext& c, StateSource& source, robot_io::Driver& driver, robot_io::SafetyLayer& safety,
                    const OccupancyGrid& blocked, int i, const Vec2& at, const Path& object_path, double speed);
 

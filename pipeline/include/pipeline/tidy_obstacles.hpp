@@ -13,7 +13,7 @@ namespace cp::pipeline {
 /// `map` with each of `others` (centre and radius) drawn as a disc of its
 /// radius plus `margin`; a margin that would reach the pushed object's own
 /// disc (a push nudged a neighbour against it) shrinks to what leaves it
-/// free by `clearance`, so the plan can start where the object lies.
+/// free by `clearance` (and one cell of `map`, the disc's drawing), so the plan can start where the object lies.
 OccupancyGrid mapWithObjects(const OccupancyGrid& map, const std::vector<MovingObstacle>& others, const Vec2& pushed,
                              double pushed_radius, double margin, double clearance);
 
