@@ -3,6 +3,7 @@
 #include "common_options.hpp"
 #include "core/errors.hpp"
 #include "pipeline/live_push.hpp"
+#include "pipeline/tidy_live_run.hpp"
 
 namespace cp::app {
 namespace {
@@ -35,12 +36,23 @@ Registration run_reg{"run", [](CLI::App& parent) -> Runner {
     if (o->common.config.empty()) throw InputError("run: --config scene.yaml is required");
     const auto out = prepareOutput(o->common, "run");
     pipeline::Scene scene = pipeline::loadScene(o->common.config);
+    if (!o->goal.empty() && !scene.objects.empty())
+      throw InputError("--goal: " + o->common.config +
+                       " is a room (objects:): each object has its goal or the receptacle");
     if (!o->goal.empty()) {
       scene.goal = Vec2(o->goal[0], o->goal[1]);
       pipeline::requireGoalOnMap(*scene.goal, scene.map, "--goal");
     }
     if (!o->robot_url.empty()) scene.robot.driver = "robotino_rest", scene.robot.rest.url = o->robot_url;
     if (!o->camera.empty()) scene.cameras.front().source = o->camera;
+    if (!scene.objects.empty()) {
+      // A room: every object delivered one after another (no recording).
+      pipeline::LiveTidyOptions tidy;
+      tidy.tidy.run = o->run.run;
+      tidy.tidy.run.headless = o->common.headless;
+      tidy.wait_timeout = o->run.wait_timeout;
+      return pipeline::runLiveTidy(scene, tidy, out);
+    }
     pipeline::LiveRunOptions run = o->run;
     run.run.headless = o->common.headless;
     if (o->no_record) run.record.reset();

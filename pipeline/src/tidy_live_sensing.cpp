@@ -2,7 +2,9 @@
 
 #include <spdlog/spdlog.h>
 
+#include <chrono>
 #include <functional>
+#include <future>
 #include <optional>
 #include <string>
 #include <vector>
@@ -126,7 +128,10 @@ class LiveTidySensing::Impl {
     return world_.objectCentre(j);
   }
 
+  ~Impl() { finishGlance(); }
+
   StateSource& pushSource(int pushed) {
+    finishGlance();
     filter_.reset();
     source_.reset();
     camera_source_.reset();
@@ -156,6 +161,11 @@ class LiveTidySensing::Impl {
     return csp;
   }
 
+  // The last push's glance, if one is under way, ended and taken.
+  void finishGlance() {
+    if (glance_.valid()) takeGlance();
+  }
+
   std::optional<std::string> fault() {
     if (auto f = world_.robotFault()) return f;
     return watch_.fault();
@@ -167,6 +177,7 @@ class LiveTidySensing::Impl {
   // own tag fused with the odometry, made afresh for each look (between
   // looks the robot drove on other trackers).
   void look() {
+    finishGlance();
     std::unique_ptr<VisionTracker> robot_tracker = pushedObjectTracker(scene_, room_, 0, camera_, sighting_);
     CameraStateSource camera(frames_, *robot_tracker, &world_.robot(), nullptr, cameraParams());
     WatchedSource source(camera, world_.robot(), [this] { return fault(); }, nullptr);
@@ -221,14 +232,36 @@ class LiveTidySensing::Impl {
   }
 
   // A push's tick: the robot and the pushed object where its tracker has
-  // them, and every kGlance s the other objects from the same frame.
+  // them, and every kGlance s the other objects from that tick's frame. The
+  // glance (the whole frame searched at full resolution) runs beside the
+  // loop: on the loop it held the commands up past the REST driver's 0.5 s
+  // command watchdog once a second (the shared 2-core machine, every push of
+  // the three-object room); its result is taken at a later tick.
   void onPushTick(const TickState& st, int pushed) {
     if (st.robot_ok && st.robot_age < kFresh) world_.robotSeen(st.robot);
     if (st.object_ok && st.object_age < kFresh) world_.objectSeen(pushed, st.object);
+    if (glance_.valid()) {
+      if (glance_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+      takeGlance();
+    }
     if (st.frame.empty() || st.t - glanced_at_ < kGlance) return;
     glanced_at_ = st.t;
-    if (!sighting_.look(st.frame, st.t - section_.latency)) return;
-    seen_ = sighting_.at(st.t);
+    glance_pushed_ = pushed;
+    glance_ = std::async(std::launch::async, [this, frame = st.frame.clone(), t = st.t] {
+      std::optional<std::vector<perception::RoomObjectEstimate>> seen;
+      if (sighting_.look(frame, t - section_.latency)) seen = sighting_.at(t);
+      return seen;
+    });
+  }
+
+  // The glance under way ends (waited for); what it saw of the objects
+  // other than the one its push pushed goes to the world.
+  void takeGlance() {
+    const int pushed = glance_pushed_;
+    if (!glance_.valid()) return;
+    const auto seen = glance_.get();
+    if (!seen) return;
+    seen_ = *seen;
     for (int j = 0; j < world_.objectCount(); ++j) {
       const perception::RoomObjectEstimate& e = seen_.at(static_cast<std::size_t>(j));
       if (j != pushed && !world_.objectRemoved(j) && e.valid && e.age <= kFresh) world_.objectSeen(j, e.position);
@@ -271,6 +304,8 @@ class LiveTidySensing::Impl {
   bool looked_ = false;
   double glanced_at_ = -1e300;
   std::vector<perception::RoomObjectEstimate> seen_;
+  std::future<std::optional<std::vector<perception::RoomObjectEstimate>>> glance_;
+  int glance_pushed_ = -1;  ///< the object the push of the glance under way pushes
   std::unique_ptr<VisionTracker> tracker_;
   std::unique_ptr<CameraStateSource> camera_source_;
   std::unique_ptr<WatchedSource> source_;

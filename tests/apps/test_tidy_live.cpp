@@ -1,0 +1,126 @@
+// `corridor_push run` on a room over real processes: sim-server serving the
+// embedded room with three objects and their goals on 127.0.0.1, and `run`
+// against it (the REST driver, the MJPEG stream, the real perception): every
+// object delivered in one run, each object's true final pose (GET
+// /sim/objects, the simulator's truth, read by the test only) at its goal;
+// a server that dies mid-run ends it with exit 3 after the robot was
+// stopped; bad input exits 2 naming it. Bounded waits only.
+#include <Eigen/Core>  // before httplib.h (its <resolv.h> `_res` macro breaks Eigen)
+#include <gtest/gtest.h>
+#include <httplib.h>
+
+#include <chrono>
+#include <cmath>
+#include <regex>
+
+#include "../pipeline/tidy_scene.hpp"
+#include "process.hpp"
+
+using namespace cp::test;
+
+namespace {
+
+// The goals of kVisionObjects, in its order.
+constexpr double kGoals[3][2] = {{2.0, 1.0}, {1.0, 3.4}, {2.7, 3.0}};
+constexpr double kGoalTolerance = 0.1;  // m, the embedded scene's (goal_tolerance's default)
+
+nlohmann::json simObjects(const std::string& url) {
+  const std::regex re("http://127\\.0\\.0\\.1:([0-9]+)");
+  std::smatch m;
+  if (!std::regex_search(url, m, re)) return {};
+  httplib::Client c("127.0.0.1", std::stoi(m[1]));
+  c.set_connection_timeout(5);
+  c.set_read_timeout(10);
+  const auto res = c.Get("/sim/objects");
+  if (!res || res->status != 200) return {};
+  return nlohmann::json::parse(res->body);
+}
+
+std::vector<std::string> runArgs(const std::string& scene_file, const std::string& url, const std::string& out) {
+  return {"run", "--config", scene_file, "--robot-url", url, "--camera", url + "/overhead.mjpg", "--headless",
+          "--out", out};
+}
+
+}  // namespace
+
+TEST(TidyLive, ThreeObjectsAreDeliveredOverSimServerWithTheCameraInTheLoop) {
+  const std::string dir = tempDir("tidy_live");
+  const std::string scene_file = writeTidyScene(dir, kVisionObjects);
+  std::string url;
+  const pid_t server = startServer(dir, url, {}, scene_file);
+  ASSERT_GT(server, 0) << readFile(dir + "/server.log");
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = run(runArgs(scene_file, url, dir + "/out"), dir + "/run.log");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const nlohmann::json truth = simObjects(url);
+  kill(server, SIGINT);
+  waitFor(server);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const nlohmann::json j = readJson(dir + "/out/summary.json");
+  EXPECT_EQ(j["objects_total"], 3);
+  EXPECT_EQ(j["objects_delivered"], 3);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/out/tidy.csv"));
+  ASSERT_TRUE(truth.contains("objects")) << truth.dump();
+  ASSERT_EQ(truth["objects"].size(), 3u);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const nlohmann::json& o = truth["objects"][i];
+    const double e = std::hypot(o["centre"][0].get<double>() - kGoals[i][0], o["centre"][1].get<double>() - kGoals[i][1]);
+    worst = std::max(worst, e);
+    EXPECT_LT(e, kGoalTolerance) << "object " << i << ": " << o.dump();
+  }
+  std::printf("[measured] run on the room over sim-server: exit %d, %d of 3 delivered in %.1f s (wall %.1f s), "
+              "robot path %.2f m, worst true distance to a goal %.3f m\n",
+              r.code, j["objects_delivered"].get<int>(), j["time_s"].get<double>(), wall,
+              j["robot_path_m"].get<double>(), worst);
+}
+
+TEST(TidyLive, TheServerDyingMidRunStopsTheRobotAndExitsThree) {
+  const std::string dir = tempDir("tidy_live_fault");
+  const std::string scene_file = writeTidyScene(dir, kVisionObjects);
+  std::string url;
+  const pid_t server = startServer(dir, url, {"--log-level", "debug"}, scene_file);
+  ASSERT_GT(server, 0) << readFile(dir + "/server.log");
+  const pid_t app = spawn(runArgs(scene_file, url, dir + "/out"), dir + "/run.log");
+  // The first push under way (motion commands at the server), then the
+  // server killed.
+  const bool moving = waitUntilMidPush([&] { return serverCommands(dir + "/server.log"); });
+  kill(server, SIGKILL);
+  waitFor(server);
+  const auto t0 = std::chrono::steady_clock::now();
+  const int code = waitFor(app);
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::string log = readFile(dir + "/run.log");
+  std::printf("[measured] run on the room exited %d, %.1f s after the server died\n", code, took);
+  ASSERT_TRUE(moving) << log;
+  EXPECT_EQ(code, 3) << log;
+  // The watcher that found the fault commands the stop, then logs it as
+  // "run: robot unreachable: ..."; the room's result says the same.
+  EXPECT_NE(log.find("run: robot unreachable"), std::string::npos) << log;
+  ASSERT_TRUE(std::filesystem::exists(dir + "/out/summary.json")) << log;
+  const nlohmann::json j = readJson(dir + "/out/summary.json");
+  EXPECT_TRUE(j["runtime_fault"].get<bool>()) << j.dump();
+  EXPECT_LT(j["objects_delivered"].get<int>(), 3);
+}
+
+TEST(TidyLive, BadInputExitsTwoNamingIt) {
+  const std::string dir = tempDir("tidy_live_bad");
+  const std::string scene_file = writeTidyScene(dir, kVisionObjects);
+  // No robot over REST: the scene's robot.driver is the simulator's.
+  auto r = run({"run", "--config", scene_file, "--camera", "/nonexistent.mjpg", "--out", dir + "/o1"},
+               dir + "/log1.txt");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("robot.driver: 'sim': a room is tidied live over REST only"), std::string::npos)
+      << r.output;
+  // A room has no one goal.
+  r = run({"run", "--config", scene_file, "--goal", "1", "1", "--out", dir + "/o2"}, dir + "/log2.txt");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--goal: " + scene_file + " is a room (objects:)"), std::string::npos) << r.output;
+  // An object without a goal in a room without a receptacle.
+  const std::string no_goal =
+      writeTidyScene(dir, "objects:\n  - {tag: 1, name: stray, object: large_box, start: [1.1, 1.0]}\n");
+  r = run({"run", "--config", no_goal, "--out", dir + "/o3"}, dir + "/log3.txt");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("objects[0].goal: missing (and the scene has no receptacle"), std::string::npos)
+      << r.output;
+}
