@@ -21,6 +21,8 @@ add_library(eval
   src/exact_trials.cpp
   src/merge.cpp
   src/oracle_controller.cpp
+  src/oracle_policies.cpp
+  src/oracle_trial.cpp
   src/feasibility_tally.cpp
   src/object_figures.cpp
   src/mover_scenarios.cpp

@@ -7,6 +7,7 @@
 #include "control/controller_factory.hpp"
 #include "core/angles.hpp"
 #include "core/errors.hpp"
+#include "eval/oracle_policies.hpp"
 
 namespace cp::eval {
 
@@ -328,6 +329,9 @@ std::unique_ptr<control::PushController> makeTrialController(const std::string& 
                                                               const control::SkillParams& skill,
                                                               const sim::World& truth, const sim::ObjectSpec& object,
                                                               double judge_tolerance) {
+  if (isOraclePolicy(name))
+    return makeOraclePolicy(name.substr(std::string(kOraclePolicyPrefix).size()), skill, truth, object,
+                            judge_tolerance);
   if (name == kOracleName) {
     OracleParams params;
     params.done_tolerance = 0.9 * judge_tolerance;

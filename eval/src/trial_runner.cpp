@@ -11,6 +11,7 @@
 #include "core/corridor.hpp"
 #include "eval/mover_scenarios.hpp"
 #include "eval/oracle_controller.hpp"
+#include "eval/oracle_trial.hpp"
 #include "pipeline/map_plan.hpp"
 #include "pipeline/push_judge.hpp"
 #include "pipeline/push_outputs.hpp"
@@ -134,6 +135,8 @@ pipeline::SessionSetup trialSessionSetup(const Path& path, const sim::ObjectSpec
 }
 
 TrialResult runTrial(const TrialSpec& spec, const sim::ObjectSpec& object, const TrialConfig& cfg) {
+  // The oracle runs whole policies on copies of this very trial and keeps the best (eval/oracle_trial.hpp).
+  if (spec.controller == kOracleName) return runOracleTrial(spec, object, cfg);
   TrialResult res;
   res.spec = spec;
   std::mt19937_64 rng(spec.seed);
