@@ -75,6 +75,37 @@ TEST(TidyLive, ThreeObjectsAreDeliveredOverSimServerWithTheCameraInTheLoop) {
               j["robot_path_m"].get<double>(), worst);
 }
 
+TEST(TidyLive, AnObjectTheReceptacleTookAwayIsNotLookedForAgain) {
+  // The box bound for a receptacle that takes objects away (the server
+  // removes it once it rests inside), then the crate to its own goal: the
+  // look before the crate's push must not want the box, gone from the
+  // camera's view.
+  const std::string dir = tempDir("tidy_live_take_away");
+  const std::string scene_file = writeTidyScene(dir, R"(objects:
+  - {tag: 1, name: box, object: large_box, start: [1.10, 1.0]}
+  - {tag: 3, name: crate, object: large_box, start: [2.0, 3.0], goal: [2.7, 3.0]}
+receptacle: {rectangle: [1.6, 0.6, 2.4, 1.4], takes_away: true}
+)");
+  std::string url;
+  const pid_t server = startServer(dir, url, {}, scene_file);
+  ASSERT_GT(server, 0) << readFile(dir + "/server.log");
+  const auto r = run(runArgs(scene_file, url, dir + "/out"), dir + "/run.log");
+  const nlohmann::json truth = simObjects(url);
+  kill(server, SIGINT);
+  waitFor(server);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const nlohmann::json j = readJson(dir + "/out/summary.json");
+  EXPECT_EQ(j["objects_delivered"], 2);
+  ASSERT_TRUE(truth.contains("objects")) << truth.dump();
+  ASSERT_EQ(truth["objects"].size(), 2u);
+  EXPECT_TRUE(truth["objects"][0]["removed"].get<bool>()) << truth.dump();
+  const nlohmann::json& crate = truth["objects"][1];
+  const double e = std::hypot(crate["centre"][0].get<double>() - 2.7, crate["centre"][1].get<double>() - 3.0);
+  EXPECT_LT(e, kGoalTolerance) << crate.dump();
+  std::printf("[measured] box taken away by the receptacle, crate %.3f m from its goal, %.1f s\n", e,
+              j["time_s"].get<double>());
+}
+
 TEST(TidyLive, TheServerDyingMidRunStopsTheRobotAndExitsThree) {
   const std::string dir = tempDir("tidy_live_fault");
   const std::string scene_file = writeTidyScene(dir, kVisionObjects);
