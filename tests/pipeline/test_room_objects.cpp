@@ -10,6 +10,7 @@
 #include "pipeline/receptacle_slots.hpp"
 #include "pipeline/room_range_filter.hpp"
 #include "pipeline/scene.hpp"
+#include "pipeline/tidy_drive.hpp"
 #include "pipeline/tidy_obstacles.hpp"
 #include "pipeline/tidy_order.hpp"
 #include "planning/planner.hpp"
@@ -153,6 +154,21 @@ TEST(RoomObjects, ANeighbourTouchingThePushedObjectLeavesItsStartFree) {
     planning::Planner planner(map, pp);
     EXPECT_NO_THROW(planner.plan(pushed, Vec2(0.8, 0.8), r)) << "angle " << angle;
   }
+}
+
+TEST(RoomObjects, StagingPointsStartStraightBehindThenCloserOrTurned) {
+  const Vec2 at(2.0, 1.0), ahead(3.0, 1.0);  // pushed towards +x
+  const double r_o = 0.3, r_r = 0.23;
+  const std::vector<Vec2> p = stagingPoints(at, ahead, r_o, r_r);
+  ASSERT_EQ(p.size(), 15u);
+  EXPECT_NEAR((p[0] - Vec2(2.0 - (r_o + r_r + 0.15), 1.0)).norm(), 0.0, 1e-12);  // best: straight behind
+  for (const Vec2& q : p) {
+    EXPECT_LT(q.x(), at.x());  // always behind the object
+    const double d = (q - at).norm() - r_o - r_r;
+    EXPECT_TRUE(std::fabs(d - 0.15) < 1e-9 || std::fabs(d - 0.08) < 1e-9 || std::fabs(d - 0.03) < 1e-9) << d;
+    EXPECT_LE(std::fabs(std::atan2(at.y() - q.y(), at.x() - q.x())), 0.6 + 1e-9);
+  }
+  EXPECT_NEAR((p.back() - at).norm(), r_o + r_r + 0.03, 1e-9);  // the last: closest
 }
 
 namespace {
