@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/angles.hpp"
+
 namespace cp::control {
 
 namespace {
@@ -150,8 +152,20 @@ double guardRoom(double half_width, double robot_radius, double object_radius, d
   return std::clamp(share, 0.0, 1.0) * std::max(0.0, 2.0 * robot_radius + object_radius - half_width);
 }
 
+double insidePushAngle(double half_width, double robot_radius, double object_radius) {
+  const double reach = robot_radius + object_radius;
+  if (!(reach > 0.0)) return 0.5 * kPi;
+  return std::asin(std::clamp((half_width - robot_radius) / reach, -1.0, 1.0));
+}
+
+double guardRoomShare(double half_width, double robot_radius, double object_radius, double share,
+                      double min_angle) {
+  if (min_angle > 0.0 && insidePushAngle(half_width, robot_radius, object_radius) < min_angle) return 1.0;
+  return std::clamp(share, 0.0, 1.0);
+}
+
 double straightPushExcess(const Corridor& c, const Vec2& o, const Vec2& t, double s_object, double reserve,
-                          double room_share) {
+                          double room_share, double room_min_angle) {
   const Path& path = c.path();
   const Vec2 ot = t - o;
   const double len = ot.norm();
@@ -166,7 +180,9 @@ double straightPushExcess(const Corridor& c, const Vec2& o, const Vec2& t, doubl
   // object (2 r_R + r_O > w/2, zeta < 1) relocating may take it that far past the edge.
   const Vec2 pose = o - (c.robotRadius() + c.objectRadius()) * u;
   const double half = 0.5 * c.widthAtArc(path.projectWindow(pose, s_lo, s_hi).s);
-  const double room = guardRoom(half, c.robotRadius(), c.objectRadius(), room_share);
+  const double room = guardRoom(
+      half, c.robotRadius(), c.objectRadius(),
+      guardRoomShare(half, c.robotRadius(), c.objectRadius(), room_share, room_min_angle));
   double worst = excess(pose, c.robotRadius()) - room;
   // An object already past its bound may keep that excess, not grow it.
   const double allowed = std::max(0.0, excess(o, c.objectRadius()));
@@ -177,11 +193,12 @@ double straightPushExcess(const Corridor& c, const Vec2& o, const Vec2& t, doubl
 }
 
 std::size_t nearestFittingTarget(const Corridor& c, const Vec2& o, double s_object, std::size_t i0,
-                                 std::size_t i_end, double reserve, double max_miss, double room_share) {
+                                 std::size_t i_end, double reserve, double max_miss, double room_share,
+                                 double room_min_angle) {
   double best = std::numeric_limits<double>::infinity();
   std::size_t best_j = i0;
   for (std::size_t j = i0; j <= i_end; ++j) {
-    const double e = straightPushExcess(c, o, c.path()[j], s_object, reserve, room_share);
+    const double e = straightPushExcess(c, o, c.path()[j], s_object, reserve, room_share, room_min_angle);
     if (e <= 0.0) return j;
     if (e < best) {
       best = e;
@@ -192,8 +209,8 @@ std::size_t nearestFittingTarget(const Corridor& c, const Vec2& o, double s_obje
 }
 
 bool straightPushFits(const Corridor& c, const Vec2& o, const Vec2& t, double s_object, double reserve,
-                      double room_share) {
-  return straightPushExcess(c, o, t, s_object, reserve, room_share) <= 0.0;
+                      double room_share, double room_min_angle) {
+  return straightPushExcess(c, o, t, s_object, reserve, room_share, room_min_angle) <= 0.0;
 }
 
 Eq2Check checkEq2(const Corridor& c, const Vec2& o, double s_object, std::size_t target_index,
@@ -297,7 +314,7 @@ TargetPoint TargetPointSelector::select(const Vec2& o, bool fit_anywhere) {
     const bool near_end = fit_anywhere || path.length() - pr.s <= config_.fit_fallback_range;
     const std::size_t fit =
         near_end ? nearestFittingTarget(corridor_, o, pr.s, i0, i_end, config_.fit_reserve, config_.fit_max_miss,
-                                             config_.room_share)
+                                             config_.room_share, config_.room_min_angle)
                  : path.size();
     if (fit < path.size())
       j = fit;

@@ -55,6 +55,8 @@ struct TargetPointConfig {
   double fit_reserve = 0.0;  ///< m the discs keep inside the edges in straightPushFits
   /// Share of guardRoom's room the robot may use past the edge in straightPushFits (1: all of it).
   double room_share = 1.0;
+  /// rad, > 0: where insidePushAngle is below this, all of the room (guardRoomShare).
+  double room_min_angle = 0.0;
   /// m: when no candidate fits, the one that misses by least, if it misses by
   /// at most this; else the paper's nearest waypoint (nearestFittingTarget).
   double fit_max_miss = 0.05;
@@ -112,18 +114,34 @@ class TargetPointSelector {
 /// its excess, not grow it). Projections are searched from s_object - 1 m to
 /// s_object + |O-T| + 1 m. Pure; O(|O-T| / 2 cm * window).
 bool straightPushFits(const Corridor& corridor, const Vec2& object, const Vec2& target, double s_object,
-                      double reserve, double room_share = 1.0);
+                      double reserve, double room_share = 1.0, double room_min_angle = 0.0);
 /// How far (m) the worse of the two discs of straightPushFits ends past its
 /// bound (<= 0: fits); infinity for a target on the object. `room_share`:
-/// the share of guardRoom's room the robot's bound is moved out by.
+/// the share of guardRoom's room the robot's bound is moved out by, all of
+/// it where insidePushAngle < `room_min_angle` (guardRoomShare).
 double straightPushExcess(const Corridor& corridor, const Vec2& object, const Vec2& target, double s_object,
-                          double reserve, double room_share = 1.0);
+                          double reserve, double room_share = 1.0, double room_min_angle = 0.0);
 
 /// [ours] m: how far past the corridor's edge the robot's disc may go where
 /// it cannot fit beside the object (2 r_R + r_O > w/2, the paper's zeta < 1:
 /// relocating round the object needs that room), times `share` in [0, 1]
 /// (corridor_guard_room). 0 where the robot fits beside the object. Pure.
 double guardRoom(double half_width, double robot_radius, double object_radius, double share);
+
+/// [ours] rad: the largest angle off straight behind (alpha = pi) from which
+/// the robot, its disc inside the corridor, can push an object that lies on
+/// the path: asin((w/2 - r_R) / (r_R + r_O)) (at most pi/2), negative where
+/// its disc does not fit inside the corridor at all (w/2 < r_R). Pure.
+double insidePushAngle(double half_width, double robot_radius, double object_radius);
+
+/// [ours] The share of guardRoom's room the robot may use: `share`
+/// (corridor_guard_room), but all of it (1) where insidePushAngle is below
+/// `min_angle` (corridor_guard_min_angle): a corridor so narrow that the
+/// robot cannot steer even an object on its path from inside it, such as
+/// a replan's corridor squeezed between a person and the furniture, where
+/// keeping the robot inside stalls the push. min_angle <= 0: `share`. Pure.
+double guardRoomShare(double half_width, double robot_radius, double object_radius, double share,
+                      double min_angle);
 
 /// [ours] fit_fallback's choice among the candidates i0..i_end (waypoint
 /// indices): the nearest whose straight push fits (straightPushExcess <= 0);
@@ -132,7 +150,8 @@ double guardRoom(double half_width, double robot_radius, double object_radius, d
 /// goal was 3 cm past the edge); else i0, the paper's nearest waypoint (a
 /// far-missing target made a long box orbit the goal). Pure.
 std::size_t nearestFittingTarget(const Corridor& corridor, const Vec2& object, double s_object, std::size_t i0,
-                                 std::size_t i_end, double reserve, double max_miss, double room_share = 1.0);
+                                 std::size_t i_end, double reserve, double max_miss, double room_share = 1.0,
+                                 double room_min_angle = 0.0);
 
 /// [ours] The margin Eq. 2 keeps in a corridor of width w with inflexibility
 /// zeta: `margin`, but at most what leaves the d_max bound (w/2 - margin) /
