@@ -3,8 +3,9 @@
 // (eval/oracle_controller.hpp) or any other controller of the sweep
 // delivered the same trial, the one with the same path, width, object and
 // trial index (so the same seed, start poses and noise): a delivery proves
-// it can be done, and the oracle, a short-horizon planner, misses some that
-// `ours` delivers. The trials nobody delivered are infeasible and are
+// it can be done. The oracle runs `ours` on the trial among its policies,
+// so it delivers what `ours` delivers; another controller's delivery still
+// counts (the oracle does not try every baseline). The trials nobody delivered are infeasible and are
 // counted apart, beside the oracle's own failures. Per (controller, path,
 // width) cell summary.md gives every controller's rates over all its trials
 // and over the feasible ones. Without an oracle trial nothing is feasible:

@@ -1,11 +1,11 @@
 #pragma once
-// The feasibility reference of an evaluation: `oracle`, a controller that
-// reads the simulator's true object model and state and plans by rolling
-// copies of the world forward (sampling-based model-predictive control).
-// It is an upper bound, not a product: no robot could know what it knows
-// (the object's mass, centre of mass, friction, rolling axis, its exact pose
-// and velocity). A trial the oracle does not deliver is counted as
-// infeasible (eval/feasibility_tally.hpp).
+// The oracle's model-predictive policy (`mpc` among the oracle's policies,
+// eval/oracle_policies.hpp; the oracle itself is the search over them,
+// eval/oracle_trial.hpp): a controller that reads the simulator's true
+// object model and state and plans by rolling copies of the world forward
+// (sampling-based model-predictive control). No robot could know what it
+// knows (the object's mass, centre of mass, friction, rolling axis, its
+// exact pose and velocity).
 //
 // It lives in eval, not in control, because it needs sim::World (control
 // depends on core only and never sees the simulator), and only eval's trial
@@ -31,9 +31,8 @@
 // rests within `done_tolerance`; "no progress" as the skill's
 // (no_progress_window): a trial the oracle cannot finish ends like the others.
 //
-// Cost (eval --controllers ours,paper,dipole,oracle --objects random:40
-// --object-seed 2 --jobs 1; see eval/README.md): measured per trial in the
-// README.
+// Cost: about 16 normal trials per trial (6 candidates of 1.2 s every
+// 0.5 s; eval/README.md, "The oracle").
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -112,8 +111,10 @@ class OracleController : public control::PushController {
   OracleStats stats_;
 };
 
-/// The controller of one eval trial: the oracle on `truth` (done within 0.9 x
-/// `judge_tolerance`, m), or
+/// The controller of one eval trial: an oracle policy ("oracle:<policy>",
+/// eval/oracle_policies.hpp), the model-predictive policy for `oracle`
+/// itself (runTrial searches the policies instead, eval/oracle_trial.hpp),
+/// both on `truth` (done within 0.9 x `judge_tolerance`, m), or
 /// control::makeController's (cp::InputError for an unknown name).
 std::unique_ptr<control::PushController> makeTrialController(const std::string& name,
                                                               const control::SkillParams& skill,
