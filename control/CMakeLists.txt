@@ -8,6 +8,7 @@ add_library(control
   src/adaptation.cpp
   src/object_response.cpp
   src/bearing_response.cpp
+  src/rail_steer.cpp
   src/motion_law.cpp
   src/push_controller.cpp
   src/skill_watchdog.cpp

@@ -18,6 +18,19 @@ constexpr double kContactSlack = 0.02;
 constexpr double kMaxTurnSteer = 1.4;
 // m: less progress than this counts as none for stall_fit_time.
 constexpr double kStallProgress = 0.02;
+// rad: a rail's rolling direction along its axis flips only when the other
+// way is nearer the target's by this much (rail_steer_gain).
+constexpr double kRollingHysteresis = 0.35;
+// rad: the push from the far side of a rail's axis is taken up while its
+// line lies this close to O->T, and let go past this plus the hysteresis.
+constexpr double kRailEngage = 0.9;
+// m: a rail is steered at the path this far ahead of it.
+constexpr double kRailLookahead = 0.5;
+// m: a rail across the way is pushed this far off its centre along its
+// rolling direction (0.1 m off a box cart's centre pushed across its axis:
+// 190 deg/m of turn, control/README.md).
+constexpr double kRailLever = 0.08;
+constexpr double kRailEngageHysteresis = 0.2;
 
 TargetPointConfig targetConfig(const SkillParams& p) {
   TargetPointConfig c;
@@ -83,6 +96,9 @@ void ReactivePushController::reset(const Corridor& corridor, const Vec2& goal) {
   bearing_goal_ = kNaN;
   t_bearing_ = 0.0;
   bearing_learned_ = false;
+  rolling_.reset(RollingAxisConfig{});
+  rail_steering_ = false;
+  rolling_dir_ = kNaN;
   body_frame_ = false;
   last_yaw_ = ref_yaw_ = 0.0;
   ready_ = true;
@@ -153,7 +169,8 @@ void ReactivePushController::learn(const Vec2& object, const Vec2& target, doubl
   // [ours] The push line was steered by ref_steer_ off O->T: the object's
   // motion error against O->T is g + ref_steer_.
   // Only from pushes from (nearly) behind: pushed from the side, any object goes off the line.
-  if (p_.response_max_offset <= 0.0 && !(p_.response_bearing_push && body_frame_) && state_ == PushState::Push &&
+  if (p_.response_max_offset <= 0.0 && !(p_.response_bearing_push && body_frame_) && !rail_steering_ &&
+      state_ == PushState::Push &&
       std::abs(angleDiff(alpha_mean, kPi)) <= p_.push_steer_alpha)
     steer_ = steerOffset(steer_, g + ref_steer_, p_.push_steer_gain, p_.push_steer_max);
   gamma_ = g;
@@ -188,6 +205,7 @@ void ReactivePushController::learnResponse(const Vec2& push, const Vec2& moved, 
     bearing_.observe(std::atan2(-push_local.y(), -push_local.x()), frame.rotateToLocal(moved),
                      angleDiff(yaw1, yaw0) / moved.norm());
     bearing_learned_ = true;
+    rolling_.observe(push_local, frame.rotateToLocal(moved));
     // The rotation: how far the object turned per metre of this step,
     // against the push's angle off the line to the target (the push off
     // the object's centre that turns it).
@@ -247,6 +265,7 @@ void ReactivePushController::updateFitAnywhere(double t, double remaining) {
 }
 
 bool ReactivePushController::railLike() const {
+  if (rail_steering_) return true;
   if (p_.response_rail_gate) return response_.evidence() > 0.0 && response_.ratio() < p_.response_turn_ratio;
   return std::abs(slip_) > p_.push_align_max_slip;
 }
@@ -313,6 +332,7 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
   // O->T is first turned onto it within response_turn_distance. With the yaw,
   // by the push off O->T (off the object's centre) that the rotation model
   // says turns the object so; without it, by the push's angle to the axis.
+  Vec2 push_shift = Vec2::Zero();  // [ours] m: the push line's shift off O (rail_steer_gain)
   if (responseOn()) {
     const Vec2 ot = t - o;
     const Pose2 frame{0.0, 0.0, responseFrameYaw()};
@@ -326,9 +346,46 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
     }
     if (p_.response_bearing_push && body_frame_ && state_ != PushState::Approach && isFinite(in.robot))
       steer_ = bearingSteer(in.robot.position(), o, ot, in.t);
+    // rail_steer_gain: a rail (rail_steer.hpp) is pushed along its rolling
+    // axis, held to the far side of it from the way so that it turns back.
+    // Only while that push lies within kRailEngage of the way (a cart
+    // further across it is pushed as any object, which turns it to about 60
+    // deg off the way, where the push from the far side is taken up).
+    rail_rolling_ = rail_rolling_ && rail_steering_;
+    bool rail = p_.rail_steer_gain > 0.0 && body_frame_ && state_ != PushState::Approach && rolling_.rolls();
+    if (rail) {
+      // The way for a rail: the path kRailLookahead ahead of it (the target
+      // point's cost function asks for pushes across the way an object that
+      // goes where it is pushed takes, which a rail does not).
+      const Vec2 ahead = corridor_.path().pointAt(tp.s_object + kRailLookahead) - o;
+      const double wanted = std::atan2(ahead.y(), ahead.x());
+      const double dir = rollingDirection(rolling_.axis() + last_yaw_, wanted, rolling_dir_, kRollingHysteresis);
+      RailSteerConfig c;
+      c.gain = p_.rail_steer_gain;
+      c.max_offset = p_.rail_steer_max;
+      c.max_steer = kPi;
+      const double rail_steer = railSteer(dir, wanted, c);
+      rail = true;
+      rolling_dir_ = dir;
+      const bool roll = std::abs(rail_steer) <= kRailEngage + (rail_rolling_ ? kRailEngageHysteresis : 0.0);
+      // Rolling: along the axis from its far side. Else the cart lies across
+      // the way: pushed along the way at its front end (kRailLever along its
+      // rolling direction), which turns its axis towards the way.
+      steer_ = angleDiff(wanted + (roll ? rail_steer : 0.0), std::atan2(ot.y(), ot.x()));
+      if (!roll) push_shift = kRailLever * Vec2(std::cos(dir), std::sin(dir));
+      rail_rolling_ = roll;
+    }
+    if (!rail && rail_steering_) {
+      steer_ = 0.0;  // no longer a rail: the integrator starts again from the line to the target
+      rolling_dir_ = kNaN;
+    }
+    rail_steering_ = rail;
   }
   // [ours] push_steer_gain / response_max_offset: the push line points at T rotated about O.
   if (steer_ != 0.0) t = rotateAbout(t, o, steer_);
+  // [ours] The point the push line runs through (O, or beside it to turn a rail).
+  const Vec2 op = o + push_shift;
+  t += push_shift;
 
   // No progress: the object's remaining way has not dropped by
   // no_progress_min within no_progress_window. Remaining way = the arc length
@@ -354,7 +411,7 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
   const double gap = dist - contact;
 
   if (state_ == PushState::Approach && gap <= p_.approach_distance) state_ = PushState::Push;
-  const double alpha = dist > 1e-9 ? robotAngle(r, o, t) : kPi;
+  const double alpha = dist > 1e-9 ? robotAngle(r, op, t) : kPi;
   out.alpha = alpha;
   if (state_ != PushState::Approach)
     learn(o, t, alpha, r, state_ == PushState::Push && gap <= p_.approach_distance + kContactSlack);
@@ -374,7 +431,7 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
   const double side = std::sin(alpha) < 0.0 ? -1.0 : 1.0;
   if (orbit_flip_side_ != 0.0 && side != orbit_flip_side_) orbit_flip_side_ = 0.0;  // came round
   if (p_.orbit_flip && margin.valid && orbit_flip_side_ == 0.0 && margin.margin < 0.5 * p_.corridor_guard &&
-      objectToWorld(v_rel, o, t).dot(margin.n_out) > 0.0)
+      objectToWorld(v_rel, op, t).dot(margin.n_out) > 0.0)
     orbit_flip_side_ = side;  // [ours] the short way round leaves the corridor: go the other way
   if (orbit_flip_side_ != 0.0) v_rel = -v_rel;
   const Vec2 v_comp = p_.compensation ? compensateDirection(gamma, gamma_stats_.mu()) : Vec2(Vec2::Zero());
@@ -416,13 +473,13 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
   if (orbit_flip_side_ != 0.0 && psi >= 0.5) orbit_flip_side_ = 0.0;
   speed = std::max(speed, p_.v_min);
   out.psi_push = psi;
-  out.v_push = objectToWorld(v_push, o, t);
-  out.v_relocate = objectToWorld(v_rel, o, t);
-  out.v_compensate = objectToWorld(v_comp, o, t);
+  out.v_push = objectToWorld(v_push, op, t);
+  out.v_relocate = objectToWorld(v_rel, op, t);
+  out.v_compensate = objectToWorld(v_comp, op, t);
 
   const double n = v_o.norm();
   Vec2 v_world = Vec2::Zero();
-  if (n > 1e-9 && std::isfinite(n)) v_world = objectToWorld(v_o / n, o, t) * speed;
+  if (n > 1e-9 && std::isfinite(n)) v_world = objectToWorld(v_o / n, op, t) * speed;
   if (margin.valid) {
     v_world = guardCorridor(v_world, margin, speed);
     if (v_world.norm() > speed) v_world *= speed / v_world.norm();  // never faster than V

@@ -102,6 +102,8 @@ struct SkillParams {
   double response_bearing_future_weight{};
   double response_bearing_explore{};
   double response_bearing_switch{};
+  double rail_steer_gain{};
+  double rail_steer_max{};
   double goal_slowdown_distance{};
   double goal_slowdown_min_speed{};
   double dipole_gain{};

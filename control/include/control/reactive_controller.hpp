@@ -9,6 +9,7 @@
 #include "control/object_response.hpp"
 #include "control/params.hpp"
 #include "control/push_controller.hpp"
+#include "control/rail_steer.hpp"
 #include "control/skill_watchdog.hpp"
 #include "control/stall_latch.hpp"
 #include "control/target_point.hpp"
@@ -40,6 +41,10 @@ class ReactivePushController : public PushController {
   /// measured yaw while perception measures it (SkillInput::object_yaw), else
   /// 0 (the world frame). The easy axis in the world: response().axisAngle() + this.
   double responseFrameYaw() const { return body_frame_ ? last_yaw_ : 0.0; }
+  /// [ours] What the skill learned of a rail's rolling axis (rail_steer_gain), in the object's frame.
+  const RollingAxis& rollingAxis() const { return rolling_; }
+  /// [ours] rail_steer_gain steered the push line this tick.
+  bool railSteering() const { return rail_steering_; }
   /// [ours] rad: the push line's rotation off O->T this tick (push_steer_gain, response_*).
   double steer() const { return steer_; }
 
@@ -54,7 +59,7 @@ class ReactivePushController : public PushController {
   /// [ours] The response model is learned and used (response_max_offset or response_turn_distance).
   bool responseOn() const {
     return p_.response_max_offset > 0.0 || p_.response_turn_distance > 0.0 || p_.response_rail_gate ||
-           p_.response_bearing_push;
+           p_.response_bearing_push || p_.rail_steer_gain > 0.0;
   }
   /// [ours] response_bearing_push: the push line's rotation off O->T (`ot`) to the bearing chosen.
   double bearingSteer(const Vec2& robot, const Vec2& object, const Vec2& ot, double t);
@@ -121,6 +126,10 @@ class ReactivePushController : public PushController {
   double bearing_goal_ = kNaN;    // [ours] rad, object frame: the bearing chosen to push from
   double t_bearing_ = 0.0;        // [ours] s, when it was chosen
   bool bearing_learned_ = false;  // [ours] a step was learned since (choose again)
+  RollingAxis rolling_;           // [ours] a rail's rolling axis, object frame (rail_steer_gain)
+  bool rail_steering_ = false;    // [ours] rail_steer_gain steers the push line
+  bool rail_rolling_ = false;     // [ours] and the rail is pushed along its axis (not turned first)
+  double rolling_dir_ = kNaN;     // [ours] rad, world: the way along its axis the rail is pushed
 };
 
 }  // namespace cp::control

@@ -1,0 +1,74 @@
+// What `ours` learns of a rail's rolling axis (control/rail_steer.hpp,
+// RollingAxis) in the simulator's physics, on the caster cart whose rolling
+// axis lies on its diagonal (0.30 x 0.20 m, 1.2 kg, axis 0.785 rad in its
+// body frame, ratio 0.15: data/objects_carts.yaml cart_y0.785_r0.15).
+// sim::World stepped directly, perfect sensing with the object's yaw, 30 Hz,
+// the sine at w = 1.4 m, five start yaws, 20 s each; on every tick once the cart is
+// told a rail, the learned axis (body frame) against the truth. Measured:
+// told a rail on every start, median axis error 4.4 deg over the ticks (the
+// linear mobility of object_response.hpp, learned from the same pushes:
+// 22.4 deg, ClosedLoopResponse in test_closed_loop.cpp).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "control/controller_factory.hpp"
+#include "control/reactive_controller.hpp"
+#include "core/angles.hpp"
+#include "eval/protocol.hpp"
+#include "sim/object_set.hpp"
+#include "sim/world.hpp"
+
+using namespace cp;
+using namespace cp::eval;
+
+namespace {
+const sim::ObjectSpec& diagonalCart() {
+  static const std::vector<sim::ObjectSpec> set =
+      sim::loadObjectSet(std::string(CP_SOURCE_DIR) + "/data/objects_carts.yaml");
+  return sim::findObject(set, "cart_y0.785_r0.15");
+}
+}  // namespace
+
+TEST(RailPushClosedLoop, OursLearnsTheDiagonalCartsRollingAxis) {
+  const sim::ObjectSpec& spec = diagonalCart();
+  const Path path = protocolPath("sine");
+  std::vector<double> errors;
+  int told = 0;
+  for (double start_yaw : {0.3, 1.0, -0.5, 2.0, -1.2}) {
+    sim::WorldParams wp;
+    auto controller = control::makeController("ours", control::SkillParams{});
+    auto* ours = dynamic_cast<control::ReactivePushController*>(controller.get());
+    ASSERT_NE(ours, nullptr);
+    controller->reset(Corridor(path, 1.4, wp.robot_radius, spec.bounding_radius), path.back());
+    const Vec2 behind = -(wp.robot_radius + spec.bounding_radius + 0.05) * path.tangentAt(0.0);
+    sim::World world(wp, spec, nullptr, Pose2{behind.x(), behind.y(), 0.0}, Pose2{0.0, 0.0, start_yaw}, 1);
+    constexpr double kDt = 1.0 / 30.0;
+    bool rail = false;
+    for (int k = 0; k < 20 * 30; ++k) {
+      control::SkillInput in{k * kDt, world.robotPose(), world.objectCentre(), spec.bounding_radius, true};
+      in.object_yaw = world.objectPose().yaw;
+      const control::SkillOutput o = controller->step(in);
+      if (o.state == control::PushState::Done || o.state == control::PushState::Failed) break;
+      const control::RollingAxis& ra = ours->rollingAxis();
+      if (ra.rolls()) {
+        rail = true;
+        errors.push_back(std::abs(control::axisMisalignment(ra.axis(), spec.friction.easy_axis_yaw)));
+      }
+      world.setCommand(o.cmd);
+      world.step(kDt);
+    }
+    told += rail;
+  }
+  ASSERT_GT(errors.size(), 100u);
+  std::sort(errors.begin(), errors.end());
+  const double median = errors[errors.size() / 2];
+  std::printf("[measured] told a rail on %d of 5 starts; median axis error %.1f deg over %zu ticks, 90th percentile %.1f deg\n",
+              told, 180.0 / kPi * median, errors.size(), 180.0 / kPi * errors[errors.size() * 9 / 10]);
+  EXPECT_EQ(told, 5);
+  EXPECT_LT(median, 8.0 * kPi / 180.0);
+}
