@@ -39,14 +39,15 @@ int runLiveTidy(const Scene& given, const LiveTidyOptions& opts, const std::file
   LiveTidySensing sensing(scene, room, world, *frames, opts.wait_timeout);
   TidyOptions tidy = opts.tidy;
   tidy.run.observers.push_back(&sensing.watch());
+  tidy.look_faults_in_result = true;
   spdlog::info("run: a room of {} object(s), camera {}, robot {} {}", room.objects.size(), frames->describe(),
                scene.robot.driver, scene.robot.rest.url);
   try {
     const TidyResult r = runTidyIn(world, sensing, scene, room, tidy, out_dir);
     return exitCodeOf(r);
   } catch (const RuntimeFault& e) {
-    // A look at the room that failed (an object or the camera not seen):
-    // stop first, then report (the world waits for the zero as it goes).
+    // A fault outside the pushes and the looks: stop first, then report
+    // (the world waits for the zero as it goes).
     world.robot().stop();
     spdlog::error("run: stopped on a runtime fault: {}", e.what());
     return kExitRuntimeFault;

@@ -1,5 +1,7 @@
 #include "pipeline/tidy_session.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <memory>
 
 #include "core/errors.hpp"
@@ -42,7 +44,15 @@ class Tidy {
     while (!result.runtime_fault && !result.stopped_by_operator) {
       const int i = book_.pick(world_);
       if (i < 0) break;
-      pushObject(context_, i);
+      try {
+        pushObject(context_, i);
+      } catch (const RuntimeFault& e) {
+        if (!context_.opts.look_faults_in_result) throw;
+        world_.driver()->stop();  // first: the robot never waits for the report
+        result.runtime_fault = true;
+        result.fault = e.what();
+        spdlog::error("{}", e.what());
+      }
     }
     closeTidyResult(result, world_, t0, scene_.sim.world.robot_mass);
     if (console_) {

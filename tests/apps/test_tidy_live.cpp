@@ -134,6 +134,31 @@ TEST(TidyLive, TheServerDyingMidRunStopsTheRobotAndExitsThree) {
   EXPECT_LT(j["objects_delivered"].get<int>(), 3);
 }
 
+TEST(TidyLive, AnObjectTheCameraDoesNotSeeEndsTheRunWithExitThreeNamingIt) {
+  // The tin's top (0.12 m across) is smaller than the room's 0.16 m tags:
+  // its tag is cut at the top's edge and never decoded, so the first look
+  // at the room misses it.
+  const std::string dir = tempDir("tidy_live_unseen");
+  const std::string scene_file = writeTidyScene(dir, R"(objects:
+  - {tag: 1, name: box, object: large_box, start: [1.10, 1.0], goal: [2.0, 1.0]}
+  - {tag: 2, name: tin, object: small_cylinder, start: [1.0, 2.6], goal: [1.0, 3.4]}
+)");
+  std::string url;
+  const pid_t server = startServer(dir, url, {}, scene_file);
+  ASSERT_GT(server, 0) << readFile(dir + "/server.log");
+  const auto r = run(runArgs(scene_file, url, dir + "/out"), dir + "/run.log");
+  kill(server, SIGINT);
+  waitFor(server);
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("object 'tin' (tag 2) not seen by the overhead camera"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("tidy: push 0"), std::string::npos) << "pushed with an object unseen:\n" << r.output;
+  ASSERT_TRUE(std::filesystem::exists(dir + "/out/summary.json")) << r.output;
+  const nlohmann::json j = readJson(dir + "/out/summary.json");
+  EXPECT_TRUE(j["runtime_fault"].get<bool>()) << j.dump();
+  EXPECT_NE(j["fault"].get<std::string>().find("'tin'"), std::string::npos) << j.dump();
+  EXPECT_EQ(j["objects_delivered"], 0);
+}
+
 TEST(TidyLive, BadInputExitsTwoNamingIt) {
   const std::string dir = tempDir("tidy_live_bad");
   const std::string scene_file = writeTidyScene(dir, kVisionObjects);

@@ -31,6 +31,11 @@ struct TidyOptions {
   /// Each push's own outputs (telemetry.csv, summary.json, figures) in
   /// push_<k>_<name>/ of the output folder; off: only the room's.
   bool push_outputs = true;
+  /// A RuntimeFault thrown during an object's turn (a look at the room
+  /// that misses an object) stops the robot and ends the run as a runtime
+  /// fault with its outputs written (live: the room's summary.json says
+  /// what was delivered before); off: it propagates out of the run.
+  bool look_faults_in_result = false;
 };
 
 struct ObjectOutcome {
