@@ -46,6 +46,7 @@ TargetPointConfig targetConfig(const SkillParams& p) {
   c.fit_max_miss = p.fit_max_miss;
   c.min_d_max = p.target_min_d_max;
   c.room_share = p.corridor_guard_room;
+  c.room_min_angle = p.corridor_guard_min_angle;
   return c;
 }
 }  // namespace
@@ -282,8 +283,11 @@ ReactivePushController::RobotMargin ReactivePushController::robotMargin(const Ve
   // paper's zeta < 1 case), relocating needs that much room past the edge.
   const double half = 0.5 * corridor_.widthAtArc(pr.s);
   // corridor_guard_room: how much of that room; all of it while the push is
-  // stuck without it (stall_room_time).
-  const double share = room_latch_.closed() ? 1.0 : p_.corridor_guard_room;
+  // stuck without it (stall_room_time) and in a corridor too narrow to steer
+  // the object from inside (corridor_guard_min_angle).
+  const double share = room_latch_.closed() ? 1.0
+                                            : guardRoomShare(half, corridor_.robotRadius(), corridor_.objectRadius(),
+                                                             p_.corridor_guard_room, p_.corridor_guard_min_angle);
   const double room = guardRoom(half, corridor_.robotRadius(), corridor_.objectRadius(), share);
   // A few centimetres of the guard are kept in reserve: perception noise and
   // the base's acceleration limit carry the robot a little past where it is stopped.

@@ -148,6 +148,8 @@ std::vector<SkillParamDecl> declare() {
           "this close to the edge the outward velocity is removed; past it the robot is steered back"),
       num("corridor_guard_room", &S::corridor_guard_room, 1.0, in(0, 1), "", "ours",
           "share of 2 r_R + r_O - w/2 (where > 0) the guard and the fit test let the robot go past the edge"),
+      num("corridor_guard_min_angle", &S::corridor_guard_min_angle, 0.0, in(0, 1.5), "rad", "ours",
+          "where the robot inside the corridor cannot push an object on the path from this far off behind, all of that room (0 = off)"),
       flag("orbit_flip", &S::orbit_flip, false, "ours",
            "with corridor_guard: relocate the long way round when the short way leaves the corridor"),
       num("stall_flip_time", &S::stall_flip_time, 0.0, in(0, kDay), "s", "ours",

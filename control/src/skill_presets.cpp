@@ -31,6 +31,9 @@ const std::map<std::string, std::vector<PresetEntry>>& presets() {
            {"push_align_max_slip", "0.5"},   // but not round an object that goes its own way
            {"response_rail_gate", "true"},   // a rail as the learned response model judges it
            {"stall_fit_time", "6"},          // stuck at the edge 6 s: a target whose pushing pose fits the corridor
+           {"corridor_guard_room", "0"},     // where it cannot pass the object, the robot stays inside (w = 1.0)
+           {"stall_room_time", "10"},        // unless stuck 10 s: then its room past the edge until it moves on
+           {"corridor_guard_min_angle", "0.35"},  // and in a corridor where it cannot push 20 deg off behind from inside
            {"push_align_narrow_gain", "2.0"},  // and where the robot cannot pass the object (w = 1.0)
            {"target_min_d_max", "0.05"},     // the margin never leaves Eq. 2 infeasible (small objects)
            {"push_steer_gain", "0.3"},       // an object that keeps its own direction is pushed across it

@@ -81,7 +81,8 @@ TEST(StallLatch, HeldTimeDoesNotCountAndZeroTimeNeverCloses) {
 
 // Closed loop in the check world, the sine at w = 1.0 m (the robot never fits
 // beside the object there), seed 42. With the whole room past the edge
-// (`ours`: corridor_guard_room 1, no stall_room_time) the robot left the
+// (corridor_guard_room 1, no stall_room_time: `ours` before it kept the
+// robot inside, test_narrow_room.cpp) the robot left the
 // corridor relocating round the offset-mass box (0.041 m past the edge) and
 // in 2 more of the 5 objects; with corridor_guard_room 0 and stall_room_time
 // 10 s it stays inside in all five.

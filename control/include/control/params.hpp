@@ -74,6 +74,7 @@ struct SkillParams {
   double relocate_clearance{};
   double corridor_guard{};
   double corridor_guard_room{};
+  double corridor_guard_min_angle{};
   bool orbit_flip{};
   double stall_flip_time{};
   double stall_fit_time{};
