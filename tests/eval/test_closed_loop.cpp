@@ -16,6 +16,7 @@
 #include "sim/object_set.hpp"
 #include "sim/world.hpp"
 #include "default_objects.hpp"
+#include "ours_in_world.hpp"
 
 using namespace cp;
 using namespace cp::eval;
@@ -119,21 +120,15 @@ sim::ObjectSpec boxObject(const std::string& name, double lx, double ly, double 
 }
 
 void learnAlongTheSine(const sim::ObjectSpec& spec, double start_yaw, Learned& out, bool print) {
-  const Path path = protocolPath("sine");
-  sim::WorldParams wp;
-  auto controller = control::makeController("ours", control::SkillParams{});
-  auto* ours = dynamic_cast<control::ReactivePushController*>(controller.get());
-  ASSERT_NE(ours, nullptr);
-  controller->reset(Corridor(path, 1.4, wp.robot_radius, spec.bounding_radius), path.back());
-  const Vec2 behind = -(wp.robot_radius + spec.bounding_radius + 0.05) * path.tangentAt(0.0);
-  sim::World world(wp, spec, nullptr, Pose2{behind.x(), behind.y(), 0.0}, Pose2{0.0, 0.0, start_yaw}, 1);
+  cp::test::OursInWorld setup(spec, start_yaw);
+  sim::World& world = setup.world();
   constexpr double kDt = 1.0 / 30.0;
   for (int k = 0; k < 90 * 30; ++k) {
     const double t = k * kDt;
-    const control::SkillOutput o =
-        controller->step(control::SkillInput{t, world.robotPose(), world.objectCentre(), spec.bounding_radius, true});
+    const control::SkillOutput o = setup.controller().step(
+        control::SkillInput{t, world.robotPose(), world.objectCentre(), spec.bounding_radius, true});
     if (o.state == control::PushState::Done || o.state == control::PushState::Failed) break;
-    const control::ObjectResponse& m = ours->response();
+    const control::ObjectResponse& m = setup.ours().response();
     const double truth = world.objectPose().yaw + spec.friction.easy_axis_yaw;
     if (m.evidence() >= 3.0 && o.state == control::PushState::Push) {
       out.axis_error.push_back(std::abs(control::axisMisalignment(m.axisAngle(), truth)));

@@ -16,10 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "control/controller_factory.hpp"
 #include "control/reactive_controller.hpp"
 #include "core/angles.hpp"
-#include "eval/protocol.hpp"
+#include "ours_in_world.hpp"
 #include "sim/object_set.hpp"
 #include "sim/world.hpp"
 
@@ -36,25 +35,19 @@ const sim::ObjectSpec& diagonalCart() {
 
 TEST(RailPushClosedLoop, OursLearnsTheDiagonalCartsRollingAxis) {
   const sim::ObjectSpec& spec = diagonalCart();
-  const Path path = protocolPath("sine");
   std::vector<double> errors;
   int told = 0;
   for (double start_yaw : {0.3, 1.0, -0.5, 2.0, -1.2}) {
-    sim::WorldParams wp;
-    auto controller = control::makeController("ours", control::SkillParams{});
-    auto* ours = dynamic_cast<control::ReactivePushController*>(controller.get());
-    ASSERT_NE(ours, nullptr);
-    controller->reset(Corridor(path, 1.4, wp.robot_radius, spec.bounding_radius), path.back());
-    const Vec2 behind = -(wp.robot_radius + spec.bounding_radius + 0.05) * path.tangentAt(0.0);
-    sim::World world(wp, spec, nullptr, Pose2{behind.x(), behind.y(), 0.0}, Pose2{0.0, 0.0, start_yaw}, 1);
+    cp::test::OursInWorld setup(spec, start_yaw);
+    sim::World& world = setup.world();
     constexpr double kDt = 1.0 / 30.0;
     bool rail = false;
     for (int k = 0; k < 20 * 30; ++k) {
       control::SkillInput in{k * kDt, world.robotPose(), world.objectCentre(), spec.bounding_radius, true};
       in.object_yaw = world.objectPose().yaw;
-      const control::SkillOutput o = controller->step(in);
+      const control::SkillOutput o = setup.controller().step(in);
       if (o.state == control::PushState::Done || o.state == control::PushState::Failed) break;
-      const control::RollingAxis& ra = ours->rollingAxis();
+      const control::RollingAxis& ra = setup.ours().rollingAxis();
       if (ra.rolls()) {
         rail = true;
         errors.push_back(std::abs(control::axisMisalignment(ra.axis(), spec.friction.easy_axis_yaw)));
