@@ -41,38 +41,62 @@ std::vector<std::string> runArgs(const std::string& scene_file, const std::strin
           "--out", out};
 }
 
+// One `run` on the room in scene_file against a sim-server started for it
+// (outputs in dir/out, logs in dir): the run's result and wall time, its
+// summary.json (null when the run wrote none), the simulator's truth read
+// right after the run; the server stopped after that.
+struct LiveRun {
+  bool server_started = false;
+  std::string server_log;  // when the server did not come up
+  RunResult r;
+  double wall_s = 0.0;
+  nlohmann::json summary;
+  nlohmann::json truth;
+};
+
+LiveRun runOverSimServer(const std::string& dir, const std::string& scene_file) {
+  LiveRun live;
+  std::string url;
+  const pid_t server = startServer(dir, url, {}, scene_file);
+  if (server <= 0) {
+    live.server_log = readFile(dir + "/server.log");
+    return live;
+  }
+  live.server_started = true;
+  const auto t0 = std::chrono::steady_clock::now();
+  live.r = run(runArgs(scene_file, url, dir + "/out"), dir + "/run.log");
+  live.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (std::filesystem::exists(dir + "/out/summary.json")) live.summary = readJson(dir + "/out/summary.json");
+  live.truth = simObjects(url);
+  kill(server, SIGINT);
+  waitFor(server);
+  return live;
+}
+
 }  // namespace
 
 TEST(TidyLive, ThreeObjectsAreDeliveredOverSimServerWithTheCameraInTheLoop) {
   const std::string dir = tempDir("tidy_live");
   const std::string scene_file = writeTidyScene(dir, kVisionObjects);
-  std::string url;
-  const pid_t server = startServer(dir, url, {}, scene_file);
-  ASSERT_GT(server, 0) << readFile(dir + "/server.log");
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto r = run(runArgs(scene_file, url, dir + "/out"), dir + "/run.log");
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const nlohmann::json truth = simObjects(url);
-  kill(server, SIGINT);
-  waitFor(server);
-  ASSERT_EQ(r.code, 0) << r.output;
-  const nlohmann::json j = readJson(dir + "/out/summary.json");
-  EXPECT_EQ(j["objects_total"], 3);
-  EXPECT_EQ(j["objects_delivered"], 3);
+  const LiveRun live = runOverSimServer(dir, scene_file);
+  ASSERT_TRUE(live.server_started) << live.server_log;
+  ASSERT_EQ(live.r.code, 0) << live.r.output;
+  EXPECT_EQ(live.summary["objects_total"], 3);
+  EXPECT_EQ(live.summary["objects_delivered"], 3);
   EXPECT_TRUE(std::filesystem::exists(dir + "/out/tidy.csv"));
-  ASSERT_TRUE(truth.contains("objects")) << truth.dump();
-  ASSERT_EQ(truth["objects"].size(), 3u);
+  ASSERT_TRUE(live.truth.contains("objects")) << live.truth.dump();
+  ASSERT_EQ(live.truth["objects"].size(), 3u);
   double worst = 0.0;
   for (std::size_t i = 0; i < 3; ++i) {
-    const nlohmann::json& o = truth["objects"][i];
+    const nlohmann::json& o = live.truth["objects"][i];
     const double e = std::hypot(o["centre"][0].get<double>() - kGoals[i][0], o["centre"][1].get<double>() - kGoals[i][1]);
     worst = std::max(worst, e);
     EXPECT_LT(e, kGoalTolerance) << "object " << i << ": " << o.dump();
   }
   std::printf("[measured] run on the room over sim-server: exit %d, %d of 3 delivered in %.1f s (wall %.1f s), "
               "robot path %.2f m, worst true distance to a goal %.3f m\n",
-              r.code, j["objects_delivered"].get<int>(), j["time_s"].get<double>(), wall,
-              j["robot_path_m"].get<double>(), worst);
+              live.r.code, live.summary["objects_delivered"].get<int>(), live.summary["time_s"].get<double>(),
+              live.wall_s, live.summary["robot_path_m"].get<double>(), worst);
 }
 
 TEST(TidyLive, AnObjectTheReceptacleTookAwayIsNotLookedForAgain) {
@@ -86,24 +110,18 @@ TEST(TidyLive, AnObjectTheReceptacleTookAwayIsNotLookedForAgain) {
   - {tag: 3, name: crate, object: large_box, start: [2.0, 3.0], goal: [2.7, 3.0]}
 receptacle: {rectangle: [1.6, 0.6, 2.4, 1.4], takes_away: true}
 )");
-  std::string url;
-  const pid_t server = startServer(dir, url, {}, scene_file);
-  ASSERT_GT(server, 0) << readFile(dir + "/server.log");
-  const auto r = run(runArgs(scene_file, url, dir + "/out"), dir + "/run.log");
-  const nlohmann::json truth = simObjects(url);
-  kill(server, SIGINT);
-  waitFor(server);
-  ASSERT_EQ(r.code, 0) << r.output;
-  const nlohmann::json j = readJson(dir + "/out/summary.json");
-  EXPECT_EQ(j["objects_delivered"], 2);
-  ASSERT_TRUE(truth.contains("objects")) << truth.dump();
-  ASSERT_EQ(truth["objects"].size(), 2u);
-  EXPECT_TRUE(truth["objects"][0]["removed"].get<bool>()) << truth.dump();
-  const nlohmann::json& crate = truth["objects"][1];
+  const LiveRun live = runOverSimServer(dir, scene_file);
+  ASSERT_TRUE(live.server_started) << live.server_log;
+  ASSERT_EQ(live.r.code, 0) << live.r.output;
+  EXPECT_EQ(live.summary["objects_delivered"], 2);
+  ASSERT_TRUE(live.truth.contains("objects")) << live.truth.dump();
+  ASSERT_EQ(live.truth["objects"].size(), 2u);
+  EXPECT_TRUE(live.truth["objects"][0]["removed"].get<bool>()) << live.truth.dump();
+  const nlohmann::json& crate = live.truth["objects"][1];
   const double e = std::hypot(crate["centre"][0].get<double>() - 2.7, crate["centre"][1].get<double>() - 3.0);
   EXPECT_LT(e, kGoalTolerance) << crate.dump();
   std::printf("[measured] box taken away by the receptacle, crate %.3f m from its goal, %.1f s\n", e,
-              j["time_s"].get<double>());
+              live.summary["time_s"].get<double>());
 }
 
 TEST(TidyLive, TheServerDyingMidRunStopsTheRobotAndExitsThree) {
@@ -143,12 +161,9 @@ TEST(TidyLive, AnObjectTheCameraDoesNotSeeEndsTheRunWithExitThreeNamingIt) {
   - {tag: 1, name: box, object: large_box, start: [1.10, 1.0], goal: [2.0, 1.0]}
   - {tag: 2, name: tin, object: small_cylinder, start: [1.0, 2.6], goal: [1.0, 3.4]}
 )");
-  std::string url;
-  const pid_t server = startServer(dir, url, {}, scene_file);
-  ASSERT_GT(server, 0) << readFile(dir + "/server.log");
-  const auto r = run(runArgs(scene_file, url, dir + "/out"), dir + "/run.log");
-  kill(server, SIGINT);
-  waitFor(server);
+  const LiveRun live = runOverSimServer(dir, scene_file);
+  ASSERT_TRUE(live.server_started) << live.server_log;
+  const RunResult& r = live.r;
   EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_NE(r.output.find("object 'tin' (tag 2) not seen by the overhead camera"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("tidy: push 0"), std::string::npos) << "pushed with an object unseen:\n" << r.output;
