@@ -90,8 +90,8 @@ TEST(ClosedLoopVision, ATrialWithTheRenderedCameraDelivers) {
 // on every push tick once it has learned from 3 pushes, its estimate is
 // compared with the truth. The caster cart whose easy axis lies on its
 // diagonal (0.30 x 0.20 m, 1.2 kg, ratio 0.15, axis 0.785 rad in its body
-// frame), from five start yaws: measured, pooled median axis error 22.4 deg
-// over 489 push ticks, median learned ratio 0.36 (the truth 0.15: the push
+// frame), from five start yaws: measured, pooled median axis error 17.1 deg
+// over 1554 push ticks, median learned ratio 0.29 (the truth 0.15: the push
 // direction it learns from is R->O, and the force a face passes on is not;
 // while the robot relocates the cart turns unseen); an isotropic box of the
 // same size: median ratio 0.95. The cart is not delivered (control/README.md,

@@ -5,9 +5,9 @@
 // sim::World stepped directly, perfect sensing with the object's yaw, 30 Hz,
 // the sine at w = 1.4 m, five start yaws, 20 s each; on every tick once the cart is
 // told a rail, the learned axis (body frame) against the truth. Measured:
-// told a rail on every start, median axis error 4.4 deg over the ticks (the
+// told a rail on every start, median axis error 4.5 deg over the ticks (the
 // linear mobility of object_response.hpp, learned from the same pushes:
-// 22.4 deg, ClosedLoopResponse in test_closed_loop.cpp).
+// 17.1 deg, ClosedLoopResponse in test_closed_loop.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
