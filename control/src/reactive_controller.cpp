@@ -30,6 +30,7 @@ constexpr double kRailLookahead = 0.5;
 // rolling direction (0.1 m off a box cart's centre pushed across its axis:
 // 190 deg/m of turn, control/README.md).
 constexpr double kRailLever = 0.08;
+// rad: once rolling, the far-side push is let go only this much past kRailEngage.
 constexpr double kRailEngageHysteresis = 0.2;
 
 TargetPointConfig targetConfig(const SkillParams& p) {
@@ -369,7 +370,6 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
       c.max_offset = p_.rail_steer_max;
       c.max_steer = kPi;
       const double rail_steer = railSteer(dir, wanted, c);
-      rail = true;
       rolling_dir_ = dir;
       const bool roll = std::abs(rail_steer) <= kRailEngage + (rail_rolling_ ? kRailEngageHysteresis : 0.0);
       // Rolling: along the axis from its far side. Else the cart lies across
