@@ -32,6 +32,7 @@ nlohmann::json tidySummaryJson(const TidyResult& r) {
   j["effort"] = r.effort;
   j["corridor_violated"] = r.corridor_violated;
   j["static_violations"] = r.static_violations;
+  j["static_violations_circle"] = r.static_violations_circle;
   j["edge_violations"] = r.edge_violations;
   j["backouts"] = r.backouts;
   j["ways_cleared"] = r.ways_cleared;
@@ -54,6 +55,7 @@ nlohmann::json tidySummaryJson(const TidyResult& r) {
                        {"final_position", {o.final_position.x(), o.final_position.y()}},
                        {"corridor_violated", o.corridor_violated},
                        {"static_violations", o.static_violations},
+                       {"static_violations_circle", o.static_violations_circle},
                        {"reason", o.reason}});
   }
   j["delivery_times_s"] = times;
@@ -66,7 +68,7 @@ void writeTidyOutputs(const TidyResult& r, const std::filesystem::path& dir) {
   std::ostringstream csv;
   csv.precision(6);
   csv << "name,tag,delivered,order,delivered_at_s,attempts,push_time_s,path_m,mass_kg,goal_x,goal_y,final_x,"
-         "final_y,corridor_violated,static_violations,reason\n";
+         "final_y,corridor_violated,static_violations,static_violations_circle,reason\n";
   for (const ObjectOutcome& o : r.objects) {
     std::string reason = o.reason;
     for (char& c : reason)
@@ -75,7 +77,7 @@ void writeTidyOutputs(const TidyResult& r, const std::filesystem::path& dir) {
         << (o.delivered ? std::to_string(o.delivered_at_s) : std::string("")) << ',' << o.attempts << ','
         << o.push_time_s << ',' << o.path_m << ',' << o.mass_kg << ',' << o.goal.x() << ',' << o.goal.y() << ','
         << o.final_position.x() << ',' << o.final_position.y() << ',' << (o.corridor_violated ? 1 : 0) << ','
-        << o.static_violations << ',' << reason << '\n';
+        << o.static_violations << ',' << o.static_violations_circle << ',' << reason << '\n';
   }
   writeFileAtomically(dir / "tidy.csv", csv.str());
 }

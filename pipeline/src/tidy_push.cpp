@@ -94,7 +94,7 @@ void pushObject(TidyContext& c, int i, std::optional<Vec2> aside) {
   auto driver = c.world.driver();
   robot_io::StopGuard guard({driver.get()});
   robot_io::SafetyLayer safety(*driver, c.scene.robot.safety);
-  StaticContactWatch contact(c.room.map, c.scene.robot_radius, obj.radius());
+  StaticContactWatch contact(c.room.map, c.scene.robot_radius, obj.spec);
   const PlanInfo first = plan;
   PushSession session(settings.session, [first](const Vec2&, const Vec2&, double) { return first; }, *controller,
                       safety);

@@ -25,6 +25,8 @@ void recordTidyPush(TidyContext& c, int i, int k, TidyPushKind kind, std::option
   out.push_time_s += r.time_s;
   out.corridor_violated = out.corridor_violated || r.corridor_violated;
   result.corridor_violated = result.corridor_violated || r.corridor_violated;
+  out.static_violations_circle += contact.touchedCircle() ? 1 : 0;
+  result.static_violations_circle += contact.touchedCircle() ? 1 : 0;
   if (contact.touched()) {
     ++out.static_violations;
     ++result.static_violations;

@@ -51,9 +51,10 @@ struct ObjectOutcome {
   Vec2 goal = Vec2::Zero();    ///< the last goal it was pushed to
   Vec2 final_position = Vec2::Zero();
   bool corridor_violated = false;
-  /// Its pushes whose robot or object disc reached into a wall, a column
-  /// or the divider (static_contact.hpp).
-  int static_violations = 0;
+  /// Its pushes whose robot disc or footprint reached into a wall, a
+  /// column or the divider (static_contact.hpp), and the same judged on
+  /// its bounding circle instead of its footprint.
+  int static_violations = 0, static_violations_circle = 0;
   std::string reason;          ///< why it was not delivered
   /// Where it was seen during its pushes (tidy_tracks.hpp; NaN between pushes).
   std::vector<Vec2> track;
@@ -71,11 +72,14 @@ struct TidyResult {
   /// every object's mass x path (1: nothing moved but the robot).
   double effort = 1.0;
   bool corridor_violated = false;
-  /// Pushes whose robot or object disc reached into a static obstacle (a
-  /// wall, a column, the divider; static_contact.hpp), and pushes the judge
-  /// found violated without that (a disc only past the corridor's edge in
-  /// open floor, or against another object).
+  /// Pushes whose robot disc or object footprint reached into a static
+  /// obstacle (a wall, a column, the divider; static_contact.hpp), and
+  /// pushes the judge found violated without that (a disc only past the
+  /// corridor's edge in open floor, or against another object).
   int static_violations = 0, edge_violations = 0;
+  /// The static violations judged on the object's bounding circle instead
+  /// of its footprint (the circle exceeds a square by up to 0.21 x its side).
+  int static_violations_circle = 0;
   int backouts = 0;            ///< times the robot backed out of a wedge (robot_backout.hpp)
   int ways_cleared = 0;        ///< objects pushed aside out of another's way
   bool runtime_fault = false;
