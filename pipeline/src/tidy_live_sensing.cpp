@@ -18,6 +18,7 @@
 #include "pipeline/room_sighting.hpp"
 #include "pipeline/tidy_room_camera.hpp"
 #include "pipeline/tidy_take_away.hpp"
+#include "pipeline/unseen_object.hpp"
 #include "robot_io/odometry_plausibility.hpp"
 
 namespace cp::pipeline {
@@ -30,9 +31,6 @@ constexpr double kLookTime = 3.0;
 // s: a sighting this old counts as one of now (a few frames of the stream,
 // the camera's latency included).
 constexpr double kFresh = 0.25;
-// m past touching within which an unseen object may be hidden by the robot's body
-// (its height seen obliquely by the overhead camera hides a tag a few cm away).
-constexpr double kHiddenBesideRobot = 0.1;
 // s between the looks at the other objects during a push: at V_max
 // 0.15 m/s a shoved neighbour moves at most 0.15 m between two, the range
 // filter's tolerance (collision monitor's object_tolerance).
@@ -124,18 +122,11 @@ class LiveTidySensing::Impl {
     const perception::RoomObjectEstimate& e = seen_.at(static_cast<std::size_t>(j));
     if (!e.valid || e.age > kFresh) {
       const TidyObject& o = room_.objects[static_cast<std::size_t>(j)];
-      // An object beside the robot may have its tag hidden by the robot's
-      // body (seen obliquely, after a push left the robot next to it): it
-      // is where it was last seen, since only the robot could have moved it.
-      const double apart = (world_.objectCentre(j) - world_.robotPose().position()).norm();
-      if (apart < scene_.robot_radius + o.radius() + kHiddenBesideRobot) {
-        spdlog::warn("run: object '{}' unseen beside the robot ({:.2f} m apart): kept where it was last seen", o.name,
-                     apart);
-        return world_.objectCentre(j);
-      }
-      throw RuntimeFault("run: object '" + o.name + "' (tag " + std::to_string(o.tag) +
-                         ") not seen by the overhead camera (" + frames_.describe() + ") for " +
-                         fmt::format("{:.1f}", kLookTime) + " s at t=" + fmt::format("{:.1f}", world_.time()) + " s");
+      const UnseenVerdict v = judgeUnseen({o.name, o.tag, o.radius(), world_.objectCentre(j)},
+                                          world_.robotPose().position(), scene_.robot_radius, frames_.describe(),
+                                          kLookTime, world_.time());
+      if (!v.kept) throw RuntimeFault(v.message);
+      spdlog::warn("{}", v.message);
     }
     return world_.objectCentre(j);
   }

@@ -8,7 +8,8 @@
 //   tracker of the robot's tag fused with its odometry, until every object
 //   still in the room and the robot were seen in the last frames (at most
 //   kLookTime). What was seen goes to the world (LiveTidyWorld). An object
-//   not seen is a runtime fault naming it; one whose last sighting lay
+//   not seen is a runtime fault naming it, unless it lies beside the robot
+//   (kept where it was last seen: unseen_object.hpp); one whose last sighting lay
 //   inside a receptacle that takes objects away counts as taken away.
 // - Each push (`pushSource`) runs on the stream (CameraStateSource) with a
 //   VisionTracker on the pushed object's tag, behind RoomRangeFilter (the
