@@ -1,5 +1,10 @@
 #include "pipeline/tidy_push_plan.hpp"
 
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <exception>
+
 #include "pipeline/push_legs.hpp"
 #include "pipeline/tidy_obstacles.hpp"
 #include "planning/planner.hpp"
@@ -11,6 +16,43 @@ namespace {
 // means the object goes round in circles.
 constexpr int kMostLegs = 8;
 }  // namespace
+
+planning::PlanResult planKeepingOff(planning::Planner& planner, const Vec2& at, const Vec2& goal, double radius,
+                                    const KeepOff& keep) {
+  planning::PlanResult plain = planner.plan(at, goal, radius);  // throws when not even the bare disc fits
+  if (keep.extra <= 0.0 || plain.clearance.size() != plain.path.size()) return plain;
+  // The stretch between the first and the last waypoint of the bare disc's
+  // path that has the wider disc's room: an object lying close to something
+  // (or a goal close to a wall) leaves and arrives as the bare path does.
+  const planning::ClearanceField& field = planner.clearanceField();
+  const double need = radius + keep.extra + planner.params().collision_margin;
+  std::size_t a = 0, b = plain.path.size();
+  for (std::size_t k = 0; k < plain.path.size(); ++k)
+    if (field.clearance(plain.path[k]) >= need) {
+      if (b == plain.path.size()) a = k;
+      b = k;
+    }
+  if (b == plain.path.size() || plain.path.arcLength(b) - plain.path.arcLength(a) < keep.min_stretch) return plain;
+  planning::PlanResult wide;
+  try {
+    wide = planner.plan(plain.path[a], plain.path[b], radius + keep.extra);
+  } catch (const std::exception&) {
+    return plain;  // somewhere between, the wider disc does not fit
+  }
+  std::vector<Vec2> pts(plain.path.points().begin(), plain.path.points().begin() + static_cast<std::ptrdiff_t>(a));
+  pts.insert(pts.end(), wide.path.points().begin(), wide.path.points().end());
+  pts.insert(pts.end(), plain.path.points().begin() + static_cast<std::ptrdiff_t>(b + 1), plain.path.points().end());
+  planning::PlanResult out = plain;
+  out.path = Path(pts);
+  if (out.path.length() > keep.most_longer * plain.path.length()) return plain;
+  out.clearance.resize(out.path.size());
+  for (std::size_t k = 0; k < out.path.size(); ++k) out.clearance[k] = field.clearance(out.path[k]);
+  out.min_clearance = *std::min_element(out.clearance.begin(), out.clearance.end());
+  out.planning_time_s += wide.planning_time_s;
+  spdlog::debug("tidy: planned {:.2f} m keeping {:.2f} m more off from {:.2f} to {:.2f} m (bare disc {:.2f} m)",
+                out.path.length(), keep.extra, plain.path.arcLength(a), plain.path.arcLength(b), plain.path.length());
+  return out;
+}
 
 std::vector<MovingObstacle> otherObjects(TidyContext& c, int i) {
   std::vector<MovingObstacle> others;
@@ -39,7 +81,7 @@ TidyPushPlan planPush(const TidyContext& c, const OccupancyGrid& blocked, int i,
   TidyPushPlan p;
   p.target = goal;
   planning::Planner planner(blocked, c.scene.planner);
-  planning::PlanResult path = planner.plan(at, goal, radius);
+  planning::PlanResult path = planKeepingOff(planner, at, goal, radius, KeepOff{});
   const std::optional<std::size_t> leg =
       whole || c.book.legs(i) >= kMostLegs ? std::nullopt : firstLegEnd(path.path, LegParams{});
   if (leg) {
