@@ -8,6 +8,7 @@
 #include "pipeline/receptacle_slots.hpp"
 #include "pipeline/tidy_console.hpp"
 #include "pipeline/tidy_order.hpp"
+#include "pipeline/tidy_take_away.hpp"
 
 namespace cp::pipeline {
 
@@ -49,6 +50,7 @@ std::optional<int> TidyBook::slotOf(int i) const {
 }
 
 int TidyBook::pick(const TidyWorld& world) {
+  for (std::size_t i = 0; i < status_.size(); ++i) takenAwayMeanwhile(world, static_cast<int>(i));
   if (continuing_ >= 0) {
     const int i = continuing_;
     continuing_ = -1;
@@ -94,6 +96,22 @@ void TidyBook::continueWithLeg(int i) {
   --outcome(i).attempts;
   ++legs_[static_cast<std::size_t>(i)];
   continuing_ = i;
+}
+
+bool TidyBook::takenAwayMeanwhile(const TidyWorld& world, int i) {
+  if (!world.objectRemoved(i)) return false;
+  if (status(i) != TidyStatus::Pending) return true;
+  const std::string& name = room_.objects[static_cast<std::size_t>(i)].name;
+  if (!takenAwayWhenDelivered(room_, i)) {
+    giveUp(i, "taken out of the room");
+    return true;
+  }
+  delivered(i, world.time(), std::nullopt);
+  outcome(i).shoved_in = true;
+  spdlog::info("tidy: {} delivered by another's push: shoved into the receptacle and taken away ({} of {}) at "
+               "t={:.1f} s",
+               name, result_.delivered, size(), world.time());
+  return true;
 }
 
 void TidyBook::wayCleared(int i) {

@@ -56,6 +56,7 @@ nlohmann::json tidySummaryJson(const TidyResult& r) {
                        {"corridor_violated", o.corridor_violated},
                        {"static_violations", o.static_violations},
                        {"static_violations_circle", o.static_violations_circle},
+                       {"shoved_in", o.shoved_in},
                        {"reason", o.reason}});
   }
   j["delivery_times_s"] = times;

@@ -52,8 +52,9 @@ void showQueue(TidyContext& c, int i, const Vec2& at, const std::vector<MovingOb
 void pushObject(TidyContext& c, int i, std::optional<Vec2> aside) {
   const TidyObject& obj = c.room.objects[static_cast<std::size_t>(i)];
   ObjectOutcome& out = c.book.outcome(i);
-  if (!aside) ++out.attempts;
   const Vec2 at = c.sensing.sensed(i);
+  if (c.book.takenAwayMeanwhile(c.world, i)) return;  // the look found it taken away after a shove
+  if (!aside) ++out.attempts;
   const std::optional<int> slot = aside ? std::nullopt : c.book.slotOf(i);
   const Vec2 goal = aside ? *aside : *c.book.goalOf(i);
   if (!aside) out.goal = goal;

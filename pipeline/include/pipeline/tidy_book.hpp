@@ -3,8 +3,8 @@
 // up) and outcome, its goal (its own, the receptacle's centre when delivered
 // objects are taken away, else the receptacle's deepest free slot), which
 // object is pushed next (the one whose next leg follows at once, then those
-// not yet tried by tidy_order.hpp, then those tried once), and the console's
-// view of the queue.
+// not yet tried by tidy_order.hpp, then those tried once; none the room
+// took away meanwhile), and the console's view of the queue.
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,6 +42,13 @@ class TidyBook {
   void continueWithLeg(int i);
   /// A way was cleared for object i: its attempt is given back.
   void wayCleared(int i);
+  /// Object i, still waiting, was taken out of the room by `world` though
+  /// no push of its own delivered it (another's push shoved it into a
+  /// receptacle that takes objects away, and the room took it): counted
+  /// delivered by that shove (at `world`'s time now, when it was noticed)
+  /// and never pushed again; one not bound for such a receptacle is given
+  /// up. True when object i is out of the room.
+  bool takenAwayMeanwhile(const TidyWorld& world, int i);
 
   TidyStatus status(int i) const { return status_[static_cast<std::size_t>(i)]; }
   int legs(int i) const { return legs_[static_cast<std::size_t>(i)]; }

@@ -55,6 +55,9 @@ struct ObjectOutcome {
   /// column or the divider (static_contact.hpp), and the same judged on
   /// its bounding circle instead of its footprint.
   int static_violations = 0, static_violations_circle = 0;
+  /// Delivered by another's push: shoved into a receptacle that takes
+  /// objects away and taken there (no push of its own; tidy_book.hpp).
+  bool shoved_in = false;
   std::string reason;          ///< why it was not delivered
   /// Where it was seen during its pushes (tidy_tracks.hpp; NaN between pushes).
   std::vector<Vec2> track;
