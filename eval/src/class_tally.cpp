@@ -25,13 +25,14 @@ void remember(std::vector<std::string>& order, const std::string& v) {
 }  // namespace
 
 const std::vector<std::string>& objectClassNames() {
-  static const std::vector<std::string> names{"circle", "box", "polygon", "union", "anisotropic"};
+  static const std::vector<std::string> names{"circle", "box", "polygon", "union", "anisotropic", "rail"};
   return names;
 }
 
 std::vector<std::string> objectClassesOf(const sim::ObjectSpec& object) {
   std::vector<std::string> c{sim::shapeClassName(sim::shapeClassOf(object))};
   if (sim::isAnisotropic(object)) c.push_back("anisotropic");
+  if (sim::isRail(object)) c.push_back("rail");
   return c;
 }
 
@@ -73,7 +74,8 @@ std::string ClassTally::markdown() const {
   std::ostringstream md;
   md << "## Per object class\n\n"
         "Shape classes by footprint (one circle; one rectangle; one other convex polygon; two or more parts), "
-        "anisotropic = easy_axis_ratio < 1, across them. Each cell: success / delivered (trials).\n\n";
+        "anisotropic = easy_axis_ratio < 1, across them, and rail = easy_axis_ratio <= 0.3 among those (objects that "
+        "roll along their axis like a caster cart). Each cell: success / delivered (trials).\n\n";
   std::vector<std::string> empty;
   for (const std::string& cls : objectClassNames()) {
     const int n = objectsIn(cls);

@@ -37,4 +37,6 @@ std::string shapeClassName(ShapeClass c) {
 
 bool isAnisotropic(const ObjectSpec& spec) { return spec.friction.easy_axis_ratio < 1.0; }
 
+bool isRail(const ObjectSpec& spec) { return spec.friction.easy_axis_ratio <= kRailMaxEasyAxisRatio; }
+
 }  // namespace cp::sim

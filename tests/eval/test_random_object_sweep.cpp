@@ -139,11 +139,16 @@ TEST(ClassTally, CountsEachTrialInItsClasses) {
   EXPECT_EQ(box.delivered, 1u);
   const ClassTally::Counts aniso = tally.counts("anisotropic", "ours", "straight", 1.4);
   EXPECT_EQ(aniso.trials, 2u);  // the toy is a box and anisotropic
+  const ClassTally::Counts rail = tally.counts("rail", "ours", "straight", 1.4);
+  EXPECT_EQ(rail.trials, 2u);  // and a rail (easy_axis_ratio 0.08)
+  EXPECT_EQ(rail.delivered, 1u);
+  EXPECT_EQ(tally.objectsIn("rail"), 1);
   EXPECT_EQ(tally.counts("union", "ours", "straight", 1.0).success, 1u);
   EXPECT_EQ(tally.counts("union", "ours", "straight", 1.4).trials, 0u);
   EXPECT_EQ(tally.objectsIn("polygon"), 0);
   const std::string md = tally.markdown();
   EXPECT_NE(md.find("### box (1 object)"), std::string::npos) << md;
+  EXPECT_NE(md.find("### rail (1 object)"), std::string::npos) << md;
   EXPECT_NE(md.find("| ours | straight | 0% / 50% (2) | - |"), std::string::npos) << md;
   EXPECT_NE(md.find("No objects of the set in: polygon."), std::string::npos) << md;
   // The summary carries the tables before the paper's Table I.

@@ -1,6 +1,6 @@
 #pragma once
 // Success and delivery per object class (sim/object_class.hpp: circle, box,
-// polygon, union by footprint, and anisotropic across them), per
+// polygon, union by footprint, anisotropic across them, rail among those), per
 // (controller, path, width): summary.md's tables per class. Like EvalTally
 // its size depends on the cells and the classes, never on the trials.
 #include <cstdint>
@@ -15,10 +15,10 @@
 namespace cp::eval {
 
 /// The classes eval reports, in the order of summary.md.
-const std::vector<std::string>& objectClassNames();  // circle, box, polygon, union, anisotropic
+const std::vector<std::string>& objectClassNames();  // circle, box, polygon, union, anisotropic, rail
 
 /// The classes of one object: its shape class, plus "anisotropic" when its
-/// easy_axis_ratio < 1.
+/// easy_axis_ratio < 1 and "rail" when it is <= sim::kRailMaxEasyAxisRatio.
 std::vector<std::string> objectClassesOf(const sim::ObjectSpec& object);
 
 class ClassTally {

@@ -27,4 +27,12 @@ std::string shapeClassName(ShapeClass c);
 /// eval's tables, across the shape classes.
 bool isAnisotropic(const ObjectSpec& spec);
 
+/// easy_axis_ratio at or below which an object rolls along its axis like a
+/// caster cart (a "rail"): friction across the axis at least 3.3 times that
+/// along it. The sixth class of eval's tables, inside the anisotropic one.
+constexpr double kRailMaxEasyAxisRatio = 0.3;
+
+/// easy_axis_ratio <= kRailMaxEasyAxisRatio.
+bool isRail(const ObjectSpec& spec);
+
 }  // namespace cp::sim
