@@ -47,6 +47,7 @@ TargetPointConfig targetConfig(const SkillParams& p) {
   c.fit_max_miss = p.fit_max_miss;
   c.min_d_max = p.target_min_d_max;
   c.room_share = p.corridor_guard_room;
+  c.object_reserve = p.target_object_reserve;
   c.room_min_angle = p.corridor_guard_min_angle;
   return c;
 }

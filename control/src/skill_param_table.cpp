@@ -125,6 +125,8 @@ std::vector<SkillParamDecl> declare() {
           "no candidate fits: the one that misses by least, if by at most this"),
       num("target_min_d_max", &S::target_min_d_max, 0.0, in(0, 0.5), "m", "ours",
           "target_margin reduced where it would leave Eq. 2's d_max below this (0 = off)"),
+      num("target_object_reserve", &S::target_object_reserve, 0.0, in(0, 0.5), "m", "ours",
+          "Eq. 2's d_max also keeps the object's disc this far inside the edges along the push line (0 = off)"),
       // State machine
       num("goal_tolerance", &S::goal_tolerance, 0.1, above(0, 2), "m", "design",
           "success: the object's centre this close to the goal"),

@@ -36,6 +36,7 @@ const std::map<std::string, std::vector<PresetEntry>>& presets() {
            {"corridor_guard_min_angle", "0.35"},  // and in a corridor where it cannot push 20 deg off behind from inside
            {"push_align_narrow_gain", "2.0"},  // and where the robot cannot pass the object (w = 1.0)
            {"target_min_d_max", "0.05"},     // the margin never leaves Eq. 2 infeasible (small objects)
+           {"target_object_reserve", "0.05"},  // and the push line keeps a large object's own disc inside (w = 1.0)
            {"push_steer_gain", "0.3"},       // an object that keeps its own direction is pushed across it
            {"push_steer_max", "0.35"},
            {"push_steer_alpha", "0.2"},

@@ -36,7 +36,7 @@ Bounds eq2Bounds(const Corridor& c, double w, const TargetPointConfig& cfg) {
   Bounds b;
   b.zeta = cfg.zeta_override > 0.0 ? cfg.zeta_override : inflexibility(w, c.robotRadius(), c.objectRadius());
   const double half = 0.5 * w - cappedMargin(cfg.margin, w, b.zeta, c.robotRadius(), cfg.min_d_max);
-  b.max_d_max = half / b.zeta - 2.0 * c.robotRadius();
+  b.max_d_max = std::min(half / b.zeta - 2.0 * c.robotRadius(), objectDMax(w, c.objectRadius(), cfg.object_reserve));
   b.max_d_min = half / b.zeta - c.robotRadius();
   return b;
 }
@@ -146,6 +146,11 @@ double cappedMargin(double margin, double width, double zeta, double robot_radiu
   if (!(min_d_max > 0.0)) return margin;
   // (w/2 - m) / zeta - 2 r_R >= min_d_max  <=>  m <= w/2 - zeta (min_d_max + 2 r_R)
   return std::clamp(0.5 * width - zeta * (min_d_max + 2.0 * robot_radius), 0.0, std::max(0.0, margin));
+}
+
+double objectDMax(double width, double object_radius, double reserve) {
+  if (!(reserve > 0.0)) return std::numeric_limits<double>::infinity();
+  return 0.5 * width - object_radius - reserve;
 }
 
 double guardRoom(double half_width, double robot_radius, double object_radius, double share) {

@@ -59,6 +59,7 @@ struct SkillParams {
   double fit_reserve{};
   double fit_max_miss{};
   double target_min_d_max{};
+  double target_object_reserve{};
 
   // --- State machine
   double goal_tolerance{};

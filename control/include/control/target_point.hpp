@@ -65,6 +65,12 @@ struct TargetPointConfig {
   /// makes every candidate infeasible, and the fallback, the waypoint a few
   /// centimetres ahead, makes O->T (so alpha) follow the perception noise.
   double min_d_max = 0.0;
+  /// [ours] m, > 0: Eq. 2's d_max is also at most what keeps the object's
+  /// own disc this far inside the edges along the push line (objectDMax).
+  /// Eq. 2 bounds d_max by the robot's geometry alone, so where the object
+  /// is large against the corridor the chord may take its disc out (the
+  /// inside of a bend). 0: off (the paper's Eq. 2).
+  double object_reserve = 0.0;
 };
 
 struct TargetPoint {
@@ -158,6 +164,13 @@ std::size_t nearestFittingTarget(const Corridor& corridor, const Vec2& object, d
 /// zeta - 2 r_R at min_d_max, and never below 0. min_d_max <= 0: `margin`.
 /// Pure.
 double cappedMargin(double margin, double width, double zeta, double robot_radius, double min_d_max);
+
+/// [ours] m: the largest d_max (the path's distance from the push line O-T)
+/// that keeps the object's disc, pushed along that line, `reserve` inside
+/// the edges of a corridor of width w: w/2 - r_O - reserve. An object of
+/// r_O 0.28 m at w = 1.0 m: 0.17 m with a 0.05 m reserve, where Eq. 2's
+/// bound is 0.27 m. reserve <= 0: infinity (no bound). Pure.
+double objectDMax(double width, double object_radius, double reserve);
 
 /// The obvious implementation, for tests and the benchmark: the paper's
 /// selection (hold_excess and fallback_lookahead are not applied), projecting over the
