@@ -36,7 +36,10 @@ Bounds eq2Bounds(const Corridor& c, double w, const TargetPointConfig& cfg) {
   Bounds b;
   b.zeta = cfg.zeta_override > 0.0 ? cfg.zeta_override : inflexibility(w, c.robotRadius(), c.objectRadius());
   const double half = 0.5 * w - cappedMargin(cfg.margin, w, b.zeta, c.robotRadius(), cfg.min_d_max);
-  b.max_d_max = std::min(half / b.zeta - 2.0 * c.robotRadius(), objectDMax(w, c.objectRadius(), cfg.object_reserve));
+  // The object's own bound never below min_d_max (as cappedMargin): in a
+  // corridor hardly wider than the object (a replan's) it would leave no target.
+  const double object_bound = std::max(objectDMax(w, c.objectRadius(), cfg.object_reserve), cfg.min_d_max);
+  b.max_d_max = std::min(half / b.zeta - 2.0 * c.robotRadius(), object_bound);
   b.max_d_min = half / b.zeta - c.robotRadius();
   return b;
 }

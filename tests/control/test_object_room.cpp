@@ -158,3 +158,22 @@ TEST(ObjectRoomClosedLoop, OursKeepsALargeObjectInsideTheSineAtOneMetre) {
   // The robot's own disc stays inside too (as corridor_guard_room keeps it).
   EXPECT_EQ(now.robot_inside, 4);
 }
+
+TEST(ObjectDMax, NeverLeavesAReplansNarrowCorridorWithoutATarget) {
+  // The embedded scene's large box (r_O 0.195) in a replan 0.39 m wide:
+  // no push keeps its disc 5 cm inside (objectDMax < 0), so the bound stays
+  // at target_min_d_max and the selector chooses as Eq. 2 alone does.
+  ASSERT_LT(objectDMax(0.39, 0.195, 0.05), 0.0);
+  const Corridor c(Path({{0.0, 0.0}, {4.0, 0.0}}).resampled(0.05), 0.39, kRR, 0.195);
+  TargetPointConfig eq2;
+  eq2.margin = 0.15;
+  eq2.min_d_max = 0.05;
+  TargetPointConfig with_object = eq2;
+  with_object.object_reserve = 0.05;
+  for (double y : {0.0, 0.02, 0.04}) {
+    TargetPointSelector a(c, eq2), b(c, with_object);
+    const TargetPoint ta = a.select({1.0, y}), tb = b.select({1.0, y});
+    EXPECT_EQ(ta.index, tb.index) << y;
+    EXPECT_EQ(ta.feasible, tb.feasible) << y;
+  }
+}

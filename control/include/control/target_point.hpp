@@ -69,7 +69,9 @@ struct TargetPointConfig {
   /// own disc this far inside the edges along the push line (objectDMax).
   /// Eq. 2 bounds d_max by the robot's geometry alone, so where the object
   /// is large against the corridor the chord may take its disc out (the
-  /// inside of a bend). 0: off (the paper's Eq. 2).
+  /// inside of a bend). Never below min_d_max: in a corridor hardly wider
+  /// than the object (a replan squeezed past a person) the bound would
+  /// leave no target at all. 0: off (the paper's Eq. 2).
   double object_reserve = 0.0;
 };
 
