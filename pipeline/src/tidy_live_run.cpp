@@ -40,6 +40,7 @@ int runLiveTidy(const Scene& given, const LiveTidyOptions& opts, const std::file
   TidyOptions tidy = opts.tidy;
   tidy.run.observers.push_back(&sensing.watch());
   tidy.look_faults_in_result = true;
+  tidy.robot_kind = scene.robot.driver;
   spdlog::info("run: a room of {} object(s), camera {}, robot {} {}", room.objects.size(), frames->describe(),
                scene.robot.driver, scene.robot.rest.url);
   try {

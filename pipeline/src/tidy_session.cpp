@@ -34,7 +34,13 @@ class Tidy {
        TidyWorld& world, TidySensing& sensing)
       : scene_(scene), world_(world), book_(room, opts),
         context_{scene, room, opts, out, world, sensing, book_, nullptr, 0} {
-    if (!opts.run.console.address.empty()) console_ = std::make_unique<Console>(opts.run.console, scene, room.map);
+    if (!opts.run.console.address.empty()) {
+      console_ = std::make_unique<Console>(opts.run.console, scene, room.map);
+      // The Robot panel: one driver of the world for the whole run (each
+      // push's own lives only as long as the push).
+      watched_robot_ = world.driver();
+      console_->watchRobot(*watched_robot_, opts.robot_kind);
+    }
     context_.console = console_.get();
   }
 
@@ -72,6 +78,7 @@ class Tidy {
   // push included (each push's own guard stops its driver); destroyed after
   // the console.
   robot_io::StopGuard run_guard_;
+  std::unique_ptr<robot_io::Driver> watched_robot_;  ///< the console's Robot panel's; outlives the console
   std::unique_ptr<Console> console_;  ///< with --ui: one for the whole room
   TidyContext context_;
 };

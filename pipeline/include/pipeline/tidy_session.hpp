@@ -36,6 +36,9 @@ struct TidyOptions {
   /// fault with its outputs written (live: the room's summary.json says
   /// what was delivered before); off: it propagates out of the run.
   bool look_faults_in_result = false;
+  /// The robot's driver as the console's Robot panel names it (live: the
+  /// scene's robot.driver); the panel shows the link of the whole run.
+  std::string robot_kind = "simulated";
 };
 
 struct ObjectOutcome {
