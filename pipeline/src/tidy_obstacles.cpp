@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "pipeline/mover_replan.hpp"
+#include "planning/clearance_field.hpp"
 
 namespace cp::pipeline {
 
@@ -19,6 +20,17 @@ OccupancyGrid mapWithObjects(const OccupancyGrid& map, const std::vector<MovingO
     disc.radius = std::max(0.0, std::min(o.radius + margin, room));
     if (disc.radius > 0.0) out = withMoverDiscs(out, {disc}, 0.0);
   }
+  return out;
+}
+
+OccupancyGrid withStaticGrown(const OccupancyGrid& blocked, const OccupancyGrid& statics, double by) {
+  if (blocked.width != statics.width || blocked.height != statics.height || blocked.cells.size() != statics.cells.size())
+    return blocked;
+  const planning::ClearanceField field(statics);
+  OccupancyGrid out = blocked;
+  for (int cy = 0; cy < out.height; ++cy)
+    for (int cx = 0; cx < out.width; ++cx)
+      if (field.cellClearance(cx, cy) < by) out.cells[static_cast<std::size_t>(cy) * out.width + cx] = 1;
   return out;
 }
 

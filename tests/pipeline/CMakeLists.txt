@@ -16,7 +16,7 @@ cp_add_test(pipeline_mover_tests
 # noisy sensing), the receptacle's slots, the Box-Delivery generator.
 cp_add_test(pipeline_tidy_tests
   SOURCES test_tidy_session.cpp test_box_delivery.cpp test_room_objects.cpp test_robot_travel.cpp test_tidy_tracks.cpp test_tidy_console.cpp
-          test_static_contact.cpp test_room_sighting.cpp test_tidy_vision.cpp test_tidy_keep_off.cpp test_unseen_object.cpp test_tidy_taken_away.cpp
+          test_static_contact.cpp test_room_sighting.cpp test_tidy_vision.cpp test_tidy_keep_off.cpp test_tidy_staging_leg.cpp test_unseen_object.cpp test_tidy_taken_away.cpp
   LIBS pipeline)
 
 # sim-server on a room scene: every object served, its truth (/sim/objects),

@@ -17,4 +17,10 @@ namespace cp::pipeline {
 OccupancyGrid mapWithObjects(const OccupancyGrid& map, const std::vector<MovingObstacle>& others, const Vec2& pushed,
                              double pushed_radius, double margin, double clearance);
 
+/// `blocked` (the room's map with its objects drawn in) with every cell
+/// closer than `by` to an obstacle of `statics` (the walls, columns and
+/// divider alone; the same grid) blocked too: static obstacles grown, the
+/// objects not. `blocked` unchanged when the grids differ.
+OccupancyGrid withStaticGrown(const OccupancyGrid& blocked, const OccupancyGrid& statics, double by);
+
 }  // namespace cp::pipeline

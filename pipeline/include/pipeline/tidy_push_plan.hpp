@@ -22,29 +22,31 @@ std::vector<MovingObstacle> otherObjects(TidyContext& c, int i);
 std::shared_ptr<OccupancyGrid> mapAmongOthers(const TidyContext& c, const std::vector<MovingObstacle>& others, int i,
                                               const Vec2& at);
 
-/// How far a push's path keeps off everything beyond the object's own disc
-/// where the room has that room. The path is pulled taut at the clearance
-/// of its narrowest place, so round the divider's end (a U) it passed the
-/// end at the bare disc's clearance (0.33 m from the corner for the 0.311 m
-/// disc), and the box, pushed through the turn, drifted 0.1 m into the
-/// inside of the U: the box's disc into the end (box-delivery divider, 43 of
-/// 44 static contacts) or left against it where no push can start. With
-/// `extra` more the box passes the end that much wider.
+/// How far a push's path keeps off walls and static obstacles beyond the
+/// object's own disc where the room has that room. The path is pulled taut
+/// at the clearance of its narrowest place (often a neighbour beside the
+/// way), so round the divider's end (a U) it passed the end at the bare
+/// disc's clearance (0.33 m from the corner for the 0.311 m disc), and the
+/// box, pushed through the turn, drifted 0.1 m into the inside of the U:
+/// its disc into the end (box-delivery divider, 43 of 44 static contacts)
+/// or left against it where no push can start. Other objects are not kept
+/// off further: they may be nudged, and a way between two of them is often
+/// the only one.
 struct KeepOff {
   double extra = 0.3;        ///< m beyond the object's radius (the divider's 2 m way round its end keeps 2 x 0.62 m)
   double most_longer = 1.3;  ///< the wider path is taken when at most this many times the bare disc's length
-  double min_stretch = 0.5;  ///< m: a shorter stretch with the wider disc's room is not replanned
+  double min_stretch = 0.5;  ///< m: a shorter stretch with the wider room is not replanned
 };
 
-/// The path of a disc of `radius` from `at` to `goal`: the bare disc's path,
-/// whose stretch from its first to its last waypoint with `keep.extra` more
-/// room is planned again for a disc that much larger (the object leaves
-/// and arrives as the bare disc does: it may lie close to something), when
-/// that fits and the whole is at most `keep.most_longer` times as long.
-/// Clearances are the bare map's. Throws as the planner does for the bare
-/// disc.
-planning::PlanResult planKeepingOff(planning::Planner& planner, const Vec2& at, const Vec2& goal, double radius,
-                                    const KeepOff& keep);
+/// The path of a disc of `radius` from `at` to `goal`: the bare disc's path
+/// on `planner`'s map, whose stretch from its first to its last waypoint
+/// with room on `wider`'s map (the same with the static obstacles grown by
+/// `keep.extra`: withStaticGrown) is planned again there, when that fits
+/// and the whole is at most `keep.most_longer` times as long. The object
+/// leaves and arrives as the bare path does (it may lie close to a wall).
+/// Clearances are `planner`'s. Throws as the planner does for the bare path.
+planning::PlanResult planKeepingOff(planning::Planner& planner, planning::Planner& wider, const Vec2& at,
+                                    const Vec2& goal, double radius, const KeepOff& keep);
 
 struct TidyPushPlan {
   PlanInfo plan;

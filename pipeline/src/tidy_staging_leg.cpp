@@ -1,0 +1,77 @@
+#include "pipeline/tidy_staging_leg.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "core/angles.hpp"
+#include "pipeline/tidy_drive.hpp"
+
+namespace cp::pipeline {
+
+namespace {
+
+Vec2 rotated(const Vec2& u, double a) {
+  return {std::cos(a) * u.x() - std::sin(a) * u.y(), std::sin(a) * u.x() + std::cos(a) * u.y()};
+}
+
+bool inside(const planning::ClearanceField& field, const Vec2& p) {
+  int cx = 0, cy = 0;
+  field.grid().worldToCell(p, cx, cy);
+  return field.grid().inBounds(cx, cy);
+}
+
+constexpr double kSample = 0.05;  // m between the leg's waypoints (the planner's resample spacing)
+
+}  // namespace
+
+bool robotFitsBehind(const planning::ClearanceField& field, const Vec2& at, const Vec2& ahead, double r_o,
+                     double r_r, double room) {
+  for (const Vec2& s : stagingPoints(at, ahead, r_o, r_r))
+    if (inside(field, s) && field.clearance(s) >= r_r + room) return true;
+  return false;
+}
+
+std::optional<planning::PlanResult> stagingLeg(const planning::ClearanceField& field, const Vec2& at,
+                                               const Vec2& ahead, double r_o, double r_r, double need,
+                                               const StagingLegParams& p) {
+  const Vec2 u = (ahead - at).normalized();
+  const double c0 = field.clearance(at);
+  const int n = static_cast<int>(std::ceil(p.length / kSample));
+  for (int k = 0; k * p.step <= kPi; ++k)
+    for (const double side : {1.0, -1.0}) {
+      if (k == 0 && side < 0.0) continue;
+      const Vec2 d = rotated(u, side * k * p.step);
+      const Vec2 end = at + p.length * d;
+      if (!inside(field, end) || field.clearance(end) < need + p.gained) continue;
+      // Only straight behind: the skill pushes the leg's line from there.
+      bool fits = false;
+      for (const double gap : {0.15, 0.08, 0.03}) {
+        const Vec2 s = at - (r_o + r_r + gap) * d;
+        fits = fits || (inside(field, s) && field.clearance(s) >= r_r + p.robot_room);
+      }
+      if (!fits) continue;
+      planning::PlanResult leg;
+      std::vector<Vec2> pts;
+      bool clear = true;
+      for (int j = 0; j <= n && clear; ++j) {
+        const Vec2 q = at + (p.length * j / n) * d;
+        clear = field.clearance(q) >= std::min(c0, need) - 1e-3;  // never closer to anything than it lies now
+        pts.push_back(q);
+      }
+      if (!clear) continue;
+      leg.path = Path(pts);
+      // The corridor must hold the disc: where the object lies closer than
+      // that, its true reach is the static watch's to judge.
+      for (const Vec2& q : leg.path.points()) leg.clearance.push_back(std::max(need, field.clearance(q)));
+      leg.min_clearance = *std::min_element(leg.clearance.begin(), leg.clearance.end());
+      leg.planned_clearance = leg.min_clearance;
+      leg.reference_length = p.length;
+      leg.object_radius = r_o;
+      leg.algorithm = leg.source = "staging leg";
+      return leg;
+    }
+  return std::nullopt;
+}
+
+}  // namespace cp::pipeline
