@@ -19,6 +19,7 @@ add_library(plots
   src/trajectory_figure.cpp
   src/signals_figure.cpp
   src/activation_figure.cpp
+  src/learned_response_figure.cpp
   src/compensation_figure.cpp
   src/bars.cpp
   src/success_rate_chart.cpp

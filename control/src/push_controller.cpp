@@ -26,6 +26,9 @@ void fillTelemetry(const SkillOutput& out, TelemetryRow& row) {
   row.cmd_vy = out.cmd.vy;
   row.cmd_wz = out.cmd.wz;
   row.state = toString(out.state);
+  row.learned_axis = out.learned_axis;
+  row.learned_consistency = out.learned_consistency;
+  row.learned_rail = out.learned_rail;
 }
 
 }  // namespace cp::control

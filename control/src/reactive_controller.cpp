@@ -46,8 +46,8 @@ TargetPointConfig targetConfig(const SkillParams& p) {
   c.fit_reserve = p.fit_reserve;
   c.fit_max_miss = p.fit_max_miss;
   c.min_d_max = p.target_min_d_max;
-  c.room_share = p.corridor_guard_room;
   c.object_reserve = p.target_object_reserve;
+  c.room_share = p.corridor_guard_room;
   c.room_min_angle = p.corridor_guard_min_angle;
   return c;
 }
@@ -128,6 +128,11 @@ void ReactivePushController::fillAdaptation(SkillOutput& out) const {
   out.sigma_alpha = alpha_stats_.sigma();
   out.mu_gamma = gamma_stats_.mu();
   if (have_gamma_) out.gamma = gamma_;
+  if (rolling_.evidence() > 0.0) {
+    out.learned_axis = rolling_.axis();
+    out.learned_consistency = rolling_.consistency();
+    out.learned_rail = rolling_.rolls() ? 1.0 : 0.0;
+  }
 }
 
 void ReactivePushController::learn(const Vec2& object, const Vec2& target, double alpha, const Vec2& robot,

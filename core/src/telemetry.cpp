@@ -9,7 +9,8 @@ namespace cp {
 const char* telemetryHeader() {
   return "t,robot_x,robot_y,robot_yaw,object_x,object_y,object_r,target_x,target_y,alpha,gamma,"
          "mu_alpha,sigma_alpha,mu_gamma,psi_push,cmd_vx,cmd_vy,cmd_wz,state,"
-         "t_detect_ms,t_estimate_ms,t_skill_ms,t_send_ms,monitor,monitor_scale,mover_clearance_m";
+         "t_detect_ms,t_estimate_ms,t_skill_ms,t_send_ms,monitor,monitor_scale,mover_clearance_m,"
+         "object_yaw,learned_axis,learned_consistency,learned_rail";
 }
 
 TelemetryWriter::TelemetryWriter(const std::filesystem::path& file) : file_(file), out_(file) {
@@ -43,6 +44,13 @@ void TelemetryWriter::write(const TelemetryRow& r) {
     out_ << ',';
     if (std::isfinite(v)) {
       std::snprintf(buf, sizeof buf, "%.4g", v);
+      out_ << buf;
+    }
+  }
+  for (double v : {r.object_yaw, r.learned_axis, r.learned_consistency, r.learned_rail}) {
+    out_ << ',';
+    if (std::isfinite(v)) {
+      std::snprintf(buf, sizeof buf, "%.6g", v);
       out_ << buf;
     }
   }

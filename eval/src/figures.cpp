@@ -12,8 +12,10 @@
 #include "eval/report.hpp"
 #include "plots/activation_figure.hpp"
 #include "plots/compensation_figure.hpp"
+#include "plots/learned_response_figure.hpp"
 #include "plots/signals_figure.hpp"
 #include "plots/trajectory_figure.hpp"
+#include "sim/object_class.hpp"
 
 namespace cp::eval {
 
@@ -164,21 +166,33 @@ void writeFigures(const std::vector<TrialSpec>& example_specs, const EvalTally& 
     plots::writeTrajectoryPanels(out / "fig8_corridor_widths", {panelOf(examples.front(), tally), panelOf(examples.back(), tally)});
   plots::writeActivationFigure(out / "activation", fig6.result.trace);
   plots::SignalsOptions signals;
-  char title[96];
+  char title[160];
   std::snprintf(title, sizeof title, "%s, sine, w = %.1f m", fig6.spec.controller.c_str(), fig6.spec.width);
   signals.title = title;
   signals.v_max = cfg.scene.skill.v_max;
   plots::writeSignalsFigure(out / "signals", fig6.result.trace, signals);
+  // What the skill learned of an anisotropic object, against the simulator's
+  // true axis (only a skill that learns writes the learned_* columns).
+  const sim::ObjectSpec& fig6_object = sim::findObject(objects, fig6.spec.object);
+  const bool learned = std::any_of(fig6.result.trace.begin(), fig6.result.trace.end(),
+                                   [](const TelemetryRow& r) { return std::isfinite(r.learned_axis); });
+  if (sim::isAnisotropic(fig6_object) && learned) {
+    plots::LearnedResponseOptions learned_options;
+    std::snprintf(title, sizeof title, "%s, sine, w = %.1f m: what it learned of %s", fig6.spec.controller.c_str(),
+                  fig6.spec.width, fig6_object.name.c_str());
+    learned_options.title = title;
+    learned_options.true_axis_body = fig6_object.friction.easy_axis_yaw;
+    plots::writeLearnedResponseFigure(out / "learned_response", fig6.result.trace, learned_options);
+  }
   // Fig. 9: the paper's controller on the same trial with and without its
   // compensation term (Eq. 6) and nothing else changed (Eq. 7 stays on in
   // both; `no_compensation` would also drop it). Eq. 6 is forced on in the
   // first run so a scene's `compensation: false` cannot make both lack it.
-  const sim::ObjectSpec& obj = sim::findObject(objects, fig6.spec.object);
   TrialConfig with_cfg = cfg, without_cfg = cfg;
   with_cfg.scene.skill.compensation = true;
   without_cfg.scene.skill.compensation = false;
-  const TrialResult with = traced(fig6.spec, "paper", obj, with_cfg);
-  const TrialResult without = traced(fig6.spec, "paper", obj, without_cfg);
+  const TrialResult with = traced(fig6.spec, "paper", fig6_object, with_cfg);
+  const TrialResult without = traced(fig6.spec, "paper", fig6_object, without_cfg);
   plots::writeCompensationFigure(out / "compensation", fig6.corridor, with.trace, without.trace, cfg.scene.skill.v_max);
 }
 

@@ -75,7 +75,10 @@ TelemetryRow telemetryRow(const TickState& st, const control::SkillOutput* out, 
   if (out) control::fillTelemetry(*out, row);
   row.t = st.t;
   if (st.robot_ok) row.robot_x = st.robot.x, row.robot_y = st.robot.y, row.robot_yaw = st.robot.yaw;
-  if (st.object_ok) row.object_x = st.object.x(), row.object_y = st.object.y(), row.object_r = st.object_radius;
+  if (st.object_ok) {
+    row.object_x = st.object.x(), row.object_y = st.object.y(), row.object_r = st.object_radius;
+    row.object_yaw = st.object_yaw;
+  }
   row.cmd_vx = sent.vx, row.cmd_vy = sent.vy, row.cmd_wz = sent.wz;
   if (!out) row.state = "approach";
   row.t_detect_ms = st.times.detect_ms;

@@ -2,7 +2,10 @@
 // paper's rates beside them, and every figure file written from real runs.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "eval/figures.hpp"
 #include "eval/protocol.hpp"
@@ -59,6 +62,45 @@ TEST(EvalFigures, WritesEveryFigureOfASmallEvaluation) {
     ASSERT_TRUE(fs::exists(out / csv)) << csv;
     EXPECT_GT(fs::file_size(out / csv), 10000u) << csv;
   }
+  // The box's friction is isotropic: no figure of a learned axis.
+  EXPECT_FALSE(fs::exists(out / "learned_response.png"));
+}
+
+TEST(EvalFigures, AnAnisotropicObjectGetsWhatTheSkillLearnedOfIt) {
+  // The wheeled toy rolls along its length (easy_axis_ratio 0.08): `ours`
+  // learns its axis from the pushed steps, written per tick to the trace
+  // and drawn against the simulator's true axis.
+  const auto objects = sim::loadObjectSet(std::string(CP_SOURCE_DIR) + "/data/objects.yaml");
+  ProtocolOptions proto;
+  proto.controllers = {"ours"};
+  proto.paths = {"sine"};
+  proto.widths = {1.4};
+  proto.objects = {"wheeled_toy"};
+  proto.trials = 1;
+  const auto specs = expandTrials(proto, {"wheeled_toy"});
+  TrialConfig cfg;
+  cfg.time_limit = 15.0;
+  std::vector<TrialResult> results;
+  for (const auto& s : specs) results.push_back(runTrial(s, sim::findObject(objects, s.object), cfg));
+  const fs::path out = fs::temp_directory_path() / "cp_eval_figures_learned_test";
+  fs::remove_all(out);
+  fs::create_directories(out);
+  writeEvalFigures(specs, results, objects, cfg, out);
+  for (const std::string ext : {".png", ".svg"}) EXPECT_TRUE(fs::exists(out / ("learned_response" + ext))) << ext;
+  // The trace's learned columns: the verdict (last column) on most ticks of
+  // the push, from the first pushed steps on.
+  std::ifstream csv(out / "trace_ours_sine_w1.40.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_NE(header.find(",object_yaw,learned_axis,learned_consistency,learned_rail"), std::string::npos) << header;
+  int rows = 0, verdicts = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    const std::string last = line.substr(line.rfind(',') + 1);
+    if (last == "0" || last == "1") ++verdicts;
+  }
+  std::printf("[measured] wheeled toy, 15 s of the sine: a verdict on %d of %d ticks\n", verdicts, rows);
+  EXPECT_GT(verdicts, rows / 2);
 }
 
 TEST(EvalFigures, EfficiencyTableHasTheMediansOfEachCellsDeliveredTrials) {

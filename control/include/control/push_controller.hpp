@@ -49,6 +49,11 @@ struct SkillOutput {
   cp::Vec2 v_push = cp::Vec2::Constant(kNaN);        ///< world frame, for drawing
   cp::Vec2 v_relocate = cp::Vec2::Constant(kNaN);    ///< world frame
   cp::Vec2 v_compensate = cp::Vec2::Constant(kNaN);  ///< world frame
+  /// What the controller learned of the object's response, in the object's
+  /// own frame (NaN for one that learns none, or before its first pushed
+  /// step): the axis the object's motions kept (rad, (-pi/2, pi/2]), how
+  /// consistently (0..1), and whether it is told a rail (1) or not (0).
+  double learned_axis = kNaN, learned_consistency = kNaN, learned_rail = kNaN;
 };
 
 class PushController {

@@ -28,6 +28,14 @@ struct TelemetryRow {
   /// any mover to the robot or the object (m; empty without movers).
   std::string monitor;
   double monitor_scale = kNaN, mover_clearance = kNaN;
+  /// The object's yaw as perception measures it (rad; empty where it does
+  /// not), and what the skill learned of the object's response in the
+  /// object's own frame (empty for a controller that learns none, and
+  /// before the first pushed step): the axis its motions kept (rad, in
+  /// (-pi/2, pi/2]), how consistently (0..1), and whether it is told a rail
+  /// (1) or not (0). After the monitor's columns, as above.
+  double object_yaw = kNaN;
+  double learned_axis = kNaN, learned_consistency = kNaN, learned_rail = kNaN;
 };
 
 /// The header line of telemetry.csv, without newline.

@@ -34,6 +34,9 @@ plots::EfficiencyTable efficiencyTable(const std::vector<TrialResult>& results, 
 ///  - fig8_corridor_widths: the same on the widest and the narrowest sine corridor;
 ///  - activation (Fig. 7, right) and compensation (Fig. 9, the trial re-run
 ///    with no_compensation) of the Fig. 6 trial.
+///  - learned_response of the Fig. 6 trial when its object is anisotropic
+///    and the controller learns its response: the rolling axis learned
+///    against the simulator's true one, over time.
 /// The example trials are re-run with their trace (deterministic per spec).
 /// The tables come from the tally, the examples from the plan (only the
 /// plan's own trials: a shard draws the examples it ran).
