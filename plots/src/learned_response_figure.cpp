@@ -47,9 +47,7 @@ std::vector<double> learnedAxisErrorDegrees(std::span<const TelemetryRow> trace,
 FigureFiles writeLearnedResponseFigure(const std::filesystem::path& stem, std::span<const TelemetryRow> trace,
                                        const LearnedResponseOptions& options) {
   const std::vector<double> t = relativeTimes(trace);
-  RangeBuilder tr;
-  tr.add(t);
-  const Range time = tr.padded(0.0, {0.0, 1.0});
+  const Range time = timeSpan(t);
   const bool truth = std::isfinite(options.true_axis_body);
 
   SeriesPanel axes{{"rolling axis, world frame", "t [s]", "axis [deg]"}, {}, Range{-95.0, 95.0}, time, {}};

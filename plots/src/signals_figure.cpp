@@ -48,9 +48,7 @@ std::vector<LegendEntry> phaseLegend(const std::vector<Band>& bands) {
 FigureFiles writeSignalsFigure(const std::filesystem::path& stem, std::span<const TelemetryRow> trace,
                                const SignalsOptions& options) {
   const std::vector<double> t = relativeTimes(trace);
-  RangeBuilder tr;
-  tr.add(t);
-  const Range time = tr.padded(0.0, {0.0, 1.0});
+  const Range time = timeSpan(t);
 
   SeriesPanel speed{{"commanded speed", "t [s]", "speed [m/s]"}, {}, std::nullopt, time, {}, true};
   speed.series.push_back({"|u| commanded", t, commandedSpeeds(trace), kBlue});

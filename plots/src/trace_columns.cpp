@@ -19,6 +19,12 @@ std::vector<double> relativeTimes(std::span<const TelemetryRow> trace) {
   return t;
 }
 
+Range timeSpan(std::span<const double> t) {
+  RangeBuilder b;
+  b.add(t);
+  return b.padded(0.0, {0.0, 1.0});
+}
+
 std::vector<double> column(std::span<const TelemetryRow> trace, double TelemetryRow::*field) {
   std::vector<double> v;
   v.reserve(trace.size());

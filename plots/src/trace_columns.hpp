@@ -4,11 +4,15 @@
 #include <vector>
 
 #include "core/telemetry.hpp"
+#include "panel.hpp"
 
 namespace cp::plots::detail {
 
 /// t minus the first finite t (so a push starts at 0 s); NaN stays NaN.
 std::vector<double> relativeTimes(std::span<const TelemetryRow> trace);
+
+/// The span of those times as a panel's x range (0..1 s when none is finite).
+Range timeSpan(std::span<const double> t);
 
 /// One field of every row, e.g. column(trace, &TelemetryRow::gamma).
 std::vector<double> column(std::span<const TelemetryRow> trace, double TelemetryRow::*field);

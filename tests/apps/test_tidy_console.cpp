@@ -8,10 +8,12 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+
 #include <set>
 
 #include "../pipeline/tidy_scene.hpp"
 #include "process.hpp"
+#include "tidy_console_app.hpp"
 // After Eigen-free headers only: httplib pulls in <resolv.h>.
 #include <httplib.h>
 
@@ -21,17 +23,9 @@ using nlohmann::json;
 TEST(TidyConsole, TheRoomPanelShowsTheObjectBeingPushedThenEveryObjectInItsDeliveryOrder) {
   const std::string dir = tempDir("tidy_console");
   const std::string scene_file = writeTidyScene(dir, kThreeObjects);
-  const pid_t app = spawn({"tidy", "--config", scene_file, "--ui", "0", "--speed", "5", "--ui-linger", "300",
-                           "--no-push-outputs", "--out", dir + "/out"},
-                          dir + "/tidy.log");
-  const std::string url = waitForConsoleUrl(dir + "/tidy.log");
-  if (url.empty()) {
-    kill(app, SIGKILL);
-    waitFor(app);
-    FAIL() << "no 'ui: URL' line: " << readFile(dir + "/tidy.log");
-  }
-  const int port = std::stoi(url.substr(url.rfind(':') + 1));
-  httplib::Client c("127.0.0.1", port);
+  const TidyConsoleApp app = startTidyConsole(dir, scene_file);
+  ASSERT_GT(app.port, 0) << "no 'ui: URL' line: " << readFile(app.log);
+  httplib::Client c("127.0.0.1", app.port);
   c.set_connection_timeout(5, 0);
   c.set_read_timeout(10, 0);
 
@@ -49,8 +43,8 @@ TEST(TidyConsole, TheRoomPanelShowsTheObjectBeingPushedThenEveryObjectInItsDeliv
     ended = json::parse(state->body).value("ended", false);
   }
   ASSERT_TRUE(ended) << readFile(dir + "/tidy.log");
-  kill(app, SIGINT);  // ends the review
-  EXPECT_EQ(waitFor(app), 0) << readFile(dir + "/tidy.log");
+  kill(app.pid, SIGINT);  // ends the review
+  EXPECT_EQ(waitFor(app.pid), 0) << readFile(app.log);
 
   EXPECT_EQ(seen_pushing, (std::set<std::string>{"box", "tin", "cube"}))
       << "each object heads the queue while it is pushed";

@@ -5,8 +5,10 @@
 
 #include <csignal>
 
+
 #include "../pipeline/tidy_scene.hpp"
 #include "process.hpp"
+#include "tidy_console_app.hpp"
 // After Eigen-free headers only: httplib pulls in <resolv.h>.
 #include <httplib.h>
 
@@ -17,17 +19,9 @@ TEST(TidyConsole, TheRobotPanelShowsTheLinkDuringTheRoomsPushes) {
   const std::string dir = tempDir("tidy_console_robot");
   const std::string scene_file = writeTidyScene(
       dir, "objects:\n  - {tag: 1, name: box, object: large_box, start: [1.10, 1.0], goal: [2.3, 1.0]}\n");
-  const pid_t app = spawn({"tidy", "--config", scene_file, "--ui", "0", "--speed", "5", "--ui-linger", "300",
-                           "--no-push-outputs", "--out", dir + "/out"},
-                          dir + "/tidy.log");
-  const std::string url = waitForConsoleUrl(dir + "/tidy.log");
-  if (url.empty()) {
-    kill(app, SIGKILL);
-    waitFor(app);
-    FAIL() << "no 'ui: URL' line: " << readFile(dir + "/tidy.log");
-  }
-  const int port = std::stoi(url.substr(url.rfind(':') + 1));
-  httplib::Client c("127.0.0.1", port);
+  const TidyConsoleApp app = startTidyConsole(dir, scene_file);
+  ASSERT_GT(app.port, 0) << "no 'ui: URL' line: " << readFile(app.log);
+  httplib::Client c("127.0.0.1", app.port);
   c.set_connection_timeout(5, 0);
   c.set_read_timeout(10, 0);
 
@@ -43,8 +37,8 @@ TEST(TidyConsole, TheRobotPanelShowsTheLinkDuringTheRoomsPushes) {
     ended = s.value("ended", false);
   }
   ASSERT_TRUE(ended) << readFile(dir + "/tidy.log");
-  kill(app, SIGINT);  // ends the review
-  EXPECT_EQ(waitFor(app), 0) << readFile(dir + "/tidy.log");
+  kill(app.pid, SIGINT);  // ends the review
+  EXPECT_EQ(waitFor(app.pid), 0) << readFile(app.log);
   ASSERT_FALSE(link.is_null()) << "the room's console never showed the robot's link";
   EXPECT_EQ(link["driver"], "simulated") << link.dump();
   EXPECT_EQ(link["state"], "connected") << link.dump();

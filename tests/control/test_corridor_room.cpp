@@ -9,6 +9,7 @@
 #include "control/controller_factory.hpp"
 #include "control/stall_latch.hpp"
 #include "control/target_point.hpp"
+#include "narrow_sine_trial.hpp"
 
 using namespace cp;
 using namespace cp::control;
@@ -86,17 +87,6 @@ TEST(StallLatch, HeldTimeDoesNotCountAndZeroTimeNeverCloses) {
 // corridor relocating round the offset-mass box (0.041 m past the edge) and
 // in 2 more of the 5 objects; with corridor_guard_room 0 and stall_room_time
 // 10 s it stays inside in all five.
-namespace {
-cp::checkworld::TrialResult narrowSine(const cp::checkworld::ObjectSpec& obj, const SkillParams& p) {
-  auto ctrl = makeController("ours", p);
-  cp::checkworld::TrialSpec spec;
-  spec.path = cp::checkworld::sinePath();
-  spec.width = 1.0;
-  spec.object = obj;
-  spec.seed = 42;
-  return cp::checkworld::runTrial(*ctrl, spec);
-}
-}  // namespace
 
 TEST(GuardRoomClosedLoop, TheRobotStaysInsideTheNarrowSine) {
   SkillParams old_room;
@@ -109,8 +99,8 @@ TEST(GuardRoomClosedLoop, TheRobotStaysInsideTheNarrowSine) {
   inside.explicit_keys = {"corridor_guard_room", "stall_room_time"};
   int old_ok = 0, new_ok = 0, new_delivered = 0;
   for (const auto& obj : cp::checkworld::standardObjects()) {
-    const auto before = narrowSine(obj, old_room);
-    const auto after = narrowSine(obj, inside);
+    const auto before = cp::control_test::narrowSineTrial(obj, old_room);
+    const auto after = cp::control_test::narrowSineTrial(obj, inside);
     std::printf("[measured] %-12s room 1: %s, robot %.3f m past the edge | room 0: %s, robot %.3f m, object %.3f m, %.0f s\n",
                 obj.name.c_str(), before.end_state.c_str(), before.max_robot_violation, after.end_state.c_str(),
                 after.max_robot_violation, after.max_object_violation, after.time);

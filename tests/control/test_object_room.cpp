@@ -13,6 +13,8 @@
 #include "control/controller_factory.hpp"
 #include "control/target_point.hpp"
 #include "core/angles.hpp"
+#include "narrow_sine_trial.hpp"
+#include "unit_sine_path.hpp"
 
 using namespace cp;
 using namespace cp::control;
@@ -20,14 +22,7 @@ using namespace cp::control;
 namespace {
 constexpr double kRR = 0.23;
 
-Path sinePath() {
-  std::vector<Vec2> pts;
-  for (int i = 0; i <= 200; ++i) {
-    const double x = 2.0 * kPi * i / 200.0;
-    pts.emplace_back(x, std::sin(x));
-  }
-  return Path(pts).resampled(0.05);
-}
+Path sinePath() { return cp::control_test::unitSinePath(); }
 
 /// How far (m) the object's disc, moved along the segment O-T, gets past the
 /// corridor's edge at worst (<= 0: inside), sampled every centimetre.
@@ -127,13 +122,7 @@ struct Tally {
 Tally runLarge(const char* label, const SkillParams& p) {
   Tally t;
   for (const auto& obj : largeObjects()) {
-    auto ctrl = makeController("ours", p);
-    cp::checkworld::TrialSpec spec;
-    spec.path = cp::checkworld::sinePath();
-    spec.width = 1.0;
-    spec.object = obj;
-    spec.seed = 42;
-    const auto r = cp::checkworld::runTrial(*ctrl, spec);
+    const auto r = cp::control_test::narrowSineTrial(obj, p);
     std::printf("[measured] %s, sine w = 1.0, %-16s %s, object %.3f m, robot %.3f m past the edge, %.0f s\n", label,
                 obj.name.c_str(), r.end_state.c_str(), r.max_object_violation, r.max_robot_violation, r.time);
     t.delivered += r.delivered;

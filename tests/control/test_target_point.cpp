@@ -10,6 +10,7 @@
 #include "control/target_point.hpp"
 #include "core/angles.hpp"
 #include "core/errors.hpp"
+#include "unit_sine_path.hpp"
 
 using namespace cp;
 using namespace cp::control;
@@ -17,14 +18,7 @@ using namespace cp::control;
 namespace {
 constexpr double kRR = 0.23, kRO = 0.10;
 
-Path sinePath() {
-  std::vector<Vec2> pts;
-  for (int i = 0; i <= 200; ++i) {
-    const double x = 2.0 * kPi * i / 200.0;
-    pts.emplace_back(x, std::sin(x));
-  }
-  return Path(pts).resampled(0.05);
-}
+Path sinePath() { return cp::control_test::unitSinePath(); }
 
 /// Objects on the path (and slightly off it) at every 0.25 m of arc length.
 std::vector<Vec2> objectsAlong(const Path& path, double offset) {

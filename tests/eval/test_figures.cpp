@@ -17,6 +17,33 @@ namespace fs = std::filesystem;
 
 using eval_test::fakeResult;
 
+namespace {
+
+/// `ours` on the sine at `widths` with one object of data/objects.yaml, one
+/// trial each, 15 simulated seconds (the figures, not the deliveries, are
+/// under test), and every figure of it written into a fresh temp/<dir>.
+fs::path figuresOfASineSweep(const std::string& object, const std::vector<double>& widths, const std::string& dir) {
+  const auto objects = sim::loadObjectSet(std::string(CP_SOURCE_DIR) + "/data/objects.yaml");
+  ProtocolOptions proto;
+  proto.controllers = {"ours"};
+  proto.paths = {"sine"};
+  proto.widths = widths;
+  proto.objects = {object};
+  proto.trials = 1;
+  const auto specs = expandTrials(proto, {object});
+  TrialConfig cfg;
+  cfg.time_limit = 15.0;
+  std::vector<TrialResult> results;
+  for (const auto& s : specs) results.push_back(runTrial(s, sim::findObject(objects, s.object), cfg));
+  const fs::path out = fs::temp_directory_path() / dir;
+  fs::remove_all(out);
+  fs::create_directories(out);
+  writeEvalFigures(specs, results, objects, cfg, out);
+  return out;
+}
+
+}  // namespace
+
 TEST(EvalFigures, SuccessTableCountsOneControllersCellsWithThePapersRates) {
   const std::vector<TrialResult> rs = {
       fakeResult("ours", "sine", 1.6, true, false), fakeResult("ours", "sine", 1.6, true, true),
@@ -34,22 +61,7 @@ TEST(EvalFigures, SuccessTableCountsOneControllersCellsWithThePapersRates) {
 }
 
 TEST(EvalFigures, WritesEveryFigureOfASmallEvaluation) {
-  const auto objects = sim::loadObjectSet(std::string(CP_SOURCE_DIR) + "/data/objects.yaml");
-  ProtocolOptions proto;
-  proto.controllers = {"ours"};
-  proto.paths = {"sine"};
-  proto.widths = {1.8, 1.0};
-  proto.objects = {"large_box"};
-  proto.trials = 1;
-  const auto specs = expandTrials(proto, {"large_box"});
-  TrialConfig cfg;
-  cfg.time_limit = 15.0;  // simulated seconds: the figures, not the deliveries, are under test
-  std::vector<TrialResult> results;
-  for (const auto& s : specs) results.push_back(runTrial(s, sim::findObject(objects, s.object), cfg));
-  const fs::path out = fs::temp_directory_path() / "cp_eval_figures_test";
-  fs::remove_all(out);
-  fs::create_directories(out);
-  writeEvalFigures(specs, results, objects, cfg, out);
+  const fs::path out = figuresOfASineSweep("large_box", {1.8, 1.0}, "cp_eval_figures_test");
   for (const std::string stem : {"table1_ours", "efficiency", "trajectories_sine", "fig6_sine", "fig8_corridor_widths", "activation",
                                  "signals", "compensation"})
     for (const std::string ext : {".png", ".svg"}) {
@@ -70,22 +82,7 @@ TEST(EvalFigures, AnAnisotropicObjectGetsWhatTheSkillLearnedOfIt) {
   // The wheeled toy rolls along its length (easy_axis_ratio 0.08): `ours`
   // learns its axis from the pushed steps, written per tick to the trace
   // and drawn against the simulator's true axis.
-  const auto objects = sim::loadObjectSet(std::string(CP_SOURCE_DIR) + "/data/objects.yaml");
-  ProtocolOptions proto;
-  proto.controllers = {"ours"};
-  proto.paths = {"sine"};
-  proto.widths = {1.4};
-  proto.objects = {"wheeled_toy"};
-  proto.trials = 1;
-  const auto specs = expandTrials(proto, {"wheeled_toy"});
-  TrialConfig cfg;
-  cfg.time_limit = 15.0;
-  std::vector<TrialResult> results;
-  for (const auto& s : specs) results.push_back(runTrial(s, sim::findObject(objects, s.object), cfg));
-  const fs::path out = fs::temp_directory_path() / "cp_eval_figures_learned_test";
-  fs::remove_all(out);
-  fs::create_directories(out);
-  writeEvalFigures(specs, results, objects, cfg, out);
+  const fs::path out = figuresOfASineSweep("wheeled_toy", {1.4}, "cp_eval_figures_learned_test");
   for (const std::string ext : {".png", ".svg"}) EXPECT_TRUE(fs::exists(out / ("learned_response" + ext))) << ext;
   // The trace's learned columns: the verdict (last column) on most ticks of
   // the push, from the first pushed steps on.
