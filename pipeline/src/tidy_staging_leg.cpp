@@ -5,15 +5,12 @@
 #include <vector>
 
 #include "core/angles.hpp"
+#include "core/geometry.hpp"
 #include "pipeline/tidy_drive.hpp"
 
 namespace cp::pipeline {
 
 namespace {
-
-Vec2 rotated(const Vec2& u, double a) {
-  return {std::cos(a) * u.x() - std::sin(a) * u.y(), std::sin(a) * u.x() + std::cos(a) * u.y()};
-}
 
 bool inside(const planning::ClearanceField& field, const Vec2& p) {
   int cx = 0, cy = 0;
@@ -41,7 +38,7 @@ std::optional<planning::PlanResult> stagingLeg(const planning::ClearanceField& f
   for (int k = 0; k * p.step <= kPi; ++k)
     for (const double side : {1.0, -1.0}) {
       if (k == 0 && side < 0.0) continue;
-      const Vec2 d = rotated(u, side * k * p.step);
+      const Vec2 d = Pose2{0.0, 0.0, side * k * p.step}.rotateToWorld(u);
       const Vec2 end = at + p.length * d;
       if (!inside(field, end) || field.clearance(end) < need + p.gained) continue;
       // Only straight behind: the skill pushes the leg's line from there.
