@@ -1,5 +1,6 @@
 // `replay` and the recorded odometry. A short simulated push is recorded
-// once; each test writes its own odometry.csv from the recorded one and
+// once (shared by the suite's processes, shared_run.hpp); each test writes
+// its own odometry.csv from the recorded one and
 // replays the recording with it (--odometry). A malformed file (unsorted,
 // a stamp twice, NaN or inf, a cell that is not a number, too few columns,
 // no header, the header alone, empty) is refused before any frame, exit 2,
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "process.hpp"
+#include "shared_run.hpp"
 
 using namespace cp::test;
 
@@ -28,13 +30,14 @@ class ReplayOdometry : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     // Each test of the suite is a process of its own, and ctest runs two at
-    // once: each records into a folder of its own.
+    // once: each writes its files into a folder of its own, and all replay
+    // the one recording (shared_run.hpp).
     dir_ = tempDir("replay_odometry_" + std::to_string(::getpid()));
-    const auto sim = run({"sim", "--config", scene("short_scene.yaml"), "--record", "--out", dir_ + "/sim",
-                          "--headless", "--no-video"},
-                         dir_ + "/sim.log");
-    ASSERT_EQ(sim.code, 0) << sim.output;
-    std::istringstream in(readFile(dir_ + "/sim/odometry.csv"));
+    const SharedRun sim = sharedRun(
+        "replay_odometry_sim", {"sim", "--config", scene("short_scene.yaml"), "--record", "--headless", "--no-video"});
+    ASSERT_EQ(sim.result.code, 0) << sim.result.output;
+    recording_ = sim.dir;
+    std::istringstream in(readFile(recording_ + "/odometry.csv"));
     for (std::string line; std::getline(in, line);) lines_.push_back(line);
   }
 
@@ -44,7 +47,7 @@ class ReplayOdometry : public ::testing::Test {
     std::ofstream out(file);
     for (const std::string& l : lines) out << l << "\n";
     out.close();
-    return run({"replay", "--config", scene("short_scene.yaml"), "--video", dir_ + "/sim/camera.mkv", "--odometry",
+    return run({"replay", "--config", scene("short_scene.yaml"), "--video", recording_ + "/camera.mkv", "--odometry",
                 file, "--no-video", "--out", dir_ + "/" + name},
                dir_ + "/" + name + ".log");
   }
@@ -68,10 +71,12 @@ class ReplayOdometry : public ::testing::Test {
   }
 
   static std::string dir_;
+  static std::string recording_;  ///< the simulated push's recording, shared by the suite's processes
   static std::vector<std::string> lines_;  ///< the recorded odometry.csv, header first
 };
 
 std::string ReplayOdometry::dir_;
+std::string ReplayOdometry::recording_;
 std::vector<std::string> ReplayOdometry::lines_;
 
 void expectRefused(const RunResult& r, const std::string& where, const std::string& why) {
@@ -148,15 +153,15 @@ TEST_F(ReplayOdometry, ALiveRecordingOfARobotWithoutOdometryReplaysWithoutIt) {
   const std::string rec = dir_ + "/no_odometry_recording";
   fs::create_directories(rec);
   for (const char* f : {"camera.mkv", "camera.mkv.timestamps"})
-    fs::copy_file(dir_ + "/sim/" + f, rec + "/" + f, fs::copy_options::overwrite_existing);
-  std::string yaml = readFile(dir_ + "/sim/recording.yaml");
+    fs::copy_file(recording_ + "/" + f, rec + "/" + f, fs::copy_options::overwrite_existing);
+  std::string yaml = readFile(recording_ + "/recording.yaml");
   const std::size_t clock = yaml.find("clock: odometry");
   ASSERT_NE(clock, std::string::npos) << yaml;
   yaml.replace(clock, 15, "clock: camera");
   std::ofstream(rec + "/recording.yaml") << yaml;
   std::ofstream(rec + "/odometry.csv") << lines_[0] << "\n";
   const auto r = run({"replay", "--config", scene("short_scene.yaml"), "--video", rec, "--background",
-                      dir_ + "/sim/background.png", "--no-video", "--out", dir_ + "/no_odometry"},
+                      recording_ + "/background.png", "--no-video", "--out", dir_ + "/no_odometry"},
                      dir_ + "/no_odometry.log");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("holds no sample (the recorded robot sent no odometry)"), std::string::npos) << r.output;
