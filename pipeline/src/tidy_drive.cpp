@@ -9,6 +9,7 @@
 #include "pipeline/mover_replan.hpp"
 #include "pipeline/robot_backout.hpp"
 #include "pipeline/robot_travel.hpp"
+#include "planning/clearance_field.hpp"
 #include "planning/errors.hpp"
 #include "planning/planner.hpp"
 #include "robot_io/stop_guard.hpp"
@@ -82,6 +83,23 @@ std::vector<Vec2> stagingPoints(const Vec2& at, const Vec2& ahead, double r_o, d
 
 namespace {
 
+// The robot stands at one of the staging points already (within
+// kAtStaging of one where its disc fits): no travel, the push's approach
+// starts from there. A robot merely near the object travels too: the last
+// push or a back-out leaves it beside the box, often on its far side by a
+// wall or the divider's end, and the skill's approach round the box from
+// there was held by the collision monitor's range stop until the push's
+// timeout (box-delivery divider seed 1: a staging leg "timeout (0.80 m
+// from its end)", the robot 3 cm from the divider's corner for 300 s).
+constexpr double kAtStaging = 0.3;  // m
+
+bool atStaging(const OccupancyGrid& map, const Vec2& robot, const std::vector<Vec2>& staging, double r_r) {
+  const planning::ClearanceField field(map);
+  for (const Vec2& s : staging)
+    if ((robot - s).norm() <= kAtStaging && field.clearance(s) >= r_r) return true;
+  return false;
+}
+
 // The robot's way to the first staging point it can reach: planned with
 // kTravelMargin of room round its disc where there is that much (the travel
 // steers at a point 0.3 m ahead on the path and cut a column's corner
@@ -124,7 +142,7 @@ void driveToObject(TidyContext& c, StateSource& source, robot_io::Driver& driver
   // A travel that ran into something (the bumper) backs out and goes again, once.
   for (int go = 0; go < 2; ++go) {
     const Vec2 robot = c.world.robotPose().position();
-    if ((robot - at).norm() < r_o + r_r + 0.5) return;
+    if (atStaging(map, robot, staging, r_r)) return;
     try {
       planning::Planner planner(map, c.scene.planner);
       const Path way = wayToStaging(planner, robot, staging, r_r);

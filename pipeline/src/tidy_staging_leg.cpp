@@ -34,13 +34,12 @@ std::optional<planning::PlanResult> stagingLeg(const planning::ClearanceField& f
                                                const StagingLegParams& p) {
   const Vec2 u = (ahead - at).normalized();
   const double c0 = field.clearance(at);
-  const int n = static_cast<int>(std::ceil(p.length / kSample));
+  const int n_least = static_cast<int>(std::ceil(p.length / kSample));
+  const int n_most = std::max(n_least, static_cast<int>(std::ceil(p.most / kSample)));
   for (int k = 0; k * p.step <= kPi; ++k)
     for (const double side : {1.0, -1.0}) {
       if (k == 0 && side < 0.0) continue;
       const Vec2 d = Pose2{0.0, 0.0, side * k * p.step}.rotateToWorld(u);
-      const Vec2 end = at + p.length * d;
-      if (!inside(field, end) || field.clearance(end) < need + p.gained) continue;
       // Only straight behind: the skill pushes the leg's line from there.
       bool fits = false;
       for (const double gap : {0.15, 0.08, 0.03}) {
@@ -48,22 +47,30 @@ std::optional<planning::PlanResult> stagingLeg(const planning::ClearanceField& f
         fits = fits || (inside(field, s) && field.clearance(s) >= r_r + p.robot_room);
       }
       if (!fits) continue;
-      planning::PlanResult leg;
-      std::vector<Vec2> pts;
-      bool clear = true;
-      for (int j = 0; j <= n && clear; ++j) {
-        const Vec2 q = at + (p.length * j / n) * d;
-        clear = field.clearance(q) >= std::min(c0, need) - 1e-3;  // never closer to anything than it lies now
+      // Along d, never closer to anything than it lies now, to the first
+      // point at least `length` out that has the room: a box flush along a
+      // face leaves it at a shallow angle (the robot fits behind it only
+      // there), which gains the room over a longer leg.
+      std::vector<Vec2> pts{at};
+      int end = -1;
+      for (int j = 1; j <= n_most; ++j) {
+        const Vec2 q = at + (kSample * j) * d;
+        if (!inside(field, q) || field.clearance(q) < std::min(c0, need) - 1e-3) break;
         pts.push_back(q);
+        if (j >= n_least && field.clearance(q) >= need + p.gained) {
+          end = j;
+          break;
+        }
       }
-      if (!clear) continue;
+      if (end < 0) continue;
+      planning::PlanResult leg;
       leg.path = Path(pts);
       // The corridor must hold the disc: where the object lies closer than
       // that, its true reach is the static watch's to judge.
       for (const Vec2& q : leg.path.points()) leg.clearance.push_back(std::max(need, field.clearance(q)));
       leg.min_clearance = *std::min_element(leg.clearance.begin(), leg.clearance.end());
       leg.planned_clearance = leg.min_clearance;
-      leg.reference_length = p.length;
+      leg.reference_length = leg.path.length();
       leg.object_radius = r_o;
       leg.algorithm = leg.source = "staging leg";
       return leg;

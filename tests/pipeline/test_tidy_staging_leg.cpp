@@ -98,3 +98,37 @@ TEST(TidyStagingLeg, ABoxFifteenCentimetresFromAWallIsDelivered) {
   EXPECT_EQ(r.delivered, 1) << r.objects[0].reason;
   EXPECT_EQ(r.static_violations, 0);
 }
+
+TEST(TidyStagingLeg, ABoxFlushAlongAFaceLeavesItOnALongerShallowLeg) {
+  // 0.28 m below the divider's lower face (y = 2.25), far from its end, its
+  // way west along it: the robot fits behind it only for a direction a few
+  // degrees off the face, which gains the room over more than 0.8 m (no
+  // 0.8 m leg had it: "start too close", given up).
+  const BoxDeliveryRoom bench = oneBox(Vec2(5.0, 1.97), Pose2{7.0, 1.0, 0.0});
+  const planning::ClearanceField field(bench.room.map);
+  const double r_o = bench.room.objects[0].radius(), need = r_o + 0.01;
+  const Vec2 at = bench.room.objects[0].start.position();
+  ASSERT_LT(field.clearance(at), need);
+  const StagingLegParams p;
+  const std::optional<planning::PlanResult> leg = stagingLeg(field, at, Vec2(2.0, 1.97), r_o, kRobotRadius, need, p);
+  ASSERT_TRUE(leg.has_value());
+  EXPECT_GT(leg->path.length(), p.length + 0.1);
+  EXPECT_LE(leg->path.length(), p.most + 1e-6);
+  EXPECT_GE(field.clearance(leg->path.back()), need + p.gained);
+  EXPECT_LT(leg->path.back().x(), at.x());  // along the face, the way it was going
+  for (std::size_t k = 0; k < leg->path.size(); ++k)
+    EXPECT_GE(field.clearance(leg->path[k]), field.clearance(at) - 1e-3) << k;
+  const Vec2 d = (leg->path.back() - at).normalized();
+  EXPECT_GE(field.clearance(at - (r_o + kRobotRadius + 0.03) * d), kRobotRadius);
+}
+
+TEST(TidyStagingLeg, ARobotBesideTheBoxOnItsFarSideTravelsRoundToStageIt) {
+  // The box by the divider's corner (0.29 m left of its end, just above
+  // its top face), the robot 0.6 m below it, 3 cm off the corner: it must
+  // go round to stand behind the box. Without the travel (the robot was
+  // within 0.5 m of the box's disc) the skill's approach from there was
+  // held by the range stop until the push's timeout.
+  const TidyResult r = tidyOne("staging_far_side", oneBox(Vec2(1.71, 2.82), Pose2{1.74, 2.20, 2.5}));
+  EXPECT_EQ(r.delivered, 1) << r.objects[0].reason;
+  EXPECT_EQ(r.static_violations, 0);
+}

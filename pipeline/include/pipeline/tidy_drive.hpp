@@ -1,8 +1,11 @@
 #pragma once
 // The robot's drive to the next object of a tidy run, before its push: a
 // robot the last push left wedged backs out first (robot_backout.hpp), then
-// one farther than 0.5 m from the object drives to a staging point 0.15 m
-// behind it (robot_travel.hpp) on a path planned for its disc (with 5 cm
+// one not already at a staging point (within 0.3 m of one) drives to a
+// staging point 0.15 m behind it (robot_travel.hpp), however near the
+// object it stands (a robot beside the box on its far side, by the
+// divider's corner, was held by the range stop on the skill's approach
+// round it until the push's timeout) on a path planned for its disc (with 5 cm
 // of room where there is) around the walls and every object. A box near a
 // wall or a column has its staging point in it: then closer behind it
 // (0.08, 0.03 m) or off its line by up to 0.6 rad, the first the robot can

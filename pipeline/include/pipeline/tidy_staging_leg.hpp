@@ -8,7 +8,10 @@
 // 5 pushes that timed out 6-9 m from the goal, the robot never behind the
 // box). A staging leg first pushes the box straight, along the obstacle
 // and out from it, in the direction nearest the path's own from which the
-// robot fits behind it, to where it has room; the push is then planned
+// robot fits behind it, to where it has room (0.8 m, or up to 2.4 m for a
+// box flush along a face: the robot fits behind it only a few degrees off
+// the face, so the room comes slowly; divider seed 5 lost a box 0.28 m
+// below the divider's face for want of it); the push is then planned
 // from there as every leg's next one is.
 #include <optional>
 
@@ -19,8 +22,9 @@
 namespace cp::pipeline {
 
 struct StagingLegParams {
-  double length = 0.8;       ///< m: the leg's straight push
-  double step = 0.087;       ///< rad between the directions tried (5 degrees), nearest the path's first
+  double length = 0.8;       ///< m: the leg's shortest straight push
+  double most = 2.4;         ///< m: its longest (a shallow leg off a face gains its room slowly)
+  double step = 0.0436;      ///< rad between the directions tried (2.5 degrees), nearest the path's first
   double robot_room = 0.01;  ///< m the robot's disc keeps from everything at its staging point
   double gained = 0.05;      ///< m the leg's end must have beyond what the bare object needs
 };
@@ -32,11 +36,11 @@ bool robotFitsBehind(const planning::ClearanceField& field, const Vec2& at, cons
                      double r_r, double room);
 
 /// The staging leg of an object lying at `at` whose push should head
-/// towards `ahead`: the straight path `at` -> `at + length * d` for the
+/// towards `ahead`: the straight path `at` -> `at + l * d` for the
 /// direction d nearest (ahead - at) from which the robot fits behind it,
 /// along which the object's disc never comes closer to anything than it
-/// is at `at` and at whose end it has `need + gained` of room (`need`: the
-/// planner's, radius plus margin). Its clearances are `field`'s, at least
+/// is at `at`, ending at the first l from `length` to `most` where it has
+/// `need + gained` of room (`need`: the planner's, radius plus margin). Its clearances are `field`'s, at least
 /// `need` (a corridor holds the disc). nullopt
 /// when no direction has that.
 std::optional<planning::PlanResult> stagingLeg(const planning::ClearanceField& field, const Vec2& at,
