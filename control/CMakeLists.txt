@@ -13,6 +13,7 @@ add_library(control
   src/push_controller.cpp
   src/skill_watchdog.cpp
   src/stall_latch.cpp
+  src/start_room.cpp
   src/reactive_controller.cpp
   src/authors_law.cpp
   src/authors_target.cpp

@@ -81,6 +81,7 @@ void ReactivePushController::reset(const Corridor& corridor, const Vec2& goal) {
   t_best_remaining_ = 0.0;
   t_last_ = 0.0;
   room_latch_ = StallLatch(p_.stall_room_time, kStallProgress);
+  start_room_.reset();
   steer_ = ref_steer_ = 0.0;
   slip_ = 0.0;
   ObjectResponseConfig rc;
@@ -300,6 +301,8 @@ ReactivePushController::RobotMargin ReactivePushController::robotMargin(const Ve
   // the base's acceleration limit carry the robot a little past where it is stopped.
   constexpr double kReserve = 0.02;
   m.margin = half + room - corridor_.robotRadius() - pr.distance - kReserve;
+  m.excess = pr.distance + corridor_.robotRadius() - half;
+  m.room = room;
   m.valid = true;
   return m;
 }
@@ -432,7 +435,12 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
   speed = goalSlowdownSpeed(speed, (o - goal_).norm(), p_.goal_slowdown_distance, p_.goal_slowdown_min_speed);
 
   // The robot's place in the corridor, for the [ours] corridor guard.
-  const RobotMargin margin = p_.corridor_guard > 0.0 ? robotMargin(r, tp.s_object) : RobotMargin{};
+  RobotMargin margin = p_.corridor_guard > 0.0 ? robotMargin(r, tp.s_object) : RobotMargin{};
+  // [ours] corridor_start_room: a robot put outside the corridor (behind the
+  // path's round start) may stay as far out as it was put until it is first
+  // inside, so it reaches the pushing pose behind the object (start_room.hpp).
+  if (margin.valid && p_.corridor_start_room)
+    margin.margin += std::max(0.0, start_room_.update(margin.excess) - margin.room);
 
   Vec2 v_o = Vec2::Zero();
   double psi = 0.0;

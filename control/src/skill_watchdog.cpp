@@ -1,6 +1,7 @@
 #include "control/skill_watchdog.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace cp::control {
 
@@ -26,8 +27,24 @@ WatchVerdict SkillWatchdog::admit(const SkillInput& in, const Vec2& goal, const 
     return verdict(K::Hold, in.object_visible ? "invalid input: object position is not finite" : "object not visible");
   }
   t_last_seen_ = in.t;
-  if ((in.object - goal).norm() <= p.goal_tolerance - p.done_margin) return verdict(K::Done, "delivered");
+  const double d_goal = (in.object - goal).norm();
+  if (d_goal <= p.goal_tolerance - p.done_margin) return verdict(K::Done, "delivered");
+  if (nearGoalStalled(in.t, d_goal, p.goal_tolerance, p.done_stall_time, best_goal_, t_best_goal_))
+    return verdict(K::Done, "delivered");
   return {};
+}
+
+bool nearGoalStalled(double t, double d_goal, double tolerance, double stall_time, double& best, double& t_best) {
+  if (!(stall_time > 0.0) || !(d_goal <= tolerance)) {
+    best = std::numeric_limits<double>::infinity();  // outside: the clock starts again on coming in
+    return false;
+  }
+  if (d_goal < best - kDoneStallProgress || !std::isfinite(best)) {
+    best = d_goal;
+    t_best = t;
+    return false;
+  }
+  return t - t_best > stall_time;
 }
 
 WatchVerdict SkillWatchdog::progress(double t, double remaining, const SkillParams& p) {

@@ -88,15 +88,19 @@ TEST(StallLatch, HeldTimeDoesNotCountAndZeroTimeNeverCloses) {
 // in 2 more of the 5 objects; with corridor_guard_room 0 and stall_room_time
 // 10 s it stays inside in all five.
 
+// (corridor_start_room and done_stall_time off in both, as when this was
+// measured: with the start room the offset-mass box is delivered inside
+// even with the whole room, 0.105 m inside.)
 TEST(GuardRoomClosedLoop, TheRobotStaysInsideTheNarrowSine) {
   SkillParams old_room;
   old_room.corridor_guard_room = 1.0;
   old_room.stall_room_time = 0.0;
-  old_room.explicit_keys = {"corridor_guard_room", "stall_room_time"};
-  SkillParams inside;
+  old_room.corridor_start_room = false;
+  old_room.done_stall_time = 0.0;
+  old_room.explicit_keys = {"corridor_guard_room", "stall_room_time", "corridor_start_room", "done_stall_time"};
+  SkillParams inside = old_room;
   inside.corridor_guard_room = 0.0;
   inside.stall_room_time = 10.0;
-  inside.explicit_keys = {"corridor_guard_room", "stall_room_time"};
   int old_ok = 0, new_ok = 0, new_delivered = 0;
   for (const auto& obj : cp::checkworld::standardObjects()) {
     const auto before = cp::control_test::narrowSineTrial(obj, old_room);

@@ -76,6 +76,8 @@ struct SkillParams {
   double corridor_guard{};
   double corridor_guard_room{};
   double corridor_guard_min_angle{};
+  bool corridor_start_room{};
+  double done_stall_time{};
   bool orbit_flip{};
   double stall_flip_time{};
   double stall_fit_time{};

@@ -12,6 +12,7 @@
 #include "control/rail_steer.hpp"
 #include "control/skill_watchdog.hpp"
 #include "control/stall_latch.hpp"
+#include "control/start_room.hpp"
 #include "control/target_point.hpp"
 
 namespace cp::control {
@@ -73,6 +74,8 @@ class ReactivePushController : public PushController {
     bool valid = false;
     double margin = 0.0;
     Vec2 n_out = Vec2::Zero();
+    double excess = 0.0;  ///< m: how far the robot's disc lies past the edge (<= 0: inside)
+    double room = 0.0;    ///< m: the room past the edge the margin already gives (guardRoom)
   };
   RobotMargin robotMargin(const Vec2& robot, double s_object) const;
   Vec2 guardCorridor(Vec2 v_world, const RobotMargin& m, double speed) const;
@@ -110,6 +113,7 @@ class ReactivePushController : public PushController {
   double t_best_remaining_ = 0.0; // [ours] s, when it was reached (moved on by the time held)
   double t_last_ = 0.0;           // [ours] s, the last tick's time
   StallLatch room_latch_;         // [ours] stuck stall_room_time: the guard's room past the edge granted
+  StartRoom start_room_;          // [ours] the room the robot keeps from where it was put (corridor_start_room)
   double steer_ = 0.0;            // [ours] rad: the push line's rotation off O->T (push_steer_gain)
   double ref_steer_ = 0.0;        // [ours] that rotation when the current gamma measurement began
   double slip_ = 0.0;             // [ours] rad: the last measured motion against the robot's push direction
