@@ -69,7 +69,7 @@ void writeTidyOutputs(const TidyResult& r, const std::filesystem::path& dir) {
   std::ostringstream csv;
   csv.precision(6);
   csv << "name,tag,delivered,order,delivered_at_s,attempts,push_time_s,path_m,mass_kg,goal_x,goal_y,final_x,"
-         "final_y,corridor_violated,static_violations,static_violations_circle,reason\n";
+         "final_y,corridor_violated,static_violations,static_violations_circle,shoved_in,reason\n";
   for (const ObjectOutcome& o : r.objects) {
     std::string reason = o.reason;
     for (char& c : reason)
@@ -78,7 +78,8 @@ void writeTidyOutputs(const TidyResult& r, const std::filesystem::path& dir) {
         << (o.delivered ? std::to_string(o.delivered_at_s) : std::string("")) << ',' << o.attempts << ','
         << o.push_time_s << ',' << o.path_m << ',' << o.mass_kg << ',' << o.goal.x() << ',' << o.goal.y() << ','
         << o.final_position.x() << ',' << o.final_position.y() << ',' << (o.corridor_violated ? 1 : 0) << ','
-        << o.static_violations << ',' << o.static_violations_circle << ',' << reason << '\n';
+        << o.static_violations << ',' << o.static_violations_circle << ',' << (o.shoved_in ? 1 : 0) << ',' << reason
+        << '\n';
   }
   writeFileAtomically(dir / "tidy.csv", csv.str());
 }

@@ -5,7 +5,10 @@
 // its own is made, and the run ends with every object delivered (exit 0).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <sstream>
+#include <string>
 #include <memory>
 #include <vector>
 
@@ -96,4 +99,25 @@ receptacle: {rectangle: [2.42, 0.3, 5.0, 2.35], takes_away: true}
   EXPECT_EQ(j["objects_delivered"], 2);
   EXPECT_EQ(j["objects"][1]["shoved_in"], true);
   EXPECT_EQ(j["objects"][0]["shoved_in"], false);
+  // tidy.csv says the same in its shoved_in column (the one before reason).
+  std::ifstream csv(dir + "/out/tidy.csv");
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(csv, line);) {
+    std::vector<std::string> cells;
+    std::stringstream cellsOf(line);
+    for (std::string cell; std::getline(cellsOf, cell, ',');) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.push_back("");  // an empty reason
+    rows.push_back(cells);
+  }
+  ASSERT_EQ(rows.size(), 3u);  // header + one row per object
+  const auto& header = rows[0];
+  const auto column = std::find(header.begin(), header.end(), "shoved_in");
+  ASSERT_NE(column, header.end()) << "tidy.csv has no shoved_in column";
+  const auto at = static_cast<std::size_t>(column - header.begin());
+  ASSERT_EQ(rows[1].size(), header.size());
+  ASSERT_EQ(rows[2].size(), header.size());
+  EXPECT_EQ(rows[1][0], "first");
+  EXPECT_EQ(rows[1][at], "0");
+  EXPECT_EQ(rows[2][0], "nudged");
+  EXPECT_EQ(rows[2][at], "1");
 }
