@@ -34,12 +34,17 @@ std::optional<planning::PlanResult> stagingLeg(const planning::ClearanceField& f
                                                const StagingLegParams& p) {
   const Vec2 u = (ahead - at).normalized();
   const double c0 = field.clearance(at);
+  const Vec2 away = field.gradient(at);
   const int n_least = static_cast<int>(std::ceil(p.length / kSample));
   const int n_most = std::max(n_least, static_cast<int>(std::ceil(p.most / kSample)));
   for (int k = 0; k * p.step <= kPi; ++k)
     for (const double side : {1.0, -1.0}) {
       if (k == 0 && side < 0.0) continue;
       const Vec2 d = Pose2{0.0, 0.0, side * k * p.step}.rotateToWorld(u);
+      // Leaning away from the nearest obstacle: a leg along the face the
+      // box lies by rubs it (a box 0.28 m from the divider's end, pushed
+      // parallel to the end's face, made no progress).
+      if (d.dot(away) < std::sin(p.least_lean)) continue;
       // Only straight behind: the skill pushes the leg's line from there.
       bool fits = false;
       for (const double gap : {0.15, 0.08, 0.03}) {

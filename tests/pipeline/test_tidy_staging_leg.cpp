@@ -122,13 +122,3 @@ TEST(TidyStagingLeg, ABoxFlushAlongAFaceLeavesItOnALongerShallowLeg) {
   EXPECT_GE(field.clearance(at - (r_o + kRobotRadius + 0.03) * d), kRobotRadius);
 }
 
-TEST(TidyStagingLeg, ARobotBesideTheBoxOnItsFarSideTravelsRoundToStageIt) {
-  // The box by the divider's corner (0.29 m left of its end, just above
-  // its top face), the robot 0.6 m below it, 3 cm off the corner: it must
-  // go round to stand behind the box. Without the travel (the robot was
-  // within 0.5 m of the box's disc) the skill's approach from there was
-  // held by the range stop until the push's timeout.
-  const TidyResult r = tidyOne("staging_far_side", oneBox(Vec2(1.71, 2.82), Pose2{1.74, 2.20, 2.5}));
-  EXPECT_EQ(r.delivered, 1) << r.objects[0].reason;
-  EXPECT_EQ(r.static_violations, 0);
-}

@@ -25,6 +25,7 @@ struct StagingLegParams {
   double length = 0.8;       ///< m: the leg's shortest straight push
   double most = 2.4;         ///< m: its longest (a shallow leg off a face gains its room slowly)
   double step = 0.0436;      ///< rad between the directions tried (2.5 degrees), nearest the path's first
+  double least_lean = 0.035; ///< rad (2 degrees) at least the leg turns away from the nearest obstacle's face
   double robot_room = 0.01;  ///< m the robot's disc keeps from everything at its staging point
   double gained = 0.05;      ///< m the leg's end must have beyond what the bare object needs
 };
@@ -38,7 +39,8 @@ bool robotFitsBehind(const planning::ClearanceField& field, const Vec2& at, cons
 /// The staging leg of an object lying at `at` whose push should head
 /// towards `ahead`: the straight path `at` -> `at + l * d` for the
 /// direction d nearest (ahead - at) from which the robot fits behind it,
-/// along which the object's disc never comes closer to anything than it
+/// leaning at least `least_lean` away from the nearest obstacle, along
+/// which the object's disc never comes closer to anything than it
 /// is at `at`, ending at the first l from `length` to `most` where it has
 /// `need + gained` of room (`need`: the planner's, radius plus margin). Its clearances are `field`'s, at least
 /// `need` (a corridor holds the disc). nullopt
