@@ -4,6 +4,7 @@
 #include "core/errors.hpp"
 #include "pipeline/live_push.hpp"
 #include "pipeline/tidy_live_run.hpp"
+#include "pipeline/tidy_replay.hpp"
 
 namespace cp::app {
 namespace {
@@ -45,18 +46,20 @@ Registration run_reg{"run", [](CLI::App& parent) -> Runner {
     }
     if (!o->robot_url.empty()) scene.robot.driver = "robotino_rest", scene.robot.rest.url = o->robot_url;
     if (!o->camera.empty()) scene.cameras.front().source = o->camera;
+    std::optional<pipeline::RecordCodec> record;
+    if (!o->no_record) record = pipeline::parseRecordCodec(o->record, "--record");
     if (!scene.objects.empty()) {
-      // A room: every object delivered one after another (no recording).
+      // A room: every object delivered one after another, the whole run recorded.
       pipeline::LiveTidyOptions tidy;
       tidy.tidy.run = o->run.run;
       tidy.tidy.run.headless = o->common.headless;
       tidy.wait_timeout = o->run.wait_timeout;
+      tidy.record = record;
       return pipeline::runLiveTidy(scene, tidy, out);
     }
     pipeline::LiveRunOptions run = o->run;
     run.run.headless = o->common.headless;
-    if (o->no_record) run.record.reset();
-    else run.record = pipeline::parseRecordCodec(o->record, "--record");
+    run.record = record;
     return pipeline::runLivePush(scene, run, out);
   };
 }};
@@ -88,10 +91,16 @@ Registration replay_reg{"replay", [](CLI::App& parent) -> Runner {
       throw InputError("--video: " + o->replay.video.string() + ": no such file");
     const auto out = prepareOutput(o->common, "replay");
     pipeline::Scene scene = pipeline::loadScene(o->common.config);
+    if (!o->goal.empty() && !scene.objects.empty())
+      throw InputError("--goal: " + o->common.config +
+                       " is a room (objects:): each object has its goal or the receptacle");
     if (!o->goal.empty()) {
       scene.goal = Vec2(o->goal[0], o->goal[1]);
       pipeline::requireGoalOnMap(*scene.goal, scene.map, "--goal");
     }
+    // A room's recording (`run` on a scene with objects:): its perception
+    // only, the pushes not replayed (tidy_replay.hpp says why).
+    if (!scene.objects.empty()) return pipeline::runRoomReplay(scene, o->replay, out);
     pipeline::ReplayOptions replay = o->replay;
     replay.run.headless = o->common.headless;
     replay.run.overlay_video = !o->no_video;

@@ -111,6 +111,11 @@ void Recorder::recordFrame(std::size_t camera, const cv::Mat& frame, double stam
 
 void Recorder::recordOdometry(double stamp, const std::array<double, 7>& o) {
   if (!recording_) return;
+  // odometry.csv's stamps rise (loadOdometryCsv): a sample already written
+  // (a later state source of the same run, such as each look and each push
+  // of a room, sees the robot's latest sample again) is not written twice.
+  if (onRecordedClock(stamp) <= last_odometry_stamp_) return;
+  last_odometry_stamp_ = onRecordedClock(stamp);
   // The stamp as the videos' sidecars print theirs (a frame and the sample of
   // its tick read back equal); the pose to the nanometre: replay feeds these
   // very numbers to the estimator, and an onboard fix lever-arms the yaw.

@@ -5,6 +5,8 @@
 #include "core/camera_info.hpp"
 #include "core/errors.hpp"
 #include "perception/frame_source.hpp"
+#include "pipeline/push_outputs.hpp"
+#include "pipeline/recording.hpp"
 #include "pipeline/sim_server_cameras.hpp"
 #include "pipeline/tidy_live_sensing.hpp"
 #include "pipeline/tidy_live_world.hpp"
@@ -35,14 +37,30 @@ int runLiveTidy(const Scene& given, const LiveTidyOptions& opts, const std::file
                   .withCamera(loadCameraIntrinsics(camera.intrinsics));
   const std::unique_ptr<perception::FrameSource> frames = perception::openFrameSource(camera.source, fo);
 
+  // A reused --out keeps no earlier recording claiming this run's footage.
+  clearPushOutputs(out_dir);
+  // One recording of the whole run, as `run` makes of one push: the room's
+  // overhead camera (the only one the room reads) paces it, each frame
+  // stamped with its arrival, its latency recorded beside. Made before the
+  // world, so that it is closed (recording.yaml final) after the robot's
+  // stop on every way out.
+  std::unique_ptr<Recorder> recorder;
+  if (opts.record) {
+    RecordingLayout layout = sceneRecordingLayout(scene, RecordingClock::Camera, 30.0, 30.0);
+    const int entry = static_cast<int>(&camera - scene.cameras.data());
+    std::erase_if(layout.cameras, [entry](const RecordedCamera& c) { return c.entry != entry; });
+    checkRecordingSpace(out_dir, *opts.record, layout);
+    recorder = std::make_unique<Recorder>(out_dir, layout, WhenBehind::Drop, *opts.record);
+  }
+
   LiveTidyWorld world(scene, room);
-  LiveTidySensing sensing(scene, room, world, *frames, opts.wait_timeout);
+  LiveTidySensing sensing(scene, room, world, *frames, opts.wait_timeout, recorder.get());
   TidyOptions tidy = opts.tidy;
   tidy.run.observers.push_back(&sensing.watch());
   tidy.look_faults_in_result = true;
   tidy.robot_kind = scene.robot.driver;
-  spdlog::info("run: a room of {} object(s), camera {}, robot {} {}", room.objects.size(), frames->describe(),
-               scene.robot.driver, scene.robot.rest.url);
+  spdlog::info("run: a room of {} object(s), camera {}, robot {} {}, {}", room.objects.size(), frames->describe(),
+               scene.robot.driver, scene.robot.rest.url, recorder ? "recorded into " + out_dir.string() : "not recorded");
   try {
     const TidyResult r = runTidyIn(world, sensing, scene, room, tidy, out_dir);
     return exitCodeOf(r);

@@ -105,12 +105,13 @@ class LiveWatch : public SessionObserver {
 class LiveTidySensing::Impl {
  public:
   Impl(const Scene& scene, const TidyRoom& room, LiveTidyWorld& world, perception::FrameSource& frames,
-       double wait_timeout)
+       double wait_timeout, Recorder* recorder)
       : scene_(scene),
         room_(room),
         world_(world),
         frames_(frames),
         wait_timeout_(wait_timeout),
+        recorder_(recorder),
         section_(roomOverheadCamera(scene, "run")),
         camera_(roomCameraSpec(section_)),
         sighting_(scene.tags, roomTagSpecs(room), camera_, scene.perception),
@@ -142,7 +143,7 @@ class LiveTidySensing::Impl {
     if (!looked_) look();
     looked_ = false;  // the robot moves from here on: the next plan looks again
     tracker_ = pushedObjectTracker(scene_, room_, pushed, camera_, sighting_);
-    camera_source_ = std::make_unique<CameraStateSource>(frames_, *tracker_, &world_.robot(), nullptr, cameraParams());
+    camera_source_ = std::make_unique<CameraStateSource>(frames_, *tracker_, &world_.robot(), recorder_, cameraParams());
     watch_.restart();
     glanced_at_ = -1e300;
     source_ = std::make_unique<WatchedSource>(
@@ -182,7 +183,7 @@ class LiveTidySensing::Impl {
   void look() {
     finishGlance();
     std::unique_ptr<VisionTracker> robot_tracker = pushedObjectTracker(scene_, room_, 0, camera_, sighting_);
-    CameraStateSource camera(frames_, *robot_tracker, &world_.robot(), nullptr, cameraParams());
+    CameraStateSource camera(frames_, *robot_tracker, &world_.robot(), recorder_, cameraParams());
     WatchedSource source(camera, world_.robot(), [this] { return fault(); }, nullptr);
     TickState st;
     const double t0 = monotonicNow();
@@ -300,6 +301,7 @@ class LiveTidySensing::Impl {
   LiveTidyWorld& world_;
   perception::FrameSource& frames_;
   double wait_timeout_;
+  Recorder* recorder_;
   const CameraSection& section_;
   OverheadCameraSpec camera_;
   RoomSighting sighting_;
@@ -316,8 +318,8 @@ class LiveTidySensing::Impl {
 };
 
 LiveTidySensing::LiveTidySensing(const Scene& scene, const TidyRoom& room, LiveTidyWorld& world,
-                                 perception::FrameSource& frames, double wait_timeout)
-    : impl_(std::make_unique<Impl>(scene, room, world, frames, wait_timeout)) {}
+                                 perception::FrameSource& frames, double wait_timeout, Recorder* recorder)
+    : impl_(std::make_unique<Impl>(scene, room, world, frames, wait_timeout, recorder)) {}
 
 LiveTidySensing::~LiveTidySensing() = default;
 

@@ -3,15 +3,22 @@
 // against it (the REST driver, the MJPEG stream, the real perception): every
 // object delivered in one run, each object's true final pose (GET
 // /sim/objects, the simulator's truth, read by the test only) at its goal;
-// a server that dies mid-run ends it with exit 3 after the robot was
-// stopped; bad input exits 2 naming it. Bounded waits only.
+// the whole run recorded (the camera's frames and the odometry from the
+// first look to the last push) and `replay` of that recording running the
+// room's perception on it (exit 0, every object seen where it started and
+// then at its goal, no push claimed); a server that dies mid-run ends it
+// with exit 3 after the robot was stopped; bad input exits 2 naming it.
+// Bounded waits only.
 #include <Eigen/Core>  // before httplib.h (its <resolv.h> `_res` macro breaks Eigen)
 #include <gtest/gtest.h>
 #include <httplib.h>
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <regex>
+#include <string>
+#include <vector>
 
 #include "../pipeline/tidy_scene.hpp"
 #include "process.hpp"
@@ -73,6 +80,86 @@ LiveRun runOverSimServer(const std::string& dir, const std::string& scene_file) 
   return live;
 }
 
+// Cell `column` of every row after the header of a CSV file, as a number
+// (a recording's sidecar `frame,t`: 1; odometry.csv `t,...`: 0).
+std::vector<double> csvColumn(const std::string& file, std::size_t column) {
+  std::ifstream in(file);
+  std::vector<double> v;
+  std::string line;
+  std::getline(in, line);  // the header
+  while (std::getline(in, line)) {
+    const std::vector<std::string> cells = csvCells(line);
+    if (cells.size() > column) v.push_back(std::stod(cells[column]));
+  }
+  return v;
+}
+
+// The largest step between two stamps in turn (0 for fewer than two).
+double largestGap(const std::vector<double>& t) {
+  double gap = 0.0;
+  for (std::size_t i = 1; i < t.size(); ++i) gap = std::max(gap, t[i] - t[i - 1]);
+  return gap;
+}
+
+// The recording of a room's `run` in `out` covers the run (`time_s` of it,
+// summary.json's): the overhead camera's frames and the odometry, from the
+// first look to the last push, with no hole longer than the planning
+// between two pushes (a few seconds on the shared machine).
+void expectTheWholeRunRecorded(const std::string& out, double time_s) {
+  ASSERT_TRUE(std::filesystem::exists(out + "/recording.yaml")) << "the room's run made no recording";
+  const std::string yaml = readFile(out + "/recording.yaml");
+  EXPECT_NE(yaml.find("clock: camera"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("mount: overhead"), std::string::npos) << yaml;
+  const std::string video = std::filesystem::exists(out + "/camera.mkv") ? "camera.mkv" : "camera.avi";
+  ASSERT_TRUE(std::filesystem::exists(out + "/" + video)) << yaml;
+  EXPECT_GT(std::filesystem::file_size(out + "/" + video), 100000u);
+  const std::vector<double> frames = csvColumn(out + "/" + video + ".timestamps", 1);
+  const std::vector<double> odometry = csvColumn(out + "/odometry.csv", 0);
+  ASSERT_GE(frames.size(), 2u);
+  ASSERT_GE(odometry.size(), 2u);
+  const double frames_span = frames.back() - frames.front(), odometry_span = odometry.back() - odometry.front();
+  std::printf("[measured] the room's recording: %zu frames over %.1f s (largest gap %.2f s), %zu odometry samples "
+              "over %.1f s (largest gap %.2f s), the run %.1f s\n",
+              frames.size(), frames_span, largestGap(frames), odometry.size(), odometry_span, largestGap(odometry),
+              time_s);
+  // From the first look (before the run's clock starts its first push) to the end.
+  EXPECT_GT(frames_span, 0.9 * time_s);
+  EXPECT_GT(odometry_span, 0.9 * time_s);
+  // The stream's 15 fps, less what a busy encoder drops (a live recording
+  // never holds the loop up): at least 2 a second.
+  EXPECT_GT(static_cast<double>(frames.size()), 2.0 * time_s) << "fewer than 2 frames a second recorded";
+  EXPECT_LT(largestGap(frames), 10.0);
+  EXPECT_LT(largestGap(odometry), 10.0);
+  for (std::size_t i = 1; i < odometry.size(); ++i)
+    ASSERT_GT(odometry[i], odometry[i - 1]) << "odometry.csv row " << i + 1 << ": a stamp written twice";
+}
+
+// Where room_replay.csv saw each object (its columns x, y after t and the
+// robot's four): how often, first and last.
+struct ReplayedTrack {
+  int sightings = 0;
+  double first[2] = {0, 0}, last[2] = {0, 0};
+};
+std::vector<ReplayedTrack> replayedTracks(const std::string& file, std::size_t objects) {
+  std::vector<ReplayedTrack> tracks(objects);
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells = csvCells(line);
+    cells.resize(5 + 2 * objects);
+    for (std::size_t j = 0; j < objects; ++j) {
+      const std::string& x = cells[5 + 2 * j];
+      const std::string& y = cells[6 + 2 * j];
+      if (x.empty() || y.empty()) continue;
+      ReplayedTrack& t = tracks[j];
+      t.last[0] = std::stod(x), t.last[1] = std::stod(y);
+      if (t.sightings++ == 0) t.first[0] = t.last[0], t.first[1] = t.last[1];
+    }
+  }
+  return tracks;
+}
+
 }  // namespace
 
 TEST(TidyLive, ThreeObjectsAreDeliveredOverSimServerWithTheCameraInTheLoop) {
@@ -97,6 +184,29 @@ TEST(TidyLive, ThreeObjectsAreDeliveredOverSimServerWithTheCameraInTheLoop) {
               "robot path %.2f m, worst true distance to a goal %.3f m\n",
               live.r.code, live.summary["objects_delivered"].get<int>(), live.summary["time_s"].get<double>(),
               live.wall_s, live.summary["robot_path_m"].get<double>(), worst);
+
+  // The same run, recorded whole (`run` records by default), and replayed:
+  // the room's perception on the recording, each object seen where it
+  // started and, at the end, at its goal; no push is claimed.
+  expectTheWholeRunRecorded(dir + "/out", live.summary["time_s"].get<double>());
+  const auto t0 = std::chrono::steady_clock::now();
+  const RunResult replay = run({"replay", "--config", scene_file, "--video", dir + "/out", "--headless", "--out",
+                                dir + "/replay"},
+                               dir + "/replay.log");
+  const double replay_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_EQ(replay.code, 0) << replay.output;
+  EXPECT_NE(replay.output.find("the pushes are not replayed"), std::string::npos) << replay.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/replay/summary.json")) << "replay claimed a push of the room";
+  const std::vector<ReplayedTrack> tracks = replayedTracks(dir + "/replay/room_replay.csv", 3);
+  constexpr double kStarts[3][2] = {{1.10, 1.0}, {1.0, 2.6}, {2.0, 3.0}};  // kVisionObjects'
+  for (std::size_t j = 0; j < 3; ++j) {
+    const ReplayedTrack& t = tracks[j];
+    ASSERT_GT(t.sightings, 3) << "object " << j << " hardly seen on replay\n" << replay.output;
+    EXPECT_LT(std::hypot(t.first[0] - kStarts[j][0], t.first[1] - kStarts[j][1]), kGoalTolerance) << "object " << j;
+    EXPECT_LT(std::hypot(t.last[0] - kGoals[j][0], t.last[1] - kGoals[j][1]), kGoalTolerance) << "object " << j;
+  }
+  std::printf("[measured] replay of the room's recording: exit %d in %.1f s wall, sightings %d, %d, %d\n",
+              replay.code, replay_wall, tracks[0].sightings, tracks[1].sightings, tracks[2].sightings);
 }
 
 TEST(TidyLive, AnObjectTheReceptacleTookAwayIsNotLookedForAgain) {

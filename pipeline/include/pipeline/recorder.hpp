@@ -63,6 +63,7 @@ class Recorder {
   std::filesystem::path odometry_file_;
   std::ofstream odometry_;
   bool recording_ = true;
+  double last_odometry_stamp_ = -1e300;  ///< on the recorded clock: each stamp once, in order
   std::vector<std::unique_ptr<VideoFile>> videos_;  ///< one per camera, each encoding on its own thread
 };
 

@@ -22,9 +22,14 @@
 //   fails): the source ends, the session stops the robot and ends as a
 //   runtime fault (exit 3). `watch()` is the observer every push's session
 //   must get (TidyOptions::run.observers) for the odometry and battery.
+// - Recording (`recorder`, when given): every frame a look or a push reads
+//   from the stream and every odometry sample, into one recording of the
+//   whole run (frames between two of them, while the run plans, are not
+//   read and so not recorded).
 #include <memory>
 
 #include "perception/frame_source.hpp"
+#include "pipeline/recorder.hpp"
 #include "pipeline/scene.hpp"
 #include "pipeline/session_observer.hpp"
 #include "pipeline/tidy_live_world.hpp"
@@ -36,9 +41,11 @@ namespace cp::pipeline {
 class LiveTidySensing : public TidySensing {
  public:
   /// `frames`: the overhead camera's stream. InputError naming the camera
-  /// when the scene has no overhead one. Everything given must outlive it.
+  /// when the scene has no overhead one. `recorder` (may be null) records
+  /// the stream as the recorder's camera 0, and the odometry. Everything
+  /// given must outlive it.
   LiveTidySensing(const Scene& scene, const TidyRoom& room, LiveTidyWorld& world, perception::FrameSource& frames,
-                  double wait_timeout);
+                  double wait_timeout, Recorder* recorder = nullptr);
   ~LiveTidySensing() override;
 
   Vec2 sensed(int j) override;
