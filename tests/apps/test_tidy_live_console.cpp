@@ -1,0 +1,69 @@
+// The room's console over a live room shows the robot's REST link: sim-server
+// serving the embedded room with one object on 127.0.0.1, and `run --ui 0`
+// against it (the REST driver, the MJPEG stream, the real perception);
+// while the room's push runs the state's `link` names the REST driver,
+// connected, the bumper free; the console stays up after the run until
+// SIGINT, and the run's exit is the room's (0: delivered). Bounded waits only.
+#include <gtest/gtest.h>
+
+#include <csignal>
+
+#include "../pipeline/tidy_scene.hpp"
+#include "process.hpp"
+// After Eigen-free headers only: httplib pulls in <resolv.h>.
+#include <httplib.h>
+
+using namespace cp::test;
+using nlohmann::json;
+
+TEST(TidyLive, TheRobotPanelShowsTheRestLinkDuringTheRoomsPushes) {
+  const std::string dir = tempDir("tidy_live_console");
+  const std::string scene_file = writeTidyScene(
+      dir, "objects:\n  - {tag: 1, name: box, object: large_box, start: [1.10, 1.0], goal: [2.0, 1.0]}\n");
+  std::string url;
+  const pid_t server = startServer(dir, url, {}, scene_file);
+  ASSERT_GT(server, 0) << readFile(dir + "/server.log");
+  const std::string log = dir + "/run.log";
+  const pid_t app = spawn({"run", "--config", scene_file, "--robot-url", url, "--camera", url + "/overhead.mjpg",
+                           "--headless", "--no-record", "--ui", "0", "--ui-linger", "300", "--out", dir + "/out"},
+                          log);
+  const std::string console = waitForConsoleUrl(log);
+  if (console.empty()) {
+    kill(app, SIGKILL);
+    waitFor(app);
+    kill(server, SIGINT);
+    waitFor(server);
+    FAIL() << "no 'ui: URL' line: " << readFile(log);
+  }
+  httplib::Client c("127.0.0.1", std::stoi(console.substr(console.rfind(':') + 1)));
+  c.set_connection_timeout(5, 0);
+  c.set_read_timeout(10, 0);
+
+  json link;        // the last non-null link seen while the push ran
+  int pushing = 0;  // states seen with a link while a push ran
+  bool ended = false;
+  // Bounded: one push of well under 100 s (about 20 s measured), at most 5 min.
+  for (int i = 0; i < 6000 && !ended; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const auto state = c.Get("/api/state");
+    if (!state || state->status != 200) continue;
+    const json s = json::parse(state->body);
+    if (s.contains("link") && !s["link"].is_null()) {
+      link = s["link"];
+      ++pushing;
+    }
+    ended = s.value("ended", false);
+  }
+  kill(app, SIGINT);  // ends the review
+  const int code = waitFor(app);
+  kill(server, SIGINT);
+  waitFor(server);
+  ASSERT_TRUE(ended) << readFile(log);
+  EXPECT_EQ(code, 0) << readFile(log);
+  ASSERT_FALSE(link.is_null()) << "the room's console never showed the robot's link\n" << readFile(log);
+  EXPECT_EQ(link["driver"], "robotino_rest") << link.dump();
+  EXPECT_EQ(link["state"], "connected") << link.dump();
+  EXPECT_EQ(link["bumper"], false) << link.dump();
+  std::printf("[measured] the room's console over sim-server: the link in %d states polled, last %s\n", pushing,
+              link.dump().c_str());
+}
