@@ -32,6 +32,9 @@ constexpr double kRailLookahead = 0.5;
 constexpr double kRailLever = 0.08;
 // rad: once rolling, the far-side push is let go only this much past kRailEngage.
 constexpr double kRailEngageHysteresis = 0.2;
+// rail_drive_lookahead: a rail once told stays told while its motions keep
+// one line this well (RollingAxis's consistency; it tells one at 0.9).
+constexpr double kRailDriveHold = 0.75;
 
 TargetPointConfig targetConfig(const SkillParams& p) {
   TargetPointConfig c;
@@ -103,6 +106,14 @@ void ReactivePushController::reset(const Corridor& corridor, const Vec2& goal) {
   rolling_.reset(RollingAxisConfig{});
   rail_steering_ = false;
   rolling_dir_ = kNaN;
+  rail_told_ = rail_driving_ = false;
+  drive_dir_ = kNaN;
+  drive_shift_ = drive_shift_sum_ = 0.0;
+  drive_ticks_ = 0;
+  TurnPerShiftConfig tc;
+  tc.prior_slope = p_.rail_drive_turn_prior;
+  tc.memory = p_.response_memory;
+  turn_shift_.reset(tc);
   body_frame_ = false;
   last_yaw_ = ref_yaw_ = 0.0;
   ready_ = true;
@@ -147,7 +158,13 @@ void ReactivePushController::learn(const Vec2& object, const Vec2& target, doubl
     alpha_count_ = 0;
     push_dir_sum_ = Vec2::Zero();
     push_ticks_ = 0;
+    drive_shift_sum_ = 0.0;
+    drive_ticks_ = 0;
     ref_valid_ = true;
+  }
+  if (rail_driving_) {
+    drive_shift_sum_ += drive_shift_;
+    ++drive_ticks_;
   }
   alpha_dev_sum_ += angleDiff(alpha, kPi);
   ++alpha_count_;
@@ -179,7 +196,7 @@ void ReactivePushController::learn(const Vec2& object, const Vec2& target, doubl
   // motion error against O->T is g + ref_steer_.
   // Only from pushes from (nearly) behind: pushed from the side, any object goes off the line.
   if (p_.response_max_offset <= 0.0 && !(p_.response_bearing_push && body_frame_) && !rail_steering_ &&
-      state_ == PushState::Push &&
+      !rail_driving_ && state_ == PushState::Push &&
       std::abs(angleDiff(alpha_mean, kPi)) <= p_.push_steer_alpha)
     steer_ = steerOffset(steer_, g + ref_steer_, p_.push_steer_gain, p_.push_steer_max);
   gamma_ = g;
@@ -193,6 +210,8 @@ void ReactivePushController::learn(const Vec2& object, const Vec2& target, doubl
   alpha_count_ = 0;
   push_dir_sum_ = Vec2::Zero();
   push_ticks_ = 0;
+  drive_shift_sum_ = 0.0;
+  drive_ticks_ = 0;
   ref_valid_ = true;
 }
 
@@ -221,6 +240,10 @@ void ReactivePushController::learnResponse(const Vec2& push, const Vec2& moved, 
     const Vec2 line = ref_target_ - ref_object_;
     const double beta_t = angleDiff(std::atan2(push.y(), push.x()), std::atan2(line.y(), line.x()));
     rotation_.observe(beta_t, angleDiff(yaw1, yaw0) / moved.norm());
+    // rail_drive_lookahead: the turn per metre against the push line's mean
+    // shift, from steps driven nearly throughout.
+    if (drive_ticks_ > 0 && drive_ticks_ >= 0.8 * alpha_count_)
+      turn_shift_.observe(drive_shift_sum_ / drive_ticks_, angleDiff(yaw1, yaw0) / moved.norm());
   } else {
     // Without the yaw, the motion's direction (for a rail, its axis) stands
     // for it: how far it turned per metre since the last pushed step.
@@ -274,7 +297,7 @@ void ReactivePushController::updateFitAnywhere(double t, double remaining) {
 }
 
 bool ReactivePushController::railLike() const {
-  if (rail_steering_) return true;
+  if (rail_steering_ || rail_driving_) return true;
   if (p_.response_rail_gate) return response_.evidence() > 0.0 && response_.ratio() < p_.response_turn_ratio;
   return std::abs(slip_) > p_.push_align_max_slip;
 }
@@ -393,6 +416,35 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
       rolling_dir_ = kNaN;
     }
     rail_steering_ = rail;
+    // rail_drive_lookahead (rail_drive.hpp): a rail is pushed along its
+    // rolling axis and steered by pure pursuit of the path ahead, the push
+    // line shifted sideways on its rear face by what the learned turn per
+    // shift says turns it so. Only while its rolling direction lies within
+    // rail_drive_engage of the line to that point; further across it is
+    // pushed as any object.
+    const bool drive_on = p_.rail_drive_lookahead > 0.0 && body_frame_ && state_ != PushState::Approach;
+    rail_told_ = drive_on && (rolling_.rolls() || (rail_told_ && rolling_.consistency() >= kRailDriveHold));
+    bool drive = false;
+    drive_shift_ = 0.0;
+    if (rail_told_ && !rail) {
+      const Path& path = corridor_.path();
+      const Vec2 aim = path.pointAt(std::min(tp.s_object + p_.rail_drive_lookahead, path.length())) - o;
+      const double wanted = aim.norm() > 1e-9 ? std::atan2(aim.y(), aim.x()) : std::atan2(ot.y(), ot.x());
+      const double dir = rollingDirection(rolling_.axis() + last_yaw_, wanted, drive_dir_, kRollingHysteresis);
+      drive_dir_ = dir;
+      drive = std::abs(angleDiff(dir, wanted)) <=
+              p_.rail_drive_engage + (rail_driving_ ? kRailEngageHysteresis : 0.0);
+      if (drive) {
+        const double r_obj = std::isfinite(in.object_radius) && in.object_radius > 0.0 ? in.object_radius
+                                                                                        : corridor_.objectRadius();
+        drive_shift_ = turn_shift_.shiftFor(pursuitTurn(dir, aim), std::min(p_.rail_drive_max_shift, 0.5 * r_obj));
+        steer_ = angleDiff(dir, std::atan2(ot.y(), ot.x()));
+        push_shift = drive_shift_ * Vec2(-std::sin(dir), std::cos(dir));
+      }
+    }
+    if (!drive && rail_driving_) steer_ = 0.0;  // let go: the integrator starts again from the line to the target
+    if (!rail_told_) drive_dir_ = kNaN;
+    rail_driving_ = drive;
   }
   // [ours] push_steer_gain / response_max_offset: the push line points at T rotated about O.
   if (steer_ != 0.0) t = rotateAbout(t, o, steer_);
@@ -522,7 +574,8 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
   const double facing_error = angleDiff(face, in.robot.yaw);
   const double facing_rate = std::clamp(p_.heading_gain * facing_error, -p_.max_yaw_rate, p_.max_yaw_rate);
   // [ours] while pushing (the last tick's state), turn so the bumper drags the object back onto the line.
-  const double wz = state_ == PushState::Push && have_gamma_
+  // Not while driving a rail: the push line's shift turns it, a turning bumper would drag it.
+  const double wz = state_ == PushState::Push && have_gamma_ && !rail_driving_
                         ? pushYawRate(gamma_, facing_error, facing_rate, p_.push_yaw_steer_gain,
                                       p_.push_yaw_steer_max, p_.push_yaw_window)
                         : facing_rate;

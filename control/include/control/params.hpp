@@ -108,6 +108,10 @@ struct SkillParams {
   double response_bearing_switch{};
   double rail_steer_gain{};
   double rail_steer_max{};
+  double rail_drive_lookahead{};
+  double rail_drive_max_shift{};
+  double rail_drive_engage{};
+  double rail_drive_turn_prior{};
   double goal_slowdown_distance{};
   double goal_slowdown_min_speed{};
   double dipole_gain{};

@@ -9,6 +9,7 @@
 #include "control/object_response.hpp"
 #include "control/params.hpp"
 #include "control/push_controller.hpp"
+#include "control/rail_drive.hpp"
 #include "control/rail_steer.hpp"
 #include "control/skill_watchdog.hpp"
 #include "control/stall_latch.hpp"
@@ -46,6 +47,10 @@ class ReactivePushController : public PushController {
   const RollingAxis& rollingAxis() const { return rolling_; }
   /// [ours] rail_steer_gain steered the push line this tick.
   bool railSteering() const { return rail_steering_; }
+  /// [ours] rail_drive_lookahead drove the rail this tick (along its axis, the push line shifted).
+  bool railDriving() const { return rail_driving_; }
+  /// [ours] What the skill learned of a rail's turn against the push line's shift (rail_drive_lookahead).
+  const TurnPerShift& turnPerShift() const { return turn_shift_; }
   /// [ours] rad: the push line's rotation off O->T this tick (push_steer_gain, response_*).
   double steer() const { return steer_; }
 
@@ -60,7 +65,7 @@ class ReactivePushController : public PushController {
   /// [ours] The response model is learned and used (response_max_offset or response_turn_distance).
   bool responseOn() const {
     return p_.response_max_offset > 0.0 || p_.response_turn_distance > 0.0 || p_.response_rail_gate ||
-           p_.response_bearing_push || p_.rail_steer_gain > 0.0;
+           p_.response_bearing_push || p_.rail_steer_gain > 0.0 || p_.rail_drive_lookahead > 0.0;
   }
   /// [ours] response_bearing_push: the push line's rotation off O->T (`ot`) to the bearing chosen.
   double bearingSteer(const Vec2& robot, const Vec2& object, const Vec2& ot, double t);
@@ -134,6 +139,13 @@ class ReactivePushController : public PushController {
   bool rail_steering_ = false;    // [ours] rail_steer_gain steers the push line
   bool rail_rolling_ = false;     // [ours] and the rail is pushed along its axis (not turned first)
   double rolling_dir_ = kNaN;     // [ours] rad, world: the way along its axis the rail is pushed
+  bool rail_told_ = false;        // [ours] RollingAxis told a rail (held while its motions keep one line)
+  bool rail_driving_ = false;     // [ours] rail_drive_lookahead drives it this tick
+  double drive_dir_ = kNaN;       // [ours] rad, world: the way along its axis it is driven
+  double drive_shift_ = 0.0;      // [ours] m: this tick's shift of the push line to the left of drive_dir_
+  double drive_shift_sum_ = 0.0;  // [ours] the sum of those shifts over the measurement
+  int drive_ticks_ = 0;           // [ours] the measurement's ticks driven
+  TurnPerShift turn_shift_;       // [ours] the rail's learned turn per metre against the shift
 };
 
 }  // namespace cp::control
