@@ -12,6 +12,7 @@
 #include "calib/live_views.hpp"
 #include "core/errors.hpp"
 #include "on_robot_scene.hpp"
+#include "temp_dir.hpp"
 
 using namespace cp;
 using namespace cp::calib;
@@ -61,6 +62,7 @@ std::filesystem::path freshDir(const std::string& name) {
   const auto dir = std::filesystem::path(::testing::TempDir()) / ("cp_live_views_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  cp::test::removeWhenDone(dir);  // at the test's end (temp_dir.hpp)
   return dir;
 }
 

@@ -10,17 +10,15 @@
 #include "perception/floor_pose.hpp"
 #include "perception/tag_layout.hpp"
 #include "fixtures/synthetic_scene.hpp"
+#include "temp_dir.hpp"
 
 namespace cp::perception {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path tempDir() {
-  const fs::path d = fs::temp_directory_path() / ("cp_perception_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
+// This process's folder, removed when its tests are done (temp_dir.hpp).
+fs::path tempDir() { return cp::test::processTempDir("perception"); }
 
 fs::path writeFile(const std::string& name, const std::string& text) {
   const fs::path p = tempDir() / name;

@@ -15,16 +15,14 @@
 #include "core/errors.hpp"
 #include "perception/frame_check.hpp"
 #include "perception/frame_source.hpp"
+#include "temp_dir.hpp"
 
 namespace cp::perception {
 namespace {
 namespace fs = std::filesystem;
 
-fs::path tempDir() {
-  const fs::path d = fs::temp_directory_path() / ("cp_frames_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
+// This process's folder, removed when its tests are done (temp_dir.hpp).
+fs::path tempDir() { return cp::test::processTempDir("frames"); }
 
 cv::Mat numberedFrame(int k) {
   cv::Mat img(120, 160, CV_8UC3, cv::Scalar(20 * k, 100, 200 - 20 * k));

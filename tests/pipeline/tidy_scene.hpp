@@ -7,12 +7,17 @@
 #include <sstream>
 #include <string>
 
+#include "temp_dir.hpp"
+
 namespace cp::test {
 
+/// A fresh folder for one test, removed when it ends (kept and printed if
+/// it failed: temp_dir.hpp).
 inline std::string tidyDir(const std::string& name) {
   const std::filesystem::path d = std::filesystem::temp_directory_path() / ("cp_tidy_" + name);
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
+  removeWhenDone(d);
   return d.string();
 }
 

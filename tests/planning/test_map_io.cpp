@@ -6,17 +6,15 @@
 
 #include "core/errors.hpp"
 #include "planning/map_io.hpp"
+#include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using cp::planning::loadMap;
 
 namespace {
 
-fs::path tempDir() {
-  fs::path d = fs::temp_directory_path() / ("cp_map_io_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
+// This process's folder, removed when its tests are done (temp_dir.hpp).
+fs::path tempDir() { return cp::test::processTempDir("map_io"); }
 
 /// A 4 x 3 PGM: top-left black (occupied), top-right 205 (unknown), rest white.
 void writePgm(const fs::path& file) {
