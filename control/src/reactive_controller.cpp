@@ -195,8 +195,13 @@ void ReactivePushController::learn(const Vec2& object, const Vec2& target, doubl
   // [ours] The push line was steered by ref_steer_ off O->T: the object's
   // motion error against O->T is g + ref_steer_.
   // Only from pushes from (nearly) behind: pushed from the side, any object goes off the line.
-  if (p_.response_max_offset <= 0.0 && !(p_.response_bearing_push && body_frame_) && !rail_steering_ &&
-      !rail_driving_ && state_ == PushState::Push &&
+  // rail_hold_steer: on a rail told (the yaw measured) the integrator, which
+  // pushes from the side the object drifts to and so turns a rail further
+  // off, is frozen (1) or zeroed (2): the push stays on the line to T.
+  const long hold = body_frame_ && rolling_.rolls() ? std::lround(p_.rail_hold_steer) : 0L;
+  if (hold == 2L) steer_ = 0.0;
+  if (hold == 0L && p_.response_max_offset <= 0.0 && !(p_.response_bearing_push && body_frame_) &&
+      !rail_steering_ && !rail_driving_ && state_ == PushState::Push &&
       std::abs(angleDiff(alpha_mean, kPi)) <= p_.push_steer_alpha)
     steer_ = steerOffset(steer_, g + ref_steer_, p_.push_steer_gain, p_.push_steer_max);
   gamma_ = g;

@@ -222,6 +222,8 @@ std::vector<SkillParamDecl> declare() {
           "the drive while the rolling direction lies within this of the line to that point"),
       num("rail_drive_turn_prior", &S::rail_drive_turn_prior, -10.0, in(-1000, 1000), "1/m^2", "ours",
           "prior of the learned turn per metre rolled per metre of shift to the left"),
+      num("rail_hold_steer", &S::rail_hold_steer, 0.0, in(0, 2), "", "ours",
+          "a rail told (the yaw measured): push_steer_gain's integrator 0 = runs on, 1 = frozen, 2 = zeroed (rounded)"),
       num("goal_slowdown_distance", &S::goal_slowdown_distance, 0.0, in(0, 100), "m", "ours",
           "scale V down linearly inside this distance to the goal"),
       num("goal_slowdown_min_speed", &S::goal_slowdown_min_speed, 0.0, in(0, 1), "m/s", "ours",

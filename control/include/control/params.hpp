@@ -112,6 +112,7 @@ struct SkillParams {
   double rail_drive_max_shift{};
   double rail_drive_engage{};
   double rail_drive_turn_prior{};
+  double rail_hold_steer{};
   double goal_slowdown_distance{};
   double goal_slowdown_min_speed{};
   double dipole_gain{};
