@@ -43,7 +43,6 @@ const std::map<std::string, std::vector<PresetEntry>>& presets() {
            {"push_yaw_steer_gain", "1.0"},   // turn against gamma: the bumper drags the object back
            {"push_yaw_steer_max", "0.5"},
            {"heading_gain", "5.0"},          // face the object quickly: a turning bumper drags what it touches
-           {"corridor_start_room", "true"},  // put behind the path's round start: reach the pose behind the object (w = 1.0)
            {"done_stall_time", "3"},         // stuck inside the tolerance at the round end: done, not round it past the edge
        }},
       {"no_compensation", {{"compensation", "false"}, {"speed_modulation", "false"}}},

@@ -2,7 +2,8 @@
 // objects of seed 1 (`eval --objects random:200 --object-seed 1`) that `ours`
 // delivered with the robot past the edge before corridor_start_room and
 // done_stall_time: the same trials (noisy sensing, the sweep's seeds) with
-// the two keys off, as before, and with `ours` as it is.
+// the two keys off, as before, and on (done_stall_time is on in `ours`,
+// corridor_start_room is not: see control/README.md).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -43,17 +44,18 @@ std::vector<TrialResult> runCases(const std::vector<Case>& cases, bool keys_on) 
   }
   TrialConfig cfg;
   cfg.sensing = "noisy";
-  if (!keys_on) {
-    cfg.scene.skill.corridor_start_room = false;
-    cfg.scene.skill.done_stall_time = 0.0;
-    cfg.scene.skill.explicit_keys = {"corridor_start_room", "done_stall_time"};
-  }
+  // Both keys set either way: corridor_start_room is off in `ours` (a robot
+  // beside a narrow corridor along a wall kept its room towards the wall),
+  // so this measures the option itself.
+  cfg.scene.skill.corridor_start_room = keys_on;
+  cfg.scene.skill.done_stall_time = keys_on ? 3.0 : 0.0;
+  cfg.scene.skill.explicit_keys = {"corridor_start_room", "done_stall_time"};
   return runBatch(specs, drawn.set, cfg, 2);
 }
 
 }  // namespace
 
-TEST(CorridorEndsClosedLoop, OursDeliversTheseObjectsInsideTheCorridorAtOneMetre) {
+TEST(CorridorEndsClosedLoop, TheStartRoomAndTheGoalStallDeliverTheseObjectsInsideTheCorridorAtOneMetre) {
   // Before: every one delivered (or stuck) with the robot's disc past the
   // round start or the round end of the corridor (the sweep's trials.csv).
   // s1_3_box, s1_30_box, s1_21_T: the robot behind the start, pulled in by the
