@@ -10,11 +10,9 @@
 
 #include "../pipeline/tidy_scene.hpp"
 #include "process.hpp"
-// After Eigen-free headers only: httplib pulls in <resolv.h>.
-#include <httplib.h>
+#include "room_link_watch.hpp"
 
 using namespace cp::test;
-using nlohmann::json;
 
 TEST(TidyLive, TheRobotPanelShowsTheRestLinkDuringTheRoomsPushes) {
   const std::string dir = tempDir("tidy_live_console");
@@ -35,35 +33,17 @@ TEST(TidyLive, TheRobotPanelShowsTheRestLinkDuringTheRoomsPushes) {
     waitFor(server);
     FAIL() << "no 'ui: URL' line: " << readFile(log);
   }
-  httplib::Client c("127.0.0.1", std::stoi(console.substr(console.rfind(':') + 1)));
-  c.set_connection_timeout(5, 0);
-  c.set_read_timeout(10, 0);
-
-  json link;        // the last non-null link seen while the push ran
-  int pushing = 0;  // states seen with a link while a push ran
-  bool ended = false;
-  // Bounded: one push of well under 100 s (about 20 s measured), at most 5 min.
-  for (int i = 0; i < 6000 && !ended; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    const auto state = c.Get("/api/state");
-    if (!state || state->status != 200) continue;
-    const json s = json::parse(state->body);
-    if (s.contains("link") && !s["link"].is_null()) {
-      link = s["link"];
-      ++pushing;
-    }
-    ended = s.value("ended", false);
-  }
+  const RoomLinkWatch w = watchRoomLink(std::stoi(console.substr(console.rfind(':') + 1)));
   kill(app, SIGINT);  // ends the review
   const int code = waitFor(app);
   kill(server, SIGINT);
   waitFor(server);
-  ASSERT_TRUE(ended) << readFile(log);
+  ASSERT_TRUE(w.ended) << readFile(log);
   EXPECT_EQ(code, 0) << readFile(log);
-  ASSERT_FALSE(link.is_null()) << "the room's console never showed the robot's link\n" << readFile(log);
-  EXPECT_EQ(link["driver"], "robotino_rest") << link.dump();
-  EXPECT_EQ(link["state"], "connected") << link.dump();
-  EXPECT_EQ(link["bumper"], false) << link.dump();
-  std::printf("[measured] the room's console over sim-server: the link in %d states polled, last %s\n", pushing,
-              link.dump().c_str());
+  ASSERT_FALSE(w.link.is_null()) << "the room's console never showed the robot's link\n" << readFile(log);
+  EXPECT_EQ(w.link["driver"], "robotino_rest") << w.link.dump();
+  EXPECT_EQ(w.link["state"], "connected") << w.link.dump();
+  EXPECT_EQ(w.link["bumper"], false) << w.link.dump();
+  std::printf("[measured] the room's console over sim-server: the link in %d states polled, last %s\n", w.states_with_link,
+              w.link.dump().c_str());
 }
