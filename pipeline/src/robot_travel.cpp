@@ -9,20 +9,24 @@ namespace cp::pipeline {
 
 namespace {
 
-// The point `ahead` metres along the path past the waypoint nearest `p`
-// (searched from `from` on, so the robot never steers backwards).
-Vec2 lookaheadPoint(const Path& path, const Vec2& p, double ahead, std::size_t& from) {
-  std::size_t best = from;
-  double best_d = (path[from] - p).norm();
-  for (std::size_t i = from + 1; i < path.size(); ++i) {
-    const double d = (path[i] - p).norm();
-    if (d < best_d) best_d = d, best = i;
-  }
-  from = best;
-  const double target = path.arcLength(best) + ahead;
-  for (std::size_t i = best; i < path.size(); ++i)
-    if (path.arcLength(i) >= target) return path[i];
-  return path.back();
+// The robot's progress along the path: its projection within a metre past
+// the last one (so it never steers backwards, nor skips to a later leg of
+// a U that passes near).
+double progress(const Path& path, const Vec2& at, double s) {
+  return std::max(s, path.projectWindow(at, s, s + 1.0).s);
+}
+
+// The point to steer at: `lookahead` of arc past the robot's projection,
+// halved (down to 5 cm) while the straight line to it would bring the
+// robot's disc closer to an obstacle than room_margin (or than it stands
+// now, when it stands closer already); the 5 cm point when none fits.
+Vec2 steerPoint(const Path& path, const Vec2& at, const TravelParams& p, double s) {
+  if (!p.room) return path.pointAt(s + p.lookahead);
+  const double need = std::min(p.radius + p.room_margin, p.room->clearance(at) - 1e-3);
+  double ahead = p.lookahead;
+  for (; ahead > 0.05; ahead *= 0.5)
+    if (p.room->segmentClear(at, path.pointAt(s + ahead), need)) break;
+  return path.pointAt(s + std::max(ahead, 0.05));
 }
 
 }  // namespace
@@ -34,7 +38,7 @@ TravelResult travelAlong(StateSource& source, robot_io::SafetyLayer& safety, con
     res.arrived = true;
     return res;
   }
-  std::size_t from = 0;
+  double s = 0.0;
   double t0 = -1.0;
   for (;;) {
     if (!source.next(st)) {
@@ -64,7 +68,8 @@ TravelResult travelAlong(StateSource& source, robot_io::SafetyLayer& safety, con
       return res;
     }
     // Full speed along the path, slowing over the last half metre.
-    const Vec2 aim = lookaheadPoint(path, at, p.lookahead, from) - at;
+    s = progress(path, at, s);
+    const Vec2 aim = steerPoint(path, at, p, s) - at;
     const double speed = p.speed * std::clamp(to_end / 0.5, 0.2, 1.0);
     const Vec2 v_world = aim.norm() > 1e-9 ? Vec2(aim.normalized() * speed) : Vec2::Zero();
     const Vec2 v = st.robot.rotateToLocal(v_world);

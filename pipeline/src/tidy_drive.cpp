@@ -9,6 +9,7 @@
 #include "pipeline/mover_replan.hpp"
 #include "pipeline/robot_backout.hpp"
 #include "pipeline/robot_travel.hpp"
+#include "pipeline/tidy_obstacles.hpp"
 #include "planning/clearance_field.hpp"
 #include "planning/errors.hpp"
 #include "planning/planner.hpp"
@@ -70,11 +71,12 @@ bool backOutIfWedged(TidyContext& c, StateSource& source, robot_io::Driver& driv
 
 }  // namespace
 
-std::vector<Vec2> stagingPoints(const Vec2& at, const Vec2& ahead, double r_o, double r_r) {
+std::vector<Vec2> stagingPoints(const Vec2& at, const Vec2& ahead, double r_o, double r_r, double max_turn) {
   const Vec2 u = (ahead - at).normalized();
   std::vector<Vec2> out;
   for (const double gap : {0.15, 0.08, 0.03})
     for (const double turn : {0.0, 0.3, -0.3, 0.6, -0.6}) {
+      if (std::abs(turn) > max_turn + 1e-9) continue;
       const Vec2 d(std::cos(turn) * u.x() - std::sin(turn) * u.y(), std::sin(turn) * u.x() + std::cos(turn) * u.y());
       out.push_back(at - (r_o + r_r + gap) * d);
     }
@@ -100,15 +102,30 @@ bool atStaging(const OccupancyGrid& map, const Vec2& robot, const std::vector<Ve
   return false;
 }
 
-// The robot's way to the first staging point it can reach: planned with
-// kTravelMargin of room round its disc where there is that much (the travel
-// steers at a point 0.3 m ahead on the path and cut a column's corner
-// planned at the planner's 1 cm margin: "stopped: bumper"), else with its
+// The robot's way to the first staging point it can reach. First on the
+// map with the walls, columns and divider grown by kStaticRoom (the objects
+// not: the staging point lies 3-15 cm from the box's disc), so the way
+// keeps off their corners: round the divider's end a way planned 5 cm off
+// it ended "stopped: bumper" 85 times in 25 episodes. Then with
+// kTravelMargin round the robot's disc on the room's map, then with its
 // bare disc. Throws the last planner's reason when no staging point is
 // reachable.
+constexpr double kStaticRoom = 0.12;
 constexpr double kTravelMargin = 0.05;
 
-Path wayToStaging(planning::Planner& planner, const Vec2& robot, const std::vector<Vec2>& staging, double r_r) {
+Path wayToStaging(const OccupancyGrid& map, const OccupancyGrid& statics, const planning::PlannerParams& params,
+                  const Vec2& robot, const std::vector<Vec2>& staging, double r_r) {
+  const OccupancyGrid roomy = withStaticGrown(map, statics, kStaticRoom);
+  const planning::ClearanceField roomy_field(roomy);
+  planning::Planner wide(roomy, params);
+  for (const Vec2& s : staging) {
+    if (roomy_field.clearance(s) < r_r) continue;
+    try {
+      return robotWay(wide, robot, s, r_r);
+    } catch (const std::exception&) {
+    }
+  }
+  planning::Planner planner(map, params);
   for (const double margin : {kTravelMargin, 0.0})
     for (std::size_t k = 0; k < staging.size(); ++k) {
       try {
@@ -144,10 +161,12 @@ void driveToObject(TidyContext& c, StateSource& source, robot_io::Driver& driver
     const Vec2 robot = c.world.robotPose().position();
     if (atStaging(map, robot, staging, r_r)) return;
     try {
-      planning::Planner planner(map, c.scene.planner);
-      const Path way = wayToStaging(planner, robot, staging, r_r);
+      const Path way = wayToStaging(map, c.room.map, c.scene.planner, robot, staging, r_r);
+      const planning::ClearanceField room(map);
       TravelParams tp;
       tp.speed = speed;
+      tp.room = &room;
+      tp.radius = r_r;
       tp.stop_requested = [] { return robot_io::StopGuard::stopRequested(); };
       TickState st;
       const TravelResult t = travelAlong(source, safety, way, at, tp, st);

@@ -172,6 +172,40 @@ TEST(CollisionMonitor, DistanceSensorAheadStopsButNotBehindNorTheObject) {
   EXPECT_TRUE(rangeStop(push, p));
 }
 
+TEST(CollisionMonitor, SweptTravelToAPointAheadBesideAndBehind) {
+  const double r = 0.23;
+  const Vec2 fwd(0.15, 0.0);
+  // Dead ahead, 5 cm beyond the disc's front: 5 cm of travel.
+  EXPECT_NEAR(sweptTravelToPoint({r + 0.05, 0.0}, fwd, r, 0.02, 0.08), 0.05, 1e-12);
+  // 0.1 m aside, 0.25 m ahead: the disc's front meets it after 0.25 - sqrt(r^2 - 0.1^2).
+  EXPECT_NEAR(sweptTravelToPoint({0.25, 0.1}, fwd, r, 0.02, 0.08), 0.25 - std::sqrt(r * r - 0.01), 1e-12);
+  // In the margin beside the disc: reached at the closest approach.
+  EXPECT_NEAR(sweptTravelToPoint({0.05, r + 0.01}, fwd, r, 0.02, 0.08), 0.05, 1e-12);
+  // Beside the swept band (a wall 4 cm off, passed parallel), behind, too far, standing still.
+  EXPECT_EQ(sweptTravelToPoint({0.05, r + 0.04}, fwd, r, 0.02, 0.08), kInf);
+  EXPECT_EQ(sweptTravelToPoint({-0.3, 0.0}, fwd, r, 0.02, 0.08), kInf);
+  EXPECT_EQ(sweptTravelToPoint({r + 0.2, 0.0}, fwd, r, 0.02, 0.08), kInf);
+  EXPECT_EQ(sweptTravelToPoint({r + 0.05, 0.0}, Vec2::Zero(), r, 0.02, 0.08), kInf);
+}
+
+TEST(CollisionMonitor, AWallPassedParallelDoesNotStopButOneAheadDoes) {
+  CollisionMonitorParams p;
+  // The robot drives along +x with a wall 3 cm off its left side: the
+  // sensor at 60 deg (inside the cone) reads it (r + 0.03 - r sin 60) /
+  // sin 60 = 7 cm from the disc's rim along its ray.
+  const double r = 0.23, s60 = std::sin(cp::deg2rad(60));
+  cp::MoverPicture pic;
+  pic.ranges_stamp = 0.0;
+  pic.ranges.push_back({cp::deg2rad(60), (r + 0.03 - r * s60) / s60, 0.3});
+  MonitorInput in = pushing(pic, nullptr);
+  in.object_known = false;
+  ASSERT_LT(pic.ranges[0].distance, p.range_stop_distance);  // the old rule stopped here
+  EXPECT_FALSE(rangeStop(in, p));
+  // Heading 45 deg towards the wall: the disc's front reaches that point after 7.4 cm.
+  in.cmd = Twist2{0.15 * std::cos(cp::deg2rad(45)), 0.15 * std::sin(cp::deg2rad(45)), 0};
+  EXPECT_TRUE(rangeStop(in, p));
+}
+
 TEST(CollisionMonitor, VerdictsStopSlowdownClear) {
   CollisionMonitorParams p;
   const Corridor c = straightCorridor();

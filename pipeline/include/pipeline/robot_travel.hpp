@@ -13,6 +13,7 @@
 #include "core/geometry.hpp"
 #include "core/path.hpp"
 #include "pipeline/tick_state.hpp"
+#include "planning/clearance_field.hpp"
 #include "robot_io/safety_layer.hpp"
 
 namespace cp::pipeline {
@@ -24,6 +25,14 @@ struct TravelParams {
   double yaw_gain = 1.5;     ///< 1/s, turning to face `face`
   double max_yaw_rate = 1.0; ///< rad/s
   double time_limit = 120.0; ///< s, then the travel gives up (the push's approach goes on from there)
+  /// The map's clearance (null: none). With it, the point steered at is
+  /// pulled back along the path until the straight line to it keeps the
+  /// robot's disc `room_margin` off every obstacle: steering 0.3 m ahead
+  /// cut the U round the divider's end, planned 5 cm off it, into its
+  /// corner ("stopped: bumper").
+  const planning::ClearanceField* room = nullptr;
+  double radius = 0.23;      ///< m, the robot's disc (with `room`)
+  double room_margin = 0.02; ///< m
   /// Polled every tick: true (Ctrl-C, the operator) halts the robot and ends the travel.
   std::function<bool()> stop_requested;
 };
