@@ -71,12 +71,11 @@ bool backOutIfWedged(TidyContext& c, StateSource& source, robot_io::Driver& driv
 
 }  // namespace
 
-std::vector<Vec2> stagingPoints(const Vec2& at, const Vec2& ahead, double r_o, double r_r, double max_turn) {
+std::vector<Vec2> stagingPoints(const Vec2& at, const Vec2& ahead, double r_o, double r_r) {
   const Vec2 u = (ahead - at).normalized();
   std::vector<Vec2> out;
   for (const double gap : {0.15, 0.08, 0.03})
     for (const double turn : {0.0, 0.3, -0.3, 0.6, -0.6}) {
-      if (std::abs(turn) > max_turn + 1e-9) continue;
       const Vec2 d(std::cos(turn) * u.x() - std::sin(turn) * u.y(), std::sin(turn) * u.x() + std::cos(turn) * u.y());
       out.push_back(at - (r_o + r_r + gap) * d);
     }

@@ -108,12 +108,7 @@ TidyPushPlan planPush(const TidyContext& c, const OccupancyGrid& blocked, int i,
         ahead = path.path[k];
         break;
       }
-    // Straight behind: from a staging point turned off the path's line the
-    // skill walks round the object onto that line, and beside a wall that
-    // walk went into the wall: held by the distance sensors until the
-    // push's timeout (divider seed 17: the robot 2 cm off the bottom wall
-    // for 360 s, its path leaving 30 degrees off the wall).
-    if (!robotFitsBehind(field, at, ahead, radius, r_r, 0.0, 0.0))
+    if (!robotFitsBehind(field, at, ahead, radius, r_r, 0.0))
       staged = stagingLeg(field, at, ahead, radius, r_r, need, StagingLegParams{});
   }
   if (staged) {

@@ -23,8 +23,8 @@ constexpr double kSample = 0.05;  // m between the leg's waypoints (the planner'
 }  // namespace
 
 bool robotFitsBehind(const planning::ClearanceField& field, const Vec2& at, const Vec2& ahead, double r_o,
-                     double r_r, double room, double max_turn) {
-  for (const Vec2& s : stagingPoints(at, ahead, r_o, r_r, max_turn))
+                     double r_r, double room) {
+  for (const Vec2& s : stagingPoints(at, ahead, r_o, r_r))
     if (inside(field, s) && field.clearance(s) >= r_r + room) return true;
   return false;
 }

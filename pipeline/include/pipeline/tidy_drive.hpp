@@ -32,8 +32,8 @@ namespace cp::pipeline {
 /// Where the robot may stand to push an object lying at `at` towards
 /// `ahead`, best first: behind it, 0.15, 0.08 or 0.03 m clear of its disc
 /// (radius `r_o`, the robot's `r_r`), straight behind or turned by 0.3 or
-/// 0.6 rad either way (those within `max_turn` only).
-std::vector<Vec2> stagingPoints(const Vec2& at, const Vec2& ahead, double r_o, double r_r, double max_turn = 0.6);
+/// 0.6 rad either way.
+std::vector<Vec2> stagingPoints(const Vec2& at, const Vec2& ahead, double r_o, double r_r);
 
 void driveToObject(TidyContext& c, StateSource& source, robot_io::Driver& driver, robot_io::SafetyLayer& safety,
                    const OccupancyGrid& blocked, int i, const Vec2& at, const Path& object_path, double speed);

@@ -32,10 +32,9 @@ struct StagingLegParams {
 
 /// True when the robot (radius `r_r`) fits at one of the staging points
 /// behind an object (radius `r_o`) lying at `at` for a push towards
-/// `ahead` (stagingPoints, turned at most `max_turn` off straight behind),
-/// on `field` with `room` to spare.
+/// `ahead` (stagingPoints), on `field` with `room` to spare.
 bool robotFitsBehind(const planning::ClearanceField& field, const Vec2& at, const Vec2& ahead, double r_o,
-                     double r_r, double room, double max_turn = 0.6);
+                     double r_r, double room);
 
 /// The staging leg of an object lying at `at` whose push should head
 /// towards `ahead`: the straight path `at` -> `at + l * d` for the
