@@ -19,6 +19,7 @@
 #include "eval/sweep_record.hpp"
 #include "eval/sweep_run.hpp"
 #include "fresh_dir.hpp"
+#include "shared_dir.hpp"
 
 using namespace cp;
 using namespace cp::eval;
@@ -60,23 +61,33 @@ fs::path runShard(SweepOptions o, int k, int n, const fs::path& dir, bool figure
   return dir;
 }
 
-/// The whole sweep and its 4 shards, run once for every test of this file.
+/// The whole sweep and its 4 shards, run once for every test of this file
+/// and, as ctest runs each test in a process of its own, once for all of
+/// those processes (shared_dir.hpp: 6 processes each ran the 96 trials,
+/// 15-19 s each on the shared 2-core machine). They are only read; what a
+/// test writes (merges, altered copies of a shard) goes to its own `root_`.
 class Merge : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     root_ = new fs::path(cp::test::freshDir("eval_merge"));
-    runShard(smallSweep(), 1, 1, *root_ / "whole", true);
-    for (int k = 1; k <= 4; ++k) runShard(smallSweep(), k, 4, shard(k), false);
+    sweeps_ = new fs::path(cp::test::sharedDir("eval_merge_sweeps", "smallSweep", [](const fs::path& dir) {
+      runShard(smallSweep(), 1, 1, dir / "whole", true);
+      for (int k = 1; k <= 4; ++k) runShard(smallSweep(), k, 4, dir / ("shard" + std::to_string(k)), false);
+    }));
   }
   static void TearDownTestSuite() {
     fs::remove_all(*root_);
     delete root_;
+    delete sweeps_;
   }
-  static fs::path shard(int k) { return *root_ / ("shard" + std::to_string(k)); }
+  static fs::path whole() { return *sweeps_ / "whole"; }
+  static fs::path shard(int k) { return *sweeps_ / ("shard" + std::to_string(k)); }
   static std::vector<fs::path> allShards() { return {shard(3), shard(1), shard(4), shard(2)}; }
   static fs::path* root_;
+  static fs::path* sweeps_;
 };
 fs::path* Merge::root_ = nullptr;
+fs::path* Merge::sweeps_ = nullptr;
 
 /// A trace without its per-stage timing columns (t_*_ms: wall-clock time of
 /// the run, the one thing two runs of a trial do not share).
@@ -113,7 +124,7 @@ TEST_F(Merge, FourShardsGiveTheWholeSweepsTrialsSummaryAndFigures) {
   const MergeOutcome r = mergeShards(m);
   EXPECT_EQ(r.trials, 48u);
   EXPECT_EQ(r.shards, 4);
-  const fs::path whole = *root_ / "whole";
+  const fs::path whole = Merge::whole();
   const std::string csv = slurp(whole / "trials.csv");
   ASSERT_EQ(std::count(csv.begin(), csv.end(), '\n'), 49);
   // A shard's rows are every 4th trial: the merge interleaves them back.
