@@ -58,7 +58,10 @@ void embeddedSceneOverRest(const std::string& name, const std::vector<std::strin
 
 }  // namespace
 
-TEST(EndToEnd, RunOnTheEmbeddedSceneOverRestDelivers) { embeddedSceneOverRest("e2e_embedded_run", {"run"}); }
+// `run` on the embedded scene over REST is the lab guide's own step:
+// LabGuide.TheStandInRehearsalRunsAsWritten checks it delivers and leaves the
+// robot stopped (and --camera with the stream's URL is checked on the short
+// scene below).
 
 TEST(EndToEnd, SimWithRobotUrlOnTheEmbeddedSceneDelivers) {
   embeddedSceneOverRest("e2e_embedded_sim", {"sim", "--record"});

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <regex>
@@ -148,6 +149,21 @@ TEST(LabGuide, TheStandInRehearsalRunsAsWritten) {
   const auto summary = readJson(dir + "/out/run/summary.json");
   EXPECT_TRUE(summary["delivered"].get<bool>());
   EXPECT_TRUE(std::filesystem::exists(dir + "/out/replay/summary.json"));
+  // The guide's `run` is the operator's path on the embedded scene over REST
+  // (sim-server with the scene's defaults, the camera the server lists): it
+  // leaves the robot stopped. (This push was also run, with --camera given,
+  // as a test of its own; that one took 46 s of both ctest slots.)
+  const auto status = run({"robot", "status", "--url", url, "--json"}, dir + "/status.log");
+  ASSERT_EQ(status.code, 0) << status.output;
+  const auto odo = nlohmann::json::parse(status.output.substr(status.output.find('{')))["odometry"];
+  std::printf("[measured] the guide's run on the embedded scene: delivered %d, push %.1f s, %ld ticks, final error "
+              "%.3f m, detect p50 %.1f ms p99 %.1f ms; robot velocity after %.4f %.4f %.4f\n",
+              summary["delivered"].get<bool>(), summary["time_s"].get<double>(), summary["ticks"].get<long>(),
+              summary["final_error_m"].get<double>(), summary["timing_median"]["detect_ms"].get<double>(),
+              summary["timing_p99"]["detect_ms"].get<double>(), odo[3].get<double>(), odo[4].get<double>(),
+              odo[5].get<double>());
+  EXPECT_LT(std::abs(odo[3].get<double>()) + std::abs(odo[4].get<double>()), 0.01);
+  EXPECT_LT(std::abs(odo[5].get<double>()), 0.02);
 }
 
 // A sim-server started without a camera lists none: `run` with the scene's
