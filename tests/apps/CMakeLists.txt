@@ -6,7 +6,7 @@ cp_add_test(apps_tests
     test_odometry_fault.cpp test_replay_odometry.cpp test_full_disk.cpp test_camera_loss.cpp
     test_perception_summary.cpp test_onboard_replay.cpp test_eval_streaming.cpp test_option_bounds.cpp test_slurm.cpp test_eval_merge.cpp
     test_lab_guide.cpp test_cli_messages.cpp test_random_objects.cpp test_scene_keys.cpp test_tidy_cli.cpp test_tidy_console.cpp
-    test_tidy_vision_cli.cpp test_tidy_live.cpp test_tidy_live_console.cpp
+    test_tidy_vision_cli.cpp test_tidy_live.cpp
   LIBS core nlohmann_json::nlohmann_json cp_httplib
   REAL_TIME "EndToEnd.*:LabGuide.*:ConsoleStop.*:SupervisorLoss.*:OdometryFault.*:Slurm.*:TidyConsole.*:TidyLive.*")
 add_dependencies(apps_tests corridor_push)

@@ -1,6 +1,7 @@
 // `corridor_push run` on a room over real processes: sim-server serving the
 // embedded room with three objects and their goals on 127.0.0.1, and `run`
-// against it (the REST driver, the MJPEG stream, the real perception): every
+// against it (the REST driver, the MJPEG stream, the real perception, the
+// operator's console showing the REST link): every
 // object delivered in one run, each object's true final pose (GET
 // /sim/objects, the simulator's truth, read by the test only) at its goal;
 // the whole run recorded (the camera's frames and the odometry from the
@@ -22,6 +23,7 @@
 
 #include "../pipeline/tidy_scene.hpp"
 #include "process.hpp"
+#include "room_link_watch.hpp"
 
 using namespace cp::test;
 
@@ -61,7 +63,12 @@ struct LiveRun {
   nlohmann::json truth;
 };
 
-LiveRun runOverSimServer(const std::string& dir, const std::string& scene_file) {
+// With `console`, the run serves the operator's console (--ui 0, kept up
+// after the run until SIGINT) and `link` is the last robot link its state
+// showed while the room was tidied (room_link_watch.hpp); wall_s is then
+// the time to the console's end.
+LiveRun runOverSimServer(const std::string& dir, const std::string& scene_file, bool console = false,
+                         RoomLinkWatch* link = nullptr) {
   LiveRun live;
   std::string url;
   const pid_t server = startServer(dir, url, {}, scene_file);
@@ -71,7 +78,18 @@ LiveRun runOverSimServer(const std::string& dir, const std::string& scene_file) 
   }
   live.server_started = true;
   const auto t0 = std::chrono::steady_clock::now();
-  live.r = run(runArgs(scene_file, url, dir + "/out"), dir + "/run.log");
+  if (!console) {
+    live.r = run(runArgs(scene_file, url, dir + "/out"), dir + "/run.log");
+  } else {
+    std::vector<std::string> args = runArgs(scene_file, url, dir + "/out");
+    args.insert(args.end(), {"--ui", "0", "--ui-linger", "300"});
+    const pid_t app = spawn(args, dir + "/run.log");
+    const std::string ui = waitForConsoleUrl(dir + "/run.log");
+    if (!ui.empty() && link) *link = watchRoomLink(std::stoi(ui.substr(ui.rfind(':') + 1)));
+    kill(app, ui.empty() ? SIGKILL : SIGINT);  // SIGINT ends the review
+    live.r.code = waitFor(app);
+    live.r.output = readFile(dir + "/run.log");
+  }
   live.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (std::filesystem::exists(dir + "/out/summary.json")) live.summary = readJson(dir + "/out/summary.json");
   live.truth = simObjects(url);
@@ -162,12 +180,26 @@ std::vector<ReplayedTrack> replayedTracks(const std::string& file, std::size_t o
 
 }  // namespace
 
+// The run serves the operator's console (--ui 0): while the room's pushes
+// run, the state's `link` names the REST driver, connected, the bumper free;
+// the console stays up after the run until SIGINT, and the run's exit is the
+// room's (0: delivered). (A one-object room of this first push, box from
+// (1.10, 1.0) to (2.0, 1.0), was run for that alone: 16.6 s of both ctest
+// slots.)
 TEST(TidyLive, ThreeObjectsAreDeliveredOverSimServerWithTheCameraInTheLoop) {
   const std::string dir = tempDir("tidy_live");
   const std::string scene_file = writeTidyScene(dir, kVisionObjects);
-  const LiveRun live = runOverSimServer(dir, scene_file);
+  RoomLinkWatch w;
+  const LiveRun live = runOverSimServer(dir, scene_file, /*console=*/true, &w);
   ASSERT_TRUE(live.server_started) << live.server_log;
+  ASSERT_TRUE(w.ended) << "the console never said the run ended\n" << live.r.output;
   ASSERT_EQ(live.r.code, 0) << live.r.output;
+  ASSERT_FALSE(w.link.is_null()) << "the room's console never showed the robot's link\n" << live.r.output;
+  EXPECT_EQ(w.link["driver"], "robotino_rest") << w.link.dump();
+  EXPECT_EQ(w.link["state"], "connected") << w.link.dump();
+  EXPECT_EQ(w.link["bumper"], false) << w.link.dump();
+  std::printf("[measured] the room's console over sim-server: the link in %d states polled, last %s\n",
+              w.states_with_link, w.link.dump().c_str());
   EXPECT_EQ(live.summary["objects_total"], 3);
   EXPECT_EQ(live.summary["objects_delivered"], 3);
   EXPECT_TRUE(std::filesystem::exists(dir + "/out/tidy.csv"));
