@@ -57,4 +57,22 @@ double railSteer(double rolling, double wanted, const RailSteerConfig& c) {
   return std::clamp(angleDiff(push, wanted), -c.max_steer, c.max_steer);
 }
 
+RailAlignPush railAlign(double rolling, double wanted, bool was_turning, const RailAlignConfig& c) {
+  RailAlignPush out;
+  const double off = angleDiff(rolling, wanted);  // > 0: the rolling direction is CCW of the way
+  out.turning = std::abs(off) > (was_turning ? c.turn_release : c.turn_above);
+  if (!out.turning) {
+    out.push = wrapAngle(rolling + std::clamp(c.gain * off, -c.max_offset, c.max_offset));
+    return out;
+  }
+  // The axis turns towards the way: clockwise when it lies CCW of it. The
+  // front end is pushed the way it should swing (its push across the axis
+  // to the turn's outside), the rear end the other way.
+  out.turn = off > 0.0 ? -1.0 : 1.0;
+  out.push_front = wrapAngle(rolling + out.turn * kPi / 2.0);
+  out.push_rear = wrapAngle(rolling - out.turn * kPi / 2.0);
+  out.push = out.push_front;
+  return out;
+}
+
 }  // namespace cp::control

@@ -114,6 +114,10 @@ void ReactivePushController::reset(const Corridor& corridor, const Vec2& goal) {
   tc.prior_slope = p_.rail_drive_turn_prior;
   tc.memory = p_.response_memory;
   turn_shift_.reset(tc);
+  align_told_ = aligning_ = align_turning_ = false;
+  align_dir_ = kNaN;
+  align_end_ = 0.0;
+  rail_turn_.reset(p_.response_memory, 0.0, p_.response_prior_weight);
   body_frame_ = false;
   last_yaw_ = ref_yaw_ = 0.0;
   ready_ = true;
@@ -201,7 +205,7 @@ void ReactivePushController::learn(const Vec2& object, const Vec2& target, doubl
   const long hold = body_frame_ && rolling_.rolls() ? std::lround(p_.rail_hold_steer) : 0L;
   if (hold == 2L) steer_ = 0.0;
   if (hold == 0L && p_.response_max_offset <= 0.0 && !(p_.response_bearing_push && body_frame_) &&
-      !rail_steering_ && !rail_driving_ && state_ == PushState::Push &&
+      !rail_steering_ && !rail_driving_ && !aligning_ && state_ == PushState::Push &&
       std::abs(angleDiff(alpha_mean, kPi)) <= p_.push_steer_alpha)
     steer_ = steerOffset(steer_, g + ref_steer_, p_.push_steer_gain, p_.push_steer_max);
   gamma_ = g;
@@ -245,6 +249,12 @@ void ReactivePushController::learnResponse(const Vec2& push, const Vec2& moved, 
     const Vec2 line = ref_target_ - ref_object_;
     const double beta_t = angleDiff(std::atan2(push.y(), push.x()), std::atan2(line.y(), line.x()));
     rotation_.observe(beta_t, angleDiff(yaw1, yaw0) / moved.norm());
+    // rail_align_turn: how far the object turned per metre against the
+    // push's angle to its motion (for a rail, to its rolling direction). Its
+    // sign is the object's own: a box cart pushed on its rear face turns
+    // away from the push, a disc whose centre of friction lies off its centre
+    // may turn towards it (s1_43_circle of seed 1 did).
+    rail_turn_.observe(beta, angleDiff(yaw1, yaw0) / moved.norm());
     // rail_drive_lookahead: the turn per metre against the push line's mean
     // shift, from steps driven nearly throughout.
     if (drive_ticks_ > 0 && drive_ticks_ >= 0.8 * alpha_count_)
@@ -302,7 +312,7 @@ void ReactivePushController::updateFitAnywhere(double t, double remaining) {
 }
 
 bool ReactivePushController::railLike() const {
-  if (rail_steering_ || rail_driving_) return true;
+  if (rail_steering_ || rail_driving_ || aligning_) return true;
   if (p_.response_rail_gate) return response_.evidence() > 0.0 && response_.ratio() < p_.response_turn_ratio;
   return std::abs(slip_) > p_.push_align_max_slip;
 }
@@ -450,6 +460,73 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
     if (!drive && rail_driving_) steer_ = 0.0;  // let go: the integrator starts again from the line to the target
     if (!rail_told_) drive_dir_ = kNaN;
     rail_driving_ = drive;
+
+    // rail_align_turn (railAlign, rail_steer.hpp): a rail told is turned
+    // until its rolling axis lies along the way (pushed across its axis at
+    // one end), then driven along its axis, the push's angle to it the one
+    // the learned turn per metre (rail_turn_) says turns it onto the way.
+    const bool align_on = p_.rail_align_turn > 0.0 && body_frame_ && state_ != PushState::Approach;
+    align_told_ = align_on && (rolling_.rolls() || (align_told_ && rolling_.consistency() >= kRailDriveHold));
+    bool align = false;
+    // Only once the learned turn per metre says which way the push's angle
+    // turns this object (|slope| >= rail_align_min_slope): till then it is
+    // pushed as any object (at the target, push_steer_gain's integrator),
+    // which also gives the model pushes at a spread of angles to learn from.
+    if (align_told_ && !rail && !drive && isFinite(in.robot) &&
+        std::abs(rail_turn_.slope()) >= p_.rail_align_min_slope) {
+      const Path& path = corridor_.path();
+      const Vec2 ahead = path.pointAt(std::min(tp.s_object + kRailLookahead, path.length())) - o;
+      const double wanted = ahead.norm() > 1e-9 ? std::atan2(ahead.y(), ahead.x()) : std::atan2(ot.y(), ot.x());
+      const double dir = rollingDirection(rolling_.axis() + last_yaw_, wanted, align_dir_, kRollingHysteresis);
+      align_dir_ = dir;
+      RailAlignConfig ac;
+      ac.turn_above = p_.rail_align_turn;
+      ac.turn_release = 0.5 * p_.rail_align_turn;
+      ac.gain = p_.rail_align_gain;
+      ac.max_offset = p_.rail_align_max;
+      const RailAlignPush a = railAlign(dir, wanted, align_turning_, ac);
+      // Driven: the push's angle to the rolling direction that the learned
+      // turn per metre says turns the axis back onto the way at
+      // rail_align_gain x its angle off it (along the axis while the slope
+      // is too small to tell).
+      double push = wrapAngle(
+          dir + rail_turn_.pushFor(-p_.rail_align_gain * angleDiff(dir, wanted), p_.rail_align_max));
+      if (a.turning) {
+        // Of the two ends, the one whose pushing pose lies nearer the path
+        // (the corridor guard keeps the robot inside); the end kept unless
+        // the other's pose is nearer by kAlignEndSwitch.
+        constexpr double kAlignEndSwitch = 0.1;  // m
+        const double r_obj = std::isfinite(in.object_radius) && in.object_radius > 0.0 ? in.object_radius
+                                                                                        : corridor_.objectRadius();
+        const Vec2 axis(std::cos(dir), std::sin(dir));
+        const double reach = corridor_.robotRadius() + r_obj;
+        auto poseOff = [&](double end, double angle) {
+          const Vec2 pose =
+              o + end * p_.rail_align_lever * r_obj * axis - reach * Vec2(std::cos(angle), std::sin(angle));
+          return path.projectWindow(pose, tp.s_object - 2.0, tp.s_object + 2.0).distance;
+        };
+        const double off_front = poseOff(1.0, a.push_front), off_rear = poseOff(-1.0, a.push_rear);
+        double end = off_front <= off_rear ? 1.0 : -1.0;
+        if (align_turning_ && align_end_ != 0.0 && end != align_end_ &&
+            std::abs(off_front - off_rear) < kAlignEndSwitch)
+          end = align_end_;
+        align_end_ = end;
+        push = end > 0.0 ? a.push_front : a.push_rear;
+        push_shift = end * p_.rail_align_lever * r_obj * axis;
+      } else {
+        align_end_ = 0.0;
+      }
+      align_turning_ = a.turning;
+      steer_ = angleDiff(push, std::atan2(ot.y(), ot.x()));
+      align = true;
+    }
+    if (!align && aligning_) {
+      steer_ = 0.0;  // let go: the integrator starts again from the line to the target
+      align_turning_ = false;
+      align_end_ = 0.0;
+    }
+    if (!align_told_) align_dir_ = kNaN;
+    aligning_ = align;
   }
   // [ours] push_steer_gain / response_max_offset: the push line points at T rotated about O.
   if (steer_ != 0.0) t = rotateAbout(t, o, steer_);
@@ -580,7 +657,7 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
   const double facing_rate = std::clamp(p_.heading_gain * facing_error, -p_.max_yaw_rate, p_.max_yaw_rate);
   // [ours] while pushing (the last tick's state), turn so the bumper drags the object back onto the line.
   // Not while driving a rail: the push line's shift turns it, a turning bumper would drag it.
-  const double wz = state_ == PushState::Push && have_gamma_ && !rail_driving_
+  const double wz = state_ == PushState::Push && have_gamma_ && !rail_driving_ && !aligning_
                         ? pushYawRate(gamma_, facing_error, facing_rate, p_.push_yaw_steer_gain,
                                       p_.push_yaw_steer_max, p_.push_yaw_window)
                         : facing_rate;

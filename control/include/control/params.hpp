@@ -113,6 +113,11 @@ struct SkillParams {
   double rail_drive_engage{};
   double rail_drive_turn_prior{};
   double rail_hold_steer{};
+  double rail_align_turn{};
+  double rail_align_gain{};
+  double rail_align_max{};
+  double rail_align_lever{};
+  double rail_align_min_slope{};
   double goal_slowdown_distance{};
   double goal_slowdown_min_speed{};
   double dipole_gain{};

@@ -77,4 +77,40 @@ double rollingDirection(double axis, double wanted, double previous, double hyst
 /// back onto the way as it rolls; within max_steer of `wanted`. Pure.
 double railSteer(double rolling, double wanted, const RailSteerConfig& c);
 
+// [ours] rail_align_turn: a rail is turned until its rolling axis lies along
+// the way, then driven along it, as a person turns a caster cart until its
+// wheels point along the way before pushing it. A rail pushed along its axis
+// through its centre barely turns (0 deg off the axis: -3 deg/m, the table
+// in control/README.md), pushed 15-30 deg off it turns away from the push at
+// about 1 rad/m: the drive holds the push within `max_offset` of the axis,
+// on the far side of it from the way (the turn brings the axis back). A rail
+// whose axis lies further than `turn_above` off the way is instead pushed
+// across its axis at one end, which swings that end round the other (pushed
+// 90 deg off its axis 0.1 m off its centre: 190 deg/m of turn), until the
+// axis lies within `turn_release` of the way. (The skill drives with the
+// push's angle its learned turn per metre asks for instead of `push`'s far
+// side, which assumes the box cart's sign; control/README.md, rail_align_turn.)
+struct RailAlignConfig {
+  double turn_above = 0.35;    ///< rad: the rolling direction this far off the way: turn it first
+  double turn_release = 0.15;  ///< rad: turned until within this of the way
+  double gain = 0.5;           ///< the drive's push angle to the axis per rad of the axis off the way
+  double max_offset = 0.3;     ///< rad: bound on that angle
+};
+
+struct RailAlignPush {
+  bool turning = false;  ///< turned (pushed across its axis at one end), else driven along it
+  double push = 0.0;     ///< rad, world: the push's direction
+  /// Turning: the turn's sign (+1: counter-clockwise), and the push's
+  /// direction for each end: at the end ahead along `rolling` (front) and at
+  /// the one behind (rear); `push` is the front's.
+  double turn = 0.0;
+  double push_front = 0.0, push_rear = 0.0;
+};
+
+/// The push for a rail rolling along `rolling` (world, rad; the way along
+/// its axis nearer `wanted`) towards `wanted` (rad): turning (while
+/// `was_turning` until within turn_release, else once beyond turn_above) or
+/// driving. Pure.
+RailAlignPush railAlign(double rolling, double wanted, bool was_turning, const RailAlignConfig& c);
+
 }  // namespace cp::control

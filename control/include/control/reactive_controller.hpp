@@ -65,7 +65,8 @@ class ReactivePushController : public PushController {
   /// [ours] The response model is learned and used (response_max_offset or response_turn_distance).
   bool responseOn() const {
     return p_.response_max_offset > 0.0 || p_.response_turn_distance > 0.0 || p_.response_rail_gate ||
-           p_.response_bearing_push || p_.rail_steer_gain > 0.0 || p_.rail_drive_lookahead > 0.0;
+           p_.response_bearing_push || p_.rail_steer_gain > 0.0 || p_.rail_drive_lookahead > 0.0 ||
+           p_.rail_align_turn > 0.0;
   }
   /// [ours] response_bearing_push: the push line's rotation off O->T (`ot`) to the bearing chosen.
   double bearingSteer(const Vec2& robot, const Vec2& object, const Vec2& ot, double t);
@@ -146,6 +147,12 @@ class ReactivePushController : public PushController {
   double drive_shift_sum_ = 0.0;  // [ours] the sum of those shifts over the measurement
   int drive_ticks_ = 0;           // [ours] the measurement's ticks driven
   TurnPerShift turn_shift_;       // [ours] the rail's learned turn per metre against the shift
+  bool align_told_ = false;       // [ours] rail_align_turn: a rail told (held while its motions keep one line)
+  bool aligning_ = false;         // [ours] rail_align_turn steers the push this tick
+  bool align_turning_ = false;    // [ours] and turns the rail (else drives it along its axis)
+  double align_dir_ = kNaN;       // [ours] rad, world: the way along its axis the rail is aligned to
+  double align_end_ = 0.0;        // [ours] the end pushed while turning: +1 front, -1 rear, 0 none yet
+  RotationResponse rail_turn_;    // [ours] rail_align_turn: the turn per metre against the push's angle to the motion
 };
 
 }  // namespace cp::control
