@@ -67,31 +67,11 @@ TEST(EndToEnd, SimWithRobotUrlOnTheEmbeddedSceneDelivers) {
   embeddedSceneOverRest("e2e_embedded_sim", {"sim", "--record"});
 }
 
-TEST(EndToEnd, RunAgainstSimServerDeliversAndLeavesTheRobotStopped) {
-  const std::string dir = tempDir("e2e_run");
-  std::string url;
-  const pid_t server = startServer(dir, url);
-  ASSERT_GT(server, 0) << readFile(dir + "/server.log");
-  const auto r = run({"run", "--config", scene("short_scene.yaml"), "--robot-url", url, "--camera",
-                      url + "/overhead.mjpg", "--headless", "--out", dir + "/run"},
-                     dir + "/run.log");
-  const auto status = run({"robot", "status", "--url", url, "--json"}, dir + "/status.log");
-  kill(server, SIGINT);
-  waitFor(server);
-  const auto summary = readJson(dir + "/run/summary.json");
-  std::printf("[measured] run: exit %d, delivered %d, time %.1f s, final error %.3f m\n", r.code,
-              summary["delivered"].get<bool>(), summary["time_s"].get<double>(),
-              summary["final_error_m"].get<double>());
-  EXPECT_EQ(r.code, 0) << r.output;
-  EXPECT_TRUE(summary["delivered"].get<bool>());
-  ASSERT_EQ(status.code, 0) << status.output;
-  const auto j = nlohmann::json::parse(status.output.substr(status.output.find('{')));
-  const auto odo = j["odometry"];
-  std::printf("[measured] robot velocity after the run: %.4f %.4f %.4f\n", odo[3].get<double>(),
-              odo[4].get<double>(), odo[5].get<double>());
-  EXPECT_LT(std::abs(odo[3].get<double>()) + std::abs(odo[4].get<double>()), 0.01);
-  EXPECT_LT(std::abs(odo[5].get<double>()), 0.02);
-}
+// `run` against sim-server on the short scene (--camera with the stream's
+// URL) delivering and leaving the robot stopped is checked on the stall
+// test's push below, the same run with a 1 s hang of the stream mid-push
+// (a push of its own for the nominal case took 22 s of both ctest slots);
+// the nominal run over REST is the lab guide's (LabGuide.*).
 
 TEST(EndToEnd, RobotServerDyingMidPushStopsTheRunWithExit3) {
   const std::string dir = tempDir("e2e_fault");
@@ -122,6 +102,7 @@ TEST(EndToEnd, CameraStallStopsTheRobotAndThePushResumes) {
   const auto r = run({"run", "--config", scene("short_scene.yaml"), "--robot-url", url, "--camera",
                       url + "/overhead.mjpg", "--headless", "--out", dir + "/run"},
                      dir + "/run.log");
+  const auto v = robotVelocity(url, dir);
   kill(server, SIGINT);
   waitFor(server);
   EXPECT_NE(readFile(dir + "/server.log").find("camera stream stalled"), std::string::npos);
@@ -151,9 +132,11 @@ TEST(EndToEnd, CameraStallStopsTheRobotAndThePushResumes) {
   }
   const auto summary = readJson(dir + "/run/summary.json");
   std::printf("[measured] stall: %d stopped ticks, longest stop %.2f s, %d non-zero among them, %d with a fresh "
-              "frame, %d pushing ticks after; delivered %d, exit %d\n",
+              "frame, %d pushing ticks after; delivered %d, exit %d, time %.1f s, final error %.3f m; robot velocity "
+              "after %.4f %.4f %.4f\n",
               stopped, longest, moving_while_stopped, fresh_but_stopped, pushing_after,
-              summary["delivered"].get<bool>(), r.code);
+              summary["delivered"].get<bool>(), r.code, summary["time_s"].get<double>(),
+              summary["final_error_m"].get<double>(), v[0], v[1], v[2]);
   // A 1 s stall minus the 0.3 s staleness timeout: the robot stands still
   // for most of it. How long it stands after the stream returns depends on
   // how busy the machine is, so that is checked in frames, not in seconds:
@@ -165,6 +148,9 @@ TEST(EndToEnd, CameraStallStopsTheRobotAndThePushResumes) {
   EXPECT_GT(pushing_after, 10);
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(summary["delivered"].get<bool>());
+  // Delivered, the run leaves the robot stopped.
+  EXPECT_LT(std::abs(v[0]) + std::abs(v[1]), 0.01);
+  EXPECT_LT(std::abs(v[2]), 0.02);
 }
 
 // A person crosses the embedded room's corridor ahead of the box while `run`
