@@ -1,5 +1,5 @@
 # pipeline: the push from first sight to stop, the same for run, sim, demo,
-# replay, eval and the benchmarks (DESIGN: core <- modules <- pipeline <- apps).
+# replay, eval and the benchmarks (docs/architecture.md: core <- modules <- pipeline <- apps).
 file(GLOB CP_PIPELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(pipeline ${CP_PIPELINE_SOURCES})
 target_include_directories(pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

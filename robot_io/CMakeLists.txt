@@ -26,6 +26,7 @@ add_library(robot_io
   src/safety_layer.cpp
   src/collision_monitor.cpp
   src/collision_monitor_params.cpp
+  src/wall_slide.cpp
   src/odometry_plausibility.cpp
   src/stop_guard.cpp
   src/robot_config.cpp

@@ -192,9 +192,11 @@ SessionResult PushSession::run(StateSource& source) {
       res.min_mover_clearance_m = std::min(res.min_mover_clearance_m, o.monitor.clearance);
       notifyTick(st, &shown, o.sent, &corridor, row, &o.monitor);
       ++res.ticks;
-      if (params_.log_states && row.state != last_state) {
-        spdlog::info("t={:.1f}s state {}{}{}", st.t - t0, row.state, shown.reason.empty() ? "" : ": ",
-                     shown.reason);
+      // Every change of state; without log_states (a room's pushes) at
+      // debug level, so `--log-level debug` still tells why a push was held.
+      if (row.state != last_state) {
+        spdlog::log(params_.log_states ? spdlog::level::info : spdlog::level::debug, "t={:.1f}s state {}{}{}",
+                    st.t - t0, row.state, shown.reason.empty() ? "" : ": ", shown.reason);
         last_state = row.state;
       }
       judgeTick(st);

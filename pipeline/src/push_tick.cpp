@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/clock.hpp"
+#include "robot_io/wall_slide.hpp"
 
 namespace cp::pipeline {
 
@@ -38,6 +39,11 @@ TickOutcome PushTick::step(TickState& st, double object_radius) {
   in.held = held_;
   const double t0 = monotonicNow();
   o.out = controller_.step(in);
+  if (room_) {
+    const Vec2 at = st.robot.position();
+    o.out.cmd = robot_io::slideAlongObstacle(o.out.cmd, st.robot, room_->gradient(at),
+                                             room_->clearance(at) - robot_radius_, room_band_);
+  }
   const double t1 = monotonicNow();
   // The collision monitor, after the skill and before the safety layer.
   robot_io::MonitorInput mi;

@@ -27,6 +27,11 @@ namespace cp::pipeline {
 namespace {
 
 constexpr int kMostClearings = 2;  // ways cleared per object before it is skipped
+// m: within this of a wall, a column or the divider the skill's command
+// slides along it (robot_io/wall_slide.hpp); the distance sensors stop the
+// robot within 8 cm of travel into it, and a turn of 10 degrees towards a
+// face 1 cm off reaches it in 6 cm.
+constexpr double kWallSlideBand = 0.03;
 
 std::string folderName(int k, const std::string& name) {
   std::string safe = name;
@@ -107,6 +112,7 @@ void pushObject(TidyContext& c, int i, std::optional<Vec2> aside) {
   }
   session.setReplan(replanOnMap(*blocked, c.scene.planner, c.scene.robot_radius, c.scene.corridor,
                                 c.scene.monitor.replan_inflation));
+  session.setStaticRoom(std::make_shared<const planning::ClearanceField>(c.room.map), kWallSlideBand);
   std::unique_ptr<PushRun> run;
   RunOptions ro = c.opts.run;
   ro.overlay_video = false;

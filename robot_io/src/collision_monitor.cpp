@@ -100,17 +100,14 @@ double corridorTravelToMover(const Corridor& corridor, const Vec2& object, doubl
   return best;
 }
 
-double sweptTravelToPoint(const Vec2& point, const Vec2& velocity, double radius, double side_margin,
-                          double max_travel) {
+double sweptTravelToPoint(const Vec2& point, const Vec2& velocity, double radius, double max_travel) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   if (velocity.norm() < 1e-12) return kInf;
   const Vec2 u = velocity.normalized();
   const double along = point.dot(u);
   const double beside = std::abs(u.x() * point.y() - u.y() * point.x());
-  if (along <= 0.0 || beside >= radius + side_margin) return kInf;
-  // Inside the disc's own width the front of the disc meets it first; in
-  // the margin beside it, the point is passed at its closest approach.
-  const double travel = beside < radius ? along - std::sqrt(radius * radius - beside * beside) : along;
+  if (along <= 0.0 || beside >= radius) return kInf;
+  const double travel = along - std::sqrt(radius * radius - beside * beside);  // the disc's front meets it
   return travel < max_travel ? std::max(0.0, travel) : kInf;
 }
 
@@ -125,7 +122,7 @@ std::optional<RangeHit> rangeStop(const MonitorInput& in, const CollisionMonitor
     if (!std::isfinite(r.distance) || r.distance >= r.max_range || r.distance >= p.range_stop_distance) continue;
     if (std::abs(angleDiff(r.bearing, heading)) > p.range_cone) continue;
     const Vec2 local = (in.robot_radius + std::max(0.0, r.distance)) * Vec2(std::cos(r.bearing), std::sin(r.bearing));
-    if (!std::isfinite(sweptTravelToPoint(local, v, in.robot_radius, p.range_side_margin, p.range_stop_distance)))
+    if (!std::isfinite(sweptTravelToPoint(local, v, in.robot_radius, p.range_stop_distance)))
       continue;
     const Vec2 seen = in.robot.transformToWorld(local);
     // The object the robot pushes is in front of the sensors: not a mover.

@@ -22,7 +22,6 @@ std::vector<MonitorParamDecl> declare() {
       {"min_scale", &P::min_scale, 0, 1, "", "a slowdown scale below this stops"},
       {"corridor_ahead", &P::corridor_ahead, 0, 20, "m", "length of corridor ahead of the object that must be clear"},
       {"range_stop_distance", &P::range_stop_distance, 0, 1, "m", "a distance sensor reading below this in the direction of motion stops"},
-      {"range_side_margin", &P::range_side_margin, 0, 0.5, "m", "a reading's point this far beside the robot's swept disc still stops it (one farther aside is passed)"},
       {"range_cone", &P::range_cone, 0, kPi, "rad", "half-angle around the direction of motion for the distance sensors"},
       {"range_timeout", &P::range_timeout, 0, 10, "s", "older distance readings are ignored"},
       {"object_tolerance", &P::object_tolerance, 0, 1, "m", "a reading ending this close to the object's disc is the object"},

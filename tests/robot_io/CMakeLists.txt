@@ -3,7 +3,7 @@
 cp_add_test(test_robot_io
   SOURCES test_protocol.cpp test_safety_layer.cpp test_sim_driver.cpp test_stop_guard.cpp
           test_rest_driver.cpp test_rest_faults.cpp test_sim_server.cpp test_robot_config.cpp
-          test_odometry_plausibility.cpp test_collision_monitor.cpp test_jog_loop.cpp
+          test_odometry_plausibility.cpp test_collision_monitor.cpp test_wall_slide.cpp test_jog_loop.cpp
   LIBS robot_io sim cp_httplib nlohmann_json::nlohmann_json)
 
 # Hostile robots (trickled, endless and huge replies) and the dead-man

@@ -176,16 +176,14 @@ TEST(CollisionMonitor, SweptTravelToAPointAheadBesideAndBehind) {
   const double r = 0.23;
   const Vec2 fwd(0.15, 0.0);
   // Dead ahead, 5 cm beyond the disc's front: 5 cm of travel.
-  EXPECT_NEAR(sweptTravelToPoint({r + 0.05, 0.0}, fwd, r, 0.02, 0.08), 0.05, 1e-12);
+  EXPECT_NEAR(sweptTravelToPoint({r + 0.05, 0.0}, fwd, r, 0.08), 0.05, 1e-12);
   // 0.1 m aside, 0.25 m ahead: the disc's front meets it after 0.25 - sqrt(r^2 - 0.1^2).
-  EXPECT_NEAR(sweptTravelToPoint({0.25, 0.1}, fwd, r, 0.02, 0.08), 0.25 - std::sqrt(r * r - 0.01), 1e-12);
-  // In the margin beside the disc: reached at the closest approach.
-  EXPECT_NEAR(sweptTravelToPoint({0.05, r + 0.01}, fwd, r, 0.02, 0.08), 0.05, 1e-12);
-  // Beside the swept band (a wall 4 cm off, passed parallel), behind, too far, standing still.
-  EXPECT_EQ(sweptTravelToPoint({0.05, r + 0.04}, fwd, r, 0.02, 0.08), kInf);
-  EXPECT_EQ(sweptTravelToPoint({-0.3, 0.0}, fwd, r, 0.02, 0.08), kInf);
-  EXPECT_EQ(sweptTravelToPoint({r + 0.2, 0.0}, fwd, r, 0.02, 0.08), kInf);
-  EXPECT_EQ(sweptTravelToPoint({r + 0.05, 0.0}, Vec2::Zero(), r, 0.02, 0.08), kInf);
+  EXPECT_NEAR(sweptTravelToPoint({0.25, 0.1}, fwd, r, 0.08), 0.25 - std::sqrt(r * r - 0.01), 1e-12);
+  // Beside the swept band (a wall 1 cm off, passed parallel), behind, too far, standing still.
+  EXPECT_EQ(sweptTravelToPoint({0.05, r + 0.01}, fwd, r, 0.08), kInf);
+  EXPECT_EQ(sweptTravelToPoint({-0.3, 0.0}, fwd, r, 0.08), kInf);
+  EXPECT_EQ(sweptTravelToPoint({r + 0.2, 0.0}, fwd, r, 0.08), kInf);
+  EXPECT_EQ(sweptTravelToPoint({r + 0.05, 0.0}, Vec2::Zero(), r, 0.08), kInf);
 }
 
 TEST(CollisionMonitor, AWallPassedParallelDoesNotStopButOneAheadDoes) {

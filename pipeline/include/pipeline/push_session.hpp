@@ -8,6 +8,7 @@
 // StateSource; how the plan is made is a PlanFn; what is written is up to
 // the observers.
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -67,6 +68,12 @@ class PushSession {
   /// How to plan around movers that keep the push stopped; without it the
   /// robot waits for them.
   void setReplan(ReplanFn fn) { replan_ = std::move(fn); }
+  /// The static obstacles the skill's command slides along within `band`
+  /// (PushTick::setStaticRoom); without it the command is the skill's.
+  void setStaticRoom(std::shared_ptr<const planning::ClearanceField> field, double band) {
+    room_ = std::move(field);
+    tick_.setStaticRoom(room_.get(), band);
+  }
 
   /// Runs the whole push; the robot is stopped when it returns or throws.
   SessionResult run(StateSource& source);
@@ -85,6 +92,7 @@ class PushSession {
   SessionControl control_;
   OverlayFn overlay_;
   ReplanFn replan_;
+  std::shared_ptr<const planning::ClearanceField> room_;
   std::vector<SessionObserver*> observers_;
   std::vector<StageTimes> times_;
 };

@@ -5,6 +5,7 @@
 // down or stop) and the safety layer to the driver, each stage timed.
 #include "control/push_controller.hpp"
 #include "pipeline/tick_state.hpp"
+#include "planning/clearance_field.hpp"
 #include "robot_io/collision_monitor.hpp"
 #include "robot_io/safety_layer.hpp"
 
@@ -30,6 +31,10 @@ class PushTick {
   /// The corridor the push follows now (its stretch ahead of the object is
   /// a zone of the monitor); null: none. Must outlive the ticks using it.
   void setCorridor(const Corridor* corridor) { corridor_ = corridor; }
+  /// The static obstacles' clearance (walls, columns; null: none): within
+  /// `band` of one the skill's command slides along it instead of heading
+  /// into it (robot_io/wall_slide.hpp). Must outlive the ticks using it.
+  void setStaticRoom(const planning::ClearanceField* field, double band) { room_ = field, room_band_ = band; }
 
   /// While robot or object are not yet seen: the robot is held still.
   Twist2 hold(const TickState& st);
@@ -45,6 +50,8 @@ class PushTick {
   robot_io::CollisionMonitorParams monitor_;
   double robot_radius_ = 0.23;
   const Corridor* corridor_ = nullptr;
+  const planning::ClearanceField* room_ = nullptr;
+  double room_band_ = 0.0;
   Twist2 last_sent_;
   bool held_ = false;  ///< the monitor stopped the last tick
 };

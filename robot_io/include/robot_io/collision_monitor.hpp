@@ -36,10 +36,6 @@ struct CollisionMonitorParams {
   double min_scale = 0.2;           ///< a slowdown below this scale is a stop (no endless creeping up to a person)
   double corridor_ahead = 1.5;      ///< m of corridor ahead of the object that must be clear
   double range_stop_distance = 0.08;  ///< m, a distance reading below this in the direction of motion stops
-  /// m beside the robot's swept disc a reading's point still stops it: a
-  /// wall passed parallel 4 cm off (its reading 4-5 cm, inside the cone)
-  /// is not in the way, and held pushes along walls until their timeout.
-  double range_side_margin = 0.02;
   double range_cone = 1.0471975511965976;  ///< rad, half-angle of "the direction of motion" (pi/3)
   double range_timeout = 0.5;       ///< s, older distance readings are ignored
   double object_tolerance = 0.15;   ///< m, a reading ending this close to the object's disc is the object (its estimate drifts while a camera on the robot does not see it)
@@ -119,16 +115,15 @@ double corridorTravelToMover(const Corridor& corridor, const Vec2& object, doubl
                              const MovingObstacle& m, double ahead, double horizon, double margin);
 
 /// How far a disc of `radius` at the origin moving along `velocity` travels
-/// before it reaches `point` (the same frame), counting a point up to
-/// `side_margin` beside the swept disc as reached at its closest approach;
-/// infinite when the point is behind, beside the swept band, or farther
-/// than `max_travel`.
-double sweptTravelToPoint(const Vec2& point, const Vec2& velocity, double radius, double side_margin,
-                          double max_travel);
+/// before its front reaches `point` (the same frame); infinite when the
+/// point is behind, beside the swept band, or farther than `max_travel`.
+double sweptTravelToPoint(const Vec2& point, const Vec2& velocity, double radius, double max_travel);
 
 /// A distance reading closer than range_stop_distance, within range_cone
-/// of the direction of motion, whose point the robot's swept disc (plus
-/// range_side_margin) reaches within range_stop_distance of travel, and
+/// of the direction of motion, whose point the robot's swept disc reaches
+/// within range_stop_distance of travel (a wall passed parallel 3-4 cm
+/// off, its reading inside the cone, held pushes along walls until their
+/// timeout when any reading in the cone stopped), and
 /// that is not the object itself: its bearing (robot frame) and distance.
 /// nullopt when none, when the robot is not translating, or when the
 /// readings are older than range_timeout.
