@@ -121,12 +121,11 @@ double sweptTravelToPoint(const Vec2& point, const Vec2& velocity, double radius
 
 /// A distance reading closer than range_stop_distance, within range_cone
 /// of the direction of motion, whose point the robot's swept disc reaches
-/// within range_stop_distance of travel (a wall passed parallel 3-4 cm
-/// off, its reading inside the cone, held pushes along walls until their
-/// timeout when any reading in the cone stopped), and
-/// that is not the object itself: its bearing (robot frame) and distance.
-/// nullopt when none, when the robot is not translating, or when the
-/// readings are older than range_timeout.
+/// within range_stop_distance of travel, and that is not the object
+/// itself: its bearing (robot frame) and distance. nullopt when none, when
+/// the robot is not translating, or when the readings are older than
+/// range_timeout. (Any reading in the cone used to stop: a wall passed
+/// parallel 3-4 cm off held pushes along walls until their timeout.)
 struct RangeHit {
   double bearing = 0.0;
   double distance = 0.0;
