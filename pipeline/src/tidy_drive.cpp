@@ -94,8 +94,8 @@ namespace {
 // from its end)", the robot 3 cm from the divider's corner for 300 s).
 constexpr double kAtStaging = 0.3;  // m
 
-bool atStaging(const OccupancyGrid& map, const Vec2& robot, const std::vector<Vec2>& staging, double r_r) {
-  const planning::ClearanceField field(map);
+bool atStaging(const planning::ClearanceField& field, const Vec2& robot, const std::vector<Vec2>& staging,
+               double r_r) {
   for (const Vec2& s : staging)
     if ((robot - s).norm() <= kAtStaging && field.clearance(s) >= r_r) return true;
   return false;
@@ -115,10 +115,9 @@ constexpr double kTravelMargin = 0.05;
 Path wayToStaging(const OccupancyGrid& map, const OccupancyGrid& statics, const planning::PlannerParams& params,
                   const Vec2& robot, const std::vector<Vec2>& staging, double r_r) {
   const OccupancyGrid roomy = withStaticGrown(map, statics, kStaticRoom);
-  const planning::ClearanceField roomy_field(roomy);
   planning::Planner wide(roomy, params);
   for (const Vec2& s : staging) {
-    if (roomy_field.clearance(s) < r_r) continue;
+    if (wide.clearanceField().clearance(s) < r_r) continue;
     try {
       return robotWay(wide, robot, s, r_r);
     } catch (const std::exception&) {
@@ -155,13 +154,13 @@ void driveToObject(TidyContext& c, StateSource& source, robot_io::Driver& driver
       break;
     }
   const std::vector<Vec2> staging = stagingPoints(at, ahead, r_o, r_r);
+  const planning::ClearanceField room(map);  // where the robot may stand, and what its travel keeps off
   // A travel that ran into something (the bumper) backs out and goes again, once.
   for (int go = 0; go < 2; ++go) {
     const Vec2 robot = c.world.robotPose().position();
-    if (atStaging(map, robot, staging, r_r)) return;
+    if (atStaging(room, robot, staging, r_r)) return;
     try {
       const Path way = wayToStaging(map, c.room.map, c.scene.planner, robot, staging, r_r);
-      const planning::ClearanceField room(map);
       TravelParams tp;
       tp.speed = speed;
       tp.room = &room;
