@@ -7,9 +7,6 @@ add_library(control
   src/target_point.cpp
   src/adaptation.cpp
   src/object_response.cpp
-  src/bearing_response.cpp
-  src/rail_steer.cpp
-  src/rail_drive.cpp
   src/motion_law.cpp
   src/push_controller.cpp
   src/skill_watchdog.cpp

@@ -117,4 +117,38 @@ double responseOffset(const ObjectResponse& model, const Vec2& wanted, double ma
   return std::clamp(off, -max_offset, max_offset);
 }
 
+void RollingAxis::reset(const RollingAxisConfig& c) {
+  c_ = c;
+  n_ = 0.0;
+  doubled_ = Vec2::Zero();
+  slip_sum_ = 0.0;
+}
+
+void RollingAxis::observe(const Vec2& push, const Vec2& motion) {
+  const double np = push.norm(), nm = motion.norm();
+  if (!(np > 1e-12) || !(nm > 1e-12) || !std::isfinite(np) || !std::isfinite(nm)) return;
+  const double a = std::atan2(motion.y(), motion.x());
+  // The motion's angle off the push's line (an axis: a rail pushed either
+  // way along its axis goes with the push).
+  const double off = std::abs(angleDiff(a, std::atan2(push.y(), push.x())));
+  const double slip = std::min(off, kPi - off);
+  const double keep = c_.memory > 1.0 ? 1.0 - 1.0 / c_.memory : 0.0;
+  n_ = keep * n_ + 1.0;
+  doubled_ = keep * doubled_ + Vec2(std::cos(2.0 * a), std::sin(2.0 * a));
+  slip_sum_ = keep * slip_sum_ + slip;
+}
+
+double RollingAxis::axis() const {
+  if (!(doubled_.norm() > 1e-12)) return 0.0;
+  return wrapAngle(0.5 * std::atan2(doubled_.y(), doubled_.x()));
+}
+
+double RollingAxis::consistency() const { return n_ > 1e-12 ? std::min(1.0, doubled_.norm() / n_) : 0.0; }
+
+double RollingAxis::slip() const { return n_ > 1e-12 ? slip_sum_ / n_ : 0.0; }
+
+bool RollingAxis::rolls() const {
+  return n_ >= c_.min_evidence && consistency() >= c_.min_consistency && slip() >= c_.min_slip;
+}
+
 }  // namespace cp::control

@@ -13,28 +13,8 @@ namespace {
 // m: the robot counts as touching the object within this of the approach
 // distance (the bounding disc is larger than a box's faces, so a push has gap < 0).
 constexpr double kContactSlack = 0.02;
-// rad: the push line is never rotated further than this off O->T (beyond
-// it the robot would push the object backwards).
-constexpr double kMaxTurnSteer = 1.4;
 // m: less progress than this counts as none for stall_fit_time.
 constexpr double kStallProgress = 0.02;
-// rad: a rail's rolling direction along its axis flips only when the other
-// way is nearer the target's by this much (rail_steer_gain).
-constexpr double kRollingHysteresis = 0.35;
-// rad: the push from the far side of a rail's axis is taken up while its
-// line lies this close to O->T, and let go past this plus the hysteresis.
-constexpr double kRailEngage = 0.9;
-// m: a rail is steered at the path this far ahead of it.
-constexpr double kRailLookahead = 0.5;
-// m: a rail across the way is pushed this far off its centre along its
-// rolling direction (0.1 m off a box cart's centre pushed across its axis:
-// 190 deg/m of turn, control/README.md).
-constexpr double kRailLever = 0.08;
-// rad: once rolling, the far-side push is let go only this much past kRailEngage.
-constexpr double kRailEngageHysteresis = 0.2;
-// rail_drive_lookahead: a rail once told stays told while its motions keep
-// one line this well (RollingAxis's consistency; it tells one at 0.9).
-constexpr double kRailDriveHold = 0.75;
 
 TargetPointConfig targetConfig(const SkillParams& p) {
   TargetPointConfig c;
@@ -93,31 +73,7 @@ void ReactivePushController::reset(const Corridor& corridor, const Vec2& goal) {
   response_.reset(rc);
   push_dir_sum_ = Vec2::Zero();
   push_ticks_ = 0;
-  rotation_.reset(p_.response_memory, p_.response_rotation_prior, p_.response_prior_weight);
-  have_prev_motion_ = false;
-  BearingResponseConfig bc;
-  bc.width = p_.response_bearing_width;
-  bc.memory = p_.response_memory;
-  bc.prior_weight = p_.response_prior_weight;
-  bearing_.reset(bc);
-  bearing_goal_ = kNaN;
-  t_bearing_ = 0.0;
-  bearing_learned_ = false;
   rolling_.reset(RollingAxisConfig{});
-  rail_steering_ = false;
-  rolling_dir_ = kNaN;
-  rail_told_ = rail_driving_ = false;
-  drive_dir_ = kNaN;
-  drive_shift_ = drive_shift_sum_ = 0.0;
-  drive_ticks_ = 0;
-  TurnPerShiftConfig tc;
-  tc.prior_slope = p_.rail_drive_turn_prior;
-  tc.memory = p_.response_memory;
-  turn_shift_.reset(tc);
-  align_told_ = aligning_ = align_turning_ = false;
-  align_dir_ = kNaN;
-  align_end_ = 0.0;
-  rail_turn_.reset(p_.response_memory, 0.0, p_.response_prior_weight);
   body_frame_ = false;
   last_yaw_ = ref_yaw_ = 0.0;
   ready_ = true;
@@ -162,13 +118,7 @@ void ReactivePushController::learn(const Vec2& object, const Vec2& target, doubl
     alpha_count_ = 0;
     push_dir_sum_ = Vec2::Zero();
     push_ticks_ = 0;
-    drive_shift_sum_ = 0.0;
-    drive_ticks_ = 0;
     ref_valid_ = true;
-  }
-  if (rail_driving_) {
-    drive_shift_sum_ += drive_shift_;
-    ++drive_ticks_;
   }
   alpha_dev_sum_ += angleDiff(alpha, kPi);
   ++alpha_count_;
@@ -183,7 +133,6 @@ void ReactivePushController::learn(const Vec2& object, const Vec2& target, doubl
   const Vec2 moved = object - ref_object_;
   const bool pushed = push_ticks_ >= 0.8 * alpha_count_ && moved.dot(push_dir_sum_) > 0.0;
   if (responseOn() && pushed) learnResponse(push_dir_sum_, moved, ref_yaw_, responseFrameYaw());
-  have_prev_motion_ = responseOn() && pushed;
 
   const double g = motionError(ref_object_, ref_target_, object);
   const double alpha_mean = wrapAngle(kPi + alpha_dev_sum_ / alpha_count_);
@@ -199,14 +148,7 @@ void ReactivePushController::learn(const Vec2& object, const Vec2& target, doubl
   // [ours] The push line was steered by ref_steer_ off O->T: the object's
   // motion error against O->T is g + ref_steer_.
   // Only from pushes from (nearly) behind: pushed from the side, any object goes off the line.
-  // rail_hold_steer: on a rail told (the yaw measured) the integrator, which
-  // pushes from the side the object drifts to and so turns a rail further
-  // off, is frozen (1) or zeroed (2): the push stays on the line to T.
-  const long hold = body_frame_ && rolling_.rolls() ? std::lround(p_.rail_hold_steer) : 0L;
-  if (hold == 2L) steer_ = 0.0;
-  if (hold == 0L && p_.response_max_offset <= 0.0 && !(p_.response_bearing_push && body_frame_) &&
-      !rail_steering_ && !rail_driving_ && !aligning_ && state_ == PushState::Push &&
-      std::abs(angleDiff(alpha_mean, kPi)) <= p_.push_steer_alpha)
+  if (state_ == PushState::Push && std::abs(angleDiff(alpha_mean, kPi)) <= p_.push_steer_alpha)
     steer_ = steerOffset(steer_, g + ref_steer_, p_.push_steer_gain, p_.push_steer_max);
   gamma_ = g;
   prev_abs_gamma_ = std::abs(g);
@@ -219,8 +161,6 @@ void ReactivePushController::learn(const Vec2& object, const Vec2& target, doubl
   alpha_count_ = 0;
   push_dir_sum_ = Vec2::Zero();
   push_ticks_ = 0;
-  drive_shift_sum_ = 0.0;
-  drive_ticks_ = 0;
   ref_valid_ = true;
 }
 
@@ -232,63 +172,9 @@ void ReactivePushController::learnResponse(const Vec2& push, const Vec2& moved, 
   const double yaw_mid = yaw0 + 0.5 * angleDiff(yaw1, yaw0);
   const Pose2 frame{0.0, 0.0, yaw_mid};
   response_.observe(frame.rotateToLocal(push), frame.rotateToLocal(moved));
-  const double heading = std::atan2(moved.y(), moved.x());
-  const double beta = angleDiff(std::atan2(push.y(), push.x()), heading);
-  if (body_frame_) {
-    // The bearing model: where the robot touched it (the line from its
-    // centre to the robot, the reverse of the push, in its frame), where it
-    // went and how far it turned per metre.
-    const Vec2 push_local = frame.rotateToLocal(push);
-    bearing_.observe(std::atan2(-push_local.y(), -push_local.x()), frame.rotateToLocal(moved),
-                     angleDiff(yaw1, yaw0) / moved.norm());
-    bearing_learned_ = true;
-    rolling_.observe(push_local, frame.rotateToLocal(moved));
-    // The rotation: how far the object turned per metre of this step,
-    // against the push's angle off the line to the target (the push off
-    // the object's centre that turns it).
-    const Vec2 line = ref_target_ - ref_object_;
-    const double beta_t = angleDiff(std::atan2(push.y(), push.x()), std::atan2(line.y(), line.x()));
-    rotation_.observe(beta_t, angleDiff(yaw1, yaw0) / moved.norm());
-    // rail_align_turn: how far the object turned per metre against the
-    // push's angle to its motion (for a rail, to its rolling direction). Its
-    // sign is the object's own: a box cart pushed on its rear face turns
-    // away from the push, a disc whose centre of friction lies off its centre
-    // may turn towards it (s1_43_circle of seed 1 did).
-    rail_turn_.observe(beta, angleDiff(yaw1, yaw0) / moved.norm());
-    // rail_drive_lookahead: the turn per metre against the push line's mean
-    // shift, from steps driven nearly throughout.
-    if (drive_ticks_ > 0 && drive_ticks_ >= 0.8 * alpha_count_)
-      turn_shift_.observe(drive_shift_sum_ / drive_ticks_, angleDiff(yaw1, yaw0) / moved.norm());
-  } else {
-    // Without the yaw, the motion's direction (for a rail, its axis) stands
-    // for it: how far it turned per metre since the last pushed step.
-    if (have_prev_motion_) rotation_.observe(beta, axisMisalignment(heading, prev_motion_) / moved.norm());
-    prev_motion_ = heading;
-  }
-}
-
-double ReactivePushController::bearingSteer(const Vec2& robot, const Vec2& object, const Vec2& ot, double t) {
-  // Chosen again after each learned step and at least every second (the
-  // target moves along the path); in between the bearing stays fixed to the
-  // object's body, so the push line turns with the object.
-  constexpr double kChoosePeriod = 1.0;  // s
-  const double yaw = last_yaw_;
-  if (!std::isfinite(bearing_goal_) || bearing_learned_ || t - t_bearing_ >= kChoosePeriod) {
-    BearingChoiceConfig c;
-    c.max_steer = p_.response_bearing_max;
-    c.lookahead = p_.response_bearing_lookahead;
-    c.future_weight = p_.response_bearing_future_weight;
-    c.explore = p_.response_bearing_explore;
-    c.switch_cost = p_.response_bearing_switch;
-    const Vec2 or_ = robot - object;
-    const double current = or_.norm() > 1e-9 ? wrapAngle(std::atan2(or_.y(), or_.x()) - yaw) : kPi;
-    bearing_goal_ = chooseBearing(bearing_, yaw, ot, current, c).bearing;
-    t_bearing_ = t;
-    bearing_learned_ = false;
-  }
-  // The push from that bearing runs along bearing + pi (world: + the yaw).
-  const double steer = angleDiff(yaw + bearing_goal_ + kPi, std::atan2(ot.y(), ot.x()));
-  return std::clamp(steer, -p_.response_bearing_max, p_.response_bearing_max);
+  // The rolling axis (the telemetry's learned_axis), from what the object
+  // did in its own frame: only with the yaw measured.
+  if (body_frame_) rolling_.observe(frame.rotateToLocal(push), frame.rotateToLocal(moved));
 }
 
 void ReactivePushController::updateFitAnywhere(double t, double remaining) {
@@ -312,7 +198,6 @@ void ReactivePushController::updateFitAnywhere(double t, double remaining) {
 }
 
 bool ReactivePushController::railLike() const {
-  if (rail_steering_ || rail_driving_ || aligning_) return true;
   if (p_.response_rail_gate) return response_.evidence() > 0.0 && response_.ratio() < p_.response_turn_ratio;
   return std::abs(slip_) > p_.push_align_max_slip;
 }
@@ -378,161 +263,8 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
     t = corridor_.path().pointAt(tp.s_object + p_.lookahead_distance);
   if (!((t - o).norm() > 1e-9)) t = goal_;  // the object sits on its target: push to the goal
   out.target = t;
-  // [ours] The learned response (object_response.hpp), held in the object's
-  // frame when its yaw is measured: response_max_offset pushes along its
-  // inverse; a rail (ratio below response_turn_ratio) whose easy axis is off
-  // O->T is first turned onto it within response_turn_distance. With the yaw,
-  // by the push off O->T (off the object's centre) that the rotation model
-  // says turns the object so; without it, by the push's angle to the axis.
-  Vec2 push_shift = Vec2::Zero();  // [ours] m: the push line's shift off O (rail_steer_gain)
-  if (responseOn()) {
-    const Vec2 ot = t - o;
-    const Pose2 frame{0.0, 0.0, responseFrameYaw()};
-    if (p_.response_max_offset > 0.0)
-      steer_ = responseOffset(response_, frame.rotateToLocal(ot), p_.response_max_offset);
-    if (p_.response_turn_distance > 0.0 && response_.ratio() < p_.response_turn_ratio) {
-      const double psi_axis =
-          axisMisalignment(response_.axisAngle() + frame.yaw, std::atan2(ot.y(), ot.x()));
-      const double beta = rotation_.pushFor(-psi_axis / p_.response_turn_distance, p_.response_turn_max);
-      steer_ = body_frame_ ? beta : std::clamp(psi_axis + beta, -kMaxTurnSteer, kMaxTurnSteer);
-    }
-    if (p_.response_bearing_push && body_frame_ && state_ != PushState::Approach && isFinite(in.robot))
-      steer_ = bearingSteer(in.robot.position(), o, ot, in.t);
-    // rail_steer_gain: a rail (rail_steer.hpp) is pushed along its rolling
-    // axis, held to the far side of it from the way so that it turns back.
-    // Only while that push lies within kRailEngage of the way (a cart
-    // further across it is pushed as any object, which turns it to about 60
-    // deg off the way, where the push from the far side is taken up).
-    rail_rolling_ = rail_rolling_ && rail_steering_;
-    bool rail = p_.rail_steer_gain > 0.0 && body_frame_ && state_ != PushState::Approach && rolling_.rolls();
-    if (rail) {
-      // The way for a rail: the path kRailLookahead ahead of it (the target
-      // point's cost function asks for pushes across the way an object that
-      // goes where it is pushed takes, which a rail does not).
-      const Vec2 ahead = corridor_.path().pointAt(tp.s_object + kRailLookahead) - o;
-      const double wanted = std::atan2(ahead.y(), ahead.x());
-      const double dir = rollingDirection(rolling_.axis() + last_yaw_, wanted, rolling_dir_, kRollingHysteresis);
-      RailSteerConfig c;
-      c.gain = p_.rail_steer_gain;
-      c.max_offset = p_.rail_steer_max;
-      c.max_steer = kPi;
-      const double rail_steer = railSteer(dir, wanted, c);
-      rolling_dir_ = dir;
-      const bool roll = std::abs(rail_steer) <= kRailEngage + (rail_rolling_ ? kRailEngageHysteresis : 0.0);
-      // Rolling: along the axis from its far side. Else the cart lies across
-      // the way: pushed along the way at its front end (kRailLever along its
-      // rolling direction), which turns its axis towards the way.
-      steer_ = angleDiff(wanted + (roll ? rail_steer : 0.0), std::atan2(ot.y(), ot.x()));
-      if (!roll) push_shift = kRailLever * Vec2(std::cos(dir), std::sin(dir));
-      rail_rolling_ = roll;
-    }
-    if (!rail && rail_steering_) {
-      steer_ = 0.0;  // no longer a rail: the integrator starts again from the line to the target
-      rolling_dir_ = kNaN;
-    }
-    rail_steering_ = rail;
-    // rail_drive_lookahead (rail_drive.hpp): a rail is pushed along its
-    // rolling axis and steered by pure pursuit of the path ahead, the push
-    // line shifted sideways on its rear face by what the learned turn per
-    // shift says turns it so. Only while its rolling direction lies within
-    // rail_drive_engage of the line to that point; further across it is
-    // pushed as any object.
-    const bool drive_on = p_.rail_drive_lookahead > 0.0 && body_frame_ && state_ != PushState::Approach;
-    rail_told_ = drive_on && (rolling_.rolls() || (rail_told_ && rolling_.consistency() >= kRailDriveHold));
-    bool drive = false;
-    drive_shift_ = 0.0;
-    if (rail_told_ && !rail) {
-      const Path& path = corridor_.path();
-      const Vec2 aim = path.pointAt(std::min(tp.s_object + p_.rail_drive_lookahead, path.length())) - o;
-      const double wanted = aim.norm() > 1e-9 ? std::atan2(aim.y(), aim.x()) : std::atan2(ot.y(), ot.x());
-      const double dir = rollingDirection(rolling_.axis() + last_yaw_, wanted, drive_dir_, kRollingHysteresis);
-      drive_dir_ = dir;
-      drive = std::abs(angleDiff(dir, wanted)) <=
-              p_.rail_drive_engage + (rail_driving_ ? kRailEngageHysteresis : 0.0);
-      if (drive) {
-        const double r_obj = std::isfinite(in.object_radius) && in.object_radius > 0.0 ? in.object_radius
-                                                                                        : corridor_.objectRadius();
-        drive_shift_ = turn_shift_.shiftFor(pursuitTurn(dir, aim), std::min(p_.rail_drive_max_shift, 0.5 * r_obj));
-        steer_ = angleDiff(dir, std::atan2(ot.y(), ot.x()));
-        push_shift = drive_shift_ * Vec2(-std::sin(dir), std::cos(dir));
-      }
-    }
-    if (!drive && rail_driving_) steer_ = 0.0;  // let go: the integrator starts again from the line to the target
-    if (!rail_told_) drive_dir_ = kNaN;
-    rail_driving_ = drive;
-
-    // rail_align_turn (railAlign, rail_steer.hpp): a rail told is turned
-    // until its rolling axis lies along the way (pushed across its axis at
-    // one end), then driven along its axis, the push's angle to it the one
-    // the learned turn per metre (rail_turn_) says turns it onto the way.
-    const bool align_on = p_.rail_align_turn > 0.0 && body_frame_ && state_ != PushState::Approach;
-    align_told_ = align_on && (rolling_.rolls() || (align_told_ && rolling_.consistency() >= kRailDriveHold));
-    bool align = false;
-    // Only once the learned turn per metre says which way the push's angle
-    // turns this object (|slope| >= rail_align_min_slope): till then it is
-    // pushed as any object (at the target, push_steer_gain's integrator),
-    // which also gives the model pushes at a spread of angles to learn from.
-    if (align_told_ && !rail && !drive && isFinite(in.robot) &&
-        std::abs(rail_turn_.slope()) >= p_.rail_align_min_slope) {
-      const Path& path = corridor_.path();
-      const Vec2 ahead = path.pointAt(std::min(tp.s_object + kRailLookahead, path.length())) - o;
-      const double wanted = ahead.norm() > 1e-9 ? std::atan2(ahead.y(), ahead.x()) : std::atan2(ot.y(), ot.x());
-      const double dir = rollingDirection(rolling_.axis() + last_yaw_, wanted, align_dir_, kRollingHysteresis);
-      align_dir_ = dir;
-      RailAlignConfig ac;
-      ac.turn_above = p_.rail_align_turn;
-      ac.turn_release = 0.5 * p_.rail_align_turn;
-      ac.gain = p_.rail_align_gain;
-      ac.max_offset = p_.rail_align_max;
-      const RailAlignPush a = railAlign(dir, wanted, align_turning_, ac);
-      // Driven: the push's angle to the rolling direction that the learned
-      // turn per metre says turns the axis back onto the way at
-      // rail_align_gain x its angle off it (along the axis while the slope
-      // is too small to tell).
-      double push = wrapAngle(
-          dir + rail_turn_.pushFor(-p_.rail_align_gain * angleDiff(dir, wanted), p_.rail_align_max));
-      if (a.turning) {
-        // Of the two ends, the one whose pushing pose lies nearer the path
-        // (the corridor guard keeps the robot inside); the end kept unless
-        // the other's pose is nearer by kAlignEndSwitch.
-        constexpr double kAlignEndSwitch = 0.1;  // m
-        const double r_obj = std::isfinite(in.object_radius) && in.object_radius > 0.0 ? in.object_radius
-                                                                                        : corridor_.objectRadius();
-        const Vec2 axis(std::cos(dir), std::sin(dir));
-        const double reach = corridor_.robotRadius() + r_obj;
-        auto poseOff = [&](double end, double angle) {
-          const Vec2 pose =
-              o + end * p_.rail_align_lever * r_obj * axis - reach * Vec2(std::cos(angle), std::sin(angle));
-          return path.projectWindow(pose, tp.s_object - 2.0, tp.s_object + 2.0).distance;
-        };
-        const double off_front = poseOff(1.0, a.push_front), off_rear = poseOff(-1.0, a.push_rear);
-        double end = off_front <= off_rear ? 1.0 : -1.0;
-        if (align_turning_ && align_end_ != 0.0 && end != align_end_ &&
-            std::abs(off_front - off_rear) < kAlignEndSwitch)
-          end = align_end_;
-        align_end_ = end;
-        push = end > 0.0 ? a.push_front : a.push_rear;
-        push_shift = end * p_.rail_align_lever * r_obj * axis;
-      } else {
-        align_end_ = 0.0;
-      }
-      align_turning_ = a.turning;
-      steer_ = angleDiff(push, std::atan2(ot.y(), ot.x()));
-      align = true;
-    }
-    if (!align && aligning_) {
-      steer_ = 0.0;  // let go: the integrator starts again from the line to the target
-      align_turning_ = false;
-      align_end_ = 0.0;
-    }
-    if (!align_told_) align_dir_ = kNaN;
-    aligning_ = align;
-  }
-  // [ours] push_steer_gain / response_max_offset: the push line points at T rotated about O.
+  // [ours] push_steer_gain: the push line points at T rotated about O.
   if (steer_ != 0.0) t = rotateAbout(t, o, steer_);
-  // [ours] The point the push line runs through (O, or beside it to turn a rail).
-  const Vec2 op = o + push_shift;
-  t += push_shift;
 
   // No progress: the object's remaining way has not dropped by
   // no_progress_min within no_progress_window. Remaining way = the arc length
@@ -558,7 +290,7 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
   const double gap = dist - contact;
 
   if (state_ == PushState::Approach && gap <= p_.approach_distance) state_ = PushState::Push;
-  const double alpha = dist > 1e-9 ? robotAngle(r, op, t) : kPi;
+  const double alpha = dist > 1e-9 ? robotAngle(r, o, t) : kPi;
   out.alpha = alpha;
   if (state_ != PushState::Approach)
     learn(o, t, alpha, r, state_ == PushState::Push && gap <= p_.approach_distance + kContactSlack);
@@ -583,7 +315,7 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
   const double side = std::sin(alpha) < 0.0 ? -1.0 : 1.0;
   if (orbit_flip_side_ != 0.0 && side != orbit_flip_side_) orbit_flip_side_ = 0.0;  // came round
   if (p_.orbit_flip && margin.valid && orbit_flip_side_ == 0.0 && margin.margin < 0.5 * p_.corridor_guard &&
-      objectToWorld(v_rel, op, t).dot(margin.n_out) > 0.0)
+      objectToWorld(v_rel, o, t).dot(margin.n_out) > 0.0)
     orbit_flip_side_ = side;  // [ours] the short way round leaves the corridor: go the other way
   if (orbit_flip_side_ != 0.0) v_rel = -v_rel;
   const Vec2 v_comp = p_.compensation ? compensateDirection(gamma, gamma_stats_.mu()) : Vec2(Vec2::Zero());
@@ -625,13 +357,13 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
   if (orbit_flip_side_ != 0.0 && psi >= 0.5) orbit_flip_side_ = 0.0;
   speed = std::max(speed, p_.v_min);
   out.psi_push = psi;
-  out.v_push = objectToWorld(v_push, op, t);
-  out.v_relocate = objectToWorld(v_rel, op, t);
-  out.v_compensate = objectToWorld(v_comp, op, t);
+  out.v_push = objectToWorld(v_push, o, t);
+  out.v_relocate = objectToWorld(v_rel, o, t);
+  out.v_compensate = objectToWorld(v_comp, o, t);
 
   const double n = v_o.norm();
   Vec2 v_world = Vec2::Zero();
-  if (n > 1e-9 && std::isfinite(n)) v_world = objectToWorld(v_o / n, op, t) * speed;
+  if (n > 1e-9 && std::isfinite(n)) v_world = objectToWorld(v_o / n, o, t) * speed;
   if (margin.valid) {
     v_world = guardCorridor(v_world, margin, speed);
     if (v_world.norm() > speed) v_world *= speed / v_world.norm();  // never faster than V
@@ -656,8 +388,7 @@ SkillOutput ReactivePushController::step(const SkillInput& in) {
   const double facing_error = angleDiff(face, in.robot.yaw);
   const double facing_rate = std::clamp(p_.heading_gain * facing_error, -p_.max_yaw_rate, p_.max_yaw_rate);
   // [ours] while pushing (the last tick's state), turn so the bumper drags the object back onto the line.
-  // Not while driving a rail: the push line's shift turns it, a turning bumper would drag it.
-  const double wz = state_ == PushState::Push && have_gamma_ && !rail_driving_ && !aligning_
+  const double wz = state_ == PushState::Push && have_gamma_
                         ? pushYawRate(gamma_, facing_error, facing_rate, p_.push_yaw_steer_gain,
                                       p_.push_yaw_steer_max, p_.push_yaw_window)
                         : facing_rate;

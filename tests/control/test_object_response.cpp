@@ -1,7 +1,8 @@
 // The learned response model of `ours` (control/object_response.hpp): it
 // recovers a known anisotropy from noisy pushes, stays isotropic without
 // evidence, follows an object that turns, and its inverse gives the push
-// that moves the object the wanted way.
+// that moves the object the wanted way. RollingAxis tells a rail and learns
+// its axis from the object's own motion.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -171,4 +172,77 @@ TEST(RotationResponse, StartsAtItsPriorAndAsksNothingWithoutASlope) {
   RotationResponse flat;
   flat.reset(10.0, 0.0, 2.0);
   EXPECT_DOUBLE_EQ(flat.pushFor(-0.6, 1.0), 0.0);
+}
+
+// RollingAxis (what `ours` reports as the telemetry's learned_axis).
+namespace {
+constexpr double kDegree = kPi / 180.0;
+constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
+}  // namespace
+
+// The diagonal cart (easy axis 0.785 rad in its frame, ratio 0.15): a disc
+// on its -x face passes on that face's normal, so every push lies within
+// the friction cone (+-17 deg) of +x, 45 deg off the axis, and the cart
+// moves through its mobility (3 deg of noise): atan(0.15 tan 45 deg) = 8.5
+// deg off its axis, towards the push. 8 such steps tell a rail and pin the
+// axis to within 10 deg (measured 11.2 deg with the linear mobility's own
+// model of the friction; in sim/'s physics, which rolls a rail closer to its
+// axis, 1-6 deg: RailPushClosedLoop.OursLearnsTheDiagonalCartsRollingAxis).
+TEST(RollingAxis, LearnsTheDiagonalCartsAxisFromPushesThroughOneFace) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> cone(-0.3, 0.3);
+  std::normal_distribution<double> noise(0.0, 3.0 * kDegree);
+  const double axis = 0.785, ratio = 0.15;
+  RollingAxis rolling;
+  for (int i = 0; i < 8; ++i) {
+    const Vec2 push = unit(cone(rng));
+    const Vec2 e = unit(axis), h(-e.y(), e.x());
+    const Vec2 m = e * e.dot(push) + ratio * h * h.dot(push);
+    rolling.observe(push, unit(std::atan2(m.y(), m.x()) + noise(rng)));
+  }
+  const double err = std::abs(axisMisalignment(rolling.axis(), axis));
+  std::printf("[measured] rolling axis %.1f deg off, consistency %.3f, slip %.1f deg\n", err / kDegree,
+              rolling.consistency(), rolling.slip() / kDegree);
+  EXPECT_LT(err, 13.0 * kDegree);
+  EXPECT_TRUE(rolling.rolls());
+  EXPECT_GT(rolling.slip(), 0.5);
+}
+
+TEST(RollingAxis, AnObjectThatGoesWherePushedIsNoRail) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> cone(-0.3, 0.3);
+  std::normal_distribution<double> noise(0.0, 5.0 * kDegree);
+  RollingAxis rolling;
+  for (int i = 0; i < 30; ++i) {
+    const Vec2 push = unit(cone(rng));
+    rolling.observe(push, unit(std::atan2(push.y(), push.x()) + noise(rng)));
+  }
+  EXPECT_LT(rolling.slip(), 0.15);
+  EXPECT_FALSE(rolling.rolls());
+}
+
+// An object pushed off its centre swerves, but not along one line of its own frame.
+TEST(RollingAxis, MotionsThatKeepNoAxisAreNoRail) {
+  RollingAxis rolling;
+  for (int i = 0; i < 30; ++i) {
+    const double a = 0.9 * i;  // the motion in the object's frame wanders all round
+    rolling.observe(unit(a + 0.6), unit(a));
+  }
+  EXPECT_LT(rolling.consistency(), 0.5);
+  EXPECT_FALSE(rolling.rolls());
+}
+
+TEST(RollingAxis, NoVerdictBeforeEnoughSteps) {
+  RollingAxis rolling;
+  EXPECT_FALSE(rolling.rolls());
+  rolling.observe(unit(0.0), unit(0.8));
+  EXPECT_FALSE(rolling.rolls());  // one step: evidence 1 < 2
+  rolling.observe(unit(0.0), Vec2::Zero());  // ignored
+  rolling.observe(unit(0.0), Vec2(kNoValue, 0.0));
+  EXPECT_DOUBLE_EQ(rolling.evidence(), 1.0);
+  rolling.observe(unit(0.1), unit(0.8));
+  EXPECT_FALSE(rolling.rolls());  // two steps, forgotten: evidence 1.9
+  rolling.observe(unit(-0.1), unit(0.8));
+  EXPECT_TRUE(rolling.rolls());
+  EXPECT_NEAR(rolling.axis(), 0.8, 1e-9);
 }

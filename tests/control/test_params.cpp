@@ -86,16 +86,29 @@ TEST(SkillParams, WrongTypeAndOutOfRangeNameTheKey) {
   EXPECT_NE(errorOf("{push_align_narrow_gain: -1}").find("controller.push_align_narrow_gain"), std::string::npos);
   EXPECT_EQ(errorOf("{fit_max_miss: 0.1, push_steer_gain: 0.3, push_steer_max: 0.35, push_steer_alpha: 0.4}"), "");
   EXPECT_EQ(errorOf("{target_min_d_max: 0.5, push_align_narrow_gain: 10}"), "");
-  EXPECT_NE(errorOf("{response_max_offset: 1.6}").find("controller.response_max_offset"), std::string::npos);
   EXPECT_NE(errorOf("{response_memory: 0.5}").find("controller.response_memory"), std::string::npos);
   EXPECT_NE(errorOf("{response_prior_weight: -1}").find("controller.response_prior_weight"), std::string::npos);
-  EXPECT_NE(errorOf("{response_turn_distance: 11}").find("controller.response_turn_distance"), std::string::npos);
   EXPECT_NE(errorOf("{response_turn_ratio: 1.1}").find("controller.response_turn_ratio"), std::string::npos);
-  EXPECT_NE(errorOf("{response_turn_max: -0.1}").find("controller.response_turn_max"), std::string::npos);
-  EXPECT_NE(errorOf("{response_rotation_prior: 101}").find("controller.response_rotation_prior"), std::string::npos);
-  EXPECT_EQ(errorOf("{response_max_offset: 1.5, response_memory: 1, response_prior_weight: 0, response_turn_distance: 10, "
-                    "response_turn_ratio: 1, response_turn_max: 1.5, response_rotation_prior: -100}"),
+  EXPECT_EQ(errorOf("{response_memory: 1, response_prior_weight: 0, response_turn_ratio: 1, response_rail_gate: true}"),
             "");
+}
+
+// The rail and response experiments left off in every preset were removed
+// (control/README.md, "Improvements in `ours`"): a scene naming one of their keys is
+// refused as any unknown key, naming it.
+TEST(SkillParams, RemovedExperimentKeysAreUnknown) {
+  for (const char* key :
+       {"response_max_offset", "response_turn_distance", "response_turn_max", "response_rotation_prior",
+        "response_bearing_push", "response_bearing_width", "response_bearing_max", "response_bearing_lookahead",
+        "response_bearing_future_weight", "response_bearing_explore", "response_bearing_switch", "rail_steer_gain",
+        "rail_steer_max", "rail_drive_lookahead", "rail_drive_max_shift", "rail_drive_engage",
+        "rail_drive_turn_prior", "rail_hold_steer", "rail_align_turn", "rail_align_gain", "rail_align_max",
+        "rail_align_lever", "rail_align_min_slope"}) {
+    EXPECT_EQ(findSkillParam(key), nullptr) << key;
+    const std::string e = errorOf(std::string("{") + key + ": 0}");
+    EXPECT_NE(e.find(std::string("controller.") + key), std::string::npos) << e;
+    EXPECT_NE(e.find("unknown controller parameter"), std::string::npos) << e;
+  }
 }
 
 TEST(SkillParams, OursKeepsTheScenesKeysAndImprovesTheRest) {

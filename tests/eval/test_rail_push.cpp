@@ -1,4 +1,4 @@
-// What `ours` learns of a rail's rolling axis (control/rail_steer.hpp,
+// What `ours` learns of a rail's rolling axis (control/object_response.hpp,
 // RollingAxis) in the simulator's physics, on the caster cart whose rolling
 // axis lies on its diagonal (0.30 x 0.20 m, 1.2 kg, axis 0.785 rad in its
 // body frame, ratio 0.15: data/objects_carts.yaml cart_y0.785_r0.15).

@@ -90,6 +90,51 @@ class RotationResponse {
   double s11_ = 0.0, s12_ = 0.0, s22_ = 0.0, b1_ = 0.0, b2_ = 0.0;
 };
 
+/// [ours] Tells a rail (an object that rolls along its own axis: a caster
+/// cart, a toy car) and learns that axis from what the object does, not from
+/// where it was pushed: in the object's own frame a rail's motion keeps one
+/// direction (its axis, either way along it) whatever the push, and that
+/// direction lies well off the push. ObjectResponse, learned from the push's
+/// direction, stays 25 deg off such a cart's axis (a disc on a box face
+/// passes on the face's normal). Measured in sim/ on a box cart (0.30 x 0.20
+/// m, 1.2 kg, ratio 0.15), a push up to 60 deg off the rolling axis rolls the
+/// cart along the axis. The skill reports what it learned in its telemetry
+/// (learned_axis, learned_consistency, learned_rail).
+struct RollingAxisConfig {
+  double memory = 10.0;         ///< steps: forgetting 1 - 1/memory per step
+  double min_evidence = 2.0;    ///< forgotten steps before any verdict
+  double min_consistency = 0.9; ///< the motions' mean resultant length (as an axis) of a rail
+  double min_slip = 0.25;       ///< rad: the motions' mean angle off the push of a rail
+};
+
+class RollingAxis {
+ public:
+  RollingAxis() { reset(RollingAxisConfig{}); }
+  explicit RollingAxis(const RollingAxisConfig& c) { reset(c); }
+  void reset(const RollingAxisConfig& c);
+  /// One pushed step: the push's direction and the object's motion (any
+  /// lengths > 0), both in the object's own frame. Non-finite or zero: ignored.
+  void observe(const Vec2& push, const Vec2& motion);
+
+  /// rad, object frame, in (-pi/2, pi/2]: the axis the motions kept.
+  double axis() const;
+  /// In [0, 1]: the mean resultant length of the motions as an axis (their
+  /// doubled angles); 1 when every step went along one line.
+  double consistency() const;
+  /// rad, in [0, pi/2]: the motions' mean angle off the line of the push.
+  double slip() const;
+  /// The forgotten number of steps learned from (0 after reset).
+  double evidence() const { return n_; }
+  /// Is it a rail: enough steps, all along one axis, and well off the push.
+  bool rolls() const;
+
+ private:
+  RollingAxisConfig c_;
+  double n_ = 0.0;
+  Vec2 doubled_ = Vec2::Zero();  // forgotten sum of (cos 2a, sin 2a) of the motions
+  double slip_sum_ = 0.0;        // forgotten sum of |motion off the push line|
+};
+
 /// The easy axis' angle (an axis: +-pi the same) to the direction `heading`
 /// (rad), wrapped to (-pi/2, pi/2]: > 0 the axis lies counter-clockwise of it. Pure.
 double axisMisalignment(double axis_angle, double heading);

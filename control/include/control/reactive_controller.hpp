@@ -5,12 +5,9 @@
 #include <string>
 
 #include "control/adaptation.hpp"
-#include "control/bearing_response.hpp"
 #include "control/object_response.hpp"
 #include "control/params.hpp"
 #include "control/push_controller.hpp"
-#include "control/rail_drive.hpp"
-#include "control/rail_steer.hpp"
 #include "control/skill_watchdog.hpp"
 #include "control/stall_latch.hpp"
 #include "control/start_room.hpp"
@@ -32,26 +29,17 @@ class ReactivePushController : public PushController {
 
   const SkillParams& params() const { return p_; }
   PushState state() const { return state_; }
-  /// [ours] What the skill learned of the object's response (response_max_offset).
+  /// [ours] What the skill learned of the object's response (response_rail_gate).
   const ObjectResponse& response() const { return response_; }
-  const RotationResponse& rotation() const { return rotation_; }
-  /// [ours] The response keyed by the contact bearing (response_bearing_push), in the object's frame.
-  const BearingResponse& bearingResponse() const { return bearing_; }
-  /// [ours] rad, object frame: the contact bearing chosen (NaN before the first choice).
-  double chosenBearing() const { return bearing_goal_; }
   /// [ours] rad: the frame the response model is held in, the object's last
   /// measured yaw while perception measures it (SkillInput::object_yaw), else
   /// 0 (the world frame). The easy axis in the world: response().axisAngle() + this.
   double responseFrameYaw() const { return body_frame_ ? last_yaw_ : 0.0; }
-  /// [ours] What the skill learned of a rail's rolling axis (rail_steer_gain), in the object's frame.
+  /// [ours] What the skill learned of a rail's rolling axis, in the object's
+  /// frame (learned with response_rail_gate while the yaw is measured; the
+  /// telemetry's learned_axis, learned_consistency, learned_rail).
   const RollingAxis& rollingAxis() const { return rolling_; }
-  /// [ours] rail_steer_gain steered the push line this tick.
-  bool railSteering() const { return rail_steering_; }
-  /// [ours] rail_drive_lookahead drove the rail this tick (along its axis, the push line shifted).
-  bool railDriving() const { return rail_driving_; }
-  /// [ours] What the skill learned of a rail's turn against the push line's shift (rail_drive_lookahead).
-  const TurnPerShift& turnPerShift() const { return turn_shift_; }
-  /// [ours] rad: the push line's rotation off O->T this tick (push_steer_gain, response_*).
+  /// [ours] rad: the push line's rotation off O->T this tick (push_steer_gain).
   double steer() const { return steer_; }
 
  private:
@@ -62,14 +50,8 @@ class ReactivePushController : public PushController {
   /// [ours] One pushed step into the response models: push and motion (world), the frame's yaw at the step's ends.
   void learnResponse(const Vec2& push, const Vec2& moved, double yaw0, double yaw1);
   void fillAdaptation(SkillOutput& out) const;
-  /// [ours] The response model is learned and used (response_max_offset or response_turn_distance).
-  bool responseOn() const {
-    return p_.response_max_offset > 0.0 || p_.response_turn_distance > 0.0 || p_.response_rail_gate ||
-           p_.response_bearing_push || p_.rail_steer_gain > 0.0 || p_.rail_drive_lookahead > 0.0 ||
-           p_.rail_align_turn > 0.0;
-  }
-  /// [ours] response_bearing_push: the push line's rotation off O->T (`ot`) to the bearing chosen.
-  double bearingSteer(const Vec2& robot, const Vec2& object, const Vec2& ot, double t);
+  /// [ours] The response models are learned (response_rail_gate uses them).
+  bool responseOn() const { return p_.response_rail_gate; }
   /// [ours] Is the object a rail (the object does not go where it is pushed)?
   /// The response model's verdict with response_rail_gate, else the last pushSlip's.
   bool railLike() const;
@@ -123,36 +105,13 @@ class ReactivePushController : public PushController {
   double steer_ = 0.0;            // [ours] rad: the push line's rotation off O->T (push_steer_gain)
   double ref_steer_ = 0.0;        // [ours] that rotation when the current gamma measurement began
   double slip_ = 0.0;             // [ours] rad: the last measured motion against the robot's push direction
-  ObjectResponse response_;       // [ours] the object's learned response to pushes (response_max_offset)
+  ObjectResponse response_;       // [ours] the object's learned response to pushes (response_rail_gate)
   Vec2 push_dir_sum_ = Vec2::Zero();  // [ours] sum of the unit push directions R->O over the measurement
-  RotationResponse rotation_;     // [ours] how its motion turns against the push's angle to it
-  bool have_prev_motion_ = false; // [ours] the last measurement was a push (its direction below)
-  double prev_motion_ = 0.0;      // [ours] rad: that measurement's motion direction
   int push_ticks_ = 0;            // [ours] ticks of the measurement in contact and pushing
   bool body_frame_ = false;       // [ours] the response model is in the object's frame (its yaw is measured)
   double last_yaw_ = 0.0;         // [ours] rad, the object's last measured yaw
   double ref_yaw_ = 0.0;          // [ours] rad, responseFrameYaw() when the current measurement began
-  BearingResponse bearing_;       // [ours] the response keyed by the contact bearing (response_bearing_push)
-  double bearing_goal_ = kNaN;    // [ours] rad, object frame: the bearing chosen to push from
-  double t_bearing_ = 0.0;        // [ours] s, when it was chosen
-  bool bearing_learned_ = false;  // [ours] a step was learned since (choose again)
-  RollingAxis rolling_;           // [ours] a rail's rolling axis, object frame (rail_steer_gain)
-  bool rail_steering_ = false;    // [ours] rail_steer_gain steers the push line
-  bool rail_rolling_ = false;     // [ours] and the rail is pushed along its axis (not turned first)
-  double rolling_dir_ = kNaN;     // [ours] rad, world: the way along its axis the rail is pushed
-  bool rail_told_ = false;        // [ours] RollingAxis told a rail (held while its motions keep one line)
-  bool rail_driving_ = false;     // [ours] rail_drive_lookahead drives it this tick
-  double drive_dir_ = kNaN;       // [ours] rad, world: the way along its axis it is driven
-  double drive_shift_ = 0.0;      // [ours] m: this tick's shift of the push line to the left of drive_dir_
-  double drive_shift_sum_ = 0.0;  // [ours] the sum of those shifts over the measurement
-  int drive_ticks_ = 0;           // [ours] the measurement's ticks driven
-  TurnPerShift turn_shift_;       // [ours] the rail's learned turn per metre against the shift
-  bool align_told_ = false;       // [ours] rail_align_turn: a rail told (held while its motions keep one line)
-  bool aligning_ = false;         // [ours] rail_align_turn steers the push this tick
-  bool align_turning_ = false;    // [ours] and turns the rail (else drives it along its axis)
-  double align_dir_ = kNaN;       // [ours] rad, world: the way along its axis the rail is aligned to
-  double align_end_ = 0.0;        // [ours] the end pushed while turning: +1 front, -1 rear, 0 none yet
-  RotationResponse rail_turn_;    // [ours] rail_align_turn: the turn per metre against the push's angle to the motion
+  RollingAxis rolling_;           // [ours] a rail's rolling axis, object frame (the telemetry's learned_axis)
 };
 
 }  // namespace cp::control
