@@ -14,7 +14,10 @@ JOBS=${JOBS:-$(nproc)}
 WERROR=OFF
 if [ "${CI:-}" = "true" ]; then WERROR=ON; fi
 
+echo "test.sh: setup done at $SECONDS s"
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DCP_WERROR="$WERROR"
 cmake --build "$BUILD_DIR" -j "$JOBS"
+echo "test.sh: build done at $SECONDS s"
 cd "$BUILD_DIR"
 ctest --output-on-failure -j "$JOBS" "$@"
+echo "test.sh: tests done at $SECONDS s"
