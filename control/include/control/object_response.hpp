@@ -24,9 +24,10 @@
 // pushes along one direction, which say nothing about the others, cannot
 // make the model claim a rail). Recursive: O(1) per push, no allocation.
 //
-// Directions are in the world frame: the skill sees the object's position
-// only, not its yaw, so an object that turns shows up as its axis estimate
-// turning (the forgetting follows it).
+// Directions are in whatever frame the caller gives: the skill passes the
+// object's own frame while its yaw is measured (a cart that turns keeps its
+// learned axis) and the world's otherwise, where an object that turns shows
+// up as its axis estimate turning (the forgetting follows it).
 #include "core/geometry.hpp"
 
 namespace cp::control {
